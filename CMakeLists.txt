@@ -1,0 +1,74 @@
+cmake_minimum_required(VERSION 3.22)
+project(hcut LANGUAGES C CXX)
+
+# ---- Build settings -------------------------------------------------------------------------
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Executables land at the top of the build tree: build/hcut, build/hcut-view (the CLI contract).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+option(HCUT_BUILD_VIEWER "Build the hcut-view viewer (GLFW, Dear ImGui, OpenGL 3.3)" ON)
+option(HCUT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HCUT_BUILD_BENCH "Build the benchmarks (need CGAL)" ON)
+option(HCUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HCUT_TSAN "Build with ThreadSanitizer" OFF)
+option(HCUT_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(HCUT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(HCUT_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+
+# ---- Dependencies (Debian 12 packages; see scripts/install-deps.sh) -------------------------
+find_package(OpenMesh REQUIRED CONFIG)
+find_package(tinyobjloader CONFIG REQUIRED)
+find_package(Eigen3 REQUIRED CONFIG)
+find_package(Threads REQUIRED)
+
+# Where the shared test models live (tests skip with a message when the folder is absent).
+set(HCUT_SHARED_MODELS_DIR "${CMAKE_SOURCE_DIR}/../shared/models" CACHE PATH "Shared test models")
+
+# ---- The engine: one static library per module, no OpenGL or ImGui in any of them -----------
+# Each module's sources are src/<module>/*.cpp; a module with no sources yet is header-only.
+function(hcut_add_module name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
+  if(srcs)
+    add_library(hcut_${name} STATIC ${srcs})
+    target_include_directories(hcut_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+    target_link_libraries(hcut_${name} PUBLIC ${ARG_DEPS})
+  else()
+    add_library(hcut_${name} INTERFACE)
+    target_include_directories(hcut_${name} INTERFACE ${CMAKE_SOURCE_DIR}/src)
+    target_link_libraries(hcut_${name} INTERFACE ${ARG_DEPS})
+  endif()
+endfunction()
+
+hcut_add_module(mesh DEPS OpenMeshCore tinyobjloader::tinyobjloader)
+target_compile_definitions(hcut_mesh PUBLIC _USE_MATH_DEFINES)
+hcut_add_module(geodesic DEPS hcut_mesh)
+hcut_add_module(cut DEPS hcut_geodesic)
+hcut_add_module(param DEPS hcut_mesh Eigen3::Eigen)
+hcut_add_module(pipeline DEPS hcut_cut hcut_param Threads::Threads)
+
+# ---- Programs ---------------------------------------------------------------------------------
+add_subdirectory(src/cli)
+if(HCUT_BUILD_VIEWER AND EXISTS ${CMAKE_SOURCE_DIR}/src/viewer/CMakeLists.txt)
+  add_subdirectory(src/viewer)
+endif()
+
+# ---- Tests and benchmarks -------------------------------------------------------------------
+if(HCUT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,56 @@
+// The product of the exact geodesic computation: distances at the vertices and, on every edge,
+// the windows (MMP "intervals") that survived propagation, with their pseudo-source face f_p and
+// edge e_p as first-class data (the paths-crossing cut method reads them).
+//
+// Edge frame: for edge e, let h = halfedge(e, 0), A = from_vertex(h), B = to_vertex(h), L = |AB|.
+// x runs along e from A (x = 0) to B (x = L). The y axis points to the side the window's paths come
+// from (the side of face_p; for windows with no face, sy = 0 and the side does not matter).
+// A window says: for x in [b0, b1], the distance is sigma + sqrt((x - sx)^2 + sy^2).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace hcut {
+
+struct Window {
+  double b0 = 0, b1 = 0;  // covered range along the edge, 0 <= b0 < b1 <= L
+  double sx = 0, sy = 0;  // pseudo-source position in the edge frame (sy >= 0)
+  double sigma = 0;       // distance from v_s to the pseudo-source
+  int face_p = -1;        // face whose processing created the window; -1 "from the source" (v_s itself)
+  int edge_p = -1;        // edge that held the parent window; -1 when emitted from a vertex / v_s
+  int source_vertex = -1; // vertex that is this window's pseudo-source, or -1 when it is an image of one
+                          // further back (set for windows emitted at v_s, saddle and boundary vertices)
+
+  double distance_at(double x) const {
+    const double dx = x - sx;
+    return sigma + std::sqrt(dx * dx + sy * sy);
+  }
+};
+
+struct GeodesicField {
+  int source = -1;                     // v_s
+  bool complete = false;               // false if propagation stopped early (radius) or was cancelled
+  double stop_radius = 0;              // the radius used when complete == false because of it (0: none)
+  std::vector<double> vertex_distance; // per vertex; +inf where not reached
+
+  // Windows of edge e, sorted by b0 and partitioning [0, L] on every reached interior edge, are
+  // windows[edge_begin[e] .. edge_begin[e + 1]). edge_begin has n_edges + 1 entries.
+  std::vector<uint32_t> edge_begin;
+  std::vector<Window> windows;
+  std::vector<double> edge_length;     // L per edge, as used for the edge frames
+
+  std::size_t n_edges() const { return edge_begin.empty() ? 0 : edge_begin.size() - 1; }
+  const Window* edge_windows_begin(int e) const { return windows.data() + edge_begin[e]; }
+  const Window* edge_windows_end(int e) const { return windows.data() + edge_begin[e + 1]; }
+  std::size_t edge_window_count(int e) const { return edge_begin[e + 1] - edge_begin[e]; }
+
+  // Exact distance at parameter x along edge e (min over the edge's windows covering x, and the
+  // endpoint vertex distances for x at 0 / L); +inf when nothing reaches it.
+  double distance_on_edge(int e, double x) const;
+  // Exact distance at the midpoint of edge e (the peeling key of both cut methods).
+  double edge_midpoint_distance(int e) const { return distance_on_edge(e, 0.5 * edge_length[e]); }
+};
+
+}  // namespace hcut

@@ -1,0 +1,28 @@
+// The result of parameterizing a disk mesh, and its stretch (Sander et al. 2001, NOTES.md §1).
+#pragma once
+
+#include <vector>
+
+#include "mesh/mesh.h"
+
+namespace hcut {
+
+enum class BoundaryShape { Square, Circle };
+
+struct StretchMetrics {
+  double l2 = 0;     // normalized L2 stretch of the whole mesh (1.0 = isometry); +inf with flips
+  double linf = 0;   // normalized L-infinity stretch; +inf with flips
+  int flipped = 0;   // triangles with parametric signed area <= 0
+  std::vector<double> face_l2;    // per face normalized L2(T) (for colouring)
+  std::vector<double> face_linf;  // per face normalized Linf(T)
+};
+
+struct ParamResult {
+  BoundaryShape shape = BoundaryShape::Square;
+  std::vector<Vec2> uv;          // per disk vertex
+  StretchMetrics stretch;
+  int iterations = 0;            // stretch-minimizing iterations run (0 = mean-value only)
+  std::vector<double> l2_history;  // mesh L2 after the mean-value solve and each iteration
+};
+
+}  // namespace hcut

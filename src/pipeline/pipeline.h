@@ -1,0 +1,69 @@
+// One run of the whole flow for one (mesh, v_s): exact geodesic, edge classes, the cut of each
+// requested method, loop shortening, opening into a verified disk, and the parameterizations.
+// The CLI and the viewer's worker both call run_pipeline(); neither re-implements a step.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cut/cut_graph.h"
+#include "cut/disk_mesh.h"
+#include "cut/edge_classes.h"
+#include "geodesic/geodesic_field.h"
+#include "mesh/mesh.h"
+#include "mesh/progress.h"
+#include "param/param_result.h"
+
+namespace hcut {
+
+enum class CutMethod { Gu2002, Crossing };
+enum class ClassRule { Paper, Locus };  // which crossing-edge detector the crossing method uses
+
+struct PipelineOptions {
+  int source = 0;                        // v_s, an input vertex index
+  bool run_gu2002 = false;
+  bool run_crossing = true;
+  ClassRule classes = ClassRule::Paper;
+  bool shorten = true;                   // loop shortening after pruning
+  bool param_square = false;
+  bool param_circle = false;
+  bool compute_homology = true;          // h1_red / h1_rho of the edge classes
+};
+
+struct StepTimes {
+  double geodesic = 0, classify = 0, cut = 0, shorten = 0, param = 0, total = 0;  // seconds
+};
+
+struct MethodResult {
+  CutMethod method = CutMethod::Crossing;
+  CutGraph cut_before_shortening;  // pruned cut, before loop shortening
+  CutGraph cut;                    // final cut graph (includes input boundary edges)
+  double length_before = 0;        // cut length before / after shortening
+  double length = 0;
+  DiskMesh disk;                   // verified disk
+  DiskCheck disk_check;
+  std::optional<ParamResult> square, circle;
+  StepTimes time;                  // geodesic time is the shared field's
+};
+
+struct Result {
+  // The component of the input that holds v_s (the whole input when it is connected).
+  Mesh mesh;
+  std::vector<int> input_vertex;   // mesh vertex -> input vertex index
+  std::vector<int> input_face;     // mesh face -> input face index
+  int source = -1;                 // v_s in `mesh` numbering
+  int genus = 0;
+  int boundary_loops = 0;
+
+  GeodesicField field;             // shared by both methods
+  double geodesic_time = 0;
+  EdgeClasses classes;             // paper or locus rule, as requested
+  double classify_time = 0;
+  std::optional<MethodResult> gu2002, crossing;
+};
+
+// Throws InputError (bad source index, ...), AlgorithmError (a check failed), Cancelled.
+Result run_pipeline(const Mesh& input, const PipelineOptions& options, const Progress& progress = {});
+
+}  // namespace hcut
