@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs the dependencies, builds hcut (Release) and runs the whole test suite; then builds the
+# engine's tests again with AddressSanitizer + UndefinedBehaviorSanitizer and runs them.
+# This is README's test command and what .ci/run calls.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs=$(nproc 2>/dev/null || echo 2)
+
+./scripts/install-deps.sh
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$jobs"
+ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900
+
+# Sanitizer build: engine and CLI tests (the viewer runs in the Release pass above under Xvfb).
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHCUT_SANITIZE=ON \
+      -DHCUT_BUILD_VIEWER=OFF -DHCUT_BUILD_BENCH=OFF
+cmake --build build-asan -j"$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 1800 -LE slow
