@@ -1,17 +1,32 @@
-// The hcut subcommands, one file each (cmd_<name>.cpp). Each takes the arguments after its name,
-// prints its result on stdout and returns the exit code; errors are thrown and mapped by main():
-// hcut::InputError -> exit 1, cli::UsageError -> exit 2 (both print "hcut: error: ...").
+// The hcut subcommands, one file each (cmd_<name>.cpp). Each file registers its command with a
+// static CommandRegistrar, so adding a command never touches main.cpp. A command takes the
+// arguments after its name, prints its result on stdout and returns the exit code; errors are thrown
+// and mapped by main(): hcut::InputError -> exit 1, cli::UsageError -> exit 2 (both print
+// "hcut: error: ...").
 #pragma once
+
+#include <map>
+#include <string>
 
 namespace hcut::cli {
 
-int cmd_info(int argc, char** argv);
-int cmd_generate(int argc, char** argv);
-int cmd_geodesic(int argc, char** argv);
-int cmd_cut(int argc, char** argv);
-int cmd_bench(int argc, char** argv);
+using CommandFunction = int (*)(int argc, char** argv);
 
-// True when the first argument is --help or -h; the command then prints its usage and returns 0.
+struct Command {
+  std::string summary;  // one line for `hcut --help`
+  CommandFunction run = nullptr;
+};
+
+// All registered commands by name (sorted, for a stable --help).
+std::map<std::string, Command>& command_registry();
+
+struct CommandRegistrar {
+  CommandRegistrar(const std::string& name, const std::string& summary, CommandFunction run) {
+    command_registry()[name] = Command{summary, run};
+  }
+};
+
+// True when any argument is --help or -h; the command then prints its usage and returns 0.
 bool wants_help(int argc, char** argv);
 
 }  // namespace hcut::cli
