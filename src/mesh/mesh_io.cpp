@@ -1,0 +1,194 @@
+#include "mesh/mesh_io.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "mesh/errors.h"
+#include "mesh/mesh_readers.h"
+
+namespace hcut {
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext.empty() ? ext : ext.substr(1);
+}
+
+// Guesses the format from the content, for files without a known extension; "" when unknown.
+std::string sniff_format(const std::string& content) {
+  size_t pos = 0;
+  // Skip comment lines (OFF allows them before the header) and blank space.
+  while (pos < content.size()) {
+    pos = content.find_first_not_of(" \t\r\n", pos);
+    if (pos == std::string::npos) return "";
+    if (content[pos] != '#') break;
+    pos = content.find('\n', pos);
+    if (pos == std::string::npos) return "";
+  }
+  const std::string word = content.substr(pos, content.find_first_of(" \t\r\n", pos) - pos);
+  if (word == "ply") return "ply";
+  if (word.size() >= 3 && word.size() <= 6 && word.substr(word.size() - 3) == "OFF") return "off";
+  if (word == "solid") return "stl";
+  if (word == "v" || word == "vn" || word == "vt" || word == "o" || word == "g" || word == "mtllib") return "obj";
+  if (content.size() >= 84) {
+    uint32_t n = 0;
+    std::memcpy(&n, content.data() + 80, 4);
+    if (content.size() == 84 + 50ull * n) return "stl";
+  }
+  return "";
+}
+
+}  // namespace
+
+Mesh load_mesh(const std::string& path, LoadReport* report) {
+  LoadReport local;
+  LoadReport& rep = report ? *report : local;
+  rep = LoadReport();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a mesh file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the file (" + std::strerror(errno) + ")");
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(path + ": cannot read the file");
+  if (content.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path + ": the file is empty");
+
+  std::string format = lower_extension(path);
+  if (format != "off" && format != "obj" && format != "ply" && format != "stl") {
+    const std::string guess = sniff_format(content);
+    if (guess.empty())
+      throw InputError(path + ": unknown mesh format (extension '" + lower_extension(path) +
+                       "'; supported: .off .obj .ply .stl) and the content is none of them");
+    rep.warnings.push_back("unknown extension '" + lower_extension(path) + "': reading it as " + guess +
+                           " by its content");
+    format = guess;
+    if (format == "obj" || format == "ply" || format == "stl") {
+      // Our OBJ/PLY/STL readers need the right extension only for tinyobj/OpenMesh; PLY and STL get
+      // the stream, OBJ reads by name, which is fine whatever the extension.
+    }
+  }
+  rep.format = format;
+  PolygonSoup soup;
+  if (format == "off") soup = detail::read_off(path, content, rep);
+  else if (format == "obj") soup = detail::read_obj(path, rep);
+  else if (format == "ply") soup = detail::read_ply(path, content, rep);
+  else soup = detail::read_stl(path, content, rep);
+  content.clear();
+  content.shrink_to_fit();
+  return mesh_from_soup(soup, path, &rep);
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  if (target.filename().empty()) throw InputError(path + ": not a file name");
+  const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  std::string base = target.filename().string();
+  base.insert(0, 1, '.');
+  base.append(".tmp-XXXXXX");
+  std::string tmpl = (dir / base).string();
+  std::vector<char> name(tmpl.begin(), tmpl.end());
+  name.push_back('\0');
+  const int fd = mkstemp(name.data());
+  if (fd < 0) throw InputError(path + ": cannot write (" + std::strerror(errno) + ")");
+  const std::string tmp(name.data());
+  size_t done = 0;
+  bool ok = true;
+  int saved_errno = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      ok = false, saved_errno = errno;
+      break;
+    }
+    done += static_cast<size_t>(n);
+  }
+  if (ok && ::fsync(fd) != 0) ok = false, saved_errno = errno;
+  if (::close(fd) != 0 && ok) ok = false, saved_errno = errno;
+  // mkstemp makes the file 0600; give it the usual permissions.
+  if (ok) {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    ::chmod(tmp.c_str(), 0666 & ~mask);
+  }
+  if (ok && std::rename(tmp.c_str(), path.c_str()) != 0) ok = false, saved_errno = errno;
+  if (!ok) {
+    std::remove(tmp.c_str());
+    throw InputError(path + ": cannot write (" + std::strerror(saved_errno) + ")");
+  }
+}
+
+namespace {
+
+void append_point(std::string& out, const char* prefix, const Vec3& p) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%s%.17g %.17g %.17g\n", prefix, p[0], p[1], p[2]);
+  out += buf;
+}
+
+}  // namespace
+
+void save_obj(const std::string& path, const Mesh& mesh, const ObjUV* uv) {
+  if (uv) {
+    if (uv->face_uv.size() != mesh.n_faces())
+      throw std::invalid_argument("save_obj: face_uv has " + std::to_string(uv->face_uv.size()) +
+                                  " entries for " + std::to_string(mesh.n_faces()) + " faces");
+    for (const auto& f : uv->face_uv)
+      for (int k : f)
+        if (k < 0 || k >= static_cast<int>(uv->uv.size()))
+          throw std::invalid_argument("save_obj: UV index " + std::to_string(k) + " out of range");
+  }
+  std::string out;
+  out.reserve(mesh.n_vertices() * 60 + mesh.n_faces() * 30);
+  out += "# written by hcut\n";
+  for (auto v : mesh.vertices()) append_point(out, "v ", mesh.point(v));
+  if (uv) {
+    char buf[64];
+    for (const auto& t : uv->uv) {
+      std::snprintf(buf, sizeof buf, "vt %.17g %.17g\n", t[0], t[1]);
+      out += buf;
+    }
+  }
+  for (auto f : mesh.faces()) {
+    out += 'f';
+    int k = 0;
+    for (auto v : mesh.fv_range(f)) {
+      out += ' ';
+      out += std::to_string(v.idx() + 1);
+      if (uv) {
+        out += '/';
+        out += std::to_string(uv->face_uv[f.idx()][k] + 1);
+      }
+      ++k;
+    }
+    out += '\n';
+  }
+  write_file_atomically(path, out);
+}
+
+void save_off(const std::string& path, const Mesh& mesh) {
+  std::string out;
+  out.reserve(mesh.n_vertices() * 60 + mesh.n_faces() * 30);
+  out += "OFF\n" + std::to_string(mesh.n_vertices()) + " " + std::to_string(mesh.n_faces()) + " " +
+         std::to_string(mesh.n_edges()) + "\n";
+  for (auto v : mesh.vertices()) append_point(out, "", mesh.point(v));
+  for (auto f : mesh.faces()) {
+    out += '3';
+    for (auto v : mesh.fv_range(f)) out += ' ' + std::to_string(v.idx());
+    out += '\n';
+  }
+  write_file_atomically(path, out);
+}
+
+}  // namespace hcut

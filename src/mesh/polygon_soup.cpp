@@ -1,0 +1,271 @@
+#include "mesh/polygon_soup.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <string>
+#include <unordered_map>
+
+#include "mesh/errors.h"
+#include "mesh/triangulate_polygon.h"
+
+namespace hcut {
+namespace {
+
+struct DisjointSets {
+  std::vector<int> parent;
+  explicit DisjointSets(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(int a, int b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+std::string list_vertices(const std::array<int, 3>& t) {
+  return std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " + std::to_string(t[2]);
+}
+
+// One triangle corner on an undirected edge: the triangle and whether it runs lo -> hi.
+struct EdgeUse {
+  uint64_t key;  // lo << 32 | hi
+  int tri;
+  bool forward;
+};
+
+}  // namespace
+
+Mesh mesh_from_soup(const PolygonSoup& soup, const std::string& name, LoadReport* report) {
+  LoadReport local;
+  LoadReport& rep = report ? *report : local;
+  auto fail = [&](const std::string& what) { throw InputError(name + ": " + what); };
+  const int nv = static_cast<int>(soup.points.size());
+  rep.input_vertices = nv;
+  rep.input_faces = static_cast<int>(soup.faces.size());
+  if (soup.faces.empty()) fail(nv ? "the file has vertices but no faces" : "the file has no vertices and no faces");
+
+  for (int i = 0; i < nv; ++i)
+    for (int c = 0; c < 3; ++c) {
+      const double x = soup.points[i][c];
+      if (std::isnan(x)) fail("vertex " + std::to_string(i) + " has a NaN coordinate");
+      if (std::isinf(x)) fail("vertex " + std::to_string(i) + " has an infinite coordinate");
+    }
+
+  // Faces: indices in range, no repeated corner; polygons triangulated in their best-fit plane.
+  std::vector<std::array<int, 3>> tris;
+  std::vector<int> origin;
+  tris.reserve(soup.faces.size());
+  origin.reserve(soup.faces.size());
+  int degenerate_polygons = 0, first_degenerate_polygon = -1;
+  std::vector<Vec3> corners;
+  for (size_t f = 0; f < soup.faces.size(); ++f) {
+    const auto& face = soup.faces[f];
+    const std::string where = "face " + std::to_string(f);
+    if (face.size() < 3) fail(where + " has only " + std::to_string(face.size()) + " corners (a face needs 3)");
+    for (int idx : face)
+      if (idx < 0 || idx >= nv)
+        fail(where + " uses vertex index " + std::to_string(idx) + ", out of range (the file has " +
+             std::to_string(nv) + " vertices)");
+    for (size_t a = 0; a < face.size(); ++a)
+      for (size_t b = a + 1; b < face.size(); ++b)
+        if (face[a] == face[b]) fail(where + " repeats vertex " + std::to_string(face[a]));
+    if (face.size() == 3) {
+      tris.push_back({face[0], face[1], face[2]});
+      origin.push_back(static_cast<int>(f));
+      continue;
+    }
+    ++rep.polygons_triangulated;
+    corners.clear();
+    for (int idx : face) corners.push_back(soup.points[idx]);
+    bool degenerate = false;
+    for (const auto& t : triangulate_polygon(corners, &degenerate)) {
+      tris.push_back({face[t[0]], face[t[1]], face[t[2]]});
+      origin.push_back(static_cast<int>(f));
+    }
+    if (degenerate && degenerate_polygons++ == 0) first_degenerate_polygon = static_cast<int>(f);
+  }
+  const int nt = static_cast<int>(tris.size());
+  if (degenerate_polygons)
+    rep.warnings.push_back(std::to_string(degenerate_polygons) +
+                           " polygon faces are self-intersecting or degenerate in their best-fit plane "
+                           "(first: face " + std::to_string(first_degenerate_polygon) +
+                           "); triangulated anyway");
+
+  // Duplicate faces: the same vertex set twice.
+  {
+    std::vector<std::pair<std::array<int, 3>, int>> sorted(nt);
+    for (int t = 0; t < nt; ++t) {
+      auto s = tris[t];
+      std::sort(s.begin(), s.end());
+      sorted[t] = {s, t};
+    }
+    std::sort(sorted.begin(), sorted.end());
+    for (int i = 1; i < nt; ++i)
+      if (sorted[i].first == sorted[i - 1].first)
+        fail("faces " + std::to_string(origin[sorted[i - 1].second]) + " and " +
+             std::to_string(origin[sorted[i].second]) + " are duplicates (both use vertices " +
+             list_vertices(sorted[i].first) + ")");
+  }
+
+  // Edges: at most two faces each.
+  std::vector<EdgeUse> uses;
+  uses.reserve(3 * static_cast<size_t>(nt));
+  for (int t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int a = tris[t][k], b = tris[t][(k + 1) % 3];
+      const uint64_t lo = std::min(a, b), hi = std::max(a, b);
+      uses.push_back({lo << 32 | hi, t, a < b});
+    }
+  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
+    return x.key != y.key ? x.key < y.key : x.tri < y.tri;
+  });
+  auto edge_name = [](uint64_t key) {
+    return std::to_string(key >> 32) + "-" + std::to_string(key & 0xffffffffu);
+  };
+  // Interior edges: pairs (first use, second use).
+  std::vector<std::pair<const EdgeUse*, const EdgeUse*>> interior;
+  for (size_t i = 0; i < uses.size();) {
+    size_t j = i;
+    while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+    if (j - i > 2)
+      fail("non-manifold edge at vertices " + edge_name(uses[i].key) + " (" + std::to_string(j - i) +
+           " faces: " + std::to_string(origin[uses[i].tri]) + ", " + std::to_string(origin[uses[i + 1].tri]) +
+           ", " + std::to_string(origin[uses[i + 2].tri]) + (j - i > 3 ? ", ..." : "") + ")");
+    if (j - i == 2) interior.push_back({&uses[i], &uses[i + 1]});
+    i = j;
+  }
+
+  // Vertices: the faces around each must form one fan (no bowtie). Corners c = 3t + k.
+  {
+    DisjointSets fans(3 * nt);
+    auto corner = [&](int t, int v) {
+      for (int k = 0; k < 3; ++k)
+        if (tris[t][k] == v) return 3 * t + k;
+      return -1;
+    };
+    for (const auto& [x, y] : interior) {
+      const int a = static_cast<int>(x->key >> 32), b = static_cast<int>(x->key & 0xffffffffu);
+      fans.unite(corner(x->tri, a), corner(y->tri, a));
+      fans.unite(corner(x->tri, b), corner(y->tri, b));
+    }
+    std::vector<int> root_of_vertex(nv, -1);
+    for (int c = 0; c < 3 * nt; ++c) {
+      const int v = tris[c / 3][c % 3];
+      const int r = fans.find(c);
+      if (root_of_vertex[v] < 0) root_of_vertex[v] = r;
+      else if (root_of_vertex[v] != r) {
+        // Count the fans for the message.
+        std::vector<int> roots;
+        for (int c2 = 0; c2 < 3 * nt; ++c2)
+          if (tris[c2 / 3][c2 % 3] == v) roots.push_back(fans.find(c2));
+        std::sort(roots.begin(), roots.end());
+        const auto n_fans = std::unique(roots.begin(), roots.end()) - roots.begin();
+        fail("non-manifold vertex " + std::to_string(v) + " (bowtie: " + std::to_string(n_fans) +
+             " separate fans of faces meet only at this vertex)");
+      }
+    }
+  }
+
+  // Orientation: breadth-first over faces; a neighbour across an interior edge must run the edge the
+  // other way. A conflict means the surface is not orientable.
+  std::vector<std::vector<std::pair<int, bool>>> adjacent;  // per tri: (neighbour, same direction?)
+  {
+    std::vector<int> count(nt + 1, 0);
+    for (const auto& [x, y] : interior) ++count[x->tri + 1], ++count[y->tri + 1];
+    adjacent.resize(nt);
+    for (int t = 0; t < nt; ++t) adjacent[t].reserve(count[t + 1]);
+    for (const auto& [x, y] : interior) {
+      const bool same = x->forward == y->forward;
+      adjacent[x->tri].push_back({y->tri, same});
+      adjacent[y->tri].push_back({x->tri, same});
+    }
+  }
+  std::vector<int> flip(nt, -1);
+  std::vector<int> queue;
+  queue.reserve(nt);
+  for (int start = 0; start < nt; ++start) {
+    if (flip[start] >= 0) continue;
+    queue.clear();
+    flip[start] = 0;
+    queue.push_back(start);
+    int flipped = 0;
+    for (size_t q = 0; q < queue.size(); ++q) {
+      const int t = queue[q];
+      for (const auto& [s, same] : adjacent[t]) {
+        const int want = flip[t] ^ static_cast<int>(same);
+        if (flip[s] < 0) {
+          flip[s] = want;
+          flipped += want;
+          queue.push_back(s);
+        } else if (flip[s] != want) {
+          // Name the shared edge.
+          const auto& a = tris[t];
+          int u = -1, w = -1;
+          for (int k = 0; k < 3; ++k)
+            if (std::find(tris[s].begin(), tris[s].end(), a[k]) != tris[s].end()) (u < 0 ? u : w) = a[k];
+          fail("the surface is not orientable (like a Moebius strip): faces " + std::to_string(origin[t]) +
+               " and " + std::to_string(origin[s]) + " cannot agree on the direction of edge " +
+               std::to_string(std::min(u, w)) + "-" + std::to_string(std::max(u, w)));
+        }
+      }
+    }
+    // Keep the majority's orientation in this component (ties: the first face's).
+    if (2 * flipped > static_cast<int>(queue.size())) {
+      for (int t : queue) flip[t] ^= 1;
+      flipped = static_cast<int>(queue.size()) - flipped;
+    }
+    rep.faces_flipped += flipped;
+  }
+  if (rep.faces_flipped)
+    rep.warnings.push_back("inconsistent face orientation: " + std::to_string(rep.faces_flipped) +
+                           " faces re-oriented to agree with their neighbours");
+  for (int t = 0; t < nt; ++t)
+    if (flip[t]) std::swap(tris[t][1], tris[t][2]);
+
+  // Accepted with a warning: zero-area triangles, unreferenced vertices.
+  int first_zero = -1;
+  for (int t = 0; t < nt; ++t) {
+    const Vec3& a = soup.points[tris[t][0]];
+    const Vec3 e1 = soup.points[tris[t][1]] - a, e2 = soup.points[tris[t][2]] - a;
+    const double scale = std::max({e1.sqrnorm(), e2.sqrnorm(), (e2 - e1).sqrnorm()});
+    if (OpenMesh::cross(e1, e2).norm() <= 1e-12 * scale) {
+      if (rep.zero_area_faces++ == 0) first_zero = t;
+    }
+  }
+  if (rep.zero_area_faces)
+    rep.warnings.push_back(std::to_string(rep.zero_area_faces) + " zero-area triangles (first: triangle " +
+                           std::to_string(first_zero) + ", from face " + std::to_string(origin[first_zero]) +
+                           ")");
+  {
+    std::vector<char> used(nv, 0);
+    for (const auto& t : tris) used[t[0]] = used[t[1]] = used[t[2]] = 1;
+    int first = -1;
+    for (int v = 0; v < nv; ++v)
+      if (!used[v] && rep.unreferenced_vertices++ == 0) first = v;
+    if (rep.unreferenced_vertices)
+      rep.warnings.push_back(std::to_string(rep.unreferenced_vertices) +
+                             " vertices are used by no face (first: vertex " + std::to_string(first) + ")");
+  }
+
+  // Build. Every check OpenMesh's add_face makes has passed, so a failure here is our bug.
+  Mesh mesh;
+  mesh.reserve(nv, static_cast<size_t>(nt) * 3 / 2 + 3, nt);
+  for (const auto& p : soup.points) mesh.add_vertex(p);
+  std::vector<Mesh::VertexHandle> vh(3);
+  for (int t = 0; t < nt; ++t) {
+    for (int k = 0; k < 3; ++k) vh[k] = Mesh::VertexHandle(tris[t][k]);
+    const auto fh = mesh.add_face(vh);
+    if (!fh.is_valid() || fh.idx() != t)
+      throw AlgorithmError(name + ": could not add validated triangle " + std::to_string(t) + " (" +
+                           list_vertices(tris[t]) + ") to the mesh");
+  }
+  rep.face_origin = std::move(origin);
+  return mesh;
+}
+
+}  // namespace hcut

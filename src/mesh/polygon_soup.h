@@ -1,0 +1,24 @@
+// A raw polygon soup (what a file declares) and the validated construction of a Mesh from it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "mesh/mesh_io.h"
+
+namespace hcut {
+
+struct PolygonSoup {
+  std::vector<Vec3> points;
+  std::vector<std::vector<int>> faces;  // 0-based vertex indices, any number of corners
+};
+
+// Validates the soup and builds the triangle mesh (see mesh_io.h for what is refused and what is
+// accepted with a warning). `name` prefixes every error message ("<name>: ..."). Vertex i of the
+// result is soup vertex i; faces keep their order (polygons become consecutive triangles).
+// Inconsistently oriented components are re-oriented: the first face of each component keeps its
+// orientation. Throws hcut::InputError.
+Mesh mesh_from_soup(const PolygonSoup& soup, const std::string& name, LoadReport* report = nullptr);
+
+}  // namespace hcut
