@@ -3,14 +3,84 @@
 // by tinyobjloader (mesh_from_soup triangulates in the best-fit plane).
 #include <tiny_obj_loader.h>
 
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 #include "mesh/errors.h"
 #include "mesh/mesh_readers.h"
 
 namespace hcut::detail {
+namespace {
+
+// tinyobjloader reads an unparsable coordinate (also "nan") as 0 and drops faces with fewer than 3
+// corners or bad indices without a word, so we scan the `v` and `f` lines ourselves first, to name
+// the line of any such problem; the counts it finds are compared with tinyobjloader's result.
+struct ObjScan {
+  long long vertices = 0, faces = 0;
+};
+
+ObjScan scan_obj(const std::string& path) {
+  auto fail = [&](long long line, const std::string& what) {
+    throw InputError(path + ": line " + std::to_string(line) + ": " + what);
+  };
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the file");
+  ObjScan scan;
+  std::string line;
+  long long number = 0;
+  std::vector<std::pair<long long, long long>> absolute;  // (line, index) checked at the end
+  while (std::getline(in, line)) {
+    ++number;
+    std::istringstream words(line);
+    std::string key;
+    if (!(words >> key)) continue;
+    if (key == "v") {
+      const std::string what = "vertex " + std::to_string(scan.vertices);
+      for (int c = 0; c < 3; ++c) {
+        std::string tok;
+        if (!(words >> tok)) fail(number, what + " has fewer than 3 coordinates");
+        errno = 0;
+        char* end = nullptr;
+        const double x = std::strtod(tok.c_str(), &end);
+        if (*end != '\0') fail(number, what + ": '" + tok + "' is not a number");
+        if (std::isnan(x)) throw InputError(path + ": " + what + " has a NaN coordinate (line " + std::to_string(number) + ")");
+        if (std::isinf(x)) throw InputError(path + ": " + what + " has an infinite coordinate (line " + std::to_string(number) + ")");
+      }
+      ++scan.vertices;
+    } else if (key == "f") {
+      const std::string what = "face " + std::to_string(scan.faces);
+      std::string tok;
+      int corners = 0;
+      while (words >> tok) {
+        ++corners;
+        errno = 0;
+        char* end = nullptr;
+        const long long idx = std::strtoll(tok.c_str(), &end, 10);
+        if (end == tok.c_str() || (*end != '\0' && *end != '/'))
+          fail(number, what + ": '" + tok + "' is not a vertex reference");
+        if (idx == 0) fail(number, what + " uses vertex 0 (OBJ indices start at 1)");
+        if (idx < 0 && -idx > scan.vertices)
+          fail(number, what + " uses relative vertex " + std::to_string(idx) + ", before the first vertex");
+        if (idx > 0) absolute.push_back({number, idx});
+      }
+      if (corners < 3) fail(number, what + " has only " + std::to_string(corners) + " corners (a face needs 3)");
+      ++scan.faces;
+    }
+  }
+  for (const auto& [line_number, idx] : absolute)
+    if (idx > scan.vertices)
+      fail(line_number, "a face uses vertex " + std::to_string(idx) + ", out of range (the file has " +
+                            std::to_string(scan.vertices) + " vertices)");
+  return scan;
+}
+
+}  // namespace
 
 PolygonSoup read_obj(const std::string& path, LoadReport& report) {
+  const ObjScan scan = scan_obj(path);
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
@@ -44,7 +114,13 @@ PolygonSoup read_obj(const std::string& path, LoadReport& report) {
       soup.faces.push_back(std::move(face));
     }
   }
-  report.declared_vertices = -1;
+  if (static_cast<long long>(soup.points.size()) != scan.vertices ||
+      static_cast<long long>(soup.faces.size()) != scan.faces)
+    throw InputError(path + ": the file has " + std::to_string(scan.vertices) + " 'v' and " +
+                     std::to_string(scan.faces) + " 'f' lines, but tinyobjloader read " +
+                     std::to_string(soup.points.size()) + " vertices and " + std::to_string(soup.faces.size()) +
+                     " faces");
+  report.declared_vertices = -1;  // OBJ declares no counts
   report.declared_faces = -1;
   return soup;
 }

@@ -78,7 +78,8 @@ class SoupImporter : public IO::BaseImporter {
 };
 
 // Runs one OpenMesh reader on the file with its console output silenced (we report errors ourselves).
-PolygonSoup read_with_openmesh(const std::string& path, const std::string& ext, bool binary) {
+PolygonSoup read_with_openmesh(const std::string& path, const std::string& ext, bool binary,
+                               const std::string& declared) {
   SoupImporter importer;
   IO::Options options;
   if (binary) options += IO::Options::Binary;
@@ -89,7 +90,9 @@ PolygonSoup read_with_openmesh(const std::string& path, const std::string& ext, 
   if (err_on) omerr().enable();
   if (log_on) omlog().enable();
   if (out_on) omout().enable();
-  if (!ok) throw InputError(path + ": OpenMesh's " + ext + " reader could not read the file (malformed or truncated)");
+  if (!ok)
+    throw InputError(path + ": truncated or malformed file: " + declared + ", but OpenMesh's " + ext +
+                     " reader stopped early");
   return std::move(importer.soup);
 }
 
@@ -129,7 +132,9 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
   if (nf < 0) fail("the PLY header declares no face element");
   report.declared_vertices = static_cast<int>(nv);
   report.declared_faces = static_cast<int>(nf);
-  PolygonSoup soup = read_with_openmesh(path, "ply", format != "ascii");
+  PolygonSoup soup = read_with_openmesh(
+      path, "ply", format != "ascii",
+      "the header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) + " faces");
   if (static_cast<long long>(soup.points.size()) != nv || static_cast<long long>(soup.faces.size()) != nf)
     fail("truncated or malformed PLY: the header declares " + std::to_string(nv) + " vertices and " +
          std::to_string(nf) + " faces, but " + std::to_string(soup.points.size()) + " vertices and " +
@@ -173,7 +178,7 @@ PolygonSoup read_stl(const std::string& path, const std::string& content, LoadRe
                                  std::to_string(declared) + " 'endfacet'");
   }
   report.declared_faces = static_cast<int>(declared);
-  PolygonSoup soup = read_with_openmesh(path, "stl", binary);
+  PolygonSoup soup = read_with_openmesh(path, "stl", binary, "the file declares " + std::to_string(declared) + " facets");
   if (static_cast<long long>(soup.faces.size()) != declared)
     fail("the file declares " + std::to_string(declared) + " facets but " + std::to_string(soup.faces.size()) +
          " were read (facets with coincident corners are not supported)");

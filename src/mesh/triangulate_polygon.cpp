@@ -7,6 +7,8 @@
 namespace hcut {
 namespace {
 
+constexpr int kMaxOptimalCorners = 128;
+
 struct P2 {
   double x, y;
 };
@@ -25,6 +27,73 @@ double min_angle(const P2& a, const P2& b, const P2& c) {
 // True when p is inside or on triangle abc (counter-clockwise).
 bool in_triangle(const P2& p, const P2& a, const P2& b, const P2& c) {
   return cross(a, b, p) >= 0 && cross(b, c, p) >= 0 && cross(c, a, p) >= 0;
+}
+
+
+bool left(const P2& a, const P2& b, const P2& c) { return cross(a, b, c) > 0; }
+bool left_on(const P2& a, const P2& b, const P2& c) { return cross(a, b, c) >= 0; }
+
+// Closed segments ab and cd intersect (touching counts).
+bool segments_meet(const P2& a, const P2& b, const P2& c, const P2& d) {
+  const double d1 = cross(a, b, c), d2 = cross(a, b, d), d3 = cross(c, d, a), d4 = cross(c, d, b);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+  auto on = [](const P2& p, const P2& q, const P2& r) {  // r on segment pq, given collinear
+    return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y &&
+           r.y <= std::max(p.y, q.y);
+  };
+  return (d1 == 0 && on(a, b, c)) || (d2 == 0 && on(a, b, d)) || (d3 == 0 && on(c, d, a)) ||
+         (d4 == 0 && on(c, d, b));
+}
+
+// Max-min-angle triangulation of a simple polygon (counter-clockwise p) by dynamic programming over
+// its interior diagonals; empty when the polygon is not simple in this plane.
+std::vector<std::array<int, 3>> best_triangulation(const std::vector<P2>& p) {
+  const int n = static_cast<int>(p.size());
+  std::vector<char> ok(n * n, 0);  // ok[i*n+j]: i-j is a polygon edge or an interior diagonal
+  for (int i = 0; i < n; ++i) ok[i * n + (i + 1) % n] = ok[((i + 1) % n) * n + i] = 1;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;
+      const P2 &a = p[i], &b = p[j], &prev = p[(i + n - 1) % n], &next = p[(i + 1) % n];
+      const bool in_cone = left_on(prev, a, next) ? left(a, b, prev) && left(b, a, next)
+                                                  : !(left_on(a, b, next) && left_on(b, a, prev));
+      if (!in_cone) continue;
+      bool clear = true;
+      for (int k = 0; k < n && clear; ++k) {
+        const int k1 = (k + 1) % n;
+        if (k == i || k == j || k1 == i || k1 == j) continue;
+        if (segments_meet(a, b, p[k], p[k1])) clear = false;
+      }
+      ok[i * n + j] = ok[j * n + i] = clear;
+    }
+  const double none = -1;
+  std::vector<double> best(n * n, none);
+  std::vector<int> split(n * n, -1);
+  for (int i = 0; i + 1 < n; ++i) best[i * n + i + 1] = std::numeric_limits<double>::infinity();
+  for (int len = 2; len < n; ++len)
+    for (int i = 0; i + len < n; ++i) {
+      const int j = i + len;
+      if (!ok[i * n + j]) continue;
+      for (int k = i + 1; k < j; ++k) {
+        if (best[i * n + k] == none || best[k * n + j] == none) continue;
+        const double q = std::min({best[i * n + k], best[k * n + j], min_angle(p[i], p[k], p[j])});
+        if (q > best[i * n + j]) best[i * n + j] = q, split[i * n + j] = k;
+      }
+    }
+  std::vector<std::array<int, 3>> tris;
+  if (best[n - 1] == none) return tris;
+  std::vector<std::pair<int, int>> todo{{0, n - 1}};
+  while (!todo.empty()) {
+    const auto [i, j] = todo.back();
+    todo.pop_back();
+    if (j - i < 2) continue;
+    const int k = split[i * n + j];
+    tris.push_back({i, k, j});
+    todo.push_back({i, k});
+    todo.push_back({k, j});
+  }
+  std::sort(tris.begin(), tris.end());
+  return tris;
 }
 
 }  // namespace
@@ -60,6 +129,12 @@ std::vector<std::array<int, 3>> triangulate_polygon(const std::vector<Vec3>& cor
     p[i] = {OpenMesh::dot(d, u), OpenMesh::dot(d, v)};
   }
 
+  // Small polygons: the triangulation that maximizes the smallest angle (avoids zero-area
+  // triangles whenever the polygon allows it, e.g. with collinear corners). Large ones: ear clipping.
+  if (n <= kMaxOptimalCorners) {
+    auto tris_opt = best_triangulation(p);
+    if (!tris_opt.empty()) return tris_opt;
+  }
   std::vector<int> ring(n);
   for (int i = 0; i < n; ++i) ring[i] = i;
   while (ring.size() > 3) {
