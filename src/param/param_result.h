@@ -23,6 +23,9 @@ struct ParamResult {
   StretchMetrics stretch;
   int iterations = 0;            // stretch-minimizing iterations run (0 = mean-value only)
   std::vector<double> l2_history;  // mesh L2 after the mean-value solve and each iteration
+  int best_iteration = 0;        // index in l2_history of the map kept in uv (0 = mean-value)
+  std::vector<int> corners;      // square: disk vertices at (0,0), (1,0), (1,1), (0,1); circle: empty
+  int bulged_chords = 0;         // square: dividing edges whose boundary arc was lifted (boundary_map.h)
 };
 
 }  // namespace hcut

@@ -1,0 +1,154 @@
+#include "param/fixed_boundary_solver.h"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseLU>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "mesh/errors.h"
+
+namespace hcut {
+
+struct FixedBoundarySolver::Impl {
+  const Mesh& mesh;
+  std::vector<int> unknown;            // vertex -> unknown index, -1 if fixed or isolated
+  std::vector<Vec2> position;          // current result; fixed entries never change
+  std::vector<int> row_vertex;         // unknown -> vertex
+  std::vector<int> value_of_halfedge;  // halfedge (i->j), i and j unknown -> index in valuePtr
+  std::vector<int> value_of_diagonal;  // unknown -> index in valuePtr
+  Eigen::SparseMatrix<double> A;       // column-major
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+  explicit Impl(const Mesh& m) : mesh(m) {}
+};
+
+namespace {
+int value_index(const Eigen::SparseMatrix<double>& A, int row, int col) {
+  const int* begin = A.innerIndexPtr() + A.outerIndexPtr()[col];
+  const int* end = A.innerIndexPtr() + A.outerIndexPtr()[col + 1];
+  const int* it = std::lower_bound(begin, end, row);
+  return static_cast<int>(it - A.innerIndexPtr());
+}
+}  // namespace
+
+FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int>& fixed_vertices,
+                                         const std::vector<Vec2>& fixed_positions)
+    : impl_(std::make_unique<Impl>(mesh)) {
+  Impl& s = *impl_;
+  const int nv = static_cast<int>(mesh.n_vertices());
+  if (fixed_vertices.size() != fixed_positions.size())
+    throw std::invalid_argument("FixedBoundarySolver: fixed vertices and positions differ in size");
+  s.unknown.assign(nv, 0);
+  s.position.assign(nv, Vec2(0, 0));
+  Vec2 centroid(0, 0);
+  for (size_t k = 0; k < fixed_vertices.size(); ++k) {
+    const int v = fixed_vertices[k];
+    if (v < 0 || v >= nv) throw std::invalid_argument("FixedBoundarySolver: bad vertex " + std::to_string(v));
+    s.unknown[v] = -1;
+    s.position[v] = fixed_positions[k];
+    centroid += fixed_positions[k];
+  }
+  if (!fixed_vertices.empty()) centroid /= static_cast<double>(fixed_vertices.size());
+  int n = 0;
+  for (auto v : mesh.vertices()) {
+    int& u = s.unknown[v.idx()];
+    if (u == -1) continue;
+    if (mesh.is_isolated(v)) {
+      u = -1;
+      s.position[v.idx()] = centroid;
+      continue;
+    }
+    u = n++;
+    s.row_vertex.push_back(v.idx());
+  }
+  // Every unknown must be connected to a fixed vertex, or its block is singular.
+  {
+    std::vector<char> reached(nv, 0);
+    std::vector<int> stack;
+    for (int v : fixed_vertices) {
+      reached[v] = 1;
+      stack.push_back(v);
+    }
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      for (auto w : mesh.vv_range(mesh.vertex_handle(v)))
+        if (!reached[w.idx()]) {
+          reached[w.idx()] = 1;
+          stack.push_back(w.idx());
+        }
+    }
+    for (int v : s.row_vertex)
+      if (!reached[v])
+        throw InputError("parameterization: vertex " + std::to_string(v) +
+                         " is not connected to the fixed boundary");
+  }
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(s.row_vertex.size() * 7);
+  for (int r = 0; r < n; ++r) {
+    triplets.emplace_back(r, r, 1.0);
+    for (auto h : mesh.voh_range(mesh.vertex_handle(s.row_vertex[r]))) {
+      const int c = s.unknown[mesh.to_vertex_handle(h).idx()];
+      if (c >= 0) triplets.emplace_back(r, c, 1.0);
+    }
+  }
+  s.A.resize(n, n);
+  s.A.setFromTriplets(triplets.begin(), triplets.end());
+  s.A.makeCompressed();
+  s.value_of_halfedge.assign(mesh.n_halfedges(), -1);
+  s.value_of_diagonal.resize(n);
+  for (int r = 0; r < n; ++r) {
+    s.value_of_diagonal[r] = value_index(s.A, r, r);
+    for (auto h : mesh.voh_range(mesh.vertex_handle(s.row_vertex[r]))) {
+      const int c = s.unknown[mesh.to_vertex_handle(h).idx()];
+      if (c >= 0) s.value_of_halfedge[h.idx()] = value_index(s.A, r, c);
+    }
+  }
+  if (n > 0) s.lu.analyzePattern(s.A);
+}
+
+FixedBoundarySolver::~FixedBoundarySolver() = default;
+
+int FixedBoundarySolver::unknowns() const { return static_cast<int>(impl_->row_vertex.size()); }
+
+std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w) {
+  Impl& s = *impl_;
+  const Mesh& mesh = s.mesh;
+  if (w.size() != mesh.n_halfedges())
+    throw std::invalid_argument("FixedBoundarySolver::solve: one weight per halfedge expected");
+  const int n = static_cast<int>(s.row_vertex.size());
+  if (n == 0) return s.position;
+  double* values = s.A.valuePtr();
+  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
+  for (int r = 0; r < n; ++r) {
+    const auto vh = mesh.vertex_handle(s.row_vertex[r]);
+    double sum = 0;
+    for (auto h : mesh.voh_range(vh)) sum += w[h.idx()];
+    if (!(sum > 0) || !std::isfinite(sum))
+      throw AlgorithmError("parameterization: vertex " + std::to_string(vh.idx()) +
+                           " has non-positive or non-finite weights");
+    const double inv = 1 / sum;
+    values[s.value_of_diagonal[r]] = 1.0;
+    for (auto h : mesh.voh_range(vh)) {
+      const double wij = w[h.idx()] * inv;
+      const int k = s.value_of_halfedge[h.idx()];
+      if (k >= 0) {
+        values[k] = -wij;
+      } else {
+        const Vec2& p = s.position[mesh.to_vertex_handle(h).idx()];
+        rhs(r, 0) += wij * p[0];
+        rhs(r, 1) += wij * p[1];
+      }
+    }
+  }
+  s.lu.factorize(s.A);
+  if (s.lu.info() != Eigen::Success)
+    throw AlgorithmError("parameterization: sparse LU factorization failed: " + s.lu.lastErrorMessage());
+  const Eigen::MatrixX2d x = s.lu.solve(rhs);
+  if (s.lu.info() != Eigen::Success) throw AlgorithmError("parameterization: sparse LU solve failed");
+  for (int r = 0; r < n; ++r) s.position[s.row_vertex[r]] = Vec2(x(r, 0), x(r, 1));
+  return s.position;
+}
+
+}  // namespace hcut

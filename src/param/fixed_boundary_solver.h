@@ -1,0 +1,44 @@
+// The linear system of a fixed-boundary ("Tutte-Floater") parameterization with per-halfedge
+// weights (W. T. Tutte 1963; M. S. Floater, "Parametrization and smooth approximation of surface
+// triangulations", CAGD 14, 1997): every interior vertex is the weighted mean of its neighbours,
+//   sum_j w_ij (u_i - u_j) = 0,  i interior;   u_b fixed, b on the boundary.
+// The rows are divided by sum_j w_ij (same solution, unit diagonal, better conditioning).
+//
+// The weights are not symmetric (mean-value weights, the stretch reweighting), so the system is
+// solved with Eigen::SparseLU (COLAMD ordering). The sparsity pattern is built and analysed once
+// in the constructor; each solve() writes the new values in place, factorizes once and solves u and
+// v together (a two-column right-hand side). No dense matrix is formed.
+//
+// Vertices with no face are not part of the system; they are placed at the boundary's centroid.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "mesh/mesh.h"
+
+namespace hcut {
+
+class FixedBoundarySolver {
+ public:
+  // fixed_vertices[k] is pinned at fixed_positions[k]. Throws std::invalid_argument on size
+  // mismatches or an out-of-range vertex, hcut::InputError when a face-connected interior vertex
+  // cannot reach the boundary (the system would be singular).
+  FixedBoundarySolver(const Mesh& mesh, const std::vector<int>& fixed_vertices,
+                      const std::vector<Vec2>& fixed_positions);
+  ~FixedBoundarySolver();
+  FixedBoundarySolver(const FixedBoundarySolver&) = delete;
+  FixedBoundarySolver& operator=(const FixedBoundarySolver&) = delete;
+
+  // One position per vertex. halfedge_weight[h] for h = (i -> j) is w_ij (> 0; only halfedges
+  // leaving an interior vertex are read). Throws hcut::AlgorithmError if the factorization fails.
+  std::vector<Vec2> solve(const std::vector<double>& halfedge_weight);
+
+  int unknowns() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hcut

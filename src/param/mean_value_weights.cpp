@@ -1,0 +1,55 @@
+#include "param/mean_value_weights.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace hcut {
+
+double tan_half_angle(const Vec3& a, const Vec3& b, double short_edge) {
+  static const double lo = std::tan(kMinAngle / 2);
+  static const double hi = std::tan((std::numbers::pi - kMinAngle) / 2);
+  const double la = a.norm(), lb = b.norm();
+  if (la <= short_edge || lb <= short_edge) return 1.0;
+  const double cross = OpenMesh::cross(a, b).norm();
+  const double denom = la * lb + OpenMesh::dot(a, b);  // = la lb (1 + cos), >= 0
+  if (!(denom > cross / hi)) return hi;                // angle within kMinAngle of pi
+  return std::clamp(cross / denom, lo, hi);
+}
+
+std::vector<double> mean_value_weights(const Mesh& mesh) {
+  double mean_edge = 0;
+  for (auto e : mesh.edges()) mean_edge += mesh.calc_edge_length(e);
+  if (mesh.n_edges() > 0) mean_edge /= static_cast<double>(mesh.n_edges());
+  const double short_edge = 1e-9 * mean_edge;
+
+  // tan(angle/2) at the tail of each face halfedge, inside that halfedge's face.
+  std::vector<double> corner(mesh.n_halfedges(), 0.0);
+  for (auto f : mesh.faces()) {
+    if (mesh.valence(f) != 3)
+      throw std::invalid_argument("mean_value_weights: face " + std::to_string(f.idx()) +
+                                  " is not a triangle");
+    for (auto h : mesh.fh_range(f)) {
+      const auto prev = mesh.prev_halfedge_handle(h);
+      const Vec3 xi = mesh.point(mesh.from_vertex_handle(h));
+      corner[h.idx()] = tan_half_angle(mesh.point(mesh.to_vertex_handle(h)) - xi,
+                                       mesh.point(mesh.from_vertex_handle(prev)) - xi, short_edge);
+    }
+  }
+  std::vector<double> w(mesh.n_halfedges(), 0.0);
+  for (auto h : mesh.halfedges()) {
+    // The two angles at i = from(h) next to edge ij: in h's face (between ij and ik) and in the
+    // opposite face, where the corner at i belongs to the halfedge after the opposite one.
+    double t = 0;
+    if (!mesh.is_boundary(h)) t += corner[h.idx()];
+    const auto o = mesh.opposite_halfedge_handle(h);
+    if (!mesh.is_boundary(o)) t += corner[mesh.next_halfedge_handle(o).idx()];
+    const double len = std::max(mesh.calc_edge_length(h), short_edge);
+    w[h.idx()] = t / len;
+  }
+  return w;
+}
+
+}  // namespace hcut

@@ -1,0 +1,99 @@
+#include "param/stretch_minimizing.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "param/fixed_boundary_solver.h"
+#include "param/mean_value_weights.h"
+#include "param/stretch.h"
+
+namespace hcut {
+
+std::vector<double> vertex_stretch(const Mesh& disk, const std::vector<Vec2>& uv) {
+  const size_t nv = disk.n_vertices();
+  if (uv.size() != nv) throw std::invalid_argument("vertex_stretch: one UV per vertex expected");
+  std::vector<double> num(nv, 0.0), den(nv, 0.0);
+  for (auto f : disk.faces()) {
+    int idx[3], k = 0;
+    for (auto v : disk.fv_range(f)) {
+      if (k == 3) throw std::invalid_argument("vertex_stretch: face is not a triangle");
+      idx[k++] = v.idx();
+    }
+    if (k != 3) throw std::invalid_argument("vertex_stretch: face is not a triangle");
+    const auto& M = disk;
+    const TriangleStretch t =
+        triangle_stretch(M.point(M.vertex_handle(idx[0])), M.point(M.vertex_handle(idx[1])),
+                         M.point(M.vertex_handle(idx[2])), uv[idx[0]], uv[idx[1]], uv[idx[2]]);
+    if (t.degenerate3d) continue;
+    for (int i : idx) {
+      num[i] += t.l2 * t.l2 * t.area3d;  // +inf for a flipped face
+      den[i] += t.area3d;
+    }
+  }
+  std::vector<double> sigma(nv, 1.0);
+  double mean = 0;
+  int counted = 0;
+  for (size_t v = 0; v < nv; ++v)
+    if (den[v] > 0) {
+      sigma[v] = std::sqrt(num[v] / den[v]);
+      if (std::isfinite(sigma[v])) {
+        mean += sigma[v];
+        ++counted;
+      }
+    }
+  if (counted > 0) mean /= counted;
+  const double floor = counted > 0 && mean > 0 ? 1e-12 * mean : 1e-300;
+  for (double& s : sigma) s = std::max(s, floor);
+  return sigma;
+}
+
+ParamResult parameterize_stretch_minimizing(const Mesh& disk, const std::vector<int>& boundary_loop,
+                                            const std::vector<int>& input_vertex,
+                                            const ParamOptions& options, const Progress& progress) {
+  if (!(options.eta >= 0)) throw std::invalid_argument("stretch minimizing: eta must be >= 0");
+  if (options.max_iterations < 0)
+    throw std::invalid_argument("stretch minimizing: max_iterations must be >= 0");
+  progress.poll();
+  progress.report("param", 0.0);
+  const BoundaryMap map = map_boundary(disk, boundary_loop, input_vertex,
+                                       {options.shape, options.bulge_dividing_edges});
+  FixedBoundarySolver solver(disk, map.loop, map.position);
+  std::vector<double> w = mean_value_weights(disk);
+
+  ParamResult best;
+  best.shape = options.shape;
+  best.corners = map.corners;
+  best.bulged_chords = map.bulged_chords;
+  best.uv = solver.solve(w);
+  best.stretch = compute_stretch(disk, best.uv);
+  best.l2_history.push_back(best.stretch.l2);
+
+  std::vector<Vec2> uv = best.uv;
+  for (int it = 1; it <= options.max_iterations; ++it) {
+    progress.poll();
+    progress.report("param", static_cast<double>(it) / (options.max_iterations + 1));
+    const std::vector<double> sigma = vertex_stretch(disk, uv);
+    for (auto v : disk.vertices()) {
+      double sum = 0;
+      for (auto h : disk.voh_range(v)) {
+        double& wij = w[h.idx()];
+        wij /= std::pow(sigma[disk.to_vertex_handle(h).idx()], options.eta);
+        sum += wij;
+      }
+      if (sum > 0 && std::isfinite(sum))
+        for (auto h : disk.voh_range(v)) w[h.idx()] /= sum;
+    }
+    uv = solver.solve(w);
+    StretchMetrics m = compute_stretch(disk, uv);
+    best.iterations = it;
+    best.l2_history.push_back(m.l2);
+    if (!(m.l2 < best.stretch.l2)) break;  // rose (or stalled, or flipped): keep the best
+    best.uv = uv;
+    best.stretch = std::move(m);
+    best.best_iteration = it;
+  }
+  progress.report("param", 1.0);
+  return best;
+}
+
+}  // namespace hcut

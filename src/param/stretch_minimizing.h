@@ -1,0 +1,49 @@
+// Stretch-minimizing parameterization (S. Yoshizawa, A. Belyaev, H.-P. Seidel, "A fast and simple
+// stretch-minimizing mesh parameterization", Shape Modeling International 2004), as NOTES.md §1
+// states it.
+//
+// Start from Floater's mean-value map (mean_value_parameterization.h) on the fixed boundary
+// (boundary_map.h). Then iterate:
+//   sigma(v) = sqrt(sum_{T∋v} L2(T)^2 A3D(T) / sum_{T∋v} A3D(T))   (L2(T) from the current UVs)
+//   w_ij <- w_ij / sigma(v_j)^eta                                   (cumulative)
+//   re-solve with the same boundary;
+// and stop as soon as the mesh L2 does not decrease (or the cap is reached), keeping the best map.
+// The result is therefore never worse (in normalized L2) than the mean-value start.
+//
+// Details: sigma is floored at 1e-12 * (mean sigma); a vertex whose faces are all degenerate in 3D
+// (stretch.h) has sigma = 1 (its neighbours' weights are left as they are). Each row of weights is
+// rescaled to sum 1 after the update (the solution does not change; the numbers stay in range).
+// One symbolic analysis; one numeric LU factorization per solve (fixed_boundary_solver.h).
+//
+// Preconditions and errors: as parameterize_mean_value(); std::invalid_argument for eta < 0 or
+// max_iterations < 0; hcut::Cancelled when progress.cancel is set (polled before each solve).
+#pragma once
+
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "mesh/progress.h"
+#include "param/boundary_map.h"
+#include "param/param_result.h"
+
+namespace hcut {
+
+struct ParamOptions {
+  BoundaryShape shape = BoundaryShape::Square;
+  bool bulge_dividing_edges = true;  // square only; see boundary_map.h
+  double eta = 1.0;                  // exponent of the reweighting
+  int max_iterations = 30;           // reweighting solves after the mean-value one (0: mean-value only)
+};
+
+// Result: uv (the best map), its stretch, iterations = reweighting solves run (the last one may be
+// the rejected rise), best_iteration = index in l2_history of the kept map (0 = mean-value),
+// l2_history = normalized L2 of the mean-value map and of every reweighting solve.
+ParamResult parameterize_stretch_minimizing(const Mesh& disk, const std::vector<int>& boundary_loop,
+                                            const std::vector<int>& input_vertex,
+                                            const ParamOptions& options = {},
+                                            const Progress& progress = {});
+
+// Per-vertex stretch sigma(v) of the formula above, from the current UVs (exposed for tests).
+std::vector<double> vertex_stretch(const Mesh& disk, const std::vector<Vec2>& uv);
+
+}  // namespace hcut
