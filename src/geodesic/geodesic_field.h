@@ -6,6 +6,20 @@
 // x runs along e from A (x = 0) to B (x = L). The y axis points to the side the window's paths come
 // from (the side of face_p; for windows with no face, sy = 0 and the side does not matter).
 // A window says: for x in [b0, b1], the distance is sigma + sqrt((x - sx)^2 + sy^2).
+//
+// Where windows come from (compute_exact_geodesic, exact_geodesic.h):
+// - At v_s: every edge incident to v_s gets a "radial" window along itself (sx = 0 or L, sy = 0,
+//   face_p = -1, edge_p = -1, source_vertex = pseudo_source = v_s): these are the only windows
+//   "from the source". Every face f around v_s puts a window on its edge opposite v_s with
+//   face_p = f, edge_p = -1, source_vertex = pseudo_source = v_s.
+// - Propagating a window on e across face f makes windows on f's two other edges with face_p = f,
+//   edge_p = e, source_vertex = -1 (the pseudo-source is an unfolded image of pseudo_source).
+// - A saddle / boundary vertex p that becomes a pseudo-source emits exactly as v_s does: radial
+//   windows along its incident edges (face_p = -1, edge_p = -1, source_vertex = p: they arrive from
+//   neither side, like v_s's; cut classification must count them for neither face), and a window on
+//   the opposite edge of each face f around p (face_p = f, edge_p = -1, source_vertex = p).
+// So face_p == -1 exactly for radial windows (sy == 0, the pseudo-source is an endpoint of the edge);
+// whether it is v_s's or a saddle's: source_vertex == field.source or not.
 #pragma once
 
 #include <cmath>
@@ -22,6 +36,7 @@ struct Window {
   int edge_p = -1;        // edge that held the parent window; -1 when emitted from a vertex / v_s
   int source_vertex = -1; // vertex that is this window's pseudo-source, or -1 when it is an image of one
                           // further back (set for windows emitted at v_s, saddle and boundary vertices)
+  int pseudo_source = -1; // the vertex whose (unfolded) image is (sx, sy): v_s or a saddle/boundary vertex
 
   double distance_at(double x) const {
     const double dx = x - sx;
@@ -40,6 +55,7 @@ struct GeodesicField {
   std::vector<uint32_t> edge_begin;
   std::vector<Window> windows;
   std::vector<double> edge_length;     // L per edge, as used for the edge frames
+  std::vector<int> edge_vertex;        // 2 per edge: A = from_vertex(halfedge(e,0)), B = to_vertex(...)
 
   std::size_t n_edges() const { return edge_begin.empty() ? 0 : edge_begin.size() - 1; }
   const Window* edge_windows_begin(int e) const { return windows.data() + edge_begin[e]; }
@@ -47,7 +63,8 @@ struct GeodesicField {
   std::size_t edge_window_count(int e) const { return edge_begin[e + 1] - edge_begin[e]; }
 
   // Exact distance at parameter x along edge e (min over the edge's windows covering x, and the
-  // endpoint vertex distances for x at 0 / L); +inf when nothing reaches it.
+  // paths along the edge from its endpoints, d(A) + x and d(B) + L - x); +inf when nothing reaches
+  // it. x is clamped to [0, L]. Defined in geodesic/distance_on_edge.cpp.
   double distance_on_edge(int e, double x) const;
   // Exact distance at the midpoint of edge e (the peeling key of both cut methods).
   double edge_midpoint_distance(int e) const { return distance_on_edge(e, 0.5 * edge_length[e]); }

@@ -1,0 +1,718 @@
+// Exact geodesics by window propagation (MMP / Surazhsky et al. 2005); see exact_geodesic.h.
+//
+// Layout: windows live in one flat pool (free list, no per-window allocation), each edge keeps a
+// singly linked list of its windows sorted by b0 (they never overlap), and a binary heap of
+// (key, id, version) entries orders windows and pseudo-source vertices by distance; an entry whose
+// version no longer matches its window is stale and skipped (lazy deletion).
+//
+// The pruning filter (why it never drops a shortest path). Let w be a window with distance
+// d_w(q) = sigma + |q - s|, and v a vertex whose current estimate d(v) is the length of a real path.
+// (a) On w's own edge AB (A at x = 0): d_w(x) - x is non-increasing in x (|d/dx d_w| <= 1), so
+//     d(A) + b1 < d_w(b1) implies d(A) + x < d_w(x) on all of [b0, b1]; for any point r that w would
+//     reach through x, d_w(r) = d_w(x) + |x r| > d(A) + |A x| + |x r|, the length of a real path
+//     (along the edge to x, then w's own segment). So no point is reached strictly shortest through w,
+//     and points it would reach at equal length are reached through the other path, whose windows the
+//     same argument never removes. Symmetrically for B with d_w(x) + x, tested at b0.
+// (b) The same holds for a child window on an edge PQ of the face (tested at its far end from P and
+//     from Q), and for the face's third vertex V with |V q| <= max(|V c0|, |V c1|) (a segment's
+//     farthest point from V is an endpoint) against the child's smallest distance.
+// The tests are strict with a relative margin of kPruneMargin, so round-off cannot make them fire on
+// a tie.
+#include "geodesic/exact_geodesic.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mesh/errors.h"
+
+namespace hcut {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
+// Windows narrower than kSliver * L are dropped; gaps up to kGapClose * L left by dropped slivers are
+// closed in the output (the distance is 1-Lipschitz, so this moves distances by at most that much).
+constexpr double kSliver = 1e-10;
+constexpr double kGapClose = 1e-8;
+// A new window replaces an old one only where it is shorter by more than this (relative): equal
+// windows reached along two unfoldings keep the first one, deterministically.
+constexpr double kBetterTol = 1e-12;
+constexpr double kPruneMargin = 1e-11;
+// Vertices with a total angle above 2π(1 - kFlatTol) are pseudo-sources (flat ones included:
+// straight paths through them would otherwise only be covered in the limit).
+constexpr double kFlatTol = 1e-9;
+// Corners whose height is below kDegenerate times the edge length count as degenerate.
+constexpr double kDegenerate = 1e-12;
+
+struct Geometry {
+  int nv = 0, ne = 0, nf = 0;
+  std::vector<int> he_to, he_face, he_next;  // per halfedge
+  std::vector<double> len;                   // per edge
+  // Per halfedge h with a face: the apex of face(h) (the vertex opposite h) in the canonical frame
+  // of edge(h): x along from(2e)->to(2e), y >= 0 its distance from the edge's line.
+  std::vector<double> apex_x, apex_y;
+  std::vector<uint32_t> v_begin;  // CSR of outgoing halfedges per vertex
+  std::vector<int> v_out;
+  std::vector<uint8_t> pseudo;    // vertex may become a pseudo-source
+  std::vector<uint8_t> boundary;
+
+  int from(int h) const { return he_to[h ^ 1]; }
+  std::size_t bytes() const {
+    return he_to.capacity() * 12 + len.capacity() * 8 + apex_x.capacity() * 16 + v_begin.capacity() * 4 +
+           v_out.capacity() * 4 + pseudo.capacity() * 2;
+  }
+};
+
+Geometry build_geometry(const Mesh& mesh) {
+  Geometry g;
+  g.nv = static_cast<int>(mesh.n_vertices());
+  g.ne = static_cast<int>(mesh.n_edges());
+  g.nf = static_cast<int>(mesh.n_faces());
+  const int nh = 2 * g.ne;
+  g.he_to.resize(nh);
+  g.he_face.resize(nh);
+  g.he_next.resize(nh);
+  for (int h = 0; h < nh; ++h) {
+    const auto hh = mesh.halfedge_handle(h);
+    g.he_to[h] = mesh.to_vertex_handle(hh).idx();
+    g.he_face[h] = mesh.face_handle(hh).idx();
+    g.he_next[h] = mesh.next_halfedge_handle(hh).idx();
+  }
+  for (int e = 0; e < g.ne; ++e) {
+    if (mesh.halfedge_handle(mesh.edge_handle(e), 0).idx() != 2 * e)
+      throw AlgorithmError("geodesic: unexpected OpenMesh halfedge numbering");
+  }
+  std::vector<Vec3> p(g.nv);
+  for (int v = 0; v < g.nv; ++v) p[v] = mesh.point(mesh.vertex_handle(v));
+  g.len.resize(g.ne);
+  for (int e = 0; e < g.ne; ++e) g.len[e] = (p[g.he_to[2 * e]] - p[g.he_to[2 * e + 1]]).norm();
+
+  g.apex_x.assign(nh, 0.0);
+  g.apex_y.assign(nh, 0.0);
+  g.pseudo.assign(g.nv, 0);
+  g.boundary.assign(g.nv, 0);
+  std::vector<double> angle(g.nv, 0.0);
+  for (int h = 0; h < nh; ++h) {
+    if (g.he_face[h] < 0) {
+      g.boundary[g.he_to[h]] = g.boundary[g.from(h)] = 1;
+      continue;
+    }
+    const int e = h >> 1;
+    const Vec3& a = p[g.he_to[2 * e + 1]];
+    const Vec3& b = p[g.he_to[2 * e]];
+    const int apex = g.he_to[g.he_next[h]];
+    const Vec3 ab = b - a, ac = p[apex] - a;
+    const double L = g.len[e];
+    if (L > 0) {
+      g.apex_x[h] = (ab | ac) / L;
+      g.apex_y[h] = (ab % ac).norm() / L;
+    } else {
+      g.apex_x[h] = 0;
+      g.apex_y[h] = ac.norm();
+    }
+    // The corner angle at the apex (each corner is the apex of exactly one halfedge).
+    const Vec3 u = p[g.from(h)] - p[apex], w = p[g.he_to[h]] - p[apex];
+    angle[apex] += std::atan2((u % w).norm(), u | w);
+    const double longest = std::max({L, u.norm(), w.norm()});
+    if (L <= kDegenerate * longest || g.apex_y[h] <= kDegenerate * longest || u.norm() <= kDegenerate * longest ||
+        w.norm() <= kDegenerate * longest) {
+      g.pseudo[apex] = g.pseudo[g.from(h)] = g.pseudo[g.he_to[h]] = 1;
+    }
+  }
+  for (int v = 0; v < g.nv; ++v)
+    if (g.boundary[v] || angle[v] > 2 * kPi * (1 - kFlatTol)) g.pseudo[v] = 1;
+
+  g.v_begin.assign(g.nv + 1, 0);
+  for (int h = 0; h < nh; ++h) ++g.v_begin[g.from(h) + 1];
+  for (int v = 0; v < g.nv; ++v) g.v_begin[v + 1] += g.v_begin[v];
+  g.v_out.resize(nh);
+  std::vector<uint32_t> fill(g.v_begin.begin(), g.v_begin.end() - 1);
+  for (int h = 0; h < nh; ++h) g.v_out[fill[g.from(h)]++] = h;
+  return g;
+}
+
+// A window in the pool. Frame: the canonical frame of its edge (x from from(2e) to to(2e)), y
+// towards face(2e + side), the face its paths come through.
+struct Win {
+  double b0, b1, sx, sy, sigma;
+  int edge;
+  int edge_p;
+  int vsrc;      // pseudo-source vertex (whose image is (sx, sy))
+  int next;      // next window on the edge, or next free slot
+  uint32_t version;
+  uint8_t side;
+  uint8_t radial;   // along its edge from an endpoint: face_p = -1, never propagated
+  uint8_t emitted;  // put down directly by a vertex emission (source_vertex = vsrc)
+  uint8_t state;    // kFree, kQueued, kDone
+
+  double dist(double x) const {
+    const double dx = x - sx;
+    return sigma + std::sqrt(dx * dx + sy * sy);
+  }
+  double min_dist() const {
+    const double x = std::clamp(sx, b0, b1);
+    return dist(x);
+  }
+};
+constexpr uint8_t kFree = 0, kQueued = 1, kDone = 2;
+
+struct HeapEntry {
+  double key;
+  uint32_t id;  // window index, or kVertexBit | vertex
+  uint32_t version;
+};
+constexpr uint32_t kVertexBit = 0x80000000u;
+struct HeapLess {
+  bool operator()(const HeapEntry& a, const HeapEntry& b) const {
+    if (a.key != b.key) return a.key > b.key;  // min-heap
+    return a.id > b.id;                        // deterministic order on ties
+  }
+};
+
+// A piece of an edge during insertion: [b0, b1] owned by window `id` (-1: the new window).
+struct Piece {
+  double b0, b1;
+  int id;
+};
+
+class Propagator {
+ public:
+  Propagator(const Geometry& g, const ExactGeodesicOptions& opts) : g_(g), opts_(opts) {
+    head_.assign(g.ne, -1);
+    dist_.assign(g.nv, kInf);
+    emitted_at_.assign(g.nv, kInf);
+    pool_.reserve(std::max(1024, 4 * g.ne));
+    heap_.reserve(std::max(1024, 2 * g.ne));
+  }
+
+  void run(int source, ExactGeodesicStats& st) {
+    dist_[source] = 0;
+    reached_ = 1;
+    emit(source);
+    long long pops = 0;
+    while (!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end(), HeapLess());
+      const HeapEntry top = heap_.back();
+      heap_.pop_back();
+      if ((++pops & 4095) == 0) {
+        opts_.progress.poll();
+        opts_.progress.report("geodesic", double(reached_) / std::max(1, g_.nv));
+      }
+      if (top.key > opts_.stop_radius) {
+        stopped_ = true;
+        break;
+      }
+      if (top.id & kVertexBit) {
+        const int v = int(top.id & ~kVertexBit);
+        if (top.key != dist_[v] || emitted_at_[v] <= top.key) continue;
+        emit(v);
+        continue;
+      }
+      Win& w = pool_[top.id];
+      if (w.state != kQueued || w.version != top.version) continue;
+      w.state = kDone;
+      propagate(top.id);
+    }
+    opts_.progress.poll();
+    st.windows_created = created_;
+    st.windows_propagated = propagated_;
+    st.windows_pruned = pruned_;
+    st.pseudo_sources = emissions_;
+    st.peak_windows = peak_alive_;
+    st.peak_bytes = pool_.capacity() * sizeof(Win) + heap_.capacity() * sizeof(HeapEntry) +
+                    head_.capacity() * 4 + dist_.capacity() * 16 + g_.bytes() +
+                    scratch_.capacity() * sizeof(Piece) * 2;
+  }
+
+  GeodesicField take_field(int source) {
+    GeodesicField f;
+    f.source = source;
+    f.complete = !stopped_;
+    f.stop_radius = stopped_ ? opts_.stop_radius : 0;
+    f.vertex_distance = dist_;
+    f.edge_length = g_.len;
+    f.edge_vertex.resize(2 * std::size_t(g_.ne));
+    f.edge_begin.assign(g_.ne + 1, 0);
+    std::size_t count = 0;
+    for (int e = 0; e < g_.ne; ++e) {
+      f.edge_vertex[2 * e] = g_.from(2 * e);
+      f.edge_vertex[2 * e + 1] = g_.he_to[2 * e];
+      for (int i = head_[e]; i >= 0; i = pool_[i].next) ++count;
+    }
+    f.windows.reserve(count);
+    for (int e = 0; e < g_.ne; ++e) {
+      f.edge_begin[e] = static_cast<uint32_t>(f.windows.size());
+      const std::size_t first = f.windows.size();
+      for (int i = head_[e]; i >= 0; i = pool_[i].next) {
+        const Win& w = pool_[i];
+        Window o;
+        o.b0 = w.b0;
+        o.b1 = w.b1;
+        o.sx = w.sx;
+        o.sy = w.sy;
+        o.sigma = w.sigma;
+        o.face_p = w.radial ? -1 : g_.he_face[2 * e + w.side];
+        o.edge_p = w.edge_p;
+        o.source_vertex = w.emitted ? w.vsrc : -1;
+        o.pseudo_source = w.vsrc;
+        f.windows.push_back(o);
+      }
+      close_gaps(f.windows.data() + first, f.windows.size() - first, g_.len[e]);
+    }
+    f.edge_begin[g_.ne] = static_cast<uint32_t>(f.windows.size());
+    return f;
+  }
+
+ private:
+  static void close_gaps(Window* w, std::size_t n, double L) {
+    if (n == 0) return;
+    const double tol = kGapClose * L;
+    if (w[0].b0 > 0 && w[0].b0 <= tol) w[0].b0 = 0;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const double gap = w[i + 1].b0 - w[i].b1;
+      if (gap > 0 && gap <= tol) {
+        const double mid = 0.5 * (w[i].b1 + w[i + 1].b0);
+        w[i].b1 = mid;
+        w[i + 1].b0 = mid;
+      }
+    }
+    if (w[n - 1].b1 < L && L - w[n - 1].b1 <= tol) w[n - 1].b1 = L;
+  }
+
+  int alloc() {
+    int id;
+    if (free_ >= 0) {
+      id = free_;
+      free_ = pool_[id].next;
+    } else {
+      id = static_cast<int>(pool_.size());
+      pool_.push_back(Win{});
+      pool_.back().version = 0;
+    }
+    ++alive_;
+    peak_alive_ = std::max(peak_alive_, alive_);
+    ++created_;
+    return id;
+  }
+  void release(int id) {
+    Win& w = pool_[id];
+    w.state = kFree;
+    ++w.version;
+    w.next = free_;
+    free_ = id;
+    --alive_;
+  }
+  void push_window(int id) {
+    Win& w = pool_[id];
+    heap_.push_back(HeapEntry{w.min_dist(), uint32_t(id), w.version});
+    std::push_heap(heap_.begin(), heap_.end(), HeapLess());
+  }
+
+  void update_vertex(int v, double d) {
+    if (!(d < dist_[v])) return;
+    if (dist_[v] == kInf) ++reached_;
+    dist_[v] = d;
+    // A pseudo-source is (re-)emitted only for a real improvement since its last emission.
+    if (g_.pseudo[v] && (emitted_at_[v] == kInf || d < emitted_at_[v] - 1e-13 * emitted_at_[v])) {
+      heap_.push_back(HeapEntry{d, kVertexBit | uint32_t(v), 0});
+      std::push_heap(heap_.begin(), heap_.end(), HeapLess());
+    }
+  }
+
+  // Vertex v at distance dist_[v] sends radial windows along its edges and a window onto the
+  // opposite edge of each face around it.
+  void emit(int v) {
+    const double s = dist_[v];
+    emitted_at_[v] = s;
+    ++emissions_;
+    for (uint32_t k = g_.v_begin[v]; k < g_.v_begin[v + 1]; ++k) {
+      const int h = g_.v_out[k];
+      const int e = h >> 1;
+      const double L = g_.len[e];
+      Win r{};
+      r.b0 = 0;
+      r.b1 = L;
+      r.sx = (h & 1) ? L : 0;
+      r.sy = 0;
+      r.sigma = s;
+      r.edge = e;
+      r.edge_p = -1;
+      r.vsrc = v;
+      r.side = 0;
+      r.radial = 1;
+      r.emitted = 1;
+      insert(r);
+      if (g_.he_face[h] < 0) continue;
+      const int ho = g_.he_next[h];
+      const int eo = ho >> 1;
+      Win o{};
+      o.b0 = 0;
+      o.b1 = g_.len[eo];
+      o.sx = g_.apex_x[ho];
+      o.sy = g_.apex_y[ho];
+      o.sigma = s;
+      o.edge = eo;
+      o.edge_p = -1;
+      o.vsrc = v;
+      o.side = uint8_t(ho & 1);
+      o.radial = 0;
+      o.emitted = 1;
+      insert(o);
+    }
+  }
+
+  // Where window `a` is shorter than window `b` by more than the tolerance, on [lo, hi]: appends
+  // the maximal sub-intervals to `out`. The two distance functions are equal at the roots of a
+  // quadratic (squaring twice); between consecutive roots the sign is read at the midpoint.
+  static void better_parts(const Win& a, const Win& b, double lo, double hi, std::vector<Piece>& out) {
+    // u = x - b.sx; d_a = sa + sqrt((u-p)^2 + ha^2), d_b = sb + sqrt(u^2 + hb^2). With
+    // delta = sb - sa: sqrt((u-p)^2 + ha^2) = delta + sqrt(u^2 + hb^2); squaring once gives
+    // alpha u + beta = 2 delta sqrt(u^2 + hb^2), twice a quadratic. For delta = 0 the root of the
+    // linear equation is the only one (and the quadratic's double root, which round-off can lose),
+    // so it is always added as a candidate cut: extra cuts are harmless, the midpoint test decides.
+    const double p = a.sx - b.sx;
+    const double delta = b.sigma - a.sigma;
+    const double alpha = -2 * p;
+    const double beta = p * p + a.sy * a.sy - b.sy * b.sy - delta * delta;
+    const double qa = alpha * alpha - 4 * delta * delta;
+    const double qb = 2 * alpha * beta;
+    const double qc = beta * beta - 4 * delta * delta * b.sy * b.sy;
+    double roots[3];
+    int nr = 0;
+    if (alpha != 0) roots[nr++] = -beta / alpha;
+    if (qa != 0) {
+      const double disc = qb * qb - 4 * qa * qc;
+      if (disc >= 0) {
+        const double sq = std::sqrt(disc);
+        const double q = -0.5 * (qb + (qb >= 0 ? sq : -sq));
+        roots[nr++] = q / qa;
+        if (q != 0) roots[nr++] = qc / q;
+      }
+    } else if (qb != 0) {
+      roots[nr++] = -qc / qb;
+    }
+    std::sort(roots, roots + nr);
+    double cut[5];
+    int nc = 0;
+    cut[nc++] = lo;
+    for (int i = 0; i < nr; ++i) {
+      const double x = roots[i] + b.sx;
+      if (x > cut[nc - 1] && x < hi) cut[nc++] = x;
+    }
+    cut[nc++] = hi;
+    for (int i = 0; i + 1 < nc; ++i) {
+      const double s = cut[i], t = cut[i + 1];
+      if (!(t > s)) continue;
+      const double m = 0.5 * (s + t);
+      const double da = a.dist(m), db = b.dist(m);
+      if (da < db - kBetterTol * db) {
+        if (!out.empty() && out.back().b1 >= s) out.back().b1 = t;
+        else out.push_back(Piece{s, t, -1});
+      }
+    }
+  }
+
+  // Inserts candidate window c on its edge: each point keeps the shorter of c and what is there.
+  void insert(const Win& c) {
+    const int e = c.edge;
+    const double L = g_.len[e];
+    if (c.b0 <= 0) update_vertex(g_.from(2 * e), c.dist(0));
+    if (c.b1 >= L) update_vertex(g_.he_to[2 * e], c.dist(L));
+    const double minw = kSliver * L;
+    if (!(c.b1 - c.b0 > minw)) return;  // also zero-length edges and NaN ranges
+
+    // Windows overlapping (c.b0, c.b1), between `before` (last one entirely left) and `after`.
+    int before = -1, cur = head_[e];
+    while (cur >= 0 && pool_[cur].b1 <= c.b0) {
+      before = cur;
+      cur = pool_[cur].next;
+    }
+    if (cur < 0 || pool_[cur].b0 >= c.b1) {  // nothing overlaps: the common case after the first
+      const int id = alloc();
+      const uint32_t ver = pool_[id].version;
+      pool_[id] = c;
+      pool_[id].version = ver;  // the slot's stamp, bumped in finish_new
+      finish_new(id, before, cur);
+      return;
+    }
+    // New window's surviving parts, starting as the whole range; old windows' pieces.
+    newparts_.clear();
+    newparts_.push_back(Piece{c.b0, c.b1, -1});
+    local_.clear();
+    int after = cur;
+    while (after >= 0 && pool_[after].b0 < c.b1) after = pool_[after].next;
+    for (int o = cur; o != after;) {
+      const int nexto = pool_[o].next;
+      Win& w = pool_[o];
+      const double lo = std::max(w.b0, c.b0), hi = std::min(w.b1, c.b1);
+      scratch_.clear();
+      if (hi > lo) better_parts(c, w, lo, hi, scratch_);
+      // The new window loses [lo, hi] minus scratch_.
+      subtract(newparts_, lo, hi, scratch_);
+      if (scratch_.empty()) {
+        local_.push_back(Piece{w.b0, w.b1, o});
+      } else {
+        // Old window keeps [w.b0, w.b1] minus scratch_.
+        oldparts_.clear();
+        double start = w.b0;
+        for (const Piece& s : scratch_) {
+          if (s.b0 - start > minw) oldparts_.push_back(Piece{start, s.b0, o});
+          start = s.b1;
+        }
+        if (w.b1 - start > minw) oldparts_.push_back(Piece{start, w.b1, o});
+        if (oldparts_.empty()) {
+          release(o);
+        } else {
+          const bool queued = w.state == kQueued;
+          w.b0 = oldparts_[0].b0;
+          w.b1 = oldparts_[0].b1;
+          ++w.version;
+          if (queued) push_window(o);
+          local_.push_back(Piece{w.b0, w.b1, o});
+          for (std::size_t k = 1; k < oldparts_.size(); ++k) {
+            const int id = alloc();
+            const uint32_t ver = pool_[id].version + 1;
+            pool_[id] = pool_[o];
+            pool_[id].version = ver;
+            pool_[id].b0 = oldparts_[k].b0;
+            pool_[id].b1 = oldparts_[k].b1;
+            if (queued) push_window(id);
+            local_.push_back(Piece{pool_[id].b0, pool_[id].b1, id});
+          }
+        }
+      }
+      o = nexto;
+    }
+    for (const Piece& p : newparts_) {
+      if (!(p.b1 - p.b0 > minw)) continue;
+      const int id = alloc();
+      const uint32_t ver = pool_[id].version + 1;
+      pool_[id] = c;
+      pool_[id].version = ver;
+      pool_[id].b0 = p.b0;
+      pool_[id].b1 = p.b1;
+      pool_[id].state = c.radial ? kDone : kQueued;
+      if (!c.radial) push_window(id);
+      local_.push_back(Piece{p.b0, p.b1, id});
+    }
+    std::sort(local_.begin(), local_.end(), [](const Piece& a, const Piece& b) { return a.b0 < b.b0; });
+    int prev = before;
+    for (const Piece& p : local_) {
+      if (prev < 0) head_[e] = p.id;
+      else pool_[prev].next = p.id;
+      prev = p.id;
+    }
+    if (prev < 0) head_[e] = after;
+    else pool_[prev].next = after;
+  }
+
+  void finish_new(int id, int before, int after) {
+    Win& w = pool_[id];
+    ++w.version;
+    w.state = w.radial ? kDone : kQueued;
+    w.next = after;
+    if (before < 0) head_[w.edge] = id;
+    else pool_[before].next = id;
+    if (!w.radial) push_window(id);
+  }
+
+  // parts := parts minus ([lo, hi] minus keep), keep sorted and inside [lo, hi].
+  static void subtract(std::vector<Piece>& parts, double lo, double hi, const std::vector<Piece>& keep) {
+    // Removed intervals: the complement of keep within [lo, hi].
+    double rem[8][2];
+    int nrem = 0;
+    double start = lo;
+    for (const Piece& k : keep) {
+      if (k.b0 > start && nrem < 8) {
+        rem[nrem][0] = start;
+        rem[nrem][1] = k.b0;
+        ++nrem;
+      }
+      start = k.b1;
+    }
+    if (hi > start && nrem < 8) {
+      rem[nrem][0] = start;
+      rem[nrem][1] = hi;
+      ++nrem;
+    }
+    for (int r = 0; r < nrem; ++r) {
+      const double r0 = rem[r][0], r1 = rem[r][1];
+      const std::size_t n = parts.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        Piece& p = parts[i];
+        if (p.b1 <= r0 || p.b0 >= r1) continue;
+        if (p.b0 < r0 && p.b1 > r1) {  // split in two
+          const Piece right{r1, p.b1, -1};
+          p.b1 = r0;
+          parts.push_back(right);
+        } else if (p.b0 < r0) {
+          p.b1 = r0;
+        } else if (p.b1 > r1) {
+          p.b0 = r1;
+        } else {
+          p.b1 = p.b0;  // emptied
+        }
+      }
+    }
+    std::sort(parts.begin(), parts.end(), [](const Piece& a, const Piece& b) { return a.b0 < b.b0; });
+    parts.erase(std::remove_if(parts.begin(), parts.end(), [](const Piece& p) { return !(p.b1 > p.b0); }),
+                parts.end());
+  }
+
+  // Propagates window id across the face on the side away from its pseudo-source.
+  void propagate(int id) {
+    const Win w = pool_[id];
+    const int e = w.edge;
+    const int ht = 2 * e + 1 - w.side;
+    const int face = g_.he_face[ht];
+    if (face < 0) return;
+    const double L = g_.len[e];
+    const int va = g_.from(2 * e), vb = g_.he_to[2 * e];
+    if (opts_.prune) {
+      const double d1 = w.dist(w.b1), d0 = w.dist(w.b0);
+      if (dist_[va] + w.b1 < d1 - kPruneMargin * d1 || dist_[vb] + (L - w.b0) < d0 - kPruneMargin * d0) {
+        ++pruned_;
+        return;
+      }
+    }
+    ++propagated_;
+    // Target face in this frame: A = (0, 0), B = (L, 0), C = (cx, -cy) with cy >= 0.
+    const double cx = g_.apex_x[ht], cy = g_.apex_y[ht];
+    const int n1 = g_.he_next[ht], n2 = g_.he_next[n1];
+    const int vc = g_.he_to[n1];
+    // Halfedges of the target face on AC and CB.
+    const int hac = (ht & 1) ? n1 : n2;
+    const int hcb = (ht & 1) ? n2 : n1;
+    const double sx = w.sx, sy = w.sy;
+    const bool flat = cy <= kDegenerate * std::max(L, std::fabs(cx));
+    double xc;  // where the ray from s through C crosses AB
+    if (flat) xc = cx;
+    else if (sy > 0) xc = sx + (cx - sx) * sy / (sy + cy);
+    else return;  // source on the edge's line: its rays do not enter the face
+    if (xc >= w.b0 && xc <= w.b1) update_vertex(vc, w.sigma + std::hypot(cx - sx, cy + sy));
+
+    // Edge AC: t in [0, 1] from A to C; rays through b in [b0, min(b1, xc)].
+    if (w.b0 < xc) {
+      const double lo = w.b0, hi = std::min(w.b1, xc);
+      auto t_ac = [&](double b) {
+        if (flat) return cx != 0 ? std::clamp(b / cx, 0.0, 1.0) : 0.0;
+        const double den = sy * cx + cy * (sx - b);
+        if (!(den > 0)) return 1.0;
+        return std::clamp(sy * b / den, 0.0, 1.0);
+      };
+      make_child(w, hac, 0, 0, cx, -cy, t_ac(lo), t_ac(hi), va, vb, L, 0);
+    }
+    // Edge CB: t in [0, 1] from C to B; rays through b in [max(b0, xc), b1].
+    if (w.b1 > xc) {
+      const double lo = std::max(w.b0, xc), hi = w.b1;
+      auto t_cb = [&](double b) {
+        if (flat) return (L - cx) != 0 ? std::clamp((b - cx) / (L - cx), 0.0, 1.0) : 1.0;
+        const double den = sy * (L - cx) + cy * (b - sx);
+        if (!(den > 0)) return 0.0;
+        return std::clamp((sy * (b - cx) + cy * (b - sx)) / den, 0.0, 1.0);
+      };
+      make_child(w, hcb, cx, -cy, L, 0, t_cb(lo), t_cb(hi), vc, va, 0, 0);
+    }
+  }
+
+  // Child window of w on the edge of halfedge h (in the target face), whose segment runs from P=(px,py)
+  // (vertex vp) to Q=(qx,qy) in w's frame; [t0, t1] is the part seen, as fractions from P to Q.
+  // The face's third vertex (not on h's edge) is vt at (tx, ty).
+  void make_child(const Win& w, int h, double px, double py, double qx, double qy, double t0, double t1,
+                  int vp, int vt, double tx, double ty) {
+    const int e = h >> 1;
+    const double L = g_.len[e];
+    // Canonical frame of e: origin at from(2e). Is P that origin?
+    const bool p_is_origin = g_.from(2 * e) == vp;
+    const double ox = p_is_origin ? px : qx, oy = p_is_origin ? py : qy;
+    const double ex = p_is_origin ? qx : px, ey = p_is_origin ? qy : py;
+    double ux = ex - ox, uy = ey - oy;
+    const double ul = std::hypot(ux, uy);
+    if (!(ul > 0)) return;
+    ux /= ul;
+    uy /= ul;
+    Win c{};
+    const double rx = w.sx - ox, ry = w.sy - oy;
+    c.sx = rx * ux + ry * uy;
+    c.sy = std::fabs(ux * ry - uy * rx);
+    c.sigma = w.sigma;
+    c.edge = e;
+    c.edge_p = w.edge;
+    c.vsrc = w.vsrc;
+    c.side = uint8_t(h & 1);
+    c.radial = 0;
+    c.emitted = 0;
+    double x0 = (p_is_origin ? t0 : 1 - t1) * L;
+    double x1 = (p_is_origin ? t1 : 1 - t0) * L;
+    if (t0 <= 0) (p_is_origin ? x0 : x1) = p_is_origin ? 0 : L;
+    if (t1 >= 1) (p_is_origin ? x1 : x0) = p_is_origin ? L : 0;
+    c.b0 = std::max(0.0, x0);
+    c.b1 = std::min(L, x1);
+    if (!(c.b1 > c.b0)) {
+      // A single point: it can still be a vertex (the apex).
+      if (c.b0 <= 0) update_vertex(g_.from(2 * e), c.dist(0));
+      if (c.b1 >= L) update_vertex(g_.he_to[2 * e], c.dist(L));
+      return;
+    }
+    if (opts_.prune) {
+      const int a = g_.from(2 * e), b = g_.he_to[2 * e];
+      const double d1 = c.dist(c.b1), d0 = c.dist(c.b0);
+      bool useless = dist_[a] + c.b1 < d1 - kPruneMargin * d1 || dist_[b] + (L - c.b0) < d0 - kPruneMargin * d0;
+      if (!useless) {
+        const double dt = dist_[vt];
+        if (dt < kInf) {
+          const double e0x = ox + ux * c.b0, e0y = oy + uy * c.b0;
+          const double e1x = ox + ux * c.b1, e1y = oy + uy * c.b1;
+          const double far = std::max(std::hypot(e0x - tx, e0y - ty), std::hypot(e1x - tx, e1y - ty));
+          const double km = c.min_dist();
+          if (dt + far < km - kPruneMargin * km) useless = true;
+        }
+      }
+      if (useless) {
+        ++pruned_;
+        if (c.b0 <= 0) update_vertex(a, c.dist(0));
+        if (c.b1 >= L) update_vertex(b, c.dist(L));
+        return;
+      }
+    }
+    insert(c);
+  }
+
+  const Geometry& g_;
+  const ExactGeodesicOptions& opts_;
+  std::vector<Win> pool_;
+  int free_ = -1;
+  std::vector<int> head_;
+  std::vector<double> dist_;
+  std::vector<double> emitted_at_;
+  std::vector<HeapEntry> heap_;
+  std::vector<Piece> newparts_, oldparts_, local_, scratch_;
+  std::size_t alive_ = 0, peak_alive_ = 0;
+  long long created_ = 0, propagated_ = 0, pruned_ = 0, emissions_ = 0;
+  int reached_ = 0;
+  bool stopped_ = false;
+};
+
+}  // namespace
+
+GeodesicField compute_exact_geodesic(const Mesh& mesh, int source, const ExactGeodesicOptions& opts,
+                                     ExactGeodesicStats* stats) {
+  if (source < 0 || source >= static_cast<int>(mesh.n_vertices()))
+    throw InputError("geodesic: source vertex " + std::to_string(source) + " out of range [0, " +
+                     std::to_string(mesh.n_vertices()) + ")");
+  for (const auto f : mesh.faces())
+    if (mesh.valence(f) != 3)
+      throw InputError("geodesic: face " + std::to_string(f.idx()) + " is not a triangle");
+  const Geometry g = build_geometry(mesh);
+  Propagator prop(g, opts);
+  ExactGeodesicStats st;
+  prop.run(source, st);
+  GeodesicField field = prop.take_field(source);
+  if (stats) *stats = st;
+  return field;
+}
+
+}  // namespace hcut

@@ -1,0 +1,52 @@
+// Exact single-source geodesic distances on a triangle mesh by window propagation.
+//
+// Mitchell, Mount, Papadimitriou, "The discrete geodesic problem", SIAM J. Comput. 16(4), 1987, in the
+// practical form of Surazhsky, Surazhsky, Kirsanov, Gortler, Hoppe, "Fast exact and approximate
+// geodesics on meshes", SIGGRAPH 2005 (exact variant: windows are intersected and trimmed, never
+// merged). Windows wait in a binary heap keyed by their smallest distance (lazy deletion through
+// per-window version stamps). Saddle vertices (total angle > 2π, or within 1e-9 of flat), boundary
+// vertices and vertices of degenerate (zero-area / zero-length) corners become pseudo-sources.
+// A window is not propagated when a provably safe filter shows that every point it could reach is
+// strictly closer through a vertex of the face whose distance is already known (the rule of Xin &
+// Wang, "Improving Chen and Han's algorithm on the discrete geodesic problem", ACM TOG 28(4), 2009,
+// applied at the window's edge and at the children's edges; see exact_geodesic.cpp for the proof).
+//
+// Preconditions: `mesh` is a triangle mesh (every face has 3 vertices; OpenMesh guarantees
+// manifoldness), `source` is a vertex index in [0, n_vertices). Otherwise hcut::InputError.
+// Several components are fine: vertices the source cannot reach get +inf, their edges no windows.
+// Cancellation (opts.progress.cancel) throws hcut::Cancelled; a cancelled field is never returned.
+#pragma once
+
+#include <limits>
+
+#include "geodesic/geodesic_field.h"
+#include "mesh/mesh.h"
+#include "mesh/progress.h"
+
+namespace hcut {
+
+struct ExactGeodesicOptions {
+  // Stop once every window closer than this has been propagated. Vertex distances below the radius
+  // are exact; the field is then marked complete = false (stop_radius set).
+  double stop_radius = std::numeric_limits<double>::infinity();
+  // Progress callback ("geodesic", fraction of faces reached) and cancel token, polled every few
+  // thousand windows.
+  Progress progress;
+  // The provably safe vertex-distance filter (exactness is unchanged; off only for measurements).
+  bool prune = true;
+};
+
+// Statistics of one run (also useful for the benchmark).
+struct ExactGeodesicStats {
+  long long windows_created = 0;    // windows made (including those trimmed away later)
+  long long windows_propagated = 0; // windows popped and propagated across a face
+  long long windows_pruned = 0;     // windows or children discarded by the vertex filter
+  long long pseudo_sources = 0;     // vertex emissions
+  std::size_t peak_windows = 0;     // most windows alive at once
+  std::size_t peak_bytes = 0;       // peak bytes of window pool + heap + per-mesh arrays
+};
+
+GeodesicField compute_exact_geodesic(const Mesh& mesh, int source, const ExactGeodesicOptions& opts = {},
+                                     ExactGeodesicStats* stats = nullptr);
+
+}  // namespace hcut

@@ -1,0 +1,5 @@
+find_package(CGAL REQUIRED)
+hcut_add_test(test_geodesic
+  SOURCES test_geodesic_vs_cgal.cpp
+  LIBS hcut_geodesic CGAL::CGAL
+  LABELS geodesic)

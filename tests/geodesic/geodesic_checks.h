@@ -1,0 +1,57 @@
+// Invariant checks on a GeodesicField shared by the geodesic tests.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "geodesic/geodesic_field.h"
+#include "mesh/mesh.h"
+
+namespace hcut::test {
+
+// Windows of every reached edge partition [0, L] (sorted, no gap or overlap beyond round-off), and
+// f_p / e_p are consistent with the mesh: f_p is one of e's faces or -1, e_p is an edge of f_p other
+// than e (or -1), radial windows (f_p = -1) start at an endpoint with sy = 0.
+inline void expect_field_invariants(const Mesh& mesh, const GeodesicField& f, const std::string& what) {
+  ASSERT_EQ(f.n_edges(), mesh.n_edges());
+  int bad_cover = 0, bad_fp = 0, bad_ep = 0;
+  for (const auto eh : mesh.edges()) {
+    const int e = eh.idx();
+    const double L = f.edge_length[e];
+    const auto h0 = mesh.halfedge_handle(eh, 0), h1 = mesh.halfedge_handle(eh, 1);
+    const int fa = mesh.face_handle(h0).idx(), fb = mesh.face_handle(h1).idx();
+    const bool reached = std::isfinite(f.vertex_distance[mesh.from_vertex_handle(h0).idx()]);
+    const std::size_t n = f.edge_window_count(e);
+    if (L <= 0) continue;
+    if (!reached || !f.complete) continue;
+    const double tol = 1e-9 * L;
+    if (n == 0) {
+      ++bad_cover;
+      continue;
+    }
+    const Window* w = f.edge_windows_begin(e);
+    if (std::fabs(w[0].b0) > tol || std::fabs(w[n - 1].b1 - L) > tol) ++bad_cover;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(w[i].b1 > w[i].b0) || w[i].sy < 0) ++bad_cover;
+      if (i + 1 < n && std::fabs(w[i + 1].b0 - w[i].b1) > tol) ++bad_cover;
+      if (w[i].face_p != -1 && w[i].face_p != fa && w[i].face_p != fb) ++bad_fp;
+      if (w[i].face_p == -1 && (w[i].sy != 0 || w[i].source_vertex < 0)) ++bad_fp;
+      if (w[i].edge_p != -1) {
+        bool ok = w[i].edge_p != e && w[i].face_p >= 0;
+        if (ok) {
+          bool in_face = false;
+          for (const auto fe : mesh.fe_range(mesh.face_handle(w[i].face_p))) in_face |= fe.idx() == w[i].edge_p;
+          ok = in_face;
+        }
+        if (!ok) ++bad_ep;
+      }
+    }
+  }
+  EXPECT_EQ(bad_cover, 0) << what << ": edges whose windows do not partition [0, L]";
+  EXPECT_EQ(bad_fp, 0) << what << ": windows with a wrong f_p";
+  EXPECT_EQ(bad_ep, 0) << what << ": windows with a wrong e_p";
+}
+
+}  // namespace hcut::test

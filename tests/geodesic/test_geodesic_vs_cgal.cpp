@@ -1,0 +1,82 @@
+// The exact engine against CGAL's Surface_mesh_shortest_path (an independent exact algorithm) on
+// the shared models and on a sliver-heavy torus: max |ours - CGAL| <= 1e-9 * max distance.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "cgal_reference.h"
+#include "geodesic/exact_geodesic.h"
+#include "geodesic_checks.h"
+#include "test_meshes.h"
+
+namespace hcut::test {
+namespace {
+
+struct Agreement {
+  double max_abs = 0, max_dist = 0;
+  int reached_ours = 0, reached_cgal = 0;
+};
+
+Agreement compare(const Mesh& mesh, const CgalMesh& cm, int source) {
+  const GeodesicField f = compute_exact_geodesic(mesh, source);
+  const std::vector<double> ref = cgal_vertex_distances(cm, source);
+  Agreement a;
+  for (std::size_t v = 0; v < ref.size(); ++v) {
+    const double o = f.vertex_distance[v], r = ref[v];
+    a.reached_ours += std::isfinite(o);
+    a.reached_cgal += std::isfinite(r);
+    if (std::isfinite(o) && std::isfinite(r)) {
+      a.max_abs = std::max(a.max_abs, std::fabs(o - r));
+      a.max_dist = std::max(a.max_dist, r);
+    }
+  }
+  return a;
+}
+
+void expect_agreement(const Mesh& mesh, const std::string& name, int n_sources) {
+  const CgalMesh cm = to_cgal(mesh);
+  const int nv = static_cast<int>(mesh.n_vertices());
+  for (int k = 0; k < n_sources; ++k) {
+    const int s = int((long long)k * nv / n_sources);
+    const Agreement a = compare(mesh, cm, s);
+    std::printf("  %-26s source %5d: max |ours - CGAL| = %.3g (relative %.3g), max distance %.6g\n",
+                name.c_str(), s, a.max_abs, a.max_abs / std::max(1e-300, a.max_dist), a.max_dist);
+    EXPECT_EQ(a.reached_ours, a.reached_cgal) << name << " source " << s;
+    EXPECT_LE(a.max_abs, 1e-9 * a.max_dist) << name << " source " << s;
+  }
+}
+
+TEST(GeodesicVsCgal, SharedModels) {
+  const std::filesystem::path dir = HCUT_SHARED_MODELS_DIR;
+  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "shared models folder not found: " << dir;
+  int tested = 0;
+  for (const char* name : {"sphere.off", "cow.off", "mushroom.off", "holes.off", "knot.off", "rotor.off", "eight.off",
+                           "helmet.off", "anchor.off", "elephant-with-holes.off", "double-torus-example.off",
+                           "mpi.off", "3torus.off", "degtri_sliding.off", "cactus.off", "mesh_with_colors.off"}) {
+    Mesh m;
+    if (!read_model((dir / name).string(), m)) {
+      ADD_FAILURE() << "cannot read " << name;
+      continue;
+    }
+    expect_agreement(m, name, 3);
+    ++tested;
+  }
+  EXPECT_GT(tested, 10);
+}
+
+TEST(GeodesicVsCgal, SliverTorus) {
+  const Mesh m = make_sliver_torus(12, 50, 7);
+  expect_agreement(m, "sliver torus 12x600", 3);
+}
+
+TEST(GeodesicVsCgal, ObtuseShearedGrid) {
+  const Mesh m = make_grid(12, 9, 1.0, 1.0, true, 0.31);
+  expect_agreement(m, "sheared grid", 3);
+}
+
+}  // namespace
+}  // namespace hcut::test
