@@ -1,0 +1,160 @@
+// hcut cut MESH --source V --method gu2002|crossing [--param none|square|circle] [--out CUT.obj]
+//          [--classes-out CLASSES.json] [--classes paper|locus] [--no-shorten] --json
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cli/cli_args.h"
+#include "cli/commands.h"
+#include "cli/json_writer.h"
+#include "cli/cut_obj.h"
+#include "mesh/errors.h"
+#include "mesh/mesh_io.h"
+#include "pipeline/pipeline.h"
+
+namespace hcut::cli {
+namespace {
+
+const char* kCutUsage =
+    "usage: hcut cut MESH --source V --method gu2002|crossing [--param none|square|circle]\n"
+    "                [--out CUT.obj] [--classes-out CLASSES.json] [--classes paper|locus]\n"
+    "                [--no-shorten] [--json]\n"
+    "\n"
+    "Cuts MESH into a topological disk from source vertex V (0-based, input order) and, with\n"
+    "--param, parameterizes the disk onto the unit square or circle (Yoshizawa et al. 2004).\n"
+    "  --method gu2002     Gu et al. 2002: peel faces by geodesic distance, prune, shorten loops\n"
+    "  --method crossing   the paths-crossing method: three-queue peeling guided by edge classes\n"
+    "  --classes paper     edge classes by the paper's green/blue rules\n"
+    "  --classes locus     edge classes by the geodesic-direction jump detector (complete cut locus)\n"
+    "  --no-shorten        skip loop shortening\n"
+    "  --out CUT.obj       v = input vertices, vt = UVs per disk vertex, f v/vt in face order\n"
+    "  --classes-out F     green/blue/red/yellow edge lists (input vertex indices) as JSON\n"
+    "  --json              print the result as one JSON object (contract: ../shared/NOTES.md §2)\n";
+
+// Edge list of an edge flag set in input vertex indices, each edge once as [min, max], sorted.
+std::vector<std::array<int, 2>> input_edges(const Result& r, const std::vector<uint8_t>& flags) {
+  std::vector<std::array<int, 2>> out;
+  for (auto e : r.mesh.edges()) {
+    if (!flags[e.idx()]) continue;
+    const auto h = r.mesh.halfedge_handle(e, 0);
+    int a = r.input_vertex[r.mesh.from_vertex_handle(h).idx()];
+    int b = r.input_vertex[r.mesh.to_vertex_handle(h).idx()];
+    if (a > b) std::swap(a, b);
+    out.push_back({a, b});
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void write_edge_list(JsonWriter& j, const std::vector<std::array<int, 2>>& edges) {
+  j.begin_array();
+  for (const auto& e : edges) j.begin_array().value(e[0]).value(e[1]).end_array();
+  j.end_array();
+}
+
+
+int run_cut(int argc, char** argv) {
+  if (wants_help(argc, argv)) {
+    std::fputs(kCutUsage, stdout);
+    return 0;
+  }
+  const Args args(argc, argv, {"--source", "--method", "--param", "--out", "--classes-out", "--classes"},
+                  {"--json", "--no-shorten"});
+  if (args.positional().size() != 1) throw UsageError("expected exactly one MESH");
+  if (!args.has("--source")) throw UsageError("--source V is required");
+  if (!args.has("--method")) throw UsageError("--method gu2002|crossing is required");
+  const std::string path = args.positional()[0];
+  const std::string method = args.get("--method");
+  const std::string param = args.get("--param", "none");
+  const std::string rule = args.get("--classes", "");
+  if (method != "gu2002" && method != "crossing") throw UsageError("--method must be gu2002 or crossing");
+  if (param != "none" && param != "square" && param != "circle")
+    throw UsageError("--param must be none, square or circle");
+  if (!rule.empty() && rule != "paper" && rule != "locus") throw UsageError("--classes must be paper or locus");
+
+  PipelineOptions opt;
+  opt.source = args.get_int("--source", 0);
+  opt.run_gu2002 = method == "gu2002";
+  opt.run_crossing = method == "crossing";
+  if (!rule.empty()) opt.classes = rule == "locus" ? ClassRule::Locus : ClassRule::Paper;
+  opt.shorten = !args.has("--no-shorten");
+  opt.param_square = param == "square";
+  opt.param_circle = param == "circle";
+
+  LoadReport report;
+  const Mesh input = load_mesh(path, &report);
+  for (const auto& w : report.warnings) std::fprintf(stderr, "hcut: warning: %s: %s\n", path.c_str(), w.c_str());
+  Result r;
+  try {
+    r = run_pipeline(input, opt);
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
+  }
+  const MethodResult& m = opt.run_gu2002 ? *r.gu2002 : *r.crossing;
+  const ParamResult* p = opt.param_square ? &*m.square : opt.param_circle ? &*m.circle : nullptr;
+
+  // Outputs are written only after every step succeeded, each atomically.
+  if (args.has("--out")) write_cut_obj(args.get("--out"), input, r, m, p);
+  if (args.has("--classes-out")) {
+    JsonWriter j;
+    j.begin_object();
+    j.key("green"); write_edge_list(j, input_edges(r, r.classes.green));
+    j.key("blue"); write_edge_list(j, input_edges(r, r.classes.blue));
+    j.key("red"); write_edge_list(j, input_edges(r, r.classes.red));
+    j.key("yellow"); write_edge_list(j, input_edges(r, r.classes.yellow));
+    j.end_object();
+    write_file_atomically(args.get("--classes-out"), j.str() + "\n");
+  }
+
+  JsonWriter j;
+  j.begin_object();
+  j.field("method", method).field("source", opt.source).field("genus", r.genus);
+  j.key("cut_edges");
+  write_edge_list(j, input_edges(r, m.cut.in_cut));
+  j.field("cut_length", m.length);
+  j.field("cut_length_before_shortening", m.length_before);
+  j.key("disk").begin_object();
+  j.field("vertices", m.disk_check.vertices).field("faces", m.disk_check.faces);
+  j.field("euler", m.disk_check.euler).field("boundary_loops", m.disk_check.boundary_loops);
+  j.end_object();
+  if (p) {
+    j.key("stretch").begin_object();
+    j.field("shape", param).field("l2", p->stretch.l2).field("linf", p->stretch.linf);
+    j.field("flipped", p->stretch.flipped).field("iterations", p->iterations);
+    j.end_object();
+  }
+  j.key("classes").begin_object();
+  j.field("rule", std::string(opt.classes == ClassRule::Locus ? "locus" : "paper"));
+  j.field("green", r.classes.n_green).field("blue", r.classes.n_blue);
+  j.field("red", r.classes.n_red).field("yellow", r.classes.n_yellow);
+  j.field("h1_red", r.classes.h1_red).field("h1_rho", r.classes.h1_rho);
+  j.end_object();
+  j.key("time_s").begin_object();
+  j.field("geodesic", r.geodesic_time).field("classify", r.classify_time);
+  j.field("cut", m.time.cut).field("shorten", m.time.shorten).field("param", m.time.param);
+  j.field("total", m.time.total);
+  j.end_object();
+  j.end_object();
+
+  if (args.has("--json")) {
+    std::printf("%s\n", j.str().c_str());
+  } else {
+    std::printf("%s: genus %d, %s cut of %zu edges, length %.6g (%.6g before shortening)\n", path.c_str(),
+                r.genus, method.c_str(), m.cut.edge_count(), m.length, m.length_before);
+    std::printf("disk: %d vertices, %d faces, euler %d, %d boundary loop(s)\n", m.disk_check.vertices,
+                m.disk_check.faces, m.disk_check.euler, m.disk_check.boundary_loops);
+    if (p)
+      std::printf("stretch (%s): L2 %.6g, Linf %.6g, %d flipped, %d iterations\n", param.c_str(), p->stretch.l2,
+                  p->stretch.linf, p->stretch.flipped, p->iterations);
+  }
+  return 0;
+}
+
+
+const CommandRegistrar kRegisterCut("cut", "cut MESH into a disk from --source V (gu2002 | crossing), parameterize", run_cut);
+
+}  // namespace
+}  // namespace hcut::cli

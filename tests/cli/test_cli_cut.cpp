@@ -1,0 +1,147 @@
+// hcut cut end to end: the JSON contract, the disk property checked independently along the
+// printed cut_edges, the OBJ's UVs re-read and their stretch recomputed independently.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "cli/independent_check.h"
+#include "support/mini_json.h"
+#include "support/run_command.h"
+
+namespace {
+
+const std::string kHcut = std::string(HCUT_BINARY_DIR) + "/hcut";
+const std::string kModels = HCUT_SHARED_MODELS_DIR;
+
+bool have_models() { return std::filesystem::exists(kModels + "/eight.off"); }
+
+std::vector<std::array<int, 2>> cut_edges(const testjson::Value& j) {
+  std::vector<std::array<int, 2>> out;
+  for (const auto& e : j["cut_edges"].arr) out.push_back({e[0].integer(), e[1].integer()});
+  return out;
+}
+
+struct CutCase {
+  const char* model;
+  int genus;
+  int source;
+  const char* method;
+};
+
+class CliCut : public ::testing::TestWithParam<CutCase> {};
+
+TEST_P(CliCut, ReportsADiskThatAnIndependentOpeningConfirms) {
+  if (!have_models()) GTEST_SKIP() << "shared models not found at " << kModels;
+  const CutCase c = GetParam();
+  const std::string path = kModels + "/" + c.model;
+  const auto o = testcmd::run(kHcut + " cut " + path + " --source " + std::to_string(c.source) + " --method " +
+                              c.method + " --json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto j = testjson::parse(o.out);
+  EXPECT_EQ(j["method"].str, c.method);
+  EXPECT_EQ(j["source"].integer(), c.source);
+  EXPECT_EQ(j["genus"].integer(), c.genus);
+  EXPECT_EQ(j["disk"]["euler"].integer(), 1);
+  EXPECT_EQ(j["disk"]["boundary_loops"].integer(), 1);
+  EXPECT_GT(j["cut_length"].number(), 0);
+  for (const char* k : {"green", "blue", "red", "yellow", "h1_red", "h1_rho"}) EXPECT_TRUE(j["classes"].has(k)) << k;
+  for (const char* k : {"geodesic", "classify", "cut", "shorten", "param", "total"}) EXPECT_TRUE(j["time_s"].has(k)) << k;
+  EXPECT_FALSE(j.has("stretch"));
+
+  indep::Tri mesh;
+  ASSERT_TRUE(indep::read_off(path, mesh));
+  const auto edges = cut_edges(j);
+  // A closed genus-g cut graph has cycle rank 2g: E - V + 1 over its vertices.
+  std::set<int> verts;
+  for (auto e : edges) verts.insert(e[0]), verts.insert(e[1]);
+  if (c.genus > 0) EXPECT_EQ(static_cast<int>(edges.size()) - static_cast<int>(verts.size()) + 1, 2 * c.genus);
+  const auto open = indep::open_along(mesh, edges);
+  EXPECT_EQ(open.euler, 1);
+  EXPECT_EQ(open.boundary_loops, 1);
+  EXPECT_EQ(open.components, 1);
+  EXPECT_EQ(open.vertices, j["disk"]["vertices"].integer());
+  EXPECT_EQ(open.faces, j["disk"]["faces"].integer());
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedModels, CliCut,
+                         ::testing::Values(CutCase{"eight.off", 2, 0, "crossing"}, CutCase{"eight.off", 2, 0, "gu2002"},
+                                           CutCase{"eight.off", 2, 200, "crossing"},
+                                           CutCase{"rotor.off", 1, 17, "crossing"}, CutCase{"rotor.off", 1, 17, "gu2002"},
+                                           CutCase{"helmet.off", 3, 100, "crossing"},
+                                           CutCase{"anchor.off", 4, 5, "gu2002"},
+                                           CutCase{"sphere.off", 0, 3, "crossing"}),
+                         [](const auto& info) {
+                           std::string n = std::string(info.param.model) + "_" + std::to_string(info.param.source) +
+                                           "_" + info.param.method;
+                           for (char& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
+
+TEST(CliCut, SquareParameterizationStretchMatchesAnIndependentReadingOfTheObj) {
+  if (!have_models()) GTEST_SKIP() << "shared models not found at " << kModels;
+  for (const char* shape : {"square", "circle"}) {
+    const std::string obj = testing::TempDir() + "/hcut-e-" + shape + ".obj";
+    std::remove(obj.c_str());
+    const auto o = testcmd::run(kHcut + " cut " + kModels + "/eight.off --source 0 --method crossing --param " +
+                                shape + " --out " + obj + " --json");
+    ASSERT_EQ(o.exit_code, 0) << o.err;
+    const auto j = testjson::parse(o.out);
+    EXPECT_EQ(j["stretch"]["flipped"].integer(), 0);
+    indep::ObjUV uv;
+    ASSERT_TRUE(indep::read_obj_uv(obj, uv));
+    EXPECT_EQ(uv.v.size(), 315u);  // one v per input vertex
+    EXPECT_EQ(static_cast<int>(uv.vt.size()), j["disk"]["vertices"].integer());
+    EXPECT_EQ(uv.fv.size(), 634u);
+    const auto s = indep::stretch_of(uv);
+    EXPECT_EQ(s.flipped, 0);
+    const double l2 = j["stretch"]["l2"].number();
+    EXPECT_NEAR(s.l2, l2, 1e-9 * l2) << shape;
+    EXPECT_NEAR(s.linf, j["stretch"]["linf"].number(), 1e-9 * s.linf) << shape;
+    EXPECT_GE(l2, 1.0);
+    EXPECT_LT(l2, 3.0);
+    for (const auto& t : uv.vt) {  // inside the unit square / circle domain
+      EXPECT_GE(t[0], -1e-9);
+      EXPECT_LE(t[0], 1 + 1e-9);
+    }
+  }
+}
+
+TEST(CliCut, ClassesOutListsTheEdgeClassesInInputIndices) {
+  if (!have_models()) GTEST_SKIP() << "shared models not found at " << kModels;
+  const std::string out = testing::TempDir() + "/hcut-classes.json";
+  const auto o = testcmd::run(kHcut + " cut " + kModels + "/rotor.off --source 0 --method crossing --classes-out " +
+                              out + " --json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto j = testjson::parse(o.out);
+  const auto c = testjson::parse(testcmd::slurp(out));
+  for (const char* k : {"green", "blue", "red", "yellow"})
+    EXPECT_EQ(static_cast<int>(c[k].arr.size()), j["classes"][k].integer()) << k;
+}
+
+TEST(CliCut, BadUsageExitsTwoAndBadInputExitsOneWithoutOutput) {
+  if (!have_models()) GTEST_SKIP() << "shared models not found at " << kModels;
+  const std::string eight = kModels + "/eight.off";
+  auto o = testcmd::run(kHcut + " cut " + eight + " --source 0 --method nonsense --json");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("hcut: error:"), std::string::npos);
+  o = testcmd::run(kHcut + " cut " + eight + " --method crossing --json");
+  EXPECT_EQ(o.exit_code, 2);
+  const std::string obj = testing::TempDir() + "/hcut-never.obj";
+  std::remove(obj.c_str());
+  o = testcmd::run(kHcut + " cut " + eight + " --source 99999 --method crossing --param square --out " + obj + " --json");
+  EXPECT_EQ(o.exit_code, 1);
+  EXPECT_NE(o.err.find("hcut: error:"), std::string::npos);
+  EXPECT_NE(o.err.find("eight.off"), std::string::npos) << o.err;
+  EXPECT_FALSE(std::filesystem::exists(obj));
+  o = testcmd::run(kHcut + " cut /nonexistent/file.off --source 0 --method crossing --json");
+  EXPECT_EQ(o.exit_code, 1);
+  EXPECT_NE(o.err.find("/nonexistent/file.off"), std::string::npos) << o.err;
+  o = testcmd::run(kHcut + " cut --help");
+  EXPECT_EQ(o.exit_code, 0);
+  EXPECT_NE(o.out.find("usage: hcut cut"), std::string::npos);
+}
+
+}  // namespace
