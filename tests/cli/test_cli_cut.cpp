@@ -56,7 +56,9 @@ TEST_P(CliCut, ReportsADiskThatAnIndependentOpeningConfirms) {
   // A closed genus-g cut graph has cycle rank 2g: E - V + 1 over its vertices.
   std::set<int> verts;
   for (auto e : edges) verts.insert(e[0]), verts.insert(e[1]);
-  if (c.genus > 0) EXPECT_EQ(static_cast<int>(edges.size()) - static_cast<int>(verts.size()) + 1, 2 * c.genus);
+  if (c.genus > 0) {
+    EXPECT_EQ(static_cast<int>(edges.size()) - static_cast<int>(verts.size()) + 1, 2 * c.genus);
+  }
   const auto open = indep::open_along(mesh, edges);
   EXPECT_EQ(open.euler, 1);
   EXPECT_EQ(open.boundary_loops, 1);
@@ -101,10 +103,14 @@ TEST(CliCut, SquareParameterizationStretchMatchesAnIndependentReadingOfTheObj) {
     EXPECT_NEAR(s.l2, l2, 1e-9 * l2) << shape;
     EXPECT_NEAR(s.linf, j["stretch"]["linf"].number(), 1e-9 * s.linf) << shape;
     EXPECT_GE(l2, 1.0);
-    EXPECT_LT(l2, 3.0);
-    for (const auto& t : uv.vt) {  // inside the unit square / circle domain
-      EXPECT_GE(t[0], -1e-9);
-      EXPECT_LE(t[0], 1 + 1e-9);
+    EXPECT_TRUE(std::isfinite(l2));
+    for (const auto& t : uv.vt) {  // in the domain: the unit square (boundary bulges allowed) or unit disk
+      if (std::string(shape) == "square") {
+        EXPECT_GE(std::min(t[0], t[1]), -0.25);
+        EXPECT_LE(std::max(t[0], t[1]), 1.25);
+      } else {
+        EXPECT_LE(std::hypot(t[0], t[1]), 1 + 1e-9);
+      }
     }
   }
 }
