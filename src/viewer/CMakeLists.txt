@@ -1,0 +1,27 @@
+# hcut-view: GLFW + Dear ImGui (Debian's libimgui-dev, backends included) + GLM + OpenGL 3.3 core.
+# GL entry points come from <GL/glcorearb.h> prototypes linked against libGL (see gl.h).
+set(OpenGL_GL_PREFERENCE GLVND)
+find_package(OpenGL REQUIRED)
+find_package(glfw3 REQUIRED)
+find_package(glm REQUIRED)
+include(${CMAKE_SOURCE_DIR}/third_party/imgui.cmake)
+
+# GL-free part (camera maths, picking BVH, worker, options): unit-tested without a context.
+add_library(hcut_viewer_core STATIC camera.cpp camera_pair.cpp bvh.cpp worker.cpp view_options.cpp colormap.cpp)
+target_include_directories(hcut_viewer_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(hcut_viewer_core PUBLIC glm::glm hcut_mesh Threads::Threads)
+
+# Shaders are embedded at build time, so the binary works from anywhere.
+file(GLOB hcut_shader_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.glsl)
+set(hcut_shader_cpp ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
+add_custom_command(
+  OUTPUT ${hcut_shader_cpp}
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${CMAKE_SOURCE_DIR}/shaders -DOUT=${hcut_shader_cpp}
+          -P ${CMAKE_SOURCE_DIR}/third_party/embed_shaders.cmake
+  DEPENDS ${hcut_shader_files} ${CMAKE_SOURCE_DIR}/third_party/embed_shaders.cmake
+  COMMENT "Embedding shaders/*.glsl")
+
+add_executable(hcut-view
+  main.cpp app.cpp app_panels.cpp file_browser.cpp job.cpp scene_data.cpp
+  gl_program.cpp gpu_buffers.cpp renderer.cpp offscreen_target.cpp ${hcut_shader_cpp})
+target_link_libraries(hcut-view PRIVATE hcut_viewer_core hcut_pipeline hcut_geodesic hcut::imgui glfw OpenGL::GL)

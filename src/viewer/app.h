@@ -1,0 +1,149 @@
+// hcut-view's application: the GLFW window and GL 3.3 core context, Dear ImGui, the render loop,
+// input (orbit / pan / zoom / pick, shortcuts, drag-and-drop), the worker hand-over, and the
+// headless screenshot and benchmark modes. Panels are in app_panels.cpp.
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "viewer/camera_pair.h"
+#include "viewer/file_browser.h"
+#include "viewer/gl.h"
+#include "viewer/gpu_buffers.h"
+#include "viewer/job.h"
+#include "viewer/offscreen_target.h"
+#include "viewer/renderer.h"
+#include "viewer/view_options.h"
+
+struct GLFWwindow;
+
+namespace hcut::view {
+
+enum class Layout { Single, SideBySide, UV };
+
+// Everything the panel edits.
+struct UiState {
+  Layout layout = Layout::Single;
+  int single_method = -1;       // -1 field only, 0 gu2002, 1 crossing (also the UV view's method)
+  bool param_circle = false;
+  SurfaceStyle style;
+  int iso_count = 20;
+  std::array<bool, 4> show_class{false, false, false, false};
+  std::array<bool, 2> show_cut{true, true};
+  float line_width = 3.0f;
+  bool show_marker = true;
+  bool show_help = false;
+  bool show_browser = false;
+  bool show_panel = true;
+  bool auto_cuts = true;        // after the field, run both methods
+  int source_edit = 0;
+  std::string screenshot_path = "hcut-view.png";
+  int screenshot_scale = 1;
+  bool screenshot_ui = false;
+  bool screenshot_pair = true;  // side-by-side: both views (else the view under the mouse)
+  std::string camera_path = "hcut-camera.json";
+  std::string export_path = "hcut-cut.obj";
+  int export_method = 1;
+};
+
+class App {
+ public:
+  explicit App(ViewOptions options);
+  ~App();
+  App(const App&) = delete;
+  App& operator=(const App&) = delete;
+  // Interactive loop, or the headless job; returns the process exit code.
+  int run();
+
+ private:
+  struct ViewSlot {
+    Viewport vp;   // framebuffer pixels
+    int camera = 0;
+    int method = -1;
+    bool uv = false;
+  };
+
+  void init_window(bool visible);
+  void init_gl();
+  int run_interactive();
+  int run_headless();
+  int run_benchmark_frames();
+  int run_benchmark_pick();
+
+  void request_open(const std::string& path);
+  void request_source(int source);
+  void poll_worker();
+  void apply_scene(std::shared_ptr<const SceneData> scene);
+  void upload_params();
+  void handle_input();
+  void pick_at(double fb_x, double fb_y);
+
+  int layout_views(int fb_w, int fb_h, std::array<ViewSlot, 2>& out) const;
+  void draw_views(int fb_w, int fb_h, float scale);
+  void draw_view(const ViewSlot& v);
+  // Offscreen frame: views plus overlays (and the panels when with_panels), width x height pixels at
+  // `scale` (pixel sizes and fonts scaled); leaves the pixels in rgba (top row first).
+  void render_offscreen(int width, int height, float scale, bool with_panels, std::vector<uint8_t>& rgba);
+  void take_ui_screenshot();
+
+  // app_panels.cpp
+  void build_ui(bool with_panels, float scale);
+  void panel_controls();
+  void panel_help();
+  void overlays(float scale);
+  void overlay_colour_bar(float scale);
+  void overlay_legend(float scale);
+  void overlay_numbers(const ViewSlot& v, int index, float scale);
+  void error_popup();
+  void save_camera();
+  void load_camera();
+  void export_cut_mesh();
+
+  ViewOptions options_;
+  UiState ui_;
+  GLFWwindow* window_ = nullptr;
+  bool imgui_ready_ = false;
+
+  SceneWorker worker_;
+  std::shared_ptr<const SceneData> scene_;
+  std::string job_path_;            // file of the running job (for error messages)
+  uint64_t job_id_ = 0;
+
+  std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<GpuSurface> surface_;
+  std::array<std::unique_ptr<GpuLines>, 4> class_lines_;
+  std::array<std::unique_ptr<GpuLines>, 2> cut_lines_, uv_boundary_;
+  std::unique_ptr<GpuLines> marker_;
+  std::unique_ptr<OffscreenTarget> offscreen_;
+  const void* uploaded_model_ = nullptr;   // identity of what is on the GPU, to skip re-uploads
+  const void* uploaded_field_ = nullptr;
+  const void* uploaded_classes_ = nullptr;
+  const void* uploaded_methods_[2] = {nullptr, nullptr};
+  bool uploaded_param_circle_ = false;
+  const void* uploaded_params_[2] = {nullptr, nullptr};
+
+  CameraPair cameras_;
+  int hover_view_ = 0;
+  FileBrowser browser_;
+  RecentFiles recent_;
+  std::string error_message_;       // shown in the error popup
+  bool error_pending_ = false;
+  std::string status_;              // last action, shown in the panel
+  bool screenshot_requested_ = false;
+  std::vector<std::string> dropped_;
+
+  // Click-to-isolines timing: from the click to the first frame that shows the new field.
+  std::chrono::steady_clock::time_point pick_time_;
+  int pick_source_ = -1;
+  double last_click_to_isolines_ms_ = -1;
+  double fps_ = 0;
+  std::vector<uint8_t> pixels_;     // screenshot read-back, reused
+
+  friend void on_drop(GLFWwindow*, int, const char**);
+};
+
+}  // namespace hcut::view

@@ -1,0 +1,76 @@
+// GPU copies of the scene: the surface (per-corner attributes in separate buffers, so changing v_s
+// re-uploads only distances, changing method only UVs/stretch) and line sets. Uploads happen when the
+// data change, never per frame. GL thread only.
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "viewer/gl.h"
+#include "viewer/scene_data.h"
+
+namespace hcut::view {
+
+class GlBuffer {
+ public:
+  GlBuffer() = default;
+  ~GlBuffer();
+  GlBuffer(const GlBuffer&) = delete;
+  GlBuffer& operator=(const GlBuffer&) = delete;
+  void upload(const void* data, std::size_t bytes);  // GL_ARRAY_BUFFER, STATIC_DRAW
+  GLuint id() const { return id_; }
+  bool empty() const { return bytes_ == 0; }
+
+ private:
+  GLuint id_ = 0;
+  std::size_t bytes_ = 0;
+};
+
+// The surface: 3 vertices per face (non-indexed, so per-face values need no extra machinery).
+// Two attribute slots for UV/stretch (left and right view of the side-by-side).
+class GpuSurface {
+ public:
+  GpuSurface();
+  ~GpuSurface();
+  GpuSurface(const GpuSurface&) = delete;
+  GpuSurface& operator=(const GpuSurface&) = delete;
+
+  void set_model(const ModelData& model);
+  void set_distance(const FieldDisplay* field);       // null: unreached everywhere
+  void set_param(int slot, const ParamDisplay* param); // null: no UV / stretch
+  bool has_distance() const { return has_distance_; }
+  bool has_param(int slot) const { return has_param_[slot]; }
+  // Binds the slot's vertex array (sets constant attributes for missing data) and draws.
+  void draw(int slot) const;
+  GLsizei vertex_count() const { return count_; }
+
+ private:
+  GLuint vao_[2] = {0, 0};
+  GlBuffer position_, normal_, distance_, uv_[2], stretch_[2];
+  GLsizei count_ = 0;
+  bool has_distance_ = false;
+  bool has_param_[2] = {false, false};
+};
+
+// A set of segments (2 points each), drawn as GL_LINES for the thick-line geometry shader.
+class GpuLines {
+ public:
+  GpuLines();
+  ~GpuLines();
+  GpuLines(const GpuLines&) = delete;
+  GpuLines& operator=(const GpuLines&) = delete;
+  void set(const std::vector<glm::vec3>& points);
+  void set(const std::vector<glm::vec2>& points);  // 2D (z = 0), for the UV view
+  void clear() { count_ = 0; }
+  void draw(GLenum mode = GL_LINES) const;
+  GLsizei count() const { return count_; }
+
+ private:
+  GLuint vao_ = 0;
+  GlBuffer buffer_;
+  GLsizei count_ = 0;
+  std::vector<glm::vec3> scratch_;  // reused for 2D uploads
+};
+
+}  // namespace hcut::view

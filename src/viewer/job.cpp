@@ -1,0 +1,72 @@
+#include "viewer/job.h"
+
+#include <chrono>
+
+#include "geodesic/exact_geodesic.h"
+#include "mesh/mesh_io.h"
+#include "mesh/shapes.h"
+#include "pipeline/pipeline.h"
+
+namespace hcut::view {
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+std::shared_ptr<const SceneData> run_compute(const ComputeRequest& request, const Progress& progress,
+                                             const SceneWorker::Publish& publish) {
+  auto scene = std::make_shared<SceneData>();
+  if (request.model) {
+    scene->model = request.model;
+  } else {
+    progress.report("loading", 0.0);
+    LoadReport report;
+    // No file: the built-in model, a torus from the mesh module's shape generators.
+    Mesh mesh = request.path.empty() ? make_torus(TorusOptions{96, 48, 1.0, 0.4})
+                                     : load_mesh(request.path, &report);
+    progress.poll();
+    progress.report("preparing", 0.5);
+    scene->model = make_model_data(request.path.empty() ? kBuiltinModelName : request.path, std::move(mesh), report.warnings);
+    progress.poll();
+  }
+  const ModelData& model = *scene->model;
+  if (!request.source) return scene;
+  const int source = *request.source;
+  if (source < 0 || source >= model.n_vertices)
+    throw InputError(model.path + ": source vertex " + std::to_string(source) + " out of range (" +
+                     std::to_string(model.n_vertices) + " vertices)");
+
+  // Stage 1: the field alone, handed over at once so the isolines appear before the cuts.
+  if (scene->model != request.model) publish(std::make_shared<SceneData>(*scene));
+  ExactGeodesicOptions geo;
+  geo.progress = progress;
+  const auto t0 = std::chrono::steady_clock::now();
+  GeodesicField field = compute_exact_geodesic(model.mesh, source, geo);
+  scene->field = make_field_display(model, field, seconds_since(t0));
+  if (!request.run_methods) return scene;
+  publish(std::make_shared<SceneData>(*scene));
+
+  // Stage 2: both methods with their parameterizations (the pipeline recomputes the field on v_s's
+  // component; the viewer then shows the pipeline's own field).
+  PipelineOptions options;
+  options.source = source;
+  options.run_gu2002 = true;
+  options.run_crossing = true;
+  options.param_square = request.param_square;
+  options.param_circle = request.param_circle;
+  const auto t1 = std::chrono::steady_clock::now();
+  auto result = std::make_shared<const Result>(run_pipeline(model.mesh, options, progress));
+  scene->pipeline_time_s = seconds_since(t1);
+  progress.report("preparing view", 1.0);
+  fill_from_result(model, std::move(result), *scene);
+  return scene;
+}
+
+SceneWorker::Job make_compute_job(ComputeRequest request) {
+  return [request = std::move(request)](const Progress& progress, const SceneWorker::Publish& publish) {
+    return run_compute(request, progress, publish);
+  };
+}
+
+}  // namespace hcut::view

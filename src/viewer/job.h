@@ -1,0 +1,35 @@
+// The viewer's one kind of job, run on the worker thread: load a model (or reuse the loaded one),
+// compute the exact geodesic field from v_s and hand it over at once (so isolines show without
+// waiting for the cuts), then run the whole pipeline (both methods, square and circle) and hand over
+// the full scene. Engine calls only: load_mesh, compute_exact_geodesic, run_pipeline.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "viewer/scene_data.h"
+#include "viewer/worker.h"
+
+namespace hcut::view {
+
+inline constexpr const char* kBuiltinModelName = "(built-in torus)";
+
+struct ComputeRequest {
+  std::string path;                        // file to load when model is null; empty: built-in torus
+  std::shared_ptr<const ModelData> model;  // the loaded model to reuse
+  std::optional<int> source;               // v_s (input index); none: load only
+  bool run_methods = true;                 // cuts and parameterizations after the field
+  bool param_square = true, param_circle = true;
+};
+
+using SceneWorker = Worker<SceneData>;
+
+// Throws hcut::InputError (bad file, v_s out of range), AlgorithmError, Cancelled.
+std::shared_ptr<const SceneData> run_compute(const ComputeRequest& request, const Progress& progress,
+                                             const SceneWorker::Publish& publish);
+
+// Convenience for submit(): a Job that runs run_compute(request).
+SceneWorker::Job make_compute_job(ComputeRequest request);
+
+}  // namespace hcut::view

@@ -1,0 +1,110 @@
+#include "viewer/renderer.h"
+
+#include <algorithm>
+
+#include "viewer/palette.h"
+
+namespace hcut::view {
+
+ViewTransform transform_3d(const Camera& camera, const Viewport& vp) {
+  ViewTransform t;
+  t.model_view = glm::mat4(camera.view_matrix());
+  t.projection = glm::mat4(camera.projection_matrix(vp.aspect()));
+  t.orthographic = camera.state().orthographic;
+  return t;
+}
+
+ViewTransform transform_uv(const glm::vec2& lo, const glm::vec2& hi, const Viewport& vp, float fill) {
+  const glm::vec2 centre = 0.5f * (lo + hi);
+  const glm::vec2 size = glm::max(hi - lo, glm::vec2(1e-6f));
+  const float aspect = static_cast<float>(vp.aspect());
+  // Half extents of the visible region so the box fills `fill` of the limiting side.
+  float half_h = 0.5f * std::max(size.y, size.x / aspect) / fill;
+  float half_w = half_h * aspect;
+  ViewTransform t;
+  t.model_view = glm::mat4(1.0f);
+  t.projection = glm::mat4(1.0f);
+  t.projection[0][0] = 1.0f / half_w;
+  t.projection[1][1] = 1.0f / half_h;
+  t.projection[2][2] = -1.0f;
+  t.projection[3][0] = -centre.x / half_w;
+  t.projection[3][1] = -centre.y / half_h;
+  t.orthographic = true;
+  return t;
+}
+
+Renderer::Renderer()
+    : mesh_({"mesh.vert.glsl"}, {"mesh.geom.glsl"}, {"colormap.glsl", "mesh.frag.glsl"}),
+      lines_({"lines.vert.glsl"}, {"lines.geom.glsl"}, {"lines.frag.glsl"}),
+      point_({"point.vert.glsl"}, {}, {"point.frag.glsl"}) {}
+
+void Renderer::begin_view(const Viewport& vp, const glm::vec3& background) {
+  glViewport(vp.x, vp.y, vp.width, vp.height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(vp.x, vp.y, vp.width, vp.height);
+  glClearColor(background.r, background.g, background.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+void Renderer::draw_surface(const ViewTransform& t, const Viewport& vp, const GpuSurface& surface, int slot,
+                            const SurfaceStyle& s) {
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  mesh_.use();
+  mesh_.set("u_model_view", t.model_view);
+  mesh_.set("u_projection", t.projection);
+  mesh_.set("u_viewport", glm::vec2(vp.width, vp.height));
+  mesh_.set("u_uv_layout", s.uv_layout ? 1 : 0);
+  mesh_.set("u_lighting", s.uv_layout ? 0 : 1);
+  mesh_.set("u_orthographic", t.orthographic ? 1 : 0);
+  mesh_.set("u_color_mode", static_cast<int>(s.color));
+  mesh_.set("u_base_color", palette::kSurface);
+  mesh_.set("u_back_color", palette::kBackFace);
+  mesh_.set("u_max_distance", s.max_distance);
+  mesh_.set("u_isolines", s.isolines && surface.has_distance() ? 1 : 0);
+  mesh_.set("u_iso_spacing", s.iso_spacing);
+  mesh_.set("u_iso_width", s.iso_width * scale_);
+  mesh_.set("u_wireframe", s.wireframe ? 1 : 0);
+  mesh_.set("u_wire_width", s.wire_width * scale_);
+  mesh_.set("u_checker_count", s.checker_count);
+  mesh_.set("u_stretch_max", s.stretch_max);
+  surface.draw(slot);
+}
+
+void Renderer::draw_lines(const ViewTransform& t, const Viewport& vp, const GpuLines& lines,
+                          const glm::vec3& color, float width_px, float alpha) {
+  if (lines.count() == 0) return;
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);  // overlapping line sets blend instead of hiding each other
+  lines_.use();
+  lines_.set("u_model_view", t.model_view);
+  lines_.set("u_projection", t.projection);
+  lines_.set("u_viewport", glm::vec2(vp.width, vp.height));
+  lines_.set("u_width", width_px * scale_);
+  lines_.set("u_depth_bias", t.orthographic ? 2e-3f : 1e-3f);
+  lines_.set("u_color", glm::vec4(color, alpha));
+  lines.draw(GL_LINES);
+  glDepthMask(GL_TRUE);
+}
+
+void Renderer::draw_marker(const ViewTransform& t, const GpuLines& point, float size_px) {
+  if (point.count() == 0) return;
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  point_.use();
+  point_.set("u_model_view", t.model_view);
+  point_.set("u_projection", t.projection);
+  point_.set("u_size", size_px * scale_);
+  point_.set("u_depth_bias", 4e-3f);
+  point.draw(GL_POINTS);
+}
+
+}  // namespace hcut::view

@@ -1,0 +1,63 @@
+// Draws views of the scene with the viewer's shaders: the shaded surface (colour modes, isolines,
+// wireframe), thick line sets, the v_s marker, and the 2D UV layout. GL thread only.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "viewer/camera.h"
+#include "viewer/gl_program.h"
+#include "viewer/gpu_buffers.h"
+
+namespace hcut::view {
+
+struct Viewport {
+  int x = 0, y = 0, width = 1, height = 1;  // framebuffer pixels, y from the bottom (GL)
+  double aspect() const { return double(width) / double(height > 0 ? height : 1); }
+};
+
+struct ViewTransform {
+  glm::mat4 model_view{1.0f};
+  glm::mat4 projection{1.0f};
+  bool orthographic = false;
+};
+
+ViewTransform transform_3d(const Camera& camera, const Viewport& vp);
+// The UV view: the box [lo, hi] centred in the viewport, filling a fraction `fill` of its smaller side.
+ViewTransform transform_uv(const glm::vec2& lo, const glm::vec2& hi, const Viewport& vp, float fill = 0.9f);
+
+enum class ColorMode { Plain = 0, Distance = 1, Checkerboard = 2, Stretch = 3 };
+
+struct SurfaceStyle {
+  ColorMode color = ColorMode::Distance;
+  bool isolines = true;
+  float iso_spacing = 0.1f;  // model units
+  float iso_width = 1.5f;    // pixels
+  bool wireframe = false;
+  float wire_width = 1.0f;
+  float checker_count = 16.0f;
+  float max_distance = 1.0f;
+  float stretch_max = 2.0f;
+  bool uv_layout = false;    // draw at the UV coordinates (2D view), unlit
+};
+
+class Renderer {
+ public:
+  Renderer();  // compiles the shaders (throws std::runtime_error with the log)
+
+  // Sets viewport + scissor, clears it.
+  void begin_view(const Viewport& vp, const glm::vec3& background);
+  void draw_surface(const ViewTransform& t, const Viewport& vp, const GpuSurface& surface, int slot,
+                    const SurfaceStyle& style);
+  void draw_lines(const ViewTransform& t, const Viewport& vp, const GpuLines& lines, const glm::vec3& color,
+                  float width_px, float alpha = 1.0f);
+  void draw_marker(const ViewTransform& t, const GpuLines& point, float size_px);
+  float scale() const { return scale_; }
+  // Pixel sizes (line widths, marker) are multiplied by this, for 2x-4x screenshots.
+  void set_scale(float s) { scale_ = s; }
+
+ private:
+  GlProgram mesh_, lines_, point_;
+  float scale_ = 1.0f;
+};
+
+}  // namespace hcut::view

@@ -1,0 +1,106 @@
+// What the viewer draws, prepared on the worker thread from the engine's products (the input Mesh,
+// a GeodesicField, a pipeline Result): per-corner vertex arrays and line segments in the input
+// mesh's numbering and positions, ready to upload. Building these is bookkeeping, not geometry: every
+// value comes from the Mesh or the Result. Immutable once built; shared with the GL thread by
+// shared_ptr<const ...>.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "mesh/mesh.h"
+#include "mesh/mesh_io.h"
+#include "param/param_result.h"
+#include "pipeline/pipeline.h"
+#include "viewer/bvh.h"
+
+namespace hcut::view {
+
+// The loaded input model: what stays while v_s changes.
+struct ModelData {
+  std::string path;
+  Mesh mesh;                                 // the input mesh as loaded (input numbering)
+  std::vector<std::string> warnings;         // the loader's warnings
+  std::vector<std::array<int, 3>> triangles; // per face, its corners (the order of all corner arrays)
+  std::vector<glm::vec3> corner_position;    // 3 per face
+  std::vector<glm::vec3> corner_normal;      // 3 per face: area-weighted vertex normals (shading)
+  std::vector<glm::vec3> edge_segments;      // 2 per edge (wireframe of the UV view's 3D twin)
+  TriangleBVH bvh;                           // for picking
+  glm::dvec3 lo{0.0}, hi{0.0};               // bounding box
+  int n_vertices = 0, n_edges = 0, n_faces = 0;
+};
+
+struct FieldDisplay {
+  int source = -1;                    // v_s, input numbering
+  std::vector<float> corner_distance; // 3 per face; -1 where the field does not reach
+  double max_distance = 0;
+  std::size_t windows = 0;
+  double time_s = 0;
+  bool complete = false;
+};
+
+struct ParamDisplay {
+  BoundaryShape shape = BoundaryShape::Square;
+  std::vector<glm::vec2> corner_uv;           // 3 per input face (0,0 outside v_s's component)
+  std::vector<float> corner_stretch;          // 3 per input face: the face's normalized L2(T); -1 none
+  std::vector<glm::vec2> boundary_segments;   // the disk's boundary loop in UV, 2 per segment
+  std::vector<glm::vec3> boundary_segments_3d;// the same loop on the surface
+  glm::vec2 uv_lo{0.0f}, uv_hi{1.0f};
+  double l2 = 0, linf = 0;
+  int flipped = 0, iterations = 0;
+  float stretch_max_shown = 2.0f;             // colour scale top of the stretch map
+  ObjUV obj_uv;                               // for export of the cut mesh (faces of Result::mesh)
+};
+
+struct MethodDisplay {
+  CutMethod method = CutMethod::Crossing;
+  std::vector<glm::vec3> cut_segments;  // 2 per cut edge
+  int cut_edges = 0;
+  double length = 0, length_before = 0;
+  double time_s = 0;                    // the method's total time (cut, shorten, param)
+  StepTimes times;
+  DiskCheck disk;
+  std::optional<ParamDisplay> square, circle;
+  const ParamDisplay* param(bool circle_shape) const {
+    const auto& p = circle_shape ? circle : square;
+    return p ? &*p : nullptr;
+  }
+};
+
+enum EdgeClass { kGreen = 0, kBlue = 1, kRed = 2, kYellow = 3, kEdgeClassCount = 4 };
+
+struct ClassesDisplay {
+  std::array<std::vector<glm::vec3>, kEdgeClassCount> segments;  // 2 per edge, per class
+  std::array<int, kEdgeClassCount> count{};
+  int h1_red = -1, h1_rho = -1;
+};
+
+// Everything one job produced; parts are null until computed.
+struct SceneData {
+  std::shared_ptr<const ModelData> model;
+  std::shared_ptr<const FieldDisplay> field;
+  std::shared_ptr<const ClassesDisplay> classes;
+  std::shared_ptr<const MethodDisplay> gu2002, crossing;
+  std::shared_ptr<const Result> result;  // kept for export
+  int genus = 0, boundary_loops = 0;
+  double pipeline_time_s = 0;
+  const MethodDisplay* method(CutMethod m) const {
+    return (m == CutMethod::Gu2002 ? gu2002 : crossing).get();
+  }
+};
+
+// Builders (worker thread). Each throws hcut::AlgorithmError if the data do not fit the model.
+std::shared_ptr<const ModelData> make_model_data(std::string path, Mesh mesh,
+                                                 std::vector<std::string> warnings);
+// Field on the input mesh itself (input numbering).
+std::shared_ptr<const FieldDisplay> make_field_display(const ModelData& model, const GeodesicField& field,
+                                                       double time_s);
+// Field, classes and methods of a pipeline Result (its mesh is v_s's component of the input).
+void fill_from_result(const ModelData& model, std::shared_ptr<const Result> result, SceneData& scene);
+
+}  // namespace hcut::view

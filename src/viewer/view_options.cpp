@@ -1,0 +1,89 @@
+#include "viewer/view_options.h"
+
+#include <charconv>
+
+namespace hcut::view {
+namespace {
+int to_int(const std::string& text, const std::string& flag) {
+  int v = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || ptr != text.data() + text.size())
+    throw UsageError(flag + ": not an integer: '" + text + "'");
+  return v;
+}
+}  // namespace
+
+const char* view_usage() {
+  return "usage: hcut-view [MESH] [--source V] [--method gu2002|crossing|compare]\n"
+         "                 [--param square|circle] [--screenshot OUT.png] [--size WxH]\n"
+         "                 [--view 3d|uv] [--scale 1-4] [--ui] [--camera CAM.json]\n"
+         "                 [--benchmark-frames N] [--benchmark-pick]\n";
+}
+
+ViewOptions parse_view_options(const std::vector<std::string>& args) {
+  ViewOptions o;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      o.help = true;
+    } else if (a == "--source") {
+      const int v = to_int(value(), a);
+      if (v < 0) throw UsageError("--source: vertex index must be >= 0");
+      o.source = v;
+    } else if (a == "--method") {
+      const std::string& m = value();
+      o.method_given = true;
+      if (m == "gu2002") o.method = ViewMethod::Gu2002;
+      else if (m == "crossing") o.method = ViewMethod::Crossing;
+      else if (m == "compare") o.method = ViewMethod::Compare;
+      else throw UsageError("--method: expected gu2002, crossing or compare, got '" + m + "'");
+    } else if (a == "--param") {
+      const std::string& p = value();
+      if (p == "square") o.param_circle = false;
+      else if (p == "circle") o.param_circle = true;
+      else throw UsageError("--param: expected square or circle, got '" + p + "'");
+    } else if (a == "--view") {
+      const std::string& v = value();
+      if (v == "3d") o.view = ViewKind::Surface3D;
+      else if (v == "uv") o.view = ViewKind::UV;
+      else throw UsageError("--view: expected 3d or uv, got '" + v + "'");
+    } else if (a == "--screenshot") {
+      o.screenshot = value();
+      if (o.screenshot.empty()) throw UsageError("--screenshot: empty file name");
+    } else if (a == "--size") {
+      const std::string& s = value();
+      const std::size_t x = s.find('x');
+      if (x == std::string::npos) throw UsageError("--size: expected WxH, got '" + s + "'");
+      o.width = to_int(s.substr(0, x), a);
+      o.height = to_int(s.substr(x + 1), a);
+      if (o.width < 16 || o.height < 16 || o.width > 8192 || o.height > 8192)
+        throw UsageError("--size: width and height must be in 16..8192");
+    } else if (a == "--scale") {
+      o.scale = to_int(value(), a);
+      if (o.scale < 1 || o.scale > 4) throw UsageError("--scale: expected 1, 2, 3 or 4");
+    } else if (a == "--ui") {
+      o.screenshot_ui = true;
+    } else if (a == "--camera") {
+      o.camera_json = value();
+    } else if (a == "--benchmark-frames") {
+      o.benchmark_frames = to_int(value(), a);
+      if (o.benchmark_frames < 1) throw UsageError("--benchmark-frames: expected N >= 1");
+    } else if (a == "--benchmark-pick") {
+      o.benchmark_pick = true;
+    } else if (a.size() > 1 && a[0] == '-') {
+      throw UsageError("unknown option '" + a + "'");
+    } else {
+      if (!o.mesh_path.empty()) throw UsageError("more than one mesh given ('" + o.mesh_path + "', '" + a + "')");
+      o.mesh_path = a;
+    }
+  }
+  if (o.view == ViewKind::UV && o.method == ViewMethod::Field)
+    o.method = ViewMethod::Crossing;  // the UV layout belongs to a method's cut
+  return o;
+}
+
+}  // namespace hcut::view

@@ -1,0 +1,45 @@
+// Command line of hcut-view (NOTES.md §2):
+//   hcut-view [MESH] [--source V] [--method gu2002|crossing|compare] [--param square|circle]
+//             [--screenshot OUT.png] [--size WxH]
+// plus viewer extensions: --view 3d|uv, --ui (screenshot with the panels), --scale 1..4,
+// --camera CAM.json, --benchmark-frames N (orbit N frames and print fps), --benchmark-pick.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hcut::view {
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum class ViewMethod { Field, Gu2002, Crossing, Compare };
+enum class ViewKind { Surface3D, UV };
+
+struct ViewOptions {
+  std::string mesh_path;            // empty: the bundled default model
+  std::optional<int> source;        // v_s (input vertex index)
+  ViewMethod method = ViewMethod::Field;
+  bool method_given = false;
+  bool param_circle = false;        // --param circle (default square)
+  ViewKind view = ViewKind::Surface3D;
+  std::string screenshot;           // headless when set
+  int width = 1280, height = 800;
+  int scale = 1;                    // screenshot resolution multiplier, 1..4
+  bool screenshot_ui = false;       // include the control panel in the screenshot
+  std::string camera_json;          // restore this camera before drawing
+  int benchmark_frames = 0;         // headless fps measurement while orbiting
+  bool benchmark_pick = false;      // headless click-to-isolines measurement
+  bool help = false;
+
+  bool headless() const { return !screenshot.empty() || benchmark_frames > 0 || benchmark_pick; }
+};
+
+// Throws UsageError with a message suitable after "hcut-view: error: ".
+ViewOptions parse_view_options(const std::vector<std::string>& args);
+const char* view_usage();
+
+}  // namespace hcut::view
