@@ -37,6 +37,9 @@ constexpr double kPi = 3.14159265358979323846;
 // closed in the output (the distance is 1-Lipschitz, so this moves distances by at most that much).
 constexpr double kSliver = 1e-10;
 constexpr double kGapClose = 1e-8;
+// Ray hits within kSnap (relative) of an edge's endpoint are moved onto it, so a vertex met exactly
+// by a wedge's boundary ray gets its distance despite round-off.
+constexpr double kSnap = 1e-10;
 // A new window replaces an old one only where it is shorter by more than this (relative): equal
 // windows reached along two unfoldings keep the first one, deterministically.
 constexpr double kBetterTol = 1e-12;
@@ -588,11 +591,26 @@ class Propagator {
     const int hcb = (ht & 1) ? n2 : n1;
     const double sx = w.sx, sy = w.sy;
     const bool flat = cy <= kDegenerate * std::max(L, std::fabs(cx));
+    const double snap = kSnap * L;
     double xc;  // where the ray from s through C crosses AB
-    if (flat) xc = cx;
-    else if (sy > 0) xc = sx + (cx - sx) * sy / (sy + cy);
-    else return;  // source on the edge's line: its rays do not enter the face
-    if (xc >= w.b0 && xc <= w.b1) update_vertex(vc, w.sigma + std::hypot(cx - sx, cy + sy));
+    bool on_edge = false;  // s lies on AB inside [b0, b1]: it sees the whole face
+    if (flat) {
+      xc = cx;
+    } else if (sy > kDegenerate * L) {
+      xc = sx + (cx - sx) * sy / (sy + cy);
+    } else if (sx > w.b0 && sx < w.b1) {
+      xc = sx;
+      on_edge = true;
+    } else {
+      return;  // s on the edge's line outside the window: its rays graze the face
+    }
+    // Rays that miss C by round-off still give C its distance (the distance is 1-Lipschitz).
+    if (xc >= w.b0 - snap && xc <= w.b1 + snap) update_vertex(vc, w.sigma + std::hypot(cx - sx, cy + sy));
+    if (on_edge) {
+      make_child(w, hac, 0, 0, cx, -cy, 0.0, 1.0, va, vb, L, 0);
+      make_child(w, hcb, cx, -cy, L, 0, 0.0, 1.0, vc, va, 0, 0);
+      return;
+    }
 
     // Edge AC: t in [0, 1] from A to C; rays through b in [b0, min(b1, xc)].
     if (w.b0 < xc) {
@@ -645,6 +663,8 @@ class Propagator {
     c.side = uint8_t(h & 1);
     c.radial = 0;
     c.emitted = 0;
+    if (t0 <= kSnap) t0 = 0;
+    if (t1 >= 1 - kSnap) t1 = 1;
     double x0 = (p_is_origin ? t0 : 1 - t1) * L;
     double x1 = (p_is_origin ? t1 : 1 - t0) * L;
     if (t0 <= 0) (p_is_origin ? x0 : x1) = p_is_origin ? 0 : L;

@@ -12,6 +12,8 @@
 #include "geodesic/exact_geodesic.h"
 #include "geodesic_checks.h"
 #include "test_meshes.h"
+#include "mesh/genus_surface.h"
+#include "mesh/errors.h"
 
 namespace hcut::test {
 namespace {
@@ -51,31 +53,49 @@ void expect_agreement(const Mesh& mesh, const std::string& name, int n_sources) 
 }
 
 TEST(GeodesicVsCgal, SharedModels) {
-  const std::filesystem::path dir = HCUT_SHARED_MODELS_DIR;
+  const std::filesystem::path dir = shared_models_dir();
   if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "shared models folder not found: " << dir;
   int tested = 0;
-  for (const char* name : {"sphere.off", "cow.off", "mushroom.off", "holes.off", "knot.off", "rotor.off", "eight.off",
-                           "helmet.off", "anchor.off", "elephant-with-holes.off", "double-torus-example.off",
-                           "mpi.off", "3torus.off", "degtri_sliding.off", "cactus.off", "mesh_with_colors.off"}) {
+  for (const std::string& name : shared_model_names()) {
+    // CGAL's algorithm asserts on zero-area triangles; that model has its own known-answer test.
+    if (name == "degtri_sliding.off") continue;
     Mesh m;
-    if (!read_model((dir / name).string(), m)) {
-      ADD_FAILURE() << "cannot read " << name;
+    try {
+      m = load_mesh((dir / name).string());
+    } catch (const InputError& e) {
+      ADD_FAILURE() << e.what();
       continue;
     }
-    expect_agreement(m, name, 3);
+    // CGAL on the biggest models is slow: three sources on the small ones, one on the big ones.
+    expect_agreement(m, name, m.n_faces() > 3000 ? 1 : 3);
     ++tested;
   }
-  EXPECT_GT(tested, 10);
+  EXPECT_GE(tested, 15);
 }
 
 TEST(GeodesicVsCgal, SliverTorus) {
-  const Mesh m = make_sliver_torus(12, 50, 7);
-  expect_agreement(m, "sliver torus 12x600", 3);
+  SliverTorusOptions o;
+  o.m = 8;
+  o.stretch = 50;
+  o.seed = 7;
+  const Mesh m = make_sliver_torus(o);
+  expect_agreement(m, "sliver torus 8x400", 3);
 }
 
 TEST(GeodesicVsCgal, ObtuseShearedGrid) {
-  const Mesh m = make_grid(12, 9, 1.0, 1.0, true, 0.31);
-  expect_agreement(m, "sheared grid", 3);
+  GridOptions o;
+  o.nx = 12;
+  o.ny = 9;
+  o.shear = 0.31;
+  o.alternate_diagonals = true;
+  expect_agreement(make_grid(o), "sheared grid", 3);
+}
+
+TEST(GeodesicVsCgal, GenusSurface) {
+  GenusSurfaceOptions o;
+  o.genus = 3;
+  o.resolution = 14;
+  expect_agreement(make_genus_surface(o).mesh, "genus-3 surface", 2);
 }
 
 }  // namespace

@@ -1,0 +1,256 @@
+// Known answers and invariants of the exact geodesic engine.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+#include "geodesic/exact_geodesic.h"
+#include "geodesic_checks.h"
+#include "mesh/errors.h"
+#include "test_meshes.h"
+#include "mesh/genus_surface.h"
+
+namespace hcut::test {
+namespace {
+
+double max_error_vs(const Mesh& m, const GeodesicField& f, const std::function<double(int)>& truth) {
+  double err = 0;
+  for (int v = 0; v < int(m.n_vertices()); ++v) err = std::max(err, std::fabs(f.vertex_distance[v] - truth(v)));
+  return err;
+}
+
+std::vector<double> dijkstra(const Mesh& m, int s) {
+  std::vector<double> d(m.n_vertices(), std::numeric_limits<double>::infinity());
+  using Q = std::pair<double, int>;
+  std::priority_queue<Q, std::vector<Q>, std::greater<Q>> q;
+  d[s] = 0;
+  q.push({0, s});
+  while (!q.empty()) {
+    auto [dv, v] = q.top();
+    q.pop();
+    if (dv > d[v]) continue;
+    for (const auto h : m.voh_range(m.vertex_handle(v))) {
+      const int w = m.to_vertex_handle(h).idx();
+      const double nd = dv + m.calc_edge_length(h);
+      if (nd < d[w]) q.push({d[w] = nd, w});
+    }
+  }
+  return d;
+}
+
+TEST(ExactGeodesic, FlatGridIsEuclidean) {
+  for (const bool alternate : {false, true})
+    for (const double shear : {0.0, 0.37}) {  // shear: obtuse triangles
+      GridOptions o;
+      o.nx = 10;
+      o.ny = 7;
+      o.shear = shear;
+      o.alternate_diagonals = alternate;
+      const Mesh m = make_grid(o);
+      // Inside, on the boundary (middle of the bottom side), at a corner.
+      for (const int s : {3 * 11 + 4, 5, 0, int(m.n_vertices()) - 1}) {
+        const GeodesicField f = compute_exact_geodesic(m, s);
+        const Vec3 ps = m.point(m.vertex_handle(s));
+        const double err = max_error_vs(m, f, [&](int v) { return (m.point(m.vertex_handle(v)) - ps).norm(); });
+        EXPECT_LE(err, 1e-12) << "alternate " << alternate << " shear " << shear << " source " << s;
+        expect_field_invariants(m, f, "grid");
+      }
+    }
+}
+
+TEST(ExactGeodesic, CylinderUnrolled) {
+  CylinderOptions o;
+  o.n = 24;
+  o.m = 10;
+  o.radius = 1.0;
+  o.height = 3.0;
+  const Mesh m = make_cylinder(o);
+  const double chord = 2 * o.radius * std::sin(M_PI / o.n), W = o.n * chord;
+  for (const int s : {0, 5 * o.n + 7}) {
+    const GeodesicField f = compute_exact_geodesic(m, s);
+    const int si = s % o.n, sj = s / o.n;
+    const double err = max_error_vs(m, f, [&](int v) {
+      const int i = v % o.n, j = v / o.n;
+      const double du = std::fabs(i - si) * chord, dz = (j - sj) * o.height / o.m;
+      const double u = std::min(du, W - du);
+      return std::hypot(u, dz);
+    });
+    EXPECT_LE(err, 1e-12) << "source " << s;
+    expect_field_invariants(m, f, "cylinder");
+  }
+}
+
+TEST(ExactGeodesic, ConeUnrolled) {
+  ConeOptions o;
+  o.n = 20;
+  o.m = 6;
+  o.radius = 1.0;
+  o.height = 2.0;
+  const Mesh m = make_cone(o);
+  const Vec3 apex = m.point(m.vertex_handle(0));
+  // From the apex: straight along the generators.
+  {
+    const GeodesicField f = compute_exact_geodesic(m, 0);
+    EXPECT_LE(max_error_vs(m, f, [&](int v) { return (m.point(m.vertex_handle(v)) - apex).norm(); }), 1e-12);
+    expect_field_invariants(m, f, "cone from apex");
+  }
+  // From a base vertex: in the development (a fan of n sectors of angle alpha around the apex),
+  // straight when the angle between the two generators is below pi, else through the apex.
+  const Vec3 g0 = m.point(m.vertex_handle(1)) - apex, g1 = m.point(m.vertex_handle(2)) - apex;
+  const double alpha = std::acos((g0 | g1) / (g0.norm() * g1.norm()));
+  const int s = 1 + (o.m - 1) * o.n;  // ring m (base), i = 0
+  const GeodesicField f = compute_exact_geodesic(m, s);
+  const double rs = (m.point(m.vertex_handle(s)) - apex).norm();
+  const double err = max_error_vs(m, f, [&](int v) {
+    const double rv = (m.point(m.vertex_handle(v)) - apex).norm();
+    if (v == 0) return rs;
+    const int i = (v - 1) % o.n;
+    const double d = std::min(i, o.n - i) * alpha;
+    return d >= M_PI ? rs + rv : std::sqrt(std::max(0.0, rs * rs + rv * rv - 2 * rs * rv * std::cos(d)));
+  });
+  EXPECT_LE(err, 1e-12);
+  expect_field_invariants(m, f, "cone from base");
+}
+
+TEST(ExactGeodesic, Cube) {
+  CubeOptions o;
+  o.k = 4;
+  o.size = 2.0;
+  const Mesh m = make_cube(o);
+  const GeodesicField f = compute_exact_geodesic(m, 0);  // corner (-,-,-)
+  const double s = o.size;
+  EXPECT_NEAR(f.vertex_distance[cube_vertex(4, 4, 4, 4)], s * std::sqrt(5.0), 1e-12);   // opposite corner
+  EXPECT_NEAR(f.vertex_distance[cube_vertex(4, 2, 2, 4)], s * std::sqrt(2.5), 1e-12);   // centre of the far face z=+
+  EXPECT_NEAR(f.vertex_distance[cube_vertex(4, 4, 0, 4)], s * std::sqrt(2.0), 1e-12);   // corner across a face
+  // On the three faces through the corner: straight in the face.
+  const Vec3 p0 = m.point(m.vertex_handle(0));
+  for (int a = 0; a <= 4; ++a)
+    for (int b = 0; b <= 4; ++b)
+      for (const int v : {cube_vertex(4, a, b, 0), cube_vertex(4, 0, a, b), cube_vertex(4, a, 0, b)})
+        EXPECT_NEAR(f.vertex_distance[v], (m.point(m.vertex_handle(v)) - p0).norm(), 1e-12);
+  expect_field_invariants(m, f, "cube");
+}
+
+TEST(ExactGeodesic, ZeroAreaTrianglesModel) {
+  const auto path = shared_models_dir() / "degtri_sliding.off";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared models folder not found: " << path;
+  const Mesh m = load_mesh(path.string());
+  // From (4,0): every vertex is seen in a straight line across the zero-area strip on y = 0.
+  const int s = 2;
+  const GeodesicField f = compute_exact_geodesic(m, s);
+  const Vec3 ps = m.point(m.vertex_handle(s));
+  EXPECT_LE(max_error_vs(m, f, [&](int v) { return (m.point(m.vertex_handle(v)) - ps).norm(); }), 1e-12);
+  // From (3,2) to (6,0): the straight line leaves the surface; around the corner (5,0).
+  const GeodesicField g = compute_exact_geodesic(m, 7);
+  EXPECT_NEAR(g.vertex_distance[1], std::sqrt(8.0) + 1.0, 1e-12);
+  EXPECT_NEAR(g.vertex_distance[0], std::sqrt(1.0 + 16.0), 1e-12);
+}
+
+TEST(ExactGeodesic, BoundsEuclideanAndDijkstra) {
+  TorusOptions to;
+  to.n = 30;
+  to.m = 14;
+  for (const Mesh& m : {make_torus(to), make_sliver_torus({})}) {
+    for (const int s : {0, int(m.n_vertices()) / 2}) {
+      const GeodesicField f = compute_exact_geodesic(m, s);
+      const std::vector<double> dj = dijkstra(m, s);
+      const Vec3 ps = m.point(m.vertex_handle(s));
+      int bad = 0;
+      for (int v = 0; v < int(m.n_vertices()); ++v) {
+        const double e = (m.point(m.vertex_handle(v)) - ps).norm(), d = f.vertex_distance[v];
+        if (!(e <= d + 1e-12 && d <= dj[v] + 1e-12)) ++bad;
+      }
+      EXPECT_EQ(bad, 0);
+      expect_field_invariants(m, f, "torus");
+    }
+  }
+}
+
+TEST(ExactGeodesic, SeveralComponents) {
+  Mesh m = make_cube({});
+  const int n0 = int(m.n_vertices());
+  const Mesh other = make_torus({});
+  std::vector<Mesh::VertexHandle> map;
+  for (const auto v : other.vertices()) map.push_back(m.add_vertex(other.point(v) + Vec3(5, 0, 0)));
+  for (const auto fh : other.faces()) {
+    std::vector<Mesh::VertexHandle> c;
+    for (const auto v : other.fv_range(fh)) c.push_back(map[v.idx()]);
+    m.add_face(c);
+  }
+  const GeodesicField f = compute_exact_geodesic(m, 1);
+  EXPECT_TRUE(f.complete);
+  for (int v = 0; v < int(m.n_vertices()); ++v) EXPECT_EQ(std::isfinite(f.vertex_distance[v]), v < n0) << v;
+  expect_field_invariants(m, f, "two components");
+}
+
+TEST(ExactGeodesic, StopRadius) {
+  const Mesh m = make_torus({});
+  const GeodesicField full = compute_exact_geodesic(m, 0);
+  ExactGeodesicOptions o;
+  o.stop_radius = 1.0;
+  const GeodesicField part = compute_exact_geodesic(m, 0, o);
+  EXPECT_FALSE(part.complete);
+  EXPECT_EQ(part.stop_radius, 1.0);
+  int inside = 0;
+  for (int v = 0; v < int(m.n_vertices()); ++v)
+    if (full.vertex_distance[v] < 1.0) {
+      ++inside;
+      EXPECT_NEAR(part.vertex_distance[v], full.vertex_distance[v], 1e-12);
+    }
+  EXPECT_GT(inside, 10);
+}
+
+TEST(ExactGeodesic, BadInput) {
+  const Mesh m = make_cube({});
+  EXPECT_THROW(compute_exact_geodesic(m, -1), InputError);
+  EXPECT_THROW(compute_exact_geodesic(m, int(m.n_vertices())), InputError);
+}
+
+TEST(ExactGeodesic, CancelThrowsPromptly) {
+  GenusSurfaceOptions go;
+  go.genus = 2;
+  go.resolution = 30;
+  const Mesh m = make_genus_surface(go).mesh;
+  CancelToken token;
+  token.cancel();
+  ExactGeodesicOptions o;
+  o.progress.cancel = &token;
+  EXPECT_THROW(compute_exact_geodesic(m, 0, o), Cancelled);
+  // Cancelled from the progress callback in the middle of the run.
+  CancelToken later;
+  int calls = 0;
+  ExactGeodesicOptions o2;
+  o2.progress.cancel = &later;
+  o2.progress.callback = [&](std::string_view, double) {
+    if (++calls == 2) later.cancel();
+  };
+  EXPECT_THROW(compute_exact_geodesic(m, 0, o2), Cancelled);
+  EXPECT_LE(calls, 3);
+}
+
+TEST(ExactGeodesic, Deterministic) {
+  const Mesh m = make_sliver_torus({});
+  const GeodesicField a = compute_exact_geodesic(m, 3), b = compute_exact_geodesic(m, 3);
+  ASSERT_EQ(a.windows.size(), b.windows.size());
+  EXPECT_EQ(a.vertex_distance, b.vertex_distance);
+  for (std::size_t i = 0; i < a.windows.size(); ++i) {
+    EXPECT_EQ(a.windows[i].b0, b.windows[i].b0);
+    EXPECT_EQ(a.windows[i].face_p, b.windows[i].face_p);
+  }
+}
+
+TEST(ExactGeodesic, PruningKeepsExactness) {
+  const Mesh m = make_sliver_torus({});
+  ExactGeodesicOptions off;
+  off.prune = false;
+  const GeodesicField a = compute_exact_geodesic(m, 0), b = compute_exact_geodesic(m, 0, off);
+  double err = 0;
+  for (std::size_t v = 0; v < a.vertex_distance.size(); ++v)
+    err = std::max(err, std::fabs(a.vertex_distance[v] - b.vertex_distance[v]));
+  EXPECT_LE(err, 1e-12);
+}
+
+}  // namespace
+}  // namespace hcut::test
