@@ -1,0 +1,136 @@
+#include "cut/peel_cut.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <stdexcept>
+#include <string>
+
+#include "cut/classify_edges.h"
+#include "cut/mesh_arrays.h"
+#include "cut/prune_dangling.h"
+#include "mesh/errors.h"
+
+namespace hcut {
+
+namespace {
+
+struct QueueEntry {
+  uint8_t cls;
+  double key;
+  int edge;
+  // std::priority_queue is a max-heap: "greater" = removed later.
+  bool operator<(const QueueEntry& o) const {
+    if (cls != o.cls) return cls > o.cls;
+    if (key != o.key) return key > o.key;
+    return edge > o.edge;
+  }
+};
+
+}  // namespace
+
+PeelResult peel_cut(const Mesh& mesh, const std::vector<double>& edge_key,
+                    const std::vector<uint8_t>& queue_class, int source, const PeelOptions& options) {
+  const int ne = static_cast<int>(mesh.n_edges());
+  if (edge_key.size() != mesh.n_edges())
+    throw std::invalid_argument("peel_cut: edge_key has " + std::to_string(edge_key.size()) +
+                                " entries for " + std::to_string(ne) + " edges");
+  if (!queue_class.empty() && queue_class.size() != mesh.n_edges())
+    throw std::invalid_argument("peel_cut: queue_class size differs from the edge count");
+  if (source < 0 || source >= static_cast<int>(mesh.n_vertices()))
+    throw InputError("cut: source vertex " + std::to_string(source) + " out of range [0, " +
+                     std::to_string(mesh.n_vertices()) + ")");
+  for (int e = 0; e < ne; ++e)
+    if (std::isnan(edge_key[e])) throw std::invalid_argument("peel_cut: edge_key is NaN at edge " + std::to_string(e));
+
+  const auto a = detail::build_mesh_arrays(mesh);
+  std::vector<uint8_t> face_alive(a.n_faces, 1), edge_removed(ne, 0), face_count(ne, 0);
+  for (int e = 0; e < ne; ++e)
+    face_count[e] = static_cast<uint8_t>((a.edge_face[2 * e] >= 0) + (a.edge_face[2 * e + 1] >= 0));
+  int faces_left = a.n_faces;
+  auto cls_of = [&](int e) -> uint8_t { return queue_class.empty() ? 0 : queue_class[e]; };
+  std::vector<QueueEntry> storage;
+  storage.reserve(ne);
+  std::priority_queue<QueueEntry> heap(std::less<QueueEntry>(), std::move(storage));
+  auto kill_face = [&](int f) {
+    face_alive[f] = 0;
+    --faces_left;
+    for (int k = 0; k < 3; ++k) {
+      const int ek = a.face_edge[3 * f + k];
+      if (--face_count[ek] == 1 && !edge_removed[ek] && !a.is_boundary_edge(ek))
+        heap.push({cls_of(ek), edge_key[ek], ek});
+    }
+  };
+
+  // 1. The seed: every face around v_s; its interior spokes are inside the seed disk (glued).
+  bool has_face = false;
+  for (int k = a.vertex_begin[source]; k < a.vertex_begin[source + 1]; ++k) {
+    const int e = a.vertex_edges[k];
+    if (!a.is_boundary_edge(e)) edge_removed[e] = 1;
+    for (int s = 0; s < 2; ++s) {
+      const int f = a.edge_face[2 * e + s];
+      if (f >= 0 && face_alive[f]) kill_face(f), has_face = true;
+    }
+  }
+  if (!has_face) throw InputError("cut: source vertex " + std::to_string(source) + " has no face");
+
+  // 2. Peeling.
+  PeelResult result;
+  int last_peeled = -1;
+  while (!heap.empty()) {
+    const int e = heap.top().edge;
+    heap.pop();
+    if (edge_removed[e] || face_count[e] != 1) continue;
+    const int f0 = a.edge_face[2 * e], f1 = a.edge_face[2 * e + 1];
+    const int f = (f0 >= 0 && face_alive[f0]) ? f0 : f1;
+    edge_removed[e] = 1;
+    ++result.peeled_edges;
+    last_peeled = e;
+    kill_face(f);
+  }
+  if (faces_left != 0)
+    throw InputError("cut: the mesh is not connected (" + std::to_string(faces_left) +
+                     " faces not reachable from source vertex " + std::to_string(source) + ")");
+
+  std::vector<uint8_t> cut(ne);
+  for (int e = 0; e < ne; ++e) cut[e] = !edge_removed[e];
+  result.unpruned.in_cut = cut;
+
+  // 3. Pruning; 4. the genus-0 path.
+  if (options.prune) {
+    const PruneResult pr = detail::prune_dangling_edges(a, cut, /*keep_boundary_edges=*/true);
+    result.pruned_edges = pr.removed_edges;
+    const bool empty = std::find(cut.begin(), cut.end(), uint8_t{1}) == cut.end();
+    if (empty && options.genus0_path) {
+      int v = pr.last_vertex;
+      if (v < 0 && last_peeled >= 0) v = a.edge_vertex[2 * last_peeled + 1];
+      if (v < 0) v = source;
+      std::vector<int> incident(a.vertex_edges.begin() + a.vertex_begin[v],
+                                a.vertex_edges.begin() + a.vertex_begin[v + 1]);
+      std::vector<double> len(ne, 0);
+      for (int e : incident) len[e] = mesh.calc_edge_length(mesh.edge_handle(e));
+      std::sort(incident.begin(), incident.end(), [&](int x, int y) {
+        return len[x] != len[y] ? len[x] < len[y] : x < y;
+      });
+      for (std::size_t i = 0; i < incident.size() && i < 2; ++i) cut[incident[i]] = 1;
+      result.genus0_path_added = true;
+      result.genus0_vertex = v;
+    }
+  }
+  result.cut.in_cut = std::move(cut);
+  return result;
+}
+
+CutGraph cut_gu2002(const Mesh& mesh, const std::vector<double>& edge_key, int source,
+                    const PeelOptions& options) {
+  return peel_cut(mesh, edge_key, {}, source, options).cut;
+}
+
+CutGraph cut_crossing(const Mesh& mesh, const std::vector<double>& edge_key,
+                      const EdgeClasses& classes, int source, const PeelOptions& options) {
+  if (classes.red.size() != mesh.n_edges() || classes.yellow.size() != mesh.n_edges())
+    throw std::invalid_argument("cut_crossing: edge classes were not computed on this mesh");
+  return peel_cut(mesh, edge_key, crossing_queue_class(classes), source, options).cut;
+}
+
+}  // namespace hcut

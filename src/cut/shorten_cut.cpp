@@ -1,0 +1,270 @@
+#include "cut/shorten_cut.h"
+
+#include <algorithm>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <string>
+
+#include "cut/cut_open.h"
+#include "cut/mesh_arrays.h"
+#include "mesh/errors.h"
+
+namespace hcut {
+
+namespace {
+
+struct Branch {
+  std::vector<int> vertices;  // a = vertices.front(), b = vertices.back()
+  std::vector<int> edges;     // edges[i] joins vertices[i], vertices[i + 1]
+};
+
+class Shortener {
+ public:
+  Shortener(const Mesh& mesh, const std::vector<double>& vdist, const ShortenOptions& opt)
+      : mesh_(mesh), a_(detail::build_mesh_arrays(mesh)), vdist_(vdist), opt_(opt) {
+    len_.resize(a_.n_edges);
+    for (int e = 0; e < a_.n_edges; ++e) len_[e] = mesh.calc_edge_length(mesh.edge_handle(e));
+    dist_.assign(a_.n_vertices, std::numeric_limits<double>::infinity());
+    pred_.assign(a_.n_vertices, -1);
+    vmark_.assign(a_.n_vertices, 0);
+    fmark_.assign(a_.n_faces, 0);
+    emark_.assign(a_.n_edges, 0);
+  }
+
+  double length(const std::vector<uint8_t>& cut) const {
+    double s = 0;
+    for (int e = 0; e < a_.n_edges; ++e)
+      if (cut[e]) s += len_[e];
+    return s;
+  }
+
+  std::vector<Branch> branches(const std::vector<uint8_t>& cut) const {
+    std::vector<int> valence(a_.n_vertices, 0);
+    for (int e = 0; e < a_.n_edges; ++e)
+      if (cut[e]) ++valence[a_.edge_vertex[2 * e]], ++valence[a_.edge_vertex[2 * e + 1]];
+    std::vector<uint8_t> used(a_.n_edges, 0);
+    std::vector<Branch> out;
+    auto walk = [&](int start, int first_edge) {
+      Branch b;
+      b.vertices.push_back(start);
+      int v = start, e = first_edge;
+      for (;;) {
+        used[e] = 1;
+        b.edges.push_back(e);
+        v = a_.other_vertex(e, v);
+        b.vertices.push_back(v);
+        if (valence[v] != 2 || v == start) break;
+        int next = -1;
+        for (int k = a_.vertex_begin[v]; k < a_.vertex_begin[v + 1]; ++k) {
+          const int ek = a_.vertex_edges[k];
+          if (cut[ek] && !used[ek]) { next = ek; break; }
+        }
+        if (next < 0) break;
+        e = next;
+      }
+      out.push_back(std::move(b));
+    };
+    for (int v = 0; v < a_.n_vertices; ++v) {
+      if (valence[v] == 0 || valence[v] == 2) continue;
+      for (int k = a_.vertex_begin[v]; k < a_.vertex_begin[v + 1]; ++k) {
+        const int e = a_.vertex_edges[k];
+        if (cut[e] && !used[e]) walk(v, e);
+      }
+    }
+    // Loops with no node: start at the vertex nearest v_s (ties: smallest index).
+    for (;;) {
+      int best = -1;
+      for (int e = 0; e < a_.n_edges; ++e) {
+        if (!cut[e] || used[e]) continue;
+        // collect the loop's vertices by walking without marking
+        int v0 = a_.edge_vertex[2 * e], v = v0, ee = e;
+        best = v0;
+        do {
+          v = a_.other_vertex(ee, v);
+          if (vdist_[v] < vdist_[best] || (vdist_[v] == vdist_[best] && v < best)) best = v;
+          int next = -1;
+          for (int k = a_.vertex_begin[v]; k < a_.vertex_begin[v + 1]; ++k) {
+            const int ek = a_.vertex_edges[k];
+            if (cut[ek] && ek != ee) { next = ek; break; }
+          }
+          ee = next;
+        } while (v != v0 && ee >= 0);
+        break;
+      }
+      if (best < 0) break;
+      int first = -1;
+      for (int k = a_.vertex_begin[best]; k < a_.vertex_begin[best + 1]; ++k)
+        if (cut[a_.vertex_edges[k]] && !used[a_.vertex_edges[k]]) { first = a_.vertex_edges[k]; break; }
+      walk(best, first);
+    }
+    return out;
+  }
+
+  // Tries to replace branch b (distinct ends, no input boundary edge) in `cut`; true if accepted.
+  bool try_replace(std::vector<uint8_t>& cut, const Branch& b) {
+    const int s = b.vertices.front(), t = b.vertices.back();
+    if (s == t || b.edges.size() < 2) return false;
+    double old_len = 0;
+    for (int e : b.edges) old_len += len_[e];
+    // Band: faces around the branch's vertices, grown ring by ring.
+    std::vector<int> band_faces, band_vertices(b.vertices.begin(), b.vertices.end());
+    for (int v : band_vertices) vmark_[v] = 1;
+    std::size_t vfrom = 0;
+    for (int ring = 0; ring < std::max(1, opt_.band_rings); ++ring) {
+      const std::size_t vto = band_vertices.size();
+      for (std::size_t i = vfrom; i < vto; ++i) {
+        const int v = band_vertices[i];
+        for (int k = a_.vertex_begin[v]; k < a_.vertex_begin[v + 1]; ++k) {
+          const int e = a_.vertex_edges[k];
+          for (int side = 0; side < 2; ++side) {
+            const int f = a_.edge_face[2 * e + side];
+            if (f < 0 || fmark_[f]) continue;
+            fmark_[f] = 1;
+            band_faces.push_back(f);
+            for (int c = 0; c < 3; ++c) {
+              const int w = a_.face_vertex[3 * f + c];
+              if (!vmark_[w]) vmark_[w] = 1, band_vertices.push_back(w);
+            }
+          }
+        }
+      }
+      vfrom = vto;
+    }
+    for (int f : band_faces)
+      for (int c = 0; c < 3; ++c) emark_[a_.face_edge[3 * f + c]] = 1;
+    // Vertices of other branches are forbidden, except the ends.
+    for (int e : b.edges) emark_[e] = 2;  // own edges: allowed even though in the cut
+    auto vertex_ok = [&](int v) {
+      if (v == s || v == t) return true;
+      for (int k = a_.vertex_begin[v]; k < a_.vertex_begin[v + 1]; ++k) {
+        const int e = a_.vertex_edges[k];
+        if (cut[e] && emark_[e] != 2) return false;
+      }
+      return true;
+    };
+    auto edge_ok = [&](int e) {
+      if (!emark_[e]) return false;
+      if (cut[e] && emark_[e] != 2) return false;
+      return !a_.is_boundary_edge(e);
+    };
+    // Dijkstra from s to t inside the band.
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+    std::vector<int> touched{s};
+    dist_[s] = 0;
+    heap.push({0, s});
+    while (!heap.empty()) {
+      const auto [d, v] = heap.top();
+      heap.pop();
+      if (d > dist_[v]) continue;
+      if (v == t) break;
+      if (v != s && !vertex_ok(v)) continue;
+      for (int k = a_.vertex_begin[v]; k < a_.vertex_begin[v + 1]; ++k) {
+        const int e = a_.vertex_edges[k];
+        if (!edge_ok(e)) continue;
+        const int w = a_.other_vertex(e, v);
+        const double nd = d + len_[e];
+        if (nd < dist_[w] || (nd == dist_[w] && e < pred_[w])) {
+          if (dist_[w] == std::numeric_limits<double>::infinity()) touched.push_back(w);
+          dist_[w] = nd;
+          pred_[w] = e;
+          heap.push({nd, w});
+        }
+      }
+    }
+    bool accepted = false;
+    const double new_len = dist_[t];
+    std::vector<int> path;
+    if (new_len < old_len * (1 - 1e-12)) {
+      for (int v = t; v != s;) {
+        path.push_back(pred_[v]);
+        v = a_.other_vertex(pred_[v], v);
+      }
+    }
+    for (int v : touched) dist_[v] = std::numeric_limits<double>::infinity(), pred_[v] = -1;
+    for (int f : band_faces) {
+      fmark_[f] = 0;
+      for (int c = 0; c < 3; ++c) emark_[a_.face_edge[3 * f + c]] = 0;
+    }
+    for (int e : b.edges) emark_[e] = 0;
+    for (int v : band_vertices) vmark_[v] = 0;
+    if (path.empty()) return false;
+    std::vector<uint8_t> trial = cut;
+    for (int e : b.edges) trial[e] = 0;
+    for (int e : path) trial[e] = 1;
+    if (check_cut_opens_to_disk(mesh_, trial).is_disk()) {
+      cut.swap(trial);
+      accepted = true;
+    } else {
+      ++rejected;
+    }
+    return accepted;
+  }
+
+  const Mesh& mesh_;
+  detail::MeshArrays a_;
+  const std::vector<double>& vdist_;
+  ShortenOptions opt_;
+  std::vector<double> len_, dist_;
+  std::vector<int> pred_;
+  std::vector<uint8_t> vmark_, fmark_, emark_;
+  int rejected = 0;
+};
+
+}  // namespace
+
+ShortenResult shorten_cut(const Mesh& mesh, const CutGraph& cut, const std::vector<double>& vertex_distance,
+                          const ShortenOptions& options) {
+  if (cut.in_cut.size() != mesh.n_edges())
+    throw std::invalid_argument("shorten_cut: cut size differs from the edge count");
+  if (vertex_distance.size() != mesh.n_vertices())
+    throw std::invalid_argument("shorten_cut: vertex_distance size differs from the vertex count");
+  Shortener sh(mesh, vertex_distance, options);
+  ShortenResult r;
+  r.cut = cut;
+  r.length_before = r.length_after = sh.length(cut.in_cut);
+  if (!options.enabled) return r;
+  const DiskCheck input_check = check_cut_opens_to_disk(mesh, cut.in_cut);
+  if (!input_check.is_disk())
+    throw AlgorithmError("shorten_cut: the input cut does not open the mesh into a disk (euler=" +
+                         std::to_string(input_check.euler) + ", boundary_loops=" +
+                         std::to_string(input_check.boundary_loops) + ")");
+  auto& c = r.cut.in_cut;
+  double current = r.length_before;
+  for (r.rounds = 0; r.rounds < options.max_rounds;) {
+    ++r.rounds;
+    for (const Branch& b : sh.branches(c)) {
+      bool boundary = false;
+      for (int e : b.edges) boundary |= sh.a_.is_boundary_edge(e);
+      if (boundary) continue;
+      if (b.vertices.front() == b.vertices.back()) {
+        // A loop: shorten its two halves, split at the middle vertex.
+        const std::size_t mid = b.vertices.size() / 2;
+        Branch h1, h2;
+        h1.vertices.assign(b.vertices.begin(), b.vertices.begin() + mid + 1);
+        h1.edges.assign(b.edges.begin(), b.edges.begin() + mid);
+        h2.vertices.assign(b.vertices.begin() + mid, b.vertices.end());
+        h2.edges.assign(b.edges.begin() + mid, b.edges.end());
+        r.accepted += sh.try_replace(c, h1);
+        // h2 is still intact only if h1's replacement did not touch it: it cannot (other branches'
+        // vertices are forbidden to a replacement, and h2's vertices other than its ends are h1's
+        // "other" vertices).
+        r.accepted += sh.try_replace(c, h2);
+      } else {
+        r.accepted += sh.try_replace(c, b);
+      }
+    }
+    const double now = sh.length(c);
+    if (!(now < current * (1 - 1e-12))) {
+      current = now;
+      break;
+    }
+    current = now;
+  }
+  r.rejected = sh.rejected;
+  r.length_after = current;
+  return r;
+}
+
+}  // namespace hcut

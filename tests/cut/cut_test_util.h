@@ -1,0 +1,150 @@
+// Helpers for the cut tests: shared models, graph-distance keys for tests that do not need the
+// exact field, and an independent re-opening of a mesh along a list of edges.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <functional>
+#include <map>
+#include <filesystem>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <string>
+#include <vector>
+
+#include "mesh/errors.h"
+#include "mesh/mesh.h"
+#include "mesh/mesh_io.h"
+
+namespace hcut::test {
+
+inline std::string model_path(const std::string& name) {
+  return std::string(HCUT_SHARED_MODELS_DIR) + "/" + name;
+}
+
+inline bool models_available() { return std::filesystem::is_directory(HCUT_SHARED_MODELS_DIR); }
+
+#define HCUT_REQUIRE_MODELS()                                                                  \
+  do {                                                                                         \
+    if (!hcut::test::models_available())                                                       \
+      GTEST_SKIP() << "shared models folder " << HCUT_SHARED_MODELS_DIR << " is absent";       \
+  } while (0)
+
+// Dijkstra over edges (edge-graph distance), for tests of the peeling mechanics only.
+inline std::vector<double> graph_distance(const Mesh& mesh, int source) {
+  std::vector<double> d(mesh.n_vertices(), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  d[source] = 0;
+  heap.push({0, source});
+  while (!heap.empty()) {
+    auto [dv, v] = heap.top();
+    heap.pop();
+    if (dv > d[v]) continue;
+    for (auto heh : mesh.voh_range(mesh.vertex_handle(v))) {
+      const int w = mesh.to_vertex_handle(heh).idx();
+      const double nd = dv + mesh.calc_edge_length(heh);
+      if (nd < d[w]) d[w] = nd, heap.push({nd, w});
+    }
+  }
+  return d;
+}
+
+inline std::vector<double> midpoint_keys(const Mesh& mesh, const std::vector<double>& vd) {
+  std::vector<double> k(mesh.n_edges());
+  for (auto eh : mesh.edges()) {
+    const auto h = mesh.halfedge_handle(eh, 0);
+    k[eh.idx()] = 0.5 * (vd[mesh.from_vertex_handle(h).idx()] + vd[mesh.to_vertex_handle(h).idx()]);
+  }
+  return k;
+}
+
+// Independent disk check: open the mesh along `edges` (pairs of input vertex indices) by counting,
+// for each vertex, the wedges of its faces (union-find over the faces around the vertex joined
+// across non-cut edges), and the components of faces joined across non-cut edges. Returns
+// {euler, components}; boundary edges of the input always count as cut.
+struct IndependentCheck {
+  int euler = 0, components = 0, vertices = 0, edges = 0;
+};
+
+inline IndependentCheck open_independently(const Mesh& mesh, const std::vector<std::pair<int, int>>& edges) {
+  std::vector<std::vector<int>> cut_nbrs(mesh.n_vertices());
+  for (auto [a, b] : edges) cut_nbrs[a].push_back(b), cut_nbrs[b].push_back(a);
+  auto is_cut = [&](int a, int b) {
+    return std::find(cut_nbrs[a].begin(), cut_nbrs[a].end(), b) != cut_nbrs[a].end();
+  };
+  // Faces by vertex triple.
+  std::vector<std::array<int, 3>> tri;
+  for (auto fh : mesh.faces()) {
+    std::array<int, 3> t{};
+    int k = 0;
+    for (auto vh : mesh.fv_range(fh)) t[k++] = vh.idx();
+    tri.push_back(t);
+  }
+  // Edge -> faces via a map from sorted pair.
+  std::map<std::pair<int, int>, std::vector<int>> edge_faces;
+  for (int f = 0; f < static_cast<int>(tri.size()); ++f)
+    for (int k = 0; k < 3; ++k) {
+      int a = tri[f][k], b = tri[f][(k + 1) % 3];
+      edge_faces[{std::min(a, b), std::max(a, b)}].push_back(f);
+    }
+  std::vector<int> parent(tri.size());
+  std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
+  IndependentCheck r;
+  // Wedges per vertex.
+  std::vector<std::vector<int>> vfaces(mesh.n_vertices());
+  for (int f = 0; f < static_cast<int>(tri.size()); ++f)
+    for (int k = 0; k < 3; ++k) vfaces[tri[f][k]].push_back(f);
+  for (int v = 0; v < static_cast<int>(mesh.n_vertices()); ++v) {
+    for (int f : vfaces[v]) parent[f] = f;
+    for (int f : vfaces[v])
+      for (int k = 0; k < 3; ++k) {
+        const int w = tri[f][k];
+        if (w == v) continue;
+        const auto& fs = edge_faces[{std::min(v, w), std::max(v, w)}];
+        if (fs.size() == 2 && !is_cut(v, w)) parent[find(fs[0])] = find(fs[1]);
+      }
+    for (int f : vfaces[v]) r.vertices += find(f) == f;
+  }
+  int cut_interior = 0;
+  for (auto& [key, fs] : edge_faces) {
+    if (fs.size() == 2 && is_cut(key.first, key.second)) ++cut_interior;
+  }
+  r.edges = static_cast<int>(edge_faces.size()) + cut_interior;
+  r.euler = r.vertices - r.edges + static_cast<int>(tri.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (auto& [key, fs] : edge_faces)
+    if (fs.size() == 2 && !is_cut(key.first, key.second)) parent[find(fs[0])] = find(fs[1]);
+  for (int f = 0; f < static_cast<int>(tri.size()); ++f) r.components += find(f) == f;
+  return r;
+}
+
+inline std::vector<std::pair<int, int>> edge_pairs(const Mesh& mesh, const std::vector<int>& edges) {
+  std::vector<std::pair<int, int>> out;
+  for (int e : edges) {
+    const auto h = mesh.halfedge_handle(mesh.edge_handle(e), 0);
+    out.push_back({mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx()});
+  }
+  return out;
+}
+
+// Cycle rank (first Betti number) of an edge subgraph: E - V + components, over touched vertices.
+inline int cycle_rank(const Mesh& mesh, const std::vector<uint8_t>& set) {
+  std::vector<int> parent(mesh.n_vertices());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
+  int cycles = 0;
+  for (auto eh : mesh.edges()) {
+    if (!set[eh.idx()]) continue;
+    const auto h = mesh.halfedge_handle(eh, 0);
+    const int a = find(mesh.from_vertex_handle(h).idx()), b = find(mesh.to_vertex_handle(h).idx());
+    if (a == b) ++cycles;
+    else parent[a] = b;
+  }
+  return cycles;
+}
+
+}  // namespace hcut::test

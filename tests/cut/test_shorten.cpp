@@ -1,0 +1,101 @@
+// Loop shortening (shorten_cut.h): shorter, still a disk, same homology, boundary never moved.
+#include <gtest/gtest.h>
+
+#include "cut/cut_open.h"
+#include "cut/homology_rank.h"
+#include "cut/peel_cut.h"
+#include "cut/shorten_cut.h"
+#include "cut_test_util.h"
+#include "mesh/shapes.h"
+
+namespace hcut {
+namespace {
+
+int edge_of(const Mesh& m, int a, int b) {
+  const auto h = m.find_halfedge(m.vertex_handle(a), m.vertex_handle(b));
+  EXPECT_TRUE(h.is_valid());
+  return m.edge_handle(h).idx();
+}
+
+// The node where the two loops cross stays (branch ends are fixed), but the longitude's halves move
+// towards the inner equator.
+TEST(Shorten, OuterLongitudeMovesInwards) {
+  TorusOptions o;
+  o.n = 32, o.m = 16;
+  const Mesh t = make_torus(o);
+  CutGraph cut;
+  cut.in_cut.assign(t.n_edges(), 0);
+  for (int j = 0; j < o.m; ++j) cut.in_cut[edge_of(t, j, (j + 1) % o.m)] = 1;                 // meridian
+  for (int i = 0; i < o.n; ++i) cut.in_cut[edge_of(t, i * o.m, ((i + 1) % o.n) * o.m)] = 1;  // outer equator
+  const auto vd = test::graph_distance(t, 0);
+  const ShortenResult r = shorten_cut(t, cut, vd);
+  EXPECT_NEAR(r.length_before, cut.length(t), 1e-12);
+  EXPECT_NEAR(r.length_after, r.cut.length(t), 1e-9);
+  EXPECT_LT(r.length_after, 0.95 * r.length_before);
+  EXPECT_GT(r.accepted, 0);
+  EXPECT_TRUE(check_cut_opens_to_disk(t, r.cut.in_cut).is_disk());
+  EXPECT_NO_THROW(cut_open(t, r.cut));
+  EXPECT_EQ(homology_rank(t, r.cut.in_cut), 2);
+  EXPECT_EQ(test::cycle_rank(t, r.cut.in_cut), 2);
+  // Deterministic.
+  EXPECT_EQ(shorten_cut(t, cut, vd).cut.in_cut, r.cut.in_cut);
+}
+
+TEST(Shorten, DisabledKeepsTheCut) {
+  const Mesh t = make_torus();
+  const auto vd = test::graph_distance(t, 5);
+  const CutGraph cut = cut_gu2002(t, test::midpoint_keys(t, vd), 5);
+  const ShortenResult r = shorten_cut(t, cut, vd, {.enabled = false});
+  EXPECT_EQ(r.cut.in_cut, cut.in_cut);
+  EXPECT_DOUBLE_EQ(r.length_before, r.length_after);
+}
+
+TEST(Shorten, PeeledCutsGetShorterAndStayDisks) {
+  const Mesh t = make_torus();
+  for (int s : {0, 300}) {
+    const auto vd = test::graph_distance(t, s);
+    const CutGraph cut = cut_gu2002(t, test::midpoint_keys(t, vd), s);
+    const ShortenResult r = shorten_cut(t, cut, vd);
+    EXPECT_LE(r.length_after, r.length_before);
+    EXPECT_TRUE(check_cut_opens_to_disk(t, r.cut.in_cut).is_disk());
+    EXPECT_EQ(homology_rank(t, r.cut.in_cut), 2);
+  }
+}
+
+TEST(Shorten, BoundaryEdgesStay) {
+  CylinderOptions o;
+  const Mesh cyl = make_cylinder(o);
+  const auto vd = test::graph_distance(cyl, 3);
+  const CutGraph cut = cut_gu2002(cyl, test::midpoint_keys(cyl, vd), 3);
+  const ShortenResult r = shorten_cut(cyl, cut, vd);
+  for (auto eh : cyl.edges())
+    if (cyl.is_boundary(eh)) {
+      EXPECT_TRUE(r.cut.in_cut[eh.idx()]);
+    }
+  EXPECT_TRUE(check_cut_opens_to_disk(cyl, r.cut.in_cut).is_disk());
+  // The join between the two ends becomes a straight seam of m edges.
+  EXPECT_EQ(static_cast<int>(r.cut.edge_count()), 2 * o.n + o.m);
+}
+
+TEST(Shorten, GenusZeroPathKeepsTwoEdges) {
+  // A single edge would open into a 2-gon, which no triangle mesh can represent.
+  const Mesh cube = make_cube();
+  for (int s : {0, 20}) {
+    const auto vd = test::graph_distance(cube, s);
+    const CutGraph cut = cut_gu2002(cube, test::midpoint_keys(cube, vd), s);
+    const ShortenResult r = shorten_cut(cube, cut, vd);
+    EXPECT_EQ(r.cut.edge_count(), 2u);
+    EXPECT_NO_THROW(cut_open(cube, r.cut));
+  }
+}
+
+TEST(Shorten, RejectsACutThatIsNotADisk) {
+  const Mesh t = make_torus();
+  CutGraph none;
+  none.in_cut.assign(t.n_edges(), 0);
+  EXPECT_THROW(shorten_cut(t, none, std::vector<double>(t.n_vertices(), 0.0)), AlgorithmError);
+  EXPECT_THROW(shorten_cut(t, none, std::vector<double>(3, 0.0)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hcut
