@@ -1,6 +1,7 @@
-// OBJ reader through tinyobjloader (double precision: its CMake package defines TINYOBJLOADER_USE_DOUBLE).
-// Vertex order is the file's `v` order; faces of all groups/objects in file order; no triangulation
-// by tinyobjloader (mesh_from_soup triangulates in the best-fit plane).
+// OBJ reader through tinyobjloader (faces of all groups/objects in file order, no triangulation by
+// tinyobjloader: mesh_from_soup triangulates in the best-fit plane). Vertex order is the file's `v`
+// order. The coordinates come from our own line scan (strtod, correctly rounded, so a saved mesh
+// loads back bit for bit); tinyobjloader's number parser is close but not exact.
 #include <tiny_obj_loader.h>
 
 #include <cerrno>
@@ -20,6 +21,7 @@ namespace {
 // the line of any such problem; the counts it finds are compared with tinyobjloader's result.
 struct ObjScan {
   long long vertices = 0, faces = 0;
+  std::vector<Vec3> points;  // correctly rounded (strtod): tinyobjloader's own parser is not exact
 };
 
 ObjScan scan_obj(const std::string& path) {
@@ -39,6 +41,7 @@ ObjScan scan_obj(const std::string& path) {
     if (!(words >> key)) continue;
     if (key == "v") {
       const std::string what = "vertex " + std::to_string(scan.vertices);
+      Vec3 p;
       for (int c = 0; c < 3; ++c) {
         std::string tok;
         if (!(words >> tok)) fail(number, what + " has fewer than 3 coordinates");
@@ -48,7 +51,9 @@ ObjScan scan_obj(const std::string& path) {
         if (*end != '\0') fail(number, what + ": '" + tok + "' is not a number");
         if (std::isnan(x)) throw InputError(path + ": " + what + " has a NaN coordinate (line " + std::to_string(number) + ")");
         if (std::isinf(x)) throw InputError(path + ": " + what + " has an infinite coordinate (line " + std::to_string(number) + ")");
+        p[c] = x;
       }
+      scan.points.push_back(p);
       ++scan.vertices;
     } else if (key == "f") {
       const std::string what = "face " + std::to_string(scan.faces);
@@ -80,7 +85,7 @@ ObjScan scan_obj(const std::string& path) {
 }  // namespace
 
 PolygonSoup read_obj(const std::string& path, LoadReport& report) {
-  const ObjScan scan = scan_obj(path);
+  ObjScan scan = scan_obj(path);
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
@@ -101,9 +106,10 @@ PolygonSoup read_obj(const std::string& path, LoadReport& report) {
 
   PolygonSoup soup;
   const size_t nv = attrib.vertices.size() / 3;
-  soup.points.resize(nv);
-  for (size_t i = 0; i < nv; ++i)
-    soup.points[i] = Vec3(attrib.vertices[3 * i], attrib.vertices[3 * i + 1], attrib.vertices[3 * i + 2]);
+  if (static_cast<long long>(nv) != scan.vertices)
+    throw InputError(path + ": the file has " + std::to_string(scan.vertices) + " 'v' lines, but tinyobjloader read " +
+                     std::to_string(nv) + " vertices");
+  soup.points = std::move(scan.points);  // same values, correctly rounded
   for (const auto& shape : shapes) {
     size_t offset = 0;
     for (size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
@@ -114,12 +120,9 @@ PolygonSoup read_obj(const std::string& path, LoadReport& report) {
       soup.faces.push_back(std::move(face));
     }
   }
-  if (static_cast<long long>(soup.points.size()) != scan.vertices ||
-      static_cast<long long>(soup.faces.size()) != scan.faces)
-    throw InputError(path + ": the file has " + std::to_string(scan.vertices) + " 'v' and " +
-                     std::to_string(scan.faces) + " 'f' lines, but tinyobjloader read " +
-                     std::to_string(soup.points.size()) + " vertices and " + std::to_string(soup.faces.size()) +
-                     " faces");
+  if (static_cast<long long>(soup.faces.size()) != scan.faces)
+    throw InputError(path + ": the file has " + std::to_string(scan.faces) + " 'f' lines, but tinyobjloader read " +
+                     std::to_string(soup.faces.size()) + " faces");
   report.declared_vertices = -1;  // OBJ declares no counts
   report.declared_faces = -1;
   return soup;
