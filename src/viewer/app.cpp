@@ -225,15 +225,20 @@ void App::upload_params() {
 
 // ---- Views -----------------------------------------------------------------------------------------
 
-int App::layout_views(int fb_w, int fb_h, std::array<ViewSlot, 2>& out) const {
+int App::layout_views(int fb_w, int fb_h, float px_scale, std::array<ViewSlot, 2>& out) const {
   if (ui_.layout == Layout::SideBySide) {
+    // The numbers go under each view, so the views start above them.
     const int half = fb_w / 2;
-    out[0] = {Viewport{0, 0, half, fb_h}, 0, 0, false};
-    out[1] = {Viewport{half, 0, fb_w - half, fb_h}, 1, 1, false};
+    const int under = std::min(static_cast<int>(std::lround(112.0f * px_scale)), fb_h / 3);
+    out[0] = {Viewport{0, under, half, fb_h - under}, 0, 0, false};
+    out[1] = {Viewport{half, under, fb_w - half, fb_h - under}, 1, 1, false};
     return 2;
   }
   if (ui_.layout == Layout::UV) {
-    out[0] = {Viewport{0, 0, fb_w, fb_h}, 0, ui_.single_method < 0 ? 1 : ui_.single_method, true};
+    // Room for the numbers below and the colour bar on the right.
+    const int under = std::min(static_cast<int>(std::lround(112.0f * px_scale)), fb_h / 3);
+    const int right = std::min(static_cast<int>(std::lround(150.0f * px_scale)), fb_w / 3);
+    out[0] = {Viewport{0, under, fb_w - right, fb_h - under}, 0, ui_.single_method < 0 ? 1 : ui_.single_method, true};
     return 1;
   }
   out[0] = {Viewport{0, 0, fb_w, fb_h}, 0, ui_.single_method, false};
@@ -281,8 +286,9 @@ void App::draw_view(const ViewSlot& v) {
 
 void App::draw_views(int fb_w, int fb_h, float scale) {
   renderer_->set_scale(scale);
+  renderer_->begin_view(Viewport{0, 0, fb_w, fb_h}, palette::kBackground);
   std::array<ViewSlot, 2> views;
-  const int n = layout_views(fb_w, fb_h, views);
+  const int n = layout_views(fb_w, fb_h, scale, views);
   for (int i = 0; i < n; ++i) draw_view(views[i]);
   glDisable(GL_SCISSOR_TEST);
   glViewport(0, 0, fb_w, fb_h);
@@ -344,8 +350,10 @@ void App::pick_at(double fb_x, double fb_y) {
   if (!scene_ || !scene_->model) return;
   int fb_w, fb_h;
   glfwGetFramebufferSize(window_, &fb_w, &fb_h);
+  int win_w, win_h;
+  glfwGetWindowSize(window_, &win_w, &win_h);
   std::array<ViewSlot, 2> views;
-  const int n = layout_views(fb_w, fb_h, views);
+  const int n = layout_views(fb_w, fb_h, win_h > 0 ? float(fb_h) / win_h : 1.0f, views);
   const double gl_y = fb_h - fb_y;
   for (int i = 0; i < n; ++i) {
     const Viewport& vp = views[i].vp;

@@ -82,7 +82,8 @@ class App {
   void handle_input();
   void pick_at(double fb_x, double fb_y);
 
-  int layout_views(int fb_w, int fb_h, std::array<ViewSlot, 2>& out) const;
+  // px_scale: framebuffer pixels per logical (ImGui) pixel, for the room kept under the views.
+  int layout_views(int fb_w, int fb_h, float px_scale, std::array<ViewSlot, 2>& out) const;
   void draw_views(int fb_w, int fb_h, float scale);
   void draw_view(const ViewSlot& v);
   // Offscreen frame: views plus overlays (and the panels when with_panels), width x height pixels at

@@ -284,7 +284,7 @@ void App::overlays(float scale) {
   if (!scene_ || !scene_->model) return;
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   std::array<ViewSlot, 2> views;
-  const int n = layout_views(static_cast<int>(display.x), static_cast<int>(display.y), views);
+  const int n = layout_views(static_cast<int>(display.x), static_cast<int>(display.y), 1.0f, views);
   for (int i = 0; i < n; ++i) overlay_numbers(views[i], i, scale);
   overlay_legend(scale);
   overlay_colour_bar(scale);
@@ -324,7 +324,7 @@ void App::overlay_legend(float /*scale*/) {
   // Which line sets are visible anywhere in the picture.
   std::array<ViewSlot, 2> views;
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const int n = layout_views(static_cast<int>(display.x), static_cast<int>(display.y), views);
+  const int n = layout_views(static_cast<int>(display.x), static_cast<int>(display.y), 1.0f, views);
   bool cut[2] = {false, false};
   bool any3d = false;
   for (int i = 0; i < n; ++i) {
@@ -374,7 +374,7 @@ void App::overlay_colour_bar(float /*scale*/) {
   const MethodDisplay* md = nullptr;
   std::array<ViewSlot, 2> views;
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const int n = layout_views(static_cast<int>(display.x), static_cast<int>(display.y), views);
+  const int n = layout_views(static_cast<int>(display.x), static_cast<int>(display.y), 1.0f, views);
   for (int i = 0; i < n && !md; ++i)
     if (views[i].method >= 0) md = scene_->method(views[i].method == 0 ? CutMethod::Gu2002 : CutMethod::Crossing);
   const ParamDisplay* p = md ? md->param(ui_.param_circle) : nullptr;

@@ -1,0 +1,34 @@
+# Viewer tests: GL-free unit tests (camera maths, linked cameras, picking, worker, options) and the
+# headless screenshots under xvfb-run with Mesa's llvmpipe, checked by png_check.
+if(NOT TARGET hcut-view)
+  return()
+endif()
+hcut_add_test(test_viewer
+  SOURCES test_camera.cpp test_picking.cpp test_worker.cpp test_view_options.cpp
+  LIBS hcut_viewer_core
+  LABELS viewer)
+
+add_executable(png_check png_check.cpp)
+target_link_libraries(png_check PRIVATE hcut_viewer_core)
+
+find_program(HCUT_XVFB_RUN xvfb-run)
+if(NOT HCUT_XVFB_RUN)
+  message(STATUS "xvfb-run not found: headless viewer tests disabled")
+  return()
+endif()
+function(hcut_viewer_headless_test name model size mode)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DVIEW=$<TARGET_FILE:hcut-view> -DCHECK=$<TARGET_FILE:png_check>
+            -DMODEL=${model} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${name}.png -DSIZE=${size} -DMODE=${mode}
+            "-DARGS=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_headless.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS "viewer;xvfb" TIMEOUT 300
+                       ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+endfunction()
+hcut_viewer_headless_test(viewer_headless_field ${HCUT_SHARED_MODELS_DIR}/knot.off 1280x800 field --source 0)
+hcut_viewer_headless_test(viewer_headless_compare ${HCUT_SHARED_MODELS_DIR}/eight.off 1600x800 compare
+                          --source 0 --method compare --param square)
+hcut_viewer_headless_test(viewer_headless_compare_helmet ${HCUT_SHARED_MODELS_DIR}/helmet.off 1200x700 compare
+                          --source 5 --method compare)
+hcut_viewer_headless_test(viewer_headless_uv_square ${HCUT_SHARED_MODELS_DIR}/eight.off 800x800 uv
+                          --source 0 --method crossing --view uv --param square)
+hcut_viewer_headless_test(viewer_headless_bad_input "" 320x240 bad --source 0)

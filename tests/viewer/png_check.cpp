@@ -1,0 +1,159 @@
+// Checks a screenshot written by hcut-view's headless mode (used by the xvfb tests):
+//   png_check FILE WxH field|compare|uv
+// field:   size, not blank, the geodesic colour map present (low, middle and high distances).
+// compare: both halves contain cut lines in the legend's colours (left yellow = original,
+//          right red = paths crossing), counted inside the 3D views (not the legend boxes).
+// uv:      the square parameterization fills its square (inside the disk boundary's box).
+// Exit 0 when the picture passes, 1 with a message otherwise.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wunused-parameter"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#define STB_IMAGE_IMPLEMENTATION
+#include <stb/stb_image.h>
+#pragma GCC diagnostic pop
+
+#include "viewer/colormap.h"
+#include "viewer/palette.h"
+
+namespace {
+using namespace hcut::view;
+
+int fail(const std::string& m) {
+  std::fprintf(stderr, "png_check: FAIL: %s\n", m.c_str());
+  return 1;
+}
+
+struct Image {
+  int w = 0, h = 0;
+  unsigned char* px = nullptr;
+  glm::vec3 at(int x, int y) const {
+    const unsigned char* p = px + 4 * (static_cast<std::size_t>(y) * w + x);
+    return glm::vec3(p[0], p[1], p[2]) / 255.0f;
+  }
+};
+
+bool near(const glm::vec3& a, const glm::vec3& b, float tol) {
+  return std::abs(a.r - b.r) <= tol && std::abs(a.g - b.g) <= tol && std::abs(a.b - b.b) <= tol;
+}
+
+bool is_background(const glm::vec3& c) { return near(c, palette::kBackground, 6.0f / 255.0f); }
+
+// A lit colour-map pixel is c(t) scaled by the shading factor (plus a little specular): find t
+// whose colour, best scaled, explains the pixel. Returns -1 when none does.
+float colormap_t(const glm::vec3& p) {
+  float best_t = -1, best_err = 0.035f;
+  for (int i = 0; i <= 64; ++i) {
+    const float t = i / 64.0f;
+    const glm::vec3 c = distance_colormap(t);
+    const float k = glm::dot(p, c) / glm::dot(c, c);
+    if (k < 0.3f || k > 1.25f) continue;
+    const float err = glm::length(p - k * c);
+    if (err < best_err) {
+      best_err = err;
+      best_t = t;
+    }
+  }
+  return best_t;
+}
+
+int check_field(const Image& im) {
+  long non_bg = 0, low = 0, mid = 0, high = 0;
+  for (int y = 0; y < im.h; y += 2)
+    for (int x = 0; x < im.w; x += 2) {
+      const glm::vec3 c = im.at(x, y);
+      if (is_background(c)) continue;
+      ++non_bg;
+      const float t = colormap_t(c);
+      if (t < 0) continue;
+      (t < 0.33f ? low : t < 0.66f ? mid : high)++;
+    }
+  const long total = static_cast<long>(im.w / 2) * (im.h / 2);
+  std::printf("png_check: field: %ld of %ld sampled pixels drawn; colour map low %ld, mid %ld, high %ld\n", non_bg,
+              total, low, mid, high);
+  if (non_bg < total / 50) return fail("picture is (nearly) blank");
+  const long need = std::max(20L, non_bg / 200);
+  if (low < need || mid < need || high < need) return fail("the geodesic colour map is not present over its range");
+  return 0;
+}
+
+long count_colour(const Image& im, int x0, int x1, int y0, int y1, const glm::vec3& colour) {
+  long n = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x)
+      if (near(im.at(x, y), colour, 0.12f)) ++n;
+  return n;
+}
+
+int check_compare(const Image& im) {
+  // Leave out the legend (top) and the numbers (bottom): only the 3D views count.
+  const int y0 = 70, y1 = im.h - 120;
+  if (y1 <= y0) return fail("picture too small for the compare check");
+  const long left_yellow = count_colour(im, 0, im.w / 2, y0, y1, palette::kCutGu2002);
+  const long right_red = count_colour(im, im.w / 2, im.w, y0, y1, palette::kCutCrossing);
+  const long left_red = count_colour(im, 0, im.w / 2, y0, y1, palette::kCutCrossing);
+  const long right_yellow = count_colour(im, im.w / 2, im.w, y0, y1, palette::kCutGu2002);
+  std::printf("png_check: compare: left yellow %ld, right red %ld (left red %ld, right yellow %ld)\n", left_yellow,
+              right_red, left_red, right_yellow);
+  if (left_yellow < 40) return fail("left half (original method) shows no yellow cut");
+  if (right_red < 40) return fail("right half (paths crossing) shows no red cut");
+  return 0;
+}
+
+int check_uv(const Image& im) {
+  // The disk boundary is drawn in kUVBoundary; its bounding box is the square.
+  int x0 = im.w, x1 = -1, y0 = im.h, y1 = -1;
+  for (int y = 0; y < im.h - 120; ++y)
+    for (int x = 0; x < im.w - 160; ++x)
+      if (near(im.at(x, y), palette::kUVBoundary, 0.12f)) {
+        x0 = std::min(x0, x);
+        x1 = std::max(x1, x);
+        y0 = std::min(y0, y);
+        y1 = std::max(y1, y);
+      }
+  if (x1 < 0) return fail("no disk boundary drawn");
+  const int bw = x1 - x0, bh = y1 - y0;
+  std::printf("png_check: uv: boundary box %dx%d at (%d, %d)\n", bw, bh, x0, y0);
+  if (bw < 100 || bh < 100) return fail("UV layout too small");
+  if (std::abs(bw - bh) > 0.12 * std::max(bw, bh)) return fail("UV layout of a square parameterization is not square");
+  // Inside (away from the boundary's bulges), every pixel belongs to a triangle.
+  const int mx = bw / 8, my = bh / 8;
+  long inside = 0, empty = 0;
+  for (int y = y0 + my; y < y1 - my; ++y)
+    for (int x = x0 + mx; x < x1 - mx; ++x) {
+      ++inside;
+      if (is_background(im.at(x, y))) ++empty;
+    }
+  std::printf("png_check: uv: %ld of %ld pixels inside the square are empty\n", empty, inside);
+  if (empty > inside / 200) return fail("the parameterization does not fill the square");
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: png_check FILE WxH field|compare|uv\n");
+    return 2;
+  }
+  int w = 0, h = 0;
+  if (std::sscanf(argv[2], "%dx%d", &w, &h) != 2) return fail("bad size argument");
+  Image im;
+  int channels = 0;
+  im.px = stbi_load(argv[1], &im.w, &im.h, &channels, 4);
+  if (!im.px) return fail(std::string(argv[1]) + ": cannot read PNG");
+  if (im.w != w || im.h != h)
+    return fail("size " + std::to_string(im.w) + "x" + std::to_string(im.h) + ", expected " + argv[2]);
+  const std::string mode = argv[3];
+  const int rc = mode == "field" ? check_field(im) : mode == "compare" ? check_compare(im) : mode == "uv" ? check_uv(im) : fail("unknown mode");
+  stbi_image_free(im.px);
+  if (rc == 0) std::printf("png_check: PASS %s\n", argv[1]);
+  return rc;
+}

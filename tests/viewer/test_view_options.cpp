@@ -1,0 +1,38 @@
+// hcut-view's command line (NOTES.md §2 contract plus the viewer's extensions).
+#include <gtest/gtest.h>
+
+#include "viewer/view_options.h"
+
+using namespace hcut::view;
+
+TEST(ViewOptions, ContractFlags) {
+  const ViewOptions o = parse_view_options({"m.off", "--source", "12", "--method", "compare", "--param", "circle",
+                                            "--screenshot", "out.png", "--size", "1600x800"});
+  EXPECT_EQ(o.mesh_path, "m.off");
+  EXPECT_EQ(o.source.value(), 12);
+  EXPECT_EQ(o.method, ViewMethod::Compare);
+  EXPECT_TRUE(o.param_circle);
+  EXPECT_EQ(o.screenshot, "out.png");
+  EXPECT_EQ(o.width, 1600);
+  EXPECT_EQ(o.height, 800);
+  EXPECT_TRUE(o.headless());
+}
+
+TEST(ViewOptions, DefaultsAreInteractive) {
+  const ViewOptions o = parse_view_options({});
+  EXPECT_TRUE(o.mesh_path.empty());
+  EXPECT_FALSE(o.headless());
+  EXPECT_EQ(o.method, ViewMethod::Field);
+}
+
+TEST(ViewOptions, BadUsage) {
+  EXPECT_THROW(parse_view_options({"--source"}), UsageError);
+  EXPECT_THROW(parse_view_options({"--source", "x"}), UsageError);
+  EXPECT_THROW(parse_view_options({"--source", "-1"}), UsageError);
+  EXPECT_THROW(parse_view_options({"--method", "magic"}), UsageError);
+  EXPECT_THROW(parse_view_options({"--size", "100"}), UsageError);
+  EXPECT_THROW(parse_view_options({"--size", "0x10"}), UsageError);
+  EXPECT_THROW(parse_view_options({"--scale", "5"}), UsageError);
+  EXPECT_THROW(parse_view_options({"a.off", "b.off"}), UsageError);
+  EXPECT_THROW(parse_view_options({"--frobnicate"}), UsageError);
+}
