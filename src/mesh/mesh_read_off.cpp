@@ -134,7 +134,7 @@ PolygonSoup read_off(const std::string& path, const std::string& content, LoadRe
     const auto tok = tokens(lines[li].text);
     const std::string what = "face " + std::to_string(f);
     const long long n = integer(tok[0], lines[li], what + " corner count");
-    if (n < 0 || n + 1 > static_cast<long long>(tok.size()))
+    if (n < 0 || n > static_cast<long long>(tok.size()) - 1)  // not n + 1: n may be LLONG_MAX
       fail(at_line(lines[li]) + ": " + what + " declares " + std::to_string(n) + " corners but lists " +
            std::to_string(tok.size() - 1) + " numbers");
     std::vector<int> face(static_cast<size_t>(n));
