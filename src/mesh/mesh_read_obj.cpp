@@ -67,7 +67,7 @@ ObjScan scan_obj(const std::string& path) {
         if (end == tok.c_str() || (*end != '\0' && *end != '/'))
           fail(number, what + ": '" + tok + "' is not a vertex reference");
         if (idx == 0) fail(number, what + " uses vertex 0 (OBJ indices start at 1)");
-        if (idx < 0 && -idx > scan.vertices)
+        if (idx < 0 && idx < -scan.vertices)  // not -idx: idx may be LLONG_MIN
           fail(number, what + " uses relative vertex " + std::to_string(idx) + ", before the first vertex");
         if (idx > 0) absolute.push_back({number, idx});
       }
