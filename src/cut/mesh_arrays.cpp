@@ -7,6 +7,9 @@
 namespace hcut::detail {
 
 MeshArrays build_mesh_arrays(const Mesh& mesh) {
+  // Handles are made from indices directly (edge e has halfedges 2e, 2e+1 in OpenMesh's array
+  // kernel): the index-to-handle accessors check validity out of line and dominated the cost.
+  using HH = OpenMesh::HalfedgeHandle;
   MeshArrays a;
   a.n_vertices = static_cast<int>(mesh.n_vertices());
   a.n_edges = static_cast<int>(mesh.n_edges());
@@ -14,9 +17,8 @@ MeshArrays build_mesh_arrays(const Mesh& mesh) {
   a.edge_vertex.resize(2 * a.n_edges);
   a.edge_face.resize(2 * a.n_edges);
   for (int e = 0; e < a.n_edges; ++e) {
-    const auto eh = mesh.edge_handle(e);
-    const auto h0 = mesh.halfedge_handle(eh, 0), h1 = mesh.halfedge_handle(eh, 1);
-    a.edge_vertex[2 * e] = mesh.from_vertex_handle(h0).idx();
+    const HH h0(2 * e), h1(2 * e + 1);
+    a.edge_vertex[2 * e] = mesh.to_vertex_handle(h1).idx();
     a.edge_vertex[2 * e + 1] = mesh.to_vertex_handle(h0).idx();
     a.edge_face[2 * e] = mesh.face_handle(h0).idx();
     a.edge_face[2 * e + 1] = mesh.face_handle(h1).idx();
@@ -24,13 +26,13 @@ MeshArrays build_mesh_arrays(const Mesh& mesh) {
   a.face_edge.resize(3 * a.n_faces);
   a.face_vertex.resize(3 * a.n_faces);
   for (int f = 0; f < a.n_faces; ++f) {
-    const auto h = mesh.halfedge_handle(mesh.face_handle(f));
-    auto hk = h;
+    const HH h = mesh.halfedge_handle(OpenMesh::FaceHandle(f));
+    HH hk = h;
     int k = 0;
     do {
       if (k == 3) throw InputError("cut: face " + std::to_string(f) + " is not a triangle");
-      a.face_edge[3 * f + k] = mesh.edge_handle(hk).idx();
-      a.face_vertex[3 * f + k] = mesh.from_vertex_handle(hk).idx();
+      a.face_edge[3 * f + k] = hk.idx() >> 1;
+      a.face_vertex[3 * f + k] = mesh.to_vertex_handle(mesh.opposite_halfedge_handle(hk)).idx();
       ++k;
       hk = mesh.next_halfedge_handle(hk);
     } while (hk != h);

@@ -12,6 +12,7 @@
 #include <limits>
 #include <numeric>
 #include <queue>
+#include <set>
 #include <string>
 #include <vector>
 

@@ -1,0 +1,134 @@
+// bench_cut: per shared model and source, times of edge classification, peeling and loop shortening
+// for gu2002 and crossing on the same exact geodesic field, and the ratio crossing / gu2002 (the
+// issue's target: <= 1.3 excluding the shared geodesic). Also prints what the cuts look like
+// (lengths before/after shortening, edge-class counts, homology ranks against dim H1).
+//
+// Usage: bench_cut [--sources K] [--min-time SECONDS] [MODEL.off ...]  (default: every shared model)
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cut/classify_edges.h"
+#include "cut/cut_open.h"
+#include "cut/homology_rank.h"
+#include "cut/peel_cut.h"
+#include "cut/shorten_cut.h"
+#include "geodesic/exact_geodesic.h"
+#include "mesh/mesh_io.h"
+#include "mesh/topology.h"
+
+using namespace hcut;
+
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Median of repeated runs, repeating until min_time has passed (at least 3 runs).
+double time_it(double min_time, const std::function<void()>& f) {
+  std::vector<double> t;
+  const double start = now();
+  while (t.size() < 3 || (now() - start < min_time && t.size() < 1000)) {
+    const double a = now();
+    f();
+    t.push_back(now() - a);
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int n_sources = 3;
+  double min_time = 0.2;
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--sources" && i + 1 < argc) n_sources = std::atoi(argv[++i]);
+    else if (a == "--min-time" && i + 1 < argc) min_time = std::atof(argv[++i]);
+    else files.push_back(a);
+  }
+  if (files.empty()) {
+    const std::filesystem::path dir = HCUT_SHARED_MODELS_DIR;
+    if (!std::filesystem::is_directory(dir)) {
+      std::fprintf(stderr, "bench_cut: shared models folder %s is absent\n", dir.c_str());
+      return 1;
+    }
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.path().extension() == ".off") files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+  }
+  std::printf("| model | F | g | b | src | classify ms | peel gu ms | peel cr ms | shorten gu ms | shorten cr ms |"
+              " peel ratio | (classify+peel) ratio | total ratio | len gu before/after | len cr before/after |"
+              " green | blue | red | yellow | h1_red | h1_rho | dim H1 |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::vector<double> peel_ratios, cp_ratios, total_ratios;
+  for (const std::string& file : files) {
+    Mesh mesh;
+    try {
+      mesh = load_mesh(file);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_cut: skipping %s: %s\n", file.c_str(), e.what());
+      continue;
+    }
+    const Topology topo = compute_topology(mesh);
+    if (topo.components != 1) continue;
+    const int dim = homology_dimension(mesh);
+    const int nv = static_cast<int>(mesh.n_vertices());
+    for (int k = 0; k < n_sources; ++k) {
+      const int s = static_cast<int>((static_cast<long long>(k) * nv) / n_sources);
+      const GeodesicField field = compute_exact_geodesic(mesh, s);
+      std::vector<double> keys(mesh.n_edges());
+      for (std::size_t e = 0; e < keys.size(); ++e) keys[e] = field.edge_midpoint_distance(static_cast<int>(e));
+      EdgeClasses classes;
+      const double t_classify = time_it(min_time, [&] {
+        classes = classify_edges(mesh, field, {.compute_homology = false});
+      });
+      classes = classify_edges(mesh, field);
+      CutGraph gu, cr;
+      const double t_peel_gu = time_it(min_time, [&] { gu = cut_gu2002(mesh, keys, s); });
+      const double t_peel_cr = time_it(min_time, [&] { cr = cut_crossing(mesh, keys, classes, s); });
+      ShortenResult sgu, scr;
+      const double t_sh_gu = time_it(min_time, [&] { sgu = shorten_cut(mesh, gu, field.vertex_distance); });
+      const double t_sh_cr = time_it(min_time, [&] { scr = shorten_cut(mesh, cr, field.vertex_distance); });
+      bool ok = true;
+      for (const CutGraph* c : {&gu, &cr, &sgu.cut, &scr.cut}) {
+        try {
+          cut_open(mesh, *c);
+        } catch (const std::exception& e) {
+          ok = false;
+          std::fprintf(stderr, "bench_cut: %s source %d: %s\n", file.c_str(), s, e.what());
+        }
+      }
+      const double peel_ratio = t_peel_cr / t_peel_gu;
+      const double cp_ratio = (t_classify + t_peel_cr) / t_peel_gu;
+      const double total_ratio = (t_classify + t_peel_cr + t_sh_cr) / (t_peel_gu + t_sh_gu);
+      peel_ratios.push_back(peel_ratio);
+      cp_ratios.push_back(cp_ratio);
+      total_ratios.push_back(total_ratio);
+      std::printf("| %s%s | %zu | %d | %d | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f |"
+                  " %.4g / %.4g | %.4g / %.4g | %d | %d | %d | %d | %d | %d | %d |\n",
+                  std::filesystem::path(file).filename().c_str(), ok ? "" : " (NOT A DISK)", mesh.n_faces(),
+                  topo.genus, topo.boundary_loops, s, 1e3 * t_classify, 1e3 * t_peel_gu, 1e3 * t_peel_cr,
+                  1e3 * t_sh_gu, 1e3 * t_sh_cr, peel_ratio, cp_ratio, total_ratio, sgu.length_before,
+                  sgu.length_after, scr.length_before, scr.length_after, classes.n_green, classes.n_blue,
+                  classes.n_red, classes.n_yellow, classes.h1_red, classes.h1_rho, dim);
+      std::fflush(stdout);
+    }
+  }
+  auto median = [](std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  std::printf("\nmedian ratios crossing/gu2002: peel %.2f, classify+peel %.2f, classify+peel+shorten %.2f\n",
+              median(peel_ratios), median(cp_ratios), median(total_ratios));
+  return 0;
+}
