@@ -35,7 +35,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.14159265358979323846;
 // Windows narrower than kSliver * L are dropped; gaps up to kGapClose * L left by dropped slivers are
 // closed in the output (the distance is 1-Lipschitz, so this moves distances by at most that much).
-constexpr double kSliver = 1e-10;
+constexpr double kSliver = 1e-13;
 constexpr double kGapClose = 1e-8;
 // Ray hits within kSnap (relative) of an edge's endpoint are moved onto it, so a vertex met exactly
 // by a wedge's boundary ray gets its distance despite round-off.
@@ -187,8 +187,8 @@ class Propagator {
     head_.assign(g.ne, -1);
     dist_.assign(g.nv, kInf);
     emitted_at_.assign(g.nv, kInf);
-    pool_.reserve(std::max(1024, 4 * g.ne));
-    heap_.reserve(std::max(1024, 2 * g.ne));
+    pool_.reserve(std::max(1024, g.ne));
+    heap_.reserve(std::max(1024, g.ne / 2));
   }
 
   void run(int source, ExactGeodesicStats& st) {

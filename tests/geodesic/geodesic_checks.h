@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "geodesic/geodesic_field.h"
@@ -17,6 +18,13 @@ namespace hcut::test {
 inline void expect_field_invariants(const Mesh& mesh, const GeodesicField& f, const std::string& what) {
   ASSERT_EQ(f.n_edges(), mesh.n_edges());
   int bad_cover = 0, bad_fp = 0, bad_ep = 0;
+  std::string first_bad;
+  auto describe = [&](int e) {
+    std::string d = "edge " + std::to_string(e) + " L=" + std::to_string(f.edge_length[e]) + ":";
+    for (const Window* w = f.edge_windows_begin(e); w != f.edge_windows_end(e); ++w)
+      { char b[96]; std::snprintf(b, sizeof b, " [%.17g, %.17g]", w->b0, w->b1); d += b; }
+    return d;
+  };
   for (const auto eh : mesh.edges()) {
     const int e = eh.idx();
     const double L = f.edge_length[e];
@@ -28,14 +36,15 @@ inline void expect_field_invariants(const Mesh& mesh, const GeodesicField& f, co
     if (!reached || !f.complete) continue;
     const double tol = 1e-9 * L;
     if (n == 0) {
+      if (first_bad.empty()) first_bad = describe(e);
       ++bad_cover;
       continue;
     }
     const Window* w = f.edge_windows_begin(e);
-    if (std::fabs(w[0].b0) > tol || std::fabs(w[n - 1].b1 - L) > tol) ++bad_cover;
+    bool bad = std::fabs(w[0].b0) > tol || std::fabs(w[n - 1].b1 - L) > tol;
     for (std::size_t i = 0; i < n; ++i) {
-      if (!(w[i].b1 > w[i].b0) || w[i].sy < 0) ++bad_cover;
-      if (i + 1 < n && std::fabs(w[i + 1].b0 - w[i].b1) > tol) ++bad_cover;
+      if (!(w[i].b1 > w[i].b0) || w[i].sy < 0) bad = true;
+      if (i + 1 < n && std::fabs(w[i + 1].b0 - w[i].b1) > tol) bad = true;
       if (w[i].face_p != -1 && w[i].face_p != fa && w[i].face_p != fb) ++bad_fp;
       if (w[i].face_p == -1 && (w[i].sy != 0 || w[i].source_vertex < 0)) ++bad_fp;
       if (w[i].edge_p != -1) {
@@ -48,8 +57,10 @@ inline void expect_field_invariants(const Mesh& mesh, const GeodesicField& f, co
         if (!ok) ++bad_ep;
       }
     }
+    if (bad && first_bad.empty()) first_bad = describe(e);
+    bad_cover += bad;
   }
-  EXPECT_EQ(bad_cover, 0) << what << ": edges whose windows do not partition [0, L]";
+  EXPECT_EQ(bad_cover, 0) << what << ": edges whose windows do not partition [0, L], first: " << first_bad;
   EXPECT_EQ(bad_fp, 0) << what << ": windows with a wrong f_p";
   EXPECT_EQ(bad_ep, 0) << what << ": windows with a wrong e_p";
 }

@@ -23,8 +23,9 @@ struct Agreement {
   int reached_ours = 0, reached_cgal = 0;
 };
 
-Agreement compare(const Mesh& mesh, const CgalMesh& cm, int source) {
+Agreement compare(const Mesh& mesh, const CgalMesh& cm, int source, const std::string& name) {
   const GeodesicField f = compute_exact_geodesic(mesh, source);
+  expect_field_invariants(mesh, f, name + " source " + std::to_string(source));
   const std::vector<double> ref = cgal_vertex_distances(cm, source);
   Agreement a;
   for (std::size_t v = 0; v < ref.size(); ++v) {
@@ -44,7 +45,7 @@ void expect_agreement(const Mesh& mesh, const std::string& name, int n_sources) 
   const int nv = static_cast<int>(mesh.n_vertices());
   for (int k = 0; k < n_sources; ++k) {
     const int s = int((long long)k * nv / n_sources);
-    const Agreement a = compare(mesh, cm, s);
+    const Agreement a = compare(mesh, cm, s, name);
     std::printf("  %-26s source %5d: max |ours - CGAL| = %.3g (relative %.3g), max distance %.6g\n",
                 name.c_str(), s, a.max_abs, a.max_abs / std::max(1e-300, a.max_dist), a.max_dist);
     EXPECT_EQ(a.reached_ours, a.reached_cgal) << name << " source " << s;

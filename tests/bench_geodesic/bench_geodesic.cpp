@@ -1,0 +1,120 @@
+// bench_geodesic [--quick] [--no-cgal] [MESH...]: our exact geodesic against CGAL's
+// Surface_mesh_shortest_path on the same models and sources, in the same process. Prints per model
+// both times (median of the sources), the ratio CGAL / ours, our windows, our peak memory per face,
+// and the max disagreement; then the median ratio over the models.
+// Models: the shared ones over 1K faces, generated genus surfaces of ~20K, ~100K, ~400K faces.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "geodesic/cgal_reference.h"
+#include "geodesic/exact_geodesic.h"
+#include "mesh/genus_surface.h"
+#include "mesh/mesh_io.h"
+
+using namespace hcut;
+
+namespace {
+
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n == 0 ? 0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+}
+
+struct Row {
+  std::string name;
+  int faces = 0;
+  double ours = 0, cgal = 0;
+  long long windows = 0;
+  double bytes_per_face = 0, max_rel = 0;
+};
+
+Row run(const std::string& name, const Mesh& mesh, int n_sources, bool with_cgal) {
+  Row r;
+  r.name = name;
+  r.faces = int(mesh.n_faces());
+  std::vector<double> t_ours, t_cgal;
+  test::CgalMesh cm;
+  if (with_cgal) cm = test::to_cgal(mesh);
+  for (int k = 0; k < n_sources; ++k) {
+    const int s = int((long long)k * mesh.n_vertices() / n_sources);
+    ExactGeodesicStats st;
+    double t = now();
+    const GeodesicField f = compute_exact_geodesic(mesh, s, {}, &st);
+    t_ours.push_back(now() - t);
+    r.windows = std::max<long long>(r.windows, (long long)f.windows.size());
+    r.bytes_per_face = std::max(r.bytes_per_face, double(st.peak_bytes) / mesh.n_faces());
+    if (!with_cgal) continue;
+    t = now();
+    test::CgalShortestPath sp(cm);
+    sp.add_source_point(test::CgalMesh::Vertex_index(s));
+    sp.build_sequence_tree();
+    std::vector<double> ref(mesh.n_vertices());
+    for (auto v : cm.vertices()) ref[v.idx()] = sp.shortest_distance_to_source_points(v).first;
+    t_cgal.push_back(now() - t);
+    double err = 0, mx = 0;
+    for (std::size_t v = 0; v < ref.size(); ++v)
+      if (ref[v] >= 0 && std::isfinite(f.vertex_distance[v])) {
+        err = std::max(err, std::fabs(ref[v] - f.vertex_distance[v]));
+        mx = std::max(mx, ref[v]);
+      }
+    r.max_rel = std::max(r.max_rel, err / std::max(mx, 1e-300));
+  }
+  r.ours = median(t_ours);
+  r.cgal = with_cgal ? median(t_cgal) : 0;
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false, with_cgal = true;
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--quick")) quick = true;
+    else if (!std::strcmp(argv[i], "--no-cgal")) with_cgal = false;
+    else files.push_back(argv[i]);
+  }
+  std::vector<Row> rows;
+  std::printf("%-28s %8s %10s %10s %8s %10s %8s %9s\n", "model", "faces", "ours_s", "cgal_s", "ratio", "windows",
+              "B/face", "max_rel");
+  auto report = [&](const Row& r) {
+    std::printf("%-28s %8d %10.4f %10.4f %8.2f %10lld %8.0f %9.2g\n", r.name.c_str(), r.faces, r.ours, r.cgal,
+                r.ours > 0 ? r.cgal / r.ours : 0, r.windows, r.bytes_per_face, r.max_rel);
+    std::fflush(stdout);
+    rows.push_back(r);
+  };
+  if (files.empty()) {
+    const std::filesystem::path dir = HCUT_SHARED_MODELS_DIR;
+    for (const char* name : {"cow.off", "mushroom.off", "holes.off", "knot.off", "rotor.off", "helmet.off",
+                             "anchor.off", "elephant-with-holes.off", "cactus.off"}) {
+      if (!std::filesystem::exists(dir / name)) continue;
+      const Mesh m = load_mesh((dir / name).string());
+      if (m.n_faces() <= 1000) continue;
+      report(run(name, m, 3, with_cgal));
+    }
+    // Generated genus-2 surfaces at about 20K, 100K and 400K faces.
+    for (const int res : quick ? std::vector<int>{22} : std::vector<int>{22, 50, 100}) {
+      GenusSurfaceOptions o;
+      o.genus = 2;
+      o.resolution = res;
+      const Mesh m = make_genus_surface(o).mesh;
+      report(run("genus2 res " + std::to_string(res), m, m.n_faces() > 200000 ? 1 : 2, with_cgal));
+    }
+  } else {
+    for (const std::string& f : files) report(run(f, load_mesh(f), 3, with_cgal));
+  }
+  std::vector<double> ratios;
+  for (const Row& r : rows)
+    if (r.ours > 0 && r.cgal > 0) ratios.push_back(r.cgal / r.ours);
+  if (!ratios.empty()) std::printf("median ratio CGAL/ours over %zu models: %.2f\n", ratios.size(), median(ratios));
+  return 0;
+}
