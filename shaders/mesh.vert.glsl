@@ -11,6 +11,18 @@ uniform mat4 u_model_view;
 uniform mat4 u_projection;
 uniform int u_uv_layout;
 
+#ifdef HCUT_NO_GEOMETRY_STAGE
+// Without wireframe the geometry stage is skipped (it is costly on software OpenGL): feed the
+// fragment shader directly, with edges "infinitely" far.
+out FragData {
+  vec3 view_pos;
+  vec3 view_normal;
+  float distance;
+  vec2 uv;
+  float stretch;
+  noperspective vec3 edge_px;
+} v_out;
+#else
 out VertexData {
   vec3 view_pos;
   vec3 view_normal;
@@ -18,6 +30,7 @@ out VertexData {
   vec2 uv;
   float stretch;
 } v_out;
+#endif
 
 void main() {
   vec4 p = (u_uv_layout == 1) ? vec4(a_uv, 0.0, 1.0) : vec4(a_position, 1.0);
@@ -27,5 +40,8 @@ void main() {
   v_out.distance = a_distance;
   v_out.uv = a_uv;
   v_out.stretch = a_stretch;
+#ifdef HCUT_NO_GEOMETRY_STAGE
+  v_out.edge_px = vec3(1e6);
+#endif
   gl_Position = u_projection * vp;
 }

@@ -48,6 +48,9 @@ App::App(ViewOptions options) : options_(std::move(options)) {
     ui_.style.color = ColorMode::Stretch;
     ui_.style.wireframe = true;
   }
+  if (options_.colour >= 0) ui_.style.color = static_cast<ColorMode>(options_.colour);
+  if (options_.show_classes) ui_.show_class = {true, true, true, true};
+  if (options_.wireframe) ui_.style.wireframe = true;
   ui_.source_edit = options_.source.value_or(0);
 }
 
@@ -253,6 +256,8 @@ void App::draw_view(const ViewSlot& v) {
   if ((style.color == ColorMode::Checkerboard || style.color == ColorMode::Stretch) && !surface_->has_param(slot))
     style.color = surface_->has_distance() ? ColorMode::Distance : ColorMode::Plain;
   if (style.color == ColorMode::Distance && !surface_->has_distance()) style.color = ColorMode::Plain;
+  // Isolines belong to the distance (or plain) colouring; on a checkerboard or stretch map they clutter.
+  style.isolines = style.isolines && (style.color == ColorMode::Distance || style.color == ColorMode::Plain);
   if (style.color == ColorMode::Stretch) {
     const MethodDisplay* md = scene_->method(slot == 0 ? CutMethod::Gu2002 : CutMethod::Crossing);
     if (const ParamDisplay* p = md ? md->param(ui_.param_circle) : nullptr) style.stretch_max = p->stretch_max_shown;
@@ -273,10 +278,13 @@ void App::draw_view(const ViewSlot& v) {
   const bool cut_shown = v.method >= 0 && ui_.show_cut[v.method] && cut_lines_[v.method]->count() > 0;
   // Classes under the cut; Ê paler when a cut (yellow for the original method) is shown too.
   static constexpr glm::vec3 kClassColour[4] = {palette::kGreen, palette::kBlue, palette::kRed, palette::kYellow};
-  for (int k = 0; k < kEdgeClassCount; ++k) {
+  // Ê and Ẽ first, then the raw detections (green, blue) narrower on top, so all stay visible.
+  static constexpr int kOrder[4] = {kYellow, kRed, kBlue, kGreen};
+  for (int k : kOrder) {
     if (!ui_.show_class[k]) continue;
     const glm::vec3 c = (k == kYellow && cut_shown) ? palette::kPaleYellow : kClassColour[k];
-    renderer_->draw_lines(t, v.vp, *class_lines_[k], c, k == kRed ? ui_.line_width : 0.75f * ui_.line_width);
+    const float w = k == kRed ? ui_.line_width : k == kYellow ? 0.75f * ui_.line_width : 0.55f * ui_.line_width;
+    renderer_->draw_lines(t, v.vp, *class_lines_[k], c, w);
   }
   if (cut_shown)
     renderer_->draw_lines(t, v.vp, *cut_lines_[v.method], v.method == 0 ? palette::kCutGu2002 : palette::kCutCrossing,
@@ -550,27 +558,40 @@ int App::run_benchmark_frames() {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
-    build_ui(true, 1.0f);
+    build_ui(ui_.show_panel, 1.0f);
     ImGui::Render();
     OffscreenTarget::bind_default();
     draw_views(fb_w, fb_h, 1.0f);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     glfwSwapBuffers(window_);
   };
-  for (int i = 0; i < 3; ++i) frame();  // warm-up (shader compilation, first uploads)
-  glFinish();
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < options_.benchmark_frames; ++i) {
-    cameras_.camera(0).orbit(8.0, 1.0, fb_h);
-    cameras_.changed(0);
-    frame();
-  }
-  glFinish();
-  const double s = ms_since(t0) / 1000.0;
+  // The same orbit with each surface style, in the same run (so machine load hits all alike).
+  struct Config {
+    const char* name;
+    bool isolines, wireframe, panel;
+  };
+  const Config configs[] = {{"isolines", true, false, true},
+                            {"isolines + wireframe", true, true, true},
+                            {"isolines, no panel", true, false, false}};
   const auto& m = *scene_->model;
-  std::printf("benchmark: %s: %d faces, %dx%d, %d frames orbiting in %.3f s: %.2f fps (%.1f ms/frame)\n",
-              m.path.c_str(), m.n_faces, fb_w, fb_h, options_.benchmark_frames, s, options_.benchmark_frames / s,
-              1000.0 * s / options_.benchmark_frames);
+  for (const Config& cfg : configs) {
+    ui_.style.isolines = cfg.isolines;
+    ui_.style.wireframe = cfg.wireframe;
+    ui_.show_panel = cfg.panel;
+    for (int i = 0; i < 3; ++i) frame();  // warm-up (shader compilation, first uploads)
+    glFinish();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < options_.benchmark_frames; ++i) {
+      cameras_.camera(0).orbit(8.0, 1.0, fb_h);
+      cameras_.changed(0);
+      frame();
+    }
+    glFinish();
+    const double s = ms_since(t0) / 1000.0;
+    std::printf("benchmark: %s: %d faces, %dx%d, %s: %d frames orbiting in %.3f s: %.2f fps (%.1f ms/frame)\n",
+                m.path.c_str(), m.n_faces, fb_w, fb_h, cfg.name, options_.benchmark_frames, s,
+                options_.benchmark_frames / s, 1000.0 * s / options_.benchmark_frames);
+  }
   return 0;
 }
 

@@ -32,9 +32,9 @@ const char* method_title(int m) {
   return m == 0 ? "original (Gu et al. 2002)" : m == 1 ? "paths crossing (new)" : "geodesic field";
 }
 
-std::string stretch_text(const ParamDisplay* p) {
+// Into a caller's buffer: the overlays run every frame and must not allocate.
+const char* stretch_text(const ParamDisplay* p, char (&buf)[128]) {
   if (!p) return "n/a";
-  char buf[128];
   if (p->flipped > 0 || !std::isfinite(p->l2))
     std::snprintf(buf, sizeof buf, "inf (%d flipped)", p->flipped);
   else
@@ -309,8 +309,9 @@ void App::overlay_numbers(const ViewSlot& v, int index, float /*scale*/) {
     ImGui::Text("cut length %.4g (%.4g before shortening), %d cut edges", md->length, md->length_before, md->cut_edges);
     ImGui::Text("time %.3f s (cut %.3f, shorten %.3f, param %.3f)", md->time_s, md->times.cut, md->times.shorten,
                 md->times.param);
-    ImGui::Text("square: %s", stretch_text(md->param(false)).c_str());
-    ImGui::Text("circle: %s", stretch_text(md->param(true)).c_str());
+    char buf[128];
+    ImGui::Text("square: %s", stretch_text(md->param(false), buf));
+    ImGui::Text("circle: %s", stretch_text(md->param(true), buf));
   } else if (v.method >= 0) {
     ImGui::TextDisabled(worker_.busy() ? "computing..." : "no cut computed");
   }

@@ -9,7 +9,7 @@
 namespace hcut::view {
 namespace {
 
-GLuint compile(GLenum stage, const std::vector<const char*>& files) {
+GLuint compile(GLenum stage, const std::vector<const char*>& files, const std::string& defines) {
   std::string text;
   std::string names;
   for (const char* f : files) {
@@ -20,6 +20,8 @@ GLuint compile(GLenum stage, const std::vector<const char*>& files) {
     names += std::string(names.empty() ? "" : "+") + f;
   }
   if (text.rfind("#version", 0) != 0) text = "#version 330 core\n" + text;
+  const std::size_t eol = text.find('\n');
+  text.insert(eol + 1, defines);
   const GLuint s = glCreateShader(stage);
   const char* p = text.c_str();
   glShaderSource(s, 1, &p, nullptr);
@@ -38,11 +40,11 @@ GLuint compile(GLenum stage, const std::vector<const char*>& files) {
 }  // namespace
 
 GlProgram::GlProgram(const std::vector<const char*>& vertex, const std::vector<const char*>& geometry,
-                     const std::vector<const char*>& fragment) {
+                     const std::vector<const char*>& fragment, const std::string& defines) {
   std::vector<GLuint> stages;
-  stages.push_back(compile(GL_VERTEX_SHADER, vertex));
-  if (!geometry.empty()) stages.push_back(compile(GL_GEOMETRY_SHADER, geometry));
-  stages.push_back(compile(GL_FRAGMENT_SHADER, fragment));
+  stages.push_back(compile(GL_VERTEX_SHADER, vertex, defines));
+  if (!geometry.empty()) stages.push_back(compile(GL_GEOMETRY_SHADER, geometry, defines));
+  stages.push_back(compile(GL_FRAGMENT_SHADER, fragment, defines));
   id_ = glCreateProgram();
   for (GLuint s : stages) glAttachShader(id_, s);
   glLinkProgram(id_);

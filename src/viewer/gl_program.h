@@ -18,8 +18,9 @@ class GlProgram {
   // Each stage: list of shader file names concatenated in order (e.g. {"colormap.glsl",
   // "mesh.frag.glsl"}; a fragment stage without its own #version gets "#version 330 core").
   // Throws std::runtime_error with the compiler's log.
+  // `defines` ("#define X 1\n" lines) go right after each stage's #version line.
   GlProgram(const std::vector<const char*>& vertex, const std::vector<const char*>& geometry,
-            const std::vector<const char*>& fragment);
+            const std::vector<const char*>& fragment, const std::string& defines = "");
   ~GlProgram();
   GlProgram(GlProgram&& o) noexcept { *this = std::move(o); }
   GlProgram& operator=(GlProgram&& o) noexcept;

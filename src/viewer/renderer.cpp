@@ -35,6 +35,7 @@ ViewTransform transform_uv(const glm::vec2& lo, const glm::vec2& hi, const Viewp
 
 Renderer::Renderer()
     : mesh_({"mesh.vert.glsl"}, {"mesh.geom.glsl"}, {"colormap.glsl", "mesh.frag.glsl"}),
+      mesh_direct_({"mesh.vert.glsl"}, {}, {"colormap.glsl", "mesh.frag.glsl"}, "#define HCUT_NO_GEOMETRY_STAGE 1\n"),
       lines_({"lines.vert.glsl"}, {"lines.geom.glsl"}, {"lines.frag.glsl"}),
       point_({"point.vert.glsl"}, {}, {"point.frag.glsl"}) {}
 
@@ -52,24 +53,25 @@ void Renderer::draw_surface(const ViewTransform& t, const Viewport& vp, const Gp
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
-  mesh_.use();
-  mesh_.set("u_model_view", t.model_view);
-  mesh_.set("u_projection", t.projection);
-  mesh_.set("u_viewport", glm::vec2(vp.width, vp.height));
-  mesh_.set("u_uv_layout", s.uv_layout ? 1 : 0);
-  mesh_.set("u_lighting", s.uv_layout ? 0 : 1);
-  mesh_.set("u_orthographic", t.orthographic ? 1 : 0);
-  mesh_.set("u_color_mode", static_cast<int>(s.color));
-  mesh_.set("u_base_color", palette::kSurface);
-  mesh_.set("u_back_color", palette::kBackFace);
-  mesh_.set("u_max_distance", s.max_distance);
-  mesh_.set("u_isolines", s.isolines && surface.has_distance() ? 1 : 0);
-  mesh_.set("u_iso_spacing", s.iso_spacing);
-  mesh_.set("u_iso_width", s.iso_width * scale_);
-  mesh_.set("u_wireframe", s.wireframe ? 1 : 0);
-  mesh_.set("u_wire_width", s.wire_width * scale_);
-  mesh_.set("u_checker_count", s.checker_count);
-  mesh_.set("u_stretch_max", s.stretch_max);
+  GlProgram& prog = s.wireframe ? mesh_ : mesh_direct_;
+  prog.use();
+  prog.set("u_model_view", t.model_view);
+  prog.set("u_projection", t.projection);
+  prog.set("u_viewport", glm::vec2(vp.width, vp.height));
+  prog.set("u_uv_layout", s.uv_layout ? 1 : 0);
+  prog.set("u_lighting", s.uv_layout ? 0 : 1);
+  prog.set("u_orthographic", t.orthographic ? 1 : 0);
+  prog.set("u_color_mode", static_cast<int>(s.color));
+  prog.set("u_base_color", palette::kSurface);
+  prog.set("u_back_color", palette::kBackFace);
+  prog.set("u_max_distance", s.max_distance);
+  prog.set("u_isolines", s.isolines && surface.has_distance() ? 1 : 0);
+  prog.set("u_iso_spacing", s.iso_spacing);
+  prog.set("u_iso_width", s.iso_width * scale_);
+  prog.set("u_wireframe", s.wireframe ? 1 : 0);
+  prog.set("u_wire_width", s.wire_width * scale_);
+  prog.set("u_checker_count", s.checker_count);
+  prog.set("u_stretch_max", s.stretch_max);
   surface.draw(slot);
 }
 

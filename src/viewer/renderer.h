@@ -56,7 +56,7 @@ class Renderer {
   void set_scale(float s) { scale_ = s; }
 
  private:
-  GlProgram mesh_, lines_, point_;
+  GlProgram mesh_, mesh_direct_, lines_, point_;  // mesh_direct_: no geometry stage (no wireframe)
   float scale_ = 1.0f;
 };
 

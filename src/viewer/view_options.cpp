@@ -17,6 +17,7 @@ const char* view_usage() {
   return "usage: hcut-view [MESH] [--source V] [--method gu2002|crossing|compare]\n"
          "                 [--param square|circle] [--screenshot OUT.png] [--size WxH]\n"
          "                 [--view 3d|uv] [--scale 1-4] [--ui] [--camera CAM.json]\n"
+         "                 [--colour plain|distance|checker|stretch] [--classes] [--wireframe]\n"
          "                 [--benchmark-frames N] [--benchmark-pick]\n";
 }
 
@@ -69,6 +70,17 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
       o.screenshot_ui = true;
     } else if (a == "--camera") {
       o.camera_json = value();
+    } else if (a == "--colour" || a == "--color") {
+      const std::string& c = value();
+      if (c == "plain") o.colour = 0;
+      else if (c == "distance") o.colour = 1;
+      else if (c == "checker") o.colour = 2;
+      else if (c == "stretch") o.colour = 3;
+      else throw UsageError("--colour: expected plain, distance, checker or stretch, got '" + c + "'");
+    } else if (a == "--classes") {
+      o.show_classes = true;
+    } else if (a == "--wireframe") {
+      o.wireframe = true;
     } else if (a == "--benchmark-frames") {
       o.benchmark_frames = to_int(value(), a);
       if (o.benchmark_frames < 1) throw UsageError("--benchmark-frames: expected N >= 1");

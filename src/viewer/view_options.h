@@ -2,7 +2,8 @@
 //   hcut-view [MESH] [--source V] [--method gu2002|crossing|compare] [--param square|circle]
 //             [--screenshot OUT.png] [--size WxH]
 // plus viewer extensions: --view 3d|uv, --ui (screenshot with the panels), --scale 1..4,
-// --camera CAM.json, --benchmark-frames N (orbit N frames and print fps), --benchmark-pick.
+// --camera CAM.json, --colour plain|distance|checker|stretch, --classes (draw the edge classes),
+// --wireframe, --benchmark-frames N (orbit N frames and print fps), --benchmark-pick.
 #pragma once
 
 #include <optional>
@@ -31,6 +32,9 @@ struct ViewOptions {
   int scale = 1;                    // screenshot resolution multiplier, 1..4
   bool screenshot_ui = false;       // include the control panel in the screenshot
   std::string camera_json;          // restore this camera before drawing
+  int colour = -1;                  // -1: the view's default; else ColorMode (0 plain .. 3 stretch)
+  bool show_classes = false;        // green, blue, red, yellow edge classes
+  bool wireframe = false;
   int benchmark_frames = 0;         // headless fps measurement while orbiting
   bool benchmark_pick = false;      // headless click-to-isolines measurement
   bool help = false;
