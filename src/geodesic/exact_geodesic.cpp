@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -162,6 +163,8 @@ struct Win {
 };
 constexpr uint8_t kFree = 0, kQueued = 1, kDone = 2;
 
+inline double hyp(double x, double y) { return std::sqrt(x * x + y * y); }
+
 struct HeapEntry {
   double key;
   uint32_t id;  // window index, or kVertexBit | vertex
@@ -187,7 +190,6 @@ class Propagator {
     head_.assign(g.ne, -1);
     dist_.assign(g.nv, kInf);
     emitted_at_.assign(g.nv, kInf);
-    pool_.reserve(std::max(1024, g.ne));
     heap_.reserve(std::max(1024, g.ne / 2));
   }
 
@@ -214,7 +216,7 @@ class Propagator {
         emit(v);
         continue;
       }
-      Win& w = pool_[top.id];
+      Win& w = win(top.id);
       if (w.state != kQueued || w.version != top.version) continue;
       w.state = kDone;
       propagate(top.id);
@@ -225,7 +227,7 @@ class Propagator {
     st.windows_pruned = pruned_;
     st.pseudo_sources = emissions_;
     st.peak_windows = peak_alive_;
-    st.peak_bytes = pool_.capacity() * sizeof(Win) + heap_.capacity() * sizeof(HeapEntry) +
+    st.peak_bytes = blocks_.size() * (sizeof(Win) << kBlockBits) + heap_.capacity() * sizeof(HeapEntry) +
                     head_.capacity() * 4 + dist_.capacity() * 16 + g_.bytes() +
                     scratch_.capacity() * sizeof(Piece) * 2;
   }
@@ -239,31 +241,35 @@ class Propagator {
     f.edge_length = g_.len;
     f.edge_vertex.resize(2 * std::size_t(g_.ne));
     f.edge_begin.assign(g_.ne + 1, 0);
-    std::size_t count = 0;
     for (int e = 0; e < g_.ne; ++e) {
       f.edge_vertex[2 * e] = g_.from(2 * e);
       f.edge_vertex[2 * e + 1] = g_.he_to[2 * e];
-      for (int i = head_[e]; i >= 0; i = pool_[i].next) ++count;
     }
-    f.windows.reserve(count);
+    // One sequential pass over the pool (cache friendly), bucketed by edge, then sorted by b0.
+    for (int i = 0; i < pool_size_; ++i)
+      if (win(i).state != kFree) ++f.edge_begin[win(i).edge + 1];
+    for (int e = 0; e < g_.ne; ++e) f.edge_begin[e + 1] += f.edge_begin[e];
+    f.windows.resize(f.edge_begin[g_.ne]);
+    std::vector<uint32_t> fill(f.edge_begin.begin(), f.edge_begin.end() - 1);
+    for (int i = 0; i < pool_size_; ++i) {
+      const Win& w = win(i);
+      if (w.state == kFree) continue;
+      Window& o = f.windows[fill[w.edge]++];
+      o.b0 = w.b0;
+      o.b1 = w.b1;
+      o.sx = w.sx;
+      o.sy = w.sy;
+      o.sigma = w.sigma;
+      o.face_p = w.radial ? -1 : g_.he_face[2 * w.edge + w.side];
+      o.edge_p = w.edge_p;
+      o.source_vertex = w.emitted ? w.vsrc : -1;
+      o.pseudo_source = w.vsrc;
+    }
     for (int e = 0; e < g_.ne; ++e) {
-      f.edge_begin[e] = static_cast<uint32_t>(f.windows.size());
-      const std::size_t first = f.windows.size();
-      for (int i = head_[e]; i >= 0; i = pool_[i].next) {
-        const Win& w = pool_[i];
-        Window o;
-        o.b0 = w.b0;
-        o.b1 = w.b1;
-        o.sx = w.sx;
-        o.sy = w.sy;
-        o.sigma = w.sigma;
-        o.face_p = w.radial ? -1 : g_.he_face[2 * e + w.side];
-        o.edge_p = w.edge_p;
-        o.source_vertex = w.emitted ? w.vsrc : -1;
-        o.pseudo_source = w.vsrc;
-        f.windows.push_back(o);
-      }
-      close_gaps(f.windows.data() + first, f.windows.size() - first, g_.len[e]);
+      Window* b = f.windows.data() + f.edge_begin[e];
+      const std::size_t n = f.edge_begin[e + 1] - f.edge_begin[e];
+      if (n > 1) std::sort(b, b + n, [](const Window& x, const Window& y) { return x.b0 < y.b0; });
+      close_gaps(b, n, g_.len[e]);
     }
     f.edge_begin[g_.ne] = static_cast<uint32_t>(f.windows.size());
     return f;
@@ -289,11 +295,11 @@ class Propagator {
     int id;
     if (free_ >= 0) {
       id = free_;
-      free_ = pool_[id].next;
+      free_ = win(id).next;
     } else {
-      id = static_cast<int>(pool_.size());
-      pool_.push_back(Win{});
-      pool_.back().version = 0;
+      id = pool_size_++;
+      if ((id >> kBlockBits) >= int(blocks_.size())) blocks_.emplace_back(new Win[1 << kBlockBits]());
+      win(id).version = 0;
     }
     ++alive_;
     peak_alive_ = std::max(peak_alive_, alive_);
@@ -301,7 +307,7 @@ class Propagator {
     return id;
   }
   void release(int id) {
-    Win& w = pool_[id];
+    Win& w = win(id);
     w.state = kFree;
     ++w.version;
     w.next = free_;
@@ -309,7 +315,7 @@ class Propagator {
     --alive_;
   }
   void push_window(int id) {
-    Win& w = pool_[id];
+    Win& w = win(id);
     heap_.push_back(HeapEntry{w.min_dist(), uint32_t(id), w.version});
     std::push_heap(heap_.begin(), heap_.end(), HeapLess());
   }
@@ -429,15 +435,15 @@ class Propagator {
 
     // Windows overlapping (c.b0, c.b1), between `before` (last one entirely left) and `after`.
     int before = -1, cur = head_[e];
-    while (cur >= 0 && pool_[cur].b1 <= c.b0) {
+    while (cur >= 0 && win(cur).b1 <= c.b0) {
       before = cur;
-      cur = pool_[cur].next;
+      cur = win(cur).next;
     }
-    if (cur < 0 || pool_[cur].b0 >= c.b1) {  // nothing overlaps: the common case after the first
+    if (cur < 0 || win(cur).b0 >= c.b1) {  // nothing overlaps: the common case after the first
       const int id = alloc();
-      const uint32_t ver = pool_[id].version;
-      pool_[id] = c;
-      pool_[id].version = ver;  // the slot's stamp, bumped in finish_new
+      const uint32_t ver = win(id).version;
+      win(id) = c;
+      win(id).version = ver;  // the slot's stamp, bumped in finish_new
       finish_new(id, before, cur);
       return;
     }
@@ -446,10 +452,10 @@ class Propagator {
     newparts_.push_back(Piece{c.b0, c.b1, -1});
     local_.clear();
     int after = cur;
-    while (after >= 0 && pool_[after].b0 < c.b1) after = pool_[after].next;
+    while (after >= 0 && win(after).b0 < c.b1) after = win(after).next;
     for (int o = cur; o != after;) {
-      const int nexto = pool_[o].next;
-      Win& w = pool_[o];
+      const int nexto = win(o).next;
+      Win& w = win(o);
       const double lo = std::max(w.b0, c.b0), hi = std::min(w.b1, c.b1);
       scratch_.clear();
       if (hi > lo) better_parts(c, w, lo, hi, scratch_);
@@ -477,13 +483,13 @@ class Propagator {
           local_.push_back(Piece{w.b0, w.b1, o});
           for (std::size_t k = 1; k < oldparts_.size(); ++k) {
             const int id = alloc();
-            const uint32_t ver = pool_[id].version + 1;
-            pool_[id] = pool_[o];
-            pool_[id].version = ver;
-            pool_[id].b0 = oldparts_[k].b0;
-            pool_[id].b1 = oldparts_[k].b1;
+            const uint32_t ver = win(id).version + 1;
+            win(id) = win(o);
+            win(id).version = ver;
+            win(id).b0 = oldparts_[k].b0;
+            win(id).b1 = oldparts_[k].b1;
             if (queued) push_window(id);
-            local_.push_back(Piece{pool_[id].b0, pool_[id].b1, id});
+            local_.push_back(Piece{win(id).b0, win(id).b1, id});
           }
         }
       }
@@ -492,12 +498,12 @@ class Propagator {
     for (const Piece& p : newparts_) {
       if (!(p.b1 - p.b0 > minw)) continue;
       const int id = alloc();
-      const uint32_t ver = pool_[id].version + 1;
-      pool_[id] = c;
-      pool_[id].version = ver;
-      pool_[id].b0 = p.b0;
-      pool_[id].b1 = p.b1;
-      pool_[id].state = c.radial ? kDone : kQueued;
+      const uint32_t ver = win(id).version + 1;
+      win(id) = c;
+      win(id).version = ver;
+      win(id).b0 = p.b0;
+      win(id).b1 = p.b1;
+      win(id).state = c.radial ? kDone : kQueued;
       if (!c.radial) push_window(id);
       local_.push_back(Piece{p.b0, p.b1, id});
     }
@@ -505,20 +511,20 @@ class Propagator {
     int prev = before;
     for (const Piece& p : local_) {
       if (prev < 0) head_[e] = p.id;
-      else pool_[prev].next = p.id;
+      else win(prev).next = p.id;
       prev = p.id;
     }
     if (prev < 0) head_[e] = after;
-    else pool_[prev].next = after;
+    else win(prev).next = after;
   }
 
   void finish_new(int id, int before, int after) {
-    Win& w = pool_[id];
+    Win& w = win(id);
     ++w.version;
     w.state = w.radial ? kDone : kQueued;
     w.next = after;
     if (before < 0) head_[w.edge] = id;
-    else pool_[before].next = id;
+    else win(before).next = id;
     if (!w.radial) push_window(id);
   }
 
@@ -567,7 +573,7 @@ class Propagator {
 
   // Propagates window id across the face on the side away from its pseudo-source.
   void propagate(int id) {
-    const Win w = pool_[id];
+    const Win w = win(id);
     const int e = w.edge;
     const int ht = 2 * e + 1 - w.side;
     const int face = g_.he_face[ht];
@@ -605,7 +611,7 @@ class Propagator {
       return;  // s on the edge's line outside the window: its rays graze the face
     }
     // Rays that miss C by round-off still give C its distance (the distance is 1-Lipschitz).
-    if (xc >= w.b0 - snap && xc <= w.b1 + snap) update_vertex(vc, w.sigma + std::hypot(cx - sx, cy + sy));
+    if (xc >= w.b0 - snap && xc <= w.b1 + snap) update_vertex(vc, w.sigma + hyp(cx - sx, cy + sy));
     if (on_edge) {
       make_child(w, hac, 0, 0, cx, -cy, 0.0, 1.0, va, vb, L, 0);
       make_child(w, hcb, cx, -cy, L, 0, 0.0, 1.0, vc, va, 0, 0);
@@ -648,7 +654,7 @@ class Propagator {
     const double ox = p_is_origin ? px : qx, oy = p_is_origin ? py : qy;
     const double ex = p_is_origin ? qx : px, ey = p_is_origin ? qy : py;
     double ux = ex - ox, uy = ey - oy;
-    const double ul = std::hypot(ux, uy);
+    const double ul = hyp(ux, uy);
     if (!(ul > 0)) return;
     ux /= ul;
     uy /= ul;
@@ -686,7 +692,7 @@ class Propagator {
         if (dt < kInf) {
           const double e0x = ox + ux * c.b0, e0y = oy + uy * c.b0;
           const double e1x = ox + ux * c.b1, e1y = oy + uy * c.b1;
-          const double far = std::max(std::hypot(e0x - tx, e0y - ty), std::hypot(e1x - tx, e1y - ty));
+          const double far = std::max(hyp(e0x - tx, e0y - ty), hyp(e1x - tx, e1y - ty));
           const double km = c.min_dist();
           if (dt + far < km - kPruneMargin * km) useless = true;
         }
@@ -703,8 +709,12 @@ class Propagator {
 
   const Geometry& g_;
   const ExactGeodesicOptions& opts_;
-  std::vector<Win> pool_;
+  // Window pool in fixed blocks: no reallocation or copying as it grows, indices stay valid.
+  static constexpr int kBlockBits = 12;
+  std::vector<std::unique_ptr<Win[]>> blocks_;
+  int pool_size_ = 0;
   int free_ = -1;
+  Win& win(int i) { return blocks_[i >> kBlockBits][i & ((1 << kBlockBits) - 1)]; }
   std::vector<int> head_;
   std::vector<double> dist_;
   std::vector<double> emitted_at_;

@@ -1,10 +1,10 @@
 // bench_geodesic [--quick] [--no-cgal] [MESH...]: our exact geodesic against CGAL's
 // Surface_mesh_shortest_path on the same models and sources, in the same process. Prints per model
 // both times (median of the sources), the ratio CGAL / ours, our windows, our peak memory per face,
-// and the max disagreement; then the median ratio over the models.
+// and the max disagreement; then the median ratio over the models. Times are CPU seconds.
 // Models: the shared ones over 1K faces, generated genus surfaces of ~20K, ~100K, ~400K faces.
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -21,7 +21,12 @@ using namespace hcut;
 
 namespace {
 
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+// CPU time of this process: the machine may be shared, and both codes are single-threaded.
+double now() {
+  timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
