@@ -188,8 +188,10 @@ Mesh mesh_from_soup(const PolygonSoup& soup, const std::string& name, LoadReport
   std::vector<int> flip(nt, -1);
   std::vector<int> queue;
   queue.reserve(nt);
+  int components = 0;  // each start of the walk below is a new face-connected component
   for (int start = 0; start < nt; ++start) {
     if (flip[start] >= 0) continue;
+    ++components;
     queue.clear();
     flip[start] = 0;
     queue.push_back(start);
@@ -221,6 +223,9 @@ Mesh mesh_from_soup(const PolygonSoup& soup, const std::string& name, LoadReport
     }
     rep.faces_flipped += flipped;
   }
+  if (components > 1)
+    rep.warnings.push_back(std::to_string(components) +
+                           " connected components (later steps use the one that holds the source vertex)");
   if (rep.faces_flipped)
     rep.warnings.push_back("inconsistent face orientation: " + std::to_string(rep.faces_flipped) +
                            " faces re-oriented to agree with their neighbours");
