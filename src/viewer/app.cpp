@@ -125,7 +125,8 @@ int App::run() {
 void App::request_open(const std::string& path) {
   ComputeRequest r;
   r.path = path;
-  r.source = options_.source.value_or(0);
+  // The frame benchmark without --source measures plain shading (no field to wait for).
+  if (!(options_.benchmark_frames > 0 && !options_.source)) r.source = options_.source.value_or(0);
   r.run_methods = options_.headless() ? options_.method != ViewMethod::Field || options_.view == ViewKind::UV
                                       : ui_.auto_cuts;
   job_path_ = path.empty() ? kBuiltinModelName : path;

@@ -6,10 +6,10 @@ GlBuffer::~GlBuffer() {
   if (id_) glDeleteBuffers(1, &id_);
 }
 
-void GlBuffer::upload(const void* data, std::size_t bytes) {
+void GlBuffer::upload(const void* data, std::size_t bytes, GLenum target) {
   if (!id_) glGenBuffers(1, &id_);
-  glBindBuffer(GL_ARRAY_BUFFER, id_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), bytes ? data : nullptr, GL_STATIC_DRAW);
+  glBindBuffer(target, id_);
+  glBufferData(target, static_cast<GLsizeiptr>(bytes), bytes ? data : nullptr, GL_STATIC_DRAW);
   bytes_ = bytes;
 }
 
@@ -26,8 +26,14 @@ void attach(GLuint vao, GLuint location, const GlBuffer& buffer, int components)
 }
 }  // namespace
 
-GpuSurface::GpuSurface() { glGenVertexArrays(2, vao_); }
-GpuSurface::~GpuSurface() { glDeleteVertexArrays(2, vao_); }
+GpuSurface::GpuSurface() {
+  glGenVertexArrays(2, vao_);
+  glGenVertexArrays(1, &vao_indexed_);
+}
+GpuSurface::~GpuSurface() {
+  glDeleteVertexArrays(2, vao_);
+  glDeleteVertexArrays(1, &vao_indexed_);
+}
 
 void GpuSurface::set_model(const ModelData& model) {
   position_.upload(model.corner_position.data(), model.corner_position.size() * sizeof(glm::vec3));
@@ -37,6 +43,18 @@ void GpuSurface::set_model(const ModelData& model) {
     attach(vao_[s], 0, position_, 3);
     attach(vao_[s], 1, normal_, 3);
   }
+  vertex_position_.upload(model.vertex_position.data(), model.vertex_position.size() * sizeof(glm::vec3));
+  vertex_normal_.upload(model.vertex_normal.data(), model.vertex_normal.size() * sizeof(glm::vec3));
+  attach(vao_indexed_, 0, vertex_position_, 3);
+  attach(vao_indexed_, 1, vertex_normal_, 3);
+  glBindVertexArray(vao_indexed_);
+  // The element buffer binding is vertex-array state: bind it while the indexed VAO is bound.
+  indices_.upload(model.triangle_indices.data(), model.triangle_indices.size() * sizeof(uint32_t),
+                  GL_ELEMENT_ARRAY_BUFFER);
+  index_count_ = static_cast<GLsizei>(model.triangle_indices.size());
+  glDisableVertexAttribArray(3);
+  glDisableVertexAttribArray(4);
+  glBindVertexArray(0);
   set_distance(nullptr);
   set_param(0, nullptr);
   set_param(1, nullptr);
@@ -44,11 +62,15 @@ void GpuSurface::set_model(const ModelData& model) {
 
 void GpuSurface::set_distance(const FieldDisplay* field) {
   has_distance_ = field && static_cast<GLsizei>(field->corner_distance.size()) == count_;
-  if (has_distance_)
+  if (has_distance_) {
     distance_.upload(field->corner_distance.data(), field->corner_distance.size() * sizeof(float));
-  else
+    vertex_distance_.upload(field->vertex_distance.data(), field->vertex_distance.size() * sizeof(float));
+  } else {
     distance_.upload(nullptr, 0);
+    vertex_distance_.upload(nullptr, 0);
+  }
   for (int s = 0; s < 2; ++s) attach(vao_[s], 2, distance_, 1);
+  attach(vao_indexed_, 2, vertex_distance_, 1);
 }
 
 void GpuSurface::set_param(int slot, const ParamDisplay* param) {
@@ -64,10 +86,17 @@ void GpuSurface::set_param(int slot, const ParamDisplay* param) {
   attach(vao_[slot], 4, stretch_[slot], 1);
 }
 
-void GpuSurface::draw(int slot) const {
-  glBindVertexArray(vao_[slot]);
+void GpuSurface::draw(int slot, bool per_corner) const {
   // Constant values for attributes without a buffer (context state, so set before each draw).
   if (!has_distance_) glVertexAttrib1f(2, -1.0f);
+  if (!per_corner) {
+    glVertexAttrib2f(3, 0.0f, 0.0f);
+    glVertexAttrib1f(4, -1.0f);
+    glBindVertexArray(vao_indexed_);
+    glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+    return;
+  }
+  glBindVertexArray(vao_[slot]);
   if (!has_param_[slot]) {
     glVertexAttrib2f(3, 0.0f, 0.0f);
     glVertexAttrib1f(4, -1.0f);

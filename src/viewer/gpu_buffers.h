@@ -18,7 +18,7 @@ class GlBuffer {
   ~GlBuffer();
   GlBuffer(const GlBuffer&) = delete;
   GlBuffer& operator=(const GlBuffer&) = delete;
-  void upload(const void* data, std::size_t bytes);  // GL_ARRAY_BUFFER, STATIC_DRAW
+  void upload(const void* data, std::size_t bytes, GLenum target = GL_ARRAY_BUFFER);  // STATIC_DRAW
   GLuint id() const { return id_; }
   bool empty() const { return bytes_ == 0; }
 
@@ -27,8 +27,10 @@ class GlBuffer {
   std::size_t bytes_ = 0;
 };
 
-// The surface: 3 vertices per face (non-indexed, so per-face values need no extra machinery).
-// Two attribute slots for UV/stretch (left and right view of the side-by-side).
+// The surface, twice: indexed per-vertex arrays (position, normal, distance: a third of the vertex
+// work, which bounds the frame rate on software OpenGL), and 3 vertices per face for per-corner
+// data (UVs split along the cut, per-face stretch), with two slots for UV/stretch (left and right
+// view of the side-by-side).
 class GpuSurface {
  public:
   GpuSurface();
@@ -41,13 +43,17 @@ class GpuSurface {
   void set_param(int slot, const ParamDisplay* param); // null: no UV / stretch
   bool has_distance() const { return has_distance_; }
   bool has_param(int slot) const { return has_param_[slot]; }
-  // Binds the slot's vertex array (sets constant attributes for missing data) and draws.
-  void draw(int slot) const;
+  // Draws the indexed form, or with per_corner the slot's per-corner form (constant attributes
+  // stand in for missing data).
+  void draw(int slot, bool per_corner) const;
   GLsizei vertex_count() const { return count_; }
 
  private:
   GLuint vao_[2] = {0, 0};
+  GLuint vao_indexed_ = 0;
   GlBuffer position_, normal_, distance_, uv_[2], stretch_[2];
+  GlBuffer vertex_position_, vertex_normal_, vertex_distance_, indices_;
+  GLsizei index_count_ = 0;
   GLsizei count_ = 0;
   bool has_distance_ = false;
   bool has_param_[2] = {false, false};

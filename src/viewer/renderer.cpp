@@ -72,7 +72,9 @@ void Renderer::draw_surface(const ViewTransform& t, const Viewport& vp, const Gp
   prog.set("u_wire_width", s.wire_width * scale_);
   prog.set("u_checker_count", s.checker_count);
   prog.set("u_stretch_max", s.stretch_max);
-  surface.draw(slot);
+  // Per-corner data only where it matters: UVs (checkerboard, UV layout) and per-face stretch.
+  const bool per_corner = s.uv_layout || s.color == ColorMode::Checkerboard || s.color == ColorMode::Stretch;
+  surface.draw(slot, per_corner);
 }
 
 void Renderer::draw_lines(const ViewTransform& t, const Viewport& vp, const GpuLines& lines,

@@ -170,8 +170,16 @@ std::shared_ptr<const ModelData> make_model_data(std::string path, Mesh mesh,
       d->corner_normal.emplace_back(len > 0 ? normal[c] / len : glm::dvec3(0, 0, 1));
     }
   }
-  d->edge_segments.reserve(2 * mesh.n_edges());
-  for (int e = 0; e < d->n_edges; ++e) push_edge(mesh, e, d->edge_segments);
+  d->vertex_position.reserve(positions.size());
+  d->vertex_normal.reserve(positions.size());
+  for (std::size_t v = 0; v < positions.size(); ++v) {
+    d->vertex_position.emplace_back(positions[v]);
+    const double len = glm::length(normal[v]);
+    d->vertex_normal.emplace_back(len > 0 ? normal[v] / len : glm::dvec3(0, 0, 1));
+  }
+  d->triangle_indices.reserve(3 * d->triangles.size());
+  for (const auto& t : d->triangles)
+    for (int c : t) d->triangle_indices.push_back(static_cast<uint32_t>(c));
   d->bvh = TriangleBVH(std::move(positions), d->triangles);
   d->mesh = std::move(mesh);
   return d;
@@ -186,6 +194,11 @@ std::shared_ptr<const FieldDisplay> make_field_display(const ModelData& model, c
   d->windows = field.windows.size();
   d->time_s = time_s;
   d->complete = field.complete;
+  d->vertex_distance.resize(field.vertex_distance.size());
+  for (std::size_t v = 0; v < field.vertex_distance.size(); ++v) {
+    const double x = field.vertex_distance[v];
+    d->vertex_distance[v] = std::isfinite(x) ? static_cast<float>(x) : -1.0f;
+  }
   d->corner_distance.resize(3 * model.triangles.size());
   for (std::size_t f = 0; f < model.triangles.size(); ++f)
     for (int k = 0; k < 3; ++k) {

@@ -29,7 +29,9 @@ struct ModelData {
   std::vector<std::array<int, 3>> triangles; // per face, its corners (the order of all corner arrays)
   std::vector<glm::vec3> corner_position;    // 3 per face
   std::vector<glm::vec3> corner_normal;      // 3 per face: area-weighted vertex normals (shading)
-  std::vector<glm::vec3> edge_segments;      // 2 per edge (wireframe of the UV view's 3D twin)
+  std::vector<glm::vec3> vertex_position;    // per vertex (indexed drawing when no per-corner data)
+  std::vector<glm::vec3> vertex_normal;
+  std::vector<uint32_t> triangle_indices;    // 3 per face
   TriangleBVH bvh;                           // for picking
   glm::dvec3 lo{0.0}, hi{0.0};               // bounding box
   int n_vertices = 0, n_edges = 0, n_faces = 0;
@@ -38,6 +40,7 @@ struct ModelData {
 struct FieldDisplay {
   int source = -1;                    // v_s, input numbering
   std::vector<float> corner_distance; // 3 per face; -1 where the field does not reach
+  std::vector<float> vertex_distance; // per vertex; -1 where the field does not reach
   double max_distance = 0;
   std::size_t windows = 0;
   double time_s = 0;
