@@ -19,7 +19,9 @@ struct FixedBoundarySolver::Impl {
   std::vector<int> value_of_halfedge;  // halfedge (i->j), i and j unknown -> index in valuePtr
   std::vector<int> value_of_diagonal;  // unknown -> index in valuePtr
   Eigen::SparseMatrix<double> A;       // column-major
-  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+  // The unknowns are renumbered once by AMD (so the matrix is P A P^T); the LU then keeps the
+  // natural order and takes the diagonal pivot (see solve()).
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::NaturalOrdering<int>> lu;
   explicit Impl(const Mesh& m) : mesh(m) {}
 };
 
@@ -84,17 +86,38 @@ FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int
         throw InputError("parameterization: vertex " + std::to_string(v) +
                          " is not connected to the fixed boundary");
   }
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(s.row_vertex.size() * 7);
-  for (int r = 0; r < n; ++r) {
-    triplets.emplace_back(r, r, 1.0);
-    for (auto h : mesh.voh_range(mesh.vertex_handle(s.row_vertex[r]))) {
-      const int c = s.unknown[mesh.to_vertex_handle(h).idx()];
-      if (c >= 0) triplets.emplace_back(r, c, 1.0);
+  // Fill-reducing renumbering of the unknowns: approximate minimum degree on the (structurally
+  // symmetric) pattern, applied to rows and columns alike. (Eigen's SparseLU with AMDOrdering
+  // permutes only the columns and relies on pivoting for the rows; on these matrices that
+  // gives ~20x the fill, measured.)
+  auto pattern = [&](const std::vector<int>& number) {
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(s.row_vertex.size() * 7);
+    for (int r = 0; r < n; ++r) {
+      const int row = number[r];
+      t.emplace_back(row, row, 1.0);
+      for (auto h : mesh.voh_range(mesh.vertex_handle(s.row_vertex[r]))) {
+        const int c = s.unknown[mesh.to_vertex_handle(h).idx()];
+        if (c >= 0) t.emplace_back(row, number[c], 1.0);
+      }
     }
+    Eigen::SparseMatrix<double> M(n, n);
+    M.setFromTriplets(t.begin(), t.end());
+    return M;
+  };
+  std::vector<int> identity(n);
+  for (int r = 0; r < n; ++r) identity[r] = r;
+  if (n > 0) {
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> amd;
+    Eigen::AMDOrdering<int>()(pattern(identity), amd);
+    const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse = amd.inverse();
+    const auto& number = inverse.indices();  // new index of unknown r
+    std::vector<int> row_vertex(n);
+    for (int r = 0; r < n; ++r) row_vertex[number(r)] = s.row_vertex[r];
+    s.row_vertex = std::move(row_vertex);
+    for (int r = 0; r < n; ++r) s.unknown[s.row_vertex[r]] = r;
   }
-  s.A.resize(n, n);
-  s.A.setFromTriplets(triplets.begin(), triplets.end());
+  s.A = pattern(identity);
   s.A.makeCompressed();
   s.value_of_halfedge.assign(mesh.n_halfedges(), -1);
   s.value_of_diagonal.resize(n);
@@ -105,6 +128,9 @@ FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int
       if (c >= 0) s.value_of_halfedge[h.idx()] = value_index(s.A, r, c);
     }
   }
+  // The rows are scaled to a unit diagonal and off-diagonal sum <= 1 (an M-matrix), which LU
+  // factors stably without pivoting: prefer the diagonal pivot, and keep the AMD fill.
+  s.lu.setPivotThreshold(1e-3);
   if (n > 0) s.lu.analyzePattern(s.A);
 }
 

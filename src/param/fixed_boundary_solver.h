@@ -5,9 +5,11 @@
 // The rows are divided by sum_j w_ij (same solution, unit diagonal, better conditioning).
 //
 // The weights are not symmetric (mean-value weights, the stretch reweighting), so the system is
-// solved with Eigen::SparseLU (COLAMD ordering). The sparsity pattern is built and analysed once
-// in the constructor; each solve() writes the new values in place, factorizes once and solves u and
-// v together (a two-column right-hand side). No dense matrix is formed.
+// solved with Eigen::SparseLU. The unknowns are renumbered once by approximate minimum degree
+// (rows and columns alike) and the LU takes the diagonal pivot (threshold 1e-3): the scaled matrix
+// is an M-matrix, for which elimination without pivoting is stable. The sparsity pattern is built
+// and analysed once in the constructor; each solve() writes the new values in place, factorizes
+// once and solves u and v together (a two-column right-hand side). No dense matrix is formed.
 //
 // Vertices with no face are not part of the system; they are placed at the boundary's centroid.
 #pragma once

@@ -1,0 +1,108 @@
+// bench_param [REPEATS]: parameterization time per face and iterations on mushroom.off (shared
+// models) and generated ~100K-face disks, for both boundaries; the ratio of the whole
+// stretch-minimizing solve to one mean-value solve (its floor); and where the time goes.
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "param/boundary_map.h"
+#include "param/disk_fixtures.h"
+#include "param/fixed_boundary_solver.h"
+#include "param/mean_value_parameterization.h"
+#include "param/mean_value_weights.h"
+#include "param/stretch.h"
+#include "param/stretch_minimizing.h"
+
+using namespace hcut;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+// Wall time and process CPU time (the code is single-threaded, so CPU time is its busy time; on
+// a loaded machine the wall time also counts waiting for a core).
+struct Time {
+  double wall = 1e300, cpu = 1e300;
+};
+
+Time seconds(const std::function<void()>& f) {
+  const auto t0 = Clock::now();
+  const std::clock_t c0 = std::clock();
+  f();
+  return {std::chrono::duration<double>(Clock::now() - t0).count(),
+          static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC};
+}
+
+Time best_of(int repeats, const std::function<void()>& f) {
+  Time best;
+  for (int i = 0; i < repeats; ++i) {
+    const Time t = seconds(f);
+    best.wall = std::min(best.wall, t.wall);
+    best.cpu = std::min(best.cpu, t.cpu);
+  }
+  return best;
+}
+
+void run(const std::string& name, const test::TestDisk& d, int repeats) {
+  const double nf = static_cast<double>(d.mesh.n_faces());
+  for (BoundaryShape shape : {BoundaryShape::Square, BoundaryShape::Circle}) {
+    const char* sname = shape == BoundaryShape::Square ? "square" : "circle";
+    ParamResult mv, sm;
+    BoundaryMapOptions b;
+    b.shape = shape;
+    const Time t_mv = best_of(repeats, [&] { mv = parameterize_mean_value(d.mesh, d.boundary_loop, d.input_vertex, b); });
+    ParamOptions o;
+    o.shape = shape;
+    const Time t_sm = best_of(repeats, [&] { sm = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o); });
+    std::printf("%-20s %-6s %6.0f faces | mean-value cpu %6.3f s (%5.2f us/face) wall %6.3f s, L2 %.4f | "
+                "stretch-min cpu %6.3f s (%5.2f us/face) wall %6.3f s, iterations %d (solves %d, kept %d), L2 %.4f Linf %.3f "
+                "flips %d | ratio %.2f (cpu) x one mean-value solve\n",
+                name.c_str(), sname, nf, t_mv.cpu, 1e6 * t_mv.cpu / nf, t_mv.wall, mv.stretch.l2, t_sm.cpu,
+                1e6 * t_sm.cpu / nf, t_sm.wall, sm.iterations, sm.iterations + 1, sm.best_iteration, sm.stretch.l2,
+                sm.stretch.linf, sm.stretch.flipped, t_sm.cpu / t_mv.cpu);
+    std::fflush(stdout);
+  }
+  // Where one solve's time goes (square boundary).
+  BoundaryMap map;
+  const Time t_map = best_of(repeats, [&] { map = map_boundary(d.mesh, d.boundary_loop, d.input_vertex); });
+  std::vector<double> w;
+  const Time t_w = best_of(repeats, [&] { w = mean_value_weights(d.mesh); });
+  std::unique_ptr<FixedBoundarySolver> solver;
+  const Time t_setup = best_of(repeats, [&] { solver = std::make_unique<FixedBoundarySolver>(d.mesh, map.loop, map.position); });
+  std::vector<Vec2> uv;
+  const Time t_solve = best_of(repeats, [&] { uv = solver->solve(w); });
+  StretchMetrics m;
+  const Time t_stretch = best_of(repeats, [&] { m = compute_stretch(d.mesh, uv); });
+  std::vector<double> sigma;
+  const Time t_sigma = best_of(repeats, [&] { sigma = vertex_stretch(d.mesh, uv); });
+  std::printf("%-20s profile (cpu, square): boundary %.4f s, weights %.4f s, pattern+AMD+analyze %.4f s, "
+              "fill+factorize+solve %.4f s, stretch %.4f s, vertex sigma %.4f s\n",
+              name.c_str(), t_map.cpu, t_w.cpu, t_setup.cpu, t_solve.cpu, t_stretch.cpu, t_sigma.cpu);
+}
+
+bool load(const std::string& file, test::TestDisk& d) {
+  const auto path = std::filesystem::path(HCUT_SHARED_MODELS_DIR) / file;
+  if (!std::filesystem::exists(path) || !OpenMesh::IO::read_mesh(d.mesh, path.string())) return false;
+  d.input_vertex.resize(d.mesh.n_vertices());
+  for (size_t i = 0; i < d.input_vertex.size(); ++i) d.input_vertex[i] = static_cast<int>(i);
+  d.boundary_loop = test::boundary_loop_of(d.mesh);
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
+  std::printf("bench_param: best of %d runs; one thread; Eigen::SparseLU (AMD, diagonal pivots)\n", repeats);
+  test::TestDisk mushroom;
+  if (load("mushroom.off", mushroom)) run("mushroom.off", mushroom, repeats);
+  else std::printf("mushroom.off: shared models not found at %s, skipped\n", HCUT_SHARED_MODELS_DIR);
+  run("bumpy grid 224x224", test::make_bumpy_grid(224), repeats);
+  run("hemisphere 157x320", test::make_hemisphere(157, 320), repeats);
+  return 0;
+}
