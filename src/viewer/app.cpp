@@ -245,7 +245,9 @@ int App::layout_views(int fb_w, int fb_h, float px_scale, std::array<ViewSlot, 2
     out[0] = {Viewport{0, under, fb_w - right, fb_h - under}, 0, ui_.single_method < 0 ? 1 : ui_.single_method, true};
     return 1;
   }
-  out[0] = {Viewport{0, 0, fb_w, fb_h}, 0, ui_.single_method, false};
+  // A method's view keeps room for its numbers below; the field view uses the whole window.
+  const int under = ui_.single_method >= 0 ? std::min(static_cast<int>(std::lround(112.0f * px_scale)), fb_h / 3) : 0;
+  out[0] = {Viewport{0, under, fb_w, fb_h - under}, 0, ui_.single_method, false};
   return 1;
 }
 
@@ -537,6 +539,14 @@ int App::run_headless() {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hcut-view: error: %s\n", e.what());
     return 1;
+  }
+  if (!options_.export_obj.empty()) {
+    ui_.export_path = options_.export_obj;
+    ui_.export_method = options_.method == ViewMethod::Gu2002 ? 0 : 1;
+    if (!export_cut_mesh()) {
+      std::fprintf(stderr, "hcut-view: error: %s\n", error_message_.c_str());
+      return 1;
+    }
   }
   return 0;
 }

@@ -102,7 +102,8 @@ class App {
   void error_popup();
   void save_camera();
   void load_camera();
-  void export_cut_mesh();
+  // Writes ui_.export_path; returns false (and sets error_message_) when it cannot.
+  bool export_cut_mesh();
 
   ViewOptions options_;
   UiState ui_;

@@ -445,21 +445,23 @@ void App::load_camera() {
   }
 }
 
-void App::export_cut_mesh() {
+bool App::export_cut_mesh() {
   const MethodDisplay* md = scene_ ? scene_->method(ui_.export_method == 0 ? CutMethod::Gu2002 : CutMethod::Crossing)
                                    : nullptr;
   const ParamDisplay* p = md ? md->param(ui_.param_circle) : nullptr;
   if (!p || !scene_->result) {
-    error_message_ = "export: no parameterization of that method yet (compute a cut first)";
+    error_message_ = ui_.export_path + ": no parameterization of that method yet (compute a cut first)";
     error_pending_ = true;
-    return;
+    return false;
   }
   try {
     save_obj(ui_.export_path, scene_->result->mesh, &p->obj_uv);
     status_ = "wrote " + ui_.export_path;
+    return true;
   } catch (const std::exception& e) {
     error_message_ = e.what();
     error_pending_ = true;
+    return false;
   }
 }
 

@@ -18,6 +18,7 @@ const char* view_usage() {
          "                 [--param square|circle] [--screenshot OUT.png] [--size WxH]\n"
          "                 [--view 3d|uv] [--scale 1-4] [--ui] [--camera CAM.json]\n"
          "                 [--colour plain|distance|checker|stretch] [--classes] [--wireframe]\n"
+         "                 [--export-obj CUT.obj]\n"
          "                 [--benchmark-frames N] [--benchmark-pick]\n";
 }
 
@@ -81,6 +82,8 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
       o.show_classes = true;
     } else if (a == "--wireframe") {
       o.wireframe = true;
+    } else if (a == "--export-obj") {
+      o.export_obj = value();
     } else if (a == "--benchmark-frames") {
       o.benchmark_frames = to_int(value(), a);
       if (o.benchmark_frames < 1) throw UsageError("--benchmark-frames: expected N >= 1");
@@ -93,6 +96,9 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
       o.mesh_path = a;
     }
   }
+  if (!o.export_obj.empty() && o.screenshot.empty())
+    throw UsageError("--export-obj goes with --screenshot (headless mode)");
+  if (!o.export_obj.empty() && o.method == ViewMethod::Field) o.method = ViewMethod::Crossing;
   if (o.view == ViewKind::UV && o.method == ViewMethod::Field)
     o.method = ViewMethod::Crossing;  // the UV layout belongs to a method's cut
   return o;

@@ -16,10 +16,18 @@ if(NOT HCUT_XVFB_RUN)
   message(STATUS "xvfb-run not found: headless viewer tests disabled")
   return()
 endif()
+# hcut_viewer_headless_test(name model WxH mode args...) ; mode: field|compare|uv|bad|obj, or
+# "field@WxH" to check a PNG of another size (screenshots at 2x-4x).
 function(hcut_viewer_headless_test name model size mode)
+  set(check_size ${size})
+  if(mode MATCHES "^(.*)@(.*)$")
+    set(mode ${CMAKE_MATCH_1})
+    set(check_size ${CMAKE_MATCH_2})
+  endif()
   add_test(NAME ${name}
     COMMAND ${CMAKE_COMMAND} -DVIEW=$<TARGET_FILE:hcut-view> -DCHECK=$<TARGET_FILE:png_check>
             -DMODEL=${model} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${name}.png -DSIZE=${size} -DMODE=${mode}
+            -DCHECK_SIZE=${check_size}
             "-DARGS=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_headless.cmake)
   set_tests_properties(${name} PROPERTIES LABELS "viewer;xvfb" TIMEOUT 300
                        ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
@@ -32,3 +40,7 @@ hcut_viewer_headless_test(viewer_headless_compare_helmet ${HCUT_SHARED_MODELS_DI
 hcut_viewer_headless_test(viewer_headless_uv_square ${HCUT_SHARED_MODELS_DIR}/eight.off 800x800 uv
                           --source 0 --method crossing --view uv --param square)
 hcut_viewer_headless_test(viewer_headless_bad_input "" 320x240 bad --source 0)
+hcut_viewer_headless_test(viewer_headless_export_obj ${HCUT_SHARED_MODELS_DIR}/eight.off 640x400 obj
+                          --source 0 --method crossing --colour distance)
+hcut_viewer_headless_test(viewer_headless_ui_2x ${HCUT_SHARED_MODELS_DIR}/knot.off 640x400 field@1280x800
+                          --source 0 --scale 2 --ui)
