@@ -3,3 +3,9 @@ hcut_add_test(test_param
           test_obj_roundtrip.cpp
   LIBS hcut_param
   LABELS param)
+
+# End to end through the cut module (geodesic -> cut -> cut_open -> parameterization).
+hcut_add_test(test_param_end_to_end
+  SOURCES test_param_end_to_end.cpp
+  LIBS hcut_param hcut_cut
+  LABELS param)
