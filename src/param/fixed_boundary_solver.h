@@ -23,7 +23,8 @@ namespace hcut {
 
 class FixedBoundarySolver {
  public:
-  // fixed_vertices[k] is pinned at fixed_positions[k]. Throws std::invalid_argument on size
+  // fixed_vertices[k] is pinned at fixed_positions[k]. The mesh is referenced, not copied: it must
+  // outlive the solver. Throws std::invalid_argument on size
   // mismatches or an out-of-range vertex, hcut::InputError when a face-connected interior vertex
   // cannot reach the boundary (the system would be singular).
   FixedBoundarySolver(const Mesh& mesh, const std::vector<int>& fixed_vertices,

@@ -1,5 +1,6 @@
 #include "param/stretch_minimizing.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -13,6 +14,7 @@ std::vector<double> vertex_stretch(const Mesh& disk, const std::vector<Vec2>& uv
   const size_t nv = disk.n_vertices();
   if (uv.size() != nv) throw std::invalid_argument("vertex_stretch: one UV per vertex expected");
   std::vector<double> num(nv, 0.0), den(nv, 0.0);
+  double sum_a2 = 0, sum_a3 = 0;
   for (auto f : disk.faces()) {
     int idx[3], k = 0;
     for (auto v : disk.fv_range(f)) {
@@ -24,26 +26,20 @@ std::vector<double> vertex_stretch(const Mesh& disk, const std::vector<Vec2>& uv
     const TriangleStretch t =
         triangle_stretch(M.point(M.vertex_handle(idx[0])), M.point(M.vertex_handle(idx[1])),
                          M.point(M.vertex_handle(idx[2])), uv[idx[0]], uv[idx[1]], uv[idx[2]]);
-    if (t.degenerate3d) continue;
+    sum_a2 += std::abs(t.area2d);
+    if (t.degenerate3d || t.flipped) continue;
+    sum_a3 += t.area3d;
     for (int i : idx) {
-      num[i] += t.l2 * t.l2 * t.area3d;  // +inf for a flipped face
+      num[i] += t.l2 * t.l2 * t.area3d;
       den[i] += t.area3d;
     }
   }
+  // Normalized like the mesh value, so that 1 (the value of a vertex without usable faces) is
+  // neutral.
+  const double scale = sum_a3 > 0 && sum_a2 > 0 ? std::sqrt(sum_a2 / sum_a3) : 1.0;
   std::vector<double> sigma(nv, 1.0);
-  double mean = 0;
-  int counted = 0;
   for (size_t v = 0; v < nv; ++v)
-    if (den[v] > 0) {
-      sigma[v] = std::sqrt(num[v] / den[v]);
-      if (std::isfinite(sigma[v])) {
-        mean += sigma[v];
-        ++counted;
-      }
-    }
-  if (counted > 0) mean /= counted;
-  const double floor = counted > 0 && mean > 0 ? 1e-12 * mean : 1e-300;
-  for (double& s : sigma) s = std::max(s, floor);
+    if (den[v] > 0) sigma[v] = std::max(std::sqrt(num[v] / den[v]) * scale, 1e-12);
   return sigma;
 }
 
@@ -67,6 +63,8 @@ ParamResult parameterize_stretch_minimizing(const Mesh& disk, const std::vector<
   best.uv = solver.solve(w);
   best.stretch = compute_stretch(disk, best.uv);
   best.l2_history.push_back(best.stretch.l2);
+
+  if (best.stretch.flipped > 0) return best;  // only without bulging: an invalid start stays as is
 
   std::vector<Vec2> uv = best.uv;
   for (int it = 1; it <= options.max_iterations; ++it) {

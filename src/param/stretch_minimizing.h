@@ -10,8 +10,10 @@
 // and stop as soon as the mesh L2 does not decrease (or the cap is reached), keeping the best map.
 // The result is therefore never worse (in normalized L2) than the mean-value start.
 //
-// Details: sigma is floored at 1e-12 * (mean sigma); a vertex whose faces are all degenerate in 3D
-// (stretch.h) has sigma = 1 (its neighbours' weights are left as they are). Each row of weights is
+// Details: sigma is normalized like the mesh L2 (times sqrt(sum A2D / sum A3D)) and floored at
+// 1e-12; a vertex whose faces are all degenerate in 3D (stretch.h) has sigma = 1, which is neutral.
+// A mean-value start with flipped triangles (possible only with bulge_dividing_edges off) is
+// returned as it is, without iterating. Each row of weights is
 // rescaled to sum 1 after the update (the solution does not change; the numbers stay in range).
 // One symbolic analysis; one numeric LU factorization per solve (fixed_boundary_solver.h).
 //
@@ -43,7 +45,8 @@ ParamResult parameterize_stretch_minimizing(const Mesh& disk, const std::vector<
                                             const ParamOptions& options = {},
                                             const Progress& progress = {});
 
-// Per-vertex stretch sigma(v) of the formula above, from the current UVs (exposed for tests).
+// Per-vertex stretch sigma(v) of the formula above, normalized, from the current UVs; flipped and
+// 3D-degenerate faces are left out (exposed for tests).
 std::vector<double> vertex_stretch(const Mesh& disk, const std::vector<Vec2>& uv);
 
 }  // namespace hcut

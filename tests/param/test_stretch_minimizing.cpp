@@ -88,6 +88,31 @@ TEST(StretchMinimizing, EarsOnTheSquareSides) {
   for (auto s : {BoundaryShape::Square, BoundaryShape::Circle}) check_disk(d, s, "2:1 grid with ears");
 }
 
+TEST(VertexStretch, NormalizedAndNeutralForSimilarities) {
+  // A planar grid mapped by a similarity (scale 3, rotation): every face has L2 = 1 after
+  // normalization, so sigma = 1 at every vertex; an anisotropic map (2x, y) gives sqrt(1.25).
+  const TestDisk d = test::make_grid(6, 5, 1.0, 1.0, [](double, double) { return 0.0; });
+  std::vector<Vec2> sim, aniso;
+  for (auto v : d.mesh.vertices()) {
+    const Vec3 p = d.mesh.point(v);
+    sim.emplace_back(3 * (0.6 * p[0] - 0.8 * p[1]), 3 * (0.8 * p[0] + 0.6 * p[1]));
+    aniso.emplace_back(2 * p[0], p[1]);
+  }
+  for (double s : vertex_stretch(d.mesh, sim)) EXPECT_NEAR(s, 1.0, 1e-13);
+  for (double s : vertex_stretch(d.mesh, aniso)) EXPECT_NEAR(s, std::sqrt(1.25), 1e-13);
+}
+
+TEST(StretchMinimizing, FlippedStartIsReturnedAsIs) {
+  // Without bulging, the strip with an ear on one side starts with a zero-area face.
+  TestDisk d = test::make_grid(15, 8, 2.0, 1.0, [](double, double) { return 0.0; });
+  ParamOptions o;
+  o.bulge_dividing_edges = false;
+  const ParamResult r = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o);
+  EXPECT_GT(r.stretch.flipped, 0);
+  EXPECT_TRUE(std::isinf(r.stretch.l2));
+  EXPECT_EQ(r.iterations, 0);
+}
+
 TEST(StretchMinimizing, EtaZeroChangesNothingAndStops) {
   const TestDisk d = test::make_bumpy_grid(10);
   ParamOptions o;
