@@ -620,7 +620,8 @@ int App::run_benchmark_pick() {
   apply_scene(out->value);
   const int w = options_.width, h = options_.height;
   render_offscreen(w, h, 1.0f, false, pixels_);  // warm-up
-  const double px[5][2] = {{0.5, 0.5}, {0.45, 0.4}, {0.55, 0.6}, {0.4, 0.55}, {0.6, 0.45}};
+  // Spread over the view (a torus seen from above has nothing at the centre).
+  const double px[5][2] = {{0.5, 0.5}, {0.3, 0.5}, {0.7, 0.5}, {0.5, 0.25}, {0.5, 0.75}};
   std::vector<double> total;
   for (const auto& p : px) {
     const auto t0 = std::chrono::steady_clock::now();

@@ -76,7 +76,13 @@ void write_png_atomically(const std::string& path, int width, int height, const 
   namespace fs = std::filesystem;
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  const fs::path tmp = dir / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
+  // Hidden name in the same folder, so the rename is atomic (built with += : GCC 12 gives a false
+  // -Wrestrict warning on "literal" + string&&).
+  std::string tmp_name = ".";
+  tmp_name += target.filename().string();
+  tmp_name += ".tmp";
+  tmp_name += std::to_string(::getpid());
+  const fs::path tmp = dir / tmp_name;
   if (!stbi_write_png(tmp.string().c_str(), width, height, 4, rgba.data(), width * 4)) {
     std::error_code ec;
     fs::remove(tmp, ec);
