@@ -126,7 +126,9 @@ void App::request_open(const std::string& path) {
   ComputeRequest r;
   r.path = path;
   // The frame benchmark without --source measures plain shading (no field to wait for).
-  if (!(options_.benchmark_frames > 0 && !options_.source)) r.source = options_.source.value_or(0);
+  // The pick benchmark starts from no field (every pick is a fresh click).
+  if (!(options_.benchmark_frames > 0 && !options_.source) && !options_.benchmark_pick)
+    r.source = options_.source.value_or(0);
   r.run_methods = options_.headless() ? options_.method != ViewMethod::Field || options_.view == ViewKind::UV
                                       : ui_.auto_cuts;
   job_path_ = path.empty() ? kBuiltinModelName : path;
@@ -509,6 +511,7 @@ int App::run_headless() {
     return 1;
   }
   apply_scene(out->value);
+  status_ = "done";
   const bool need_cuts = options_.method != ViewMethod::Field || options_.view == ViewKind::UV;
   if (need_cuts) {
     auto missing = [&](CutMethod m) { return scene_->method(m) == nullptr; };
