@@ -28,6 +28,12 @@ if(HCUT_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
 endif()
+if(HCUT_FUZZ)
+  # libFuzzer targets (tests/fuzz, clang only): coverage-instrument the engine, with ASan + UBSan.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # ---- Dependencies (Debian 12 packages; see scripts/install-deps.sh) -------------------------
 find_package(OpenMesh REQUIRED CONFIG)
@@ -71,4 +77,7 @@ endif()
 if(HCUT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(HCUT_FUZZ AND NOT HCUT_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)  # with the tests on, tests/CMakeLists.txt adds it
 endif()

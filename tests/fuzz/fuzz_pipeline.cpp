@@ -1,0 +1,60 @@
+// libFuzzer target for the whole pipeline on small meshes: the bytes are an OFF file; a mesh that
+// loads goes through run_pipeline with both methods and both parameterizations, from a source
+// picked by a hash of the input. The only acceptable outcomes are a result that passes every
+// independent check (tests/reliability/pipeline_checks.h) or an hcut::InputError that names the
+// problem. An AlgorithmError (a failed internal check), any other exception, a crash or a hang is
+// a finding. Inputs are capped (bytes, faces) so that each run takes milliseconds.
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "fuzz_common.h"
+#include "pipeline_checks.h"
+
+namespace {
+constexpr size_t kMaxBytes = 32 * 1024;
+constexpr size_t kMaxFaces = 1500;
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size > kMaxBytes) return 0;
+  const std::string path = hcut::fuzz::temp_path("off");
+  hcut::fuzz::write_bytes(path, data, size);
+  hcut::Mesh mesh;
+  try {
+    hcut::LoadReport rep;
+    mesh = hcut::load_mesh(path, &rep);
+    hcut::fuzz::check_loaded(mesh, rep);
+  } catch (const hcut::InputError&) {
+    std::remove(path.c_str());
+    return 0;
+  }
+  std::remove(path.c_str());
+  if (mesh.n_faces() == 0 || mesh.n_faces() > kMaxFaces) return 0;
+
+  uint32_t h = 2166136261u;  // FNV-1a of the input picks the source
+  for (size_t i = 0; i < size; ++i) h = (h ^ data[i]) * 16777619u;
+  hcut::PipelineOptions o;
+  o.source = static_cast<int>(h % mesh.n_vertices());
+  o.run_gu2002 = o.run_crossing = true;
+  o.param_square = o.param_circle = true;
+  try {
+    const hcut::Result r = hcut::run_pipeline(mesh, o);
+    // Square maps with honestly reported flips are a known open bug (pipeline_checks.h); allowed here
+    // so the fuzzer looks for other failures.
+    hcut::reliability::CheckPolicy policy;
+    policy.square_flips_allowed = true;
+    const std::string bad = hcut::reliability::check_result(r, o, policy);
+    if (!bad.empty()) {
+      std::fprintf(stderr, "pipeline result wrong (source %d): %s\n", o.source, bad.c_str());
+      std::abort();
+    }
+  } catch (const hcut::InputError& e) {
+    // A clear refusal (for example a source without faces, or a disk too small for the square).
+  } catch (const hcut::AlgorithmError& e) {
+    std::fprintf(stderr, "AlgorithmError (source %d): %s\n", o.source, e.what());
+    std::abort();
+  }
+  return 0;
+}

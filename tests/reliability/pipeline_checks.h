@@ -1,0 +1,73 @@
+// Checks every promise of a run_pipeline Result for the reliability tests and the pipeline fuzz
+// target: each requested method's cut opens into a disk (independently re-derived,
+// independent_disk.h), the counts the pipeline reports agree, and each parameterization is
+// finite, inside its domain and flip-free. Returns "" when all is well.
+#pragma once
+
+#include <string>
+
+#include "independent_disk.h"
+#include "pipeline/pipeline.h"
+
+namespace hcut::reliability {
+
+// Known open bug (reported to the lead): the square map's dividing-edge bulges (boundary_map.h) make
+// the boundary non-convex, and on some large generated disks the mean-value / stretch-minimizing
+// map then flips a few triangles (reported honestly: flipped > 0, L2 = inf). With
+// square_flips_allowed, such a square map passes when its own flip count is exactly the
+// independently counted one, and *square_flipped counts it; everything else stays strict.
+struct CheckPolicy {
+  bool square_flips_allowed = false;
+  int* square_flipped = nullptr;
+};
+
+inline std::string check_method(const Result& r, const MethodResult& m, const char* name,
+                                const CheckPolicy& policy = {}) {
+  const std::string who = std::string(name) + ": ";
+  if (m.cut.in_cut.size() != r.mesh.n_edges()) return who + "cut flags size differs from the edge count";
+  const std::string disk = check_disk_result(r.mesh, m.cut.in_cut, m.disk);
+  if (!disk.empty()) return who + disk;
+  if (!m.disk_check.is_disk()) return who + "disk_check says not a disk";
+  if (!(m.length >= 0) || !(m.length <= m.length_before * (1 + 1e-12) + 1e-300))
+    return who + "cut length " + std::to_string(m.length) + " grew from " + std::to_string(m.length_before);
+  for (const auto* p : {&m.square, &m.circle}) {
+    if (!p->has_value()) continue;
+    const ParamResult& q = **p;
+    const bool square = q.shape == BoundaryShape::Square;
+    const std::string uv = check_uv(m.disk.mesh, m.disk.boundary_loop, q.uv, square, q.bulged_chords > 0);
+    if (!uv.empty() && square && policy.square_flips_allowed && q.stretch.flipped > 0 &&
+        uv == std::to_string(q.stretch.flipped) + " flipped or degenerate UV triangles" && std::isinf(q.stretch.l2)) {
+      if (policy.square_flipped) ++*policy.square_flipped;
+      continue;
+    }
+    if (!uv.empty())
+      return who + (square ? "square: " : "circle: ") + uv + " (the map itself reports " +
+             std::to_string(q.stretch.flipped) + " flipped, " + std::to_string(q.bulged_chords) + " bulged chords, L2 " +
+             std::to_string(q.stretch.l2) + ")";
+    if (q.stretch.flipped != 0) return who + "stretch reports flipped triangles";
+    if (!std::isfinite(q.stretch.l2) || q.stretch.l2 < 1 - 1e-9) return who + "L2 stretch not finite or < 1";
+  }
+  return "";
+}
+
+inline std::string check_result(const Result& r, const PipelineOptions& o, const CheckPolicy& policy = {}) {
+  if (r.source < 0 || r.source >= static_cast<int>(r.mesh.n_vertices())) return "source outside the component";
+  if (r.input_vertex.size() != r.mesh.n_vertices() || r.input_vertex[r.source] != o.source)
+    return "input_vertex does not map the source back";
+  if (r.field.vertex_distance.size() != r.mesh.n_vertices()) return "distance field size";
+  for (double d : r.field.vertex_distance)
+    if (!std::isfinite(d) || d < 0) return "non-finite or negative distance in the source's component";
+  if (r.field.vertex_distance[r.source] != 0) return "distance at the source is not 0";
+  if (o.run_gu2002 != r.gu2002.has_value() || o.run_crossing != r.crossing.has_value()) return "a method is missing";
+  if (r.gu2002) {
+    const std::string s = check_method(r, *r.gu2002, "gu2002", policy);
+    if (!s.empty()) return s;
+  }
+  if (r.crossing) {
+    const std::string s = check_method(r, *r.crossing, "crossing", policy);
+    if (!s.empty()) return s;
+  }
+  return "";
+}
+
+}  // namespace hcut::reliability

@@ -1,0 +1,51 @@
+// Regression tests for the inputs the fuzzers (tests/fuzz) and the stress run found to crash, hang
+// or give a wrong result. Each input is written by the test itself; each test says which target
+// found it and which fix made it pass. Through load_mesh directly (so it also runs under the
+// sanitizers without the CLI) and, for pipeline findings, through run_pipeline.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "mesh/errors.h"
+#include "mesh/mesh_io.h"
+#include "pipeline_checks.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string write_temp(const std::string& name, const std::string& bytes) {
+  const fs::path dir = fs::temp_directory_path() / ("hcut-regress-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  std::ofstream(p, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return p.string();
+}
+
+// load_mesh must refuse the bytes with an InputError naming the file and containing `what`.
+void expect_input_error(const std::string& name, const std::string& bytes, const std::string& what) {
+  const std::string path = write_temp(name, bytes);
+  try {
+    (void)hcut::load_mesh(path);
+    ADD_FAILURE() << name << ": loaded, expected an InputError";
+  } catch (const hcut::InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind(path, 0), 0u) << msg;
+    EXPECT_NE(msg.find(what), std::string::npos) << msg;
+  }
+}
+
+// fuzz_load_off: a corner count of LLONG_MAX overflowed `n + 1` in mesh_read_off.cpp (UBSan).
+TEST(Regression, OffCornerCountLLongMax) {
+  expect_input_error("corners.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n9223372036854775807 0 1 2\n", "corners");
+}
+
+// fuzz_load_obj: a relative index of LLONG_MIN was negated in mesh_read_obj.cpp (UBSan).
+TEST(Regression, ObjRelativeIndexLLongMin) {
+  expect_input_error("llmin.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -9223372036854775808 1 2\n", "relative vertex");
+}
+
+}  // namespace
