@@ -5,7 +5,10 @@
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 
+#include <cerrno>
 #include <cstdint>
+#include <cstdlib>
+#include <set>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -109,26 +112,54 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
     fail("not a PLY file (it does not start with 'ply')");
   const size_t end = content.find("end_header");
   if (end == std::string::npos) fail("truncated PLY header (no 'end_header')");
+  // Our own strict header check: OpenMesh's reader can loop forever on a malformed header.
   std::istringstream header(content.substr(0, end));
   std::string line, format;
   long long nv = -1, nf = -1;
+  int number = 0;
+  bool in_vertex = false;
+  int xyz = 0;
+  static const std::set<std::string> kTypes = {"char",  "uchar",  "short",  "ushort", "int",     "uint",
+                                               "float", "double", "int8",   "uint8",  "int16",   "uint16",
+                                               "int32", "uint32", "float32", "float64"};
   while (std::getline(header, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream words(line);
     std::string w;
-    words >> w;
-    if (w == "format") words >> format;
-    if (w == "element") {
-      std::string what;
-      long long n = -1;
-      words >> what >> n;
-      if (n < 0) fail("bad PLY element line '" + line + "'");
+    if (!(words >> w)) continue;
+    const std::string where = "PLY header line " + std::to_string(number) + " ('" + line.substr(0, 60) + "')";
+    if (number == 1 || w == "comment" || w == "obj_info") continue;
+    if (w == "format") {
+      words >> format;
+    } else if (w == "element") {
+      std::string what, count, rest;
+      if (!(words >> what >> count) || (words >> rest)) fail("malformed " + where);
+      errno = 0;
+      char* stop = nullptr;
+      const long long n = std::strtoll(count.c_str(), &stop, 10);
+      if (*stop != '\0' || n < 0 || n > 2000000000LL || errno == ERANGE) fail("bad element count in " + where);
+      in_vertex = what == "vertex";
       if (what == "vertex") nv = n;
       if (what == "face") nf = n;
+    } else if (w == "property") {
+      std::string type, a, b, rest;
+      if (!(words >> type)) fail("malformed " + where);
+      if (type == "list") {
+        if (!(words >> a >> b >> rest) || !kTypes.count(a) || !kTypes.count(b) || a.find("float") == 0 || a == "double")
+          fail("malformed " + where);
+      } else {
+        if (!kTypes.count(type) || !(words >> a)) fail("malformed " + where);
+        if (in_vertex && (a == "x" || a == "y" || a == "z")) ++xyz;
+      }
+    } else {
+      fail("malformed " + where);
     }
   }
   if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
     fail("unknown PLY format '" + format + "'");
   if (nv < 0) fail("the PLY header declares no vertex element");
+  if (xyz != 3) fail("the PLY vertex element lacks x, y, z properties");
   if (nf < 0) fail("the PLY header declares no face element");
   report.declared_vertices = static_cast<int>(nv);
   report.declared_faces = static_cast<int>(nf);

@@ -83,6 +83,21 @@ TEST(Validation, TruncatedBinaryPlyAndStl) {
               HasSubstr("truncated ASCII STL"));
 }
 
+TEST(Validation, MalformedPlyHeader) {
+  TempDir dir;
+  // OpenMesh's PLY reader loops forever on this one (a corrupted count): our header check refuses it.
+  const std::string path = write_file(dir.file("h.ply"),
+                                      "ply\nformat binary_little_endian 1.0\nelement vertex /\nproperty float x\n"
+                                      "property float y\nproperty float z\nelement face 6\n"
+                                      "property list uchar int vertex_indices\nend_header\n");
+  EXPECT_EQ(load_error(path), path + ": bad element count in PLY header line 3 ('element vertex /')");
+  EXPECT_THAT(load_error(write_file(dir.file("p.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperpy float x\nend_header\n")),
+              HasSubstr("malformed PLY header line 4"));
+  EXPECT_THAT(load_error(write_file(dir.file("n.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n1 2 3\n")),
+              HasSubstr("no face element"));
+  EXPECT_THAT(load_error(write_file(dir.file("e.ply"), "ply\nformat ascii 1.0\nelement vertex 1\n")), HasSubstr("no 'end_header'"));
+}
+
 TEST(Validation, NanAndInfCoordinates) {
   TempDir dir;
   const std::string path = write_file(dir.file("nan.off"), off("0 0 0\nnan 0 0\n0 1 0\n", "3 0 1 2\n", 3, 1));
