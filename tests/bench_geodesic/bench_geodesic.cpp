@@ -1,4 +1,4 @@
-// bench_geodesic [--quick] [--no-cgal] [MESH...]: our exact geodesic against CGAL's
+// bench_geodesic [--quick] [--no-cgal] [--big] [MESH...]: our exact geodesic against CGAL's
 // Surface_mesh_shortest_path on the same models and sources, in the same process. Prints per model
 // both times (median of the sources), the ratio CGAL / ours, our windows, our peak memory per face,
 // and the max disagreement; then the median ratio over the models. Times are CPU seconds.
@@ -81,11 +81,12 @@ Row run(const std::string& name, const Mesh& mesh, int n_sources, bool with_cgal
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, with_cgal = true;
+  bool quick = false, with_cgal = true, with_big = false;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--quick")) quick = true;
     else if (!std::strcmp(argv[i], "--no-cgal")) with_cgal = false;
+    else if (!std::strcmp(argv[i], "--big")) with_big = true;
     else files.push_back(argv[i]);
   }
   std::vector<Row> rows;
@@ -107,12 +108,14 @@ int main(int argc, char** argv) {
       report(run(name, m, 3, with_cgal));
     }
     // Generated genus-2 surfaces at about 20K, 100K and 400K faces.
-    for (const int res : quick ? std::vector<int>{22} : std::vector<int>{22, 50, 100}) {
+    // CGAL on the ~400K-face one needs minutes and gigabytes: only with --big.
+    for (const int res : quick ? std::vector<int>{25} : std::vector<int>{25, 56, 112}) {
       GenusSurfaceOptions o;
       o.genus = 2;
       o.resolution = res;
       const Mesh m = make_genus_surface(o).mesh;
-      report(run("genus2 res " + std::to_string(res), m, m.n_faces() > 200000 ? 1 : 2, with_cgal));
+      const bool big = m.n_faces() > 200000;
+      report(run("genus2 res " + std::to_string(res), m, big ? 1 : 2, with_cgal && (!big || with_big)));
     }
   } else {
     for (const std::string& f : files) report(run(f, load_mesh(f), 3, with_cgal));
