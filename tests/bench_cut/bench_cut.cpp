@@ -10,10 +10,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
 #include "cut/classify_edges.h"
+#include "cut/classify_edges_locus.h"
 #include "cut/cut_open.h"
 #include "cut/homology_rank.h"
 #include "cut/peel_cut.h"
@@ -67,8 +69,8 @@ int main(int argc, char** argv) {
   }
   std::printf("| model | F | g | b | src | classify ms | peel gu ms | peel cr ms | shorten gu ms | shorten cr ms |"
               " peel ratio | (classify+peel) ratio | total ratio | len gu before/after | len cr before/after |"
-              " green | blue | red | yellow | h1_red | h1_rho | dim H1 |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              " green | blue | red | yellow | h1_red | h1_rho | dim H1 | locus ms | locus jump/red | locus h1_red/h1_rho | len locus-cut before/after |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<double> peel_ratios, cp_ratios, total_ratios;
   for (const std::string& file : files) {
     Mesh mesh;
@@ -98,8 +100,15 @@ int main(int argc, char** argv) {
       ShortenResult sgu, scr;
       const double t_sh_gu = time_it(min_time, [&] { sgu = shorten_cut(mesh, gu, field.vertex_distance); });
       const double t_sh_cr = time_it(min_time, [&] { scr = shorten_cut(mesh, cr, field.vertex_distance); });
+      EdgeClasses locus;
+      const double t_locus = time_it(min_time, [&] {
+        locus = classify_edges_locus(mesh, field, {.classify = {.compute_homology = false}});
+      });
+      locus = classify_edges_locus(mesh, field);
+      const CutGraph lc = cut_crossing(mesh, keys, locus, s);
+      const ShortenResult slc = shorten_cut(mesh, lc, field.vertex_distance);
       bool ok = true;
-      for (const CutGraph* c : {&gu, &cr, &sgu.cut, &scr.cut}) {
+      for (const CutGraph* c : std::initializer_list<const CutGraph*>{&gu, &cr, &sgu.cut, &scr.cut, &lc, &slc.cut}) {
         try {
           cut_open(mesh, *c);
         } catch (const std::exception& e) {
@@ -114,12 +123,13 @@ int main(int argc, char** argv) {
       cp_ratios.push_back(cp_ratio);
       total_ratios.push_back(total_ratio);
       std::printf("| %s%s | %zu | %d | %d | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f |"
-                  " %.4g / %.4g | %.4g / %.4g | %d | %d | %d | %d | %d | %d | %d |\n",
+                  " %.4g / %.4g | %.4g / %.4g | %d | %d | %d | %d | %d | %d | %d | %.3f | %d/%d | %d/%d | %.4g / %.4g |\n",
                   std::filesystem::path(file).filename().c_str(), ok ? "" : " (NOT A DISK)", mesh.n_faces(),
                   topo.genus, topo.boundary_loops, s, 1e3 * t_classify, 1e3 * t_peel_gu, 1e3 * t_peel_cr,
                   1e3 * t_sh_gu, 1e3 * t_sh_cr, peel_ratio, cp_ratio, total_ratio, sgu.length_before,
                   sgu.length_after, scr.length_before, scr.length_after, classes.n_green, classes.n_blue,
-                  classes.n_red, classes.n_yellow, classes.h1_red, classes.h1_rho, dim);
+                  classes.n_red, classes.n_yellow, classes.h1_red, classes.h1_rho, dim, 1e3 * t_locus,
+                  locus.n_jump, locus.n_red, locus.h1_red, locus.h1_rho, slc.length_before, slc.length_after);
       std::fflush(stdout);
     }
   }
