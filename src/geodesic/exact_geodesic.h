@@ -11,6 +11,14 @@
 // Wang, "Improving Chen and Han's algorithm on the discrete geodesic problem", ACM TOG 28(4), 2009,
 // applied at the window's edge and at the children's edges; see exact_geodesic.cpp for the proof).
 //
+// Numerics (exact_geodesic.cpp): windows narrower than 1e-13 L are dropped, gaps up to 1e-8 L left by
+// them are closed in the output (so each reached edge's windows partition [0, L] exactly); a new
+// window displaces an old one only where it is shorter by more than 1e-12 (relative), so equal
+// windows keep the first one deterministically. Pseudo-sources emit onto every edge around them
+// (trimming keeps only what is shortest). Same input and options give the same field bit for bit.
+// Agreement with CGAL's Surface_mesh_shortest_path: <= 2.2e-15 relative on every shared model
+// (tests/geodesic); speed and memory: tests/bench_geodesic.
+//
 // Preconditions: `mesh` is a triangle mesh (every face has 3 vertices; OpenMesh guarantees
 // manifoldness), `source` is a vertex index in [0, n_vertices). Otherwise hcut::InputError.
 // Several components are fine: vertices the source cannot reach get +inf, their edges no windows.
