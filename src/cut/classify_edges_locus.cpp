@@ -42,7 +42,7 @@ void mark_locus_vertex_edges(const Mesh& mesh, const GeodesicField& field, const
         const double scale = dv + L;
         if (w.distance_at(x) <= dv + 1e-9 * scale) {
           const double dx = v_is_a ? w.sx : L - w.sx;  // source relative to v, along v -> other end
-          if (std::hypot(dx, w.sy) > 1e-12 * scale) {
+          if (dx * dx + w.sy * w.sy > 1e-24 * scale * scale) {
             const double alpha = std::atan2(w.sy, dx);
             const int fh = mesh.face_handle(h).idx();
             phis.push_back(w.face_p < 0 ? theta : (w.face_p == fh ? theta + alpha : theta - alpha));
@@ -129,7 +129,7 @@ EdgeClasses classify_edges_locus(const Mesh& mesh, const GeodesicField& field, c
       // Arrival directions at (x, 0) in the frame whose y axis points to face 0.
       const double wy = w->face_p == f0 ? w->sy : -w->sy, vy = v->face_p == f0 ? v->sy : -v->sy;
       const double ux = x - w->sx, uy = -wy, tx = x - v->sx, ty = -vy;
-      const double nu = std::hypot(ux, uy), nt = std::hypot(tx, ty);
+      const double nu = std::sqrt(ux * ux + uy * uy), nt = std::sqrt(tx * tx + ty * ty);
       // A pseudo-source at the meeting point itself (an endpoint vertex): no direction there;
       // the meeting is at a vertex (the vertex rule below).
       const double tiny = 1e-9 * L;
