@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cut/classify_edges.h"
+#include "cut/classify_edges_locus.h"
 #include "cut/cut_open.h"
 #include "cut/homology_rank.h"
 #include "cut/peel_cut.h"
@@ -98,9 +99,17 @@ Result run_pipeline(const Mesh& input, const PipelineOptions& o, const Progress&
 
   Stopwatch geodesic_clock;
   progress.report("geodesic", 0.0);
-  ExactGeodesicOptions go;
-  go.progress = progress;
-  r.field = compute_exact_geodesic(r.mesh, r.source, go);
+  const bool reuse = o.field && o.field->source == o.source && o.field->complete &&
+                     r.mesh.n_vertices() == input.n_vertices() && r.mesh.n_faces() == input.n_faces() &&
+                     o.field->n_edges() == r.mesh.n_edges();
+  if (reuse) {
+    r.field = *o.field;
+    r.field_reused = true;
+  } else {
+    ExactGeodesicOptions go;
+    go.progress = progress;
+    r.field = compute_exact_geodesic(r.mesh, r.source, go);
+  }
   r.geodesic_time = geodesic_clock.seconds();
   if (!r.field.complete) throw AlgorithmError("the exact geodesic field is incomplete");
   progress.poll();
@@ -113,7 +122,13 @@ Result run_pipeline(const Mesh& input, const PipelineOptions& o, const Progress&
   progress.report("edge classes", 0.0);
   ClassifyOptions co;
   co.compute_homology = false;  // measured apart: it is a diagnostic, not part of the method
-  r.classes = classify_edges(r.mesh, r.field, co);
+  if (o.classes == ClassRule::Locus) {
+    LocusOptions lo;
+    lo.classify = co;
+    r.classes = classify_edges_locus(r.mesh, r.field, lo);
+  } else {
+    r.classes = classify_edges(r.mesh, r.field, co);
+  }
   r.classify_time = classify_clock.seconds();
   progress.poll();
   if (o.compute_homology) {

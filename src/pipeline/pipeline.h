@@ -29,6 +29,10 @@ struct PipelineOptions {
   bool param_square = false;
   bool param_circle = false;
   bool compute_homology = true;          // h1_red / h1_rho of the edge classes
+  // A field the caller already computed from `source` on `input` (the viewer shows it before the
+  // cuts are done). Used, instead of computing it again, when the input is one connected component
+  // (then v_s's component is the input, index for index); ignored otherwise.
+  const GeodesicField* field = nullptr;
 };
 
 struct StepTimes {
@@ -57,6 +61,7 @@ struct Result {
   int boundary_loops = 0;
 
   GeodesicField field;             // shared by both methods
+  bool field_reused = false;       // options.field was used (geodesic_time then ~0)
   double geodesic_time = 0;
   EdgeClasses classes;             // paper or locus rule, as requested
   double classify_time = 0;

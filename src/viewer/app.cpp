@@ -52,6 +52,7 @@ App::App(ViewOptions options) : options_(std::move(options)) {
   if (options_.show_classes) ui_.show_class = {true, true, true, true};
   if (options_.wireframe) ui_.style.wireframe = true;
   ui_.source_edit = options_.source.value_or(0);
+  ui_.locus_classes = options_.locus_classes;
 }
 
 App::~App() {
@@ -131,6 +132,7 @@ void App::request_open(const std::string& path) {
     r.source = options_.source.value_or(0);
   r.run_methods = options_.headless() ? options_.method != ViewMethod::Field || options_.view == ViewKind::UV
                                       : ui_.auto_cuts;
+  r.classes = ui_.locus_classes ? ClassRule::Locus : ClassRule::Paper;
   job_path_ = path.empty() ? kBuiltinModelName : path;
   job_id_ = worker_.submit(make_compute_job(std::move(r)));
   status_ = "opening " + job_path_;
@@ -142,6 +144,7 @@ void App::request_source(int source) {
   r.model = scene_->model;
   r.source = source;
   r.run_methods = ui_.auto_cuts;
+  r.classes = ui_.locus_classes ? ClassRule::Locus : ClassRule::Paper;
   job_path_ = scene_->model->path;
   job_id_ = worker_.submit(make_compute_job(std::move(r)));
   ui_.source_edit = source;

@@ -48,6 +48,7 @@ struct UiState {
   std::string camera_path = "hcut-camera.json";
   std::string export_path = "hcut-cut.obj";
   int export_method = 1;
+  bool locus_classes = false;   // crossing method's edge classes: cut-locus detector (else the paper's rules)
 };
 
 class App {

@@ -186,6 +186,16 @@ void App::panel_controls() {
       std::snprintf(label, sizeof label, "%s (%d)", names[k], scene_ && scene_->classes ? scene_->classes->count[k] : 0);
       ImGui::Checkbox(label, &ui_.show_class[k]);
     }
+    int rule = ui_.locus_classes ? 1 : 0;
+    ImGui::TextUnformatted("crossing method's classes:");
+    ImGui::SameLine();
+    bool changed = ImGui::RadioButton("paper rules", &rule, 0);
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("cut locus", &rule, 1);
+    if (changed && (rule == 1) != ui_.locus_classes) {
+      ui_.locus_classes = rule == 1;
+      if (scene_ && scene_->field) request_source(scene_->field->source);  // recompute with the other detector
+    }
     if (scene_ && scene_->classes)
       ImGui::Text("H1 rank: red %d, red+yellow %d (2g = %d)", scene_->classes->h1_red, scene_->classes->h1_rho,
                   2 * scene_->genus);

@@ -47,10 +47,12 @@ std::shared_ptr<const SceneData> run_compute(const ComputeRequest& request, cons
   if (!request.run_methods) return scene;
   publish(std::make_shared<SceneData>(*scene));
 
-  // Stage 2: both methods with their parameterizations (the pipeline recomputes the field on v_s's
-  // component; the viewer then shows the pipeline's own field).
+  // Stage 2: both methods with their parameterizations. The pipeline reuses the field when the model
+  // is one component, else recomputes it on v_s's component; the viewer then shows the pipeline's.
   PipelineOptions options;
   options.source = source;
+  options.field = &field;
+  options.classes = request.classes;
   options.run_gu2002 = true;
   options.run_crossing = true;
   options.param_square = request.param_square;

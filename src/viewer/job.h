@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "pipeline/pipeline.h"
 #include "viewer/scene_data.h"
 #include "viewer/worker.h"
 
@@ -21,6 +22,7 @@ struct ComputeRequest {
   std::optional<int> source;               // v_s (input index); none: load only
   bool run_methods = true;                 // cuts and parameterizations after the field
   bool param_square = true, param_circle = true;
+  ClassRule classes = ClassRule::Paper;    // edge classes for the crossing method (paper | locus)
 };
 
 using SceneWorker = Worker<SceneData>;

@@ -227,7 +227,9 @@ void fill_from_result(const ModelData& model, std::shared_ptr<const Result> resu
   mapped.source = r.source >= 0 ? to_input_vertex(r, r.source) : -1;
   mapped.vertex_distance = std::move(dist);
   mapped.complete = r.field.complete;
-  auto field = std::const_pointer_cast<FieldDisplay>(make_field_display(model, mapped, r.geodesic_time));
+  // A reused field was timed when the viewer computed it (stage 1 of the job).
+  const double geodesic_time = r.field_reused && scene.field ? scene.field->time_s : r.geodesic_time;
+  auto field = std::const_pointer_cast<FieldDisplay>(make_field_display(model, mapped, geodesic_time));
   field->windows = r.field.windows.size();
   scene.field = field;
 

@@ -18,6 +18,7 @@ const char* view_usage() {
          "                 [--param square|circle] [--screenshot OUT.png] [--size WxH]\n"
          "                 [--view 3d|uv] [--scale 1-4] [--ui] [--camera CAM.json]\n"
          "                 [--colour plain|distance|checker|stretch] [--classes] [--wireframe]\n"
+         "                 [--classes-rule paper|locus]\n"
          "                 [--export-obj CUT.obj]\n"
          "                 [--benchmark-frames N] [--benchmark-pick]\n";
 }
@@ -80,6 +81,10 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
       else throw UsageError("--colour: expected plain, distance, checker or stretch, got '" + c + "'");
     } else if (a == "--classes") {
       o.show_classes = true;
+    } else if (a == "--classes-rule") {
+      const std::string& c = value();
+      if (c != "paper" && c != "locus") throw UsageError("--classes-rule: expected paper or locus, got '" + c + "'");
+      o.locus_classes = c == "locus";
     } else if (a == "--wireframe") {
       o.wireframe = true;
     } else if (a == "--export-obj") {

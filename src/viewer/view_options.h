@@ -3,6 +3,7 @@
 //             [--screenshot OUT.png] [--size WxH]
 // plus viewer extensions: --view 3d|uv, --ui (screenshot with the panels), --scale 1..4,
 // --camera CAM.json, --colour plain|distance|checker|stretch, --classes (draw the edge classes),
+//   --classes-rule paper|locus (which detector the crossing method uses),
 // --wireframe, --export-obj CUT.obj, --benchmark-frames N (orbit N frames and print fps), --benchmark-pick.
 #pragma once
 
@@ -34,6 +35,7 @@ struct ViewOptions {
   std::string camera_json;          // restore this camera before drawing
   int colour = -1;                  // -1: the view's default; else ColorMode (0 plain .. 3 stretch)
   bool show_classes = false;        // green, blue, red, yellow edge classes
+  bool locus_classes = false;       // --classes-rule locus: the cut-locus detector instead of the paper's rules
   bool wireframe = false;
   std::string export_obj;           // headless: also write the cut mesh with UVs (OBJ) of the method
   int benchmark_frames = 0;         // headless fps measurement while orbiting
