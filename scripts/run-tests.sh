@@ -18,3 +18,9 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHCUT_SANITIZE=ON \
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 1800 -LE slow
+
+# ThreadSanitizer on the worker-thread and cancellation tests.
+./scripts/run-tsan.sh
+
+# A short libFuzzer run per loader and for the whole pipeline (longer runs: see README).
+./scripts/run-fuzz.sh "${HCUT_FUZZ_SECONDS:-30}"
