@@ -12,6 +12,7 @@
 #include "mesh/errors.h"
 #include "mesh/mesh_io.h"
 #include "pipeline_checks.h"
+#include "stress_meshes.h"
 
 namespace fs = std::filesystem;
 
@@ -46,6 +47,28 @@ TEST(Regression, OffCornerCountLLongMax) {
 // fuzz_load_obj: a relative index of LLONG_MIN was negated in mesh_read_obj.cpp (UBSan).
 TEST(Regression, ObjRelativeIndexLLongMin) {
   expect_input_error("llmin.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -9223372036854775808 1 2\n", "relative vertex");
+}
+
+// Stress run, OPEN (reported, src/param/boundary_map.cpp): on this generated genus-5 disk the
+// square map's bulged dividing-edge arcs make the boundary non-convex and the stretch-minimizing
+// square map flips triangles (reported as flipped > 0 and L2 = inf, so not silent). Disabled until
+// the param module fixes it; run with --gtest_also_run_disabled_tests.
+TEST(Regression, DISABLED_SquareMapOfGenus5DiskHasNoFlips) {
+  hcut::reliability::StressMeshOptions so;
+  so.genus = 5;
+  so.resolution = 8;
+  so.seed = 502;
+  so.noise = 0.15;
+  so.flip_fraction = 0.2;
+  const hcut::Mesh m = hcut::reliability::make_stress_mesh(so);
+  hcut::PipelineOptions o;
+  o.source = 1713;
+  o.run_gu2002 = o.run_crossing = true;
+  o.param_square = true;
+  const hcut::Result r = hcut::run_pipeline(m, o);
+  EXPECT_EQ(r.gu2002->square->stretch.flipped, 0);
+  EXPECT_EQ(r.crossing->square->stretch.flipped, 0);
+  EXPECT_EQ(hcut::reliability::check_result(r, o), "");
 }
 
 }  // namespace
