@@ -117,6 +117,13 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
   std::string line, format;
   long long nv = -1, nf = -1;
   int number = 0;
+  struct Element {
+    std::string name;
+    long long count = 0;
+    int properties = 0;
+    bool first_is_list = false;
+  };
+  std::vector<Element> elements;  // in header order
   bool in_vertex = false;
   int xyz = 0;
   static const std::set<std::string> kTypes = {"char",  "uchar",  "short",  "ushort", "int",     "uint",
@@ -138,16 +145,26 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
       errno = 0;
       char* stop = nullptr;
       const long long n = std::strtoll(count.c_str(), &stop, 10);
-      if (*stop != '\0' || n < 0 || n > 2000000000LL || errno == ERANGE) fail("bad element count in " + where);
+      // stop must reach the token's end: a count with an embedded NUL ("\0\0018") once passed as 0.
+      if (stop != count.c_str() + count.size() || count.empty() || n < 0 || n > 2000000000LL || errno == ERANGE)
+        fail("bad element count in " + where);
+      elements.push_back({what, n});
       in_vertex = what == "vertex";
       if (what == "vertex") nv = n;
       if (what == "face") nf = n;
     } else if (w == "property") {
       std::string type, a, b, rest;
       if (!(words >> type)) fail("malformed " + where);
+      if (elements.empty()) fail("property before any element in " + where);
+      if (elements.back().properties++ == 0) elements.back().first_is_list = type == "list";
       if (type == "list") {
         if (!(words >> a >> b >> rest) || !kTypes.count(a) || !kTypes.count(b) || a.find("float") == 0 || a == "double")
           fail("malformed " + where);
+        // A 32-bit list count in a binary body makes OpenMesh read up to billions of items past the
+        // end of the file (a hang, found by fuzz_load_ply_binary): 8- and 16-bit counts only.
+        if (format != "ascii" && a != "uchar" && a != "uint8" && a != "char" && a != "int8" && a != "ushort" &&
+            a != "uint16" && a != "short" && a != "int16")
+          fail("binary PLY list count type '" + a + "' is not supported (use uchar or ushort) in " + where);
       } else {
         if (!kTypes.count(type) || !(words >> a)) fail("malformed " + where);
         if (in_vertex && (a == "x" || a == "y" || a == "z")) ++xyz;
@@ -161,6 +178,35 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
   if (nv < 0) fail("the PLY header declares no vertex element");
   if (xyz != 3) fail("the PLY vertex element lacks x, y, z properties");
   if (nf < 0) fail("the PLY header declares no face element");
+  if (format == "ascii") {
+    // OpenMesh's ASCII reader loops (practically) forever on a negative or non-numeric list count
+    // (found by fuzz_load_ply_ascii). One element per line, in header order: a line whose element
+    // starts with a list must start with a count in [0, numbers on the rest of the line].
+    size_t pos = content.find('\n', end);
+    pos = pos == std::string::npos ? content.size() : pos + 1;
+    for (const Element& el : elements)
+      for (long long i = 0; i < el.count; ++i) {
+        if (pos >= content.size())
+          fail("truncated PLY: the header declares " + std::to_string(el.count) + " " + el.name +
+               " elements, but the file ends after " + std::to_string(i));
+        size_t eol = content.find('\n', pos);
+        if (eol == std::string::npos) eol = content.size();
+        if (el.first_is_list) {
+          std::istringstream words(content.substr(pos, eol - pos));
+          std::string first, tok;
+          words >> first;
+          long long numbers = 0;
+          while (words >> tok) ++numbers;
+          char* stop = nullptr;
+          errno = 0;
+          const long long n = first.empty() ? -1 : std::strtoll(first.c_str(), &stop, 10);
+          if (first.empty() || stop != first.c_str() + first.size() || errno == ERANGE || n < 0 || n > numbers)
+            fail("malformed PLY: " + el.name + " " + std::to_string(i) + " has the list count '" +
+                 first.substr(0, 20) + "' followed by " + std::to_string(numbers) + " numbers");
+        }
+        pos = eol + 1;
+      }
+  }
   report.declared_vertices = static_cast<int>(nv);
   report.declared_faces = static_cast<int>(nf);
   PolygonSoup soup = read_with_openmesh(

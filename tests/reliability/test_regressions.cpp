@@ -49,6 +49,37 @@ TEST(Regression, ObjRelativeIndexLLongMin) {
   expect_input_error("llmin.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -9223372036854775808 1 2\n", "relative vertex");
 }
 
+// fuzz_load_ply_binary: an element count with embedded NULs ("\0...\018") passed the header check
+// as 0 and OpenMesh's header parser then looped forever (mesh_read_openmesh.cpp).
+TEST(Regression, PlyElementCountWithNulBytes) {
+  const std::string header = std::string("ply\nformat binary_little_endian 1.0\nelement vertex ") +
+                             std::string(12, '\0') + "18\nproperty float x\nproperty float y\nproperty float z\n"
+                             "element face 24\nproperty list uchar int vertex_indices\nend_header\n";
+  expect_input_error("nul_count.ply", header + std::string(64, '\0'), "element count");
+}
+
+// Found while fixing the above: a 32-bit list count in a binary body lets OpenMesh read up to 2^32
+// items past the end of the file; 8- and 16-bit counts only.
+TEST(Regression, PlyBinaryIntListCountIsRefused) {
+  std::string t = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                  "property float z\nelement face 1\nproperty list int int vertex_indices\nend_header\n";
+  t += std::string(36, '\0');
+  t += std::string("\xff\xff\xff\x7f", 4);
+  expect_input_error("int_count.ply", t, "list count type");
+}
+
+// fuzz_load_ply_ascii: a face line whose list count is not a small non-negative integer ("-0.5",
+// "-1") made OpenMesh's ASCII reader loop for billions of items (a hang).
+TEST(Regression, PlyAsciiBadListCount) {
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                           "0 0 0\n1 0 0\n0 1 0\n";
+  expect_input_error("float_count.ply", head + "-0.5 0.5 0.5\n", "list count");
+  expect_input_error("negative_count.ply", head + "-1 0 1 2\n", "list count");
+  expect_input_error("short_count.ply", head + "4 0 1 2\n", "list count");
+  expect_input_error("truncated_body.ply", head.substr(0, head.size() - 6), "truncated");
+}
+
 // Stress run, OPEN (reported, src/param/boundary_map.cpp): on this generated genus-5 disk the
 // square map's bulged dividing-edge arcs make the boundary non-convex and the stretch-minimizing
 // square map flips triangles (reported as flipped > 0 and L2 = inf, so not silent). Disabled until
