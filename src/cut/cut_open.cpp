@@ -6,23 +6,11 @@
 #include <string>
 
 #include "mesh/errors.h"
+#include "mesh/union_find.h"
 
 namespace hcut {
 
 namespace {
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 bool edge_is_cut(const Mesh& mesh, const std::vector<uint8_t>& in_cut, OpenMesh::EdgeHandle eh) {
   return in_cut[eh.idx()] || mesh.is_boundary(eh);

@@ -6,27 +6,9 @@
 #include <stdexcept>
 
 #include "cut/mesh_arrays.h"
+#include "mesh/union_find.h"
 
 namespace hcut {
-
-namespace {
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  bool unite(int a, int b) {
-    a = find(a), b = find(b);
-    if (a == b) return false;
-    parent[std::max(a, b)] = std::min(a, b);
-    return true;
-  }
-};
-
-}  // namespace
 
 struct HomologyBasis {
   detail::MeshArrays arrays;

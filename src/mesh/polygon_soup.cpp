@@ -10,22 +10,10 @@
 
 #include "mesh/errors.h"
 #include "mesh/triangulate_polygon.h"
+#include "mesh/union_find.h"
 
 namespace hcut {
 namespace {
-
-struct DisjointSets {
-  std::vector<int> parent;
-  explicit DisjointSets(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 std::string list_vertices(const std::array<int, 3>& t) {
   return std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " + std::to_string(t[2]);
@@ -142,7 +130,7 @@ Mesh mesh_from_soup(const PolygonSoup& soup, const std::string& name, LoadReport
 
   // Vertices: the faces around each must form one fan (no bowtie). Corners c = 3t + k.
   {
-    DisjointSets fans(3 * nt);
+    UnionFind fans(3 * nt);
     auto corner = [&](int t, int v) {
       for (int k = 0; k < 3; ++k)
         if (tris[t][k] == v) return 3 * t + k;
