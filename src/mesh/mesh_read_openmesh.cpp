@@ -110,8 +110,13 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
   auto fail = [&](const std::string& what) { throw InputError(path + ": " + what); };
   if (content.compare(0, 3, "ply") != 0 || (content.size() > 3 && content[3] != '\n' && content[3] != '\r'))
     fail("not a PLY file (it does not start with 'ply')");
-  const size_t end = content.find("end_header");
-  if (end == std::string::npos) fail("truncated PLY header (no 'end_header')");
+  // 'end_header' must be a line of its own: OpenMesh's reader loops forever when it is glued to
+  // another line ("...vertex_indices*float32end_header", found by fuzz_load_ply_ascii).
+  size_t end = content.find("\nend_header");
+  while (end != std::string::npos && end + 11 < content.size() && content[end + 11] != '\n' && content[end + 11] != '\r')
+    end = content.find("\nend_header", end + 1);
+  if (end == std::string::npos) fail("truncated PLY header (no 'end_header' line)");
+  ++end;
   // Our own strict header check: OpenMesh's reader can loop forever on a malformed header.
   std::istringstream header(content.substr(0, end));
   std::string line, format;
@@ -138,7 +143,14 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
     const std::string where = "PLY header line " + std::to_string(number) + " ('" + line.substr(0, 60) + "')";
     if (number == 1 || w == "comment" || w == "obj_info") continue;
     if (w == "format") {
-      words >> format;
+      // The version must be a number: "=.0" made OpenMesh's header parser loop forever
+      // (found by fuzz_load_ply_binary).
+      std::string version, rest;
+      words >> format >> version;
+      char* stop = nullptr;
+      (void)std::strtod(version.c_str(), &stop);
+      if (version.empty() || stop != version.c_str() + version.size() || (words >> rest))
+        fail("malformed " + where);
     } else if (w == "element") {
       std::string what, count, rest;
       if (!(words >> what >> count) || (words >> rest)) fail("malformed " + where);

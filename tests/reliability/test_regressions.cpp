@@ -80,6 +80,24 @@ TEST(Regression, PlyAsciiBadListCount) {
   expect_input_error("truncated_body.ply", head.substr(0, head.size() - 6), "truncated");
 }
 
+// fuzz_load_ply_ascii: 'end_header' glued to the end of a property line passed our check (found
+// anywhere) while OpenMesh kept looking for its own 'end_header' line: a hang.
+TEST(Regression, PlyEndHeaderNotOnItsOwnLine) {
+  expect_input_error("glued_end.ply",
+                     "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                     "element face 1\nproperty list uchar int vertex_indices*float32end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+                     "end_header");
+}
+
+// fuzz_load_ply_binary: a format version that is not a number ("=.0") made OpenMesh's header
+// parser loop forever.
+TEST(Regression, PlyFormatVersionNotANumber) {
+  expect_input_error("bad_version.ply",
+                     "ply\nformat binary_little_endian =.0\nelement vertex 0\nproperty float x\nproperty float y\n"
+                     "property float z\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n",
+                     "format");
+}
+
 // Stress run, OPEN (reported, src/param/boundary_map.cpp): on this generated genus-5 disk the
 // square map's bulged dividing-edge arcs make the boundary non-convex and the stretch-minimizing
 // square map flips triangles (reported as flipped > 0 and L2 = inf, so not silent). Disabled until
