@@ -123,7 +123,8 @@ double region_area(const Mesh& disk, int a, int b, Mesh::EdgeHandle chord) {
 
 // Lifts the arcs behind the outermost same-side dividing edges onto circular arcs (see header).
 void bulge(const Mesh& disk, const std::vector<int>& loop, const std::vector<int>& c,
-           std::vector<Vec2>& position, BoundaryMap& out, bool apply) {
+           std::vector<Vec2>& position, BoundaryMap& out, const BoundaryMapOptions& options) {
+  const bool apply = options.bulge_dividing_edges;
   const int n = static_cast<int>(loop.size());
   std::vector<int> pos(disk.n_vertices(), -1);
   for (int i = 0; i < n; ++i) pos[loop[i]] = i;
@@ -143,6 +144,22 @@ void bulge(const Mesh& disk, const std::vector<int>& loop, const std::vector<int
   out.straight_dividing_edges = static_cast<int>(chords.size());
   if (!apply || chords.empty()) return;
   out.straight_dividing_edges = 0;
+  // Curved sides first (see header): straight sides are only weakly convex, and a long thin
+  // finger of the disk whose two flanks land on one side is squeezed onto it exponentially
+  // along its length, below double precision (zero-area faces).
+  if (options.side_sagitta > 0) {
+    const double sag = options.side_sagitta;
+    const double radius = (0.25 + sag * sag) / (2 * sag);
+    for (int k = 0; k < 4; ++k) {
+      const Vec2 dir = kSquareCorner[k + 1] - kSquareCorner[k];
+      const Vec2 outward(dir[1], -dir[0]);
+      for (int i = c[k] + 1; i < c[k + 1]; ++i) {
+        const double x = OpenMesh::dot(position[i] - kSquareCorner[k], dir) - 0.5;
+        position[i] += outward * (std::sqrt(std::max(0.0, radius * radius - x * x)) - (radius - sag));
+      }
+    }
+    out.side_sagitta = sag;
+  }
   // Outermost chords: sorted by start, longest first; drop those inside a kept one.
   std::sort(chords.begin(), chords.end(), [](const Chord& x, const Chord& y) {
     return x.lo != y.lo ? x.lo < y.lo : x.hi > y.hi;
@@ -204,7 +221,7 @@ BoundaryMap map_boundary(const Mesh& disk, const std::vector<int>& boundary_loop
       out.position[i] = kSquareCorner[k] * (1 - t) + kSquareCorner[k + 1] * t;
     }
   }
-  bulge(disk, out.loop, c, out.position, out, options.bulge_dividing_edges);
+  bulge(disk, out.loop, c, out.position, out, options);
   return out;
 }
 

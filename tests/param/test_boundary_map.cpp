@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -160,11 +161,70 @@ TEST(BoundaryMap, DividingEdgeOnOneSideIsBulgedSoNothingFlips) {
   EXPECT_EQ(b.bulged_chords, 1);
   EXPECT_EQ(b.loop[1], 8);
   EXPECT_LT(b.position[1][1], 0.0) << "vertex 8 lifted below the bottom side";
-  EXPECT_EQ(b.position[0], s.position[0]);
-  EXPECT_EQ(b.position[2], s.position[2]);
+  EXPECT_EQ(b.position[0], s.position[0]) << "corners stay";
+  EXPECT_EQ(b.side_sagitta, 0.01);
+  EXPECT_LT(b.position[2][1], 0.0) << "with bulged chords the sides are lifted too";
+  BoundaryMapOptions flat_sides;
+  flat_sides.side_sagitta = 0;
+  const BoundaryMap f = map_boundary(d.mesh, d.boundary_loop, d.input_vertex, flat_sides);
+  EXPECT_EQ(f.side_sagitta, 0.0);
+  EXPECT_EQ(f.position[2], s.position[2]);
+  EXPECT_LT(f.position[1][1], 0.0);
   const ParamResult r = parameterize_mean_value(d.mesh, d.boundary_loop, d.input_vertex);
   EXPECT_EQ(r.stretch.flipped, 0);
   EXPECT_EQ(r.bulged_chords, 1);
+  EXPECT_TRUE(std::isfinite(r.stretch.l2));
+}
+
+// A three-rail strip: a wide base narrowing into a long thin finger (half-width `half`) whose two
+// flanks and tip all fall on the second side of the square; the tip cell's ear is a dividing edge.
+// The finger's middle rail is interior. Reduced from the genus-5 stress disk of
+// tests/reliability/test_regressions.cpp.
+TestDisk finger_disk(double half) {
+  const int base = 10, finger = 24;
+  const double base_length = 2.2, finger_length = 0.8, base_half = 1.0;
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 3>> faces;
+  for (int i = 0; i <= base + finger; ++i) {
+    const double x = i <= base ? -base_length * (base - i) / base : finger_length * (i - base) / finger;
+    const double h = i <= base ? half + (base_half - half) * (base - i) / base : half;
+    for (double y : {-h, 0.0, h}) points.emplace_back(x, y, 0.0);
+    if (i == 0) continue;
+    const int b0 = 3 * (i - 1), m0 = b0 + 1, t0 = b0 + 2, b1 = b0 + 3, m1 = b0 + 4, t1 = b0 + 5;
+    faces.push_back({b0, b1, m1});
+    faces.push_back({b0, m1, m0});
+    faces.push_back({m0, m1, t1});
+    faces.push_back({m0, t1, t0});
+  }
+  return test::make_disk(points, faces);
+}
+
+TEST(BoundaryMap, ThinFingerOnOneSideKeepsPositiveAreasWithCurvedSides) {
+  const TestDisk d = finger_disk(0.01);
+  BoundaryMapOptions flat_sides;
+  flat_sides.side_sagitta = 0;
+  const BoundaryMap f = map_boundary(d.mesh, d.boundary_loop, d.input_vertex, flat_sides);
+  ASSERT_GT(f.bulged_chords, 0);
+  // All the finger's boundary vertices (x > 0) lie on (or, the ear's tip, outside) one side.
+  for (size_t i = 0; i < f.loop.size(); ++i) {
+    if (d.mesh.point(d.mesh.vertex_handle(f.loop[i]))[0] > 0) {
+      EXPECT_GE(f.position[i][0], 1.0) << i;
+    }
+  }
+  const ParamResult flat = parameterize_mean_value(d.mesh, d.boundary_loop, d.input_vertex, flat_sides);
+  EXPECT_GT(flat.stretch.flipped, 0) << "the finger is squeezed onto the straight side below rounding";
+
+  const BoundaryMap b = map_boundary(d.mesh, d.boundary_loop, d.input_vertex);
+  EXPECT_EQ(b.corners, f.corners);
+  EXPECT_GT(b.side_sagitta, 0.0);
+  for (size_t i = 0; i < b.loop.size(); ++i) {  // the finger's flanks are no longer collinear
+    const bool corner = std::find(b.corners.begin(), b.corners.end(), b.loop[i]) != b.corners.end();
+    if (!corner && f.position[i][0] == 1.0) {
+      EXPECT_GT(b.position[i][0], 1.0) << i;
+    }
+  }
+  const ParamResult r = parameterize_mean_value(d.mesh, d.boundary_loop, d.input_vertex);
+  EXPECT_EQ(r.stretch.flipped, 0);
   EXPECT_TRUE(std::isfinite(r.stretch.l2));
 }
 

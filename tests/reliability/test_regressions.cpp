@@ -98,11 +98,12 @@ TEST(Regression, PlyFormatVersionNotANumber) {
                      "format");
 }
 
-// Stress run, OPEN (reported, src/param/boundary_map.cpp): on this generated genus-5 disk the
-// square map's bulged dividing-edge arcs make the boundary non-convex and the stretch-minimizing
-// square map flips triangles (reported as flipped > 0 and L2 = inf, so not silent). Disabled until
-// the param module fixes it; run with --gtest_also_run_disabled_tests.
-TEST(Regression, DISABLED_SquareMapOfGenus5DiskHasNoFlips) {
+// Stress run: on this generated genus-5 disk the square map flipped 4 triangles (flipped > 0,
+// L2 = inf). Cause: a long thin finger of the disk with both flanks on one straight side of the
+// square (its tip cut off by a bulged chord); the harmonic map squeezes it toward the side by a
+// factor that decays geometrically along the finger, below double precision. Fixed by curving the
+// sides when chords are bulged (boundary_map.h, side_sagitta).
+TEST(Regression, SquareMapOfGenus5DiskHasNoFlips) {
   hcut::reliability::StressMeshOptions so;
   so.genus = 5;
   so.resolution = 8;
