@@ -120,8 +120,9 @@ TEST(Stress, EveryCutIsAVerifiedDiskAndEveryMapFlipFree) {
             for (auto v : {r.mesh.from_vertex_handle(h), r.mesh.to_vertex_handle(h)})
               if (!on[v.idx()]) on[v.idx()] = 1, ++cut_vertices;
           }
-          if (genus > 0)
+          if (genus > 0) {
             EXPECT_EQ(static_cast<int>(mr->cut.edge_count()) - cut_vertices + 1, 2 * genus) << what;
+          }
         }
         if (compare_cgal && s < 2) {
           const std::vector<double> ref = hcut::test::cgal_vertex_distances(*cm, o.source);
