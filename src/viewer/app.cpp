@@ -503,17 +503,24 @@ int App::run_interactive() {
   return 0;
 }
 
-// Loads and computes in the worker (the UI thread only waits), then draws one frame offscreen.
-int App::run_headless() {
+// Headless modes: opens options_.mesh_path in the worker, waits for it (the UI thread only waits)
+// and shows the result; on failure prints "hcut-view: error: <file>: <what>" and returns false.
+bool App::open_and_wait() {
   request_open(options_.mesh_path);
   worker_.wait_idle();
   std::optional<SceneWorker::Outcome> out = worker_.take();
-  if (!out || !out->error.empty()) {
-    const std::string e = out ? out->error : "no result";
+  if (!out || !out->error.empty() || !out->value) {
+    const std::string e = out && !out->error.empty() ? out->error : "no result";
     std::fprintf(stderr, "hcut-view: error: %s\n", (e.rfind(job_path_, 0) == 0 ? e : job_path_ + ": " + e).c_str());
-    return 1;
+    return false;
   }
   apply_scene(out->value);
+  return true;
+}
+
+// Loads and computes in the worker, then draws one frame offscreen.
+int App::run_headless() {
+  if (!open_and_wait()) return 1;
   status_ = "done";
   const bool need_cuts = options_.method != ViewMethod::Field || options_.view == ViewKind::UV;
   if (need_cuts) {
@@ -560,14 +567,7 @@ int App::run_headless() {
 // Orbits the camera by a fixed step per frame in a visible window (swap interval 0) and prints
 // the frame rate: the "fps while orbiting" measurement.
 int App::run_benchmark_frames() {
-  request_open(options_.mesh_path);
-  worker_.wait_idle();
-  auto out = worker_.take();
-  if (!out || !out->value) {
-    std::fprintf(stderr, "hcut-view: error: %s: %s\n", job_path_.c_str(), out ? out->error.c_str() : "no result");
-    return 1;
-  }
-  apply_scene(out->value);
+  if (!open_and_wait()) return 1;
   int fb_w, fb_h;
   glfwGetFramebufferSize(window_, &fb_w, &fb_h);
   auto frame = [&] {
@@ -616,14 +616,7 @@ int App::run_benchmark_frames() {
 int App::run_benchmark_pick() {
   options_.method = ViewMethod::Field;
   ui_.auto_cuts = false;
-  request_open(options_.mesh_path);
-  worker_.wait_idle();
-  auto out = worker_.take();
-  if (!out || !out->value) {
-    std::fprintf(stderr, "hcut-view: error: %s: %s\n", job_path_.c_str(), out ? out->error.c_str() : "no result");
-    return 1;
-  }
-  apply_scene(out->value);
+  if (!open_and_wait()) return 1;
   const int w = options_.width, h = options_.height;
   render_offscreen(w, h, 1.0f, false, pixels_);  // warm-up
   // Spread over the view (a torus seen from above has nothing at the centre).

@@ -72,6 +72,7 @@ class App {
   void init_gl();
   int run_interactive();
   int run_headless();
+  bool open_and_wait();
   int run_benchmark_frames();
   int run_benchmark_pick();
 
