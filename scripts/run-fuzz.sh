@@ -3,6 +3,8 @@
 # SECONDS (default 60). Seeds come from the project's own generator (fuzz_make_seeds); the corpus
 # grows in build-fuzz/corpus/<target> across runs; a crash leaves build-fuzz/artifacts/<target>-*
 # and makes the script fail. Usage: scripts/run-fuzz.sh [SECONDS] [TARGET...]
+# The random seed is fixed (HCUT_FUZZ_SEED, default 1) so a CI run explores the same inputs each time;
+# set HCUT_FUZZ_SEED=0 for a fresh random seed in long runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_PER_TARGET="${1:-60}"
@@ -44,7 +46,7 @@ for t in "${TARGETS[@]}"; do
   set +e
   ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1" UBSAN_OPTIONS="print_stacktrace=1" \
     "$BUILD/$t" "$corpus" -dict="tests/fuzz/${DICT[$t]}.dict" -max_total_time="$SECONDS_PER_TARGET" \
-    -max_len="$maxlen" -timeout="$timeout" -rss_limit_mb=3072 -malloc_limit_mb=2048 \
+    -max_len="$maxlen" -timeout="$timeout" -rss_limit_mb=3072 -malloc_limit_mb=2048 -seed="${HCUT_FUZZ_SEED:-1}" \
     -artifact_prefix="$BUILD/artifacts/$t-" -print_final_stats=1 >"$log" 2>&1
   rc=$?
   set -e
