@@ -179,11 +179,12 @@ std::string check_disk_result(const Mesh& mesh, const std::vector<uint8_t>& in_c
 // A parameterization: finite UVs, inside the unit square / disk (with a tolerance), boundary
 // vertices on the boundary shape, no triangle with non-positive signed area. A square map with
 // bulged dividing-edge chords (boundary_map.h) may lift boundary vertices outward, by at most half
-// a chord: those are only required to be on or outside the square, within [-0.5, 1.5]^2.
+// a chord plus the sides' sagitta (0.01, added when chords are bulged): those are only required to
+// be on or outside the square, within [-0.51, 1.51]^2.
 inline std::string check_uv(const Mesh& disk, const std::vector<int>& boundary_loop, const std::vector<Vec2>& uv,
                             bool square, bool bulged = false) {
   if (uv.size() != disk.n_vertices()) return "one UV per disk vertex expected";
-  const double eps = 1e-9, lo = bulged ? -0.5 : -eps, hi = bulged ? 1.5 : 1 + eps;
+  const double eps = 1e-9, lo = bulged ? -0.51 - eps : -eps, hi = bulged ? 1.51 + eps : 1 + eps;
   for (const auto& t : uv) {
     if (!std::isfinite(t[0]) || !std::isfinite(t[1])) return "non-finite UV";
     if (square ? (t[0] < lo || t[0] > hi || t[1] < lo || t[1] > hi) : (std::hypot(t[0], t[1]) > 1 + eps))
