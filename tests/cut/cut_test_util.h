@@ -148,4 +148,11 @@ inline int cycle_rank(const Mesh& mesh, const std::vector<uint8_t>& set) {
   return cycles;
 }
 
+// Index of the edge between vertices a and b (a test failure when there is none).
+inline int edge_of(const Mesh& m, int a, int b) {
+  const auto h = m.find_halfedge(m.vertex_handle(a), m.vertex_handle(b));
+  EXPECT_TRUE(h.is_valid()) << a << "-" << b;
+  return m.edge_handle(h).idx();
+}
+
 }  // namespace hcut::test

@@ -8,11 +8,7 @@
 namespace hcut {
 namespace {
 
-int edge_of(const Mesh& m, int a, int b) {
-  const auto h = m.find_halfedge(m.vertex_handle(a), m.vertex_handle(b));
-  EXPECT_TRUE(h.is_valid());
-  return m.edge_handle(h).idx();
-}
+using test::edge_of;
 
 // Meridian i = 0 and longitude j = 0 of a torus: two loops meeting at vertex 0 (valence 4).
 CutGraph torus_basis_cut(const Mesh& t, int n, int m) {

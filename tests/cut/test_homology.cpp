@@ -9,11 +9,7 @@
 namespace hcut {
 namespace {
 
-int edge_of(const Mesh& m, int a, int b) {
-  const auto h = m.find_halfedge(m.vertex_handle(a), m.vertex_handle(b));
-  EXPECT_TRUE(h.is_valid()) << a << "-" << b;
-  return m.edge_handle(h).idx();
-}
+using test::edge_of;
 
 struct TorusLoops {
   Mesh mesh;

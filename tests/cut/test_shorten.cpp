@@ -11,11 +11,7 @@
 namespace hcut {
 namespace {
 
-int edge_of(const Mesh& m, int a, int b) {
-  const auto h = m.find_halfedge(m.vertex_handle(a), m.vertex_handle(b));
-  EXPECT_TRUE(h.is_valid());
-  return m.edge_handle(h).idx();
-}
+using test::edge_of;
 
 // The node where the two loops cross stays (branch ends are fixed), but the longitude's halves move
 // towards the inner equator.
