@@ -27,6 +27,8 @@
 #include <string>
 #include <vector>
 
+#include "geodesic/bulk_memory.h"
+#include "geodesic/window_queue.h"
 #include "mesh/errors.h"
 
 namespace hcut {
@@ -165,18 +167,7 @@ constexpr uint8_t kFree = 0, kQueued = 1, kDone = 2;
 
 inline double hyp(double x, double y) { return std::sqrt(x * x + y * y); }
 
-struct HeapEntry {
-  double key;
-  uint32_t id;  // window index, or kVertexBit | vertex
-  uint32_t version;
-};
-constexpr uint32_t kVertexBit = 0x80000000u;
-struct HeapLess {
-  bool operator()(const HeapEntry& a, const HeapEntry& b) const {
-    if (a.key != b.key) return a.key > b.key;  // min-heap
-    return a.id > b.id;                        // deterministic order on ties
-  }
-};
+constexpr uint32_t kVertexBit = 0x80000000u;  // queue id of a vertex emission: kVertexBit | vertex
 
 // A piece of an edge during insertion: [b0, b1] owned by window `id` (-1: the new window).
 struct Piece {
@@ -199,9 +190,10 @@ class Propagator {
     emit(source);
     long long pops = 0;
     while (!heap_.empty()) {
-      std::pop_heap(heap_.begin(), heap_.end(), HeapLess());
-      const HeapEntry top = heap_.back();
-      heap_.pop_back();
+      const QueueEntry top = heap_.pop();
+      // The next window to pop is usually known now: start fetching it (a cache miss per window
+      // otherwise) while this one is processed.
+      if (!heap_.empty() && !(heap_.top().id & kVertexBit)) __builtin_prefetch(&win(heap_.top().id));
       if ((++pops & 4095) == 0) {
         opts_.progress.poll();
         opts_.progress.report("geodesic", double(reached_) / std::max(1, g_.nv));
@@ -227,7 +219,7 @@ class Propagator {
     st.windows_pruned = pruned_;
     st.pseudo_sources = emissions_;
     st.peak_windows = peak_alive_;
-    st.peak_bytes = blocks_.size() * (sizeof(Win) << kBlockBits) + heap_.capacity() * sizeof(HeapEntry) +
+    st.peak_bytes = blocks_.size() * (sizeof(Win) << kBlockBits) + heap_.capacity_bytes() +
                     head_.capacity() * 4 + dist_.capacity() * 16 + g_.bytes() +
                     scratch_.capacity() * sizeof(Piece) * 2;
   }
@@ -298,7 +290,7 @@ class Propagator {
       free_ = win(id).next;
     } else {
       id = pool_size_++;
-      if ((id >> kBlockBits) >= int(blocks_.size())) blocks_.emplace_back(new Win[1 << kBlockBits]());
+      if ((id >> kBlockBits) >= int(blocks_.size())) blocks_.emplace_back(new_block());
       win(id).version = 0;
     }
     ++alive_;
@@ -316,8 +308,7 @@ class Propagator {
   }
   void push_window(int id) {
     Win& w = win(id);
-    heap_.push_back(HeapEntry{w.min_dist(), uint32_t(id), w.version});
-    std::push_heap(heap_.begin(), heap_.end(), HeapLess());
+    heap_.push(QueueEntry{w.min_dist(), uint32_t(id), w.version});
   }
 
   void update_vertex(int v, double d) {
@@ -326,8 +317,7 @@ class Propagator {
     dist_[v] = d;
     // A pseudo-source is (re-)emitted only for a real improvement since its last emission.
     if (g_.pseudo[v] && (emitted_at_[v] == kInf || d < emitted_at_[v] - 1e-13 * emitted_at_[v])) {
-      heap_.push_back(HeapEntry{d, kVertexBit | uint32_t(v), 0});
-      std::push_heap(heap_.begin(), heap_.end(), HeapLess());
+      heap_.push(QueueEntry{d, kVertexBit | uint32_t(v), 0});
     }
   }
 
@@ -709,16 +699,23 @@ class Propagator {
 
   const Geometry& g_;
   const ExactGeodesicOptions& opts_;
-  // Window pool in fixed blocks: no reallocation or copying as it grows, indices stay valid.
-  static constexpr int kBlockBits = 12;
-  std::vector<std::unique_ptr<Win[]>> blocks_;
+  // Window pool in fixed blocks of one huge page (2 MB, uninitialised: every slot is written when
+  // allocated): no reallocation or copying as it grows, indices stay valid.
+  static constexpr int kBlockBits = 15;
+  static constexpr std::size_t kBlockBytes = sizeof(Win) << kBlockBits;
+  struct BlockFree {
+    void operator()(Win* p) const noexcept { bulk_free(p, kBlockBytes); }
+  };
+  using Block = std::unique_ptr<Win[], BlockFree>;
+  static Block new_block() { return Block(static_cast<Win*>(bulk_alloc(kBlockBytes))); }
+  std::vector<Block> blocks_;
   int pool_size_ = 0;
   int free_ = -1;
   Win& win(int i) { return blocks_[i >> kBlockBits][i & ((1 << kBlockBits) - 1)]; }
   std::vector<int> head_;
   std::vector<double> dist_;
   std::vector<double> emitted_at_;
-  std::vector<HeapEntry> heap_;
+  WindowQueue heap_;
   std::vector<Piece> newparts_, oldparts_, local_, scratch_;
   std::size_t alive_ = 0, peak_alive_ = 0;
   long long created_ = 0, propagated_ = 0, pruned_ = 0, emissions_ = 0;

@@ -26,17 +26,21 @@
 #include <cstdint>
 #include <vector>
 
+#include "geodesic/bulk_memory.h"
+
 namespace hcut {
 
+// Plain data without default member values, so that millions of them are not zeroed before the
+// engine writes every field (bulk_memory.h); `Window w{}` still gives zeros.
 struct Window {
-  double b0 = 0, b1 = 0;  // covered range along the edge, 0 <= b0 < b1 <= L
-  double sx = 0, sy = 0;  // pseudo-source position in the edge frame (sy >= 0)
-  double sigma = 0;       // distance from v_s to the pseudo-source
-  int face_p = -1;        // face whose processing created the window; -1 "from the source" (v_s itself)
-  int edge_p = -1;        // edge that held the parent window; -1 when emitted from a vertex / v_s
-  int source_vertex = -1; // vertex that is this window's pseudo-source, or -1 when it is an image of one
-                          // further back (set for windows emitted at v_s, saddle and boundary vertices)
-  int pseudo_source = -1; // the vertex whose (unfolded) image is (sx, sy): v_s or a saddle/boundary vertex
+  double b0, b1;      // covered range along the edge, 0 <= b0 < b1 <= L
+  double sx, sy;      // pseudo-source position in the edge frame (sy >= 0)
+  double sigma;       // distance from v_s to the pseudo-source
+  int face_p;         // face whose processing created the window; -1 "from the source" (v_s itself)
+  int edge_p;         // edge that held the parent window; -1 when emitted from a vertex / v_s
+  int source_vertex;  // vertex that is this window's pseudo-source, or -1 when it is an image of one
+                      // further back (set for windows emitted at v_s, saddle and boundary vertices)
+  int pseudo_source;  // the vertex whose (unfolded) image is (sx, sy): v_s or a saddle/boundary vertex
 
   double distance_at(double x) const {
     const double dx = x - sx;
@@ -53,7 +57,7 @@ struct GeodesicField {
   // Windows of edge e, sorted by b0 and partitioning [0, L] on every reached interior edge, are
   // windows[edge_begin[e] .. edge_begin[e + 1]). edge_begin has n_edges + 1 entries.
   std::vector<uint32_t> edge_begin;
-  std::vector<Window> windows;
+  BulkVector<Window> windows;
   std::vector<double> edge_length;     // L per edge, as used for the edge frames
   std::vector<int> edge_vertex;        // 2 per edge: A = from_vertex(halfedge(e,0)), B = to_vertex(...)
 
