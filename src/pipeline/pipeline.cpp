@@ -43,6 +43,7 @@ MethodResult run_method(const Result& r, CutMethod method, const std::vector<dou
   progress.poll();
 
   Stopwatch shorten_clock;
+  progress.report(method == CutMethod::Gu2002 ? "shorten (gu2002)" : "shorten (crossing)", 0.0);
   ShortenOptions so;
   so.enabled = o.shorten;
   ShortenResult shortened = shorten_cut(r.mesh, m.cut_before_shortening, r.field.vertex_distance, so);
@@ -52,6 +53,7 @@ MethodResult run_method(const Result& r, CutMethod method, const std::vector<dou
   m.time.shorten = shorten_clock.seconds();
   progress.poll();
 
+  progress.report(method == CutMethod::Gu2002 ? "open + disk check (gu2002)" : "open + disk check (crossing)", 0.0);
   // cut_open verifies the disk (χ = 1, one boundary loop, connected, manifold) and throws otherwise.
   m.disk = cut_open(r.mesh, m.cut);
   m.disk_check = check_disk(m.disk.mesh);

@@ -1,0 +1,5 @@
+# Scale run of the whole pipeline (not a test): built only with HCUT_BUILD_BENCH.
+if(HCUT_BUILD_BENCH)
+  add_executable(bench_scale bench_scale.cpp)
+  target_link_libraries(bench_scale PRIVATE hcut_pipeline)
+endif()
