@@ -1,36 +1,52 @@
 #include "cut/classify_edges.h"
 
 #include <stdexcept>
+#include <string>
 
 #include "cut/homology_rank.h"
-#include "cut/mesh_arrays.h"
 #include "cut/prune_dangling.h"
+#include "mesh/errors.h"
+
+// Classification is the cost the crossing method adds to the original one (issue 4's benchmark),
+// so it reads the mesh's halfedges directly instead of building detail::MeshArrays: edge e has
+// halfedges 2e (in face f0) and 2e + 1 (in face f1) in OpenMesh's array kernel, and on a triangle
+// the other two edges of a face, in face order after e, are those of next(h) and prev(h).
 
 namespace hcut {
 
 namespace {
 
-void finish(const detail::MeshArrays& a, const Mesh& mesh, EdgeClasses& c, const std::vector<uint8_t>& extra,
-            const ClassifyOptions& options) {
-  const int ne = a.n_edges;
-  c.red.assign(ne, 0);
-  for (int e = 0; e < ne; ++e)
-    c.red[e] = (c.green[e] || c.blue[e] || (!extra.empty() && extra[e])) ? 1 : 0;
-  detail::prune_dangling_edges(a, c.red, /*keep_boundary_edges=*/false);
+using HH = OpenMesh::HalfedgeHandle;
+
+void finish(const Mesh& mesh, EdgeClasses& c, const std::vector<uint8_t>& extra, const ClassifyOptions& options) {
+  const int ne = static_cast<int>(mesh.n_edges());
+  c.red.resize(ne);
+  if (extra.empty())
+    for (int e = 0; e < ne; ++e) c.red[e] = (c.green[e] | c.blue[e]) != 0;
+  else
+    for (int e = 0; e < ne; ++e) c.red[e] = (c.green[e] | c.blue[e] | extra[e]) != 0;
+  detail::prune_dangling_edges(mesh, c.red, /*keep_boundary_edges=*/false);
+  // Yellow: the edges that share a face with a red edge and are not red, found from the red
+  // edges' two faces.
   c.yellow.assign(ne, 0);
-  for (int f = 0; f < a.n_faces; ++f) {
-    const int* fe = &a.face_edge[3 * f];
-    if (!(c.red[fe[0]] || c.red[fe[1]] || c.red[fe[2]])) continue;
-    for (int k = 0; k < 3; ++k)
-      if (!c.red[fe[k]]) c.yellow[fe[k]] = 1;
-  }
-  c.n_green = c.n_blue = c.n_red = c.n_yellow = 0;
+  const uint8_t* red = c.red.data();
+  uint8_t* yellow = c.yellow.data();
   for (int e = 0; e < ne; ++e) {
-    c.n_green += c.green[e] != 0;
-    c.n_blue += c.blue[e] != 0;
-    c.n_red += c.red[e] != 0;
-    c.n_yellow += c.yellow[e] != 0;
+    if (!red[e]) continue;
+    for (int s = 0; s < 2; ++s) {
+      const HH h(2 * e + s);
+      if (mesh.is_boundary(h)) continue;
+      const int x = mesh.next_halfedge_handle(h).idx() >> 1, y = mesh.prev_halfedge_handle(h).idx() >> 1;
+      yellow[x] |= !red[x];
+      yellow[y] |= !red[y];
+    }
   }
+  int n_green = 0, n_blue = 0, n_red = 0, n_yellow = 0;
+  for (int e = 0; e < ne; ++e) n_green += c.green[e] != 0;
+  for (int e = 0; e < ne; ++e) n_blue += c.blue[e] != 0;
+  for (int e = 0; e < ne; ++e) n_red += red[e];
+  for (int e = 0; e < ne; ++e) n_yellow += yellow[e];
+  c.n_green = n_green, c.n_blue = n_blue, c.n_red = n_red, c.n_yellow = n_yellow;
   c.h1_red = c.h1_rho = -1;
   if (options.compute_homology) {
     HomologyRanker ranker(mesh);
@@ -41,82 +57,109 @@ void finish(const detail::MeshArrays& a, const Mesh& mesh, EdgeClasses& c, const
   }
 }
 
-// The other two edges of face f besides e, in face order.
-inline void other_edges(const detail::MeshArrays& a, int f, int e, int& x, int& y) {
-  const int* fe = &a.face_edge[3 * f];
-  if (fe[0] == e) x = fe[1], y = fe[2];
-  else if (fe[1] == e) x = fe[2], y = fe[0];
-  else x = fe[0], y = fe[1];
+// What the windows of one edge say (see classify_edges): mask bit k set when some window's
+// edge_p == nb[k]; count[j] = the number of windows with face_p == fs[j].
+struct WindowScan {
+  unsigned mask;
+  int count[3];
+};
+
+#if defined(__GNUC__) || defined(__clang__)
+// Four lanes at once (GCC / Clang vector extensions, SSE2 or NEON): the loop has no branch but
+// its exit, and is the inner loop of the whole classification.
+typedef int Int4 __attribute__((vector_size(16)));
+inline WindowScan scan_windows(const Window* w, const Window* end, const int nb[4], const int fs[3]) {
+  const Int4 nbv = {nb[0], nb[1], nb[2], nb[3]}, fsv = {fs[0], fs[1], fs[2], fs[2]};
+  Int4 hit = {0, 0, 0, 0}, cnt = {0, 0, 0, 0};
+  for (; w != end; ++w) {
+    const int ep = w->edge_p, fp = w->face_p;
+    const Int4 epv = {ep, ep, ep, ep}, fpv = {fp, fp, fp, fp};
+    hit |= epv == nbv;  // lanes are 0 or -1
+    cnt -= fpv == fsv;
+  }
+  return {unsigned(hit[0] & 1) | unsigned(hit[1] & 1) << 1 | unsigned(hit[2] & 1) << 2 | unsigned(hit[3] & 1) << 3,
+          {cnt[0], cnt[1], cnt[2]}};
 }
+#else
+inline WindowScan scan_windows(const Window* w, const Window* end, const int nb[4], const int fs[3]) {
+  WindowScan r{0, {0, 0, 0}};
+  for (; w != end; ++w) {
+    const int ep = w->edge_p, fp = w->face_p;
+    r.mask |= unsigned(ep == nb[0]) | unsigned(ep == nb[1]) << 1 | unsigned(ep == nb[2]) << 2 |
+              unsigned(ep == nb[3]) << 3;
+    for (int j = 0; j < 3; ++j) r.count[j] += fp == fs[j];
+  }
+  return r;
+}
+#endif
 
 }  // namespace
 
 void finish_edge_classes(const Mesh& mesh, EdgeClasses& c, const std::vector<uint8_t>& extra,
                          const ClassifyOptions& options) {
-  const auto a = detail::build_mesh_arrays(mesh);
-  if (c.green.size() != static_cast<std::size_t>(a.n_edges) || c.blue.size() != c.green.size())
+  if (c.green.size() != mesh.n_edges() || c.blue.size() != c.green.size() ||
+      (!extra.empty() && extra.size() != c.green.size()))
     throw std::invalid_argument("finish_edge_classes: green/blue do not match the mesh");
-  finish(a, mesh, c, extra, options);
+  finish(mesh, c, extra, options);
 }
 
 EdgeClasses classify_edges(const Mesh& mesh, const GeodesicField& field, const ClassifyOptions& options) {
   if (field.n_edges() != mesh.n_edges())
     throw std::invalid_argument("classify_edges: the geodesic field was not computed on this mesh");
-  const auto a = detail::build_mesh_arrays(mesh);
-  const int ne = a.n_edges;
+  const int ne = static_cast<int>(mesh.n_edges());
   EdgeClasses c;
   c.green.assign(ne, 0);
   c.blue.assign(ne, 0);
-  // One pass over the windows. single_face[e]: the one face all of e's faced windows came through
-  // (-1 none, -2 several). fed[e]: bit k set when a window on e has edge_p == the k-th of e's four
-  // face neighbours (the two other edges of face 0, then of face 1), i.e. that edge's window went
-  // on across the shared face onto e.
-  std::vector<int> single_face(ne, -1);
-  std::vector<uint8_t> fed(ne, 0);
+  // One pass over the windows, reading only face_p and edge_p. For each edge e:
+  //  - green: some window came through face f0 and some through f1 (face_p == -1, emitted from a
+  //    vertex, counts for neither);
+  //  - fed[e]: bit k set when a window on e has edge_p == the k-th of e's four face neighbours
+  //    (the two other edges of f0 in face order after e, then of f1), i.e. that edge's window went
+  //    on across the shared face onto e. Missing neighbours are -2, which no edge_p equals;
+  //  - side[e]: 1 (2) when every window with a face came through f0 (f1) only: e may be blue.
+  std::vector<uint8_t> fed(ne), side(ne);
+  const Window* const windows = field.windows.data();
+  const uint32_t* const begin = field.edge_begin.data();
   for (int e = 0; e < ne; ++e) {
-    const bool boundary = a.is_boundary_edge(e);
-    const int f0 = a.edge_face[2 * e], f1 = a.edge_face[2 * e + 1];
-    int nb[4] = {-1, -1, -1, -1};
-    if (f0 >= 0) other_edges(a, f0, e, nb[0], nb[1]);
-    if (f1 >= 0) other_edges(a, f1, e, nb[2], nb[3]);
-    bool from0 = false, from1 = false;
-    int face = -1;
-    uint8_t mask = 0;
-    for (const Window* w = field.edge_windows_begin(e); w != field.edge_windows_end(e); ++w) {
-      const int fp = w->face_p, ep = w->edge_p;
-      if (ep >= 0) mask |= (ep == nb[0]) | (ep == nb[1]) << 1 | (ep == nb[2]) << 2 | (ep == nb[3]) << 3;
-      if (fp < 0) continue;
-      from0 |= fp == f0;
-      from1 |= fp == f1;
-      face = face == -1 ? fp : (face == fp ? face : -2);
+    int f[2], nb[4];
+    for (int s = 0; s < 2; ++s) {
+      const HH h(2 * e + s);
+      f[s] = mesh.face_handle(h).idx();
+      nb[2 * s] = nb[2 * s + 1] = -2;
+      if (f[s] < 0) continue;
+      const HH next = mesh.next_halfedge_handle(h), prev = mesh.prev_halfedge_handle(h);
+      if (mesh.next_halfedge_handle(next) != prev)
+        throw InputError("cut: face " + std::to_string(f[s]) + " is not a triangle");
+      nb[2 * s] = next.idx() >> 1, nb[2 * s + 1] = prev.idx() >> 1;
     }
-    fed[e] = mask;
-    if (boundary) continue;  // boundary edges are never green or blue
+    const int fs[3] = {f[0], f[1], -1};
+    const Window *w = windows + begin[e], *end = windows + begin[e + 1];
+    const WindowScan r = scan_windows(w, end, nb, fs);
+    fed[e] = static_cast<uint8_t>(r.mask);
+    // Boundary edges are never green or blue (there f0 or f1 is -1, like the vertex windows'
+    // face_p: the counts mean nothing). On an interior edge f0 != f1 >= 0, so the three counts are
+    // of disjoint sets, and a window with another face makes their sum fall short.
+    if (f[0] < 0 || f[1] < 0) continue;
+    const bool from0 = r.count[0] > 0, from1 = r.count[1] > 0;
+    const bool foreign = r.count[0] + r.count[1] + r.count[2] != static_cast<int>(end - w);
     c.green[e] = from0 && from1;
-    single_face[e] = face;
+    side[e] = (from0 != from1 && !foreign) ? (from0 ? 1 : 2) : 0;
   }
-  // Blue: every other edge ek of the far face f̄ is green or was not fed by e.
+  // Blue: e's faced windows all came through one face; with f̄ its other face, each other edge x
+  // of f̄ is green or was not fed by e. In f̄'s face order e comes after x0 = edge(next(h̄)), so e is
+  // x0's second neighbour slot there, and before x1 = edge(prev(h̄)), its first slot; which pair of
+  // slots (face 0 or face 1 of x) is the side of x's halfedge in f̄.
   for (int e = 0; e < ne; ++e) {
-    if (a.is_boundary_edge(e) || c.green[e] || single_face[e] < 0) continue;
-    const int f0 = a.edge_face[2 * e], f1 = a.edge_face[2 * e + 1];
-    if (single_face[e] != f0 && single_face[e] != f1) continue;  // not a face of e: not this rule
-    const int fbar = single_face[e] == f0 ? f1 : f0;
-    int ek[2];
-    other_edges(a, fbar, e, ek[0], ek[1]);
-    bool blue = true;
-    for (int i = 0; i < 2 && blue; ++i) {
-      const int x = ek[i];
-      if (c.green[x]) continue;
-      // Which of x's neighbour slots is e (through face fbar)?
-      const int side = a.edge_face[2 * x] == fbar ? 0 : 2;
-      int n0, n1;
-      other_edges(a, fbar, x, n0, n1);
-      const int bit = side + (n0 == e ? 0 : 1);
-      if (fed[x] >> bit & 1) blue = false;
-    }
-    c.blue[e] = blue;
+    if (!side[e]) continue;
+    const HH hbar(2 * e + (side[e] == 1 ? 1 : 0));
+    const HH h0 = mesh.next_halfedge_handle(hbar), h1 = mesh.prev_halfedge_handle(hbar);
+    const int x0 = h0.idx() >> 1, x1 = h1.idx() >> 1;
+    const int bit0 = 2 * (h0.idx() & 1) + 1, bit1 = 2 * (h1.idx() & 1);
+    const bool ok0 = c.green[x0] || !(fed[x0] >> bit0 & 1);
+    const bool ok1 = c.green[x1] || !(fed[x1] >> bit1 & 1);
+    c.blue[e] = ok0 && ok1;
   }
-  finish(a, mesh, c, {}, options);
+  finish(mesh, c, {}, options);
   return c;
 }
 

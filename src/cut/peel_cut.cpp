@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <queue>
 #include <stdexcept>
 #include <string>
 
@@ -16,16 +15,17 @@ namespace hcut {
 namespace {
 
 struct QueueEntry {
-  uint8_t cls;
   double key;
   int edge;
-  // std::priority_queue is a max-heap: "greater" = removed later.
-  bool operator<(const QueueEntry& o) const {
-    if (cls != o.cls) return cls > o.cls;
-    if (key != o.key) return key > o.key;
-    return edge > o.edge;
-  }
 };
+
+// Heap order for std::push_heap / pop_heap (a max-heap under this "comes later" relation, so the
+// top is the next edge to peel): smaller key first, ties by smaller edge index. Each edge enters
+// its queue at most once (when its face count drops to 1), so this is a strict total order and
+// the peeling order does not depend on how the queues are implemented.
+inline bool later(const QueueEntry& a, const QueueEntry& b) {
+  return a.key > b.key || (a.key == b.key && a.edge > b.edge);
+}
 
 }  // namespace
 
@@ -48,17 +48,23 @@ PeelResult peel_cut(const Mesh& mesh, const std::vector<double>& edge_key,
   for (int e = 0; e < ne; ++e)
     face_count[e] = static_cast<uint8_t>((a.edge_face[2 * e] >= 0) + (a.edge_face[2 * e + 1] >= 0));
   int faces_left = a.n_faces;
-  auto cls_of = [&](int e) -> uint8_t { return queue_class.empty() ? 0 : queue_class[e]; };
-  std::vector<QueueEntry> storage;
-  storage.reserve(ne);
-  std::priority_queue<QueueEntry> heap(std::less<QueueEntry>(), std::move(storage));
+  // One heap per queue class (one in all for the original method): the next edge comes from the
+  // lowest non-empty class, which is what one heap ordered by (class, key, edge) would give, but
+  // each heap is smaller and compares only (key, edge).
+  const int n_queues = queue_class.empty() ? 1 : 1 + *std::max_element(queue_class.begin(), queue_class.end());
+  std::vector<std::vector<QueueEntry>> heaps(n_queues);
+  heaps[0].reserve(ne);
+  const uint8_t* cls = queue_class.empty() ? nullptr : queue_class.data();
   auto kill_face = [&](int f) {
     face_alive[f] = 0;
     --faces_left;
     for (int k = 0; k < 3; ++k) {
       const int ek = a.face_edge[3 * f + k];
-      if (--face_count[ek] == 1 && !edge_removed[ek] && !a.is_boundary_edge(ek))
-        heap.push({cls_of(ek), edge_key[ek], ek});
+      if (--face_count[ek] == 1 && !edge_removed[ek] && !a.is_boundary_edge(ek)) {
+        auto& h = heaps[cls ? cls[ek] : 0];
+        h.push_back({edge_key[ek], ek});
+        std::push_heap(h.begin(), h.end(), later);
+      }
     }
   };
 
@@ -77,9 +83,14 @@ PeelResult peel_cut(const Mesh& mesh, const std::vector<double>& edge_key,
   // 2. Peeling.
   PeelResult result;
   int last_peeled = -1;
-  while (!heap.empty()) {
-    const int e = heap.top().edge;
-    heap.pop();
+  for (;;) {
+    int q = 0;
+    while (q < n_queues && heaps[q].empty()) ++q;
+    if (q == n_queues) break;
+    auto& h = heaps[q];
+    std::pop_heap(h.begin(), h.end(), later);
+    const int e = h.back().edge;
+    h.pop_back();
     if (edge_removed[e] || face_count[e] != 1) continue;
     const int f0 = a.edge_face[2 * e], f1 = a.edge_face[2 * e + 1];
     const int f = (f0 >= 0 && face_alive[f0]) ? f0 : f1;

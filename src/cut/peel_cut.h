@@ -9,8 +9,10 @@
 // Priority: the original method keys edges by the exact geodesic distance at their midpoint
 // (GeodesicField::edge_midpoint_distance), ties by edge index. The crossing method uses three queues,
 // É emptied first, then Ê, then Ẽ, each keyed the same way (queue class 0, 1, 2 per edge; see
-// crossing_queue_class()). Both share one implementation: a single heap over a precomputed rank of
-// (queue class, key, edge index), so the crossing method costs the same as the original.
+// crossing_queue_class()). Both share one implementation: one binary heap per queue class (one for
+// the original method), the next edge taken from the lowest non-empty class; every edge enters a
+// queue at most once, so (class, key, edge index) is a strict order and the result does not depend
+// on the heap.
 // On a mesh with boundary the cut joins the holes and the handles; a disk needs no cut beyond its
 // boundary.
 #pragma once

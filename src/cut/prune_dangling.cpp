@@ -7,31 +7,63 @@
 namespace hcut {
 namespace detail {
 
-// Shared by the public function and the peeling, which has the arrays already.
-PruneResult prune_dangling_edges(const MeshArrays& a, std::vector<uint8_t>& set, bool keep_boundary) {
+namespace {
+
+// The pruning itself, on any source of edge endpoints (ends(e, a, b)) and boundary flags
+// (keep(e): an input boundary edge that must stay). No vertex -> edge lists are needed: each
+// vertex keeps the XOR of its incident set edges' indices, which is the one left when its
+// valence is 1.
+template <class Ends, class Keep>
+PruneResult prune(int n_vertices, int n_edges, std::vector<uint8_t>& set, Ends ends, Keep keep) {
   PruneResult result;
-  std::vector<int> valence(a.n_vertices, 0);
-  for (int e = 0; e < a.n_edges; ++e)
-    if (set[e]) ++valence[a.edge_vertex[2 * e]], ++valence[a.edge_vertex[2 * e + 1]];
+  std::vector<int> valence(n_vertices, 0), incident_xor(n_vertices, 0);
+  for (int e = 0; e < n_edges; ++e) {
+    if (!set[e]) continue;
+    int a, b;
+    ends(e, a, b);
+    ++valence[a], ++valence[b];
+    incident_xor[a] ^= e, incident_xor[b] ^= e;
+  }
   std::vector<int> queue;
-  queue.reserve(a.n_vertices);
-  for (int v = 0; v < a.n_vertices; ++v)
+  for (int v = 0; v < n_vertices; ++v)
     if (valence[v] == 1) queue.push_back(v);
   for (std::size_t qi = 0; qi < queue.size(); ++qi) {
     const int v = queue[qi];
     if (valence[v] != 1) continue;
-    int edge = -1;
-    for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k)
-      if (set[a.vertex_edges[k]]) { edge = a.vertex_edges[k]; break; }
-    if (keep_boundary && a.is_boundary_edge(edge)) continue;
+    const int edge = incident_xor[v];
+    if (keep(edge)) continue;
     set[edge] = 0;
     ++result.removed_edges;
-    --valence[v];
-    const int w = a.other_vertex(edge, v);
+    int a, b;
+    ends(edge, a, b);
+    const int w = a == v ? b : a;
+    --valence[v], incident_xor[v] ^= edge;
+    incident_xor[w] ^= edge;
     if (--valence[w] == 1) queue.push_back(w);
     else if (valence[w] == 0) result.last_vertex = w;
   }
   return result;
+}
+
+}  // namespace
+
+PruneResult prune_dangling_edges(const MeshArrays& a, std::vector<uint8_t>& set, bool keep_boundary) {
+  const int* ev = a.edge_vertex.data();
+  return prune(
+      a.n_vertices, a.n_edges, set, [ev](int e, int& x, int& y) { x = ev[2 * e], y = ev[2 * e + 1]; },
+      [&a, keep_boundary](int e) { return keep_boundary && a.is_boundary_edge(e); });
+}
+
+PruneResult prune_dangling_edges(const Mesh& mesh, std::vector<uint8_t>& set, bool keep_boundary) {
+  using HH = OpenMesh::HalfedgeHandle;
+  return prune(
+      static_cast<int>(mesh.n_vertices()), static_cast<int>(mesh.n_edges()), set,
+      [&mesh](int e, int& x, int& y) {
+        x = mesh.to_vertex_handle(HH(2 * e + 1)).idx(), y = mesh.to_vertex_handle(HH(2 * e)).idx();
+      },
+      [&mesh, keep_boundary](int e) {
+        return keep_boundary && (mesh.is_boundary(HH(2 * e)) || mesh.is_boundary(HH(2 * e + 1)));
+      });
 }
 
 }  // namespace detail
@@ -40,8 +72,7 @@ PruneResult prune_dangling_edges(const Mesh& mesh, std::vector<uint8_t>& edge_se
                                  const PruneOptions& options) {
   if (edge_set.size() != mesh.n_edges())
     throw std::invalid_argument("prune_dangling_edges: edge set size differs from the edge count");
-  const auto arrays = detail::build_mesh_arrays(mesh);
-  return detail::prune_dangling_edges(arrays, edge_set, options.keep_boundary_edges);
+  return detail::prune_dangling_edges(mesh, edge_set, options.keep_boundary_edges);
 }
 
 }  // namespace hcut

@@ -28,9 +28,11 @@ PruneResult prune_dangling_edges(const Mesh& mesh, std::vector<uint8_t>& edge_se
 
 namespace detail {
 struct MeshArrays;
-// The same on prebuilt arrays (used by peeling and classification).
+// The same on prebuilt arrays (used by peeling), and straight on the mesh's halfedges (used by
+// classification, which builds no arrays). No size check.
 PruneResult prune_dangling_edges(const MeshArrays& arrays, std::vector<uint8_t>& edge_set,
                                  bool keep_boundary_edges);
+PruneResult prune_dangling_edges(const Mesh& mesh, std::vector<uint8_t>& edge_set, bool keep_boundary_edges);
 }  // namespace detail
 
 }  // namespace hcut
