@@ -182,6 +182,7 @@ class Propagator {
     dist_.assign(g.nv, kInf);
     emitted_at_.assign(g.nv, kInf);
     heap_.reserve(std::max(1024, g.ne / 2));
+    block_bits_ = g.ne >= 8192 ? 15 : 12;
   }
 
   void run(int source, ExactGeodesicStats& st) {
@@ -219,7 +220,7 @@ class Propagator {
     st.windows_pruned = pruned_;
     st.pseudo_sources = emissions_;
     st.peak_windows = peak_alive_;
-    st.peak_bytes = blocks_.size() * (sizeof(Win) << kBlockBits) + heap_.capacity_bytes() +
+    st.peak_bytes = blocks_.size() * (sizeof(Win) << block_bits_) + heap_.capacity_bytes() +
                     head_.capacity() * 4 + dist_.capacity() * 16 + g_.bytes() +
                     scratch_.capacity() * sizeof(Piece) * 2;
   }
@@ -290,7 +291,7 @@ class Propagator {
       free_ = win(id).next;
     } else {
       id = pool_size_++;
-      if ((id >> kBlockBits) >= int(blocks_.size())) blocks_.emplace_back(new_block());
+      if ((id >> block_bits_) >= int(blocks_.size())) blocks_.emplace_back(new_block());
       win(id).version = 0;
     }
     ++alive_;
@@ -414,6 +415,26 @@ class Propagator {
     }
   }
 
+  // better_parts, answered from bounds when one window clearly dominates on [lo, hi] (three in four
+  // overlaps: the new window loses everywhere). Distances are convex along the edge, so a window's
+  // minimum on [lo, hi] is at its foot clamped to the range and its maximum at an end. When the new
+  // window's minimum is at least the old one's maximum, no midpoint test of better_parts can pass
+  // (it needs a margin of kBetterTol, far above round-off); when its maximum is below the old one's
+  // minimum by the margin, every one passes and the pieces merge into [lo, hi]. So the answer is the
+  // same as better_parts', bit for bit.
+  static void compare_on(const Win& c, const Win& w, double lo, double hi, std::vector<Piece>& out) {
+    const double c_min = c.dist(std::clamp(c.sx, lo, hi));
+    const double w_lo = w.dist(lo), w_hi = w.dist(hi);
+    if (c_min >= std::max(w_lo, w_hi)) return;
+    const double w_min = w.dist(std::clamp(w.sx, lo, hi));
+    const double c_max = std::max(c.dist(lo), c.dist(hi));
+    if (c_max < w_min - kBetterTol * w_min) {
+      out.push_back(Piece{lo, hi, -1});
+      return;
+    }
+    better_parts(c, w, lo, hi, out);
+  }
+
   // Inserts candidate window c on its edge: each point keeps the shorter of c and what is there.
   void insert(const Win& c) {
     const int e = c.edge;
@@ -437,56 +458,77 @@ class Propagator {
       finish_new(id, before, cur);
       return;
     }
-    // New window's surviving parts, starting as the whole range; old windows' pieces.
-    newparts_.clear();
-    newparts_.push_back(Piece{c.b0, c.b1, -1});
+    // One sweep along the edge over the old windows overlapping c (sorted, disjoint): local_
+    // collects, in order, what each part of the edge ends up holding: an old window (id >= 0, kept,
+    // trimmed or split) or c (id = -1: gaps between old windows and where c is better). c's pieces
+    // get their pool slots after the sweep, in order, as trimmed old windows do during it.
     local_.clear();
+    const auto add_new = [&](double a, double b) {
+      if (!(b > a)) return;
+      if (!local_.empty() && local_.back().id == -1 && local_.back().b1 == a) local_.back().b1 = b;
+      else local_.push_back(Piece{a, b, -1});
+    };
+    double x = c.b0;  // c's range left of x is settled
     int after = cur;
-    while (after >= 0 && win(after).b0 < c.b1) after = win(after).next;
-    for (int o = cur; o != after;) {
-      const int nexto = win(o).next;
+    while (after >= 0 && win(after).b0 < c.b1) {
+      const int o = after;
+      after = win(o).next;
       Win& w = win(o);
       const double lo = std::max(w.b0, c.b0), hi = std::min(w.b1, c.b1);
+      add_new(x, lo);  // the gap before w inside c's range
       scratch_.clear();
-      if (hi > lo) better_parts(c, w, lo, hi, scratch_);
-      // The new window loses [lo, hi] minus scratch_.
-      subtract(newparts_, lo, hi, scratch_);
+      if (hi > lo) compare_on(c, w, lo, hi, scratch_);
       if (scratch_.empty()) {
         local_.push_back(Piece{w.b0, w.b1, o});
-      } else {
-        // Old window keeps [w.b0, w.b1] minus scratch_.
-        oldparts_.clear();
-        double start = w.b0;
-        for (const Piece& s : scratch_) {
-          if (s.b0 - start > minw) oldparts_.push_back(Piece{start, s.b0, o});
-          start = s.b1;
-        }
-        if (w.b1 - start > minw) oldparts_.push_back(Piece{start, w.b1, o});
-        if (oldparts_.empty()) {
-          release(o);
-        } else {
-          const bool queued = w.state == kQueued;
-          w.b0 = oldparts_[0].b0;
-          w.b1 = oldparts_[0].b1;
-          ++w.version;
-          if (queued) push_window(o);
-          local_.push_back(Piece{w.b0, w.b1, o});
-          for (std::size_t k = 1; k < oldparts_.size(); ++k) {
-            const int id = alloc();
-            const uint32_t ver = win(id).version + 1;
-            win(id) = win(o);
-            win(id).version = ver;
-            win(id).b0 = oldparts_[k].b0;
-            win(id).b1 = oldparts_[k].b1;
-            if (queued) push_window(id);
-            local_.push_back(Piece{win(id).b0, win(id).b1, id});
-          }
-        }
+        x = std::max(x, hi);
+        continue;
       }
-      o = nexto;
+      // w keeps [w.b0, w.b1] minus scratch_ (parts no wider than a sliver are dropped); c takes scratch_.
+      const bool queued = w.state == kQueued;
+      int kept = 0;
+      const auto keep_old = [&](double a, double b) {
+        if (!(b - a > minw)) return;
+        int id = o;
+        if (kept++ == 0) {
+          // A queued window whose smallest distance survives the trim keeps its queue entry (same
+          // key, same id: the order of the queue is unchanged); otherwise it is queued again.
+          const double key_before = w.min_dist();
+          w.b0 = a;
+          w.b1 = b;
+          if (w.min_dist() == key_before) {
+            local_.push_back(Piece{a, b, id});
+            return;
+          }
+          ++w.version;
+        } else {
+          id = alloc();
+          const uint32_t ver = win(id).version + 1;
+          win(id) = win(o);
+          win(id).version = ver;
+          win(id).b0 = a;
+          win(id).b1 = b;
+        }
+        if (queued) push_window(id);
+        local_.push_back(Piece{a, b, id});
+      };
+      const double wb0 = w.b0, wb1 = w.b1;
+      double start = wb0;
+      for (const Piece& sp : scratch_) {
+        keep_old(start, sp.b0);
+        add_new(sp.b0, sp.b1);
+        start = sp.b1;
+      }
+      keep_old(start, wb1);
+      if (kept == 0) release(o);
+      x = std::max(x, hi);
     }
-    for (const Piece& p : newparts_) {
-      if (!(p.b1 - p.b0 > minw)) continue;
+    add_new(x, c.b1);
+    for (Piece& p : local_) {
+      if (p.id != -1) continue;
+      if (!(p.b1 - p.b0 > minw)) {
+        p.id = -2;  // a sliver of c: dropped
+        continue;
+      }
       const int id = alloc();
       const uint32_t ver = win(id).version + 1;
       win(id) = c;
@@ -495,11 +537,11 @@ class Propagator {
       win(id).b1 = p.b1;
       win(id).state = c.radial ? kDone : kQueued;
       if (!c.radial) push_window(id);
-      local_.push_back(Piece{p.b0, p.b1, id});
+      p.id = id;
     }
-    std::sort(local_.begin(), local_.end(), [](const Piece& a, const Piece& b) { return a.b0 < b.b0; });
     int prev = before;
     for (const Piece& p : local_) {
+      if (p.id < 0) continue;
       if (prev < 0) head_[e] = p.id;
       else win(prev).next = p.id;
       prev = p.id;
@@ -516,49 +558,6 @@ class Propagator {
     if (before < 0) head_[w.edge] = id;
     else win(before).next = id;
     if (!w.radial) push_window(id);
-  }
-
-  // parts := parts minus ([lo, hi] minus keep), keep sorted and inside [lo, hi].
-  static void subtract(std::vector<Piece>& parts, double lo, double hi, const std::vector<Piece>& keep) {
-    // Removed intervals: the complement of keep within [lo, hi].
-    double rem[8][2];
-    int nrem = 0;
-    double start = lo;
-    for (const Piece& k : keep) {
-      if (k.b0 > start && nrem < 8) {
-        rem[nrem][0] = start;
-        rem[nrem][1] = k.b0;
-        ++nrem;
-      }
-      start = k.b1;
-    }
-    if (hi > start && nrem < 8) {
-      rem[nrem][0] = start;
-      rem[nrem][1] = hi;
-      ++nrem;
-    }
-    for (int r = 0; r < nrem; ++r) {
-      const double r0 = rem[r][0], r1 = rem[r][1];
-      const std::size_t n = parts.size();
-      for (std::size_t i = 0; i < n; ++i) {
-        Piece& p = parts[i];
-        if (p.b1 <= r0 || p.b0 >= r1) continue;
-        if (p.b0 < r0 && p.b1 > r1) {  // split in two
-          const Piece right{r1, p.b1, -1};
-          p.b1 = r0;
-          parts.push_back(right);
-        } else if (p.b0 < r0) {
-          p.b1 = r0;
-        } else if (p.b1 > r1) {
-          p.b0 = r1;
-        } else {
-          p.b1 = p.b0;  // emptied
-        }
-      }
-    }
-    std::sort(parts.begin(), parts.end(), [](const Piece& a, const Piece& b) { return a.b0 < b.b0; });
-    parts.erase(std::remove_if(parts.begin(), parts.end(), [](const Piece& p) { return !(p.b1 > p.b0); }),
-                parts.end());
   }
 
   // Propagates window id across the face on the side away from its pseudo-source.
@@ -699,24 +698,29 @@ class Propagator {
 
   const Geometry& g_;
   const ExactGeodesicOptions& opts_;
-  // Window pool in fixed blocks of one huge page (2 MB, uninitialised: every slot is written when
-  // allocated): no reallocation or copying as it grows, indices stay valid.
-  static constexpr int kBlockBits = 15;
-  static constexpr std::size_t kBlockBytes = sizeof(Win) << kBlockBits;
+  // Window pool in fixed blocks (uninitialised: every slot is written when allocated): no
+  // reallocation or copying as it grows, indices stay valid. Blocks are one huge page (2 MB) on
+  // meshes big enough to fill several, 256 KB on small ones, where a huge page would mostly be
+  // zeroed by the kernel for nothing.
+  int block_bits_ = 15;
   struct BlockFree {
-    void operator()(Win* p) const noexcept { bulk_free(p, kBlockBytes); }
+    std::size_t bytes;
+    void operator()(Win* p) const noexcept { bulk_free(p, bytes); }
   };
   using Block = std::unique_ptr<Win[], BlockFree>;
-  static Block new_block() { return Block(static_cast<Win*>(bulk_alloc(kBlockBytes))); }
+  Block new_block() const {
+    const std::size_t bytes = sizeof(Win) << block_bits_;
+    return Block(static_cast<Win*>(bulk_alloc(bytes)), BlockFree{bytes});
+  }
   std::vector<Block> blocks_;
   int pool_size_ = 0;
   int free_ = -1;
-  Win& win(int i) { return blocks_[i >> kBlockBits][i & ((1 << kBlockBits) - 1)]; }
+  Win& win(int i) { return blocks_[i >> block_bits_][i & ((1 << block_bits_) - 1)]; }
   std::vector<int> head_;
   std::vector<double> dist_;
   std::vector<double> emitted_at_;
   WindowQueue heap_;
-  std::vector<Piece> newparts_, oldparts_, local_, scratch_;
+  std::vector<Piece> local_, scratch_;
   std::size_t alive_ = 0, peak_alive_ = 0;
   long long created_ = 0, propagated_ = 0, pruned_ = 0, emissions_ = 0;
   int reached_ = 0;
