@@ -42,10 +42,12 @@ void finish(const Mesh& mesh, EdgeClasses& c, const std::vector<uint8_t>& extra,
     }
   }
   int n_green = 0, n_blue = 0, n_red = 0, n_yellow = 0;
-  for (int e = 0; e < ne; ++e) n_green += c.green[e] != 0;
-  for (int e = 0; e < ne; ++e) n_blue += c.blue[e] != 0;
-  for (int e = 0; e < ne; ++e) n_red += red[e];
-  for (int e = 0; e < ne; ++e) n_yellow += yellow[e];
+  for (int e = 0; e < ne; ++e) {
+    n_green += c.green[e] != 0;
+    n_blue += c.blue[e] != 0;
+    n_red += red[e];
+    n_yellow += yellow[e];
+  }
   c.n_green = n_green, c.n_blue = n_blue, c.n_red = n_red, c.n_yellow = n_yellow;
   c.h1_red = c.h1_rho = -1;
   if (options.compute_homology) {
@@ -120,6 +122,8 @@ EdgeClasses classify_edges(const Mesh& mesh, const GeodesicField& field, const C
   std::vector<uint8_t> fed(ne), side(ne);
   const Window* const windows = field.windows.data();
   const uint32_t* const begin = field.edge_begin.data();
+  // Every face has at least 3 halfedges, so all are triangles iff there are 3F face halfedges.
+  int face_halfedges = 0;
   for (int e = 0; e < ne; ++e) {
     int f[2], nb[4];
     for (int s = 0; s < 2; ++s) {
@@ -127,10 +131,8 @@ EdgeClasses classify_edges(const Mesh& mesh, const GeodesicField& field, const C
       f[s] = mesh.face_handle(h).idx();
       nb[2 * s] = nb[2 * s + 1] = -2;
       if (f[s] < 0) continue;
-      const HH next = mesh.next_halfedge_handle(h), prev = mesh.prev_halfedge_handle(h);
-      if (mesh.next_halfedge_handle(next) != prev)
-        throw InputError("cut: face " + std::to_string(f[s]) + " is not a triangle");
-      nb[2 * s] = next.idx() >> 1, nb[2 * s + 1] = prev.idx() >> 1;
+      ++face_halfedges;
+      nb[2 * s] = mesh.next_halfedge_handle(h).idx() >> 1, nb[2 * s + 1] = mesh.prev_halfedge_handle(h).idx() >> 1;
     }
     const int fs[3] = {f[0], f[1], -1};
     const Window *w = windows + begin[e], *end = windows + begin[e + 1];
@@ -145,6 +147,9 @@ EdgeClasses classify_edges(const Mesh& mesh, const GeodesicField& field, const C
     c.green[e] = from0 && from1;
     side[e] = (from0 != from1 && !foreign) ? (from0 ? 1 : 2) : 0;
   }
+  if (face_halfedges != 3 * static_cast<int>(mesh.n_faces()))
+    for (auto fh : mesh.faces())
+      if (mesh.valence(fh) != 3) throw InputError("cut: face " + std::to_string(fh.idx()) + " is not a triangle");
   // Blue: e's faced windows all came through one face; with f̄ its other face, each other edge x
   // of f̄ is green or was not fed by e. In f̄'s face order e comes after x0 = edge(next(h̄)), so e is
   // x0's second neighbour slot there, and before x1 = edge(prev(h̄)), its first slot; which pair of

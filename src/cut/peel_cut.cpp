@@ -23,14 +23,14 @@ struct QueueEntry {
 // top is the next edge to peel): smaller key first, ties by smaller edge index. Each edge enters
 // its queue at most once (when its face count drops to 1), so this is a strict total order and
 // the peeling order does not depend on how the queues are implemented.
-inline bool later(const QueueEntry& a, const QueueEntry& b) {
-  return a.key > b.key || (a.key == b.key && a.edge > b.edge);
-}
+struct Later {
+  bool operator()(const QueueEntry& a, const QueueEntry& b) const {
+    return a.key > b.key || (a.key == b.key && a.edge > b.edge);
+  }
+};
 
-}  // namespace
-
-PeelResult peel_cut(const Mesh& mesh, const std::vector<double>& edge_key,
-                    const std::vector<uint8_t>& queue_class, int source, const PeelOptions& options) {
+void check_inputs(const Mesh& mesh, const std::vector<double>& edge_key, const std::vector<uint8_t>& queue_class,
+                  int source) {
   const int ne = static_cast<int>(mesh.n_edges());
   if (edge_key.size() != mesh.n_edges())
     throw std::invalid_argument("peel_cut: edge_key has " + std::to_string(edge_key.size()) +
@@ -42,7 +42,14 @@ PeelResult peel_cut(const Mesh& mesh, const std::vector<double>& edge_key,
                      std::to_string(mesh.n_vertices()) + ")");
   for (int e = 0; e < ne; ++e)
     if (std::isnan(edge_key[e])) throw std::invalid_argument("peel_cut: edge_key is NaN at edge " + std::to_string(e));
+}
 
+// The peeling proper. class_of(e) is e's queue, 0 <= class_of(e) < queue_sizes.size();
+// queue_sizes[c] is a capacity hint for queue c. Inputs already checked.
+template <class ClassOf>
+PeelResult peel(const Mesh& mesh, const std::vector<double>& edge_key, ClassOf class_of,
+                const std::vector<int>& queue_sizes, int source, const PeelOptions& options) {
+  const int ne = static_cast<int>(mesh.n_edges());
   const auto a = detail::build_mesh_arrays(mesh);
   std::vector<uint8_t> face_alive(a.n_faces, 1), edge_removed(ne, 0), face_count(ne, 0);
   for (int e = 0; e < ne; ++e)
@@ -51,19 +58,18 @@ PeelResult peel_cut(const Mesh& mesh, const std::vector<double>& edge_key,
   // One heap per queue class (one in all for the original method): the next edge comes from the
   // lowest non-empty class, which is what one heap ordered by (class, key, edge) would give, but
   // each heap is smaller and compares only (key, edge).
-  const int n_queues = queue_class.empty() ? 1 : 1 + *std::max_element(queue_class.begin(), queue_class.end());
+  const int n_queues = static_cast<int>(queue_sizes.size());
   std::vector<std::vector<QueueEntry>> heaps(n_queues);
-  heaps[0].reserve(ne);
-  const uint8_t* cls = queue_class.empty() ? nullptr : queue_class.data();
+  for (int c = 0; c < n_queues; ++c) heaps[c].reserve(queue_sizes[c]);
   auto kill_face = [&](int f) {
     face_alive[f] = 0;
     --faces_left;
     for (int k = 0; k < 3; ++k) {
       const int ek = a.face_edge[3 * f + k];
       if (--face_count[ek] == 1 && !edge_removed[ek] && !a.is_boundary_edge(ek)) {
-        auto& h = heaps[cls ? cls[ek] : 0];
+        auto& h = heaps[class_of(ek)];
         h.push_back({edge_key[ek], ek});
-        std::push_heap(h.begin(), h.end(), later);
+        std::push_heap(h.begin(), h.end(), Later());
       }
     }
   };
@@ -83,12 +89,13 @@ PeelResult peel_cut(const Mesh& mesh, const std::vector<double>& edge_key,
   // 2. Peeling.
   PeelResult result;
   int last_peeled = -1;
-  for (;;) {
+  // Once no face is left every entry still queued is stale (no edge has a face), so stop there.
+  while (faces_left > 0) {
     int q = 0;
     while (q < n_queues && heaps[q].empty()) ++q;
     if (q == n_queues) break;
     auto& h = heaps[q];
-    std::pop_heap(h.begin(), h.end(), later);
+    std::pop_heap(h.begin(), h.end(), Later());
     const int e = h.back().edge;
     h.pop_back();
     if (edge_removed[e] || face_count[e] != 1) continue;
@@ -132,6 +139,22 @@ PeelResult peel_cut(const Mesh& mesh, const std::vector<double>& edge_key,
   return result;
 }
 
+}  // namespace
+
+PeelResult peel_cut(const Mesh& mesh, const std::vector<double>& edge_key,
+                    const std::vector<uint8_t>& queue_class, int source, const PeelOptions& options) {
+  check_inputs(mesh, edge_key, queue_class, source);
+  if (queue_class.empty())
+    return peel(mesh, edge_key, [](int) { return 0; }, {static_cast<int>(mesh.n_edges())}, source, options);
+  std::vector<int> sizes(1, 0);
+  for (uint8_t c : queue_class) {
+    if (c >= sizes.size()) sizes.resize(c + 1, 0);
+    ++sizes[c];
+  }
+  const uint8_t* cls = queue_class.data();
+  return peel(mesh, edge_key, [cls](int e) { return cls[e]; }, sizes, source, options);
+}
+
 CutGraph cut_gu2002(const Mesh& mesh, const std::vector<double>& edge_key, int source,
                     const PeelOptions& options) {
   return peel_cut(mesh, edge_key, {}, source, options).cut;
@@ -141,7 +164,13 @@ CutGraph cut_crossing(const Mesh& mesh, const std::vector<double>& edge_key,
                       const EdgeClasses& classes, int source, const PeelOptions& options) {
   if (classes.red.size() != mesh.n_edges() || classes.yellow.size() != mesh.n_edges())
     throw std::invalid_argument("cut_crossing: edge classes were not computed on this mesh");
-  return peel_cut(mesh, edge_key, crossing_queue_class(classes), source, options).cut;
+  check_inputs(mesh, edge_key, {}, source);
+  // The queue classes of crossing_queue_class(), read straight from the flags.
+  const uint8_t *red = classes.red.data(), *yellow = classes.yellow.data();
+  const int ne = static_cast<int>(mesh.n_edges());
+  return peel(mesh, edge_key, [red, yellow](int e) { return 2 * (red[e] != 0) + ((red[e] == 0) & (yellow[e] != 0)); },
+              {ne, std::clamp(classes.n_yellow, 0, ne), std::clamp(classes.n_red, 0, ne)}, source, options)
+      .cut;
 }
 
 }  // namespace hcut

@@ -1,7 +1,10 @@
 // bench_cut: per shared model and source, times of edge classification, peeling and loop shortening
 // for gu2002 and crossing on the same exact geodesic field, and the ratio crossing / gu2002 (the
-// issue's target: <= 1.3 excluding the shared geodesic). Also prints what the cuts look like
-// (lengths before/after shortening, edge-class counts, homology ranks against dim H1).
+// issue's target: <= 1.3 excluding the shared geodesic). Each method's cost is that of its own
+// steps: gu2002 = peel (one queue, prune) + shorten; crossing = classify_edges + peel (three
+// queues, prune) + shorten. Prints two tables: the times per model and source with the ratios, then
+// a median line (over all rows, and of the per-model medians); and what the cuts look like (lengths
+// before/after shortening, edge-class counts, homology ranks against dim H1, the locus detector).
 //
 // Usage: bench_cut [--sources K] [--min-time SECONDS] [MODEL.off ...]  (default: every shared model)
 #include <algorithm>
@@ -67,11 +70,19 @@ int main(int argc, char** argv) {
       if (e.path().extension() == ".off") files.push_back(e.path().string());
     std::sort(files.begin(), files.end());
   }
-  std::printf("| model | F | g | b | src | classify ms | peel gu ms | peel cr ms | shorten gu ms | shorten cr ms |"
-              " peel ratio | (classify+peel) ratio | total ratio | len gu before/after | len cr before/after |"
-              " green | blue | red | yellow | h1_red | h1_rho | dim H1 | locus ms | locus jump/red | locus h1_red/h1_rho | len locus-cut before/after |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  std::vector<double> peel_ratios, cp_ratios, total_ratios;
+  struct Row {
+    std::string model;
+    std::size_t faces;
+    int genus, boundary, source;
+    double classify, peel_gu, peel_cr, sh_gu, sh_cr;
+    double peel_ratio() const { return peel_cr / peel_gu; }
+    double cp_ratio() const { return (classify + peel_cr) / peel_gu; }
+    double gu_total() const { return peel_gu + sh_gu; }
+    double cr_total() const { return classify + peel_cr + sh_cr; }
+    double total_ratio() const { return cr_total() / gu_total(); }
+  };
+  std::vector<Row> rows;
+  std::vector<std::string> details;
   for (const std::string& file : files) {
     Mesh mesh;
     try {
@@ -116,29 +127,63 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, "bench_cut: %s source %d: %s\n", file.c_str(), s, e.what());
         }
       }
-      const double peel_ratio = t_peel_cr / t_peel_gu;
-      const double cp_ratio = (t_classify + t_peel_cr) / t_peel_gu;
-      const double total_ratio = (t_classify + t_peel_cr + t_sh_cr) / (t_peel_gu + t_sh_gu);
-      peel_ratios.push_back(peel_ratio);
-      cp_ratios.push_back(cp_ratio);
-      total_ratios.push_back(total_ratio);
-      std::printf("| %s%s | %zu | %d | %d | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f |"
-                  " %.4g / %.4g | %.4g / %.4g | %d | %d | %d | %d | %d | %d | %d | %.3f | %d/%d | %d/%d | %.4g / %.4g |\n",
-                  std::filesystem::path(file).filename().c_str(), ok ? "" : " (NOT A DISK)", mesh.n_faces(),
-                  topo.genus, topo.boundary_loops, s, 1e3 * t_classify, 1e3 * t_peel_gu, 1e3 * t_peel_cr,
-                  1e3 * t_sh_gu, 1e3 * t_sh_cr, peel_ratio, cp_ratio, total_ratio, sgu.length_before,
-                  sgu.length_after, scr.length_before, scr.length_after, classes.n_green, classes.n_blue,
-                  classes.n_red, classes.n_yellow, classes.h1_red, classes.h1_rho, dim, 1e3 * t_locus,
-                  locus.n_jump, locus.n_red, locus.h1_red, locus.h1_rho, slc.length_before, slc.length_after);
-      std::fflush(stdout);
+      const std::string name = std::filesystem::path(file).filename().string() + (ok ? "" : " (NOT A DISK)");
+      rows.push_back({name, mesh.n_faces(), topo.genus, topo.boundary_loops, s, t_classify, t_peel_gu, t_peel_cr,
+                      t_sh_gu, t_sh_cr});
+      char buf[512];
+      std::snprintf(buf, sizeof buf,
+                    "| %s | %d | %.4g / %.4g | %.4g / %.4g | %d | %d | %d | %d | %d | %d | %d | %.3f | %d/%d | %d/%d |"
+                    " %.4g / %.4g |",
+                    name.c_str(), s, sgu.length_before, sgu.length_after, scr.length_before, scr.length_after,
+                    classes.n_green, classes.n_blue, classes.n_red, classes.n_yellow, classes.h1_red, classes.h1_rho,
+                    dim, 1e3 * t_locus, locus.n_jump, locus.n_red, locus.h1_red, locus.h1_rho, slc.length_before,
+                    slc.length_after);
+      details.push_back(buf);
+      std::fprintf(stderr, "bench_cut: %s source %d: classify+peel+shorten ratio %.2f\n", name.c_str(), s,
+                   rows.back().total_ratio());
     }
   }
   auto median = [](std::vector<double> v) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
+    const std::size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
   };
-  std::printf("\nmedian ratios crossing/gu2002: peel %.2f, classify+peel %.2f, classify+peel+shorten %.2f\n",
-              median(peel_ratios), median(cp_ratios), median(total_ratios));
+  std::printf("Times in ms (median of repeated runs), on the same exact geodesic field per source (its own"
+              " time excluded).\n"
+              "gu2002 = peel (one queue) + shorten; crossing = classify + peel (three queues) + shorten.\n\n");
+  std::printf("| model | F | g | b | src | classify | peel gu | peel cr | shorten gu | shorten cr | gu2002 total |"
+              " crossing total | peel ratio | classify+peel ratio | total ratio |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::vector<double> peel_r, cp_r, total_r, model_total_r;
+  std::vector<double> this_model;
+  int over = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& r = rows[i];
+    std::printf("| %s | %zu | %d | %d | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f |\n",
+                r.model.c_str(), r.faces, r.genus, r.boundary, r.source, 1e3 * r.classify, 1e3 * r.peel_gu,
+                1e3 * r.peel_cr, 1e3 * r.sh_gu, 1e3 * r.sh_cr, 1e3 * r.gu_total(), 1e3 * r.cr_total(),
+                r.peel_ratio(), r.cp_ratio(), r.total_ratio());
+    peel_r.push_back(r.peel_ratio());
+    cp_r.push_back(r.cp_ratio());
+    total_r.push_back(r.total_ratio());
+    over += r.total_ratio() > 1.3;
+    this_model.push_back(r.total_ratio());
+    if (i + 1 == rows.size() || rows[i + 1].model != r.model) {
+      model_total_r.push_back(median(this_model));
+      this_model.clear();
+    }
+  }
+  std::printf("\nmedian ratios crossing/gu2002 over %zu rows: peel %.2f, classify+peel %.2f, classify+peel+shorten"
+              " %.2f (max %.2f; %d rows above 1.3); median of the %zu per-model medians (total): %.2f, max %.2f\n",
+              rows.size(), median(peel_r), median(cp_r), median(total_r),
+              total_r.empty() ? 0.0 : *std::max_element(total_r.begin(), total_r.end()), over,
+              model_total_r.size(), median(model_total_r),
+              model_total_r.empty() ? 0.0 : *std::max_element(model_total_r.begin(), model_total_r.end()));
+  std::printf("\n| model | src | len gu before / after | len cr before / after | green | blue | red | yellow |"
+              " h1_red | h1_rho | dim H1 | locus ms | locus jump/red | locus h1_red/h1_rho |"
+              " len locus-cut before / after |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const std::string& d : details) std::printf("%s\n", d.c_str());
   return 0;
 }
