@@ -16,7 +16,7 @@ namespace hcut::cli {
 namespace {
 
 const char* kGeodesicUsage =
-    "usage: hcut geodesic MESH --source V --out DIST.txt [--json]\n"
+    "usage: hcut geodesic MESH --source V --out DIST.txt [--approximate T] [--json]\n"
     "\n"
     "Exact geodesic distance on the surface from input vertex V (0-based, input order) to every\n"
     "vertex, by window propagation (MMP, Surazhsky et al. 2005).\n"
@@ -24,6 +24,9 @@ const char* kGeodesicUsage =
     "  --out FILE     one distance per input vertex, in input order, 17 significant digits;\n"
     "                 'inf' for vertices the source cannot reach (other components). Written to a\n"
     "                 temporary file and renamed: no partial file on failure.\n"
+    "  --approximate T  Surazhsky et al.'s approximate algorithm instead: adjacent windows are\n"
+    "                 merged where that changes distances by at most T times the bounding-box\n"
+    "                 diagonal per merge (T > 0; errors add up over merges: measured up to ~12x T)\n"
     "  --json         print {\"source\":V,\"windows\":N,\"max_distance\":D,\"time_s\":T} (N windows on the\n"
     "                 edges after propagation, D the largest finite distance, T the geodesic's time)\n"
     "Exit codes: 0 ok, 1 bad input (unreadable mesh, source out of range), 2 bad usage.\n";
@@ -33,7 +36,7 @@ int run_geodesic(int argc, char** argv) {
     std::fputs(kGeodesicUsage, stdout);
     return 0;
   }
-  const Args args(argc, argv, {"--source", "--out"}, {"--json"});
+  const Args args(argc, argv, {"--source", "--out", "--approximate"}, {"--json"});
   if (args.positional().size() != 1)
     throw UsageError(args.positional().empty() ? "geodesic needs a MESH file" : "geodesic takes one MESH file");
   if (!args.has("--source")) throw UsageError("geodesic needs --source V");
@@ -41,6 +44,12 @@ int run_geodesic(int argc, char** argv) {
   const std::string path = args.positional()[0];
   const int source = args.get_int("--source", -1);
   const std::string out = args.get("--out");
+  ExactGeodesicOptions options;
+  if (args.has("--approximate")) {
+    options.merge_tolerance = args.get_double("--approximate", 0);
+    if (!(options.merge_tolerance > 0) || !std::isfinite(options.merge_tolerance))
+      throw UsageError("--approximate needs a tolerance T > 0");
+  }
 
   LoadReport report;
   const Mesh mesh = load_mesh(path, &report);
@@ -50,7 +59,7 @@ int run_geodesic(int argc, char** argv) {
                      std::to_string(mesh.n_vertices()) + " vertices)");
 
   const auto t0 = std::chrono::steady_clock::now();
-  const GeodesicField field = compute_exact_geodesic(mesh, source);
+  const GeodesicField field = compute_exact_geodesic(mesh, source, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   std::string text;

@@ -64,6 +64,7 @@ struct Geometry {
   std::vector<int> v_out;
   std::vector<uint8_t> pseudo;    // vertex may become a pseudo-source
   std::vector<uint8_t> boundary;
+  double diagonal = 0;            // of the bounding box
 
   int from(int h) const { return he_to[h ^ 1]; }
   std::size_t bytes() const {
@@ -93,6 +94,14 @@ Geometry build_geometry(const Mesh& mesh) {
   }
   std::vector<Vec3> p(g.nv);
   for (int v = 0; v < g.nv; ++v) p[v] = mesh.point(mesh.vertex_handle(v));
+  if (g.nv > 0) {
+    Vec3 lo = p[0], hi = p[0];
+    for (const Vec3& q : p) {
+      lo.minimize(q);
+      hi.maximize(q);
+    }
+    g.diagonal = (hi - lo).norm();
+  }
   g.len.resize(g.ne);
   for (int e = 0; e < g.ne; ++e) g.len[e] = (p[g.he_to[2 * e]] - p[g.he_to[2 * e + 1]]).norm();
 
@@ -177,7 +186,8 @@ struct Piece {
 
 class Propagator {
  public:
-  Propagator(const Geometry& g, const ExactGeodesicOptions& opts) : g_(g), opts_(opts) {
+  Propagator(const Geometry& g, const ExactGeodesicOptions& opts)
+      : g_(g), opts_(opts), merge_tol_(std::max(0.0, opts.merge_tolerance) * g.diagonal) {
     head_.assign(g.ne, -1);
     dist_.assign(g.nv, kInf);
     emitted_at_.assign(g.nv, kInf);
@@ -219,6 +229,7 @@ class Propagator {
     st.windows_propagated = propagated_;
     st.windows_pruned = pruned_;
     st.pseudo_sources = emissions_;
+    st.windows_merged = merged_;
     st.peak_windows = peak_alive_;
     st.peak_bytes = blocks_.size() * (sizeof(Win) << block_bits_) + heap_.capacity_bytes() +
                     head_.capacity() * 4 + dist_.capacity() * 16 + g_.bytes() +
@@ -230,6 +241,7 @@ class Propagator {
     f.source = source;
     f.complete = !stopped_;
     f.stop_radius = stopped_ ? opts_.stop_radius : 0;
+    f.merge_tolerance = merge_tol_;
     f.vertex_distance = dist_;
     f.edge_length = g_.len;
     f.edge_vertex.resize(2 * std::size_t(g_.ne));
@@ -456,6 +468,7 @@ class Propagator {
       win(id) = c;
       win(id).version = ver;  // the slot's stamp, bumped in finish_new
       finish_new(id, before, cur);
+      if (merge_tol_ > 0) merge_around(e, before, cur);
       return;
     }
     // One sweep along the edge over the old windows overlapping c (sorted, disjoint): local_
@@ -548,6 +561,90 @@ class Propagator {
     }
     if (prev < 0) head_[e] = after;
     else win(prev).next = after;
+    if (merge_tol_ > 0) merge_around(e, before, after);
+  }
+
+  // Approximate algorithm (merge_tolerance > 0): tries to merge each pair of neighbours on edge e
+  // from `before` (or the edge's first window) up to and including `after`, the stretch insert()
+  // just rewrote.
+  void merge_around(int e, int before, int after) {
+    int cur = before >= 0 ? before : head_[e];
+    while (cur >= 0 && cur != after) {
+      const int nxt = win(cur).next;
+      if (nxt < 0) break;
+      if (try_merge(cur, nxt)) {
+        if (nxt == after) break;
+        continue;  // cur grew: try it with its new neighbour
+      }
+      cur = nxt;
+    }
+  }
+
+  // Surazhsky et al. 2005, 4.2: windows a and b, adjacent on one edge, both queued, both through
+  // the same face, become one window on [a.b0, b.b1] whose pseudo-source is at the distances
+  // d_a(a.b0) - sigma and d_b(b.b1) - sigma from the two outer ends (two circles meet), for sigma
+  // one of the two windows' offsets; kept when it changes the distance at the junction and at both
+  // midpoints by at most merge_tol_.
+  bool try_merge(int ia, int ib) {
+    Win& a = win(ia);
+    Win& b = win(ib);
+    if (a.state != kQueued || b.state != kQueued || a.radial || b.radial || a.side != b.side || a.b1 != b.b0)
+      return false;
+    const double x0 = a.b0, xm = a.b1, x1 = b.b1;
+    const double d0 = a.dist(x0), d1 = b.dist(x1);
+    const double ma = 0.5 * (x0 + xm), mb = 0.5 * (xm + x1);
+    const double da_m = a.dist(ma), db_m = b.dist(mb), dj = a.dist(xm), dj_b = b.dist(xm);
+    double best_err = merge_tol_;
+    bool found = false;
+    double bsx = 0, bsy = 0, bsigma = 0;
+    bool from_a = true;
+    for (int k = 0; k < 2; ++k) {
+      const double sg = k == 0 ? a.sigma : b.sigma;
+      const double r0 = d0 - sg, r1 = d1 - sg;
+      if (!(r0 >= 0 && r1 >= 0)) continue;
+      const double sx = (r0 * r0 - r1 * r1 + x1 * x1 - x0 * x0) / (2 * (x1 - x0));
+      const double h2 = r0 * r0 - (sx - x0) * (sx - x0);
+      if (!(h2 >= 0)) continue;
+      Win m = a;
+      m.sx = sx;
+      m.sy = std::sqrt(h2);
+      m.sigma = sg;
+      // Coverage: beyond the edge, the merged window's outer rays must not turn inwards of the
+      // originals' (ray through x0 at least as far left as a's, through x1 as far right as b's),
+      // so the region its children cover contains what a's and b's would have covered. Otherwise
+      // parts of the next faces can be left to no window at all.
+      if ((x0 - m.sx) * a.sy > (x0 - a.sx) * m.sy || (x1 - m.sx) * b.sy < (x1 - b.sx) * m.sy) continue;
+      double err = std::max({std::fabs(m.dist(xm) - dj), std::fabs(m.dist(xm) - dj_b),
+                             std::fabs(m.dist(ma) - da_m), std::fabs(m.dist(mb) - db_m)});
+      for (int q = 1; q < 4 && err <= best_err; q += 2) {  // quarter points of both windows
+        const double xa = x0 + 0.25 * q * (xm - x0), xb = xm + 0.25 * q * (x1 - xm);
+        err = std::max({err, std::fabs(m.dist(xa) - a.dist(xa)), std::fabs(m.dist(xb) - b.dist(xb))});
+      }
+      if (err <= best_err) {
+        best_err = err;
+        found = true;
+        bsx = m.sx;
+        bsy = m.sy;
+        bsigma = sg;
+        from_a = k == 0;
+      }
+    }
+    if (!found) return false;
+    // Provenance: the face is the same; the parent edge and pseudo-source vertex of the wider part.
+    const bool a_wider = (a.b1 - a.b0) >= (b.b1 - b.b0);
+    a.edge_p = a_wider ? a.edge_p : b.edge_p;
+    a.vsrc = from_a ? a.vsrc : b.vsrc;
+    a.emitted = false;
+    a.b1 = b.b1;
+    a.sx = bsx;
+    a.sy = bsy;
+    a.sigma = bsigma;
+    a.next = b.next;
+    ++a.version;
+    release(ib);
+    push_window(ia);
+    ++merged_;
+    return true;
   }
 
   void finish_new(int id, int before, int after) {
@@ -722,7 +819,8 @@ class Propagator {
   WindowQueue heap_;
   std::vector<Piece> local_, scratch_;
   std::size_t alive_ = 0, peak_alive_ = 0;
-  long long created_ = 0, propagated_ = 0, pruned_ = 0, emissions_ = 0;
+  long long created_ = 0, propagated_ = 0, pruned_ = 0, emissions_ = 0, merged_ = 0;
+  const double merge_tol_;  // absolute; 0: exact
   int reached_ = 0;
   bool stopped_ = false;
 };

@@ -42,6 +42,14 @@ struct ExactGeodesicOptions {
   Progress progress;
   // The provably safe vertex-distance filter (exactness is unchanged; off only for measurements).
   bool prune = true;
+  // Surazhsky et al.'s approximate algorithm (Section 4.2 of their paper) when > 0: two adjacent
+  // windows on an edge that arrived through the same face and wait in the queue are replaced by one
+  // window with a new pseudo-source, when that window reproduces the distances at both outer ends
+  // exactly and changes them nowhere at the junction and the two midpoints by more than
+  // merge_tolerance times the mesh's bounding-box diagonal. Fewer windows, faster, no longer exact:
+  // the field says so (GeodesicField::merge_tolerance). 0 (the default) is the exact algorithm,
+  // bit for bit. Measured errors: tests/geodesic/test_approximate_geodesic.cpp.
+  double merge_tolerance = 0;
 };
 
 // Statistics of one run (also useful for the benchmark).
@@ -50,6 +58,7 @@ struct ExactGeodesicStats {
   long long windows_propagated = 0; // windows popped and propagated across a face
   long long windows_pruned = 0;     // windows or children discarded by the vertex filter
   long long pseudo_sources = 0;     // vertex emissions
+  long long windows_merged = 0;     // merges of the approximate algorithm (merge_tolerance > 0)
   std::size_t peak_windows = 0;     // most windows alive at once
   std::size_t peak_bytes = 0;       // peak bytes of window pool + heap + per-mesh arrays
 };

@@ -52,6 +52,9 @@ struct GeodesicField {
   int source = -1;                     // v_s
   bool complete = false;               // false if propagation stopped early (radius) or was cancelled
   double stop_radius = 0;              // the radius used when complete == false because of it (0: none)
+  // 0 for the exact algorithm; otherwise the approximate algorithm's per-merge tolerance (absolute,
+  // in mesh units: ExactGeodesicOptions::merge_tolerance times the bounding-box diagonal).
+  double merge_tolerance = 0;
   std::vector<double> vertex_distance; // per vertex; +inf where not reached
 
   // Windows of edge e, sorted by b0 and partitioning [0, L] on every reached interior edge, are

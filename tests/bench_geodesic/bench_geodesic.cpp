@@ -1,7 +1,9 @@
 // bench_geodesic [--quick] [--no-cgal] [--big] [MESH...]: our exact geodesic against CGAL's
 // Surface_mesh_shortest_path on the same models and sources, in the same process. Prints per model
 // both times (median of the sources), the ratio CGAL / ours, our windows, our peak memory per face,
-// and the max disagreement; then the median ratio over the models. Times are CPU seconds.
+// and the max disagreement; then the median ratio over the models. Times are CPU seconds. After the
+// bar: Surazhsky's approximate algorithm (merge tolerance 1e-4 of the diagonal): time, windows, and
+// its max error against our exact field relative to the largest distance.
 // Models: the shared ones over 1K faces, generated genus surfaces of ~20K, ~100K, ~400K faces.
 #include <algorithm>
 #include <ctime>
@@ -40,13 +42,16 @@ struct Row {
   double ours = 0, cgal = 0;
   long long windows = 0;
   double bytes_per_face = 0, max_rel = 0;
+  // Surazhsky's approximate algorithm (merge tolerance 1e-4 of the diagonal) on the same sources.
+  double approx = 0, approx_err = 0;  // time; max |approx - exact| / max distance
+  long long approx_windows = 0;
 };
 
 Row run(const std::string& name, const Mesh& mesh, int n_sources, bool with_cgal) {
   Row r;
   r.name = name;
   r.faces = int(mesh.n_faces());
-  std::vector<double> t_ours, t_cgal;
+  std::vector<double> t_ours, t_cgal, t_approx;
   test::CgalMesh cm;
   if (with_cgal) cm = test::to_cgal(mesh);
   for (int k = 0; k < n_sources; ++k) {
@@ -57,6 +62,21 @@ Row run(const std::string& name, const Mesh& mesh, int n_sources, bool with_cgal
     t_ours.push_back(now() - t);
     r.windows = std::max<long long>(r.windows, (long long)f.windows.size());
     r.bytes_per_face = std::max(r.bytes_per_face, double(st.peak_bytes) / mesh.n_faces());
+    {
+      ExactGeodesicOptions ao;
+      ao.merge_tolerance = 1e-4;
+      t = now();
+      const GeodesicField a = compute_exact_geodesic(mesh, s, ao);
+      t_approx.push_back(now() - t);
+      r.approx_windows = std::max<long long>(r.approx_windows, (long long)a.windows.size());
+      double err = 0, mx = 0;
+      for (std::size_t v = 0; v < a.vertex_distance.size(); ++v)
+        if (std::isfinite(f.vertex_distance[v])) {
+          err = std::max(err, std::fabs(a.vertex_distance[v] - f.vertex_distance[v]));
+          mx = std::max(mx, f.vertex_distance[v]);
+        }
+      r.approx_err = std::max(r.approx_err, err / std::max(mx, 1e-300));
+    }
     if (!with_cgal) continue;
     t = now();
     test::CgalShortestPath sp(cm);
@@ -74,6 +94,7 @@ Row run(const std::string& name, const Mesh& mesh, int n_sources, bool with_cgal
     r.max_rel = std::max(r.max_rel, err / std::max(mx, 1e-300));
   }
   r.ours = median(t_ours);
+  r.approx = median(t_approx);
   r.cgal = with_cgal ? median(t_cgal) : 0;
   return r;
 }
@@ -90,11 +111,12 @@ int main(int argc, char** argv) {
     else files.push_back(argv[i]);
   }
   std::vector<Row> rows;
-  std::printf("%-28s %8s %10s %10s %8s %10s %8s %9s\n", "model", "faces", "ours_s", "cgal_s", "ratio", "windows",
-              "B/face", "max_rel");
+  std::printf("%-28s %8s %10s %10s %8s %10s %8s %9s | %9s %9s %9s\n", "model", "faces", "ours_s", "cgal_s", "ratio",
+              "windows", "B/face", "max_rel", "approx_s", "a_windows", "a_err");
   auto report = [&](const Row& r) {
-    std::printf("%-28s %8d %10.4f %10.4f %8.2f %10lld %8.0f %9.2g\n", r.name.c_str(), r.faces, r.ours, r.cgal,
-                r.ours > 0 ? r.cgal / r.ours : 0, r.windows, r.bytes_per_face, r.max_rel);
+    std::printf("%-28s %8d %10.4f %10.4f %8.2f %10lld %8.0f %9.2g | %9.4f %9lld %9.2g\n", r.name.c_str(), r.faces,
+                r.ours, r.cgal, r.ours > 0 ? r.cgal / r.ours : 0, r.windows, r.bytes_per_face, r.max_rel, r.approx,
+                r.approx_windows, r.approx_err);
     std::fflush(stdout);
     rows.push_back(r);
   };
