@@ -23,13 +23,103 @@ class Shortener {
  public:
   Shortener(const Mesh& mesh, const std::vector<double>& vdist, const ShortenOptions& opt)
       : mesh_(mesh), a_(detail::build_mesh_arrays(mesh)), vdist_(vdist), opt_(opt) {
+    using HH = OpenMesh::HalfedgeHandle;
+    const int nh = 2 * a_.n_edges;
     len_.resize(a_.n_edges);
-    for (int e = 0; e < a_.n_edges; ++e) len_[e] = mesh.calc_edge_length(mesh.edge_handle(e));
+    for (int e = 0; e < a_.n_edges; ++e) len_[e] = mesh.calc_edge_length(HH(2 * e));
+    next_.resize(nh);
+    for (int h = 0; h < nh; ++h) next_[h] = mesh.next_halfedge_handle(HH(h)).idx();
+    has_face_.assign(a_.n_vertices, 0);
+    for (int h = 0; h < nh; ++h)
+      if (a_.edge_face[h] >= 0) has_face_[from_vertex(h)] = 1, ++corners_;
+    for (uint8_t b : has_face_) isolated_ += !b;
     dist_.assign(a_.n_vertices, std::numeric_limits<double>::infinity());
     pred_.assign(a_.n_vertices, -1);
     vmark_.assign(a_.n_vertices, 0);
     fmark_.assign(a_.n_faces, 0);
     emark_.assign(a_.n_edges, 0);
+  }
+
+  // Halfedge h = 2e + s: face a_.edge_face[h]; from-vertex edge_vertex[2e] for s = 0 (A), [2e + 1]
+  // for s = 1 (B).
+  int from_vertex(int h) const { return a_.edge_vertex[h]; }
+
+  // check_cut_opens_to_disk(mesh, cut).is_disk(), from the same counts of the opened mesh
+  // (vertices = wedges + isolated vertices, edges, faces, components, boundary loops, the 2-gon
+  // test) on the arrays, with buffers kept between calls, stopping at the first count that rules a
+  // disk out. It runs once per tried replacement and was most of the shortening time.
+  // Wedges without a union-find over corners: around a vertex the corners and the uncut interior
+  // edges form a path per open fan, or the closed fan of an interior vertex, which is one cycle
+  // when no cut edge meets the vertex (an OpenMesh mesh has one fan per interior vertex). So
+  // wedges = corners - 2 * (uncut interior edges) + (faced vertices that no cut or boundary edge
+  // meets).
+  bool opens_to_disk(const std::vector<uint8_t>& cut) {
+    const int ne = a_.n_edges, nf = a_.n_faces;
+    const int* face = a_.edge_face.data();
+    const int* ev = a_.edge_vertex.data();
+    // Cut or input boundary edges, as the opening sees them; the cut ones in a list.
+    cutb_.resize(ne);
+    cut_list_.clear();
+    valence_.assign(a_.n_vertices, 0);
+    int cut_interior = 0, uncut = 0;
+    for (int e = 0; e < ne; ++e) {
+      const bool boundary = face[2 * e] < 0 || face[2 * e + 1] < 0;
+      const bool c = cut[e] || boundary;
+      cutb_[e] = c;
+      if (!c) {
+        ++uncut;
+        continue;
+      }
+      cut_interior += !boundary;
+      cut_list_.push_back(e);
+      ++valence_[ev[2 * e]], ++valence_[ev[2 * e + 1]];
+    }
+    int closed_fans = 0;
+    for (int v = 0; v < a_.n_vertices; ++v) closed_fans += valence_[v] == 0 && has_face_[v];
+    const int wedges = corners_ - 2 * uncut + closed_fans;
+    if ((wedges + isolated_) - (ne + cut_interior) + nf != 1) return false;
+    // No 2-gon: a cut interior edge whose two ends lie on no other cut edge.
+    for (int e : cut_list_)
+      if (cut[e] && face[2 * e] >= 0 && face[2 * e + 1] >= 0 && valence_[ev[2 * e]] == 1 &&
+          valence_[ev[2 * e + 1]] == 1)
+        return false;
+    // One component (isolated vertices count as components): the faces reached from face 0
+    // across uncut edges are all faces.
+    if (nf == 0) return false;  // no face: no disk (isolated vertices only)
+    if (isolated_ != 0) return false;
+    fseen_.assign(nf, 0);
+    stack_.clear();
+    stack_.push_back(0);
+    fseen_[0] = 1;
+    int reached = 1;
+    while (!stack_.empty()) {
+      const int f = stack_.back();
+      stack_.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        const int e = a_.face_edge[3 * f + k];
+        if (cutb_[e]) continue;
+        const int g = face[2 * e] == f ? face[2 * e + 1] : face[2 * e];
+        if (fseen_[g]) continue;
+        fseen_[g] = 1, ++reached;
+        stack_.push_back(g);
+      }
+    }
+    if (reached != nf) return false;
+    // One boundary loop, traced along the face halfedges of cut edges.
+    seen_.assign(2 * ne, 0);
+    int loops = 0;
+    for (int e : cut_list_)
+      for (int h0 = 2 * e; h0 < 2 * e + 2; ++h0) {
+        if (face[h0] < 0 || seen_[h0]) continue;
+        if (++loops > 1) return false;
+        for (int h = h0; !seen_[h];) {
+          seen_[h] = 1;
+          int n = next_[h];
+          while (!cutb_[n >> 1]) n = next_[n ^ 1];
+          h = n;
+        }
+      }
+    return loops == 1;
   }
 
   double length(const std::vector<uint8_t>& cut) const {
@@ -193,7 +283,7 @@ class Shortener {
     std::vector<uint8_t> trial = cut;
     for (int e : b.edges) trial[e] = 0;
     for (int e : path) trial[e] = 1;
-    if (check_cut_opens_to_disk(mesh_, trial).is_disk()) {
+    if (opens_to_disk(trial)) {
       cut.swap(trial);
       accepted = true;
     } else {
@@ -209,6 +299,11 @@ class Shortener {
   std::vector<double> len_, dist_;
   std::vector<int> pred_;
   std::vector<uint8_t> vmark_, fmark_, emark_;
+  std::vector<int> next_;                 // next halfedge of each halfedge
+  std::vector<uint8_t> has_face_;         // per vertex
+  int isolated_ = 0, corners_ = 0;        // vertices with no face; face halfedges
+  std::vector<int> valence_, cut_list_, stack_;  // opens_to_disk's buffers
+  std::vector<uint8_t> cutb_, seen_, fseen_;
   int rejected = 0;
 };
 
@@ -225,11 +320,12 @@ ShortenResult shorten_cut(const Mesh& mesh, const CutGraph& cut, const std::vect
   r.cut = cut;
   r.length_before = r.length_after = sh.length(cut.in_cut);
   if (!options.enabled) return r;
-  const DiskCheck input_check = check_cut_opens_to_disk(mesh, cut.in_cut);
-  if (!input_check.is_disk())
+  if (!sh.opens_to_disk(cut.in_cut)) {
+    const DiskCheck input_check = check_cut_opens_to_disk(mesh, cut.in_cut);
     throw AlgorithmError("shorten_cut: the input cut does not open the mesh into a disk (euler=" +
                          std::to_string(input_check.euler) + ", boundary_loops=" +
                          std::to_string(input_check.boundary_loops) + ")");
+  }
   auto& c = r.cut.in_cut;
   double current = r.length_before;
   for (r.rounds = 0; r.rounds < options.max_rounds;) {
