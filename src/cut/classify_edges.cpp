@@ -21,10 +21,14 @@ using HH = OpenMesh::HalfedgeHandle;
 void finish(const Mesh& mesh, EdgeClasses& c, const std::vector<uint8_t>& extra, const ClassifyOptions& options) {
   const int ne = static_cast<int>(mesh.n_edges());
   c.red.resize(ne);
-  if (extra.empty())
-    for (int e = 0; e < ne; ++e) c.red[e] = (c.green[e] | c.blue[e]) != 0;
-  else
-    for (int e = 0; e < ne; ++e) c.red[e] = (c.green[e] | c.blue[e] | extra[e]) != 0;
+  {
+    const uint8_t *green = c.green.data(), *blue = c.blue.data(), *more = extra.empty() ? nullptr : extra.data();
+    uint8_t* red = c.red.data();
+    if (!more)
+      for (int e = 0; e < ne; ++e) red[e] = (green[e] | blue[e]) != 0;
+    else
+      for (int e = 0; e < ne; ++e) red[e] = (green[e] | blue[e] | more[e]) != 0;
+  }
   detail::prune_dangling_edges(mesh, c.red, /*keep_boundary_edges=*/false);
   // Yellow: the edges that share a face with a red edge and are not red, found from the red
   // edges' two faces.
@@ -42,9 +46,10 @@ void finish(const Mesh& mesh, EdgeClasses& c, const std::vector<uint8_t>& extra,
     }
   }
   int n_green = 0, n_blue = 0, n_red = 0, n_yellow = 0;
+  const uint8_t *green = c.green.data(), *blue = c.blue.data();
   for (int e = 0; e < ne; ++e) {
-    n_green += c.green[e] != 0;
-    n_blue += c.blue[e] != 0;
+    n_green += green[e] != 0;
+    n_blue += blue[e] != 0;
     n_red += red[e];
     n_yellow += yellow[e];
   }
@@ -79,8 +84,8 @@ inline WindowScan scan_windows(const Window* w, const Window* end, const int nb[
     hit |= epv == nbv;  // lanes are 0 or -1
     cnt -= fpv == fsv;
   }
-  return {unsigned(hit[0] & 1) | unsigned(hit[1] & 1) << 1 | unsigned(hit[2] & 1) << 2 | unsigned(hit[3] & 1) << 3,
-          {cnt[0], cnt[1], cnt[2]}};
+  const Int4 bits = hit & Int4{1, 2, 4, 8};
+  return {unsigned(bits[0] | bits[1] | bits[2] | bits[3]), {cnt[0], cnt[1], cnt[2]}};
 }
 #else
 inline WindowScan scan_windows(const Window* w, const Window* end, const int nb[4], const int fs[3]) {
