@@ -41,11 +41,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   o.param_square = o.param_circle = true;
   try {
     const hcut::Result r = hcut::run_pipeline(mesh, o);
-    // Square maps with honestly reported flips are a known open bug (pipeline_checks.h); allowed here
-    // so the fuzzer looks for other failures.
-    hcut::reliability::CheckPolicy policy;
-    policy.square_flips_allowed = true;
-    const std::string bad = hcut::reliability::check_result(r, o, policy);
+    const std::string bad = hcut::reliability::check_result(r, o);
     if (!bad.empty()) {
       std::fprintf(stderr, "pipeline result wrong (source %d): %s\n", o.source, bad.c_str());
       std::abort();

@@ -11,18 +11,7 @@
 
 namespace hcut::reliability {
 
-// Known open bug (reported to the lead): the square map's dividing-edge bulges (boundary_map.h) make
-// the boundary non-convex, and on some large generated disks the mean-value / stretch-minimizing
-// map then flips a few triangles (reported honestly: flipped > 0, L2 = inf). With
-// square_flips_allowed, such a square map passes when its own flip count is exactly the
-// independently counted one, and *square_flipped counts it; everything else stays strict.
-struct CheckPolicy {
-  bool square_flips_allowed = false;
-  int* square_flipped = nullptr;
-};
-
-inline std::string check_method(const Result& r, const MethodResult& m, const char* name,
-                                const CheckPolicy& policy = {}) {
+inline std::string check_method(const Result& r, const MethodResult& m, const char* name) {
   const std::string who = std::string(name) + ": ";
   if (m.cut.in_cut.size() != r.mesh.n_edges()) return who + "cut flags size differs from the edge count";
   const std::string disk = check_disk_result(r.mesh, m.cut.in_cut, m.disk);
@@ -35,11 +24,6 @@ inline std::string check_method(const Result& r, const MethodResult& m, const ch
     const ParamResult& q = **p;
     const bool square = q.shape == BoundaryShape::Square;
     const std::string uv = check_uv(m.disk.mesh, m.disk.boundary_loop, q.uv, square, q.bulged_chords > 0);
-    if (!uv.empty() && square && policy.square_flips_allowed && q.stretch.flipped > 0 &&
-        uv == std::to_string(q.stretch.flipped) + " flipped or degenerate UV triangles" && std::isinf(q.stretch.l2)) {
-      if (policy.square_flipped) ++*policy.square_flipped;
-      continue;
-    }
     if (!uv.empty())
       return who + (square ? "square: " : "circle: ") + uv + " (the map itself reports " +
              std::to_string(q.stretch.flipped) + " flipped, " + std::to_string(q.bulged_chords) + " bulged chords, L2 " +
@@ -50,7 +34,7 @@ inline std::string check_method(const Result& r, const MethodResult& m, const ch
   return "";
 }
 
-inline std::string check_result(const Result& r, const PipelineOptions& o, const CheckPolicy& policy = {}) {
+inline std::string check_result(const Result& r, const PipelineOptions& o) {
   if (r.source < 0 || r.source >= static_cast<int>(r.mesh.n_vertices())) return "source outside the component";
   if (r.input_vertex.size() != r.mesh.n_vertices() || r.input_vertex[r.source] != o.source)
     return "input_vertex does not map the source back";
@@ -60,11 +44,11 @@ inline std::string check_result(const Result& r, const PipelineOptions& o, const
   if (r.field.vertex_distance[r.source] != 0) return "distance at the source is not 0";
   if (o.run_gu2002 != r.gu2002.has_value() || o.run_crossing != r.crossing.has_value()) return "a method is missing";
   if (r.gu2002) {
-    const std::string s = check_method(r, *r.gu2002, "gu2002", policy);
+    const std::string s = check_method(r, *r.gu2002, "gu2002");
     if (!s.empty()) return s;
   }
   if (r.crossing) {
-    const std::string s = check_method(r, *r.crossing, "crossing", policy);
+    const std::string s = check_method(r, *r.crossing, "crossing");
     if (!s.empty()) return s;
   }
   return "";

@@ -41,13 +41,8 @@ constexpr bool kSanitized = false;
 constexpr bool kSanitized = false;
 #endif
 
-bool strict_square() {
-  const char* e = std::getenv("HCUT_STRESS_STRICT_SQUARE");
-  return e && *e && std::string(e) != "0";
-}
-
 struct Counts {
-  int meshes = 0, sources = 0, cuts_verified = 0, params_verified = 0, cgal_fields = 0, square_flipped = 0;
+  int meshes = 0, sources = 0, cuts_verified = 0, params_verified = 0, cgal_fields = 0;
   double worst_cgal = 0;
   double seconds = 0;
 };
@@ -97,19 +92,11 @@ TEST(Stress, EveryCutIsAVerifiedDiskAndEveryMapFlipFree) {
           continue;
         }
         ++n.sources;
-        // Square maps with (honestly reported) flips are a known open bug of the bulged square
-        // boundary: counted and printed, and fatal only with HCUT_STRESS_STRICT_SQUARE=1.
-        CheckPolicy policy;
-        policy.square_flips_allowed = !strict_square();
-        int square_flipped = 0;
-        policy.square_flipped = &square_flipped;
-        const std::string bad = check_result(r, o, policy);
+        // Every map, square and circle, must be flip-free (the square's convex boundary, 5513b3e).
+        const std::string bad = check_result(r, o);
         EXPECT_EQ(bad, "") << what << ", source " << o.source;
         if (!bad.empty()) continue;
-        n.cuts_verified += 2, n.params_verified += 4 - square_flipped, n.square_flipped += square_flipped;
-        if (square_flipped)
-          std::printf("[stress] KNOWN BUG: %s, source %d: %d square map(s) with flipped triangles\n", what.c_str(),
-                      o.source, square_flipped);
+        n.cuts_verified += 2, n.params_verified += 4;
         EXPECT_EQ(r.genus, genus);
         // The cut graph of a closed genus-g surface has cycle rank 2g.
         for (const auto* mr : {&*r.gu2002, &*r.crossing}) {
@@ -141,9 +128,9 @@ TEST(Stress, EveryCutIsAVerifiedDiskAndEveryMapFlipFree) {
   n.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("[stress] %s run: %d meshes (genus 0..%d), %d sources, %d cuts verified (both methods), %d "
               "parameterizations flip-free (square and circle), %d geodesic fields vs CGAL (worst %.3g of max "
-              "distance), %d square maps with flips (known bug), %.1f s\n",
+              "distance), %.1f s\n",
               big ? "long" : "normal", n.meshes, max_genus, n.sources, n.cuts_verified, n.params_verified,
-              n.cgal_fields, n.worst_cgal, n.square_flipped, n.seconds);
+              n.cgal_fields, n.worst_cgal, n.seconds);
 }
 
 }  // namespace
