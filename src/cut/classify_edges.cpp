@@ -124,7 +124,8 @@ EdgeClasses classify_edges(const Mesh& mesh, const GeodesicField& field, const C
   //    (the two other edges of f0 in face order after e, then of f1), i.e. that edge's window went
   //    on across the shared face onto e. Missing neighbours are -2, which no edge_p equals;
   //  - side[e]: 1 (2) when every window with a face came through f0 (f1) only: e may be blue.
-  std::vector<uint8_t> fed(ne), side(ne);
+  std::vector<uint8_t> fed_side(2 * static_cast<std::size_t>(ne));
+  uint8_t *const fed = fed_side.data(), *const side = fed + ne;
   const Window* const windows = field.windows.data();
   const uint32_t* const begin = field.edge_begin.data();
   // Every face has at least 3 halfedges, so all are triangles iff there are 3F face halfedges.

@@ -16,31 +16,33 @@ namespace {
 template <class Ends, class Keep>
 PruneResult prune(int n_vertices, int n_edges, std::vector<uint8_t>& set, Ends ends, Keep keep) {
   PruneResult result;
-  std::vector<int> valence(n_vertices, 0), incident_xor(n_vertices, 0);
+  // Per vertex: valence in the set at 2v, XOR of the incident set edges at 2v + 1.
+  std::vector<int> vx(2 * static_cast<std::size_t>(n_vertices), 0);
   for (int e = 0; e < n_edges; ++e) {
     if (!set[e]) continue;
     int a, b;
     ends(e, a, b);
-    ++valence[a], ++valence[b];
-    incident_xor[a] ^= e, incident_xor[b] ^= e;
+    ++vx[2 * a], ++vx[2 * b];
+    vx[2 * a + 1] ^= e, vx[2 * b + 1] ^= e;
   }
   std::vector<int> queue;
+  queue.reserve(n_vertices);
   for (int v = 0; v < n_vertices; ++v)
-    if (valence[v] == 1) queue.push_back(v);
+    if (vx[2 * v] == 1) queue.push_back(v);
   for (std::size_t qi = 0; qi < queue.size(); ++qi) {
     const int v = queue[qi];
-    if (valence[v] != 1) continue;
-    const int edge = incident_xor[v];
+    if (vx[2 * v] != 1) continue;
+    const int edge = vx[2 * v + 1];
     if (keep(edge)) continue;
     set[edge] = 0;
     ++result.removed_edges;
     int a, b;
     ends(edge, a, b);
     const int w = a == v ? b : a;
-    --valence[v], incident_xor[v] ^= edge;
-    incident_xor[w] ^= edge;
-    if (--valence[w] == 1) queue.push_back(w);
-    else if (valence[w] == 0) result.last_vertex = w;
+    --vx[2 * v], vx[2 * v + 1] ^= edge;
+    vx[2 * w + 1] ^= edge;
+    if (--vx[2 * w] == 1) queue.push_back(w);
+    else if (vx[2 * w] == 0) result.last_vertex = w;
   }
   return result;
 }
