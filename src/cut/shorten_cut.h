@@ -4,8 +4,8 @@
 // between its end nodes that stays in a band of faces around the branch (so the homotopy class is
 // kept) and touches no other branch. A branch whose two ends are the same node is handled as two
 // halves split at its middle vertex. A replacement is accepted only if the cut still opens the mesh
-// into a disk (check_cut_opens_to_disk); rounds repeat while the total length drops. Input
-// boundary edges are never moved.
+// into a disk (check_cut_opens_to_disk's test, recomputed on flat arrays for speed); rounds repeat
+// while the total length drops. Input boundary edges are never moved.
 #pragma once
 
 #include <vector>
