@@ -26,13 +26,14 @@ std::vector<double> midpoint_keys(const GeodesicField& f) {
 
 // Checks h1 of the locus classes from `sources` spread sources; returns how often the paper's rules
 // reach 2g too (reported, not required).
-int expect_full_rank(const Mesh& m, int genus, int sources, const std::string& what) {
+int expect_full_rank(const Mesh& m, int genus, int sources, const std::string& what,
+                     const LocusOptions& options = {}) {
   int paper_hits = 0;
   const int nv = static_cast<int>(m.n_vertices());
   for (int k = 0; k < sources; ++k) {
     const int s = static_cast<int>((static_cast<long long>(k) * nv) / sources);
     const GeodesicField f = compute_exact_geodesic(m, s);
-    const EdgeClasses c = classify_edges_locus(m, f);
+    const EdgeClasses c = classify_edges_locus(m, f, options);
     EXPECT_EQ(c.h1_rho, 2 * genus) << what << " source " << s;
     EXPECT_EQ(c.h1_red, 2 * genus) << what << " source " << s;
     const EdgeClasses p = classify_edges(m, f);
@@ -62,18 +63,26 @@ TEST(Locus, TorusFromManySources) {
 }
 
 TEST(Locus, GeneratedGenusTwoAndThree) {
-  for (int g : {2, 3}) {
+  // 6108 / 8768 / 11.6K faces. Genus 3 at resolution 18 from source 6046: one handle loop of the
+  // locus is crossed at 0.87-0.98 degrees only, below the angle threshold; the class rule finds it.
+  for (auto [g, res] : {std::pair{2, 14}, std::pair{3, 14}, std::pair{3, 18}}) {
     GenusSurfaceOptions go;
     go.genus = g;
-    go.resolution = 14;  // 6108 / 8768 faces (at resolution 18 genus 3 misses one class from one of 5 sources)
+    go.resolution = res;
     const Mesh m = make_genus_surface(go).mesh;
-    expect_full_rank(m, g, 5, "genus" + std::to_string(g));
+    expect_full_rank(m, g, 5, "genus" + std::to_string(g) + "_res" + std::to_string(res));
   }
 }
 
+// Every closed shared model of genus >= 1. double-torus-example.off (466 triangles from quads) is
+// coarse and symmetric to about 6 digits: from most sources the two paths round a handle tie to
+// ~1e-6 and meet at 0.05-0.3 degrees, which only the class rule sees.
+const char* const kClosedModels[] = {"knot.off",  "rotor.off", "eight.off", "helmet.off",
+                                     "anchor.off", "double-torus-example.off", "mpi.off", "3torus.off"};
+
 TEST(Locus, ClosedSharedModels) {
   HCUT_REQUIRE_MODELS();
-  for (const char* name : {"knot.off", "rotor.off", "eight.off", "helmet.off", "anchor.off", "mpi.off", "3torus.off"}) {
+  for (const char* name : kClosedModels) {
     const Mesh m = load_mesh(test::model_path(name));
     const Topology t = compute_topology(m);
     ASSERT_TRUE(t.closed() && t.genus >= 1) << name;
@@ -81,25 +90,47 @@ TEST(Locus, ClosedSharedModels) {
   }
 }
 
-// Known miss: on the coarse, symmetric double-torus-example (466 triangles from quads) the locus
-// runs through vertices in ways the vertex rule does not join; measured h1_rho = 4, 3, 2, 2, 4 for
-// the five sources at the 1 degree threshold (4, 3, 4, 4, 4 at 0.1 degree). Checked as a lower
-// bound so a regression still fails.
-TEST(Locus, DoubleTorusExampleKnownMiss) {
+// The rank does not hang on the angle threshold: the class rule alone (threshold near pi) carries
+// every handle loop, a tiny threshold only adds branches of the locus.
+TEST(Locus, RankDoesNotDependOnThreshold) {
+  std::vector<std::pair<std::string, Mesh>> meshes;
+  TorusOptions o;
+  o.n = 60, o.m = 30;
+  meshes.push_back({"torus", make_torus(o)});
+  GenusSurfaceOptions go;
+  go.genus = 3, go.resolution = 14;
+  meshes.push_back({"genus3", make_genus_surface(go).mesh});
+  if (test::models_available())
+    for (const char* name : {"double-torus-example.off", "anchor.off", "3torus.off"})
+      meshes.push_back({name, load_mesh(test::model_path(name))});
+  for (const auto& [name, m] : meshes) {
+    const int g = compute_topology(m).genus;
+    for (double deg : {0.1, 30.0, 179.0}) {
+      LocusOptions lo;
+      lo.angle_threshold = deg * 3.14159265358979323846 / 180;
+      expect_full_rank(m, g, 3, name + " at " + std::to_string(deg) + " deg", lo);
+    }
+  }
+}
+
+// The angle rule alone misses handle loops on double-torus-example (before the class rule: h1_rho
+// 4, 3, 2, 2, 4 from the five sources); the class rule only adds detections.
+TEST(Locus, AngleRuleAloneMissesShallowCrossings) {
   HCUT_REQUIRE_MODELS();
   const Mesh m = load_mesh(test::model_path("double-torus-example.off"));
   const int nv = static_cast<int>(m.n_vertices());
-  int full = 0;
+  LocusOptions angle_only;
+  angle_only.class_rule = false;
+  int misses = 0;
   for (int k = 0; k < 5; ++k) {
-    const int s = k * nv / 5;
-    const GeodesicField f = compute_exact_geodesic(m, s);
+    const GeodesicField f = compute_exact_geodesic(m, k * nv / 5);
+    const EdgeClasses a = classify_edges_locus(m, f, angle_only);
     const EdgeClasses c = classify_edges_locus(m, f);
-    const EdgeClasses p = classify_edges(m, f);
-    EXPECT_GE(c.h1_rho, 2) << s;
-    EXPECT_GE(c.h1_rho, p.h1_rho) << s;
-    full += c.h1_rho == 4;
+    misses += a.h1_rho < 4;
+    EXPECT_EQ(c.h1_rho, 4);
+    for (std::size_t e = 0; e < a.jump.size(); ++e) EXPECT_TRUE(!a.jump[e] || c.jump[e]) << "edge " << e;
   }
-  EXPECT_GE(full, 2);
+  EXPECT_GE(misses, 2);
 }
 
 double jaccard(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
@@ -145,7 +176,10 @@ TEST(Locus, StableUnderTinyNoise) {
   GenusSurfaceOptions go;
   go.genus = 2, go.resolution = 14;
   meshes.push_back({"genus2", make_genus_surface(go).mesh});
-  if (test::models_available()) meshes.push_back({"eight", load_mesh(test::model_path("eight.off"))});
+  if (test::models_available()) {
+    meshes.push_back({"eight", load_mesh(test::model_path("eight.off"))});
+    meshes.push_back({"double-torus", load_mesh(test::model_path("double-torus-example.off"))});
+  }
   for (const auto& [name, m] : meshes) {
     const int g = compute_topology(m).genus;
     const Mesh noisy = with_noise(m, 1e-6, 99);
@@ -157,9 +191,10 @@ TEST(Locus, StableUnderTinyNoise) {
       const double near_ab = near_fraction(m, a.red, b.red), near_ba = near_fraction(m, b.red, a.red);
       std::printf("[ info     ] %s source %d: red %d vs %d under 1e-6 noise, Jaccard %.3f, within one vertex %.3f / %.3f\n",
                   name.c_str(), s, a.n_red, b.n_red, jr, near_ab, near_ba);
-      // On the symmetric torus the locus runs along edges (ties) and noise moves it to a neighbouring
-      // edge: there only require that every edge stays next to the other set.
-      if (name != "torus") {
+      // On the symmetric torus the locus runs along edges (ties), and double-torus-example is
+      // symmetric to ~1e-6, the size of the noise: noise moves the locus to neighbouring edges
+      // there, so only require that every edge stays next to the other set.
+      if (name != "torus" && name != "double-torus") {
         EXPECT_GT(jr, 0.9) << name << " source " << s;
       }
       EXPECT_GT(near_ab, 0.95) << name << " source " << s;
