@@ -1,9 +1,10 @@
 // Exact geodesics by window propagation (MMP / Surazhsky et al. 2005); see exact_geodesic.h.
 //
-// Layout: windows live in one flat pool (free list, no per-window allocation), each edge keeps a
-// singly linked list of its windows sorted by b0 (they never overlap), and a binary heap of
-// (key, id, version) entries orders windows and pseudo-source vertices by distance; an entry whose
-// version no longer matches its window is stale and skipped (lazy deletion).
+// Layout: windows live in one pool of fixed blocks (free list, no per-window allocation), each edge
+// keeps a singly linked list of its windows sorted by b0 (they never overlap), and a 4-ary heap of
+// (key, id, version) entries (window_queue.h) orders windows and pseudo-source vertices by distance;
+// an entry whose version no longer matches its window is stale and skipped (lazy deletion).
+// Inserting a window is one sweep along its edge's list (insert()).
 //
 // The pruning filter (why it never drops a shortest path). Let w be a window with distance
 // d_w(q) = sigma + |q - s|, and v a vertex whose current estimate d(v) is the length of a real path.
