@@ -584,8 +584,8 @@ class Propagator {
   // Surazhsky et al. 2005, 4.2: windows a and b, adjacent on one edge, both queued, both through
   // the same face, become one window on [a.b0, b.b1] whose pseudo-source is at the distances
   // d_a(a.b0) - sigma and d_b(b.b1) - sigma from the two outer ends (two circles meet), for sigma
-  // one of the two windows' offsets; kept when it changes the distance at the junction and at both
-  // midpoints by at most merge_tol_.
+  // one of the two windows' offsets; kept when it changes the distance at the junction and at the
+  // midpoints and quarter points of both windows by at most merge_tol_.
   bool try_merge(int ia, int ib) {
     Win& a = win(ia);
     Win& b = win(ib);

@@ -45,7 +45,7 @@ struct ExactGeodesicOptions {
   // Surazhsky et al.'s approximate algorithm (Section 4.2 of their paper) when > 0: two adjacent
   // windows on an edge that arrived through the same face and wait in the queue are replaced by one
   // window with a new pseudo-source, when that window reproduces the distances at both outer ends
-  // exactly and changes them nowhere at the junction and the two midpoints by more than
+  // exactly and changes them at the junction, midpoints and quarter points by no more than
   // merge_tolerance times the mesh's bounding-box diagonal. Fewer windows, faster, no longer exact:
   // the field says so (GeodesicField::merge_tolerance). 0 (the default) is the exact algorithm,
   // bit for bit. Measured errors: tests/geodesic/test_approximate_geodesic.cpp.
