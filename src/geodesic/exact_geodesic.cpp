@@ -581,7 +581,7 @@ class Propagator {
     }
   }
 
-  // Surazhsky et al. 2005, 4.2: windows a and b, adjacent on one edge, both queued, both through
+  // Surazhsky et al. 2005, window merging: windows a and b, adjacent on one edge, both queued, both through
   // the same face, become one window on [a.b0, b.b1] whose pseudo-source is at the distances
   // d_a(a.b0) - sigma and d_b(b.b1) - sigma from the two outer ends (two circles meet), for sigma
   // one of the two windows' offsets; kept when it changes the distance at the junction and at the

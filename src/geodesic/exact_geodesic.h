@@ -42,7 +42,7 @@ struct ExactGeodesicOptions {
   Progress progress;
   // The provably safe vertex-distance filter (exactness is unchanged; off only for measurements).
   bool prune = true;
-  // Surazhsky et al.'s approximate algorithm (Section 4.2 of their paper) when > 0: two adjacent
+  // Surazhsky et al. 2005's approximate algorithm (window merging) when > 0: two adjacent
   // windows on an edge that arrived through the same face and wait in the queue are replaced by one
   // window with a new pseudo-source, when that window reproduces the distances at both outer ends
   // exactly and changes them at the junction, midpoints and quarter points by no more than
