@@ -96,7 +96,10 @@ std::string off_text(const Soup& s) {
   for (const auto& p : s.v) t += num(p[0]) + " " + num(p[1]) + " " + num(p[2]) + "\n";
   for (const auto& f : s.f) {
     t += std::to_string(f.size());
-    for (int i : f) t += " " + std::to_string(i);
+    for (int i : f) {
+      t += ' ';  // not " " + to_string(i): GCC 12 warns (-Wrestrict, a false positive) on that
+      t += std::to_string(i);
+    }
     t += "\n";
   }
   return t;
@@ -124,7 +127,10 @@ std::string ply_ascii(const Soup& s, bool dbl = false) {
   for (const auto& p : s.v) t += num(p[0]) + " " + num(p[1]) + " " + num(p[2]) + "\n";
   for (const auto& f : s.f) {
     t += std::to_string(f.size());
-    for (int i : f) t += " " + std::to_string(i);
+    for (int i : f) {
+      t += ' ';  // not " " + to_string(i): GCC 12 warns (-Wrestrict, a false positive) on that
+      t += std::to_string(i);
+    }
     t += "\n";
   }
   return t;
@@ -157,7 +163,10 @@ std::string obj_text(const Soup& s) {
   for (const auto& p : s.v) t += "v " + num(p[0]) + " " + num(p[1]) + " " + num(p[2]) + "\n";
   for (const auto& f : s.f) {
     t += "f";
-    for (int i : f) t += " " + std::to_string(i + 1);
+    for (int i : f) {
+      t += ' ';
+      t += std::to_string(i + 1);
+    }
     t += "\n";
   }
   return t;
