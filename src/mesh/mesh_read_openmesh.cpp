@@ -15,6 +15,7 @@
 
 #include "mesh/errors.h"
 #include "mesh/mesh_readers.h"
+#include "mesh/ply_coordinates.h"
 
 namespace hcut::detail {
 namespace {
@@ -129,6 +130,7 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
     bool first_is_list = false;
   };
   std::vector<Element> elements;  // in header order
+  std::vector<PlyElement> layout;  // the same, with every property (for reread_ply_coordinates)
   bool in_vertex = false;
   int xyz = 0;
   static const std::set<std::string> kTypes = {"char",  "uchar",  "short",  "ushort", "int",     "uint",
@@ -144,13 +146,15 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
     if (number == 1 || w == "comment" || w == "obj_info") continue;
     if (w == "format") {
       // The version must be a number: "=.0" made OpenMesh's header parser loop forever
-      // (found by fuzz_load_ply_binary).
+      // (found by fuzz_load_ply_binary). And it must be 1.0, the only PLY version: OpenMesh hung
+      // in its own error output on "1333...3.0" (also found by fuzz_load_ply_binary).
       std::string version, rest;
       words >> format >> version;
       char* stop = nullptr;
-      (void)std::strtod(version.c_str(), &stop);
+      const double v = std::strtod(version.c_str(), &stop);
       if (version.empty() || stop != version.c_str() + version.size() || (words >> rest))
         fail("malformed " + where);
+      if (v != 1.0) fail("unsupported PLY version '" + version.substr(0, 20) + "' (only 1.0 exists) in " + where);
     } else if (w == "element") {
       std::string what, count, rest;
       if (!(words >> what >> count) || (words >> rest)) fail("malformed " + where);
@@ -161,6 +165,7 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
       if (stop != count.c_str() + count.size() || count.empty() || n < 0 || n > 2000000000LL || errno == ERANGE)
         fail("bad element count in " + where);
       elements.push_back({what, n});
+      layout.push_back({what, n, {}});
       in_vertex = what == "vertex";
       if (what == "vertex") nv = n;
       if (what == "face") nf = n;
@@ -169,6 +174,12 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
       if (!(words >> type)) fail("malformed " + where);
       if (elements.empty()) fail("property before any element in " + where);
       if (elements.back().properties++ == 0) elements.back().first_is_list = type == "list";
+      {
+        std::istringstream rest_of_line(line);
+        std::string skip, t1, t2, t3, t4;
+        rest_of_line >> skip >> t1 >> t2 >> t3 >> t4;  // property TYPE NAME | property list N ITEM NAME
+        layout.back().properties.push_back(type == "list" ? PlyProperty{t3, t4, true} : PlyProperty{t1, t2, false});
+      }
       if (type == "list") {
         if (!(words >> a >> b >> rest) || !kTypes.count(a) || !kTypes.count(b) || a.find("float") == 0 || a == "double")
           fail("malformed " + where);
@@ -228,6 +239,20 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
     fail("truncated or malformed PLY: the header declares " + std::to_string(nv) + " vertices and " +
          std::to_string(nf) + " faces, but " + std::to_string(soup.points.size()) + " vertices and " +
          std::to_string(soup.faces.size()) + " faces were read");
+  // OpenMesh hands double coordinates over as floats: read them again in full precision.
+  bool doubles = false;
+  for (const PlyElement& el : layout)
+    if (el.name == "vertex")
+      for (const PlyProperty& p : el.properties)
+        if (!p.list && (p.name == "x" || p.name == "y" || p.name == "z") && (p.type == "double" || p.type == "float64"))
+          doubles = true;
+  if (doubles) {
+    const std::size_t eol = content.find('\n', end);
+    const std::size_t body = eol == std::string::npos ? content.size() : eol + 1;
+    if (!reread_ply_coordinates(path, content, body, format, layout, soup.points))
+      report.warnings.push_back("double-precision coordinates read in single precision (a list property in or "
+                                "before the vertex element hides their position)");
+  }
   return soup;
 }
 

@@ -38,14 +38,15 @@ void put(std::string& s, T v, bool big = false) {
   s.append(b, sizeof(T));
 }
 
-std::string ply_ascii(const Mesh& m) {
+std::string ply_ascii(const Mesh& m, bool dbl = false) {
+  const std::string t = dbl ? "double" : "float";
   std::string s = "ply\nformat ascii 1.0\ncomment hcut seed\nelement vertex " + std::to_string(m.n_vertices()) +
-                  "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+                  "\nproperty " + t + " x\nproperty " + t + " y\nproperty " + t + " z\nelement face " +
                   std::to_string(m.n_faces()) + "\nproperty list uchar int vertex_indices\nend_header\n";
   char buf[128];
   for (auto v : m.vertices()) {
     const auto& p = m.point(v);
-    std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g\n", p[0], p[1], p[2]);
+    std::snprintf(buf, sizeof buf, dbl ? "%.17g %.17g %.17g\n" : "%.9g %.9g %.9g\n", p[0], p[1], p[2]);
     s += buf;
   }
   for (auto f : m.faces()) {
@@ -141,6 +142,7 @@ int main(int argc, char** argv) {
     hcut::save_obj((out / "obj" / (name + ".obj")).string(), m);
     hcut::save_off((out / "off" / (name + ".off")).string(), m);
     write(out / "ply_ascii" / (name + ".ply"), ply_ascii(m));
+    write(out / "ply_ascii" / (name + "_double.ply"), ply_ascii(m, true));
     write(out / "ply_binary" / (name + "_le.ply"), ply_binary(m, false, false));
     write(out / "ply_binary" / (name + "_be_double.ply"), ply_binary(m, true, true));
     write(out / "stl_ascii" / (name + ".stl"), stl_ascii(m));

@@ -113,6 +113,41 @@ TEST(Loaders, ObjPolygonsAndIndexForms) {
   EXPECT_EQ(rep.face_origin, (std::vector<int>{0, 0, 1, 2, 3, 4}));
 }
 
+// OpenMesh's PLY reader rounds double coordinates to float; ply_coordinates.h reads them again.
+TEST(Loaders, PlyKeepsDoublePrecision) {
+  TempDir dir;
+  const double x = 0.12345678901234567, z = -0.98765432109876543;
+  const std::string faces = "3 0 1 2\n";
+  const std::string ascii = "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
+                            "property double z\nproperty uchar red\nelement face 1\n"
+                            "property list uchar int vertex_indices\nend_header\n"
+                            "0.12345678901234567 0 0 7\n1 0 0 7\n0 1 -0.98765432109876543 7\n" + faces;
+  const Mesh a = load_mesh(write_file(dir.file("a.ply"), ascii));
+  EXPECT_EQ(a.point(Mesh::VertexHandle(0))[0], x);
+  EXPECT_EQ(a.point(Mesh::VertexHandle(2))[2], z);
+  for (const bool big : {false, true}) {
+    // A fixed-size element before the vertices, and an extra property between y and z.
+    std::string b = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+                    " 1.0\nelement info 2\nproperty ushort tag\nelement vertex 3\nproperty double x\n"
+                    "property float64 y\nproperty int quality\nproperty double z\nelement face 1\n"
+                    "property list uchar int vertex_indices\nend_header\n";
+    put<uint16_t>(b, 1, big), put<uint16_t>(b, 2, big);
+    const double pts[3][3] = {{x, 0, 0}, {1, 0, 0}, {0, 1, z}};
+    for (const auto& p : pts) {
+      put<double>(b, p[0], big), put<double>(b, p[1], big), put<int32_t>(b, -5, big), put<double>(b, p[2], big);
+    }
+    put<uint8_t>(b, 3);
+    for (int v : {0, 1, 2}) put<int32_t>(b, v, big);
+    const Mesh m = load_mesh(write_file(dir.file(big ? "be.ply" : "le.ply"), b));
+    EXPECT_EQ(m.point(Mesh::VertexHandle(0))[0], x) << (big ? "big" : "little") << " endian";
+    EXPECT_EQ(m.point(Mesh::VertexHandle(2))[2], z) << (big ? "big" : "little") << " endian";
+    EXPECT_EQ(m.point(Mesh::VertexHandle(1))[0], 1.0);
+  }
+  // The pyramid in doubles, both byte orders: same mesh as in floats.
+  expect_pyramid(load_mesh(write_file(dir.file("p.ply"), binary_ply(false, true))));
+  expect_pyramid(load_mesh(write_file(dir.file("pb.ply"), binary_ply(true, true))));
+}
+
 TEST(Loaders, ObjKeepsDoublePrecision) {
   TempDir dir;
   const Mesh m = load_mesh(write_file(dir.file("d.obj"), "v 0.12345678901234567 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));

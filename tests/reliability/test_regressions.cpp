@@ -68,6 +68,17 @@ TEST(Regression, PlyBinaryIntListCountIsRefused) {
   expect_input_error("int_count.ply", t, "list count type");
 }
 
+// fuzz_load_ply_binary: a format version of 1333...3.0 hung OpenMesh inside its own error output;
+// only version 1.0 exists, anything else is refused before OpenMesh sees the file.
+TEST(Regression, PlyHugeFormatVersion) {
+  const std::string t = "ply\nformat binary_big_endian 1" + std::string(80, '3') +
+                        ".0\nelement vertex 3\nproperty double x\nproperty double y\nproperty double z\n"
+                        "element face 1\nproperty list uchar int vertex_indices\nend_header\n" +
+                        std::string(3 * 24 + 13, '\0');
+  expect_input_error("huge_version.ply", t, "unsupported PLY version");
+  expect_input_error("version_2.ply", "ply\nformat ascii 2.0\nelement vertex 0\nend_header\n", "unsupported PLY version");
+}
+
 // fuzz_load_ply_ascii: a face line whose list count is not a small non-negative integer ("-0.5",
 // "-1") made OpenMesh's ASCII reader loop for billions of items (a hang).
 TEST(Regression, PlyAsciiBadListCount) {
