@@ -6,6 +6,7 @@
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <set>
@@ -202,9 +203,8 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
   if (xyz != 3) fail("the PLY vertex element lacks x, y, z properties");
   if (nf < 0) fail("the PLY header declares no face element");
   if (format == "ascii") {
-    // OpenMesh's ASCII reader loops (practically) forever on a negative or non-numeric list count
-    // (found by fuzz_load_ply_ascii). One element per line, in header order: a line whose element
-    // starts with a list must start with a count in [0, numbers on the rest of the line].
+    // OpenMesh's ASCII reader can loop (practically) forever on bodies it misreads: we check them
+    // first. One element per line, in header order.
     size_t pos = content.find('\n', end);
     pos = pos == std::string::npos ? content.size() : pos + 1;
     for (const Element& el : elements)
@@ -214,19 +214,58 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
                " elements, but the file ends after " + std::to_string(i));
         size_t eol = content.find('\n', pos);
         if (eol == std::string::npos) eol = content.size();
-        if (el.first_is_list) {
-          std::istringstream words(content.substr(pos, eol - pos));
-          std::string first, tok;
-          words >> first;
-          long long numbers = 0;
-          while (words >> tok) ++numbers;
+        // The line must hold exactly what the header declares, each number whole and in its type's
+        // range. OpenMesh reads tokens, not lines, with C++ streams: a split or merged line, a glued
+        // "0-5" (read as 0 and -5), an int that overflows or "nan" (the stream fails) shifted or
+        // stalled its reading, and it then hung (all found by fuzz_load_ply_ascii).
+        std::istringstream words(content.substr(pos, eol - pos));
+        std::vector<std::string> toks;
+        for (std::string tok; words >> tok;) toks.push_back(tok);
+        const std::string what = el.name + " " + std::to_string(i);
+        std::size_t k = 0;
+        auto number = [&](const std::string& type, const char* label = nullptr) -> double {
+          if (k >= toks.size())
+            fail("malformed PLY: " + what + " has " + std::to_string(toks.size()) + " numbers on its line, fewer "
+                 "than the header declares");
+          const std::string& tok = toks[k++];
+          const std::string bad = "malformed PLY: " + what + " has '" + tok.substr(0, 20) + "', which is not ";
+          if (tok.find_first_not_of("0123456789+-.eE") != std::string::npos) fail(bad + "a number");
           char* stop = nullptr;
           errno = 0;
-          const long long n = first.empty() ? -1 : std::strtoll(first.c_str(), &stop, 10);
-          if (first.empty() || stop != first.c_str() + first.size() || errno == ERANGE || n < 0 || n > numbers)
-            fail("malformed PLY: " + el.name + " " + std::to_string(i) + " has the list count '" +
-                 first.substr(0, 20) + "' followed by " + std::to_string(numbers) + " numbers");
+          if (type.find("float") == 0 || type == "double") {
+            const double v = std::strtod(tok.c_str(), &stop);
+            if (stop != tok.c_str() + tok.size() || !std::isfinite(v) || (errno == ERANGE && v != 0))
+              fail(bad + "a finite " + type);
+            return v;
+          }
+          const long long v = std::strtoll(tok.c_str(), &stop, 10);
+          long long lo = 0, hi = 0;
+          if (type == "char" || type == "int8") lo = -128, hi = 127;
+          else if (type == "uchar" || type == "uint8") lo = 0, hi = 255;
+          else if (type == "short" || type == "int16") lo = -32768, hi = 32767;
+          else if (type == "ushort" || type == "uint16") lo = 0, hi = 65535;
+          else if (type == "int" || type == "int32") lo = -2147483648LL, hi = 2147483647LL;
+          else lo = 0, hi = 4294967295LL;  // uint, uint32
+          if (stop != tok.c_str() + tok.size() || errno == ERANGE || v < lo || v > hi)
+            fail(bad + (label ? label : ("a " + type).c_str()));
+          return static_cast<double>(v);
+        };
+        for (const PlyProperty& p : layout[&el - elements.data()].properties) {
+          if (!p.list) {
+            number(p.type);
+            continue;
+          }
+          // The count: a small non-negative integer (a negative or fractional one made OpenMesh
+          // read for billions of items).
+          const double n = number("ushort", "a valid list count");
+          if (n > static_cast<double>(toks.size() - k))
+            fail("malformed PLY: " + what + " has the list count '" + toks[k - 1].substr(0, 20) + "' followed by " +
+                 std::to_string(toks.size() - k) + " numbers");
+          for (int j = 0; j < static_cast<int>(n); ++j) number(p.type);
         }
+        if (k != toks.size())
+          fail("malformed PLY: " + what + " has " + std::to_string(toks.size()) + " numbers on its line, the "
+               "header declares " + std::to_string(k));
         pos = eol + 1;
       }
   }

@@ -79,6 +79,28 @@ TEST(Regression, PlyHugeFormatVersion) {
   expect_input_error("version_2.ply", "ply\nformat ascii 2.0\nelement vertex 0\nend_header\n", "unsupported PLY version");
 }
 
+// fuzz_load_ply_ascii: a vertex line split in two ("-0.5 005.0\n 0 0") shifted OpenMesh's
+// token-based reading against our line-based check of the face lists: a hang in its reader. Lines
+// of elements without lists must hold exactly one number per property.
+TEST(Regression, PlyAsciiSplitVertexLine) {
+  const std::string t = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                        "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n"
+                        "0 0 0\n1 0\n 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 3 2\n";
+  expect_input_error("split_vertex.ply", t, "vertex 1 has 2 numbers");
+  // "0-5": OpenMesh's stream reads 0, then -5 as the next number.
+  std::string glued = t;
+  glued.replace(glued.find("1 0\n 0\n"), 7, "1 0 0-5\n");
+  expect_input_error("glued_number.ply", glued, "'0-5', which is not a finite float");
+  // An index that overflows int: OpenMesh's stream fails and its reader stalled.
+  std::string valid = t;
+  valid.replace(valid.find("1 0\n 0\n"), 7, "1 0 0\n");
+  std::string overflow = valid;
+  overflow.replace(overflow.find("3 1 3 2"), 7, "3 1 3 2" + std::string(40, '4'));
+  expect_input_error("int_overflow.ply", overflow, "which is not a int");
+  expect_input_error("nan.ply", std::string(valid).replace(valid.find("0 1 0\n"), 6, "0 nan 0\n"), "not a number");
+  EXPECT_EQ(hcut::load_mesh(write_temp("valid.ply", valid)).n_faces(), 2u);
+}
+
 // fuzz_load_ply_ascii: a face line whose list count is not a small non-negative integer ("-0.5",
 // "-1") made OpenMesh's ASCII reader loop for billions of items (a hang).
 TEST(Regression, PlyAsciiBadListCount) {
