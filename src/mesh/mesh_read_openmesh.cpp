@@ -221,21 +221,21 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
         std::istringstream words(content.substr(pos, eol - pos));
         std::vector<std::string> toks;
         for (std::string tok; words >> tok;) toks.push_back(tok);
-        const std::string what = el.name + " " + std::to_string(i);
+        auto what = [&] { return el.name + " " + std::to_string(i); };  // only for messages
         std::size_t k = 0;
         auto number = [&](const std::string& type, const char* label = nullptr) -> double {
           if (k >= toks.size())
-            fail("malformed PLY: " + what + " has " + std::to_string(toks.size()) + " numbers on its line, fewer "
+            fail("malformed PLY: " + what() + " has " + std::to_string(toks.size()) + " numbers on its line, fewer "
                  "than the header declares");
           const std::string& tok = toks[k++];
-          const std::string bad = "malformed PLY: " + what + " has '" + tok.substr(0, 20) + "', which is not ";
-          if (tok.find_first_not_of("0123456789+-.eE") != std::string::npos) fail(bad + "a number");
+          auto bad = [&] { return "malformed PLY: " + what() + " has '" + tok.substr(0, 20) + "', which is not "; };
+          if (tok.find_first_not_of("0123456789+-.eE") != std::string::npos) fail(bad() + "a number");
           char* stop = nullptr;
           errno = 0;
           if (type.find("float") == 0 || type == "double") {
             const double v = std::strtod(tok.c_str(), &stop);
             if (stop != tok.c_str() + tok.size() || !std::isfinite(v) || (errno == ERANGE && v != 0))
-              fail(bad + "a finite " + type);
+              fail(bad() + "a finite " + type);
             return v;
           }
           const long long v = std::strtoll(tok.c_str(), &stop, 10);
@@ -247,7 +247,7 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
           else if (type == "int" || type == "int32") lo = -2147483648LL, hi = 2147483647LL;
           else lo = 0, hi = 4294967295LL;  // uint, uint32
           if (stop != tok.c_str() + tok.size() || errno == ERANGE || v < lo || v > hi)
-            fail(bad + (label ? label : ("a " + type).c_str()));
+            fail(bad() + (label ? label : ("a " + type).c_str()));
           return static_cast<double>(v);
         };
         for (const PlyProperty& p : layout[&el - elements.data()].properties) {
@@ -259,12 +259,12 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
           // read for billions of items).
           const double n = number("ushort", "a valid list count");
           if (n > static_cast<double>(toks.size() - k))
-            fail("malformed PLY: " + what + " has the list count '" + toks[k - 1].substr(0, 20) + "' followed by " +
+            fail("malformed PLY: " + what() + " has the list count '" + toks[k - 1].substr(0, 20) + "' followed by " +
                  std::to_string(toks.size() - k) + " numbers");
           for (int j = 0; j < static_cast<int>(n); ++j) number(p.type);
         }
         if (k != toks.size())
-          fail("malformed PLY: " + what + " has " + std::to_string(toks.size()) + " numbers on its line, the "
+          fail("malformed PLY: " + what() + " has " + std::to_string(toks.size()) + " numbers on its line, the "
                "header declares " + std::to_string(k));
         pos = eol + 1;
       }
