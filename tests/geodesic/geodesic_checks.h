@@ -15,6 +15,20 @@ namespace hcut::test {
 // Windows of every reached edge partition [0, L] (sorted, no gap or overlap beyond round-off), and
 // f_p / e_p are consistent with the mesh: f_p is one of e's faces or -1, e_p is an edge of f_p other
 // than e (or -1), radial windows (f_p = -1) start at an endpoint with sy = 0.
+// Two fields are the same bit for bit: vertex distances and every window with all its data.
+inline void expect_identical_fields(const GeodesicField& a, const GeodesicField& b) {
+  EXPECT_EQ(a.vertex_distance, b.vertex_distance);
+  EXPECT_EQ(a.edge_begin, b.edge_begin);
+  ASSERT_EQ(a.windows.size(), b.windows.size());
+  for (std::size_t i = 0; i < a.windows.size(); ++i) {
+    const Window &x = a.windows[i], &y = b.windows[i];
+    EXPECT_TRUE(x.b0 == y.b0 && x.b1 == y.b1 && x.sx == y.sx && x.sy == y.sy && x.sigma == y.sigma &&
+                x.face_p == y.face_p && x.edge_p == y.edge_p && x.source_vertex == y.source_vertex &&
+                x.pseudo_source == y.pseudo_source)
+        << "window " << i;
+  }
+}
+
 inline void expect_field_invariants(const Mesh& mesh, const GeodesicField& f, const std::string& what) {
   ASSERT_EQ(f.n_edges(), mesh.n_edges());
   int bad_cover = 0, bad_fp = 0, bad_ep = 0;

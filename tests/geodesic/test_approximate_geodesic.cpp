@@ -9,6 +9,7 @@
 
 #include "geodesic/exact_geodesic.h"
 #include "mesh/genus_surface.h"
+#include "geodesic_checks.h"
 #include "test_meshes.h"
 
 namespace hcut {
@@ -62,14 +63,7 @@ TEST(ApproximateGeodesic, ZeroToleranceIsTheExactField) {
   const GeodesicField a = compute_exact_geodesic(m, 3);
   ExactGeodesicOptions o;
   o.merge_tolerance = 0;
-  const GeodesicField b = compute_exact_geodesic(m, 3, o);
-  ASSERT_EQ(a.windows.size(), b.windows.size());
-  for (std::size_t i = 0; i < a.windows.size(); ++i) {
-    EXPECT_EQ(a.windows[i].b0, b.windows[i].b0);
-    EXPECT_EQ(a.windows[i].sx, b.windows[i].sx);
-    EXPECT_EQ(a.windows[i].sigma, b.windows[i].sigma);
-  }
-  EXPECT_EQ(a.vertex_distance, b.vertex_distance);
+  test::expect_identical_fields(a, compute_exact_geodesic(m, 3, o));
 }
 
 TEST(ApproximateGeodesic, SharedModelsFewerWindowsBoundedError) {

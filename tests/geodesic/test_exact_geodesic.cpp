@@ -232,13 +232,7 @@ TEST(ExactGeodesic, CancelThrowsPromptly) {
 
 TEST(ExactGeodesic, Deterministic) {
   const Mesh m = make_sliver_torus({});
-  const GeodesicField a = compute_exact_geodesic(m, 3), b = compute_exact_geodesic(m, 3);
-  ASSERT_EQ(a.windows.size(), b.windows.size());
-  EXPECT_EQ(a.vertex_distance, b.vertex_distance);
-  for (std::size_t i = 0; i < a.windows.size(); ++i) {
-    EXPECT_EQ(a.windows[i].b0, b.windows[i].b0);
-    EXPECT_EQ(a.windows[i].face_p, b.windows[i].face_p);
-  }
+  expect_identical_fields(compute_exact_geodesic(m, 3), compute_exact_geodesic(m, 3));
 }
 
 TEST(ExactGeodesic, PruningKeepsExactness) {
