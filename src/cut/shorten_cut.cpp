@@ -255,7 +255,10 @@ class Shortener {
         if (!edge_ok(e)) continue;
         const int w = a_.other_vertex(e, v);
         const double nd = d + len_[e];
-        if (nd < dist_[w] || (nd == dist_[w] && e < pred_[w])) {
+        // Strict improvement only: a tie rule (say, smaller edge index) would let two vertices joined
+        // by a zero-length edge become each other's predecessor, and the path trace below loop
+        // forever (found by fuzz_pipeline). The heap order alone makes the result deterministic.
+        if (nd < dist_[w]) {
           if (dist_[w] == std::numeric_limits<double>::infinity()) touched.push_back(w);
           dist_[w] = nd;
           pred_[w] = e;
@@ -268,6 +271,8 @@ class Shortener {
     std::vector<int> path;
     if (new_len < old_len * (1 - 1e-12)) {
       for (int v = t; v != s;) {
+        if (path.size() > touched.size())
+          throw AlgorithmError("loop shortening: the shortest-path tree has a cycle");
         path.push_back(pred_[v]);
         v = a_.other_vertex(pred_[v], v);
       }

@@ -10,8 +10,8 @@
 // face k follow those of face k-1, so the Mesh's face order is the file's face order.
 //
 // Errors: hcut::InputError with a message "<path>: <what is wrong, where>" for an empty, truncated or
-// unreadable file, an unknown format, NaN/Inf coordinates, face indices out of range, faces repeating
-// a vertex, duplicate faces, non-manifold edges or (bowtie) vertices and non-orientable surfaces.
+// unreadable file, an unknown format, NaN/Inf coordinates or |coordinates| above kMaxCoordinate
+// (1e60, polygon_soup.h), face indices out of range, faces repeating a vertex, duplicate faces, non-manifold edges or (bowtie) vertices and non-orientable surfaces.
 // Accepted with a warning in LoadReport::warnings: inconsistent orientation (re-oriented), zero-area
 // triangles, unreferenced vertices, several components.
 #pragma once

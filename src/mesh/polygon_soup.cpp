@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <numeric>
 #include <string>
 #include <unordered_map>
@@ -42,6 +43,14 @@ Mesh mesh_from_soup(const PolygonSoup& soup, const std::string& name, LoadReport
       const double x = soup.points[i][c];
       if (std::isnan(x)) fail("vertex " + std::to_string(i) + " has a NaN coordinate");
       if (std::isinf(x)) fail("vertex " + std::to_string(i) + " has an infinite coordinate");
+      // Areas are products of two coordinate differences and their squared norms of four: beyond
+      // this bound they overflow (every length would read as inf, every angle as 0).
+      if (std::fabs(x) > kMaxCoordinate) {
+        char text[160];
+        std::snprintf(text, sizeof text, "vertex %d has a coordinate of %.3g, too large (|coordinate| must be at most %.0e)",
+                      i, x, kMaxCoordinate);
+        fail(text);
+      }
     }
 
   // Faces: indices in range, no repeated corner; polygons triangulated in their best-fit plane.

@@ -14,6 +14,10 @@ struct PolygonSoup {
   std::vector<std::vector<int>> faces;  // 0-based vertex indices, any number of corners
 };
 
+// Largest accepted |coordinate|: areas take squared norms of products of two differences (~x^4),
+// which must stay far from overflow. Real models are many orders of magnitude below it.
+inline constexpr double kMaxCoordinate = 1e60;
+
 // Validates the soup and builds the triangle mesh (see mesh_io.h for what is refused and what is
 // accepted with a warning). `name` prefixes every error message ("<name>: ..."). Vertex i of the
 // result is soup vertex i; faces keep their order (polygons become consecutive triangles).

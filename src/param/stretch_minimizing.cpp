@@ -10,6 +10,11 @@
 
 namespace hcut {
 
+namespace {
+// Cap of sigma(v): far above any stretch of a usable map, far below overflow of the weights.
+constexpr double kMaxVertexStretch = 1e12;
+}  // namespace
+
 std::vector<double> vertex_stretch(const Mesh& disk, const std::vector<Vec2>& uv) {
   const size_t nv = disk.n_vertices();
   if (uv.size() != nv) throw std::invalid_argument("vertex_stretch: one UV per vertex expected");
@@ -37,9 +42,14 @@ std::vector<double> vertex_stretch(const Mesh& disk, const std::vector<Vec2>& uv
   // Normalized like the mesh value, so that 1 (the value of a vertex without usable faces) is
   // neutral.
   const double scale = sum_a3 > 0 && sum_a2 > 0 ? std::sqrt(sum_a2 / sum_a3) : 1.0;
+  // A face squashed to (almost) zero UV area has an overflowing or NaN stretch; such a vertex gets
+  // the largest sigma we allow rather than inf (which would zero every weight towards it).
   std::vector<double> sigma(nv, 1.0);
-  for (size_t v = 0; v < nv; ++v)
-    if (den[v] > 0) sigma[v] = std::max(std::sqrt(num[v] / den[v]) * scale, 1e-12);
+  for (size_t v = 0; v < nv; ++v) {
+    if (!(den[v] > 0)) continue;
+    const double s = std::sqrt(num[v] / den[v]) * scale;
+    sigma[v] = std::isnan(s) ? kMaxVertexStretch : std::clamp(s, 1e-12, kMaxVertexStretch);
+  }
   return sigma;
 }
 
@@ -73,13 +83,15 @@ ParamResult parameterize_stretch_minimizing(const Mesh& disk, const std::vector<
     const std::vector<double> sigma = vertex_stretch(disk, uv);
     for (auto v : disk.vertices()) {
       double sum = 0;
+      for (auto h : disk.voh_range(v))
+        sum += w[h.idx()] / std::pow(sigma[disk.to_vertex_handle(h).idx()], options.eta);
+      // A row whose reweighted sum under- or overflows keeps its weights (one row not reweighted
+      // is still a valid mean-value-like row; a zero row would make the system singular).
+      if (!(sum > 0) || !std::isfinite(sum)) continue;
       for (auto h : disk.voh_range(v)) {
         double& wij = w[h.idx()];
-        wij /= std::pow(sigma[disk.to_vertex_handle(h).idx()], options.eta);
-        sum += wij;
+        wij = wij / std::pow(sigma[disk.to_vertex_handle(h).idx()], options.eta) / sum;
       }
-      if (sum > 0 && std::isfinite(sum))
-        for (auto h : disk.voh_range(v)) w[h.idx()] /= sum;
     }
     uv = solver.solve(w);
     StretchMetrics m = compute_stretch(disk, uv);

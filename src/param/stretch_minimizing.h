@@ -10,8 +10,10 @@
 // and stop as soon as the mesh L2 does not decrease (or the cap is reached), keeping the best map.
 // The result is therefore never worse (in normalized L2) than the mean-value start.
 //
-// Details: sigma is normalized like the mesh L2 (times sqrt(sum A2D / sum A3D)) and floored at
-// 1e-12; a vertex whose faces are all degenerate in 3D (stretch.h) has sigma = 1, which is neutral.
+// Details: sigma is normalized like the mesh L2 (times sqrt(sum A2D / sum A3D)), kept in
+// [1e-12, 1e12] (a face squashed to zero UV area would give inf); a vertex whose faces are all
+// degenerate in 3D (stretch.h) has sigma = 1, which is neutral. A row whose reweighted sum is not
+// finite and positive keeps its previous weights.
 // A mean-value start with flipped triangles (possible only with bulge_dividing_edges off) is
 // returned as it is, without iterating. Each row of weights is
 // rescaled to sum 1 after the update (the solution does not change; the numbers stay in range).

@@ -102,6 +102,20 @@ TEST(VertexStretch, NormalizedAndNeutralForSimilarities) {
   for (double s : vertex_stretch(d.mesh, aniso)) EXPECT_NEAR(s, std::sqrt(1.25), 1e-13);
 }
 
+TEST(VertexStretch, FiniteWhenAFaceIsSquashedToAlmostNoUvArea) {
+  // One vertex moved onto (within 1e-300 of) its neighbours' line in UV: its faces' stretch
+  // overflows; sigma must stay finite and capped, or the next reweighting zeroes a row of weights.
+  const TestDisk d = test::make_grid(4, 4, 1.0, 1.0, [](double, double) { return 0.0; });
+  std::vector<Vec2> uv;
+  for (auto v : d.mesh.vertices()) uv.emplace_back(d.mesh.point(v)[0], d.mesh.point(v)[1] * 1e-300);
+  const std::vector<double> sigma = vertex_stretch(d.mesh, uv);
+  for (double s : sigma) {
+    EXPECT_TRUE(std::isfinite(s));
+    EXPECT_LE(s, 1e12);
+    EXPECT_GE(s, 1e-12);
+  }
+}
+
 TEST(StretchMinimizing, FlippedStartIsReturnedAsIs) {
   // Without bulging, the strip with an ear on one side starts with a zero-area face.
   TestDisk d = test::make_grid(15, 8, 2.0, 1.0, [](double, double) { return 0.0; });

@@ -324,6 +324,10 @@ std::vector<BadCase> corpus() {
   c.push_back({"nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n", {"nan"}});
   c.push_back({"inf.obj", "v 0 0 0\nv 1 0 inf\nv 0 1 0\nf 1 2 3\n", {"inf"}});
   c.push_back({"overflow.off", "OFF\n3 1 0\n0 0 0\n1 1e999 0\n0 1 0\n3 0 1 2\n", {"inf|range|finite"}});
+  // Finite but so large that lengths overflow (found by fuzz_pipeline: every mean-value weight of a
+  // vertex read 0, and the parameterization failed its internal check).
+  c.push_back({"huge_coordinate.off", "OFF\n3 1 0\n0 0 0\n1 0 -0.31e308\n0 1 0\n3 0 1 2\n", {"too large"}});
+  c.push_back({"huge_coordinate.obj", "v 0 0 0\nv 1 0 0\nv 0 -2e61 0\nf 1 2 3\n", {"too large"}});
   // One face (a disk already, but too small for the square: 3 boundary vertices).
   c.push_back({"one_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", {"boundary"}});
   // Only isolated vertices.
