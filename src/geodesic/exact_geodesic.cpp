@@ -1,9 +1,10 @@
 // Exact geodesics by window propagation (MMP / Surazhsky et al. 2005); see exact_geodesic.h.
 //
 // Layout: windows live in one pool of fixed blocks (free list, no per-window allocation), each edge
-// keeps a singly linked list of its windows sorted by b0 (they never overlap), and a 4-ary heap of
-// (key, id, version) entries (window_queue.h) orders windows and pseudo-source vertices by distance;
-// an entry whose version no longer matches its window is stale and skipped (lazy deletion).
+// keeps a singly linked list of its windows sorted by b0 (they never overlap), and a bucket queue of
+// (key, id, version) entries (bucket_queue.h) orders windows and pseudo-source vertices by distance
+// up to a tenth of an edge length; an entry whose version no longer matches its window is stale and
+// skipped (lazy deletion).
 // Inserting a window is one sweep along its edge's list (insert()).
 //
 // The pruning filter (why it never drops a shortest path). Let w be a window with distance
@@ -29,7 +30,7 @@
 #include <vector>
 
 #include "geodesic/bulk_memory.h"
-#include "geodesic/window_queue.h"
+#include "geodesic/bucket_queue.h"
 #include "mesh/errors.h"
 
 namespace hcut {
@@ -53,23 +54,31 @@ constexpr double kPruneMargin = 1e-11;
 constexpr double kFlatTol = 1e-9;
 // Corners whose height is below kDegenerate times the edge length count as degenerate.
 constexpr double kDegenerate = 1e-12;
+// Width of the queue's buckets (bucket_queue.h), in mean edge lengths: windows whose smallest
+// distances differ by less than this may be propagated in either order.
+constexpr double kBucketWidth = 0.1;
 
 struct Geometry {
   int nv = 0, ne = 0, nf = 0;
-  std::vector<int> he_to, he_face, he_next;  // per halfedge
+  // Per halfedge, packed (propagating a window reads all of these for one halfedge: one cache line
+  // instead of five arrays): to vertex, face (-1 outside), next halfedge, and the apex of face(h)
+  // (the vertex opposite h) in the canonical frame of edge(h): x along from(2e)->to(2e), y >= 0 its
+  // distance from the edge's line.
+  struct Halfedge {
+    int to, face, next;
+    double apex_x, apex_y;
+  };
+  std::vector<Halfedge> he;
   std::vector<double> len;                   // per edge
-  // Per halfedge h with a face: the apex of face(h) (the vertex opposite h) in the canonical frame
-  // of edge(h): x along from(2e)->to(2e), y >= 0 its distance from the edge's line.
-  std::vector<double> apex_x, apex_y;
   std::vector<uint32_t> v_begin;  // CSR of outgoing halfedges per vertex
   std::vector<int> v_out;
   std::vector<uint8_t> pseudo;    // vertex may become a pseudo-source
   std::vector<uint8_t> boundary;
   double diagonal = 0;            // of the bounding box
 
-  int from(int h) const { return he_to[h ^ 1]; }
+  int from(int h) const { return he[h ^ 1].to; }
   std::size_t bytes() const {
-    return he_to.capacity() * 12 + len.capacity() * 8 + apex_x.capacity() * 16 + v_begin.capacity() * 4 +
+    return he.capacity() * sizeof(Halfedge) + len.capacity() * 8 + v_begin.capacity() * 4 +
            v_out.capacity() * 4 + pseudo.capacity() * 2;
   }
 };
@@ -80,14 +89,12 @@ Geometry build_geometry(const Mesh& mesh) {
   g.ne = static_cast<int>(mesh.n_edges());
   g.nf = static_cast<int>(mesh.n_faces());
   const int nh = 2 * g.ne;
-  g.he_to.resize(nh);
-  g.he_face.resize(nh);
-  g.he_next.resize(nh);
+  g.he.assign(nh, Geometry::Halfedge{-1, -1, -1, 0.0, 0.0});
   for (int h = 0; h < nh; ++h) {
     const auto hh = mesh.halfedge_handle(h);
-    g.he_to[h] = mesh.to_vertex_handle(hh).idx();
-    g.he_face[h] = mesh.face_handle(hh).idx();
-    g.he_next[h] = mesh.next_halfedge_handle(hh).idx();
+    g.he[h].to = mesh.to_vertex_handle(hh).idx();
+    g.he[h].face = mesh.face_handle(hh).idx();
+    g.he[h].next = mesh.next_halfedge_handle(hh).idx();
   }
   for (int e = 0; e < g.ne; ++e) {
     if (mesh.halfedge_handle(mesh.edge_handle(e), 0).idx() != 2 * e)
@@ -104,38 +111,36 @@ Geometry build_geometry(const Mesh& mesh) {
     g.diagonal = (hi - lo).norm();
   }
   g.len.resize(g.ne);
-  for (int e = 0; e < g.ne; ++e) g.len[e] = (p[g.he_to[2 * e]] - p[g.he_to[2 * e + 1]]).norm();
+  for (int e = 0; e < g.ne; ++e) g.len[e] = (p[g.he[2 * e].to] - p[g.he[2 * e + 1].to]).norm();
 
-  g.apex_x.assign(nh, 0.0);
-  g.apex_y.assign(nh, 0.0);
   g.pseudo.assign(g.nv, 0);
   g.boundary.assign(g.nv, 0);
   std::vector<double> angle(g.nv, 0.0);
   for (int h = 0; h < nh; ++h) {
-    if (g.he_face[h] < 0) {
-      g.boundary[g.he_to[h]] = g.boundary[g.from(h)] = 1;
+    if (g.he[h].face < 0) {
+      g.boundary[g.he[h].to] = g.boundary[g.from(h)] = 1;
       continue;
     }
     const int e = h >> 1;
-    const Vec3& a = p[g.he_to[2 * e + 1]];
-    const Vec3& b = p[g.he_to[2 * e]];
-    const int apex = g.he_to[g.he_next[h]];
+    const Vec3& a = p[g.he[2 * e + 1].to];
+    const Vec3& b = p[g.he[2 * e].to];
+    const int apex = g.he[g.he[h].next].to;
     const Vec3 ab = b - a, ac = p[apex] - a;
     const double L = g.len[e];
     if (L > 0) {
-      g.apex_x[h] = (ab | ac) / L;
-      g.apex_y[h] = (ab % ac).norm() / L;
+      g.he[h].apex_x = (ab | ac) / L;
+      g.he[h].apex_y = (ab % ac).norm() / L;
     } else {
-      g.apex_x[h] = 0;
-      g.apex_y[h] = ac.norm();
+      g.he[h].apex_x = 0;
+      g.he[h].apex_y = ac.norm();
     }
     // The corner angle at the apex (each corner is the apex of exactly one halfedge).
-    const Vec3 u = p[g.from(h)] - p[apex], w = p[g.he_to[h]] - p[apex];
+    const Vec3 u = p[g.from(h)] - p[apex], w = p[g.he[h].to] - p[apex];
     angle[apex] += std::atan2((u % w).norm(), u | w);
     const double longest = std::max({L, u.norm(), w.norm()});
-    if (L <= kDegenerate * longest || g.apex_y[h] <= kDegenerate * longest || u.norm() <= kDegenerate * longest ||
+    if (L <= kDegenerate * longest || g.he[h].apex_y <= kDegenerate * longest || u.norm() <= kDegenerate * longest ||
         w.norm() <= kDegenerate * longest) {
-      g.pseudo[apex] = g.pseudo[g.from(h)] = g.pseudo[g.he_to[h]] = 1;
+      g.pseudo[apex] = g.pseudo[g.from(h)] = g.pseudo[g.he[h].to] = 1;
     }
   }
   for (int v = 0; v < g.nv; ++v)
@@ -185,14 +190,21 @@ struct Piece {
   int id;
 };
 
+double mean_edge_length(const Geometry& g) {
+  double sum = 0;
+  for (double l : g.len) sum += l;
+  return g.ne > 0 ? sum / g.ne : 1.0;
+}
+
 class Propagator {
  public:
   Propagator(const Geometry& g, const ExactGeodesicOptions& opts)
-      : g_(g), opts_(opts), merge_tol_(std::max(0.0, opts.merge_tolerance) * g.diagonal) {
+      : g_(g), opts_(opts), heap_(kBucketWidth * mean_edge_length(g)),
+        merge_tol_(std::max(0.0, opts.merge_tolerance) * g.diagonal) {
     head_.assign(g.ne, -1);
+    finger_.assign(g.ne, -1);
     dist_.assign(g.nv, kInf);
     emitted_at_.assign(g.nv, kInf);
-    heap_.reserve(std::max(1024, g.ne / 2));
     block_bits_ = g.ne >= 8192 ? 15 : 12;
   }
 
@@ -205,14 +217,16 @@ class Propagator {
       const QueueEntry top = heap_.pop();
       // The next window to pop is usually known now: start fetching it (a cache miss per window
       // otherwise) while this one is processed.
-      if (!heap_.empty() && !(heap_.top().id & kVertexBit)) __builtin_prefetch(&win(heap_.top().id));
+      if (const QueueEntry* next = heap_.peek(); next && !(next->id & kVertexBit)) __builtin_prefetch(&win(next->id));
       if ((++pops & 4095) == 0) {
         opts_.progress.poll();
         opts_.progress.report("geodesic", double(reached_) / std::max(1, g_.nv));
       }
       if (top.key > opts_.stop_radius) {
+        // Within a bucket keys are not sorted: stop only when the whole bucket is beyond the radius.
         stopped_ = true;
-        break;
+        if (heap_.lower_bound() > opts_.stop_radius) break;
+        continue;
       }
       if (top.id & kVertexBit) {
         const int v = int(top.id & ~kVertexBit);
@@ -233,7 +247,7 @@ class Propagator {
     st.windows_merged = merged_;
     st.peak_windows = peak_alive_;
     st.peak_bytes = blocks_.size() * (sizeof(Win) << block_bits_) + heap_.capacity_bytes() +
-                    head_.capacity() * 4 + dist_.capacity() * 16 + g_.bytes() +
+                    (head_.capacity() + finger_.capacity()) * 4 + dist_.capacity() * 16 + g_.bytes() +
                     scratch_.capacity() * sizeof(Piece) * 2;
   }
 
@@ -249,7 +263,7 @@ class Propagator {
     f.edge_begin.assign(g_.ne + 1, 0);
     for (int e = 0; e < g_.ne; ++e) {
       f.edge_vertex[2 * e] = g_.from(2 * e);
-      f.edge_vertex[2 * e + 1] = g_.he_to[2 * e];
+      f.edge_vertex[2 * e + 1] = g_.he[2 * e].to;
     }
     // One sequential pass over the pool (cache friendly), bucketed by edge, then sorted by b0.
     for (int i = 0; i < pool_size_; ++i)
@@ -266,7 +280,7 @@ class Propagator {
       o.sx = w.sx;
       o.sy = w.sy;
       o.sigma = w.sigma;
-      o.face_p = w.radial ? -1 : g_.he_face[2 * w.edge + w.side];
+      o.face_p = w.radial ? -1 : g_.he[2 * w.edge + w.side].face;
       o.edge_p = w.edge_p;
       o.source_vertex = w.emitted ? w.vsrc : -1;
       o.pseudo_source = w.vsrc;
@@ -358,14 +372,14 @@ class Propagator {
       r.radial = 1;
       r.emitted = 1;
       insert(r);
-      if (g_.he_face[h] < 0) continue;
-      const int ho = g_.he_next[h];
+      if (g_.he[h].face < 0) continue;
+      const int ho = g_.he[h].next;
       const int eo = ho >> 1;
       Win o{};
       o.b0 = 0;
       o.b1 = g_.len[eo];
-      o.sx = g_.apex_x[ho];
-      o.sy = g_.apex_y[ho];
+      o.sx = g_.he[ho].apex_x;
+      o.sy = g_.he[ho].apex_y;
       o.sigma = s;
       o.edge = eo;
       o.edge_p = -1;
@@ -453,12 +467,23 @@ class Propagator {
     const int e = c.edge;
     const double L = g_.len[e];
     if (c.b0 <= 0) update_vertex(g_.from(2 * e), c.dist(0));
-    if (c.b1 >= L) update_vertex(g_.he_to[2 * e], c.dist(L));
+    if (c.b1 >= L) update_vertex(g_.he[2 * e].to, c.dist(L));
     const double minw = kSliver * L;
     if (!(c.b1 - c.b0 > minw)) return;  // also zero-length edges and NaN ranges
 
     // Windows overlapping (c.b0, c.b1), between `before` (last one entirely left) and `after`.
+    // The walk starts at the edge's finger (where the last insertion on it began) when that window
+    // is still on the edge and left of c: on big meshes an edge holds dozens of windows, and the
+    // walk from the head was a chain of cache misses (8.9 steps per insertion at 100K faces, 2.8
+    // with the finger).
     int before = -1, cur = head_[e];
+    if (const int f = finger_[e]; f >= 0) {
+      const Win& fw = win(f);
+      if (fw.state != kFree && fw.edge == e && fw.b1 <= c.b0) {
+        before = f;
+        cur = fw.next;
+      }
+    }
     while (cur >= 0 && win(cur).b1 <= c.b0) {
       before = cur;
       cur = win(cur).next;
@@ -469,6 +494,7 @@ class Propagator {
       win(id) = c;
       win(id).version = ver;  // the slot's stamp, bumped in finish_new
       finish_new(id, before, cur);
+      finger_[e] = before;
       if (merge_tol_ > 0) merge_around(e, before, cur);
       return;
     }
@@ -562,6 +588,7 @@ class Propagator {
     }
     if (prev < 0) head_[e] = after;
     else win(prev).next = after;
+    finger_[e] = before;
     if (merge_tol_ > 0) merge_around(e, before, after);
   }
 
@@ -663,10 +690,10 @@ class Propagator {
     const Win w = win(id);
     const int e = w.edge;
     const int ht = 2 * e + 1 - w.side;
-    const int face = g_.he_face[ht];
+    const int face = g_.he[ht].face;
     if (face < 0) return;
     const double L = g_.len[e];
-    const int va = g_.from(2 * e), vb = g_.he_to[2 * e];
+    const int va = g_.from(2 * e), vb = g_.he[2 * e].to;
     if (opts_.prune) {
       const double d1 = w.dist(w.b1), d0 = w.dist(w.b0);
       if (dist_[va] + w.b1 < d1 - kPruneMargin * d1 || dist_[vb] + (L - w.b0) < d0 - kPruneMargin * d0) {
@@ -676,9 +703,9 @@ class Propagator {
     }
     ++propagated_;
     // Target face in this frame: A = (0, 0), B = (L, 0), C = (cx, -cy) with cy >= 0.
-    const double cx = g_.apex_x[ht], cy = g_.apex_y[ht];
-    const int n1 = g_.he_next[ht], n2 = g_.he_next[n1];
-    const int vc = g_.he_to[n1];
+    const double cx = g_.he[ht].apex_x, cy = g_.he[ht].apex_y;
+    const int n1 = g_.he[ht].next, n2 = g_.he[n1].next;
+    const int vc = g_.he[n1].to;
     // Halfedges of the target face on AC and CB.
     const int hac = (ht & 1) ? n1 : n2;
     const int hcb = (ht & 1) ? n2 : n1;
@@ -767,11 +794,11 @@ class Propagator {
     if (!(c.b1 > c.b0)) {
       // A single point: it can still be a vertex (the apex).
       if (c.b0 <= 0) update_vertex(g_.from(2 * e), c.dist(0));
-      if (c.b1 >= L) update_vertex(g_.he_to[2 * e], c.dist(L));
+      if (c.b1 >= L) update_vertex(g_.he[2 * e].to, c.dist(L));
       return;
     }
     if (opts_.prune) {
-      const int a = g_.from(2 * e), b = g_.he_to[2 * e];
+      const int a = g_.from(2 * e), b = g_.he[2 * e].to;
       const double d1 = c.dist(c.b1), d0 = c.dist(c.b0);
       bool useless = dist_[a] + c.b1 < d1 - kPruneMargin * d1 || dist_[b] + (L - c.b0) < d0 - kPruneMargin * d0;
       if (!useless) {
@@ -815,9 +842,10 @@ class Propagator {
   int free_ = -1;
   Win& win(int i) { return blocks_[i >> block_bits_][i & ((1 << block_bits_) - 1)]; }
   std::vector<int> head_;
+  std::vector<int> finger_;  // per edge: a window to start insertion walks from, or -1
   std::vector<double> dist_;
   std::vector<double> emitted_at_;
-  WindowQueue heap_;
+  BucketQueue heap_;
   std::vector<Piece> local_, scratch_;
   std::size_t alive_ = 0, peak_alive_ = 0;
   long long created_ = 0, propagated_ = 0, pruned_ = 0, emissions_ = 0, merged_ = 0;

@@ -4,7 +4,9 @@
 // practical form of Surazhsky, Surazhsky, Kirsanov, Gortler, Hoppe, "Fast exact and approximate
 // geodesics on meshes", SIGGRAPH 2005 (exact variant by default: windows are intersected and
 // trimmed, never merged; their approximate variant with merge_tolerance > 0). Windows wait in a
-// 4-ary heap keyed by their smallest distance (lazy deletion through per-window version stamps). Saddle vertices (total angle > 2π, or within 1e-9 of flat), boundary
+// monotone bucket queue keyed by their smallest distance, buckets a tenth of the mean edge length
+// wide (bucket_queue.h: the order matters for the work, not for the field), with lazy deletion
+// through per-window version stamps. Saddle vertices (total angle > 2π, or within 1e-9 of flat), boundary
 // vertices and vertices of degenerate (zero-area / zero-length) corners become pseudo-sources.
 // A window is not propagated when a provably safe filter shows that every point it could reach is
 // strictly closer through a vertex of the face whose distance is already known (the rule of Xin &

@@ -1,4 +1,5 @@
-// The priority queue of the window propagation: a 4-ary min-heap of (key, id, version) entries.
+// An exact priority queue of (key, id, version) entries: a 4-ary min-heap. The engine's main queue
+// is a bucket queue (bucket_queue.h); this heap holds the entries beyond its last bucket.
 //
 // Why 4-ary: most of the engine's queue time is the sift-down of pop, whose cost is the depth of the
 // heap times a cache miss per level; four children per node halve the depth and the four keys sit in
