@@ -387,8 +387,26 @@ class Propagator {
       o.side = uint8_t(ho & 1);
       o.radial = 0;
       o.emitted = 1;
+      // Most emissions reach faces the wavefront has already swept: the cheap filter (a) drops
+      // about half of these windows before they are compared with the edge's windows.
+      if (opts_.prune && beaten_along_edge(o)) {
+        ++pruned_;
+        update_vertex(g_.from(2 * eo), o.dist(0));
+        update_vertex(g_.he[2 * eo].to, o.dist(o.b1));
+        continue;
+      }
       insert(o);
     }
+  }
+
+  // Filter (a) of the comment at the top: window c is beaten on its whole range by the path along
+  // its edge from one of the edge's endpoints.
+  bool beaten_along_edge(const Win& c) const {
+    const int e = c.edge;
+    const double L = g_.len[e];
+    const double d1 = c.dist(c.b1), d0 = c.dist(c.b0);
+    return dist_[g_.from(2 * e)] + c.b1 < d1 - kPruneMargin * d1 ||
+           dist_[g_.he[2 * e].to] + (L - c.b0) < d0 - kPruneMargin * d0;
   }
 
   // Where window `a` is shorter than window `b` by more than the tolerance, on [lo, hi]: appends
@@ -694,12 +712,9 @@ class Propagator {
     if (face < 0) return;
     const double L = g_.len[e];
     const int va = g_.from(2 * e), vb = g_.he[2 * e].to;
-    if (opts_.prune) {
-      const double d1 = w.dist(w.b1), d0 = w.dist(w.b0);
-      if (dist_[va] + w.b1 < d1 - kPruneMargin * d1 || dist_[vb] + (L - w.b0) < d0 - kPruneMargin * d0) {
-        ++pruned_;
-        return;
-      }
+    if (opts_.prune && beaten_along_edge(w)) {
+      ++pruned_;
+      return;
     }
     ++propagated_;
     // Target face in this frame: A = (0, 0), B = (L, 0), C = (cx, -cy) with cy >= 0.
@@ -799,8 +814,7 @@ class Propagator {
     }
     if (opts_.prune) {
       const int a = g_.from(2 * e), b = g_.he[2 * e].to;
-      const double d1 = c.dist(c.b1), d0 = c.dist(c.b0);
-      bool useless = dist_[a] + c.b1 < d1 - kPruneMargin * d1 || dist_[b] + (L - c.b0) < d0 - kPruneMargin * d0;
+      bool useless = beaten_along_edge(c);
       if (!useless) {
         const double dt = dist_[vt];
         if (dt < kInf) {
