@@ -83,7 +83,8 @@ void* bulk_alloc(std::size_t bytes) {
   if (kUseCache)
     if (void* p = cache().take(bytes)) return p;
   if (bytes < kHugePage) {
-    void* p = std::malloc(bytes);
+    // Cache-line aligned, so that a 64-byte pool window is one line, not two.
+    void* p = std::aligned_alloc(64, bytes);
     if (!p) throw std::bad_alloc();
     return p;
   }
