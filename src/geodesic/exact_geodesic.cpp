@@ -841,7 +841,9 @@ class Propagator {
         if (dt < kInf) {
           const double e0x = ox + ux * c.b0, e0y = oy + uy * c.b0;
           const double e1x = ox + ux * c.b1, e1y = oy + uy * c.b1;
-          const double far = std::max(hyp(e0x - tx, e0y - ty), hyp(e1x - tx, e1y - ty));
+          // sqrt is monotone and correctly rounded: one root of the larger square is the same.
+          const double f0x = e0x - tx, f0y = e0y - ty, f1x = e1x - tx, f1y = e1y - ty;
+          const double far = std::sqrt(std::max(f0x * f0x + f0y * f0y, f1x * f1x + f1y * f1y));
           const double km = c.min_dist();
           if (dt + far < km - kPruneMargin * km) useless = true;
         }
