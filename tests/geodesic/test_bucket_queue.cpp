@@ -1,0 +1,75 @@
+// BucketQueue (src/geodesic/bucket_queue.h): every entry comes out exactly once, in key order up to
+// one bucket width, including keys far beyond the buckets (the heap and the rebase) and keys that
+// fall below the current bucket by round-off.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "geodesic/bucket_queue.h"
+
+namespace hcut {
+namespace {
+
+TEST(BucketQueue, PopsEveryEntryOnceInOrderUpToTheWidth) {
+  const double width = 0.5;
+  BucketQueue q(width, 16);  // 16 buckets cover keys [0, 8): most keys below go through the heap
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> key(0, 1000);
+  std::vector<int> seen(20000, 0);
+  uint32_t next_id = 0;
+  for (; next_id < 5000; ++next_id) q.push(QueueEntry{key(rng), next_id, 0});
+  double last = -1, low = 0;
+  std::size_t popped = 0;
+  while (!q.empty()) {
+    const QueueEntry* peeked = q.peek();
+    const uint32_t peek_id = peeked ? peeked->id : 0xffffffffu;
+    const QueueEntry e = q.pop();
+    if (peeked) {
+      EXPECT_EQ(e.id, peek_id);
+    }
+    ++popped;
+    ++seen[e.id];
+    // Monotone up to one bucket: nothing smaller than the previous key's bucket start.
+    EXPECT_GE(e.key, low - 1e-9) << "entry " << e.id;
+    EXPECT_GE(e.key, last - width - 1e-9);
+    last = e.key;
+    low = q.lower_bound();
+    EXPECT_LE(low, e.key + 1e-9);
+    // Like the propagation: new keys at or above the one just popped, some far ahead.
+    if (next_id < 20000 && popped % 2 == 0) {
+      const double k = e.key + (popped % 10 == 0 ? 300.0 : 0.3 * (popped % 7));
+      q.push(QueueEntry{k, next_id++, 0});
+    }
+  }
+  EXPECT_EQ(popped, std::size_t(next_id));
+  for (uint32_t i = 0; i < next_id; ++i) EXPECT_EQ(seen[i], 1) << "entry " << i;
+}
+
+TEST(BucketQueue, KeyBelowTheCurrentBucketGoesIntoIt) {
+  BucketQueue q(1.0, 8);
+  q.push(QueueEntry{5.2, 1, 0});
+  q.push(QueueEntry{5.9, 2, 0});
+  EXPECT_EQ(q.pop().id, 2u);  // same bucket: last in, first out
+  q.push(QueueEntry{5.0 - 1e-15, 3, 0});  // round-off below the bucket being drained
+  EXPECT_EQ(q.pop().id, 3u);
+  EXPECT_EQ(q.pop().id, 1u);
+  EXPECT_TRUE(q.empty());
+}
+
+TEST(BucketQueue, NonFiniteKeysStillComeOut) {
+  BucketQueue q(1.0, 4);
+  q.push(QueueEntry{std::numeric_limits<double>::infinity(), 1, 0});
+  q.push(QueueEntry{2.0, 2, 0});
+  q.push(QueueEntry{1e300, 3, 0});
+  EXPECT_EQ(q.pop().id, 2u);
+  EXPECT_EQ(q.pop().id, 3u);
+  EXPECT_EQ(q.pop().id, 1u);
+  EXPECT_TRUE(q.empty());
+}
+
+}  // namespace
+}  // namespace hcut
