@@ -398,7 +398,8 @@ class Propagator {
       o.radial = 0;
       o.emitted = 1;
       // Most emissions reach faces the wavefront has already swept: the cheap filter (a) drops
-      // about half of these windows before they are compared with the edge's windows.
+      // about two thirds of these windows (cow, knot, holes, elephant-with-holes: 63-67%) before
+      // they are compared with the edge's windows.
       if (opts_.prune && beaten_along_edge(o)) {
         ++pruned_;
         update_vertex(g_.from(2 * eo), o.dist(0));
