@@ -28,9 +28,9 @@ namespace hcut {
 
 class BucketQueue {
  public:
-  // width: bucket width in key units (must be > 0 and finite, else 1 is used).
+  // width: bucket width in key units (must be > 0 and finite, else 1 is used); buckets: at least 1.
   explicit BucketQueue(double width, std::size_t buckets = std::size_t(1) << 16)
-      : inv_width_(width > 0 && std::isfinite(width) ? 1 / width : 1.0), head_(buckets, kNil) {}
+      : inv_width_(width > 0 && std::isfinite(width) ? 1 / width : 1.0), head_(buckets > 0 ? buckets : 1, kNil) {}
 
   bool empty() const { return size_ == 0; }
   std::size_t size() const { return size_; }
