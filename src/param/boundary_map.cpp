@@ -57,6 +57,8 @@ std::vector<int> oriented_loop(const Mesh& disk, const std::vector<int>& boundar
   return loop;
 }
 
+constexpr double kMaxEdgeToMedian = 1e3;
+
 // cum[i] = arc length from loop[0] to loop[i]; cum[n] = the loop's length.
 std::vector<double> arc_lengths(const Mesh& disk, const std::vector<int>& loop) {
   const int n = static_cast<int>(loop.size());
@@ -66,6 +68,19 @@ std::vector<double> arc_lengths(const Mesh& disk, const std::vector<int>& loop) 
     len[i] = (disk.point(disk.vertex_handle(loop[(i + 1) % n])) -
               disk.point(disk.vertex_handle(loop[i]))).norm();
     total += len[i];
+  }
+  // Cap huge edges at kMaxEdgeToMedian times the median: one edge out to a far vertex would
+  // otherwise crowd every other boundary vertex into a stretch of the boundary too short for double
+  // precision (fuzz_pipeline: a 2e10-long spike on a unit torus left spacings of 1e-7, and a face
+  // with three boundary vertices came out with negative area).
+  if (n > 0) {
+    std::vector<double> sorted = len;
+    std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+    const double cap = kMaxEdgeToMedian * sorted[n / 2];
+    if (cap > 0) {
+      total = 0;
+      for (double& l : len) total += (l = std::min(l, cap));
+    }
   }
   // Floor tiny edges so that positions are strictly increasing; all-zero loops become uniform.
   const double floor = total > 0 ? 1e-6 * total / n : 1.0;

@@ -10,8 +10,10 @@
 //
 // Start vertex: the loop vertex with the smallest input index (input_vertex[v]); several disk
 // copies of one input vertex (a cut vertex) tie, and the smallest disk index among them wins.
-// Arc length: 3D lengths of the boundary edges; an edge shorter than 1e-6 * (mean boundary edge)
-// counts as that floor so that distinct vertices always get distinct positions.
+// Arc length: 3D lengths of the boundary edges; an edge longer than 1000 * (median boundary edge)
+// counts as that cap (so one far-out vertex does not crowd all others into a stretch too short for
+// double precision), and then an edge shorter than 1e-6 * (mean boundary edge) counts as that floor
+// so that distinct vertices always get distinct positions.
 //
 // Square: corner 0 is the start vertex at (0,0); corner k (k = 1, 2, 3) is the loop vertex whose
 // arc length from the start is nearest to k/4 of the loop's length (ties: the earlier one),
