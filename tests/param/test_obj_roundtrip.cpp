@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include <unistd.h>
+
 #include "param/disk_fixtures.h"
 #include "param/stretch.h"
 #include "param/stretch_minimizing.h"
@@ -107,7 +109,14 @@ void roundtrip(const test::TestDisk& d, BoundaryShape shape, const std::string& 
   ParamOptions o;
   o.shape = shape;
   const ParamResult r = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o);
-  const std::string path = ::testing::TempDir() + "hcut_param_roundtrip.obj";
+  // One file per case and process: ctest runs this file's tests in parallel processes, and a
+  // shared name let one test remove or rewrite the file while another read it (a NaN re-read
+  // stretch under ASan timing).
+  std::string tag = what;
+  for (char& ch : tag)
+    if (ch == ' ') ch = '_';
+  const std::string path =
+      ::testing::TempDir() + "hcut_param_roundtrip_" + tag + "_" + std::to_string(::getpid()) + ".obj";
   write_obj(path, d, r.uv);
   const ObjStretch s = stretch_from_obj(path);
   std::remove(path.c_str());
