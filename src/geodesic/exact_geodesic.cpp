@@ -165,7 +165,6 @@ struct Win {
   int next;      // next window on the edge, or next free slot
   uint32_t version;
   uint8_t side;
-  uint8_t radial;   // along its edge from an endpoint: face_p = -1, never propagated
   uint8_t emitted;  // put down directly by a vertex emission (source_vertex = vsrc)
   uint8_t state;    // kFree, kQueued, kDone
 
@@ -261,6 +260,9 @@ class Propagator {
                     scratch_.capacity() * sizeof(Piece) * 2;
   }
 
+  // The field: each edge's surviving windows in order along it, with the radial windows of its
+  // endpoints merged in (edge_windows). The pool is read twice in order (count, then 16-byte sort
+  // keys), the keys are sorted per edge, and each window is copied once, straight to its place.
   GeodesicField take_field(int source) {
     GeodesicField f;
     f.source = source;
@@ -275,37 +277,150 @@ class Propagator {
       f.edge_vertex[2 * e] = g_.from(2 * e);
       f.edge_vertex[2 * e + 1] = g_.he[2 * e].to;
     }
-    // One sequential pass over the pool (cache friendly), bucketed by edge, then sorted by b0.
+    std::vector<uint32_t> key_begin(g_.ne + 1, 0);
     for (int i = 0; i < pool_size_; ++i)
-      if (win(i).state != kFree) ++f.edge_begin[win(i).edge + 1];
-    for (int e = 0; e < g_.ne; ++e) f.edge_begin[e + 1] += f.edge_begin[e];
-    f.windows.resize(f.edge_begin[g_.ne]);
-    std::vector<uint32_t> fill(f.edge_begin.begin(), f.edge_begin.end() - 1);
-    for (int i = 0; i < pool_size_; ++i) {
-      const Win& w = win(i);
-      if (w.state == kFree) continue;
-      Window& o = f.windows[fill[w.edge]++];
-      o.b0 = w.b0;
-      o.b1 = w.b1;
-      o.sx = w.sx;
-      o.sy = w.sy;
-      o.sigma = w.sigma;
-      o.face_p = w.radial ? -1 : g_.he[2 * w.edge + w.side].face;
-      o.edge_p = w.edge_p;
-      o.source_vertex = w.emitted ? w.vsrc : -1;
-      o.pseudo_source = w.vsrc;
+      if (win(i).state != kFree) ++key_begin[win(i).edge + 1];
+    for (int e = 0; e < g_.ne; ++e) key_begin[e + 1] += key_begin[e];
+    std::vector<SortKey> keys(key_begin[g_.ne]);
+    {
+      std::vector<uint32_t> fill(key_begin.begin(), key_begin.end() - 1);
+      for (int i = 0; i < pool_size_; ++i) {
+        const Win& w = win(i);
+        if (w.state != kFree) keys[fill[w.edge]++] = SortKey{w.b0, i};
+      }
     }
+    // Radial windows add a few percent; the reserve is a guess, push_back handles the rest.
+    f.windows.reserve(keys.size() + keys.size() / 4 + 64);
     for (int e = 0; e < g_.ne; ++e) {
-      Window* b = f.windows.data() + f.edge_begin[e];
-      const std::size_t n = f.edge_begin[e + 1] - f.edge_begin[e];
-      if (n > 1) std::sort(b, b + n, [](const Window& x, const Window& y) { return x.b0 < y.b0; });
-      close_gaps(b, n, g_.len[e]);
+      SortKey* k = keys.data() + key_begin[e];
+      const std::size_t n = key_begin[e + 1] - key_begin[e];
+      if (n > 1) std::sort(k, k + n, [](const SortKey& x, const SortKey& y) { return x.b0 < y.b0; });
+      f.edge_begin[e] = static_cast<uint32_t>(f.windows.size());
+      edge_windows(e, k, n, f.windows);
+      close_gaps(f.windows.data() + f.edge_begin[e], f.windows.size() - f.edge_begin[e], g_.len[e]);
     }
     f.edge_begin[g_.ne] = static_cast<uint32_t>(f.windows.size());
     return f;
   }
 
  private:
+  struct SortKey {
+    double b0;
+    int id;
+  };
+
+  // Appends edge e's windows to `out` in order: the pool windows `keys[0..n)` (sorted by b0) and
+  // the radial windows of its endpoints. The radial window of an endpoint v that emitted at
+  // distance s is the path along the edge, s + |x - v|; it takes a part of the edge where it is
+  // shorter than the window there by more than kBetterTol, and the gaps no window covers (where the
+  // along-edge paths are shortest: the pruning filter drops windows beaten by them).
+  // Radial windows are never propagated: a path that runs along the edge and then turns into a
+  // face is longer than v's own emission into that face, so leaving them out of the propagation
+  // loses nothing, and each is compared here with the few survivors at its end of the edge only.
+  // Why the few: s + x - d(x) is non-decreasing along the edge (d is 1-Lipschitz), so once the
+  // radial window of A does not win at a window's near end it wins nowhere further (ties aside,
+  // where the window keeps the point); the same from B's end. Between the two radial windows the
+  // edge splits where they are equal.
+  void edge_windows(int e, const SortKey* keys, std::size_t n, BulkVector<Window>& out) {
+    const int va = g_.from(2 * e), vb = g_.he[2 * e].to;
+    const double L = g_.len[e];
+    const double sa = emitted_at_[va], sb = emitted_at_[vb];
+    const auto put = [&](const Win& w, double b0, double b1) {
+      Window o;
+      o.b0 = b0;
+      o.b1 = b1;
+      o.sx = w.sx;
+      o.sy = w.sy;
+      o.sigma = w.sigma;
+      o.face_p = g_.he[2 * e + w.side].face;
+      o.edge_p = w.edge_p;
+      o.source_vertex = w.emitted ? w.vsrc : -1;
+      o.pseudo_source = w.vsrc;
+      out.push_back(o);
+    };
+    if (sa == kInf && sb == kInf) {
+      for (std::size_t k = 0; k < n; ++k) {
+        const Win& w = win(keys[k].id);
+        put(w, w.b0, w.b1);
+      }
+      return;
+    }
+    const double minw = kSliver * L;
+    Win ra{}, rb{};
+    ra.b1 = rb.b1 = L;
+    ra.sx = 0;
+    rb.sx = L;
+    ra.sigma = sa;
+    rb.sigma = sb;
+    // Where the two radial windows are equal; A's may take only [0, xm], B's only [xm, L].
+    double xm = sa == kInf ? 0 : sb == kInf ? L : std::clamp(0.5 * (sb + L - sa), 0.0, L);
+    // A's radial window is compared with windows [0, ka), B's with [kb, n).
+    const auto loses_on = [&](const Win& r, std::size_t k) {
+      const Win& w = win(keys[k].id);
+      return radial_loses(r, w, w.b0, w.b1);
+    };
+    std::size_t ka = 0, kb = n;
+    if (sa < kInf)
+      while (ka < n && !loses_on(ra, ka)) ++ka;
+    if (sb < kInf)
+      while (kb > 0 && !loses_on(rb, kb - 1)) --kb;
+    const std::size_t first = out.size();
+    const auto put_radial = [&](int v, double b0, double b1) {
+      if (!(b1 - b0 > minw)) return;
+      const double sx = v == va ? 0.0 : L;
+      if (out.size() > first) {  // the same radial window continues (a gap, then part of a window)
+        Window& last = out.back();
+        if (last.face_p == -1 && last.pseudo_source == v && last.sx == sx && last.b1 == b0) {
+          last.b1 = b1;
+          return;
+        }
+      }
+      Window o;
+      o.b0 = b0;
+      o.b1 = b1;
+      o.sx = sx;
+      o.sy = 0;
+      o.sigma = v == va ? sa : sb;
+      o.face_p = -1;
+      o.edge_p = -1;
+      o.source_vertex = v;
+      o.pseudo_source = v;
+      ++created_;
+      out.push_back(o);
+    };
+    const auto fill_gap = [&](double x0, double x1) {
+      if (sa < kInf) put_radial(va, x0, std::min(x1, xm));
+      if (sb < kInf) put_radial(vb, std::max(x0, xm), x1);
+    };
+    double x = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Win& w = win(keys[k].id);
+      fill_gap(x, w.b0);
+      x = std::max(x, w.b1);
+      // Where each radial window is shorter than w (A's parts all left of B's).
+      scratch_.clear();
+      local_.clear();
+      if (k < ka && w.b0 < xm) compare_on(ra, w, w.b0, std::min(w.b1, xm), scratch_);
+      if (k >= kb && w.b1 > xm) compare_on(rb, w, std::max(w.b0, xm), w.b1, local_);
+      if (scratch_.empty() && local_.empty()) {
+        put(w, w.b0, w.b1);
+        continue;
+      }
+      double start = w.b0;
+      const auto take = [&](const std::vector<Piece>& parts, int v) {
+        for (const Piece& p : parts) {
+          if (p.b0 - start > minw) put(w, start, p.b0);
+          put_radial(v, p.b0, p.b1);
+          start = p.b1;
+        }
+      };
+      take(scratch_, va);
+      take(local_, vb);
+      if (w.b1 - start > minw) put(w, start, w.b1);
+    }
+    fill_gap(x, L);
+  }
+
   static void close_gaps(Window* w, std::size_t n, double L) {
     if (n == 0) return;
     const double tol = kGapClose * L;
@@ -359,29 +474,17 @@ class Propagator {
     }
   }
 
-  // Vertex v at distance dist_[v] sends radial windows along its edges and a window onto the
-  // opposite edge of each face around it.
+  // Vertex v at distance dist_[v] sends a window onto the opposite edge of each face around it
+  // (and paths along its edges: radial windows, added by take_field).
   void emit(int v) {
     const double s = dist_[v];
     emitted_at_[v] = s;
     ++emissions_;
     for (uint32_t k = g_.v_begin[v]; k < g_.v_begin[v + 1]; ++k) {
       const int h = g_.v_out[k];
-      const int e = h >> 1;
-      const double L = g_.len[e];
-      Win r{};
-      r.b0 = 0;
-      r.b1 = L;
-      r.sx = (h & 1) ? L : 0;
-      r.sy = 0;
-      r.sigma = s;
-      r.edge = e;
-      r.edge_p = -1;
-      r.vsrc = v;
-      r.side = 0;
-      r.radial = 1;
-      r.emitted = 1;
-      insert(r);
+      // The path along the edge: its radial window is added to the field at the end
+      // (add_radial_windows), where it is compared only with the windows that survived.
+      update_vertex(g_.he[h].to, s + g_.len[h >> 1]);
       if (g_.he[h].face < 0) continue;
       const int ho = g_.he[h].next;
       const int eo = ho >> 1;
@@ -395,7 +498,6 @@ class Propagator {
       o.edge_p = -1;
       o.vsrc = v;
       o.side = uint8_t(ho & 1);
-      o.radial = 0;
       o.emitted = 1;
       // Most emissions reach faces the wavefront has already swept: the cheap filter (a) drops
       // about two thirds of these windows (cow, knot, holes, elephant-with-holes: 63-67%) before
@@ -493,10 +595,7 @@ class Propagator {
 
   // A radial window c (distance s + |x - sx| with sx = 0 or L) against any window w on [lo, hi]:
   // c - w is monotone there (c's slope is +1 or -1, |w's| is at most 1), so when c is not shorter at
-  // the end nearer c's vertex it is nowhere shorter, and compare_on would find no piece. Radial
-  // windows, emitted along every edge of every pseudo-source, meet every window of those edges and
-  // almost always lose (cow: 48K of 101K comparisons, 239 won): one distance each instead of three
-  // or more.
+  // the end nearer c's vertex it is nowhere shorter, and compare_on would find no piece.
   static bool radial_loses(const Win& c, const Win& w, double lo, double hi) {
     const double x = c.sx <= lo ? lo : hi;
     return c.dist(x) >= w.dist(x);
@@ -557,7 +656,7 @@ class Propagator {
       const double lo = std::max(w.b0, c.b0), hi = std::min(w.b1, c.b1);
       add_new(x, lo);  // the gap before w inside c's range
       scratch_.clear();
-      if (hi > lo && !(c.radial && radial_loses(c, w, lo, hi))) compare_on(c, w, lo, hi, scratch_);
+      if (hi > lo) compare_on(c, w, lo, hi, scratch_);
       if (scratch_.empty()) {
         local_.push_back(Piece{w.b0, w.b1, o});
         x = std::max(x, hi);
@@ -615,8 +714,8 @@ class Propagator {
       win(id).version = ver;
       win(id).b0 = p.b0;
       win(id).b1 = p.b1;
-      win(id).state = c.radial ? kDone : kQueued;
-      if (!c.radial) push_window(id);
+      win(id).state = kQueued;
+      push_window(id);
       p.id = id;
     }
     int prev = before;
@@ -656,7 +755,7 @@ class Propagator {
   bool try_merge(int ia, int ib) {
     Win& a = win(ia);
     Win& b = win(ib);
-    if (a.state != kQueued || b.state != kQueued || a.radial || b.radial || a.side != b.side || a.b1 != b.b0)
+    if (a.state != kQueued || b.state != kQueued || a.side != b.side || a.b1 != b.b0)
       return false;
     const double x0 = a.b0, xm = a.b1, x1 = b.b1;
     const double d0 = a.dist(x0), d1 = b.dist(x1);
@@ -718,11 +817,11 @@ class Propagator {
   void finish_new(int id, int before, int after) {
     Win& w = win(id);
     ++w.version;
-    w.state = w.radial ? kDone : kQueued;
+    w.state = kQueued;
     w.next = after;
     if (before < 0) head_[w.edge] = id;
     else win(before).next = id;
-    if (!w.radial) push_window(id);
+    push_window(id);
   }
 
   // Propagates window id across the face on the side away from its pseudo-source.
@@ -818,7 +917,6 @@ class Propagator {
     c.edge_p = w.edge;
     c.vsrc = w.vsrc;
     c.side = uint8_t(h & 1);
-    c.radial = 0;
     c.emitted = 0;
     if (t0 <= kSnap) t0 = 0;
     if (t1 >= 1 - kSnap) t1 = 1;
