@@ -15,11 +15,13 @@
 //     (along the edge to x, then w's own segment). So no point is reached strictly shortest through w,
 //     and points it would reach at equal length are reached through the other path, whose windows the
 //     same argument never removes. Symmetrically for B with d_w(x) + x, tested at b0.
-// (b) The same holds for a child window on an edge PQ of the face (tested at its far end from P and
-//     from Q), and for the face's third vertex V with |V q| <= max(|V c0|, |V c1|) (a segment's
-//     farthest point from V is an endpoint) against the child's smallest distance.
-// The tests are strict with a relative margin of kPruneMargin, so round-off cannot make them fire on
-// a tie.
+// It is applied to every new window before it is inserted (a child on an edge PQ of the face, tested
+// at its far end from P and from Q, and a vertex's emission onto an opposite edge). The tests are
+// strict with a relative margin of kPruneMargin, so round-off cannot make them fire on a tie.
+// Measured and left out: the same test again when a window is popped, and Xin & Wang's test
+// against the face's third vertex: on cow, knot, holes and a 20K-face genus-2 surface neither
+// changes the field (bit for bit), on 100K faces they fire for 0.08% of the children, and they
+// cost 5% of the instructions.
 #include "geodesic/exact_geodesic.h"
 
 #include <algorithm>
@@ -172,10 +174,15 @@ struct Win {
     const double dx = x - sx;
     return sigma + std::sqrt(dx * dx + sy * sy);
   }
-  double min_dist() const {
-    const double x = std::clamp(sx, b0, b1);
-    return dist(x);
+  // The smallest distance on [lo, hi] (distances are convex along the edge): at the foot of the
+  // pseudo-source when it is inside, where it is sigma + sy without a square root (bit for bit the
+  // same: the correctly rounded root of a correctly rounded square is the number itself).
+  double min_dist_on(double lo, double hi) const {
+    if (sx <= lo) return dist(lo);
+    if (sx >= hi) return dist(hi);
+    return sigma + sy;
   }
+  double min_dist() const { return min_dist_on(b0, b1); }
 };
 constexpr uint8_t kFree = 0, kQueued = 1, kDone = 2;
 
@@ -187,6 +194,29 @@ constexpr uint32_t kVertexBit = 0x80000000u;  // queue id of a vertex emission: 
 struct Piece {
   double b0, b1;
   int id;
+};
+
+// A list of pieces that only grows (no allocation once it is big enough) and whose push_back is
+// inlined: std::vector's was an out-of-line call in the hottest loop (2% of all instructions).
+class PieceList {
+ public:
+  void clear() { n_ = 0; }
+  bool empty() const { return n_ == 0; }
+  Piece& back() { return data_[n_ - 1]; }
+  void push_back(const Piece& p) {
+    if (n_ == data_.size()) grow();
+    data_[n_++] = p;
+  }
+  Piece* begin() { return data_.data(); }
+  Piece* end() { return data_.data() + n_; }
+  const Piece* begin() const { return data_.data(); }
+  const Piece* end() const { return data_.data() + n_; }
+  std::size_t capacity() const { return data_.size(); }
+
+ private:
+  [[gnu::noinline]] void grow() { data_.resize(std::max<std::size_t>(16, 2 * data_.size())); }
+  std::vector<Piece> data_;
+  std::size_t n_ = 0;
 };
 
 double mean_edge_length(const Geometry& g) {
@@ -292,6 +322,9 @@ class Propagator {
     // Radial windows add a few percent; the reserve is a guess, push_back handles the rest.
     f.windows.reserve(keys.size() + keys.size() / 4 + 64);
     for (int e = 0; e < g_.ne; ++e) {
+      // The windows are read in edge order, scattered over the pool: fetch the next edge's now.
+      if (e + 2 <= g_.ne)
+        for (uint32_t i = key_begin[e + 1]; i < key_begin[e + 2]; ++i) __builtin_prefetch(&win(keys[i].id));
       SortKey* k = keys.data() + key_begin[e];
       const std::size_t n = key_begin[e + 1] - key_begin[e];
       if (n > 1) std::sort(k, k + n, [](const SortKey& x, const SortKey& y) { return x.b0 < y.b0; });
@@ -400,14 +433,20 @@ class Propagator {
       // Where each radial window is shorter than w (A's parts all left of B's).
       scratch_.clear();
       local_.clear();
-      if (k < ka && w.b0 < xm) compare_on(ra, w, w.b0, std::min(w.b1, xm), scratch_);
-      if (k >= kb && w.b1 > xm) compare_on(rb, w, std::max(w.b0, xm), w.b1, local_);
+      if (k < ka && w.b0 < xm) {
+        const double lo = w.b0, hi = std::min(w.b1, xm);
+        compare_on(ra, w, lo, hi, ra.dist(lo), ra.dist(hi), scratch_);
+      }
+      if (k >= kb && w.b1 > xm) {
+        const double lo = std::max(w.b0, xm), hi = w.b1;
+        compare_on(rb, w, lo, hi, rb.dist(lo), rb.dist(hi), local_);
+      }
       if (scratch_.empty() && local_.empty()) {
         put(w, w.b0, w.b1);
         continue;
       }
       double start = w.b0;
-      const auto take = [&](const std::vector<Piece>& parts, int v) {
+      const auto take = [&](const PieceList& parts, int v) {
         for (const Piece& p : parts) {
           if (p.b0 - start > minw) put(w, start, p.b0);
           put_radial(v, p.b0, p.b1);
@@ -499,33 +538,34 @@ class Propagator {
       o.vsrc = v;
       o.side = uint8_t(ho & 1);
       o.emitted = 1;
-      // Most emissions reach faces the wavefront has already swept: the cheap filter (a) drops
+      // Most emissions reach faces the wavefront has already swept: the filter drops
       // about two thirds of these windows (cow, knot, holes, elephant-with-holes: 63-67%) before
       // they are compared with the edge's windows.
-      if (opts_.prune && beaten_along_edge(o)) {
-        ++pruned_;
-        update_vertex(g_.from(2 * eo), o.dist(0));
-        update_vertex(g_.he[2 * eo].to, o.dist(o.b1));
-        continue;
-      }
-      insert(o);
+      filter_and_insert(o);
     }
   }
 
-  // Filter (a) of the comment at the top: window c is beaten on its whole range by the path along
-  // its edge from one of the edge's endpoints.
-  bool beaten_along_edge(const Win& c) const {
+  // The filter of the comment at the top, then insert(): window c is dropped when it is beaten on
+  // its whole range by the path along its edge from one of the edge's endpoints (its endpoints'
+  // distances still count for the vertices).
+  void filter_and_insert(const Win& c) {
     const int e = c.edge;
     const double L = g_.len[e];
-    const double d1 = c.dist(c.b1), d0 = c.dist(c.b0);
-    return dist_[g_.from(2 * e)] + c.b1 < d1 - kPruneMargin * d1 ||
-           dist_[g_.he[2 * e].to] + (L - c.b0) < d0 - kPruneMargin * d0;
+    const double d0 = c.dist(c.b0), d1 = c.dist(c.b1);
+    const int a = g_.from(2 * e), b = g_.he[2 * e].to;
+    if (opts_.prune && (dist_[a] + c.b1 < d1 - kPruneMargin * d1 || dist_[b] + (L - c.b0) < d0 - kPruneMargin * d0)) {
+      ++pruned_;
+      if (c.b0 <= 0) update_vertex(a, d0);
+      if (c.b1 >= L) update_vertex(b, d1);
+      return;
+    }
+    insert(c, d0, d1);
   }
 
   // Where window `a` is shorter than window `b` by more than the tolerance, on [lo, hi]: appends
   // the maximal sub-intervals to `out`. The two distance functions are equal at the roots of a
   // quadratic (squaring twice); between consecutive roots the sign is read at the midpoint.
-  static void better_parts(const Win& a, const Win& b, double lo, double hi, std::vector<Piece>& out) {
+  static void better_parts(const Win& a, const Win& b, double lo, double hi, PieceList& out) {
     // u = x - b.sx; d_a = sa + sqrt((u-p)^2 + ha^2), d_b = sb + sqrt(u^2 + hb^2). With
     // delta = sb - sa: sqrt((u-p)^2 + ha^2) = delta + sqrt(u^2 + hb^2); squaring once gives
     // alpha u + beta = 2 delta sqrt(u^2 + hb^2), twice a quadratic. For delta = 0 the root of the
@@ -579,13 +619,15 @@ class Propagator {
   // window's minimum is at least the old one's maximum, no midpoint test of better_parts can pass
   // (it needs a margin of kBetterTol, far above round-off); when its maximum is below the old one's
   // minimum by the margin, every one passes and the pieces merge into [lo, hi]. So the answer is the
-  // same as better_parts', bit for bit.
-  static void compare_on(const Win& c, const Win& w, double lo, double hi, std::vector<Piece>& out) {
-    const double c_min = c.dist(std::clamp(c.sx, lo, hi));
+  // same as better_parts', bit for bit. c_lo and c_hi are c's distances at lo and hi (the caller
+  // often knows them already).
+  static void compare_on(const Win& c, const Win& w, double lo, double hi, double c_lo, double c_hi,
+                         PieceList& out) {
+    const double c_min = c.sx <= lo ? c_lo : c.sx >= hi ? c_hi : c.sigma + c.sy;
     const double w_lo = w.dist(lo), w_hi = w.dist(hi);
     if (c_min >= std::max(w_lo, w_hi)) return;
-    const double w_min = w.dist(std::clamp(w.sx, lo, hi));
-    const double c_max = std::max(c.dist(lo), c.dist(hi));
+    const double w_min = w.min_dist_on(lo, hi);
+    const double c_max = std::max(c_lo, c_hi);
     if (c_max < w_min - kBetterTol * w_min) {
       out.push_back(Piece{lo, hi, -1});
       return;
@@ -602,11 +644,12 @@ class Propagator {
   }
 
   // Inserts candidate window c on its edge: each point keeps the shorter of c and what is there.
-  void insert(const Win& c) {
+  // d0 and d1 are c's distances at c.b0 and c.b1.
+  void insert(const Win& c, double d0, double d1) {
     const int e = c.edge;
     const double L = g_.len[e];
-    if (c.b0 <= 0) update_vertex(g_.from(2 * e), c.dist(0));
-    if (c.b1 >= L) update_vertex(g_.he[2 * e].to, c.dist(L));
+    if (c.b0 <= 0) update_vertex(g_.from(2 * e), d0);
+    if (c.b1 >= L) update_vertex(g_.he[2 * e].to, d1);
     const double minw = kSliver * L;
     if (!(c.b1 - c.b0 > minw)) return;  // also zero-length edges and NaN ranges
 
@@ -656,7 +699,8 @@ class Propagator {
       const double lo = std::max(w.b0, c.b0), hi = std::min(w.b1, c.b1);
       add_new(x, lo);  // the gap before w inside c's range
       scratch_.clear();
-      if (hi > lo) compare_on(c, w, lo, hi, scratch_);
+      if (hi > lo)
+        compare_on(c, w, lo, hi, lo == c.b0 ? d0 : c.dist(lo), hi == c.b1 ? d1 : c.dist(hi), scratch_);
       if (scratch_.empty()) {
         local_.push_back(Piece{w.b0, w.b1, o});
         x = std::max(x, hi);
@@ -832,11 +876,7 @@ class Propagator {
     const int face = g_.he[ht].face;
     if (face < 0) return;
     const double L = g_.len[e];
-    const int va = g_.from(2 * e), vb = g_.he[2 * e].to;
-    if (opts_.prune && beaten_along_edge(w)) {
-      ++pruned_;
-      return;
-    }
+    const int va = g_.from(2 * e);
     ++propagated_;
     // Target face in this frame: A = (0, 0), B = (L, 0), C = (cx, -cy) with cy >= 0.
     const double cx = g_.he[ht].apex_x, cy = g_.he[ht].apex_y;
@@ -863,8 +903,8 @@ class Propagator {
     // Rays that miss C by round-off still give C its distance (the distance is 1-Lipschitz).
     if (xc >= w.b0 - snap && xc <= w.b1 + snap) update_vertex(vc, w.sigma + hyp(cx - sx, cy + sy));
     if (on_edge) {
-      make_child(w, hac, 0, 0, cx, -cy, 0.0, 1.0, va, vb, L, 0);
-      make_child(w, hcb, cx, -cy, L, 0, 0.0, 1.0, vc, va, 0, 0);
+      make_child(w, hac, 0, 0, cx, -cy, 0.0, 1.0, va);
+      make_child(w, hcb, cx, -cy, L, 0, 0.0, 1.0, vc);
       return;
     }
 
@@ -877,7 +917,7 @@ class Propagator {
         if (!(den > 0)) return 1.0;
         return std::clamp(sy * b / den, 0.0, 1.0);
       };
-      make_child(w, hac, 0, 0, cx, -cy, t_ac(lo), t_ac(hi), va, vb, L, 0);
+      make_child(w, hac, 0, 0, cx, -cy, t_ac(lo), t_ac(hi), va);
     }
     // Edge CB: t in [0, 1] from C to B; rays through b in [max(b0, xc), b1].
     if (w.b1 > xc) {
@@ -888,15 +928,14 @@ class Propagator {
         if (!(den > 0)) return 0.0;
         return std::clamp((sy * (b - cx) + cy * (b - sx)) / den, 0.0, 1.0);
       };
-      make_child(w, hcb, cx, -cy, L, 0, t_cb(lo), t_cb(hi), vc, va, 0, 0);
+      make_child(w, hcb, cx, -cy, L, 0, t_cb(lo), t_cb(hi), vc);
     }
   }
 
   // Child window of w on the edge of halfedge h (in the target face), whose segment runs from P=(px,py)
   // (vertex vp) to Q=(qx,qy) in w's frame; [t0, t1] is the part seen, as fractions from P to Q.
-  // The face's third vertex (not on h's edge) is vt at (tx, ty).
   void make_child(const Win& w, int h, double px, double py, double qx, double qy, double t0, double t1,
-                  int vp, int vt, double tx, double ty) {
+                  int vp) {
     const int e = h >> 1;
     const double L = g_.len[e];
     // Canonical frame of e: origin at from(2e). Is P that origin?
@@ -932,29 +971,7 @@ class Propagator {
       if (c.b1 >= L) update_vertex(g_.he[2 * e].to, c.dist(L));
       return;
     }
-    if (opts_.prune) {
-      const int a = g_.from(2 * e), b = g_.he[2 * e].to;
-      bool useless = beaten_along_edge(c);
-      if (!useless) {
-        const double dt = dist_[vt];
-        if (dt < kInf) {
-          const double e0x = ox + ux * c.b0, e0y = oy + uy * c.b0;
-          const double e1x = ox + ux * c.b1, e1y = oy + uy * c.b1;
-          // sqrt is monotone and correctly rounded: one root of the larger square is the same.
-          const double f0x = e0x - tx, f0y = e0y - ty, f1x = e1x - tx, f1y = e1y - ty;
-          const double far = std::sqrt(std::max(f0x * f0x + f0y * f0y, f1x * f1x + f1y * f1y));
-          const double km = c.min_dist();
-          if (dt + far < km - kPruneMargin * km) useless = true;
-        }
-      }
-      if (useless) {
-        ++pruned_;
-        if (c.b0 <= 0) update_vertex(a, c.dist(0));
-        if (c.b1 >= L) update_vertex(b, c.dist(L));
-        return;
-      }
-    }
-    insert(c);
+    filter_and_insert(c);
   }
 
   const Geometry& g_;
@@ -982,7 +999,7 @@ class Propagator {
   std::vector<double> dist_;
   std::vector<double> emitted_at_;
   BucketQueue heap_;
-  std::vector<Piece> local_, scratch_;
+  PieceList local_, scratch_;
   std::size_t alive_ = 0, peak_alive_ = 0;
   long long created_ = 0, propagated_ = 0, pruned_ = 0, emissions_ = 0, merged_ = 0;
   const double merge_tol_;  // absolute; 0: exact
