@@ -33,6 +33,7 @@
 
 #include "geodesic/bulk_memory.h"
 #include "geodesic/bucket_queue.h"
+#include "geodesic/corner_angle.h"
 #include "mesh/errors.h"
 
 namespace hcut {
@@ -115,9 +116,16 @@ Geometry build_geometry(const Mesh& mesh) {
   g.len.resize(g.ne);
   for (int e = 0; e < g.ne; ++e) g.len[e] = (p[g.he[2 * e].to] - p[g.he[2 * e + 1].to]).norm();
 
+  g.v_begin.assign(g.nv + 1, 0);
+  for (int h = 0; h < nh; ++h) ++g.v_begin[g.from(h) + 1];
+  for (int v = 0; v < g.nv; ++v) g.v_begin[v + 1] += g.v_begin[v];
+  g.v_out.resize(nh);
+  std::vector<uint32_t> fill(g.v_begin.begin(), g.v_begin.end() - 1);
+  for (int h = 0; h < nh; ++h) g.v_out[fill[g.from(h)]++] = h;
+
   g.pseudo.assign(g.nv, 0);
   g.boundary.assign(g.nv, 0);
-  std::vector<double> angle(g.nv, 0.0);
+  std::vector<double> angle(g.nv, 0.0);  // total angle, summed with approx_corner_angle
   for (int h = 0; h < nh; ++h) {
     if (g.he[h].face < 0) {
       g.boundary[g.he[h].to] = g.boundary[g.from(h)] = 1;
@@ -136,24 +144,37 @@ Geometry build_geometry(const Mesh& mesh) {
       g.he[h].apex_x = 0;
       g.he[h].apex_y = ac.norm();
     }
-    // The corner angle at the apex (each corner is the apex of exactly one halfedge).
+    // The corner angle at the apex (each corner is the apex of exactly one halfedge), between
+    // u = from - apex and w = to - apex, whose lengths are those of the face's other two edges.
     const Vec3 u = p[g.from(h)] - p[apex], w = p[g.he[h].to] - p[apex];
-    angle[apex] += std::atan2((u % w).norm(), u | w);
-    const double longest = std::max({L, u.norm(), w.norm()});
-    if (L <= kDegenerate * longest || g.he[h].apex_y <= kDegenerate * longest || u.norm() <= kDegenerate * longest ||
-        w.norm() <= kDegenerate * longest) {
+    angle[apex] += approx_corner_angle((u % w).norm(), u | w);
+    const double lu = g.len[g.he[g.he[h].next].next >> 1], lw = g.len[g.he[h].next >> 1];
+    const double longest = std::max({L, lu, lw});
+    if (L <= kDegenerate * longest || g.he[h].apex_y <= kDegenerate * longest || lu <= kDegenerate * longest ||
+        lw <= kDegenerate * longest) {
       g.pseudo[apex] = g.pseudo[g.from(h)] = g.pseudo[g.he[h].to] = 1;
     }
   }
-  for (int v = 0; v < g.nv; ++v)
-    if (g.boundary[v] || angle[v] > 2 * kPi * (1 - kFlatTol)) g.pseudo[v] = 1;
-
-  g.v_begin.assign(g.nv + 1, 0);
-  for (int h = 0; h < nh; ++h) ++g.v_begin[g.from(h) + 1];
-  for (int v = 0; v < g.nv; ++v) g.v_begin[v + 1] += g.v_begin[v];
-  g.v_out.resize(nh);
-  std::vector<uint32_t> fill(g.v_begin.begin(), g.v_begin.end() - 1);
-  for (int h = 0; h < nh; ++h) g.v_out[fill[g.from(h)]++] = h;
+  const double threshold = 2 * kPi * (1 - kFlatTol);
+  for (int v = 0; v < g.nv; ++v) {
+    if (g.boundary[v] || g.pseudo[v]) {
+      g.pseudo[v] = 1;
+      continue;
+    }
+    const uint32_t corners = g.v_begin[v + 1] - g.v_begin[v];
+    if (std::fabs(angle[v] - threshold) <= 2 * corners * kCornerAngleError) {
+      // Too close to call with the cheap sum (flat regions): the exact one. The corner at v in the
+      // face of an outgoing halfedge h is the apex of next(h).
+      double exact = 0;
+      for (uint32_t k = g.v_begin[v]; k < g.v_begin[v + 1]; ++k) {
+        const int hn = g.he[g.v_out[k]].next;
+        const Vec3 u = p[g.from(hn)] - p[v], w = p[g.he[hn].to] - p[v];
+        exact += std::atan2((u % w).norm(), u | w);
+      }
+      angle[v] = exact;
+    }
+    if (angle[v] > threshold) g.pseudo[v] = 1;
+  }
   return g;
 }
 

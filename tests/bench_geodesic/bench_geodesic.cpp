@@ -47,7 +47,10 @@ struct Row {
   long long approx_windows = 0;
 };
 
-Row run(const std::string& name, const Mesh& mesh, int n_sources, bool with_cgal) {
+// Each source is run `repeats` times by both codes, alternating, and each code's fastest run counts:
+// on a shared machine a run is only ever slowed down by others, so the minimum is the least noisy
+// estimate (one run of each on the biggest meshes, where a run takes seconds).
+Row run(const std::string& name, const Mesh& mesh, int n_sources, bool with_cgal, int repeats) {
   Row r;
   r.name = name;
   r.faces = int(mesh.n_faces());
@@ -57,9 +60,18 @@ Row run(const std::string& name, const Mesh& mesh, int n_sources, bool with_cgal
   for (int k = 0; k < n_sources; ++k) {
     const int s = int((long long)k * mesh.n_vertices() / n_sources);
     ExactGeodesicStats st;
-    double t = now();
-    const GeodesicField f = compute_exact_geodesic(mesh, s, {}, &st);
-    t_ours.push_back(now() - t);
+    GeodesicField f;
+    double best_ours = 1e300, best_cgal = 1e300, t = 0;
+    for (int rep = 0; rep < repeats; ++rep) {
+      t = now();
+      f = compute_exact_geodesic(mesh, s, {}, &st);
+      best_ours = std::min(best_ours, now() - t);
+      if (!with_cgal || rep + 1 == repeats) continue;  // the last CGAL run is the one checked below
+      t = now();
+      (void)test::cgal_vertex_distances(cm, s);
+      best_cgal = std::min(best_cgal, now() - t);
+    }
+    t_ours.push_back(best_ours);
     r.windows = std::max<long long>(r.windows, (long long)f.windows.size());
     r.bytes_per_face = std::max(r.bytes_per_face, double(st.peak_bytes) / mesh.n_faces());
     {
@@ -79,15 +91,11 @@ Row run(const std::string& name, const Mesh& mesh, int n_sources, bool with_cgal
     }
     if (!with_cgal) continue;
     t = now();
-    test::CgalShortestPath sp(cm);
-    sp.add_source_point(test::CgalMesh::Vertex_index(s));
-    sp.build_sequence_tree();
-    std::vector<double> ref(mesh.n_vertices());
-    for (auto v : cm.vertices()) ref[v.idx()] = sp.shortest_distance_to_source_points(v).first;
-    t_cgal.push_back(now() - t);
+    const std::vector<double> ref = test::cgal_vertex_distances(cm, s);
+    t_cgal.push_back(std::min(best_cgal, now() - t));
     double err = 0, mx = 0;
     for (std::size_t v = 0; v < ref.size(); ++v)
-      if (ref[v] >= 0 && std::isfinite(f.vertex_distance[v])) {
+      if (std::isfinite(ref[v]) && std::isfinite(f.vertex_distance[v])) {
         err = std::max(err, std::fabs(ref[v] - f.vertex_distance[v]));
         mx = std::max(mx, ref[v]);
       }
@@ -127,7 +135,7 @@ int main(int argc, char** argv) {
       if (!std::filesystem::exists(dir / name)) continue;
       const Mesh m = load_mesh((dir / name).string());
       if (m.n_faces() <= 1000) continue;
-      report(run(name, m, 3, with_cgal));
+      report(run(name, m, 3, with_cgal, 5));
     }
     // Generated genus-2 surfaces at about 20K, 100K and 400K faces.
     // CGAL on the ~400K-face one needs minutes and gigabytes: only with --big.
@@ -137,10 +145,11 @@ int main(int argc, char** argv) {
       o.resolution = res;
       const Mesh m = make_genus_surface(o).mesh;
       const bool big = m.n_faces() > 200000;
-      report(run("genus2 res " + std::to_string(res), m, big ? 1 : 2, with_cgal && (!big || with_big)));
+      report(run("genus2 res " + std::to_string(res), m, big ? 1 : 2, with_cgal && (!big || with_big),
+                 m.n_faces() < 50000 ? 3 : 1));
     }
   } else {
-    for (const std::string& f : files) report(run(f, load_mesh(f), 3, with_cgal));
+    for (const std::string& f : files) report(run(f, load_mesh(f), 3, with_cgal, getenv("REPS") ? atoi(getenv("REPS")) : 5));
   }
   std::vector<double> ratios;
   for (const Row& r : rows)
