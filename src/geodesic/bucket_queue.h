@@ -110,7 +110,7 @@ class BucketQueue {
   double inv_width_;
   std::size_t cur_ = 0;
   std::size_t size_ = 0;
-  std::vector<uint32_t> head_;
+  BulkVector<uint32_t> head_;
   BulkVector<Node> nodes_;
   uint32_t free_ = kNil;
   WindowQueue far_;

@@ -45,7 +45,7 @@ class BlockCache {
     return true;
   }
  private:
-  static constexpr int kMaxBlocks = 32;
+  static constexpr int kMaxBlocks = 64;
   static constexpr std::size_t kMaxBytes = std::size_t(64) << 20;
   struct Block {
     void* ptr;

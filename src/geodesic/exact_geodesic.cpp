@@ -71,10 +71,12 @@ struct Geometry {
     int to, face, next;
     double apex_x, apex_y;
   };
-  std::vector<Halfedge> he;
-  std::vector<double> len;                   // per edge
+  // The per-mesh and per-run arrays are BulkVectors (bulk_memory.h): on small meshes, fresh heap
+  // memory for them each run was 5% of the time in page faults and heap trimming (perf, rotor.off).
+  BulkVector<Halfedge> he;
+  BulkVector<double> len;         // per edge
   std::vector<uint32_t> v_begin;  // CSR of outgoing halfedges per vertex
-  std::vector<int> v_out;
+  BulkVector<int> v_out;
   std::vector<uint8_t> pseudo;    // vertex may become a pseudo-source
   std::vector<uint8_t> boundary;
   double diagonal = 0;            // of the bounding box
@@ -103,7 +105,7 @@ Geometry build_geometry(const Mesh& mesh) {
     if (mesh.halfedge_handle(mesh.edge_handle(e), 0).idx() != 2 * e)
       throw AlgorithmError("geodesic: unexpected OpenMesh halfedge numbering");
   }
-  std::vector<Vec3> p(g.nv);
+  BulkVector<Vec3> p(g.nv);
   for (int v = 0; v < g.nv; ++v) p[v] = mesh.point(mesh.vertex_handle(v));
   if (g.nv > 0) {
     Vec3 lo = p[0], hi = p[0];
@@ -125,7 +127,7 @@ Geometry build_geometry(const Mesh& mesh) {
 
   g.pseudo.assign(g.nv, 0);
   g.boundary.assign(g.nv, 0);
-  std::vector<double> angle(g.nv, 0.0);  // total angle, summed with approx_corner_angle
+  BulkVector<double> angle(g.nv, 0.0);  // total angle, summed with approx_corner_angle
   for (int h = 0; h < nh; ++h) {
     if (g.he[h].face < 0) {
       g.boundary[g.he[h].to] = g.boundary[g.from(h)] = 1;
@@ -320,21 +322,21 @@ class Propagator {
     f.complete = !stopped_;
     f.stop_radius = stopped_ ? opts_.stop_radius : 0;
     f.merge_tolerance = merge_tol_;
-    f.vertex_distance = dist_;
-    f.edge_length = g_.len;
+    f.vertex_distance.assign(dist_.begin(), dist_.end());
+    f.edge_length.assign(g_.len.begin(), g_.len.end());
     f.edge_vertex.resize(2 * std::size_t(g_.ne));
     f.edge_begin.assign(g_.ne + 1, 0);
     for (int e = 0; e < g_.ne; ++e) {
       f.edge_vertex[2 * e] = g_.from(2 * e);
       f.edge_vertex[2 * e + 1] = g_.he[2 * e].to;
     }
-    std::vector<uint32_t> key_begin(g_.ne + 1, 0);
+    BulkVector<uint32_t> key_begin(g_.ne + 1, 0);
     for (int i = 0; i < pool_size_; ++i)
       if (win(i).state != kFree) ++key_begin[win(i).edge + 1];
     for (int e = 0; e < g_.ne; ++e) key_begin[e + 1] += key_begin[e];
-    std::vector<SortKey> keys(key_begin[g_.ne]);
+    BulkVector<SortKey> keys(key_begin[g_.ne]);
     {
-      std::vector<uint32_t> fill(key_begin.begin(), key_begin.end() - 1);
+      BulkVector<uint32_t> fill(key_begin.begin(), key_begin.end() - 1);
       for (int i = 0; i < pool_size_; ++i) {
         const Win& w = win(i);
         if (w.state != kFree) keys[fill[w.edge]++] = SortKey{w.b0, i};
@@ -1015,10 +1017,10 @@ class Propagator {
   int pool_size_ = 0;
   int free_ = -1;
   Win& win(int i) { return blocks_[i >> block_bits_][i & ((1 << block_bits_) - 1)]; }
-  std::vector<int> head_;
-  std::vector<int> finger_;  // per edge: a window to start insertion walks from, or -1
-  std::vector<double> dist_;
-  std::vector<double> emitted_at_;
+  BulkVector<int> head_;
+  BulkVector<int> finger_;  // per edge: a window to start insertion walks from, or -1
+  BulkVector<double> dist_;
+  BulkVector<double> emitted_at_;
   BucketQueue heap_;
   PieceList local_, scratch_;
   std::size_t alive_ = 0, peak_alive_ = 0;
