@@ -441,7 +441,6 @@ class Propagator {
       o.edge_p = -1;
       o.source_vertex = v;
       o.pseudo_source = v;
-      ++created_;
       out.push_back(o);
     };
     const auto fill_gap = [&](double x0, double x1) {
@@ -615,7 +614,17 @@ class Propagator {
     } else if (qb != 0) {
       roots[nr++] = -qc / qb;
     }
-    std::sort(roots, roots + nr);
+    // At most three roots: sorted by compare-exchange, not a call to std::sort.
+    const auto order = [&](int i, int j) {
+      const double x = std::min(roots[i], roots[j]), y = std::max(roots[i], roots[j]);
+      roots[i] = x;
+      roots[j] = y;
+    };
+    if (nr >= 2) order(0, 1);
+    if (nr == 3) {
+      order(1, 2);
+      order(0, 1);
+    }
     double cut[5];
     int nc = 0;
     cut[nc++] = lo;

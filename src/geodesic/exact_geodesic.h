@@ -8,10 +8,11 @@
 // wide (bucket_queue.h: the order matters for the work, not for the field), with lazy deletion
 // through per-window version stamps. Saddle vertices (total angle > 2π, or within 1e-9 of flat), boundary
 // vertices and vertices of degenerate (zero-area / zero-length) corners become pseudo-sources.
-// A window is not propagated when a provably safe filter shows that every point it could reach is
-// strictly closer through a vertex of the face whose distance is already known (the rule of Xin &
-// Wang, "Improving Chen and Han's algorithm on the discrete geodesic problem", ACM TOG 28(4), 2009,
-// applied at the window's edge and at the children's edges; see exact_geodesic.cpp for the proof).
+// A new window is not inserted when a provably safe filter shows that every point of it is strictly
+// closer along its edge from one of the edge's endpoints, whose distance is already known (one of
+// the rules of Xin & Wang, "Improving Chen and Han's algorithm on the discrete geodesic problem",
+// ACM TOG 28(4), 2009; see exact_geodesic.cpp for the proof). Paths along an edge from a
+// pseudo-source ("radial" windows) are not propagated: they are merged into the field at the end.
 //
 // Numerics (exact_geodesic.cpp): windows narrower than 1e-13 L are dropped, gaps up to 1e-8 L left by
 // them are closed in the output (so each reached edge's windows partition [0, L] exactly); a new
