@@ -198,13 +198,9 @@ struct Win {
     return sigma + std::sqrt(dx * dx + sy * sy);
   }
   // The smallest distance on [lo, hi] (distances are convex along the edge): at the foot of the
-  // pseudo-source when it is inside, where it is sigma + sy without a square root (bit for bit the
-  // same: the correctly rounded root of a correctly rounded square is the number itself).
-  double min_dist_on(double lo, double hi) const {
-    if (sx <= lo) return dist(lo);
-    if (sx >= hi) return dist(hi);
-    return sigma + sy;
-  }
+  // pseudo-source clamped to the range. (Returning sigma + sy for a foot inside saves the root but
+  // costs a mispredicted branch: more instructions and mispredictions, cachegrind on cow.)
+  double min_dist_on(double lo, double hi) const { return dist(std::clamp(sx, lo, hi)); }
   double min_dist() const { return min_dist_on(b0, b1); }
 };
 constexpr uint8_t kFree = 0, kQueued = 1, kDone = 2;
@@ -655,6 +651,8 @@ class Propagator {
   // often knows them already).
   static void compare_on(const Win& c, const Win& w, double lo, double hi, double c_lo, double c_hi,
                          PieceList& out) {
+    // (sigma + sy is the distance at the foot, bit for bit: the correctly rounded root of a
+    // correctly rounded square is the number itself.)
     const double c_min = c.sx <= lo ? c_lo : c.sx >= hi ? c_hi : c.sigma + c.sy;
     const double w_lo = w.dist(lo), w_hi = w.dist(hi);
     if (c_min >= std::max(w_lo, w_hi)) return;
@@ -778,28 +776,25 @@ class Propagator {
       x = std::max(x, hi);
     }
     add_new(x, c.b1);
-    for (Piece& p : local_) {
-      if (p.id != -1) continue;
-      if (!(p.b1 - p.b0 > minw)) {
-        p.id = -2;  // a sliver of c: dropped
-        continue;
-      }
-      const int id = alloc();
-      const uint32_t ver = win(id).version + 1;
-      win(id) = c;
-      win(id).version = ver;
-      win(id).b0 = p.b0;
-      win(id).b1 = p.b1;
-      win(id).state = kQueued;
-      push_window(id);
-      p.id = id;
-    }
+    // One pass in order: c's pieces get their slots (slivers are dropped) and the edge is relinked.
     int prev = before;
     for (const Piece& p : local_) {
-      if (p.id < 0) continue;
-      if (prev < 0) head_[e] = p.id;
-      else win(prev).next = p.id;
-      prev = p.id;
+      int id = p.id;
+      if (id == -1) {
+        if (!(p.b1 - p.b0 > minw)) continue;  // a sliver of c: dropped
+        id = alloc();
+        Win& n = win(id);
+        const uint32_t ver = n.version + 1;
+        n = c;
+        n.version = ver;
+        n.b0 = p.b0;
+        n.b1 = p.b1;
+        n.state = kQueued;
+        push_window(id);
+      }
+      if (prev < 0) head_[e] = id;
+      else win(prev).next = id;
+      prev = id;
     }
     if (prev < 0) head_[e] = after;
     else win(prev).next = after;
