@@ -626,7 +626,8 @@ class Propagator {
     cut[nc++] = lo;
     for (int i = 0; i < nr; ++i) {
       const double x = roots[i] + b.sx;
-      if (x > cut[nc - 1] && x < hi) cut[nc++] = x;
+      cut[nc] = x;  // kept when it is inside and increasing (no branch: the roots fall anywhere)
+      nc += int(x > cut[nc - 1]) & int(x < hi);
     }
     cut[nc++] = hi;
     for (int i = 0; i + 1 < nc; ++i) {
@@ -910,8 +911,9 @@ class Propagator {
     const int n1 = g_.he[ht].next, n2 = g_.he[n1].next;
     const int vc = g_.he[n1].to;
     // Halfedges of the target face on AC and CB.
-    const int hac = (ht & 1) ? n1 : n2;
-    const int hcb = (ht & 1) ? n2 : n1;
+    const int after_ht[2] = {n2, n1};  // selected by index: ht's parity is a coin toss
+    const int hac = after_ht[ht & 1];
+    const int hcb = after_ht[1 - (ht & 1)];
     const double sx = w.sx, sy = w.sy;
     const bool flat = cy <= kDegenerate * std::max(L, std::fabs(cx));
     const double snap = kSnap * L;
@@ -967,8 +969,11 @@ class Propagator {
     const double L = g_.len[e];
     // Canonical frame of e: origin at from(2e). Is P that origin?
     const bool p_is_origin = g_.from(2 * e) == vp;
-    const double ox = p_is_origin ? px : qx, oy = p_is_origin ? py : qy;
-    const double ex = p_is_origin ? qx : px, ey = p_is_origin ? qy : py;
+    // Selected by index, not by branches: which end is the origin is a coin toss per child.
+    const double ends[2][2] = {{px, py}, {qx, qy}};
+    const int io = p_is_origin ? 0 : 1;
+    const double ox = ends[io][0], oy = ends[io][1];
+    const double ex = ends[1 - io][0], ey = ends[1 - io][1];
     double ux = ex - ox, uy = ey - oy;
     const double ul = hyp(ux, uy);
     if (!(ul > 0)) return;
@@ -984,14 +989,12 @@ class Propagator {
     c.vsrc = w.vsrc;
     c.side = uint8_t(h & 1);
     c.emitted = 0;
-    if (t0 <= kSnap) t0 = 0;
-    if (t1 >= 1 - kSnap) t1 = 1;
-    double x0 = (p_is_origin ? t0 : 1 - t1) * L;
-    double x1 = (p_is_origin ? t1 : 1 - t0) * L;
-    if (t0 <= 0) (p_is_origin ? x0 : x1) = p_is_origin ? 0 : L;
-    if (t1 >= 1) (p_is_origin ? x1 : x0) = p_is_origin ? L : 0;
-    c.b0 = std::max(0.0, x0);
-    c.b1 = std::min(L, x1);
+    t0 = t0 <= kSnap ? 0.0 : t0;
+    t1 = t1 >= 1 - kSnap ? 1.0 : t1;
+    // A snapped end is exactly its vertex: 0 * L = 0 and 1 * L = L.
+    const double xs[2][2] = {{t0 * L, t1 * L}, {(1 - t1) * L, (1 - t0) * L}};
+    c.b0 = std::max(0.0, xs[io][0]);
+    c.b1 = std::min(L, xs[io][1]);
     if (!(c.b1 > c.b0)) {
       // A single point: it can still be a vertex (the apex).
       if (c.b0 <= 0) update_vertex(g_.from(2 * e), c.dist(0));
