@@ -5,16 +5,18 @@
 // (key, id, version) entries (bucket_queue.h) orders windows and pseudo-source vertices by distance
 // up to a tenth of an edge length; an entry whose version no longer matches its window is stale and
 // skipped (lazy deletion).
-// Inserting a window is one sweep along its edge's list (insert()).
+// Inserting a window is one sweep along its edge's list (insert()). The paths along an edge from a
+// vertex that emitted ("radial" windows) are not in the pool: they are never propagated, and
+// take_field merges them into each edge's survivors (edge_windows()).
 //
 // The pruning filter (why it never drops a shortest path). Let w be a window with distance
 // d_w(q) = sigma + |q - s|, and v a vertex whose current estimate d(v) is the length of a real path.
-// (a) On w's own edge AB (A at x = 0): d_w(x) - x is non-increasing in x (|d/dx d_w| <= 1), so
-//     d(A) + b1 < d_w(b1) implies d(A) + x < d_w(x) on all of [b0, b1]; for any point r that w would
-//     reach through x, d_w(r) = d_w(x) + |x r| > d(A) + |A x| + |x r|, the length of a real path
-//     (along the edge to x, then w's own segment). So no point is reached strictly shortest through w,
-//     and points it would reach at equal length are reached through the other path, whose windows the
-//     same argument never removes. Symmetrically for B with d_w(x) + x, tested at b0.
+// On w's own edge AB (A at x = 0): d_w(x) - x is non-increasing in x (|d/dx d_w| <= 1), so
+// d(A) + b1 < d_w(b1) implies d(A) + x < d_w(x) on all of [b0, b1]; for any point r that w would
+// reach through x, d_w(r) = d_w(x) + |x r| > d(A) + |A x| + |x r|, the length of a real path
+// (along the edge to x, then w's own segment). So no point is reached strictly shortest through w,
+// and points it would reach at equal length are reached through the other path, whose windows the
+// same argument never removes. Symmetrically for B with d_w(x) + x, tested at b0.
 // It is applied to every new window before it is inserted (a child on an edge PQ of the face, tested
 // at its far end from P and from Q, and a vertex's emission onto an opposite edge). The tests are
 // strict with a relative margin of kPruneMargin, so round-off cannot make them fire on a tie.
@@ -540,7 +542,7 @@ class Propagator {
     for (uint32_t k = g_.v_begin[v]; k < g_.v_begin[v + 1]; ++k) {
       const int h = g_.v_out[k];
       // The path along the edge: its radial window is added to the field at the end
-      // (add_radial_windows), where it is compared only with the windows that survived.
+      // (edge_windows), where it is compared only with the windows that survived.
       update_vertex(g_.he[h].to, s + g_.len[h >> 1]);
       if (g_.he[h].face < 0) continue;
       const int ho = g_.he[h].next;
