@@ -5,10 +5,13 @@
 // bar: Surazhsky's approximate algorithm (merge tolerance 1e-4 of the diagonal): time, windows, and
 // its max error against our exact field relative to the largest distance.
 // Models: the shared ones over 1K faces, generated genus surfaces of ~20K, ~100K, ~400K faces.
+// Each source is run several times by both codes (see run()); for MESH arguments the environment
+// variable REPS sets how many (default 5).
 #include <algorithm>
 #include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -149,7 +152,9 @@ int main(int argc, char** argv) {
                  m.n_faces() < 50000 ? 3 : 1));
     }
   } else {
-    for (const std::string& f : files) report(run(f, load_mesh(f), 3, with_cgal, getenv("REPS") ? atoi(getenv("REPS")) : 5));
+    const char* reps = std::getenv("REPS");
+    const int repeats = reps ? std::max(1, std::atoi(reps)) : 5;
+    for (const std::string& f : files) report(run(f, load_mesh(f), 3, with_cgal, repeats));
   }
   std::vector<double> ratios;
   for (const Row& r : rows)
