@@ -35,13 +35,24 @@ namespace {
 const std::string kHcut = std::string(HCUT_BINARY_DIR) + "/hcut";
 const std::string kViewer = std::string(HCUT_BINARY_DIR) + "/hcut-view";
 
-fs::path work_dir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("hcut-reliability-" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+// This process's own folder, emptied when first used and removed at exit. Process ids are reused
+// (a CI run starts thousands of processes): a folder left by an earlier process with the same id
+// held its out-0.obj, and "no output file on failure" failed for a case that wrote none.
+struct WorkDir {
+  fs::path path;
+  WorkDir() : path(fs::temp_directory_path() / ("hcut-reliability-" + std::to_string(::getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~WorkDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+const fs::path& work_dir() {
+  static const WorkDir dir;
+  return dir.path;
 }
 
 std::string write_file(const std::string& name, const std::string& bytes) {
