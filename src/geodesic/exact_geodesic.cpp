@@ -182,30 +182,40 @@ Geometry build_geometry(const Mesh& mesh) {
   return g;
 }
 
-// A window in the pool. Frame: the canonical frame of its edge (x from from(2e) to to(2e)), y
-// towards face(2e + side), the face its paths come through.
+// A window in the pool, 48 bytes (the pool is nearly all of the propagation's memory). Frame: the
+// canonical frame of its edge (x from from(2e) to to(2e)), y towards face(2e + side), the face its
+// paths come through. Its offset sigma and pseudo-source vertex are those of the emission it
+// descends from, shared by all of that emission's windows: `src` indexes the Propagator's emission
+// table (sigma and vertex per entry) instead of 12 bytes in every window.
 struct Win {
-  double b0, b1, sx, sy, sigma;
+  double b0, b1, sx, sy;
+  int src;       // emission entry: sigma = src_sigma_[src], pseudo-source vertex = src_vertex_[src]
   int edge;
-  int edge_p;
-  int vsrc;      // pseudo-source vertex (whose image is (sx, sy))
   int next;      // next window on the edge, or next free slot
-  uint32_t version;
-  uint8_t side;
-  uint8_t emitted;  // put down directly by a vertex emission (source_vertex = vsrc)
-  uint8_t state;    // kFree, kQueued, kDone
-
-  double dist(double x) const {
-    const double dx = x - sx;
-    return sigma + std::sqrt(dx * dx + sy * sy);
-  }
-  // The smallest distance on [lo, hi] (distances are convex along the edge): at the foot of the
-  // pseudo-source clamped to the range. (Returning sigma + sy for a foot inside saves the root but
-  // costs a mispredicted branch: more instructions and mispredictions, cachegrind on cow.)
-  double min_dist_on(double lo, double hi) const { return dist(std::clamp(sx, lo, hi)); }
-  double min_dist() const { return min_dist_on(b0, b1); }
+  // The slot's stamp for lazy deletion in the queue. 24 bits: should it wrap, a stale queue entry
+  // could pass for the slot's current window, which is then propagated early; the propagation is
+  // label-correcting, so that costs order, never correctness.
+  uint32_t version : 24;
+  uint32_t side : 1;
+  uint32_t state : 2;    // kFree, kQueued, kDone
+  uint32_t emitted : 1;  // put down directly by a vertex emission (source_vertex = pseudo-source)
+  uint32_t ep : 2;       // edge_p: kNoParent, or which edge of face(2 * edge + side) after this one
 };
-constexpr uint8_t kFree = 0, kQueued = 1, kDone = 2;
+static_assert(sizeof(Win) == 48, "the window pool's record");
+constexpr uint32_t kFree = 0, kQueued = 1, kDone = 2;
+constexpr uint32_t kNoParent = 0, kParentNext = 1, kParentPrev = 2;
+
+// Distance of window w with offset sigma at x, and its smallest value on [lo, hi] (distances are
+// convex along the edge: at the foot of the pseudo-source clamped to the range; returning
+// sigma + sy for a foot inside saves the root but costs a mispredicted branch: more instructions and
+// mispredictions, cachegrind on cow).
+inline double win_dist(const Win& w, double sigma, double x) {
+  const double dx = x - w.sx;
+  return sigma + std::sqrt(dx * dx + w.sy * w.sy);
+}
+inline double win_min_dist_on(const Win& w, double sigma, double lo, double hi) {
+  return win_dist(w, sigma, std::clamp(w.sx, lo, hi));
+}
 
 inline double hyp(double x, double y) { return std::sqrt(x * x + y * y); }
 
@@ -265,7 +275,7 @@ class Propagator {
     finger_.assign(g.ne, -1);
     dist_.assign(g.nv, kInf);
     emitted_at_.assign(g.nv, kInf);
-    block_bits_ = g.ne >= 8192 ? 15 : 12;
+    block_bits_ = g.ne >= 8192 ? 17 : 12;
   }
 
   void run(int source, ExactGeodesicStats& st) {
@@ -306,14 +316,19 @@ class Propagator {
     st.pseudo_sources = emissions_;
     st.windows_merged = merged_;
     st.peak_windows = peak_alive_;
-    st.peak_bytes = blocks_.size() * (sizeof(Win) << block_bits_) + heap_.capacity_bytes() +
+    // The pool's slots ever used (a block's untouched tail costs no memory: its pages are never
+    // faulted in), the queue, the per-edge, per-vertex and per-mesh arrays, the emission table.
+    st.peak_bytes = std::size_t(pool_size_) * sizeof(Win) + heap_.capacity_bytes() +
                     (head_.capacity() + finger_.capacity()) * 4 + dist_.capacity() * 16 + g_.bytes() +
-                    scratch_.capacity() * sizeof(Piece) * 2;
+                    scratch_.capacity() * sizeof(Piece) * 2 + src_sigma_.capacity() * 8 +
+                    src_vertex_.capacity() * 4;
   }
 
   // The field: each edge's surviving windows in order along it, with the radial windows of its
-  // endpoints merged in (edge_windows). The pool is read twice in order (count, then 16-byte sort
-  // keys), the keys are sorted per edge, and each window is copied once, straight to its place.
+  // endpoints merged in (edge_windows). The pool is read twice in order (count, then the ids per
+  // edge), each edge's ids are sorted by b0, and each window is copied once, straight to its place.
+  // Ids alone (4 bytes, not a 16-byte copy of b0 with the id): the sort reads the windows that the
+  // copy reads next anyway, and the ids exist while the pool and the field both do (the peak).
   GeodesicField take_field(int source) {
     GeodesicField f;
     f.source = source;
@@ -332,12 +347,12 @@ class Propagator {
     for (int i = 0; i < pool_size_; ++i)
       if (win(i).state != kFree) ++key_begin[win(i).edge + 1];
     for (int e = 0; e < g_.ne; ++e) key_begin[e + 1] += key_begin[e];
-    BulkVector<SortKey> keys(key_begin[g_.ne]);
+    BulkVector<uint32_t> keys(key_begin[g_.ne]);
     {
       BulkVector<uint32_t> fill(key_begin.begin(), key_begin.end() - 1);
       for (int i = 0; i < pool_size_; ++i) {
         const Win& w = win(i);
-        if (w.state != kFree) keys[fill[w.edge]++] = SortKey{w.b0, i};
+        if (w.state != kFree) keys[fill[w.edge]++] = uint32_t(i);
       }
     }
     // Radial windows add a few percent; the reserve is a guess, push_back handles the rest.
@@ -345,10 +360,10 @@ class Propagator {
     for (int e = 0; e < g_.ne; ++e) {
       // The windows are read in edge order, scattered over the pool: fetch the next edge's now.
       if (e + 2 <= g_.ne)
-        for (uint32_t i = key_begin[e + 1]; i < key_begin[e + 2]; ++i) __builtin_prefetch(&win(keys[i].id));
-      SortKey* k = keys.data() + key_begin[e];
+        for (uint32_t i = key_begin[e + 1]; i < key_begin[e + 2]; ++i) __builtin_prefetch(&win(int(keys[i])));
+      uint32_t* k = keys.data() + key_begin[e];
       const std::size_t n = key_begin[e + 1] - key_begin[e];
-      if (n > 1) std::sort(k, k + n, [](const SortKey& x, const SortKey& y) { return x.b0 < y.b0; });
+      if (n > 1) std::sort(k, k + n, [this](uint32_t x, uint32_t y) { return win(int(x)).b0 < win(int(y)).b0; });
       f.edge_begin[e] = static_cast<uint32_t>(f.windows.size());
       edge_windows(e, k, n, f.windows);
       close_gaps(f.windows.data() + f.edge_begin[e], f.windows.size() - f.edge_begin[e], g_.len[e]);
@@ -358,11 +373,6 @@ class Propagator {
   }
 
  private:
-  struct SortKey {
-    double b0;
-    int id;
-  };
-
   // Appends edge e's windows to `out` in order: the pool windows `keys[0..n)` (sorted by b0) and
   // the radial windows of its endpoints. The radial window of an endpoint v that emitted at
   // distance s is the path along the edge, s + |x - v|; it takes a part of the edge where it is
@@ -375,7 +385,7 @@ class Propagator {
   // radial window of A does not win at a window's near end it wins nowhere further (ties aside,
   // where the window keeps the point); the same from B's end. Between the two radial windows the
   // edge splits where they are equal.
-  void edge_windows(int e, const SortKey* keys, std::size_t n, BulkVector<Window>& out) {
+  void edge_windows(int e, const uint32_t* keys, std::size_t n, BulkVector<Window>& out) {
     const int va = g_.from(2 * e), vb = g_.he[2 * e].to;
     const double L = g_.len[e];
     const double sa = emitted_at_[va], sb = emitted_at_[vb];
@@ -385,16 +395,16 @@ class Propagator {
       o.b1 = b1;
       o.sx = w.sx;
       o.sy = w.sy;
-      o.sigma = w.sigma;
+      o.sigma = src_sigma_[w.src];
       o.face_p = g_.he[2 * e + w.side].face;
-      o.edge_p = w.edge_p;
-      o.source_vertex = w.emitted ? w.vsrc : -1;
-      o.pseudo_source = w.vsrc;
+      o.edge_p = edge_p(w);
+      o.pseudo_source = src_vertex_[w.src];
+      o.source_vertex = w.emitted ? o.pseudo_source : -1;
       out.push_back(o);
     };
     if (sa == kInf && sb == kInf) {
       for (std::size_t k = 0; k < n; ++k) {
-        const Win& w = win(keys[k].id);
+        const Win& w = win(int(keys[k]));
         put(w, w.b0, w.b1);
       }
       return;
@@ -404,14 +414,12 @@ class Propagator {
     ra.b1 = rb.b1 = L;
     ra.sx = 0;
     rb.sx = L;
-    ra.sigma = sa;
-    rb.sigma = sb;
     // Where the two radial windows are equal; A's may take only [0, xm], B's only [xm, L].
     double xm = sa == kInf ? 0 : sb == kInf ? L : std::clamp(0.5 * (sb + L - sa), 0.0, L);
     // A's radial window is compared with windows [0, ka), B's with [kb, n).
     const auto loses_on = [&](const Win& r, std::size_t k) {
-      const Win& w = win(keys[k].id);
-      return radial_loses(r, w, w.b0, w.b1);
+      const Win& w = win(int(keys[k]));
+      return radial_loses(r, r.sx == 0 ? sa : sb, w, sigma(w), w.b0, w.b1);
     };
     std::size_t ka = 0, kb = n;
     if (sa < kInf)
@@ -447,19 +455,20 @@ class Propagator {
     };
     double x = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      const Win& w = win(keys[k].id);
+      const Win& w = win(int(keys[k]));
       fill_gap(x, w.b0);
       x = std::max(x, w.b1);
       // Where each radial window is shorter than w (A's parts all left of B's).
       scratch_.clear();
       local_.clear();
+      const double sw = sigma(w);
       if (k < ka && w.b0 < xm) {
         const double lo = w.b0, hi = std::min(w.b1, xm);
-        compare_on(ra, w, lo, hi, ra.dist(lo), ra.dist(hi), scratch_);
+        compare_on(ra, sa, w, sw, lo, hi, win_dist(ra, sa, lo), win_dist(ra, sa, hi), scratch_);
       }
       if (k >= kb && w.b1 > xm) {
         const double lo = std::max(w.b0, xm), hi = w.b1;
-        compare_on(rb, w, lo, hi, rb.dist(lo), rb.dist(hi), local_);
+        compare_on(rb, sb, w, sw, lo, hi, win_dist(rb, sb, lo), win_dist(rb, sb, hi), local_);
       }
       if (scratch_.empty() && local_.empty()) {
         put(w, w.b0, w.b1);
@@ -520,7 +529,7 @@ class Propagator {
   }
   void push_window(int id) {
     Win& w = win(id);
-    heap_.push(QueueEntry{w.min_dist(), uint32_t(id), w.version});
+    heap_.push(QueueEntry{min_dist(w), uint32_t(id), w.version});
   }
 
   void update_vertex(int v, double d) {
@@ -539,6 +548,7 @@ class Propagator {
     const double s = dist_[v];
     emitted_at_[v] = s;
     ++emissions_;
+    const int src = new_src(s, v);
     for (uint32_t k = g_.v_begin[v]; k < g_.v_begin[v + 1]; ++k) {
       const int h = g_.v_out[k];
       // The path along the edge: its radial window is added to the field at the end
@@ -552,26 +562,26 @@ class Propagator {
       o.b1 = g_.len[eo];
       o.sx = g_.he[ho].apex_x;
       o.sy = g_.he[ho].apex_y;
-      o.sigma = s;
+      o.src = src;
       o.edge = eo;
-      o.edge_p = -1;
-      o.vsrc = v;
-      o.side = uint8_t(ho & 1);
+      o.ep = kNoParent;
+      o.side = ho & 1;
       o.emitted = 1;
       // Most emissions reach faces the wavefront has already swept: the filter drops
       // about two thirds of these windows (cow, knot, holes, elephant-with-holes: 63-67%) before
       // they are compared with the edge's windows.
-      filter_and_insert(o);
+      filter_and_insert(o, s);
     }
   }
 
   // The filter of the comment at the top, then insert(): window c is dropped when it is beaten on
   // its whole range by the path along its edge from one of the edge's endpoints (its endpoints'
   // distances still count for the vertices).
-  void filter_and_insert(const Win& c) {
+  // sc is c's offset sigma.
+  void filter_and_insert(const Win& c, double sc) {
     const int e = c.edge;
     const double L = g_.len[e];
-    const double d0 = c.dist(c.b0), d1 = c.dist(c.b1);
+    const double d0 = win_dist(c, sc, c.b0), d1 = win_dist(c, sc, c.b1);
     const int a = g_.from(2 * e), b = g_.he[2 * e].to;
     if (opts_.prune && (dist_[a] + c.b1 < d1 - kPruneMargin * d1 || dist_[b] + (L - c.b0) < d0 - kPruneMargin * d0)) {
       ++pruned_;
@@ -579,20 +589,21 @@ class Propagator {
       if (c.b1 >= L) update_vertex(b, d1);
       return;
     }
-    insert(c, d0, d1);
+    insert(c, sc, d0, d1);
   }
 
   // Where window `a` is shorter than window `b` by more than the tolerance, on [lo, hi]: appends
   // the maximal sub-intervals to `out`. The two distance functions are equal at the roots of a
   // quadratic (squaring twice); between consecutive roots the sign is read at the midpoint.
-  static void better_parts(const Win& a, const Win& b, double lo, double hi, PieceList& out) {
+  static void better_parts(const Win& a, double sa, const Win& b, double sb, double lo, double hi,
+                           PieceList& out) {
     // u = x - b.sx; d_a = sa + sqrt((u-p)^2 + ha^2), d_b = sb + sqrt(u^2 + hb^2). With
     // delta = sb - sa: sqrt((u-p)^2 + ha^2) = delta + sqrt(u^2 + hb^2); squaring once gives
     // alpha u + beta = 2 delta sqrt(u^2 + hb^2), twice a quadratic. For delta = 0 the root of the
     // linear equation is the only one (and the quadratic's double root, which round-off can lose),
     // so it is always added as a candidate cut: extra cuts are harmless, the midpoint test decides.
     const double p = a.sx - b.sx;
-    const double delta = b.sigma - a.sigma;
+    const double delta = sb - sa;
     const double alpha = -2 * p;
     const double beta = p * p + a.sy * a.sy - b.sy * b.sy - delta * delta;
     const double qa = alpha * alpha - 4 * delta * delta;
@@ -636,7 +647,7 @@ class Propagator {
       const double s = cut[i], t = cut[i + 1];
       if (!(t > s)) continue;
       const double m = 0.5 * (s + t);
-      const double da = a.dist(m), db = b.dist(m);
+      const double da = win_dist(a, sa, m), db = win_dist(b, sb, m);
       if (da < db - kBetterTol * db) {
         if (!out.empty() && out.back().b1 >= s) out.back().b1 = t;
         else out.push_back(Piece{s, t, -1});
@@ -652,33 +663,33 @@ class Propagator {
   // minimum by the margin, every one passes and the pieces merge into [lo, hi]. So the answer is the
   // same as better_parts', bit for bit. c_lo and c_hi are c's distances at lo and hi (the caller
   // often knows them already).
-  static void compare_on(const Win& c, const Win& w, double lo, double hi, double c_lo, double c_hi,
-                         PieceList& out) {
+  static void compare_on(const Win& c, double sc, const Win& w, double sw, double lo, double hi,
+                         double c_lo, double c_hi, PieceList& out) {
     // (sigma + sy is the distance at the foot, bit for bit: the correctly rounded root of a
     // correctly rounded square is the number itself.)
-    const double c_min = c.sx <= lo ? c_lo : c.sx >= hi ? c_hi : c.sigma + c.sy;
-    const double w_lo = w.dist(lo), w_hi = w.dist(hi);
+    const double c_min = c.sx <= lo ? c_lo : c.sx >= hi ? c_hi : sc + c.sy;
+    const double w_lo = win_dist(w, sw, lo), w_hi = win_dist(w, sw, hi);
     if (c_min >= std::max(w_lo, w_hi)) return;
-    const double w_min = w.min_dist_on(lo, hi);
+    const double w_min = win_min_dist_on(w, sw, lo, hi);
     const double c_max = std::max(c_lo, c_hi);
     if (c_max < w_min - kBetterTol * w_min) {
       out.push_back(Piece{lo, hi, -1});
       return;
     }
-    better_parts(c, w, lo, hi, out);
+    better_parts(c, sc, w, sw, lo, hi, out);
   }
 
   // A radial window c (distance s + |x - sx| with sx = 0 or L) against any window w on [lo, hi]:
   // c - w is monotone there (c's slope is +1 or -1, |w's| is at most 1), so when c is not shorter at
   // the end nearer c's vertex it is nowhere shorter, and compare_on would find no piece.
-  static bool radial_loses(const Win& c, const Win& w, double lo, double hi) {
+  static bool radial_loses(const Win& c, double sc, const Win& w, double sw, double lo, double hi) {
     const double x = c.sx <= lo ? lo : hi;
-    return c.dist(x) >= w.dist(x);
+    return win_dist(c, sc, x) >= win_dist(w, sw, x);
   }
 
   // Inserts candidate window c on its edge: each point keeps the shorter of c and what is there.
-  // d0 and d1 are c's distances at c.b0 and c.b1.
-  void insert(const Win& c, double d0, double d1) {
+  // sc is c's offset sigma, d0 and d1 its distances at c.b0 and c.b1.
+  void insert(const Win& c, double sc, double d0, double d1) {
     const int e = c.edge;
     const double L = g_.len[e];
     if (c.b0 <= 0) update_vertex(g_.from(2 * e), d0);
@@ -733,7 +744,8 @@ class Propagator {
       add_new(x, lo);  // the gap before w inside c's range
       scratch_.clear();
       if (hi > lo)
-        compare_on(c, w, lo, hi, lo == c.b0 ? d0 : c.dist(lo), hi == c.b1 ? d1 : c.dist(hi), scratch_);
+        compare_on(c, sc, w, sigma(w), lo, hi, lo == c.b0 ? d0 : win_dist(c, sc, lo),
+                   hi == c.b1 ? d1 : win_dist(c, sc, hi), scratch_);
       if (scratch_.empty()) {
         local_.push_back(Piece{w.b0, w.b1, o});
         x = std::max(x, hi);
@@ -748,10 +760,10 @@ class Propagator {
         if (kept++ == 0) {
           // A queued window whose smallest distance survives the trim keeps its queue entry (same
           // key, same id: the order of the queue is unchanged); otherwise it is queued again.
-          const double key_before = w.min_dist();
+          const double key_before = min_dist(w);
           w.b0 = a;
           w.b1 = b;
-          if (w.min_dist() == key_before) {
+          if (min_dist(w) == key_before) {
             local_.push_back(Piece{a, b, id});
             return;
           }
@@ -832,15 +844,18 @@ class Propagator {
     if (a.state != kQueued || b.state != kQueued || a.side != b.side || a.b1 != b.b0)
       return false;
     const double x0 = a.b0, xm = a.b1, x1 = b.b1;
-    const double d0 = a.dist(x0), d1 = b.dist(x1);
+    const double sa = sigma(a), sb = sigma(b);
+    const auto da = [&](double x) { return win_dist(a, sa, x); };
+    const auto db = [&](double x) { return win_dist(b, sb, x); };
+    const double d0 = da(x0), d1 = db(x1);
     const double ma = 0.5 * (x0 + xm), mb = 0.5 * (xm + x1);
-    const double da_m = a.dist(ma), db_m = b.dist(mb), dj = a.dist(xm), dj_b = b.dist(xm);
+    const double da_m = da(ma), db_m = db(mb), dj = da(xm), dj_b = db(xm);
     double best_err = merge_tol_;
     bool found = false;
     double bsx = 0, bsy = 0, bsigma = 0;
     bool from_a = true;
     for (int k = 0; k < 2; ++k) {
-      const double sg = k == 0 ? a.sigma : b.sigma;
+      const double sg = k == 0 ? sa : sb;
       const double r0 = d0 - sg, r1 = d1 - sg;
       if (!(r0 >= 0 && r1 >= 0)) continue;
       const double sx = (r0 * r0 - r1 * r1 + x1 * x1 - x0 * x0) / (2 * (x1 - x0));
@@ -849,17 +864,17 @@ class Propagator {
       Win m = a;
       m.sx = sx;
       m.sy = std::sqrt(h2);
-      m.sigma = sg;
+      const auto dm = [&](double x) { return win_dist(m, sg, x); };
       // Coverage: beyond the edge, the merged window's outer rays must not turn inwards of the
       // originals' (ray through x0 at least as far left as a's, through x1 as far right as b's),
       // so the region its children cover contains what a's and b's would have covered. Otherwise
       // parts of the next faces can be left to no window at all.
       if ((x0 - m.sx) * a.sy > (x0 - a.sx) * m.sy || (x1 - m.sx) * b.sy < (x1 - b.sx) * m.sy) continue;
-      double err = std::max({std::fabs(m.dist(xm) - dj), std::fabs(m.dist(xm) - dj_b),
-                             std::fabs(m.dist(ma) - da_m), std::fabs(m.dist(mb) - db_m)});
+      double err = std::max({std::fabs(dm(xm) - dj), std::fabs(dm(xm) - dj_b), std::fabs(dm(ma) - da_m),
+                             std::fabs(dm(mb) - db_m)});
       for (int q = 1; q < 4 && err <= best_err; q += 2) {  // quarter points of both windows
         const double xa = x0 + 0.25 * q * (xm - x0), xb = xm + 0.25 * q * (x1 - xm);
-        err = std::max({err, std::fabs(m.dist(xa) - a.dist(xa)), std::fabs(m.dist(xb) - b.dist(xb))});
+        err = std::max({err, std::fabs(dm(xa) - da(xa)), std::fabs(dm(xb) - db(xb))});
       }
       if (err <= best_err) {
         best_err = err;
@@ -873,13 +888,12 @@ class Propagator {
     if (!found) return false;
     // Provenance: the face is the same; the parent edge and pseudo-source vertex of the wider part.
     const bool a_wider = (a.b1 - a.b0) >= (b.b1 - b.b0);
-    a.edge_p = a_wider ? a.edge_p : b.edge_p;
-    a.vsrc = from_a ? a.vsrc : b.vsrc;
+    a.ep = a_wider ? a.ep : b.ep;  // codes of the same face: comparable
+    a.src = new_src(bsigma, src_vertex_[from_a ? a.src : b.src]);
     a.emitted = false;
     a.b1 = b.b1;
     a.sx = bsx;
     a.sy = bsy;
-    a.sigma = bsigma;
     a.next = b.next;
     ++a.version;
     release(ib);
@@ -916,7 +930,7 @@ class Propagator {
     const int after_ht[2] = {n2, n1};  // selected by index: ht's parity is a coin toss
     const int hac = after_ht[ht & 1];
     const int hcb = after_ht[1 - (ht & 1)];
-    const double sx = w.sx, sy = w.sy;
+    const double sx = w.sx, sy = w.sy, sw = sigma(w);
     const bool flat = cy <= kDegenerate * std::max(L, std::fabs(cx));
     const double snap = kSnap * L;
     double xc;  // where the ray from s through C crosses AB
@@ -932,10 +946,10 @@ class Propagator {
       return;  // s on the edge's line outside the window: its rays graze the face
     }
     // Rays that miss C by round-off still give C its distance (the distance is 1-Lipschitz).
-    if (xc >= w.b0 - snap && xc <= w.b1 + snap) update_vertex(vc, w.sigma + hyp(cx - sx, cy + sy));
+    if (xc >= w.b0 - snap && xc <= w.b1 + snap) update_vertex(vc, sw + hyp(cx - sx, cy + sy));
     if (on_edge) {
-      make_child(w, hac, 0, 0, cx, -cy, 0.0, 1.0, va);
-      make_child(w, hcb, cx, -cy, L, 0, 0.0, 1.0, vc);
+      make_child(w, sw, hac, 0, 0, cx, -cy, 0.0, 1.0, va);
+      make_child(w, sw, hcb, cx, -cy, L, 0, 0.0, 1.0, vc);
       return;
     }
 
@@ -948,7 +962,7 @@ class Propagator {
         if (!(den > 0)) return 1.0;
         return std::clamp(sy * b / den, 0.0, 1.0);
       };
-      make_child(w, hac, 0, 0, cx, -cy, t_ac(lo), t_ac(hi), va);
+      make_child(w, sw, hac, 0, 0, cx, -cy, t_ac(lo), t_ac(hi), va);
     }
     // Edge CB: t in [0, 1] from C to B; rays through b in [max(b0, xc), b1].
     if (w.b1 > xc) {
@@ -959,13 +973,13 @@ class Propagator {
         if (!(den > 0)) return 0.0;
         return std::clamp((sy * (b - cx) + cy * (b - sx)) / den, 0.0, 1.0);
       };
-      make_child(w, hcb, cx, -cy, L, 0, t_cb(lo), t_cb(hi), vc);
+      make_child(w, sw, hcb, cx, -cy, L, 0, t_cb(lo), t_cb(hi), vc);
     }
   }
 
   // Child window of w on the edge of halfedge h (in the target face), whose segment runs from P=(px,py)
   // (vertex vp) to Q=(qx,qy) in w's frame; [t0, t1] is the part seen, as fractions from P to Q.
-  void make_child(const Win& w, int h, double px, double py, double qx, double qy, double t0, double t1,
+  void make_child(const Win& w, double w_sigma, int h, double px, double py, double qx, double qy, double t0, double t1,
                   int vp) {
     const int e = h >> 1;
     const double L = g_.len[e];
@@ -985,11 +999,11 @@ class Propagator {
     const double rx = w.sx - ox, ry = w.sy - oy;
     c.sx = rx * ux + ry * uy;
     c.sy = std::fabs(ux * ry - uy * rx);
-    c.sigma = w.sigma;
+    c.src = w.src;
     c.edge = e;
-    c.edge_p = w.edge;
-    c.vsrc = w.vsrc;
-    c.side = uint8_t(h & 1);
+    // h is c's halfedge in the target face; w's edge is one of that face's other two.
+    c.ep = (g_.he[h].next >> 1) == w.edge ? kParentNext : kParentPrev;
+    c.side = h & 1;
     c.emitted = 0;
     t0 = t0 <= kSnap ? 0.0 : t0;
     t1 = t1 >= 1 - kSnap ? 1.0 : t1;
@@ -999,20 +1013,37 @@ class Propagator {
     c.b1 = std::min(L, xs[io][1]);
     if (!(c.b1 > c.b0)) {
       // A single point: it can still be a vertex (the apex).
-      if (c.b0 <= 0) update_vertex(g_.from(2 * e), c.dist(0));
-      if (c.b1 >= L) update_vertex(g_.he[2 * e].to, c.dist(L));
+      if (c.b0 <= 0) update_vertex(g_.from(2 * e), win_dist(c, w_sigma, 0));
+      if (c.b1 >= L) update_vertex(g_.he[2 * e].to, win_dist(c, w_sigma, L));
       return;
     }
-    filter_and_insert(c);
+    filter_and_insert(c, w_sigma);
+  }
+
+  // The emission table: every window descends from one vertex emission (or, approximate mode only,
+  // a merge) and shares its offset and pseudo-source vertex.
+  int new_src(double sigma, int vertex) {
+    src_sigma_.push_back(sigma);
+    src_vertex_.push_back(vertex);
+    return int(src_sigma_.size()) - 1;
+  }
+  double sigma(const Win& w) const { return src_sigma_[w.src]; }
+  double min_dist(const Win& w) const { return win_min_dist_on(w, sigma(w), w.b0, w.b1); }
+  // The edge that held w's parent window (-1 for an emission): one of face(2 * edge + side)'s others.
+  int edge_p(const Win& w) const {
+    if (w.ep == kNoParent) return -1;
+    const int h1 = g_.he[2 * w.edge + w.side].next;
+    return (w.ep == kParentNext ? h1 : g_.he[h1].next) >> 1;
   }
 
   const Geometry& g_;
   const ExactGeodesicOptions& opts_;
   // Window pool in fixed blocks (uninitialised: every slot is written when allocated): no
-  // reallocation or copying as it grows, indices stay valid. Blocks are one huge page (2 MB) on
-  // meshes big enough to fill several, 256 KB on small ones, where a huge page would mostly be
-  // zeroed by the kernel for nothing.
-  int block_bits_ = 15;
+  // reallocation or copying as it grows, indices stay valid. Blocks are 2^17 windows, exactly
+  // three huge pages (6 MB: a power-of-two block of 48-byte windows would end in a part of a huge
+  // page, which the kernel backs whole), on meshes big enough to fill one; 192 KB on small ones,
+  // where huge pages would mostly be zeroed by the kernel for nothing.
+  int block_bits_ = 17;
   struct BlockFree {
     std::size_t bytes;
     void operator()(Win* p) const noexcept { bulk_free(p, bytes); }
@@ -1030,6 +1061,8 @@ class Propagator {
   BulkVector<int> finger_;  // per edge: a window to start insertion walks from, or -1
   BulkVector<double> dist_;
   BulkVector<double> emitted_at_;
+  BulkVector<double> src_sigma_;  // per emission entry (new_src)
+  BulkVector<int> src_vertex_;
   BucketQueue heap_;
   PieceList local_, scratch_;
   std::size_t alive_ = 0, peak_alive_ = 0;
