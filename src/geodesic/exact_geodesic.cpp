@@ -325,10 +325,8 @@ class Propagator {
   }
 
   // The field: each edge's surviving windows in order along it, with the radial windows of its
-  // endpoints merged in (edge_windows). The pool is read twice in order (count, then the ids per
-  // edge), each edge's ids are sorted by b0, and each window is copied once, straight to its place.
-  // Ids alone (4 bytes, not a 16-byte copy of b0 with the id): the sort reads the windows that the
-  // copy reads next anyway, and the ids exist while the pool and the field both do (the peak).
+  // endpoints merged in (edge_windows). The pool is read twice in order (count, then sort keys per
+  // edge), each edge's keys are sorted, and each window is copied once, straight to its place.
   GeodesicField take_field(int source) {
     GeodesicField f;
     f.source = source;
@@ -347,12 +345,12 @@ class Propagator {
     for (int i = 0; i < pool_size_; ++i)
       if (win(i).state != kFree) ++key_begin[win(i).edge + 1];
     for (int e = 0; e < g_.ne; ++e) key_begin[e + 1] += key_begin[e];
-    BulkVector<uint32_t> keys(key_begin[g_.ne]);
+    BulkVector<SortKey> keys(key_begin[g_.ne]);
     {
       BulkVector<uint32_t> fill(key_begin.begin(), key_begin.end() - 1);
       for (int i = 0; i < pool_size_; ++i) {
         const Win& w = win(i);
-        if (w.state != kFree) keys[fill[w.edge]++] = uint32_t(i);
+        if (w.state != kFree) keys[fill[w.edge]++] = SortKey{float(w.b0), uint32_t(i)};
       }
     }
     // Radial windows add a few percent; the reserve is a guess, push_back handles the rest.
@@ -360,10 +358,13 @@ class Propagator {
     for (int e = 0; e < g_.ne; ++e) {
       // The windows are read in edge order, scattered over the pool: fetch the next edge's now.
       if (e + 2 <= g_.ne)
-        for (uint32_t i = key_begin[e + 1]; i < key_begin[e + 2]; ++i) __builtin_prefetch(&win(int(keys[i])));
-      uint32_t* k = keys.data() + key_begin[e];
+        for (uint32_t i = key_begin[e + 1]; i < key_begin[e + 2]; ++i) __builtin_prefetch(&win(int(keys[i].id)));
+      SortKey* k = keys.data() + key_begin[e];
       const std::size_t n = key_begin[e + 1] - key_begin[e];
-      if (n > 1) std::sort(k, k + n, [this](uint32_t x, uint32_t y) { return win(int(x)).b0 < win(int(y)).b0; });
+      if (n > 1)
+        std::sort(k, k + n, [this](const SortKey& x, const SortKey& y) {
+          return x.b0 < y.b0 || (x.b0 == y.b0 && win(int(x.id)).b0 < win(int(y.id)).b0);
+        });
       f.edge_begin[e] = static_cast<uint32_t>(f.windows.size());
       edge_windows(e, k, n, f.windows);
       close_gaps(f.windows.data() + f.edge_begin[e], f.windows.size() - f.edge_begin[e], g_.len[e]);
@@ -373,6 +374,15 @@ class Propagator {
   }
 
  private:
+  // Sorts an edge's windows by b0 without reading them: rounding to float is monotone, so float
+  // keys are in order wherever they differ, and only the rare equal ones (windows that start within
+  // a float's precision of each other) need the exact b0. 8 bytes, not 16: the keys exist while the
+  // pool and the field both do (the peak).
+  struct SortKey {
+    float b0;
+    uint32_t id;
+  };
+
   // Appends edge e's windows to `out` in order: the pool windows `keys[0..n)` (sorted by b0) and
   // the radial windows of its endpoints. The radial window of an endpoint v that emitted at
   // distance s is the path along the edge, s + |x - v|; it takes a part of the edge where it is
@@ -385,7 +395,7 @@ class Propagator {
   // radial window of A does not win at a window's near end it wins nowhere further (ties aside,
   // where the window keeps the point); the same from B's end. Between the two radial windows the
   // edge splits where they are equal.
-  void edge_windows(int e, const uint32_t* keys, std::size_t n, BulkVector<Window>& out) {
+  void edge_windows(int e, const SortKey* keys, std::size_t n, BulkVector<Window>& out) {
     const int va = g_.from(2 * e), vb = g_.he[2 * e].to;
     const double L = g_.len[e];
     const double sa = emitted_at_[va], sb = emitted_at_[vb];
@@ -404,7 +414,7 @@ class Propagator {
     };
     if (sa == kInf && sb == kInf) {
       for (std::size_t k = 0; k < n; ++k) {
-        const Win& w = win(int(keys[k]));
+        const Win& w = win(int(keys[k].id));
         put(w, w.b0, w.b1);
       }
       return;
@@ -418,7 +428,7 @@ class Propagator {
     double xm = sa == kInf ? 0 : sb == kInf ? L : std::clamp(0.5 * (sb + L - sa), 0.0, L);
     // A's radial window is compared with windows [0, ka), B's with [kb, n).
     const auto loses_on = [&](const Win& r, std::size_t k) {
-      const Win& w = win(int(keys[k]));
+      const Win& w = win(int(keys[k].id));
       return radial_loses(r, r.sx == 0 ? sa : sb, w, sigma(w), w.b0, w.b1);
     };
     std::size_t ka = 0, kb = n;
@@ -455,7 +465,7 @@ class Propagator {
     };
     double x = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      const Win& w = win(int(keys[k]));
+      const Win& w = win(int(keys[k].id));
       fill_gap(x, w.b0);
       x = std::max(x, w.b1);
       // Where each radial window is shorter than w (A's parts all left of B's).
