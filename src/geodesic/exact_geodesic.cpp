@@ -370,8 +370,14 @@ class Propagator {
       close_gaps(f.windows.data() + f.edge_begin[e], f.windows.size() - f.edge_begin[e], g_.len[e]);
     }
     f.edge_begin[g_.ne] = static_cast<uint32_t>(f.windows.size());
+    // The field's windows as written (the reserve's untouched tail is never faulted in).
+    take_bytes_ = keys.capacity() * sizeof(SortKey) + key_begin.capacity() * 4 +
+                  f.windows.size() * sizeof(Window) + f.vertex_distance.capacity() * 8 +
+                  f.edge_length.capacity() * 8 + f.edge_vertex.capacity() * 4 + f.edge_begin.capacity() * 4;
     return f;
   }
+  // Bytes take_field() held on top of the propagation's (its keys and the field).
+  std::size_t take_bytes() const { return take_bytes_; }
 
  private:
   // Sorts an edge's windows by b0 without reading them: rounding to float is monotone, so float
@@ -1080,6 +1086,7 @@ class Propagator {
   const double merge_tol_;  // absolute; 0: exact
   int reached_ = 0;
   bool stopped_ = false;
+  std::size_t take_bytes_ = 0;
 };
 
 }  // namespace
@@ -1097,6 +1104,7 @@ GeodesicField compute_exact_geodesic(const Mesh& mesh, int source, const ExactGe
   ExactGeodesicStats st;
   prop.run(source, st);
   GeodesicField field = prop.take_field(source);
+  st.total_peak_bytes = st.peak_bytes + prop.take_bytes();
   if (stats) *stats = st;
   return field;
 }

@@ -63,7 +63,10 @@ struct ExactGeodesicStats {
   long long pseudo_sources = 0;     // vertex emissions
   long long windows_merged = 0;     // merges of the approximate algorithm (merge_tolerance > 0)
   std::size_t peak_windows = 0;     // most windows alive at once
-  std::size_t peak_bytes = 0;       // peak bytes of window pool + heap + per-mesh arrays
+  std::size_t peak_bytes = 0;       // peak bytes of the propagation: window pool + queue + arrays
+  // Peak bytes of the whole computation: the propagation's, plus what the returned field and the
+  // sort keys that build it take while the pool still exists (the field alone stays afterwards).
+  std::size_t total_peak_bytes = 0;
 };
 
 GeodesicField compute_exact_geodesic(const Mesh& mesh, int source, const ExactGeodesicOptions& opts = {},

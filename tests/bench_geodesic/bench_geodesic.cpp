@@ -1,9 +1,10 @@
 // bench_geodesic [--quick] [--no-cgal] [--big] [MESH...]: our exact geodesic against CGAL's
 // Surface_mesh_shortest_path on the same models and sources, in the same process. Prints per model
-// both times (median of the sources), the ratio CGAL / ours, our windows, our peak memory per face,
-// and the max disagreement; then the median ratio over the models. Times are CPU seconds. After the
-// bar: Surazhsky's approximate algorithm (merge tolerance 1e-4 of the diagonal): time, windows, and
-// its max error against our exact field relative to the largest distance.
+// both times (median of the sources), the ratio CGAL / ours, our windows, our peak memory per face
+// (B/face: the propagation; all_B/f: the whole computation, with the returned field and the keys
+// that build it), and the max disagreement; then the median ratio over the models. Times are CPU
+// seconds. After the bar: Surazhsky's approximate algorithm (merge tolerance 1e-4 of the diagonal):
+// time, windows, and its max error against our exact field relative to the largest distance.
 // Models: the shared ones over 1K faces, generated genus surfaces of ~20K, ~100K, ~400K faces.
 // Each source is run several times by both codes (see run()); for MESH arguments the environment
 // variable REPS sets how many (default 5).
@@ -44,7 +45,7 @@ struct Row {
   int faces = 0;
   double ours = 0, cgal = 0;
   long long windows = 0;
-  double bytes_per_face = 0, max_rel = 0;
+  double bytes_per_face = 0, total_bytes_per_face = 0, max_rel = 0;
   // Surazhsky's approximate algorithm (merge tolerance 1e-4 of the diagonal) on the same sources.
   double approx = 0, approx_err = 0;  // time; max |approx - exact| / max distance
   long long approx_windows = 0;
@@ -77,6 +78,7 @@ Row run(const std::string& name, const Mesh& mesh, int n_sources, bool with_cgal
     t_ours.push_back(best_ours);
     r.windows = std::max<long long>(r.windows, (long long)f.windows.size());
     r.bytes_per_face = std::max(r.bytes_per_face, double(st.peak_bytes) / mesh.n_faces());
+    r.total_bytes_per_face = std::max(r.total_bytes_per_face, double(st.total_peak_bytes) / mesh.n_faces());
     {
       ExactGeodesicOptions ao;
       ao.merge_tolerance = 1e-4;
@@ -122,12 +124,12 @@ int main(int argc, char** argv) {
     else files.push_back(argv[i]);
   }
   std::vector<Row> rows;
-  std::printf("%-28s %8s %10s %10s %8s %10s %8s %9s | %9s %9s %9s\n", "model", "faces", "ours_s", "cgal_s", "ratio",
-              "windows", "B/face", "max_rel", "approx_s", "a_windows", "a_err");
+  std::printf("%-28s %8s %10s %10s %8s %10s %8s %8s %9s | %9s %9s %9s\n", "model", "faces", "ours_s", "cgal_s",
+              "ratio", "windows", "B/face", "all_B/f", "max_rel", "approx_s", "a_windows", "a_err");
   auto report = [&](const Row& r) {
-    std::printf("%-28s %8d %10.4f %10.4f %8.2f %10lld %8.0f %9.2g | %9.4f %9lld %9.2g\n", r.name.c_str(), r.faces,
-                r.ours, r.cgal, r.ours > 0 ? r.cgal / r.ours : 0, r.windows, r.bytes_per_face, r.max_rel, r.approx,
-                r.approx_windows, r.approx_err);
+    std::printf("%-28s %8d %10.4f %10.4f %8.2f %10lld %8.0f %8.0f %9.2g | %9.4f %9lld %9.2g\n", r.name.c_str(),
+                r.faces, r.ours, r.cgal, r.ours > 0 ? r.cgal / r.ours : 0, r.windows, r.bytes_per_face,
+                r.total_bytes_per_face, r.max_rel, r.approx, r.approx_windows, r.approx_err);
     std::fflush(stdout);
     rows.push_back(r);
   };
