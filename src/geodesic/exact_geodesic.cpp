@@ -433,15 +433,15 @@ class Propagator {
     // Where the two radial windows are equal; A's may take only [0, xm], B's only [xm, L].
     double xm = sa == kInf ? 0 : sb == kInf ? L : std::clamp(0.5 * (sb + L - sa), 0.0, L);
     // A's radial window is compared with windows [0, ka), B's with [kb, n).
-    const auto loses_on = [&](const Win& r, std::size_t k) {
+    const auto loses_on = [&](const Win& r, double sr, std::size_t k) {
       const Win& w = win(int(keys[k].id));
-      return radial_loses(r, r.sx == 0 ? sa : sb, w, sigma(w), w.b0, w.b1);
+      return radial_loses(r, sr, w, sigma(w), w.b0, w.b1);
     };
     std::size_t ka = 0, kb = n;
     if (sa < kInf)
-      while (ka < n && !loses_on(ra, ka)) ++ka;
+      while (ka < n && !loses_on(ra, sa, ka)) ++ka;
     if (sb < kInf)
-      while (kb > 0 && !loses_on(rb, kb - 1)) --kb;
+      while (kb > 0 && !loses_on(rb, sb, kb - 1)) --kb;
     const std::size_t first = out.size();
     const auto put_radial = [&](int v, double b0, double b1) {
       if (!(b1 - b0 > minw)) return;
