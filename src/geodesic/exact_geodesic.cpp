@@ -325,8 +325,11 @@ class Propagator {
   }
 
   // The field: each edge's surviving windows in order along it, with the radial windows of its
-  // endpoints merged in (edge_windows). The pool is read twice in order (count, then sort keys per
-  // edge), each edge's keys are sorted, and each window is copied once, straight to its place.
+  // endpoints merged in (edge_windows). Each edge's list is already in order along the edge, but
+  // walking it is a chain of cache misses; so the pool is read twice in order (count, then the ids
+  // per edge), the next edge's windows are prefetched by their ids while this edge's list is walked,
+  // and each window is copied once, straight to its place. (Sorting the ids by b0 instead cost 8% of
+  // the mispredicted branches, cachegrind on cow.)
   GeodesicField take_field(int source) {
     GeodesicField f;
     f.source = source;
@@ -345,33 +348,32 @@ class Propagator {
     for (int i = 0; i < pool_size_; ++i)
       if (win(i).state != kFree) ++key_begin[win(i).edge + 1];
     for (int e = 0; e < g_.ne; ++e) key_begin[e + 1] += key_begin[e];
-    BulkVector<SortKey> keys(key_begin[g_.ne]);
+    BulkVector<uint32_t> ids(key_begin[g_.ne]);
     {
       BulkVector<uint32_t> fill(key_begin.begin(), key_begin.end() - 1);
       for (int i = 0; i < pool_size_; ++i) {
         const Win& w = win(i);
-        if (w.state != kFree) keys[fill[w.edge]++] = SortKey{float(w.b0), uint32_t(i)};
+        if (w.state != kFree) ids[fill[w.edge]++] = uint32_t(i);
       }
     }
     // Radial windows add a few percent; the reserve is a guess, push_back handles the rest.
-    f.windows.reserve(keys.size() + keys.size() / 4 + 64);
+    f.windows.reserve(ids.size() + ids.size() / 4 + 64);
     for (int e = 0; e < g_.ne; ++e) {
-      // The windows are read in edge order, scattered over the pool: fetch the next edge's now.
       if (e + 2 <= g_.ne)
-        for (uint32_t i = key_begin[e + 1]; i < key_begin[e + 2]; ++i) __builtin_prefetch(&win(int(keys[i].id)));
-      SortKey* k = keys.data() + key_begin[e];
+        for (uint32_t i = key_begin[e + 1]; i < key_begin[e + 2]; ++i) __builtin_prefetch(&win(int(ids[i])));
+      // The list holds exactly the edge's live windows: its order overwrites their ids.
+      uint32_t* k = ids.data() + key_begin[e];
       const std::size_t n = key_begin[e + 1] - key_begin[e];
-      if (n > 1)
-        std::sort(k, k + n, [this](const SortKey& x, const SortKey& y) {
-          return x.b0 < y.b0 || (x.b0 == y.b0 && win(int(x.id)).b0 < win(int(y.id)).b0);
-        });
+      std::size_t m = 0;
+      for (int id = head_[e]; id >= 0 && m < n; id = win(id).next) k[m++] = uint32_t(id);
+      if (m != n) throw AlgorithmError("geodesic: window list of edge " + std::to_string(e) + " is inconsistent");
       f.edge_begin[e] = static_cast<uint32_t>(f.windows.size());
       edge_windows(e, k, n, f.windows);
       close_gaps(f.windows.data() + f.edge_begin[e], f.windows.size() - f.edge_begin[e], g_.len[e]);
     }
     f.edge_begin[g_.ne] = static_cast<uint32_t>(f.windows.size());
     // The field's windows as written (the reserve's untouched tail is never faulted in).
-    take_bytes_ = keys.capacity() * sizeof(SortKey) + key_begin.capacity() * 4 +
+    take_bytes_ = ids.capacity() * 4 + key_begin.capacity() * 4 +
                   f.windows.size() * sizeof(Window) + f.vertex_distance.capacity() * 8 +
                   f.edge_length.capacity() * 8 + f.edge_vertex.capacity() * 4 + f.edge_begin.capacity() * 4;
     return f;
@@ -380,15 +382,6 @@ class Propagator {
   std::size_t take_bytes() const { return take_bytes_; }
 
  private:
-  // Sorts an edge's windows by b0 without reading them: rounding to float is monotone, so float
-  // keys are in order wherever they differ, and only the rare equal ones (windows that start within
-  // a float's precision of each other) need the exact b0. 8 bytes, not 16: the keys exist while the
-  // pool and the field both do (the peak).
-  struct SortKey {
-    float b0;
-    uint32_t id;
-  };
-
   // Appends edge e's windows to `out` in order: the pool windows `keys[0..n)` (sorted by b0) and
   // the radial windows of its endpoints. The radial window of an endpoint v that emitted at
   // distance s is the path along the edge, s + |x - v|; it takes a part of the edge where it is
@@ -401,7 +394,7 @@ class Propagator {
   // radial window of A does not win at a window's near end it wins nowhere further (ties aside,
   // where the window keeps the point); the same from B's end. Between the two radial windows the
   // edge splits where they are equal.
-  void edge_windows(int e, const SortKey* keys, std::size_t n, BulkVector<Window>& out) {
+  void edge_windows(int e, const uint32_t* keys, std::size_t n, BulkVector<Window>& out) {
     const int va = g_.from(2 * e), vb = g_.he[2 * e].to;
     const double L = g_.len[e];
     const double sa = emitted_at_[va], sb = emitted_at_[vb];
@@ -420,7 +413,7 @@ class Propagator {
     };
     if (sa == kInf && sb == kInf) {
       for (std::size_t k = 0; k < n; ++k) {
-        const Win& w = win(int(keys[k].id));
+        const Win& w = win(int(keys[k]));
         put(w, w.b0, w.b1);
       }
       return;
@@ -434,7 +427,7 @@ class Propagator {
     double xm = sa == kInf ? 0 : sb == kInf ? L : std::clamp(0.5 * (sb + L - sa), 0.0, L);
     // A's radial window is compared with windows [0, ka), B's with [kb, n).
     const auto loses_on = [&](const Win& r, double sr, std::size_t k) {
-      const Win& w = win(int(keys[k].id));
+      const Win& w = win(int(keys[k]));
       return radial_loses(r, sr, w, sigma(w), w.b0, w.b1);
     };
     std::size_t ka = 0, kb = n;
@@ -471,7 +464,7 @@ class Propagator {
     };
     double x = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      const Win& w = win(int(keys[k].id));
+      const Win& w = win(int(keys[k]));
       fill_gap(x, w.b0);
       x = std::max(x, w.b1);
       // Where each radial window is shorter than w (A's parts all left of B's).
@@ -509,13 +502,14 @@ class Propagator {
     if (n == 0) return;
     const double tol = kGapClose * L;
     if (w[0].b0 > 0 && w[0].b0 <= tol) w[0].b0 = 0;
+    // Selects, not a branch: whether round-off left a tiny gap is a coin toss per pair.
     for (std::size_t i = 0; i + 1 < n; ++i) {
       const double gap = w[i + 1].b0 - w[i].b1;
-      if (gap > 0 && gap <= tol) {
-        const double mid = 0.5 * (w[i].b1 + w[i + 1].b0);
-        w[i].b1 = mid;
-        w[i + 1].b0 = mid;
-      }
+      const int close = int(gap > 0) & int(gap <= tol);
+      const double mid = 0.5 * (w[i].b1 + w[i + 1].b0);
+      const double b1[2] = {w[i].b1, mid}, b0[2] = {w[i + 1].b0, mid};
+      w[i].b1 = b1[close];
+      w[i + 1].b0 = b0[close];
     }
     if (w[n - 1].b1 < L && L - w[n - 1].b1 <= tol) w[n - 1].b1 = L;
   }
@@ -1021,8 +1015,10 @@ class Propagator {
     c.ep = (g_.he[h].next >> 1) == w.edge ? kParentNext : kParentPrev;
     c.side = h & 1;
     c.emitted = 0;
-    t0 = t0 <= kSnap ? 0.0 : t0;
-    t1 = t1 >= 1 - kSnap ? 1.0 : t1;
+    // Snapped by index selects: whether a child starts or ends at a vertex is a coin toss.
+    const double t0s[2] = {t0, 0.0}, t1s[2] = {t1, 1.0};
+    t0 = t0s[int(t0 <= kSnap)];
+    t1 = t1s[int(t1 >= 1 - kSnap)];
     // A snapped end is exactly its vertex: 0 * L = 0 and 1 * L = L.
     const double xs[2][2] = {{t0 * L, t1 * L}, {(1 - t1) * L, (1 - t0) * L}};
     c.b0 = std::max(0.0, xs[io][0]);
@@ -1046,10 +1042,11 @@ class Propagator {
   double sigma(const Win& w) const { return src_sigma_[w.src]; }
   double min_dist(const Win& w) const { return win_min_dist_on(w, sigma(w), w.b0, w.b1); }
   // The edge that held w's parent window (-1 for an emission): one of face(2 * edge + side)'s others.
+  // (Selected by index: which of the three it is, is a coin toss per window.)
   int edge_p(const Win& w) const {
-    if (w.ep == kNoParent) return -1;
     const int h1 = g_.he[2 * w.edge + w.side].next;
-    return (w.ep == kParentNext ? h1 : g_.he[h1].next) >> 1;
+    const int edges[3] = {-1, h1 >> 1, g_.he[h1].next >> 1};
+    return edges[w.ep];
   }
 
   const Geometry& g_;
