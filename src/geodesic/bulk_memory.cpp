@@ -100,9 +100,9 @@ void* bulk_alloc(std::size_t bytes) {
   return p;
 }
 
-void bulk_free(void* ptr, std::size_t bytes) noexcept {
+void bulk_free(void* ptr, std::size_t bytes, bool keep) noexcept {
   if (!ptr) return;
-  if (!kUseCache || !cache().keep(ptr, size_class(bytes == 0 ? 1 : bytes))) std::free(ptr);
+  if (!kUseCache || !keep || !cache().keep(ptr, size_class(bytes == 0 ? 1 : bytes))) std::free(ptr);
 }
 
 }  // namespace hcut

@@ -19,9 +19,11 @@
 namespace hcut {
 
 // Raw storage of `bytes` bytes, uninitialised; large blocks on huge pages when possible.
-// Throws std::bad_alloc. Release with bulk_free(ptr, bytes).
+// Throws std::bad_alloc. Release with bulk_free(ptr, bytes); with keep = false the block goes back
+// to the system at once instead of waiting in the cache for the next computation (for memory freed
+// to lower a peak).
 void* bulk_alloc(std::size_t bytes);
-void bulk_free(void* ptr, std::size_t bytes) noexcept;
+void bulk_free(void* ptr, std::size_t bytes, bool keep = true) noexcept;
 
 // Standard allocator over bulk_alloc whose construct() default-initialises (no zeroing).
 template <class T>

@@ -1,10 +1,11 @@
 // Exact geodesics by window propagation (MMP / Surazhsky et al. 2005); see exact_geodesic.h.
 //
-// Layout: windows live in one pool of fixed blocks (free list, no per-window allocation), each edge
-// keeps a singly linked list of its windows sorted by b0 (they never overlap), and a bucket queue of
-// (key, id, version) entries (bucket_queue.h) orders windows and pseudo-source vertices by distance
-// up to a tenth of an edge length; an entry whose version no longer matches its window is stale and
-// skipped (lazy deletion).
+// Layout: windows live in a pool of fixed blocks (free lists, no per-window allocation; on big
+// meshes the edges are split into groups with blocks of their own, so that the field can be built
+// while the pool is freed, group by group), each edge keeps a singly linked list of its windows
+// sorted by b0 (they never overlap), and a bucket queue of (key, id, version) entries
+// (bucket_queue.h) orders windows and pseudo-source vertices by distance up to a tenth of an edge
+// length; an entry whose version no longer matches its window is stale and skipped (lazy deletion).
 // Inserting a window is one sweep along its edge's list (insert()). The paths along an edge from a
 // vertex that emitted ("radial" windows) are not in the pool: they are never propagated, and
 // take_field merges them into each edge's survivors (edge_windows()).
@@ -276,6 +277,10 @@ class Propagator {
     dist_.assign(g.nv, kInf);
     emitted_at_.assign(g.nv, kInf);
     block_bits_ = g.ne >= 8192 ? 17 : 12;
+    const int n_groups = std::max(1, opts.pool_groups > 0 ? std::min(opts.pool_groups, g.ne)
+                                                          : g.ne >= kGroupedEdges ? kPoolGroups : 1);
+    edges_per_group_ = std::max(1, (g.ne + n_groups - 1) / n_groups);
+    groups_.resize(n_groups);
   }
 
   void run(int source, ExactGeodesicStats& st) {
@@ -318,7 +323,7 @@ class Propagator {
     st.peak_windows = peak_alive_;
     // The pool's slots ever used (a block's untouched tail costs no memory: its pages are never
     // faulted in), the queue, the per-edge, per-vertex and per-mesh arrays, the emission table.
-    st.peak_bytes = std::size_t(pool_size_) * sizeof(Win) + heap_.capacity_bytes() +
+    st.peak_bytes = pool_slots_ * sizeof(Win) + heap_.capacity_bytes() +
                     (head_.capacity() + finger_.capacity()) * 4 + dist_.capacity() * 16 + g_.bytes() +
                     scratch_.capacity() * sizeof(Piece) * 2 + src_sigma_.capacity() * 8 +
                     src_vertex_.capacity() * 4;
@@ -326,10 +331,11 @@ class Propagator {
 
   // The field: each edge's surviving windows in order along it, with the radial windows of its
   // endpoints merged in (edge_windows). Each edge's list is already in order along the edge, but
-  // walking it is a chain of cache misses; so the pool is read twice in order (count, then the ids
-  // per edge), the next edge's windows are prefetched by their ids while this edge's list is walked,
-  // and each window is copied once, straight to its place. (Sorting the ids by b0 instead cost 8% of
-  // the mispredicted branches, cachegrind on cow.)
+  // walking it is a chain of cache misses; so, one pool group at a time, the group's blocks are read
+  // twice in order (count, then the ids per edge), the next edge's windows are prefetched by their
+  // ids while this edge's list is walked, each window is copied once, straight to its place, and
+  // the group's blocks are freed. (Sorting the ids by b0 instead cost 8% of the mispredicted
+  // branches, cachegrind on cow.)
   GeodesicField take_field(int source) {
     GeodesicField f;
     f.source = source;
@@ -344,42 +350,63 @@ class Propagator {
       f.edge_vertex[2 * e] = g_.from(2 * e);
       f.edge_vertex[2 * e + 1] = g_.he[2 * e].to;
     }
-    BulkVector<uint32_t> key_begin(g_.ne + 1, 0);
-    for (int i = 0; i < pool_size_; ++i)
-      if (win(i).state != kFree) ++key_begin[win(i).edge + 1];
-    for (int e = 0; e < g_.ne; ++e) key_begin[e + 1] += key_begin[e];
-    BulkVector<uint32_t> ids(key_begin[g_.ne]);
-    {
-      BulkVector<uint32_t> fill(key_begin.begin(), key_begin.end() - 1);
-      for (int i = 0; i < pool_size_; ++i) {
-        const Win& w = win(i);
-        if (w.state != kFree) ids[fill[w.edge]++] = uint32_t(i);
+    const std::size_t fixed_bytes = f.vertex_distance.capacity() * 8 + f.edge_length.capacity() * 8 +
+                                    f.edge_vertex.capacity() * 4 + f.edge_begin.capacity() * 4;
+    // Radial windows add a few percent; the reserve is a guess, push_back handles the rest.
+    f.windows.reserve(alive_ + alive_ / 4 + 64);
+    std::size_t pool_bytes = pool_slots_ * sizeof(Win);
+    take_bytes_ = 0;
+    for (int gi = 0; gi < int(groups_.size()); ++gi) {
+      const PoolGroup& grp = groups_[gi];
+      const int e_lo = std::min(g_.ne, gi * edges_per_group_);
+      const int e_hi = std::min(g_.ne, e_lo + edges_per_group_);
+      const int ng = e_hi - e_lo;
+      // Per edge of the group (index e - e_lo): where its ids start.
+      BulkVector<uint32_t> begin(ng + 1, 0);
+      const auto each_window = [&](auto&& fn) {
+        for (const int b : grp.blocks)
+          for (int k = 0; k < block_used_[b]; ++k) {
+            const int id = (b << block_bits_) | k;
+            if (win(id).state != kFree) fn(id, win(id));
+          }
+      };
+      each_window([&](int, const Win& w) { ++begin[w.edge - e_lo + 1]; });
+      for (int i = 0; i < ng; ++i) begin[i + 1] += begin[i];
+      BulkVector<uint32_t> ids(begin[ng]);
+      {
+        BulkVector<uint32_t> fill(begin.begin(), begin.end() - 1);
+        each_window([&](int id, const Win& w) { ids[fill[w.edge - e_lo]++] = uint32_t(id); });
+      }
+      for (int e = e_lo; e < e_hi; ++e) {
+        const int i = e - e_lo;
+        if (i + 2 <= ng)
+          for (uint32_t j = begin[i + 1]; j < begin[i + 2]; ++j) __builtin_prefetch(&win(int(ids[j])));
+        // The list holds exactly the edge's live windows: its order overwrites their ids.
+        uint32_t* k = ids.data() + begin[i];
+        const std::size_t n = begin[i + 1] - begin[i];
+        std::size_t m = 0;
+        for (int id = head_[e]; id >= 0 && m < n; id = win(id).next) k[m++] = uint32_t(id);
+        if (m != n) throw AlgorithmError("geodesic: window list of edge " + std::to_string(e) + " is inconsistent");
+        f.edge_begin[e] = static_cast<uint32_t>(f.windows.size());
+        edge_windows(e, k, n, f.windows);
+        close_gaps(f.windows.data() + f.edge_begin[e], f.windows.size() - f.edge_begin[e], g_.len[e]);
+      }
+      // The most this step held: the pool not yet freed, the field so far (as written: the
+      // reserve's untouched tail is never faulted in), this group's ids.
+      take_bytes_ = std::max(take_bytes_, pool_bytes + f.windows.size() * sizeof(Window) + fixed_bytes +
+                                              (ids.capacity() + begin.capacity()) * 4);
+      // Freed for good when grouped (big meshes): kept in the bulk cache they would stay resident.
+      for (const int b : grp.blocks) {
+        bulk_free(blocks_[b].release(), blocks_[b].get_deleter().bytes, groups_.size() == 1);
+        pool_bytes -= std::size_t(block_used_[b]) * sizeof(Win);
       }
     }
-    // Radial windows add a few percent; the reserve is a guess, push_back handles the rest.
-    f.windows.reserve(ids.size() + ids.size() / 4 + 64);
-    for (int e = 0; e < g_.ne; ++e) {
-      if (e + 2 <= g_.ne)
-        for (uint32_t i = key_begin[e + 1]; i < key_begin[e + 2]; ++i) __builtin_prefetch(&win(int(ids[i])));
-      // The list holds exactly the edge's live windows: its order overwrites their ids.
-      uint32_t* k = ids.data() + key_begin[e];
-      const std::size_t n = key_begin[e + 1] - key_begin[e];
-      std::size_t m = 0;
-      for (int id = head_[e]; id >= 0 && m < n; id = win(id).next) k[m++] = uint32_t(id);
-      if (m != n) throw AlgorithmError("geodesic: window list of edge " + std::to_string(e) + " is inconsistent");
-      f.edge_begin[e] = static_cast<uint32_t>(f.windows.size());
-      edge_windows(e, k, n, f.windows);
-      close_gaps(f.windows.data() + f.edge_begin[e], f.windows.size() - f.edge_begin[e], g_.len[e]);
-    }
     f.edge_begin[g_.ne] = static_cast<uint32_t>(f.windows.size());
-    // The field's windows as written (the reserve's untouched tail is never faulted in).
-    take_bytes_ = ids.capacity() * 4 + key_begin.capacity() * 4 +
-                  f.windows.size() * sizeof(Window) + f.vertex_distance.capacity() * 8 +
-                  f.edge_length.capacity() * 8 + f.edge_vertex.capacity() * 4 + f.edge_begin.capacity() * 4;
     return f;
   }
-  // Bytes take_field() held on top of the propagation's (its keys and the field).
+  // The most bytes take_field() held in pool blocks, the field and its own arrays at once.
   std::size_t take_bytes() const { return take_bytes_; }
+  std::size_t pool_bytes() const { return pool_slots_ * sizeof(Win); }
 
  private:
   // Appends edge e's windows to `out` in order: the pool windows `keys[0..n)` (sorted by b0) and
@@ -514,14 +541,22 @@ class Propagator {
     if (w[n - 1].b1 < L && L - w[n - 1].b1 <= tol) w[n - 1].b1 = L;
   }
 
-  int alloc() {
+  // A slot for a window on edge e, from e's group.
+  int alloc(int e) {
+    PoolGroup& grp = groups_[group_of(e)];
     int id;
-    if (free_ >= 0) {
-      id = free_;
-      free_ = win(id).next;
+    if (grp.free >= 0) {
+      id = grp.free;
+      grp.free = win(id).next;
     } else {
-      id = pool_size_++;
-      if ((id >> block_bits_) >= int(blocks_.size())) blocks_.emplace_back(new_block());
+      if (grp.block < 0 || block_used_[grp.block] == (1 << block_bits_)) {
+        grp.block = int(blocks_.size());
+        blocks_.emplace_back(new_block());
+        block_used_.push_back(0);
+        grp.blocks.push_back(grp.block);
+      }
+      id = (grp.block << block_bits_) | block_used_[grp.block]++;
+      ++pool_slots_;
       win(id).version = 0;
     }
     ++alive_;
@@ -531,10 +566,11 @@ class Propagator {
   }
   void release(int id) {
     Win& w = win(id);
+    PoolGroup& grp = groups_[group_of(w.edge)];
     w.state = kFree;
     ++w.version;
-    w.next = free_;
-    free_ = id;
+    w.next = grp.free;
+    grp.free = id;
     --alive_;
   }
   void push_window(int id) {
@@ -725,7 +761,7 @@ class Propagator {
       cur = win(cur).next;
     }
     if (cur < 0 || win(cur).b0 >= c.b1) {  // nothing overlaps: the common case after the first
-      const int id = alloc();
+      const int id = alloc(e);
       const uint32_t ver = win(id).version;
       win(id) = c;
       win(id).version = ver;  // the slot's stamp, bumped in finish_new
@@ -779,7 +815,7 @@ class Propagator {
           }
           ++w.version;
         } else {
-          id = alloc();
+          id = alloc(e);
           const uint32_t ver = win(id).version + 1;
           win(id) = win(o);
           win(id).version = ver;
@@ -807,7 +843,7 @@ class Propagator {
       int id = p.id;
       if (id == -1) {
         if (!(p.b1 - p.b0 > minw)) continue;  // a sliver of c: dropped
-        id = alloc();
+        id = alloc(e);
         Win& n = win(id);
         const uint32_t ver = n.version + 1;
         n = c;
@@ -1067,8 +1103,24 @@ class Propagator {
     return Block(static_cast<Win*>(bulk_alloc(bytes)), BlockFree{bytes});
   }
   std::vector<Block> blocks_;
-  int pool_size_ = 0;
-  int free_ = -1;
+  std::vector<int> block_used_;  // slots handed out, per block
+  std::size_t pool_slots_ = 0;   // slots handed out, all blocks
+  // Pool groups: the windows of edges [g * edges_per_group_, (g + 1) * edges_per_group_) live in
+  // group g's blocks only (edge lists and free lists stay inside a group), so take_field can free a
+  // group's blocks as soon as its edges are copied into the field, and the pool and the field never
+  // exist whole at the same time (the whole computation's peak: the field plus one group, not the
+  // field plus the pool). One group on small meshes: the slots are then handed out exactly in the
+  // order of a single pool.
+  static constexpr int kPoolGroups = 8;
+  static constexpr int kGroupedEdges = 65536;
+  struct PoolGroup {
+    int free = -1;            // free list of slots
+    int block = -1;           // the block being filled
+    std::vector<int> blocks;  // its blocks, indices into blocks_
+  };
+  std::vector<PoolGroup> groups_;
+  int edges_per_group_ = 1;
+  int group_of(int e) const { return e / edges_per_group_; }
   Win& win(int i) { return blocks_[i >> block_bits_][i & ((1 << block_bits_) - 1)]; }
   BulkVector<int> head_;
   BulkVector<int> finger_;  // per edge: a window to start insertion walks from, or -1
@@ -1101,7 +1153,7 @@ GeodesicField compute_exact_geodesic(const Mesh& mesh, int source, const ExactGe
   ExactGeodesicStats st;
   prop.run(source, st);
   GeodesicField field = prop.take_field(source);
-  st.total_peak_bytes = st.peak_bytes + prop.take_bytes();
+  st.total_peak_bytes = std::max(st.peak_bytes, st.peak_bytes - prop.pool_bytes() + prop.take_bytes());
   if (stats) *stats = st;
   return field;
 }

@@ -53,6 +53,11 @@ struct ExactGeodesicOptions {
   // the field says so (GeodesicField::merge_tolerance). 0 (the default) is the exact algorithm,
   // bit for bit. Measured errors: tests/geodesic/test_approximate_geodesic.cpp.
   double merge_tolerance = 0;
+  // Pool groups (memory only, the field is the same bit for bit): the edges are split into this many
+  // groups whose windows live in blocks of their own, freed group by group while the field is
+  // built, so the pool and the field never exist whole at once. 0: automatic (8 from 65,536 edges
+  // on, else 1).
+  int pool_groups = 0;
 };
 
 // Statistics of one run (also useful for the benchmark).
@@ -64,8 +69,9 @@ struct ExactGeodesicStats {
   long long windows_merged = 0;     // merges of the approximate algorithm (merge_tolerance > 0)
   std::size_t peak_windows = 0;     // most windows alive at once
   std::size_t peak_bytes = 0;       // peak bytes of the propagation: window pool + queue + arrays
-  // Peak bytes of the whole computation: the propagation's, plus what the returned field and the
-  // sort keys that build it take while the pool still exists (the field alone stays afterwards).
+  // Peak bytes of the whole computation: the propagation's, or, while the field is built and the
+  // pool freed group by group, what is left of the pool plus the field so far (the field alone
+  // stays afterwards), whichever is more.
   std::size_t total_peak_bytes = 0;
 };
 

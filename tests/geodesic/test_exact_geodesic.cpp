@@ -235,6 +235,31 @@ TEST(ExactGeodesic, Deterministic) {
   expect_identical_fields(compute_exact_geodesic(m, 3), compute_exact_geodesic(m, 3));
 }
 
+// Pool groups change where windows are stored and when the pool is freed, never the field (exact or
+// approximate), and they lower the whole computation's peak.
+TEST(ExactGeodesic, PoolGroupsKeepTheFieldAndLowerThePeak) {
+  GenusSurfaceOptions go;
+  go.genus = 2;
+  go.resolution = 8;
+  const Mesh torus = make_sliver_torus({}), genus2 = make_genus_surface(go).mesh;
+  for (const Mesh* m : {&torus, &genus2}) {
+    for (const double merge : {0.0, 1e-4}) {
+      ExactGeodesicOptions one, many;
+      one.pool_groups = 1;
+      one.merge_tolerance = many.merge_tolerance = merge;
+      ExactGeodesicStats s1, s7;
+      const GeodesicField a = compute_exact_geodesic(*m, 5, one, &s1);
+      for (const int groups : {2, 3, 7}) {
+        many.pool_groups = groups;
+        const GeodesicField b = compute_exact_geodesic(*m, 5, many, &s7);
+        expect_identical_fields(a, b);
+        EXPECT_LT(s7.total_peak_bytes, s1.total_peak_bytes) << groups << " groups, merge " << merge;
+      }
+      EXPECT_GE(s1.total_peak_bytes, s1.peak_bytes);
+    }
+  }
+}
+
 TEST(ExactGeodesic, PruningKeepsExactness) {
   const Mesh m = make_sliver_torus({});
   ExactGeodesicOptions off;
