@@ -12,11 +12,12 @@ namespace hcut {
 namespace {
 constexpr std::size_t kHugePage = std::size_t(2) << 20;
 
-// Sizes are rounded up to a power of two (at least 4 KB) below a huge page, to a whole number of
-// huge pages above: untouched pages cost no memory (but a huge page, once touched, is backed
-// whole), and blocks of one class can be handed from one computation to the next.
+// Sizes are rounded up to a power of two (at least 4 KB): untouched pages cost no memory (a huge
+// page, though, is backed whole once touched: the engine's pool blocks are whole huge pages), and
+// blocks of one class can be handed from one computation to the next (classes of whole huge pages
+// instead made fields of slightly different sizes miss the cache: 13% of a run in page clearing on
+// a 20K-face mesh, perf).
 std::size_t size_class(std::size_t bytes) {
-  if (bytes > kHugePage && bytes <= std::size_t(-1) - kHugePage) return (bytes + kHugePage - 1) / kHugePage * kHugePage;
   std::size_t c = 4096;
   while (c < bytes && c <= (std::size_t(-1) >> 1)) c <<= 1;
   return c < bytes ? bytes : c;
@@ -90,7 +91,7 @@ void* bulk_alloc(std::size_t bytes) {
     if (!p) throw std::bad_alloc();
     return p;
   }
-  // aligned_alloc wants a multiple of the alignment (every size class >= 2 MB is one).
+  // aligned_alloc wants a multiple of the alignment (a power of two >= 2 MB is one).
   const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
   void* p = std::aligned_alloc(kHugePage, rounded);
   if (!p) throw std::bad_alloc();

@@ -7,9 +7,8 @@
 // at least one huge page are 2 MB aligned and advised as transparent huge pages (MADV_HUGEPAGE;
 // ignored where the kernel does not offer them), and elements are default-initialised, not
 // zeroed: every field of a window is written by the engine before it is read. Sizes are rounded up
-// to powers of two (to whole huge pages above 2 MB), and up to 64 MB of freed blocks are kept for
-// reuse by the next computation (not under AddressSanitizer), so repeated fields on one mesh do not
-// fault their pages in again.
+// to powers of two, and up to 64 MB of freed blocks are kept for reuse by the next computation (not
+// under AddressSanitizer), so repeated fields on one mesh do not fault their pages in again.
 #pragma once
 
 #include <cstddef>

@@ -1089,9 +1089,9 @@ class Propagator {
   const ExactGeodesicOptions& opts_;
   // Window pool in fixed blocks (uninitialised: every slot is written when allocated): no
   // reallocation or copying as it grows, indices stay valid. Blocks are 2^17 windows, exactly
-  // three huge pages (6 MB: a power-of-two block of 48-byte windows would end in a part of a huge
-  // page, which the kernel backs whole), on meshes big enough to fill one; 192 KB on small ones,
-  // where huge pages would mostly be zeroed by the kernel for nothing.
+  // three huge pages (6 MB, in an 8 MB allocation whose last 2 MB are never touched: 2^15 windows,
+  // 1.5 MB, would end in a part of a huge page, which the kernel backs whole), on meshes big enough
+  // to fill one; 192 KB on small ones, where huge pages would mostly be zeroed for nothing.
   int block_bits_ = 17;
   struct BlockFree {
     std::size_t bytes;
