@@ -1025,8 +1025,9 @@ class Propagator {
 
   // Child window of w on the edge of halfedge h (in the target face), whose segment runs from P=(px,py)
   // (vertex vp) to Q=(qx,qy) in w's frame; [t0, t1] is the part seen, as fractions from P to Q.
-  void make_child(const Win& w, double w_sigma, int h, double px, double py, double qx, double qy, double t0, double t1,
-                  int vp) {
+  // w_sigma is w's offset (its children share it).
+  void make_child(const Win& w, double w_sigma, int h, double px, double py, double qx, double qy, double t0,
+                  double t1, int vp) {
     const int e = h >> 1;
     const double L = g_.len[e];
     // Canonical frame of e: origin at from(2e). Is P that origin?
