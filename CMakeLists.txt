@@ -43,6 +43,8 @@ find_package(Threads REQUIRED)
 
 # Where the shared test models live (tests skip with a message when the folder is absent).
 set(HCUT_SHARED_MODELS_DIR "${CMAKE_SOURCE_DIR}/../shared/models" CACHE PATH "Shared test models")
+# Inputs that once broke or slowed hcut (the tests keep them; skipped with a message when absent).
+set(HCUT_SHARED_REGRESSIONS_DIR "${CMAKE_SOURCE_DIR}/../shared/regressions" CACHE PATH "Shared regression inputs")
 
 # ---- The engine: one static library per module, no OpenGL or ImGui in any of them -----------
 # Each module's sources are src/<module>/*.cpp; a module with no sources yet is header-only.

@@ -10,6 +10,7 @@ function(hcut_add_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     HCUT_SHARED_MODELS_DIR="${HCUT_SHARED_MODELS_DIR}"
+    HCUT_SHARED_REGRESSIONS_DIR="${HCUT_SHARED_REGRESSIONS_DIR}"
     HCUT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     HCUT_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS "${ARG_LABELS}")

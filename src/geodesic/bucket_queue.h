@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "geodesic/bulk_memory.h"
+#include "geodesic/queue_work_stats.h"
 #include "geodesic/window_queue.h"
 
 namespace hcut {
@@ -40,7 +41,10 @@ class BucketQueue {
   // Every queued key is at least this (up to round-off): the start of the current bucket.
   double lower_bound() const { return base_ + double(cur_) / inv_width_; }
 
+  const QueueWorkStats& work() const { return work_; }
+
   void push(const QueueEntry& e) {
+    ++work_.pushes;
     ++size_;
     const double b = (e.key - base_) * inv_width_;
     if (!(b < double(head_.size()))) {  // beyond the buckets (or NaN)
@@ -52,7 +56,9 @@ class BucketQueue {
 
   // Removes and returns an entry of the smallest non-empty bucket. Precondition: !empty().
   QueueEntry pop() {
+    ++work_.pops;
     while (head_[cur_] == kNil) {
+      ++work_.buckets_scanned;
       if (++cur_ == head_.size()) rebase();
     }
     const uint32_t id = head_[cur_];
@@ -96,6 +102,7 @@ class BucketQueue {
   // smallest far key and move in what now fits (at least that entry, even if its key is not finite,
   // so that the scan always makes progress).
   void rebase() {
+    ++work_.rebases;
     cur_ = 0;
     base_ = std::isfinite(far_.top().key) ? far_.top().key : 0;
     for (bool first = true; !far_.empty(); first = false) {
@@ -103,6 +110,7 @@ class BucketQueue {
       const bool fits = b >= 0 && b < double(head_.size());
       if (!fits && !first) break;
       link(far_.pop(), fits ? std::size_t(b) : 0);
+      ++work_.entries_moved;
     }
   }
 
@@ -114,6 +122,7 @@ class BucketQueue {
   BulkVector<Node> nodes_;
   uint32_t free_ = kNil;
   WindowQueue far_;
+  QueueWorkStats work_;
 };
 
 }  // namespace hcut

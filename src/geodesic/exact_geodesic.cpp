@@ -321,6 +321,7 @@ class Propagator {
     st.pseudo_sources = emissions_;
     st.windows_merged = merged_;
     st.peak_windows = peak_alive_;
+    st.queue = heap_.work();
     // The pool's slots ever used (a block's untouched tail costs no memory: its pages are never
     // faulted in), the queue, the per-edge, per-vertex and per-mesh arrays, the emission table.
     st.peak_bytes = pool_slots_ * sizeof(Win) + heap_.capacity_bytes() +

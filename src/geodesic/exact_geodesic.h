@@ -31,6 +31,7 @@
 #include <limits>
 
 #include "geodesic/geodesic_field.h"
+#include "geodesic/queue_work_stats.h"
 #include "mesh/mesh.h"
 #include "mesh/progress.h"
 
@@ -73,6 +74,7 @@ struct ExactGeodesicStats {
   // pool freed group by group, what is left of the pool plus the field so far (the field alone
   // stays afterwards), whichever is more.
   std::size_t total_peak_bytes = 0;
+  QueueWorkStats queue;             // the propagation queue's work
 };
 
 GeodesicField compute_exact_geodesic(const Mesh& mesh, int source, const ExactGeodesicOptions& opts = {},

@@ -5,5 +5,6 @@ if(HCUT_BUILD_BENCH)
   add_executable(bench_geodesic bench_geodesic.cpp)
   target_include_directories(bench_geodesic PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_link_libraries(bench_geodesic PRIVATE hcut_geodesic CGAL::CGAL)
-  target_compile_definitions(bench_geodesic PRIVATE HCUT_SHARED_MODELS_DIR="${HCUT_SHARED_MODELS_DIR}")
+  target_compile_definitions(bench_geodesic PRIVATE HCUT_SHARED_MODELS_DIR="${HCUT_SHARED_MODELS_DIR}"
+                                                    HCUT_SHARED_REGRESSIONS_DIR="${HCUT_SHARED_REGRESSIONS_DIR}")
 endif()

@@ -1,4 +1,4 @@
-// bench_geodesic [--quick] [--no-cgal] [--big] [MESH...]: our exact geodesic against CGAL's
+// bench_geodesic [--quick] [--no-cgal] [--big] [--outliers] [MESH...]: our exact geodesic against CGAL's
 // Surface_mesh_shortest_path on the same models and sources, in the same process. Prints per model
 // both times (median of the sources), the ratio CGAL / ours, our windows, our peak memory per face
 // (B/face: the propagation; all_B/f: the whole computation, with the returned field and the keys
@@ -6,8 +6,12 @@
 // seconds. After the bar: Surazhsky's approximate algorithm (merge tolerance 1e-4 of the diagonal):
 // time, windows, and its max error against our exact field relative to the largest distance.
 // Models: the shared ones over 1K faces, generated genus surfaces of ~20K, ~100K, ~400K faces.
-// Each source is run several times by both codes (see run()); for MESH arguments the environment
-// variable REPS sets how many (default 5).
+// Each source is run several times by both codes (see run()); for MESH arguments and the outlier
+// section the environment variable REPS sets how many (default 5; 3 for the outliers).
+// Outlier section (after the main table, or alone with --outliers): each shared model with one vertex
+// moved away from the centroid by a factor of 1e3 and 1e5, and ../shared/regressions' far-vertex
+// file: both times, the ratio CGAL / ours, our time with the outlier over our time without it
+// (vs_clean), our windows, and the queue's work per window (queue_ops/w: QueueWorkStats::steps()).
 #include <algorithm>
 #include <ctime>
 #include <cmath>
@@ -19,6 +23,7 @@
 #include <vector>
 
 #include "geodesic/cgal_reference.h"
+#include "geodesic/outlier_mesh.h"
 #include "geodesic/exact_geodesic.h"
 #include "mesh/genus_surface.h"
 #include "mesh/mesh_io.h"
@@ -45,6 +50,7 @@ struct Row {
   int faces = 0;
   double ours = 0, cgal = 0;
   long long windows = 0;
+  double queue_ops_per_window = 0;  // the largest over the sources
   double bytes_per_face = 0, total_bytes_per_face = 0, max_rel = 0;
   // Surazhsky's approximate algorithm (merge tolerance 1e-4 of the diagonal) on the same sources.
   double approx = 0, approx_err = 0;  // time; max |approx - exact| / max distance
@@ -54,7 +60,8 @@ struct Row {
 // Each source is run `repeats` times by both codes, alternating, and each code's fastest run counts:
 // on a shared machine a run is only ever slowed down by others, so the minimum is the least noisy
 // estimate (one run of each on the biggest meshes, where a run takes seconds).
-Row run(const std::string& name, const Mesh& mesh, int n_sources, bool with_cgal, int repeats) {
+Row run(const std::string& name, const Mesh& mesh, int n_sources, bool with_cgal, int repeats,
+        bool with_approx = true) {
   Row r;
   r.name = name;
   r.faces = int(mesh.n_faces());
@@ -77,9 +84,10 @@ Row run(const std::string& name, const Mesh& mesh, int n_sources, bool with_cgal
     }
     t_ours.push_back(best_ours);
     r.windows = std::max<long long>(r.windows, (long long)f.windows.size());
+    r.queue_ops_per_window = std::max(r.queue_ops_per_window, double(st.queue.steps()) / std::max(1LL, st.windows_created));
     r.bytes_per_face = std::max(r.bytes_per_face, double(st.peak_bytes) / mesh.n_faces());
     r.total_bytes_per_face = std::max(r.total_bytes_per_face, double(st.total_peak_bytes) / mesh.n_faces());
-    {
+    if (with_approx) {
       ExactGeodesicOptions ao;
       ao.merge_tolerance = 1e-4;
       t = now();
@@ -112,15 +120,57 @@ Row run(const std::string& name, const Mesh& mesh, int n_sources, bool with_cgal
   return r;
 }
 
+// The outlier section: one vertex moved far away makes the distances span 1e3-1e5 edge lengths while
+// the windows stay about as many; the time should follow the windows.
+void outlier_section(bool with_cgal, bool quick) {
+  const char* reps = std::getenv("REPS");
+  const int repeats = reps ? std::max(1, std::atoi(reps)) : 3;
+  std::printf("\noutliers: one vertex moved from the centroid by a factor (vs_clean = ours / ours without it)\n");
+  std::printf("%-34s %8s %10s %10s %8s %9s %10s %12s\n", "model", "faces", "ours_s", "cgal_s", "ratio", "vs_clean",
+              "windows", "queue_ops/w");
+  std::vector<double> ratios, vs_clean;
+  auto line = [&](const Row& r, double clean) {
+    std::printf("%-34s %8d %10.4f %10.4f %8.2f %9.2f %10lld %12.2f\n", r.name.c_str(), r.faces, r.ours, r.cgal,
+                r.ours > 0 ? r.cgal / r.ours : 0, clean > 0 ? r.ours / clean : 0, r.windows, r.queue_ops_per_window);
+    std::fflush(stdout);
+    if (r.ours > 0 && r.cgal > 0) ratios.push_back(r.cgal / r.ours);
+    if (clean > 0) vs_clean.push_back(r.ours / clean);
+  };
+  const std::filesystem::path dir = HCUT_SHARED_MODELS_DIR;
+  const std::vector<const char*> names = quick ? std::vector<const char*>{"knot.off", "holes.off"}
+                                               : std::vector<const char*>{"cow.off", "mushroom.off", "holes.off",
+                                                                          "knot.off", "rotor.off", "anchor.off",
+                                                                          "elephant-with-holes.off"};
+  for (const char* name : names) {
+    if (!std::filesystem::exists(dir / name)) continue;
+    const Mesh m = load_mesh((dir / name).string());
+    const Row clean = run(name, m, 3, false, repeats, false);
+    for (const double factor : {1e3, 1e5}) {
+      const Mesh o = test::with_outlier_vertex(m, int(m.n_vertices() / 2), factor);
+      char label[96];
+      std::snprintf(label, sizeof label, "%s x%.0e", name, factor);
+      line(run(label, o, 3, with_cgal, repeats, false), clean.ours);
+    }
+  }
+  const std::filesystem::path far = std::filesystem::path(HCUT_SHARED_REGRESSIONS_DIR) / "far-vertex-genus2.off";
+  if (std::filesystem::exists(far)) line(run("regressions/far-vertex-genus2.off", load_mesh(far.string()), 3,
+                                             with_cgal, repeats, false), 0);
+  if (!ratios.empty())
+    std::printf("outliers: median ratio CGAL/ours %.2f (min %.2f) over %zu cases; largest vs_clean %.2f\n",
+                median(ratios), *std::min_element(ratios.begin(), ratios.end()), ratios.size(),
+                vs_clean.empty() ? 0.0 : *std::max_element(vs_clean.begin(), vs_clean.end()));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, with_cgal = true, with_big = false;
+  bool quick = false, with_cgal = true, with_big = false, only_outliers = false;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--quick")) quick = true;
     else if (!std::strcmp(argv[i], "--no-cgal")) with_cgal = false;
     else if (!std::strcmp(argv[i], "--big")) with_big = true;
+    else if (!std::strcmp(argv[i], "--outliers")) only_outliers = true;
     else files.push_back(argv[i]);
   }
   std::vector<Row> rows;
@@ -133,7 +183,9 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     rows.push_back(r);
   };
-  if (files.empty()) {
+  if (only_outliers) {
+    // skip the main table
+  } else if (files.empty()) {
     const std::filesystem::path dir = HCUT_SHARED_MODELS_DIR;
     for (const char* name : {"cow.off", "mushroom.off", "holes.off", "knot.off", "rotor.off", "helmet.off",
                              "anchor.off", "elephant-with-holes.off", "cactus.off"}) {
@@ -162,5 +214,6 @@ int main(int argc, char** argv) {
   for (const Row& r : rows)
     if (r.ours > 0 && r.cgal > 0) ratios.push_back(r.cgal / r.ours);
   if (!ratios.empty()) std::printf("median ratio CGAL/ours over %zu models: %.2f\n", ratios.size(), median(ratios));
+  if (files.empty()) outlier_section(with_cgal, quick);
   return 0;
 }
