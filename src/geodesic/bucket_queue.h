@@ -13,8 +13,14 @@
 //
 // Layout: `buckets` consecutive buckets of `width` from `base`, each a singly linked stack of nodes in
 // one pool (with a free list); keys beyond the last bucket wait in an exact heap (far_) and are moved
-// into the buckets when the scan reaches the end (the buckets are then rebased at the smallest far
+// into the buckets when no bucket holds an entry (the buckets are then rebased at the smallest far
 // key). Within a bucket the order is last in, first out; the whole order is deterministic.
+//
+// Cost: a two-level occupancy bitmap (a bit per bucket, a bit per 64-bucket word) finds the next
+// non-empty bucket in at most 2 + buckets / 4096 word reads, however sparse the keys are, and every
+// entry passes through the far heap at most once. So the queue's work per entry is bounded for any
+// spread of the keys: when the distances span 1e5 bucket widths (one far vertex on a mesh), popping
+// costs what it costs when they span ten.
 #pragma once
 
 #include <cmath>
@@ -31,12 +37,14 @@ class BucketQueue {
  public:
   // width: bucket width in key units (must be > 0 and finite, else 1 is used); buckets: at least 1.
   explicit BucketQueue(double width, std::size_t buckets = std::size_t(1) << 16)
-      : inv_width_(width > 0 && std::isfinite(width) ? 1 / width : 1.0), head_(buckets > 0 ? buckets : 1, kNil) {}
+      : inv_width_(width > 0 && std::isfinite(width) ? 1 / width : 1.0), head_(buckets > 0 ? buckets : 1, kNil),
+        occupied_((head_.size() + 63) / 64, 0), occupied_words_((occupied_.size() + 63) / 64, 0) {}
 
   bool empty() const { return size_ == 0; }
   std::size_t size() const { return size_; }
   std::size_t capacity_bytes() const {
-    return nodes_.capacity() * sizeof(Node) + head_.capacity() * sizeof(uint32_t) + far_.capacity_bytes();
+    return nodes_.capacity() * sizeof(Node) + head_.capacity() * sizeof(uint32_t) +
+           (occupied_.capacity() + occupied_words_.capacity()) * sizeof(uint64_t) + far_.capacity_bytes();
   }
   // Every queued key is at least this (up to round-off): the start of the current bucket.
   double lower_bound() const { return base_ + double(cur_) / inv_width_; }
@@ -57,13 +65,14 @@ class BucketQueue {
   // Removes and returns an entry of the smallest non-empty bucket. Precondition: !empty().
   QueueEntry pop() {
     ++work_.pops;
-    while (head_[cur_] == kNil) {
-      ++work_.buckets_scanned;
-      if (++cur_ == head_.size()) rebase();
+    if (head_[cur_] == kNil) {
+      cur_ = next_occupied(cur_);
+      if (cur_ == kNone) rebase();
     }
     const uint32_t id = head_[cur_];
     Node& n = nodes_[id];
     head_[cur_] = n.next;
+    if (n.next == kNil) clear_occupied(cur_);
     n.next = free_;
     free_ = id;
     --size_;
@@ -79,6 +88,7 @@ class BucketQueue {
 
  private:
   static constexpr uint32_t kNil = 0xffffffffu;
+  static constexpr std::size_t kNone = ~std::size_t(0);
   struct Node {
     QueueEntry entry;
     uint32_t next;
@@ -95,7 +105,37 @@ class BucketQueue {
     }
     nodes_[id].entry = e;
     nodes_[id].next = head_[bucket];
+    if (head_[bucket] == kNil) set_occupied(bucket);
     head_[bucket] = id;
+  }
+
+  void set_occupied(std::size_t bucket) {
+    const std::size_t w = bucket >> 6;
+    if (occupied_[w] == 0) occupied_words_[w >> 6] |= uint64_t(1) << (w & 63);
+    occupied_[w] |= uint64_t(1) << (bucket & 63);
+  }
+  void clear_occupied(std::size_t bucket) {
+    const std::size_t w = bucket >> 6;
+    occupied_[w] &= ~(uint64_t(1) << (bucket & 63));
+    if (occupied_[w] == 0) occupied_words_[w >> 6] &= ~(uint64_t(1) << (w & 63));
+  }
+
+  // The first non-empty bucket after `bucket`, or kNone.
+  std::size_t next_occupied(std::size_t bucket) {
+    std::size_t w = bucket >> 6;
+    ++work_.buckets_scanned;
+    const uint64_t rest = (bucket & 63) == 63 ? 0 : occupied_[w] & (~uint64_t(0) << ((bucket & 63) + 1));
+    if (rest) return (w << 6) | std::size_t(__builtin_ctzll(rest));
+    // The next non-empty word after w, through the word-level bits.
+    std::size_t s = w >> 6;
+    uint64_t words = (w & 63) == 63 ? 0 : occupied_words_[s] & (~uint64_t(0) << ((w & 63) + 1));
+    while (words == 0) {
+      ++work_.buckets_scanned;
+      if (++s == occupied_words_.size()) return kNone;
+      words = occupied_words_[s];
+    }
+    w = (s << 6) | std::size_t(__builtin_ctzll(words));
+    return (w << 6) | std::size_t(__builtin_ctzll(occupied_[w]));
   }
 
   // Every bucket is empty and entries remain: they are all in far_. Restart the buckets at the
@@ -119,6 +159,8 @@ class BucketQueue {
   std::size_t cur_ = 0;
   std::size_t size_ = 0;
   BulkVector<uint32_t> head_;
+  BulkVector<uint64_t> occupied_;        // bit b of word b / 64: bucket b is not empty
+  BulkVector<uint64_t> occupied_words_;  // bit w of word w / 64: occupied_[w] != 0
   BulkVector<Node> nodes_;
   uint32_t free_ = kNil;
   WindowQueue far_;

@@ -60,8 +60,11 @@ constexpr double kPruneMargin = 1e-11;
 constexpr double kFlatTol = 1e-9;
 // Corners whose height is below kDegenerate times the edge length count as degenerate.
 constexpr double kDegenerate = 1e-12;
-// Width of the queue's buckets (bucket_queue.h), in mean edge lengths: windows whose smallest
-// distances differ by less than this may be propagated in either order.
+// Width of the queue's buckets (bucket_queue.h), in median edge lengths: windows whose smallest
+// distances differ by less than this may be propagated in either order. The median, not the mean:
+// a few far outliers (a stray vertex, a spike) would make the mean, and so the buckets, as wide as the
+// whole rest of the mesh, whose windows would then all come out of one bucket in last-in-first-out
+// order, which costs far more propagation work than distance order.
 constexpr double kBucketWidth = 0.1;
 
 struct Geometry {
@@ -251,26 +254,36 @@ class PieceList {
   std::size_t n_ = 0;
 };
 
-double mean_edge_length(const Geometry& g) {
-  double sum = 0;
-  for (double l : g.len) sum += l;
-  return g.ne > 0 ? sum / g.ne : 1.0;
+double median_edge_length(const Geometry& g) {
+  std::vector<double> len;
+  len.reserve(g.len.size());
+  for (double l : g.len)
+    if (l > 0 && std::isfinite(l)) len.push_back(l);
+  if (len.empty()) return 1.0;
+  const auto mid = len.begin() + len.size() / 2;
+  std::nth_element(len.begin(), mid, len.end());
+  return *mid;
 }
 
 // Enough buckets for distances up to twice the bounding-box diagonal (farther keys wait in the
 // queue's heap until the buckets are rebased), at least 256, at most 65,536: a small mesh should
 // not clear a quarter megabyte of bucket heads per run.
-std::size_t bucket_count(const Geometry& g) {
-  const double need = 2 * g.diagonal / (kBucketWidth * mean_edge_length(g));
+std::size_t bucket_count(const Geometry& g, double width) {
+  const double need = 2 * g.diagonal / width;
   std::size_t n = 256;
   while (n < 65536 && double(n) < need) n *= 2;
   return n;
 }
 
+BucketQueue make_queue(const Geometry& g) {
+  const double width = kBucketWidth * median_edge_length(g);
+  return BucketQueue(width, bucket_count(g, width));
+}
+
 class Propagator {
  public:
   Propagator(const Geometry& g, const ExactGeodesicOptions& opts)
-      : g_(g), opts_(opts), heap_(kBucketWidth * mean_edge_length(g), bucket_count(g)),
+      : g_(g), opts_(opts), heap_(make_queue(g)),
         merge_tol_(std::max(0.0, opts.merge_tolerance) * g.diagonal) {
     head_.assign(g.ne, -1);
     finger_.assign(g.ne, -1);

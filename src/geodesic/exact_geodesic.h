@@ -4,7 +4,7 @@
 // practical form of Surazhsky, Surazhsky, Kirsanov, Gortler, Hoppe, "Fast exact and approximate
 // geodesics on meshes", SIGGRAPH 2005 (exact variant by default: windows are intersected and
 // trimmed, never merged; their approximate variant with merge_tolerance > 0). Windows wait in a
-// monotone bucket queue keyed by their smallest distance, buckets a tenth of the mean edge length
+// monotone bucket queue keyed by their smallest distance, buckets a tenth of the median edge length
 // wide (bucket_queue.h: the order matters for the work, not for the field), with lazy deletion
 // through per-window version stamps. Saddle vertices (total angle > 2π, or within 1e-9 of flat), boundary
 // vertices and vertices of degenerate (zero-area / zero-length) corners become pseudo-sources.

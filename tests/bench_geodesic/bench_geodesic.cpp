@@ -11,7 +11,8 @@
 // Outlier section (after the main table, or alone with --outliers): each shared model with one vertex
 // moved away from the centroid by a factor of 1e3 and 1e5, and ../shared/regressions' far-vertex
 // file: both times, the ratio CGAL / ours, our time with the outlier over our time without it
-// (vs_clean), our windows, and the queue's work per window (queue_ops/w: QueueWorkStats::steps()).
+// (vs_clean), our windows, windows created per window of the field (created/w) and the queue's steps
+// beyond its pushes and pops per pop (steps/pop: QueueWorkStats::steps()).
 #include <algorithm>
 #include <ctime>
 #include <cmath>
@@ -50,7 +51,9 @@ struct Row {
   int faces = 0;
   double ours = 0, cgal = 0;
   long long windows = 0;
-  double queue_ops_per_window = 0;  // the largest over the sources
+  // The work per window, the largest over the sources: windows created per window of the field, and
+  // the queue's steps beyond its pushes and pops (QueueWorkStats::steps()) per pop.
+  double created_per_window = 0, queue_steps_per_pop = 0;
   double bytes_per_face = 0, total_bytes_per_face = 0, max_rel = 0;
   // Surazhsky's approximate algorithm (merge tolerance 1e-4 of the diagonal) on the same sources.
   double approx = 0, approx_err = 0;  // time; max |approx - exact| / max distance
@@ -84,7 +87,8 @@ Row run(const std::string& name, const Mesh& mesh, int n_sources, bool with_cgal
     }
     t_ours.push_back(best_ours);
     r.windows = std::max<long long>(r.windows, (long long)f.windows.size());
-    r.queue_ops_per_window = std::max(r.queue_ops_per_window, double(st.queue.steps()) / std::max(1LL, st.windows_created));
+    r.created_per_window = std::max(r.created_per_window, double(st.windows_created) / std::max<double>(1, f.windows.size()));
+    r.queue_steps_per_pop = std::max(r.queue_steps_per_pop, double(st.queue.steps()) / std::max(1LL, st.queue.pops));
     r.bytes_per_face = std::max(r.bytes_per_face, double(st.peak_bytes) / mesh.n_faces());
     r.total_bytes_per_face = std::max(r.total_bytes_per_face, double(st.total_peak_bytes) / mesh.n_faces());
     if (with_approx) {
@@ -126,12 +130,13 @@ void outlier_section(bool with_cgal, bool quick) {
   const char* reps = std::getenv("REPS");
   const int repeats = reps ? std::max(1, std::atoi(reps)) : 3;
   std::printf("\noutliers: one vertex moved from the centroid by a factor (vs_clean = ours / ours without it)\n");
-  std::printf("%-34s %8s %10s %10s %8s %9s %10s %12s\n", "model", "faces", "ours_s", "cgal_s", "ratio", "vs_clean",
-              "windows", "queue_ops/w");
+  std::printf("%-34s %8s %10s %10s %8s %9s %10s %10s %10s\n", "model", "faces", "ours_s", "cgal_s", "ratio",
+              "vs_clean", "windows", "created/w", "steps/pop");
   std::vector<double> ratios, vs_clean;
   auto line = [&](const Row& r, double clean) {
-    std::printf("%-34s %8d %10.4f %10.4f %8.2f %9.2f %10lld %12.2f\n", r.name.c_str(), r.faces, r.ours, r.cgal,
-                r.ours > 0 ? r.cgal / r.ours : 0, clean > 0 ? r.ours / clean : 0, r.windows, r.queue_ops_per_window);
+    std::printf("%-34s %8d %10.4f %10.4f %8.2f %9.2f %10lld %10.2f %10.2f\n", r.name.c_str(), r.faces, r.ours,
+                r.cgal, r.ours > 0 ? r.cgal / r.ours : 0, clean > 0 ? r.ours / clean : 0, r.windows,
+                r.created_per_window, r.queue_steps_per_pop);
     std::fflush(stdout);
     if (r.ours > 0 && r.cgal > 0) ratios.push_back(r.cgal / r.ours);
     if (clean > 0) vs_clean.push_back(r.ours / clean);

@@ -1,6 +1,7 @@
 // BucketQueue (src/geodesic/bucket_queue.h): every entry comes out exactly once, in key order up to
 // one bucket width, including keys far beyond the buckets (the heap and the rebase) and keys that
-// fall below the current bucket by round-off.
+// fall below the current bucket by round-off; and the work to find the next entry stays bounded
+// however sparse the keys are.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -69,6 +70,32 @@ TEST(BucketQueue, NonFiniteKeysStillComeOut) {
   EXPECT_EQ(q.pop().id, 3u);
   EXPECT_EQ(q.pop().id, 1u);
   EXPECT_TRUE(q.empty());
+}
+
+// Keys a few hundred buckets apart, pushed as the propagation does (each new key at or above the one
+// just popped): a scan bucket by bucket would step over every empty bucket between them.
+TEST(BucketQueue, SparseKeysCostBoundedStepsPerPop) {
+  const std::size_t buckets = std::size_t(1) << 16;
+  BucketQueue q(1.0, buckets);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> gap(100, 900);
+  double key = 0;
+  for (uint32_t i = 0; i < 64; ++i) q.push(QueueEntry{key += gap(rng), i, 0});
+  uint32_t next_id = 64;
+  double last = 0;
+  while (!q.empty()) {
+    const QueueEntry e = q.pop();
+    EXPECT_GE(e.key, last);  // a bucket per key here: exact order
+    last = e.key;
+    if (next_id < 20000) q.push(QueueEntry{key += gap(rng), next_id++, 0});
+  }
+  const QueueWorkStats& w = q.work();
+  EXPECT_EQ(w.pops, 20000);
+  EXPECT_EQ(w.pushes, 20000);
+  // A word of the occupancy bitmap per pop, plus the word-level words up to the next non-empty one
+  // (at most buckets / 4096 of them), plus each far entry moved once and a rebase per 65,536 widths.
+  EXPECT_LE(double(w.steps()) / double(w.pops), 4.0)
+      << w.buckets_scanned << " scanned, " << w.entries_moved << " moved, " << w.rebases << " rebases";
 }
 
 }  // namespace
