@@ -67,6 +67,17 @@ target_compile_definitions(hcut_mesh PUBLIC _USE_MATH_DEFINES)
 hcut_add_module(geodesic DEPS hcut_mesh)
 hcut_add_module(cut DEPS hcut_geodesic)
 hcut_add_module(param DEPS hcut_mesh Eigen3::Eigen)
+# UMFPACK (SuiteSparse, libsuitesparse-dev) for the parameterization's linear solver, when present.
+find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse)
+find_library(UMFPACK_LIBRARY umfpack)
+if(UMFPACK_INCLUDE_DIR AND UMFPACK_LIBRARY)
+  target_include_directories(hcut_param PUBLIC ${UMFPACK_INCLUDE_DIR})
+  target_link_libraries(hcut_param PUBLIC ${UMFPACK_LIBRARY})
+  target_compile_definitions(hcut_param PRIVATE HCUT_HAVE_UMFPACK)
+  message(STATUS "hcut: parameterization with the UMFPACK backend (${UMFPACK_LIBRARY})")
+else()
+  message(STATUS "hcut: UMFPACK not found (libsuitesparse-dev): the parameterization uses Eigen's SparseLU only")
+endif()
 hcut_add_module(pipeline DEPS hcut_cut hcut_param Threads::Threads)
 
 # ---- Programs ---------------------------------------------------------------------------------

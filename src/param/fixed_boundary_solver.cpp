@@ -1,7 +1,11 @@
 #include "param/fixed_boundary_solver.h"
 
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
 #include <Eigen/SparseLU>
+#ifdef HCUT_HAVE_UMFPACK
+#include <Eigen/UmfPackSupport>
+#endif
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -22,8 +26,82 @@ struct FixedBoundarySolver::Impl {
   // The unknowns are renumbered once by AMD (so the matrix is P A P^T); the LU then keeps the
   // natural order and takes the diagonal pivot (see solve()).
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::NaturalOrdering<int>> lu;
-  explicit Impl(const Mesh& m) : mesh(m) {}
+#ifdef HCUT_HAVE_UMFPACK
+  Eigen::UmfPackLU<Eigen::SparseMatrix<double>> umfpack;
+#endif
+  Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Eigen::IncompleteLUT<double>> bicgstab;
+  FixedBoundarySolverOptions options;
+  int last_iterations = 0;
+  Impl(const Mesh& m, const FixedBoundarySolverOptions& o) : mesh(m), options(o) {}
+
+  Eigen::MatrixX2d solve_system(const Eigen::MatrixX2d& rhs);
 };
+
+bool umfpack_available() {
+#ifdef HCUT_HAVE_UMFPACK
+  return true;
+#else
+  return false;
+#endif
+}
+
+const char* backend_name(LinearBackend backend) {
+  switch (backend) {
+    case LinearBackend::SparseLU: return "sparselu";
+    case LinearBackend::Umfpack: return "umfpack";
+    case LinearBackend::BiCGSTAB: return "bicgstab";
+  }
+  return "?";
+}
+
+// Factorizes (or preconditions) the current values of A and solves A x = rhs.
+Eigen::MatrixX2d FixedBoundarySolver::Impl::solve_system(const Eigen::MatrixX2d& rhs) {
+  last_iterations = 0;
+  switch (options.backend) {
+    case LinearBackend::SparseLU: {
+      lu.factorize(A);
+      if (lu.info() != Eigen::Success)
+        throw AlgorithmError("parameterization: sparse LU factorization failed: " + lu.lastErrorMessage());
+      Eigen::MatrixX2d x = lu.solve(rhs);
+      if (lu.info() != Eigen::Success) throw AlgorithmError("parameterization: sparse LU solve failed");
+      return x;
+    }
+    case LinearBackend::Umfpack: {
+#ifdef HCUT_HAVE_UMFPACK
+      umfpack.factorize(A);
+      if (umfpack.info() != Eigen::Success) throw AlgorithmError("parameterization: UMFPACK factorization failed");
+      Eigen::MatrixX2d x = umfpack.solve(rhs);
+      if (umfpack.info() != Eigen::Success) throw AlgorithmError("parameterization: UMFPACK solve failed");
+      return x;
+#else
+      break;
+#endif
+    }
+    case LinearBackend::BiCGSTAB: {
+      bicgstab.compute(A);
+      if (bicgstab.info() != Eigen::Success)
+        throw AlgorithmError("parameterization: incomplete LU preconditioner failed");
+      // Warm start: the previous solve's positions (the first solve starts from the boundary's
+      // centroid, where position holds every unknown before any solve).
+      Eigen::MatrixX2d x(rhs.rows(), 2);
+      for (int r = 0; r < int(row_vertex.size()); ++r) {
+        x(r, 0) = position[row_vertex[r]][0];
+        x(r, 1) = position[row_vertex[r]][1];
+      }
+      for (int c = 0; c < 2; ++c) {
+        Eigen::VectorXd col = bicgstab.solveWithGuess(rhs.col(c), x.col(c));
+        if (bicgstab.info() != Eigen::Success)
+          throw AlgorithmError("parameterization: BiCGSTAB did not converge in " +
+                               std::to_string(options.max_iterations) + " iterations (residual " +
+                               std::to_string(bicgstab.error()) + ")");
+        last_iterations = std::max(last_iterations, int(bicgstab.iterations()));
+        x.col(c) = col;
+      }
+      return x;
+    }
+  }
+  throw std::invalid_argument("parameterization: linear backend unavailable in this build");
+}
 
 namespace {
 int value_index(const Eigen::SparseMatrix<double>& A, int row, int col) {
@@ -35,9 +113,12 @@ int value_index(const Eigen::SparseMatrix<double>& A, int row, int col) {
 }  // namespace
 
 FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int>& fixed_vertices,
-                                         const std::vector<Vec2>& fixed_positions)
-    : impl_(std::make_unique<Impl>(mesh)) {
+                                         const std::vector<Vec2>& fixed_positions,
+                                         const FixedBoundarySolverOptions& options)
+    : impl_(std::make_unique<Impl>(mesh, options)) {
   Impl& s = *impl_;
+  if (options.backend == LinearBackend::Umfpack && !umfpack_available())
+    throw std::invalid_argument("FixedBoundarySolver: this build has no UMFPACK (SuiteSparse) backend");
   const int nv = static_cast<int>(mesh.n_vertices());
   if (fixed_vertices.size() != fixed_positions.size())
     throw std::invalid_argument("FixedBoundarySolver: fixed vertices and positions differ in size");
@@ -63,6 +144,7 @@ FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int
     }
     u = n++;
     s.row_vertex.push_back(v.idx());
+    s.position[v.idx()] = centroid;  // where the iterative backend starts
   }
   // Every unknown must be connected to a fixed vertex, or its block is singular.
   {
@@ -130,9 +212,28 @@ FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int
   }
   // The rows are scaled to a unit diagonal and off-diagonal sum <= 1 (an M-matrix), which LU
   // factors stably without pivoting: prefer the diagonal pivot, and keep the AMD fill.
-  s.lu.setPivotThreshold(1e-3);
-  if (n > 0) s.lu.analyzePattern(s.A);
+  if (n == 0) return;
+  switch (options.backend) {
+    case LinearBackend::SparseLU:
+      s.lu.setPivotThreshold(1e-3);
+      s.lu.analyzePattern(s.A);
+      break;
+    case LinearBackend::Umfpack:
+#ifdef HCUT_HAVE_UMFPACK
+      s.umfpack.analyzePattern(s.A);
+#endif
+      break;
+    case LinearBackend::BiCGSTAB:
+      s.bicgstab.setTolerance(options.tolerance);
+      s.bicgstab.setMaxIterations(options.max_iterations);
+      s.bicgstab.preconditioner().setDroptol(1e-5);
+      s.bicgstab.preconditioner().setFillfactor(8);
+      s.bicgstab.analyzePattern(s.A);
+      break;
+  }
 }
+
+int FixedBoundarySolver::last_iterations() const { return impl_->last_iterations; }
 
 FixedBoundarySolver::~FixedBoundarySolver() = default;
 
@@ -168,11 +269,7 @@ std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w) {
       }
     }
   }
-  s.lu.factorize(s.A);
-  if (s.lu.info() != Eigen::Success)
-    throw AlgorithmError("parameterization: sparse LU factorization failed: " + s.lu.lastErrorMessage());
-  const Eigen::MatrixX2d x = s.lu.solve(rhs);
-  if (s.lu.info() != Eigen::Success) throw AlgorithmError("parameterization: sparse LU solve failed");
+  const Eigen::MatrixX2d x = s.solve_system(rhs);
   for (int r = 0; r < n; ++r) s.position[s.row_vertex[r]] = Vec2(x(r, 0), x(r, 1));
   return s.position;
 }

@@ -5,11 +5,15 @@
 // The rows are divided by sum_j w_ij (same solution, unit diagonal, better conditioning).
 //
 // The weights are not symmetric (mean-value weights, the stretch reweighting), so the system is
-// solved with Eigen::SparseLU. The unknowns are renumbered once by approximate minimum degree
-// (rows and columns alike) and the LU takes the diagonal pivot (threshold 1e-3): the scaled matrix
-// is an M-matrix, for which elimination without pivoting is stable. The sparsity pattern is built
-// and analysed once in the constructor; each solve() writes the new values in place, factorizes
-// once and solves u and v together (a two-column right-hand side). No dense matrix is formed.
+// solved by one of three backends (FixedBoundarySolverOptions::backend): Eigen::SparseLU, UMFPACK
+// (T. A. Davis, "Algorithm 832: UMFPACK V4.3", ACM TOMS 30(2), 2004; through Eigen's
+// UmfPackSupport, when hcut is built with SuiteSparse), or BiCGSTAB (H. A. van der Vorst 1992)
+// with an incomplete-LU preconditioner, started from the previous solve's positions. The unknowns
+// are renumbered once by approximate minimum degree (rows and columns alike); SparseLU takes the
+// diagonal pivot (threshold 1e-3): the scaled matrix is an M-matrix, for which elimination without
+// pivoting is stable. The sparsity pattern is built and analysed once in the constructor; each
+// solve() writes the new values in place, factorizes once and solves u and v together (a
+// two-column right-hand side). No dense matrix is formed.
 //
 // Vertices with no face are not part of the system; they are placed at the boundary's centroid.
 #pragma once
@@ -21,14 +25,35 @@
 
 namespace hcut {
 
+enum class LinearBackend {
+  SparseLU,  // Eigen's supernodal LU: exact to round-off, always available
+  Umfpack,   // SuiteSparse's multifrontal LU: exact to round-off; only if umfpack_available()
+  BiCGSTAB,  // iterative, incomplete-LU preconditioned, warm-started: to `tolerance`
+};
+
+struct FixedBoundarySolverOptions {
+  LinearBackend backend = LinearBackend::SparseLU;
+  // BiCGSTAB only: stop when |A x - b| <= tolerance |b| (each column), or after max_iterations
+  // (then hcut::AlgorithmError).
+  double tolerance = 1e-14;
+  int max_iterations = 2000;
+};
+
+// Whether this build has the UMFPACK backend.
+bool umfpack_available();
+
+// "sparselu", "umfpack", "bicgstab".
+const char* backend_name(LinearBackend backend);
+
 class FixedBoundarySolver {
  public:
   // fixed_vertices[k] is pinned at fixed_positions[k]. The mesh is referenced, not copied: it must
   // outlive the solver. Throws std::invalid_argument on size
   // mismatches or an out-of-range vertex, hcut::InputError when a face-connected interior vertex
-  // cannot reach the boundary (the system would be singular).
+  // cannot reach the boundary (the system would be singular); std::invalid_argument for the
+  // UMFPACK backend in a build without it.
   FixedBoundarySolver(const Mesh& mesh, const std::vector<int>& fixed_vertices,
-                      const std::vector<Vec2>& fixed_positions);
+                      const std::vector<Vec2>& fixed_positions, const FixedBoundarySolverOptions& options = {});
   ~FixedBoundarySolver();
   FixedBoundarySolver(const FixedBoundarySolver&) = delete;
   FixedBoundarySolver& operator=(const FixedBoundarySolver&) = delete;
@@ -38,6 +63,8 @@ class FixedBoundarySolver {
   std::vector<Vec2> solve(const std::vector<double>& halfedge_weight);
 
   int unknowns() const;
+  // BiCGSTAB iterations of the last solve (the larger of the two columns'); 0 for the direct backends.
+  int last_iterations() const;
 
  private:
   struct Impl;

@@ -63,7 +63,7 @@ ParamResult parameterize_stretch_minimizing(const Mesh& disk, const std::vector<
   progress.report("param", 0.0);
   const BoundaryMap map = map_boundary(disk, boundary_loop, input_vertex,
                                        {options.shape, options.bulge_dividing_edges});
-  FixedBoundarySolver solver(disk, map.loop, map.position);
+  FixedBoundarySolver solver(disk, map.loop, map.position, options.solver);
   std::vector<double> w = mean_value_weights(disk);
 
   ParamResult best;

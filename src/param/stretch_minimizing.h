@@ -28,6 +28,7 @@
 #include "mesh/mesh.h"
 #include "mesh/progress.h"
 #include "param/boundary_map.h"
+#include "param/fixed_boundary_solver.h"
 #include "param/param_result.h"
 
 namespace hcut {
@@ -37,6 +38,7 @@ struct ParamOptions {
   bool bulge_dividing_edges = true;  // square only; see boundary_map.h
   double eta = 1.0;                  // exponent of the reweighting
   int max_iterations = 30;           // reweighting solves after the mean-value one (0: mean-value only)
+  FixedBoundarySolverOptions solver; // the linear backend of every solve
 };
 
 // Result: uv (the best map), its stretch, iterations = reweighting solves run (the last one may be

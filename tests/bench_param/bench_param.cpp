@@ -85,6 +85,65 @@ void run(const std::string& name, const test::TestDisk& d, int repeats) {
               name.c_str(), t_map.cpu, t_w.cpu, t_setup.cpu, t_solve.cpu, t_stretch.cpu, t_sigma.cpu);
 }
 
+// The solver layer side by side on the same systems (square boundary): the mean-value system, then
+// the first stretch reweighting of it (the kind of change each Yoshizawa iteration makes), each
+// backend on both; and the whole stretch-minimizing map with each backend. max_duv: the largest
+// |uv - uv of SparseLU| over the vertices.
+void solver_table(const std::string& name, const test::TestDisk& d, int repeats) {
+  const BoundaryMap map = map_boundary(d.mesh, d.boundary_loop, d.input_vertex);
+  const std::vector<double> w0 = mean_value_weights(d.mesh);
+  std::vector<double> w1 = w0;
+  {
+    FixedBoundarySolver lu(d.mesh, map.loop, map.position);
+    const std::vector<double> sigma = vertex_stretch(d.mesh, lu.solve(w0));
+    for (auto v : d.mesh.vertices()) {
+      double sum = 0;
+      for (auto h : d.mesh.voh_range(v)) sum += w1[h.idx()] /= sigma[d.mesh.to_vertex_handle(h).idx()];
+      for (auto h : d.mesh.voh_range(v)) w1[h.idx()] /= sum;
+    }
+  }
+  std::vector<Vec2> ref0, ref1, ref_sm;
+  ParamOptions po;
+  for (LinearBackend b : {LinearBackend::SparseLU, LinearBackend::Umfpack, LinearBackend::BiCGSTAB}) {
+    if (b == LinearBackend::Umfpack && !umfpack_available()) continue;
+    FixedBoundarySolverOptions so;
+    so.backend = b;
+    std::unique_ptr<FixedBoundarySolver> s;
+    std::vector<Vec2> uv0, uv1;
+    int it0 = 0, it1 = 0;
+    const Time t_setup = best_of(repeats, [&] { s = std::make_unique<FixedBoundarySolver>(d.mesh, map.loop, map.position, so); });
+    Time t0, t1;
+    for (int r = 0; r < repeats; ++r) {  // each repeat: a fresh solver, cold solve then warm solve
+      FixedBoundarySolver fresh(d.mesh, map.loop, map.position, so);
+      const Time a = seconds([&] { uv0 = fresh.solve(w0); });
+      it0 = fresh.last_iterations();
+      const Time c = seconds([&] { uv1 = fresh.solve(w1); });
+      it1 = fresh.last_iterations();
+      t0.cpu = std::min(t0.cpu, a.cpu);
+      t1.cpu = std::min(t1.cpu, c.cpu);
+    }
+    po.solver = so;
+    ParamResult sm;
+    const Time t_sm = best_of(repeats, [&] { sm = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, po); });
+    if (b == LinearBackend::SparseLU) {
+      ref0 = uv0;
+      ref1 = uv1;
+      ref_sm = sm.uv;
+    }
+    auto max_diff = [](const std::vector<Vec2>& a, const std::vector<Vec2>& r) {
+      double m = 0;
+      for (std::size_t i = 0; i < a.size() && i < r.size(); ++i) m = std::max(m, (a[i] - r[i]).norm());
+      return m;
+    };
+    std::printf("%-20s solver %-8s setup %7.4f s | mean-value solve %7.4f s (%4d it) max_duv %8.1e | reweighted "
+                "solve %7.4f s (%4d it) max_duv %8.1e | stretch-min %7.4f s, %d solves, L2 %.10f, flips %d, max_duv %8.1e\n",
+                name.c_str(), backend_name(b), t_setup.cpu, t0.cpu, it0, max_diff(uv0, ref0), t1.cpu, it1,
+                max_diff(uv1, ref1), t_sm.cpu, sm.iterations + 1, sm.stretch.l2, sm.stretch.flipped,
+                max_diff(sm.uv, ref_sm));
+    std::fflush(stdout);
+  }
+}
+
 bool load(const std::string& file, test::TestDisk& d) {
   const auto path = std::filesystem::path(HCUT_SHARED_MODELS_DIR) / file;
   if (!std::filesystem::exists(path) || !OpenMesh::IO::read_mesh(d.mesh, path.string())) return false;
@@ -97,6 +156,15 @@ bool load(const std::string& file, test::TestDisk& d) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "--solvers") {
+    const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
+    std::printf("bench_param --solvers: best of %d runs, CPU seconds, square boundary\n", repeats);
+    test::TestDisk mushroom;
+    if (load("mushroom.off", mushroom)) solver_table("mushroom.off", mushroom, repeats);
+    solver_table("bumpy grid 224x224", test::make_bumpy_grid(224), repeats);
+    solver_table("hemisphere 157x320", test::make_hemisphere(157, 320), repeats);
+    return 0;
+  }
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
   std::printf("bench_param: best of %d runs; one thread; Eigen::SparseLU (AMD, diagonal pivots)\n", repeats);
   test::TestDisk mushroom;
