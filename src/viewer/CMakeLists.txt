@@ -6,8 +6,11 @@ find_package(glfw3 REQUIRED)
 find_package(glm REQUIRED)
 include(${CMAKE_SOURCE_DIR}/third_party/imgui.cmake)
 
-# GL-free part (camera maths, picking BVH, worker, options): unit-tested without a context.
-add_library(hcut_viewer_core STATIC camera.cpp camera_pair.cpp bvh.cpp worker.cpp view_options.cpp colormap.cpp)
+# GL-free part (camera maths, picking BVH, worker, options, shortcuts, panel state and layout, file
+# browser logic): unit-tested without a context.
+add_library(hcut_viewer_core STATIC camera.cpp camera_pair.cpp bvh.cpp worker.cpp view_options.cpp colormap.cpp
+            shortcuts.cpp ui_state.cpp control_availability.cpp job_status.cpp output_path.cpp text_fit.cpp
+            help_content.cpp panel_layout.cpp file_browser.cpp)
 target_include_directories(hcut_viewer_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(hcut_viewer_core PUBLIC glm::glm hcut_mesh Threads::Threads)
 
@@ -22,6 +25,6 @@ add_custom_command(
   COMMENT "Embedding shaders/*.glsl")
 
 add_executable(hcut-view
-  main.cpp app.cpp app_panels.cpp file_browser.cpp job.cpp scene_data.cpp
+  main.cpp app.cpp app_panels.cpp file_browser_draw.cpp job.cpp scene_data.cpp
   gl_program.cpp gpu_buffers.cpp renderer.cpp offscreen_target.cpp ${hcut_shader_cpp})
 target_link_libraries(hcut-view PRIVATE hcut_viewer_core hcut_pipeline hcut_geodesic hcut::imgui glfw OpenGL::GL)

@@ -13,6 +13,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include "viewer/output_path.h"
 #include "viewer/palette.h"
 
 namespace hcut::view {
@@ -31,29 +32,12 @@ void on_drop(GLFWwindow* window, int count, const char** paths) {
   for (int i = 0; i < count; ++i) app->dropped_.emplace_back(paths[i]);
 }
 
-App::App(ViewOptions options) : options_(std::move(options)) {
-  ui_.param_circle = options_.param_circle;
-  switch (options_.method) {
-    case ViewMethod::Field: ui_.single_method = -1; break;
-    case ViewMethod::Gu2002: ui_.single_method = 0; break;
-    case ViewMethod::Crossing: ui_.single_method = 1; break;
-    case ViewMethod::Compare:
-      ui_.layout = Layout::SideBySide;
-      ui_.style.color = ColorMode::Plain;  // like the paper's Figure 8: grey models, coloured cuts
-      ui_.style.isolines = false;
-      break;
-  }
-  if (options_.view == ViewKind::UV) {
-    ui_.layout = Layout::UV;
-    ui_.style.color = ColorMode::Stretch;
-    ui_.style.wireframe = true;
-  }
-  if (options_.colour >= 0) ui_.style.color = static_cast<ColorMode>(options_.colour);
-  if (options_.show_classes) ui_.show_class = {true, true, true, true};
-  if (options_.wireframe) ui_.style.wireframe = true;
-  ui_.source_edit = options_.source.value_or(0);
-  ui_.locus_classes = options_.locus_classes;
+// Installed before ImGui's backend, which chains to it: every press reaches the queue, however short.
+void on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
+  static_cast<App*>(glfwGetWindowUserPointer(window))->keys_.on_key(key, scancode, action, mods);
 }
+
+App::App(ViewOptions options) : options_(std::move(options)), ui_(initial_ui_state(options_)) {}
 
 App::~App() {
   // GPU objects go before the context.
@@ -88,6 +72,7 @@ void App::init_window(bool visible) {
   glfwSwapInterval(options_.headless() ? 0 : 1);
   glfwSetWindowUserPointer(window_, this);
   glfwSetDropCallback(window_, on_drop);
+  glfwSetKeyCallback(window_, on_key);
 }
 
 void App::init_gl() {
@@ -135,7 +120,9 @@ void App::request_open(const std::string& path) {
   r.classes = ui_.locus_classes ? ClassRule::Locus : ClassRule::Paper;
   job_path_ = path.empty() ? kBuiltinModelName : path;
   job_id_ = worker_.submit(make_compute_job(std::move(r)));
-  status_ = "opening " + job_path_;
+  job_status_.started("opening " + job_path_);
+  model_load_.started();
+  pick_source_ = -1;
 }
 
 void App::request_source(int source) {
@@ -147,6 +134,7 @@ void App::request_source(int source) {
   r.classes = ui_.locus_classes ? ClassRule::Locus : ClassRule::Paper;
   job_path_ = scene_->model->path;
   job_id_ = worker_.submit(make_compute_job(std::move(r)));
+  job_status_.started("computing from v_s = " + std::to_string(source));
   ui_.source_edit = source;
 }
 
@@ -158,11 +146,12 @@ void App::poll_worker() {
     const std::string& e = out->error;
     error_message_ = e.rfind(job_path_, 0) == 0 ? e : job_path_ + ": " + e;
     error_pending_ = true;
-    status_ = "failed: " + error_message_;
+    job_status_.finished("failed: " + error_message_);
+    model_load_.ended_without_model();  // the previous model stays, with its v_s
     return;
   }
   if (out->value) apply_scene(out->value);
-  if (out->final) status_ = "done";
+  if (out->final) job_status_.finished("done");
 }
 
 void App::apply_scene(std::shared_ptr<const SceneData> scene) {
@@ -174,6 +163,8 @@ void App::apply_scene(std::shared_ptr<const SceneData> scene) {
     uploaded_field_ = uploaded_classes_ = nullptr;
     uploaded_methods_[0] = uploaded_methods_[1] = nullptr;
     uploaded_params_[0] = uploaded_params_[1] = nullptr;
+    model_load_.model_arrived();
+    last_click_to_isolines_ms_ = -1;
     if (scene->model->path != kBuiltinModelName && !options_.headless()) recent_.add(scene->model->path);
     browser_.set_directory(std::filesystem::path(scene->model->path).parent_path().empty()
                                ? std::filesystem::current_path()
@@ -264,8 +255,7 @@ void App::draw_view(const ViewSlot& v) {
   if ((style.color == ColorMode::Checkerboard || style.color == ColorMode::Stretch) && !surface_->has_param(slot))
     style.color = surface_->has_distance() ? ColorMode::Distance : ColorMode::Plain;
   if (style.color == ColorMode::Distance && !surface_->has_distance()) style.color = ColorMode::Plain;
-  // Isolines belong to the distance (or plain) colouring; on a checkerboard or stretch map they clutter.
-  style.isolines = style.isolines && (style.color == ColorMode::Distance || style.color == ColorMode::Plain);
+  style.isolines = style.isolines && isolines_drawn_with(style.color);
   if (style.color == ColorMode::Stretch) {
     const MethodDisplay* md = scene_->method(slot == 0 ? CutMethod::Gu2002 : CutMethod::Crossing);
     if (const ParamDisplay* p = md ? md->param(ui_.param_circle) : nullptr) style.stretch_max = p->stretch_max_shown;
@@ -288,16 +278,21 @@ void App::draw_view(const ViewSlot& v) {
   static constexpr glm::vec3 kClassColour[4] = {palette::kGreen, palette::kBlue, palette::kRed, palette::kYellow};
   // Ê and Ẽ first, then the raw detections (green, blue) narrower on top, so all stay visible.
   static constexpr int kOrder[4] = {kYellow, kRed, kBlue, kGreen};
+  const bool classes_shown = control_availability(ui_, scene_facts()).classes.enabled;
+  // Hard-edged (no anti-aliased rim) while classes are shown, so that where sets overlap each keeps
+  // its colour (a blue core in a red line) instead of blending into one the legend does not have.
+  bool any_class = false;
   for (int k : kOrder) {
-    if (!ui_.show_class[k]) continue;
+    if (!ui_.show_class[k] || !classes_shown) continue;
+    any_class = true;
     const glm::vec3 c = (k == kYellow && cut_shown) ? palette::kPaleYellow : kClassColour[k];
     const float w = k == kRed ? ui_.line_width : k == kYellow ? 0.75f * ui_.line_width : 0.55f * ui_.line_width;
-    renderer_->draw_lines(t, v.vp, *class_lines_[k], c, w);
+    renderer_->draw_lines(t, v.vp, *class_lines_[k], c, w, 1.0f, true);
   }
-  if (cut_shown)
+  if (cut_shown && shown_value(ui_.show_cut[v.method], control_availability(ui_, scene_facts()).cut[v.method]))
     renderer_->draw_lines(t, v.vp, *cut_lines_[v.method], v.method == 0 ? palette::kCutGu2002 : palette::kCutCrossing,
-                          ui_.line_width * 1.2f);
-  if (ui_.show_marker) renderer_->draw_marker(t, *marker_, 14.0f);
+                          ui_.line_width * 1.2f, 1.0f, any_class);
+  if (ui_.show_marker && model_load_.show_current_source()) renderer_->draw_marker(t, *marker_, 14.0f);
 }
 
 void App::draw_views(int fb_w, int fb_h, float scale) {
@@ -319,6 +314,7 @@ void App::render_offscreen(int width, int height, float scale, bool with_panels,
   io.DisplayFramebufferScale = ImVec2(scale, scale);
   io.DeltaTime = 1.0f / 60.0f;
   io.FontGlobalScale = 1.0f;
+  offscreen_frame_ = true;
   // Two passes: ImGui sizes auto-resizing windows in their first frame and shows them in the next.
   for (int pass = 0; pass < 2; ++pass) {
     ImGui_ImplOpenGL3_NewFrame();
@@ -326,6 +322,7 @@ void App::render_offscreen(int width, int height, float scale, bool with_panels,
     build_ui(with_panels, scale);
     ImGui::Render();
   }
+  offscreen_frame_ = false;
   draw_views(width, height, scale);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   glFinish();
@@ -347,9 +344,10 @@ void App::take_ui_screenshot() {
     cameras_.camera(0).set_state(cameras_.camera(hover_view_).state());
   }
   try {
+    const std::string path = unique_output_path(ui_.screenshot_path).string();
     render_offscreen(static_cast<int>(w * s), static_cast<int>(h * s), s, ui_.screenshot_ui, pixels_);
-    write_png_atomically(ui_.screenshot_path, static_cast<int>(w * s), static_cast<int>(h * s), pixels_);
-    status_ = "wrote " + ui_.screenshot_path;
+    write_png_atomically(path, static_cast<int>(w * s), static_cast<int>(h * s), pixels_);
+    notify_written(path);
   } catch (const std::exception& e) {
     error_message_ = e.what();
     error_pending_ = true;
@@ -429,30 +427,40 @@ void App::handle_input() {
       if (std::hypot(drag.x, drag.y) < kClickSlopPx) pick_at(mx, my);
     }
   }
-  if (!io.WantCaptureKeyboard) {
-    auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
-    Camera& c = cameras_.camera(cam);
-    if (pressed(GLFW_KEY_F)) {
+  for (Action a : keys_.take(io.WantCaptureKeyboard)) apply_action(a, cam);
+}
+
+void App::apply_action(Action a, int cam) {
+  Camera& c = cameras_.camera(cam);
+  switch (a) {
+    case Action::FitModel:
       if (scene_ && scene_->model) cameras_.fit(scene_->model->lo, scene_->model->hi);
-    }
-    if (pressed(GLFW_KEY_R)) cameras_.reset();
-    if (pressed(GLFW_KEY_O)) {
+      break;
+    case Action::ResetCamera: cameras_.reset(); break;
+    case Action::ToggleOrthographic:
       c.set_orthographic(!c.state().orthographic);
       cameras_.changed(cam);
-    }
-    if (pressed(GLFW_KEY_W)) ui_.style.wireframe = !ui_.style.wireframe;
-    if (pressed(GLFW_KEY_I)) ui_.style.isolines = !ui_.style.isolines;
-    if (pressed(GLFW_KEY_L)) cameras_.set_linked(!cameras_.linked());
-    if (pressed(GLFW_KEY_1)) ui_.layout = Layout::Single;
-    if (pressed(GLFW_KEY_2)) ui_.layout = Layout::SideBySide;
-    if (pressed(GLFW_KEY_3)) ui_.layout = Layout::UV;
-    if (pressed(GLFW_KEY_M)) ui_.single_method = ui_.single_method >= 1 ? -1 : ui_.single_method + 1;
-    if (pressed(GLFW_KEY_C)) ui_.style.color = static_cast<ColorMode>((static_cast<int>(ui_.style.color) + 1) % 4);
-    if (pressed(GLFW_KEY_P)) ui_.show_panel = !ui_.show_panel;
-    if (pressed(GLFW_KEY_S)) screenshot_requested_ = true;
-    if (pressed(GLFW_KEY_H) || pressed(GLFW_KEY_F1)) ui_.show_help = !ui_.show_help;
-    if (pressed(GLFW_KEY_ESCAPE)) worker_.cancel();
-    if (io.KeyCtrl && pressed(GLFW_KEY_O)) ui_.show_browser = true;
+      break;
+    case Action::ToggleWireframe: ui_.style.wireframe = !ui_.style.wireframe; break;
+    case Action::ToggleIsolines: ui_.style.isolines = !ui_.style.isolines; break;
+    case Action::ToggleLinkedCameras: cameras_.set_linked(!cameras_.linked()); break;
+    case Action::LayoutSingle: ui_.layout = Layout::Single; break;
+    case Action::LayoutSideBySide: ui_.layout = Layout::SideBySide; break;
+    case Action::LayoutUV: ui_.layout = Layout::UV; break;
+    case Action::CycleMethod: ui_.single_method = ui_.single_method >= 1 ? -1 : ui_.single_method + 1; break;
+    case Action::CycleColour:
+      ui_.style.color = static_cast<ColorMode>((static_cast<int>(ui_.style.color) + 1) % 4);
+      break;
+    case Action::TogglePanel: ui_.show_panel = !ui_.show_panel; break;
+    case Action::SaveScreenshot: screenshot_requested_ = true; break;
+    case Action::OpenBrowser: ui_.show_browser = true; break;
+    case Action::CancelJob:
+      if (worker_.busy()) {
+        worker_.cancel();
+        job_status_.cancel_requested();
+      }
+      break;
+    case Action::ToggleHelp: ui_.show_help = !ui_.show_help; break;
   }
 }
 
@@ -469,6 +477,11 @@ int App::run_interactive() {
     if (worker_.busy() || ImGui::IsMouseDragging(0) || ImGui::IsMouseDragging(1)) glfwPollEvents();
     else glfwWaitEventsTimeout(0.1);
     poll_worker();
+    {
+      const bool busy = worker_.busy();
+      job_status_.update(busy, worker_.progress().step(), worker_.progress().fraction());
+      if (!busy) model_load_.ended_without_model();  // a load that ended without a model (cancelled) leaves the old one
+    }
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
@@ -515,13 +528,13 @@ bool App::open_and_wait() {
     return false;
   }
   apply_scene(out->value);
+  job_status_.finished("done");
   return true;
 }
 
 // Loads and computes in the worker, then draws one frame offscreen.
 int App::run_headless() {
   if (!open_and_wait()) return 1;
-  status_ = "done";
   const bool need_cuts = options_.method != ViewMethod::Field || options_.view == ViewKind::UV;
   if (need_cuts) {
     auto missing = [&](CutMethod m) { return scene_->method(m) == nullptr; };
@@ -549,6 +562,7 @@ int App::run_headless() {
   try {
     render_offscreen(w, h, static_cast<float>(options_.scale), options_.screenshot_ui, pixels_);
     write_png_atomically(options_.screenshot, w, h, pixels_);
+    if (!options_.ui_report.empty()) write_ui_report(options_.ui_report);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hcut-view: error: %s\n", e.what());
     return 1;

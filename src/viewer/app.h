@@ -15,41 +15,19 @@
 #include "viewer/gl.h"
 #include "viewer/gpu_buffers.h"
 #include "viewer/job.h"
+#include "viewer/job_status.h"
+#include "viewer/model_load.h"
 #include "viewer/offscreen_target.h"
+#include "viewer/panel_layout.h"
 #include "viewer/renderer.h"
+#include "viewer/shortcuts.h"
+#include "viewer/ui_state.h"
+#include "viewer/control_availability.h"
 #include "viewer/view_options.h"
 
 struct GLFWwindow;
 
 namespace hcut::view {
-
-enum class Layout { Single, SideBySide, UV };
-
-// Everything the panel edits.
-struct UiState {
-  Layout layout = Layout::Single;
-  int single_method = -1;       // -1 field only, 0 gu2002, 1 crossing (also the UV view's method)
-  bool param_circle = false;
-  SurfaceStyle style;
-  int iso_count = 20;
-  std::array<bool, 4> show_class{false, false, false, false};
-  std::array<bool, 2> show_cut{true, true};
-  float line_width = 3.0f;
-  bool show_marker = true;
-  bool show_help = false;
-  bool show_browser = false;
-  bool show_panel = true;
-  bool auto_cuts = true;        // after the field, run both methods
-  int source_edit = 0;
-  std::string screenshot_path = "hcut-view.png";
-  int screenshot_scale = 1;
-  bool screenshot_ui = false;
-  bool screenshot_pair = true;  // side-by-side: both views (else the view under the mouse)
-  std::string camera_path = "hcut-camera.json";
-  std::string export_path = "hcut-cut.obj";
-  int export_method = 1;
-  bool locus_classes = false;   // crossing method's edge classes: cut-locus detector (else the paper's rules)
-};
 
 class App {
  public:
@@ -82,6 +60,7 @@ class App {
   void apply_scene(std::shared_ptr<const SceneData> scene);
   void upload_params();
   void handle_input();
+  void apply_action(Action a, int camera);
   void pick_at(double fb_x, double fb_y);
 
   // px_scale: framebuffer pixels per logical (ImGui) pixel, for the room kept under the views.
@@ -102,6 +81,13 @@ class App {
   void overlay_legend(float scale);
   void overlay_numbers(const ViewSlot& v, int index, float scale);
   void error_popup();
+  void notice_overlay();
+  // After a widget: records it when it reaches past the window's right edge (for --ui-report).
+  void audit_fit(const char* what);
+  SceneFacts scene_facts() const;
+  void write_ui_report(const std::string& path);
+  // Tells where a file was written, with a button that opens its folder.
+  void notify_written(const std::string& path);
   void save_camera();
   void load_camera();
   // Writes ui_.export_path; returns false (and sets error_message_) when it cannot.
@@ -136,7 +122,27 @@ class App {
   RecentFiles recent_;
   std::string error_message_;       // shown in the error popup
   bool error_pending_ = false;
-  std::string status_;              // last action, shown in the panel
+  JobStatus job_status_;            // the panel's job row: progress, then the outcome
+  ModelLoad model_load_;            // a new model is loading: the old v_s and its timings are not shown
+  KeyQueue keys_;                   // presses from GLFW's key callback
+  struct Notice {
+    std::string text, folder;
+    double until = 0;               // glfwGetTime() when it goes away
+  } notice_;
+  // What --ui-report writes: the panel's rectangle and scroll range, the info boxes, and the
+  // controls that did not fit the panel's width.
+  struct UiAudit {
+    bool all_open = false;          // every section opened (so every control is measured)
+    Rect panel;
+    float panel_scroll_max = 0;
+    float panel_content_h = 0;
+    std::vector<Rect> info_boxes;
+    std::vector<std::string> clipped;
+    std::string model_line;         // the panel's counts and genus row
+  } audit_;
+  bool offscreen_frame_ = false;    // the frame being built goes to a screenshot
+  std::array<float, 2> info_box_w_{0, 0};
+  float panel_right_ = 0;           // right edge of the panel in this frame (0: no panel)  // last frame's widths of the per-view info boxes
   bool screenshot_requested_ = false;
   std::vector<std::string> dropped_;
 
@@ -148,6 +154,7 @@ class App {
   std::vector<uint8_t> pixels_;     // screenshot read-back, reused
 
   friend void on_drop(GLFWwindow*, int, const char**);
+  friend void on_key(GLFWwindow*, int, int, int, int);
 };
 
 }  // namespace hcut::view

@@ -1,18 +1,27 @@
 // The ImGui side of App: the control panel, help, error popup, and the overlays that belong to the
 // picture (legend, colour bar, per-view numbers), which screenshots keep even without the panels.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <spawn.h>
+#include <sys/wait.h>
 
 #include "viewer/gl.h"  // before GLFW: GL prototypes, GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+#include <imgui_impl_opengl3.h>
 #include <imgui_stdlib.h>
 
 #include "viewer/app.h"
 #include "viewer/colormap.h"
+#include "viewer/help_content.h"
+#include "viewer/output_path.h"
 #include "viewer/palette.h"
+#include "viewer/text_fit.h"
 
 namespace hcut::view {
 namespace {
@@ -42,6 +51,14 @@ const char* stretch_text(const ParamDisplay* p, char (&buf)[128]) {
   return buf;
 }
 
+// The desktop's file manager on `folder` (xdg-open, detached: the shell backgrounds it and exits).
+void open_folder(const std::string& folder) {
+  const char* argv[] = {"sh", "-c", "xdg-open \"$1\" >/dev/null 2>&1 &", "sh", folder.c_str(), nullptr};
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, "sh", nullptr, nullptr, const_cast<char* const*>(argv), environ) == 0)
+    waitpid(pid, nullptr, 0);
+}
+
 constexpr ImGuiWindowFlags kOverlayFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                                            ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
                                            ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoInputs;
@@ -49,52 +66,140 @@ constexpr ImGuiWindowFlags kOverlayFlags = ImGuiWindowFlags_NoDecoration | ImGui
 
 void App::build_ui(bool with_panels, float scale) {
   ImGui::GetIO().FontGlobalScale = 1.0f;
+  audit_.clipped.clear();
+  audit_.info_boxes.clear();
+  panel_right_ = with_panels && ui_.show_panel
+                     ? panel_layout(ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y).panel.right()
+                     : 0.0f;
   overlays(scale);
   if (with_panels) {
-    panel_controls();
+    if (ui_.show_panel) panel_controls();
     if (ui_.show_help) panel_help();
-    if (ui_.show_browser) {
-      if (auto chosen = browser_.draw(&ui_.show_browser)) request_open(*chosen);
-    }
+    if (auto chosen = browser_.draw(&ui_.show_browser)) request_open(*chosen);
   }
+  if (!offscreen_frame_) notice_overlay();
   error_popup();
 }
 
+namespace {
+// A checkbox that is drawn disabled, showing the value that is drawn, when it has no effect; the
+// reason is its tooltip.
+bool checkbox_if(const char* label, bool* value, const Availability& a) {
+  if (a.enabled) return ImGui::Checkbox(label, value);
+  bool shown = false;
+  ImGui::BeginDisabled();
+  ImGui::Checkbox(label, &shown);
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", a.why_not.c_str());
+  return false;
+}
+
+// One line of text, cut in the middle with "..." to the room left on the line; the whole text is
+// the tooltip when it was cut.
+void text_fitted(const std::string& text, bool disabled = false) {
+  const float room = ImGui::GetContentRegionAvail().x;
+  const std::string shown =
+      elide_middle(text, room, [](std::string_view t) { return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x; });
+  if (disabled) ImGui::TextDisabled("%s", shown.c_str());
+  else ImGui::TextUnformatted(shown.c_str());
+  if (shown != text && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text.c_str());
+}
+
+// Widths of the next control, for flow().
+float button_w(const char* label) { return ImGui::CalcTextSize(label).x + 2.0f * ImGui::GetStyle().FramePadding.x; }
+float checkbox_w(const char* label) {
+  return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label).x;
+}
+
+// SameLine() when the next control (next_w wide) still fits on this line, else a new line.
+void flow(float next_w) {
+  const float right = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + next_w;
+  if (right <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
+}
+
+ImGuiTreeNodeFlags section_flags(bool open_by_default) {
+  return open_by_default ? ImGuiTreeNodeFlags_DefaultOpen : 0;
+}
+}  // namespace
+
+void App::audit_fit(const char* what) {
+  const float right_edge = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  if (ImGui::GetItemRectMax().x > right_edge + 1.0f) audit_.clipped.emplace_back(what);
+}
+
+SceneFacts App::scene_facts() const {
+  SceneFacts f;
+  if (!scene_ || model_load_.loading()) return f;
+  f.field = scene_->field != nullptr;
+  f.classes = scene_->classes != nullptr;
+  for (int m = 0; m < 2; ++m) {
+    const MethodDisplay* md = scene_->method(m == 0 ? CutMethod::Gu2002 : CutMethod::Crossing);
+    f.cut[m] = md && !md->cut_segments.empty();
+    f.param[m] = md && md->param(ui_.param_circle);
+  }
+  return f;
+}
+
 void App::panel_controls() {
-  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(340, 0), ImGuiCond_FirstUseEver);
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const PanelLayout layout = panel_layout(display.x, display.y);
+  ImGui::SetNextWindowPos(ImVec2(layout.panel.x, layout.panel.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(layout.panel.w, 0), ImVec2(layout.panel.w, layout.panel.h));
   ImGui::SetNextWindowBgAlpha(0.88f);
-  if (!ImGui::Begin("hcut-view", &ui_.show_panel)) {
+  const bool visible = ImGui::Begin("hcut-view", &ui_.show_panel, ImGuiWindowFlags_AlwaysAutoResize);
+  audit_.panel = {ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowWidth(), ImGui::GetWindowHeight()};
+  if (!visible) {
     ImGui::End();
     return;
   }
-  // Model
-  if (ImGui::CollapsingHeader("Model", ImGuiTreeNodeFlags_DefaultOpen)) {
-    if (scene_ && scene_->model) {
-      const ModelData& m = *scene_->model;
-      ImGui::TextWrapped("%s", m.path.c_str());
-      ImGui::Text("%d vertices, %d edges, %d faces", m.n_vertices, m.n_edges, m.n_faces);
-      if (scene_->result) ImGui::Text("genus %d, %d boundary loops", scene_->genus, scene_->boundary_loops);
-      for (const auto& w : m.warnings) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "warning: %s", w.c_str());
+  ImGui::SetWindowFontScale(layout.font_scale);
+  ImGui::PushTextWrapPos(0.0f);  // wrapped text breaks at the panel's edge
+  const ControlAvailability avail = control_availability(ui_, scene_facts());
+  auto section = [&](const char* name, bool open_by_default) {
+    if (audit_.all_open) ImGui::SetNextItemOpen(true, ImGuiCond_Always);
+    return ImGui::CollapsingHeader(name, section_flags(open_by_default));
+  };
+  const float em = ImGui::GetFontSize();
+
+  if (section("Model", true)) {
+    // The same rows while a model loads (the old model's numbers greyed under "loading ...").
+    const ModelData* m = scene_ ? scene_->model.get() : nullptr;
+    const bool loading = model_load_.loading();
+    text_fitted(loading ? "loading " + job_path_ + " ..." : m ? m->path : std::string("no model"), loading || !m);
+    if (m) {
+      char counts[160];
+      std::snprintf(counts, sizeof counts, "%d vertices, %d edges, %d faces; genus %d", m->n_vertices, m->n_edges,
+                    m->n_faces, m->genus);
+      std::string line = counts;
+      if (m->boundary_loops > 0) line += ", " + std::to_string(m->boundary_loops) + " boundary loops";
+      if (m->components > 1) line += ", " + std::to_string(m->components) + " components";
+      if (loading) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+      ImGui::TextWrapped("%s", line.c_str());
+      if (loading) ImGui::PopStyleColor();
+      audit_.model_line = line;
+      for (const auto& w : m->warnings) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "warning: %s", w.c_str());
     } else {
-      ImGui::TextDisabled("no model");
+      ImGui::TextDisabled(" ");
     }
     if (ImGui::Button("Open...")) ui_.show_browser = true;
-    ImGui::SameLine();
-    if (ImGui::BeginCombo("##recent", "recent files", ImGuiComboFlags_NoPreview)) {
+    audit_fit("Open...");
+    flow(ImGui::GetFrameHeight());
+    if (ImGui::BeginCombo("##recent", "recent", ImGuiComboFlags_NoPreview)) {
       for (const auto& p : recent_.list())
         if (ImGui::Selectable(p.c_str())) request_open(p);
       if (recent_.list().empty()) ImGui::TextDisabled("none yet");
       ImGui::EndCombo();
     }
-    ImGui::SameLine();
-    ImGui::TextDisabled("recent; or drop a file");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("recently opened files");
+    flow(ImGui::CalcTextSize("or drop a file").x);
+    ImGui::TextDisabled("or drop a file");
+    audit_fit("or drop a file");
   }
-  // Source and job
-  if (ImGui::CollapsingHeader("Source v_s", ImGuiTreeNodeFlags_DefaultOpen)) {
+
+  if (section("Source v_s", true)) {
     ImGui::TextDisabled("click the surface to pick the nearest vertex");
-    ImGui::SetNextItemWidth(120);
-    const bool enter = ImGui::InputInt("vertex", &ui_.source_edit, 1, 100, ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SetNextItemWidth(7.5f * em);
+    const bool enter = ImGui::InputInt("##vertex", &ui_.source_edit, 1, 100, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
     if ((ImGui::Button("Compute") || enter) && scene_ && scene_->model) {
       if (ui_.source_edit < 0 || ui_.source_edit >= scene_->model->n_vertices) {
@@ -105,172 +210,341 @@ void App::panel_controls() {
         request_source(ui_.source_edit);
       }
     }
-    ImGui::Checkbox("compute cuts + parameterizations too", &ui_.auto_cuts);
-    if (scene_ && scene_->field) {
-      ImGui::Text("v_s = %d: max distance %.4g, %zu windows", scene_->field->source, scene_->field->max_distance,
-                  scene_->field->windows);
-      ImGui::Text("geodesic %.1f ms", 1000.0 * scene_->field->time_s);
-      if (scene_->result) ImGui::Text("pipeline %.2f s", scene_->pipeline_time_s);
+    audit_fit("Compute");
+    ImGui::Checkbox("compute cuts + parameterizations", &ui_.auto_cuts);
+    audit_fit("compute cuts + parameterizations");
+    // Always the same two rows (placeholders while there is nothing to say), so nothing below moves.
+    const FieldDisplay* f = scene_ && model_load_.show_current_source() ? scene_->field.get() : nullptr;
+    char line[160];
+    if (f) std::snprintf(line, sizeof line, "v_s = %d: max distance %.4g, %zu windows", f->source, f->max_distance, f->windows);
+    else std::snprintf(line, sizeof line, "v_s: none yet");
+    text_fitted(line, !f);
+    if (f) {
+      int n = std::snprintf(line, sizeof line, "geodesic %.1f ms", 1000.0 * f->time_s);
+      if (scene_->result) n += std::snprintf(line + n, sizeof line - n, ", pipeline %.2f s", scene_->pipeline_time_s);
+      if (last_click_to_isolines_ms_ >= 0)
+        std::snprintf(line + n, sizeof line - n, ", click to isolines %.0f ms", last_click_to_isolines_ms_);
+    } else {
+      std::snprintf(line, sizeof line, "timings: none yet");
     }
-    if (last_click_to_isolines_ms_ >= 0) ImGui::Text("last click to isolines: %.0f ms", last_click_to_isolines_ms_);
-    if (worker_.busy()) {
-      const std::string step = worker_.progress().step();
-      ImGui::ProgressBar(static_cast<float>(worker_.progress().fraction()), ImVec2(-70, 0),
-                         step.empty() ? "starting" : step.c_str());
-      ImGui::SameLine();
-      if (ImGui::Button("Cancel")) {
-        worker_.cancel();
-        status_ = "cancelled";
-      }
-    } else if (!status_.empty()) {
-      ImGui::TextDisabled("%s", status_.c_str());
+    text_fitted(line, !f);
+    // The job row: a bar with the step while a job runs, the outcome after.
+    const float cancel_w = ImGui::CalcTextSize("Cancel").x + 2.0f * ImGui::GetStyle().FramePadding.x;
+    const float bar_w = ImGui::GetContentRegionAvail().x - cancel_w - ImGui::GetStyle().ItemSpacing.x;
+    const std::string bar_text = elide_middle(job_status_.text(), bar_w - 2.0f * ImGui::GetStyle().FramePadding.x,
+                                              [](std::string_view t) {
+                                                return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x;
+                                              });
+    ImGui::ProgressBar(job_status_.running() ? job_status_.fraction() : 0.0f, ImVec2(bar_w, 0), bar_text.c_str());
+    if (ImGui::IsItemHovered() && !job_status_.text().empty()) ImGui::SetTooltip("%s", job_status_.text().c_str());
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!job_status_.can_cancel());
+    if (ImGui::Button("Cancel")) {
+      worker_.cancel();
+      job_status_.cancel_requested();
     }
+    ImGui::EndDisabled();
+    audit_fit("Cancel");
   }
-  // View
-  if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) {
-    int layout = static_cast<int>(ui_.layout);
-    ImGui::RadioButton("single", &layout, 0);
-    ImGui::SameLine();
-    ImGui::RadioButton("side by side", &layout, 1);
-    ImGui::SameLine();
-    ImGui::RadioButton("UV", &layout, 2);
-    ui_.layout = static_cast<Layout>(layout);
-    if (ui_.layout != Layout::SideBySide) {
-      const char* methods[] = {"geodesic field only", "original (gu2002)", "paths crossing"};
-      int m = ui_.single_method + 1;
-      if (ImGui::Combo("method", &m, methods, 3)) ui_.single_method = m - 1;
-    }
+
+  if (section("View", true)) {
+    int lay = static_cast<int>(ui_.layout);
+    ImGui::RadioButton("single", &lay, 0);
+    flow(checkbox_w("side by side"));
+    ImGui::RadioButton("side by side", &lay, 1);
+    flow(checkbox_w("UV"));
+    ImGui::RadioButton("UV", &lay, 2);
+    audit_fit("layout: UV");
+    ui_.layout = static_cast<Layout>(lay);
+    const char* methods[] = {"geodesic field only", "original (gu2002)", "paths crossing"};
+    int m = ui_.single_method + 1;
+    ImGui::BeginDisabled(ui_.layout == Layout::SideBySide);
+    ImGui::SetNextItemWidth(-4.0f * em);
+    if (ImGui::Combo("method", &m, methods, 3)) ui_.single_method = m - 1;
+    ImGui::EndDisabled();
+    if (ui_.layout == Layout::SideBySide && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+      ImGui::SetTooltip("side by side shows both methods");
+    audit_fit("method");
     int shape = ui_.param_circle ? 1 : 0;
+    ImGui::TextUnformatted("UV domain:");
+    flow(checkbox_w("square"));
     ImGui::RadioButton("square", &shape, 0);
-    ImGui::SameLine();
+    flow(checkbox_w("circle"));
     ImGui::RadioButton("circle", &shape, 1);
+    audit_fit("circle");
     ui_.param_circle = shape == 1;
     const char* colours[] = {"plain", "geodesic distance", "checkerboard (UV)", "stretch L2 per face"};
     int c = static_cast<int>(ui_.style.color);
+    ImGui::SetNextItemWidth(-4.0f * em);
     if (ImGui::Combo("colour", &c, colours, 4)) ui_.style.color = static_cast<ColorMode>(c);
-    ImGui::Checkbox("isolines", &ui_.style.isolines);
+    audit_fit("colour");
+    checkbox_if("isolines", &ui_.style.isolines, avail.isolines);
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(110);
-    if (ImGui::SliderInt("count", &ui_.iso_count, 2, 200)) {
+    ImGui::BeginDisabled(!shown_value(ui_.style.isolines, avail.isolines));
+    ImGui::SetNextItemWidth(-4.0f * em);
+    if (ImGui::SliderInt("count", &ui_.iso_count, 2, 200))
       ui_.style.iso_spacing = ui_.style.max_distance / static_cast<float>(ui_.iso_count);
+    ImGui::EndDisabled();
+    audit_fit("isoline count");
+    if (ui_.style.color == ColorMode::Checkerboard) {
+      ImGui::SetNextItemWidth(-4.0f * em);
+      ImGui::SliderFloat("squares", &ui_.style.checker_count, 2, 64);
     }
-    ImGui::SetNextItemWidth(150);
-    ImGui::SliderFloat("isoline width", &ui_.style.iso_width, 0.5f, 5.0f, "%.1f px");
-    if (ui_.style.color == ColorMode::Checkerboard) ImGui::SliderFloat("squares", &ui_.style.checker_count, 2, 64);
     ImGui::Checkbox("wireframe", &ui_.style.wireframe);
-    ImGui::SameLine();
+    flow(checkbox_w("v_s marker"));
     ImGui::Checkbox("v_s marker", &ui_.show_marker);
+    flow(checkbox_w("ortho"));
     Camera& cam = cameras_.camera(0);
     bool ortho = cam.state().orthographic;
-    if (ImGui::Checkbox("orthographic", &ortho)) {
+    if (ImGui::Checkbox("ortho", &ortho)) {
       cameras_.camera(0).set_orthographic(ortho);
       cameras_.camera(1).set_orthographic(ortho);
     }
-    ImGui::SameLine();
-    bool linked = cameras_.linked();
-    if (ImGui::Checkbox("link cameras", &linked)) cameras_.set_linked(linked);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("orthographic projection (O)");
+    audit_fit("ortho");
     if (ImGui::Button("Fit") && scene_ && scene_->model) cameras_.fit(scene_->model->lo, scene_->model->hi);
-    ImGui::SameLine();
+    flow(button_w("Reset camera"));
     if (ImGui::Button("Reset camera")) cameras_.reset();
-    ImGui::SameLine();
+    flow(checkbox_w("link"));
+    bool linked = cameras_.linked();
+    if (ImGui::Checkbox("link", &linked)) cameras_.set_linked(linked);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the side-by-side views share one camera (L)");
+    flow(button_w("Help"));
     if (ImGui::Button("Help")) ui_.show_help = !ui_.show_help;
+    audit_fit("Help");
   }
-  // Edge sets
-  if (ImGui::CollapsingHeader("Edges and cuts", ImGuiTreeNodeFlags_DefaultOpen)) {
+
+  if (section("Edges and cuts", true)) {
     static const char* names[4] = {"green: windows from both sides", "blue: non-propagation",
                                    "red: E~ (green+blue, pruned)", "yellow: E^ (next to E~)"};
     static constexpr glm::vec3 colours4[4] = {palette::kGreen, palette::kBlue, palette::kRed, palette::kYellow};
     for (int k = 0; k < 4; ++k) {
+      // Swatch, box, then the name wrapped in the room left (the box's label is only its id).
       swatch(colours4[k]);
-      char label[96];
-      std::snprintf(label, sizeof label, "%s (%d)", names[k], scene_ && scene_->classes ? scene_->classes->count[k] : 0);
-      ImGui::Checkbox(label, &ui_.show_class[k]);
+      char id[16];
+      std::snprintf(id, sizeof id, "##class%d", k);
+      checkbox_if(id, &ui_.show_class[k], avail.classes);
+      ImGui::SameLine();
+      if (scene_ && scene_->classes && model_load_.show_current_source()) ImGui::TextWrapped("%s (%d)", names[k], scene_->classes->count[k]);
+      else ImGui::TextWrapped("%s", names[k]);
+      if (!avail.classes.enabled && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", avail.classes.why_not.c_str());
+      audit_fit(names[k]);
     }
     int rule = ui_.locus_classes ? 1 : 0;
     ImGui::TextUnformatted("crossing method's classes:");
-    ImGui::SameLine();
     bool changed = ImGui::RadioButton("paper rules", &rule, 0);
-    ImGui::SameLine();
+    flow(checkbox_w("cut locus"));
     changed |= ImGui::RadioButton("cut locus", &rule, 1);
+    audit_fit("cut locus");
     if (changed && (rule == 1) != ui_.locus_classes) {
       ui_.locus_classes = rule == 1;
       if (scene_ && scene_->field) request_source(scene_->field->source);  // recompute with the other detector
     }
-    if (scene_ && scene_->classes)
-      ImGui::Text("H1 rank: red %d, red+yellow %d (2g = %d)", scene_->classes->h1_red, scene_->classes->h1_rho,
-                  2 * scene_->genus);
+    if (scene_ && scene_->classes && model_load_.show_current_source())
+      ImGui::TextWrapped("H1 rank: red %d, red+yellow %d (2g = %d)", scene_->classes->h1_red, scene_->classes->h1_rho,
+                         2 * scene_->genus);
     swatch(palette::kCutGu2002);
-    ImGui::Checkbox("cut of the original (yellow)", &ui_.show_cut[0]);
+    checkbox_if("cut of the original (yellow)", &ui_.show_cut[0], avail.cut[0]);
+    audit_fit("cut of the original (yellow)");
     swatch(palette::kCutCrossing);
-    ImGui::Checkbox("cut of paths crossing (red)", &ui_.show_cut[1]);
-    ImGui::SetNextItemWidth(150);
+    checkbox_if("cut of paths crossing (red)", &ui_.show_cut[1], avail.cut[1]);
+    audit_fit("cut of paths crossing (red)");
+    ImGui::SetNextItemWidth(-6.0f * em);
     ImGui::SliderFloat("line width", &ui_.line_width, 1.0f, 8.0f, "%.1f px");
+    audit_fit("line width");
   }
-  // Output
-  if (ImGui::CollapsingHeader("Screenshot, camera, export")) {
+
+  if (section("Screenshot, camera, export", false)) {
+    ImGui::SetNextItemWidth(-4.0f * em);
     ImGui::InputText("png", &ui_.screenshot_path);
-    ImGui::SetNextItemWidth(100);
-    ImGui::SliderInt("x resolution", &ui_.screenshot_scale, 1, 4);
-    ImGui::Checkbox("include panels", &ui_.screenshot_ui);
-    if (ui_.layout == Layout::SideBySide) {
-      ImGui::SameLine();
-      ImGui::Checkbox("both views", &ui_.screenshot_pair);
-    }
+    audit_fit("png");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("relative names are in %s; an existing file is never overwritten (name-2.png, ...)",
+                        std::filesystem::current_path().string().c_str());
+    ImGui::SetNextItemWidth(6.0f * em);
+    ImGui::SliderInt("x size", &ui_.screenshot_scale, 1, 4);
+    flow(checkbox_w("with panels"));
+    ImGui::Checkbox("with panels", &ui_.screenshot_ui);
+    audit_fit("with panels");
+    if (ui_.layout == Layout::SideBySide) ImGui::Checkbox("both views", &ui_.screenshot_pair);
     if (ImGui::Button("Save screenshot (S)")) screenshot_requested_ = true;
+    audit_fit("Save screenshot (S)");
     ImGui::Separator();
+    ImGui::SetNextItemWidth(-4.0f * em);
     ImGui::InputText("camera", &ui_.camera_path);
+    audit_fit("camera");
     if (ImGui::Button("Save camera")) save_camera();
-    ImGui::SameLine();
+    flow(button_w("Load camera"));
     if (ImGui::Button("Load camera")) load_camera();
+    audit_fit("Load camera");
     ImGui::Separator();
+    ImGui::SetNextItemWidth(-4.0f * em);
     ImGui::InputText("obj", &ui_.export_path);
+    audit_fit("obj");
+    ImGui::TextUnformatted("export:");
+    flow(checkbox_w("original"));
     ImGui::RadioButton("original", &ui_.export_method, 0);
-    ImGui::SameLine();
+    flow(checkbox_w("crossing"));
     ImGui::RadioButton("crossing", &ui_.export_method, 1);
-    ImGui::SameLine();
+    audit_fit("export: crossing");
+    const Availability ex = control_availability(ui_, scene_facts()).export_obj;
+    ImGui::BeginDisabled(!ex.enabled);
     if (ImGui::Button("Export cut mesh + UV")) export_cut_mesh();
+    ImGui::EndDisabled();
+    if (!ex.enabled && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", ex.why_not.c_str());
+    audit_fit("Export cut mesh + UV");
   }
-  ImGui::Text("%.1f fps", fps_);
+  // The frame rate is measured in the window only; a screenshot has none.
+  if (!offscreen_frame_) ImGui::TextDisabled("%.1f fps", fps_);
+  ImGui::PopTextWrapPos();
+  audit_.panel_scroll_max = ImGui::GetScrollMaxY();
+  audit_.panel_content_h = ImGui::GetCursorPosY();
   ImGui::End();
 }
 
 void App::panel_help() {
-  ImGui::SetNextWindowPos(ImVec2(360, 8), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Help", &ui_.show_help, ImGuiWindowFlags_AlwaysAutoResize)) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const PanelLayout layout = panel_layout(display.x, display.y);
+  const float w = std::min(560.0f, display.x - layout.panel.right() - 16.0f);
+  ImGui::SetNextWindowPos(ImVec2(layout.panel.right() + 8.0f, 8.0f), ImGuiCond_Appearing);
+  ImGui::SetNextWindowSize(ImVec2(std::max(w, 320.0f), std::min(640.0f, display.y - 16.0f)), ImGuiCond_Appearing);
+  ImGui::SetNextWindowBgAlpha(0.96f);
+  if (!ImGui::Begin("Help", &ui_.show_help)) {
     ImGui::End();
     return;
   }
-  static const char* rows[][2] = {
-      {"left drag", "orbit"},
-      {"right / middle drag, shift+left drag", "pan"},
-      {"wheel, two-finger scroll", "zoom"},
-      {"left click (no drag)", "pick v_s: nearest vertex of the hit face"},
-      {"F", "fit model"},
-      {"R", "reset camera"},
-      {"O", "perspective / orthographic"},
-      {"W", "wireframe"},
-      {"I", "isolines"},
-      {"C", "cycle colour: plain, distance, checkerboard, stretch"},
-      {"M", "cycle method: field, original, crossing"},
-      {"1 / 2 / 3", "single view / side by side / UV layout"},
-      {"L", "link / unlink the side-by-side cameras"},
-      {"S", "save screenshot"},
-      {"Ctrl+O", "open file browser (or drop a file on the window)"},
-      {"P", "show / hide the panel"},
-      {"Esc", "cancel the running job"},
-      {"H, F1", "this help"},
-  };
-  if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
-    for (const auto& r : rows) {
-      ImGui::TableNextRow();
-      ImGui::TableSetColumnIndex(0);
-      ImGui::TextUnformatted(r[0]);
-      ImGui::TableSetColumnIndex(1);
-      ImGui::TextUnformatted(r[1]);
+  ImGui::SetWindowFontScale(layout.font_scale);
+  ImGui::PushTextWrapPos(0.0f);
+  if (ImGui::CollapsingHeader("Workflow", ImGuiTreeNodeFlags_DefaultOpen)) {
+    for (const HelpEntry& e : help_workflow()) {
+      ImGui::TextUnformatted(e.title);
+      ImGui::Indent();
+      ImGui::TextWrapped("%s", e.text);
+      ImGui::Unindent();
     }
-    ImGui::EndTable();
   }
+  if (ImGui::CollapsingHeader("What the colours mean", ImGuiTreeNodeFlags_DefaultOpen)) {
+    static constexpr glm::vec3 kSwatch[7] = {palette::kGreen,     palette::kBlue,        palette::kRed,
+                                             palette::kYellow,    palette::kCutGu2002,   palette::kCutCrossing,
+                                             glm::vec3(0.6f)};
+    int i = 0;
+    for (const HelpEntry& e : help_colours()) {
+      swatch(kSwatch[std::min(i++, 6)]);
+      ImGui::TextWrapped("%s: %s", e.title, e.text);
+    }
+    ImGui::TextWrapped("Surface: geodesic distance from v_s (dark = near, light = far); isolines are lines of "
+                       "equal distance. The white dot is v_s.");
+  }
+  if (ImGui::CollapsingHeader("Mouse and keys", ImGuiTreeNodeFlags_DefaultOpen)) {
+    static const char* mouse[][2] = {
+        {"left drag", "orbit"},
+        {"right / middle drag, shift+left drag", "pan"},
+        {"wheel, two-finger scroll", "zoom"},
+        {"left click (no drag)", "pick v_s: nearest vertex of the hit face"},
+    };
+    if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
+      auto row = [](const char* a, const char* b) {
+        ImGui::TableNextRow();
+        ImGui::TableSetColumnIndex(0);
+        ImGui::TextUnformatted(a);
+        ImGui::TableSetColumnIndex(1);
+        ImGui::TextWrapped("%s", b);
+      };
+      for (const auto& r : mouse) row(r[0], r[1]);
+      for (const Shortcut& s : shortcuts()) row(s.keys, s.what);
+      ImGui::EndTable();
+    }
+  }
+  ImGui::PopTextWrapPos();
   ImGui::End();
+}
+
+void App::notice_overlay() {
+  if (notice_.text.empty()) return;
+  if (glfwGetTime() > notice_.until) {
+    notice_ = {};
+    return;
+  }
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(0.5f * display.x, display.y - 8.0f), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+  ImGui::SetNextWindowBgAlpha(0.95f);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(0.9f * display.x, display.y));
+  ImGui::Begin("##notice", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
+  ImGui::TextUnformatted(notice_.text.c_str());
+  if (ImGui::IsWindowHovered()) notice_.until = glfwGetTime() + 3.0;  // stays while the mouse is on it
+  if (ImGui::Button("Open folder")) open_folder(notice_.folder);
+  ImGui::SameLine();
+  if (ImGui::Button("Copy path")) ImGui::SetClipboardText(notice_.text.substr(notice_.text.find(' ') + 1).c_str());
+  ImGui::SameLine();
+  if (ImGui::Button("Close")) notice_ = {};
+  ImGui::End();
+}
+
+void App::notify_written(const std::string& path) {
+  notice_.text = "wrote " + path;
+  notice_.folder = std::filesystem::path(path).parent_path().string();
+  notice_.until = glfwGetTime() + 8.0;
+  job_status_.note("wrote " + path);
+}
+
+void App::write_ui_report(const std::string& path) {
+  // The screenshot's frame (sections as they start) gives the rectangles and the scroll range; two
+  // more frames with every section open measure every control.
+  const UiAudit as_drawn = audit_;
+  auto frames = [&] {
+    offscreen_frame_ = true;
+    for (int pass = 0; pass < 2; ++pass) {
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui::NewFrame();
+      build_ui(true, static_cast<float>(options_.scale));
+      ImGui::Render();
+    }
+    offscreen_frame_ = false;
+  };
+  // The panel's height while idle, while a job runs, while it is cancelled, while a model loads:
+  // equal when the rows stay put.
+  const JobStatus saved_status = job_status_;
+  const ModelLoad saved_load = model_load_;
+  std::vector<std::pair<const char*, float>> heights;
+  frames();
+  heights.emplace_back("idle", audit_.panel_content_h);
+  job_status_.started("computing from v_s = 0");
+  job_status_.update(true, "geodesic", 0.4);
+  frames();
+  heights.emplace_back("running", audit_.panel_content_h);
+  job_status_.cancel_requested();
+  frames();
+  heights.emplace_back("cancelling", audit_.panel_content_h);
+  model_load_.started();
+  frames();
+  heights.emplace_back("loading", audit_.panel_content_h);
+  job_status_ = saved_status;
+  model_load_ = saved_load;
+  audit_.all_open = true;
+  frames();
+  const std::vector<std::string> clipped = audit_.clipped;
+  audit_ = as_drawn;
+  std::ostringstream o;
+  const ImVec2 d = ImGui::GetIO().DisplaySize;
+  auto rect = [&](const Rect& r) {
+    o << "[" << r.x << ", " << r.y << ", " << r.w << ", " << r.h << "]";
+  };
+  o << "{\"display\": [" << d.x << ", " << d.y << "],\n \"panel\": ";
+  rect(as_drawn.panel);
+  o << ",\n \"panel_scroll_max\": " << as_drawn.panel_scroll_max << ",\n \"info_boxes\": [";
+  for (std::size_t i = 0; i < as_drawn.info_boxes.size(); ++i) {
+    if (i) o << ", ";
+    rect(as_drawn.info_boxes[i]);
+  }
+  o << "],\n \"model_line\": \"" << as_drawn.model_line << "\",\n \"content_heights\": {";
+  for (std::size_t i = 0; i < heights.size(); ++i)
+    o << (i ? ", " : "") << "\"" << heights[i].first << "\": " << heights[i].second;
+  o << "},\n \"clipped\": [";
+  for (std::size_t i = 0; i < clipped.size(); ++i) o << (i ? ", " : "") << "\"" << clipped[i] << "\"";
+  o << "]}\n";
+  write_file_atomically(path, o.str());
 }
 
 void App::error_popup() {
@@ -304,8 +578,9 @@ void App::overlay_numbers(const ViewSlot& v, int index, float /*scale*/) {
   char name[32];
   std::snprintf(name, sizeof name, "##numbers%d", index);
   const float x = static_cast<float>(v.vp.x), w = static_cast<float>(v.vp.width);
-  const float bottom = ImGui::GetIO().DisplaySize.y;
-  ImGui::SetNextWindowPos(ImVec2(x + 0.5f * w, bottom - 8.0f), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float left = info_box_left(x + 0.5f * w, info_box_w_[index], panel_right_, display.x);
+  ImGui::SetNextWindowPos(ImVec2(left, display.y - 8.0f), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
   ImGui::SetNextWindowBgAlpha(0.65f);
   ImGui::Begin(name, nullptr, kOverlayFlags);
   const MethodDisplay* md = v.method >= 0 ? scene_->method(v.method == 0 ? CutMethod::Gu2002 : CutMethod::Crossing) : nullptr;
@@ -328,6 +603,9 @@ void App::overlay_numbers(const ViewSlot& v, int index, float /*scale*/) {
   if (scene_->field) {
     ImGui::Text("v_s = %d, geodesic %.1f ms", scene_->field->source, 1000.0 * scene_->field->time_s);
   }
+  info_box_w_[index] = ImGui::GetWindowWidth();
+  audit_.info_boxes.push_back({ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowWidth(),
+                               ImGui::GetWindowHeight()});
   ImGui::End();
 }
 
@@ -431,7 +709,7 @@ void App::save_camera() {
   const CameraState s = cameras_.camera(ui_.layout == Layout::SideBySide ? hover_view_ : 0).state();
   try {
     write_file_atomically(ui_.camera_path, camera_to_json(s));
-    status_ = "wrote " + ui_.camera_path;
+    notify_written(std::filesystem::absolute(ui_.camera_path).lexically_normal().string());
   } catch (const std::exception& e) {
     error_message_ = e.what();
     error_pending_ = true;
@@ -448,7 +726,7 @@ void App::load_camera() {
     cameras_.camera(0).set_state(s);
     cameras_.camera(1).set_state(s);
     cameras_.changed(0);
-    status_ = "camera from " + ui_.camera_path;
+    job_status_.note("camera from " + ui_.camera_path);
   } catch (const std::exception& e) {
     error_message_ = e.what();
     error_pending_ = true;
@@ -465,8 +743,10 @@ bool App::export_cut_mesh() {
     return false;
   }
   try {
-    save_obj(ui_.export_path, scene_->result->mesh, &p->obj_uv);
-    status_ = "wrote " + ui_.export_path;
+    // Headless --export-obj writes the name it was given (NOTES.md contract); the panel never overwrites.
+    const std::string path = options_.headless() ? ui_.export_path : unique_output_path(ui_.export_path).string();
+    save_obj(path, scene_->result->mesh, &p->obj_uv);
+    if (!options_.headless()) notify_written(path);
     return true;
   } catch (const std::exception& e) {
     error_message_ = e.what();

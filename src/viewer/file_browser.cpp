@@ -4,8 +4,6 @@
 #include <cstdlib>
 #include <fstream>
 
-#include <imgui.h>
-#include <imgui_stdlib.h>
 
 namespace hcut::view {
 namespace fs = std::filesystem;
@@ -50,53 +48,18 @@ void FileBrowser::refresh() {
   });
 }
 
-std::optional<std::string> FileBrowser::draw(bool* open) {
-  std::optional<std::string> chosen;
-  ImGui::SetNextWindowSize(ImVec2(520, 420), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Open model", open)) {
-    ImGui::End();
-    return chosen;
+std::optional<std::string> FileBrowser::enter_path(const std::string& typed) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(typed, ec);
+  if (fs::is_directory(st)) {
+    set_directory(typed);
+    return std::nullopt;
   }
-  if (ImGui::Button("Up")) set_directory(dir_.parent_path());
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(-1);
-  if (ImGui::InputText("##dir", &path_input_, ImGuiInputTextFlags_EnterReturnsTrue)) {
-    std::error_code ec;
-    if (fs::is_directory(path_input_, ec)) set_directory(path_input_);
-    else if (fs::is_regular_file(path_input_, ec)) chosen = path_input_;
-  }
-  if (ImGui::Checkbox("all files", &all_files_)) refresh();
-  ImGui::SameLine();
-  ImGui::TextDisabled("(.off .obj .ply .stl)");
-  if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", error_.c_str());
-  ImGui::BeginChild("entries", ImVec2(0, -ImGui::GetFrameHeightWithSpacing()), true);
-  std::optional<fs::path> enter;
-  for (int i = 0; i < static_cast<int>(entries_.size()); ++i) {
-    const Entry& e = entries_[i];
-    char label[600];
-    if (e.is_dir) std::snprintf(label, sizeof label, "[dir] %s", e.name.c_str());
-    else std::snprintf(label, sizeof label, "%s  (%.1f KB)", e.name.c_str(), double(e.size) / 1024.0);
-    if (ImGui::Selectable(label, selected_ == i, ImGuiSelectableFlags_AllowDoubleClick)) {
-      selected_ = i;
-      if (ImGui::IsMouseDoubleClicked(0)) {
-        if (e.is_dir) enter = dir_ / e.name;
-        else chosen = (dir_ / e.name).string();
-      }
-    }
-  }
-  ImGui::EndChild();
-  const bool can_open = selected_ >= 0 && selected_ < static_cast<int>(entries_.size());
-  if (ImGui::Button("Open") && can_open) {
-    const Entry& e = entries_[selected_];
-    if (e.is_dir) enter = dir_ / e.name;
-    else chosen = (dir_ / e.name).string();
-  }
-  ImGui::SameLine();
-  if (ImGui::Button("Refresh")) refresh();
-  ImGui::End();
-  if (enter) set_directory(*enter);
-  if (chosen && open) *open = false;
-  return chosen;
+  if (fs::is_regular_file(st)) return typed;
+  error_ = typed.empty() ? std::string("type a folder or a file path")
+           : fs::exists(st) ? typed + ": not a file or folder"
+                             : typed + ": no such file or folder";
+  return std::nullopt;
 }
 
 RecentFiles::RecentFiles() {

@@ -1,5 +1,7 @@
 // The in-app file browser (Dear ImGui + std::filesystem; no other GUI toolkit) and the list of
-// recently opened files (kept in $HOME/.config/hcut/recent-files, one path a line).
+// recently opened files (kept in $HOME/.config/hcut/recent-files, one path a line). The browser is
+// an opaque modal window; what it does with a typed path or a chosen entry is GL-free
+// (file_browser.cpp, unit-tested), its drawing is in file_browser_draw.cpp.
 #pragma once
 
 #include <filesystem>
@@ -12,18 +14,27 @@ namespace hcut::view {
 class FileBrowser {
  public:
   FileBrowser();
-  // Draws the browser window while *open; returns a file the user chose (double click or Open).
-  std::optional<std::string> draw(bool* open);
-  void set_directory(const std::filesystem::path& dir);
-
- private:
-  void refresh();
-  std::filesystem::path dir_;
   struct Entry {
     std::string name;
     bool is_dir;
     std::uintmax_t size;
   };
+
+  // Draws the browser as a modal window while *open; returns a file the user chose (double click,
+  // Open, or a file's path typed and entered).
+  std::optional<std::string> draw(bool* open);
+  void set_directory(const std::filesystem::path& dir);
+  // A path typed into the path field and entered: a folder is listed, a file is returned; anything
+  // else sets error() ("<path>: no such file or folder") and keeps the listing and the typed text.
+  std::optional<std::string> enter_path(const std::string& typed);
+
+  const std::filesystem::path& directory() const { return dir_; }
+  const std::vector<Entry>& entries() const { return entries_; }
+  const std::string& error() const { return error_; }
+
+ private:
+  void refresh();
+  std::filesystem::path dir_;
   std::vector<Entry> entries_;
   std::string error_;
   std::string path_input_;

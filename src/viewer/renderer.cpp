@@ -78,7 +78,7 @@ void Renderer::draw_surface(const ViewTransform& t, const Viewport& vp, const Gp
 }
 
 void Renderer::draw_lines(const ViewTransform& t, const Viewport& vp, const GpuLines& lines,
-                          const glm::vec3& color, float width_px, float alpha) {
+                          const glm::vec3& color, float width_px, float alpha, bool hard_edge) {
   if (lines.count() == 0) return;
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
@@ -92,6 +92,7 @@ void Renderer::draw_lines(const ViewTransform& t, const Viewport& vp, const GpuL
   lines_.set("u_width", width_px * scale_);
   lines_.set("u_depth_bias", t.orthographic ? 2e-3f : 1e-3f);
   lines_.set("u_color", glm::vec4(color, alpha));
+  lines_.set("u_hard_edge", hard_edge ? 1 : 0);
   lines.draw(GL_LINES);
   glDepthMask(GL_TRUE);
 }

@@ -7,6 +7,7 @@
 #include "viewer/camera.h"
 #include "viewer/gl_program.h"
 #include "viewer/gpu_buffers.h"
+#include "viewer/surface_style.h"
 
 namespace hcut::view {
 
@@ -25,21 +26,6 @@ ViewTransform transform_3d(const Camera& camera, const Viewport& vp);
 // The UV view: the box [lo, hi] centred in the viewport, filling a fraction `fill` of its smaller side.
 ViewTransform transform_uv(const glm::vec2& lo, const glm::vec2& hi, const Viewport& vp, float fill = 0.9f);
 
-enum class ColorMode { Plain = 0, Distance = 1, Checkerboard = 2, Stretch = 3 };
-
-struct SurfaceStyle {
-  ColorMode color = ColorMode::Distance;
-  bool isolines = true;
-  float iso_spacing = 0.1f;  // model units
-  float iso_width = 1.5f;    // pixels
-  bool wireframe = false;
-  float wire_width = 1.0f;
-  float checker_count = 16.0f;
-  float max_distance = 1.0f;
-  float stretch_max = 2.0f;
-  bool uv_layout = false;    // draw at the UV coordinates (2D view), unlit
-};
-
 class Renderer {
  public:
   Renderer();  // compiles the shaders (throws std::runtime_error with the log)
@@ -48,8 +34,9 @@ class Renderer {
   void begin_view(const Viewport& vp, const glm::vec3& background);
   void draw_surface(const ViewTransform& t, const Viewport& vp, const GpuSurface& surface, int slot,
                     const SurfaceStyle& style);
+  // hard_edge: no anti-aliased rim (line sets drawn over each other keep their own colours).
   void draw_lines(const ViewTransform& t, const Viewport& vp, const GpuLines& lines, const glm::vec3& color,
-                  float width_px, float alpha = 1.0f);
+                  float width_px, float alpha = 1.0f, bool hard_edge = false);
   void draw_marker(const ViewTransform& t, const GpuLines& point, float size_px);
   float scale() const { return scale_; }
   // Pixel sizes (line widths, marker) are multiplied by this, for 2x-4x screenshots.

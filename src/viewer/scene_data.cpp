@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "mesh/errors.h"
+#include "mesh/topology.h"
 
 namespace hcut::view {
 namespace {
@@ -134,6 +135,10 @@ std::shared_ptr<const ModelData> make_model_data(std::string path, Mesh mesh,
   d->n_vertices = static_cast<int>(mesh.n_vertices());
   d->n_edges = static_cast<int>(mesh.n_edges());
   d->n_faces = static_cast<int>(mesh.n_faces());
+  const Topology topo = compute_topology(mesh);
+  d->genus = topo.genus;
+  d->components = topo.components;
+  d->boundary_loops = topo.boundary_loops;
   std::vector<glm::dvec3> positions(mesh.n_vertices());
   for (auto v : mesh.vertices()) {
     const Vec3& p = mesh.point(v);

@@ -35,6 +35,7 @@ struct ModelData {
   TriangleBVH bvh;                           // for picking
   glm::dvec3 lo{0.0}, hi{0.0};               // bounding box
   int n_vertices = 0, n_edges = 0, n_faces = 0;
+  int genus = 0, components = 0, boundary_loops = 0;  // of the whole input (compute_topology), known on load
 };
 
 struct FieldDisplay {

@@ -20,7 +20,7 @@ const char* view_usage() {
          "                 [--colour plain|distance|checker|stretch] [--classes] [--wireframe]\n"
          "                 [--classes-rule paper|locus]\n"
          "                 [--export-obj CUT.obj]\n"
-         "                 [--benchmark-frames N] [--benchmark-pick]\n";
+         "                 [--benchmark-frames N] [--benchmark-pick] [--ui-report OUT.json]\n";
 }
 
 ViewOptions parse_view_options(const std::vector<std::string>& args) {
@@ -92,6 +92,9 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
     } else if (a == "--benchmark-frames") {
       o.benchmark_frames = to_int(value(), a);
       if (o.benchmark_frames < 1) throw UsageError("--benchmark-frames: expected N >= 1");
+    } else if (a == "--ui-report") {
+      o.ui_report = value();
+      if (o.ui_report.empty()) throw UsageError("--ui-report: empty file name");
     } else if (a == "--benchmark-pick") {
       o.benchmark_pick = true;
     } else if (a.size() > 1 && a[0] == '-') {
@@ -103,6 +106,8 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
   }
   if (!o.export_obj.empty() && o.screenshot.empty())
     throw UsageError("--export-obj goes with --screenshot (headless mode)");
+  if (!o.ui_report.empty() && (o.screenshot.empty() || !o.screenshot_ui))
+    throw UsageError("--ui-report goes with --screenshot and --ui (it measures the panel in the screenshot)");
   if (!o.export_obj.empty() && o.method == ViewMethod::Field) o.method = ViewMethod::Crossing;
   if (o.view == ViewKind::UV && o.method == ViewMethod::Field)
     o.method = ViewMethod::Crossing;  // the UV layout belongs to a method's cut

@@ -4,7 +4,9 @@
 // plus viewer extensions: --view 3d|uv, --ui (screenshot with the panels), --scale 1..4,
 // --camera CAM.json, --colour plain|distance|checker|stretch, --classes (draw the edge classes),
 //   --classes-rule paper|locus (which detector the crossing method uses),
-// --wireframe, --export-obj CUT.obj, --benchmark-frames N (orbit N frames and print fps), --benchmark-pick.
+// --wireframe, --export-obj CUT.obj, --benchmark-frames N (orbit N frames and print fps), --benchmark-pick,
+// --ui-report OUT.json (with --screenshot --ui: the panel's rectangle, scroll range, info boxes and
+// the controls that do not fit its width).
 #pragma once
 
 #include <optional>
@@ -40,6 +42,7 @@ struct ViewOptions {
   std::string export_obj;           // headless: also write the cut mesh with UVs (OBJ) of the method
   int benchmark_frames = 0;         // headless fps measurement while orbiting
   bool benchmark_pick = false;      // headless click-to-isolines measurement
+  std::string ui_report;            // headless: also write the panel's layout facts (JSON) for the tests
   bool help = false;
 
   bool headless() const { return !screenshot.empty() || benchmark_frames > 0 || benchmark_pick; }

@@ -1,10 +1,12 @@
-# Viewer tests: GL-free unit tests (camera maths, linked cameras, picking, worker, options) and the
+# Viewer tests: GL-free unit tests (camera maths, linked cameras, picking, worker, options, shortcuts,
+# panel state and layout, text fitting, output names, file browser, help) and the
 # headless screenshots under xvfb-run with Mesa's llvmpipe, checked by png_check.
 if(NOT TARGET hcut-view)
   return()
 endif()
 hcut_add_test(test_viewer
-  SOURCES test_camera.cpp test_picking.cpp test_worker.cpp test_view_options.cpp
+  SOURCES test_camera.cpp test_picking.cpp test_worker.cpp test_view_options.cpp test_shortcuts.cpp
+          test_panel_state.cpp test_panel_text.cpp
   LIBS hcut_viewer_core
   LABELS viewer)
 

@@ -1,0 +1,31 @@
+#include "viewer/panel_layout.h"
+
+#include <algorithm>
+
+namespace hcut::view {
+namespace {
+constexpr float kMargin = 8.0f;
+}  // namespace
+
+PanelLayout panel_layout(float display_w, float display_h) {
+  PanelLayout l;
+  // Fonts (and so every control) shrink in windows smaller than 1100x700, down to 80%.
+  l.font_scale = std::clamp(std::min(display_w / 1100.0f, display_h / 700.0f), 0.8f, 1.0f);
+  const float min_w = 300.0f * l.font_scale, max_w = 460.0f;
+  l.panel.w = std::clamp(0.26f * display_w, min_w, std::max(min_w, max_w));
+  l.panel.x = kMargin;
+  l.panel.y = kMargin;
+  l.panel.h = std::max(display_h - 2.0f * kMargin, 50.0f);
+  return l;
+}
+
+float info_box_left(float view_centre_x, float box_w, float panel_right, float display_w) {
+  float left = view_centre_x - 0.5f * box_w;
+  if (panel_right > 0) left = std::max(left, panel_right + kMargin);
+  // Inside the display unless the box is wider than what is left of it.
+  left = std::min(left, display_w - kMargin - box_w);
+  if (panel_right > 0) left = std::max(left, std::min(panel_right + kMargin, display_w - box_w));
+  return std::max(left, 0.0f);
+}
+
+}  // namespace hcut::view

@@ -1,0 +1,23 @@
+#include "viewer/ui_state.h"
+
+namespace hcut::view {
+
+UiState initial_ui_state(const ViewOptions& options) {
+  UiState ui;
+  ui.param_circle = options.param_circle;
+  switch (options.method) {
+    case ViewMethod::Field: ui.single_method = -1; break;
+    case ViewMethod::Gu2002: ui.single_method = 0; break;
+    case ViewMethod::Crossing: ui.single_method = 1; break;
+    case ViewMethod::Compare: ui.layout = Layout::SideBySide; break;
+  }
+  if (options.view == ViewKind::UV) ui.layout = Layout::UV;
+  if (options.colour >= 0) ui.style.color = static_cast<ColorMode>(options.colour);
+  if (options.show_classes) ui.show_class = {true, true, true, true};
+  if (options.wireframe) ui.style.wireframe = true;
+  ui.source_edit = options.source.value_or(0);
+  ui.locus_classes = options.locus_classes;
+  return ui;
+}
+
+}  // namespace hcut::view

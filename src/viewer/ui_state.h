@@ -1,0 +1,44 @@
+// Everything the panel edits, and its starting values: one set of defaults for the interactive
+// viewer and the headless screenshots, so that a screenshot shows what the window shows. GL-free.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "viewer/surface_style.h"
+#include "viewer/view_options.h"
+
+namespace hcut::view {
+
+enum class Layout { Single, SideBySide, UV };
+
+struct UiState {
+  Layout layout = Layout::Single;
+  int single_method = -1;       // -1 field only, 0 gu2002, 1 crossing (also the UV view's method)
+  bool param_circle = false;
+  SurfaceStyle style;
+  int iso_count = 20;
+  std::array<bool, 4> show_class{false, false, false, false};
+  std::array<bool, 2> show_cut{true, true};  // the user's choice; drawn only where the cut exists and is in view
+  float line_width = 3.0f;
+  bool show_marker = true;
+  bool show_help = false;
+  bool show_browser = false;
+  bool show_panel = true;
+  bool auto_cuts = true;        // after the field, run both methods
+  int source_edit = 0;
+  std::string screenshot_path = "hcut-view.png";  // relative: to the folder hcut-view started in
+  int screenshot_scale = 1;
+  bool screenshot_ui = false;
+  bool screenshot_pair = true;  // side-by-side: both views (else the view under the mouse)
+  std::string camera_path = "hcut-camera.json";
+  std::string export_path = "hcut-cut.obj";
+  int export_method = 1;
+  bool locus_classes = false;   // crossing method's edge classes: cut-locus detector (else the paper's rules)
+};
+
+// The panel's state at start for these options. The command line chooses layout, method and shape;
+// colour, isolines and wireframe are the same in every mode unless --colour / --wireframe say otherwise.
+UiState initial_ui_state(const ViewOptions& options);
+
+}  // namespace hcut::view
