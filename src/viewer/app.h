@@ -139,6 +139,7 @@ class App {
     std::vector<Rect> info_boxes;
     std::vector<std::string> clipped;
     std::string model_line;         // the panel's counts and genus row
+    bool fps_shown = false;         // the frame-rate line (a screenshot has none)
   } audit_;
   bool offscreen_frame_ = false;    // the frame being built goes to a screenshot
   std::array<float, 2> info_box_w_{0, 0};

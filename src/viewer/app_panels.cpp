@@ -51,6 +51,12 @@ const char* stretch_text(const ParamDisplay* p, char (&buf)[128]) {
   return buf;
 }
 
+// The overlays' text shrinks with the panel's in small windows.
+float overlay_font_scale() {
+  const ImVec2 d = ImGui::GetIO().DisplaySize;
+  return panel_layout(d.x, d.y).font_scale;
+}
+
 // The desktop's file manager on `folder` (xdg-open, detached: the shell backgrounds it and exits).
 void open_folder(const std::string& folder) {
   const char* argv[] = {"sh", "-c", "xdg-open \"$1\" >/dev/null 2>&1 &", "sh", folder.c_str(), nullptr};
@@ -319,14 +325,19 @@ void App::panel_controls() {
                                    "red: E~ (green+blue, pruned)", "yellow: E^ (next to E~)"};
     static constexpr glm::vec3 colours4[4] = {palette::kGreen, palette::kBlue, palette::kRed, palette::kYellow};
     for (int k = 0; k < 4; ++k) {
-      // Swatch, box, then the name wrapped in the room left (the box's label is only its id).
+      // Swatch, box, then the name (the box's label is only its id).
       swatch(colours4[k]);
       char id[16];
       std::snprintf(id, sizeof id, "##class%d", k);
       checkbox_if(id, &ui_.show_class[k], avail.classes);
       ImGui::SameLine();
-      if (scene_ && scene_->classes && model_load_.show_current_source()) ImGui::TextWrapped("%s (%d)", names[k], scene_->classes->count[k]);
-      else ImGui::TextWrapped("%s", names[k]);
+      // One row whatever the count (cut short with a tooltip in a narrow panel), so nothing moves.
+      char text[96];
+      if (scene_ && scene_->classes && model_load_.show_current_source())
+        std::snprintf(text, sizeof text, "%s (%d)", names[k], scene_->classes->count[k]);
+      else
+        std::snprintf(text, sizeof text, "%s", names[k]);
+      text_fitted(text, !avail.classes.enabled);
       if (!avail.classes.enabled && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", avail.classes.why_not.c_str());
       audit_fit(names[k]);
     }
@@ -340,9 +351,14 @@ void App::panel_controls() {
       ui_.locus_classes = rule == 1;
       if (scene_ && scene_->field) request_source(scene_->field->source);  // recompute with the other detector
     }
-    if (scene_ && scene_->classes && model_load_.show_current_source())
-      ImGui::TextWrapped("H1 rank: red %d, red+yellow %d (2g = %d)", scene_->classes->h1_red, scene_->classes->h1_rho,
-                         2 * scene_->genus);
+    if (scene_ && scene_->classes && model_load_.show_current_source()) {
+      char h1[96];
+      std::snprintf(h1, sizeof h1, "H1 rank: red %d, red+yellow %d (2g = %d)", scene_->classes->h1_red,
+                    scene_->classes->h1_rho, 2 * scene_->genus);
+      text_fitted(h1);
+    } else {
+      text_fitted("H1 rank: no classes yet", true);  // the row stays, so nothing below moves
+    }
     swatch(palette::kCutGu2002);
     checkbox_if("cut of the original (yellow)", &ui_.show_cut[0], avail.cut[0]);
     audit_fit("cut of the original (yellow)");
@@ -395,7 +411,8 @@ void App::panel_controls() {
     audit_fit("Export cut mesh + UV");
   }
   // The frame rate is measured in the window only; a screenshot has none.
-  if (!offscreen_frame_) ImGui::TextDisabled("%.1f fps", fps_);
+  audit_.fps_shown = !offscreen_frame_;
+  if (audit_.fps_shown) ImGui::TextDisabled("%.1f fps", fps_);
   ImGui::PopTextWrapPos();
   audit_.panel_scroll_max = ImGui::GetScrollMaxY();
   audit_.panel_content_h = ImGui::GetCursorPosY();
@@ -529,19 +546,20 @@ void App::write_ui_report(const std::string& path) {
   std::ostringstream o;
   const ImVec2 d = ImGui::GetIO().DisplaySize;
   auto rect = [&](const Rect& r) {
-    o << "[" << r.x << ", " << r.y << ", " << r.w << ", " << r.h << "]";
+    o << "[" << std::lround(r.x) << ", " << std::lround(r.y) << ", " << std::lround(r.w) << ", " << std::lround(r.h)
+      << "]";
   };
-  o << "{\"display\": [" << d.x << ", " << d.y << "],\n \"panel\": ";
+  o << "{\"display\": [" << std::lround(d.x) << ", " << std::lround(d.y) << "],\n \"panel\": ";
   rect(as_drawn.panel);
-  o << ",\n \"panel_scroll_max\": " << as_drawn.panel_scroll_max << ",\n \"info_boxes\": [";
+  o << ",\n \"panel_scroll_max\": " << std::lround(as_drawn.panel_scroll_max) << ",\n \"info_boxes\": [";
   for (std::size_t i = 0; i < as_drawn.info_boxes.size(); ++i) {
     if (i) o << ", ";
     rect(as_drawn.info_boxes[i]);
   }
   o << "],\n \"model_line\": \"" << as_drawn.model_line << "\",\n \"content_heights\": {";
   for (std::size_t i = 0; i < heights.size(); ++i)
-    o << (i ? ", " : "") << "\"" << heights[i].first << "\": " << heights[i].second;
-  o << "},\n \"clipped\": [";
+    o << (i ? ", " : "") << "\"" << heights[i].first << "\": " << std::lround(heights[i].second);
+  o << "},\n \"fps_shown\": " << (as_drawn.fps_shown ? "true" : "false") << ",\n \"clipped\": [";
   for (std::size_t i = 0; i < clipped.size(); ++i) o << (i ? ", " : "") << "\"" << clipped[i] << "\"";
   o << "]}\n";
   write_file_atomically(path, o.str());
@@ -583,6 +601,7 @@ void App::overlay_numbers(const ViewSlot& v, int index, float /*scale*/) {
   ImGui::SetNextWindowPos(ImVec2(left, display.y - 8.0f), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
   ImGui::SetNextWindowBgAlpha(0.65f);
   ImGui::Begin(name, nullptr, kOverlayFlags);
+  ImGui::SetWindowFontScale(overlay_font_scale());
   const MethodDisplay* md = v.method >= 0 ? scene_->method(v.method == 0 ? CutMethod::Gu2002 : CutMethod::Crossing) : nullptr;
   if (v.method >= 0) {
     swatch(v.method == 0 ? palette::kCutGu2002 : palette::kCutCrossing);
@@ -629,6 +648,7 @@ void App::overlay_legend(float /*scale*/) {
   ImGui::SetNextWindowPos(ImVec2(display.x - 8.0f, 8.0f), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
   ImGui::SetNextWindowBgAlpha(0.65f);
   ImGui::Begin("##legend", nullptr, kOverlayFlags);
+  ImGui::SetWindowFontScale(overlay_font_scale());
   if (cut[0]) {
     swatch(palette::kCutGu2002);
     ImGui::TextUnformatted("cut, original method (Gu et al. 2002): yellow");
@@ -650,6 +670,10 @@ void App::overlay_legend(float /*scale*/) {
   }
   if (any_cut && (ui_.show_class[kRed] && class_lines_[kRed]->count() > 0))
     ImGui::TextDisabled("thin red = E~ class, thick red = crossing cut");
+  int classes_shown = 0;
+  for (int k = 0; k < 4; ++k) classes_shown += any3d && ui_.show_class[k] && class_lines_[k]->count() > 0;
+  if (classes_shown + (any_cut ? 1 : 0) >= 2)
+    ImGui::TextDisabled("an edge in several sets: the narrower line inside the wider");
   if (uv) {
     swatch(palette::kUVBoundary);
     ImGui::TextUnformatted("disk boundary (the cut, opened)");
@@ -674,6 +698,7 @@ void App::overlay_colour_bar(float /*scale*/) {
   ImGui::SetNextWindowPos(ImVec2(display.x - 8.0f, 0.5f * display.y), ImGuiCond_Always, ImVec2(1.0f, 0.5f));
   ImGui::SetNextWindowBgAlpha(0.65f);
   ImGui::Begin("##colourbar", nullptr, kOverlayFlags);
+  ImGui::SetWindowFontScale(overlay_font_scale());
   ImGui::TextUnformatted(distance ? "geodesic distance" : "stretch L2(T)");
   const float bar_h = std::min(260.0f, 0.5f * display.y), bar_w = 18.0f;
   const ImVec2 p0 = ImGui::GetCursorScreenPos();

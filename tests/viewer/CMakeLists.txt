@@ -18,7 +18,7 @@ if(NOT HCUT_XVFB_RUN)
   message(STATUS "xvfb-run not found: headless viewer tests disabled")
   return()
 endif()
-# hcut_viewer_headless_test(name model WxH mode args...) ; mode: field|compare|uv|bad|obj, or
+# hcut_viewer_headless_test(name model WxH mode args...) ; mode: field|compare|uv|bad|obj|ui|uifit|classes, or
 # "field@WxH" to check a PNG of another size (screenshots at 2x-4x).
 function(hcut_viewer_headless_test name model size mode)
   set(check_size ${size})
@@ -46,3 +46,10 @@ hcut_viewer_headless_test(viewer_headless_export_obj ${HCUT_SHARED_MODELS_DIR}/e
                           --source 0 --method crossing --colour distance)
 hcut_viewer_headless_test(viewer_headless_ui_2x ${HCUT_SHARED_MODELS_DIR}/knot.off 640x400 field@1280x800
                           --source 0 --scale 2 --ui)
+# The panel in a small and a large window (layout report), and overlapping class lines.
+hcut_viewer_headless_test(viewer_headless_ui_small ${HCUT_SHARED_MODELS_DIR}/knot.off 800x500 ui --source 0)
+hcut_viewer_headless_test(viewer_headless_ui_large ${HCUT_SHARED_MODELS_DIR}/knot.off 1600x900 uifit --source 0)
+hcut_viewer_headless_test(viewer_headless_ui_compare_small ${HCUT_SHARED_MODELS_DIR}/eight.off 800x500 ui
+                          --source 0 --method compare)
+hcut_viewer_headless_test(viewer_headless_classes ${HCUT_SHARED_MODELS_DIR}/eight.off 900x700 classes
+                          --source 0 --method crossing --classes --colour plain)

@@ -4,6 +4,8 @@
 // compare: both halves contain cut lines in the legend's colours (left yellow = original,
 //          right red = paths crossing), counted inside the 3D views (not the legend boxes).
 // uv:      the square parameterization fills its square (inside the disk boundary's box).
+// classes: blue and red edge-class lines are drawn, and nowhere blended into a purple that no legend
+//          has (where the sets overlap each keeps its colour).
 // Exit 0 when the picture passes, 1 with a message otherwise.
 #include <algorithm>
 #include <cmath>
@@ -136,11 +138,34 @@ int check_uv(const Image& im) {
   if (empty > inside / 200) return fail("the parameterization does not fill the square");
   return 0;
 }
+// A pixel that is neither blue nor red but a mix of the two (t in [0.2, 0.8]).
+bool is_blue_red_blend(const glm::vec3& p) {
+  for (int i = 4; i <= 16; ++i) {
+    const glm::vec3 m = glm::mix(palette::kBlue, palette::kRed, i / 20.0f);
+    if (near(p, m, 0.06f)) return true;
+  }
+  return false;
+}
+
+int check_classes(const Image& im) {
+  long blue = 0, red = 0, blend = 0;
+  for (int y = 0; y < im.h; ++y)
+    for (int x = 0; x < im.w; ++x) {
+      const glm::vec3 c = im.at(x, y);
+      if (near(c, palette::kBlue, 0.06f)) ++blue;
+      else if (near(c, palette::kRed, 0.06f)) ++red;
+      else if (is_blue_red_blend(c)) ++blend;
+    }
+  std::printf("png_check: classes: blue %ld, red %ld, blue-red blends %ld pixels\n", blue, red, blend);
+  if (blue < 40 || red < 40) return fail("blue or red class lines missing");
+  if (blend > 0) return fail("blue and red lines blend into a colour the legend does not have");
+  return 0;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 4) {
-    std::fprintf(stderr, "usage: png_check FILE WxH field|compare|uv\n");
+    std::fprintf(stderr, "usage: png_check FILE WxH field|compare|uv|classes\n");
     return 2;
   }
   int w = 0, h = 0;
@@ -152,7 +177,7 @@ int main(int argc, char** argv) {
   if (im.w != w || im.h != h)
     return fail("size " + std::to_string(im.w) + "x" + std::to_string(im.h) + ", expected " + argv[2]);
   const std::string mode = argv[3];
-  const int rc = mode == "field" ? check_field(im) : mode == "compare" ? check_compare(im) : mode == "uv" ? check_uv(im) : fail("unknown mode");
+  const int rc = mode == "field" ? check_field(im) : mode == "compare" ? check_compare(im) : mode == "uv" ? check_uv(im) : mode == "classes" ? check_classes(im) : fail("unknown mode");
   stbi_image_free(im.px);
   if (rc == 0) std::printf("png_check: PASS %s\n", argv[1]);
   return rc;
