@@ -315,8 +315,9 @@ void App::render_offscreen(int width, int height, float scale, bool with_panels,
   io.DeltaTime = 1.0f / 60.0f;
   io.FontGlobalScale = 1.0f;
   offscreen_frame_ = true;
-  // Two passes: ImGui sizes auto-resizing windows in their first frame and shows them in the next.
-  for (int pass = 0; pass < 2; ++pass) {
+  // Three passes: ImGui sizes auto-resizing windows in their first frame and shows them in the next;
+  // the info boxes are placed from their sizes in the frame before.
+  for (int pass = 0; pass < 3; ++pass) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
     build_ui(with_panels, scale);

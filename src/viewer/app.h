@@ -23,6 +23,7 @@
 #include "viewer/shortcuts.h"
 #include "viewer/ui_state.h"
 #include "viewer/control_availability.h"
+#include <imgui.h>
 #include "viewer/view_options.h"
 
 struct GLFWwindow;
@@ -79,7 +80,7 @@ class App {
   void overlays(float scale);
   void overlay_colour_bar(float scale);
   void overlay_legend(float scale);
-  void overlay_numbers(const ViewSlot& v, int index, float scale);
+  void overlay_numbers(const ViewSlot& v, int index, ImVec2 top_left);
   void error_popup();
   void notice_overlay();
   // After a widget: records it when it reaches past the window's right edge (for --ui-report).
@@ -142,7 +143,7 @@ class App {
     bool fps_shown = false;         // the frame-rate line (a screenshot has none)
   } audit_;
   bool offscreen_frame_ = false;    // the frame being built goes to a screenshot
-  std::array<float, 2> info_box_w_{0, 0};
+  std::array<ImVec2, 2> info_box_size_{};  // last frame's sizes of the per-view info boxes
   float panel_right_ = 0;           // right edge of the panel in this frame (0: no panel)  // last frame's widths of the per-view info boxes
   bool screenshot_requested_ = false;
   std::vector<std::string> dropped_;

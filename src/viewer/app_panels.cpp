@@ -512,7 +512,7 @@ void App::write_ui_report(const std::string& path) {
   const UiAudit as_drawn = audit_;
   auto frames = [&] {
     offscreen_frame_ = true;
-    for (int pass = 0; pass < 2; ++pass) {
+    for (int pass = 0; pass < 3; ++pass) {
       ImGui_ImplOpenGL3_NewFrame();
       ImGui::NewFrame();
       build_ui(true, static_cast<float>(options_.scale));
@@ -587,18 +587,24 @@ void App::overlays(float scale) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   std::array<ViewSlot, 2> views;
   const int n = layout_views(static_cast<int>(display.x), static_cast<int>(display.y), 1.0f, views);
-  for (int i = 0; i < n; ++i) overlay_numbers(views[i], i, scale);
+  // Where the boxes go, from their sizes in the last frame.
+  float centres[2];
+  Rect boxes[2];
+  for (int i = 0; i < n; ++i) {
+    centres[i] = static_cast<float>(views[i].vp.x) + 0.5f * static_cast<float>(views[i].vp.width);
+    boxes[i].w = info_box_size_[i].x;
+    boxes[i].h = info_box_size_[i].y;
+  }
+  place_info_boxes(boxes, centres, n, panel_right_, display.x, display.y);
+  for (int i = 0; i < n; ++i) overlay_numbers(views[i], i, ImVec2(boxes[i].x, boxes[i].y));
   overlay_legend(scale);
   overlay_colour_bar(scale);
 }
 
-void App::overlay_numbers(const ViewSlot& v, int index, float /*scale*/) {
+void App::overlay_numbers(const ViewSlot& v, int index, ImVec2 top_left) {
   char name[32];
   std::snprintf(name, sizeof name, "##numbers%d", index);
-  const float x = static_cast<float>(v.vp.x), w = static_cast<float>(v.vp.width);
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const float left = info_box_left(x + 0.5f * w, info_box_w_[index], panel_right_, display.x);
-  ImGui::SetNextWindowPos(ImVec2(left, display.y - 8.0f), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+  ImGui::SetNextWindowPos(top_left, ImGuiCond_Always);
   ImGui::SetNextWindowBgAlpha(0.65f);
   ImGui::Begin(name, nullptr, kOverlayFlags);
   ImGui::SetWindowFontScale(overlay_font_scale());
@@ -622,7 +628,7 @@ void App::overlay_numbers(const ViewSlot& v, int index, float /*scale*/) {
   if (scene_->field) {
     ImGui::Text("v_s = %d, geodesic %.1f ms", scene_->field->source, 1000.0 * scene_->field->time_s);
   }
-  info_box_w_[index] = ImGui::GetWindowWidth();
+  info_box_size_[index] = ImGui::GetWindowSize();
   audit_.info_boxes.push_back({ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowWidth(),
                                ImGui::GetWindowHeight()});
   ImGui::End();

@@ -28,4 +28,17 @@ float info_box_left(float view_centre_x, float box_w, float panel_right, float d
   return std::max(left, 0.0f);
 }
 
+void place_info_boxes(Rect* boxes, const float* view_centre_x, int n, float panel_right, float display_w,
+                      float display_h) {
+  for (int i = 0; i < n; ++i) {
+    boxes[i].x = info_box_left(view_centre_x[i], boxes[i].w, panel_right, display_w);
+    boxes[i].y = display_h - kMargin - boxes[i].h;
+  }
+  if (n == 2 && boxes[0].overlaps(boxes[1])) {
+    boxes[1].x = std::max(display_w - kMargin - boxes[1].w, 0.0f);
+    boxes[0].x = std::max(display_w - kMargin - boxes[0].w, 0.0f);
+    boxes[0].y = boxes[1].y - kMargin - boxes[0].h;
+  }
+}
+
 }  // namespace hcut::view

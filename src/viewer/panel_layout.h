@@ -22,4 +22,10 @@ PanelLayout panel_layout(float display_w, float display_h);
 // the right of the panel when they would overlap (and kept inside the display when it can be).
 float info_box_left(float view_centre_x, float box_w, float panel_right, float display_w);
 
+// The per-view info boxes (sizes w, h; x, y are set here), bottom-aligned: each centred under its
+// view (view_centre_x), right of the panel; when two would overlap, they are stacked at the right
+// edge instead (the second view's box at the bottom).
+void place_info_boxes(Rect* boxes, const float* view_centre_x, int n, float panel_right, float display_w,
+                      float display_h);
+
 }  // namespace hcut::view

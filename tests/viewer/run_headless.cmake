@@ -4,7 +4,8 @@
 #   -DARGS="--source;0;--method;compare" (a CMake list) [-DCHECK_SIZE=WxH: the PNG's size if not SIZE]
 # MODE obj: also exports the cut mesh (--export-obj) and checks its v / vt / f v/vt lines.
 # MODE ui: screenshot with the panel (--ui) and its --ui-report: no control cut off at the panel's
-#   edge, the panel within a third of the window, no info box under it, the same panel height idle,
+#   edge, the panel within a third of the window, info boxes inside the window, apart, and not under
+#   the panel, the same panel height idle,
 #   running, cancelling and loading, the genus shown without cuts, no frame rate in the picture;
 #   MODE uifit: the same, and the panel also fits the window without scrolling. The PNG is checked
 #   as "field".
@@ -98,6 +99,19 @@ if(MODE MATCHES "^ui(fit)?$")
       if(bx LESS panel_right AND by LESS panel_bottom)
         list(APPEND problems "info box ${b} at x=${bx} lies under the panel (right edge ${panel_right})")
       endif()
+      string(JSON bw GET "${report}" info_boxes ${b} 2)
+      math(EXPR bx1 "${bx} + ${bw}")
+      math(EXPR by1 "${by} + ${bh}")
+      if(bx1 GREATER dw OR by1 GREATER dh OR bx LESS 0)
+        list(APPEND problems "info box ${b} (${bx}, ${by}, ${bw}x${bh}) reaches past the window")
+      endif()
+      if(b GREATER 0 AND bx LESS prev_x1 AND prev_x LESS bx1 AND by LESS prev_y1 AND prev_y LESS by1)
+        list(APPEND problems "info boxes ${b} and the one before overlap")
+      endif()
+      set(prev_x ${bx})
+      set(prev_y ${by})
+      set(prev_x1 ${bx1})
+      set(prev_y1 ${by1})
     endforeach()
   endif()
   string(JSON h_idle GET "${report}" content_heights idle)

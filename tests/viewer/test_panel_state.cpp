@@ -162,3 +162,26 @@ TEST(PanelLayout, InfoBoxesStayRightOfThePanel) {
   // Far from the panel: untouched.
   EXPECT_FLOAT_EQ(info_box_left(600, 200, l.panel.right(), 800), 500.0f);
 }
+
+TEST(PanelLayout, TwoInfoBoxesThatWouldOverlapAreStacked) {
+  const PanelLayout l = panel_layout(800, 500);
+  Rect boxes[2];
+  boxes[0].w = boxes[1].w = 330;
+  boxes[0].h = boxes[1].h = 90;
+  const float centres[2] = {200, 600};
+  place_info_boxes(boxes, centres, 2, l.panel.right(), 800, 500);
+  EXPECT_FALSE(boxes[0].overlaps(boxes[1]));
+  for (const Rect& b : boxes) {
+    EXPECT_FALSE(b.overlaps(l.panel));
+    EXPECT_GE(b.x, 0.0f);
+    EXPECT_LE(b.right(), 800.0f);
+    EXPECT_GE(b.y, 0.0f);
+    EXPECT_LE(b.y + b.h, 500.0f);
+  }
+  // In a wide window they stay under their views.
+  const PanelLayout w = panel_layout(1600, 900);
+  const float wide[2] = {400, 1200};
+  place_info_boxes(boxes, wide, 2, w.panel.right(), 1600, 900);
+  EXPECT_FLOAT_EQ(boxes[1].x, 1200 - 165);
+  EXPECT_FLOAT_EQ(boxes[0].y, boxes[1].y);
+}
