@@ -7,7 +7,7 @@ packages=(
   libopenmesh-dev libtinyobjloader-dev libglfw3-dev libimgui-dev libglm-dev libstb-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
-  xvfb xauth libgl1-mesa-dri libglx-mesa0 libgl-dev libegl-dev
+  xvfb xauth xdotool libgl1-mesa-dri libglx-mesa0 libgl-dev libegl-dev
   clang libclang-rt-14-dev
 )
 missing=()

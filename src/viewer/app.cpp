@@ -453,7 +453,7 @@ void App::apply_action(Action a, int cam) {
       ui_.style.color = static_cast<ColorMode>((static_cast<int>(ui_.style.color) + 1) % 4);
       break;
     case Action::TogglePanel: ui_.show_panel = !ui_.show_panel; break;
-    case Action::SaveScreenshot: screenshot_requested_ = true; break;
+    case Action::SaveScreenshot: ++screenshots_requested_; break;
     case Action::OpenBrowser: ui_.show_browser = true; break;
     case Action::CancelJob:
       if (worker_.busy()) {
@@ -501,10 +501,7 @@ int App::run_interactive() {
       last_click_to_isolines_ms_ = ms_since(pick_time_);
       pick_source_ = -1;
     }
-    if (screenshot_requested_) {
-      screenshot_requested_ = false;
-      take_ui_screenshot();
-    }
+    for (; screenshots_requested_ > 0; --screenshots_requested_) take_ui_screenshot();  // each press is one file
     const auto now = std::chrono::steady_clock::now();
     fps_accum += std::chrono::duration<double>(now - last).count();
     last = now;

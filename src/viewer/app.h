@@ -145,7 +145,7 @@ class App {
   bool offscreen_frame_ = false;    // the frame being built goes to a screenshot
   std::array<ImVec2, 2> info_box_size_{};  // last frame's sizes of the per-view info boxes
   float panel_right_ = 0;           // right edge of the panel in this frame (0: no panel)  // last frame's widths of the per-view info boxes
-  bool screenshot_requested_ = false;
+  int screenshots_requested_ = 0;
   std::vector<std::string> dropped_;
 
   // Click-to-isolines timing: from the click to the first frame that shows the new field.

@@ -383,7 +383,7 @@ void App::panel_controls() {
     ImGui::Checkbox("with panels", &ui_.screenshot_ui);
     audit_fit("with panels");
     if (ui_.layout == Layout::SideBySide) ImGui::Checkbox("both views", &ui_.screenshot_pair);
-    if (ImGui::Button("Save screenshot (S)")) screenshot_requested_ = true;
+    if (ImGui::Button("Save screenshot (S)")) ++screenshots_requested_;
     audit_fit("Save screenshot (S)");
     ImGui::Separator();
     ImGui::SetNextItemWidth(-4.0f * em);

@@ -65,7 +65,7 @@ std::optional<std::string> FileBrowser::draw(bool* open) {
   ImGui::SameLine();
   if (ImGui::Button("Refresh")) refresh();
   ImGui::SameLine();
-  if (ImGui::Button("Cancel")) *open = false;
+  if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) *open = false;
   if (enter) set_directory(*enter);
   if (chosen) *open = false;
   if (!*open) ImGui::CloseCurrentPopup();

@@ -53,3 +53,15 @@ hcut_viewer_headless_test(viewer_headless_ui_compare_small ${HCUT_SHARED_MODELS_
                           --source 0 --method compare)
 hcut_viewer_headless_test(viewer_headless_classes ${HCUT_SHARED_MODELS_DIR}/eight.off 900x700 classes
                           --source 0 --method crossing --classes --colour plain)
+
+# Real key events in the interactive window (needs xdotool): short taps and Ctrl+O.
+find_program(HCUT_XDOTOOL xdotool)
+if(NOT HCUT_XDOTOOL)
+  message(STATUS "xdotool not found: the interactive key test is disabled")
+  return()
+endif()
+add_test(NAME viewer_interactive_keys
+  COMMAND ${HCUT_XVFB_RUN} -a -s "-screen 0 1280x800x24" ${CMAKE_CURRENT_SOURCE_DIR}/run_interactive_keys.sh
+          $<TARGET_FILE:hcut-view> ${HCUT_SHARED_MODELS_DIR}/eight.off ${CMAKE_CURRENT_BINARY_DIR}/interactive_keys)
+set_tests_properties(viewer_interactive_keys PROPERTIES LABELS "viewer;xvfb" TIMEOUT 120
+                     ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
