@@ -450,7 +450,7 @@ void App::panel_help() {
       ImGui::TextWrapped("%s: %s", e.title, e.text);
     }
     ImGui::TextWrapped("Surface: geodesic distance from v_s (dark = near, light = far); isolines are lines of "
-                       "equal distance. The white dot is v_s.");
+                       "equal distance. The ringed dot is v_s.");
   }
   if (ImGui::CollapsingHeader("Mouse and keys", ImGuiTreeNodeFlags_DefaultOpen)) {
     static const char* mouse[][2] = {
@@ -483,7 +483,8 @@ void App::notice_overlay() {
     return;
   }
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(0.5f * display.x, display.y - 8.0f), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+  // Top centre of the room beside the panel (the info boxes are at the bottom, the legend top right).
+  ImGui::SetNextWindowPos(ImVec2(0.5f * (panel_right_ + display.x), 8.0f), ImGuiCond_Always, ImVec2(0.5f, 0.0f));
   ImGui::SetNextWindowBgAlpha(0.95f);
   ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(0.9f * display.x, display.y));
   ImGui::Begin("##notice", nullptr,

@@ -60,6 +60,7 @@ std::shared_ptr<const SceneData> run_compute(const ComputeRequest& request, cons
   const auto t1 = std::chrono::steady_clock::now();
   auto result = std::make_shared<const Result>(run_pipeline(model.mesh, options, progress));
   scene->pipeline_time_s = seconds_since(t1);
+  progress.poll();  // a job cancelled during the last step stops here, before building the view
   progress.report("preparing view", 1.0);
   fill_from_result(model, std::move(result), *scene);
   return scene;

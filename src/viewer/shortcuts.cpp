@@ -24,7 +24,7 @@ constexpr std::array<Shortcut, 17> kShortcuts{{
     {GLFW_KEY_S, 0, Action::SaveScreenshot, "S", "save screenshot"},
     {GLFW_KEY_O, GLFW_MOD_CONTROL, Action::OpenBrowser, "Ctrl+O", "open a model (or drop a file on the window)"},
     {GLFW_KEY_P, 0, Action::TogglePanel, "P", "show / hide the panel"},
-    {GLFW_KEY_ESCAPE, 0, Action::CancelJob, "Esc", "cancel the running job"},
+    {GLFW_KEY_ESCAPE, 0, Action::CancelJob, "Esc", "cancel the running job; close the file browser"},
     {GLFW_KEY_H, 0, Action::ToggleHelp, "H", "this help"},
     {GLFW_KEY_F1, 0, Action::ToggleHelp, "F1", "this help"},
 }};
