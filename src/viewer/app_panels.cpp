@@ -117,6 +117,11 @@ float checkbox_w(const char* label) {
   return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label).x;
 }
 
+// An item width that fills the line but leaves room for the label on the right.
+float fill_leaving(const char* label) {
+  return -(ImGui::CalcTextSize(label).x + ImGui::GetStyle().ItemInnerSpacing.x + 1.0f);
+}
+
 // SameLine() when the next control (next_w wide) still fits on this line, else a new line.
 void flow(float next_w) {
   const float right = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + next_w;
@@ -206,6 +211,7 @@ void App::panel_controls() {
     ImGui::TextDisabled("click the surface to pick the nearest vertex");
     ImGui::SetNextItemWidth(7.5f * em);
     const bool enter = ImGui::InputInt("##vertex", &ui_.source_edit, 1, 100, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("v_s: a vertex index of the file (0-based); Enter or Compute");
     ImGui::SameLine();
     if ((ImGui::Button("Compute") || enter) && scene_ && scene_->model) {
       if (ui_.source_edit < 0 || ui_.source_edit >= scene_->model->n_vertices) {
@@ -264,10 +270,15 @@ void App::panel_controls() {
     ui_.layout = static_cast<Layout>(lay);
     const char* methods[] = {"geodesic field only", "original (gu2002)", "paths crossing"};
     int m = ui_.single_method + 1;
-    ImGui::BeginDisabled(ui_.layout == Layout::SideBySide);
-    ImGui::SetNextItemWidth(-4.0f * em);
-    if (ImGui::Combo("method", &m, methods, 3)) ui_.single_method = m - 1;
-    ImGui::EndDisabled();
+    ImGui::SetNextItemWidth(fill_leaving("method"));
+    if (ui_.layout == Layout::SideBySide) {
+      // Both methods are shown: the combo says so instead of the single view's choice.
+      ImGui::BeginDisabled();
+      if (ImGui::BeginCombo("method", "both, side by side")) ImGui::EndCombo();
+      ImGui::EndDisabled();
+    } else if (ImGui::Combo("method", &m, methods, 3)) {
+      ui_.single_method = m - 1;
+    }
     if (ui_.layout == Layout::SideBySide && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
       ImGui::SetTooltip("side by side shows both methods");
     audit_fit("method");
@@ -281,19 +292,21 @@ void App::panel_controls() {
     ui_.param_circle = shape == 1;
     const char* colours[] = {"plain", "geodesic distance", "checkerboard (UV)", "stretch L2 per face"};
     int c = static_cast<int>(ui_.style.color);
-    ImGui::SetNextItemWidth(-4.0f * em);
+    ImGui::SetNextItemWidth(fill_leaving("colour"));
     if (ImGui::Combo("colour", &c, colours, 4)) ui_.style.color = static_cast<ColorMode>(c);
     audit_fit("colour");
     checkbox_if("isolines", &ui_.style.isolines, avail.isolines);
     ImGui::SameLine();
     ImGui::BeginDisabled(!shown_value(ui_.style.isolines, avail.isolines));
-    ImGui::SetNextItemWidth(-4.0f * em);
+    ImGui::SetNextItemWidth(fill_leaving("count"));
     if (ImGui::SliderInt("count", &ui_.iso_count, 2, 200))
       ui_.style.iso_spacing = ui_.style.max_distance / static_cast<float>(ui_.iso_count);
+    ImGui::SetNextItemWidth(fill_leaving("isoline width"));
+    ImGui::SliderFloat("isoline width", &ui_.style.iso_width, 0.5f, 5.0f, "%.1f px");
     ImGui::EndDisabled();
-    audit_fit("isoline count");
+    audit_fit("isoline count and width");
     if (ui_.style.color == ColorMode::Checkerboard) {
-      ImGui::SetNextItemWidth(-4.0f * em);
+      ImGui::SetNextItemWidth(fill_leaving("squares"));
       ImGui::SliderFloat("squares", &ui_.style.checker_count, 2, 64);
     }
     ImGui::Checkbox("wireframe", &ui_.style.wireframe);
@@ -365,13 +378,13 @@ void App::panel_controls() {
     swatch(palette::kCutCrossing);
     checkbox_if("cut of paths crossing (red)", &ui_.show_cut[1], avail.cut[1]);
     audit_fit("cut of paths crossing (red)");
-    ImGui::SetNextItemWidth(-6.0f * em);
+    ImGui::SetNextItemWidth(fill_leaving("line width"));
     ImGui::SliderFloat("line width", &ui_.line_width, 1.0f, 8.0f, "%.1f px");
     audit_fit("line width");
   }
 
   if (section("Screenshot, camera, export", false)) {
-    ImGui::SetNextItemWidth(-4.0f * em);
+    ImGui::SetNextItemWidth(fill_leaving("png"));
     ImGui::InputText("png", &ui_.screenshot_path);
     audit_fit("png");
     if (ImGui::IsItemHovered())
@@ -386,7 +399,7 @@ void App::panel_controls() {
     if (ImGui::Button("Save screenshot (S)")) ++screenshots_requested_;
     audit_fit("Save screenshot (S)");
     ImGui::Separator();
-    ImGui::SetNextItemWidth(-4.0f * em);
+    ImGui::SetNextItemWidth(fill_leaving("camera"));
     ImGui::InputText("camera", &ui_.camera_path);
     audit_fit("camera");
     if (ImGui::Button("Save camera")) save_camera();
@@ -394,7 +407,7 @@ void App::panel_controls() {
     if (ImGui::Button("Load camera")) load_camera();
     audit_fit("Load camera");
     ImGui::Separator();
-    ImGui::SetNextItemWidth(-4.0f * em);
+    ImGui::SetNextItemWidth(fill_leaving("obj"));
     ImGui::InputText("obj", &ui_.export_path);
     audit_fit("obj");
     ImGui::TextUnformatted("export:");
