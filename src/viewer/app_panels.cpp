@@ -157,7 +157,12 @@ void App::panel_controls() {
   ImGui::SetNextWindowPos(ImVec2(layout.panel.x, layout.panel.y), ImGuiCond_Always);
   ImGui::SetNextWindowSizeConstraints(ImVec2(layout.panel.w, 0), ImVec2(layout.panel.w, layout.panel.h));
   ImGui::SetNextWindowBgAlpha(0.88f);
-  const bool visible = ImGui::Begin("hcut-view", &ui_.show_panel, ImGuiWindowFlags_AlwaysAutoResize);
+  // The frame rate goes in the title (measured in the window only: a screenshot has none).
+  char title[64];
+  audit_.fps_shown = !offscreen_frame_;
+  if (audit_.fps_shown) std::snprintf(title, sizeof title, "hcut-view   %.1f fps###panel", fps_);
+  else std::snprintf(title, sizeof title, "hcut-view###panel");
+  const bool visible = ImGui::Begin(title, &ui_.show_panel, ImGuiWindowFlags_AlwaysAutoResize);
   audit_.panel = {ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowWidth(), ImGui::GetWindowHeight()};
   if (!visible) {
     ImGui::End();
@@ -208,7 +213,6 @@ void App::panel_controls() {
   }
 
   if (section("Source v_s", true)) {
-    ImGui::TextDisabled("click the surface to pick the nearest vertex");
     ImGui::SetNextItemWidth(7.5f * em);
     const bool enter = ImGui::InputInt("##vertex", &ui_.source_edit, 1, 100, ImGuiInputTextFlags_EnterReturnsTrue);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("v_s: a vertex index of the file (0-based); Enter or Compute");
@@ -223,6 +227,10 @@ void App::panel_controls() {
       }
     }
     audit_fit("Compute");
+    flow(ImGui::CalcTextSize("or click the surface").x);
+    ImGui::TextDisabled("or click the surface");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("a click (no drag) on the surface picks its nearest vertex as v_s");
+    audit_fit("or click the surface");
     ImGui::Checkbox("compute cuts + parameterizations", &ui_.auto_cuts);
     audit_fit("compute cuts + parameterizations");
     // Always the same two rows (placeholders while there is nothing to say), so nothing below moves.
@@ -395,10 +403,15 @@ void App::panel_controls() {
     flow(checkbox_w("with panels"));
     ImGui::Checkbox("with panels", &ui_.screenshot_ui);
     audit_fit("with panels");
-    if (ui_.layout == Layout::SideBySide) ImGui::Checkbox("both views", &ui_.screenshot_pair);
-    if (ImGui::Button("Save screenshot (S)")) ++screenshots_requested_;
-    audit_fit("Save screenshot (S)");
-    ImGui::Separator();
+    if (ui_.layout == Layout::SideBySide) {
+      flow(checkbox_w("both views"));
+      ImGui::Checkbox("both views", &ui_.screenshot_pair);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("both views, or only the one under the mouse");
+    }
+    flow(button_w("Save (S)"));
+    if (ImGui::Button("Save (S)")) ++screenshots_requested_;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("save a screenshot");
+    audit_fit("Save (S)");
     ImGui::SetNextItemWidth(fill_leaving("camera"));
     ImGui::InputText("camera", &ui_.camera_path);
     audit_fit("camera");
@@ -406,7 +419,6 @@ void App::panel_controls() {
     flow(button_w("Load camera"));
     if (ImGui::Button("Load camera")) load_camera();
     audit_fit("Load camera");
-    ImGui::Separator();
     ImGui::SetNextItemWidth(fill_leaving("obj"));
     ImGui::InputText("obj", &ui_.export_path);
     audit_fit("obj");
@@ -417,15 +429,13 @@ void App::panel_controls() {
     ImGui::RadioButton("crossing", &ui_.export_method, 1);
     audit_fit("export: crossing");
     const Availability ex = control_availability(ui_, scene_facts()).export_obj;
+    flow(button_w("Export cut mesh + UV"));
     ImGui::BeginDisabled(!ex.enabled);
     if (ImGui::Button("Export cut mesh + UV")) export_cut_mesh();
     ImGui::EndDisabled();
     if (!ex.enabled && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", ex.why_not.c_str());
     audit_fit("Export cut mesh + UV");
   }
-  // The frame rate is measured in the window only; a screenshot has none.
-  audit_.fps_shown = !offscreen_frame_;
-  if (audit_.fps_shown) ImGui::TextDisabled("%.1f fps", fps_);
   ImGui::PopTextWrapPos();
   audit_.panel_scroll_max = ImGui::GetScrollMaxY();
   audit_.panel_content_h = ImGui::GetCursorPosY();
@@ -556,6 +566,7 @@ void App::write_ui_report(const std::string& path) {
   audit_.all_open = true;
   frames();
   const std::vector<std::string> clipped = audit_.clipped;
+  const float scroll_all_open = audit_.panel_scroll_max;
   audit_ = as_drawn;
   std::ostringstream o;
   const ImVec2 d = ImGui::GetIO().DisplaySize;
@@ -565,7 +576,8 @@ void App::write_ui_report(const std::string& path) {
   };
   o << "{\"display\": [" << std::lround(d.x) << ", " << std::lround(d.y) << "],\n \"panel\": ";
   rect(as_drawn.panel);
-  o << ",\n \"panel_scroll_max\": " << std::lround(as_drawn.panel_scroll_max) << ",\n \"info_boxes\": [";
+  o << ",\n \"panel_scroll_max\": " << std::lround(as_drawn.panel_scroll_max)
+    << ",\n \"panel_scroll_max_all_open\": " << std::lround(scroll_all_open) << ",\n \"info_boxes\": [";
   for (std::size_t i = 0; i < as_drawn.info_boxes.size(); ++i) {
     if (i) o << ", ";
     rect(as_drawn.info_boxes[i]);

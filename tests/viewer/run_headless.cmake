@@ -7,7 +7,8 @@
 #   edge, the panel within a third of the window, info boxes inside the window, apart, and not under
 #   the panel, the same panel height idle,
 #   running, cancelling and loading, the genus shown without cuts, no frame rate in the picture;
-#   MODE uifit: the same, and the panel also fits the window without scrolling. The PNG is checked
+#   MODE uifit: the same, and the panel also fits the window without scrolling (also with every
+#   section open). The PNG is checked
 #   as "field".
 # MODE classes: png_check classes (blue and red class lines never blend).
 # MODEL missing on disk: the viewer's built-in model is used (no mesh argument), with a message.
@@ -133,6 +134,10 @@ if(MODE MATCHES "^ui(fit)?$")
     string(JSON scroll GET "${report}" panel_scroll_max)
     if(scroll GREATER 0)
       list(APPEND problems "the panel needs scrolling (${scroll} px) at ${dw}x${dh}")
+    endif()
+    string(JSON scroll GET "${report}" panel_scroll_max_all_open)
+    if(scroll GREATER 0)
+      list(APPEND problems "with every section open the panel needs scrolling (${scroll} px) at ${dw}x${dh}")
     endif()
   endif()
   if(problems)
