@@ -673,6 +673,8 @@ void App::overlay_legend(float /*scale*/) {
     if (views[i].method >= 0 && ui_.show_cut[views[i].method] && cut_lines_[views[i].method]->count() > 0)
       cut[views[i].method] = true;
   }
+  // Only what is drawn (draw_view hides the classes while another model loads, and in the UV layout).
+  any3d = any3d && control_availability(ui_, scene_facts()).classes.enabled;
   bool classes = false;
   for (int k = 0; k < 4; ++k) classes |= any3d && ui_.show_class[k] && class_lines_[k]->count() > 0;
   const bool uv = n == 1 && views[0].uv;
