@@ -11,7 +11,9 @@ view=$1 model=$2 out=$3
 rm -rf "$out" && mkdir -p "$out" && cd "$out" || exit 1
 fail() { echo "interactive keys: FAIL: $*" >&2; [ -n "${pid:-}" ] && kill "$pid" 2>/dev/null; exit 1; }
 
-"$view" "$model" --source 0 >viewer.log 2>&1 &
+# Without the shared models: the viewer's built-in model.
+if [ -f "$model" ]; then mesh=("$model"); else echo "interactive keys: '$model' absent: built-in model"; mesh=(); fi
+"$view" "${mesh[@]}" --source 0 >viewer.log 2>&1 &
 pid=$!
 win=$(timeout 60 xdotool search --sync --name '^hcut-view$' | head -1) || fail "no hcut-view window"
 xdotool windowfocus --sync "$win" 2>/dev/null || true
