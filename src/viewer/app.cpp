@@ -146,6 +146,7 @@ void App::poll_worker() {
     const std::string& e = out->error;
     error_message_ = e.rfind(job_path_, 0) == 0 ? e : job_path_ + ": " + e;
     error_pending_ = true;
+    error_from_job_ = true;
     job_status_.finished("failed: " + error_message_);
     model_load_.ended_without_model();  // the previous model stays, with its v_s
     return;
@@ -352,6 +353,7 @@ void App::take_ui_screenshot() {
   } catch (const std::exception& e) {
     error_message_ = e.what();
     error_pending_ = true;
+    error_from_job_ = false;
   }
   ui_.layout = saved_layout;
   ui_.single_method = saved_method;

@@ -123,6 +123,7 @@ class App {
   RecentFiles recent_;
   std::string error_message_;       // shown in the error popup
   bool error_pending_ = false;
+  bool error_from_job_ = false;     // the error is a failed load or computation (the popup says the old model stays)
   JobStatus job_status_;            // the panel's job row: progress, then the outcome
   ModelLoad model_load_;            // a new model is loading: the old v_s and its timings are not shown
   KeyQueue keys_;                   // presses from GLFW's key callback

@@ -58,11 +58,14 @@ float overlay_font_scale() {
 }
 
 // The desktop's file manager on `folder` (xdg-open, detached: the shell backgrounds it and exits).
-void open_folder(const std::string& folder) {
-  const char* argv[] = {"sh", "-c", "xdg-open \"$1\" >/dev/null 2>&1 &", "sh", folder.c_str(), nullptr};
+// False when there is no xdg-open to ask.
+bool open_folder(const std::string& folder) {
+  const char* argv[] = {"sh", "-c", "command -v xdg-open >/dev/null || exit 1; xdg-open \"$1\" >/dev/null 2>&1 &",
+                        "sh", folder.c_str(), nullptr};
   pid_t pid = 0;
-  if (posix_spawnp(&pid, "sh", nullptr, nullptr, const_cast<char* const*>(argv), environ) == 0)
-    waitpid(pid, nullptr, 0);
+  if (posix_spawnp(&pid, "sh", nullptr, nullptr, const_cast<char* const*>(argv), environ) != 0) return false;
+  int status = 0;
+  return waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
 constexpr ImGuiWindowFlags kOverlayFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
@@ -222,6 +225,7 @@ void App::panel_controls() {
         error_message_ = scene_->model->path + ": vertex " + std::to_string(ui_.source_edit) + " out of range (" +
                          std::to_string(scene_->model->n_vertices) + " vertices)";
         error_pending_ = true;
+        error_from_job_ = false;
       } else {
         request_source(ui_.source_edit);
       }
@@ -515,7 +519,11 @@ void App::notice_overlay() {
                    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav);
   ImGui::TextUnformatted(notice_.text.c_str());
   if (ImGui::IsWindowHovered()) notice_.until = glfwGetTime() + 3.0;  // stays while the mouse is on it
-  if (ImGui::Button("Open folder")) open_folder(notice_.folder);
+  if (ImGui::Button("Open folder") && !open_folder(notice_.folder)) {
+    error_message_ = notice_.folder + ": cannot open the folder (no xdg-open found)";
+    error_pending_ = true;
+    error_from_job_ = false;
+  }
   ImGui::SameLine();
   if (ImGui::Button("Copy path")) ImGui::SetClipboardText(notice_.text.substr(notice_.text.find(' ') + 1).c_str());
   ImGui::SameLine();
@@ -600,7 +608,7 @@ void App::error_popup() {
     ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40);
     ImGui::TextUnformatted(error_message_.c_str());
     ImGui::PopTextWrapPos();
-    ImGui::TextDisabled("The previous model stays loaded.");
+    if (error_from_job_) ImGui::TextDisabled("The previous model stays loaded.");
     if (ImGui::Button("OK")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
@@ -772,6 +780,7 @@ void App::save_camera() {
   } catch (const std::exception& e) {
     error_message_ = e.what();
     error_pending_ = true;
+    error_from_job_ = false;
   }
 }
 
@@ -789,6 +798,7 @@ void App::load_camera() {
   } catch (const std::exception& e) {
     error_message_ = e.what();
     error_pending_ = true;
+    error_from_job_ = false;
   }
 }
 
@@ -799,6 +809,7 @@ bool App::export_cut_mesh() {
   if (!p || !scene_->result) {
     error_message_ = ui_.export_path + ": no parameterization of that method yet (compute a cut first)";
     error_pending_ = true;
+    error_from_job_ = false;
     return false;
   }
   try {
@@ -810,6 +821,7 @@ bool App::export_cut_mesh() {
   } catch (const std::exception& e) {
     error_message_ = e.what();
     error_pending_ = true;
+    error_from_job_ = false;
     return false;
   }
 }
