@@ -36,3 +36,11 @@ TEST(ViewOptions, BadUsage) {
   EXPECT_THROW(parse_view_options({"a.off", "b.off"}), UsageError);
   EXPECT_THROW(parse_view_options({"--frobnicate"}), UsageError);
 }
+
+TEST(ViewOptions, UiReportGoesWithAScreenshotOfThePanel) {
+  const ViewOptions o = parse_view_options({"--screenshot", "a.png", "--ui", "--ui-report", "a.json"});
+  EXPECT_EQ(o.ui_report, "a.json");
+  EXPECT_THROW(parse_view_options({"--ui-report", "a.json"}), UsageError);
+  EXPECT_THROW(parse_view_options({"--screenshot", "a.png", "--ui-report", "a.json"}), UsageError);
+  EXPECT_THROW(parse_view_options({"--screenshot", "a.png", "--ui", "--ui-report"}), UsageError);
+}
