@@ -48,7 +48,8 @@ hcut_viewer_headless_test(viewer_headless_ui_2x ${HCUT_SHARED_MODELS_DIR}/knot.o
                           --source 0 --scale 2 --ui)
 # The panel in a small and a large window (layout report), and overlapping class lines.
 hcut_viewer_headless_test(viewer_headless_ui_small ${HCUT_SHARED_MODELS_DIR}/knot.off 800x500 ui --source 0)
-hcut_viewer_headless_test(viewer_headless_ui_large ${HCUT_SHARED_MODELS_DIR}/knot.off 1600x900 uifit --source 0)
+hcut_viewer_headless_test(viewer_headless_ui_large ${HCUT_SHARED_MODELS_DIR}/eight.off 1600x900 uifit
+                          --source 0 --method compare --classes)
 hcut_viewer_headless_test(viewer_headless_ui_compare_small ${HCUT_SHARED_MODELS_DIR}/eight.off 800x500 ui
                           --source 0 --method compare)
 hcut_viewer_headless_test(viewer_headless_classes ${HCUT_SHARED_MODELS_DIR}/eight.off 900x700 classes
