@@ -1,10 +1,12 @@
-# Viewer tests: GL-free unit tests (camera maths, linked cameras, picking, worker, options) and the
+# Viewer tests: GL-free unit tests (camera maths, linked cameras, picking, worker, options, shortcuts,
+# panel state and layout, text fitting, output names, file browser, help) and the
 # headless screenshots under xvfb-run with Mesa's llvmpipe, checked by png_check.
 if(NOT TARGET hcut-view)
   return()
 endif()
 hcut_add_test(test_viewer
-  SOURCES test_camera.cpp test_picking.cpp test_worker.cpp test_view_options.cpp
+  SOURCES test_camera.cpp test_picking.cpp test_worker.cpp test_view_options.cpp test_shortcuts.cpp
+          test_panel_state.cpp test_panel_text.cpp
   LIBS hcut_viewer_core
   LABELS viewer)
 
@@ -16,7 +18,7 @@ if(NOT HCUT_XVFB_RUN)
   message(STATUS "xvfb-run not found: headless viewer tests disabled")
   return()
 endif()
-# hcut_viewer_headless_test(name model WxH mode args...) ; mode: field|compare|uv|bad|obj, or
+# hcut_viewer_headless_test(name model WxH mode args...) ; mode: field|compare|uv|bad|obj|ui|uifit|classes, or
 # "field@WxH" to check a PNG of another size (screenshots at 2x-4x).
 function(hcut_viewer_headless_test name model size mode)
   set(check_size ${size})
@@ -44,3 +46,23 @@ hcut_viewer_headless_test(viewer_headless_export_obj ${HCUT_SHARED_MODELS_DIR}/e
                           --source 0 --method crossing --colour distance)
 hcut_viewer_headless_test(viewer_headless_ui_2x ${HCUT_SHARED_MODELS_DIR}/knot.off 640x400 field@1280x800
                           --source 0 --scale 2 --ui)
+# The panel in a small and a large window (layout report), and overlapping class lines.
+hcut_viewer_headless_test(viewer_headless_ui_small ${HCUT_SHARED_MODELS_DIR}/knot.off 800x500 ui --source 0)
+hcut_viewer_headless_test(viewer_headless_ui_large ${HCUT_SHARED_MODELS_DIR}/eight.off 1600x900 uifit
+                          --source 0 --method compare --classes)
+hcut_viewer_headless_test(viewer_headless_ui_compare_small ${HCUT_SHARED_MODELS_DIR}/eight.off 800x500 ui
+                          --source 0 --method compare)
+hcut_viewer_headless_test(viewer_headless_classes ${HCUT_SHARED_MODELS_DIR}/eight.off 900x700 classes
+                          --source 0 --method crossing --classes --colour plain)
+
+# Real key events in the interactive window (needs xdotool): short taps and Ctrl+O.
+find_program(HCUT_XDOTOOL xdotool)
+if(NOT HCUT_XDOTOOL)
+  message(STATUS "xdotool not found: the interactive key test is disabled")
+  return()
+endif()
+add_test(NAME viewer_interactive_keys
+  COMMAND ${HCUT_XVFB_RUN} -a -s "-screen 0 1280x800x24" ${CMAKE_CURRENT_SOURCE_DIR}/run_interactive_keys.sh
+          $<TARGET_FILE:hcut-view> ${HCUT_SHARED_MODELS_DIR}/eight.off ${CMAKE_CURRENT_BINARY_DIR}/interactive_keys)
+set_tests_properties(viewer_interactive_keys PROPERTIES LABELS "viewer;xvfb" TIMEOUT 120
+                     ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
