@@ -1,6 +1,8 @@
-// hcut bench MESH... [--sources V,V,...] [--out TABLE.md] [--csv] [--jobs N]
+// hcut bench MESH... [--sources V,V,...] [--out TABLE.md] [--csv] [--jobs N] [--methods LIST]
+//                   [--distances graph|exact]
 // The paper's Table 1: per (model, source) the genus, the cut-graph time of both methods, and the
-// normalized L2 stretch of the square and circular parameterizations of both cuts.
+// normalized L2 stretch of the square and circular parameterizations of both cuts. With --methods
+// other than the paper's two, one row per (model, source, method) with the cut lengths too.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -25,7 +27,7 @@ namespace {
 
 const char* kBenchUsage =
     "usage: hcut bench MESH... [--sources V,V,...] [--out TABLE.md] [--csv] [--jobs N]\n"
-    "                  [--classes paper|locus]\n"
+    "                  [--classes paper|locus] [--methods LIST] [--distances graph|exact]\n"
     "\n"
     "Reproduces the paper's Table 1 for the given models: for every model and source vertex, the\n"
     "genus, the time to build the cut graph with the original method (Gu et al. 2002) and ours\n"
@@ -33,7 +35,13 @@ const char* kBenchUsage =
     "square and circular stretch-minimizing parameterizations of both cuts. The lower error of each\n"
     "pair is marked in bold. Sources default to 0, V/3 and 2V/3 of each model.\n"
     "  --csv      print CSV instead of Markdown\n"
-    "  --jobs N   run N cases in parallel (default 1; timings are then less reliable)\n";
+    "  --jobs N   run N cases in parallel (default 1; timings are then less reliable)\n"
+    "  --methods LIST      comma-separated cut methods among gu2002, crossing, tree-cotree,\n"
+    "                      greedy-basis (default gu2002,crossing: the paper's Table 1). Any other\n"
+    "                      list prints one row per (model, source, method): cut time, cut length\n"
+    "                      before and after shortening, square and circular L2, and the medians\n"
+    "  --distances graph|exact   the tree of tree-cotree and greedy-basis (see 'hcut cut --help';\n"
+    "                      without it tree-cotree's tree is breadth-first, greedy-basis's graph)\n";
 
 struct Case {
   std::string model;   // file name as given
@@ -41,7 +49,16 @@ struct Case {
   int source = 0;
 };
 
+// One method's figures on one case.
+struct MethodRow {
+  double time = 0;  // cut + shorten (+ classification for crossing)
+  double length_before = 0, length = 0;
+  double square = 0, circular = 0;
+  int edges = 0, loops = 0;
+};
+
 struct Row {
+  std::vector<MethodRow> methods;  // in --methods order
   bool ok = false;
   std::string error;
   int genus = 0;
@@ -73,19 +90,105 @@ std::string pair_md(double a, double b) {
 
 double cut_time(const MethodResult& m, double classify) { return m.time.cut + m.time.shorten + classify; }
 
+std::vector<CutMethod> parse_methods(const std::string& list) {
+  std::vector<CutMethod> out;
+  std::size_t at = 0;
+  while (at <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', at), list.size());
+    const std::string name = list.substr(at, comma - at);
+    CutMethod m;
+    if (!parse_cut_method(name, m))
+      throw UsageError("--methods: '" + name + "' is not a method (gu2002, crossing, tree-cotree, greedy-basis)");
+    if (std::find(out.begin(), out.end(), m) != out.end()) throw UsageError("--methods: '" + name + "' given twice");
+    out.push_back(m);
+    at = comma + 1;
+  }
+  return out;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// One row per (case, method), then the median of each column per method.
+std::string method_table(const std::vector<Case>& cases, const std::vector<Row>& rows,
+                         const std::vector<CutMethod>& methods, bool csv) {
+  std::string out;
+  char buf[512];
+  if (csv)
+    out += "case,model,source,genus,method,time_s,cut_length_before,cut_length,l2_square,l2_circular,cut_edges,"
+           "loops,error\n";
+  else
+    out += "| case | model | v_s | genus | method | cut time (s) | cut length before shortening | cut length | "
+           "square L2 | circular L2 |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    const Row& r = rows[c];
+    const std::string name = std::filesystem::path(cases[c].model).filename().string();
+    if (!r.ok) {
+      if (csv)
+        std::snprintf(buf, sizeof buf, "%02zu,%s,%d,,,,,,,,,,\"%s\"\n", c + 1, name.c_str(), cases[c].source,
+                      r.error.c_str());
+      else
+        std::snprintf(buf, sizeof buf, "| %02zu | %s | %d | | error: %s | | | | | |\n", c + 1, name.c_str(),
+                      cases[c].source, r.error.c_str());
+      out += buf;
+      continue;
+    }
+    for (std::size_t k = 0; k < methods.size(); ++k) {
+      const MethodRow& m = r.methods[k];
+      if (csv)
+        std::snprintf(buf, sizeof buf, "%02zu,%s,%d,%d,%s,%.6g,%.9g,%.9g,%.9g,%.9g,%d,%d,\n", c + 1, name.c_str(),
+                      cases[c].source, r.genus, cut_method_name(methods[k]), m.time, m.length_before, m.length,
+                      m.square, m.circular, m.edges, m.loops);
+      else
+        std::snprintf(buf, sizeof buf, "| %02zu | %s | %d | %d | %s | %.3f | %s | %s | %s | %s |\n", c + 1,
+                      name.c_str(), cases[c].source, r.genus, cut_method_name(methods[k]), m.time,
+                      fmt(m.length_before).c_str(), fmt(m.length).c_str(), fmt(m.square).c_str(),
+                      fmt(m.circular).c_str());
+      out += buf;
+    }
+  }
+  if (csv) return out;
+  out += "\nMedians over the cases that succeeded:\n\n| method | cut time (s) | cut length before shortening | "
+         "cut length | square L2 | circular L2 |\n|---|---|---|---|---|---|\n";
+  for (std::size_t k = 0; k < methods.size(); ++k) {
+    std::vector<double> time, before, after, sq, ci;
+    for (const Row& r : rows) {
+      if (!r.ok) continue;
+      const MethodRow& m = r.methods[k];
+      time.push_back(m.time), before.push_back(m.length_before), after.push_back(m.length);
+      sq.push_back(m.square), ci.push_back(m.circular);
+    }
+    std::snprintf(buf, sizeof buf, "| %s | %.3f | %s | %s | %s | %s |\n", cut_method_name(methods[k]), median(time),
+                  fmt(median(before)).c_str(), fmt(median(after)).c_str(), fmt(median(sq)).c_str(),
+                  fmt(median(ci)).c_str());
+    out += buf;
+  }
+  out += "\nCut time excludes the shared exact geodesic (crossing's includes its edge classes).\n";
+  return out;
+}
+
 
 int run_bench(int argc, char** argv) {
   if (wants_help(argc, argv)) {
     std::fputs(kBenchUsage, stdout);
     return 0;
   }
-  const Args args(argc, argv, {"--sources", "--out", "--jobs", "--classes"}, {"--csv"});
+  const Args args(argc, argv, {"--sources", "--out", "--jobs", "--classes", "--methods", "--distances"}, {"--csv"});
   if (args.positional().empty()) throw UsageError("expected at least one MESH");
   const int jobs = args.get_int("--jobs", 1);
   if (jobs < 1 || jobs > 64) throw UsageError("--jobs must be between 1 and 64");
   const std::string rule = args.get("--classes", "");
   if (!rule.empty() && rule != "paper" && rule != "locus") throw UsageError("--classes must be paper or locus");
   const std::vector<int> given_sources = args.get_int_list("--sources");
+  const std::vector<CutMethod> methods = parse_methods(args.get("--methods", "gu2002,crossing"));
+  const bool table_one = methods == std::vector<CutMethod>{CutMethod::Gu2002, CutMethod::Crossing};
+  const std::string distances = args.get("--distances", "");
+  if (!distances.empty() && distances != "graph" && distances != "exact")
+    throw UsageError("--distances must be graph or exact (got '" + distances + "')");
 
   // Load every model first: a bad file fails the whole command before any work is done.
   std::vector<Mesh> meshes;
@@ -114,7 +217,13 @@ int run_bench(int argc, char** argv) {
       const auto t0 = std::chrono::steady_clock::now();
       PipelineOptions opt;
       opt.source = cases[c].source;
-      opt.run_gu2002 = opt.run_crossing = true;
+      auto runs = [&](CutMethod m) { return std::find(methods.begin(), methods.end(), m) != methods.end(); };
+      opt.run_gu2002 = runs(CutMethod::Gu2002);
+      opt.run_crossing = runs(CutMethod::Crossing);
+      opt.run_tree_cotree = runs(CutMethod::TreeCotree);
+      opt.run_greedy_basis = runs(CutMethod::GreedyBasis);
+      opt.distances = distances == "exact" ? CutDistances::Exact : CutDistances::Graph;
+      opt.tree_cotree_breadth_first = distances.empty();
       opt.param_square = opt.param_circle = true;
       if (!rule.empty()) opt.classes = rule == "locus" ? ClassRule::Locus : ClassRule::Paper;
       Row& row = rows[c];
@@ -122,14 +231,25 @@ int run_bench(int argc, char** argv) {
         const Result r = run_pipeline(meshes[cases[c].model_index], opt);
         row.genus = r.genus;
         row.geodesic = r.geodesic_time;
-        row.time_orig = cut_time(*r.gu2002, 0);
-        row.time_ours = cut_time(*r.crossing, r.classify_time);
-        row.sq_orig = r.gu2002->square->stretch.l2;
-        row.sq_ours = r.crossing->square->stretch.l2;
-        row.ci_orig = r.gu2002->circle->stretch.l2;
-        row.ci_ours = r.crossing->circle->stretch.l2;
-        row.edges_orig = static_cast<int>(r.gu2002->cut.edge_count());
-        row.edges_ours = static_cast<int>(r.crossing->cut.edge_count());
+        for (CutMethod method : methods) {
+          const MethodResult& m = *r.method(method);
+          MethodRow mr;
+          mr.time = cut_time(m, method == CutMethod::Crossing ? r.classify_time : 0);
+          mr.length_before = m.length_before;
+          mr.length = m.length;
+          mr.square = m.square->stretch.l2;
+          mr.circular = m.circle->stretch.l2;
+          mr.edges = static_cast<int>(m.cut.edge_count());
+          mr.loops = static_cast<int>(m.loops.size());
+          row.methods.push_back(mr);
+        }
+        if (table_one) {
+          const MethodRow &orig = row.methods[0], &ours = row.methods[1];
+          row.time_orig = orig.time, row.time_ours = ours.time;
+          row.sq_orig = orig.square, row.sq_ours = ours.square;
+          row.ci_orig = orig.circular, row.ci_ours = ours.circular;
+          row.edges_orig = orig.edges, row.edges_ours = ours.edges;
+        }
         row.ok = true;
       } catch (const std::exception& e) {
         row.error = e.what();
@@ -148,7 +268,9 @@ int run_bench(int argc, char** argv) {
   std::string out;
   char buf[512];
   int wins_sq = 0, wins_ci = 0, counted = 0;
-  if (args.has("--csv")) {
+  if (!table_one) {
+    out = method_table(cases, rows, methods, args.has("--csv"));
+  } else if (args.has("--csv")) {
     out += "case,model,source,genus,geodesic_s,time_original_s,time_ours_s,l2_square_original,l2_square_ours,"
            "l2_circular_original,l2_circular_ours,cut_edges_original,cut_edges_ours,error\n";
     for (std::size_t c = 0; c < cases.size(); ++c) {

@@ -1,5 +1,6 @@
-// hcut cut MESH --source V --method gu2002|crossing [--param none|square|circle] [--out CUT.obj]
-//          [--classes-out CLASSES.json] [--classes paper|locus] [--no-shorten] --json
+// hcut cut MESH --source V --method gu2002|crossing|tree-cotree|greedy-basis [--distances graph|exact]
+//          [--param none|square|circle] [--out CUT.obj] [--classes-out CLASSES.json]
+//          [--classes paper|locus] [--no-shorten] --json
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -19,14 +20,22 @@ namespace hcut::cli {
 namespace {
 
 const char* kCutUsage =
-    "usage: hcut cut MESH --source V --method gu2002|crossing [--param none|square|circle]\n"
-    "                [--out CUT.obj] [--classes-out CLASSES.json] [--classes paper|locus]\n"
-    "                [--no-shorten] [--json]\n"
+    "usage: hcut cut MESH --source V --method gu2002|crossing|tree-cotree|greedy-basis\n"
+    "                [--distances graph|exact] [--param none|square|circle] [--out CUT.obj]\n"
+    "                [--classes-out CLASSES.json] [--classes paper|locus] [--no-shorten] [--json]\n"
     "\n"
     "Cuts MESH into a topological disk from source vertex V (0-based, input order) and, with\n"
     "--param, parameterizes the disk onto the unit square or circle (Yoshizawa et al. 2004).\n"
     "  --method gu2002     Gu et al. 2002: peel faces by geodesic distance, prune, shorten loops\n"
     "  --method crossing   the paths-crossing method: three-queue peeling guided by edge classes\n"
+    "  --method tree-cotree   Eppstein 2003: breadth-first tree from V, breadth-first dual tree of\n"
+    "                      the other edges; the 2g edges in neither close the loops of the cut\n"
+    "  --method greedy-basis  Erickson & Whittlesey 2005: the shortest system of loops at V\n"
+    "                      (shortest-path tree, maximum dual spanning tree by loop length);\n"
+    "                      --json adds \"loops\": the loop lengths\n"
+    "  --distances graph   tree of the two methods above by edge-graph (Dijkstra) distances (the\n"
+    "                      default of greedy-basis; tree-cotree is breadth-first unless given)\n"
+    "  --distances exact   by the exact geodesic's vertex distances, the tree snapped to edges\n"
     "  --classes paper     edge classes by the paper's green/blue rules\n"
     "  --classes locus     edge classes by the geodesic-direction jump detector (complete cut locus)\n"
     "  --no-shorten        skip loop shortening\n"
@@ -61,24 +70,37 @@ int run_cut(int argc, char** argv) {
     std::fputs(kCutUsage, stdout);
     return 0;
   }
-  const Args args(argc, argv, {"--source", "--method", "--param", "--out", "--classes-out", "--classes"},
+  const Args args(argc, argv,
+                  {"--source", "--method", "--param", "--out", "--classes-out", "--classes", "--distances"},
                   {"--json", "--no-shorten"});
   if (args.positional().size() != 1) throw UsageError("expected exactly one MESH");
   if (!args.has("--source")) throw UsageError("--source V is required");
-  if (!args.has("--method")) throw UsageError("--method gu2002|crossing is required");
+  if (!args.has("--method")) throw UsageError("--method gu2002|crossing|tree-cotree|greedy-basis is required");
   const std::string path = args.positional()[0];
   const std::string method = args.get("--method");
   const std::string param = args.get("--param", "none");
   const std::string rule = args.get("--classes", "");
-  if (method != "gu2002" && method != "crossing") throw UsageError("--method must be gu2002 or crossing");
+  CutMethod cut_method;
+  if (!parse_cut_method(method, cut_method))
+    throw UsageError("--method must be gu2002, crossing, tree-cotree or greedy-basis (got '" + method + "')");
+  const bool tree_method = cut_method == CutMethod::TreeCotree || cut_method == CutMethod::GreedyBasis;
+  const std::string distances = args.get("--distances", "");
+  if (!distances.empty() && distances != "graph" && distances != "exact")
+    throw UsageError("--distances must be graph or exact (got '" + distances + "')");
+  if (!distances.empty() && !tree_method)
+    throw UsageError("--distances applies to --method tree-cotree and greedy-basis only");
   if (param != "none" && param != "square" && param != "circle")
     throw UsageError("--param must be none, square or circle");
   if (!rule.empty() && rule != "paper" && rule != "locus") throw UsageError("--classes must be paper or locus");
 
   PipelineOptions opt;
   opt.source = args.get_int("--source", 0);
-  opt.run_gu2002 = method == "gu2002";
-  opt.run_crossing = method == "crossing";
+  opt.run_gu2002 = cut_method == CutMethod::Gu2002;
+  opt.run_crossing = cut_method == CutMethod::Crossing;
+  opt.run_tree_cotree = cut_method == CutMethod::TreeCotree;
+  opt.run_greedy_basis = cut_method == CutMethod::GreedyBasis;
+  opt.distances = distances == "exact" ? CutDistances::Exact : CutDistances::Graph;
+  opt.tree_cotree_breadth_first = distances.empty();
   if (!rule.empty()) opt.classes = rule == "locus" ? ClassRule::Locus : ClassRule::Paper;
   opt.shorten = !args.has("--no-shorten");
   opt.param_square = param == "square";
@@ -93,7 +115,7 @@ int run_cut(int argc, char** argv) {
   } catch (const InputError& e) {
     throw InputError(path + ": " + e.what());
   }
-  const MethodResult& m = opt.run_gu2002 ? *r.gu2002 : *r.crossing;
+  const MethodResult& m = *r.method(cut_method);
   const ParamResult* p = opt.param_square ? &*m.square : opt.param_circle ? &*m.circle : nullptr;
 
   // Outputs are written only after every step succeeded, each atomically.
@@ -116,6 +138,16 @@ int run_cut(int argc, char** argv) {
   write_edge_list(j, input_edges(r, m.cut.in_cut));
   j.field("cut_length", m.length);
   j.field("cut_length_before_shortening", m.length_before);
+  if (tree_method) {
+    // The distances the method's spanning tree from v_s follows.
+    const bool bfs = cut_method == CutMethod::TreeCotree && opt.tree_cotree_breadth_first;
+    j.field("tree", std::string(bfs ? "breadth-first" : opt.distances == CutDistances::Exact ? "exact" : "graph"));
+  }
+  if (cut_method == CutMethod::GreedyBasis) {
+    j.key("loops").begin_array();
+    for (double l : m.loops) j.value(l);
+    j.end_array();
+  }
   j.key("disk").begin_object();
   j.field("vertices", m.disk_check.vertices).field("faces", m.disk_check.faces);
   j.field("euler", m.disk_check.euler).field("boundary_loops", m.disk_check.boundary_loops);
@@ -146,6 +178,11 @@ int run_cut(int argc, char** argv) {
                 r.genus, method.c_str(), m.cut.edge_count(), m.length, m.length_before);
     std::printf("disk: %d vertices, %d faces, euler %d, %d boundary loop(s)\n", m.disk_check.vertices,
                 m.disk_check.faces, m.disk_check.euler, m.disk_check.boundary_loops);
+    if (cut_method == CutMethod::GreedyBasis) {
+      std::printf("%zu loops at v_s, lengths:", m.loops.size());
+      for (double l : m.loops) std::printf(" %.6g", l);
+      std::printf("\n");
+    }
     if (p)
       std::printf("stretch (%s): L2 %.6g, Linf %.6g, %d flipped, %d iterations\n", param.c_str(), p->stretch.l2,
                   p->stretch.linf, p->stretch.flipped, p->iterations);
@@ -154,7 +191,7 @@ int run_cut(int argc, char** argv) {
 }
 
 
-const CommandRegistrar kRegisterCut("cut", "cut MESH into a disk from --source V (gu2002 | crossing), parameterize", run_cut);
+const CommandRegistrar kRegisterCut("cut", "cut MESH into a disk from --source V (gu2002 | crossing | tree-cotree | greedy-basis), parameterize", run_cut);
 
 }  // namespace
 }  // namespace hcut::cli

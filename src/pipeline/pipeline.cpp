@@ -6,9 +6,11 @@
 #include "cut/classify_edges.h"
 #include "cut/classify_edges_locus.h"
 #include "cut/cut_open.h"
+#include "cut/greedy_basis_cut.h"
 #include "cut/homology_rank.h"
 #include "cut/peel_cut.h"
 #include "cut/shorten_cut.h"
+#include "cut/tree_cotree_cut.h"
 #include "geodesic/exact_geodesic.h"
 #include "mesh/component.h"
 #include "mesh/errors.h"
@@ -27,23 +29,49 @@ class Stopwatch {
   Clock::time_point start_ = Clock::now();
 };
 
+// The pruned cut of one method, before shortening (greedy-basis also gives its loop lengths).
+CutGraph cut_with(const Result& r, CutMethod method, const std::vector<double>& edge_key, const PipelineOptions& o,
+                  std::vector<double>& loops) {
+  const std::vector<double>* exact = o.distances == CutDistances::Exact ? &r.field.vertex_distance : nullptr;
+  switch (method) {
+    case CutMethod::Gu2002: return cut_gu2002(r.mesh, edge_key, r.source);
+    case CutMethod::Crossing: return cut_crossing(r.mesh, edge_key, r.classes, r.source);
+    case CutMethod::TreeCotree: {
+      TreeCotreeOptions to;
+      to.tree = o.tree_cotree_breadth_first ? SourceTreeKind::BreadthFirst
+                : exact                     ? SourceTreeKind::GivenDistance
+                                            : SourceTreeKind::GraphDistance;
+      to.vertex_distance = exact;
+      return tree_cotree_cut(r.mesh, r.source, to).cut;
+    }
+    case CutMethod::GreedyBasis: {
+      GreedyBasisOptions go;
+      go.vertex_distance = exact;
+      GreedyBasisResult g = greedy_basis_cut(r.mesh, r.source, go);
+      loops = std::move(g.loop_lengths);
+      return std::move(g.cut);
+    }
+  }
+  throw AlgorithmError("unknown cut method");
+}
+
 // Cuts with one method, shortens, opens into a verified disk and parameterizes.
 MethodResult run_method(const Result& r, CutMethod method, const std::vector<double>& edge_key,
                         const PipelineOptions& o, const Progress& progress) {
   MethodResult m;
   m.method = method;
-  const char* name = method == CutMethod::Gu2002 ? "cut (gu2002)" : "cut (crossing)";
+  const std::string label = std::string(" (") + cut_method_name(method) + ")";
+  const std::string name = "cut" + label;
   progress.report(name, 0.0);
   progress.poll();
 
   Stopwatch cut_clock;
-  m.cut_before_shortening = method == CutMethod::Gu2002 ? cut_gu2002(r.mesh, edge_key, r.source)
-                                                        : cut_crossing(r.mesh, edge_key, r.classes, r.source);
+  m.cut_before_shortening = cut_with(r, method, edge_key, o, m.loops);
   m.time.cut = cut_clock.seconds();
   progress.poll();
 
   Stopwatch shorten_clock;
-  progress.report(method == CutMethod::Gu2002 ? "shorten (gu2002)" : "shorten (crossing)", 0.0);
+  progress.report("shorten" + label, 0.0);
   ShortenOptions so;
   so.enabled = o.shorten;
   ShortenResult shortened = shorten_cut(r.mesh, m.cut_before_shortening, r.field.vertex_distance, so);
@@ -53,12 +81,12 @@ MethodResult run_method(const Result& r, CutMethod method, const std::vector<dou
   m.time.shorten = shorten_clock.seconds();
   progress.poll();
 
-  progress.report(method == CutMethod::Gu2002 ? "open + disk check (gu2002)" : "open + disk check (crossing)", 0.0);
+  progress.report("open + disk check" + label, 0.0);
   // cut_open verifies the disk (χ = 1, one boundary loop, connected, manifold) and throws otherwise.
   m.disk = cut_open(r.mesh, m.cut);
   m.disk_check = check_disk(m.disk.mesh);
   if (!m.disk_check.is_disk())
-    throw AlgorithmError(std::string(name) + ": the cut does not open the mesh into a disk (euler " +
+    throw AlgorithmError(name + ": the cut does not open the mesh into a disk (euler " +
                          std::to_string(m.disk_check.euler) + ", " + std::to_string(m.disk_check.boundary_loops) +
                          " boundary loops)");
 
@@ -79,6 +107,33 @@ MethodResult run_method(const Result& r, CutMethod method, const std::vector<dou
 }
 
 }  // namespace
+
+const char* cut_method_name(CutMethod method) {
+  switch (method) {
+    case CutMethod::Gu2002: return "gu2002";
+    case CutMethod::Crossing: return "crossing";
+    case CutMethod::TreeCotree: return "tree-cotree";
+    case CutMethod::GreedyBasis: return "greedy-basis";
+  }
+  return "?";
+}
+
+bool parse_cut_method(const std::string& name, CutMethod& method) {
+  for (CutMethod m : {CutMethod::Gu2002, CutMethod::Crossing, CutMethod::TreeCotree, CutMethod::GreedyBasis})
+    if (name == cut_method_name(m)) {
+      method = m;
+      return true;
+    }
+  return false;
+}
+
+const MethodResult* Result::method(CutMethod m) const {
+  const std::optional<MethodResult>* slot = m == CutMethod::Gu2002     ? &gu2002
+                                            : m == CutMethod::Crossing ? &crossing
+                                            : m == CutMethod::TreeCotree ? &tree_cotree
+                                                                         : &greedy_basis;
+  return slot->has_value() ? &**slot : nullptr;
+}
 
 Result run_pipeline(const Mesh& input, const PipelineOptions& o, const Progress& progress) {
   const int nv = static_cast<int>(input.n_vertices());
@@ -143,6 +198,8 @@ Result run_pipeline(const Mesh& input, const PipelineOptions& o, const Progress&
 
   if (o.run_gu2002) r.gu2002 = run_method(r, CutMethod::Gu2002, edge_key, o, progress);
   if (o.run_crossing) r.crossing = run_method(r, CutMethod::Crossing, edge_key, o, progress);
+  if (o.run_tree_cotree) r.tree_cotree = run_method(r, CutMethod::TreeCotree, edge_key, o, progress);
+  if (o.run_greedy_basis) r.greedy_basis = run_method(r, CutMethod::GreedyBasis, edge_key, o, progress);
   progress.report("done", 1.0);
   return r;
 }

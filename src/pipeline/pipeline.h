@@ -17,13 +17,26 @@
 
 namespace hcut {
 
-enum class CutMethod { Gu2002, Crossing };
+// gu2002 and crossing peel by geodesic distance (peel_cut.h); tree-cotree and greedy-basis cut along
+// loops closed through a spanning tree from v_s (tree_cotree_cut.h, greedy_basis_cut.h).
+enum class CutMethod { Gu2002, Crossing, TreeCotree, GreedyBasis };
+// The distances of the tree-based methods' trees: edge-graph (Dijkstra) or the exact geodesic's.
+enum class CutDistances { Graph, Exact };
+
+// "gu2002", "crossing", "tree-cotree", "greedy-basis" (the CLI's names).
+const char* cut_method_name(CutMethod method);
+// The method of that name; false when there is none.
+bool parse_cut_method(const std::string& name, CutMethod& method);
 enum class ClassRule { Paper, Locus };  // which crossing-edge detector the crossing method uses
 
 struct PipelineOptions {
   int source = 0;                        // v_s, an input vertex index
   bool run_gu2002 = false;
   bool run_crossing = true;
+  bool run_tree_cotree = false;
+  bool run_greedy_basis = false;
+  CutDistances distances = CutDistances::Graph;  // greedy-basis's tree; tree-cotree's unless breadth-first
+  bool tree_cotree_breadth_first = true;         // tree-cotree's primal tree by hop count (as BFF builds it)
   ClassRule classes = ClassRule::Paper;
   bool shorten = true;                   // loop shortening after pruning
   bool param_square = false;
@@ -48,6 +61,7 @@ struct MethodResult {
   DiskMesh disk;                   // verified disk
   DiskCheck disk_check;
   std::optional<ParamResult> square, circle;
+  std::vector<double> loops;       // greedy-basis: the loop lengths d(u) + |uv| + d(v), shortest first
   StepTimes time;                  // geodesic time is the shared field's
 };
 
@@ -65,7 +79,10 @@ struct Result {
   double geodesic_time = 0;
   EdgeClasses classes;             // paper or locus rule, as requested
   double classify_time = 0;
-  std::optional<MethodResult> gu2002, crossing;
+  std::optional<MethodResult> gu2002, crossing, tree_cotree, greedy_basis;
+
+  // The result of that method, or nullptr when it was not run.
+  const MethodResult* method(CutMethod m) const;
 };
 
 // Throws InputError (bad source index, ...), AlgorithmError (a check failed), Cancelled.

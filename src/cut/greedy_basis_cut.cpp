@@ -1,0 +1,50 @@
+#include "cut/greedy_basis_cut.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "cut/cotree_cut.h"
+#include "cut/mesh_arrays.h"
+#include "cut/source_tree.h"
+#include "mesh/union_find.h"
+
+namespace hcut {
+
+GreedyBasisResult greedy_basis_cut(const Mesh& mesh, int source, const GreedyBasisOptions& o) {
+  SourceTreeOptions to;
+  to.kind = o.vertex_distance ? SourceTreeKind::GivenDistance : SourceTreeKind::GraphDistance;
+  to.vertex_distance = o.vertex_distance;
+  SourceTree tree = build_source_tree(mesh, source, to);
+  const auto a = detail::build_mesh_arrays(mesh);
+
+  // Loop length of every interior edge not in T.
+  std::vector<double> loop_length(a.n_edges, 0);
+  std::vector<int> candidates;
+  for (int e = 0; e < a.n_edges; ++e) {
+    if (tree.in_tree[e] || a.is_boundary_edge(e)) continue;
+    loop_length[e] = tree.distance[a.edge_vertex[2 * e]] +
+                     mesh.calc_edge_length(mesh.edge_handle(e)) + tree.distance[a.edge_vertex[2 * e + 1]];
+    candidates.push_back(e);
+  }
+  // Kruskal, longest loops first: the dual tree keeps the long loops off the cut, so the edges
+  // left over close the shortest independent loops (the matroid greedy).
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [&](int x, int y) { return loop_length[x] > loop_length[y]; });
+  std::vector<uint8_t> dual(a.n_edges, 0);
+  UnionFind faces(a.n_faces);
+  for (int e : candidates)
+    if (faces.unite(a.edge_face[2 * e], a.edge_face[2 * e + 1])) dual[e] = 1;
+
+  detail::CotreeCut c = detail::cut_from_cotree(a, tree, std::move(dual));
+  GreedyBasisResult r;
+  r.cut = std::move(c.cut);
+  r.loop_edges = std::move(c.loop_edges);
+  std::stable_sort(r.loop_edges.begin(), r.loop_edges.end(),
+                   [&](int x, int y) { return loop_length[x] < loop_length[y]; });
+  for (int e : r.loop_edges) r.loop_lengths.push_back(loop_length[e]);
+  r.vertex_distance = std::move(tree.distance);
+  r.parent_edge = std::move(tree.parent_edge);
+  return r;
+}
+
+}  // namespace hcut

@@ -1,0 +1,41 @@
+// The greedy shortest system of loops at v_s (Erickson & Whittlesey, "Greedy optimal homotopy and
+// homology generators", SODA 2005), as a cut graph:
+//  1. the shortest-path tree T from v_s (edge-graph distances d by default; or given vertex
+//     distances, e.g. the exact geodesic's, with T snapped to edges: source_tree.h);
+//  2. every edge uv not in T closes the loop T(v_s -> u) + uv + T(v -> v_s) of length
+//     d(u) + |uv| + d(v);
+//  3. a maximum spanning tree T* of the dual graph over the edges not in T, weighted by those
+//     lengths (ties: smaller edge index first);
+//  4. the edges in neither tree close the loops of the system: on a closed genus-g surface 2g loops,
+//     the shortest system of loops based at v_s (their theorem 3.1); the cut is their union, pruned.
+// On a surface with boundary the input boundary is part of the cut and T* is completed across T
+// where needed (cotree_cut.h); the loops are then not a full system of the capped surface.
+#pragma once
+
+#include <vector>
+
+#include "cut/cut_graph.h"
+#include "mesh/mesh.h"
+
+namespace hcut {
+
+struct GreedyBasisOptions {
+  // nullptr: edge-graph (Dijkstra) distances; else one distance per vertex from v_s (finite), and
+  // T follows them snapped to edges.
+  const std::vector<double>* vertex_distance = nullptr;
+};
+
+struct GreedyBasisResult {
+  CutGraph cut;                      // pruned cut graph (input boundary edges included); opens to a disk
+  std::vector<int> loop_edges;       // the edges in neither tree, by increasing loop length (then index)
+  std::vector<double> loop_lengths;  // d(u) + |uv| + d(v) of each loop edge, same order
+  std::vector<double> vertex_distance;  // d, per vertex
+  std::vector<int> parent_edge;      // T: per vertex, the edge to its parent (-1 at v_s)
+};
+
+// Preconditions: connected triangle mesh, 0 <= source < n_vertices (InputError otherwise); a given
+// distance vector has n_vertices finite values (std::invalid_argument otherwise). Throws
+// AlgorithmError if an internal check fails.
+GreedyBasisResult greedy_basis_cut(const Mesh& mesh, int source, const GreedyBasisOptions& options = {});
+
+}  // namespace hcut

@@ -1,0 +1,129 @@
+#include "cut/source_tree.h"
+
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+
+#include "cut/mesh_arrays.h"
+#include "mesh/errors.h"
+
+namespace hcut {
+namespace {
+
+std::vector<double> edge_lengths(const Mesh& mesh) {
+  std::vector<double> len(mesh.n_edges());
+  for (auto e : mesh.edges()) len[e.idx()] = mesh.calc_edge_length(e);
+  return len;
+}
+
+// Min-heap entries (key, vertex): smaller key first, then smaller vertex index.
+using Entry = std::pair<double, int>;
+using MinHeap = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
+
+void breadth_first(const detail::MeshArrays& a, SourceTree& t) {
+  std::vector<int> queue{t.root};
+  t.distance[t.root] = 0;
+  for (std::size_t i = 0; i < queue.size(); ++i) {
+    const int v = queue[i];
+    for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
+      const int e = a.vertex_edges[k], w = a.other_vertex(e, v);
+      if (w == t.root || t.parent_edge[w] >= 0) continue;
+      t.parent_edge[w] = e;
+      t.distance[w] = t.distance[v] + 1;
+      queue.push_back(w);
+    }
+  }
+}
+
+void dijkstra(const detail::MeshArrays& a, const std::vector<double>& len, SourceTree& t) {
+  MinHeap heap;
+  t.distance[t.root] = 0;
+  heap.push({0.0, t.root});
+  std::vector<uint8_t> done(a.n_vertices, 0);
+  while (!heap.empty()) {
+    const auto [dv, v] = heap.top();
+    heap.pop();
+    if (done[v]) continue;
+    done[v] = 1;
+    for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
+      const int e = a.vertex_edges[k], w = a.other_vertex(e, v);
+      if (done[w]) continue;
+      const double nd = dv + len[e];
+      // Equal lengths: keep the parent found first (smaller distance, then smaller vertex index).
+      if (nd < t.distance[w]) {
+        t.distance[w] = nd;
+        t.parent_edge[w] = e;
+        heap.push({nd, w});
+      }
+    }
+  }
+}
+
+void snapped(const detail::MeshArrays& a, const std::vector<double>& len, const std::vector<double>& given,
+             SourceTree& t) {
+  // Prim-like growth keyed by the given distance: a vertex joins when it is the nearest (by the
+  // given distance) vertex adjacent to the tree; it hangs from the tree neighbour that gives the
+  // shortest snapped path, d(u) + |uv|.
+  MinHeap heap;
+  std::vector<uint8_t> joined(a.n_vertices, 0), queued(a.n_vertices, 0);
+  heap.push({given[t.root], t.root});
+  queued[t.root] = 1;
+  while (!heap.empty()) {
+    const int v = heap.top().second;
+    heap.pop();
+    if (v != t.root) {
+      double best = std::numeric_limits<double>::infinity();
+      for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
+        const int e = a.vertex_edges[k], u = a.other_vertex(e, v);
+        if (joined[u] && given[u] + len[e] < best) best = given[u] + len[e], t.parent_edge[v] = e;
+      }
+    }
+    joined[v] = 1;
+    t.distance[v] = given[v];
+    for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
+      const int w = a.other_vertex(a.vertex_edges[k], v);
+      if (!queued[w]) queued[w] = 1, heap.push({given[w], w});
+    }
+  }
+}
+
+}  // namespace
+
+SourceTree build_source_tree(const Mesh& mesh, int source, const SourceTreeOptions& o) {
+  const int nv = static_cast<int>(mesh.n_vertices());
+  if (source < 0 || source >= nv)
+    throw InputError("cut: source vertex " + std::to_string(source) + " out of range [0, " + std::to_string(nv) +
+                     ")");
+  if (o.kind == SourceTreeKind::GivenDistance) {
+    if (!o.vertex_distance || o.vertex_distance->size() != static_cast<std::size_t>(nv))
+      throw std::invalid_argument("build_source_tree: GivenDistance needs one distance per vertex");
+    for (int v = 0; v < nv; ++v)
+      if (!std::isfinite((*o.vertex_distance)[v]))
+        throw std::invalid_argument("build_source_tree: the given distance of vertex " + std::to_string(v) +
+                                    " is not finite");
+  }
+  const auto a = detail::build_mesh_arrays(mesh);
+  SourceTree t;
+  t.root = source;
+  t.parent_edge.assign(nv, -1);
+  t.distance.assign(nv, std::numeric_limits<double>::infinity());
+  t.in_tree.assign(a.n_edges, 0);
+  switch (o.kind) {
+    case SourceTreeKind::BreadthFirst: breadth_first(a, t); break;
+    case SourceTreeKind::GraphDistance: dijkstra(a, edge_lengths(mesh), t); break;
+    case SourceTreeKind::GivenDistance: snapped(a, edge_lengths(mesh), *o.vertex_distance, t); break;
+  }
+  for (int v = 0; v < nv; ++v) {
+    if (v == source) continue;
+    if (t.parent_edge[v] < 0)
+      throw InputError("cut: vertex " + std::to_string(v) + " is not connected to the source vertex " +
+                       std::to_string(source));
+    t.in_tree[t.parent_edge[v]] = 1;
+  }
+  return t;
+}
+
+}  // namespace hcut
