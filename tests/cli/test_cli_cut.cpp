@@ -73,7 +73,14 @@ INSTANTIATE_TEST_SUITE_P(SharedModels, CliCut,
                                            CutCase{"rotor.off", 1, 17, "crossing"}, CutCase{"rotor.off", 1, 17, "gu2002"},
                                            CutCase{"helmet.off", 3, 100, "crossing"},
                                            CutCase{"anchor.off", 4, 5, "gu2002"},
-                                           CutCase{"sphere.off", 0, 3, "crossing"}),
+                                           CutCase{"sphere.off", 0, 3, "crossing"},
+                                           CutCase{"eight.off", 2, 0, "tree-cotree"},
+                                           CutCase{"eight.off", 2, 0, "greedy-basis"},
+                                           CutCase{"rotor.off", 1, 17, "tree-cotree"},
+                                           CutCase{"rotor.off", 1, 17, "greedy-basis"},
+                                           CutCase{"helmet.off", 3, 100, "greedy-basis"},
+                                           CutCase{"anchor.off", 4, 5, "tree-cotree"},
+                                           CutCase{"sphere.off", 0, 3, "greedy-basis"}),
                          [](const auto& info) {
                            std::string n = std::string(info.param.model) + "_" + std::to_string(info.param.source) +
                                            "_" + info.param.method;

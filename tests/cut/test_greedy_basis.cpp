@@ -218,7 +218,9 @@ TEST(GreedyBasis, BoundaryAndGenusZero) {
   const GreedyBasisResult g = greedy_basis_cut(grid, 17);
   expect_disk(grid, g.cut, "grid");
   for (auto e : grid.edges())
-    if (grid.is_boundary(e)) EXPECT_TRUE(g.cut.in_cut[e.idx()]);
+    if (grid.is_boundary(e)) {
+      EXPECT_TRUE(g.cut.in_cut[e.idx()]);
+    }
 }
 
 }  // namespace

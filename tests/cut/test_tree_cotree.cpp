@@ -70,7 +70,9 @@ TEST(SourceTree, BreadthFirstFollowsHopCounts) {
   const auto hops = hop_counts(t, s);
   for (int v = 0; v < static_cast<int>(t.n_vertices()); ++v) {
     EXPECT_EQ(tree.distance[v], hops[v]);
-    if (v != s) EXPECT_EQ(hops[parent_of(t, tree, v)], hops[v] - 1);
+    if (v != s) {
+      EXPECT_EQ(hops[parent_of(t, tree, v)], hops[v] - 1);
+    }
   }
 }
 
@@ -175,7 +177,9 @@ TEST(TreeCotree, BoundaryStaysInTheCut) {
       const TreeCotreeResult r = tree_cotree_cut(m, s);
       expect_disk(m, r.cut, "boundary");
       for (auto e : m.edges())
-        if (m.is_boundary(e)) EXPECT_TRUE(r.cut.in_cut[e.idx()]);
+        if (m.is_boundary(e)) {
+          EXPECT_TRUE(r.cut.in_cut[e.idx()]);
+        }
     }
   }
 }
