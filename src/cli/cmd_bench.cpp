@@ -119,10 +119,10 @@ std::string method_table(const std::vector<Case>& cases, const std::vector<Row>&
   std::string out;
   char buf[512];
   if (csv)
-    out += "case,model,source,genus,method,time_s,cut_length_before,cut_length,l2_square,l2_circular,cut_edges,"
+    out += "case,model,source,genus,method,cut_time_s,cut_length_before,cut_length,l2_square,l2_circular,cut_edges,"
            "loops,error\n";
   else
-    out += "| case | model | v_s | genus | method | cut time (s) | cut length before shortening | cut length | "
+    out += "| case | model | v_s | genus | method | cut time (ms) | cut length before shortening | cut length | "
            "square L2 | circular L2 |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t c = 0; c < cases.size(); ++c) {
     const Row& r = rows[c];
@@ -144,15 +144,15 @@ std::string method_table(const std::vector<Case>& cases, const std::vector<Row>&
                       cases[c].source, r.genus, cut_method_name(methods[k]), m.time, m.length_before, m.length,
                       m.square, m.circular, m.edges, m.loops);
       else
-        std::snprintf(buf, sizeof buf, "| %02zu | %s | %d | %d | %s | %.3f | %s | %s | %s | %s |\n", c + 1,
-                      name.c_str(), cases[c].source, r.genus, cut_method_name(methods[k]), m.time,
+        std::snprintf(buf, sizeof buf, "| %02zu | %s | %d | %d | %s | %.2f | %s | %s | %s | %s |\n", c + 1,
+                      name.c_str(), cases[c].source, r.genus, cut_method_name(methods[k]), 1e3 * m.time,
                       fmt(m.length_before).c_str(), fmt(m.length).c_str(), fmt(m.square).c_str(),
                       fmt(m.circular).c_str());
       out += buf;
     }
   }
   if (csv) return out;
-  out += "\nMedians over the cases that succeeded:\n\n| method | cut time (s) | cut length before shortening | "
+  out += "\nMedians over the cases that succeeded:\n\n| method | cut time (ms) | cut length before shortening | "
          "cut length | square L2 | circular L2 |\n|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < methods.size(); ++k) {
     std::vector<double> time, before, after, sq, ci;
@@ -162,12 +162,13 @@ std::string method_table(const std::vector<Case>& cases, const std::vector<Row>&
       time.push_back(m.time), before.push_back(m.length_before), after.push_back(m.length);
       sq.push_back(m.square), ci.push_back(m.circular);
     }
-    std::snprintf(buf, sizeof buf, "| %s | %.3f | %s | %s | %s | %s |\n", cut_method_name(methods[k]), median(time),
+    std::snprintf(buf, sizeof buf, "| %s | %.2f | %s | %s | %s | %s |\n", cut_method_name(methods[k]), 1e3 * median(time),
                   fmt(median(before)).c_str(), fmt(median(after)).c_str(), fmt(median(sq)).c_str(),
                   fmt(median(ci)).c_str());
     out += buf;
   }
-  out += "\nCut time excludes the shared exact geodesic (crossing's includes its edge classes).\n";
+  out += "\nCut time: cut + loop shortening, one run, excluding the shared exact geodesic (crossing's includes its "
+         "edge classes).\n";
   return out;
 }
 

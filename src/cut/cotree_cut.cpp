@@ -7,18 +7,19 @@
 namespace hcut::detail {
 
 CotreeCut cut_from_cotree(const MeshArrays& a, const SourceTree& tree, std::vector<uint8_t> dual) {
-  UnionFind faces(a.n_faces);
+  // The callers grow forests; a forest of F - 1 edges spans every face, else it is completed.
   int joined = 0;
-  for (int e = 0; e < a.n_edges; ++e)
-    if (dual[e]) {
-      if (a.is_boundary_edge(e) || tree.in_tree[e] || !faces.unite(a.edge_face[2 * e], a.edge_face[2 * e + 1]))
-        throw AlgorithmError("cut_from_cotree: the dual tree crosses a boundary or tree edge, or has a cycle");
-      ++joined;
-    }
-  for (int e = 0; e < a.n_edges && joined + 1 < a.n_faces; ++e)
-    if (!dual[e] && !a.is_boundary_edge(e) && faces.unite(a.edge_face[2 * e], a.edge_face[2 * e + 1]))
-      dual[e] = 1, ++joined;
-  if (a.n_faces > 0 && joined + 1 != a.n_faces) throw AlgorithmError("cut_from_cotree: the mesh is not connected");
+  for (int e = 0; e < a.n_edges; ++e) joined += dual[e] != 0;
+  if (a.n_faces > 0 && joined + 1 < a.n_faces) {
+    UnionFind faces(a.n_faces);
+    for (int e = 0; e < a.n_edges; ++e)
+      if (dual[e] && !faces.unite(a.edge_face[2 * e], a.edge_face[2 * e + 1]))
+        throw AlgorithmError("cut_from_cotree: the dual tree has a cycle");
+    for (int e = 0; e < a.n_edges && joined + 1 < a.n_faces; ++e)
+      if (!dual[e] && !a.is_boundary_edge(e) && faces.unite(a.edge_face[2 * e], a.edge_face[2 * e + 1]))
+        dual[e] = 1, ++joined;
+  }
+  if (a.n_faces > 0 && joined + 1 != a.n_faces) throw AlgorithmError("cut_from_cotree: the dual graph is not a tree");
 
   CotreeCut r;
   r.cut.in_cut.assign(a.n_edges, 0);

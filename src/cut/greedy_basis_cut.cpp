@@ -14,26 +14,31 @@ GreedyBasisResult greedy_basis_cut(const Mesh& mesh, int source, const GreedyBas
   SourceTreeOptions to;
   to.kind = o.vertex_distance ? SourceTreeKind::GivenDistance : SourceTreeKind::GraphDistance;
   to.vertex_distance = o.vertex_distance;
-  SourceTree tree = build_source_tree(mesh, source, to);
   const auto a = detail::build_mesh_arrays(mesh);
+  const std::vector<double> len = detail::edge_lengths(mesh, a);
+  SourceTree tree = detail::build_source_tree(a, len, source, to);
 
-  // Loop length of every interior edge not in T.
+  // Loop length of every interior edge not in T, as (-length, edge): ascending order is the
+  // longest loop first, ties by smaller edge index.
   std::vector<double> loop_length(a.n_edges, 0);
-  std::vector<int> candidates;
+  std::vector<std::pair<double, int>> candidates;
+  candidates.reserve(a.n_edges - a.n_vertices + 1);
   for (int e = 0; e < a.n_edges; ++e) {
     if (tree.in_tree[e] || a.is_boundary_edge(e)) continue;
-    loop_length[e] = tree.distance[a.edge_vertex[2 * e]] +
-                     mesh.calc_edge_length(mesh.edge_handle(e)) + tree.distance[a.edge_vertex[2 * e + 1]];
-    candidates.push_back(e);
+    loop_length[e] = tree.distance[a.edge_vertex[2 * e]] + len[e] + tree.distance[a.edge_vertex[2 * e + 1]];
+    candidates.push_back({-loop_length[e], e});
   }
   // Kruskal, longest loops first: the dual tree keeps the long loops off the cut, so the edges
   // left over close the shortest independent loops (the matroid greedy).
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [&](int x, int y) { return loop_length[x] > loop_length[y]; });
+  std::sort(candidates.begin(), candidates.end());
   std::vector<uint8_t> dual(a.n_edges, 0);
   UnionFind faces(a.n_faces);
-  for (int e : candidates)
-    if (faces.unite(a.edge_face[2 * e], a.edge_face[2 * e + 1])) dual[e] = 1;
+  int joined = 0;
+  for (const auto& [minus_length, e] : candidates) {
+    if (!faces.unite(a.edge_face[2 * e], a.edge_face[2 * e + 1])) continue;
+    dual[e] = 1;
+    if (++joined + 1 == a.n_faces) break;  // a spanning tree: the remaining edges are all loops
+  }
 
   detail::CotreeCut c = detail::cut_from_cotree(a, tree, std::move(dual));
   GreedyBasisResult r;

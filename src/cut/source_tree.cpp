@@ -13,12 +13,6 @@
 namespace hcut {
 namespace {
 
-std::vector<double> edge_lengths(const Mesh& mesh) {
-  std::vector<double> len(mesh.n_edges());
-  for (auto e : mesh.edges()) len[e.idx()] = mesh.calc_edge_length(e);
-  return len;
-}
-
 // Min-heap entries (key, vertex): smaller key first, then smaller vertex index.
 using Entry = std::pair<double, int>;
 using MinHeap = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
@@ -92,8 +86,20 @@ void snapped(const detail::MeshArrays& a, const std::vector<double>& len, const 
 
 }  // namespace
 
-SourceTree build_source_tree(const Mesh& mesh, int source, const SourceTreeOptions& o) {
-  const int nv = static_cast<int>(mesh.n_vertices());
+namespace detail {
+
+std::vector<double> edge_lengths(const Mesh& mesh, const MeshArrays& a) {
+  std::vector<double> len(a.n_edges);
+  for (int e = 0; e < a.n_edges; ++e)
+    len[e] = (mesh.point(OpenMesh::VertexHandle(a.edge_vertex[2 * e])) -
+              mesh.point(OpenMesh::VertexHandle(a.edge_vertex[2 * e + 1])))
+                 .norm();
+  return len;
+}
+
+SourceTree build_source_tree(const MeshArrays& a, const std::vector<double>& len, int source,
+                             const SourceTreeOptions& o) {
+  const int nv = a.n_vertices;
   if (source < 0 || source >= nv)
     throw InputError("cut: source vertex " + std::to_string(source) + " out of range [0, " + std::to_string(nv) +
                      ")");
@@ -105,7 +111,6 @@ SourceTree build_source_tree(const Mesh& mesh, int source, const SourceTreeOptio
         throw std::invalid_argument("build_source_tree: the given distance of vertex " + std::to_string(v) +
                                     " is not finite");
   }
-  const auto a = detail::build_mesh_arrays(mesh);
   SourceTree t;
   t.root = source;
   t.parent_edge.assign(nv, -1);
@@ -113,8 +118,8 @@ SourceTree build_source_tree(const Mesh& mesh, int source, const SourceTreeOptio
   t.in_tree.assign(a.n_edges, 0);
   switch (o.kind) {
     case SourceTreeKind::BreadthFirst: breadth_first(a, t); break;
-    case SourceTreeKind::GraphDistance: dijkstra(a, edge_lengths(mesh), t); break;
-    case SourceTreeKind::GivenDistance: snapped(a, edge_lengths(mesh), *o.vertex_distance, t); break;
+    case SourceTreeKind::GraphDistance: dijkstra(a, len, t); break;
+    case SourceTreeKind::GivenDistance: snapped(a, len, *o.vertex_distance, t); break;
   }
   for (int v = 0; v < nv; ++v) {
     if (v == source) continue;
@@ -124,6 +129,17 @@ SourceTree build_source_tree(const Mesh& mesh, int source, const SourceTreeOptio
     t.in_tree[t.parent_edge[v]] = 1;
   }
   return t;
+}
+
+}  // namespace detail
+
+SourceTree build_source_tree(const Mesh& mesh, int source, const SourceTreeOptions& o) {
+  const int nv = static_cast<int>(mesh.n_vertices());
+  if (source < 0 || source >= nv)
+    throw InputError("cut: source vertex " + std::to_string(source) + " out of range [0, " + std::to_string(nv) +
+                     ")");
+  const auto a = detail::build_mesh_arrays(mesh);
+  return detail::build_source_tree(a, detail::edge_lengths(mesh, a), source, o);
 }
 
 }  // namespace hcut

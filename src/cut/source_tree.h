@@ -34,4 +34,13 @@ struct SourceTree {
 // (InputError for a bad source or a vertex the tree cannot reach).
 SourceTree build_source_tree(const Mesh& mesh, int source, const SourceTreeOptions& options = {});
 
+namespace detail {
+struct MeshArrays;
+// 3D length per edge, from the arrays' edge ends.
+std::vector<double> edge_lengths(const Mesh& mesh, const MeshArrays& arrays);
+// The same tree on prebuilt arrays and edge lengths (used by the cuts, which need both anyway).
+SourceTree build_source_tree(const MeshArrays& arrays, const std::vector<double>& edge_length, int source,
+                             const SourceTreeOptions& options);
+}  // namespace detail
+
 }  // namespace hcut

@@ -11,8 +11,10 @@ TreeCotreeResult tree_cotree_cut(const Mesh& mesh, int source, const TreeCotreeO
   SourceTreeOptions to;
   to.kind = o.tree;
   to.vertex_distance = o.vertex_distance;
-  const SourceTree tree = build_source_tree(mesh, source, to);
   const auto a = detail::build_mesh_arrays(mesh);
+  const SourceTree tree = detail::build_source_tree(
+      a, o.tree == SourceTreeKind::BreadthFirst ? std::vector<double>(a.n_edges, 1.0) : detail::edge_lengths(mesh, a),
+      source, to);
 
   // Breadth-first search of the dual graph across interior edges not in T, from the face of
   // smallest index around v_s, each face's edges in halfedge order.

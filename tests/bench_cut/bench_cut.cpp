@@ -5,6 +5,9 @@
 // queues, prune) + shorten. Prints two tables: the times per model and source with the ratios, then
 // a median line (over all rows, and of the per-model medians); and what the cuts look like (lengths
 // before/after shortening, edge-class counts, homology ranks against dim H1, the locus detector).
+// A third table times the tree-based cuts on the same field against gu2002 (peel + shorten):
+// tree-cotree (breadth-first tree), greedy-basis with graph distances and with the exact field's,
+// each cut + shorten (the target: at most gu2002's time).
 //
 // Usage: bench_cut [--sources K] [--min-time SECONDS] [MODEL.off ...]  (default: every shared model)
 #include <algorithm>
@@ -20,6 +23,8 @@
 #include "cut/classify_edges.h"
 #include "cut/classify_edges_locus.h"
 #include "cut/cut_open.h"
+#include "cut/greedy_basis_cut.h"
+#include "cut/tree_cotree_cut.h"
 #include "cut/homology_rank.h"
 #include "cut/peel_cut.h"
 #include "cut/shorten_cut.h"
@@ -83,6 +88,13 @@ int main(int argc, char** argv) {
   };
   std::vector<Row> rows;
   std::vector<std::string> details;
+  struct TreeRow {
+    std::string model;
+    int source;
+    // gu2002, tree-cotree, greedy (graph), greedy (exact): the cut alone, and cut + shorten
+    double cut[4], total[4];
+  };
+  std::vector<TreeRow> tree_rows;
   for (const std::string& file : files) {
     Mesh mesh;
     try {
@@ -127,7 +139,29 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, "bench_cut: %s source %d: %s\n", file.c_str(), s, e.what());
         }
       }
+      GreedyBasisOptions exact;
+      exact.vertex_distance = &field.vertex_distance;
+      TreeRow tr{};
+      const std::function<CutGraph()> make[4] = {
+          [&] { return cut_gu2002(mesh, keys, s); }, [&] { return tree_cotree_cut(mesh, s).cut; },
+          [&] { return greedy_basis_cut(mesh, s).cut; }, [&] { return greedy_basis_cut(mesh, s, exact).cut; }};
+      for (int k = 0; k < 4; ++k) {
+        CutGraph c;
+        tr.cut[k] = time_it(min_time, [&] { c = make[k](); });
+        tr.total[k] = tr.cut[k] + time_it(min_time, [&] { shorten_cut(mesh, c, field.vertex_distance); });
+      }
+      for (const CutGraph& c : {tree_cotree_cut(mesh, s).cut, greedy_basis_cut(mesh, s).cut,
+                                greedy_basis_cut(mesh, s, exact).cut}) {
+        try {
+          cut_open(mesh, c);
+        } catch (const std::exception& e) {
+          ok = false;
+          std::fprintf(stderr, "bench_cut: %s source %d (tree method): %s\n", file.c_str(), s, e.what());
+        }
+      }
       const std::string name = std::filesystem::path(file).filename().string() + (ok ? "" : " (NOT A DISK)");
+      tr.model = name, tr.source = s;
+      tree_rows.push_back(tr);
       rows.push_back({name, mesh.n_faces(), topo.genus, topo.boundary_loops, s, t_classify, t_peel_gu, t_peel_cr,
                       t_sh_gu, t_sh_cr});
       char buf[512];
@@ -185,5 +219,27 @@ int main(int argc, char** argv) {
               " len locus-cut before / after |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& d : details) std::printf("%s\n", d.c_str());
+
+  std::printf("\nTree-based cuts in ms, the cut alone / cut + shorten, with the ratios to gu2002's peel and peel +"
+              " shorten:\n\n"
+              "| model | src | gu2002 | tree-cotree | greedy-basis (graph) | greedy-basis (exact) |\n"
+              "|---|---|---|---|---|---|\n");
+  std::vector<double> ratio_cut[4], ratio_total[4];
+  for (const TreeRow& r : tree_rows) {
+    std::printf("| %s | %d | %.3f / %.3f |", r.model.c_str(), r.source, 1e3 * r.cut[0], 1e3 * r.total[0]);
+    for (int k = 1; k < 4; ++k) {
+      ratio_cut[k].push_back(r.cut[k] / r.cut[0]), ratio_total[k].push_back(r.total[k] / r.total[0]);
+      std::printf(" %.3f / %.3f (%.2f / %.2f) |", 1e3 * r.cut[k], 1e3 * r.total[k], ratio_cut[k].back(),
+                  ratio_total[k].back());
+    }
+    std::printf("\n");
+  }
+  auto max_of = [](const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); };
+  const char* names[4] = {"gu2002", "tree-cotree", "greedy-basis (graph)", "greedy-basis (exact)"};
+  std::printf("\nmedian (max) ratio to gu2002 over %zu rows, cut alone / cut + shorten:", tree_rows.size());
+  for (int k = 1; k < 4; ++k)
+    std::printf(" %s %.2f (%.2f) / %.2f (%.2f);", names[k], median(ratio_cut[k]), max_of(ratio_cut[k]),
+                median(ratio_total[k]), max_of(ratio_total[k]));
+  std::printf("\n");
   return 0;
 }

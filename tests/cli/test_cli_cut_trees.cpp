@@ -99,7 +99,7 @@ TEST(CliBenchMethods, OneRowPerMethodAndTheMedians) {
   const std::string eight = kModels + "/eight.off";
   auto o = testcmd::run(kHcut + " bench " + eight + " --sources 0,50 --methods greedy-basis,tree-cotree,gu2002");
   ASSERT_EQ(o.exit_code, 0) << o.err;
-  EXPECT_NE(o.out.find("| case | model | v_s | genus | method | cut time (s) | cut length before shortening"),
+  EXPECT_NE(o.out.find("| case | model | v_s | genus | method | cut time (ms) | cut length before shortening"),
             std::string::npos)
       << o.out;
   for (const char* row : {"| 01 | eight.off | 0 | 2 | greedy-basis |", "| 01 | eight.off | 0 | 2 | tree-cotree |",
