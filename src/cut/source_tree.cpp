@@ -1,6 +1,8 @@
 #include "cut/source_tree.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <queue>
 #include <stdexcept>
@@ -33,24 +35,26 @@ void breadth_first(const detail::MeshArrays& a, SourceTree& t) {
 }
 
 void dijkstra(const detail::MeshArrays& a, const std::vector<double>& len, SourceTree& t) {
-  MinHeap heap;
+  // Lazy binary heap on a reserved vector: an entry whose key is above the vertex's distance is stale.
+  std::vector<Entry> heap;
+  heap.reserve(a.n_edges + 1);
+  const auto later = std::greater<Entry>();
   t.distance[t.root] = 0;
-  heap.push({0.0, t.root});
-  std::vector<uint8_t> done(a.n_vertices, 0);
+  heap.push_back({0.0, t.root});
   while (!heap.empty()) {
-    const auto [dv, v] = heap.top();
-    heap.pop();
-    if (done[v]) continue;
-    done[v] = 1;
+    std::pop_heap(heap.begin(), heap.end(), later);
+    const auto [dv, v] = heap.back();
+    heap.pop_back();
+    if (dv > t.distance[v]) continue;
     for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
       const int e = a.vertex_edges[k], w = a.other_vertex(e, v);
-      if (done[w]) continue;
       const double nd = dv + len[e];
       // Equal lengths: keep the parent found first (smaller distance, then smaller vertex index).
       if (nd < t.distance[w]) {
         t.distance[w] = nd;
         t.parent_edge[w] = e;
-        heap.push({nd, w});
+        heap.push_back({nd, w});
+        std::push_heap(heap.begin(), heap.end(), later);
       }
     }
   }
