@@ -118,6 +118,7 @@ void App::request_open(const std::string& path) {
   r.run_methods = options_.headless() ? options_.method != ViewMethod::Field || options_.view == ViewKind::UV
                                       : ui_.auto_cuts;
   r.classes = ui_.locus_classes ? ClassRule::Locus : ClassRule::Paper;
+  r.methods = ui_.slot_method;
   job_path_ = path.empty() ? kBuiltinModelName : path;
   job_id_ = worker_.submit(make_compute_job(std::move(r)));
   job_status_.started("opening " + job_path_);
@@ -132,10 +133,18 @@ void App::request_source(int source) {
   r.source = source;
   r.run_methods = ui_.auto_cuts;
   r.classes = ui_.locus_classes ? ClassRule::Locus : ClassRule::Paper;
+  r.methods = ui_.slot_method;
   job_path_ = scene_->model->path;
   job_id_ = worker_.submit(make_compute_job(std::move(r)));
   job_status_.started("computing from v_s = " + std::to_string(source));
   ui_.source_edit = source;
+}
+
+void App::slot_methods_changed() {
+  if (!scene_) return;
+  apply_scene(scene_);
+  const bool lacking = !scene_->method(ui_.slot_method[0]) || !scene_->method(ui_.slot_method[1]);
+  if (lacking && scene_->field && !worker_.busy()) request_source(scene_->field->source);
 }
 
 void App::poll_worker() {
@@ -198,7 +207,7 @@ void App::apply_scene(std::shared_ptr<const SceneData> scene) {
     uploaded_classes_ = scene->classes.get();
   }
   for (int m = 0; m < 2; ++m) {
-    const MethodDisplay* md = scene->method(m == 0 ? CutMethod::Gu2002 : CutMethod::Crossing);
+    const MethodDisplay* md = scene->method(ui_.slot_method[m]);
     if (md != uploaded_methods_[m]) {
       if (md) cut_lines_[m]->set(md->cut_segments);
       else cut_lines_[m]->clear();
@@ -213,7 +222,7 @@ void App::apply_scene(std::shared_ptr<const SceneData> scene) {
 void App::upload_params() {
   if (!scene_) return;
   for (int m = 0; m < 2; ++m) {
-    const MethodDisplay* md = scene_->method(m == 0 ? CutMethod::Gu2002 : CutMethod::Crossing);
+    const MethodDisplay* md = scene_->method(ui_.slot_method[m]);
     const ParamDisplay* p = md ? md->param(ui_.param_circle) : nullptr;
     if (p == uploaded_params_[m] && ui_.param_circle == uploaded_param_circle_) continue;
     surface_->set_param(m, p);
@@ -258,11 +267,11 @@ void App::draw_view(const ViewSlot& v) {
   if (style.color == ColorMode::Distance && !surface_->has_distance()) style.color = ColorMode::Plain;
   style.isolines = style.isolines && isolines_drawn_with(style.color);
   if (style.color == ColorMode::Stretch) {
-    const MethodDisplay* md = scene_->method(slot == 0 ? CutMethod::Gu2002 : CutMethod::Crossing);
+    const MethodDisplay* md = scene_->method(ui_.slot_method[slot]);
     if (const ParamDisplay* p = md ? md->param(ui_.param_circle) : nullptr) style.stretch_max = p->stretch_max_shown;
   }
   if (v.uv) {
-    const MethodDisplay* md = scene_->method(slot == 0 ? CutMethod::Gu2002 : CutMethod::Crossing);
+    const MethodDisplay* md = scene_->method(ui_.slot_method[slot]);
     const ParamDisplay* p = md ? md->param(ui_.param_circle) : nullptr;
     if (!p) return;
     const ViewTransform t = transform_uv(p->uv_lo, p->uv_hi, v.vp);
@@ -291,7 +300,7 @@ void App::draw_view(const ViewSlot& v) {
     renderer_->draw_lines(t, v.vp, *class_lines_[k], c, w, 1.0f, true);
   }
   if (cut_shown && shown_value(ui_.show_cut[v.method], control_availability(ui_, scene_facts()).cut[v.method]))
-    renderer_->draw_lines(t, v.vp, *cut_lines_[v.method], v.method == 0 ? palette::kCutGu2002 : palette::kCutCrossing,
+    renderer_->draw_lines(t, v.vp, *cut_lines_[v.method], palette::cut_colour(ui_.slot_method[v.method]),
                           ui_.line_width * 1.2f, 1.0f, any_class);
   if (ui_.show_marker && model_load_.show_current_source()) renderer_->draw_marker(t, *marker_, 14.0f);
 }
@@ -537,9 +546,9 @@ int App::run_headless() {
   if (!open_and_wait()) return 1;
   const bool need_cuts = options_.method != ViewMethod::Field || options_.view == ViewKind::UV;
   if (need_cuts) {
-    auto missing = [&](CutMethod m) { return scene_->method(m) == nullptr; };
-    if ((options_.method != ViewMethod::Crossing && options_.method != ViewMethod::Field && missing(CutMethod::Gu2002)) ||
-        (options_.method != ViewMethod::Gu2002 && missing(CutMethod::Crossing))) {
+    auto missing = [&](int slot) { return scene_->method(ui_.slot_method[slot]) == nullptr; };
+    const int shown = ui_.single_method < 0 ? 1 : ui_.single_method;  // the UV view's slot without a method
+    if (options_.method == ViewMethod::Compare ? missing(0) || missing(1) : missing(shown)) {
       std::fprintf(stderr, "hcut-view: error: %s: the pipeline returned no cut for the requested method\n",
                    job_path_.c_str());
       return 1;

@@ -57,6 +57,8 @@ class App {
 
   void request_open(const std::string& path);
   void request_source(int source);
+  // After a slot's method changed: upload what the scene has, compute the cuts it lacks.
+  void slot_methods_changed();
   void poll_worker();
   void apply_scene(std::shared_ptr<const SceneData> scene);
   void upload_params();

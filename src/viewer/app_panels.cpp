@@ -37,9 +37,19 @@ void swatch(const glm::vec3& c) {
   ImGui::SameLine();
 }
 
-const char* method_title(int m) {
-  return m == 0 ? "original (Gu et al. 2002)" : m == 1 ? "paths crossing (new)" : "geodesic field";
+const char* method_title(CutMethod m) {
+  switch (m) {
+    case CutMethod::Gu2002: return "original (Gu et al. 2002)";
+    case CutMethod::Crossing: return "paths crossing (new)";
+    case CutMethod::TreeCotree: return "tree-cotree (Eppstein 2003)";
+    case CutMethod::GreedyBasis: return "greedy loops at v_s (Erickson & Whittlesey 2005)";
+  }
+  return "?";
 }
+
+constexpr CutMethod kAllMethods[4] = {CutMethod::Gu2002, CutMethod::Crossing, CutMethod::TreeCotree,
+                                      CutMethod::GreedyBasis};
+const char* const kMethodItems[4] = {"original (gu2002)", "paths crossing", "tree-cotree", "greedy basis"};
 
 // Into a caller's buffer: the overlays run every frame and must not allocate.
 const char* stretch_text(const ParamDisplay* p, char (&buf)[128]) {
@@ -147,7 +157,7 @@ SceneFacts App::scene_facts() const {
   f.field = scene_->field != nullptr;
   f.classes = scene_->classes != nullptr;
   for (int m = 0; m < 2; ++m) {
-    const MethodDisplay* md = scene_->method(m == 0 ? CutMethod::Gu2002 : CutMethod::Crossing);
+    const MethodDisplay* md = scene_->method(ui_.slot_method[m]);
     f.cut[m] = md && !md->cut_segments.empty();
     f.param[m] = md && md->param(ui_.param_circle);
   }
@@ -280,20 +290,38 @@ void App::panel_controls() {
     ImGui::RadioButton("UV", &lay, 2);
     audit_fit("layout: UV");
     ui_.layout = static_cast<Layout>(lay);
-    const char* methods[] = {"geodesic field only", "original (gu2002)", "paths crossing"};
-    int m = ui_.single_method + 1;
-    ImGui::SetNextItemWidth(fill_leaving("method"));
     if (ui_.layout == Layout::SideBySide) {
-      // Both methods are shown: the combo says so instead of the single view's choice.
-      ImGui::BeginDisabled();
-      if (ImGui::BeginCombo("method", "both, side by side")) ImGui::EndCombo();
-      ImGui::EndDisabled();
-    } else if (ImGui::Combo("method", &m, methods, 3)) {
-      ui_.single_method = m - 1;
+      // Any two methods side by side, one combo per view.
+      for (int slot = 0; slot < 2; ++slot) {
+        const char* label = slot == 0 ? "left" : "right";
+        int m = static_cast<int>(ui_.slot_method[slot]);
+        ImGui::SetNextItemWidth(fill_leaving(label));
+        if (ImGui::Combo(label, &m, kMethodItems, 4)) {
+          ui_.slot_method[slot] = kAllMethods[m];
+          slot_methods_changed();
+        }
+        audit_fit(label);
+      }
+    } else {
+      const char* methods[] = {"geodesic field only", kMethodItems[0], kMethodItems[1], kMethodItems[2],
+                               kMethodItems[3]};
+      int m = ui_.single_method < 0 ? 0 : 1 + static_cast<int>(ui_.slot_method[ui_.single_method]);
+      ImGui::SetNextItemWidth(fill_leaving("method"));
+      if (ImGui::Combo("method", &m, methods, 5)) {
+        if (m == 0) {
+          ui_.single_method = -1;
+        } else {
+          // Shown in the slot that holds it, else in the right-hand slot.
+          const CutMethod chosen = kAllMethods[m - 1];
+          ui_.single_method = ui_.slot_method[0] == chosen ? 0 : 1;
+          if (ui_.slot_method[ui_.single_method] != chosen) {
+            ui_.slot_method[1] = chosen;
+            slot_methods_changed();
+          }
+        }
+      }
+      audit_fit("method");
     }
-    if (ui_.layout == Layout::SideBySide && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-      ImGui::SetTooltip("side by side shows both methods");
-    audit_fit("method");
     int shape = ui_.param_circle ? 1 : 0;
     ImGui::TextUnformatted("UV domain:");
     flow(checkbox_w("square"));
@@ -384,12 +412,14 @@ void App::panel_controls() {
     } else {
       text_fitted("H1 rank: no classes yet", true);  // the row stays, so nothing below moves
     }
-    swatch(palette::kCutGu2002);
-    checkbox_if("cut of the original (yellow)", &ui_.show_cut[0], avail.cut[0]);
-    audit_fit("cut of the original (yellow)");
-    swatch(palette::kCutCrossing);
-    checkbox_if("cut of paths crossing (red)", &ui_.show_cut[1], avail.cut[1]);
-    audit_fit("cut of paths crossing (red)");
+    for (int slot = 0; slot < 2; ++slot) {
+      char label[96];
+      std::snprintf(label, sizeof label, "cut of %s (%s)", kMethodItems[static_cast<int>(ui_.slot_method[slot])],
+                    palette::cut_colour_name(ui_.slot_method[slot]));
+      swatch(palette::cut_colour(ui_.slot_method[slot]));
+      checkbox_if(label, &ui_.show_cut[slot], avail.cut[slot]);
+      audit_fit(label);
+    }
     ImGui::SetNextItemWidth(fill_leaving("line width"));
     ImGui::SliderFloat("line width", &ui_.line_width, 1.0f, 8.0f, "%.1f px");
     audit_fit("line width");
@@ -427,11 +457,15 @@ void App::panel_controls() {
     ImGui::InputText("obj", &ui_.export_path);
     audit_fit("obj");
     ImGui::TextUnformatted("export:");
-    flow(checkbox_w("original"));
-    ImGui::RadioButton("original", &ui_.export_method, 0);
-    flow(checkbox_w("crossing"));
-    ImGui::RadioButton("crossing", &ui_.export_method, 1);
-    audit_fit("export: crossing");
+    for (int slot = 0; slot < 2; ++slot) {
+      // "##slot" keeps the ids apart when both slots hold the same method.
+      const char* name = kMethodItems[static_cast<int>(ui_.slot_method[slot])];
+      char label[64];
+      std::snprintf(label, sizeof label, "%s##export%d", name, slot);
+      flow(checkbox_w(name));
+      ImGui::RadioButton(label, &ui_.export_method, slot);
+    }
+    audit_fit("export: method");
     const Availability ex = control_availability(ui_, scene_facts()).export_obj;
     flow(button_w("Export cut mesh + UV"));
     ImGui::BeginDisabled(!ex.enabled);
@@ -468,12 +502,14 @@ void App::panel_help() {
     }
   }
   if (ImGui::CollapsingHeader("What the colours mean", ImGuiTreeNodeFlags_DefaultOpen)) {
-    static constexpr glm::vec3 kSwatch[7] = {palette::kGreen,     palette::kBlue,        palette::kRed,
-                                             palette::kYellow,    palette::kCutGu2002,   palette::kCutCrossing,
+    static constexpr glm::vec3 kSwatch[9] = {palette::kGreen,          palette::kBlue,
+                                             palette::kRed,            palette::kYellow,
+                                             palette::kCutGu2002,      palette::kCutCrossing,
+                                             palette::kCutTreeCotree,  palette::kCutGreedyBasis,
                                              glm::vec3(0.6f)};
     int i = 0;
     for (const HelpEntry& e : help_colours()) {
-      swatch(kSwatch[std::min(i++, 6)]);
+      swatch(kSwatch[std::min(i++, 8)]);
       ImGui::TextWrapped("%s: %s", e.title, e.text);
     }
     ImGui::TextWrapped("Surface: geodesic distance from v_s (dark = near, light = far); isolines are lines of "
@@ -642,12 +678,13 @@ void App::overlay_numbers(const ViewSlot& v, int index, ImVec2 top_left) {
   ImGui::SetNextWindowBgAlpha(0.65f);
   ImGui::Begin(name, nullptr, kOverlayFlags);
   ImGui::SetWindowFontScale(overlay_font_scale());
-  const MethodDisplay* md = v.method >= 0 ? scene_->method(v.method == 0 ? CutMethod::Gu2002 : CutMethod::Crossing) : nullptr;
+  const MethodDisplay* md = v.method >= 0 ? scene_->method(ui_.slot_method[v.method]) : nullptr;
   if (v.method >= 0) {
-    swatch(v.method == 0 ? palette::kCutGu2002 : palette::kCutCrossing);
-    ImGui::Text("%s%s", method_title(v.method), v.uv ? (ui_.param_circle ? ", UV circle" : ", UV square") : "");
+    swatch(palette::cut_colour(ui_.slot_method[v.method]));
+    ImGui::Text("%s%s", method_title(ui_.slot_method[v.method]),
+                v.uv ? (ui_.param_circle ? ", UV circle" : ", UV square") : "");
   } else {
-    ImGui::TextUnformatted(method_title(-1));
+    ImGui::TextUnformatted("geodesic field");
   }
   if (md) {
     ImGui::Text("cut length %.4g (%.4g before shortening), %d cut edges", md->length, md->length_before, md->cut_edges);
@@ -691,13 +728,10 @@ void App::overlay_legend(float /*scale*/) {
   ImGui::SetNextWindowBgAlpha(0.65f);
   ImGui::Begin("##legend", nullptr, kOverlayFlags);
   ImGui::SetWindowFontScale(overlay_font_scale());
-  if (cut[0]) {
-    swatch(palette::kCutGu2002);
-    ImGui::TextUnformatted("cut, original method (Gu et al. 2002): yellow");
-  }
-  if (cut[1]) {
-    swatch(palette::kCutCrossing);
-    ImGui::TextUnformatted("cut, paths-crossing method (new): red");
+  for (int slot = 0; slot < 2; ++slot) {
+    if (!cut[slot] || (slot == 1 && cut[0] && ui_.slot_method[1] == ui_.slot_method[0])) continue;
+    swatch(palette::cut_colour(ui_.slot_method[slot]));
+    ImGui::Text("cut, %s: %s", method_title(ui_.slot_method[slot]), palette::cut_colour_name(ui_.slot_method[slot]));
   }
   const bool any_cut = cut[0] || cut[1];
   static const char* names[4] = {"green: windows from both sides", "blue: non-propagation",
@@ -731,7 +765,7 @@ void App::overlay_colour_bar(float /*scale*/) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   const int n = layout_views(static_cast<int>(display.x), static_cast<int>(display.y), 1.0f, views);
   for (int i = 0; i < n && !md; ++i)
-    if (views[i].method >= 0) md = scene_->method(views[i].method == 0 ? CutMethod::Gu2002 : CutMethod::Crossing);
+    if (views[i].method >= 0) md = scene_->method(ui_.slot_method[views[i].method]);
   const ParamDisplay* p = md ? md->param(ui_.param_circle) : nullptr;
   const bool stretch = mode == ColorMode::Stretch && p;
   if (!distance && !stretch) return;
@@ -803,8 +837,7 @@ void App::load_camera() {
 }
 
 bool App::export_cut_mesh() {
-  const MethodDisplay* md = scene_ ? scene_->method(ui_.export_method == 0 ? CutMethod::Gu2002 : CutMethod::Crossing)
-                                   : nullptr;
+  const MethodDisplay* md = scene_ ? scene_->method(ui_.slot_method[ui_.export_method]) : nullptr;
   const ParamDisplay* p = md ? md->param(ui_.param_circle) : nullptr;
   if (!p || !scene_->result) {
     error_message_ = ui_.export_path + ": no parameterization of that method yet (compute a cut first)";

@@ -16,13 +16,15 @@ constexpr std::array<HelpEntry, 4> kWorkflow{{
               "colour by stretch or checkerboard to judge the map. Export writes the cut mesh with its UVs."},
 }};
 
-constexpr std::array<HelpEntry, 7> kColours{{
+constexpr std::array<HelpEntry, 9> kColours{{
     {"green", "edge class: the edge has geodesic windows from both of its sides (paths meet there)"},
     {"blue", "edge class: non-propagation, windows stop at the edge without crossing it"},
     {"red (thin)", "E~: the green and blue edges kept after pruning, where shortest paths cross"},
     {"yellow (thin)", "E^: edges next to E~ that close its loops; pale yellow when a cut is shown too"},
     {"yellow (thick)", "the cut of the original method (Gu et al. 2002)"},
     {"red (thick)", "the cut of the paths-crossing method"},
+    {"cyan (thick)", "the tree-cotree cut (Eppstein 2003), a reference (choose it in the method lists)"},
+    {"magenta (thick)", "the greedy shortest system of loops at v_s (Erickson & Whittlesey 2005), a reference"},
     {"overlaps", "an edge in several sets shows each as its own line, the narrower inside the wider "
                  "(a blue core in a red line is an edge both blue and in E~); colours never mix"},
 }};

@@ -47,14 +47,17 @@ std::shared_ptr<const SceneData> run_compute(const ComputeRequest& request, cons
   if (!request.run_methods) return scene;
   publish(std::make_shared<SceneData>(*scene));
 
-  // Stage 2: both methods with their parameterizations. The pipeline reuses the field when the model
+  // Stage 2: the two methods with their parameterizations. The pipeline reuses the field when the model
   // is one component, else recomputes it on v_s's component; the viewer then shows the pipeline's.
   PipelineOptions options;
   options.source = source;
   options.field = &field;
   options.classes = request.classes;
-  options.run_gu2002 = true;
-  options.run_crossing = true;
+  auto asked = [&](CutMethod m) { return request.methods[0] == m || request.methods[1] == m; };
+  options.run_gu2002 = asked(CutMethod::Gu2002);
+  options.run_crossing = asked(CutMethod::Crossing);
+  options.run_tree_cotree = asked(CutMethod::TreeCotree);
+  options.run_greedy_basis = asked(CutMethod::GreedyBasis);
   options.param_square = request.param_square;
   options.param_circle = request.param_circle;
   const auto t1 = std::chrono::steady_clock::now();

@@ -1,9 +1,10 @@
 // The viewer's one kind of job, run on the worker thread: load a model (or reuse the loaded one),
 // compute the exact geodesic field from v_s and hand it over at once (so isolines show without
-// waiting for the cuts), then run the whole pipeline (both methods, square and circle) and hand over
+// waiting for the cuts), then run the whole pipeline (the two methods asked for, square and circle) and hand over
 // the full scene. Engine calls only: load_mesh, compute_exact_geodesic, run_pipeline.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -23,6 +24,7 @@ struct ComputeRequest {
   bool run_methods = true;                 // cuts and parameterizations after the field
   bool param_square = true, param_circle = true;
   ClassRule classes = ClassRule::Paper;    // edge classes for the crossing method (paper | locus)
+  std::array<CutMethod, 2> methods{CutMethod::Gu2002, CutMethod::Crossing};  // the cuts to compute
 };
 
 using SceneWorker = Worker<SceneData>;

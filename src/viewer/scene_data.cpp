@@ -254,6 +254,8 @@ void fill_from_result(const ModelData& model, std::shared_ptr<const Result> resu
   }
   if (r.gu2002) scene.gu2002 = make_method_display(model, r, *r.gu2002);
   if (r.crossing) scene.crossing = make_method_display(model, r, *r.crossing);
+  if (r.tree_cotree) scene.tree_cotree = make_method_display(model, r, *r.tree_cotree);
+  if (r.greedy_basis) scene.greedy_basis = make_method_display(model, r, *r.greedy_basis);
   scene.genus = r.genus;
   scene.boundary_loops = r.boundary_loops;
   scene.result = std::move(result);

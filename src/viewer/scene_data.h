@@ -89,12 +89,16 @@ struct SceneData {
   std::shared_ptr<const ModelData> model;
   std::shared_ptr<const FieldDisplay> field;
   std::shared_ptr<const ClassesDisplay> classes;
-  std::shared_ptr<const MethodDisplay> gu2002, crossing;
+  std::shared_ptr<const MethodDisplay> gu2002, crossing, tree_cotree, greedy_basis;
   std::shared_ptr<const Result> result;  // kept for export
   int genus = 0, boundary_loops = 0;
   double pipeline_time_s = 0;
   const MethodDisplay* method(CutMethod m) const {
-    return (m == CutMethod::Gu2002 ? gu2002 : crossing).get();
+    return (m == CutMethod::Gu2002       ? gu2002
+            : m == CutMethod::Crossing   ? crossing
+            : m == CutMethod::TreeCotree ? tree_cotree
+                                         : greedy_basis)
+        .get();
   }
 };
 

@@ -16,7 +16,7 @@ constexpr std::array<Shortcut, 17> kShortcuts{{
     {GLFW_KEY_W, 0, Action::ToggleWireframe, "W", "wireframe"},
     {GLFW_KEY_I, 0, Action::ToggleIsolines, "I", "isolines (plain and distance colour)"},
     {GLFW_KEY_C, 0, Action::CycleColour, "C", "cycle colour: plain, distance, checkerboard, stretch"},
-    {GLFW_KEY_M, 0, Action::CycleMethod, "M", "cycle method: field, original, crossing"},
+    {GLFW_KEY_M, 0, Action::CycleMethod, "M", "cycle method: field, left slot, right slot"},
     {GLFW_KEY_1, 0, Action::LayoutSingle, "1", "single view"},
     {GLFW_KEY_2, 0, Action::LayoutSideBySide, "2", "side by side"},
     {GLFW_KEY_3, 0, Action::LayoutUV, "3", "UV layout"},

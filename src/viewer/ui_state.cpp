@@ -9,7 +9,16 @@ UiState initial_ui_state(const ViewOptions& options) {
     case ViewMethod::Field: ui.single_method = -1; break;
     case ViewMethod::Gu2002: ui.single_method = 0; break;
     case ViewMethod::Crossing: ui.single_method = 1; break;
-    case ViewMethod::Compare: ui.layout = Layout::SideBySide; break;
+    case ViewMethod::TreeCotree:
+    case ViewMethod::GreedyBasis:
+      // A reference cut alone: shown in the right-hand slot.
+      ui.slot_method[1] = options.method == ViewMethod::TreeCotree ? CutMethod::TreeCotree : CutMethod::GreedyBasis;
+      ui.single_method = 1;
+      break;
+    case ViewMethod::Compare:
+      ui.layout = Layout::SideBySide;
+      ui.slot_method = options.compare;
+      break;
   }
   if (options.view == ViewKind::UV) ui.layout = Layout::UV;
   if (options.colour >= 0) ui.style.color = static_cast<ColorMode>(options.colour);

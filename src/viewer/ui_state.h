@@ -14,7 +14,9 @@ enum class Layout { Single, SideBySide, UV };
 
 struct UiState {
   Layout layout = Layout::Single;
-  int single_method = -1;       // -1 field only, 0 gu2002, 1 crossing (also the UV view's method)
+  int single_method = -1;       // -1 field only, else the slot shown (also the UV view's method)
+  // The method of each slot (left / right side by side): gu2002 and crossing unless chosen otherwise.
+  std::array<CutMethod, 2> slot_method{CutMethod::Gu2002, CutMethod::Crossing};
   bool param_circle = false;
   SurfaceStyle style;
   int iso_count = 20;

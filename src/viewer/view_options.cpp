@@ -11,10 +11,21 @@ int to_int(const std::string& text, const std::string& flag) {
     throw UsageError(flag + ": not an integer: '" + text + "'");
   return v;
 }
+// The CLI's method names (pipeline.h's cut_method_name), parsed here so that the options need no
+// engine library.
+bool parse_method_name(const std::string& name, CutMethod& m) {
+  if (name == "gu2002") m = CutMethod::Gu2002;
+  else if (name == "crossing") m = CutMethod::Crossing;
+  else if (name == "tree-cotree") m = CutMethod::TreeCotree;
+  else if (name == "greedy-basis") m = CutMethod::GreedyBasis;
+  else return false;
+  return true;
+}
 }  // namespace
 
 const char* view_usage() {
-  return "usage: hcut-view [MESH] [--source V] [--method gu2002|crossing|compare]\n"
+  return "usage: hcut-view [MESH] [--source V]\n"
+         "                 [--method gu2002|crossing|tree-cotree|greedy-basis|compare] [--compare A,B]\n"
          "                 [--param square|circle] [--screenshot OUT.png] [--size WxH]\n"
          "                 [--view 3d|uv] [--scale 1-4] [--ui] [--camera CAM.json]\n"
          "                 [--colour plain|distance|checker|stretch] [--classes] [--wireframe]\n"
@@ -25,6 +36,7 @@ const char* view_usage() {
 
 ViewOptions parse_view_options(const std::vector<std::string>& args) {
   ViewOptions o;
+  bool compare_given = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&]() -> const std::string& {
@@ -42,8 +54,27 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
       o.method_given = true;
       if (m == "gu2002") o.method = ViewMethod::Gu2002;
       else if (m == "crossing") o.method = ViewMethod::Crossing;
+      else if (m == "tree-cotree") o.method = ViewMethod::TreeCotree;
+      else if (m == "greedy-basis") o.method = ViewMethod::GreedyBasis;
       else if (m == "compare") o.method = ViewMethod::Compare;
-      else throw UsageError("--method: expected gu2002, crossing or compare, got '" + m + "'");
+      else
+        throw UsageError("--method: expected gu2002, crossing, tree-cotree, greedy-basis or compare, got '" + m + "'");
+      if (compare_given && o.method != ViewMethod::Compare)
+        throw UsageError("--compare goes with --method compare (or alone)");
+    } else if (a == "--compare") {
+      const std::string& pair = value();
+      const std::size_t comma = pair.find(',');
+      CutMethod left, right;
+      if (comma == std::string::npos || !parse_method_name(pair.substr(0, comma), left) ||
+          !parse_method_name(pair.substr(comma + 1), right))
+        throw UsageError("--compare: expected two methods A,B among gu2002, crossing, tree-cotree, greedy-basis, got '" +
+                         pair + "'");
+      o.compare = {left, right};
+      compare_given = true;
+      if (o.method_given && o.method != ViewMethod::Compare)
+        throw UsageError("--compare goes with --method compare (or alone)");
+      o.method = ViewMethod::Compare;
+      o.method_given = true;
     } else if (a == "--param") {
       const std::string& p = value();
       if (p == "square") o.param_circle = false;

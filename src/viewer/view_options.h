@@ -1,6 +1,8 @@
 // Command line of hcut-view (NOTES.md §2):
 //   hcut-view [MESH] [--source V] [--method gu2002|crossing|compare] [--param square|circle]
 //             [--screenshot OUT.png] [--size WxH]
+// plus --method tree-cotree|greedy-basis (the reference cuts) and --compare A,B (any two methods
+// side by side; implies --method compare),
 // plus viewer extensions: --view 3d|uv, --ui (screenshot with the panels), --scale 1..4,
 // --camera CAM.json, --colour plain|distance|checker|stretch, --classes (draw the edge classes),
 //   --classes-rule paper|locus (which detector the crossing method uses),
@@ -12,7 +14,10 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <array>
 #include <vector>
+
+#include "pipeline/pipeline.h"
 
 namespace hcut::view {
 
@@ -20,7 +25,7 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class ViewMethod { Field, Gu2002, Crossing, Compare };
+enum class ViewMethod { Field, Gu2002, Crossing, TreeCotree, GreedyBasis, Compare };
 enum class ViewKind { Surface3D, UV };
 
 struct ViewOptions {
@@ -28,6 +33,7 @@ struct ViewOptions {
   std::optional<int> source;        // v_s (input vertex index)
   ViewMethod method = ViewMethod::Field;
   bool method_given = false;
+  std::array<CutMethod, 2> compare{CutMethod::Gu2002, CutMethod::Crossing};  // left, right (--compare)
   bool param_circle = false;        // --param circle (default square)
   ViewKind view = ViewKind::Surface3D;
   std::string screenshot;           // headless when set

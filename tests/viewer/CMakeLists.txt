@@ -39,6 +39,8 @@ hcut_viewer_headless_test(viewer_headless_compare ${HCUT_SHARED_MODELS_DIR}/eigh
                           --source 0 --method compare --param square)
 hcut_viewer_headless_test(viewer_headless_compare_helmet ${HCUT_SHARED_MODELS_DIR}/helmet.off 1200x700 compare
                           --source 5 --method compare)
+hcut_viewer_headless_test(viewer_headless_compare_trees ${HCUT_SHARED_MODELS_DIR}/eight.off 1200x700 compare-trees
+                          --source 0 --compare tree-cotree,greedy-basis --param square)
 hcut_viewer_headless_test(viewer_headless_uv_square ${HCUT_SHARED_MODELS_DIR}/eight.off 800x800 uv
                           --source 0 --method crossing --view uv --param square)
 hcut_viewer_headless_test(viewer_headless_bad_input "" 320x240 bad --source 0)

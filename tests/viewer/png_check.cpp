@@ -1,5 +1,5 @@
 // Checks a screenshot written by hcut-view's headless mode (used by the xvfb tests):
-//   png_check FILE WxH field|compare|uv
+//   png_check FILE WxH field|compare|compare-trees|uv
 // field:   size, not blank, the geodesic colour map present (low, middle and high distances).
 // compare: both halves contain cut lines in the legend's colours (left yellow = original,
 //          right red = paths crossing), counted inside the 3D views (not the legend boxes).
@@ -110,6 +110,22 @@ int check_compare(const Image& im) {
   return 0;
 }
 
+// --compare tree-cotree,greedy-basis: left cyan, right magenta, and neither half the other's colour.
+int check_compare_trees(const Image& im) {
+  const int y0 = 70, y1 = im.h - 120;
+  if (y1 <= y0) return fail("picture too small for the compare check");
+  const long left = count_colour(im, 0, im.w / 2, y0, y1, palette::kCutTreeCotree);
+  const long right = count_colour(im, im.w / 2, im.w, y0, y1, palette::kCutGreedyBasis);
+  const long left_other = count_colour(im, 0, im.w / 2, y0, y1, palette::kCutGreedyBasis);
+  const long right_other = count_colour(im, im.w / 2, im.w, y0, y1, palette::kCutTreeCotree);
+  std::printf("png_check: compare-trees: left cyan %ld, right magenta %ld (left magenta %ld, right cyan %ld)\n", left,
+              right, left_other, right_other);
+  if (left < 40) return fail("left half (tree-cotree) shows no cyan cut");
+  if (right < 40) return fail("right half (greedy basis) shows no magenta cut");
+  if (left_other > left / 4 || right_other > right / 4) return fail("the halves show each other's cut colours");
+  return 0;
+}
+
 int check_uv(const Image& im) {
   // The disk boundary is drawn in kUVBoundary; its bounding box is the square.
   int x0 = im.w, x1 = -1, y0 = im.h, y1 = -1;
@@ -177,7 +193,7 @@ int main(int argc, char** argv) {
   if (im.w != w || im.h != h)
     return fail("size " + std::to_string(im.w) + "x" + std::to_string(im.h) + ", expected " + argv[2]);
   const std::string mode = argv[3];
-  const int rc = mode == "field" ? check_field(im) : mode == "compare" ? check_compare(im) : mode == "uv" ? check_uv(im) : mode == "classes" ? check_classes(im) : fail("unknown mode");
+  const int rc = mode == "field" ? check_field(im) : mode == "compare" ? check_compare(im) : mode == "compare-trees" ? check_compare_trees(im) : mode == "uv" ? check_uv(im) : mode == "classes" ? check_classes(im) : fail("unknown mode");
   stbi_image_free(im.px);
   if (rc == 0) std::printf("png_check: PASS %s\n", argv[1]);
   return rc;

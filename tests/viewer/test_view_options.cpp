@@ -44,3 +44,23 @@ TEST(ViewOptions, UiReportGoesWithAScreenshotOfThePanel) {
   EXPECT_THROW(parse_view_options({"--screenshot", "a.png", "--ui-report", "a.json"}), UsageError);
   EXPECT_THROW(parse_view_options({"--screenshot", "a.png", "--ui", "--ui-report"}), UsageError);
 }
+
+TEST(ViewOptions, ReferenceCutsAndAnyPairSideBySide) {
+  EXPECT_EQ(parse_view_options({"--method", "tree-cotree"}).method, ViewMethod::TreeCotree);
+  EXPECT_EQ(parse_view_options({"--method", "greedy-basis"}).method, ViewMethod::GreedyBasis);
+  const ViewOptions d = parse_view_options({"--method", "compare"});
+  EXPECT_EQ(d.compare[0], hcut::CutMethod::Gu2002);
+  EXPECT_EQ(d.compare[1], hcut::CutMethod::Crossing);
+  for (const auto& args : {std::vector<std::string>{"--compare", "greedy-basis,crossing"},
+                           std::vector<std::string>{"--method", "compare", "--compare", "greedy-basis,crossing"},
+                           std::vector<std::string>{"--compare", "greedy-basis,crossing", "--method", "compare"}}) {
+    const ViewOptions o = parse_view_options(args);
+    EXPECT_EQ(o.method, ViewMethod::Compare);
+    EXPECT_EQ(o.compare[0], hcut::CutMethod::GreedyBasis);
+    EXPECT_EQ(o.compare[1], hcut::CutMethod::Crossing);
+  }
+  EXPECT_THROW(parse_view_options({"--compare", "greedy-basis"}), UsageError);
+  EXPECT_THROW(parse_view_options({"--compare", "greedy-basis,foo"}), UsageError);
+  EXPECT_THROW(parse_view_options({"--method", "crossing", "--compare", "gu2002,crossing"}), UsageError);
+  EXPECT_THROW(parse_view_options({"--compare", "gu2002,crossing", "--method", "gu2002"}), UsageError);
+}
