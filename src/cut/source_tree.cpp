@@ -1,10 +1,8 @@
 #include "cut/source_tree.h"
 
-#include <algorithm>
 #include <cmath>
-#include <functional>
+#include <cstdint>
 #include <limits>
-#include <queue>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -15,9 +13,61 @@
 namespace hcut {
 namespace {
 
-// Min-heap entries (key, vertex): smaller key first, then smaller vertex index.
-using Entry = std::pair<double, int>;
-using MinHeap = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
+// Binary min-heap of vertices keyed by key[v] (ties: smaller vertex first) with decrease-key, so
+// it holds each vertex at most once. The caller lowers key[v] before calling push_or_decrease(v).
+class VertexHeap {
+ public:
+  VertexHeap(int n, const std::vector<double>& key) : key_(key), pos_(n, kOut) { heap_.reserve(n); }
+  bool empty() const { return heap_.empty(); }
+  bool popped(int v) const { return pos_[v] == kPopped; }
+  void push_or_decrease(int v) {
+    if (pos_[v] == kOut) {
+      pos_[v] = static_cast<int>(heap_.size());
+      heap_.push_back(v);
+    }
+    up(pos_[v]);
+  }
+  int pop() {
+    const int top = heap_[0], last = heap_.back();
+    heap_.pop_back();
+    pos_[top] = kPopped;
+    if (!heap_.empty()) {
+      heap_[0] = last;
+      pos_[last] = 0;
+      down(0);
+    }
+    return top;
+  }
+
+ private:
+  static constexpr int kOut = -1, kPopped = -2;
+  bool before(int a, int b) const { return key_[a] < key_[b] || (key_[a] == key_[b] && a < b); }
+  void place(int i, int v) { heap_[i] = v, pos_[v] = i; }
+  void up(int i) {
+    const int v = heap_[i];
+    while (i > 0) {
+      const int p = (i - 1) / 2;
+      if (!before(v, heap_[p])) break;
+      place(i, heap_[p]);
+      i = p;
+    }
+    place(i, v);
+  }
+  void down(int i) {
+    const int v = heap_[i], n = static_cast<int>(heap_.size());
+    for (;;) {
+      int c = 2 * i + 1;
+      if (c >= n) break;
+      if (c + 1 < n && before(heap_[c + 1], heap_[c])) ++c;
+      if (!before(heap_[c], v)) break;
+      place(i, heap_[c]);
+      i = c;
+    }
+    place(i, v);
+  }
+  const std::vector<double>& key_;
+  std::vector<int> heap_, pos_;
+};
 
 void breadth_first(const detail::MeshArrays& a, SourceTree& t) {
   std::vector<int> queue{t.root};
@@ -35,26 +85,21 @@ void breadth_first(const detail::MeshArrays& a, SourceTree& t) {
 }
 
 void dijkstra(const detail::MeshArrays& a, const std::vector<double>& len, SourceTree& t) {
-  // Lazy binary heap on a reserved vector: an entry whose key is above the vertex's distance is stale.
-  std::vector<Entry> heap;
-  heap.reserve(a.n_edges + 1);
-  const auto later = std::greater<Entry>();
+  VertexHeap heap(a.n_vertices, t.distance);
   t.distance[t.root] = 0;
-  heap.push_back({0.0, t.root});
+  heap.push_or_decrease(t.root);
   while (!heap.empty()) {
-    std::pop_heap(heap.begin(), heap.end(), later);
-    const auto [dv, v] = heap.back();
-    heap.pop_back();
-    if (dv > t.distance[v]) continue;
+    const int v = heap.pop();
+    const double dv = t.distance[v];
     for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
       const int e = a.vertex_edges[k], w = a.other_vertex(e, v);
+      if (heap.popped(w)) continue;
       const double nd = dv + len[e];
       // Equal lengths: keep the parent found first (smaller distance, then smaller vertex index).
       if (nd < t.distance[w]) {
         t.distance[w] = nd;
         t.parent_edge[w] = e;
-        heap.push_back({nd, w});
-        std::push_heap(heap.begin(), heap.end(), later);
+        heap.push_or_decrease(w);
       }
     }
   }
@@ -65,25 +110,23 @@ void snapped(const detail::MeshArrays& a, const std::vector<double>& len, const 
   // Prim-like growth keyed by the given distance: a vertex joins when it is the nearest (by the
   // given distance) vertex adjacent to the tree; it hangs from the tree neighbour that gives the
   // shortest snapped path, d(u) + |uv|.
-  MinHeap heap;
-  std::vector<uint8_t> joined(a.n_vertices, 0), queued(a.n_vertices, 0);
-  heap.push({given[t.root], t.root});
+  VertexHeap heap(a.n_vertices, given);
+  heap.push_or_decrease(t.root);
+  std::vector<uint8_t> queued(a.n_vertices, 0);
   queued[t.root] = 1;
   while (!heap.empty()) {
-    const int v = heap.top().second;
-    heap.pop();
+    const int v = heap.pop();
     if (v != t.root) {
       double best = std::numeric_limits<double>::infinity();
       for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
         const int e = a.vertex_edges[k], u = a.other_vertex(e, v);
-        if (joined[u] && given[u] + len[e] < best) best = given[u] + len[e], t.parent_edge[v] = e;
+        if (heap.popped(u) && given[u] + len[e] < best) best = given[u] + len[e], t.parent_edge[v] = e;
       }
     }
-    joined[v] = 1;
     t.distance[v] = given[v];
     for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
       const int w = a.other_vertex(a.vertex_edges[k], v);
-      if (!queued[w]) queued[w] = 1, heap.push({given[w], w});
+      if (!queued[w]) queued[w] = 1, heap.push_or_decrease(w);
     }
   }
 }
