@@ -38,6 +38,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   hcut::PipelineOptions o;
   o.source = static_cast<int>(h % mesh.n_vertices());
   o.run_gu2002 = o.run_crossing = true;
+  // The reference cuts too, on the exact field's tree for every other input.
+  o.run_tree_cotree = o.run_greedy_basis = true;
+  o.distances = (h >> 16) & 1 ? hcut::CutDistances::Exact : hcut::CutDistances::Graph;
   o.param_square = o.param_circle = true;
   try {
     const hcut::Result r = hcut::run_pipeline(mesh, o);

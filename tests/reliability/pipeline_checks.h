@@ -42,15 +42,14 @@ inline std::string check_result(const Result& r, const PipelineOptions& o) {
   for (double d : r.field.vertex_distance)
     if (!std::isfinite(d) || d < 0) return "non-finite or negative distance in the source's component";
   if (r.field.vertex_distance[r.source] != 0) return "distance at the source is not 0";
-  if (o.run_gu2002 != r.gu2002.has_value() || o.run_crossing != r.crossing.has_value()) return "a method is missing";
-  if (r.gu2002) {
-    const std::string s = check_method(r, *r.gu2002, "gu2002");
-    if (!s.empty()) return s;
-  }
-  if (r.crossing) {
-    const std::string s = check_method(r, *r.crossing, "crossing");
-    if (!s.empty()) return s;
-  }
+  if (o.run_gu2002 != r.gu2002.has_value() || o.run_crossing != r.crossing.has_value() ||
+      o.run_tree_cotree != r.tree_cotree.has_value() || o.run_greedy_basis != r.greedy_basis.has_value())
+    return "a method is missing";
+  for (CutMethod m : {CutMethod::Gu2002, CutMethod::Crossing, CutMethod::TreeCotree, CutMethod::GreedyBasis})
+    if (const MethodResult* mr = r.method(m)) {
+      const std::string s = check_method(r, *mr, cut_method_name(m));
+      if (!s.empty()) return s;
+    }
   return "";
 }
 

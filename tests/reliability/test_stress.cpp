@@ -133,4 +133,56 @@ TEST(Stress, EveryCutIsAVerifiedDiskAndEveryMapFlipFree) {
               n.cgal_fields, n.worst_cgal, n.seconds);
 }
 
+// The reference cuts (tree-cotree, greedy-basis with graph and exact distances) on noisy, flipped
+// stress meshes of genus 1..6: verified disks, flip-free maps, cycle rank 2g, 2g greedy loops.
+TEST(Stress, TreeCutsAreVerifiedDisksWithTwoGLoops) {
+  std::mt19937_64 rng(20261217);
+  int cuts = 0;
+  for (int genus = 1; genus <= 6; ++genus) {
+    StressMeshOptions so;
+    so.genus = genus;
+    so.resolution = genus <= 2 ? 8 : 6;
+    so.seed = 7 + static_cast<uint64_t>(genus);
+    so.noise = 0.15;
+    so.flip_fraction = 0.2;
+    std::string what;
+    const Mesh m = make_stress_mesh(so, &what);
+    std::uniform_int_distribution<int> pick(0, static_cast<int>(m.n_vertices()) - 1);
+    for (const CutDistances distances : {CutDistances::Graph, CutDistances::Exact}) {
+      PipelineOptions o;
+      o.source = pick(rng);
+      o.run_crossing = false;
+      o.run_tree_cotree = o.run_greedy_basis = true;
+      o.distances = distances;
+      o.tree_cotree_breadth_first = distances == CutDistances::Graph;  // both trees of tree-cotree get a run
+      o.param_square = true;
+      o.compute_homology = false;
+      const std::string where = what + ", source " + std::to_string(o.source) +
+                                (distances == CutDistances::Exact ? ", exact distances" : ", graph distances");
+      Result r;
+      try {
+        r = run_pipeline(m, o);
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << where << ": run_pipeline threw: " << e.what();
+        continue;
+      }
+      EXPECT_EQ(check_result(r, o), "") << where;
+      EXPECT_EQ(r.greedy_basis->loops.size(), static_cast<std::size_t>(2 * genus)) << where;
+      EXPECT_TRUE(r.tree_cotree->loops.empty()) << where;
+      for (const auto* mr : {&*r.tree_cotree, &*r.greedy_basis}) {
+        int cut_vertices = 0;
+        std::vector<char> on(r.mesh.n_vertices(), 0);
+        for (int e : mr->cut.edges()) {
+          const auto h = r.mesh.halfedge_handle(r.mesh.edge_handle(e), 0);
+          for (auto v : {r.mesh.from_vertex_handle(h), r.mesh.to_vertex_handle(h)})
+            if (!on[v.idx()]) on[v.idx()] = 1, ++cut_vertices;
+        }
+        EXPECT_EQ(static_cast<int>(mr->cut.edge_count()) - cut_vertices + 1, 2 * genus) << where;
+        ++cuts;
+      }
+    }
+  }
+  std::printf("[stress] reference cuts: %d verified (tree-cotree, greedy-basis; graph and exact distances)\n", cuts);
+}
+
 }  // namespace
