@@ -50,6 +50,7 @@ const char* method_title(CutMethod m) {
 constexpr CutMethod kAllMethods[4] = {CutMethod::Gu2002, CutMethod::Crossing, CutMethod::TreeCotree,
                                       CutMethod::GreedyBasis};
 const char* const kMethodItems[4] = {"original (gu2002)", "paths crossing", "tree-cotree", "greedy basis"};
+const char* const kMethodShort[4] = {"original", "crossing", "tree-cotree", "greedy"};
 
 // Into a caller's buffer: the overlays run every frame and must not allocate.
 const char* stretch_text(const ParamDisplay* p, char (&buf)[128]) {
@@ -291,11 +292,15 @@ void App::panel_controls() {
     audit_fit("layout: UV");
     ui_.layout = static_cast<Layout>(lay);
     if (ui_.layout == Layout::SideBySide) {
-      // Any two methods side by side, one combo per view.
+      // Any two methods side by side, one combo per view, both on one row.
+      const ImGuiStyle& st = ImGui::GetStyle();
+      const float labels = ImGui::CalcTextSize("left").x + ImGui::CalcTextSize("right").x + 2.0f * st.ItemInnerSpacing.x;
+      const float w = std::max(40.0f, 0.5f * (ImGui::GetContentRegionAvail().x - st.ItemSpacing.x - labels) - 1.0f);
       for (int slot = 0; slot < 2; ++slot) {
         const char* label = slot == 0 ? "left" : "right";
         int m = static_cast<int>(ui_.slot_method[slot]);
-        ImGui::SetNextItemWidth(fill_leaving(label));
+        if (slot == 1) ImGui::SameLine();
+        ImGui::SetNextItemWidth(w);
         if (ImGui::Combo(label, &m, kMethodItems, 4)) {
           ui_.slot_method[slot] = kAllMethods[m];
           slot_methods_changed();
@@ -414,8 +419,8 @@ void App::panel_controls() {
     }
     for (int slot = 0; slot < 2; ++slot) {
       char label[96];
-      std::snprintf(label, sizeof label, "cut of %s (%s)", kMethodItems[static_cast<int>(ui_.slot_method[slot])],
-                    palette::cut_colour_name(ui_.slot_method[slot]));
+      std::snprintf(label, sizeof label, "%s cut (%s)##cut%d", kMethodShort[static_cast<int>(ui_.slot_method[slot])],
+                    palette::cut_colour_name(ui_.slot_method[slot]), slot);
       swatch(palette::cut_colour(ui_.slot_method[slot]));
       checkbox_if(label, &ui_.show_cut[slot], avail.cut[slot]);
       audit_fit(label);
@@ -459,7 +464,7 @@ void App::panel_controls() {
     ImGui::TextUnformatted("export:");
     for (int slot = 0; slot < 2; ++slot) {
       // "##slot" keeps the ids apart when both slots hold the same method.
-      const char* name = kMethodItems[static_cast<int>(ui_.slot_method[slot])];
+      const char* name = kMethodShort[static_cast<int>(ui_.slot_method[slot])];
       char label[64];
       std::snprintf(label, sizeof label, "%s##export%d", name, slot);
       flow(checkbox_w(name));
