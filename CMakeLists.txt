@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(hcut LANGUAGES C CXX)
+project(hcut VERSION 0.1.0 LANGUAGES C CXX)
 
 # ---- Build settings -------------------------------------------------------------------------
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -9,6 +9,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The engine's static modules also go into the shared libhcut and the Python module.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+include(GNUInstallDirs)
 # Executables land at the top of the build tree: build/hcut, build/hcut-view (the CLI contract).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
@@ -18,6 +21,14 @@ option(HCUT_BUILD_BENCH "Build the benchmarks (need CGAL)" ON)
 option(HCUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HCUT_TSAN "Build with ThreadSanitizer" OFF)
 option(HCUT_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+# The Python module needs Debian's python3-dev, pybind11-dev and python3-numpy; the sanitizer and
+# fuzz builds leave it out (an instrumented extension cannot be loaded by an uninstrumented python3).
+if(HCUT_SANITIZE OR HCUT_TSAN OR HCUT_FUZZ)
+  set(hcut_python_default OFF)
+else()
+  set(hcut_python_default ON)
+endif()
+option(HCUT_BUILD_PYTHON "Build the Python module hcut (pybind11, numpy)" ${hcut_python_default})
 
 add_compile_options(-Wall -Wextra)
 if(HCUT_SANITIZE)
@@ -80,11 +91,48 @@ else()
 endif()
 hcut_add_module(pipeline DEPS hcut_cut hcut_param Threads::Threads)
 
+# HCUT_VERSION (from project()) for `hcut --version`, `hcut-view --version` and hcut.__version__.
+configure_file(${CMAKE_SOURCE_DIR}/src/hcut_version.h.in ${CMAKE_BINARY_DIR}/generated/hcut_version.h @ONLY)
+add_library(hcut_version INTERFACE)
+target_include_directories(hcut_version INTERFACE $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
+
+# The whole engine as one shared library for other C++ projects: installed with its headers and a
+# CMake package, find_package(hcut CONFIG) gives hcut::hcut (cmake/install.cmake). The programs and
+# tests in this tree link the static modules.
+set(hcut_engine_modules hcut_mesh hcut_geodesic hcut_cut hcut_param hcut_pipeline)
+add_library(hcut_engine SHARED ${CMAKE_SOURCE_DIR}/src/hcut_version.cpp)
+foreach(module ${hcut_engine_modules})
+  target_sources(hcut_engine PRIVATE $<TARGET_OBJECTS:${module}>)
+  add_dependencies(hcut_engine ${module})
+endforeach()
+target_link_libraries(hcut_engine PRIVATE tinyobjloader::tinyobjloader Eigen3::Eigen Threads::Threads
+                                  PUBLIC OpenMeshCore)
+target_compile_definitions(hcut_engine PUBLIC _USE_MATH_DEFINES)
+target_include_directories(hcut_engine PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src> $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hcut> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(hcut_engine PROPERTIES OUTPUT_NAME hcut EXPORT_NAME hcut
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+add_library(hcut::hcut ALIAS hcut_engine)
+
 # ---- Programs ---------------------------------------------------------------------------------
 add_subdirectory(src/cli)
 if(HCUT_BUILD_VIEWER AND EXISTS ${CMAKE_SOURCE_DIR}/src/viewer/CMakeLists.txt)
   add_subdirectory(src/viewer)
 endif()
+if(HCUT_BUILD_PYTHON)
+  # Debian's python3, where python3-numpy and pybind11-dev belong (not a pyenv or venv earlier on PATH).
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The python3 the module is built for")
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(HCUT_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+      "Where cmake --install puts the Python module, relative to the prefix (Debian's python3 path)")
+  add_subdirectory(src/python)
+endif()
+
+# ---- Install and the Debian package (cmake --install, cpack) -----------------------------------
+include(${CMAKE_SOURCE_DIR}/cmake/install.cmake)
 
 # ---- Tests and benchmarks -------------------------------------------------------------------
 if(HCUT_BUILD_TESTS)

@@ -6,6 +6,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "hcut_version.h"
 #include "mesh/errors.h"
 
 namespace hcut::cli {
@@ -29,7 +30,7 @@ void print_usage(std::FILE* to) {
   std::fputs("usage: hcut <command> [options]\n\ncommands:\n", to);
   for (const auto& [name, command] : hcut::cli::command_registry())
     std::fprintf(to, "  %-10s %s\n", name.c_str(), command.summary.c_str());
-  std::fputs("\n'hcut <command> --help' describes each command.\n", to);
+  std::fputs("\n'hcut <command> --help' describes each command; 'hcut --version' prints the version.\n", to);
 }
 
 }  // namespace
@@ -43,6 +44,10 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   if (command == "--help" || command == "-h" || command == "help") {
     print_usage(stdout);
+    return 0;
+  }
+  if (command == "--version") {
+    std::printf("hcut %s\n", HCUT_VERSION);
     return 0;
   }
   const auto it = command_registry().find(command);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <numeric>
 #include <string>
 #include <unordered_map>
@@ -27,20 +28,12 @@ struct EdgeUse {
   bool forward;
 };
 
-}  // namespace
-
-Mesh mesh_from_soup(const PolygonSoup& soup, const std::string& name, LoadReport* report) {
-  LoadReport local;
-  LoadReport& rep = report ? *report : local;
-  auto fail = [&](const std::string& what) { throw InputError(name + ": " + what); };
-  const int nv = static_cast<int>(soup.points.size());
-  rep.input_vertices = nv;
-  rep.input_faces = static_cast<int>(soup.faces.size());
-  if (soup.faces.empty()) fail(nv ? "the file has vertices but no faces" : "the file has no vertices and no faces");
-
-  for (int i = 0; i < nv; ++i)
+// NaN, infinite and too large coordinates are refused.
+void check_points(int nv, const PointAt& point, const std::function<void(const std::string&)>& fail) {
+  for (int i = 0; i < nv; ++i) {
+    const Vec3 p = point(i);
     for (int c = 0; c < 3; ++c) {
-      const double x = soup.points[i][c];
+      const double x = p[c];
       if (std::isnan(x)) fail("vertex " + std::to_string(i) + " has a NaN coordinate");
       if (std::isinf(x)) fail("vertex " + std::to_string(i) + " has an infinite coordinate");
       // Areas are products of two coordinate differences and their squared norms of four: beyond
@@ -52,6 +45,24 @@ Mesh mesh_from_soup(const PolygonSoup& soup, const std::string& name, LoadReport
         fail(text);
       }
     }
+  }
+}
+
+Mesh build_triangle_mesh(int nv, const PointAt& point, std::vector<std::array<int, 3>>& tris,
+                         std::vector<int>& origin, const std::string& name, LoadReport& rep);
+
+}  // namespace
+
+Mesh mesh_from_soup(const PolygonSoup& soup, const std::string& name, LoadReport* report) {
+  LoadReport local;
+  LoadReport& rep = report ? *report : local;
+  auto fail = [&](const std::string& what) { throw InputError(name + ": " + what); };
+  const int nv = static_cast<int>(soup.points.size());
+  rep.input_vertices = nv;
+  rep.input_faces = static_cast<int>(soup.faces.size());
+  if (soup.faces.empty()) fail(nv ? "the file has vertices but no faces" : "the file has no vertices and no faces");
+  const PointAt point = [&](int i) { return soup.points[i]; };
+  check_points(nv, point, fail);
 
   // Faces: indices in range, no repeated corner; polygons triangulated in their best-fit plane.
   std::vector<std::array<int, 3>> tris;
@@ -86,13 +97,48 @@ Mesh mesh_from_soup(const PolygonSoup& soup, const std::string& name, LoadReport
     }
     if (degenerate && degenerate_polygons++ == 0) first_degenerate_polygon = static_cast<int>(f);
   }
-  const int nt = static_cast<int>(tris.size());
   if (degenerate_polygons)
     rep.warnings.push_back(std::to_string(degenerate_polygons) +
                            " polygon faces are self-intersecting or degenerate in their best-fit plane "
                            "(first: face " + std::to_string(first_degenerate_polygon) +
                            "); triangulated anyway");
 
+  return build_triangle_mesh(nv, point, tris, origin, name, rep);
+}
+
+Mesh mesh_from_triangles(int n_points, const PointAt& point, int n_triangles, const TriangleAt& triangle,
+                         const std::string& name, LoadReport* report) {
+  LoadReport local;
+  LoadReport& rep = report ? *report : local;
+  auto fail = [&](const std::string& what) { throw InputError(name + ": " + what); };
+  rep.input_vertices = n_points;
+  rep.input_faces = n_triangles;
+  if (n_triangles <= 0) fail(n_points ? "the mesh has vertices but no faces" : "the mesh has no vertices and no faces");
+  check_points(n_points, point, fail);
+  std::vector<std::array<int, 3>> tris(n_triangles);
+  std::vector<int> origin(n_triangles);
+  for (int t = 0; t < n_triangles; ++t) {
+    const std::array<int64_t, 3> c = triangle(t);
+    for (int k = 0; k < 3; ++k)
+      if (c[k] < 0 || c[k] >= n_points)
+        fail("face " + std::to_string(t) + " uses vertex index " + std::to_string(c[k]) +
+             ", out of range (the mesh has " + std::to_string(n_points) + " vertices)");
+    if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2])
+      fail("face " + std::to_string(t) + " repeats vertex " + std::to_string(c[0] == c[1] || c[0] == c[2] ? c[0] : c[1]));
+    tris[t] = {static_cast<int>(c[0]), static_cast<int>(c[1]), static_cast<int>(c[2])};
+    origin[t] = t;
+  }
+  return build_triangle_mesh(n_points, point, tris, origin, name, rep);
+}
+
+namespace {
+
+// Checks the triangles (duplicates, non-manifold edges and vertices, orientability), re-orients them
+// consistently and builds the mesh. tris and origin are consumed.
+Mesh build_triangle_mesh(int nv, const PointAt& point, std::vector<std::array<int, 3>>& tris,
+                         std::vector<int>& origin, const std::string& name, LoadReport& rep) {
+  auto fail = [&](const std::string& what) { throw InputError(name + ": " + what); };
+  const int nt = static_cast<int>(tris.size());
   // Duplicate faces: the same vertex set twice.
   {
     std::vector<std::pair<std::array<int, 3>, int>> sorted(nt);
@@ -232,8 +278,8 @@ Mesh mesh_from_soup(const PolygonSoup& soup, const std::string& name, LoadReport
   // Accepted with a warning: zero-area triangles, unreferenced vertices.
   int first_zero = -1;
   for (int t = 0; t < nt; ++t) {
-    const Vec3& a = soup.points[tris[t][0]];
-    const Vec3 e1 = soup.points[tris[t][1]] - a, e2 = soup.points[tris[t][2]] - a;
+    const Vec3& a = point(tris[t][0]);
+    const Vec3 e1 = point(tris[t][1]) - a, e2 = point(tris[t][2]) - a;
     const double scale = std::max({e1.sqrnorm(), e2.sqrnorm(), (e2 - e1).sqrnorm()});
     if (OpenMesh::cross(e1, e2).norm() <= 1e-12 * scale) {
       if (rep.zero_area_faces++ == 0) first_zero = t;
@@ -257,7 +303,7 @@ Mesh mesh_from_soup(const PolygonSoup& soup, const std::string& name, LoadReport
   // Build. Every check OpenMesh's add_face makes has passed, so a failure here is our bug.
   Mesh mesh;
   mesh.reserve(nv, static_cast<size_t>(nt) * 3 / 2 + 3, nt);
-  for (const auto& p : soup.points) mesh.add_vertex(p);
+  for (int i = 0; i < nv; ++i) mesh.add_vertex(point(i));
   std::vector<Mesh::VertexHandle> vh(3);
   for (int t = 0; t < nt; ++t) {
     for (int k = 0; k < 3; ++k) vh[k] = Mesh::VertexHandle(tris[t][k]);
@@ -270,4 +316,5 @@ Mesh mesh_from_soup(const PolygonSoup& soup, const std::string& name, LoadReport
   return mesh;
 }
 
+}  // namespace
 }  // namespace hcut

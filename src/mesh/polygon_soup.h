@@ -1,6 +1,9 @@
 // A raw polygon soup (what a file declares) and the validated construction of a Mesh from it.
 #pragma once
 
+#include <array>
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,5 +27,16 @@ inline constexpr double kMaxCoordinate = 1e60;
 // Inconsistently oriented components are re-oriented: the first face of each component keeps its
 // orientation. Throws hcut::InputError.
 Mesh mesh_from_soup(const PolygonSoup& soup, const std::string& name, LoadReport* report = nullptr);
+
+// Point i and the corners of triangle t of an indexed triangle list held elsewhere (the Python
+// module's numpy arrays), read in place.
+using PointAt = std::function<Vec3(int i)>;
+using TriangleAt = std::function<std::array<int64_t, 3>(int t)>;
+
+// The same checks and construction for an indexed triangle list, without a soup in between: the
+// mesh is the only copy made. Mesh face t is triangle t; messages say "the mesh has N vertices".
+// Throws hcut::InputError("<name>: ...").
+Mesh mesh_from_triangles(int n_points, const PointAt& point, int n_triangles, const TriangleAt& triangle,
+                         const std::string& name, LoadReport* report = nullptr);
 
 }  // namespace hcut

@@ -27,4 +27,4 @@ add_custom_command(
 add_executable(hcut-view
   main.cpp app.cpp app_panels.cpp file_browser_draw.cpp job.cpp scene_data.cpp
   gl_program.cpp gpu_buffers.cpp renderer.cpp offscreen_target.cpp ${hcut_shader_cpp})
-target_link_libraries(hcut-view PRIVATE hcut_viewer_core hcut_pipeline hcut_geodesic hcut::imgui glfw OpenGL::GL)
+target_link_libraries(hcut-view PRIVATE hcut_version hcut_viewer_core hcut_pipeline hcut_geodesic hcut::imgui glfw OpenGL::GL)

@@ -4,11 +4,16 @@
 #include <string>
 #include <vector>
 
+#include "hcut_version.h"
 #include "viewer/app.h"
 #include "viewer/view_options.h"
 
 int main(int argc, char** argv) {
   using namespace hcut::view;
+  if (argc == 2 && std::string(argv[1]) == "--version") {
+    std::printf("hcut-view %s\n", HCUT_VERSION);
+    return 0;
+  }
   ViewOptions options;
   try {
     options = parse_view_options(std::vector<std::string>(argv + 1, argv + argc));

@@ -31,7 +31,8 @@ const char* view_usage() {
          "                 [--colour plain|distance|checker|stretch] [--classes] [--wireframe]\n"
          "                 [--classes-rule paper|locus]\n"
          "                 [--export-obj CUT.obj]\n"
-         "                 [--benchmark-frames N] [--benchmark-pick] [--ui-report OUT.json]\n";
+         "                 [--benchmark-frames N] [--benchmark-pick] [--ui-report OUT.json]\n"
+         "       hcut-view --version\n";
 }
 
 ViewOptions parse_view_options(const std::vector<std::string>& args) {

@@ -1,0 +1,7 @@
+#include "hcut_version.h"
+
+namespace hcut {
+
+const char* library_version() { return HCUT_VERSION; }
+
+}  // namespace hcut

@@ -1,0 +1,48 @@
+// hcut.edge_classes
+#include <string>
+
+#include "python/bindings.h"
+#include "python/interruptible_call.h"
+#include "python/numpy_mesh.h"
+
+namespace hcut::python {
+
+ClassRule class_rule(const std::string& rule, const char* function) {
+  if (rule == "paper") return ClassRule::Paper;
+  if (rule == "locus") return ClassRule::Locus;
+  throw py::value_error(std::string(function) + ": rule must be 'paper' or 'locus', got '" + rule + "'");
+}
+
+void bind_edge_classes(py::module_& m) {
+  m.def(
+      "edge_classes",
+      [](const py::object& V, const py::object& F, long long source, const std::string& rule,
+         const py::object& progress, const py::object& cancel) {
+        const MeshArrays arrays(V, F, "hcut.edge_classes");
+        arrays.check_source(source);
+        PipelineOptions o;
+        o.source = static_cast<int>(source);
+        o.run_crossing = false;
+        o.run_gu2002 = false;
+        o.classes = class_rule(rule, "hcut.edge_classes");
+        o.compute_homology = false;
+        Result r;
+        run_interruptible([&](const Progress& p) { r = run_pipeline(arrays.build(), o, p); }, progress, cancel);
+        py::dict out;
+        out["green"] = input_edge_array(r, r.classes.green);
+        out["blue"] = input_edge_array(r, r.classes.blue);
+        out["red"] = input_edge_array(r, r.classes.red);
+        out["yellow"] = input_edge_array(r, r.classes.yellow);
+        return out;
+      },
+      py::arg("V"), py::arg("F"), py::arg("source"), py::arg("rule") = "paper", py::kw_only(),
+      py::arg("progress") = py::none(), py::arg("cancel") = py::none(),
+      R"(The crossing method's edge classes from vertex `source` (paper 5.1-5.3, NOTES.md §1).
+
+rule="paper": the paper's green/blue rules; rule="locus": the geodesic-direction jump detector.
+Returns {"green", "blue", "red", "yellow"}: int32 (k, 2) arrays of input vertex indices, each
+edge once as [min, max], rows sorted (the CLI's --classes-out lists). Computed on the connected
+component that holds `source`.)");
+}
+
+}  // namespace hcut::python

@@ -1,0 +1,29 @@
+// The parts of the Python module hcut, one file each (module.cpp puts them together).
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "pipeline/pipeline.h"
+
+namespace hcut::python {
+
+namespace py = pybind11;
+
+void bind_load(py::module_& m);            // api_load.cpp: hcut.load
+void bind_geodesic(py::module_& m);        // api_geodesic.cpp: hcut.geodesic, geodesic_field, isolines
+void bind_edge_classes(py::module_& m);    // api_edge_classes.cpp: hcut.edge_classes
+void bind_cut(py::module_& m);             // api_cut.cpp: hcut.cut, CutResult
+
+// The edges flagged in `flags` (per edge of r.mesh) as a (k x 2) int32 array of input vertex
+// indices, each edge once as [min, max], rows sorted: the CLI's edge lists.
+// "paper" | "locus" -> ClassRule; ValueError naming `function` otherwise.
+ClassRule class_rule(const std::string& rule, const char* function);
+
+py::array_t<int32_t> input_edge_array(const Result& r, const std::vector<uint8_t>& flags);
+
+}  // namespace hcut::python

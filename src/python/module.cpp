@@ -1,0 +1,64 @@
+// The Python module hcut: numpy arrays in and out, over the same engine calls as the CLI.
+#include <pybind11/pybind11.h>
+
+#include <algorithm>
+#include <array>
+#include <utility>
+
+#include "hcut_version.h"
+#include "mesh/errors.h"
+#include "mesh/progress.h"
+#include "python/bindings.h"
+
+namespace hcut::python {
+
+py::array_t<int32_t> input_edge_array(const Result& r, const std::vector<uint8_t>& flags) {
+  std::vector<std::array<int32_t, 2>> edges;
+  for (auto e : r.mesh.edges()) {
+    if (!flags[e.idx()]) continue;
+    const auto h = r.mesh.halfedge_handle(e, 0);
+    int a = r.input_vertex[r.mesh.from_vertex_handle(h).idx()];
+    int b = r.input_vertex[r.mesh.to_vertex_handle(h).idx()];
+    if (a > b) std::swap(a, b);
+    edges.push_back({a, b});
+  }
+  std::sort(edges.begin(), edges.end());
+  py::array_t<int32_t> out({static_cast<py::ssize_t>(edges.size()), py::ssize_t{2}});
+  auto o = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < edges.size(); ++i) o(i, 0) = edges[i][0], o(i, 1) = edges[i][1];
+  return out;
+}
+
+}  // namespace hcut::python
+
+PYBIND11_MODULE(hcut, m) {
+  namespace py = pybind11;
+  using namespace hcut::python;
+  m.doc() =
+      "hcut: cut closed high-genus triangle meshes into disks (gu2002, crossing) and parameterize them.\n"
+      "Meshes are (V, F) numpy arrays: V float64 (n, 3), F int32 (m, 3), 0-based.\n"
+      "Long calls release the GIL, take progress=callable(step, fraction) and cancel=CancelToken(),\n"
+      "and stop on Ctrl-C (KeyboardInterrupt).";
+  m.attr("__version__") = HCUT_VERSION;
+
+  // InputError: bad input (the CLI's exit code 1), with the CLI's message.
+  // InputError: bad input (the CLI's exit code 1), with the CLI's message.
+  py::register_exception<hcut::InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception<hcut::AlgorithmError>(m, "AlgorithmError", PyExc_RuntimeError);
+  py::register_exception<hcut::Cancelled>(m, "Cancelled", PyExc_RuntimeError);
+  m.attr("InputWarning") = py::reinterpret_steal<py::object>(
+      PyErr_NewExceptionWithDoc("hcut.InputWarning", "A loader's warning (input accepted, but repaired or unusual).",
+                                PyExc_UserWarning, nullptr));
+
+  py::class_<hcut::CancelToken>(m, "CancelToken",
+                                "Pass as cancel= to a long call; cancel() from another thread stops it "
+                                "(hcut.Cancelled is raised).")
+      .def(py::init<>())
+      .def("cancel", &hcut::CancelToken::cancel)
+      .def_property_readonly("cancelled", &hcut::CancelToken::cancelled);
+
+  bind_load(m);
+  bind_geodesic(m);
+  bind_edge_classes(m);
+  bind_cut(m);
+}

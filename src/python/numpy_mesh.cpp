@@ -1,0 +1,125 @@
+#include "python/numpy_mesh.h"
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include "mesh/errors.h"
+#include "mesh/polygon_soup.h"
+
+namespace hcut::python {
+namespace {
+
+std::string shape_text(const py::array& a) {
+  std::string s = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
+  return s + (a.ndim() == 1 ? ",)" : ")");
+}
+
+std::string dtype_text(const py::array& a) { return py::str(a.dtype()).cast<std::string>(); }
+
+// Any object numpy can turn into an array (lists too), without forcing a dtype.
+py::array as_array(const py::object& obj, const char* function, const char* name) {
+  if (obj.is_none()) throw py::type_error(std::string(function) + ": " + name + " is None, expected an array");
+  py::array a = py::array::ensure(obj);
+  if (!a) {
+    PyErr_Clear();
+    throw py::type_error(std::string(function) + ": " + name + " cannot be read as a numpy array");
+  }
+  return a;
+}
+
+void check_n_by_3(const py::array& a, const char* function, const char* name, const char* rows) {
+  if (a.ndim() != 2 || a.shape(1) != 3)
+    throw py::value_error(std::string(function) + ": " + name + " must have shape (" + rows + ", 3), got " +
+                          shape_text(a));
+  if (a.shape(0) > std::numeric_limits<int>::max() / 4)
+    throw py::value_error(std::string(function) + ": " + name + " has too many rows (" +
+                          std::to_string(a.shape(0)) + ")");
+}
+
+}  // namespace
+
+MeshArrays::MeshArrays(const py::object& V, const py::object& F, const char* function) : function_(function) {
+  V_ = as_array(V, function, "V");
+  F_ = as_array(F, function, "F");
+  if (!py::isinstance<py::array_t<double>>(V_) && !py::isinstance<py::array_t<float>>(V_))
+    throw py::type_error(std::string(function) + ": V must be a float64 (or float32) array, got dtype " +
+                         dtype_text(V_));
+  if (!py::isinstance<py::array_t<int32_t>>(F_) && !py::isinstance<py::array_t<int64_t>>(F_))
+    throw py::type_error(std::string(function) + ": F must be an int32 (or int64) array, got dtype " +
+                         dtype_text(F_));
+  check_n_by_3(V_, function, "V", "n");
+  check_n_by_3(F_, function, "F", "m");
+  n_vertices_ = static_cast<int>(V_.shape(0));
+  n_faces_ = static_cast<int>(F_.shape(0));
+}
+
+Mesh MeshArrays::build() const {
+  // Element access through byte strides: no contiguous copy of a sliced or transposed array.
+  const char* vdata = static_cast<const char*>(V_.data());
+  const char* fdata = static_cast<const char*>(F_.data());
+  const py::ssize_t vs0 = V_.strides(0), vs1 = V_.strides(1), fs0 = F_.strides(0), fs1 = F_.strides(1);
+  const bool v64 = V_.itemsize() == 8, f64 = F_.itemsize() == 8;
+  PointAt point = [=](int i) {
+    Vec3 p;
+    for (int c = 0; c < 3; ++c) {
+      const char* at = vdata + i * vs0 + c * vs1;
+      p[c] = v64 ? *reinterpret_cast<const double*>(at) : *reinterpret_cast<const float*>(at);
+    }
+    return p;
+  };
+  TriangleAt triangle = [=](int t) {
+    std::array<int64_t, 3> c;
+    for (int k = 0; k < 3; ++k) {
+      const char* at = fdata + t * fs0 + k * fs1;
+      c[k] = f64 ? *reinterpret_cast<const int64_t*>(at) : *reinterpret_cast<const int32_t*>(at);
+    }
+    return c;
+  };
+  return mesh_from_triangles(n_vertices_, point, n_faces_, triangle, "(V, F)");
+}
+
+void MeshArrays::check_source(long long source) const {
+  if (source < 0 || source >= n_vertices_)
+    throw InputError(std::string(function_) + ": source vertex " + std::to_string(source) +
+                     " out of range (V has " + std::to_string(n_vertices_) + " vertices)");
+}
+
+py::array_t<double> vertex_array(const Mesh& mesh) {
+  py::array_t<double> V({static_cast<py::ssize_t>(mesh.n_vertices()), py::ssize_t{3}});
+  auto v = V.mutable_unchecked<2>();
+  for (auto vh : mesh.vertices()) {
+    const Vec3& p = mesh.point(vh);
+    for (int c = 0; c < 3; ++c) v(vh.idx(), c) = p[c];
+  }
+  return V;
+}
+
+py::array_t<int32_t> face_array(const Mesh& mesh) {
+  py::array_t<int32_t> F({static_cast<py::ssize_t>(mesh.n_faces()), py::ssize_t{3}});
+  auto f = F.mutable_unchecked<2>();
+  for (auto fh : mesh.faces()) {
+    int k = 0;
+    for (auto vh : mesh.fv_range(fh)) {
+      if (k < 3) f(fh.idx(), k) = vh.idx();
+      ++k;
+    }
+  }
+  return F;
+}
+
+py::array_t<double> to_array(const std::vector<double>& values) {
+  py::array_t<double> a(static_cast<py::ssize_t>(values.size()));
+  std::copy(values.begin(), values.end(), a.mutable_data());
+  return a;
+}
+
+py::array_t<int32_t> to_array(const std::vector<int>& values) {
+  py::array_t<int32_t> a(static_cast<py::ssize_t>(values.size()));
+  std::copy(values.begin(), values.end(), a.mutable_data());
+  return a;
+}
+
+}  // namespace hcut::python

@@ -1,0 +1,48 @@
+// numpy arrays <-> the engine's Mesh, for the Python module.
+//
+// Input arrays are read in place (any strides): V float64 or float32 of shape (n, 3), F int32 or
+// int64 of shape (m, 3), 0-based. The Mesh built from them is the only copy. Wrong type, dtype or
+// shape raise TypeError / ValueError naming the argument; NaN, infinite or huge coordinates,
+// indices out of range and every loader check (non-manifold, non-orientable, duplicate faces...)
+// raise hcut.InputError with the loader's message, prefixed "(V, F): ".
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <vector>
+
+#include "mesh/mesh.h"
+
+namespace hcut::python {
+
+namespace py = pybind11;
+
+// The arrays of one call, checked for type and shape (with the GIL); build() may then run without it.
+class MeshArrays {
+ public:
+  // `function` names the caller in messages ("hcut.cut").
+  MeshArrays(const py::object& V, const py::object& F, const char* function);
+  int n_vertices() const { return n_vertices_; }
+  int n_faces() const { return n_faces_; }
+  // Validates and builds the mesh; throws hcut::InputError. Needs no GIL (the arrays are kept alive
+  // by this object, which the caller holds).
+  Mesh build() const;
+  // Checks a source vertex index against V's rows (hcut.InputError).
+  void check_source(long long source) const;
+
+ private:
+  py::array V_, F_;
+  int n_vertices_ = 0, n_faces_ = 0;
+  const char* function_;
+};
+
+// Returns the mesh's vertices (n x 3 float64) and faces (m x 3 int32), in index order.
+py::array_t<double> vertex_array(const Mesh& mesh);
+py::array_t<int32_t> face_array(const Mesh& mesh);
+
+// Array helpers for results.
+py::array_t<double> to_array(const std::vector<double>& values);
+py::array_t<int32_t> to_array(const std::vector<int>& values);
+
+}  // namespace hcut::python
