@@ -53,7 +53,7 @@ std::shared_ptr<FieldOnMesh> compute_field(const py::object& V, const py::object
 std::vector<double> isoline_values(const py::object& values) {
   std::vector<double> out;
   if (py::isinstance<py::float_>(values) || py::isinstance<py::int_>(values)) out.push_back(values.cast<double>());
-  else out = py::array_t<double, py::array::forcecast>::ensure(values).cast<std::vector<double>>();
+  else out = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(values).cast<std::vector<double>>();
   for (double v : out)
     if (!std::isfinite(v)) throw py::value_error("hcut.isolines: values must be finite numbers");
   return out;
@@ -143,7 +143,7 @@ diagonal per merge (the CLI's --approximate T). Same values as `hcut geodesic --
               },
               py::none(), py::none());
         } else {
-          const auto d = py::array_t<double, py::array::forcecast>::ensure(d_or_field);
+          const auto d = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(d_or_field);
           if (!d || d.ndim() != 1 || d.shape(0) != arrays.n_vertices())
             throw py::value_error("hcut.isolines: d must be an hcut.GeodesicField or one value per vertex (shape (" +
                                   std::to_string(arrays.n_vertices()) + ",))");

@@ -29,6 +29,8 @@ struct CallState {
 
 void run_interruptible(const std::function<void(const Progress&)>& work, const py::object& progress,
                        const py::object& cancel) {
+  if (!cancel.is_none() && !py::isinstance<CancelToken>(cancel))
+    throw py::type_error("cancel must be None or an hcut.CancelToken");
   const CancelToken* user_cancel = cancel.is_none() ? nullptr : cancel.cast<const CancelToken*>();
   if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
     throw py::type_error("progress must be None or a callable(step, fraction)");

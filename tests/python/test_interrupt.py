@@ -1,0 +1,91 @@
+# Long calls: progress callback, cancellation, Ctrl-C, and the GIL released meanwhile.
+import os
+import signal
+import threading
+import time
+
+import pytest
+
+import hcut
+
+
+@pytest.fixture(scope="module")
+def big(generated_mesh):
+    """A genus-2 mesh of ~25K faces: its cut takes long enough to interrupt."""
+    return hcut.load(generated_mesh(28))
+
+
+def test_progress_reports_steps(double_torus):
+    V, F = hcut.load(double_torus)
+    seen = []
+    hcut.cut(V, F, 0, progress=lambda step, fraction: seen.append((step, fraction)))
+    steps = [s for s, _ in seen]
+    assert steps[-1] == "done" and seen[-1][1] == 1.0
+    assert all(0.0 <= f <= 1.0 for _, f in seen)
+    assert len(seen) >= 2
+
+
+def test_an_exception_in_the_callback_stops_the_call(big):
+    V, F = big
+
+    class Stop(Exception):
+        pass
+
+    def progress(step, fraction):
+        raise Stop(step)
+
+    start = time.monotonic()
+    with pytest.raises(Stop):
+        hcut.cut(V, F, 0, progress=progress)
+    assert time.monotonic() - start < 5
+
+
+def test_cancel_token_from_another_thread(big):
+    V, F = big
+    token = hcut.CancelToken()
+    threading.Timer(0.3, token.cancel).start()
+    start = time.monotonic()
+    with pytest.raises(hcut.Cancelled):
+        hcut.cut(V, F, 0, cancel=token)
+    assert token.cancelled
+    assert time.monotonic() - start < 0.3 + 1.0
+
+
+def test_keyboard_interrupt_within_a_second(big):
+    V, F = big
+    full = time.monotonic()
+    hcut.cut(V, F, 0)
+    full = time.monotonic() - full
+    sent = []
+
+    def interrupt():
+        sent.append(time.monotonic())
+        os.kill(os.getpid(), signal.SIGINT)
+
+    for delay in (0.1, 0.5 * full):  # during the geodesic, and later in the pipeline
+        sent.clear()
+        threading.Timer(delay, interrupt).start()
+        with pytest.raises(KeyboardInterrupt):
+            hcut.cut(V, F, 0)
+        assert sent and time.monotonic() - sent[0] < 1.0, f"stopped {time.monotonic() - sent[0]:.2f} s after Ctrl-C"
+
+
+def test_other_threads_run_meanwhile(big):
+    V, F = big
+    ticks = []
+    stop = threading.Event()
+
+    def count():
+        while not stop.is_set():
+            ticks.append(time.monotonic())
+            time.sleep(0.01)
+
+    thread = threading.Thread(target=count)
+    start = time.monotonic()
+    thread.start()
+    hcut.geodesic(V, F, 0)
+    end = time.monotonic()
+    stop.set()
+    thread.join()
+    during = [t for t in ticks if start + 0.05 < t < end - 0.05]
+    assert end - start > 0.2 and len(during) >= 0.3 * (end - start - 0.1) / 0.01
