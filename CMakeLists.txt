@@ -126,8 +126,15 @@ if(HCUT_BUILD_PYTHON)
     set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The python3 the module is built for")
   endif()
   find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
-  set(HCUT_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
-      "Where cmake --install puts the Python module, relative to the prefix (Debian's python3 path)")
+  # Where Debian's python3 looks: /usr/lib/python3/dist-packages for the system's own packages,
+  # <prefix>/lib/python3.X/dist-packages elsewhere (/usr/local/lib/python3.X/dist-packages).
+  if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+    set(hcut_python_dir lib/python3/dist-packages)
+  else()
+    set(hcut_python_dir lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages)
+  endif()
+  set(HCUT_PYTHON_INSTALL_DIR ${hcut_python_dir} CACHE STRING
+      "Where cmake --install puts the Python module, relative to the prefix")
   add_subdirectory(src/python)
 endif()
 

@@ -9,6 +9,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   xvfb xauth xdotool libgl1-mesa-dri libglx-mesa0 libgl-dev libegl-dev
   clang libclang-rt-14-dev
+  python3 python3-dev python3-numpy python3-pytest pybind11-dev dpkg-dev
 )
 missing=()
 for p in "${packages[@]}"; do

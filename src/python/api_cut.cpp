@@ -171,7 +171,9 @@ void bind_cut(py::module_& m) {
         o.param_square = shape == "square";
         o.param_circle = shape == "circle";
         Result r;
-        run_interruptible([&](const Progress& p) { r = run_pipeline(arrays.build(), o, p); }, progress, cancel);
+        LoadReport report;
+        run_interruptible([&](const Progress& p) { r = run_pipeline(arrays.build(&report), o, p); }, progress, cancel);
+        warn_repairs(report);
         const MethodResult& mr = o.run_gu2002 ? *r.gu2002 : *r.crossing;
         const ParamResult* p = o.param_square ? &*mr.square : o.param_circle ? &*mr.circle : nullptr;
         return make_result(r, mr, p, o, method, shape);

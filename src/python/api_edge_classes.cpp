@@ -27,7 +27,9 @@ void bind_edge_classes(py::module_& m) {
         o.classes = class_rule(rule, "hcut.edge_classes");
         o.compute_homology = false;
         Result r;
-        run_interruptible([&](const Progress& p) { r = run_pipeline(arrays.build(), o, p); }, progress, cancel);
+        LoadReport report;
+        run_interruptible([&](const Progress& p) { r = run_pipeline(arrays.build(&report), o, p); }, progress, cancel);
+        warn_repairs(report);
         py::dict out;
         out["green"] = input_edge_array(r, r.classes.green);
         out["blue"] = input_edge_array(r, r.classes.blue);

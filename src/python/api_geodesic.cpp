@@ -39,13 +39,15 @@ std::shared_ptr<FieldOnMesh> compute_field(const py::object& V, const py::object
   arrays.check_source(source);
   ExactGeodesicOptions options = geodesic_options(approximate, function);
   auto result = std::make_shared<FieldOnMesh>();
+  LoadReport report;
   run_interruptible(
       [&](const Progress& p) {
-        result->mesh = arrays.build();
+        result->mesh = arrays.build(&report);
         options.progress = p;
         result->field = compute_exact_geodesic(result->mesh, static_cast<int>(source), options);
       },
       progress, cancel);
+  warn_repairs(report);
   return result;
 }
 
@@ -133,11 +135,12 @@ diagonal per merge (the CLI's --approximate T). Same values as `hcut geodesic --
         const MeshArrays arrays(V, F, "hcut.isolines");
         const std::vector<double> vs = isoline_values(values);
         std::vector<std::vector<std::vector<Vec3>>> lines(vs.size());
+        LoadReport report;  // repairs are not warned about again here
         if (py::isinstance<FieldOnMesh>(d_or_field)) {
           const auto field = d_or_field.cast<std::shared_ptr<FieldOnMesh>>();
           run_interruptible(
               [&](const Progress&) {
-                if (!same_mesh(arrays.build(), field->mesh))
+                if (!same_mesh(arrays.build(&report), field->mesh))
                   throw std::invalid_argument("hcut.isolines: the field was computed on another mesh than (V, F)");
                 for (std::size_t i = 0; i < vs.size(); ++i) lines[i] = geodesic_isolines(field->mesh, field->field, vs[i]);
               },
@@ -150,7 +153,7 @@ diagonal per merge (the CLI's --approximate T). Same values as `hcut geodesic --
           const std::vector<double> f(d.data(), d.data() + d.shape(0));
           run_interruptible(
               [&](const Progress&) {
-                const Mesh mesh = arrays.build();
+                const Mesh mesh = arrays.build(&report);
                 for (std::size_t i = 0; i < vs.size(); ++i) lines[i] = linear_isolines(mesh, f, vs[i]);
               },
               py::none(), py::none());

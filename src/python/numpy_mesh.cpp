@@ -56,7 +56,7 @@ MeshArrays::MeshArrays(const py::object& V, const py::object& F, const char* fun
   n_faces_ = static_cast<int>(F_.shape(0));
 }
 
-Mesh MeshArrays::build() const {
+Mesh MeshArrays::build(LoadReport* report) const {
   // Element access through byte strides: no contiguous copy of a sliced or transposed array.
   const char* vdata = static_cast<const char*>(V_.data());
   const char* fdata = static_cast<const char*>(F_.data());
@@ -78,13 +78,20 @@ Mesh MeshArrays::build() const {
     }
     return c;
   };
-  return mesh_from_triangles(n_vertices_, point, n_faces_, triangle, "(V, F)");
+  return mesh_from_triangles(n_vertices_, point, n_faces_, triangle, "(V, F)", report);
 }
 
 void MeshArrays::check_source(long long source) const {
   if (source < 0 || source >= n_vertices_)
     throw InputError(std::string(function_) + ": source vertex " + std::to_string(source) +
                      " out of range (V has " + std::to_string(n_vertices_) + " vertices)");
+}
+
+void warn_repairs(const LoadReport& report) {
+  if (report.warnings.empty()) return;
+  const py::object warn = py::module_::import("warnings").attr("warn");
+  const py::object category = py::module_::import("hcut").attr("InputWarning");
+  for (const std::string& w : report.warnings) warn("(V, F): " + w, category, 2);
 }
 
 py::array_t<double> vertex_array(const Mesh& mesh) {

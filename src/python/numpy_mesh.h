@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "mesh/mesh_io.h"
 
 namespace hcut::python {
 
@@ -26,8 +27,8 @@ class MeshArrays {
   int n_vertices() const { return n_vertices_; }
   int n_faces() const { return n_faces_; }
   // Validates and builds the mesh; throws hcut::InputError. Needs no GIL (the arrays are kept alive
-  // by this object, which the caller holds).
-  Mesh build() const;
+  // by this object, which the caller holds). The repairs it made are in `report`'s warnings.
+  Mesh build(LoadReport* report) const;
   // Checks a source vertex index against V's rows (hcut.InputError).
   void check_source(long long source) const;
 
@@ -36,6 +37,9 @@ class MeshArrays {
   int n_vertices_ = 0, n_faces_ = 0;
   const char* function_;
 };
+
+// Issues each of the report's warnings as an hcut.InputWarning ("(V, F): ..."). Needs the GIL.
+void warn_repairs(const LoadReport& report);
 
 // Returns the mesh's vertices (n x 3 float64) and faces (m x 3 int32), in index order.
 py::array_t<double> vertex_array(const Mesh& mesh);

@@ -144,3 +144,13 @@ def test_strided_and_listed_inputs_read_the_same():
     assert np.array_equal(hcut.geodesic(V.tolist(), F.astype(np.int64).tolist(), 0), d)
     assert np.array_equal(hcut.geodesic(V.astype(np.float32), F, 0), d)  # exact in float32 here
     assert d[0] == 0 and np.allclose(d[1:], 1, rtol=1e-15)
+
+
+def test_repairs_of_arrays_are_warnings():
+    flipped = F.copy()
+    flipped[3] = flipped[3, ::-1]  # one face against its neighbours
+    with pytest.warns(hcut.InputWarning, match=r"\(V, F\): inconsistent face orientation: 1 faces re-oriented"):
+        d = hcut.geodesic(V, flipped, 0)
+    assert np.array_equal(d, hcut.geodesic(V, F, 0))
+    with pytest.warns(hcut.InputWarning, match="re-oriented"):
+        assert hcut.cut(V, flipped, 0).disk_euler == 1
