@@ -336,6 +336,7 @@ ShortenResult shorten_cut(const Mesh& mesh, const CutGraph& cut, const std::vect
   for (r.rounds = 0; r.rounds < options.max_rounds;) {
     ++r.rounds;
     for (const Branch& b : sh.branches(c)) {
+      options.progress.poll();
       bool boundary = false;
       for (int e : b.edges) boundary |= sh.a_.is_boundary_edge(e);
       if (boundary) continue;

@@ -12,6 +12,7 @@
 
 #include "cut/cut_graph.h"
 #include "mesh/mesh.h"
+#include "mesh/progress.h"
 
 namespace hcut {
 
@@ -19,6 +20,7 @@ struct ShortenOptions {
   bool enabled = true;     // false: return the cut unchanged (lengths still reported)
   int band_rings = 3;      // face rings around the branch that the replacement may use (>= 1)
   int max_rounds = 50;     // safety bound on the rounds
+  Progress progress{};     // cancel token polled before each branch (hcut::Cancelled)
 };
 
 struct ShortenResult {
@@ -32,7 +34,7 @@ struct ShortenResult {
 // Preconditions: triangle mesh; cut.in_cut.size() == n_edges; vertex_distance.size() == n_vertices
 // (distance from v_s; only used to choose where a node-less loop is split) -- std::invalid_argument
 // otherwise. The input cut must open the mesh into a disk (AlgorithmError otherwise): the result
-// then does too.
+// then does too. Cancellation (options.progress.cancel) throws hcut::Cancelled.
 ShortenResult shorten_cut(const Mesh& mesh, const CutGraph& cut,
                           const std::vector<double>& vertex_distance,
                           const ShortenOptions& options = {});

@@ -74,6 +74,7 @@ MethodResult run_method(const Result& r, CutMethod method, const std::vector<dou
   progress.report("shorten" + label, 0.0);
   ShortenOptions so;
   so.enabled = o.shorten;
+  so.progress = progress;
   ShortenResult shortened = shorten_cut(r.mesh, m.cut_before_shortening, r.field.vertex_distance, so);
   m.cut = std::move(shortened.cut);
   m.length_before = shortened.length_before;

@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
     const hcut::Result r = hcut::run_pipeline(mesh, options);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!r.crossing || !r.crossing->square) return 1;
-    times += (i ? "," : "") + std::to_string(seconds);
+    if (i) times += ',';
+    times += std::to_string(seconds);
   }
   std::printf("{\"seconds\":[%s]}\n", times.c_str());
 }

@@ -18,11 +18,12 @@ check include/hcut/pipeline/pipeline.h
 check include/hcut/mesh/mesh_io.h
 check include/hcut/geodesic/exact_geodesic.h
 check include/hcut/hcut_version.h
-lib=$(cd "$prefix" && ls -d lib*/libhcut.so.* lib/*/libhcut.so.* 2>/dev/null | head -1)
+found() { (cd "$prefix" && find . -path "./$1" | sed 's|^\./||' | sort | head -1); }
+lib=$(found 'lib*/libhcut.so.*')
 [ -n "$lib" ] || fail "libhcut.so not installed"; echo "installed: $lib"
-config=$(cd "$prefix" && ls lib*/cmake/hcut/hcutConfig.cmake lib/*/cmake/hcut/hcutConfig.cmake 2>/dev/null | head -1)
+config=$(found 'lib*/cmake/hcut/hcutConfig.cmake')
 [ -n "$config" ] || fail "hcutConfig.cmake not installed"; echo "installed: $config"
-module=$(cd "$prefix" && ls lib/python3*/dist-packages/hcut*.so 2>/dev/null | head -1)
+module=$(found 'lib/python3*/dist-packages/hcut*.so')
 [ -n "$module" ] || fail "the Python module is not installed"; echo "installed: $module"
 [ "$("$prefix/bin/hcut" --version)" = "hcut $version" ] || fail "hcut --version: $("$prefix/bin/hcut" --version)"
 if [ -e "$build/hcut-view" ]; then
