@@ -6,9 +6,9 @@
 #include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "mesh/errors.h"
+#include "python/reusable_threads.h"
 
 namespace hcut::python {
 namespace {
@@ -47,10 +47,9 @@ void run_interruptible(const std::function<void(const Progress&)>& work, const p
 
   std::optional<py::error_already_set> raised;  // the Python exception that stopped the work
   bool cancelled_by_token = false;
-  std::thread worker;
   {
     py::gil_scoped_release no_gil;
-    worker = std::thread([&] {
+    run_on_reusable_thread([&state, &work, &engine_progress] {
       try {
         work(engine_progress);
       } catch (...) {
@@ -95,10 +94,6 @@ void run_interruptible(const std::function<void(const Progress&)>& work, const p
       }
     }
     if (done) break;
-  }
-  {
-    py::gil_scoped_release no_gil;
-    worker.join();
   }
   if (raised) throw std::move(*raised);
   if (cancelled_by_token) throw Cancelled();

@@ -82,7 +82,8 @@ def test_several_components_are_cut_on_the_sources(double_torus):
     # A shifted copy first, then the mesh itself (same coordinates, indices offset by len(V)).
     V2 = np.vstack([V + [10, 0, 0], V])
     F2 = np.vstack([F, F + len(V)]).astype(np.int32)
-    r = hcut.cut(V2, F2, len(V) + 5)
+    with pytest.warns(hcut.InputWarning, match=r"\(V, F\): 2 connected components"):
+        r = hcut.cut(V2, F2, len(V) + 5)
     single = hcut.cut(V, F, 5)
     assert r.l2 == single.l2
     assert np.array_equal(r.cut_edges, single.cut_edges + len(V))

@@ -45,7 +45,8 @@ def test_unreached_vertices_are_inf():
     # Two separate triangles: the second is not reachable from vertex 0.
     V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [5, 0, 0], [6, 0, 0], [5, 1, 0]], float)
     F = np.array([[0, 1, 2], [3, 4, 5]], np.int32)
-    d = hcut.geodesic(V, F, 0)
+    with pytest.warns(hcut.InputWarning, match="2 connected components"):
+        d = hcut.geodesic(V, F, 0)
     assert np.all(np.isfinite(d[:3])) and np.all(np.isinf(d[3:]))
 
 
