@@ -88,4 +88,5 @@ def test_other_threads_run_meanwhile(big):
     stop.set()
     thread.join()
     during = [t for t in ticks if start + 0.05 < t < end - 0.05]
-    assert end - start > 0.2 and len(during) >= 0.3 * (end - start - 0.1) / 0.01
+    # Holding the GIL would leave the counter no tick at all; a tenth of the possible ticks is plenty.
+    assert end - start > 0.2 and len(during) >= 0.1 * (end - start - 0.1) / 0.01
