@@ -105,8 +105,9 @@ foreach(module ${hcut_engine_modules})
   target_sources(hcut_engine PRIVATE $<TARGET_OBJECTS:${module}>)
   add_dependencies(hcut_engine ${module})
 endforeach()
-target_link_libraries(hcut_engine PRIVATE tinyobjloader::tinyobjloader Eigen3::Eigen Threads::Threads
-                                  PUBLIC OpenMeshCore)
+# The modules' own dependencies (tinyobjloader, UMFPACK when found, ...) come with them; their
+# objects are already in, so nothing is taken from the archives twice.
+target_link_libraries(hcut_engine PRIVATE ${hcut_engine_modules} PUBLIC OpenMeshCore)
 target_compile_definitions(hcut_engine PUBLIC _USE_MATH_DEFINES)
 target_include_directories(hcut_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src> $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
