@@ -83,7 +83,7 @@ def test_other_threads_run_meanwhile(big):
     thread = threading.Thread(target=count)
     start = time.monotonic()
     thread.start()
-    hcut.geodesic(V, F, 0)
+    hcut.cut(V, F, 0)  # geodesic, cut and parameterization: long enough to count ticks during it
     end = time.monotonic()
     stop.set()
     thread.join()
