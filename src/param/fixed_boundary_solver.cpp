@@ -228,7 +228,8 @@ FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int
       s.bicgstab.setMaxIterations(options.max_iterations);
       s.bicgstab.preconditioner().setDroptol(1e-5);
       s.bicgstab.preconditioner().setFillfactor(8);
-      s.bicgstab.analyzePattern(s.A);
+      // No analyzePattern() here: Eigen 3.4's IncompleteLUT leaves its info unset after it, which
+      // IterativeSolverBase then reads (UBSan); each solve's compute() analyses and factorizes.
       break;
   }
 }
