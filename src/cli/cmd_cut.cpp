@@ -43,20 +43,6 @@ const char* kCutUsage =
     "  --classes-out F     green/blue/red/yellow edge lists (input vertex indices) as JSON\n"
     "  --json              print the result as one JSON object (contract: ../shared/NOTES.md §2)\n";
 
-// Edge list of an edge flag set in input vertex indices, each edge once as [min, max], sorted.
-std::vector<std::array<int, 2>> input_edges(const Result& r, const std::vector<uint8_t>& flags) {
-  std::vector<std::array<int, 2>> out;
-  for (auto e : r.mesh.edges()) {
-    if (!flags[e.idx()]) continue;
-    const auto h = r.mesh.halfedge_handle(e, 0);
-    int a = r.input_vertex[r.mesh.from_vertex_handle(h).idx()];
-    int b = r.input_vertex[r.mesh.to_vertex_handle(h).idx()];
-    if (a > b) std::swap(a, b);
-    out.push_back({a, b});
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 void write_edge_list(JsonWriter& j, const std::vector<std::array<int, 2>>& edges) {
   j.begin_array();

@@ -1,5 +1,6 @@
 #include "pipeline/pipeline.h"
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 
@@ -203,6 +204,20 @@ Result run_pipeline(const Mesh& input, const PipelineOptions& o, const Progress&
   if (o.run_greedy_basis) r.greedy_basis = run_method(r, CutMethod::GreedyBasis, edge_key, o, progress);
   progress.report("done", 1.0);
   return r;
+}
+
+std::vector<std::array<int, 2>> input_edges(const Result& r, const std::vector<uint8_t>& flags) {
+  std::vector<std::array<int, 2>> out;
+  for (auto e : r.mesh.edges()) {
+    if (!flags[e.idx()]) continue;
+    const auto h = r.mesh.halfedge_handle(e, 0);
+    int a = r.input_vertex[r.mesh.from_vertex_handle(h).idx()];
+    int b = r.input_vertex[r.mesh.to_vertex_handle(h).idx()];
+    if (a > b) std::swap(a, b);
+    out.push_back({a, b});
+  }
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 }  // namespace hcut

@@ -3,6 +3,8 @@
 // The CLI and the viewer's worker both call run_pipeline(); neither re-implements a step.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -87,5 +89,9 @@ struct Result {
 
 // Throws InputError (bad source index, ...), AlgorithmError (a check failed), Cancelled.
 Result run_pipeline(const Mesh& input, const PipelineOptions& options, const Progress& progress = {});
+
+// The edges flagged in `flags` (one flag per edge of r.mesh) in input vertex indices, each edge
+// once as [min, max], sorted: how the CLI's JSON and the Python module report edge sets.
+std::vector<std::array<int, 2>> input_edges(const Result& r, const std::vector<uint8_t>& flags);
 
 }  // namespace hcut

@@ -13,16 +13,7 @@
 namespace hcut::python {
 
 py::array_t<int32_t> input_edge_array(const Result& r, const std::vector<uint8_t>& flags) {
-  std::vector<std::array<int32_t, 2>> edges;
-  for (auto e : r.mesh.edges()) {
-    if (!flags[e.idx()]) continue;
-    const auto h = r.mesh.halfedge_handle(e, 0);
-    int a = r.input_vertex[r.mesh.from_vertex_handle(h).idx()];
-    int b = r.input_vertex[r.mesh.to_vertex_handle(h).idx()];
-    if (a > b) std::swap(a, b);
-    edges.push_back({a, b});
-  }
-  std::sort(edges.begin(), edges.end());
+  const std::vector<std::array<int, 2>> edges = input_edges(r, flags);
   py::array_t<int32_t> out({static_cast<py::ssize_t>(edges.size()), py::ssize_t{2}});
   auto o = out.mutable_unchecked<2>();
   for (std::size_t i = 0; i < edges.size(); ++i) o(i, 0) = edges[i][0], o(i, 1) = edges[i][1];

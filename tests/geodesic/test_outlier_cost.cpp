@@ -20,7 +20,8 @@
 namespace hcut::test {
 namespace {
 
-// On the shared models without outliers a run creates 1.09-1.15 windows per window of the field.
+// Bounds well above what a run in distance order creates and far below what a last-in-first-out
+// order does (figures: docs/performance.md).
 constexpr double kMaxCreatedPerWindow = 1.3;
 constexpr double kMaxQueueStepsPerPop = 0.25;
 
