@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "cut/cut_disk_state.h"
 #include "cut/cut_open.h"
 #include "cut/mesh_arrays.h"
 #include "mesh/errors.h"
@@ -21,178 +22,106 @@ struct Branch {
 
 class Shortener {
  public:
-  Shortener(const Mesh& mesh, const std::vector<double>& vdist, const ShortenOptions& opt)
-      : mesh_(mesh), a_(detail::build_mesh_arrays(mesh)), vdist_(vdist), opt_(opt) {
+  Shortener(const Mesh& mesh, const CutGraph& cut, const std::vector<double>& vdist, const ShortenOptions& opt)
+      : a_(detail::build_mesh_arrays(mesh)), next_(next_halfedges(mesh, a_)), vdist_(vdist), opt_(opt),
+        state_(a_, next_, cut.in_cut) {
     using HH = OpenMesh::HalfedgeHandle;
-    const int nh = 2 * a_.n_edges;
     len_.resize(a_.n_edges);
     for (int e = 0; e < a_.n_edges; ++e) len_[e] = mesh.calc_edge_length(HH(2 * e));
-    next_.resize(nh);
-    for (int h = 0; h < nh; ++h) next_[h] = mesh.next_halfedge_handle(HH(h)).idx();
-    has_face_.assign(a_.n_vertices, 0);
-    for (int h = 0; h < nh; ++h)
-      if (a_.edge_face[h] >= 0) has_face_[from_vertex(h)] = 1, ++corners_;
-    for (uint8_t b : has_face_) isolated_ += !b;
     dist_.assign(a_.n_vertices, std::numeric_limits<double>::infinity());
     pred_.assign(a_.n_vertices, -1);
     vmark_.assign(a_.n_vertices, 0);
     fmark_.assign(a_.n_faces, 0);
     emark_.assign(a_.n_edges, 0);
-  }
-
-  // Halfedge h = 2e + s: face a_.edge_face[h]; from-vertex edge_vertex[2e] for s = 0 (A), [2e + 1]
-  // for s = 1 (B).
-  int from_vertex(int h) const { return a_.edge_vertex[h]; }
-
-  // check_cut_opens_to_disk(mesh, cut).is_disk(), from the same counts of the opened mesh
-  // (vertices = wedges + isolated vertices, edges, faces, components, boundary loops, the 2-gon
-  // test) on the arrays, with buffers kept between calls, stopping at the first count that rules a
-  // disk out. It runs once per tried replacement and was most of the shortening time.
-  // Wedges without a union-find over corners: around a vertex the corners and the uncut interior
-  // edges form a path per open fan, or the closed fan of an interior vertex, which is one cycle
-  // when no cut edge meets the vertex (an OpenMesh mesh has one fan per interior vertex). So
-  // wedges = corners - 2 * (uncut interior edges) + (faced vertices that no cut or boundary edge
-  // meets).
-  bool opens_to_disk(const std::vector<uint8_t>& cut) {
-    const int ne = a_.n_edges, nf = a_.n_faces;
-    const int* face = a_.edge_face.data();
-    const int* ev = a_.edge_vertex.data();
-    // Cut or input boundary edges, as the opening sees them; the cut ones in a list.
-    cutb_.resize(ne);
-    cut_list_.clear();
     valence_.assign(a_.n_vertices, 0);
-    int cut_interior = 0, uncut = 0;
-    for (int e = 0; e < ne; ++e) {
-      const bool boundary = face[2 * e] < 0 || face[2 * e + 1] < 0;
-      const bool c = cut[e] || boundary;
-      cutb_[e] = c;
-      if (!c) {
-        ++uncut;
-        continue;
-      }
-      cut_interior += !boundary;
-      cut_list_.push_back(e);
-      ++valence_[ev[2 * e]], ++valence_[ev[2 * e + 1]];
-    }
-    int closed_fans = 0;
-    for (int v = 0; v < a_.n_vertices; ++v) closed_fans += valence_[v] == 0 && has_face_[v];
-    const int wedges = corners_ - 2 * uncut + closed_fans;
-    if ((wedges + isolated_) - (ne + cut_interior) + nf != 1) return false;
-    // No 2-gon: a cut interior edge whose two ends lie on no other cut edge.
-    for (int e : cut_list_)
-      if (cut[e] && face[2 * e] >= 0 && face[2 * e + 1] >= 0 && valence_[ev[2 * e]] == 1 &&
-          valence_[ev[2 * e + 1]] == 1)
-        return false;
-    // One component (isolated vertices count as components): the faces reached from face 0
-    // across uncut edges are all faces.
-    if (nf == 0) return false;  // no face: no disk (isolated vertices only)
-    if (isolated_ != 0) return false;
-    fseen_.assign(nf, 0);
-    stack_.clear();
-    stack_.push_back(0);
-    fseen_[0] = 1;
-    int reached = 1;
-    while (!stack_.empty()) {
-      const int f = stack_.back();
-      stack_.pop_back();
-      for (int k = 0; k < 3; ++k) {
-        const int e = a_.face_edge[3 * f + k];
-        if (cutb_[e]) continue;
-        const int g = face[2 * e] == f ? face[2 * e + 1] : face[2 * e];
-        if (fseen_[g]) continue;
-        fseen_[g] = 1, ++reached;
-        stack_.push_back(g);
-      }
-    }
-    if (reached != nf) return false;
-    // One boundary loop, traced along the face halfedges of cut edges.
-    seen_.assign(2 * ne, 0);
-    int loops = 0;
-    for (int e : cut_list_)
-      for (int h0 = 2 * e; h0 < 2 * e + 2; ++h0) {
-        if (face[h0] < 0 || seen_[h0]) continue;
-        if (++loops > 1) return false;
-        for (int h = h0; !seen_[h];) {
-          seen_[h] = 1;
-          int n = next_[h];
-          while (!cutb_[n >> 1]) n = next_[n ^ 1];
-          h = n;
-        }
-      }
-    return loops == 1;
+    used_.assign(a_.n_edges, 0);
+    state_.cross_check = opt.cross_check_disk_test;
   }
 
-  double length(const std::vector<uint8_t>& cut) const {
+  static std::vector<int> next_halfedges(const Mesh& mesh, const detail::MeshArrays& a) {
+    std::vector<int> next(2 * a.n_edges);
+    for (int h = 0; h < 2 * a.n_edges; ++h) next[h] = mesh.next_halfedge_handle(OpenMesh::HalfedgeHandle(h)).idx();
+    return next;
+  }
+
+  bool opens_to_disk() { return state_.opens_to_disk_whole(); }
+  const std::vector<uint8_t>& cut() const { return state_.in_cut(); }
+
+  // Sum of the cut's edge lengths, in increasing edge index.
+  double length() {
     double s = 0;
-    for (int e = 0; e < a_.n_edges; ++e)
-      if (cut[e]) s += len_[e];
+    for (int e : state_.cut_edges()) s += len_[e];
     return s;
   }
 
-  std::vector<Branch> branches(const std::vector<uint8_t>& cut) const {
-    std::vector<int> valence(a_.n_vertices, 0);
-    for (int e = 0; e < a_.n_edges; ++e)
-      if (cut[e]) ++valence[a_.edge_vertex[2 * e]], ++valence[a_.edge_vertex[2 * e + 1]];
-    std::vector<uint8_t> used(a_.n_edges, 0);
+  // The cut's branches: from every node (cut valence != 2) in increasing vertex index, its
+  // unwalked edges in the vertex's edge order; then the loops with no node, each from its edge of
+  // least index.
+  std::vector<Branch> branches() {
+    const std::vector<uint8_t>& cut = state_.in_cut();
+    const std::vector<int>& edges = state_.cut_edges();
+    std::vector<int> nodes;
+    for (int e : edges)
+      for (int v : {a_.edge_vertex[2 * e], a_.edge_vertex[2 * e + 1]}) {
+        if (valence_[v]++ == 0) nodes.push_back(v);
+      }
+    std::sort(nodes.begin(), nodes.end());
     std::vector<Branch> out;
     auto walk = [&](int start, int first_edge) {
       Branch b;
       b.vertices.push_back(start);
       int v = start, e = first_edge;
       for (;;) {
-        used[e] = 1;
+        used_[e] = 1;
         b.edges.push_back(e);
         v = a_.other_vertex(e, v);
         b.vertices.push_back(v);
-        if (valence[v] != 2 || v == start) break;
+        if (valence_[v] != 2 || v == start) break;
         int next = -1;
         for (int k = a_.vertex_begin[v]; k < a_.vertex_begin[v + 1]; ++k) {
           const int ek = a_.vertex_edges[k];
-          if (cut[ek] && !used[ek]) { next = ek; break; }
+          if (cut[ek] && !used_[ek]) { next = ek; break; }
         }
         if (next < 0) break;
         e = next;
       }
       out.push_back(std::move(b));
     };
-    for (int v = 0; v < a_.n_vertices; ++v) {
-      if (valence[v] == 0 || valence[v] == 2) continue;
+    for (int v : nodes) {
+      if (valence_[v] == 2) continue;
       for (int k = a_.vertex_begin[v]; k < a_.vertex_begin[v + 1]; ++k) {
         const int e = a_.vertex_edges[k];
-        if (cut[e] && !used[e]) walk(v, e);
+        if (cut[e] && !used_[e]) walk(v, e);
       }
     }
     // Loops with no node: start at the vertex nearest v_s (ties: smallest index).
-    for (;;) {
-      int best = -1;
-      for (int e = 0; e < a_.n_edges; ++e) {
-        if (!cut[e] || used[e]) continue;
-        // collect the loop's vertices by walking without marking
-        int v0 = a_.edge_vertex[2 * e], v = v0, ee = e;
-        best = v0;
-        do {
-          v = a_.other_vertex(ee, v);
-          if (vdist_[v] < vdist_[best] || (vdist_[v] == vdist_[best] && v < best)) best = v;
-          int next = -1;
-          for (int k = a_.vertex_begin[v]; k < a_.vertex_begin[v + 1]; ++k) {
-            const int ek = a_.vertex_edges[k];
-            if (cut[ek] && ek != ee) { next = ek; break; }
-          }
-          ee = next;
-        } while (v != v0 && ee >= 0);
-        break;
-      }
-      if (best < 0) break;
+    for (int e : edges) {
+      if (used_[e]) continue;
+      int v0 = a_.edge_vertex[2 * e], v = v0, ee = e;
+      int best = v0;
+      do {
+        v = a_.other_vertex(ee, v);
+        if (vdist_[v] < vdist_[best] || (vdist_[v] == vdist_[best] && v < best)) best = v;
+        int next = -1;
+        for (int k = a_.vertex_begin[v]; k < a_.vertex_begin[v + 1]; ++k) {
+          const int ek = a_.vertex_edges[k];
+          if (cut[ek] && ek != ee) { next = ek; break; }
+        }
+        ee = next;
+      } while (v != v0 && ee >= 0);
       int first = -1;
       for (int k = a_.vertex_begin[best]; k < a_.vertex_begin[best + 1]; ++k)
-        if (cut[a_.vertex_edges[k]] && !used[a_.vertex_edges[k]]) { first = a_.vertex_edges[k]; break; }
+        if (cut[a_.vertex_edges[k]] && !used_[a_.vertex_edges[k]]) { first = a_.vertex_edges[k]; break; }
       walk(best, first);
     }
+    for (int v : nodes) valence_[v] = 0;
+    for (int e : edges) used_[e] = 0;
     return out;
   }
 
-  // Tries to replace branch b (distinct ends, no input boundary edge) in `cut`; true if accepted.
-  bool try_replace(std::vector<uint8_t>& cut, const Branch& b) {
+  // Tries to replace branch b (distinct ends, no input boundary edge) in the cut; true if accepted.
+  bool try_replace(const Branch& b) {
+    const std::vector<uint8_t>& cut = state_.in_cut();
     const int s = b.vertices.front(), t = b.vertices.back();
     if (s == t || b.edges.size() < 2) return false;
     double old_len = 0;
@@ -266,7 +195,6 @@ class Shortener {
         }
       }
     }
-    bool accepted = false;
     const double new_len = dist_[t];
     std::vector<int> path;
     if (new_len < old_len * (1 - 1e-12)) {
@@ -285,30 +213,21 @@ class Shortener {
     for (int e : b.edges) emark_[e] = 0;
     for (int v : band_vertices) vmark_[v] = 0;
     if (path.empty()) return false;
-    std::vector<uint8_t> trial = cut;
-    for (int e : b.edges) trial[e] = 0;
-    for (int e : path) trial[e] = 1;
-    if (opens_to_disk(trial)) {
-      cut.swap(trial);
-      accepted = true;
-    } else {
-      ++rejected;
-    }
-    return accepted;
+    if (state_.replace(b.edges, path)) return true;
+    ++rejected;
+    return false;
   }
 
-  const Mesh& mesh_;
   detail::MeshArrays a_;
+  std::vector<int> next_;  // next halfedge of each halfedge
   const std::vector<double>& vdist_;
   ShortenOptions opt_;
+  detail::CutDiskState state_;
   std::vector<double> len_, dist_;
   std::vector<int> pred_;
   std::vector<uint8_t> vmark_, fmark_, emark_;
-  std::vector<int> next_;                 // next halfedge of each halfedge
-  std::vector<uint8_t> has_face_;         // per vertex
-  int isolated_ = 0, corners_ = 0;        // vertices with no face; face halfedges
-  std::vector<int> valence_, cut_list_, stack_;  // opens_to_disk's buffers
-  std::vector<uint8_t> cutb_, seen_, fseen_;
+  std::vector<int> valence_;  // branches()' buffers, zero between calls
+  std::vector<uint8_t> used_;
   int rejected = 0;
 };
 
@@ -320,22 +239,21 @@ ShortenResult shorten_cut(const Mesh& mesh, const CutGraph& cut, const std::vect
     throw std::invalid_argument("shorten_cut: cut size differs from the edge count");
   if (vertex_distance.size() != mesh.n_vertices())
     throw std::invalid_argument("shorten_cut: vertex_distance size differs from the vertex count");
-  Shortener sh(mesh, vertex_distance, options);
+  Shortener sh(mesh, cut, vertex_distance, options);
   ShortenResult r;
   r.cut = cut;
-  r.length_before = r.length_after = sh.length(cut.in_cut);
+  r.length_before = r.length_after = sh.length();
   if (!options.enabled) return r;
-  if (!sh.opens_to_disk(cut.in_cut)) {
+  if (!sh.opens_to_disk()) {
     const DiskCheck input_check = check_cut_opens_to_disk(mesh, cut.in_cut);
     throw AlgorithmError("shorten_cut: the input cut does not open the mesh into a disk (euler=" +
                          std::to_string(input_check.euler) + ", boundary_loops=" +
                          std::to_string(input_check.boundary_loops) + ")");
   }
-  auto& c = r.cut.in_cut;
   double current = r.length_before;
   for (r.rounds = 0; r.rounds < options.max_rounds;) {
     ++r.rounds;
-    for (const Branch& b : sh.branches(c)) {
+    for (const Branch& b : sh.branches()) {
       options.progress.poll();
       bool boundary = false;
       for (int e : b.edges) boundary |= sh.a_.is_boundary_edge(e);
@@ -348,22 +266,23 @@ ShortenResult shorten_cut(const Mesh& mesh, const CutGraph& cut, const std::vect
         h1.edges.assign(b.edges.begin(), b.edges.begin() + mid);
         h2.vertices.assign(b.vertices.begin() + mid, b.vertices.end());
         h2.edges.assign(b.edges.begin() + mid, b.edges.end());
-        r.accepted += sh.try_replace(c, h1);
+        r.accepted += sh.try_replace(h1);
         // h2 is still intact only if h1's replacement did not touch it: it cannot (other branches'
         // vertices are forbidden to a replacement, and h2's vertices other than its ends are h1's
         // "other" vertices).
-        r.accepted += sh.try_replace(c, h2);
+        r.accepted += sh.try_replace(h2);
       } else {
-        r.accepted += sh.try_replace(c, b);
+        r.accepted += sh.try_replace(b);
       }
     }
-    const double now = sh.length(c);
+    const double now = sh.length();
     if (!(now < current * (1 - 1e-12))) {
       current = now;
       break;
     }
     current = now;
   }
+  r.cut.in_cut = sh.cut();
   r.rejected = sh.rejected;
   r.length_after = current;
   return r;

@@ -4,8 +4,9 @@
 // between its end nodes that stays in a band of faces around the branch (so the homotopy class is
 // kept) and touches no other branch. A branch whose two ends are the same node is handled as two
 // halves split at its middle vertex. A replacement is accepted only if the cut still opens the mesh
-// into a disk (check_cut_opens_to_disk's test, recomputed on flat arrays for speed); rounds repeat
-// while the total length drops. Input boundary edges are never moved.
+// into a disk (check_cut_opens_to_disk's test, decided from the cut alone: cut_disk_state.h);
+// rounds repeat while the total length drops. Input boundary edges are never moved.
+// Work per replacement grows with the band and the cut, not with the mesh.
 #pragma once
 
 #include <vector>
@@ -21,6 +22,9 @@ struct ShortenOptions {
   int band_rings = 3;      // face rings around the branch that the replacement may use (>= 1)
   int max_rounds = 50;     // safety bound on the rounds
   Progress progress{};     // cancel token polled before each branch (hcut::Cancelled)
+  // Testing: also run the whole-mesh disk test on every replacement and throw AlgorithmError if
+  // the local test ever disagrees with it.
+  bool cross_check_disk_test = false;
 };
 
 struct ShortenResult {

@@ -60,7 +60,9 @@ TEST_P(SharedModel, BothMethodsGiveVerifiedDisks) {
       const std::string what = std::string(mc.file) + " source " + std::to_string(s) +
                                (method == 0 ? " gu2002" : " crossing");
       const CutGraph cut = method == 0 ? cut_gu2002(mesh, keys, s) : cut_crossing(mesh, keys, classes, s);
-      const ShortenResult sh = shorten_cut(mesh, cut, field.vertex_distance);
+      ShortenOptions so;
+      so.cross_check_disk_test = true;  // every replacement also tested on the whole mesh
+      const ShortenResult sh = shorten_cut(mesh, cut, field.vertex_distance, so);
       EXPECT_LE(sh.length_after, sh.length_before + 1e-12) << what;
       for (const CutGraph* c : {&cut, &sh.cut}) {
         DiskMesh disk;
