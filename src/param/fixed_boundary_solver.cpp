@@ -8,10 +8,13 @@
 #endif
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "mesh/errors.h"
+#include "param/aggregation_multigrid.h"
+#include "param/two_column_bicgstab.h"
 
 namespace hcut {
 
@@ -30,11 +33,20 @@ struct FixedBoundarySolver::Impl {
   Eigen::UmfPackLU<Eigen::SparseMatrix<double>> umfpack;
 #endif
   Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Eigen::IncompleteLUT<double>> bicgstab;
-  FixedBoundarySolverOptions options;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> A_rows;  // Multigrid: A by rows
+  AggregationMultigrid multigrid;
+  bool multigrid_ready = false;
+  FixedBoundarySolverOptions options;  // backend resolved (never Auto)
+  bool auto_backend = false;
+  std::vector<int> fixed_vertices;     // kept for the Auto fallback
+  std::vector<Vec2> fixed_positions;
+  std::unique_ptr<FixedBoundarySolver> fallback;  // Auto: the direct solver after multigrid failed
   int last_iterations = 0;
   Impl(const Mesh& m, const FixedBoundarySolverOptions& o) : mesh(m), options(o) {}
 
-  Eigen::MatrixX2d solve_system(const Eigen::MatrixX2d& rhs);
+  // nullopt: multigrid did not converge in Auto mode (the caller falls back).
+  std::optional<Eigen::MatrixX2d> solve_system(const Eigen::MatrixX2d& rhs);
+  Eigen::MatrixX2d warm_start() const;
 };
 
 bool umfpack_available() {
@@ -50,12 +62,14 @@ const char* backend_name(LinearBackend backend) {
     case LinearBackend::SparseLU: return "sparselu";
     case LinearBackend::Umfpack: return "umfpack";
     case LinearBackend::BiCGSTAB: return "bicgstab";
+    case LinearBackend::Multigrid: return "multigrid";
+    case LinearBackend::Auto: return "auto";
   }
   return "?";
 }
 
 // Factorizes (or preconditions) the current values of A and solves A x = rhs.
-Eigen::MatrixX2d FixedBoundarySolver::Impl::solve_system(const Eigen::MatrixX2d& rhs) {
+std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(const Eigen::MatrixX2d& rhs) {
   last_iterations = 0;
   switch (options.backend) {
     case LinearBackend::SparseLU: {
@@ -81,13 +95,7 @@ Eigen::MatrixX2d FixedBoundarySolver::Impl::solve_system(const Eigen::MatrixX2d&
       bicgstab.compute(A);
       if (bicgstab.info() != Eigen::Success)
         throw AlgorithmError("parameterization: incomplete LU preconditioner failed");
-      // Warm start: the previous solve's positions (the first solve starts from the boundary's
-      // centroid, where position holds every unknown before any solve).
-      Eigen::MatrixX2d x(rhs.rows(), 2);
-      for (int r = 0; r < int(row_vertex.size()); ++r) {
-        x(r, 0) = position[row_vertex[r]][0];
-        x(r, 1) = position[row_vertex[r]][1];
-      }
+      Eigen::MatrixX2d x = warm_start();
       for (int c = 0; c < 2; ++c) {
         Eigen::VectorXd col = bicgstab.solveWithGuess(rhs.col(c), x.col(c));
         if (bicgstab.info() != Eigen::Success)
@@ -99,8 +107,40 @@ Eigen::MatrixX2d FixedBoundarySolver::Impl::solve_system(const Eigen::MatrixX2d&
       }
       return x;
     }
+    case LinearBackend::Auto:
+      break;  // resolved in the constructor
+    case LinearBackend::Multigrid: {
+      A_rows = A;
+      if (!multigrid_ready) {
+        multigrid.setup(A_rows);
+        multigrid_ready = true;
+      }
+      Eigen::MatrixX2d x = warm_start();
+      TwoColumnBicgstabOptions o;
+      o.tolerance = options.tolerance;
+      o.max_iterations = auto_backend ? std::min(options.max_iterations, options.auto_multigrid_iterations) : options.max_iterations;
+      const TwoColumnBicgstabResult r = two_column_bicgstab(
+          A_rows, rhs, x, [&](const Eigen::MatrixX2d& b, Eigen::MatrixX2d& z) { multigrid.apply(A_rows, b, z); }, o);
+      last_iterations = r.iterations;
+      if (!r.converged && auto_backend) return std::nullopt;
+      if (!r.converged)
+        throw AlgorithmError("parameterization: multigrid BiCGSTAB did not converge in " +
+                             std::to_string(o.max_iterations) + " iterations (relative residual " +
+                             std::to_string(r.relative_residual) + ")");
+      return x;
+    }
   }
   throw std::invalid_argument("parameterization: linear backend unavailable in this build");
+}
+
+// The previous solve's positions (before any solve: the boundary's centroid) of the unknowns.
+Eigen::MatrixX2d FixedBoundarySolver::Impl::warm_start() const {
+  Eigen::MatrixX2d x(row_vertex.size(), 2);
+  for (int r = 0; r < int(row_vertex.size()); ++r) {
+    x(r, 0) = position[row_vertex[r]][0];
+    x(r, 1) = position[row_vertex[r]][1];
+  }
+  return x;
 }
 
 namespace {
@@ -189,7 +229,12 @@ FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int
   };
   std::vector<int> identity(n);
   for (int r = 0; r < n; ++r) identity[r] = r;
-  if (n > 0) {
+  if (options.backend == LinearBackend::Auto) {
+    s.auto_backend = true;
+    s.options.backend = n >= options.auto_multigrid_unknowns ? LinearBackend::Multigrid : LinearBackend::SparseLU;
+    if (s.options.backend == LinearBackend::Multigrid) s.fixed_vertices = fixed_vertices, s.fixed_positions = fixed_positions;
+  }
+  if (n > 0 && s.options.backend != LinearBackend::Multigrid) {  // multigrid needs no fill-reducing order
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> amd;
     Eigen::AMDOrdering<int>()(pattern(identity), amd);
     const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse = amd.inverse();
@@ -213,7 +258,7 @@ FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int
   // The rows are scaled to a unit diagonal and off-diagonal sum <= 1 (an M-matrix), which LU
   // factors stably without pivoting: prefer the diagonal pivot, and keep the AMD fill.
   if (n == 0) return;
-  switch (options.backend) {
+  switch (s.options.backend) {
     case LinearBackend::SparseLU:
       s.lu.setPivotThreshold(1e-3);
       s.lu.analyzePattern(s.A);
@@ -231,10 +276,20 @@ FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int
       // No analyzePattern() here: Eigen 3.4's IncompleteLUT leaves its info unset after it, which
       // IterativeSolverBase then reads (UBSan); each solve's compute() analyses and factorizes.
       break;
+    case LinearBackend::Multigrid:
+      break;  // the hierarchy needs the first system's values: built in the first solve
+    case LinearBackend::Auto:
+      break;  // resolved above
   }
 }
 
-int FixedBoundarySolver::last_iterations() const { return impl_->last_iterations; }
+int FixedBoundarySolver::last_iterations() const {
+  return impl_->fallback ? impl_->fallback->last_iterations() : impl_->last_iterations;
+}
+
+LinearBackend FixedBoundarySolver::backend() const {
+  return impl_->fallback ? impl_->fallback->backend() : impl_->options.backend;
+}
 
 FixedBoundarySolver::~FixedBoundarySolver() = default;
 
@@ -245,6 +300,7 @@ std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w) {
   const Mesh& mesh = s.mesh;
   if (w.size() != mesh.n_halfedges())
     throw std::invalid_argument("FixedBoundarySolver::solve: one weight per halfedge expected");
+  if (s.fallback) return s.fallback->solve(w);
   const int n = static_cast<int>(s.row_vertex.size());
   if (n == 0) return s.position;
   double* values = s.A.valuePtr();
@@ -270,7 +326,14 @@ std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w) {
       }
     }
   }
-  const Eigen::MatrixX2d x = s.solve_system(rhs);
+  const std::optional<Eigen::MatrixX2d> solved = s.solve_system(rhs);
+  if (!solved) {
+    FixedBoundarySolverOptions direct = s.options;
+    direct.backend = LinearBackend::SparseLU;
+    s.fallback = std::make_unique<FixedBoundarySolver>(mesh, s.fixed_vertices, s.fixed_positions, direct);
+    return s.fallback->solve(w);
+  }
+  const Eigen::MatrixX2d& x = *solved;
   for (int r = 0; r < n; ++r) s.position[s.row_vertex[r]] = Vec2(x(r, 0), x(r, 1));
   return s.position;
 }

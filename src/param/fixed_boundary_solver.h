@@ -8,8 +8,9 @@
 // solved by one of three backends (FixedBoundarySolverOptions::backend): Eigen::SparseLU, UMFPACK
 // (T. A. Davis, "Algorithm 832: UMFPACK V4.3", ACM TOMS 30(2), 2004; through Eigen's
 // UmfPackSupport, when hcut is built with SuiteSparse), or BiCGSTAB (H. A. van der Vorst 1992)
-// with an incomplete-LU preconditioner, started from the previous solve's positions. The unknowns
-// are renumbered once by approximate minimum degree (rows and columns alike); SparseLU takes the
+// with an incomplete-LU preconditioner or with a multigrid one (two_column_bicgstab.h,
+// aggregation_multigrid.h), started from the previous solve's positions. For the other backends
+// the unknowns are renumbered once by approximate minimum degree (rows and columns alike); SparseLU takes the
 // diagonal pivot (threshold 1e-3): the scaled matrix is an M-matrix, for which elimination without
 // pivoting is stable. The sparsity pattern is built and analysed once in the constructor; each
 // solve() writes the new values in place, factorizes once and solves u and v together (a
@@ -26,15 +27,25 @@
 namespace hcut {
 
 enum class LinearBackend {
+  Auto,      // SparseLU below auto_multigrid_unknowns unknowns, Multigrid from there on (falling
+             // back to SparseLU for good if multigrid has not converged in auto_multigrid_iterations)
   SparseLU,  // Eigen's supernodal LU: exact to round-off, always available
   Umfpack,   // SuiteSparse's multifrontal LU: exact to round-off; only if umfpack_available()
   BiCGSTAB,  // iterative, incomplete-LU preconditioned, warm-started: to `tolerance`
+  Multigrid, // iterative, BiCGSTAB preconditioned by smoothed-aggregation multigrid
+             // (aggregation_multigrid.h) built at the first solve and kept for the later ones,
+             // both columns at once, warm-started: to `tolerance`
 };
 
 struct FixedBoundarySolverOptions {
-  LinearBackend backend = LinearBackend::SparseLU;
-  // BiCGSTAB only: stop when |A x - b| <= tolerance |b| (each column), or after max_iterations
-  // (then hcut::AlgorithmError).
+  LinearBackend backend = LinearBackend::Auto;
+  // Auto only: where it switches from the direct to the multigrid backend (below it the LU is
+  // faster: docs/performance.md, "bench_param --solvers"), and the multigrid iterations it allows
+  // before falling back to the LU.
+  int auto_multigrid_unknowns = 20000;
+  int auto_multigrid_iterations = 300;
+  // BiCGSTAB and Multigrid: stop when |A x - b| <= tolerance |b| (each column), or after
+  // max_iterations (then hcut::AlgorithmError).
   double tolerance = 1e-14;
   int max_iterations = 2000;
 };
@@ -42,7 +53,7 @@ struct FixedBoundarySolverOptions {
 // Whether this build has the UMFPACK backend.
 bool umfpack_available();
 
-// "sparselu", "umfpack", "bicgstab".
+// "auto", "sparselu", "umfpack", "bicgstab", "multigrid".
 const char* backend_name(LinearBackend backend);
 
 class FixedBoundarySolver {
@@ -63,7 +74,9 @@ class FixedBoundarySolver {
   std::vector<Vec2> solve(const std::vector<double>& halfedge_weight);
 
   int unknowns() const;
-  // BiCGSTAB iterations of the last solve (the larger of the two columns'); 0 for the direct backends.
+  // The backend that solves (Auto resolved; SparseLU after an Auto fallback).
+  LinearBackend backend() const;
+  // Iterations of the last solve (the larger of the two columns'); 0 for the direct backends.
   int last_iterations() const;
 
  private:

@@ -1,4 +1,4 @@
-// bench_param [REPEATS]: parameterization time per face and iterations on mushroom.off (shared
+// bench_param [REPEATS] | --solvers [REPEATS [GRID_N]]: parameterization time per face and iterations on mushroom.off (shared
 // models) and generated ~100K-face disks, for both boundaries; the ratio of the whole
 // stretch-minimizing solve to one mean-value solve (its floor); and where the time goes.
 #include <OpenMesh/Core/IO/MeshIO.hh>
@@ -74,15 +74,20 @@ void run(const std::string& name, const test::TestDisk& d, int repeats) {
   const Time t_w = best_of(repeats, [&] { w = mean_value_weights(d.mesh); });
   std::unique_ptr<FixedBoundarySolver> solver;
   const Time t_setup = best_of(repeats, [&] { solver = std::make_unique<FixedBoundarySolver>(d.mesh, map.loop, map.position); });
+  const char* backend = backend_name(solver->backend());
   std::vector<Vec2> uv;
-  const Time t_solve = best_of(repeats, [&] { uv = solver->solve(w); });
+  Time t_solve;
+  for (int r = 0; r < repeats; ++r) {  // a fresh solver each time: the cold first solve
+    FixedBoundarySolver fresh(d.mesh, map.loop, map.position);
+    t_solve.cpu = std::min(t_solve.cpu, seconds([&] { uv = fresh.solve(w); }).cpu);
+  }
   StretchMetrics m;
   const Time t_stretch = best_of(repeats, [&] { m = compute_stretch(d.mesh, uv); });
   std::vector<double> sigma;
   const Time t_sigma = best_of(repeats, [&] { sigma = vertex_stretch(d.mesh, uv); });
-  std::printf("%-20s profile (cpu, square): boundary %.4f s, weights %.4f s, pattern+AMD+analyze %.4f s, "
-              "fill+factorize+solve %.4f s, stretch %.4f s, vertex sigma %.4f s\n",
-              name.c_str(), t_map.cpu, t_w.cpu, t_setup.cpu, t_solve.cpu, t_stretch.cpu, t_sigma.cpu);
+  std::printf("%-20s profile (cpu, square, %s): boundary %.4f s, weights %.4f s, solver setup %.4f s, "
+              "first solve %.4f s, stretch %.4f s, vertex sigma %.4f s\n",
+              name.c_str(), backend, t_map.cpu, t_w.cpu, t_setup.cpu, t_solve.cpu, t_stretch.cpu, t_sigma.cpu);
 }
 
 // The solver layer side by side on the same systems (square boundary): the mean-value system, then
@@ -104,7 +109,8 @@ void solver_table(const std::string& name, const test::TestDisk& d, int repeats)
   }
   std::vector<Vec2> ref0, ref1, ref_sm;
   ParamOptions po;
-  for (LinearBackend b : {LinearBackend::SparseLU, LinearBackend::Umfpack, LinearBackend::BiCGSTAB}) {
+  for (LinearBackend b : {LinearBackend::SparseLU, LinearBackend::Umfpack, LinearBackend::BiCGSTAB,
+                          LinearBackend::Multigrid, LinearBackend::Auto}) {
     if (b == LinearBackend::Umfpack && !umfpack_available()) continue;
     FixedBoundarySolverOptions so;
     so.backend = b;
@@ -163,10 +169,15 @@ int main(int argc, char** argv) {
     if (load("mushroom.off", mushroom)) solver_table("mushroom.off", mushroom, repeats);
     solver_table("bumpy grid 224x224", test::make_bumpy_grid(224), repeats);
     solver_table("hemisphere 157x320", test::make_hemisphere(157, 320), repeats);
+    if (argc > 3) {  // one more bumpy grid of that many cells across (710: ~1M faces)
+      const int n = std::max(2, std::atoi(argv[3]));
+      solver_table("bumpy grid " + std::to_string(n) + "x" + std::to_string(n), test::make_bumpy_grid(n), repeats);
+    }
     return 0;
   }
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
-  std::printf("bench_param: best of %d runs; one thread; Eigen::SparseLU (AMD, diagonal pivots)\n", repeats);
+  std::printf("bench_param: best of %d runs; one thread; the default linear backend (auto: SparseLU below %d "
+              "unknowns, multigrid from there on)\n", repeats, FixedBoundarySolverOptions{}.auto_multigrid_unknowns);
   test::TestDisk mushroom;
   if (load("mushroom.off", mushroom)) run("mushroom.off", mushroom, repeats);
   else std::printf("mushroom.off: shared models not found at %s, skipped\n", HCUT_SHARED_MODELS_DIR);

@@ -1,0 +1,150 @@
+#include "param/aggregation_multigrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "mesh/errors.h"
+
+namespace hcut {
+
+namespace {
+
+using RowMatrix = AggregationMultigrid::RowMatrix;
+
+// Aggregate of every row (see the header); returns the number of aggregates in `count`.
+std::vector<int> aggregate(const RowMatrix& A, double theta, int& count) {
+  const int n = static_cast<int>(A.rows());
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* value = A.valuePtr();
+  std::vector<double> strongest(n, 0.0);
+  for (int i = 0; i < n; ++i)
+    for (int k = outer[i]; k < outer[i + 1]; ++k)
+      if (inner[k] != i) strongest[i] = std::max(strongest[i], std::abs(value[k]));
+  auto strong = [&](int i, int k) { return inner[k] != i && std::abs(value[k]) >= theta * strongest[i]; };
+  std::vector<int> agg(n, -1);
+  count = 0;
+  for (int i = 0; i < n; ++i) {
+    if (agg[i] >= 0) continue;
+    bool free = true;
+    for (int k = outer[i]; k < outer[i + 1] && free; ++k)
+      if (strong(i, k) && agg[inner[k]] >= 0) free = false;
+    if (!free) continue;
+    agg[i] = count;
+    for (int k = outer[i]; k < outer[i + 1]; ++k)
+      if (strong(i, k)) agg[inner[k]] = count;
+    ++count;
+  }
+  for (int i = 0; i < n; ++i) {
+    if (agg[i] >= 0) continue;
+    int best = -1;
+    double best_value = -1;
+    for (int k = outer[i]; k < outer[i + 1]; ++k)
+      if (inner[k] != i && agg[inner[k]] >= 0 && std::abs(value[k]) > best_value)
+        best_value = std::abs(value[k]), best = agg[inner[k]];
+    agg[i] = best >= 0 ? best : count++;
+  }
+  return agg;
+}
+
+Eigen::VectorXd inverse_diagonal(const RowMatrix& A) {
+  Eigen::VectorXd d(A.rows());
+  for (int i = 0; i < A.rows(); ++i) {
+    const double a = A.coeff(i, i);
+    if (a == 0 || !std::isfinite(a))
+      throw AlgorithmError("multigrid: zero or non-finite diagonal entry in row " + std::to_string(i));
+    d[i] = 1 / a;
+  }
+  return d;
+}
+
+// One Gauss-Seidel sweep on A x = b (both columns), forward or backward; the diagonal is read from
+// the row (setup() has checked it is nonzero on every level).
+void gauss_seidel(const RowMatrix& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x, bool forward) {
+  const int n = static_cast<int>(A.rows());
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* value = A.valuePtr();
+  for (int step = 0; step < n; ++step) {
+    const int i = forward ? step : n - 1 - step;
+    double s0 = b(i, 0), s1 = b(i, 1), diagonal = 0;
+    for (int k = outer[i]; k < outer[i + 1]; ++k) {
+      const int j = inner[k];
+      if (j == i) {
+        diagonal = value[k];
+        continue;
+      }
+      s0 -= value[k] * x(j, 0);
+      s1 -= value[k] * x(j, 1);
+    }
+    x(i, 0) = s0 / diagonal;
+    x(i, 1) = s1 / diagonal;
+  }
+}
+
+}  // namespace
+
+void AggregationMultigrid::setup(const RowMatrix& A0, const Options& options) {
+  levels_.clear();
+  RowMatrix A = A0;
+  while (A.rows() > options.coarsest_size) {
+    Level level;
+    const Eigen::VectorXd inv_diagonal = inverse_diagonal(A);
+    int count = 0;
+    const std::vector<int> agg = aggregate(A, options.strength_threshold, count);
+    if (count > 0.8 * A.rows()) break;  // no longer coarsening: solve this level directly
+    const int n = static_cast<int>(A.rows());
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(n);
+    for (int i = 0; i < n; ++i) t.emplace_back(i, agg[i], 1.0);
+    RowMatrix P0(n, count);
+    P0.setFromTriplets(t.begin(), t.end());
+    const RowMatrix jacobi = inv_diagonal.asDiagonal() * A;
+    const RowMatrix jacobi_p0 = jacobi * P0;
+    level.P = P0 - (2.0 / 3.0) * jacobi_p0;
+    level.R = RowMatrix(level.P.transpose());
+    const RowMatrix AP = A * level.P;
+    RowMatrix coarse = level.R * AP;
+    if (!levels_.empty()) level.A = std::move(A);  // level 0's matrix is the caller's
+    levels_.push_back(std::move(level));
+    A = std::move(coarse);
+  }
+  inverse_diagonal(A);  // checks the coarsest diagonal too
+  coarsest_ = A;
+  coarsest_.makeCompressed();
+  coarsest_lu_.analyzePattern(coarsest_);
+  coarsest_lu_.factorize(coarsest_);
+  if (coarsest_lu_.info() != Eigen::Success)
+    throw AlgorithmError("multigrid: the coarsest system (" + std::to_string(coarsest_.rows()) +
+                         " unknowns) is singular");
+}
+
+std::vector<int> AggregationMultigrid::level_sizes() const {
+  std::vector<int> sizes;
+  for (const Level& l : levels_) sizes.push_back(static_cast<int>(l.P.rows()));
+  sizes.push_back(static_cast<int>(coarsest_.rows()));
+  return sizes;
+}
+
+void AggregationMultigrid::cycle(int l, const RowMatrix& fine, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x) const {
+  if (l == static_cast<int>(levels_.size())) {
+    x = coarsest_lu_.solve(b);
+    return;
+  }
+  const Level& level = levels_[l];
+  const RowMatrix& A = l == 0 ? fine : level.A;
+  x.setZero(b.rows(), 2);
+  gauss_seidel(A, b, x, true);
+  const Eigen::MatrixX2d coarse_b = level.R * (b - A * x);
+  Eigen::MatrixX2d coarse_x;
+  cycle(l + 1, fine, coarse_b, coarse_x);
+  x += level.P * coarse_x;
+  gauss_seidel(A, b, x, false);
+}
+
+void AggregationMultigrid::apply(const RowMatrix& fine, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x) const {
+  cycle(0, fine, b, x);
+}
+
+}  // namespace hcut
