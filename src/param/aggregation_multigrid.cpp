@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "mesh/errors.h"
@@ -59,15 +60,50 @@ Eigen::VectorXd inverse_diagonal(const RowMatrix& A) {
   return d;
 }
 
-// One Gauss-Seidel sweep on A x = b (both columns), forward or backward; the diagonal is read from
-// the row (setup() has checked it is nonzero on every level).
-void gauss_seidel(const RowMatrix& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x, bool forward) {
+// One forward Gauss-Seidel sweep on A x = b from x = 0 (both columns), then the residual b - A x.
+// From zero, row i only sees the new values of the rows before it, and afterwards its residual is
+// what the rows after it contribute: each row is read once for each half. Eigen's compressed rows
+// are sorted by column, so each half is a contiguous range.
+void forward_sweep_from_zero(const RowMatrix& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x,
+                             Eigen::MatrixX2d& residual) {
   const int n = static_cast<int>(A.rows());
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
   const double* value = A.valuePtr();
-  for (int step = 0; step < n; ++step) {
-    const int i = forward ? step : n - 1 - step;
+  std::vector<int> diagonal(n);
+  x.resize(n, 2);
+  for (int i = 0; i < n; ++i) {
+    double s0 = b(i, 0), s1 = b(i, 1);
+    int k = outer[i];
+    for (; k < outer[i + 1] && inner[k] < i; ++k) {
+      s0 -= value[k] * x(inner[k], 0);
+      s1 -= value[k] * x(inner[k], 1);
+    }
+    if (k == outer[i + 1] || inner[k] != i || value[k] == 0)
+      throw AlgorithmError("multigrid: row " + std::to_string(i) + " has no diagonal entry");
+    diagonal[i] = k;
+    x(i, 0) = s0 / value[k];
+    x(i, 1) = s1 / value[k];
+  }
+  residual.resize(n, 2);
+  for (int i = 0; i < n; ++i) {
+    double r0 = 0, r1 = 0;
+    for (int k = diagonal[i] + 1; k < outer[i + 1]; ++k) {
+      r0 -= value[k] * x(inner[k], 0);
+      r1 -= value[k] * x(inner[k], 1);
+    }
+    residual(i, 0) = r0;
+    residual(i, 1) = r1;
+  }
+}
+
+// One backward Gauss-Seidel sweep on A x = b (both columns).
+void backward_sweep(const RowMatrix& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x) {
+  const int n = static_cast<int>(A.rows());
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* value = A.valuePtr();
+  for (int i = n - 1; i >= 0; --i) {
     double s0 = b(i, 0), s1 = b(i, 1), diagonal = 0;
     for (int k = outer[i]; k < outer[i + 1]; ++k) {
       const int j = inner[k];
@@ -88,6 +124,7 @@ void gauss_seidel(const RowMatrix& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2
 void AggregationMultigrid::setup(const RowMatrix& A0, const Options& options) {
   levels_.clear();
   RowMatrix A = A0;
+  A.makeCompressed();
   while (A.rows() > options.coarsest_size) {
     Level level;
     const Eigen::VectorXd inv_diagonal = inverse_diagonal(A);
@@ -134,16 +171,18 @@ void AggregationMultigrid::cycle(int l, const RowMatrix& fine, const Eigen::Matr
   }
   const Level& level = levels_[l];
   const RowMatrix& A = l == 0 ? fine : level.A;
-  x.setZero(b.rows(), 2);
-  gauss_seidel(A, b, x, true);
-  const Eigen::MatrixX2d coarse_b = level.R * (b - A * x);
+  Eigen::MatrixX2d residual;
+  forward_sweep_from_zero(A, b, x, residual);
+  const Eigen::MatrixX2d coarse_b = level.R * residual;
   Eigen::MatrixX2d coarse_x;
   cycle(l + 1, fine, coarse_b, coarse_x);
   x += level.P * coarse_x;
-  gauss_seidel(A, b, x, false);
+  backward_sweep(A, b, x);
 }
 
 void AggregationMultigrid::apply(const RowMatrix& fine, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x) const {
+  if (!fine.isCompressed() || (!levels_.empty() && fine.rows() != levels_.front().P.rows()))
+    throw std::invalid_argument("multigrid: the fine matrix must be compressed and of the setup size");
   cycle(0, fine, b, x);
 }
 

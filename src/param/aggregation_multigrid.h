@@ -39,7 +39,8 @@ class AggregationMultigrid {
   void setup(const RowMatrix& A) { setup(A, Options{}); }
 
   // x = one V-cycle applied to b (n x 2), with `fine` on the finest level: the setup matrix or one
-  // of the same size whose diagonal is nonzero (its current values).
+  // of the same size (compressed, std::invalid_argument otherwise) with nonzero diagonal entries
+  // (hcut::AlgorithmError otherwise), e.g. the setup matrix's pattern with new values.
   void apply(const RowMatrix& fine, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x) const;
 
   int levels() const { return static_cast<int>(levels_.size()) + 1; }
