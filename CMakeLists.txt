@@ -77,7 +77,7 @@ hcut_add_module(mesh DEPS OpenMeshCore tinyobjloader::tinyobjloader)
 target_compile_definitions(hcut_mesh PUBLIC _USE_MATH_DEFINES)
 hcut_add_module(geodesic DEPS hcut_mesh)
 hcut_add_module(cut DEPS hcut_geodesic)
-hcut_add_module(param DEPS hcut_mesh Eigen3::Eigen)
+hcut_add_module(param DEPS hcut_mesh Eigen3::Eigen Threads::Threads)
 # UMFPACK (SuiteSparse, libsuitesparse-dev) for the parameterization's linear solver, when present.
 find_path(UMFPACK_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse)
 find_library(UMFPACK_LIBRARY umfpack)

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mesh/errors.h"
+#include "param/detail/two_columns.h"
 
 namespace hcut {
 
@@ -60,62 +61,47 @@ Eigen::VectorXd inverse_diagonal(const RowMatrix& A) {
   return d;
 }
 
-// One forward Gauss-Seidel sweep on A x = b from x = 0 (both columns), then the residual b - A x.
+// One forward Gauss-Seidel sweep on A x = b from x = 0 (column c), then the residual b - A x.
 // From zero, row i only sees the new values of the rows before it, and afterwards its residual is
 // what the rows after it contribute: each row is read once for each half. Eigen's compressed rows
 // are sorted by column, so each half is a contiguous range.
 void forward_sweep_from_zero(const RowMatrix& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x,
-                             Eigen::MatrixX2d& residual) {
+                             Eigen::MatrixX2d& residual, int c) {
   const int n = static_cast<int>(A.rows());
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
   const double* value = A.valuePtr();
   std::vector<int> diagonal(n);
-  x.resize(n, 2);
   for (int i = 0; i < n; ++i) {
-    double s0 = b(i, 0), s1 = b(i, 1);
+    double s = b(i, c);
     int k = outer[i];
-    for (; k < outer[i + 1] && inner[k] < i; ++k) {
-      s0 -= value[k] * x(inner[k], 0);
-      s1 -= value[k] * x(inner[k], 1);
-    }
+    for (; k < outer[i + 1] && inner[k] < i; ++k) s -= value[k] * x(inner[k], c);
     if (k == outer[i + 1] || inner[k] != i || value[k] == 0)
       throw AlgorithmError("multigrid: row " + std::to_string(i) + " has no diagonal entry");
     diagonal[i] = k;
-    x(i, 0) = s0 / value[k];
-    x(i, 1) = s1 / value[k];
+    x(i, c) = s / value[k];
   }
-  residual.resize(n, 2);
   for (int i = 0; i < n; ++i) {
-    double r0 = 0, r1 = 0;
-    for (int k = diagonal[i] + 1; k < outer[i + 1]; ++k) {
-      r0 -= value[k] * x(inner[k], 0);
-      r1 -= value[k] * x(inner[k], 1);
-    }
-    residual(i, 0) = r0;
-    residual(i, 1) = r1;
+    double r = 0;
+    for (int k = diagonal[i] + 1; k < outer[i + 1]; ++k) r -= value[k] * x(inner[k], c);
+    residual(i, c) = r;
   }
 }
 
-// One backward Gauss-Seidel sweep on A x = b (both columns).
-void backward_sweep(const RowMatrix& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x) {
+// One backward Gauss-Seidel sweep on A x = b (column c).
+void backward_sweep(const RowMatrix& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x, int c) {
   const int n = static_cast<int>(A.rows());
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
   const double* value = A.valuePtr();
   for (int i = n - 1; i >= 0; --i) {
-    double s0 = b(i, 0), s1 = b(i, 1), diagonal = 0;
+    double s = b(i, c), diagonal = 0;
     for (int k = outer[i]; k < outer[i + 1]; ++k) {
       const int j = inner[k];
-      if (j == i) {
-        diagonal = value[k];
-        continue;
-      }
-      s0 -= value[k] * x(j, 0);
-      s1 -= value[k] * x(j, 1);
+      if (j == i) diagonal = value[k];
+      else s -= value[k] * x(j, c);
     }
-    x(i, 0) = s0 / diagonal;
-    x(i, 1) = s1 / diagonal;
+    x(i, c) = s / diagonal;
   }
 }
 
@@ -171,13 +157,19 @@ void AggregationMultigrid::cycle(int l, const RowMatrix& fine, const Eigen::Matr
   }
   const Level& level = levels_[l];
   const RowMatrix& A = l == 0 ? fine : level.A;
-  Eigen::MatrixX2d residual;
-  forward_sweep_from_zero(A, b, x, residual);
-  const Eigen::MatrixX2d coarse_b = level.R * residual;
+  const long n = A.rows();
+  Eigen::MatrixX2d residual(n, 2), coarse_b(level.R.rows(), 2);
+  x.resize(n, 2);
+  detail::for_both_columns(n, [&](int c) {
+    forward_sweep_from_zero(A, b, x, residual, c);
+    coarse_b.col(c).noalias() = level.R * residual.col(c);
+  });
   Eigen::MatrixX2d coarse_x;
   cycle(l + 1, fine, coarse_b, coarse_x);
-  x += level.P * coarse_x;
-  backward_sweep(A, b, x);
+  detail::for_both_columns(n, [&](int c) {
+    x.col(c).noalias() += level.P * coarse_x.col(c);
+    backward_sweep(A, b, x, c);
+  });
 }
 
 void AggregationMultigrid::apply(const RowMatrix& fine, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x) const {

@@ -47,6 +47,9 @@ struct FixedBoundarySolver::Impl {
   // nullopt: multigrid did not converge in Auto mode (the caller falls back).
   std::optional<Eigen::MatrixX2d> solve_system(const Eigen::MatrixX2d& rhs);
   Eigen::MatrixX2d warm_start() const;
+  // A's pattern in the current numbering (values 1: solve() writes them), value_of_halfedge and
+  // value_of_diagonal.
+  void build_pattern();
 };
 
 bool umfpack_available() {
@@ -143,14 +146,38 @@ Eigen::MatrixX2d FixedBoundarySolver::Impl::warm_start() const {
   return x;
 }
 
-namespace {
-int value_index(const Eigen::SparseMatrix<double>& A, int row, int col) {
-  const int* begin = A.innerIndexPtr() + A.outerIndexPtr()[col];
-  const int* end = A.innerIndexPtr() + A.outerIndexPtr()[col + 1];
-  const int* it = std::lower_bound(begin, end, row);
-  return static_cast<int>(it - A.innerIndexPtr());
+// The pattern is structurally symmetric: column c (vertex j) holds row r (vertex i) exactly when
+// j has a halfedge to i, whose opposite (i -> j) is then the halfedge of entry (r, c). Each column
+// is built from its vertex's outgoing halfedges, sorted by row; a pair of vertices joined twice
+// shares one entry.
+void FixedBoundarySolver::Impl::build_pattern() {
+  const int n = static_cast<int>(row_vertex.size());
+  std::vector<int> outer(n + 1, 0), inner;
+  inner.reserve(row_vertex.size() * 7);
+  value_of_halfedge.assign(mesh.n_halfedges(), -1);
+  value_of_diagonal.assign(n, -1);
+  std::vector<std::pair<int, int>> column;  // (row, halfedge of the entry; -1 for the diagonal)
+  for (int c = 0; c < n; ++c) {
+    column.assign(1, {c, -1});
+    for (auto h : mesh.voh_range(mesh.vertex_handle(row_vertex[c]))) {
+      const int r = unknown[mesh.to_vertex_handle(h).idx()];
+      if (r >= 0) column.emplace_back(r, mesh.opposite_halfedge_handle(h).idx());
+    }
+    std::sort(column.begin(), column.end());
+    for (std::size_t k = 0; k < column.size(); ++k) {
+      if (k == 0 || column[k].first != column[k - 1].first) inner.push_back(column[k].first);
+      const int slot = static_cast<int>(inner.size()) - 1;
+      if (column[k].second < 0) value_of_diagonal[c] = slot;
+      else value_of_halfedge[column[k].second] = slot;
+    }
+    outer[c + 1] = static_cast<int>(inner.size());
+  }
+  A.resize(n, n);
+  A.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), A.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), A.innerIndexPtr());
+  std::fill(A.valuePtr(), A.valuePtr() + inner.size(), 1.0);
 }
-}  // namespace
 
 FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int>& fixed_vertices,
                                          const std::vector<Vec2>& fixed_positions,
@@ -186,75 +213,54 @@ FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int
     s.row_vertex.push_back(v.idx());
     s.position[v.idx()] = centroid;  // where the iterative backend starts
   }
-  // Every unknown must be connected to a fixed vertex, or its block is singular.
+  // Every unknown must be connected to a fixed vertex, or its block is singular. The search is
+  // breadth-first from the fixed vertices; `reach_order` lists the unknowns as it meets them.
+  std::vector<int> reach_order;
+  reach_order.reserve(n);
   {
     std::vector<char> reached(nv, 0);
-    std::vector<int> stack;
-    for (int v : fixed_vertices) {
-      reached[v] = 1;
-      stack.push_back(v);
-    }
-    while (!stack.empty()) {
-      const int v = stack.back();
-      stack.pop_back();
-      for (auto w : mesh.vv_range(mesh.vertex_handle(v)))
+    std::vector<int> queue(fixed_vertices.begin(), fixed_vertices.end());
+    for (int v : fixed_vertices) reached[v] = 1;
+    for (std::size_t head = 0; head < queue.size(); ++head)
+      for (auto w : mesh.vv_range(mesh.vertex_handle(queue[head])))
         if (!reached[w.idx()]) {
           reached[w.idx()] = 1;
-          stack.push_back(w.idx());
+          queue.push_back(w.idx());
+          if (s.unknown[w.idx()] >= 0) reach_order.push_back(w.idx());
         }
-    }
     for (int v : s.row_vertex)
       if (!reached[v])
         throw InputError("parameterization: vertex " + std::to_string(v) +
                          " is not connected to the fixed boundary");
   }
-  // Fill-reducing renumbering of the unknowns: approximate minimum degree on the (structurally
-  // symmetric) pattern, applied to rows and columns alike. (Eigen's SparseLU with AMDOrdering
-  // permutes only the columns and relies on pivoting for the rows; on these matrices that
-  // gives ~20x the fill, measured.)
-  auto pattern = [&](const std::vector<int>& number) {
-    std::vector<Eigen::Triplet<double>> t;
-    t.reserve(s.row_vertex.size() * 7);
-    for (int r = 0; r < n; ++r) {
-      const int row = number[r];
-      t.emplace_back(row, row, 1.0);
-      for (auto h : mesh.voh_range(mesh.vertex_handle(s.row_vertex[r]))) {
-        const int c = s.unknown[mesh.to_vertex_handle(h).idx()];
-        if (c >= 0) t.emplace_back(row, number[c], 1.0);
-      }
-    }
-    Eigen::SparseMatrix<double> M(n, n);
-    M.setFromTriplets(t.begin(), t.end());
-    return M;
-  };
-  std::vector<int> identity(n);
-  for (int r = 0; r < n; ++r) identity[r] = r;
   if (options.backend == LinearBackend::Auto) {
     s.auto_backend = true;
     s.options.backend = n >= options.auto_multigrid_unknowns ? LinearBackend::Multigrid : LinearBackend::SparseLU;
     if (s.options.backend == LinearBackend::Multigrid) s.fixed_vertices = fixed_vertices, s.fixed_positions = fixed_positions;
   }
-  if (n > 0 && s.options.backend != LinearBackend::Multigrid) {  // multigrid needs no fill-reducing order
+  auto renumber = [&](std::vector<int> row_vertex) {
+    s.row_vertex = std::move(row_vertex);
+    for (int r = 0; r < n; ++r) s.unknown[s.row_vertex[r]] = r;
+  };
+  if (s.options.backend == LinearBackend::Multigrid) {
+    // No fill to reduce: the unknowns in breadth-first order from the boundary, so that a row's
+    // neighbours lie close in memory (the sweeps and products are memory-bound).
+    renumber(std::move(reach_order));
+  } else if (n > 0) {
+    // Fill-reducing renumbering of the unknowns: approximate minimum degree on the (structurally
+    // symmetric) pattern, applied to rows and columns alike. (Eigen's SparseLU with AMDOrdering
+    // permutes only the columns and relies on pivoting for the rows; on these matrices that
+    // gives ~20x the fill.)
+    s.build_pattern();
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> amd;
-    Eigen::AMDOrdering<int>()(pattern(identity), amd);
+    Eigen::AMDOrdering<int>()(s.A, amd);
     const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse = amd.inverse();
     const auto& number = inverse.indices();  // new index of unknown r
     std::vector<int> row_vertex(n);
     for (int r = 0; r < n; ++r) row_vertex[number(r)] = s.row_vertex[r];
-    s.row_vertex = std::move(row_vertex);
-    for (int r = 0; r < n; ++r) s.unknown[s.row_vertex[r]] = r;
+    renumber(std::move(row_vertex));
   }
-  s.A = pattern(identity);
-  s.A.makeCompressed();
-  s.value_of_halfedge.assign(mesh.n_halfedges(), -1);
-  s.value_of_diagonal.resize(n);
-  for (int r = 0; r < n; ++r) {
-    s.value_of_diagonal[r] = value_index(s.A, r, r);
-    for (auto h : mesh.voh_range(mesh.vertex_handle(s.row_vertex[r]))) {
-      const int c = s.unknown[mesh.to_vertex_handle(h).idx()];
-      if (c >= 0) s.value_of_halfedge[h.idx()] = value_index(s.A, r, c);
-    }
-  }
+  s.build_pattern();
   // The rows are scaled to a unit diagonal and off-diagonal sum <= 1 (an M-matrix), which LU
   // factors stably without pivoting: prefer the diagonal pivot, and keep the AMD fill.
   if (n == 0) return;

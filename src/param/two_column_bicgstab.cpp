@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "param/detail/two_columns.h"
+
 namespace hcut {
 
 TwoColumnBicgstabResult two_column_bicgstab(
@@ -53,7 +55,7 @@ TwoColumnBicgstabResult two_column_bicgstab(
       p.col(c) = r.col(c) + beta * (p.col(c) - omega[c] * v.col(c));
     }
     precondition(p, y);
-    v.noalias() = A * y;
+    detail::for_both_columns(n, [&](int c) { v.col(c).noalias() = A * y.col(c); });
     for (int c = 0; c < 2; ++c) {
       if (done[c]) {
         s.col(c).setZero();
@@ -81,7 +83,7 @@ TwoColumnBicgstabResult two_column_bicgstab(
       continue;
     }
     precondition(s, z);
-    t.noalias() = A * z;
+    detail::for_both_columns(n, [&](int c) { t.col(c).noalias() = A * z.col(c); });
     for (int c = 0; c < 2; ++c) {
       if (done[c]) continue;
       const double tt = t.col(c).squaredNorm();
