@@ -7,6 +7,7 @@
 #include <random>
 
 #include "param/aggregation_multigrid.h"
+#include "param/detail/two_columns.h"
 #include "param/two_column_bicgstab.h"
 
 namespace hcut {
@@ -119,6 +120,27 @@ TEST(TwoColumnBicgstab, ReportsNonConvergence) {
   EXPECT_FALSE(r.converged);
   EXPECT_EQ(r.iterations, 3);
   EXPECT_GT(r.relative_residual, 1e-14);
+}
+
+TEST(ForBothColumns, RunsEachColumnOnceOnEitherPath) {
+  for (long rows : {10L, detail::kParallelColumnRows}) {
+    int calls[2] = {0, 0};
+    detail::for_both_columns(rows, [&](int c) { ++calls[c]; });
+    EXPECT_EQ(calls[0], 1) << rows;
+    EXPECT_EQ(calls[1], 1) << rows;
+  }
+}
+
+TEST(ForBothColumns, AnExceptionOfEitherColumnReachesTheCaller) {
+  for (int failing : {0, 1}) {
+    for (long rows : {10L, detail::kParallelColumnRows}) {
+      EXPECT_THROW(detail::for_both_columns(rows, [&](int c) {
+                     if (c == failing) throw std::runtime_error("column failed");
+                   }),
+                   std::runtime_error)
+          << failing << " " << rows;
+    }
+  }
 }
 
 }  // namespace
