@@ -64,28 +64,40 @@ Eigen::VectorXd inverse_diagonal(const RowMatrix& A) {
 // One forward Gauss-Seidel sweep on A x = b from x = 0 (column c), then the residual b - A x.
 // From zero, row i only sees the new values of the rows before it, and afterwards its residual is
 // what the rows after it contribute: each row is read once for each half. Eigen's compressed rows
-// are sorted by column, so each half is a contiguous range.
-void forward_sweep_from_zero(const RowMatrix& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x,
-                             Eigen::MatrixX2d& residual, int c) {
+// are sorted by column, so each half is a contiguous range; diagonal[i] is row i's diagonal slot.
+void forward_sweep_from_zero(const RowMatrix& A, const std::vector<int>& diagonal, const Eigen::MatrixX2d& b,
+                             Eigen::MatrixX2d& x, Eigen::MatrixX2d& residual, int c) {
   const int n = static_cast<int>(A.rows());
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
   const double* value = A.valuePtr();
-  std::vector<int> diagonal(n);
   for (int i = 0; i < n; ++i) {
     double s = b(i, c);
-    int k = outer[i];
-    for (; k < outer[i + 1] && inner[k] < i; ++k) s -= value[k] * x(inner[k], c);
-    if (k == outer[i + 1] || inner[k] != i || value[k] == 0)
-      throw AlgorithmError("multigrid: row " + std::to_string(i) + " has no diagonal entry");
-    diagonal[i] = k;
-    x(i, c) = s / value[k];
+    const int d = diagonal[i];
+    for (int k = outer[i]; k < d; ++k) s -= value[k] * x(inner[k], c);
+    x(i, c) = s / value[d];
   }
   for (int i = 0; i < n; ++i) {
     double r = 0;
     for (int k = diagonal[i] + 1; k < outer[i + 1]; ++k) r -= value[k] * x(inner[k], c);
     residual(i, c) = r;
   }
+}
+
+// The slot of each row's diagonal entry; hcut::AlgorithmError if one is missing or zero.
+std::vector<int> diagonal_slots(const RowMatrix& A) {
+  const int n = static_cast<int>(A.rows());
+  std::vector<int> slot(n);
+  for (int i = 0; i < n; ++i) {
+    const int* begin = A.innerIndexPtr() + A.outerIndexPtr()[i];
+    const int* end = A.innerIndexPtr() + A.outerIndexPtr()[i + 1];
+    const int* it = std::lower_bound(begin, end, i);
+    if (it == end || *it != i || A.valuePtr()[it - A.innerIndexPtr()] == 0 ||
+        !std::isfinite(A.valuePtr()[it - A.innerIndexPtr()]))
+      throw AlgorithmError("multigrid: zero, non-finite or missing diagonal entry in row " + std::to_string(i));
+    slot[i] = static_cast<int>(it - A.innerIndexPtr());
+  }
+  return slot;
 }
 
 // One backward Gauss-Seidel sweep on A x = b (column c).
@@ -111,8 +123,10 @@ void AggregationMultigrid::setup(const RowMatrix& A0, const Options& options) {
   levels_.clear();
   RowMatrix A = A0;
   A.makeCompressed();
+  fine_nonzeros_ = A.nonZeros();
   while (A.rows() > options.coarsest_size) {
     Level level;
+    level.diagonal = diagonal_slots(A);
     const Eigen::VectorXd inv_diagonal = inverse_diagonal(A);
     int count = 0;
     const std::vector<int> agg = aggregate(A, options.strength_threshold, count);
@@ -134,6 +148,7 @@ void AggregationMultigrid::setup(const RowMatrix& A0, const Options& options) {
     A = std::move(coarse);
   }
   inverse_diagonal(A);  // checks the coarsest diagonal too
+  work_.assign(levels_.size(), Workspace{});
   coarsest_ = A;
   coarsest_.makeCompressed();
   coarsest_lu_.analyzePattern(coarsest_);
@@ -158,14 +173,16 @@ void AggregationMultigrid::cycle(int l, const RowMatrix& fine, const Eigen::Matr
   const Level& level = levels_[l];
   const RowMatrix& A = l == 0 ? fine : level.A;
   const long n = A.rows();
-  Eigen::MatrixX2d residual(n, 2), coarse_b(level.R.rows(), 2);
+  Workspace& w = work_[l];
+  w.residual.resize(n, 2);
+  w.coarse_b.resize(level.R.rows(), 2);
   x.resize(n, 2);
   detail::for_both_columns(n, [&](int c) {
-    forward_sweep_from_zero(A, b, x, residual, c);
-    coarse_b.col(c).noalias() = level.R * residual.col(c);
+    forward_sweep_from_zero(A, level.diagonal, b, x, w.residual, c);
+    w.coarse_b.col(c).noalias() = level.R * w.residual.col(c);
   });
-  Eigen::MatrixX2d coarse_x;
-  cycle(l + 1, fine, coarse_b, coarse_x);
+  Eigen::MatrixX2d& coarse_x = w.coarse_x;
+  cycle(l + 1, fine, w.coarse_b, coarse_x);
   detail::for_both_columns(n, [&](int c) {
     x.col(c).noalias() += level.P * coarse_x.col(c);
     backward_sweep(A, b, x, c);
@@ -173,8 +190,14 @@ void AggregationMultigrid::cycle(int l, const RowMatrix& fine, const Eigen::Matr
 }
 
 void AggregationMultigrid::apply(const RowMatrix& fine, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x) const {
-  if (!fine.isCompressed() || (!levels_.empty() && fine.rows() != levels_.front().P.rows()))
-    throw std::invalid_argument("multigrid: the fine matrix must be compressed and of the setup size");
+  if (!levels_.empty()) {
+    const std::vector<int>& d = levels_.front().diagonal;
+    if (!fine.isCompressed() || fine.rows() != static_cast<Eigen::Index>(d.size()) ||
+        fine.nonZeros() != fine_nonzeros_)
+      throw std::invalid_argument("multigrid: the fine matrix must have the setup matrix's pattern");
+    for (std::size_t i = 0; i < d.size(); ++i)  // new values: a zero diagonal would divide by zero
+      if (fine.valuePtr()[d[i]] == 0) throw AlgorithmError("multigrid: zero diagonal entry in row " + std::to_string(i));
+  }
   cycle(0, fine, b, x);
 }
 

@@ -38,9 +38,9 @@ class AggregationMultigrid {
   void setup(const RowMatrix& A, const Options& options);
   void setup(const RowMatrix& A) { setup(A, Options{}); }
 
-  // x = one V-cycle applied to b (n x 2), with `fine` on the finest level: the setup matrix or one
-  // of the same size (compressed, std::invalid_argument otherwise) with nonzero diagonal entries
-  // (hcut::AlgorithmError otherwise), e.g. the setup matrix's pattern with new values.
+  // x = one V-cycle applied to b (n x 2), with `fine` on the finest level: the setup matrix or the
+  // same pattern (compressed) with new values (std::invalid_argument otherwise), its diagonal
+  // nonzero (hcut::AlgorithmError otherwise). Uses the object's work buffers: one call at a time.
   void apply(const RowMatrix& fine, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x) const;
 
   int levels() const { return static_cast<int>(levels_.size()) + 1; }
@@ -51,10 +51,16 @@ class AggregationMultigrid {
   struct Level {
     RowMatrix A;  // empty on level 0 (the caller's matrix is used)
     RowMatrix P, R;
+    std::vector<int> diagonal;  // slot of each row's diagonal entry in A (level 0: the setup matrix)
+  };
+  struct Workspace {
+    Eigen::MatrixX2d residual, coarse_b, coarse_x;
   };
   void cycle(int level, const RowMatrix& fine, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x) const;
 
   std::vector<Level> levels_;
+  mutable std::vector<Workspace> work_;  // per level, reused by every cycle
+  Eigen::Index fine_nonzeros_ = 0;
   Eigen::SparseMatrix<double> coarsest_;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> coarsest_lu_;
 };
