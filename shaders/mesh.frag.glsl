@@ -7,7 +7,7 @@ in FragData {
   float distance;
   vec2 uv;
   float stretch;
-  noperspective vec3 edge_px;
+  noperspective vec3 bary;
 } f_in;
 
 uniform int u_color_mode;       // 0 plain, 1 distance, 2 checkerboard, 3 stretch
@@ -19,7 +19,7 @@ uniform float u_max_distance;
 uniform int u_isolines;
 uniform float u_iso_spacing;    // distance between isolines (model units)
 uniform float u_iso_width;      // pixels
-uniform int u_wireframe;
+uniform int u_wireframe;        // only with per-corner drawing (the barycentrics need it)
 uniform float u_wire_width;     // pixels
 uniform float u_checker_count;  // squares per UV unit
 uniform float u_stretch_max;    // top of the stretch colour scale
@@ -62,7 +62,8 @@ void main() {
     color = mix(color, vec3(0.05, 0.05, 0.08), 0.85 * line_coverage(to_line_px, 0.5 * u_iso_width));
   }
   if (u_wireframe == 1) {
-    float e = min(f_in.edge_px.x, min(f_in.edge_px.y, f_in.edge_px.z));
+    vec3 px = f_in.bary / max(fwidth(f_in.bary), vec3(1e-6));  // pixels to each edge
+    float e = min(px.x, min(px.y, px.z));
     color = mix(color, vec3(0.08, 0.08, 0.10), 0.7 * line_coverage(e, 0.5 * u_wire_width));
   }
   frag_color = vec4(color, 1.0);

@@ -1,6 +1,9 @@
 #version 330 core
 // Surface vertex: per-corner attributes (position, shading normal, geodesic distance, UV, face
-// stretch). In the UV view (u_uv_layout = 1) the vertex is placed at its UV instead.
+// stretch). In the UV view (u_uv_layout = 1) the vertex is placed at its UV instead. The wireframe
+// needs no geometry stage: drawn per corner (3 vertices per face, glDrawArrays), corner k of a face
+// is vertex k mod 3 and carries the k-th unit barycentric; the fragment shader measures the pixel
+// distance to the edges from their screen-space derivatives.
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in float a_distance;
@@ -11,26 +14,14 @@ uniform mat4 u_model_view;
 uniform mat4 u_projection;
 uniform int u_uv_layout;
 
-#ifdef HCUT_NO_GEOMETRY_STAGE
-// Without wireframe the geometry stage is skipped (it is costly on software OpenGL): feed the
-// fragment shader directly, with edges "infinitely" far.
 out FragData {
   vec3 view_pos;
   vec3 view_normal;
   float distance;
   vec2 uv;
   float stretch;
-  noperspective vec3 edge_px;
+  noperspective vec3 bary;
 } v_out;
-#else
-out VertexData {
-  vec3 view_pos;
-  vec3 view_normal;
-  float distance;
-  vec2 uv;
-  float stretch;
-} v_out;
-#endif
 
 void main() {
   vec4 p = (u_uv_layout == 1) ? vec4(a_uv, 0.0, 1.0) : vec4(a_position, 1.0);
@@ -40,8 +31,7 @@ void main() {
   v_out.distance = a_distance;
   v_out.uv = a_uv;
   v_out.stretch = a_stretch;
-#ifdef HCUT_NO_GEOMETRY_STAGE
-  v_out.edge_px = vec3(1e6);
-#endif
+  int k = gl_VertexID % 3;
+  v_out.bary = vec3(k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0);
   gl_Position = u_projection * vp;
 }

@@ -10,7 +10,7 @@ include(${CMAKE_SOURCE_DIR}/third_party/imgui.cmake)
 # browser logic): unit-tested without a context.
 add_library(hcut_viewer_core STATIC camera.cpp camera_pair.cpp bvh.cpp worker.cpp view_options.cpp colormap.cpp
             shortcuts.cpp ui_state.cpp control_availability.cpp job_status.cpp output_path.cpp text_fit.cpp
-            help_content.cpp panel_layout.cpp file_browser.cpp)
+            help_content.cpp panel_layout.cpp file_browser.cpp view_layout.cpp cut_segments.cpp)
 target_include_directories(hcut_viewer_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(hcut_viewer_core PUBLIC glm::glm hcut_mesh Threads::Threads)
 
@@ -25,6 +25,7 @@ add_custom_command(
   COMMENT "Embedding shaders/*.glsl")
 
 add_executable(hcut-view
-  main.cpp app.cpp app_panels.cpp file_browser_draw.cpp job.cpp scene_data.cpp
-  gl_program.cpp gpu_buffers.cpp renderer.cpp offscreen_target.cpp ${hcut_shader_cpp})
+  main.cpp app.cpp app_views.cpp app_input.cpp app_panels.cpp app_overlays.cpp app_headless.cpp
+  file_browser_draw.cpp job.cpp scene_data.cpp report_json.cpp
+  gl_program.cpp gpu_buffers.cpp scene_gpu.cpp renderer.cpp offscreen_target.cpp ${hcut_shader_cpp})
 target_link_libraries(hcut-view PRIVATE hcut_version hcut_viewer_core hcut_pipeline hcut_geodesic hcut::imgui glfw OpenGL::GL)

@@ -1,6 +1,11 @@
-// hcut-view's application: the GLFW window and GL 3.3 core context, Dear ImGui, the render loop,
-// input (orbit / pan / zoom / pick, shortcuts, drag-and-drop), the worker hand-over, and the
-// headless screenshot and benchmark modes. Panels are in app_panels.cpp.
+// hcut-view's application. One class, its rooms in separate files:
+//   app.cpp           window and GL context, Dear ImGui, the interactive loop, the worker hand-over
+//   app_views.cpp     the screen layout (sidebar, view grid, captions, colour bars) and drawing the views
+//   app_input.cpp     the input map: mouse (orbit / pan / zoom / pick per view) and the key actions
+//   app_panels.cpp    the sidebar's panels, help, error popup, UI report
+//   app_overlays.cpp  what belongs to the picture: per-view captions (numbers, legend), colour bars
+//   app_headless.cpp  headless screenshot, export report, and the benchmark runners
+// The GPU copies of the scene live in SceneGpu (scene_gpu.h); the layout maths in view_layout.h.
 #pragma once
 
 #include <array>
@@ -10,25 +15,33 @@
 #include <string>
 #include <vector>
 
+#include <imgui.h>
+
 #include "viewer/camera_pair.h"
+#include "viewer/control_availability.h"
 #include "viewer/file_browser.h"
 #include "viewer/gl.h"
-#include "viewer/gpu_buffers.h"
 #include "viewer/job.h"
 #include "viewer/job_status.h"
 #include "viewer/model_load.h"
 #include "viewer/offscreen_target.h"
 #include "viewer/panel_layout.h"
 #include "viewer/renderer.h"
+#include "viewer/scene_gpu.h"
 #include "viewer/shortcuts.h"
 #include "viewer/ui_state.h"
-#include "viewer/control_availability.h"
-#include <imgui.h>
+#include "viewer/view_layout.h"
 #include "viewer/view_options.h"
 
 struct GLFWwindow;
 
 namespace hcut::view {
+
+// Pan and zoom of the UV views (all UV views share it: cameras are linked per kind).
+struct UvCamera {
+  double zoom = 1.0;
+  glm::dvec2 offset{0.0};  // in units of the view's half height
+};
 
 class App {
  public:
@@ -40,49 +53,46 @@ class App {
   int run();
 
  private:
-  struct ViewSlot {
-    Viewport vp;   // framebuffer pixels
-    int camera = 0;
-    int method = -1;
-    bool uv = false;
-  };
-
+  // app.cpp
   void init_window(bool visible);
   void init_gl();
   int run_interactive();
-  int run_headless();
-  bool open_and_wait();
-  int run_benchmark_frames();
-  int run_benchmark_pick();
-
   void request_open(const std::string& path);
   void request_source(int source);
   // After a slot's method changed: upload what the scene has, compute the cuts it lacks.
   void slot_methods_changed();
   void poll_worker();
   void apply_scene(std::shared_ptr<const SceneData> scene);
-  void upload_params();
-  void handle_input();
-  void apply_action(Action a, int camera);
-  void pick_at(double fb_x, double fb_y);
+  void sync_gpu();
+  void fit_cameras();
 
-  // px_scale: framebuffer pixels per logical (ImGui) pixel, for the room kept under the views.
-  int layout_views(int fb_w, int fb_h, float px_scale, std::array<ViewSlot, 2>& out) const;
-  void draw_views(int fb_w, int fb_h, float scale);
-  void draw_view(const ViewSlot& v);
+  // app_views.cpp
+  // The layout of a display of this logical size, with the sidebar when `with_sidebar`.
+  ScreenLayout screen(float display_w, float display_h, bool with_sidebar) const;
+  float sidebar_width(float display_w, float display_h) const;
+  // Which colour bars the picture needs (the distance map on a 3D view, the stretch map anywhere).
+  bool distance_bar_shown(const ScreenLayout& l) const;
+  bool stretch_bar_shown(const ScreenLayout& l) const;
+  float shared_stretch_top() const;
+  SurfaceStyle view_style(const ViewCell& v) const;
+  void draw_views(int fb_w, int fb_h, float px_scale);
+  void draw_view(const ViewCell& v, const Viewport& vp);
+  static Viewport to_viewport(const Rect& r, int fb_h, float px_scale);
   // Offscreen frame: views plus overlays (and the panels when with_panels), width x height pixels at
   // `scale` (pixel sizes and fonts scaled); leaves the pixels in rgba (top row first).
   void render_offscreen(int width, int height, float scale, bool with_panels, std::vector<uint8_t>& rgba);
   void take_ui_screenshot();
 
+  // app_input.cpp
+  void handle_input();
+  void apply_action(Action a, int camera);
+  void pick_at(const ViewCell& v, double x, double y);  // logical pixels inside v.area
+
   // app_panels.cpp
   void build_ui(bool with_panels, float scale);
   void panel_controls();
+  void sidebar_strip();
   void panel_help();
-  void overlays(float scale);
-  void overlay_colour_bar(float scale);
-  void overlay_legend(float scale);
-  void overlay_numbers(const ViewSlot& v, int index, ImVec2 top_left);
   void error_popup();
   void notice_overlay();
   // After a widget: records it when it reaches past the window's right edge (for --ui-report).
@@ -96,6 +106,20 @@ class App {
   // Writes ui_.export_path; returns false (and sets error_message_) when it cannot.
   bool export_cut_mesh();
 
+  // app_overlays.cpp
+  void overlays();
+  void overlay_caption(const ViewCell& v, int index);
+  void overlay_colour_bars();
+
+  // app_headless.cpp
+  int run_headless();
+  bool open_and_wait();
+  int run_benchmark_frames();
+  int run_benchmark_pick();
+  // The report of both methods: the 2x2 picture with the numbers beneath (PNG) and the numbers
+  // (JSON, as `hcut cut --json`), beside each other: png_path and png_path less ".png" plus ".json".
+  void export_report(const std::string& png_path, int width, int height, float scale);
+
   ViewOptions options_;
   UiState ui_;
   GLFWwindow* window_ = nullptr;
@@ -107,20 +131,14 @@ class App {
   uint64_t job_id_ = 0;
 
   std::unique_ptr<Renderer> renderer_;
-  std::unique_ptr<GpuSurface> surface_;
-  std::array<std::unique_ptr<GpuLines>, 4> class_lines_;
-  std::array<std::unique_ptr<GpuLines>, 2> cut_lines_, uv_boundary_;
-  std::unique_ptr<GpuLines> marker_;
+  std::unique_ptr<SceneGpu> gpu_;
   std::unique_ptr<OffscreenTarget> offscreen_;
-  const void* uploaded_model_ = nullptr;   // identity of what is on the GPU, to skip re-uploads
-  const void* uploaded_field_ = nullptr;
-  const void* uploaded_classes_ = nullptr;
-  const void* uploaded_methods_[2] = {nullptr, nullptr};
-  bool uploaded_param_circle_ = false;
-  const void* uploaded_params_[2] = {nullptr, nullptr};
 
   CameraPair cameras_;
-  int hover_view_ = 0;
+  UvCamera uv_camera_;
+  int hover_view_ = 0;              // the view under the mouse (index into the layout)
+  ScreenLayout layout_;             // this frame's layout (logical pixels), set by build_ui
+  bool sidebar_sized_ = false;      // the sidebar's first width is set; after that the user's resize wins
   FileBrowser browser_;
   RecentFiles recent_;
   std::string error_message_;       // shown in the error popup
@@ -146,8 +164,7 @@ class App {
     bool fps_shown = false;         // the frame-rate line (a screenshot has none)
   } audit_;
   bool offscreen_frame_ = false;    // the frame being built goes to a screenshot
-  std::array<ImVec2, 2> info_box_size_{};  // last frame's sizes of the per-view info boxes
-  float panel_right_ = 0;           // right edge of the panel in this frame (0: no panel)  // last frame's widths of the per-view info boxes
+  bool sidebar_drawn_ = false;      // this frame has the sidebar (with panels and not hidden)
   int screenshots_requested_ = 0;
   std::vector<std::string> dropped_;
 

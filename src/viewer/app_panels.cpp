@@ -22,51 +22,15 @@
 #include "viewer/output_path.h"
 #include "viewer/palette.h"
 #include "viewer/text_fit.h"
+#include "viewer/ui_widgets.h"
 
 namespace hcut::view {
 namespace {
-
-ImU32 to_imcolor(const glm::vec3& c, float a = 1.0f) { return ImGui::GetColorU32(ImVec4(c.r, c.g, c.b, a)); }
-
-void swatch(const glm::vec3& c) {
-  const ImVec2 p = ImGui::GetCursorScreenPos();
-  const float h = ImGui::GetTextLineHeight();
-  ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(p.x, p.y + 0.35f * h), ImVec2(p.x + 1.6f * h, p.y + 0.75f * h),
-                                            to_imcolor(c));
-  ImGui::Dummy(ImVec2(1.6f * h, h));
-  ImGui::SameLine();
-}
-
-const char* method_title(CutMethod m) {
-  switch (m) {
-    case CutMethod::Gu2002: return "original (Gu et al. 2002)";
-    case CutMethod::Crossing: return "paths crossing (new)";
-    case CutMethod::TreeCotree: return "tree-cotree (Eppstein 2003)";
-    case CutMethod::GreedyBasis: return "greedy loops at v_s (Erickson & Whittlesey 2005)";
-  }
-  return "?";
-}
 
 constexpr CutMethod kAllMethods[4] = {CutMethod::Gu2002, CutMethod::Crossing, CutMethod::TreeCotree,
                                       CutMethod::GreedyBasis};
 const char* const kMethodItems[4] = {"original (gu2002)", "paths crossing", "tree-cotree", "greedy basis"};
 const char* const kMethodShort[4] = {"original", "crossing", "tree-cotree", "greedy"};
-
-// Into a caller's buffer: the overlays run every frame and must not allocate.
-const char* stretch_text(const ParamDisplay* p, char (&buf)[128]) {
-  if (!p) return "n/a";
-  if (p->flipped > 0 || !std::isfinite(p->l2))
-    std::snprintf(buf, sizeof buf, "inf (%d flipped)", p->flipped);
-  else
-    std::snprintf(buf, sizeof buf, "L2 %.3f  Linf %.3f", p->l2, p->linf);
-  return buf;
-}
-
-// The overlays' text shrinks with the panel's in small windows.
-float overlay_font_scale() {
-  const ImVec2 d = ImGui::GetIO().DisplaySize;
-  return panel_layout(d.x, d.y).font_scale;
-}
 
 // The desktop's file manager on `folder` (xdg-open, detached: the shell backgrounds it and exits).
 // False when there is no xdg-open to ask.
@@ -79,26 +43,40 @@ bool open_folder(const std::string& folder) {
   return waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
-constexpr ImGuiWindowFlags kOverlayFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                                           ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
-                                           ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoInputs;
 }  // namespace
 
 void App::build_ui(bool with_panels, float scale) {
+  (void)scale;
   ImGui::GetIO().FontGlobalScale = 1.0f;
   audit_.clipped.clear();
   audit_.info_boxes.clear();
-  panel_right_ = with_panels && ui_.show_panel
-                     ? panel_layout(ImGui::GetIO().DisplaySize.x, ImGui::GetIO().DisplaySize.y).panel.right()
-                     : 0.0f;
-  overlays(scale);
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  sidebar_drawn_ = with_panels && ui_.show_panel;
+  layout_ = screen(display.x, display.y, with_panels);
+  overlays();
   if (with_panels) {
-    if (ui_.show_panel) panel_controls();
+    if (ui_.show_panel) {
+      if (ui_.sidebar_collapsed) sidebar_strip();
+      else panel_controls();
+    }
     if (ui_.show_help) panel_help();
     if (auto chosen = browser_.draw(&ui_.show_browser)) request_open(*chosen);
   }
   if (!offscreen_frame_) notice_overlay();
   error_popup();
+}
+
+// The collapsed sidebar: a strip with the button that expands it.
+void App::sidebar_strip() {
+  const Rect& r = layout_.sidebar;
+  ImGui::SetNextWindowPos(ImVec2(r.x, r.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(r.w, r.h), ImGuiCond_Always);
+  ImGui::Begin("##strip", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove);
+  audit_.panel = {r.x, r.y, r.w, r.h};
+  if (ImGui::Button(">", ImVec2(-1, 0))) ui_.sidebar_collapsed = false;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("expand the sidebar (Tab)");
+  ImGui::End();
 }
 
 namespace {
@@ -168,16 +146,25 @@ SceneFacts App::scene_facts() const {
 void App::panel_controls() {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   const PanelLayout layout = panel_layout(display.x, display.y);
-  ImGui::SetNextWindowPos(ImVec2(layout.panel.x, layout.panel.y), ImGuiCond_Always);
-  ImGui::SetNextWindowSizeConstraints(ImVec2(layout.panel.w, 0), ImVec2(layout.panel.w, layout.panel.h));
-  ImGui::SetNextWindowBgAlpha(0.88f);
+  // The sidebar owns the left of the window, full height; the user resizes it at its right edge
+  // (the views follow), and collapses it to a strip.
+  const Rect& side = layout_.sidebar;
+  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(200.0f, 0.3f * display.x), display.y),
+                                      ImVec2(0.45f * display.x, display.y));
+  if (!sidebar_sized_ || offscreen_frame_) ImGui::SetNextWindowSize(ImVec2(side.w, side.h), ImGuiCond_Always);
+  sidebar_sized_ = true;
+  ImGui::SetNextWindowBgAlpha(1.0f);
   // The frame rate goes in the title (measured in the window only: a screenshot has none).
   char title[64];
   audit_.fps_shown = !offscreen_frame_;
   if (audit_.fps_shown) std::snprintf(title, sizeof title, "hcut-view   %.1f fps###panel", fps_);
   else std::snprintf(title, sizeof title, "hcut-view###panel");
-  const bool visible = ImGui::Begin(title, &ui_.show_panel, ImGuiWindowFlags_AlwaysAutoResize);
+  const bool visible = ImGui::Begin(title, nullptr,
+                                    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                        ImGuiWindowFlags_NoBringToFrontOnFocus);
   audit_.panel = {ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowWidth(), ImGui::GetWindowHeight()};
+  if (!offscreen_frame_) ui_.sidebar_width = ImGui::GetWindowWidth();  // the user's resize, for the next layout
   if (!visible) {
     ImGui::End();
     return;
@@ -284,14 +271,13 @@ void App::panel_controls() {
 
   if (section("View", true)) {
     int lay = static_cast<int>(ui_.layout);
-    ImGui::RadioButton("single", &lay, 0);
-    flow(checkbox_w("side by side"));
-    ImGui::RadioButton("side by side", &lay, 1);
-    flow(checkbox_w("UV"));
-    ImGui::RadioButton("UV", &lay, 2);
-    audit_fit("layout: UV");
-    ui_.layout = static_cast<Layout>(lay);
-    if (ui_.layout == Layout::SideBySide) {
+    const char* layouts[] = {"single 3D view", "3D | 3D (two methods)", "UV map of one method", "UV | UV (two methods)",
+                             "2x2: 3D above UV, per method"};
+    ImGui::SetNextItemWidth(fill_leaving("layout"));
+    if (ImGui::Combo("layout", &lay, layouts, 5)) ui_.layout = static_cast<Layout>(lay);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("keys 1-5");
+    audit_fit("layout");
+    if (shows_both_slots(ui_.layout)) {
       // Any two methods side by side, one combo per view, both on one row.
       const ImGuiStyle& st = ImGui::GetStyle();
       const float labels = ImGui::CalcTextSize("left").x + ImGui::CalcTextSize("right").x + 2.0f * st.ItemInnerSpacing.x;
@@ -340,6 +326,15 @@ void App::panel_controls() {
     ImGui::SetNextItemWidth(fill_leaving("colour"));
     if (ImGui::Combo("colour", &c, colours, 4)) ui_.style.color = static_cast<ColorMode>(c);
     audit_fit("colour");
+    bool uv_shown = false;
+    for (int i = 0; i < layout_.count; ++i) uv_shown |= layout_.views[i].uv;
+    if (uv_shown) {
+      int uc = static_cast<int>(ui_.uv_color);
+      ImGui::SetNextItemWidth(fill_leaving("UV colour"));
+      if (ImGui::Combo("UV colour", &uc, colours, 4)) ui_.uv_color = static_cast<ColorMode>(uc);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("the UV maps' colouring; stretch uses one scale for both methods");
+      audit_fit("UV colour");
+    }
     checkbox_if("isolines", &ui_.style.isolines, avail.isolines);
     ImGui::SameLine();
     ImGui::BeginDisabled(!shown_value(ui_.style.isolines, avail.isolines));
@@ -350,9 +345,10 @@ void App::panel_controls() {
     ImGui::SliderFloat("isoline width", &ui_.style.iso_width, 0.5f, 5.0f, "%.1f px");
     ImGui::EndDisabled();
     audit_fit("isoline count and width");
-    if (ui_.style.color == ColorMode::Checkerboard) {
-      ImGui::SetNextItemWidth(fill_leaving("squares"));
-      ImGui::SliderFloat("squares", &ui_.style.checker_count, 2, 64);
+    if (ui_.style.color == ColorMode::Checkerboard || (uv_shown && ui_.uv_color == ColorMode::Checkerboard)) {
+      ImGui::SetNextItemWidth(fill_leaving("squares per UV unit"));
+      ImGui::SliderFloat("squares per UV unit", &ui_.style.checker_count, 2, 128, "%.0f");
+      audit_fit("squares per UV unit");
     }
     ImGui::Checkbox("wireframe", &ui_.style.wireframe);
     flow(checkbox_w("v_s marker"));
@@ -366,25 +362,34 @@ void App::panel_controls() {
     }
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("orthographic projection (O)");
     audit_fit("ortho");
-    if (ImGui::Button("Fit") && scene_ && scene_->model) cameras_.fit(scene_->model->lo, scene_->model->hi);
+    if (ImGui::Button("Fit")) fit_cameras();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("frame the model at 80%% of the view's height (F)");
     flow(button_w("Reset camera"));
-    if (ImGui::Button("Reset camera")) cameras_.reset();
+    if (ImGui::Button("Reset camera")) {
+      cameras_.reset();
+      uv_camera_ = {};
+    }
     flow(checkbox_w("link"));
     bool linked = cameras_.linked();
     if (ImGui::Checkbox("link", &linked)) cameras_.set_linked(linked);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("the side-by-side views share one camera (L)");
     flow(button_w("Help"));
     if (ImGui::Button("Help")) ui_.show_help = !ui_.show_help;
+    flow(button_w("<<"));
+    if (ImGui::Button("<<")) ui_.sidebar_collapsed = true;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("collapse the sidebar (Tab); the views take its room");
     audit_fit("Help");
   }
 
   if (section("Edges and cuts", true)) {
-    static const char* names[4] = {"green: windows from both sides", "blue: non-propagation",
-                                   "red: E~ (green+blue, pruned)", "yellow: E^ (next to E~)"};
-    static constexpr glm::vec3 colours4[4] = {palette::kGreen, palette::kBlue, palette::kRed, palette::kYellow};
+    static const char* names_paper[4] = {"green: windows from both sides", "blue: non-propagation",
+                                         "red: E~ (green+blue, pruned)", "yellow: E^ (next to E~)"};
+    static const char* names_cb[4] = {"bluish green: windows from both sides", "blue: non-propagation",
+                                      "vermillion: E~ (green+blue, pruned)", "yellow: E^ (next to E~)"};
+    const char* const* names = ui_.colour_blind_palette ? names_cb : names_paper;
     for (int k = 0; k < 4; ++k) {
       // Swatch, box, then the name (the box's label is only its id).
-      swatch(colours4[k]);
+      swatch(palette::class_colour(k, ui_.colour_blind_palette));
       char id[16];
       std::snprintf(id, sizeof id, "##class%d", k);
       checkbox_if(id, &ui_.show_class[k], avail.classes);
@@ -420,14 +425,21 @@ void App::panel_controls() {
     for (int slot = 0; slot < 2; ++slot) {
       char label[96];
       std::snprintf(label, sizeof label, "%s cut (%s)##cut%d", kMethodShort[static_cast<int>(ui_.slot_method[slot])],
-                    palette::cut_colour_name(ui_.slot_method[slot]), slot);
-      swatch(palette::cut_colour(ui_.slot_method[slot]));
+                    palette::cut_colour_name(ui_.slot_method[slot], ui_.colour_blind_palette), slot);
+      swatch(palette::cut_colour(ui_.slot_method[slot], ui_.colour_blind_palette));
       checkbox_if(label, &ui_.show_cut[slot], avail.cut[slot]);
       audit_fit(label);
     }
     ImGui::SetNextItemWidth(fill_leaving("line width"));
     ImGui::SliderFloat("line width", &ui_.line_width, 1.0f, 8.0f, "%.1f px");
     audit_fit("line width");
+    ImGui::Checkbox("colour-blind palette", &ui_.colour_blind_palette);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Okabe-Ito colours for classes and cuts (the paper's are the default)");
+    flow(checkbox_w("cut by segment"));
+    ImGui::Checkbox("cut by segment", &ui_.cut_by_segment);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("each branch of the cut its own colour, as on the UV boundary (always in the 2x2 layout)");
+    audit_fit("cut by segment");
   }
 
   if (section("Screenshot, camera, export", false)) {
@@ -442,7 +454,7 @@ void App::panel_controls() {
     flow(checkbox_w("with panels"));
     ImGui::Checkbox("with panels", &ui_.screenshot_ui);
     audit_fit("with panels");
-    if (ui_.layout == Layout::SideBySide) {
+    if (shows_both_slots(ui_.layout)) {
       flow(checkbox_w("both views"));
       ImGui::Checkbox("both views", &ui_.screenshot_pair);
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("both views, or only the one under the mouse");
@@ -478,6 +490,24 @@ void App::panel_controls() {
     ImGui::EndDisabled();
     if (!ex.enabled && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", ex.why_not.c_str());
     audit_fit("Export cut mesh + UV");
+    ImGui::BeginDisabled(!(scene_ && scene_->result && scene_facts().param[0] && scene_facts().param[1]));
+    if (ImGui::Button("Export report")) {
+      try {
+        const std::string png = unique_output_path("hcut-report.png").string();
+        int w = 0, h = 0;
+        glfwGetFramebufferSize(window_, &w, &h);
+        export_report(png, w, h, 1.0f);
+        notify_written(png + " (and .json)");
+      } catch (const std::exception& e) {
+        error_message_ = e.what();
+        error_pending_ = true;
+        error_from_job_ = false;
+      }
+    }
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+      ImGui::SetTooltip("hcut-report.png: both methods' 3D and UV views with their numbers; hcut-report.json: the numbers");
+    audit_fit("Export report");
   }
   ImGui::PopTextWrapPos();
   audit_.panel_scroll_max = ImGui::GetScrollMaxY();
@@ -552,7 +582,7 @@ void App::notice_overlay() {
   }
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   // Top centre of the room beside the panel (the info boxes are at the bottom, the legend top right).
-  ImGui::SetNextWindowPos(ImVec2(0.5f * (panel_right_ + display.x), 8.0f), ImGuiCond_Always, ImVec2(0.5f, 0.0f));
+  ImGui::SetNextWindowPos(ImVec2(0.5f * (layout_.sidebar.right() + display.x), 8.0f), ImGuiCond_Always, ImVec2(0.5f, 0.0f));
   ImGui::SetNextWindowBgAlpha(0.95f);
   ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(0.9f * display.x, display.y));
   ImGui::Begin("##notice", nullptr,
@@ -634,7 +664,17 @@ void App::write_ui_report(const std::string& path) {
   o << "],\n \"model_line\": \"" << as_drawn.model_line << "\",\n \"content_heights\": {";
   for (std::size_t i = 0; i < heights.size(); ++i)
     o << (i ? ", " : "") << "\"" << heights[i].first << "\": " << std::lround(heights[i].second);
-  o << "},\n \"fps_shown\": " << (as_drawn.fps_shown ? "true" : "false") << ",\n \"clipped\": [";
+  o << "},\n \"sidebar\": ";
+  rect(layout_.sidebar);
+  o << ",\n \"views\": [";
+  for (int i = 0; i < layout_.count; ++i) {
+    o << (i ? ", " : "");
+    rect(layout_.views[i].area);
+  }
+  // Per view, the top of the stretch colour scale it is drawn with (one scale for every view).
+  o << "],\n \"stretch_top\": [";
+  for (int i = 0; i < layout_.count; ++i) o << (i ? ", " : "") << view_style(layout_.views[i]).stretch_max;
+  o << "],\n \"fps_shown\": " << (as_drawn.fps_shown ? "true" : "false") << ",\n \"clipped\": [";
   for (std::size_t i = 0; i < clipped.size(); ++i) o << (i ? ", " : "") << "\"" << clipped[i] << "\"";
   o << "]}\n";
   write_file_atomically(path, o.str());
@@ -655,164 +695,11 @@ void App::error_popup() {
   }
 }
 
-// ---- Overlays (part of the picture) --------------------------------------------------------------
-
-void App::overlays(float scale) {
-  if (!scene_ || !scene_->model) return;
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  std::array<ViewSlot, 2> views;
-  const int n = layout_views(static_cast<int>(display.x), static_cast<int>(display.y), 1.0f, views);
-  // Where the boxes go, from their sizes in the last frame.
-  float centres[2];
-  Rect boxes[2];
-  for (int i = 0; i < n; ++i) {
-    centres[i] = static_cast<float>(views[i].vp.x) + 0.5f * static_cast<float>(views[i].vp.width);
-    boxes[i].w = info_box_size_[i].x;
-    boxes[i].h = info_box_size_[i].y;
-  }
-  place_info_boxes(boxes, centres, n, panel_right_, display.x, display.y);
-  for (int i = 0; i < n; ++i) overlay_numbers(views[i], i, ImVec2(boxes[i].x, boxes[i].y));
-  overlay_legend(scale);
-  overlay_colour_bar(scale);
-}
-
-void App::overlay_numbers(const ViewSlot& v, int index, ImVec2 top_left) {
-  char name[32];
-  std::snprintf(name, sizeof name, "##numbers%d", index);
-  ImGui::SetNextWindowPos(top_left, ImGuiCond_Always);
-  ImGui::SetNextWindowBgAlpha(0.65f);
-  ImGui::Begin(name, nullptr, kOverlayFlags);
-  ImGui::SetWindowFontScale(overlay_font_scale());
-  const MethodDisplay* md = v.method >= 0 ? scene_->method(ui_.slot_method[v.method]) : nullptr;
-  if (v.method >= 0) {
-    swatch(palette::cut_colour(ui_.slot_method[v.method]));
-    ImGui::Text("%s%s", method_title(ui_.slot_method[v.method]),
-                v.uv ? (ui_.param_circle ? ", UV circle" : ", UV square") : "");
-  } else {
-    ImGui::TextUnformatted("geodesic field");
-  }
-  if (md) {
-    ImGui::Text("cut length %.4g (%.4g before shortening), %d cut edges", md->length, md->length_before, md->cut_edges);
-    ImGui::Text("time %.3f s (cut %.3f, shorten %.3f, param %.3f)", md->time_s, md->times.cut, md->times.shorten,
-                md->times.param);
-    char buf[128];
-    ImGui::Text("square: %s", stretch_text(md->param(false), buf));
-    ImGui::Text("circle: %s", stretch_text(md->param(true), buf));
-  } else if (v.method >= 0) {
-    ImGui::TextDisabled(worker_.busy() ? "computing..." : "no cut computed");
-  }
-  if (scene_->field) {
-    ImGui::Text("v_s = %d, geodesic %.1f ms", scene_->field->source, 1000.0 * scene_->field->time_s);
-  }
-  info_box_size_[index] = ImGui::GetWindowSize();
-  audit_.info_boxes.push_back({ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowWidth(),
-                               ImGui::GetWindowHeight()});
-  ImGui::End();
-}
-
-void App::overlay_legend(float /*scale*/) {
-  // Which line sets are visible anywhere in the picture.
-  std::array<ViewSlot, 2> views;
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const int n = layout_views(static_cast<int>(display.x), static_cast<int>(display.y), 1.0f, views);
-  bool cut[2] = {false, false};
-  bool any3d = false;
-  for (int i = 0; i < n; ++i) {
-    if (views[i].uv) continue;
-    any3d = true;
-    if (views[i].method >= 0 && ui_.show_cut[views[i].method] && cut_lines_[views[i].method]->count() > 0)
-      cut[views[i].method] = true;
-  }
-  // Only what is drawn (draw_view hides the classes while another model loads, and in the UV layout).
-  any3d = any3d && control_availability(ui_, scene_facts()).classes.enabled;
-  bool classes = false;
-  for (int k = 0; k < 4; ++k) classes |= any3d && ui_.show_class[k] && class_lines_[k]->count() > 0;
-  const bool uv = n == 1 && views[0].uv;
-  if (!cut[0] && !cut[1] && !classes && !uv) return;
-  ImGui::SetNextWindowPos(ImVec2(display.x - 8.0f, 8.0f), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
-  ImGui::SetNextWindowBgAlpha(0.65f);
-  ImGui::Begin("##legend", nullptr, kOverlayFlags);
-  ImGui::SetWindowFontScale(overlay_font_scale());
-  for (int slot = 0; slot < 2; ++slot) {
-    if (!cut[slot] || (slot == 1 && cut[0] && ui_.slot_method[1] == ui_.slot_method[0])) continue;
-    swatch(palette::cut_colour(ui_.slot_method[slot]));
-    ImGui::Text("cut, %s: %s", method_title(ui_.slot_method[slot]), palette::cut_colour_name(ui_.slot_method[slot]));
-  }
-  const bool any_cut = cut[0] || cut[1];
-  static const char* names[4] = {"green: windows from both sides", "blue: non-propagation",
-                                 "red: E~ (green + blue, pruned)", "yellow: E^ (neighbours of E~)"};
-  static constexpr glm::vec3 colours4[4] = {palette::kGreen, palette::kBlue, palette::kRed, palette::kYellow};
-  for (int k = 0; k < 4; ++k) {
-    if (!any3d || !ui_.show_class[k] || class_lines_[k]->count() == 0) continue;
-    const bool pale = k == kYellow && any_cut;
-    swatch(pale ? palette::kPaleYellow : colours4[k]);
-    if (pale) ImGui::TextUnformatted("pale yellow: E^ (not a cut; yellow is also the original's cut)");
-    else ImGui::TextUnformatted(names[k]);
-  }
-  if (any_cut && (ui_.show_class[kRed] && class_lines_[kRed]->count() > 0))
-    ImGui::TextDisabled("thin red = E~ class, thick red = crossing cut");
-  int classes_shown = 0;
-  for (int k = 0; k < 4; ++k) classes_shown += any3d && ui_.show_class[k] && class_lines_[k]->count() > 0;
-  if (classes_shown + (any_cut ? 1 : 0) >= 2)
-    ImGui::TextDisabled("an edge in several sets: the narrower line inside the wider");
-  if (uv) {
-    swatch(palette::kUVBoundary);
-    ImGui::TextUnformatted("disk boundary (the cut, opened)");
-  }
-  ImGui::End();
-}
-
-void App::overlay_colour_bar(float /*scale*/) {
-  const ColorMode mode = ui_.style.color;
-  const bool distance = mode == ColorMode::Distance && scene_->field;
-  const MethodDisplay* md = nullptr;
-  std::array<ViewSlot, 2> views;
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const int n = layout_views(static_cast<int>(display.x), static_cast<int>(display.y), 1.0f, views);
-  for (int i = 0; i < n && !md; ++i)
-    if (views[i].method >= 0) md = scene_->method(ui_.slot_method[views[i].method]);
-  const ParamDisplay* p = md ? md->param(ui_.param_circle) : nullptr;
-  const bool stretch = mode == ColorMode::Stretch && p;
-  if (!distance && !stretch) return;
-  const float lo = distance ? 0.0f : 1.0f;
-  const float hi = distance ? static_cast<float>(scene_->field->max_distance) : p->stretch_max_shown;
-  ImGui::SetNextWindowPos(ImVec2(display.x - 8.0f, 0.5f * display.y), ImGuiCond_Always, ImVec2(1.0f, 0.5f));
-  ImGui::SetNextWindowBgAlpha(0.65f);
-  ImGui::Begin("##colourbar", nullptr, kOverlayFlags);
-  ImGui::SetWindowFontScale(overlay_font_scale());
-  ImGui::TextUnformatted(distance ? "geodesic distance" : "stretch L2(T)");
-  const float bar_h = std::min(260.0f, 0.5f * display.y), bar_w = 18.0f;
-  const ImVec2 p0 = ImGui::GetCursorScreenPos();
-  ImDrawList* dl = ImGui::GetWindowDrawList();
-  const int steps = 32;
-  for (int i = 0; i < steps; ++i) {
-    // Top = high values.
-    const float t1 = 1.0f - float(i) / steps, t0 = 1.0f - float(i + 1) / steps;
-    const glm::vec3 c1 = distance ? distance_colormap(t1) : stretch_colormap(t1);
-    const glm::vec3 c0 = distance ? distance_colormap(t0) : stretch_colormap(t0);
-    const float y0 = p0.y + bar_h * i / steps, y1 = p0.y + bar_h * (i + 1) / steps;
-    dl->AddRectFilledMultiColor(ImVec2(p0.x, y0), ImVec2(p0.x + bar_w, y1), to_imcolor(c1), to_imcolor(c1),
-                                to_imcolor(c0), to_imcolor(c0));
-  }
-  const int ticks = 5;
-  for (int i = 0; i < ticks; ++i) {
-    const float t = float(i) / (ticks - 1);
-    const float y = p0.y + bar_h * (1.0f - t);
-    dl->AddLine(ImVec2(p0.x + bar_w, y), ImVec2(p0.x + bar_w + 5, y), IM_COL32(230, 230, 230, 255));
-    char label[32];
-    std::snprintf(label, sizeof label, "%.3g%s", lo + t * (hi - lo), (!distance && i == ticks - 1) ? "+" : "");
-    dl->AddText(ImVec2(p0.x + bar_w + 8, y - 0.5f * ImGui::GetTextLineHeight()), IM_COL32(230, 230, 230, 255), label);
-  }
-  ImGui::Dummy(ImVec2(bar_w + 70.0f, bar_h));
-  if (distance && ui_.style.isolines)
-    ImGui::Text("isolines every %.3g", ui_.style.iso_spacing);
-  ImGui::End();
-}
-
 // ---- Files ---------------------------------------------------------------------------------------
 
 void App::save_camera() {
-  const CameraState s = cameras_.camera(ui_.layout == Layout::SideBySide ? hover_view_ : 0).state();
+  const int view_slot = hover_view_ < layout_.count ? std::max(layout_.views[hover_view_].slot, 0) : 0;
+  const CameraState s = cameras_.camera(shows_both_slots(ui_.layout) ? view_slot : 0).state();
   try {
     write_file_atomically(ui_.camera_path, camera_to_json(s));
     notify_written(std::filesystem::absolute(ui_.camera_path).lexically_normal().string());

@@ -36,6 +36,36 @@ void Camera::fit(const glm::dvec3& lo, const glm::dvec3& hi) {
   home_ = s;
 }
 
+void Camera::frame(std::span<const glm::vec3> points, double aspect, double fill) {
+  if (points.empty()) return;
+  aspect = std::max(aspect, 1e-6);
+  fill = std::clamp(fill, 0.05, 1.0);
+  const glm::dvec3 r = right(), u = up(), f = forward();
+  // Centre the points' extent across the view.
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const glm::vec3& p : points) {
+    const glm::dvec3 d = glm::dvec3(p) - state_.target;
+    const double x = glm::dot(d, r), y = glm::dot(d, u);
+    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  }
+  state_.target += 0.5 * (x0 + x1) * r + 0.5 * (y0 + y1) * u;
+  const double t = std::tan(0.5 * state_.fov_y) * fill;
+  // Orthographic: the half height at the target is the visible half height. Perspective: each point
+  // at depth distance + z must lie within the frustum shrunk by `fill`.
+  double ortho = 0, persp = 0, nearest = 0;
+  for (const glm::vec3& p : points) {
+    const glm::dvec3 d = glm::dvec3(p) - state_.target;
+    const double x = std::abs(glm::dot(d, r)), y = std::abs(glm::dot(d, u)), z = glm::dot(d, f);
+    const double need = std::max(y / t, x / (t * aspect));
+    ortho = std::max(ortho, need);
+    persp = std::max(persp, need - z);
+    nearest = std::max(nearest, -z);
+  }
+  const double d = state_.orthographic ? ortho : std::max(persp, nearest + 0.05 * state_.scene_radius);
+  state_.distance = std::max(d, 1e-3 * state_.scene_radius);
+  home_ = state_;
+}
+
 void Camera::orbit(double dx, double dy, double viewport_height) {
   const double rate = kPi / std::max(viewport_height, 1.0);
   state_.yaw -= dx * rate;

@@ -3,6 +3,7 @@
 // so its maths is unit-tested without a context.
 #pragma once
 
+#include <span>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -35,6 +36,10 @@ class Camera {
   // Frames the box [lo, hi] from the default direction and remembers the result for reset().
   void fit(const glm::dvec3& lo, const glm::dvec3& hi);
   void reset() { state_ = home_; }
+  // After fit(): moves the target and distance (direction kept) so that `points` fill the fraction
+  // `fill` of a viewport of this aspect: of its height, or of its width when that limits; centred.
+  // Remembered for reset(). No points: nothing changes.
+  void frame(std::span<const glm::vec3> points, double aspect, double fill = 0.8);
 
   // Mouse motion in pixels; the viewport height sets the rate (a full-height drag = half a turn).
   void orbit(double dx, double dy, double viewport_height);

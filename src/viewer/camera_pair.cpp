@@ -22,4 +22,10 @@ void CameraPair::reset() {
   cameras_[1].reset();
 }
 
+void CameraPair::fit(const glm::dvec3& lo, const glm::dvec3& hi, std::span<const glm::vec3> points, double aspect,
+                     double fill) {
+  fit(lo, hi);
+  for (Camera& c : cameras_) c.frame(points, aspect, fill);
+}
+
 }  // namespace hcut::view

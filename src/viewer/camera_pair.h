@@ -20,6 +20,9 @@ class CameraPair {
   // Fits both (the same bounds), whatever the link.
   void fit(const glm::dvec3& lo, const glm::dvec3& hi);
   void reset();
+  // Fits both to the box, then frames the points at `fill` of a viewport of this aspect (Camera::frame).
+  void fit(const glm::dvec3& lo, const glm::dvec3& hi, std::span<const glm::vec3> points, double aspect,
+           double fill = 0.8);
 
  private:
   Camera cameras_[2];

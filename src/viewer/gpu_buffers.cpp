@@ -104,13 +104,37 @@ void GpuSurface::draw(int slot, bool per_corner) const {
   glDrawArrays(GL_TRIANGLES, 0, count_);
 }
 
-GpuLines::GpuLines() { glGenVertexArrays(1, &vao_); }
-GpuLines::~GpuLines() { glDeleteVertexArrays(1, &vao_); }
+std::size_t GpuSurface::bytes() const {
+  std::size_t b = position_.bytes() + normal_.bytes() + distance_.bytes() + vertex_position_.bytes() +
+                  vertex_normal_.bytes() + vertex_distance_.bytes() + indices_.bytes();
+  for (int s = 0; s < 2; ++s) b += uv_[s].bytes() + stretch_[s].bytes();
+  return b;
+}
+
+GpuLines::GpuLines() {
+  glGenVertexArrays(1, &vao_segments_);
+  glGenVertexArrays(1, &vao_points_);
+}
+GpuLines::~GpuLines() {
+  glDeleteVertexArrays(1, &vao_segments_);
+  glDeleteVertexArrays(1, &vao_points_);
+}
 
 void GpuLines::set(const std::vector<glm::vec3>& points) {
   buffer_.upload(points.data(), points.size() * sizeof(glm::vec3));
   count_ = static_cast<GLsizei>(points.size());
-  attach(vao_, 0, buffer_, 3);
+  attach(vao_points_, 0, buffer_, 3);
+  // Segment i's end points are points 2i and 2i + 1: one instance per 24 bytes.
+  glBindVertexArray(vao_segments_);
+  glBindBuffer(GL_ARRAY_BUFFER, buffer_.id());
+  for (GLuint loc = 0; loc < 2; ++loc) {
+    glVertexAttribPointer(loc, 3, GL_FLOAT, GL_FALSE, 2 * sizeof(glm::vec3),
+                          reinterpret_cast<const void*>(loc * sizeof(glm::vec3)));
+    glVertexAttribDivisor(loc, 1);
+    glEnableVertexAttribArray(loc);
+  }
+  glBindVertexArray(0);
+  set_colours({});
 }
 
 void GpuLines::set(const std::vector<glm::vec2>& points) {
@@ -119,10 +143,31 @@ void GpuLines::set(const std::vector<glm::vec2>& points) {
   set(scratch_);
 }
 
-void GpuLines::draw(GLenum mode) const {
+void GpuLines::set_colours(const std::vector<glm::vec3>& per_segment) {
+  has_colours_ = !per_segment.empty() && per_segment.size() * 2 == static_cast<std::size_t>(count_);
+  colours_.upload(has_colours_ ? per_segment.data() : nullptr, has_colours_ ? per_segment.size() * sizeof(glm::vec3) : 0);
+  glBindVertexArray(vao_segments_);
+  if (has_colours_) {
+    glBindBuffer(GL_ARRAY_BUFFER, colours_.id());
+    glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glVertexAttribDivisor(2, 1);
+    glEnableVertexAttribArray(2);
+  } else {
+    glDisableVertexAttribArray(2);
+  }
+  glBindVertexArray(0);
+}
+
+void GpuLines::draw_segments() const {
+  if (count_ < 2) return;
+  glBindVertexArray(vao_segments_);
+  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, count_ / 2);
+}
+
+void GpuLines::draw_points() const {
   if (count_ == 0) return;
-  glBindVertexArray(vao_);
-  glDrawArrays(mode, 0, count_);
+  glBindVertexArray(vao_points_);
+  glDrawArrays(GL_POINTS, 0, count_);
 }
 
 }  // namespace hcut::view

@@ -21,6 +21,7 @@ class GlBuffer {
   void upload(const void* data, std::size_t bytes, GLenum target = GL_ARRAY_BUFFER);  // STATIC_DRAW
   GLuint id() const { return id_; }
   bool empty() const { return bytes_ == 0; }
+  std::size_t bytes() const { return bytes_; }
 
  private:
   GLuint id_ = 0;
@@ -47,6 +48,7 @@ class GpuSurface {
   // stand in for missing data).
   void draw(int slot, bool per_corner) const;
   GLsizei vertex_count() const { return count_; }
+  std::size_t bytes() const;  // GPU memory of all its buffers
 
  private:
   GLuint vao_[2] = {0, 0};
@@ -59,7 +61,8 @@ class GpuSurface {
   bool has_param_[2] = {false, false};
 };
 
-// A set of segments (2 points each), drawn as GL_LINES for the thick-line geometry shader.
+// A set of segments (2 points each) drawn as instanced screen-space quads (lines.vert.glsl: no
+// geometry stage), optionally with a colour per segment; or a set of points (the v_s marker).
 class GpuLines {
  public:
   GpuLines();
@@ -68,14 +71,20 @@ class GpuLines {
   GpuLines& operator=(const GpuLines&) = delete;
   void set(const std::vector<glm::vec3>& points);
   void set(const std::vector<glm::vec2>& points);  // 2D (z = 0), for the UV view
+  // One colour per segment (empty: the draw call's colour).
+  void set_colours(const std::vector<glm::vec3>& per_segment);
+  bool has_colours() const { return has_colours_; }
   void clear() { count_ = 0; }
-  void draw(GLenum mode = GL_LINES) const;
-  GLsizei count() const { return count_; }
+  void draw_segments() const;  // 4 vertices per instance, one instance per segment
+  void draw_points() const;
+  GLsizei count() const { return count_; }  // points (2 per segment)
+  std::size_t bytes() const { return buffer_.bytes() + colours_.bytes(); }
 
  private:
-  GLuint vao_ = 0;
-  GlBuffer buffer_;
+  GLuint vao_segments_ = 0, vao_points_ = 0;
+  GlBuffer buffer_, colours_;
   GLsizei count_ = 0;
+  bool has_colours_ = false;
   std::vector<glm::vec3> scratch_;  // reused for 2D uploads
 };
 

@@ -14,12 +14,13 @@ ViewTransform transform_3d(const Camera& camera, const Viewport& vp) {
   return t;
 }
 
-ViewTransform transform_uv(const glm::vec2& lo, const glm::vec2& hi, const Viewport& vp, float fill) {
+ViewTransform transform_uv(const glm::vec2& lo, const glm::vec2& hi, const Viewport& vp, float fill, float zoom,
+                           glm::vec2 offset) {
   const glm::vec2 centre = 0.5f * (lo + hi);
   const glm::vec2 size = glm::max(hi - lo, glm::vec2(1e-6f));
   const float aspect = static_cast<float>(vp.aspect());
   // Half extents of the visible region so the box fills `fill` of the limiting side.
-  float half_h = 0.5f * std::max(size.y, size.x / aspect) / fill;
+  float half_h = 0.5f * std::max(size.y, size.x / aspect) / (fill * std::max(zoom, 1e-3f));
   float half_w = half_h * aspect;
   ViewTransform t;
   t.model_view = glm::mat4(1.0f);
@@ -27,16 +28,15 @@ ViewTransform transform_uv(const glm::vec2& lo, const glm::vec2& hi, const Viewp
   t.projection[0][0] = 1.0f / half_w;
   t.projection[1][1] = 1.0f / half_h;
   t.projection[2][2] = -1.0f;
-  t.projection[3][0] = -centre.x / half_w;
-  t.projection[3][1] = -centre.y / half_h;
+  t.projection[3][0] = -centre.x / half_w + offset.x / aspect;
+  t.projection[3][1] = -centre.y / half_h + offset.y;
   t.orthographic = true;
   return t;
 }
 
 Renderer::Renderer()
-    : mesh_({"mesh.vert.glsl"}, {"mesh.geom.glsl"}, {"colormap.glsl", "mesh.frag.glsl"}),
-      mesh_direct_({"mesh.vert.glsl"}, {}, {"colormap.glsl", "mesh.frag.glsl"}, "#define HCUT_NO_GEOMETRY_STAGE 1\n"),
-      lines_({"lines.vert.glsl"}, {"lines.geom.glsl"}, {"lines.frag.glsl"}),
+    : mesh_({"mesh.vert.glsl"}, {}, {"colormap.glsl", "mesh.frag.glsl"}),
+      lines_({"lines.vert.glsl"}, {}, {"lines.frag.glsl"}),
       point_({"point.vert.glsl"}, {}, {"point.frag.glsl"}) {}
 
 void Renderer::begin_view(const Viewport& vp, const glm::vec3& background) {
@@ -53,7 +53,7 @@ void Renderer::draw_surface(const ViewTransform& t, const Viewport& vp, const Gp
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
-  GlProgram& prog = s.wireframe ? mesh_ : mesh_direct_;
+  GlProgram& prog = mesh_;
   prog.use();
   prog.set("u_model_view", t.model_view);
   prog.set("u_projection", t.projection);
@@ -72,14 +72,15 @@ void Renderer::draw_surface(const ViewTransform& t, const Viewport& vp, const Gp
   prog.set("u_wire_width", s.wire_width * scale_);
   prog.set("u_checker_count", s.checker_count);
   prog.set("u_stretch_max", s.stretch_max);
-  // Per-corner data only where it matters: UVs (checkerboard, UV layout) and per-face stretch.
-  const bool per_corner = s.uv_layout || s.color == ColorMode::Checkerboard || s.color == ColorMode::Stretch;
+  // Per-corner data only where it matters: UVs (checkerboard, UV layout), per-face stretch, and the
+  // wireframe's barycentrics; else the indexed form (a third of the vertex work).
+  const bool per_corner =
+      s.uv_layout || s.color == ColorMode::Checkerboard || s.color == ColorMode::Stretch || s.wireframe;
   surface.draw(slot, per_corner);
 }
 
-void Renderer::draw_lines(const ViewTransform& t, const Viewport& vp, const GpuLines& lines,
-                          const glm::vec3& color, float width_px, float alpha, bool hard_edge) {
-  if (lines.count() == 0) return;
+void Renderer::draw_lines(const ViewTransform& t, const Viewport& vp, const GpuLines& lines, const LineStyle& ls) {
+  if (lines.count() < 2) return;
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   glEnable(GL_BLEND);
@@ -89,11 +90,13 @@ void Renderer::draw_lines(const ViewTransform& t, const Viewport& vp, const GpuL
   lines_.set("u_model_view", t.model_view);
   lines_.set("u_projection", t.projection);
   lines_.set("u_viewport", glm::vec2(vp.width, vp.height));
-  lines_.set("u_width", width_px * scale_);
+  lines_.set("u_width", ls.width_px * scale_);
   lines_.set("u_depth_bias", t.orthographic ? 2e-3f : 1e-3f);
-  lines_.set("u_color", glm::vec4(color, alpha));
-  lines_.set("u_hard_edge", hard_edge ? 1 : 0);
-  lines.draw(GL_LINES);
+  lines_.set("u_color", glm::vec4(ls.color, ls.alpha));
+  lines_.set("u_hard_edge", ls.hard_edge ? 1 : 0);
+  lines_.set("u_outline", ls.outline_px * scale_);
+  lines_.set("u_per_segment_colour", ls.per_segment && lines.has_colours() ? 1 : 0);
+  lines.draw_segments();
   glDepthMask(GL_TRUE);
 }
 
@@ -109,7 +112,7 @@ void Renderer::draw_marker(const ViewTransform& t, const GpuLines& point, float 
   point_.set("u_projection", t.projection);
   point_.set("u_size", size_px * scale_);
   point_.set("u_depth_bias", 4e-3f);
-  point.draw(GL_POINTS);
+  point.draw_points();
 }
 
 }  // namespace hcut::view

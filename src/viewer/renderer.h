@@ -1,5 +1,5 @@
 // Draws views of the scene with the viewer's shaders: the shaded surface (colour modes, isolines,
-// wireframe), thick line sets, the v_s marker, and the 2D UV layout. GL thread only.
+// wireframe), thick line sets (instanced quads), the v_s marker, and the 2D UV layout. GL thread only.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -23,8 +23,10 @@ struct ViewTransform {
 };
 
 ViewTransform transform_3d(const Camera& camera, const Viewport& vp);
-// The UV view: the box [lo, hi] centred in the viewport, filling a fraction `fill` of its smaller side.
-ViewTransform transform_uv(const glm::vec2& lo, const glm::vec2& hi, const Viewport& vp, float fill = 0.9f);
+// The UV view: the box [lo, hi] centred in the viewport, filling a fraction `fill` of its smaller side,
+// then zoomed by `zoom` about the centre and moved by `offset` (in half heights of the view).
+ViewTransform transform_uv(const glm::vec2& lo, const glm::vec2& hi, const Viewport& vp, float fill = 0.9f,
+                           float zoom = 1.0f, glm::vec2 offset = glm::vec2(0.0f));
 
 class Renderer {
  public:
@@ -34,16 +36,22 @@ class Renderer {
   void begin_view(const Viewport& vp, const glm::vec3& background);
   void draw_surface(const ViewTransform& t, const Viewport& vp, const GpuSurface& surface, int slot,
                     const SurfaceStyle& style);
-  // hard_edge: no anti-aliased rim (line sets drawn over each other keep their own colours).
-  void draw_lines(const ViewTransform& t, const Viewport& vp, const GpuLines& lines, const glm::vec3& color,
-                  float width_px, float alpha = 1.0f, bool hard_edge = false);
+  struct LineStyle {
+    glm::vec3 color{1.0f};
+    float width_px = 2.0f;
+    float alpha = 1.0f;
+    bool hard_edge = false;     // no anti-aliased rim (line sets drawn over each other keep their own colours)
+    float outline_px = 0.0f;    // dark rim on each side (cuts), 0: none
+    bool per_segment = false;   // the set's own colours, where it has them
+  };
+  void draw_lines(const ViewTransform& t, const Viewport& vp, const GpuLines& lines, const LineStyle& style);
   void draw_marker(const ViewTransform& t, const GpuLines& point, float size_px);
   float scale() const { return scale_; }
   // Pixel sizes (line widths, marker) are multiplied by this, for 2x-4x screenshots.
   void set_scale(float s) { scale_ = s; }
 
  private:
-  GlProgram mesh_, mesh_direct_, lines_, point_;  // mesh_direct_: no geometry stage (no wireframe)
+  GlProgram mesh_, lines_, point_;  // no geometry stages: they are slow on software OpenGL
   float scale_ = 1.0f;
 };
 

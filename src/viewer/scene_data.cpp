@@ -6,6 +6,7 @@
 
 #include "mesh/errors.h"
 #include "mesh/topology.h"
+#include "viewer/cut_segments.h"
 
 namespace hcut::view {
 namespace {
@@ -35,7 +36,7 @@ std::vector<int> face_vertices(const Mesh& mesh, int f) {
 }
 
 ParamDisplay make_param_display(const ModelData& model, const Result& r, const DiskMesh& disk,
-                                const ParamResult& param) {
+                                const ParamResult& param, const std::vector<int>& edge_segment) {
   ParamDisplay d;
   d.shape = param.shape;
   d.l2 = param.stretch.l2;
@@ -103,6 +104,9 @@ ParamDisplay make_param_display(const ModelData& model, const Result& r, const D
     d.boundary_segments.emplace_back(float(param.uv[b][0]), float(param.uv[b][1]));
     d.boundary_segments_3d.push_back(to_vec3(disk.mesh.point(disk.mesh.vertex_handle(a))));
     d.boundary_segments_3d.push_back(to_vec3(disk.mesh.point(disk.mesh.vertex_handle(b))));
+    // The mesh edge this boundary edge is a copy of, through the vertices it was split from.
+    const auto h = r.mesh.find_halfedge(r.mesh.vertex_handle(disk.input_vertex[a]), r.mesh.vertex_handle(disk.input_vertex[b]));
+    d.boundary_segment.push_back(h.is_valid() ? edge_segment[r.mesh.edge_handle(h).idx()] : -1);
   }
   return d;
 }
@@ -112,16 +116,21 @@ std::shared_ptr<const MethodDisplay> make_method_display(const ModelData& model,
   auto d = std::make_shared<MethodDisplay>();
   d->method = m.method;
   require(m.cut.in_cut.size() == r.mesh.n_edges(), "cut flags != edges");
+  const std::vector<int> segment = cut_segments(r.mesh, m.cut.in_cut);
   for (int e = 0; e < static_cast<int>(r.mesh.n_edges()); ++e)
-    if (m.cut.in_cut[e]) push_edge(r.mesh, e, d->cut_segments);
+    if (m.cut.in_cut[e]) {
+      push_edge(r.mesh, e, d->cut_segments);
+      d->cut_segment.push_back(segment[e]);
+      d->segment_count = std::max(d->segment_count, segment[e] + 1);
+    }
   d->cut_edges = static_cast<int>(d->cut_segments.size() / 2);
   d->length = m.length;
   d->length_before = m.length_before;
   d->times = m.time;
   d->time_s = m.time.total;
   d->disk = m.disk_check;
-  if (m.square) d->square = make_param_display(model, r, m.disk, *m.square);
-  if (m.circle) d->circle = make_param_display(model, r, m.disk, *m.circle);
+  if (m.square) d->square = make_param_display(model, r, m.disk, *m.square, segment);
+  if (m.circle) d->circle = make_param_display(model, r, m.disk, *m.circle, segment);
   return d;
 }
 

@@ -54,6 +54,7 @@ struct ParamDisplay {
   std::vector<float> corner_stretch;          // 3 per input face: the face's normalized L2(T); -1 none
   std::vector<glm::vec2> boundary_segments;   // the disk's boundary loop in UV, 2 per segment
   std::vector<glm::vec3> boundary_segments_3d;// the same loop on the surface
+  std::vector<int> boundary_segment;          // per boundary segment: the cut segment it is a copy of (-1 none)
   glm::vec2 uv_lo{0.0f}, uv_hi{1.0f};
   double l2 = 0, linf = 0;
   int flipped = 0, iterations = 0;
@@ -64,6 +65,8 @@ struct ParamDisplay {
 struct MethodDisplay {
   CutMethod method = CutMethod::Crossing;
   std::vector<glm::vec3> cut_segments;  // 2 per cut edge
+  std::vector<int> cut_segment;         // per cut edge: its segment of the cut graph (cut_segments.h)
+  int segment_count = 0;
   int cut_edges = 0;
   double length = 0, length_before = 0;
   double time_s = 0;                    // the method's total time (cut, shorten, param)

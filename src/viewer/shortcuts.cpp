@@ -9,7 +9,7 @@ namespace hcut::view {
 namespace {
 constexpr int kModMask = GLFW_MOD_SHIFT | GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER;
 
-constexpr std::array<Shortcut, 17> kShortcuts{{
+constexpr std::array<Shortcut, 20> kShortcuts{{
     {GLFW_KEY_F, 0, Action::FitModel, "F", "fit model"},
     {GLFW_KEY_R, 0, Action::ResetCamera, "R", "reset camera"},
     {GLFW_KEY_O, 0, Action::ToggleOrthographic, "O", "perspective / orthographic"},
@@ -18,12 +18,15 @@ constexpr std::array<Shortcut, 17> kShortcuts{{
     {GLFW_KEY_C, 0, Action::CycleColour, "C", "cycle colour: plain, distance, checkerboard, stretch"},
     {GLFW_KEY_M, 0, Action::CycleMethod, "M", "cycle method: field, left slot, right slot"},
     {GLFW_KEY_1, 0, Action::LayoutSingle, "1", "single view"},
-    {GLFW_KEY_2, 0, Action::LayoutSideBySide, "2", "side by side"},
-    {GLFW_KEY_3, 0, Action::LayoutUV, "3", "UV layout"},
+    {GLFW_KEY_2, 0, Action::LayoutSideBySide, "2", "side by side: 3D | 3D"},
+    {GLFW_KEY_3, 0, Action::LayoutUV, "3", "UV layout of one method"},
+    {GLFW_KEY_4, 0, Action::LayoutUVPair, "4", "both UV maps: UV | UV"},
+    {GLFW_KEY_5, 0, Action::LayoutGrid, "5", "2x2: each method's surface above its UV map"},
     {GLFW_KEY_L, 0, Action::ToggleLinkedCameras, "L", "link / unlink the side-by-side cameras"},
     {GLFW_KEY_S, 0, Action::SaveScreenshot, "S", "save screenshot"},
     {GLFW_KEY_O, GLFW_MOD_CONTROL, Action::OpenBrowser, "Ctrl+O", "open a model (or drop a file on the window)"},
-    {GLFW_KEY_P, 0, Action::TogglePanel, "P", "show / hide the panel"},
+    {GLFW_KEY_P, 0, Action::TogglePanel, "P", "show / hide the sidebar"},
+    {GLFW_KEY_TAB, 0, Action::ToggleSidebar, "Tab", "collapse / expand the sidebar"},
     {GLFW_KEY_ESCAPE, 0, Action::CancelJob, "Esc", "cancel the running job; close the file browser"},
     {GLFW_KEY_H, 0, Action::ToggleHelp, "H", "this help"},
     {GLFW_KEY_F1, 0, Action::ToggleHelp, "F1", "this help"},

@@ -12,7 +12,7 @@ namespace hcut::view {
 
 enum class Action {
   FitModel, ResetCamera, ToggleOrthographic, ToggleWireframe, ToggleIsolines, ToggleLinkedCameras,
-  LayoutSingle, LayoutSideBySide, LayoutUV, CycleMethod, CycleColour, TogglePanel, SaveScreenshot,
+  LayoutSingle, LayoutSideBySide, LayoutUV, LayoutUVPair, LayoutGrid, ToggleSidebar, CycleMethod, CycleColour, TogglePanel, SaveScreenshot,
   OpenBrowser, CancelJob, ToggleHelp,
 };
 

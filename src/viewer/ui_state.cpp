@@ -20,7 +20,11 @@ UiState initial_ui_state(const ViewOptions& options) {
       ui.slot_method = options.compare;
       break;
   }
-  if (options.view == ViewKind::UV) ui.layout = Layout::UV;
+  if (options.view == ViewKind::UV) ui.layout = options.method == ViewMethod::Compare ? Layout::UVPair : Layout::UV;
+  if (options.view == ViewKind::SurfaceAndUV) ui.layout = Layout::Grid;
+  ui.colour_blind_palette = options.colour_blind;
+  if (options.checker > 0) ui.style.checker_count = static_cast<float>(options.checker);
+  if (options.colour >= 0) ui.uv_color = static_cast<ColorMode>(options.colour);
   if (options.colour >= 0) ui.style.color = static_cast<ColorMode>(options.colour);
   if (options.show_classes) ui.show_class = {true, true, true, true};
   if (options.wireframe) ui.style.wireframe = true;

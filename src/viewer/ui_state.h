@@ -10,7 +10,10 @@
 
 namespace hcut::view {
 
-enum class Layout { Single, SideBySide, UV };
+// Single: one surface view; SideBySide: 3D|3D of the two slots; UV: one method's map; UVPair: UV|UV;
+// Grid: 2x2, a column per slot (surface above, UV map below).
+enum class Layout { Single, SideBySide, UV, UVPair, Grid };
+constexpr bool shows_both_slots(Layout l) { return l == Layout::SideBySide || l == Layout::UVPair || l == Layout::Grid; }
 
 struct UiState {
   Layout layout = Layout::Single;
@@ -19,6 +22,7 @@ struct UiState {
   std::array<CutMethod, 2> slot_method{CutMethod::Gu2002, CutMethod::Crossing};
   bool param_circle = false;
   SurfaceStyle style;
+  ColorMode uv_color = ColorMode::Stretch;  // the UV views' colouring: stretch is what tells two maps apart
   int iso_count = 20;
   std::array<bool, 4> show_class{false, false, false, false};
   std::array<bool, 2> show_cut{true, true};  // the user's choice; drawn only where the cut exists and is in view
@@ -26,7 +30,11 @@ struct UiState {
   bool show_marker = true;
   bool show_help = false;
   bool show_browser = false;
-  bool show_panel = true;
+  bool show_panel = true;       // the sidebar (P); hidden, the views take the whole window
+  bool sidebar_collapsed = false;  // a narrow strip with an expand button
+  float sidebar_width = 0;      // logical pixels, as the user resized it; 0: panel_layout's width
+  bool colour_blind_palette = false;  // Okabe-Ito colours instead of the paper's (the paper's stay default)
+  bool cut_by_segment = false;  // 3D cut coloured by segment (always where a UV map is beside it)
   bool auto_cuts = true;        // after the field, run both methods
   int source_edit = 0;
   std::string screenshot_path = "hcut-view.png";  // relative: to the folder hcut-view started in

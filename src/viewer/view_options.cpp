@@ -27,9 +27,10 @@ const char* view_usage() {
   return "usage: hcut-view [MESH] [--source V]\n"
          "                 [--method gu2002|crossing|tree-cotree|greedy-basis|compare] [--compare A,B]\n"
          "                 [--param square|circle] [--screenshot OUT.png] [--size WxH]\n"
-         "                 [--view 3d|uv] [--scale 1-4] [--ui] [--camera CAM.json]\n"
+         "                 [--view 3d|uv|3d+uv] [--scale 1-4] [--ui] [--camera CAM.json]\n"
          "                 [--colour plain|distance|checker|stretch] [--classes] [--wireframe]\n"
-         "                 [--classes-rule paper|locus]\n"
+         "                 [--classes-rule paper|locus] [--palette paper|colour-blind] [--checker N]\n"
+         "                 [--export-report OUT.png]\n"
          "                 [--export-obj CUT.obj]\n"
          "                 [--benchmark-frames N] [--benchmark-pick] [--ui-report OUT.json]\n"
          "       hcut-view --version\n";
@@ -85,7 +86,8 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
       const std::string& v = value();
       if (v == "3d") o.view = ViewKind::Surface3D;
       else if (v == "uv") o.view = ViewKind::UV;
-      else throw UsageError("--view: expected 3d or uv, got '" + v + "'");
+      else if (v == "3d+uv") o.view = ViewKind::SurfaceAndUV;
+      else throw UsageError("--view: expected 3d, uv or 3d+uv, got '" + v + "'");
     } else if (a == "--screenshot") {
       o.screenshot = value();
       if (o.screenshot.empty()) throw UsageError("--screenshot: empty file name");
@@ -117,6 +119,18 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
       const std::string& c = value();
       if (c != "paper" && c != "locus") throw UsageError("--classes-rule: expected paper or locus, got '" + c + "'");
       o.locus_classes = c == "locus";
+    } else if (a == "--palette") {
+      const std::string& p = value();
+      if (p != "paper" && p != "colour-blind" && p != "color-blind")
+        throw UsageError("--palette: expected paper or colour-blind, got '" + p + "'");
+      o.colour_blind = p != "paper";
+    } else if (a == "--checker") {
+      o.checker = to_int(value(), a);
+      if (o.checker < 1 || o.checker > 256) throw UsageError("--checker: expected 1..256 squares per UV unit");
+    } else if (a == "--export-report") {
+      o.export_report = value();
+      if (o.export_report.size() < 5 || o.export_report.substr(o.export_report.size() - 4) != ".png")
+        throw UsageError("--export-report: expected a file name ending in .png (the JSON goes beside it)");
     } else if (a == "--wireframe") {
       o.wireframe = true;
     } else if (a == "--export-obj") {
@@ -143,6 +157,18 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
   if (!o.export_obj.empty() && o.method == ViewMethod::Field) o.method = ViewMethod::Crossing;
   if (o.view == ViewKind::UV && o.method == ViewMethod::Field)
     o.method = ViewMethod::Crossing;  // the UV layout belongs to a method's cut
+  if (o.view == ViewKind::SurfaceAndUV) {
+    if (o.method_given && o.method != ViewMethod::Compare)
+      throw UsageError("--view 3d+uv shows both methods (the 2x2 of --method compare), not --method alone");
+    o.method = ViewMethod::Compare;
+  }
+  if (!o.export_report.empty()) {
+    if (!o.screenshot.empty()) throw UsageError("--export-report is a headless run of its own: without --screenshot");
+    if (o.method_given && o.method != ViewMethod::Compare)
+      throw UsageError("--export-report compares two methods: --method compare or --compare A,B, or neither");
+    o.method = ViewMethod::Compare;
+    o.view = ViewKind::SurfaceAndUV;
+  }
   return o;
 }
 

@@ -26,7 +26,7 @@ struct UsageError : std::runtime_error {
 };
 
 enum class ViewMethod { Field, Gu2002, Crossing, TreeCotree, GreedyBasis, Compare };
-enum class ViewKind { Surface3D, UV };
+enum class ViewKind { Surface3D, UV, SurfaceAndUV };  // --view 3d | uv | 3d+uv (the 2x2 of compare)
 
 struct ViewOptions {
   std::string mesh_path;            // empty: the bundled default model
@@ -45,13 +45,19 @@ struct ViewOptions {
   bool show_classes = false;        // green, blue, red, yellow edge classes
   bool locus_classes = false;       // --classes-rule locus: the cut-locus detector instead of the paper's rules
   bool wireframe = false;
+  bool colour_blind = false;        // --palette colour-blind (default: paper)
+  int checker = 0;                  // --checker N: squares per UV unit of the checkerboard (0: default)
+  std::string export_report;        // --export-report OUT.png: both methods' 3D and UV views with their
+                                    // numbers, and OUT.json (the numbers of `hcut cut --json`)
   std::string export_obj;           // headless: also write the cut mesh with UVs (OBJ) of the method
   int benchmark_frames = 0;         // headless fps measurement while orbiting
   bool benchmark_pick = false;      // headless click-to-isolines measurement
   std::string ui_report;            // headless: also write the panel's layout facts (JSON) for the tests
   bool help = false;
 
-  bool headless() const { return !screenshot.empty() || benchmark_frames > 0 || benchmark_pick; }
+  bool headless() const {
+    return !screenshot.empty() || !export_report.empty() || benchmark_frames > 0 || benchmark_pick;
+  }
 };
 
 // Throws UsageError with a message suitable after "hcut-view: error: ".

@@ -1,0 +1,213 @@
+// App's headless runners: the screenshot (NOTES.md §2), the export report, and the benchmarks
+// (frames while orbiting, click to isolines). The GL context is a hidden window's (or a visible
+// one's for the frame benchmark, which measures swaps too).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "viewer/app.h"
+#include "viewer/gl.h"  // before GLFW: GL prototypes, GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include "viewer/output_path.h"
+#include "viewer/report_json.h"
+
+namespace hcut::view {
+namespace {
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+// Headless modes: opens options_.mesh_path in the worker, waits for it (the UI thread only waits)
+// and shows the result; on failure prints "hcut-view: error: <file>: <what>" and returns false.
+bool App::open_and_wait() {
+  request_open(options_.mesh_path);
+  worker_.wait_idle();
+  std::optional<SceneWorker::Outcome> out = worker_.take();
+  if (!out || !out->error.empty() || !out->value) {
+    const std::string e = out && !out->error.empty() ? out->error : "no result";
+    std::fprintf(stderr, "hcut-view: error: %s\n", (e.rfind(job_path_, 0) == 0 ? e : job_path_ + ": " + e).c_str());
+    return false;
+  }
+  apply_scene(out->value);
+  job_status_.finished("done");
+  return true;
+}
+
+// Loads and computes in the worker, then draws one frame offscreen.
+int App::run_headless() {
+  if (!open_and_wait()) return 1;
+  const bool need_cuts = options_.method != ViewMethod::Field || options_.view == ViewKind::UV;
+  if (need_cuts) {
+    auto missing = [&](int slot) { return scene_->method(ui_.slot_method[slot]) == nullptr; };
+    const int shown = ui_.single_method < 0 ? 1 : ui_.single_method;  // the UV view's slot without a method
+    if (options_.method == ViewMethod::Compare ? missing(0) || missing(1) : missing(shown)) {
+      std::fprintf(stderr, "hcut-view: error: %s: the pipeline returned no cut for the requested method\n",
+                   job_path_.c_str());
+      return 1;
+    }
+  }
+  if (!options_.camera_json.empty()) {
+    try {
+      std::ifstream in(options_.camera_json);
+      if (!in) throw InputError(options_.camera_json + ": cannot read the camera file");
+      std::stringstream ss;
+      ss << in.rdbuf();
+      cameras_.camera(0).set_state(camera_from_json(ss.str(), options_.camera_json));
+      cameras_.changed(0);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "hcut-view: error: %s\n", e.what());
+      return 1;
+    }
+  }
+  const int w = options_.width * options_.scale, h = options_.height * options_.scale;
+  if (!options_.export_report.empty()) {
+    try {
+      export_report(options_.export_report, w, h, static_cast<float>(options_.scale));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "hcut-view: error: %s\n", e.what());
+      return 1;
+    }
+    return 0;
+  }
+  try {
+    render_offscreen(w, h, static_cast<float>(options_.scale), options_.screenshot_ui, pixels_);
+    write_png_atomically(options_.screenshot, w, h, pixels_);
+    if (!options_.ui_report.empty()) write_ui_report(options_.ui_report);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hcut-view: error: %s\n", e.what());
+    return 1;
+  }
+  if (!options_.export_obj.empty()) {
+    ui_.export_path = options_.export_obj;
+    ui_.export_method = options_.method == ViewMethod::Gu2002 ? 0 : 1;
+    if (!export_cut_mesh()) {
+      std::fprintf(stderr, "hcut-view: error: %s\n", error_message_.c_str());
+      return 1;
+    }
+  }
+  return 0;
+}
+
+// Orbits the camera by a fixed step per frame in a visible window (swap interval 0) and prints
+// the frame rate: the "fps while orbiting" measurement.
+int App::run_benchmark_frames() {
+  if (!open_and_wait()) return 1;
+  int fb_w, fb_h;
+  glfwGetFramebufferSize(window_, &fb_w, &fb_h);
+  auto frame = [&] {
+    glfwPollEvents();
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    build_ui(true, 1.0f);
+    ImGui::Render();
+    OffscreenTarget::bind_default();
+    draw_views(fb_w, fb_h, fb_w / std::max(ImGui::GetIO().DisplaySize.x, 1.0f));
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    glfwSwapBuffers(window_);
+  };
+  // The same orbit with each style, in the same run (so machine load hits all alike). The layout and
+  // what is shown otherwise come from the command line (e.g. --method compare --classes).
+  struct Config {
+    const char* name;
+    bool isolines, wireframe, panel, classes;
+  };
+  const bool classes = ui_.show_class[kRed] || ui_.show_class[kGreen] || ui_.show_class[kBlue] || ui_.show_class[kYellow];
+  const std::array<bool, 4> shown_classes = ui_.show_class;
+  const Config configs[] = {{"isolines", true, false, true, false},
+                            {"isolines + classes", true, false, true, true},
+                            {"isolines + wireframe", true, true, true, false},
+                            {"isolines + classes, no panel", true, false, false, true}};
+  const auto& m = *scene_->model;
+  for (const Config& cfg : configs) {
+    if (cfg.classes && !classes) continue;
+    ui_.style.isolines = cfg.isolines;
+    ui_.style.wireframe = cfg.wireframe;
+    ui_.show_panel = cfg.panel;
+    ui_.show_class = cfg.classes ? shown_classes : std::array<bool, 4>{false, false, false, false};
+    for (int i = 0; i < 3; ++i) frame();  // warm-up (shader compilation, first uploads)
+    glFinish();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < options_.benchmark_frames; ++i) {
+      cameras_.camera(0).orbit(8.0, 1.0, fb_h);
+      cameras_.changed(0);
+      frame();
+    }
+    glFinish();
+    const double s = ms_since(t0) / 1000.0;
+    std::printf("benchmark: %s: %d faces, %dx%d, %d views, %s: %d frames orbiting in %.3f s: %.2f fps (%.1f ms/frame)\n",
+                m.path.c_str(), m.n_faces, fb_w, fb_h, layout_.count, cfg.name, options_.benchmark_frames, s,
+                options_.benchmark_frames / s, 1000.0 * s / options_.benchmark_frames);
+  }
+  std::printf("benchmark: %s: GPU buffers %.1f MB, %.1f bytes per face (surface, both methods' UV and stretch, lines)\n",
+              m.path.c_str(), gpu_->bytes() / 1e6, double(gpu_->bytes()) / std::max(m.n_faces, 1));
+  return 0;
+}
+
+// Simulates clicks at several pixels: ray cast, geodesic job in the worker, upload, one drawn frame.
+int App::run_benchmark_pick() {
+  options_.method = ViewMethod::Field;
+  ui_.auto_cuts = false;
+  if (!open_and_wait()) return 1;
+  const int w = options_.width, h = options_.height;
+  render_offscreen(w, h, 1.0f, false, pixels_);  // warm-up
+  // Spread over the view (a torus seen from above has nothing at the centre).
+  const double px[5][2] = {{0.5, 0.5}, {0.3, 0.5}, {0.7, 0.5}, {0.5, 0.25}, {0.5, 0.75}};
+  std::vector<double> total;
+  for (const auto& p : px) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Ray ray = cameras_.camera(0).ray_through_pixel(p[0] * w, p[1] * h, w, h);
+    const auto hit = scene_->model->bvh.intersect(ray);
+    if (!hit) continue;
+    const int v = scene_->model->bvh.nearest_vertex(*hit);
+    const double pick_ms = ms_since(t0);
+    request_source(v);
+    worker_.wait_idle();
+    auto o = worker_.take();
+    if (!o || !o->value) continue;
+    const double compute_ms = ms_since(t0) - pick_ms;
+    apply_scene(o->value);
+    render_offscreen(w, h, 1.0f, false, pixels_);
+    const double all = ms_since(t0);
+    total.push_back(all);
+    std::printf("benchmark: pick v_s=%d: ray cast %.2f ms, geodesic job %.1f ms (geodesic %.1f ms), "
+                "upload+draw+readback %.1f ms, click-to-isolines %.1f ms\n",
+                v, pick_ms, compute_ms, 1000.0 * scene_->field->time_s, all - pick_ms - compute_ms, all);
+  }
+  if (total.empty()) {
+    std::fprintf(stderr, "hcut-view: error: no pick hit the model\n");
+    return 1;
+  }
+  std::sort(total.begin(), total.end());
+  std::printf("benchmark: %s: %d faces: median click-to-isolines %.1f ms over %zu picks\n",
+              scene_->model->path.c_str(), scene_->model->n_faces, total[total.size() / 2], total.size());
+  return 0;
+}
+
+void App::export_report(const std::string& png_path, int width, int height, float scale) {
+  if (!scene_ || !scene_->result || !scene_->field)
+    throw InputError(png_path + ": nothing to report yet (compute both cuts first)");
+  const std::string json_path = png_path.substr(0, png_path.size() - 4) + ".json";
+  // Both outputs are made before either is written, so a failure leaves neither.
+  const std::string json = report_json(*scene_->result, scene_->model->path, scene_->field->source, ui_.slot_method,
+                                       ui_.param_circle, ui_.locus_classes ? ClassRule::Locus : ClassRule::Paper);
+  const Layout saved = ui_.layout;
+  ui_.layout = Layout::Grid;  // each method's surface above its UV map, the numbers beneath each
+  render_offscreen(width, height, scale, false, pixels_);
+  ui_.layout = saved;
+  write_png_atomically(png_path, width, height, pixels_);
+  try {
+    write_file_atomically(json_path, json);
+  } catch (...) {
+    std::remove(png_path.c_str());  // no half report
+    throw;
+  }
+}
+
+}  // namespace hcut::view

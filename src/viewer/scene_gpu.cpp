@@ -1,0 +1,83 @@
+#include "viewer/scene_gpu.h"
+
+#include "viewer/palette.h"
+
+namespace hcut::view {
+namespace {
+void segment_colours(const std::vector<int>& segment, bool cb, std::vector<glm::vec3>& out) {
+  out.clear();
+  for (int s : segment) out.push_back(s < 0 ? palette::kUVBoundary : palette::segment_colour(s, cb));
+}
+}  // namespace
+
+SceneGpu::SceneGpu() : surface_(std::make_unique<GpuSurface>()), marker_(std::make_unique<GpuLines>()) {
+  for (auto& l : class_lines_) l = std::make_unique<GpuLines>();
+  for (auto& l : cut_lines_) l = std::make_unique<GpuLines>();
+  for (auto& l : uv_boundary_) l = std::make_unique<GpuLines>();
+}
+
+SceneGpu::Changes SceneGpu::sync(const SceneData& scene, const std::array<CutMethod, 2>& slots, bool circle,
+                                 bool colour_blind) {
+  Changes c;
+  if (scene.model.get() != model_) {
+    surface_->set_model(*scene.model);
+    model_ = scene.model.get();
+    field_ = classes_ = nullptr;
+    methods_ = params_ = {nullptr, nullptr};
+    c.model = true;
+  }
+  if (scene.field.get() != field_) {
+    surface_->set_distance(scene.field.get());
+    field_ = scene.field.get();
+    c.field = true;
+    std::vector<glm::vec3> p;
+    if (scene.field && scene.field->source >= 0 && scene.field->source < scene.model->n_vertices)
+      p.push_back(scene.model->vertex_position[scene.field->source]);
+    marker_->set(p);
+  }
+  if (scene.classes.get() != classes_) {
+    for (int k = 0; k < kEdgeClassCount; ++k) {
+      if (scene.classes) class_lines_[k]->set(scene.classes->segments[k]);
+      else class_lines_[k]->clear();
+    }
+    classes_ = scene.classes.get();
+  }
+  const bool palette_changed = colour_blind != colour_blind_;
+  colour_blind_ = colour_blind;
+  for (int m = 0; m < 2; ++m) {
+    const MethodDisplay* md = scene.method(slots[m]);
+    const bool new_method = md != methods_[m];
+    if (new_method) {
+      if (md) cut_lines_[m]->set(md->cut_segments);
+      else cut_lines_[m]->clear();
+      methods_[m] = md;
+    }
+    if (md && (new_method || palette_changed)) {
+      segment_colours(md->cut_segment, colour_blind, scratch_);
+      cut_lines_[m]->set_colours(scratch_);
+    }
+    const ParamDisplay* p = md ? md->param(circle) : nullptr;
+    const bool new_param = p != params_[m] || circle != circle_;
+    if (new_param) {
+      surface_->set_param(m, p);
+      if (p) uv_boundary_[m]->set(p->boundary_segments);
+      else uv_boundary_[m]->clear();
+      params_[m] = p;
+    }
+    if (p && (new_param || palette_changed)) {
+      segment_colours(p->boundary_segment, colour_blind, scratch_);
+      uv_boundary_[m]->set_colours(scratch_);
+    }
+  }
+  circle_ = circle;
+  return c;
+}
+
+std::size_t SceneGpu::bytes() const {
+  std::size_t b = surface_->bytes() + marker_->bytes();
+  for (const auto& l : class_lines_) b += l->bytes();
+  for (int m = 0; m < 2; ++m) b += cut_lines_[m]->bytes() + uv_boundary_[m]->bytes();
+  return b;
+}
+
+}  // namespace hcut::view
