@@ -666,11 +666,14 @@ void App::write_ui_report(const std::string& path) {
     o << (i ? ", " : "") << "\"" << heights[i].first << "\": " << std::lround(heights[i].second);
   o << "},\n \"sidebar\": ";
   rect(layout_.sidebar);
+  // The views in the picture's pixels, exactly as drawn.
   o << ",\n \"views\": [";
   for (int i = 0; i < layout_.count; ++i) {
-    o << (i ? ", " : "");
-    rect(layout_.views[i].area);
+    const auto p = pixel_rect(layout_.views[i].area, static_cast<float>(options_.scale));
+    o << (i ? ", " : "") << "[" << p[0] << ", " << p[1] << ", " << p[2] << ", " << p[3] << "]";
   }
+  o << "],\n \"view_kinds\": [";
+  for (int i = 0; i < layout_.count; ++i) o << (i ? ", " : "") << (layout_.views[i].uv ? "\"uv\"" : "\"3d\"");
   // Per view, the top of the stretch colour scale it is drawn with (one scale for every view).
   o << "],\n \"stretch_top\": [";
   for (int i = 0; i < layout_.count; ++i) o << (i ? ", " : "") << view_style(layout_.views[i]).stretch_max;

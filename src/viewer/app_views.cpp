@@ -81,9 +81,8 @@ bool App::stretch_bar_shown(const ScreenLayout& l) const {
 }
 
 Viewport App::to_viewport(const Rect& r, int fb_h, float s) {
-  const int x0 = static_cast<int>(std::lround(r.x * s)), x1 = static_cast<int>(std::lround(r.right() * s));
-  const int top = static_cast<int>(std::lround(r.y * s)), bottom = static_cast<int>(std::lround((r.y + r.h) * s));
-  return Viewport{x0, fb_h - bottom, std::max(x1 - x0, 1), std::max(bottom - top, 1)};
+  const auto [x, y, w, h] = pixel_rect(r, s);
+  return Viewport{x, fb_h - (y + h), w, h};
 }
 
 void App::draw_view(const ViewCell& v, const Viewport& vp) {

@@ -51,18 +51,36 @@ void Camera::frame(std::span<const glm::vec3> points, double aspect, double fill
   state_.target += 0.5 * (x0 + x1) * r + 0.5 * (y0 + y1) * u;
   const double t = std::tan(0.5 * state_.fov_y) * fill;
   // Orthographic: the half height at the target is the visible half height. Perspective: each point
-  // at depth distance + z must lie within the frustum shrunk by `fill`.
-  double ortho = 0, persp = 0, nearest = 0;
-  for (const glm::vec3& p : points) {
-    const glm::dvec3 d = glm::dvec3(p) - state_.target;
-    const double x = std::abs(glm::dot(d, r)), y = std::abs(glm::dot(d, u)), z = glm::dot(d, f);
-    const double need = std::max(y / t, x / (t * aspect));
-    ortho = std::max(ortho, need);
-    persp = std::max(persp, need - z);
-    nearest = std::max(nearest, -z);
+  // at depth distance + z must lie within the frustum shrunk by `fill`; the nearer half of the model
+  // looks larger, so the target is then re-centred on the projected extent and the distance found
+  // again (a few rounds converge).
+  auto fit_distance = [&] {
+    double ortho = 0, persp = 0, nearest = 0;
+    for (const glm::vec3& p : points) {
+      const glm::dvec3 d = glm::dvec3(p) - state_.target;
+      const double x = std::abs(glm::dot(d, r)), y = std::abs(glm::dot(d, u)), z = glm::dot(d, f);
+      const double need = std::max(y / t, x / (t * aspect));
+      ortho = std::max(ortho, need);
+      persp = std::max(persp, need - z);
+      nearest = std::max(nearest, -z);
+    }
+    const double dist = state_.orthographic ? ortho : std::max(persp, nearest + 0.05 * state_.scene_radius);
+    state_.distance = std::max(dist, 1e-3 * state_.scene_radius);
+  };
+  fit_distance();
+  for (int round = 0; round < 6 && !state_.orthographic; ++round) {
+    const glm::dvec3 eye_at = eye();
+    double nx0 = 1e300, nx1 = -1e300, ny0 = 1e300, ny1 = -1e300;
+    for (const glm::vec3& p : points) {
+      const glm::dvec3 d = glm::dvec3(p) - eye_at;
+      const double depth = std::max(glm::dot(d, f), 1e-9);
+      const double x = glm::dot(d, r) / depth, y = glm::dot(d, u) / depth;  // tangents of the angles
+      nx0 = std::min(nx0, x), nx1 = std::max(nx1, x), ny0 = std::min(ny0, y), ny1 = std::max(ny1, y);
+    }
+    // Turn the view onto the extent's middle by moving the target across (at its depth).
+    state_.target += state_.distance * (0.5 * (nx0 + nx1) * r + 0.5 * (ny0 + ny1) * u);
+    fit_distance();
   }
-  const double d = state_.orthographic ? ortho : std::max(persp, nearest + 0.05 * state_.scene_radius);
-  state_.distance = std::max(d, 1e-3 * state_.scene_radius);
   home_ = state_;
 }
 

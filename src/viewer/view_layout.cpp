@@ -1,6 +1,7 @@
 #include "viewer/view_layout.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace hcut::view {
 namespace {
@@ -46,6 +47,12 @@ ScreenLayout screen_layout(const ScreenRequest& r) {
       }
     }
   return out;
+}
+
+std::array<int, 4> pixel_rect(const Rect& r, float s) {
+  const int x0 = static_cast<int>(std::lround(r.x * s)), x1 = static_cast<int>(std::lround(r.right() * s));
+  const int y0 = static_cast<int>(std::lround(r.y * s)), y1 = static_cast<int>(std::lround((r.y + r.h) * s));
+  return {x0, y0, std::max(x1 - x0, 1), std::max(y1 - y0, 1)};
 }
 
 }  // namespace hcut::view

@@ -36,6 +36,10 @@ struct ScreenRequest {
 
 ScreenLayout screen_layout(const ScreenRequest& request);
 
+// The whole pixels a rectangle covers at `scale` framebuffer pixels per logical pixel (edges rounded,
+// so neighbours share no pixel and leave none out): x, y (down), width, height.
+std::array<int, 4> pixel_rect(const Rect& r, float scale);
+
 // The views' grid for a layout: columns and rows.
 constexpr std::array<int, 2> grid_shape(Layout l) {
   return l == Layout::Single || l == Layout::UV ? std::array<int, 2>{1, 1}

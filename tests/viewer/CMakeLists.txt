@@ -6,7 +6,7 @@ if(NOT TARGET hcut-view)
 endif()
 hcut_add_test(test_viewer
   SOURCES test_camera.cpp test_picking.cpp test_worker.cpp test_view_options.cpp test_shortcuts.cpp
-          test_panel_state.cpp test_panel_text.cpp
+          test_panel_state.cpp test_panel_text.cpp test_view_layout.cpp
   LIBS hcut_viewer_core
   LABELS viewer)
 
@@ -54,6 +54,15 @@ hcut_viewer_headless_test(viewer_headless_ui_large ${HCUT_SHARED_MODELS_DIR}/eig
                           --source 0 --method compare --classes)
 hcut_viewer_headless_test(viewer_headless_ui_compare_small ${HCUT_SHARED_MODELS_DIR}/eight.off 800x500 ui
                           --source 0 --method compare)
+# The layouts with the sidebar: the model wholly inside each view, none under the sidebar.
+hcut_viewer_headless_test(viewer_headless_layout_single ${HCUT_SHARED_MODELS_DIR}/knot.off 1280x800 layout1
+                          --source 0 --ui)
+hcut_viewer_headless_test(viewer_headless_layout_compare ${HCUT_SHARED_MODELS_DIR}/eight.off 1280x800 layout2
+                          --source 0 --method compare --classes --ui)
+hcut_viewer_headless_test(viewer_headless_layout_uv_pair ${HCUT_SHARED_MODELS_DIR}/helmet.off 1280x800 layout2
+                          --source 0 --method compare --view uv --ui)
+hcut_viewer_headless_test(viewer_headless_layout_grid ${HCUT_SHARED_MODELS_DIR}/eight.off 1280x800 layout4
+                          --source 0 --method compare --view 3d+uv --ui)
 hcut_viewer_headless_test(viewer_headless_classes ${HCUT_SHARED_MODELS_DIR}/eight.off 900x700 classes
                           --source 0 --method crossing --classes --colour plain)
 

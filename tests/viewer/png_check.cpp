@@ -4,6 +4,7 @@
 // compare: both halves contain cut lines in the legend's colours (left yellow = original,
 //          right red = paths crossing), counted inside the 3D views (not the legend boxes).
 // uv:      the square parameterization fills its square (inside the disk boundary's box).
+// views:   rectangles of views (x,y,w,h,3d|uv): each holds a model wholly inside it, a 3D one at Fit's size.
 // classes: blue and red edge-class lines are drawn, and nowhere blended into a purple that no legend
 //          has (where the sets overlap each keeps its colour).
 // Exit 0 when the picture passes, 1 with a message otherwise.
@@ -127,19 +128,20 @@ int check_compare_trees(const Image& im) {
 }
 
 int check_uv(const Image& im) {
-  // The disk boundary is drawn in kUVBoundary; its bounding box is the square.
+  // The map is everything drawn in the view (left of the colour bar's strip, above the caption);
+  // its bounding box is the square (with the small bulges of lifted boundary runs).
   int x0 = im.w, x1 = -1, y0 = im.h, y1 = -1;
   for (int y = 0; y < im.h - 120; ++y)
     for (int x = 0; x < im.w - 160; ++x)
-      if (near(im.at(x, y), palette::kUVBoundary, 0.12f)) {
+      if (!is_background(im.at(x, y))) {
         x0 = std::min(x0, x);
         x1 = std::max(x1, x);
         y0 = std::min(y0, y);
         y1 = std::max(y1, y);
       }
-  if (x1 < 0) return fail("no disk boundary drawn");
+  if (x1 < 0) return fail("no UV map drawn");
   const int bw = x1 - x0, bh = y1 - y0;
-  std::printf("png_check: uv: boundary box %dx%d at (%d, %d)\n", bw, bh, x0, y0);
+  std::printf("png_check: uv: map box %dx%d at (%d, %d)\n", bw, bh, x0, y0);
   if (bw < 100 || bh < 100) return fail("UV layout too small");
   if (std::abs(bw - bh) > 0.12 * std::max(bw, bh)) return fail("UV layout of a square parameterization is not square");
   // Inside (away from the boundary's bulges), every pixel belongs to a triangle.
@@ -154,6 +156,43 @@ int check_uv(const Image& im) {
   if (empty > inside / 200) return fail("the parameterization does not fill the square");
   return 0;
 }
+
+// views: each rectangle "x,y,w,h,3d|uv" (pixels, y down) holds a drawn model that lies wholly inside
+// it (a ring of 3 pixels along its border is all background: nothing is cut off, nothing covers it),
+// and a 3D view's model fills at least 65% of the view's height or width (Fit frames it at 80%).
+int check_views(const Image& im, int argc, char** argv) {
+  if (argc < 5) return fail("views: no rectangles given");
+  for (int i = 4; i < argc; ++i) {
+    int x = 0, y = 0, w = 0, h = 0;
+    char kind[8] = {0};
+    if (std::sscanf(argv[i], "%d,%d,%d,%d,%7s", &x, &y, &w, &h, kind) != 5) return fail(std::string("bad view ") + argv[i]);
+    if (x < 0 || y < 0 || w < 20 || h < 20 || x + w > im.w || y + h > im.h)
+      return fail(std::string("view outside the picture: ") + argv[i]);
+    int sx0 = im.w, sx1 = -1, sy0 = im.h, sy1 = -1;
+    long ring = 0, drawn = 0;
+    for (int yy = y; yy < y + h; ++yy)
+      for (int xx = x; xx < x + w; ++xx) {
+        if (is_background(im.at(xx, yy))) continue;
+        const bool on_ring = xx < x + 3 || xx >= x + w - 3 || yy < y + 3 || yy >= y + h - 3;
+        if (on_ring) {
+          ++ring;
+          continue;
+        }
+        ++drawn;
+        sx0 = std::min(sx0, xx), sx1 = std::max(sx1, xx), sy0 = std::min(sy0, yy), sy1 = std::max(sy1, yy);
+      }
+    const double fill_h = sx1 < 0 ? 0.0 : double(sy1 - sy0 + 1) / h, fill_w = sx1 < 0 ? 0.0 : double(sx1 - sx0 + 1) / w;
+    std::printf("png_check: view %d (%s) %dx%d at (%d, %d): %ld pixels drawn, %ld on its border ring; model fills %.0f%% "
+                "of its height, %.0f%% of its width\n",
+                i - 4, kind, w, h, x, y, drawn, ring, 100 * fill_h, 100 * fill_w);
+    if (drawn < long(w) * h / 100) return fail("view " + std::to_string(i - 4) + " shows (nearly) nothing");
+    if (ring > 0) return fail("view " + std::to_string(i - 4) + ": the model (or something over it) reaches the view's border");
+    if (std::string(kind) == "3d" && std::max(fill_h, fill_w) < 0.65)
+      return fail("view " + std::to_string(i - 4) + ": the model fills less than 65% of the view");
+  }
+  return 0;
+}
+
 // A pixel that is neither blue nor red but a mix of the two (t in [0.2, 0.8]).
 bool is_blue_red_blend(const glm::vec3& p) {
   for (int i = 4; i <= 16; ++i) {
@@ -180,8 +219,8 @@ int check_classes(const Image& im) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::fprintf(stderr, "usage: png_check FILE WxH field|compare|uv|classes\n");
+  if (argc < 4 || (argc > 4 && std::string(argv[3]) != "views")) {
+    std::fprintf(stderr, "usage: png_check FILE WxH field|compare|compare-trees|uv|classes | views x,y,w,h,3d|uv...\n");
     return 2;
   }
   int w = 0, h = 0;
@@ -193,7 +232,7 @@ int main(int argc, char** argv) {
   if (im.w != w || im.h != h)
     return fail("size " + std::to_string(im.w) + "x" + std::to_string(im.h) + ", expected " + argv[2]);
   const std::string mode = argv[3];
-  const int rc = mode == "field" ? check_field(im) : mode == "compare" ? check_compare(im) : mode == "compare-trees" ? check_compare_trees(im) : mode == "uv" ? check_uv(im) : mode == "classes" ? check_classes(im) : fail("unknown mode");
+  const int rc = mode == "field" ? check_field(im) : mode == "compare" ? check_compare(im) : mode == "compare-trees" ? check_compare_trees(im) : mode == "uv" ? check_uv(im) : mode == "classes" ? check_classes(im) : mode == "views" ? check_views(im, argc, argv) : fail("unknown mode");
   stbi_image_free(im.px);
   if (rc == 0) std::printf("png_check: PASS %s\n", argv[1]);
   return rc;

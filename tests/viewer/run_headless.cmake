@@ -1,6 +1,6 @@
 # Runs one headless hcut-view case under xvfb and checks its output (cmake -P):
 #   -DVIEW=hcut-view -DCHECK=png_check -DMODEL=file-or-empty -DOUT=png -DSIZE=WxH
-#   -DMODE=field|compare|uv|bad|obj|ui|uifit|classes
+#   -DMODE=field|compare|uv|bad|obj|ui|uifit|classes|layoutN
 #   -DARGS="--source;0;--method;compare" (a CMake list) [-DCHECK_SIZE=WxH: the PNG's size if not SIZE]
 # MODE obj: also exports the cut mesh (--export-obj) and checks its v / vt / f v/vt lines.
 # MODE ui: screenshot with the panel (--ui) and its --ui-report: no control cut off at the panel's
@@ -10,6 +10,8 @@
 #   MODE uifit: the same, and the panel also fits the window without scrolling (also with every
 #   section open). The PNG is checked
 #   as "field".
+# MODE layoutN: screenshot with the sidebar (--ui) and its --ui-report: N views, all right of the
+#   sidebar, one stretch scale, and in the PNG each view's model wholly inside it (png_check views).
 # MODE classes: png_check classes (blue and red class lines never blend).
 # MODEL missing on disk: the viewer's built-in model is used (no mesh argument), with a message.
 set(mesh_arg)
@@ -25,7 +27,7 @@ file(REMOVE ${OUT} ${OUT}.obj)
 set(extra)
 if(MODE STREQUAL "obj")
   set(extra --export-obj ${OUT}.obj)
-elseif(MODE MATCHES "^ui(fit)?$")
+elseif(MODE MATCHES "^(ui(fit)?|layout[0-9])$")
   file(REMOVE ${OUT}.json)
   set(extra --ui --ui-report ${OUT}.json)
 endif()
@@ -67,6 +69,46 @@ if(MODE STREQUAL "obj")
     message(FATAL_ERROR "exported cut mesh lacks vertices, faces, or UVs split along the cut")
   endif()
   set(MODE field)
+endif()
+if(MODE MATCHES "^layout([0-9])$")
+  # The sidebar owns its width: every view lies right of it; the model lies wholly inside each view
+  # (png_check views); every view draws stretch on one scale.
+  set(expect_views ${CMAKE_MATCH_1})
+  file(READ ${OUT}.json report)
+  message(STATUS "ui report: ${report}")
+  string(JSON n_views LENGTH "${report}" views)
+  if(NOT n_views EQUAL expect_views)
+    message(FATAL_ERROR "layout: ${n_views} views, expected ${expect_views}")
+  endif()
+  string(JSON sx GET "${report}" sidebar 0)
+  string(JSON sw GET "${report}" sidebar 2)
+  math(EXPR side_right "${sx} + ${sw}")
+  if(sw LESS 100)
+    message(FATAL_ERROR "layout: no sidebar in the --ui screenshot (width ${sw})")
+  endif()
+  set(rects)
+  math(EXPR last "${n_views} - 1")
+  string(JSON top0 GET "${report}" stretch_top 0)
+  foreach(i RANGE ${last})
+    foreach(k RANGE 3)
+      string(JSON r${k} GET "${report}" views ${i} ${k})
+    endforeach()
+    string(JSON kind GET "${report}" view_kinds ${i})
+    if(r0 LESS side_right)
+      message(FATAL_ERROR "layout: view ${i} starts at x=${r0}, under the sidebar (right edge ${side_right})")
+    endif()
+    string(JSON top GET "${report}" stretch_top ${i})
+    if(NOT top EQUAL top0)
+      message(FATAL_ERROR "layout: view ${i} draws stretch up to ${top}, view 0 up to ${top0}: not one scale")
+    endif()
+    list(APPEND rects "${r0},${r1},${r2},${r3},${kind}")
+  endforeach()
+  execute_process(COMMAND ${CHECK} ${OUT} ${CHECK_SIZE} views ${rects} RESULT_VARIABLE crc OUTPUT_VARIABLE cout ERROR_VARIABLE cerr)
+  message(STATUS "${cout}${cerr}")
+  if(NOT crc EQUAL 0)
+    message(FATAL_ERROR "png_check views failed for ${OUT}")
+  endif()
+  return()
 endif()
 if(MODE MATCHES "^ui(fit)?$")
   file(READ ${OUT}.json report)
