@@ -242,6 +242,7 @@ int App::run_interactive() {
       pick_source_ = -1;
     }
     for (; screenshots_requested_ > 0; --screenshots_requested_) take_ui_screenshot();  // each press is one file
+    for (; reports_requested_ > 0; --reports_requested_) take_report();
     const auto now = std::chrono::steady_clock::now();
     fps_accum += std::chrono::duration<double>(now - last).count();
     last = now;

@@ -82,6 +82,7 @@ class App {
   // `scale` (pixel sizes and fonts scaled); leaves the pixels in rgba (top row first).
   void render_offscreen(int width, int height, float scale, bool with_panels, std::vector<uint8_t>& rgba);
   void take_ui_screenshot();
+  void take_report();  // the panel's Export report: hcut-report.png / .json, never overwriting
 
   // app_input.cpp
   void handle_input();
@@ -166,6 +167,7 @@ class App {
   bool offscreen_frame_ = false;    // the frame being built goes to a screenshot
   bool sidebar_drawn_ = false;      // this frame has the sidebar (with panels and not hidden)
   int screenshots_requested_ = 0;
+  int reports_requested_ = 0;       // "Export report" presses, done after the frame
   std::vector<std::string> dropped_;
 
   // Click-to-isolines timing: from the click to the first frame that shows the new field.

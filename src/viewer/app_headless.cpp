@@ -194,13 +194,23 @@ void App::export_report(const std::string& png_path, int width, int height, floa
   if (!scene_ || !scene_->result || !scene_->field)
     throw InputError(png_path + ": nothing to report yet (compute both cuts first)");
   const std::string json_path = png_path.substr(0, png_path.size() - 4) + ".json";
-  // Both outputs are made before either is written, so a failure leaves neither.
-  const std::string json = report_json(*scene_->result, scene_->model->path, scene_->field->source, ui_.slot_method,
-                                       ui_.param_circle, ui_.locus_classes ? ClassRule::Locus : ClassRule::Paper);
   const Layout saved = ui_.layout;
   ui_.layout = Layout::Grid;  // each method's surface above its UV map, the numbers beneath each
   render_offscreen(width, height, scale, false, pixels_);
   ui_.layout = saved;
+  // Both outputs are made before either is written, so a failure leaves neither.
+  std::ostringstream picture;
+  picture << "{\"width\": " << width << ", \"height\": " << height << ", \"views\": [";
+  for (int i = 0; i < layout_.count; ++i) {
+    const auto p = pixel_rect(layout_.views[i].area, scale);
+    picture << (i ? ", " : "") << "[" << p[0] << ", " << p[1] << ", " << p[2] << ", " << p[3] << ", \""
+            << (layout_.views[i].uv ? "uv" : "3d") << "\", \"" << cut_method_name(ui_.slot_method[layout_.views[i].slot])
+            << "\"]";
+  }
+  picture << "]}";
+  const std::string json = report_json(*scene_->result, scene_->model->path, scene_->field->source, ui_.slot_method,
+                                       ui_.param_circle, ui_.locus_classes ? ClassRule::Locus : ClassRule::Paper,
+                                       picture.str());
   write_png_atomically(png_path, width, height, pixels_);
   try {
     write_file_atomically(json_path, json);

@@ -491,19 +491,7 @@ void App::panel_controls() {
     if (!ex.enabled && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", ex.why_not.c_str());
     audit_fit("Export cut mesh + UV");
     ImGui::BeginDisabled(!(scene_ && scene_->result && scene_facts().param[0] && scene_facts().param[1]));
-    if (ImGui::Button("Export report")) {
-      try {
-        const std::string png = unique_output_path("hcut-report.png").string();
-        int w = 0, h = 0;
-        glfwGetFramebufferSize(window_, &w, &h);
-        export_report(png, w, h, 1.0f);
-        notify_written(png + " (and .json)");
-      } catch (const std::exception& e) {
-        error_message_ = e.what();
-        error_pending_ = true;
-        error_from_job_ = false;
-      }
-    }
+    if (ImGui::Button("Export report")) ++reports_requested_;  // after this frame (it renders frames of its own)
     ImGui::EndDisabled();
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
       ImGui::SetTooltip("hcut-report.png: both methods' 3D and UV views with their numbers; hcut-report.json: the numbers");

@@ -204,4 +204,18 @@ void App::take_ui_screenshot() {
   cameras_.changed(0);
 }
 
+void App::take_report() {
+  try {
+    const std::string png = unique_output_path("hcut-report.png").string();
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window_, &w, &h);
+    export_report(png, w, h, 1.0f);
+    notify_written(png);
+  } catch (const std::exception& e) {
+    error_message_ = e.what();
+    error_pending_ = true;
+    error_from_job_ = false;
+  }
+}
+
 }  // namespace hcut::view

@@ -28,7 +28,8 @@ std::string quoted(const std::string& s) {
 }  // namespace
 
 std::string report_json(const Result& r, const std::string& model_path, int source,
-                        const std::array<CutMethod, 2>& methods, bool circle, ClassRule rule) {
+                        const std::array<CutMethod, 2>& methods, bool circle, ClassRule rule,
+                        const std::string& picture) {
   std::ostringstream o;
   o << "{\"model\": " << quoted(model_path) << ", \"source\": " << source << ", \"genus\": " << r.genus
     << ", \"param\": \"" << (circle ? "circle" : "square") << "\",\n \"methods\": [";
@@ -54,7 +55,9 @@ std::string report_json(const Result& r, const std::string& model_path, int sour
       << ", \"cut\": " << num(m->time.cut) << ", \"shorten\": " << num(m->time.shorten) << ", \"param\": "
       << num(m->time.param) << ", \"total\": " << num(m->time.total) << "}}";
   }
-  o << "\n ]}\n";
+  o << "\n ]";
+  if (!picture.empty()) o << ",\n \"picture\": " << picture;
+  o << "}\n";
   return o.str();
 }
 

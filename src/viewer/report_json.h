@@ -15,7 +15,9 @@ namespace hcut::view {
 //               "cut_length_before_shortening": L0, "disk": {...}, "stretch": {...}, "classes": {...},
 //               "time_s": {...}}, ...]}
 // Throws std::invalid_argument when the Result lacks one of the methods or its parameterization.
+// `picture` (a JSON value, empty: none) is added as "picture": what the report's PNG shows.
 std::string report_json(const Result& result, const std::string& model_path, int source,
-                        const std::array<CutMethod, 2>& methods, bool circle, ClassRule rule);
+                        const std::array<CutMethod, 2>& methods, bool circle, ClassRule rule,
+                        const std::string& picture = "");
 
 }  // namespace hcut::view

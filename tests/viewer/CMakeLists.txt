@@ -63,6 +63,16 @@ hcut_viewer_headless_test(viewer_headless_layout_uv_pair ${HCUT_SHARED_MODELS_DI
                           --source 0 --method compare --view uv --ui)
 hcut_viewer_headless_test(viewer_headless_layout_grid ${HCUT_SHARED_MODELS_DIR}/eight.off 1280x800 layout4
                           --source 0 --method compare --view 3d+uv --ui)
+# The export report: four views in the PNG, and the JSON's numbers equal to hcut cut --json's.
+find_program(HCUT_PYTHON3 python3)
+if(HCUT_PYTHON3 AND EXISTS ${HCUT_SHARED_MODELS_DIR}/eight.off)
+  add_test(NAME viewer_export_report
+    COMMAND ${HCUT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_export_report.py $<TARGET_FILE:hcut-view>
+            $<TARGET_FILE:hcut> $<TARGET_FILE:png_check> ${HCUT_SHARED_MODELS_DIR}/eight.off 0
+            ${CMAKE_CURRENT_BINARY_DIR}/viewer_export_report.png)
+  set_tests_properties(viewer_export_report PROPERTIES LABELS "viewer;xvfb" TIMEOUT 300
+                       ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+endif()
 hcut_viewer_headless_test(viewer_headless_classes ${HCUT_SHARED_MODELS_DIR}/eight.off 900x700 classes
                           --source 0 --method crossing --classes --colour plain)
 
