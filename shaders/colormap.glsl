@@ -7,11 +7,11 @@ vec3 distance_colormap(float t) {
   const vec3 c2 = vec3(0.25, 0.58, 0.68);
   const vec3 c3 = vec3(0.55, 0.80, 0.72);
   const vec3 c4 = vec3(0.94, 0.97, 0.88);
-  t = clamp(t, 0.0, 1.0) * 4.0;
-  if (t < 1.0) return mix(c0, c1, t);
-  if (t < 2.0) return mix(c1, c2, t - 1.0);
-  if (t < 3.0) return mix(c2, c3, t - 2.0);
-  return mix(c3, c4, t - 3.0);
+  t = clamp(t, 0.0, 1.0) * 4.0;  // piecewise linear, without branches (masked on software OpenGL)
+  vec3 c = mix(c0, c1, clamp(t, 0.0, 1.0));
+  c = mix(c, c2, clamp(t - 1.0, 0.0, 1.0));
+  c = mix(c, c3, clamp(t - 2.0, 0.0, 1.0));
+  return mix(c, c4, clamp(t - 3.0, 0.0, 1.0));
 }
 // Stretch map: 1 (ideal) white -> orange -> dark magenta at the top of the scale.
 vec3 stretch_colormap(float t) {
@@ -19,5 +19,5 @@ vec3 stretch_colormap(float t) {
   const vec3 s1 = vec3(0.98, 0.62, 0.25);
   const vec3 s2 = vec3(0.50, 0.05, 0.40);
   t = clamp(t, 0.0, 1.0) * 2.0;
-  return t < 1.0 ? mix(s0, s1, t) : mix(s1, s2, t - 1.0);
+  return mix(mix(s0, s1, clamp(t, 0.0, 1.0)), s2, clamp(t - 1.0, 0.0, 1.0));
 }

@@ -13,25 +13,36 @@ layout(location = 4) in float a_stretch;
 uniform mat4 u_model_view;
 uniform mat4 u_projection;
 uniform int u_uv_layout;
+uniform int u_orthographic;
 
 out FragData {
-  vec3 view_pos;
-  vec3 view_normal;
   float distance;
   vec2 uv;
   float stretch;
   noperspective vec3 bary;
+  vec4 light;  // diffuse and specular terms for the front side (xy) and the back side (zw)
 } v_out;
 
 void main() {
   vec4 p = (u_uv_layout == 1) ? vec4(a_uv, 0.0, 1.0) : vec4(a_position, 1.0);
   vec4 vp = u_model_view * p;
-  v_out.view_pos = vp.xyz;
-  v_out.view_normal = mat3(u_model_view) * a_normal;
   v_out.distance = a_distance;
   v_out.uv = a_uv;
   v_out.stretch = a_stretch;
   int k = gl_VertexID % 3;
   v_out.bary = vec3(k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0);
+  // Headlight Blinn-Phong per vertex (software OpenGL pays for every per-pixel pow and normalize;
+  // shading normals are smooth, so the interpolated terms look the same): slightly above the eye so
+  // silhouettes keep some shape; both sides, the fragment picks by facing.
+#if HCUT_LIGHTING
+  vec3 n = normalize(mat3(u_model_view) * a_normal);
+  vec3 to_eye = u_orthographic == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-vp.xyz);
+  vec3 l = normalize(to_eye + vec3(0.0, 0.35, 0.0));
+  vec3 h = normalize(l + to_eye);
+  v_out.light = vec4(max(dot(n, l), 0.0), pow(max(dot(n, h), 0.0), 48.0), max(dot(-n, l), 0.0),
+                     pow(max(dot(-n, h), 0.0), 48.0));
+#else
+  v_out.light = vec4(0.0);
+#endif
   gl_Position = u_projection * vp;
 }

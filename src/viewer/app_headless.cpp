@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <time.h>
+
 #include "viewer/app.h"
 #include "viewer/gl.h"  // before GLFW: GL prototypes, GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -18,6 +20,14 @@
 
 namespace hcut::view {
 namespace {
+// CPU time of the whole process (every thread: llvmpipe's rasterizer threads too), seconds. On a
+// machine shared with other work the wall-clock rate drops while this stays put.
+double process_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -134,16 +144,19 @@ int App::run_benchmark_frames() {
     for (int i = 0; i < 3; ++i) frame();  // warm-up (shader compilation, first uploads)
     glFinish();
     const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = process_cpu_s();
     for (int i = 0; i < options_.benchmark_frames; ++i) {
       cameras_.camera(0).orbit(8.0, 1.0, fb_h);
       cameras_.changed(0);
       frame();
     }
     glFinish();
-    const double s = ms_since(t0) / 1000.0;
-    std::printf("benchmark: %s: %d faces, %dx%d, %d views, %s: %d frames orbiting in %.3f s: %.2f fps (%.1f ms/frame)\n",
+    const double s = ms_since(t0) / 1000.0, cpu = process_cpu_s() - cpu0;
+    std::printf("benchmark: %s: %d faces, %dx%d, %d views, %s: %d frames orbiting in %.3f s: %.2f fps (%.1f ms/frame, "
+                "%.1f ms CPU/frame)\n",
                 m.path.c_str(), m.n_faces, fb_w, fb_h, layout_.count, cfg.name, options_.benchmark_frames, s,
-                options_.benchmark_frames / s, 1000.0 * s / options_.benchmark_frames);
+                options_.benchmark_frames / s, 1000.0 * s / options_.benchmark_frames,
+                1000.0 * cpu / options_.benchmark_frames);
   }
   std::printf("benchmark: %s: GPU buffers %.1f MB, %.1f bytes per face (surface, both methods' UV and stretch, lines)\n",
               m.path.c_str(), gpu_->bytes() / 1e6, double(gpu_->bytes()) / std::max(m.n_faces, 1));

@@ -49,7 +49,7 @@ void App::overlay_caption(const ViewCell& v, int index) {
   if (md) {
     ImGui::Text("cut length %.4g (%.4g before shortening), %d edges", md->length, md->length_before, md->cut_edges);
     char sq[128], ci[128];
-    ImGui::Text("square: %s   circle: %s", stretch_text(md->param(false), sq), stretch_text(md->param(true), ci));
+    ImGui::Text("square %s; circle %s", stretch_text(md->param(false), sq), stretch_text(md->param(true), ci));
     ImGui::Text("time %.3f s (cut %.3f, shorten %.3f, param %.3f)", md->time_s, md->times.cut, md->times.shorten,
                 md->times.param);
   } else if (v.slot >= 0) {
@@ -89,7 +89,7 @@ void App::overlay_caption(const ViewCell& v, int index) {
     if (style.isolines && scene_->field) {
       char text[64];
       std::snprintf(text, sizeof text, "isolines every %.3g", ui_.style.iso_spacing);
-      legend_item(glm::vec3(0.05f, 0.05f, 0.08f), text);
+      legend_item(glm::vec3(0.45f, 0.45f, 0.50f), text);  // the lines are near-black: a grey swatch reads
     }
     if (ui_.show_marker && scene_->field && model_load_.show_current_source()) legend_item(glm::vec3(1.0f), "v_s");
   }

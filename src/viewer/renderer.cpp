@@ -35,9 +35,22 @@ ViewTransform transform_uv(const glm::vec2& lo, const glm::vec2& hi, const Viewp
 }
 
 Renderer::Renderer()
-    : mesh_({"mesh.vert.glsl"}, {}, {"colormap.glsl", "mesh.frag.glsl"}),
-      lines_({"lines.vert.glsl"}, {}, {"lines.frag.glsl"}),
+    : lines_({"lines.vert.glsl"}, {}, {"lines.frag.glsl"}),
       point_({"point.vert.glsl"}, {}, {"point.frag.glsl"}) {}
+
+GlProgram& Renderer::mesh_program(const SurfaceStyle& s, bool isolines) {
+  const int colour = static_cast<int>(s.color) & 3;
+  const bool lighting = !s.uv_layout;
+  const int key = colour | (lighting ? 4 : 0) | (isolines ? 8 : 0) | (s.wireframe ? 16 : 0);
+  if (!mesh_[key]) {
+    const std::string defines = "#define HCUT_COLOR " + std::to_string(colour) + "\n#define HCUT_LIGHTING " +
+                                (lighting ? "1" : "0") + "\n#define HCUT_ISOLINES " + (isolines ? "1" : "0") +
+                                "\n#define HCUT_WIREFRAME " + (s.wireframe ? "1" : "0") + "\n";
+    mesh_[key] = std::make_unique<GlProgram>(std::vector<const char*>{"mesh.vert.glsl"}, std::vector<const char*>{},
+                                             std::vector<const char*>{"colormap.glsl", "mesh.frag.glsl"}, defines);
+  }
+  return *mesh_[key];
+}
 
 void Renderer::begin_view(const Viewport& vp, const glm::vec3& background) {
   glViewport(vp.x, vp.y, vp.width, vp.height);
@@ -53,22 +66,18 @@ void Renderer::draw_surface(const ViewTransform& t, const Viewport& vp, const Gp
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);
-  GlProgram& prog = mesh_;
+  GlProgram& prog = mesh_program(s, s.isolines && surface.has_distance() && s.iso_spacing > 0.0f);
   prog.use();
   prog.set("u_model_view", t.model_view);
   prog.set("u_projection", t.projection);
   prog.set("u_viewport", glm::vec2(vp.width, vp.height));
   prog.set("u_uv_layout", s.uv_layout ? 1 : 0);
-  prog.set("u_lighting", s.uv_layout ? 0 : 1);
   prog.set("u_orthographic", t.orthographic ? 1 : 0);
-  prog.set("u_color_mode", static_cast<int>(s.color));
   prog.set("u_base_color", palette::kSurface);
   prog.set("u_back_color", palette::kBackFace);
   prog.set("u_max_distance", s.max_distance);
-  prog.set("u_isolines", s.isolines && surface.has_distance() ? 1 : 0);
   prog.set("u_iso_spacing", s.iso_spacing);
   prog.set("u_iso_width", s.iso_width * scale_);
-  prog.set("u_wireframe", s.wireframe ? 1 : 0);
   prog.set("u_wire_width", s.wire_width * scale_);
   prog.set("u_checker_count", s.checker_count);
   prog.set("u_stretch_max", s.stretch_max);

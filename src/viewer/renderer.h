@@ -2,6 +2,9 @@
 // wireframe), thick line sets (instanced quads), the v_s marker, and the 2D UV layout. GL thread only.
 #pragma once
 
+#include <array>
+#include <memory>
+
 #include <glm/glm.hpp>
 
 #include "viewer/camera.h"
@@ -51,7 +54,11 @@ class Renderer {
   void set_scale(float s) { scale_ = s; }
 
  private:
-  GlProgram mesh_, lines_, point_;  // no geometry stages: they are slow on software OpenGL
+  // The surface program specialised for a style (colour mode, lighting, isolines, wireframe),
+  // compiled on first use.
+  GlProgram& mesh_program(const SurfaceStyle& style, bool isolines);
+  std::array<std::unique_ptr<GlProgram>, 32> mesh_;
+  GlProgram lines_, point_;  // no geometry stages: they are slow on software OpenGL
   float scale_ = 1.0f;
 };
 

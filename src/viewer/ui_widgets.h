@@ -41,7 +41,7 @@ inline const char* stretch_text(const ParamDisplay* p, char (&buf)[128]) {
   if (p->flipped > 0 || !std::isfinite(p->l2))
     std::snprintf(buf, sizeof buf, "inf (%d flipped)", p->flipped);
   else
-    std::snprintf(buf, sizeof buf, "L2 %.3f  Linf %.3f", p->l2, p->linf);
+    std::snprintf(buf, sizeof buf, "L2 %.3f Linf %.3g", p->l2, p->linf);
   return buf;
 }
 
