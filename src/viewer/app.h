@@ -29,6 +29,7 @@
 #include "viewer/renderer.h"
 #include "viewer/scene_gpu.h"
 #include "viewer/shortcuts.h"
+#include "viewer/surface_probe.h"
 #include "viewer/ui_state.h"
 #include "viewer/view_layout.h"
 #include "viewer/view_options.h"
@@ -96,6 +97,7 @@ class App {
   void panel_help();
   void error_popup();
   void notice_overlay();
+  void hover_tooltip();
   // After a widget: records it when it reaches past the window's right edge (for --ui-report).
   void audit_fit(const char* what);
   SceneFacts scene_facts() const;
@@ -138,6 +140,8 @@ class App {
   CameraPair cameras_;
   UvCamera uv_camera_;
   int hover_view_ = 0;              // the view under the mouse (index into the layout)
+  std::optional<SurfaceProbe> hover_probe_;  // what the surface holds under a resting mouse
+  double mouse_moved_at_ = 0;       // glfwGetTime() of the last mouse motion
   ScreenLayout layout_;             // this frame's layout (logical pixels), set by build_ui
   bool sidebar_sized_ = false;      // the sidebar's first width is set; after that the user's resize wins
   FileBrowser browser_;

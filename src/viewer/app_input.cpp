@@ -42,6 +42,14 @@ void App::handle_input() {
   const ViewCell view = hover_view_ < layout_.count ? layout_.views[hover_view_] : ViewCell{};
   const int cam = shows_both_slots(ui_.layout) ? std::max(view.slot, 0) : 0;
 
+  // Hover: after the mouse rests on a 3D view, what the surface holds there (tooltip).
+  if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) mouse_moved_at_ = glfwGetTime();
+  hover_probe_.reset();
+  if (!io.WantCaptureMouse && under >= 0 && !dragging && !view.uv && scene_ && scene_->model &&
+      glfwGetTime() - mouse_moved_at_ > 0.35) {
+    const Ray ray = cameras_.camera(cam).ray_through_pixel(mx - view.area.x, my - view.area.y, view.area.w, view.area.h);
+    if (const auto hit = scene_->model->bvh.intersect(ray)) hover_probe_ = probe_surface(*scene_, *hit, ui_.slot_method);
+  }
   if (!io.WantCaptureMouse && in_view) {
     const double view_h = view.area.h;
     const ImVec2 d = io.MouseDelta;

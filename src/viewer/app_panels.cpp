@@ -62,8 +62,26 @@ void App::build_ui(bool with_panels, float scale) {
     if (ui_.show_help) panel_help();
     if (auto chosen = browser_.draw(&ui_.show_browser)) request_open(*chosen);
   }
-  if (!offscreen_frame_) notice_overlay();
+  if (!offscreen_frame_) {
+    notice_overlay();
+    hover_tooltip();
+  }
   error_popup();
+}
+
+void App::hover_tooltip() {
+  if (!hover_probe_ || hover_probe_->vertex < 0) return;
+  const SurfaceProbe& p = *hover_probe_;
+  ImGui::BeginTooltip();
+  ImGui::Text("vertex %d", p.vertex);
+  if (p.distance >= 0) ImGui::Text("geodesic distance %.6g", p.distance);
+  else if (scene_ && scene_->field) ImGui::TextUnformatted("not reached from v_s");
+  ImGui::Text("edge %d-%d", p.edge[0], p.edge[1]);
+  if (!p.edge_class.empty()) ImGui::Text("class: %s", p.edge_class.c_str());
+  if (p.windows >= 0) ImGui::Text("windows on the edge: %d", p.windows);
+  for (int s = 0; s < 2; ++s)
+    if (p.in_cut[s]) ImGui::Text("in the %s cut", cut_method_name(ui_.slot_method[s]));
+  ImGui::EndTooltip();
 }
 
 // The collapsed sidebar: a strip with the button that expands it.
