@@ -10,7 +10,7 @@ include(${CMAKE_SOURCE_DIR}/third_party/imgui.cmake)
 # browser logic): unit-tested without a context.
 add_library(hcut_viewer_core STATIC camera.cpp camera_pair.cpp bvh.cpp worker.cpp view_options.cpp colormap.cpp
             shortcuts.cpp ui_state.cpp control_availability.cpp job_status.cpp output_path.cpp text_fit.cpp
-            help_content.cpp panel_layout.cpp file_browser.cpp view_layout.cpp cut_segments.cpp)
+            help_content.cpp panel_layout.cpp file_browser.cpp view_layout.cpp cut_segments.cpp viewer_settings.cpp)
 target_include_directories(hcut_viewer_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(hcut_viewer_core PUBLIC glm::glm hcut_mesh Threads::Threads)
 

@@ -15,6 +15,7 @@
 
 #include <filesystem>
 
+#include "mesh/mesh_io.h"
 #include "viewer/output_path.h"
 #include "viewer/palette.h"
 
@@ -176,7 +177,17 @@ void App::apply_scene(std::shared_ptr<const SceneData> scene) {
     ui_.source_edit = scene_->field->source;
   }
   sync_gpu();
-  if (new_model) fit_cameras();
+  if (new_model) {
+    fit_cameras();
+    // The camera of the last run, when this is the model it was on (once: later opens fit).
+    std::error_code ec;
+    const auto abs = std::filesystem::absolute(scene_->model->path, ec).lexically_normal().string();
+    if (remembered_camera_ && !ec && remembered_camera_->model == abs) {
+      cameras_.camera(0).set_state(remembered_camera_->state);
+      cameras_.camera(1).set_state(remembered_camera_->state);
+    }
+    remembered_camera_.reset();
+  }
 }
 
 // Brings the GPU copies up to date (slots' methods, shape, palette); uploads only what changed.
@@ -207,7 +218,48 @@ void App::fit_cameras() {
 
 // ---- Loops -----------------------------------------------------------------------------------------
 
+void App::load_settings() {
+  const auto path = settings_path();
+  std::ifstream in(path);
+  if (path.empty() || !in) return;
+  std::stringstream text;
+  text << in.rdbuf();
+  const UiState from_cli = ui_;
+  remembered_camera_ = settings_from_text(text.str(), ui_);
+  if (options_.method_given || options_.view != ViewKind::Surface3D) {
+    ui_.layout = from_cli.layout;
+    ui_.single_method = from_cli.single_method;
+    ui_.slot_method = from_cli.slot_method;
+  }
+  if (options_.colour >= 0) {
+    ui_.style.color = from_cli.style.color;
+    ui_.uv_color = from_cli.uv_color;
+  }
+  if (options_.wireframe) ui_.style.wireframe = true;
+  if (options_.colour_blind) ui_.colour_blind_palette = true;
+  if (options_.param_circle) ui_.param_circle = true;
+}
+
+void App::save_settings() const {
+  const auto path = settings_path();
+  if (path.empty()) return;
+  std::optional<RememberedCamera> camera;
+  if (scene_ && scene_->model && scene_->model->path != kBuiltinModelName) {
+    std::error_code ec;
+    const auto abs = std::filesystem::absolute(scene_->model->path, ec);
+    if (!ec) camera = RememberedCamera{abs.lexically_normal().string(), cameras_.camera(0).state()};
+  }
+  try {
+    std::error_code ec;
+    std::filesystem::create_directories(path.parent_path(), ec);
+    write_file_atomically(path.string(), settings_to_text(ui_, camera));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hcut-view: warning: %s\n", e.what());  // not worth failing the exit for
+  }
+}
+
 int App::run_interactive() {
+  load_settings();
   request_open(options_.mesh_path);
   if (!options_.camera_json.empty()) ui_.camera_path = options_.camera_json;
   auto last = std::chrono::steady_clock::now();
@@ -252,6 +304,7 @@ int App::run_interactive() {
       fps_accum = 0;
     }
   }
+  save_settings();
   return 0;
 }
 

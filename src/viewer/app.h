@@ -33,6 +33,7 @@
 #include "viewer/ui_state.h"
 #include "viewer/view_layout.h"
 #include "viewer/view_options.h"
+#include "viewer/viewer_settings.h"
 
 struct GLFWwindow;
 
@@ -58,6 +59,8 @@ class App {
   void init_window(bool visible);
   void init_gl();
   int run_interactive();
+  void load_settings();  // interactive only: the remembered settings, the command line winning
+  void save_settings() const;
   void request_open(const std::string& path);
   void request_source(int source);
   // After a slot's method changed: upload what the scene has, compute the cuts it lacks.
@@ -138,6 +141,7 @@ class App {
   std::unique_ptr<OffscreenTarget> offscreen_;
 
   CameraPair cameras_;
+  std::optional<RememberedCamera> remembered_camera_;  // from the settings file: used when its model opens
   UvCamera uv_camera_;
   int hover_view_ = 0;              // the view under the mouse (index into the layout)
   std::optional<SurfaceProbe> hover_probe_;  // what the surface holds under a resting mouse

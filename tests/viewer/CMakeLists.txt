@@ -85,5 +85,6 @@ endif()
 add_test(NAME viewer_interactive_keys
   COMMAND ${HCUT_XVFB_RUN} -a -s "-screen 0 1280x800x24" ${CMAKE_CURRENT_SOURCE_DIR}/run_interactive_keys.sh
           $<TARGET_FILE:hcut-view> ${HCUT_SHARED_MODELS_DIR}/eight.off ${CMAKE_CURRENT_BINARY_DIR}/interactive_keys)
+# Its own settings folder: the user's remembered settings neither change the test nor are changed by it.
 set_tests_properties(viewer_interactive_keys PROPERTIES LABELS "viewer;xvfb" TIMEOUT 120
-                     ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+                     ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/interactive_keys_config")

@@ -10,6 +10,7 @@
 #include "viewer/cut_segments.h"
 #include "viewer/stretch_scale.h"
 #include "viewer/view_layout.h"
+#include "viewer/viewer_settings.h"
 
 using namespace hcut::view;
 
@@ -155,4 +156,40 @@ TEST(StretchScale, OneScaleForBothMethods) {
   EXPECT_FLOAT_EQ(shared_stretch_top({&b, &a}), 3.2f);
   EXPECT_FLOAT_EQ(shared_stretch_top({&a, nullptr}), 1.7f);
   EXPECT_FLOAT_EQ(shared_stretch_top({nullptr, nullptr}), 2.0f);
+}
+
+TEST(ViewerSettings, RoundTripAndBadValuesSkipped) {
+  UiState ui;
+  ui.layout = Layout::Grid;
+  ui.style.color = ColorMode::Checkerboard;
+  ui.uv_color = ColorMode::Plain;
+  ui.iso_count = 37;
+  ui.line_width = 5.5f;
+  ui.colour_blind_palette = true;
+  ui.sidebar_width = 412.0f;
+  ui.sidebar_collapsed = true;
+  CameraState cam;
+  cam.distance = 7.25;
+  cam.yaw = 0.5;
+  const std::string text = settings_to_text(ui, RememberedCamera{"/models/a.off", cam});
+  UiState back;
+  const auto camera = settings_from_text(text, back);
+  EXPECT_EQ(back.layout, Layout::Grid);
+  EXPECT_EQ(back.style.color, ColorMode::Checkerboard);
+  EXPECT_EQ(back.uv_color, ColorMode::Plain);
+  EXPECT_EQ(back.iso_count, 37);
+  EXPECT_FLOAT_EQ(back.line_width, 5.5f);
+  EXPECT_TRUE(back.colour_blind_palette);
+  EXPECT_FLOAT_EQ(back.sidebar_width, 412.0f);
+  EXPECT_TRUE(back.sidebar_collapsed);
+  ASSERT_TRUE(camera.has_value());
+  EXPECT_EQ(camera->model, "/models/a.off");
+  EXPECT_EQ(camera->state, cam);
+  // Out of range, not numbers, a damaged camera: skipped, the defaults stay.
+  UiState d;
+  const auto none = settings_from_text("layout=9\niso_count=abc\nline_width=100\ncamera_model=/a\ncamera={\"x\":1}\n", d);
+  EXPECT_EQ(d.layout, UiState{}.layout);
+  EXPECT_EQ(d.iso_count, UiState{}.iso_count);
+  EXPECT_FLOAT_EQ(d.line_width, UiState{}.line_width);
+  EXPECT_FALSE(none.has_value());
 }
