@@ -192,7 +192,11 @@ void App::apply_scene(std::shared_ptr<const SceneData> scene) {
 
 // Brings the GPU copies up to date (slots' methods, shape, palette); uploads only what changed.
 void App::sync_gpu() {
-  if (scene_) gpu_->sync(*scene_, ui_.slot_method, ui_.param_circle, ui_.colour_blind_palette);
+  if (!scene_) return;
+  const SceneGpu::Changes c = gpu_->sync(*scene_, ui_.slot_method, ui_.param_circle, ui_.colour_blind_palette);
+  if (c.model || c.field) selected_edge_.reset();
+  // Cheap (a few segments): follows every change of the scene, the slots and the shape.
+  if (selected_edge_ || gpu_->selected_3d().count() > 0) gpu_->set_selection(*scene_, selected_edge_);
 }
 
 // Both 3D cameras frame the model at 80% of the first 3D view's height (or width, when that limits).

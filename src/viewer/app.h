@@ -144,7 +144,8 @@ class App {
   std::optional<RememberedCamera> remembered_camera_;  // from the settings file: used when its model opens
   UvCamera uv_camera_;
   int hover_view_ = 0;              // the view under the mouse (index into the layout)
-  std::optional<SurfaceProbe> hover_probe_;  // what the surface holds under a resting mouse
+  std::optional<SurfaceProbe> hover_probe_;
+  std::optional<std::array<int, 2>> selected_edge_;  // a cut edge Shift+clicked: highlighted with its UV copies  // what the surface holds under a resting mouse
   double mouse_moved_at_ = 0;       // glfwGetTime() of the last mouse motion
   ScreenLayout layout_;             // this frame's layout (logical pixels), set by build_ui
   bool sidebar_sized_ = false;      // the sidebar's first width is set; after that the user's resize wins

@@ -83,6 +83,20 @@ void App::handle_input() {
         changed = true;
       }
       if (changed) cameras_.changed(cam);
+      // Shift+click (no drag) on a cut edge selects it: highlighted here and its two copies in the UV views.
+      if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.KeyShift && under == hover_view_ && scene_ &&
+          scene_->model) {
+        const ImVec2 drag = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0.0f);
+        if (std::hypot(drag.x, drag.y) < kClickSlopPx) {
+          const Ray ray = c.ray_through_pixel(mx - view.area.x, my - view.area.y, view.area.w, view.area.h);
+          selected_edge_.reset();
+          if (const auto hit = scene_->model->bvh.intersect(ray)) {
+            const SurfaceProbe p = probe_surface(*scene_, *hit, ui_.slot_method);
+            if (p.in_cut[0] || p.in_cut[1]) selected_edge_ = p.edge;
+          }
+          gpu_->set_selection(*scene_, selected_edge_);
+        }
+      }
       if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && !pan_mod && under == hover_view_) {
         const ImVec2 drag = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left, 0.0f);
         if (std::hypot(drag.x, drag.y) < kClickSlopPx) pick_at(view, mx - view.area.x, my - view.area.y);

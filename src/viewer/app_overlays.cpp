@@ -64,7 +64,7 @@ void App::overlay_caption(const ViewCell& v, int index) {
   if (v.uv) {
     if (md && md->param(ui_.param_circle)) {
       char text[96];
-      std::snprintf(text, sizeof text, "boundary: %d cut segments (colours as on the surface)", md->segment_count);
+      std::snprintf(text, sizeof text, "boundary: %d cut segments, as on the surface", md->segment_count);
       legend_item(palette::segment_colour(0, cb), text);
     }
   } else {
@@ -92,6 +92,12 @@ void App::overlay_caption(const ViewCell& v, int index) {
       legend_item(glm::vec3(0.45f, 0.45f, 0.50f), text);  // the lines are near-black: a grey swatch reads
     }
     if (ui_.show_marker && scene_->field && model_load_.show_current_source()) legend_item(glm::vec3(1.0f), "v_s");
+  }
+  if (selected_edge_) {
+    char text[96];
+    std::snprintf(text, sizeof text, "selected cut edge %d-%d%s", (*selected_edge_)[0], (*selected_edge_)[1],
+                  v.uv ? ": its two copies" : "");
+    legend_item(glm::vec3(1.0f), text);
   }
   static const char* kFill[4] = {"plain surface", "distance colours", "checkerboard of the UVs", "stretch colours"};
   ImGui::SameLine();

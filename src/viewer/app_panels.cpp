@@ -562,6 +562,9 @@ void App::panel_help() {
         {"right / middle drag, shift+left drag", "pan"},
         {"wheel, two-finger scroll", "zoom"},
         {"left click (no drag)", "pick v_s: nearest vertex of the hit face"},
+        {"shift+click on a cut edge", "select it: highlighted on the surface and its two copies on the UV boundaries"},
+        {"mouse resting on the surface", "vertex, geodesic distance, nearest edge's classes and windows"},
+        {"in a UV view: drag, wheel", "pan, zoom (both UV views together)"},
     };
     if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg)) {
       auto row = [](const char* a, const char* b) {

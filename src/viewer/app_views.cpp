@@ -104,6 +104,11 @@ void App::draw_view(const ViewCell& v, const Viewport& vp) {
     boundary.outline_px = 1.0f;
     boundary.per_segment = true;  // each cut segment's colour, as on the surface
     renderer_->draw_lines(t, vp, gpu_->uv_boundary(slot), boundary);
+    Renderer::LineStyle selected;
+    selected.color = glm::vec3(1.0f);
+    selected.width_px = 3.0f * ui_.line_width + 2.0f;
+    selected.outline_px = 1.5f;
+    renderer_->draw_lines(t, vp, gpu_->selected_uv(slot), selected);
     return;
   }
   const int camera = shows_both_slots(ui_.layout) ? slot : 0;
@@ -138,6 +143,11 @@ void App::draw_view(const ViewCell& v, const Viewport& vp) {
     ls.per_segment = ui_.cut_by_segment || ui_.layout == Layout::Grid;
     renderer_->draw_lines(t, vp, gpu_->cut_lines(v.slot), ls);
   }
+  Renderer::LineStyle selected;
+  selected.color = glm::vec3(1.0f);
+  selected.width_px = 3.0f * ui_.line_width + 2.0f;
+  selected.outline_px = 1.5f;
+  renderer_->draw_lines(t, vp, gpu_->selected_3d(), selected);
   if (ui_.show_marker && model_load_.show_current_source()) renderer_->draw_marker(t, gpu_->marker(), 14.0f);
 }
 

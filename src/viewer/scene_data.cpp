@@ -107,6 +107,7 @@ ParamDisplay make_param_display(const ModelData& model, const Result& r, const D
     // The mesh edge this boundary edge is a copy of, through the vertices it was split from.
     const auto h = r.mesh.find_halfedge(r.mesh.vertex_handle(disk.input_vertex[a]), r.mesh.vertex_handle(disk.input_vertex[b]));
     d.boundary_segment.push_back(h.is_valid() ? edge_segment[r.mesh.edge_handle(h).idx()] : -1);
+    d.boundary_input_edge.push_back({to_input_vertex(r, disk.input_vertex[a]), to_input_vertex(r, disk.input_vertex[b])});
   }
   return d;
 }

@@ -55,6 +55,7 @@ struct ParamDisplay {
   std::vector<glm::vec2> boundary_segments;   // the disk's boundary loop in UV, 2 per segment
   std::vector<glm::vec3> boundary_segments_3d;// the same loop on the surface
   std::vector<int> boundary_segment;          // per boundary segment: the cut segment it is a copy of (-1 none)
+  std::vector<std::array<int, 2>> boundary_input_edge;  // per boundary segment: the input edge it copies
   glm::vec2 uv_lo{0.0f}, uv_hi{1.0f};
   double l2 = 0, linf = 0;
   int flipped = 0, iterations = 0;

@@ -10,7 +10,10 @@ void segment_colours(const std::vector<int>& segment, bool cb, std::vector<glm::
 }
 }  // namespace
 
-SceneGpu::SceneGpu() : surface_(std::make_unique<GpuSurface>()), marker_(std::make_unique<GpuLines>()) {
+SceneGpu::SceneGpu()
+    : surface_(std::make_unique<GpuSurface>()), marker_(std::make_unique<GpuLines>()),
+      selected_3d_(std::make_unique<GpuLines>()) {
+  for (auto& l : selected_uv_) l = std::make_unique<GpuLines>();
   for (auto& l : class_lines_) l = std::make_unique<GpuLines>();
   for (auto& l : cut_lines_) l = std::make_unique<GpuLines>();
   for (auto& l : uv_boundary_) l = std::make_unique<GpuLines>();
@@ -70,11 +73,36 @@ SceneGpu::Changes SceneGpu::sync(const SceneData& scene, const std::array<CutMet
     }
   }
   circle_ = circle;
+  slots_ = slots;
   return c;
 }
 
+void SceneGpu::set_selection(const SceneData& scene, const std::optional<std::array<int, 2>>& edge) {
+  selected_3d_->clear();
+  for (auto& l : selected_uv_) l->clear();
+  if (!edge || !scene.model) return;
+  const auto [a, b] = *edge;
+  if (a < 0 || b < 0 || a >= scene.model->n_vertices || b >= scene.model->n_vertices) return;
+  selected_3d_->set(std::vector<glm::vec3>{scene.model->vertex_position[a], scene.model->vertex_position[b]});
+  for (int m = 0; m < 2; ++m) {
+    const MethodDisplay* md = scene.method(slots_[m]);
+    const ParamDisplay* p = md ? md->param(circle_) : nullptr;
+    if (!p) continue;
+    std::vector<glm::vec2> copies;  // the edge's two copies on the disk's boundary
+    for (std::size_t i = 0; i < p->boundary_input_edge.size(); ++i) {
+      const auto& e = p->boundary_input_edge[i];
+      if ((e[0] == a && e[1] == b) || (e[0] == b && e[1] == a)) {
+        copies.push_back(p->boundary_segments[2 * i]);
+        copies.push_back(p->boundary_segments[2 * i + 1]);
+      }
+    }
+    selected_uv_[m]->set(copies);
+  }
+}
+
 std::size_t SceneGpu::bytes() const {
-  std::size_t b = surface_->bytes() + marker_->bytes();
+  std::size_t b = surface_->bytes() + marker_->bytes() + selected_3d_->bytes();
+  for (const auto& l : selected_uv_) b += l->bytes();
   for (const auto& l : class_lines_) b += l->bytes();
   for (int m = 0; m < 2; ++m) b += cut_lines_[m]->bytes() + uv_boundary_[m]->bytes();
   return b;

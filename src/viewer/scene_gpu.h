@@ -6,6 +6,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 
 #include "pipeline/pipeline.h"
 #include "viewer/gpu_buffers.h"
@@ -29,6 +30,11 @@ class SceneGpu {
   const GpuLines& cut_lines(int slot) const { return *cut_lines_[slot]; }
   const GpuLines& uv_boundary(int slot) const { return *uv_boundary_[slot]; }  // coloured by cut segment
   const GpuLines& marker() const { return *marker_; }
+  // The selected cut edge (input vertex indices) on the surface and its copies on both slots' UV
+  // boundaries; none: cleared. Call after sync() (the shape and slots of the last sync).
+  void set_selection(const SceneData& scene, const std::optional<std::array<int, 2>>& edge);
+  const GpuLines& selected_3d() const { return *selected_3d_; }
+  const GpuLines& selected_uv(int slot) const { return *selected_uv_[slot]; }
   // GPU memory of every buffer: surface, both slots' UV and stretch, lines.
   std::size_t bytes() const;
 
@@ -36,7 +42,9 @@ class SceneGpu {
   std::unique_ptr<GpuSurface> surface_;
   std::array<std::unique_ptr<GpuLines>, 4> class_lines_;
   std::array<std::unique_ptr<GpuLines>, 2> cut_lines_, uv_boundary_;
-  std::unique_ptr<GpuLines> marker_;
+  std::unique_ptr<GpuLines> marker_, selected_3d_;
+  std::array<std::unique_ptr<GpuLines>, 2> selected_uv_;
+  std::array<CutMethod, 2> slots_{CutMethod::Gu2002, CutMethod::Crossing};
   const void* model_ = nullptr;
   const void* field_ = nullptr;
   const void* classes_ = nullptr;
