@@ -7,8 +7,7 @@ layout(location = 0) in vec3 a_p0;      // per instance: the segment's end point
 layout(location = 1) in vec3 a_p1;
 layout(location = 2) in vec3 a_colour;  // per instance, or the constant u_color when no array is bound
 
-uniform mat4 u_model_view;
-uniform mat4 u_projection;
+uniform mat4 u_mvp;  // projection * model-view, once per draw instead of twice per vertex
 uniform vec2 u_viewport;     // pixels
 uniform float u_width;       // pixels
 uniform float u_depth_bias;  // in NDC depth units, towards the eye
@@ -19,8 +18,8 @@ noperspective out float v_across;  // signed pixels from the centre line
 flat out vec3 v_colour;
 
 void main() {
-  vec4 p0 = u_projection * (u_model_view * vec4(a_p0, 1.0));
-  vec4 p1 = u_projection * (u_model_view * vec4(a_p1, 1.0));
+  vec4 p0 = u_mvp * vec4(a_p0, 1.0);
+  vec4 p1 = u_mvp * vec4(a_p1, 1.0);
   v_colour = u_per_segment_colour == 1 ? a_colour : u_color.rgb;
   v_across = 0.0;
   if (p0.w < 1e-5 && p1.w < 1e-5) {  // wholly behind the eye: outside the clip volume

@@ -1,12 +1,24 @@
 // (#version and colormap.glsl are prepended by the program loader.)
 // Surface shading: headlight Blinn-Phong, back faces in their own colour, and a colour mode:
 // plain, geodesic distance with anti-aliased isolines, UV checkerboard, or per-face stretch.
+#define HCUT_NEEDS_DISTANCE (HCUT_COLOR == 1 || HCUT_ISOLINES)
+// Only what the variant reads is interpolated (each varying costs per pixel on software OpenGL).
 in FragData {
+#if HCUT_NEEDS_DISTANCE
   float distance;
+#endif
+#if HCUT_COLOR == 2
   vec2 uv;
-  float stretch;
+#endif
+#if HCUT_COLOR == 3
+  flat float stretch;  // per face: the same at its three corners
+#endif
+#if HCUT_WIREFRAME
   noperspective vec3 bary;
-  vec4 light;  // per-vertex lighting terms (mesh.vert.glsl): front diffuse, specular; back diffuse, specular
+#endif
+#if HCUT_LIGHTING
+  vec4 light;  // diffuse and specular terms for the front side (xy) and the back side (zw)
+#endif
 } f_in;
 
 uniform vec3 u_base_color;
@@ -28,7 +40,9 @@ float line_coverage(float d, float hw) { return 1.0 - smoothstep(hw - 0.5, hw + 
 // mask, so a uniform switch would pay for every mode on every pixel.
 void main() {
   vec3 color = u_base_color;
+#if HCUT_NEEDS_DISTANCE
   bool reached = f_in.distance >= 0.0;
+#endif
 #if HCUT_COLOR == 1
   color = reached ? distance_colormap(f_in.distance / max(u_max_distance, 1e-30)) : vec3(0.45);
 #elif HCUT_COLOR == 2

@@ -15,22 +15,48 @@ uniform mat4 u_projection;
 uniform int u_uv_layout;
 uniform int u_orthographic;
 
+#define HCUT_NEEDS_DISTANCE (HCUT_COLOR == 1 || HCUT_ISOLINES)
+// Only what the variant reads is interpolated (each varying costs per pixel on software OpenGL).
 out FragData {
+#if HCUT_NEEDS_DISTANCE
   float distance;
+#endif
+#if HCUT_COLOR == 2
   vec2 uv;
-  float stretch;
+#endif
+#if HCUT_COLOR == 3
+  flat float stretch;  // per face: the same at its three corners
+#endif
+#if HCUT_WIREFRAME
   noperspective vec3 bary;
+#endif
+#if HCUT_LIGHTING
   vec4 light;  // diffuse and specular terms for the front side (xy) and the back side (zw)
+#endif
 } v_out;
+
+// x^48 by squaring (cheaper than pow's exp and log in software).
+float pow48(float x) {
+  float x2 = x * x, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8;
+  return x16 * x16 * x16;
+}
 
 void main() {
   vec4 p = (u_uv_layout == 1) ? vec4(a_uv, 0.0, 1.0) : vec4(a_position, 1.0);
   vec4 vp = u_model_view * p;
+#if HCUT_NEEDS_DISTANCE
   v_out.distance = a_distance;
+#endif
+#if HCUT_COLOR == 2
   v_out.uv = a_uv;
+#endif
+#if HCUT_COLOR == 3
   v_out.stretch = a_stretch;
+#endif
+#if HCUT_WIREFRAME
   int k = gl_VertexID % 3;
   v_out.bary = vec3(k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0);
+#endif
   // Headlight Blinn-Phong per vertex (software OpenGL pays for every per-pixel pow and normalize;
   // shading normals are smooth, so the interpolated terms look the same): slightly above the eye so
   // silhouettes keep some shape; both sides, the fragment picks by facing.
@@ -39,10 +65,8 @@ void main() {
   vec3 to_eye = u_orthographic == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-vp.xyz);
   vec3 l = normalize(to_eye + vec3(0.0, 0.35, 0.0));
   vec3 h = normalize(l + to_eye);
-  v_out.light = vec4(max(dot(n, l), 0.0), pow(max(dot(n, h), 0.0), 48.0), max(dot(-n, l), 0.0),
-                     pow(max(dot(-n, h), 0.0), 48.0));
-#else
-  v_out.light = vec4(0.0);
+  float nl = dot(n, l), nh = dot(n, h);
+  v_out.light = vec4(max(nl, 0.0), pow48(max(nh, 0.0)), max(-nl, 0.0), pow48(max(-nh, 0.0)));
 #endif
   gl_Position = u_projection * vp;
 }

@@ -54,6 +54,11 @@ SurfaceStyle App::view_style(const ViewCell& v) const {
   s.isolines = s.isolines && isolines_drawn_with(s.color);
   s.stretch_max = shared_stretch_top();
   s.uv_layout = v.uv;
+  // A closed surface (consistently oriented: the loader repairs orientation) never shows the sides of
+  // its faces that look inward, unless the camera is inside it (then its walls vanish instead of
+  // showing their back colour).
+  // Faces wound inward stay drawn as before (their visible sides are back faces, in the back colour).
+  if (scene_ && scene_->model && scene_->model->boundary_loops == 0 && scene_->model->outward) s.cull = 1;
   return s;
 }
 

@@ -65,7 +65,14 @@ void Renderer::draw_surface(const ViewTransform& t, const Viewport& vp, const Gp
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_BLEND);
-  glDisable(GL_CULL_FACE);
+  // A closed surface's back faces are always hidden behind its front faces: culling them halves the
+  // triangles software OpenGL sets up and rasterizes. Open surfaces show them in their own colour.
+  if (s.cull != 0 && !s.uv_layout) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(s.cull > 0 ? GL_BACK : GL_FRONT);
+  } else {
+    glDisable(GL_CULL_FACE);
+  }
   GlProgram& prog = mesh_program(s, s.isolines && surface.has_distance() && s.iso_spacing > 0.0f);
   prog.use();
   prog.set("u_model_view", t.model_view);
@@ -96,8 +103,7 @@ void Renderer::draw_lines(const ViewTransform& t, const Viewport& vp, const GpuL
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glDepthMask(GL_FALSE);  // overlapping line sets blend instead of hiding each other
   lines_.use();
-  lines_.set("u_model_view", t.model_view);
-  lines_.set("u_projection", t.projection);
+  lines_.set("u_mvp", t.projection * t.model_view);
   lines_.set("u_viewport", glm::vec2(vp.width, vp.height));
   lines_.set("u_width", ls.width_px * scale_);
   lines_.set("u_depth_bias", t.orthographic ? 2e-3f : 1e-3f);

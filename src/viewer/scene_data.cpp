@@ -164,6 +164,7 @@ std::shared_ptr<const ModelData> make_model_data(std::string path, Mesh mesh,
   // Shading normals: area-weighted (unnormalized cross products) face normals summed at vertices.
   std::vector<glm::dvec3> normal(mesh.n_vertices(), glm::dvec3(0.0));
   d->triangles.reserve(mesh.n_faces());
+  double volume6 = 0;
   for (auto f : mesh.faces()) {
     std::array<int, 3> t{};
     int k = 0;
@@ -174,8 +175,10 @@ std::shared_ptr<const ModelData> make_model_data(std::string path, Mesh mesh,
     require(k == 3, "non-triangle face in the loaded mesh");
     const glm::dvec3 n = glm::cross(positions[t[1]] - positions[t[0]], positions[t[2]] - positions[t[0]]);
     for (int c : t) normal[c] += n;
+    volume6 += glm::dot(positions[t[0]], n);  // six times the signed volume (closed surfaces)
     d->triangles.push_back(t);
   }
+  d->outward = volume6 >= 0;
   d->corner_position.reserve(3 * d->triangles.size());
   d->corner_normal.reserve(3 * d->triangles.size());
   for (const auto& t : d->triangles) {

@@ -34,6 +34,7 @@ struct ModelData {
   std::vector<uint32_t> triangle_indices;    // 3 per face
   TriangleBVH bvh;                           // for picking
   glm::dvec3 lo{0.0}, hi{0.0};               // bounding box
+  bool outward = true;                       // faces wind outward (enclosed signed volume >= 0): culling culls GL_BACK
   int n_vertices = 0, n_edges = 0, n_faces = 0;
   int genus = 0, components = 0, boundary_loops = 0;  // of the whole input (compute_topology), known on load
 };
