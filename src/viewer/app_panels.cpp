@@ -502,12 +502,34 @@ void App::panel_controls() {
     }
     audit_fit("export: method");
     const Availability ex = control_availability(ui_, scene_facts()).export_obj;
-    flow(button_w("Export cut mesh + UV"));
+    flow(button_w("Export OBJ"));
     ImGui::BeginDisabled(!ex.enabled);
-    if (ImGui::Button("Export cut mesh + UV")) export_cut_mesh();
+    if (ImGui::Button("Export OBJ")) export_cut_mesh();
     ImGui::EndDisabled();
     if (!ex.enabled && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", ex.why_not.c_str());
-    audit_fit("Export cut mesh + UV");
+    audit_fit("Export OBJ");
+    flow(button_w("both cuts"));
+    ImGui::BeginDisabled(!(scene_facts().param[0] && scene_facts().param[1]));
+    if (ImGui::Button("both cuts")) {
+      // NAME-<method>.obj per slot, each never overwriting.
+      const std::string saved_path = ui_.export_path;
+      const int saved_method = ui_.export_method;
+      const std::filesystem::path base(saved_path);
+      for (int slot = 0; slot < 2 && !(slot == 1 && ui_.slot_method[1] == ui_.slot_method[0]); ++slot) {
+        ui_.export_method = slot;
+        ui_.export_path = (base.parent_path() / (base.stem().string() + "-" + cut_method_name(ui_.slot_method[slot]) +
+                                                 base.extension().string()))
+                              .string();
+        if (!export_cut_mesh()) break;
+      }
+      ui_.export_path = saved_path;
+      ui_.export_method = saved_method;
+    }
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+      ImGui::SetTooltip("both methods' cut meshes with UVs: NAME-gu2002.obj, NAME-crossing.obj, ...");
+    audit_fit("both cuts");
+    flow(button_w("Export report"));
     ImGui::BeginDisabled(!(scene_ && scene_->result && scene_facts().param[0] && scene_facts().param[1]));
     if (ImGui::Button("Export report")) ++reports_requested_;  // after this frame (it renders frames of its own)
     ImGui::EndDisabled();

@@ -27,7 +27,7 @@ struct ControlAvailability {
   Availability isolines;                // the isolines checkbox, count and width
   std::array<Availability, 2> cut;      // "cut of the original", "cut of paths crossing"
   Availability classes;                 // the four edge-class checkboxes
-  Availability export_obj;              // "Export cut mesh + UV" for ui.export_method
+  Availability export_obj;              // "Export OBJ" for ui.export_method
 };
 
 ControlAvailability control_availability(const UiState& ui, const SceneFacts& scene);
