@@ -195,8 +195,8 @@ void App::sync_gpu() {
   if (!scene_) return;
   const SceneGpu::Changes c = gpu_->sync(*scene_, ui_.slot_method, ui_.param_circle, ui_.colour_blind_palette);
   if (c.model || c.field) selected_edge_.reset();
-  // Cheap (a few segments): follows every change of the scene, the slots and the shape.
-  if (selected_edge_ || gpu_->selected_3d().count() > 0) gpu_->set_selection(*scene_, selected_edge_);
+  // The highlight follows the cuts and the shape (uploaded on a change only, like the rest).
+  if (c.model || c.field || c.cuts) gpu_->set_selection(*scene_, selected_edge_);
 }
 
 // Both 3D cameras frame the model at 80% of the first 3D view's height (or width, when that limits).

@@ -50,6 +50,7 @@ SceneGpu::Changes SceneGpu::sync(const SceneData& scene, const std::array<CutMet
   for (int m = 0; m < 2; ++m) {
     const MethodDisplay* md = scene.method(slots[m]);
     const bool new_method = md != methods_[m];
+    c.cuts |= new_method;
     if (new_method) {
       if (md) cut_lines_[m]->set(md->cut_segments);
       else cut_lines_[m]->clear();
@@ -61,6 +62,7 @@ SceneGpu::Changes SceneGpu::sync(const SceneData& scene, const std::array<CutMet
     }
     const ParamDisplay* p = md ? md->param(circle) : nullptr;
     const bool new_param = p != params_[m] || circle != circle_;
+    c.cuts |= new_param;
     if (new_param) {
       surface_->set_param(m, p);
       if (p) uv_boundary_[m]->set(p->boundary_segments);

@@ -20,6 +20,7 @@ class SceneGpu {
   struct Changes {
     bool model = false;  // a new model (cameras refit)
     bool field = false;  // a new field (or none)
+    bool cuts = false;   // a slot's cut or parameterization changed (or the shape)
   };
   // Uploads the parts of `scene` that differ from what is on the GPU, for the two slots' methods,
   // the boundary shape (square or circle) and the palette.
