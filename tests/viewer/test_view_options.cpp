@@ -1,6 +1,7 @@
 // hcut-view's command line (NOTES.md §2 contract plus the viewer's extensions).
 #include <gtest/gtest.h>
 
+#include "viewer/ui_state.h"
 #include "viewer/view_options.h"
 
 using namespace hcut::view;
@@ -63,4 +64,32 @@ TEST(ViewOptions, ReferenceCutsAndAnyPairSideBySide) {
   EXPECT_THROW(parse_view_options({"--compare", "greedy-basis,foo"}), UsageError);
   EXPECT_THROW(parse_view_options({"--method", "crossing", "--compare", "gu2002,crossing"}), UsageError);
   EXPECT_THROW(parse_view_options({"--compare", "gu2002,crossing", "--method", "gu2002"}), UsageError);
+}
+
+TEST(ViewOptions, LayoutsPaletteCheckerAndReport) {
+  // --view uv with compare: both maps side by side; 3d+uv: the 2x2 (implies compare).
+  EXPECT_EQ(initial_ui_state(parse_view_options({"--method", "compare", "--view", "uv"})).layout, Layout::UVPair);
+  EXPECT_EQ(initial_ui_state(parse_view_options({"--method", "crossing", "--view", "uv"})).layout, Layout::UV);
+  const ViewOptions grid = parse_view_options({"--view", "3d+uv"});
+  EXPECT_EQ(grid.method, ViewMethod::Compare);
+  EXPECT_EQ(initial_ui_state(grid).layout, Layout::Grid);
+  EXPECT_THROW(parse_view_options({"--view", "3d+uv", "--method", "crossing"}), UsageError);
+  EXPECT_THROW(parse_view_options({"--view", "2d"}), UsageError);
+  // The UV maps start coloured by stretch, the surface by distance, unless --colour says otherwise.
+  const UiState uv = initial_ui_state(parse_view_options({"--method", "compare", "--view", "uv"}));
+  EXPECT_EQ(uv.uv_color, ColorMode::Stretch);
+  EXPECT_EQ(uv.style.color, ColorMode::Distance);
+  EXPECT_EQ(initial_ui_state(parse_view_options({"--view", "uv", "--colour", "checker"})).uv_color,
+            ColorMode::Checkerboard);
+  EXPECT_TRUE(initial_ui_state(parse_view_options({"--palette", "colour-blind"})).colour_blind_palette);
+  EXPECT_FALSE(initial_ui_state(parse_view_options({"--palette", "paper"})).colour_blind_palette);
+  EXPECT_THROW(parse_view_options({"--palette", "pink"}), UsageError);
+  EXPECT_FLOAT_EQ(initial_ui_state(parse_view_options({"--checker", "40"})).style.checker_count, 40.0f);
+  EXPECT_THROW(parse_view_options({"--checker", "0"}), UsageError);
+  const ViewOptions report = parse_view_options({"m.off", "--export-report", "r.png"});
+  EXPECT_TRUE(report.headless());
+  EXPECT_EQ(report.method, ViewMethod::Compare);
+  EXPECT_THROW(parse_view_options({"--export-report", "r.json"}), UsageError);
+  EXPECT_THROW(parse_view_options({"--export-report", "r.png", "--screenshot", "s.png"}), UsageError);
+  EXPECT_THROW(parse_view_options({"--export-report", "r.png", "--method", "gu2002"}), UsageError);
 }
