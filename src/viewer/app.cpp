@@ -185,6 +185,7 @@ void App::apply_scene(std::shared_ptr<const SceneData> scene) {
     if (remembered_camera_ && !ec && remembered_camera_->model == abs) {
       cameras_.camera(0).set_state(remembered_camera_->state);
       cameras_.camera(1).set_state(remembered_camera_->state);
+      camera_touched_ = true;
     }
     remembered_camera_.reset();
   }
@@ -200,10 +201,15 @@ void App::sync_gpu() {
 }
 
 // Both 3D cameras frame the model at 80% of the first 3D view's height (or width, when that limits).
+double App::first_3d_aspect(const ScreenLayout& l) const {
+  for (int i = 0; i < l.count; ++i)
+    if (!l.views[i].uv) return double(l.views[i].area.w) / std::max(double(l.views[i].area.h), 1.0);
+  return 0;
+}
+
 void App::fit_cameras() {
   if (!scene_ || !scene_->model) return;
   const ModelData& m = *scene_->model;
-  double aspect = 1.0;
   float w = float(options_.width), h = float(options_.height);
   if (!options_.headless()) {
     int ww = 0, wh = 0;
@@ -211,13 +217,11 @@ void App::fit_cameras() {
     w = float(std::max(ww, 1)), h = float(std::max(wh, 1));
   }
   const ScreenLayout l = screen(w, h, options_.headless() ? options_.screenshot_ui : ui_.show_panel);
-  for (int i = 0; i < l.count; ++i)
-    if (!l.views[i].uv) {
-      aspect = double(l.views[i].area.w) / std::max(double(l.views[i].area.h), 1.0);
-      break;
-    }
-  cameras_.fit(m.lo, m.hi, m.vertex_position, aspect, 0.8);
+  const double aspect = first_3d_aspect(l);
+  cameras_.fit(m.lo, m.hi, m.vertex_position, aspect > 0 ? aspect : 1.0, 0.8);
   uv_camera_ = {};
+  camera_touched_ = false;
+  fit_aspect_ = aspect;
 }
 
 // ---- Loops -----------------------------------------------------------------------------------------

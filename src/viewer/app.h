@@ -69,6 +69,7 @@ class App {
   void apply_scene(std::shared_ptr<const SceneData> scene);
   void sync_gpu();
   void fit_cameras();
+  double first_3d_aspect(const ScreenLayout& l) const;  // 0: no 3D view
 
   // app_views.cpp
   // The layout of a display of this logical size, with the sidebar when `with_sidebar`.
@@ -143,6 +144,10 @@ class App {
   CameraPair cameras_;
   std::optional<RememberedCamera> remembered_camera_;  // from the settings file: used when its model opens
   UvCamera uv_camera_;
+  // Fit's framing follows the view's shape (sidebar resized, layout or window changed) until the user
+  // moves a camera.
+  bool camera_touched_ = false;
+  double fit_aspect_ = 0;
   int hover_view_ = 0;              // the view under the mouse (index into the layout)
   std::optional<SurfaceProbe> hover_probe_;
   std::optional<std::array<int, 2>> selected_edge_;  // a cut edge Shift+clicked: highlighted with its UV copies  // what the surface holds under a resting mouse

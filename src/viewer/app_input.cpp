@@ -82,7 +82,10 @@ void App::handle_input() {
         c.orbit(-io.MouseWheelH * 20.0, 0.0, view_h);
         changed = true;
       }
-      if (changed) cameras_.changed(cam);
+      if (changed) {
+        cameras_.changed(cam);
+        camera_touched_ = true;
+      }
       // Shift+click (no drag) on a cut edge selects it: highlighted here and its two copies in the UV views.
       if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && io.KeyShift && under == hover_view_ && scene_ &&
           scene_->model) {

@@ -53,6 +53,14 @@ void App::build_ui(bool with_panels, float scale) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   sidebar_drawn_ = with_panels && ui_.show_panel;
   layout_ = screen(display.x, display.y, with_panels);
+  // The view changed shape while the camera still holds Fit's framing: frame it again (interactive).
+  const double aspect = first_3d_aspect(layout_);
+  if (!offscreen_frame_ && !options_.headless() && !camera_touched_ && aspect > 0 && fit_aspect_ > 0 &&
+      std::abs(aspect / fit_aspect_ - 1.0) > 0.01 && scene_ && scene_->model) {
+    const ModelData& m = *scene_->model;
+    cameras_.fit(m.lo, m.hi, m.vertex_position, aspect, 0.8);
+    fit_aspect_ = aspect;
+  }
   overlays();
   if (with_panels) {
     if (ui_.show_panel) {
@@ -754,6 +762,7 @@ void App::load_camera() {
     cameras_.camera(0).set_state(s);
     cameras_.camera(1).set_state(s);
     cameras_.changed(0);
+    camera_touched_ = true;
     job_status_.note("camera from " + ui_.camera_path);
   } catch (const std::exception& e) {
     error_message_ = e.what();
