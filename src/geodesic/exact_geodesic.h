@@ -75,6 +75,9 @@ struct ExactGeodesicStats {
   // stays afterwards), whichever is more.
   std::size_t total_peak_bytes = 0;
   QueueWorkStats queue;             // the propagation queue's work
+  // Wall seconds of the three phases: the mesh's packed geometry, the propagation, the field's
+  // assembly from the surviving windows.
+  double geometry_seconds = 0, propagation_seconds = 0, field_seconds = 0;
 };
 
 GeodesicField compute_exact_geodesic(const Mesh& mesh, int source, const ExactGeodesicOptions& opts = {},

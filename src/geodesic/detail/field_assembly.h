@@ -1,0 +1,35 @@
+// The field from what the propagation leaves: each edge's surviving pool windows in order along it,
+// converted to hcut::Window (offset, pseudo-source vertex, f_p and e_p written out), with the
+// radial windows of its endpoints merged in and round-off gaps closed.
+#pragma once
+
+#include <cstddef>
+
+#include "geodesic/detail/mesh_geometry.h"
+#include "geodesic/detail/pool_window.h"
+#include "geodesic/detail/window_store.h"
+#include "geodesic/geodesic_field.h"
+
+namespace hcut::geodesic_detail {
+
+struct PropagationResult {
+  const BulkVector<double>& vertex_distance;
+  const BulkVector<double>& emitted_at;  // per vertex: the distance it emitted at, kInf if never
+  const EmissionTable& emissions;
+  bool stopped = false;                  // the stop radius cut the propagation short
+  double stop_radius = 0;
+  double merge_tolerance = 0;            // absolute; 0: exact
+};
+
+// Builds the field, freeing `store`'s pool group by group as its edges are copied (its blocks go
+// back to the system at once when there are several groups). *peak_bytes (optional): the most this
+// held at once in pool blocks, field and its own arrays. Throws hcut::AlgorithmError when an edge's
+// list does not hold exactly its live windows.
+GeodesicField assemble_field(const Geometry& g, WindowStore& store, const PropagationResult& result, int source,
+                             std::size_t* peak_bytes = nullptr);
+
+// Closes gaps of at most kGapClose * L between consecutive windows w[0..n) of an edge of length L
+// (at the middle of the gap) and at the edge's two ends.
+void close_gaps(Window* w, std::size_t n, double L);
+
+}  // namespace hcut::geodesic_detail

@@ -1,0 +1,72 @@
+// The window propagation of the exact engine (MMP in the form of Surazhsky et al. 2005): a queue
+// of windows and vertex emissions ordered by distance, each popped window propagated across the
+// face on its far side, its children filtered and inserted on their edges. Its pieces:
+// propagator.cpp (the loop, emissions, unfolding across a face, the pruning filter),
+// window_insertion.cpp (a new window against the windows already on its edge, and the approximate
+// algorithm's merging), field_assembly.cpp (the field from what is left).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "geodesic/bucket_queue.h"
+#include "geodesic/detail/field_assembly.h"
+#include "geodesic/detail/mesh_geometry.h"
+#include "geodesic/detail/pool_window.h"
+#include "geodesic/detail/window_math.h"
+#include "geodesic/detail/window_store.h"
+#include "geodesic/exact_geodesic.h"
+
+namespace hcut::geodesic_detail {
+
+class Propagator {
+ public:
+  Propagator(const Geometry& g, const ExactGeodesicOptions& opts);
+
+  // Propagates from vertex `source` until the queue is empty (or the stop radius is passed); throws
+  // hcut::Cancelled when opts.progress says so. Fills the propagation's part of `st`.
+  void run(int source, ExactGeodesicStats& st);
+
+  // What the field is assembled from (valid while this Propagator lives).
+  PropagationResult result() const;
+  WindowStore& store() { return store_; }
+
+ private:
+  // propagator.cpp
+  void propagate(int id);
+  void make_child(const Win& w, double w_sigma, int h, double px, double py, double qx, double qy, double t0,
+                  double t1, int vp);
+  void update_vertex(int v, double d);
+  void emit(int v);
+  void filter_and_insert(const Win& c, double sc);
+  // window_insertion.cpp
+  void insert(const Win& c, double sc, double d0, double d1);
+  void finish_new(int id, int before, int after);
+  void merge_around(int e, int before, int after);
+  bool try_merge(int ia, int ib);
+
+  Win& win(int i) { return store_.win(i); }
+  double sigma(const Win& w) const { return emissions_.sigma[w.src]; }
+  double min_dist(const Win& w) const { return win_min_dist_on(w, sigma(w), w.b0, w.b1); }
+  void push_window(int id) {
+    Win& w = win(id);
+    queue_.push(QueueEntry{min_dist(w), uint32_t(id), w.version});
+  }
+
+  static constexpr uint32_t kVertexBit = 0x80000000u;  // queue id of a vertex emission: kVertexBit | vertex
+
+  const Geometry& g_;
+  const ExactGeodesicOptions& opts_;
+  WindowStore store_;
+  BulkVector<double> dist_;
+  BulkVector<double> emitted_at_;
+  EmissionTable emissions_;
+  BucketQueue queue_;
+  PieceList local_, scratch_;
+  long long propagated_ = 0, pruned_ = 0, vertex_emissions_ = 0, merged_ = 0;
+  const double merge_tol_;  // absolute; 0: exact
+  int reached_ = 0;
+  bool stopped_ = false;
+};
+
+}  // namespace hcut::geodesic_detail

@@ -1,0 +1,35 @@
+// The exact engine's numerical tolerances, shared by its pieces (see exact_geodesic.h for what they
+// mean to a caller).
+#pragma once
+
+#include <limits>
+
+namespace hcut::geodesic_detail {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
+// Windows narrower than kSliver * L are dropped; gaps up to kGapClose * L left by dropped slivers are
+// closed in the output (the distance is 1-Lipschitz, so this moves distances by at most that much).
+constexpr double kSliver = 1e-13;
+constexpr double kGapClose = 1e-8;
+// Ray hits within kSnap (relative) of an edge's endpoint are moved onto it, so a vertex met exactly
+// by a wedge's boundary ray gets its distance despite round-off.
+constexpr double kSnap = 1e-10;
+// A new window replaces an old one only where it is shorter by more than this (relative): equal
+// windows reached along two unfoldings keep the first one, deterministically.
+constexpr double kBetterTol = 1e-12;
+// The pruning filter's strict margin (relative), so that round-off cannot make it fire on a tie.
+constexpr double kPruneMargin = 1e-11;
+// Vertices with a total angle above 2π(1 - kFlatTol) are pseudo-sources (flat ones included:
+// straight paths through them would otherwise only be covered in the limit).
+constexpr double kFlatTol = 1e-9;
+// Corners whose height is below kDegenerate times the edge length count as degenerate.
+constexpr double kDegenerate = 1e-12;
+// Width of the queue's buckets (bucket_queue.h), in median edge lengths: windows whose smallest
+// distances differ by less than this may be propagated in either order. The median, not the mean:
+// a few far outliers (a stray vertex, a spike) would make the mean, and so the buckets, as wide as the
+// whole rest of the mesh, whose windows would then all come out of one bucket in last-in-first-out
+// order, which costs far more propagation work than distance order.
+constexpr double kBucketWidth = 0.1;
+
+}  // namespace hcut::geodesic_detail

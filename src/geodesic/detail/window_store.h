@@ -1,0 +1,121 @@
+// Window storage of the propagation: a pool of fixed blocks (free lists, no per-window allocation,
+// indices stay valid as it grows) and, per edge, a singly linked list of its windows sorted by b0
+// (they never overlap) with a finger where the last insertion on the edge began.
+//
+// Pool groups: the windows of edges [g * edges_per_group, (g + 1) * edges_per_group) live in group
+// g's blocks only (edge lists and free lists stay inside a group), so the field can be assembled
+// while the pool is freed group by group, and the pool and the field never exist whole at the same
+// time. One group on small meshes: the slots are then handed out exactly in the order of a single
+// pool.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "geodesic/bulk_memory.h"
+#include "geodesic/detail/pool_window.h"
+
+namespace hcut::geodesic_detail {
+
+class WindowStore {
+ public:
+  // n_edges edges; pool_groups as ExactGeodesicOptions::pool_groups (0: automatic).
+  WindowStore(int n_edges, int pool_groups);
+
+  Win& win(int i) { return blocks_[i >> block_bits_][i & ((1 << block_bits_) - 1)]; }
+  const Win& win(int i) const { return blocks_[i >> block_bits_][i & ((1 << block_bits_) - 1)]; }
+
+  // First window of edge e's list, or -1; the edge's finger (a window to start walks from), or -1.
+  int& head(int e) { return head_[e]; }
+  int head(int e) const { return head_[e]; }
+  int& finger(int e) { return finger_[e]; }
+
+  // A slot for a window on edge e, from e's group (its version is the slot's; every other field is
+  // the caller's to write).
+  int alloc(int e) {
+    PoolGroup& grp = groups_[group_of(e)];
+    int id;
+    if (grp.free >= 0) {
+      id = grp.free;
+      grp.free = win(id).next;
+    } else {
+      if (grp.block < 0 || block_used_[grp.block] == (1 << block_bits_)) add_block(grp);
+      id = (grp.block << block_bits_) | block_used_[grp.block]++;
+      ++pool_slots_;
+      win(id).version = 0;
+    }
+    ++alive_;
+    peak_alive_ = std::max(peak_alive_, alive_);
+    ++created_;
+    return id;
+  }
+  // Frees slot id (its window's edge picks the group): state kFree, version bumped.
+  void release(int id) {
+    Win& w = win(id);
+    PoolGroup& grp = groups_[group_of(w.edge)];
+    w.state = kFree;
+    ++w.version;
+    w.next = grp.free;
+    grp.free = id;
+    --alive_;
+  }
+
+  int n_groups() const { return int(groups_.size()); }
+  int edges_per_group() const { return edges_per_group_; }
+  // Calls fn(id, window) for every live window of group gi, in slot order.
+  template <class Fn>
+  void for_each_in_group(int gi, Fn&& fn) const {
+    for (const int b : groups_[gi].blocks)
+      for (int k = 0; k < block_used_[b]; ++k) {
+        const int id = (b << block_bits_) | k;
+        if (win(id).state != kFree) fn(id, win(id));
+      }
+  }
+  // Frees group gi's blocks (back to the system at once unless keep); returns the bytes of the
+  // slots they had handed out.
+  std::size_t free_group(int gi, bool keep);
+
+  std::size_t alive() const { return alive_; }
+  std::size_t peak_alive() const { return peak_alive_; }
+  long long created() const { return created_; }
+  // Bytes of the slots ever handed out (a block's untouched tail is never faulted in).
+  std::size_t pool_bytes() const { return pool_slots_ * sizeof(Win); }
+  // Bytes of the per-edge lists and fingers.
+  std::size_t edge_bytes() const { return (head_.capacity() + finger_.capacity()) * 4; }
+
+ private:
+  struct BlockFree {
+    std::size_t bytes;
+    void operator()(Win* p) const noexcept { bulk_free(p, bytes); }
+  };
+  using Block = std::unique_ptr<Win[], BlockFree>;
+  struct PoolGroup {
+    int free = -1;            // free list of slots
+    int block = -1;           // the block being filled
+    std::vector<int> blocks;  // its blocks, indices into blocks_
+  };
+  static constexpr int kPoolGroups = 8;
+  static constexpr int kGroupedEdges = 65536;
+
+  int group_of(int e) const { return e / edges_per_group_; }
+  [[gnu::noinline]] void add_block(PoolGroup& grp);
+
+  // Blocks are 2^17 windows, exactly three huge pages (6 MB, in an 8 MB allocation whose last 2 MB
+  // are never touched: 2^15 windows, 1.5 MB, would end in a part of a huge page, which the kernel
+  // backs whole), on meshes big enough to fill one; 192 KB on small ones, where huge pages would
+  // mostly be zeroed for nothing. Uninitialised: every slot is written when allocated.
+  int block_bits_ = 17;
+  std::vector<Block> blocks_;
+  std::vector<int> block_used_;  // slots handed out, per block
+  std::size_t pool_slots_ = 0;   // slots handed out, all blocks
+  std::vector<PoolGroup> groups_;
+  int edges_per_group_ = 1;
+  BulkVector<int> head_;
+  BulkVector<int> finger_;
+  std::size_t alive_ = 0, peak_alive_ = 0;
+  long long created_ = 0;
+};
+
+}  // namespace hcut::geodesic_detail

@@ -1,0 +1,116 @@
+// build_geometry: see detail/mesh_geometry.h.
+#include "geodesic/detail/mesh_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geodesic/corner_angle.h"
+#include "geodesic/detail/tolerances.h"
+#include "mesh/errors.h"
+
+namespace hcut::geodesic_detail {
+
+Geometry build_geometry(const Mesh& mesh) {
+  Geometry g;
+  g.nv = static_cast<int>(mesh.n_vertices());
+  g.ne = static_cast<int>(mesh.n_edges());
+  g.nf = static_cast<int>(mesh.n_faces());
+  const int nh = 2 * g.ne;
+  g.he.assign(nh, Geometry::Halfedge{-1, -1, -1, 0.0, 0.0});
+  for (int h = 0; h < nh; ++h) {
+    const auto hh = mesh.halfedge_handle(h);
+    g.he[h].to = mesh.to_vertex_handle(hh).idx();
+    g.he[h].face = mesh.face_handle(hh).idx();
+    g.he[h].next = mesh.next_halfedge_handle(hh).idx();
+  }
+  for (int e = 0; e < g.ne; ++e) {
+    if (mesh.halfedge_handle(mesh.edge_handle(e), 0).idx() != 2 * e)
+      throw AlgorithmError("geodesic: unexpected OpenMesh halfedge numbering");
+  }
+  BulkVector<Vec3> p(g.nv);
+  for (int v = 0; v < g.nv; ++v) p[v] = mesh.point(mesh.vertex_handle(v));
+  if (g.nv > 0) {
+    Vec3 lo = p[0], hi = p[0];
+    for (const Vec3& q : p) {
+      lo.minimize(q);
+      hi.maximize(q);
+    }
+    g.diagonal = (hi - lo).norm();
+  }
+  g.len.resize(g.ne);
+  for (int e = 0; e < g.ne; ++e) g.len[e] = (p[g.he[2 * e].to] - p[g.he[2 * e + 1].to]).norm();
+
+  g.v_begin.assign(g.nv + 1, 0);
+  for (int h = 0; h < nh; ++h) ++g.v_begin[g.from(h) + 1];
+  for (int v = 0; v < g.nv; ++v) g.v_begin[v + 1] += g.v_begin[v];
+  g.v_out.resize(nh);
+  std::vector<uint32_t> fill(g.v_begin.begin(), g.v_begin.end() - 1);
+  for (int h = 0; h < nh; ++h) g.v_out[fill[g.from(h)]++] = h;
+
+  g.pseudo.assign(g.nv, 0);
+  g.boundary.assign(g.nv, 0);
+  BulkVector<double> angle(g.nv, 0.0);  // total angle, summed with approx_corner_angle
+  for (int h = 0; h < nh; ++h) {
+    if (g.he[h].face < 0) {
+      g.boundary[g.he[h].to] = g.boundary[g.from(h)] = 1;
+      continue;
+    }
+    const int e = h >> 1;
+    const Vec3& a = p[g.he[2 * e + 1].to];
+    const Vec3& b = p[g.he[2 * e].to];
+    const int apex = g.he[g.he[h].next].to;
+    const Vec3 ab = b - a, ac = p[apex] - a;
+    const double L = g.len[e];
+    if (L > 0) {
+      g.he[h].apex_x = (ab | ac) / L;
+      g.he[h].apex_y = (ab % ac).norm() / L;
+    } else {
+      g.he[h].apex_x = 0;
+      g.he[h].apex_y = ac.norm();
+    }
+    // The corner angle at the apex (each corner is the apex of exactly one halfedge), between
+    // u = from - apex and w = to - apex, whose lengths are those of the face's other two edges.
+    const Vec3 u = p[g.from(h)] - p[apex], w = p[g.he[h].to] - p[apex];
+    angle[apex] += approx_corner_angle((u % w).norm(), u | w);
+    const double lu = g.len[g.he[g.he[h].next].next >> 1], lw = g.len[g.he[h].next >> 1];
+    const double longest = std::max({L, lu, lw});
+    if (L <= kDegenerate * longest || g.he[h].apex_y <= kDegenerate * longest || lu <= kDegenerate * longest ||
+        lw <= kDegenerate * longest) {
+      g.pseudo[apex] = g.pseudo[g.from(h)] = g.pseudo[g.he[h].to] = 1;
+    }
+  }
+  const double threshold = 2 * kPi * (1 - kFlatTol);
+  for (int v = 0; v < g.nv; ++v) {
+    if (g.boundary[v] || g.pseudo[v]) {
+      g.pseudo[v] = 1;
+      continue;
+    }
+    const uint32_t corners = g.v_begin[v + 1] - g.v_begin[v];
+    if (std::fabs(angle[v] - threshold) <= 2 * corners * kCornerAngleError) {
+      // Too close to call with the cheap sum (flat regions): the exact one. The corner at v in the
+      // face of an outgoing halfedge h is the apex of next(h).
+      double exact = 0;
+      for (uint32_t k = g.v_begin[v]; k < g.v_begin[v + 1]; ++k) {
+        const int hn = g.he[g.v_out[k]].next;
+        const Vec3 u = p[g.from(hn)] - p[v], w = p[g.he[hn].to] - p[v];
+        exact += std::atan2((u % w).norm(), u | w);
+      }
+      angle[v] = exact;
+    }
+    if (angle[v] > threshold) g.pseudo[v] = 1;
+  }
+  return g;
+}
+
+double median_edge_length(const Geometry& g) {
+  std::vector<double> len;
+  len.reserve(g.len.size());
+  for (double l : g.len)
+    if (l > 0 && std::isfinite(l)) len.push_back(l);
+  if (len.empty()) return 1.0;
+  const auto mid = len.begin() + len.size() / 2;
+  std::nth_element(len.begin(), mid, len.end());
+  return *mid;
+}
+
+}  // namespace hcut::geodesic_detail
