@@ -11,10 +11,10 @@
 // A new window is not inserted when a provably safe filter shows that every point of it is strictly
 // closer along its edge from one of the edge's endpoints, whose distance is already known (one of
 // the rules of Xin & Wang, "Improving Chen and Han's algorithm on the discrete geodesic problem",
-// ACM TOG 28(4), 2009; see exact_geodesic.cpp for the proof). Paths along an edge from a
+// ACM TOG 28(4), 2009; see propagator.cpp for the proof). Paths along an edge from a
 // pseudo-source ("radial" windows) are not propagated: they are merged into the field at the end.
 //
-// Numerics (exact_geodesic.cpp): windows narrower than 1e-13 L are dropped, gaps up to 1e-8 L left by
+// Numerics (detail/tolerances.h): windows narrower than 1e-13 L are dropped, gaps up to 1e-8 L left by
 // them are closed in the output (so each reached edge's windows partition [0, L] exactly); a new
 // window displaces an old one only where it is shorter by more than 1e-12 (relative), so equal
 // windows keep the first one deterministically. Pseudo-sources emit onto every edge around them

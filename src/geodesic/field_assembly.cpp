@@ -20,8 +20,7 @@ class Assembler {
   // walking it is a chain of cache misses; so, one pool group at a time, the group's blocks are read
   // twice in order (count, then the ids per edge), the next edge's windows are prefetched by their
   // ids while this edge's list is walked, each window is copied once, straight to its place, and
-  // the group's blocks are freed. (Sorting the ids by b0 instead cost 8% of the mispredicted
-  // branches, cachegrind on cow.)
+  // the group's blocks are freed. (Sorting the ids by b0 instead costs mispredicted branches.)
   GeodesicField run(int source, std::size_t* peak_bytes) {
     GeodesicField f;
     f.source = source;

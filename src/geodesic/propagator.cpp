@@ -12,10 +12,8 @@
 // It is applied to every new window before it is inserted (a child on an edge PQ of the face, tested
 // at its far end from P and from Q, and a vertex's emission onto an opposite edge). The tests are
 // strict with a relative margin of kPruneMargin, so round-off cannot make them fire on a tie.
-// Measured and left out: the same test again when a window is popped, and Xin & Wang's test
-// against the face's third vertex: on cow, knot, holes and a 20K-face genus-2 surface neither
-// changes the field (bit for bit), on 100K faces they fire for 0.08% of the children, and they
-// cost 5% of the instructions.
+// Left out (they hardly ever fire and cost more than they save; docs/performance.md): the same test
+// again when a window is popped, and Xin & Wang's test against the face's third vertex.
 #include "geodesic/detail/propagator.h"
 
 #include <algorithm>
@@ -245,9 +243,8 @@ void Propagator::emit(int v) {
     o.ep = kNoParent;
     o.side = ho & 1;
     o.emitted = 1;
-    // Most emissions reach faces the wavefront has already swept: the filter drops
-    // about two thirds of these windows (cow, knot, holes, elephant-with-holes: 63-67%) before
-    // they are compared with the edge's windows.
+    // Most emissions reach faces the wavefront has already swept: the filter drops most of
+    // these windows before they are compared with the edge's windows.
     filter_and_insert(o, s);
   }
 }

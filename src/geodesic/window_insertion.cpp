@@ -20,9 +20,8 @@ void Propagator::insert(const Win& c, double sc, double d0, double d1) {
 
   // Windows overlapping (c.b0, c.b1), between `before` (last one entirely left) and `after`.
   // The walk starts at the edge's finger (where the last insertion on it began) when that window
-  // is still on the edge and left of c: on big meshes an edge holds dozens of windows, and the
-  // walk from the head was a chain of cache misses (8.9 steps per insertion at 100K faces, 2.8
-  // with the finger).
+  // is still on the edge and left of c: on big meshes an edge holds dozens of windows, and a
+  // walk from the head is a chain of cache misses.
   int before = -1, cur = store_.head(e);
   if (const int f = store_.finger(e); f >= 0) {
     const Win& fw = win(f);

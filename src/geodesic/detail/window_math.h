@@ -13,8 +13,8 @@
 namespace hcut::geodesic_detail {
 
 // Distance of window w with offset sigma at x, and its smallest value on [lo, hi] (at the foot of
-// the pseudo-source clamped to the range; returning sigma + sy for a foot inside saves the root but
-// costs a mispredicted branch: more instructions and mispredictions, cachegrind on cow).
+// the pseudo-source clamped to the range; returning sigma + sy for a foot inside would save the
+// root but costs a mispredicted branch).
 inline double win_dist(const Win& w, double sigma, double x) {
   const double dx = x - w.sx;
   return sigma + std::sqrt(dx * dx + w.sy * w.sy);

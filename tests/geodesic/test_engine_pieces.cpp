@@ -1,0 +1,306 @@
+// The exact engine's pieces on their own (src/geodesic/detail/): window maths on hand-computed
+// cases, the approximate algorithm's merge, the window store, gap closing, the packed geometry.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+#include <vector>
+
+#include "geodesic/detail/approximate_merge.h"
+#include "geodesic/detail/field_assembly.h"
+#include "geodesic/detail/mesh_geometry.h"
+#include "geodesic/detail/tolerances.h"
+#include "geodesic/detail/window_math.h"
+#include "geodesic/detail/window_store.h"
+#include "mesh/shapes.h"
+
+namespace hcut {
+namespace {
+
+using namespace geodesic_detail;
+
+Win window(double b0, double b1, double sx, double sy) {
+  Win w{};
+  w.b0 = b0;
+  w.b1 = b1;
+  w.sx = sx;
+  w.sy = sy;
+  return w;
+}
+
+TEST(WindowMath, DistanceAndMinimumOnARange) {
+  const Win w = window(0, 10, 3, 4);
+  EXPECT_DOUBLE_EQ(win_dist(w, 1, 0), 6);  // 1 + |(0,0) - (3,4)| = 1 + 5
+  EXPECT_DOUBLE_EQ(win_dist(w, 1, 3), 5);  // at the foot: sigma + sy
+  EXPECT_DOUBLE_EQ(win_min_dist_on(w, 1, 0, 10), 5);
+  EXPECT_DOUBLE_EQ(win_min_dist_on(w, 1, 0, 2), 1 + std::sqrt(17.0));  // foot clamped to x = 2
+  EXPECT_DOUBLE_EQ(win_min_dist_on(w, 1, 6, 9), 6);                    // x = 6: 1 + sqrt(9 + 16)
+  EXPECT_DOUBLE_EQ(hyp(3, 4), 5);
+}
+
+TEST(WindowMath, EqualOffsetsSplitAtTheBisector) {
+  // Sources (0, 1) and (4, 1), both sigma 0: equal at x = 2.
+  const Win a = window(0, 4, 0, 1), b = window(0, 4, 4, 1);
+  PieceList out;
+  better_parts(a, 0, b, 0, 0, 4, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].b0, 0);
+  EXPECT_DOUBLE_EQ(out[0].b1, 2);
+  EXPECT_EQ(out[0].id, -1);
+  out.clear();
+  better_parts(b, 0, a, 0, 0, 4, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_DOUBLE_EQ(out[0].b0, 2);
+  EXPECT_EQ(out[0].b1, 4);
+  out.clear();
+  better_parts(a, 0, a, 0, 0, 4, out);  // a window is nowhere shorter than itself
+  EXPECT_TRUE(out.empty());
+}
+
+TEST(WindowMath, DifferentOffsetsSplitWhereTheDistancesMeet) {
+  // a: 1 + |x| (source on the edge's line at 0, sigma 1); b: |10 - x|. Equal at 1 + x = 10 - x,
+  // x = 4.5. Squaring twice also gives the spurious roots 5.05 and 5.5: the midpoint test drops them.
+  const Win a = window(0, 10, 0, 0), b = window(0, 10, 10, 0);
+  PieceList out;
+  better_parts(a, 1, b, 0, 0, 10, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].b0, 0);
+  EXPECT_NEAR(out[0].b1, 4.5, 1e-12);
+  out.clear();
+  better_parts(b, 0, a, 1, 0, 10, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_NEAR(out[0].b0, 4.5, 1e-12);
+  EXPECT_EQ(out[0].b1, 10);
+  // Restricted to a range where one side wins throughout.
+  out.clear();
+  better_parts(a, 1, b, 0, 5, 10, out);
+  EXPECT_TRUE(out.empty());
+}
+
+TEST(WindowMath, TwoCrossingsGiveAMiddlePiece) {
+  // a: sigma 0 from (5, 1); b: sigma 1.5 from (5, 0), i.e. 1.5 + |x - 5|. a = sqrt((x-5)^2 + 1) is
+  // shorter near x = 5 (1 < 1.5) and longer far away; equal where sqrt(u^2 + 1) = 1.5 + |u|:
+  // never for |u| >= 0, since sqrt(u^2 + 1) <= 1 + |u| < 1.5 + |u|. So a wins everywhere.
+  const Win a = window(0, 10, 5, 1), b = window(0, 10, 5, 0);
+  PieceList out;
+  better_parts(a, 0, b, 1.5, 0, 10, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].b0, 0);
+  EXPECT_EQ(out[0].b1, 10);
+  // b with sigma 0.5: 0.5 + |u| against sqrt(u^2 + 1): equal at u^2 + 1 = 0.25 + |u| + u^2,
+  // |u| = 0.75. a is shorter for |u| > 0.75 (on both sides), b in [4.25, 5.75].
+  out.clear();
+  better_parts(b, 0.5, a, 0, 0, 10, out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_NEAR(out[0].b0, 4.25, 1e-12);
+  EXPECT_NEAR(out[0].b1, 5.75, 1e-12);
+  out.clear();
+  better_parts(a, 0, b, 0.5, 0, 10, out);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0].b0, 0);
+  EXPECT_NEAR(out[0].b1, 4.25, 1e-12);
+  EXPECT_NEAR(out[1].b0, 5.75, 1e-12);
+  EXPECT_EQ(out[1].b1, 10);
+}
+
+TEST(WindowMath, CompareOnIsBetterPartsBitForBit) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  int pieces_seen = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Win c = window(0, 1, 2 * u(rng) - 0.5, u(rng)), w = window(0, 1, 2 * u(rng) - 0.5, u(rng));
+    const double sc = 0.3 * u(rng), sw = 0.3 * u(rng);
+    double lo = u(rng), hi = u(rng);
+    if (lo > hi) std::swap(lo, hi);
+    if (!(hi > lo)) continue;
+    PieceList a, b;
+    better_parts(c, sc, w, sw, lo, hi, a);
+    compare_on(c, sc, w, sw, lo, hi, win_dist(c, sc, lo), win_dist(c, sc, hi), b);
+    ASSERT_EQ(a.size(), b.size()) << k;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a[i].b0, b[i].b0) << k;
+      ASSERT_EQ(a[i].b1, b[i].b1) << k;
+    }
+    pieces_seen += int(a.size());
+  }
+  EXPECT_GT(pieces_seen, 1000);  // the cases are not all "no piece"
+}
+
+TEST(WindowMath, RadialWindowLosesOnlyWhenNotShorterAtItsVertex) {
+  // Radial window of A (x = 0) at distance 1: 1 + x. w: sigma 0 from (3, 1).
+  const Win ra = window(0, 4, 0, 0), w = window(0, 4, 3, 1);
+  // At x = 0: radial 1, w sqrt(10) > 1: the radial window is shorter near A.
+  EXPECT_FALSE(radial_loses(ra, 1, w, 0, 0, 4));
+  // At distance 4: radial 4 + x >= w everywhere (w <= sqrt(10) + x).
+  EXPECT_TRUE(radial_loses(ra, 4, w, 0, 0, 4));
+  PieceList out;
+  compare_on(ra, 4, w, 0, 0, 4, 4, 8, out);
+  EXPECT_TRUE(out.empty());
+  // Radial window of B (x = 4) at distance 0.1: shorter near B, so it does not lose.
+  const Win rb = window(0, 4, 4, 0);
+  EXPECT_FALSE(radial_loses(rb, 0.1, w, 0, 0, 4));
+}
+
+TEST(ApproximateMerge, TwoHalvesOfOneWindowMergeBackIntoIt) {
+  // One window (source (3, 4), sigma 0.5) split at x = 3; its distances at x = 0 and 6 are 5.5.
+  Win a = window(0, 3, 3, 4), b = window(3, 6, 3, 4);
+  MergedSource m;
+  ASSERT_TRUE(merge_windows(a, 0.5, b, 0.5, 1e-9, m));
+  EXPECT_NEAR(m.sx, 3, 1e-12);
+  EXPECT_NEAR(m.sy, 4, 1e-12);
+  EXPECT_EQ(m.sigma, 0.5);
+}
+
+TEST(ApproximateMerge, DifferentSourcesMergeOnlyWithinTheTolerance) {
+  // Sources (1, 2) and (3, 2), sigma 0, windows meeting at their bisector x = 2.
+  const Win a = window(0, 2, 1, 2), b = window(2, 4, 3, 2);
+  MergedSource m;
+  EXPECT_FALSE(merge_windows(a, 0, b, 0, 1e-6, m));
+  // The best single source (2, h) with the outer ends exact: h^2 + 4 = 5, h = 1; at the junction
+  // it gives 1 against sqrt(5) ~ 2.236: accepted only with a tolerance above that change.
+  ASSERT_TRUE(merge_windows(a, 0, b, 0, 2.0, m));
+  EXPECT_NEAR(m.sx, 2, 1e-12);
+  EXPECT_NEAR(m.sy, 1, 1e-12);
+  // Its distances at the outer ends are the originals'.
+  const Win merged = window(0, 4, m.sx, m.sy);
+  EXPECT_NEAR(win_dist(merged, m.sigma, 0), win_dist(a, 0, 0), 1e-12);
+  EXPECT_NEAR(win_dist(merged, m.sigma, 4), win_dist(b, 0, 4), 1e-12);
+}
+
+TEST(WindowStore, SlotsAreReusedWithinTheirGroupOnly) {
+  WindowStore s(100, 2);  // edges 0..49 in group 0, 50..99 in group 1
+  ASSERT_EQ(s.n_groups(), 2);
+  EXPECT_EQ(s.edges_per_group(), 50);
+  const auto put = [&](int e) {
+    const int id = s.alloc(e);
+    Win& w = s.win(id);
+    const uint32_t version = w.version;
+    w = window(0, 1, 0, 0);
+    w.version = version;
+    w.edge = e;
+    w.state = kQueued;
+    return id;
+  };
+  const int a = put(3), b = put(7), c = put(60);
+  EXPECT_NE(a, b);
+  EXPECT_EQ(s.alive(), 3u);
+  EXPECT_EQ(s.created(), 3);
+  const uint32_t version = s.win(a).version;
+  s.release(a);
+  EXPECT_EQ(s.win(a).state, kFree);
+  EXPECT_EQ(s.win(a).version, version + 1);  // stale queue entries of the slot no longer match
+  EXPECT_EQ(s.alive(), 2u);
+  EXPECT_NE(put(55), a);  // group 1 does not take group 0's free slot
+  EXPECT_EQ(put(10), a);  // group 0 does
+  EXPECT_EQ(s.peak_alive(), 4u);
+  std::set<int> group0, group1;
+  s.for_each_in_group(0, [&](int id, const Win& w) {
+    group0.insert(id);
+    EXPECT_LT(w.edge, 50);
+  });
+  s.for_each_in_group(1, [&](int id, const Win& w) {
+    group1.insert(id);
+    EXPECT_GE(w.edge, 50);
+  });
+  EXPECT_EQ(group0, (std::set<int>{a, b}));
+  EXPECT_EQ(group1.size(), 2u);
+  EXPECT_TRUE(group1.count(c));
+  EXPECT_EQ(s.pool_bytes(), 4 * sizeof(Win));  // slots handed out: a's was reused
+  EXPECT_EQ(s.free_group(0, false), 2 * sizeof(Win));
+  EXPECT_EQ(s.free_group(1, false), 2 * sizeof(Win));
+}
+
+TEST(WindowStore, ManySlotsSpanBlocksAndKeepTheirContents) {
+  WindowStore s(10, 1);
+  std::vector<int> ids;
+  for (int k = 0; k < 20000; ++k) {  // more than one block of a small mesh
+    const int id = s.alloc(k % 10);
+    s.win(id).b0 = k;
+    s.win(id).edge = k % 10;
+    s.win(id).state = kDone;
+    ids.push_back(id);
+  }
+  EXPECT_EQ(std::set<int>(ids.begin(), ids.end()).size(), ids.size());
+  for (int k = 0; k < 20000; ++k) ASSERT_EQ(s.win(ids[k]).b0, k);
+  std::size_t n = 0;
+  s.for_each_in_group(0, [&](int, const Win&) { ++n; });
+  EXPECT_EQ(n, 20000u);
+  s.free_group(0, false);
+}
+
+TEST(FieldAssembly, CloseGapsClosesRoundOffGapsOnly) {
+  const auto w = [](double b0, double b1) {
+    Window x{};
+    x.b0 = b0;
+    x.b1 = b1;
+    return x;
+  };
+  std::vector<Window> ws = {w(1e-10, 0.3), w(0.3 + 2e-9, 0.6), w(0.7, 1 - 1e-9)};
+  close_gaps(ws.data(), ws.size(), 1.0);
+  EXPECT_EQ(ws[0].b0, 0);                      // gap at the start: closed
+  EXPECT_EQ(ws[0].b1, ws[1].b0);               // 2e-9 gap: closed at its middle
+  EXPECT_DOUBLE_EQ(ws[0].b1, 0.3 + 1e-9);
+  EXPECT_EQ(ws[1].b1, 0.6);                    // 0.1 gap: a real gap, kept
+  EXPECT_EQ(ws[2].b0, 0.7);
+  EXPECT_EQ(ws[2].b1, 1);                      // gap at the end: closed
+  std::vector<Window> scaled = {w(0, 5), w(5 + 5e-8, 10), w(10 + 5e-7, 20)};  // L = 20: tolerance 2e-7
+  close_gaps(scaled.data(), scaled.size(), 20.0);
+  EXPECT_EQ(scaled[0].b1, scaled[1].b0);
+  EXPECT_LT(scaled[1].b1, scaled[2].b0);
+  close_gaps(nullptr, 0, 1.0);  // no windows: nothing to do
+}
+
+TEST(MeshGeometry, ApexesLengthsAndPseudoSourcesOfACube) {
+  const Mesh m = make_cube({});
+  const Geometry g = build_geometry(m);
+  ASSERT_EQ(g.nv, int(m.n_vertices()));
+  ASSERT_EQ(g.ne, int(m.n_edges()));
+  for (int h = 0; h < 2 * g.ne; ++h) {
+    const auto hh = m.halfedge_handle(h);
+    EXPECT_EQ(g.he[h].to, m.to_vertex_handle(hh).idx());
+    EXPECT_EQ(g.from(h), m.from_vertex_handle(hh).idx());
+    const int e = h >> 1;
+    EXPECT_NEAR(g.len[e], m.calc_edge_length(m.edge_handle(e)), 1e-15);
+    if (g.he[h].face < 0) continue;
+    // The apex in the edge's canonical frame: its distances to the edge's two ends are the face's
+    // other two edge lengths.
+    const Vec3 apex = m.point(m.to_vertex_handle(m.next_halfedge_handle(hh)));
+    const Vec3 a = m.point(m.vertex_handle(g.from(2 * e))), b = m.point(m.vertex_handle(g.he[2 * e].to));
+    EXPECT_NEAR(hyp(g.he[h].apex_x, g.he[h].apex_y), (apex - a).norm(), 1e-12);
+    EXPECT_NEAR(hyp(g.he[h].apex_x - g.len[e], g.he[h].apex_y), (apex - b).norm(), 1e-12);
+    EXPECT_GE(g.he[h].apex_y, 0);
+  }
+  // A cube's corners have a total angle below 2π (convex): none is a saddle; the flat vertices
+  // inside the faces (total angle 2π) count as pseudo-sources.
+  for (int v = 0; v < g.nv; ++v) {
+    double angle = 0;
+    for (const auto h : m.vih_range(m.vertex_handle(v)))
+      if (!m.is_boundary(h)) angle += m.calc_sector_angle(h);  // the corner at to_vertex(h)
+    const bool flat_or_saddle = angle > 2 * kPi * (1 - 2 * kFlatTol);
+    EXPECT_EQ(bool(g.pseudo[v]), flat_or_saddle) << v << " angle " << angle;
+  }
+  Vec3 lo = m.point(m.vertex_handle(0)), hi = lo;
+  for (const auto v : m.vertices()) {
+    lo.minimize(m.point(v));
+    hi.maximize(m.point(v));
+  }
+  EXPECT_NEAR(g.diagonal, (hi - lo).norm(), 1e-12);
+  EXPECT_GT(median_edge_length(g), 0);
+}
+
+TEST(MeshGeometry, BoundaryVerticesArePseudoSources) {
+  GridOptions o;
+  const Mesh m = make_grid(o);
+  const Geometry g = build_geometry(m);
+  for (int v = 0; v < g.nv; ++v) {
+    const bool boundary = m.is_boundary(m.vertex_handle(v));
+    EXPECT_EQ(bool(g.boundary[v]), boundary);
+    if (boundary) {
+      EXPECT_TRUE(g.pseudo[v]);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hcut
