@@ -1,4 +1,4 @@
-// bench_geodesic [--quick] [--no-cgal] [--big] [--outliers] [MESH...]: our exact geodesic against CGAL's
+// bench_geodesic [--quick] [--no-cgal] [--big] [--outliers] [--peers VTP KIRSANOV] [MESH...]: our exact geodesic against CGAL's
 // Surface_mesh_shortest_path on the same models and sources, in the same process. Prints per model
 // both times (median of the sources), the ratio CGAL / ours, our windows, our peak memory per face
 // (B/face: the propagation; all_B/f: the whole computation, with the returned field and the keys
@@ -13,6 +13,13 @@
 // file: both times, the ratio CGAL / ours, our time with the outlier over our time without it
 // (vs_clean), our windows, windows created per window of the field (created/w) and the queue's steps
 // beyond its pushes and pops per pop (steps/pop: QueueWorkStats::steps()).
+// Peers section (--peers VTP KIRSANOV, the executables of ../shared/peers/build.sh; "-" skips one):
+// instead of the tables above, fresh processes from source 0 on the same models (or the MESH
+// arguments): `hcut geodesic --json` (the hcut next to this executable) and each peer, alternating,
+// REPS rounds (default 3), the fastest of each: the propagation's own time, the peak RSS, the
+// largest difference of the peer's distances from hcut's relative to the largest distance, and the
+// ratio peer time / hcut time (above 1: hcut is faster), with the median and the smallest ratio to
+// VTP. Kirsanov's code is skipped above 200K faces unless --big (it needs minutes there).
 #include <algorithm>
 #include <ctime>
 #include <cmath>
@@ -20,9 +27,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <unistd.h>
 #include <string>
 #include <vector>
 
+#include "bench_geodesic/fresh_process.h"
 #include "geodesic/cgal_reference.h"
 #include "geodesic/outlier_mesh.h"
 #include "geodesic/exact_geodesic.h"
@@ -166,17 +175,101 @@ void outlier_section(bool with_cgal, bool quick) {
                 vs_clean.empty() ? 0.0 : *std::max_element(vs_clean.begin(), vs_clean.end()));
 }
 
+
+// The peers section (see the top of this file).
+void peers_section(const std::vector<std::pair<std::string, Mesh>>& models, const std::string& vtp,
+                   const std::string& kirsanov, bool big) {
+  const char* reps_env = std::getenv("REPS");
+  const int reps = reps_env ? std::max(1, std::atoi(reps_env)) : 3;
+  char self[4096];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  const std::string hcut =
+      n > 0 ? (std::filesystem::path(std::string(self, std::size_t(n))).parent_path() / "hcut").string() : "hcut";
+  const std::string tmp = (std::filesystem::temp_directory_path() / ("bench_geodesic_" + std::to_string(getpid()))).string();
+  std::printf("fresh processes, source 0, fastest of %d alternating rounds; ratio = peer time / hcut time\n", reps);
+  std::printf("%-26s %8s | %9s %9s %9s | %8s %8s %8s | %9s %9s | %8s %8s\n", "model", "faces", "hcut_s", "vtp_s",
+              "kirs_s", "hcut_MB", "vtp_MB", "kirs_MB", "vtp_err", "kirs_err", "vtp/hcut", "kirs/hcut");
+  std::vector<double> vtp_ratios, kir_ratios;
+  for (const auto& [name, mesh] : models) {
+    const std::string off = tmp + ".off";
+    bench::write_off(mesh, off);
+    const bool run_kir = kirsanov != "-" && (big || mesh.n_faces() <= 200000);
+    bench::FreshRun best_h, best_v, best_k;
+    const auto keep = [](bench::FreshRun& best, bench::FreshRun r) {
+      if (!r.ok) return;
+      if (!best.ok || r.seconds < best.seconds) {
+        r.rss_kb = std::max(r.rss_kb, best.rss_kb);
+        best = std::move(r);
+      }
+    };
+    for (int rep = 0; rep < reps; ++rep) {
+      keep(best_h, bench::run_hcut(hcut, off, 0, tmp));
+      if (vtp != "-") keep(best_v, bench::run_peer(vtp, off, 0, tmp));
+      if (run_kir) keep(best_k, bench::run_peer(kirsanov, off, 0, tmp));
+    }
+    const auto cell = [](const bench::FreshRun& r, double v) { return r.ok ? v : NAN; };
+    const double rv = best_h.ok && best_v.ok ? best_v.seconds / best_h.seconds : NAN;
+    const double rk = best_h.ok && best_k.ok ? best_k.seconds / best_h.seconds : NAN;
+    std::printf("%-26s %8zu | %9.4f %9.4f %9.4f | %8.1f %8.1f %8.1f | %9.2g %9.2g | %8.2f %8.2f\n", name.c_str(),
+                mesh.n_faces(), cell(best_h, best_h.seconds), cell(best_v, best_v.seconds),
+                cell(best_k, best_k.seconds), cell(best_h, best_h.rss_kb / 1024.0), cell(best_v, best_v.rss_kb / 1024.0),
+                cell(best_k, best_k.rss_kb / 1024.0),
+                best_v.ok ? bench::max_relative_difference(best_v.distance, best_h.distance) : NAN,
+                best_k.ok ? bench::max_relative_difference(best_k.distance, best_h.distance) : NAN, rv, rk);
+    std::fflush(stdout);
+    if (std::isfinite(rv)) vtp_ratios.push_back(rv);
+    if (std::isfinite(rk)) kir_ratios.push_back(rk);
+  }
+  for (const char* ext : {".off", ".out", ".dist"}) std::filesystem::remove(tmp + ext);
+  if (!vtp_ratios.empty())
+    std::printf("median VTP/hcut time ratio %.2f (min %.2f) over %zu models\n", median(vtp_ratios),
+                *std::min_element(vtp_ratios.begin(), vtp_ratios.end()), vtp_ratios.size());
+  if (!kir_ratios.empty())
+    std::printf("median Kirsanov/hcut time ratio %.2f (min %.2f) over %zu models\n", median(kir_ratios),
+                *std::min_element(kir_ratios.begin(), kir_ratios.end()), kir_ratios.size());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   bool quick = false, with_cgal = true, with_big = false, only_outliers = false;
   std::vector<std::string> files;
+  std::string vtp, kirsanov;
   for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--peers")) {
+      if (i + 2 >= argc) {
+        std::fprintf(stderr, "bench_geodesic: --peers needs VTP and KIRSANOV (\"-\" skips one)\n");
+        return 2;
+      }
+      vtp = argv[++i];
+      kirsanov = argv[++i];
+      continue;
+    }
     if (!std::strcmp(argv[i], "--quick")) quick = true;
     else if (!std::strcmp(argv[i], "--no-cgal")) with_cgal = false;
     else if (!std::strcmp(argv[i], "--big")) with_big = true;
     else if (!std::strcmp(argv[i], "--outliers")) only_outliers = true;
     else files.push_back(argv[i]);
+  }
+  if (!vtp.empty()) {
+    bench::start_launcher();  // before any mesh is loaded (fresh_process.h)
+    std::vector<std::pair<std::string, Mesh>> models;
+    if (files.empty()) {
+      const std::filesystem::path dir = HCUT_SHARED_MODELS_DIR;
+      for (const char* name : {"cow.off", "mushroom.off", "holes.off", "knot.off", "rotor.off", "helmet.off",
+                               "anchor.off", "elephant-with-holes.off", "cactus.off"})
+        if (std::filesystem::exists(dir / name)) models.emplace_back(name, load_mesh((dir / name).string()));
+      for (const int res : quick ? std::vector<int>{25} : std::vector<int>{25, 56, 112}) {
+        GenusSurfaceOptions o;
+        o.genus = 2;
+        o.resolution = res;
+        models.emplace_back("genus2 res " + std::to_string(res), make_genus_surface(o).mesh);
+      }
+    } else {
+      for (const std::string& f : files) models.emplace_back(f, load_mesh(f));
+    }
+    peers_section(models, vtp, kirsanov, with_big);
+    return 0;
   }
   std::vector<Row> rows;
   std::printf("%-28s %8s %10s %10s %8s %10s %8s %8s %9s | %9s %9s %9s\n", "model", "faces", "ours_s", "cgal_s",
