@@ -24,8 +24,8 @@ class WindowStore {
   // n_edges edges; pool_groups as ExactGeodesicOptions::pool_groups (0: automatic).
   WindowStore(int n_edges, int pool_groups);
 
-  Win& win(int i) { return blocks_[i >> block_bits_][i & ((1 << block_bits_) - 1)]; }
-  const Win& win(int i) const { return blocks_[i >> block_bits_][i & ((1 << block_bits_) - 1)]; }
+  Win& win(int i) { return block_ptr_[i >> block_bits_][i & block_mask_]; }
+  const Win& win(int i) const { return block_ptr_[i >> block_bits_][i & block_mask_]; }
 
   // First window of edge e's list, or -1; the edge's finger (a window to start walks from), or -1.
   int& head(int e) { return head_[e]; }
@@ -41,7 +41,7 @@ class WindowStore {
       id = grp.free;
       grp.free = win(id).next;
     } else {
-      if (grp.block < 0 || block_used_[grp.block] == (1 << block_bits_)) add_block(grp);
+      if (grp.block < 0 || block_used_[grp.block] > block_mask_) add_block(grp);
       id = (grp.block << block_bits_) | block_used_[grp.block]++;
       ++pool_slots_;
       win(id).version = 0;
@@ -107,7 +107,9 @@ class WindowStore {
   // backs whole), on meshes big enough to fill one; 192 KB on small ones, where huge pages would
   // mostly be zeroed for nothing. Uninitialised: every slot is written when allocated.
   int block_bits_ = 17;
+  int block_mask_ = (1 << 17) - 1;
   std::vector<Block> blocks_;
+  std::vector<Win*> block_ptr_;  // blocks_'s pointers: win() reads one array
   std::vector<int> block_used_;  // slots handed out, per block
   std::size_t pool_slots_ = 0;   // slots handed out, all blocks
   std::vector<PoolGroup> groups_;
