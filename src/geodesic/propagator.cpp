@@ -219,7 +219,7 @@ void Propagator::update_vertex(int v, double d) {
 }
 
 // Vertex v at distance dist_[v] sends a window onto the opposite edge of each face around it
-// (and paths along its edges: radial windows, added by take_field).
+// (and paths along its edges: radial windows, added by the field's assembly).
 void Propagator::emit(int v) {
   const double s = dist_[v];
   emitted_at_[v] = s;
