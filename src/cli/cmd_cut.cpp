@@ -1,6 +1,6 @@
-// hcut cut MESH --source V --method gu2002|crossing|tree-cotree|greedy-basis [--distances graph|exact]
-//          [--param none|square|circle] [--out CUT.obj] [--classes-out CLASSES.json]
-//          [--classes paper|locus] [--no-shorten] --json
+// hcut cut MESH --source V|auto[:K] --method gu2002|crossing|tree-cotree|greedy-basis
+//          [--distances graph|exact] [--param none|square|circle] [--boundary arc|optimized] [--augment]
+//          [--jobs N] [--out CUT.obj] [--classes-out CLASSES.json] [--classes paper|locus] [--no-shorten] --json
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -15,14 +15,16 @@
 #include "mesh/errors.h"
 #include "mesh/mesh_io.h"
 #include "pipeline/pipeline.h"
+#include "pipeline/source_search.h"
 
 namespace hcut::cli {
 namespace {
 
 const char* kCutUsage =
-    "usage: hcut cut MESH --source V --method gu2002|crossing|tree-cotree|greedy-basis\n"
-    "                [--distances graph|exact] [--param none|square|circle] [--out CUT.obj]\n"
-    "                [--classes-out CLASSES.json] [--classes paper|locus] [--no-shorten] [--json]\n"
+    "usage: hcut cut MESH --source V|auto[:K] --method gu2002|crossing|tree-cotree|greedy-basis\n"
+    "                [--distances graph|exact] [--param none|square|circle] [--boundary arc|optimized]\n"
+    "                [--augment] [--jobs N] [--out CUT.obj] [--classes-out CLASSES.json]\n"
+    "                [--classes paper|locus] [--no-shorten] [--json]\n"
     "\n"
     "Cuts MESH into a topological disk from source vertex V (0-based, input order) and, with\n"
     "--param, parameterizes the disk onto the unit square or circle (Yoshizawa et al. 2004).\n"
@@ -39,6 +41,16 @@ const char* kCutUsage =
     "  --classes paper     edge classes by the paper's green/blue rules\n"
     "  --classes locus     edge classes by the geodesic-direction jump detector (complete cut locus)\n"
     "  --no-shorten        skip loop shortening\n"
+    "  --boundary arc      the disk's boundary fixed by arc length (default, the paper's setting)\n"
+    "  --boundary optimized  boundary vertices slide along the square's sides (or the circle)\n"
+    "                      inside the stretch minimization; corners stay corners\n"
+    "  --augment           Gu et al. 2002's cut augmentation: add the shortest path from the vertex\n"
+    "                      of largest stretch to the cut while the L2 stretch falls (needs --param)\n"
+    "  --source auto[:K]   K candidate sources (default 8) by farthest-point sampling on the exact\n"
+    "                      geodesic, each cut with gu2002 and crossing (and --method) and mapped to\n"
+    "                      the square; the one of lowest square L2 for --method is used, and --json\n"
+    "                      adds \"source_search\": every candidate's L2\n"
+    "  --jobs N            --source auto: candidates run in parallel (default 1)\n"
     "  --out CUT.obj       v = input vertices, vt = UVs per disk vertex, f v/vt in face order\n"
     "  --classes-out F     green/blue/red/yellow edge lists (input vertex indices) as JSON\n"
     "  --json              print the result as one JSON object (contract: ../shared/NOTES.md §2)\n";
@@ -51,14 +63,37 @@ void write_edge_list(JsonWriter& j, const std::vector<std::array<int, 2>>& edges
 }
 
 
+// --source V or auto[:K].
+struct SourceArg {
+  bool automatic = false;
+  int vertex = 0;
+  int candidates = 8;
+};
+
+SourceArg parse_source_arg(const std::string& text) {
+  SourceArg s;
+  if (text.rfind("auto", 0) != 0) {
+    s.vertex = parse_int(text, "--source");
+    return s;
+  }
+  s.automatic = true;
+  if (text == "auto") return s;
+  if (text[4] != ':') throw UsageError("--source must be a vertex index, auto or auto:K (got '" + text + "')");
+  s.candidates = parse_int(text.substr(5), "--source auto:K");
+  if (s.candidates < 1 || s.candidates > 256)
+    throw UsageError("--source auto:K needs 1 <= K <= 256 candidates (got " + text.substr(5) + ")");
+  return s;
+}
+
 int run_cut(int argc, char** argv) {
   if (wants_help(argc, argv)) {
     std::fputs(kCutUsage, stdout);
     return 0;
   }
   const Args args(argc, argv,
-                  {"--source", "--method", "--param", "--out", "--classes-out", "--classes", "--distances"},
-                  {"--json", "--no-shorten"});
+                  {"--source", "--method", "--param", "--out", "--classes-out", "--classes", "--distances",
+                   "--boundary", "--jobs"},
+                  {"--json", "--no-shorten", "--augment"});
   if (args.positional().size() != 1) throw UsageError("expected exactly one MESH");
   if (!args.has("--source")) throw UsageError("--source V is required");
   if (!args.has("--method")) throw UsageError("--method gu2002|crossing|tree-cotree|greedy-basis is required");
@@ -78,9 +113,21 @@ int run_cut(int argc, char** argv) {
   if (param != "none" && param != "square" && param != "circle")
     throw UsageError("--param must be none, square or circle");
   if (!rule.empty() && rule != "paper" && rule != "locus") throw UsageError("--classes must be paper or locus");
+  const std::string boundary = args.get("--boundary", "arc");
+  if (boundary != "arc" && boundary != "optimized")
+    throw UsageError("--boundary must be arc or optimized (got '" + boundary + "')");
+  if (args.has("--boundary") && param == "none") throw UsageError("--boundary needs --param square or circle");
+  if (args.has("--augment") && param == "none")
+    throw UsageError("--augment needs --param square or circle (it measures each step by the map's stretch)");
+  const SourceArg source = parse_source_arg(args.get("--source"));
+  const int jobs = args.get_int("--jobs", 1);
+  if (jobs < 1 || jobs > 64) throw UsageError("--jobs must be between 1 and 64");
+  if (args.has("--jobs") && !source.automatic) throw UsageError("--jobs applies to --source auto only");
 
   PipelineOptions opt;
-  opt.source = args.get_int("--source", 0);
+  opt.source = source.vertex;
+  opt.boundary = boundary == "optimized" ? BoundaryPlacement::Optimized : BoundaryPlacement::Arc;
+  opt.augment = args.has("--augment");
   opt.run_gu2002 = cut_method == CutMethod::Gu2002;
   opt.run_crossing = cut_method == CutMethod::Crossing;
   opt.run_tree_cotree = cut_method == CutMethod::TreeCotree;
@@ -96,7 +143,18 @@ int run_cut(int argc, char** argv) {
   const Mesh input = load_mesh(path, &report);
   for (const auto& w : report.warnings) std::fprintf(stderr, "hcut: warning: %s: %s\n", path.c_str(), w.c_str());
   Result r;
+  SourceSearchResult search;
   try {
+    if (source.automatic) {
+      SourceSearchOptions so;
+      so.candidates = source.candidates;
+      so.jobs = jobs;
+      so.pipeline = opt;
+      so.pipeline.run_gu2002 = so.pipeline.run_crossing = true;
+      search = search_source(input, so);
+      const std::size_t k = std::find(search.methods.begin(), search.methods.end(), cut_method) - search.methods.begin();
+      opt.source = search.candidates[search.best[k]].source;
+    }
     r = run_pipeline(input, opt);
   } catch (const InputError& e) {
     throw InputError(path + ": " + e.what());
@@ -124,6 +182,25 @@ int run_cut(int argc, char** argv) {
   write_edge_list(j, input_edges(r, m.cut.in_cut));
   j.field("cut_length", m.length);
   j.field("cut_length_before_shortening", m.length_before);
+  if (source.automatic) {
+    j.key("source_search").begin_array();
+    for (const SourceCandidate& c : search.candidates) {
+      j.begin_object().field("source", c.source);
+      for (std::size_t k = 0; k < search.methods.size(); ++k)
+        j.field(std::string("l2_") + cut_method_name(search.methods[k]), c.l2[k]);
+      if (!c.error.empty()) j.field("error", c.error);
+      j.end_object();
+    }
+    j.end_array();
+  }
+  if (p) j.field("boundary", boundary);
+  if (m.augmented) {
+    j.key("augment").begin_object().field("steps", m.augment_steps);
+    j.field("cut_length_before", m.length_before_augment);
+    j.key("l2_per_step").begin_array();
+    for (double l : m.augment_l2) j.value(l);
+    j.end_array().end_object();
+  }
   if (tree_method) {
     // The distances the method's spanning tree from v_s follows.
     const bool bfs = cut_method == CutMethod::TreeCotree && opt.tree_cotree_breadth_first;
@@ -142,6 +219,12 @@ int run_cut(int argc, char** argv) {
     j.key("stretch").begin_object();
     j.field("shape", param).field("l2", p->stretch.l2).field("linf", p->stretch.linf);
     j.field("flipped", p->stretch.flipped).field("iterations", p->iterations);
+    j.field("bulged_chords", p->bulged_chords);
+    j.key("l2_history").begin_array();
+    for (double l : p->l2_history) j.value(l);
+    j.end_array();
+    if (opt.boundary == BoundaryPlacement::Optimized)
+      j.field("boundary_optimized", p->boundary_optimized).field("polish_sweeps", p->polish_sweeps);
     j.end_object();
   }
   j.key("classes").begin_object();
@@ -152,7 +235,9 @@ int run_cut(int argc, char** argv) {
   j.end_object();
   j.key("time_s").begin_object();
   j.field("geodesic", r.geodesic_time).field("classify", r.classify_time);
-  j.field("cut", m.time.cut).field("shorten", m.time.shorten).field("param", m.time.param);
+  j.field("cut", m.time.cut).field("shorten", m.time.shorten);
+  if (m.augmented) j.field("augment", m.time.augment);
+  j.field("param", m.time.param);
   j.field("total", m.time.total);
   j.end_object();
   j.end_object();
@@ -169,6 +254,8 @@ int run_cut(int argc, char** argv) {
       for (double l : m.loops) std::printf(" %.6g", l);
       std::printf("\n");
     }
+    if (source.automatic) std::printf("source: %d (best of %zu candidates)\n", opt.source, search.candidates.size());
+    if (m.augmented) std::printf("augmentation: %d path(s) added\n", m.augment_steps);
     if (p)
       std::printf("stretch (%s): L2 %.6g, Linf %.6g, %d flipped, %d iterations\n", param.c_str(), p->stretch.l2,
                   p->stretch.linf, p->stretch.flipped, p->iterations);

@@ -8,6 +8,9 @@
 namespace hcut {
 
 enum class BoundaryShape { Square, Circle };
+// Arc: the boundary fixed by arc length (boundary_map.h, the paper's setting); Optimized: the
+// boundary vertices slide along the domain's boundary with the interior (sliding_boundary.h).
+enum class BoundaryPlacement { Arc, Optimized };
 
 struct StretchMetrics {
   double l2 = 0;     // normalized L2 stretch of the whole mesh (1.0 = isometry); +inf with flips
@@ -26,6 +29,8 @@ struct ParamResult {
   int best_iteration = 0;        // index in l2_history of the map kept in uv (0 = mean-value)
   std::vector<int> corners;      // square: disk vertices at (0,0), (1,0), (1,1), (0,1); circle: empty
   int bulged_chords = 0;         // square: dividing edges whose boundary arc was lifted (boundary_map.h)
+  bool boundary_optimized = false;  // the boundary slid with the interior (sliding_boundary.h)
+  int polish_sweeps = 0;         // optimized boundary: sweeps of its stretch descent kept
 };
 
 }  // namespace hcut

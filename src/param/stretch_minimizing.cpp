@@ -6,6 +6,7 @@
 
 #include "param/fixed_boundary_solver.h"
 #include "param/mean_value_weights.h"
+#include "param/sliding_boundary.h"
 #include "param/stretch.h"
 
 namespace hcut {
@@ -59,6 +60,15 @@ ParamResult parameterize_stretch_minimizing(const Mesh& disk, const std::vector<
   if (!(options.eta >= 0)) throw std::invalid_argument("stretch minimizing: eta must be >= 0");
   if (options.max_iterations < 0)
     throw std::invalid_argument("stretch minimizing: max_iterations must be >= 0");
+  // Hook: the optimized boundary runs the same iteration with sliding boundary vertices.
+  if (options.boundary == BoundaryPlacement::Optimized) {
+    SlidingBoundaryOptions sliding;
+    sliding.shape = options.shape;
+    sliding.eta = options.eta;
+    sliding.max_iterations = options.max_iterations;
+    sliding.solver = options.solver;
+    return parameterize_sliding_boundary(disk, boundary_loop, input_vertex, sliding, progress);
+  }
   progress.poll();
   progress.report("param", 0.0);
   const BoundaryMap map = map_boundary(disk, boundary_loop, input_vertex,

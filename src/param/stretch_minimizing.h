@@ -39,6 +39,8 @@ struct ParamOptions {
   double eta = 1.0;                  // exponent of the reweighting
   int max_iterations = 30;           // reweighting solves after the mean-value one (0: mean-value only)
   FixedBoundarySolverOptions solver; // the linear backend of every solve
+  // Optimized: parameterize_sliding_boundary() with these options (bulge_dividing_edges ignored).
+  BoundaryPlacement boundary = BoundaryPlacement::Arc;
 };
 
 // Result: uv (the best map), its stretch, iterations = reweighting solves run (the last one may be

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 #include <string>
 
 #include "cut/classify_edges.h"
@@ -17,6 +18,7 @@
 #include "mesh/errors.h"
 #include "mesh/topology.h"
 #include "param/stretch_minimizing.h"
+#include "pipeline/cut_augmentation.h"
 
 namespace hcut {
 namespace {
@@ -92,19 +94,45 @@ MethodResult run_method(const Result& r, CutMethod method, const std::vector<dou
                          std::to_string(m.disk_check.euler) + ", " + std::to_string(m.disk_check.boundary_loops) +
                          " boundary loops)");
 
+  auto param_options = [&](BoundaryShape shape) {
+    ParamOptions po;
+    po.shape = shape;
+    po.boundary = o.boundary;
+    return po;
+  };
+  m.length_before_augment = m.length;
+  if (o.augment) {
+    if (!o.param_square && !o.param_circle)
+      throw std::invalid_argument("cut augmentation needs a square or circle parameterization");
+    Stopwatch augment_clock;
+    progress.report("augment" + label, 0.0);
+    CutAugmentationOptions ao;
+    ao.param = param_options(o.param_square ? BoundaryShape::Square : BoundaryShape::Circle);
+    ao.max_steps = o.augment_max_steps;
+    CutAugmentationResult a = augment_cut_until_stretch_stops_falling(r.mesh, m.cut, ao, progress);
+    m.cut = std::move(a.cut);
+    m.length = m.cut.length(r.mesh);
+    m.disk = std::move(a.disk);
+    m.disk_check = a.disk_check;
+    m.augmented = true;
+    m.augment_steps = a.steps;
+    m.augment_l2 = std::move(a.l2_per_step);
+    (o.param_square ? m.square : m.circle) = std::move(a.param);
+    m.time.augment = augment_clock.seconds();
+  }
+
   Stopwatch param_clock;
   auto parameterize = [&](BoundaryShape shape, const char* step) {
     progress.report(step, 0.0);
-    ParamOptions po;
-    po.shape = shape;
-    return parameterize_stretch_minimizing(m.disk.mesh, m.disk.boundary_loop, m.disk.input_vertex, po, progress);
+    return parameterize_stretch_minimizing(m.disk.mesh, m.disk.boundary_loop, m.disk.input_vertex,
+                                           param_options(shape), progress);
   };
-  if (o.param_square) m.square = parameterize(BoundaryShape::Square, "parameterize (square)");
-  if (o.param_circle) m.circle = parameterize(BoundaryShape::Circle, "parameterize (circle)");
+  if (o.param_square && !m.square) m.square = parameterize(BoundaryShape::Square, "parameterize (square)");
+  if (o.param_circle && !m.circle) m.circle = parameterize(BoundaryShape::Circle, "parameterize (circle)");
   m.time.param = param_clock.seconds();
   m.time.geodesic = r.geodesic_time;
   m.time.classify = r.classify_time;
-  m.time.total = m.time.geodesic + m.time.classify + m.time.cut + m.time.shorten + m.time.param;
+  m.time.total = m.time.geodesic + m.time.classify + m.time.cut + m.time.shorten + m.time.augment + m.time.param;
   return m;
 }
 

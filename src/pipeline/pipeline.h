@@ -44,6 +44,11 @@ struct PipelineOptions {
   bool param_square = false;
   bool param_circle = false;
   bool compute_homology = true;          // h1_red / h1_rho of the edge classes
+  BoundaryPlacement boundary = BoundaryPlacement::Arc;  // of every parameterization (sliding_boundary.h)
+  // Gu et al. 2002's cut augmentation after shortening (cut_augmentation.h), measured with the
+  // square map (the circle's when only param_circle is set); needs param_square or param_circle.
+  bool augment = false;
+  int augment_max_steps = 12;
   // A field the caller already computed from `source` on `input` (the viewer shows it before the
   // cuts are done). Used, instead of computing it again, when the input is one connected component
   // (then v_s's component is the input, index for index); ignored otherwise.
@@ -52,6 +57,7 @@ struct PipelineOptions {
 
 struct StepTimes {
   double geodesic = 0, classify = 0, cut = 0, shorten = 0, param = 0, total = 0;  // seconds
+  double augment = 0;  // cut augmentation with its parameterizations (in total, not in param)
 };
 
 struct MethodResult {
@@ -64,6 +70,10 @@ struct MethodResult {
   DiskCheck disk_check;
   std::optional<ParamResult> square, circle;
   std::vector<double> loops;       // greedy-basis: the loop lengths d(u) + |uv| + d(v), shortest first
+  bool augmented = false;          // cut augmentation ran (cut, disk and maps are then its result)
+  int augment_steps = 0;           // paths it kept
+  std::vector<double> augment_l2;  // its l2_per_step (cut_augmentation.h)
+  double length_before_augment = 0;  // cut length after shortening, before augmentation
   StepTimes time;                  // geodesic time is the shared field's
 };
 

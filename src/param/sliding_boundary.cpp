@@ -1,0 +1,270 @@
+#include "param/sliding_boundary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+#include "mesh/errors.h"
+#include "param/boundary_map.h"
+#include "param/mean_value_weights.h"
+#include "param/stretch.h"
+#include "param/stretch_minimizing.h"
+
+namespace hcut {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const Vec2 kCorner[5] = {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1), Vec2(0, 0)};
+
+// Yoshizawa's update w_ij <- w_ij / sigma(v_j)^eta, each row rescaled to sum 1 (a row whose sum
+// under- or overflows keeps its weights), as in stretch_minimizing.cpp.
+void reweight(const Mesh& disk, const std::vector<double>& sigma, double eta, std::vector<double>& w) {
+  for (auto v : disk.vertices()) {
+    double sum = 0;
+    for (auto h : disk.voh_range(v)) sum += w[h.idx()] / std::pow(sigma[disk.to_vertex_handle(h).idx()], eta);
+    if (!(sum > 0) || !std::isfinite(sum)) continue;
+    for (auto h : disk.voh_range(v)) {
+      double& wij = w[h.idx()];
+      wij = wij / std::pow(sigma[disk.to_vertex_handle(h).idx()], eta) / sum;
+    }
+  }
+}
+
+// Which boundary vertices may slide, and along what. Square: side k runs from corner k to corner
+// k + 1; the corners, every vertex on a lifted arc (off its side's line) and the arc's two ends
+// are frozen (the arc was shaped for those ends). Circle: all but the start vertex slide.
+struct SlidingSet {
+  std::vector<char> frozen;  // per loop index
+  std::vector<int> side;     // square: per loop index, 0..3 (corners: the side they start)
+};
+
+SlidingSet sliding_set(const BoundaryMap& map) {
+  const int n = static_cast<int>(map.loop.size());
+  SlidingSet s;
+  s.frozen.assign(n, 0);
+  s.side.assign(n, 0);
+  if (map.shape == BoundaryShape::Circle) {
+    s.frozen[0] = 1;
+    return s;
+  }
+  int corner[5];
+  for (int k = 0; k < 4; ++k)
+    corner[k] = static_cast<int>(std::find(map.loop.begin(), map.loop.end(), map.corners[k]) - map.loop.begin());
+  corner[4] = n;
+  for (int k = 0; k < 4; ++k) {
+    const int fixed_axis = k % 2 == 0 ? 1 : 0;  // bottom/top keep v, right/left keep u
+    s.frozen[corner[k]] = 1;
+    for (int i = corner[k]; i < corner[k + 1]; ++i) {
+      s.side[i] = k;
+      if (std::abs(map.position[i][fixed_axis] - kCorner[k][fixed_axis]) > 1e-12)
+        s.frozen[i] = s.frozen[i - 1] = s.frozen[(i + 1) % n] = 1;
+    }
+  }
+  return s;
+}
+
+// Sum of L2(T)^2 A3D(T) over the faces around vertex v with v at position p (+inf with a flip):
+// the part of the mesh L2 that v's position changes. Moving a vertex along a straight side keeps
+// sum A2D, so lowering this lowers the normalized mesh L2.
+double local_energy(const Mesh& disk, const std::vector<Vec2>& uv, int v, const Vec2& p) {
+  double e = 0;
+  const auto vh = disk.vertex_handle(v);
+  for (auto h : disk.voh_range(vh)) {
+    if (disk.is_boundary(h)) continue;
+    const auto h1 = disk.next_halfedge_handle(h);
+    const int a = disk.to_vertex_handle(h).idx(), b = disk.to_vertex_handle(h1).idx();
+    const TriangleStretch t = triangle_stretch(disk.point(vh), disk.point(disk.vertex_handle(a)),
+                                               disk.point(disk.vertex_handle(b)), p, uv[a], uv[b]);
+    if (t.flipped) return kInf;
+    if (!t.degenerate3d) e += t.l2 * t.l2 * t.area3d;
+  }
+  return e;
+}
+
+// Golden-section search for the least f on [a, b]; returns t and f(t) (f may be +inf past a flip).
+template <class F>
+std::pair<double, double> golden_search(F f, double a, double b, int steps) {
+  constexpr double kGolden = 0.6180339887498949;
+  double x1 = b - kGolden * (b - a), x2 = a + kGolden * (b - a);
+  double f1 = f(x1), f2 = f(x2);
+  for (int k = 0; k < steps; ++k) {
+    if (f1 < f2) {
+      b = x2, x2 = x1, f2 = f1;
+      x1 = b - kGolden * (b - a), f1 = f(x1);
+    } else {
+      a = x1, x1 = x2, f1 = f2;
+      x2 = a + kGolden * (b - a), f2 = f(x2);
+    }
+  }
+  return f1 < f2 ? std::pair{x1, f1} : std::pair{x2, f2};
+}
+
+double signed_area(const Vec2& p, const Vec2& a, const Vec2& b) {
+  return 0.5 * ((a[0] - p[0]) * (b[1] - p[1]) - (a[1] - p[1]) * (b[0] - p[0]));
+}
+
+// Moves boundary loop vertex i along its side (or round the circle) to the place of least
+// local_energy between 0.9 of the way to each boundary neighbour (so the order is kept).
+bool slide_boundary_vertex(const Mesh& disk, const BoundaryMap& map, const SlidingSet& s, int i,
+                           std::vector<Vec2>& uv) {
+  const int n = static_cast<int>(map.loop.size());
+  const bool circle = map.shape == BoundaryShape::Circle;
+  const int v = map.loop[i];
+  const Vec2 p0 = uv[v], prev = uv[map.loop[(i + n - 1) % n]], next = uv[map.loop[(i + 1) % n]];
+  Vec2 dir(0, 0);
+  double lo, hi, angle0 = 0;
+  if (circle) {
+    auto angle_between = [](const Vec2& a, const Vec2& b) {
+      return std::atan2(a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1]);
+    };
+    angle0 = std::atan2(p0[1], p0[0]);
+    lo = -0.9 * angle_between(prev, p0);
+    hi = 0.9 * angle_between(p0, next);
+  } else {
+    dir = kCorner[s.side[i] + 1] - kCorner[s.side[i]];
+    lo = -0.9 * OpenMesh::dot(p0 - prev, dir);
+    hi = 0.9 * OpenMesh::dot(next - p0, dir);
+  }
+  if (!(lo < 0 && hi > 0)) return false;
+  const int fixed_axis = s.side[i] % 2 == 0 ? 1 : 0;
+  auto at = [&](double t) {
+    if (circle) return Vec2(std::cos(angle0 + t), std::sin(angle0 + t));
+    Vec2 p = p0 + dir * t;
+    p[fixed_axis] = p0[fixed_axis];  // exactly on the side
+    return p;
+  };
+  const double e0 = local_energy(disk, uv, v, p0);
+  const auto [t, e] = golden_search([&](double x) { return local_energy(disk, uv, v, at(x)); }, lo, hi, 20);
+  if (!(e < e0)) return false;
+  uv[v] = at(t);
+  return true;
+}
+
+// Moves interior vertex v down the gradient of local_energy (central differences) to the place of
+// least energy before 0.9 of the first flip, at most a ring's size away.
+bool move_interior_vertex(const Mesh& disk, int v, std::vector<Vec2>& uv) {
+  const Vec2 p0 = uv[v];
+  const double e0 = local_energy(disk, uv, v, p0);
+  if (!std::isfinite(e0) || !(e0 > 0)) return false;
+  double ring = 0;
+  const auto vh = disk.vertex_handle(v);
+  for (auto w : disk.vv_range(vh)) ring = std::max(ring, (uv[w.idx()] - p0).norm());
+  if (!(ring > 0)) return false;
+  const double h = 1e-4 * ring;
+  auto E = [&](const Vec2& p) { return local_energy(disk, uv, v, p); };
+  Vec2 g((E(p0 + Vec2(h, 0)) - E(p0 - Vec2(h, 0))) / (2 * h), (E(p0 + Vec2(0, h)) - E(p0 - Vec2(0, h))) / (2 * h));
+  if (!std::isfinite(g[0]) || !std::isfinite(g[1]) || !(g.norm() > 0)) return false;
+  const Vec2 d = -g / g.norm();
+  // Largest step before a face around v reaches zero area (its area is linear in the step).
+  double tmax = ring;
+  for (auto he : disk.voh_range(vh)) {
+    if (disk.is_boundary(he)) continue;
+    const int a = disk.to_vertex_handle(he).idx();
+    const int b = disk.to_vertex_handle(disk.next_halfedge_handle(he)).idx();
+    const double A0 = signed_area(p0, uv[a], uv[b]), A1 = signed_area(p0 + d, uv[a], uv[b]);
+    if (A1 < A0) tmax = std::min(tmax, A0 / (A0 - A1));
+  }
+  if (!(tmax > 0)) return false;
+  const auto [t, e] = golden_search([&](double x) { return E(p0 + d * x); }, 0.0, 0.9 * tmax, 16);
+  if (!(e < e0)) return false;
+  uv[v] = p0 + d * t;
+  return true;
+}
+
+// Gauss-Seidel sweeps of the two moves above over every vertex, in index order, until a sweep
+// lowers the mesh L2 by less than a relative 1e-4 or max_sweeps were run; a sweep that does not
+// lower it (possible only on the circle, whose inscribed polygon changes) is undone. Returns the
+// sweeps kept.
+int polish(const Mesh& disk, const BoundaryMap& map, const SlidingSet& s, std::vector<Vec2>& uv, int max_sweeps,
+           const Progress& progress) {
+  std::vector<int> loop_index(disk.n_vertices(), -1);
+  for (std::size_t i = 0; i < map.loop.size(); ++i) loop_index[map.loop[i]] = static_cast<int>(i);
+  double l2 = compute_stretch(disk, uv).l2;
+  int kept = 0;
+  for (int sweep = 0; sweep < max_sweeps; ++sweep) {
+    progress.poll();
+    const std::vector<Vec2> before = uv;
+    for (auto v : disk.vertices()) {
+      if (disk.is_isolated(v)) continue;
+      const int i = loop_index[v.idx()];
+      if (i >= 0) {
+        if (!s.frozen[i]) slide_boundary_vertex(disk, map, s, i, uv);
+      } else {
+        move_interior_vertex(disk, v.idx(), uv);
+      }
+    }
+    const double now = compute_stretch(disk, uv).l2;
+    if (!(now < l2)) {
+      uv = before;
+      break;
+    }
+    ++kept;
+    const bool small = !(now < l2 * (1 - 1e-4));
+    l2 = now;
+    if (small) break;
+  }
+  return kept;
+}
+
+}  // namespace
+
+ParamResult parameterize_sliding_boundary(const Mesh& disk, const std::vector<int>& boundary_loop,
+                                          const std::vector<int>& input_vertex,
+                                          const SlidingBoundaryOptions& options, const Progress& progress) {
+  if (!(options.eta >= 0)) throw std::invalid_argument("sliding boundary: eta must be >= 0");
+  if (options.max_iterations < 0) throw std::invalid_argument("sliding boundary: max_iterations must be >= 0");
+  progress.poll();
+  progress.report("param", 0.0);
+  BoundaryMapOptions bo;
+  bo.shape = options.shape;
+  bo.side_sagitta = 0;  // straight sides: a true square
+  const BoundaryMap map = map_boundary(disk, boundary_loop, input_vertex, bo);
+  const SlidingSet sliding = sliding_set(map);
+  std::vector<double> w = mean_value_weights(disk);
+
+  ParamResult best;
+  best.shape = options.shape;
+  best.corners = map.corners;
+  best.bulged_chords = map.bulged_chords;
+  best.uv = FixedBoundarySolver(disk, map.loop, map.position, options.solver).solve(w);
+  best.stretch = compute_stretch(disk, best.uv);
+  best.l2_history.push_back(best.stretch.l2);
+  if (best.stretch.flipped > 0) {
+    // Straight sides squeezed a thin part of the disk to zero area: the arc boundary's curved
+    // sides do not (boundary_map.h).
+    ParamOptions arc;
+    arc.shape = options.shape;
+    arc.eta = options.eta;
+    arc.max_iterations = options.max_iterations;
+    arc.solver = options.solver;
+    return parameterize_stretch_minimizing(disk, boundary_loop, input_vertex, arc, progress);
+  }
+  best.boundary_optimized = true;
+
+  std::vector<Vec2> uv = best.uv;
+  FixedBoundarySolver solver(disk, map.loop, map.position, options.solver);
+  for (int it = 1; it <= options.max_iterations; ++it) {
+    progress.poll();
+    progress.report("param", static_cast<double>(it) / (options.max_iterations + 1));
+    reweight(disk, vertex_stretch(disk, uv), options.eta, w);
+    uv = solver.solve(w);
+    StretchMetrics m = compute_stretch(disk, uv);
+    best.iterations = it;
+    best.l2_history.push_back(m.l2);
+    if (!(m.l2 < best.stretch.l2)) break;  // rose (or stalled, or flipped): keep the best
+    best.uv = uv;
+    best.stretch = std::move(m);
+    best.best_iteration = it;
+  }
+  if (options.polish_sweeps < 0) throw std::invalid_argument("sliding boundary: polish_sweeps must be >= 0");
+  best.polish_sweeps = polish(disk, map, sliding, best.uv, options.polish_sweeps, progress);
+  best.stretch = compute_stretch(disk, best.uv);
+  if (best.stretch.flipped > 0) throw AlgorithmError("sliding boundary: the polished map has flipped triangles");
+  best.l2_history.push_back(best.stretch.l2);
+  progress.report("param", 1.0);
+  return best;
+}
+
+}  // namespace hcut

@@ -1,0 +1,61 @@
+// Stretch-minimizing parameterization with an optimized boundary: the boundary vertices are
+// unknowns of the stretch minimization too, constrained to the domain's boundary, so that the
+// boundary's parameterization is chosen with the interior's (the idea of X. Gu, S. Gortler,
+// H. Hoppe, "Geometry Images", SIGGRAPH 2002, section 4; the reweighting of S. Yoshizawa,
+// A. Belyaev, H.-P. Seidel, SMI 2004).
+//
+// Square: straight sides (a true square) with the corners of NOTES.md's rule (boundary_map.h),
+// which stay at the corners. Where an interior edge joins two vertices of one side (a dividing
+// edge, which would squash the faces behind it to zero area on any straight side), that run of
+// the boundary is lifted onto an outward arc as in boundary_map.h and kept fixed; their number is
+// reported in ParamResult::bulged_chords. Circle: the unit circle, the start vertex fixed.
+//
+// 1. Floater's mean-value map on that boundary by arc length, then Yoshizawa's reweighting with
+//    the boundary fixed, stopped when the mesh L2 rises (the best map kept), as
+//    stretch_minimizing.h.
+// 2. Then a nonlinear descent of the mesh L2 stretch itself (the local moves of P. Sander, J.
+//    Snyder, S. Gortler, H. Hoppe, "Texture Mapping Progressive Meshes", SIGGRAPH 2001, and of
+//    Gu et al.'s boundary optimization): Gauss-Seidel sweeps over the vertices; an interior vertex
+//    moves down the gradient of sum L2(T)^2 A3D(T) over its faces (a line search that stops
+//    short of the first flip), a boundary vertex slides along its side (its other coordinate
+//    stays that of the side) or round the circle, between its two boundary neighbours. A move is
+//    kept only when it lowers that sum, and moving a vertex inside the square, or along its side,
+//    does not change sum A2D, so on the square the normalized mesh L2 falls with every move (on the
+//    circle the inscribed polygon's area changes a little: a sweep that does not lower L2 is
+//    undone); no move can flip a triangle or reorder the boundary. Sweeps stop when one lowers L2
+//    by less than 1e-4 relative, or after polish_sweeps.
+//
+// The result has no flipped triangle (checked; AlgorithmError otherwise). l2_history is step 1's,
+// followed by the L2 after step 2. If the straight-sided start itself has flipped triangles (a
+// thin part of the disk squeezed onto one side), the fixed arc boundary of stretch_minimizing.h
+// is used instead (ParamResult::boundary_optimized = false).
+//
+// Preconditions and errors: those of parameterize_stretch_minimizing(); std::invalid_argument for
+// polish_sweeps < 0.
+#pragma once
+
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "mesh/progress.h"
+#include "param/fixed_boundary_solver.h"
+#include "param/param_result.h"
+
+namespace hcut {
+
+struct SlidingBoundaryOptions {
+  BoundaryShape shape = BoundaryShape::Square;
+  double eta = 1.0;                   // exponent of the reweighting
+  int max_iterations = 30;            // reweighting solves after the mean-value one
+  int polish_sweeps = 30;             // step 2's sweeps at most (0: step 1 on the straight sides only)
+  FixedBoundarySolverOptions solver;  // the linear backend of every solve
+};
+
+// Result: as parameterize_stretch_minimizing(), with boundary_optimized = true (unless the
+// fallback above was taken) and polish_sweeps (the sweeps kept).
+ParamResult parameterize_sliding_boundary(const Mesh& disk, const std::vector<int>& boundary_loop,
+                                          const std::vector<int>& input_vertex,
+                                          const SlidingBoundaryOptions& options = {},
+                                          const Progress& progress = {});
+
+}  // namespace hcut
