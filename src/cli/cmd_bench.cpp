@@ -2,7 +2,9 @@
 //                   [--distances graph|exact]
 // The paper's Table 1: per (model, source) the genus, the cut-graph time of both methods, and the
 // normalized L2 stretch of the square and circular parameterizations of both cuts. With --methods
-// other than the paper's two, one row per (model, source, method) with the cut lengths too.
+// other than the paper's two, one row per (model, source, method) with the cut lengths too. With
+// --variants, one row per (model, source, method, variant): as the paper, with --augment, with
+// --boundary optimized, and with both.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -11,6 +13,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -41,7 +44,21 @@ const char* kBenchUsage =
     "                      list prints one row per (model, source, method): cut time, cut length\n"
     "                      before and after shortening, square and circular L2, and the medians\n"
     "  --distances graph|exact   the tree of tree-cotree and greedy-basis (see 'hcut cut --help';\n"
-    "                      without it tree-cotree's tree is breadth-first, greedy-basis's graph)\n";
+    "                      without it tree-cotree's tree is breadth-first, greedy-basis's graph)\n"
+    "  --variants          one row per (model, source, method, variant): the paper's setting\n"
+    "                      (arc), --augment, --boundary optimized, and both (see 'hcut cut --help'),\n"
+    "                      on one geodesic field per case; then the medians per method and variant\n";
+
+// The variants of --variants: cut augmentation and the boundary of the maps.
+struct Variant {
+  const char* name;
+  bool augment;
+  BoundaryPlacement boundary;
+};
+const Variant kVariants[] = {{"arc", false, BoundaryPlacement::Arc},
+                             {"augment", true, BoundaryPlacement::Arc},
+                             {"optimized", false, BoundaryPlacement::Optimized},
+                             {"augment+optimized", true, BoundaryPlacement::Optimized}};
 
 struct Case {
   std::string model;   // file name as given
@@ -55,10 +72,13 @@ struct MethodRow {
   double length_before = 0, length = 0;
   double square = 0, circular = 0;
   int edges = 0, loops = 0;
+  int augment_steps = 0;
+  double param_time = 0;  // augmentation + parameterizations
 };
 
 struct Row {
   std::vector<MethodRow> methods;  // in --methods order
+  std::vector<std::vector<MethodRow>> variants;  // --variants: per variant, per method
   bool ok = false;
   std::string error;
   int genus = 0;
@@ -172,13 +192,72 @@ std::string method_table(const std::vector<Case>& cases, const std::vector<Row>&
   return out;
 }
 
+// --variants: one row per (case, method, variant), then the medians per method and variant.
+std::string variant_table(const std::vector<Case>& cases, const std::vector<Row>& rows,
+                          const std::vector<CutMethod>& methods, bool csv) {
+  std::string out;
+  char buf[512];
+  if (csv)
+    out += "case,model,source,genus,method,variant,cut_length,augment_steps,l2_square,l2_circular,param_time_s,error\n";
+  else
+    out += "| case | model | v_s | genus | method | variant | cut length | augment steps | square L2 | circular L2 | "
+           "param time (s) |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    const Row& r = rows[c];
+    const std::string name = std::filesystem::path(cases[c].model).filename().string();
+    if (!r.ok) {
+      if (csv)
+        std::snprintf(buf, sizeof buf, "%02zu,%s,%d,,,,,,,,,\"%s\"\n", c + 1, name.c_str(), cases[c].source,
+                      r.error.c_str());
+      else
+        std::snprintf(buf, sizeof buf, "| %02zu | %s | %d | | error: %s | | | | | | |\n", c + 1, name.c_str(),
+                      cases[c].source, r.error.c_str());
+      out += buf;
+      continue;
+    }
+    for (std::size_t k = 0; k < methods.size(); ++k)
+      for (std::size_t v = 0; v < std::size(kVariants); ++v) {
+        const MethodRow& m = r.variants[v][k];
+        if (csv)
+          std::snprintf(buf, sizeof buf, "%02zu,%s,%d,%d,%s,%s,%.9g,%d,%.9g,%.9g,%.6g,\n", c + 1, name.c_str(),
+                        cases[c].source, r.genus, cut_method_name(methods[k]), kVariants[v].name, m.length,
+                        m.augment_steps, m.square, m.circular, m.param_time);
+        else
+          std::snprintf(buf, sizeof buf, "| %02zu | %s | %d | %d | %s | %s | %s | %d | %s | %s | %.3f |\n", c + 1,
+                        name.c_str(), cases[c].source, r.genus, cut_method_name(methods[k]), kVariants[v].name,
+                        fmt(m.length).c_str(), m.augment_steps, fmt(m.square).c_str(), fmt(m.circular).c_str(),
+                        m.param_time);
+        out += buf;
+      }
+  }
+  if (csv) return out;
+  out += "\nMedians over the cases that succeeded:\n\n| method | variant | cut length | square L2 | max square L2 | "
+         "circular L2 | param time (s) |\n|---|---|---|---|---|---|---|\n";
+  for (std::size_t k = 0; k < methods.size(); ++k)
+    for (std::size_t v = 0; v < std::size(kVariants); ++v) {
+      std::vector<double> len, sq, ci, time;
+      for (const Row& r : rows) {
+        if (!r.ok) continue;
+        const MethodRow& m = r.variants[v][k];
+        len.push_back(m.length), sq.push_back(m.square), ci.push_back(m.circular), time.push_back(m.param_time);
+      }
+      const double worst = sq.empty() ? 0 : *std::max_element(sq.begin(), sq.end());
+      std::snprintf(buf, sizeof buf, "| %s | %s | %s | %s | %s | %s | %.3f |\n", cut_method_name(methods[k]),
+                    kVariants[v].name, fmt(median(len)).c_str(), fmt(median(sq)).c_str(), fmt(worst).c_str(),
+                    fmt(median(ci)).c_str(), median(time));
+      out += buf;
+    }
+  out += "\nParam time: cut augmentation (when on) and both parameterizations, one run.\n";
+  return out;
+}
 
 int run_bench(int argc, char** argv) {
   if (wants_help(argc, argv)) {
     std::fputs(kBenchUsage, stdout);
     return 0;
   }
-  const Args args(argc, argv, {"--sources", "--out", "--jobs", "--classes", "--methods", "--distances"}, {"--csv"});
+  const Args args(argc, argv, {"--sources", "--out", "--jobs", "--classes", "--methods", "--distances"},
+                  {"--csv", "--variants"});
   if (args.positional().empty()) throw UsageError("expected at least one MESH");
   const int jobs = args.get_int("--jobs", 1);
   if (jobs < 1 || jobs > 64) throw UsageError("--jobs must be between 1 and 64");
@@ -186,7 +265,8 @@ int run_bench(int argc, char** argv) {
   if (!rule.empty() && rule != "paper" && rule != "locus") throw UsageError("--classes must be paper or locus");
   const std::vector<int> given_sources = args.get_int_list("--sources");
   const std::vector<CutMethod> methods = parse_methods(args.get("--methods", "gu2002,crossing"));
-  const bool table_one = methods == std::vector<CutMethod>{CutMethod::Gu2002, CutMethod::Crossing};
+  const bool variants = args.has("--variants");
+  const bool table_one = !variants && methods == std::vector<CutMethod>{CutMethod::Gu2002, CutMethod::Crossing};
   const std::string distances = args.get("--distances", "");
   if (!distances.empty() && distances != "graph" && distances != "exact")
     throw UsageError("--distances must be graph or exact (got '" + distances + "')");
@@ -228,10 +308,37 @@ int run_bench(int argc, char** argv) {
       opt.param_square = opt.param_circle = true;
       if (!rule.empty()) opt.classes = rule == "locus" ? ClassRule::Locus : ClassRule::Paper;
       Row& row = rows[c];
+      auto method_row = [&](const Result& r, CutMethod method) {
+        const MethodResult& m = *r.method(method);
+        MethodRow mr;
+        mr.time = cut_time(m, method == CutMethod::Crossing ? r.classify_time : 0);
+        mr.length_before = m.length_before;
+        mr.length = m.length;
+        mr.square = m.square->stretch.l2;
+        mr.circular = m.circle->stretch.l2;
+        mr.edges = static_cast<int>(m.cut.edge_count());
+        mr.loops = static_cast<int>(m.loops.size());
+        mr.augment_steps = m.augment_steps;
+        mr.param_time = m.time.augment + m.time.param;
+        return mr;
+      };
       try {
         const Result r = run_pipeline(meshes[cases[c].model_index], opt);
         row.genus = r.genus;
         row.geodesic = r.geodesic_time;
+        if (variants) {
+          for (const Variant& v : kVariants) {
+            PipelineOptions vo = opt;
+            vo.augment = v.augment;
+            vo.boundary = v.boundary;
+            vo.field = &r.field;  // one geodesic field per case
+            vo.compute_homology = false;
+            std::optional<Result> rv;  // the paper's variant is the run above
+            if (v.augment || v.boundary != BoundaryPlacement::Arc) rv = run_pipeline(meshes[cases[c].model_index], vo);
+            row.variants.emplace_back();
+            for (CutMethod method : methods) row.variants.back().push_back(method_row(rv ? *rv : r, method));
+          }
+        }
         for (CutMethod method : methods) {
           const MethodResult& m = *r.method(method);
           MethodRow mr;
@@ -269,7 +376,9 @@ int run_bench(int argc, char** argv) {
   std::string out;
   char buf[512];
   int wins_sq = 0, wins_ci = 0, counted = 0;
-  if (!table_one) {
+  if (variants) {
+    out = variant_table(cases, rows, methods, args.has("--csv"));
+  } else if (!table_one) {
     out = method_table(cases, rows, methods, args.has("--csv"));
   } else if (args.has("--csv")) {
     out += "case,model,source,genus,geodesic_s,time_original_s,time_ours_s,l2_square_original,l2_square_ours,"

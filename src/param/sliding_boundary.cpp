@@ -65,20 +65,53 @@ SlidingSet sliding_set(const BoundaryMap& map) {
   return s;
 }
 
-// Sum of L2(T)^2 A3D(T) over the faces around vertex v with v at position p (+inf with a flip):
-// the part of the mesh L2 that v's position changes. Moving a vertex along a straight side keeps
-// sum A2D, so lowering this lowers the normalized mesh L2.
-double local_energy(const Mesh& disk, const std::vector<Vec2>& uv, int v, const Vec2& p) {
+// The faces around each vertex v, as what L2(T)^2 A3D(T) needs with v's UV p as the only unknown:
+// with e_a, e_b the 3D edges from v to the face's other corners a, b (in face order),
+//   L2(T)^2 A3D(T) = A3D / (8 A^2) * (|e_a|^2 (α² + α'²) + 2 e_a.e_b (αβ + α'β') + |e_b|^2 (β² + β'²))
+// where A is the UV area of (p, uv_a, uv_b), α = t_b - t_p, β = t_p - t_a, α' = s_p - s_b,
+// β' = s_a - s_p (Sander's formula of stretch.h with q_v as the origin). A face degenerate in 3D
+// has weight 0, as in stretch.h.
+struct StarFace {
+  int a, b;
+  double gaa, gab, gbb;  // |e_a|^2, e_a.e_b, |e_b|^2
+  double area3d;         // 0 when degenerate
+};
+
+struct Stars {
+  std::vector<int> begin;       // per vertex, into faces; begin[v + 1] ends it
+  std::vector<StarFace> faces;
+};
+
+Stars build_stars(const Mesh& disk) {
+  Stars st;
+  st.begin.push_back(0);
+  for (auto v : disk.vertices()) {
+    const Vec3 q = disk.point(v);
+    for (auto h : disk.voh_range(v)) {
+      if (disk.is_boundary(h)) continue;
+      const auto h1 = disk.next_halfedge_handle(h);
+      const int a = disk.to_vertex_handle(h).idx(), b = disk.to_vertex_handle(h1).idx();
+      const Vec3 ea = disk.point(disk.vertex_handle(a)) - q, eb = disk.point(disk.vertex_handle(b)) - q;
+      const TriangleStretch t = triangle_stretch(q, q + ea, q + eb, Vec2(0, 0), Vec2(1, 0), Vec2(0, 1));
+      st.faces.push_back({a, b, ea.sqrnorm(), OpenMesh::dot(ea, eb), eb.sqrnorm(), t.degenerate3d ? 0.0 : t.area3d});
+    }
+    st.begin.push_back(static_cast<int>(st.faces.size()));
+  }
+  return st;
+}
+
+// Sum of L2(T)^2 A3D(T) over the faces around v with v at p (+inf with a flip): the part of the
+// mesh L2 that v's position changes.
+double local_energy(const Stars& st, const std::vector<Vec2>& uv, int v, const Vec2& p) {
   double e = 0;
-  const auto vh = disk.vertex_handle(v);
-  for (auto h : disk.voh_range(vh)) {
-    if (disk.is_boundary(h)) continue;
-    const auto h1 = disk.next_halfedge_handle(h);
-    const int a = disk.to_vertex_handle(h).idx(), b = disk.to_vertex_handle(h1).idx();
-    const TriangleStretch t = triangle_stretch(disk.point(vh), disk.point(disk.vertex_handle(a)),
-                                               disk.point(disk.vertex_handle(b)), p, uv[a], uv[b]);
-    if (t.flipped) return kInf;
-    if (!t.degenerate3d) e += t.l2 * t.l2 * t.area3d;
+  for (int k = st.begin[v]; k < st.begin[v + 1]; ++k) {
+    const StarFace& f = st.faces[k];
+    const Vec2 &pa = uv[f.a], &pb = uv[f.b];
+    const double A = 0.5 * ((pa[0] - p[0]) * (pb[1] - p[1]) - (pb[0] - p[0]) * (pa[1] - p[1]));
+    if (!(A > 0)) return kInf;
+    const double al = pb[1] - p[1], be = p[1] - pa[1], al2 = p[0] - pb[0], be2 = pa[0] - p[0];
+    e += f.area3d / (8 * A * A) *
+         (f.gaa * (al * al + al2 * al2) + 2 * f.gab * (al * be + al2 * be2) + f.gbb * (be * be + be2 * be2));
   }
   return e;
 }
@@ -101,13 +134,16 @@ std::pair<double, double> golden_search(F f, double a, double b, int steps) {
   return f1 < f2 ? std::pair{x1, f1} : std::pair{x2, f2};
 }
 
+constexpr int kSearchSteps = 12;
+constexpr double kMinGain = 1e-6;  // a move must lower its local energy by this fraction  // golden-section steps per move (the bracket shrinks 300-fold)
+
 double signed_area(const Vec2& p, const Vec2& a, const Vec2& b) {
   return 0.5 * ((a[0] - p[0]) * (b[1] - p[1]) - (a[1] - p[1]) * (b[0] - p[0]));
 }
 
 // Moves boundary loop vertex i along its side (or round the circle) to the place of least
 // local_energy between 0.9 of the way to each boundary neighbour (so the order is kept).
-bool slide_boundary_vertex(const Mesh& disk, const BoundaryMap& map, const SlidingSet& s, int i,
+bool slide_boundary_vertex(const Stars& st, const BoundaryMap& map, const SlidingSet& s, int i,
                            std::vector<Vec2>& uv) {
   const int n = static_cast<int>(map.loop.size());
   const bool circle = map.shape == BoundaryShape::Circle;
@@ -135,26 +171,26 @@ bool slide_boundary_vertex(const Mesh& disk, const BoundaryMap& map, const Slidi
     p[fixed_axis] = p0[fixed_axis];  // exactly on the side
     return p;
   };
-  const double e0 = local_energy(disk, uv, v, p0);
-  const auto [t, e] = golden_search([&](double x) { return local_energy(disk, uv, v, at(x)); }, lo, hi, 20);
-  if (!(e < e0)) return false;
+  const double e0 = local_energy(st, uv, v, p0);
+  const auto [t, e] = golden_search([&](double x) { return local_energy(st, uv, v, at(x)); }, lo, hi, kSearchSteps);
+  if (!(e < e0 * (1 - kMinGain))) return false;
   uv[v] = at(t);
   return true;
 }
 
-// Moves interior vertex v down the gradient of local_energy (central differences) to the place of
+// Moves interior vertex v down the gradient of local_energy (forward differences) to the place of
 // least energy before 0.9 of the first flip, at most a ring's size away.
-bool move_interior_vertex(const Mesh& disk, int v, std::vector<Vec2>& uv) {
+bool move_interior_vertex(const Mesh& disk, const Stars& st, int v, std::vector<Vec2>& uv) {
   const Vec2 p0 = uv[v];
-  const double e0 = local_energy(disk, uv, v, p0);
+  const double e0 = local_energy(st, uv, v, p0);
   if (!std::isfinite(e0) || !(e0 > 0)) return false;
   double ring = 0;
   const auto vh = disk.vertex_handle(v);
   for (auto w : disk.vv_range(vh)) ring = std::max(ring, (uv[w.idx()] - p0).norm());
   if (!(ring > 0)) return false;
   const double h = 1e-4 * ring;
-  auto E = [&](const Vec2& p) { return local_energy(disk, uv, v, p); };
-  Vec2 g((E(p0 + Vec2(h, 0)) - E(p0 - Vec2(h, 0))) / (2 * h), (E(p0 + Vec2(0, h)) - E(p0 - Vec2(0, h))) / (2 * h));
+  auto E = [&](const Vec2& p) { return local_energy(st, uv, v, p); };
+  Vec2 g((E(p0 + Vec2(h, 0)) - e0) / h, (E(p0 + Vec2(0, h)) - e0) / h);
   if (!std::isfinite(g[0]) || !std::isfinite(g[1]) || !(g.norm() > 0)) return false;
   const Vec2 d = -g / g.norm();
   // Largest step before a face around v reaches zero area (its area is linear in the step).
@@ -167,8 +203,8 @@ bool move_interior_vertex(const Mesh& disk, int v, std::vector<Vec2>& uv) {
     if (A1 < A0) tmax = std::min(tmax, A0 / (A0 - A1));
   }
   if (!(tmax > 0)) return false;
-  const auto [t, e] = golden_search([&](double x) { return E(p0 + d * x); }, 0.0, 0.9 * tmax, 16);
-  if (!(e < e0)) return false;
+  const auto [t, e] = golden_search([&](double x) { return E(p0 + d * x); }, 0.0, 0.9 * tmax, kSearchSteps);
+  if (!(e < e0 * (1 - kMinGain))) return false;
   uv[v] = p0 + d * t;
   return true;
 }
@@ -179,21 +215,30 @@ bool move_interior_vertex(const Mesh& disk, int v, std::vector<Vec2>& uv) {
 // sweeps kept.
 int polish(const Mesh& disk, const BoundaryMap& map, const SlidingSet& s, std::vector<Vec2>& uv, int max_sweeps,
            const Progress& progress) {
+  const Stars stars = build_stars(disk);
   std::vector<int> loop_index(disk.n_vertices(), -1);
   for (std::size_t i = 0; i < map.loop.size(); ++i) loop_index[map.loop[i]] = static_cast<int>(i);
   double l2 = compute_stretch(disk, uv).l2;
   int kept = 0;
+  // A vertex is visited while it or a neighbour moved in the previous sweep (its energy is then
+  // unchanged otherwise, and its last search found nothing).
+  std::vector<char> active(disk.n_vertices(), 1), moved(disk.n_vertices(), 0);
   for (int sweep = 0; sweep < max_sweeps; ++sweep) {
     progress.poll();
     const std::vector<Vec2> before = uv;
+    std::fill(moved.begin(), moved.end(), 0);
     for (auto v : disk.vertices()) {
-      if (disk.is_isolated(v)) continue;
+      if (disk.is_isolated(v) || !active[v.idx()]) continue;
       const int i = loop_index[v.idx()];
-      if (i >= 0) {
-        if (!s.frozen[i]) slide_boundary_vertex(disk, map, s, i, uv);
-      } else {
-        move_interior_vertex(disk, v.idx(), uv);
-      }
+      if (i >= 0)
+        moved[v.idx()] = !s.frozen[i] && slide_boundary_vertex(stars, map, s, i, uv);
+      else
+        moved[v.idx()] = move_interior_vertex(disk, stars, v.idx(), uv);
+    }
+    for (auto v : disk.vertices()) {
+      char a = moved[v.idx()];
+      for (auto w : disk.vv_range(v)) a |= moved[w.idx()];
+      active[v.idx()] = a;
     }
     const double now = compute_stretch(disk, uv).l2;
     if (!(now < l2)) {

@@ -47,7 +47,7 @@ struct SlidingBoundaryOptions {
   BoundaryShape shape = BoundaryShape::Square;
   double eta = 1.0;                   // exponent of the reweighting
   int max_iterations = 30;            // reweighting solves after the mean-value one
-  int polish_sweeps = 30;             // step 2's sweeps at most (0: step 1 on the straight sides only)
+  int polish_sweeps = 60;              // step 2's sweeps at most (0: step 1 on the straight sides only)
   FixedBoundarySolverOptions solver;  // the linear backend of every solve
 };
 
