@@ -1,0 +1,186 @@
+// hcut gim MESH --source V --method M [--boundary arc|optimized] [--augment] --size N
+//          --out GIM.png|GIM.obj [--json]
+// Geometry image of the square map of one cut (pipeline/geometry_image.h): a 16-bit PNG of the
+// positions (with its bounding box in a JSON sidecar) or the stitched grid remesh as OBJ, and the
+// remesh's Hausdorff distance to the input.
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cli/cli_args.h"
+#include "cli/commands.h"
+#include "cli/json_writer.h"
+#include "cli/png16.h"
+#include "mesh/errors.h"
+#include "mesh/mesh_io.h"
+#include "mesh/topology.h"
+#include "pipeline/geometry_image.h"
+#include "pipeline/hausdorff_distance.h"
+#include "pipeline/pipeline.h"
+
+namespace hcut::cli {
+namespace {
+
+const char* kGimUsage =
+    "usage: hcut gim MESH --source V --method gu2002|crossing|tree-cotree|greedy-basis --size N\n"
+    "                --out GIM.png|GIM.obj [--boundary arc|optimized] [--augment] [--json]\n"
+    "\n"
+    "Cuts MESH from source vertex V, maps the disk onto the unit square (as 'hcut cut --param\n"
+    "square') and resamples the map on an N x N grid (Gu, Gortler, Hoppe 2002, geometry images).\n"
+    "  --size N      grid size, 2^k + 1 from 65 to 1025 (65, 129, 257, 513, 1025)\n"
+    "  --out F.png   16-bit RGB PNG: pixel (i, N-1-j) holds the surface point at UV (i, j)/(N-1),\n"
+    "                each coordinate scaled from the bounding box to 0..65535; the box goes to the\n"
+    "                sidecar F.json ({\"size\",\"box_min\",\"box_max\",...})\n"
+    "  --out F.obj   the grid as a triangle mesh, its boundary stitched along the cut (both sides of\n"
+    "                the cut welded): one closed surface of the input's genus for a closed input\n"
+    "  --boundary, --augment   as for 'hcut cut'\n"
+    "  --json        print the result: the remesh's size, genus and its Hausdorff distance to the\n"
+    "                input (also as a fraction of the input's bounding-box diagonal)\n";
+
+std::string obj_text(const Mesh& m) {
+  std::string s;
+  s.reserve(48 * m.n_vertices() + 24 * m.n_faces());
+  s += "# hcut gim: geometry image grid, stitched along the cut\n";
+  char buf[128];
+  for (auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    std::snprintf(buf, sizeof buf, "v %.17g %.17g %.17g\n", p[0], p[1], p[2]);
+    s += buf;
+  }
+  for (auto f : m.faces()) {
+    s += 'f';
+    for (auto v : m.fv_range(f)) s += ' ' + std::to_string(v.idx() + 1);
+    s += '\n';
+  }
+  return s;
+}
+
+std::vector<uint16_t> png_samples(const GeometryImage& g) {
+  const int N = g.size;
+  std::vector<uint16_t> rgb(static_cast<std::size_t>(N) * N * 3);
+  for (int row = 0; row < N; ++row) {
+    const int j = N - 1 - row;  // v grows upward, rows downward
+    for (int i = 0; i < N; ++i)
+      for (int a = 0; a < 3; ++a) {
+        const double span = g.box_max[a] - g.box_min[a];
+        const double x = span > 0 ? (g.position[static_cast<std::size_t>(j) * N + i][a] - g.box_min[a]) / span : 0.0;
+        rgb[(static_cast<std::size_t>(row) * N + i) * 3 + a] =
+            static_cast<uint16_t>(std::lround(std::clamp(x, 0.0, 1.0) * 65535));
+      }
+  }
+  return rgb;
+}
+
+int run_gim(int argc, char** argv) {
+  if (wants_help(argc, argv)) {
+    std::fputs(kGimUsage, stdout);
+    return 0;
+  }
+  const Args args(argc, argv, {"--source", "--method", "--size", "--out", "--boundary"}, {"--json", "--augment"});
+  if (args.positional().size() != 1) throw UsageError("expected exactly one MESH");
+  if (!args.has("--source")) throw UsageError("--source V is required");
+  if (!args.has("--method")) throw UsageError("--method is required");
+  if (!args.has("--size")) throw UsageError("--size N is required (2^k + 1, 65..1025)");
+  if (!args.has("--out")) throw UsageError("--out GIM.png or GIM.obj is required");
+  const std::string path = args.positional()[0];
+  const std::string method = args.get("--method");
+  CutMethod cut_method;
+  if (!parse_cut_method(method, cut_method))
+    throw UsageError("--method must be gu2002, crossing, tree-cotree or greedy-basis (got '" + method + "')");
+  const int size = args.get_int("--size", 0);
+  if (!valid_geometry_image_size(size))
+    throw UsageError("--size must be 2^k + 1 between 65 and 1025 (65, 129, 257, 513, 1025), got " +
+                     args.get("--size"));
+  const std::string out = args.get("--out");
+  const std::string ext = std::filesystem::path(out).extension().string();
+  if (ext != ".png" && ext != ".obj") throw UsageError("--out must end in .png or .obj (got '" + out + "')");
+  const std::string boundary = args.get("--boundary", "arc");
+  if (boundary != "arc" && boundary != "optimized")
+    throw UsageError("--boundary must be arc or optimized (got '" + boundary + "')");
+
+  PipelineOptions opt;
+  opt.source = args.get_int("--source", 0);
+  opt.run_gu2002 = cut_method == CutMethod::Gu2002;
+  opt.run_crossing = cut_method == CutMethod::Crossing;
+  opt.run_tree_cotree = cut_method == CutMethod::TreeCotree;
+  opt.run_greedy_basis = cut_method == CutMethod::GreedyBasis;
+  opt.param_square = true;
+  opt.boundary = boundary == "optimized" ? BoundaryPlacement::Optimized : BoundaryPlacement::Arc;
+  opt.augment = args.has("--augment");
+  opt.compute_homology = false;
+
+  LoadReport report;
+  const Mesh input = load_mesh(path, &report);
+  for (const auto& w : report.warnings) std::fprintf(stderr, "hcut: warning: %s: %s\n", path.c_str(), w.c_str());
+  Result r;
+  try {
+    r = run_pipeline(input, opt);
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
+  }
+  const MethodResult& m = *r.method(cut_method);
+  const auto t0 = std::chrono::steady_clock::now();
+  GeometryImageOptions go;
+  go.size = size;
+  const GeometryImage g = make_geometry_image(r.mesh, m.disk, *m.square, go);
+  const double resample_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Topology topo = compute_topology(g.remesh);
+  const HausdorffResult h = hausdorff_distance(g.remesh, r.mesh);
+
+  // Outputs only after every step succeeded, each atomically.
+  if (ext == ".png") {
+    JsonWriter side;
+    side.begin_object().field("size", size).field("method", method).field("source", opt.source);
+    side.key("box_min").begin_array().value(g.box_min[0]).value(g.box_min[1]).value(g.box_min[2]).end_array();
+    side.key("box_max").begin_array().value(g.box_max[0]).value(g.box_max[1]).value(g.box_max[2]).end_array();
+    side.field("encoding", std::string("16-bit RGB, (p - box_min) / (box_max - box_min) * 65535, row 0 = v 1"));
+    side.end_object();
+    const std::string sidecar = std::filesystem::path(out).replace_extension(".json").string();
+    const std::string png = encode_png_rgb16(size, size, png_samples(g));
+    write_file_atomically(sidecar, side.str() + "\n");
+    try {
+      write_file_atomically(out, png);
+    } catch (...) {
+      std::filesystem::remove(sidecar);
+      throw;
+    }
+  } else {
+    write_file_atomically(out, obj_text(g.remesh));
+  }
+
+  const double fraction = h.diagonal > 0 ? h.distance / h.diagonal : 0.0;
+  if (args.has("--json")) {
+    JsonWriter j;
+    j.begin_object().field("method", method).field("source", opt.source).field("size", size);
+    j.field("boundary", boundary).field("l2", m.square->stretch.l2);
+    if (m.augmented) j.key("augment").begin_object().field("steps", m.augment_steps).end_object();
+    j.key("remesh").begin_object();
+    j.field("vertices", topo.vertices).field("faces", topo.faces).field("components", topo.components);
+    j.field("boundary_loops", topo.boundary_loops).field("genus", topo.genus).field("stitched_points", g.stitched_points);
+    j.end_object();
+    j.field("input_genus", r.genus);
+    j.key("hausdorff").begin_object();
+    j.field("distance", h.distance).field("fraction_of_diagonal", fraction);
+    j.field("remesh_to_input", h.a_to_b).field("input_to_remesh", h.b_to_a);
+    j.end_object();
+    j.key("time_s").begin_object().field("pipeline", m.time.total).field("resample", resample_time).end_object();
+    j.end_object();
+    std::printf("%s\n", j.str().c_str());
+  } else {
+    std::printf("%s: %dx%d geometry image (%s, %s boundary), remesh %d vertices %d faces genus %d, Hausdorff %.4g "
+                "(%.3f%% of the diagonal)\n",
+                path.c_str(), size, size, method.c_str(), boundary.c_str(), topo.vertices, topo.faces, topo.genus,
+                h.distance, 100 * fraction);
+  }
+  return 0;
+}
+
+const CommandRegistrar kRegisterGim("gim", "geometry image of a cut's square map (16-bit PNG or stitched OBJ remesh)",
+                                    run_gim);
+
+}  // namespace
+}  // namespace hcut::cli
