@@ -218,10 +218,39 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
   // Remesh vertices: interior samples first, then the cut points by key.
   std::vector<int> grid_vertex(static_cast<std::size_t>(N) * N, -1);
   std::vector<Vec3> vertex_point;
+  // Each side's outward offset of the boundary as a function of the side coordinate (piecewise
+  // linear through the loop vertices), and the blend that stretches the square onto the map's
+  // domain: q(x, y) = (x, y) + (1 - y) B0(x) n0 + x B1(y) n1 + y B2(1 - x) n2 + (1 - x) B3(1 - y) n3,
+  // n_k the outward normals. On a side it is that side's boundary point (the other offsets vanish
+  // at the corners), so the regions of lifted arcs are sampled too; with straight sides q is the
+  // identity.
+  std::vector<std::vector<std::pair<double, double>>> offset(4);
+  for (int k = 0; k < 4; ++k) {
+    const Vec2 dir = kCorner[k + 1] - kCorner[k], outward(dir[1], -dir[0]);
+    for (int i = corner[k]; i <= corner[k + 1]; ++i) {
+      const Vec2 p = uv[loop[i % n]];
+      const double s = i == corner[k] ? 0.0 : i == corner[k + 1] ? 1.0 : OpenMesh::dot(p - kCorner[k], dir);
+      const double o = i == corner[k] || i == corner[k + 1] ? 0.0 : OpenMesh::dot(p - kCorner[k], outward);
+      offset[k].push_back({s, o});
+    }
+  }
+  auto bulge = [&](int k, double s) {
+    const auto& o = offset[k];
+    auto it = std::upper_bound(o.begin(), o.end(), std::pair{s, std::numeric_limits<double>::infinity()});
+    if (it == o.begin()) return o.front().second;
+    if (it == o.end()) return o.back().second;
+    const auto& [s1, o1] = *it;
+    const auto& [s0, o0] = *(it - 1);
+    return s1 > s0 ? o0 + (o1 - o0) * (s - s0) / (s1 - s0) : o0;
+  };
+  auto domain_point = [&](double x, double y) {
+    return Vec2(x, y) + Vec2(0, -1) * ((1 - y) * bulge(0, x)) + Vec2(1, 0) * (x * bulge(1, y)) +
+           Vec2(0, 1) * (y * bulge(2, 1 - x)) + Vec2(-1, 0) * ((1 - x) * bulge(3, 1 - y));
+  };
   const UvLocator locator(D, uv);
   for (int j = 1; j < N - 1; ++j)
     for (int i = 1; i < N - 1; ++i) {
-      const Vec2 p(static_cast<double>(i) / (N - 1), static_cast<double>(j) / (N - 1));
+      const Vec2 p = domain_point(static_cast<double>(i) / (N - 1), static_cast<double>(j) / (N - 1));
       const auto [f, l] = locator.locate(p);
       const auto c = locator.corners(f);
       Vec3 q(0, 0, 0);
