@@ -1,5 +1,7 @@
 # End-to-end tests of the hcut command line against the contract (../shared/NOTES.md §2).
-hcut_add_test(test_cli SOURCES test_cli_cut.cpp test_cli_cut_trees.cpp test_cli_bench.cpp LIBS Threads::Threads LABELS e2e)
+find_package(ZLIB REQUIRED)  # the variants test decodes hcut gim's PNG itself
+hcut_add_test(test_cli SOURCES test_cli_cut.cpp test_cli_cut_trees.cpp test_cli_bench.cpp test_cli_variants.cpp
+              LIBS Threads::Threads ZLIB::ZLIB LABELS e2e)
 add_dependencies(test_cli hcut)
 
 # Every cut and map on the shared models (3 sources, both methods, square and circle) equals the

@@ -1,0 +1,82 @@
+// Geometry images on a generated torus: the stitched remesh is closed with the input's genus and
+// close to the input; the Hausdorff distance against known cases.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mesh/shapes.h"
+#include "mesh/topology.h"
+#include "pipeline/geometry_image.h"
+#include "pipeline/hausdorff_distance.h"
+#include "pipeline/pipeline.h"
+
+namespace hcut {
+namespace {
+
+TEST(HausdorffDistance, ZeroToItselfAndTheOffsetOfAShiftedCopy) {
+  TorusOptions o;
+  o.n = 24, o.m = 12;
+  const Mesh t = make_torus(o);
+  EXPECT_LT(hausdorff_distance(t, t).distance, 1e-12);
+  Mesh shifted = t;
+  for (auto v : shifted.vertices()) shifted.set_point(v, shifted.point(v) + Vec3(0, 0, 0.05));
+  const HausdorffResult h = hausdorff_distance(shifted, t);
+  // the shift is along the torus's axis: the flat top of the tube moves straight off the surface
+  EXPECT_GT(h.distance, 0.04);
+  EXPECT_LE(h.distance, 0.05 + 1e-12);
+  EXPECT_NEAR(h.diagonal, std::sqrt(2 * 2.8 * 2.8 + 0.8 * 0.8), 0.05);
+}
+
+TEST(GeometryImage, TorusRemeshIsClosedGenusOneAndClose) {
+  TorusOptions o;
+  o.n = 40, o.m = 16;
+  const Mesh t = make_torus(o);
+  for (BoundaryPlacement b : {BoundaryPlacement::Arc, BoundaryPlacement::Optimized}) {
+    PipelineOptions po;
+    po.source = 0;
+    po.param_square = true;
+    po.boundary = b;
+    const Result r = run_pipeline(t, po);
+    const MethodResult& m = *r.crossing;
+    for (int size : {65, 129}) {
+      GeometryImageOptions go;
+      go.size = size;
+      const GeometryImage g = make_geometry_image(r.mesh, m.disk, *m.square, go);
+      EXPECT_EQ(g.size, size);
+      EXPECT_EQ(g.position.size(), static_cast<std::size_t>(size) * size);
+      const Topology topo = compute_topology(g.remesh);
+      EXPECT_EQ(topo.components, 1);
+      EXPECT_EQ(topo.boundary_loops, 0);
+      EXPECT_EQ(topo.genus, 1);
+      // every cut vertex is one remesh vertex: the stitched points are at least the cut's vertices
+      EXPECT_GE(g.stitched_points, static_cast<int>(m.cut.edge_count()));
+      const HausdorffResult h = hausdorff_distance(g.remesh, r.mesh);
+      EXPECT_LT(h.distance / h.diagonal, size == 65 ? 0.02 : 0.01) << size;
+      for (const Vec3& p : g.position)
+        for (int a = 0; a < 3; ++a) {
+          EXPECT_GE(p[a], g.box_min[a]);
+          EXPECT_LE(p[a], g.box_max[a]);
+        }
+    }
+  }
+}
+
+TEST(GeometryImage, RefusesABadSizeOrACircle) {
+  EXPECT_TRUE(valid_geometry_image_size(65));
+  EXPECT_TRUE(valid_geometry_image_size(1025));
+  for (int bad : {0, 33, 64, 100, 256, 258, 2049}) EXPECT_FALSE(valid_geometry_image_size(bad)) << bad;
+  TorusOptions o;
+  o.n = 12, o.m = 8;
+  const Mesh t = make_torus(o);
+  PipelineOptions po;
+  po.param_square = po.param_circle = true;
+  const Result r = run_pipeline(t, po);
+  GeometryImageOptions go;
+  go.size = 100;
+  EXPECT_THROW(make_geometry_image(r.mesh, r.crossing->disk, *r.crossing->square, go), std::invalid_argument);
+  go.size = 65;
+  EXPECT_THROW(make_geometry_image(r.mesh, r.crossing->disk, *r.crossing->circle, go), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hcut

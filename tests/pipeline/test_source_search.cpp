@@ -1,0 +1,81 @@
+// The automatic source (source_search.h) and cut augmentation (cut_augmentation.h) on generated
+// meshes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "cut/cut_open.h"
+#include "mesh/shapes.h"
+#include "pipeline/cut_augmentation.h"
+#include "pipeline/source_search.h"
+
+namespace hcut {
+namespace {
+
+Mesh torus() {
+  TorusOptions o;
+  o.n = 30, o.m = 12;
+  return make_torus(o);
+}
+
+TEST(SourceSearch, FarthestPointCandidatesAndTheBestPerMethodWhateverTheJobs) {
+  const Mesh t = torus();
+  SourceSearchOptions so;
+  so.candidates = 5;
+  so.pipeline.run_gu2002 = so.pipeline.run_crossing = true;
+  const SourceSearchResult a = search_source(t, so);
+  ASSERT_EQ(a.candidates.size(), 5u);
+  ASSERT_EQ(a.methods.size(), 2u);
+  EXPECT_EQ(a.candidates[0].source, 0);
+  std::set<int> distinct;
+  for (const auto& c : a.candidates) {
+    distinct.insert(c.source);
+    EXPECT_TRUE(c.error.empty()) << c.error;
+    ASSERT_EQ(c.l2.size(), 2u);
+  }
+  EXPECT_EQ(distinct.size(), 5u);
+  for (std::size_t k = 0; k < 2; ++k)
+    for (const auto& c : a.candidates) EXPECT_LE(a.candidates[a.best[k]].l2[k], c.l2[k]);
+  // each candidate's figure is that of run_pipeline from it
+  PipelineOptions po = so.pipeline;
+  po.source = a.candidates[2].source;
+  po.param_square = true;
+  EXPECT_EQ(run_pipeline(t, po).crossing->square->stretch.l2, a.candidates[2].l2[1]);
+  so.jobs = 3;
+  const SourceSearchResult b = search_source(t, so);
+  for (std::size_t c = 0; c < a.candidates.size(); ++c) {
+    EXPECT_EQ(b.candidates[c].source, a.candidates[c].source);
+    EXPECT_EQ(b.candidates[c].l2, a.candidates[c].l2);
+  }
+  EXPECT_EQ(b.best, a.best);
+  so.candidates = 0;
+  EXPECT_THROW(search_source(t, so), std::invalid_argument);
+}
+
+TEST(CutAugmentation, KeepsOnlyPathsThatLowerTheStretchAndEveryCutIsADisk) {
+  const Mesh t = torus();
+  PipelineOptions po;
+  po.param_square = true;
+  po.augment = true;
+  po.augment_max_steps = 6;
+  const Result r = run_pipeline(t, po);
+  const MethodResult& m = *r.crossing;
+  ASSERT_TRUE(m.augmented);
+  ASSERT_GE(m.augment_l2.size(), static_cast<std::size_t>(m.augment_steps + 1));
+  for (int s = 1; s <= m.augment_steps; ++s) EXPECT_LT(m.augment_l2[s], m.augment_l2[s - 1]);
+  EXPECT_EQ(m.square->stretch.l2, m.augment_l2[m.augment_steps]);
+  EXPECT_TRUE(check_disk(m.disk.mesh).is_disk());
+  EXPECT_GE(m.length, m.length_before_augment);
+  // without augmentation, the same cut as the first entry
+  PipelineOptions plain = po;
+  plain.augment = false;
+  EXPECT_EQ(run_pipeline(t, plain).crossing->square->stretch.l2, m.augment_l2[0]);
+  // it needs a map to measure with
+  plain.augment = true;
+  plain.param_square = false;
+  EXPECT_THROW(run_pipeline(t, plain), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hcut
