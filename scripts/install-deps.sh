@@ -5,6 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libopenmesh-dev libtinyobjloader-dev libglfw3-dev libimgui-dev libglm-dev libstb-dev libeigen3-dev libsuitesparse-dev
+  zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   xvfb xauth xdotool libgl1-mesa-dri libglx-mesa0 libgl-dev libegl-dev
