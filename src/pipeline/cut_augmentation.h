@@ -1,8 +1,9 @@
 // Cut augmentation (X. Gu, S. J. Gortler, H. Hoppe, "Geometry Images", SIGGRAPH 2002, section
 // 3.2): parameterize the disk, find the interior vertex of largest stretch sigma(v)
 // (stretch_minimizing.h), add the shortest edge path from it to the cut (cut/augment_cut.h), open
-// and parameterize again; keep the new cut while the mesh L2 falls, stop at the first step that
-// does not lower it, or at max_steps. Every cut tried is opened and verified as a disk
+// and parameterize again; keep the new cut if the mesh L2 fell. When it did not, the next vertices
+// in decreasing sigma (no two neighbours) are tried, up to tries_per_step in all; the loop stops
+// at the first step where none lowers L2, or at max_steps. Every cut tried is opened and verified as a disk
 // (cut_open's check) before it is parameterized.
 //
 // Preconditions and errors: those of cut_open() and parameterize_stretch_minimizing(); the cut
@@ -23,6 +24,7 @@ namespace hcut {
 struct CutAugmentationOptions {
   ParamOptions param;   // the parameterization that measures each step (its shape and boundary)
   int max_steps = 12;   // paths added at most
+  int tries_per_step = 3;  // candidate vertices tried per step before stopping
 };
 
 struct CutAugmentationResult {
@@ -31,8 +33,9 @@ struct CutAugmentationResult {
   DiskCheck disk_check;
   ParamResult param;               // its parameterization
   int steps = 0;                   // paths kept
-  std::vector<double> l2_per_step; // L2 of the input cut's map, then of every cut tried (the last
-                                   // one is the rejected rise unless max_steps was reached)
+  std::vector<double> l2_per_step; // L2 of the input cut's map, then after each kept step
+                                   // (steps + 1 values, falling; the last is param's)
+  std::vector<double> l2_tried;    // L2 of every augmented cut tried, kept or not, in order
   std::vector<int> added_vertices; // the vertex each kept path reaches (mesh indices)
 };
 

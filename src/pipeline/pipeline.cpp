@@ -117,6 +117,7 @@ MethodResult run_method(const Result& r, CutMethod method, const std::vector<dou
     m.augmented = true;
     m.augment_steps = a.steps;
     m.augment_l2 = std::move(a.l2_per_step);
+    m.augment_tries = static_cast<int>(a.l2_tried.size());
     (o.param_square ? m.square : m.circle) = std::move(a.param);
     m.time.augment = augment_clock.seconds();
   }

@@ -73,6 +73,7 @@ struct MethodResult {
   bool augmented = false;          // cut augmentation ran (cut, disk and maps are then its result)
   int augment_steps = 0;           // paths it kept
   std::vector<double> augment_l2;  // its l2_per_step (cut_augmentation.h)
+  int augment_tries = 0;           // augmented cuts it parameterized
   double length_before_augment = 0;  // cut length after shortening, before augmentation
   StepTimes time;                  // geodesic time is the shared field's
 };

@@ -58,16 +58,15 @@ TEST(CliVariants, AugmentedCutWithOptimizedBoundaryIsAFlipFreeSquareWhoseL2AnInd
   EXPECT_EQ(j["stretch"]["flipped"].integer(), 0);
   EXPECT_TRUE(j["stretch"]["boundary_optimized"].b);
   const double l2 = j["stretch"]["l2"].number();
-  // augment: steps paths kept, each lowering L2; then one rise (or the cap)
+  // augment: steps paths kept, each lowering L2, the last one's L2 is the map's; the tries
+  // include the kept ones and the ones that did not lower it
   const auto& a = j["augment"];
   const int steps = a["steps"].integer();
   const auto& per_step = a["l2_per_step"].arr;
-  ASSERT_GE(per_step.size(), static_cast<std::size_t>(steps + 1));
+  ASSERT_EQ(per_step.size(), static_cast<std::size_t>(steps + 1));
   for (int s = 1; s <= steps; ++s) EXPECT_LT(per_step[s].number(), per_step[s - 1].number());
-  EXPECT_DOUBLE_EQ(per_step[steps].number(), l2);
-  if (per_step.size() > static_cast<std::size_t>(steps + 1)) {
-    EXPECT_GE(per_step[steps + 1].number(), l2);
-  }
+  EXPECT_EQ(per_step[steps].number(), l2);
+  EXPECT_GE(a["tries"].integer(), steps);
   EXPECT_GE(j["cut_length"].number(), a["cut_length_before"].number());
 
   // the independent re-read gives the same L2, no flips

@@ -62,7 +62,8 @@ TEST(CutAugmentation, KeepsOnlyPathsThatLowerTheStretchAndEveryCutIsADisk) {
   const Result r = run_pipeline(t, po);
   const MethodResult& m = *r.crossing;
   ASSERT_TRUE(m.augmented);
-  ASSERT_GE(m.augment_l2.size(), static_cast<std::size_t>(m.augment_steps + 1));
+  ASSERT_EQ(m.augment_l2.size(), static_cast<std::size_t>(m.augment_steps + 1));
+  EXPECT_GE(m.augment_tries, m.augment_steps);
   for (int s = 1; s <= m.augment_steps; ++s) EXPECT_LT(m.augment_l2[s], m.augment_l2[s - 1]);
   EXPECT_EQ(m.square->stretch.l2, m.augment_l2[m.augment_steps]);
   EXPECT_TRUE(check_disk(m.disk.mesh).is_disk());
