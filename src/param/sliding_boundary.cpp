@@ -32,11 +32,14 @@ void reweight(const Mesh& disk, const std::vector<double>& sigma, double eta, st
   }
 }
 
-// Which boundary vertices may slide, and along what. Square: side k runs from corner k to corner
-// k + 1; the corners, every vertex on a lifted arc (off its side's line) and the arc's two ends
-// are frozen (the arc was shaped for those ends). Circle: all but the start vertex slide.
+// How each boundary vertex may move. Square: side k runs from corner k to corner k + 1; the
+// corners are fixed, a vertex on its side's line slides along it, a vertex on a lifted arc (off
+// the line, outside the square) moves freely on the outer side of its side's line, between its
+// two boundary neighbours in the side's coordinate (the boundary stays a simple polygon). Circle:
+// all but the start vertex slide round the circle.
 struct SlidingSet {
   std::vector<char> frozen;  // per loop index
+  std::vector<char> lifted;  // square: per loop index, on a lifted arc
   std::vector<int> side;     // square: per loop index, 0..3 (corners: the side they start)
 };
 
@@ -44,6 +47,7 @@ SlidingSet sliding_set(const BoundaryMap& map) {
   const int n = static_cast<int>(map.loop.size());
   SlidingSet s;
   s.frozen.assign(n, 0);
+  s.lifted.assign(n, 0);
   s.side.assign(n, 0);
   if (map.shape == BoundaryShape::Circle) {
     s.frozen[0] = 1;
@@ -58,8 +62,7 @@ SlidingSet sliding_set(const BoundaryMap& map) {
     s.frozen[corner[k]] = 1;
     for (int i = corner[k]; i < corner[k + 1]; ++i) {
       s.side[i] = k;
-      if (std::abs(map.position[i][fixed_axis] - kCorner[k][fixed_axis]) > 1e-12)
-        s.frozen[i] = s.frozen[i - 1] = s.frozen[(i + 1) % n] = 1;
+      if (i != corner[k] && std::abs(map.position[i][fixed_axis] - kCorner[k][fixed_axis]) > 1e-12) s.lifted[i] = 1;
     }
   }
   return s;
@@ -142,9 +145,10 @@ double signed_area(const Vec2& p, const Vec2& a, const Vec2& b) {
 }
 
 // Moves boundary loop vertex i along its side (or round the circle) to the place of least
-// local_energy between 0.9 of the way to each boundary neighbour (so the order is kept).
-bool slide_boundary_vertex(const Stars& st, const BoundaryMap& map, const SlidingSet& s, int i,
-                           std::vector<Vec2>& uv) {
+// `objective` between 0.9 of the way to each boundary neighbour (so the order is kept).
+template <class Objective>
+bool slide_boundary_vertex(const BoundaryMap& map, const SlidingSet& s, int i, std::vector<Vec2>& uv,
+                           Objective objective) {
   const int n = static_cast<int>(map.loop.size());
   const bool circle = map.shape == BoundaryShape::Circle;
   const int v = map.loop[i];
@@ -171,25 +175,26 @@ bool slide_boundary_vertex(const Stars& st, const BoundaryMap& map, const Slidin
     p[fixed_axis] = p0[fixed_axis];  // exactly on the side
     return p;
   };
-  const double e0 = local_energy(st, uv, v, p0);
-  const auto [t, e] = golden_search([&](double x) { return local_energy(st, uv, v, at(x)); }, lo, hi, kSearchSteps);
+  const double e0 = objective(p0);
+  const auto [t, e] = golden_search([&](double x) { return objective(at(x)); }, lo, hi, kSearchSteps);
   if (!(e < e0 * (1 - kMinGain))) return false;
   uv[v] = at(t);
   return true;
 }
 
-// Moves interior vertex v down the gradient of local_energy (forward differences) to the place of
-// least energy before 0.9 of the first flip, at most a ring's size away.
-bool move_interior_vertex(const Mesh& disk, const Stars& st, int v, std::vector<Vec2>& uv) {
+// Moves vertex v down the gradient of `objective` (forward differences) to the place of least
+// objective before 0.9 of the first flip, at most a ring's size away (+inf where not allowed).
+template <class Objective>
+bool move_vertex_freely(const Mesh& disk, int v, std::vector<Vec2>& uv, Objective objective) {
   const Vec2 p0 = uv[v];
-  const double e0 = local_energy(st, uv, v, p0);
+  const double e0 = objective(p0);
   if (!std::isfinite(e0) || !(e0 > 0)) return false;
   double ring = 0;
   const auto vh = disk.vertex_handle(v);
   for (auto w : disk.vv_range(vh)) ring = std::max(ring, (uv[w.idx()] - p0).norm());
   if (!(ring > 0)) return false;
   const double h = 1e-4 * ring;
-  auto E = [&](const Vec2& p) { return local_energy(st, uv, v, p); };
+  auto E = [&](const Vec2& p) { return objective(p); };
   Vec2 g((E(p0 + Vec2(h, 0)) - e0) / h, (E(p0 + Vec2(0, h)) - e0) / h);
   if (!std::isfinite(g[0]) || !std::isfinite(g[1]) || !(g.norm() > 0)) return false;
   const Vec2 d = -g / g.norm();
@@ -209,15 +214,55 @@ bool move_interior_vertex(const Mesh& disk, const Stars& st, int v, std::vector<
   return true;
 }
 
-// Gauss-Seidel sweeps of the two moves above over every vertex, in index order, until a sweep
-// lowers the mesh L2 by less than a relative 1e-4 or max_sweeps were run; a sweep that does not
-// lower it (possible only on the circle, whose inscribed polygon changes) is undone. Returns the
-// sweeps kept.
+// Gauss-Seidel sweeps of the moves above over every vertex, in index order, until a sweep lowers
+// the mesh L2 by less than a relative 1e-4 or max_sweeps were run; each move must lower the
+// normalized mesh L2 (E * S below), and a sweep that does not lower it after all (rounding) is
+// undone. Returns the sweeps kept.
 int polish(const Mesh& disk, const BoundaryMap& map, const SlidingSet& s, std::vector<Vec2>& uv, int max_sweeps,
            const Progress& progress) {
   const Stars stars = build_stars(disk);
   std::vector<int> loop_index(disk.n_vertices(), -1);
-  for (std::size_t i = 0; i < map.loop.size(); ++i) loop_index[map.loop[i]] = static_cast<int>(i);
+  const int n = static_cast<int>(map.loop.size());
+  for (int i = 0; i < n; ++i) loop_index[map.loop[i]] = i;
+  // A lifted vertex stays outside its side, strictly between its loop neighbours along it.
+  auto off_side = [&](int i, const Vec2& p) {
+    const int k = s.side[i];
+    const Vec2 dir = kCorner[k + 1] - kCorner[k], outward(dir[1], -dir[0]);
+    const double x = OpenMesh::dot(p - kCorner[k], dir);
+    return OpenMesh::dot(p - kCorner[k], outward) > 0 &&
+           x > OpenMesh::dot(uv[map.loop[(i + n - 1) % n]] - kCorner[k], dir) &&
+           x < OpenMesh::dot(uv[map.loop[(i + 1) % n]] - kCorner[k], dir);
+  };
+  // The normalized mesh L2 squared is proportional to E * S, E = sum L2(T)^2 A3D(T) (not
+  // normalized), S = sum A2D. Moving an interior vertex, or one along a straight side, keeps S;
+  // moving a lifted or a circle vertex changes S by the change of its faces' areas.
+  auto star_area = [&](int v, const Vec2& p) {
+    double a = 0;
+    for (int k = stars.begin[v]; k < stars.begin[v + 1]; ++k) a += signed_area(p, uv[stars.faces[k].a], uv[stars.faces[k].b]);
+    return a;
+  };
+  double total_e = 0, total_a = 0;
+  for (auto v : disk.vertices()) {
+    total_e += local_energy(stars, uv, v.idx(), uv[v.idx()]) / 3;  // each face is in three stars
+    total_a += star_area(v.idx(), uv[v.idx()]) / 3;
+  }
+  const bool circle = map.shape == BoundaryShape::Circle;
+  // Moves vertex v with `move`, by the objective above; updates the totals.
+  auto move_by = [&](int v, bool area_changes, const auto& allowed, const auto& move) {
+    const Vec2 p0 = uv[v];
+    const double e0 = local_energy(stars, uv, v, p0), a0 = star_area(v, p0);
+    auto objective = [&](const Vec2& p) {
+      if (!allowed(p)) return kInf;
+      const double e = local_energy(stars, uv, v, p);
+      if (!std::isfinite(e) || !area_changes) return e;
+      return (total_e - e0 + e) * (total_a - a0 + star_area(v, p));
+    };
+    if (!move(objective)) return false;
+    total_e += local_energy(stars, uv, v, uv[v]) - e0;
+    total_a += star_area(v, uv[v]) - a0;
+    return true;
+  };
+  auto anywhere = [](const Vec2&) { return true; };
   double l2 = compute_stretch(disk, uv).l2;
   int kept = 0;
   // A vertex is visited while it or a neighbour moved in the previous sweep (its energy is then
@@ -230,10 +275,15 @@ int polish(const Mesh& disk, const BoundaryMap& map, const SlidingSet& s, std::v
     for (auto v : disk.vertices()) {
       if (disk.is_isolated(v) || !active[v.idx()]) continue;
       const int i = loop_index[v.idx()];
-      if (i >= 0)
-        moved[v.idx()] = !s.frozen[i] && slide_boundary_vertex(stars, map, s, i, uv);
-      else
-        moved[v.idx()] = move_interior_vertex(disk, stars, v.idx(), uv);
+      const int vi = v.idx();
+      auto freely = [&](const auto& objective) { return move_vertex_freely(disk, vi, uv, objective); };
+      auto slide = [&](const auto& objective) { return slide_boundary_vertex(map, s, i, uv, objective); };
+      if (i < 0)
+        moved[vi] = move_by(vi, false, anywhere, freely);
+      else if (s.lifted[i])
+        moved[vi] = move_by(vi, true, [&](const Vec2& p) { return off_side(i, p); }, freely);
+      else if (!s.frozen[i])
+        moved[vi] = move_by(vi, circle, anywhere, slide);
     }
     for (auto v : disk.vertices()) {
       char a = moved[v.idx()];
@@ -241,7 +291,7 @@ int polish(const Mesh& disk, const BoundaryMap& map, const SlidingSet& s, std::v
       active[v.idx()] = a;
     }
     const double now = compute_stretch(disk, uv).l2;
-    if (!(now < l2)) {
+    if (!(now < l2)) {  // rounding only: every move lowered E * S
       uv = before;
       break;
     }

@@ -7,23 +7,23 @@
 // Square: straight sides (a true square) with the corners of NOTES.md's rule (boundary_map.h),
 // which stay at the corners. Where an interior edge joins two vertices of one side (a dividing
 // edge, which would squash the faces behind it to zero area on any straight side), that run of
-// the boundary is lifted onto an outward arc as in boundary_map.h and kept fixed; their number is
-// reported in ParamResult::bulged_chords. Circle: the unit circle, the start vertex fixed.
+// the boundary starts on an outward arc as in boundary_map.h and stays outside the square; their
+// number is reported in ParamResult::bulged_chords. Circle: the unit circle, the start vertex
+// fixed.
 //
 // 1. Floater's mean-value map on that boundary by arc length, then Yoshizawa's reweighting with
 //    the boundary fixed, stopped when the mesh L2 rises (the best map kept), as
 //    stretch_minimizing.h.
-// 2. Then a nonlinear descent of the mesh L2 stretch itself (the local moves of P. Sander, J.
-//    Snyder, S. Gortler, H. Hoppe, "Texture Mapping Progressive Meshes", SIGGRAPH 2001, and of
-//    Gu et al.'s boundary optimization): Gauss-Seidel sweeps over the vertices; an interior vertex
-//    moves down the gradient of sum L2(T)^2 A3D(T) over its faces (a line search that stops
-//    short of the first flip), a boundary vertex slides along its side (its other coordinate
-//    stays that of the side) or round the circle, between its two boundary neighbours. A move is
-//    kept only when it lowers that sum, and moving a vertex inside the square, or along its side,
-//    does not change sum A2D, so on the square the normalized mesh L2 falls with every move (on the
-//    circle the inscribed polygon's area changes a little: a sweep that does not lower L2 is
-//    undone); no move can flip a triangle or reorder the boundary. Sweeps stop when one lowers L2
-//    by less than 1e-4 relative, or after polish_sweeps.
+// 2. Then a descent of the normalized mesh L2 stretch itself (the local moves of P. Sander, J.
+//    Snyder, S. Gortler, H. Hoppe, "Texture Mapping Progressive Meshes", SIGGRAPH 2001, with the
+//    boundary free as in Gu et al.'s optimization): Gauss-Seidel sweeps over the vertices, each
+//    moved by a line search that stops short of its first flipped face: an interior vertex down
+//    the gradient of the stretch; a boundary vertex on a side along that side (its other
+//    coordinate stays the side's), or round the circle, between its two boundary neighbours; a
+//    vertex of an outward arc freely, but outside the square and between its boundary neighbours
+//    along the side. A move is kept only when it lowers the normalized mesh L2 (sum L2(T)^2
+//    A3D(T) times sum A2D), so no move can flip a triangle or make the boundary cross itself.
+//    Sweeps stop when one lowers L2 by less than 1e-4 relative, or after polish_sweeps.
 //
 // The result has no flipped triangle (checked; AlgorithmError otherwise). l2_history is step 1's,
 // followed by the L2 after step 2. If the straight-sided start itself has flipped triangles (a
