@@ -45,7 +45,9 @@ const char* kCutUsage =
     "  --boundary optimized  boundary vertices slide along the square's sides (or the circle)\n"
     "                      inside the stretch minimization; corners stay corners\n"
     "  --augment           Gu et al. 2002's cut augmentation: add the shortest path from the vertex\n"
-    "                      of largest stretch to the cut while the L2 stretch falls (needs --param)\n"
+    "                      of largest stretch to the cut while the L2 stretch falls (needs --param;\n"
+    "                      each step measured on the arc boundary's map, then --boundary maps the\n"
+    "                      kept cut); --json adds \"augment\": steps, tries, l2_per_step\n"
     "  --source auto[:K]   K candidate sources (default 8) by farthest-point sampling on the exact\n"
     "                      geodesic, each cut with gu2002 and crossing (and --method) and mapped to\n"
     "                      the square; the one of lowest square L2 for --method is used, and --json\n"
@@ -196,6 +198,7 @@ int run_cut(int argc, char** argv) {
   if (p) j.field("boundary", boundary);
   if (m.augmented) {
     j.key("augment").begin_object().field("steps", m.augment_steps).field("tries", m.augment_tries);
+    j.field("measured_with", std::string("arc"));  // each step's L2 is the arc boundary's map
     j.field("cut_length_before", m.length_before_augment);
     j.key("l2_per_step").begin_array();
     for (double l : m.augment_l2) j.value(l);

@@ -107,7 +107,10 @@ MethodResult run_method(const Result& r, CutMethod method, const std::vector<dou
     Stopwatch augment_clock;
     progress.report("augment" + label, 0.0);
     CutAugmentationOptions ao;
+    // Each step is measured on the arc boundary's map, a few times cheaper than the optimized one
+    // and as good a guide to which paths help; the requested boundary then maps the kept cut.
     ao.param = param_options(o.param_square ? BoundaryShape::Square : BoundaryShape::Circle);
+    ao.param.boundary = BoundaryPlacement::Arc;
     ao.max_steps = o.augment_max_steps;
     CutAugmentationResult a = augment_cut_until_stretch_stops_falling(r.mesh, m.cut, ao, progress);
     m.cut = std::move(a.cut);
@@ -118,7 +121,7 @@ MethodResult run_method(const Result& r, CutMethod method, const std::vector<dou
     m.augment_steps = a.steps;
     m.augment_l2 = std::move(a.l2_per_step);
     m.augment_tries = static_cast<int>(a.l2_tried.size());
-    (o.param_square ? m.square : m.circle) = std::move(a.param);
+    if (o.boundary == BoundaryPlacement::Arc) (o.param_square ? m.square : m.circle) = std::move(a.param);
     m.time.augment = augment_clock.seconds();
   }
 

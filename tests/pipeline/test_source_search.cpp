@@ -72,6 +72,15 @@ TEST(CutAugmentation, KeepsOnlyPathsThatLowerTheStretchAndEveryCutIsADisk) {
   PipelineOptions plain = po;
   plain.augment = false;
   EXPECT_EQ(run_pipeline(t, plain).crossing->square->stretch.l2, m.augment_l2[0]);
+  // with the optimized boundary: the same cut (the steps are measured on the arc boundary), a
+  // lower L2
+  PipelineOptions optimized = po;
+  optimized.boundary = BoundaryPlacement::Optimized;
+  const Result ro = run_pipeline(t, optimized);
+  EXPECT_EQ(ro.crossing->cut.in_cut, m.cut.in_cut);
+  EXPECT_EQ(ro.crossing->augment_l2, m.augment_l2);
+  EXPECT_LT(ro.crossing->square->stretch.l2, m.square->stretch.l2);
+  EXPECT_EQ(ro.crossing->square->stretch.flipped, 0);
   // it needs a map to measure with
   plain.augment = true;
   plain.param_square = false;
