@@ -152,17 +152,22 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
     LoopPoint p;
     p.i = i, p.f = f;
     const int a = mesh_vertex(i), b = mesh_vertex(i + 1);
-    if (f == 0) {
-      p.key = {a, -1, 0.0};
+    const double t = a < b ? f : 1 - f;  // from the edge's smaller vertex
+    if (f <= 0 || t <= 0 || t >= 1) {
+      // At an end of the edge (also when 1 - f rounds to 1): that cut vertex, so that every
+      // copy of it welds.
+      const bool at_a = f <= 0 || (a < b ? t <= 0 : t >= 1);
+      p.key = {at_a ? a : b, -1, 0.0};
+      if (!at_a) p.i = (i + 1) % n, p.f = 0;
     } else {
       const auto h = mesh.find_halfedge(mesh.vertex_handle(a), mesh.vertex_handle(b));
       if (!h.is_valid()) throw AlgorithmError("geometry image: a boundary edge of the disk is no mesh edge");
-      p.key = {-1, mesh.edge_handle(h).idx(), a < b ? f : 1 - f};
+      p.key = {-1, mesh.edge_handle(h).idx(), t};
     }
     return p;
   };
   auto point_3d = [&](const LoopPoint& p) {
-    const Vec3 a = D.point(D.vertex_handle(loop[p.i])), b = D.point(D.vertex_handle(loop[(p.i + 1) % n]));
+    const Vec3 a = D.point(D.vertex_handle(loop[p.i % n])), b = D.point(D.vertex_handle(loop[(p.i + 1) % n]));
     return p.f == 0 ? a : a * (1 - p.f) + b * p.f;
   };
 
@@ -303,18 +308,24 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
 
   std::vector<std::array<int, 3>> faces;
   auto add_triangle = [&](std::size_t a, std::size_t b, std::size_t c) {
-    // Grid edge a -> b on the boundary (consecutive samples counter-clockwise): split it.
+    // Grid edge a -> b on the boundary (consecutive samples counter-clockwise): split it at the
+    // cut points it spans. Where the cut folds back within the edge (round the tip of a cut
+    // branch), the welded points repeat as x, y, x; the fold has no area and is dropped (y and
+    // the second x), which leaves the tip's points to the faces of the other grid edges.
     const int ba = boundary_of_grid[a], bb = boundary_of_grid[b];
-    if (ba >= 0 && bb >= 0 && bb == (ba + 1) % M) {
-      int prev = grid_vertex[a];
-      for (int p : between(ba)) {
-        faces.push_back({prev, p, grid_vertex[c]});
-        prev = p;
+    if (ba < 0 || bb < 0 || bb != (ba + 1) % M) return false;
+    std::vector<int> chain{grid_vertex[a]};
+    std::vector<int> spanned = between(ba);
+    spanned.push_back(grid_vertex[b]);
+    for (int p : spanned) {
+      if (chain.size() >= 2 && chain[chain.size() - 2] == p) {
+        chain.pop_back();
+        continue;
       }
-      faces.push_back({prev, grid_vertex[b], grid_vertex[c]});
-      return true;
+      if (chain.back() != p) chain.push_back(p);
     }
-    return false;
+    for (std::size_t k = 0; k + 1 < chain.size(); ++k) faces.push_back({chain[k], chain[k + 1], grid_vertex[c]});
+    return true;
   };
   auto triangle = [&](std::size_t a, std::size_t b, std::size_t c) {
     if (add_triangle(a, b, c) || add_triangle(b, c, a) || add_triangle(c, a, b)) return;
@@ -334,11 +345,21 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
       }
     }
 
-  for (const Vec3& p : vertex_point) gi.remesh.add_vertex(p);
+  // Only the points some face uses (a dropped fold leaves its tip unused), in their order.
+  auto degenerate = [](const std::array<int, 3>& f) { return f[0] == f[1] || f[1] == f[2] || f[0] == f[2]; };
+  std::vector<int> used(vertex_point.size(), -1);
+  for (const auto& f : faces)
+    if (!degenerate(f))  // two samples welded onto one cut point
+      for (int v : f) used[v] = 0;
+  for (std::size_t v = 0; v < vertex_point.size(); ++v)
+    if (used[v] == 0) {
+      used[v] = static_cast<int>(gi.remesh.n_vertices());
+      gi.remesh.add_vertex(vertex_point[v]);
+    }
   for (const auto& f : faces) {
-    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) continue;  // two samples welded onto one cut point
-    const auto fh = gi.remesh.add_face(gi.remesh.vertex_handle(f[0]), gi.remesh.vertex_handle(f[1]),
-                                       gi.remesh.vertex_handle(f[2]));
+    if (degenerate(f)) continue;
+    const auto fh = gi.remesh.add_face(gi.remesh.vertex_handle(used[f[0]]), gi.remesh.vertex_handle(used[f[1]]),
+                                       gi.remesh.vertex_handle(used[f[2]]));
     if (!fh.is_valid()) throw AlgorithmError("geometry image: the stitched remesh is not a manifold surface");
   }
   gi.box_min = gi.box_max = gi.position[0];
