@@ -306,39 +306,45 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
     return out;
   };
 
+  // The fan from grid vertex c over the boundary from sample `from` to sample `to` (counter-
+  // clockwise, one or two grid edges), split at the cut points it spans. Where the cut folds
+  // back (round the tip of a cut branch), the welded points repeat as x, y, x; the fold has no
+  // area and is dropped (y and the second x), which leaves the tip's points to the faces of the
+  // other grid edges. A corner cell fans over both its boundary edges at once, since a branch
+  // tip at the square's corner folds across them.
   std::vector<std::array<int, 3>> faces;
-  auto add_triangle = [&](std::size_t a, std::size_t b, std::size_t c) {
-    // Grid edge a -> b on the boundary (consecutive samples counter-clockwise): split it at the
-    // cut points it spans. Where the cut folds back within the edge (round the tip of a cut
-    // branch), the welded points repeat as x, y, x; the fold has no area and is dropped (y and
-    // the second x), which leaves the tip's points to the faces of the other grid edges.
-    const int ba = boundary_of_grid[a], bb = boundary_of_grid[b];
-    if (ba < 0 || bb < 0 || bb != (ba + 1) % M) return false;
-    std::vector<int> chain{grid_vertex[a]};
-    std::vector<int> spanned = between(ba);
-    spanned.push_back(grid_vertex[b]);
-    for (int p : spanned) {
-      if (chain.size() >= 2 && chain[chain.size() - 2] == p) {
-        chain.pop_back();
-        continue;
+  auto fan = [&](int from, int to, std::size_t c) {
+    std::vector<int> chain{grid_vertex[boundary_grid_index(from)]};
+    for (int b = from; b != to; b = (b + 1) % M) {
+      std::vector<int> spanned = between(b);
+      spanned.push_back(grid_vertex[boundary_grid_index((b + 1) % M)]);
+      for (int p : spanned) {
+        if (chain.size() >= 2 && chain[chain.size() - 2] == p) {
+          chain.pop_back();
+          continue;
+        }
+        if (chain.back() != p) chain.push_back(p);
       }
-      if (chain.back() != p) chain.push_back(p);
     }
     for (std::size_t k = 0; k + 1 < chain.size(); ++k) faces.push_back({chain[k], chain[k + 1], grid_vertex[c]});
-    return true;
   };
   auto triangle = [&](std::size_t a, std::size_t b, std::size_t c) {
-    if (add_triangle(a, b, c) || add_triangle(b, c, a) || add_triangle(c, a, b)) return;
+    for (auto [x, y, z] : {std::array{a, b, c}, std::array{b, c, a}, std::array{c, a, b}}) {
+      const int bx = boundary_of_grid[x], by = boundary_of_grid[y];
+      if (bx >= 0 && by >= 0 && by == (bx + 1) % M) return fan(bx, by, z);
+    }
     faces.push_back({grid_vertex[a], grid_vertex[b], grid_vertex[c]});
   };
   for (int j = 0; j < N - 1; ++j)
     for (int i = 0; i < N - 1; ++i) {
       const std::size_t p00 = static_cast<std::size_t>(j) * N + i, p10 = p00 + 1, p01 = p00 + N, p11 = p01 + 1;
-      // The diagonal through the square's corner in the corner cells (bottom-right, top-left).
-      const bool other = (i == N - 2 && j == 0) || (i == 0 && j == N - 2);
-      if (other) {
-        triangle(p00, p10, p01);
-        triangle(p10, p11, p01);
+      const bool left = i == 0, right = i == N - 2, bottom = j == 0, top = j == N - 2;
+      const int corner_sample = bottom && left ? 0 : bottom && right ? N - 1 : top && right ? 2 * (N - 1)
+                              : top && left    ? 3 * (N - 1) : -1;
+      if (corner_sample >= 0) {
+        // The cell's one interior grid vertex fans over the two boundary edges at the corner.
+        const std::size_t inner = bottom && left ? p11 : bottom && right ? p01 : top && right ? p00 : p10;
+        fan((corner_sample + M - 1) % M, (corner_sample + 1) % M, inner);
       } else {
         triangle(p00, p10, p11);
         triangle(p00, p11, p01);

@@ -18,8 +18,9 @@
 // vertex. The grid triangles along the boundary are split by those points (a fan from their
 // third corner), and the boundary points are welded by what point of the cut they are. The result
 // is one closed surface of the input's genus (for a closed input; input boundary edges, on the
-// loop once, stay boundary). The grid's corner cells are split by the diagonal through the
-// square's corner, so no triangle has two boundary edges.
+// loop once, stay boundary). A corner cell is one fan from its interior grid vertex over its two
+// boundary edges; where the cut folds back round a branch tip (augmented cuts), the fold is
+// dropped from the fan.
 //
 // Preconditions: disk = cut_open(mesh, cut) (disk.input_vertex indexes `mesh`); square is a
 // parameterization of disk onto the square (4 corners, no flips); 65 <= size <= 1025, size - 1 a
