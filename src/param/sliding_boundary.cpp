@@ -310,6 +310,7 @@ ParamResult parameterize_sliding_boundary(const Mesh& disk, const std::vector<in
                                           const SlidingBoundaryOptions& options, const Progress& progress) {
   if (!(options.eta >= 0)) throw std::invalid_argument("sliding boundary: eta must be >= 0");
   if (options.max_iterations < 0) throw std::invalid_argument("sliding boundary: max_iterations must be >= 0");
+  if (options.polish_sweeps < 0) throw std::invalid_argument("sliding boundary: polish_sweeps must be >= 0");
   progress.poll();
   progress.report("param", 0.0);
   BoundaryMapOptions bo;
@@ -353,7 +354,6 @@ ParamResult parameterize_sliding_boundary(const Mesh& disk, const std::vector<in
     best.stretch = std::move(m);
     best.best_iteration = it;
   }
-  if (options.polish_sweeps < 0) throw std::invalid_argument("sliding boundary: polish_sweeps must be >= 0");
   best.polish_sweeps = polish(disk, map, sliding, best.uv, options.polish_sweeps, progress);
   best.stretch = compute_stretch(disk, best.uv);
   if (best.stretch.flipped > 0) throw AlgorithmError("sliding boundary: the polished map has flipped triangles");
