@@ -5,16 +5,18 @@
 // The rows are divided by sum_j w_ij (same solution, unit diagonal, better conditioning).
 //
 // The weights are not symmetric (mean-value weights, the stretch reweighting), so the system is
-// solved by one of three backends (FixedBoundarySolverOptions::backend): Eigen::SparseLU, UMFPACK
+// solved by one of these backends (FixedBoundarySolverOptions::backend): Eigen::SparseLU, UMFPACK
 // (T. A. Davis, "Algorithm 832: UMFPACK V4.3", ACM TOMS 30(2), 2004; through Eigen's
 // UmfPackSupport, when hcut is built with SuiteSparse), or BiCGSTAB (H. A. van der Vorst 1992)
 // with an incomplete-LU preconditioner or with a multigrid one (two_column_bicgstab.h,
-// aggregation_multigrid.h), started from the previous solve's positions. For the other backends
-// the unknowns are renumbered once by approximate minimum degree (rows and columns alike); SparseLU takes the
-// diagonal pivot (threshold 1e-3): the scaled matrix is an M-matrix, for which elimination without
-// pivoting is stable. The sparsity pattern is built and analysed once in the constructor; each
-// solve() writes the new values in place, factorizes once and solves u and v together (a
-// two-column right-hand side). No dense matrix is formed.
+// aggregation_multigrid.h), started from the previous solve's positions; Auto (the default)
+// picks SparseLU or multigrid by size. For the direct backends the unknowns are renumbered once
+// by approximate minimum degree (rows and columns alike); SparseLU takes the diagonal pivot
+// (threshold 1e-3): the scaled matrix is an M-matrix, for which elimination without pivoting is
+// stable. For multigrid they are numbered breadth-first from the boundary (memory locality). The
+// sparsity pattern is built once in the constructor (and analysed there for the LU backends; the
+// multigrid hierarchy is built at the first solve); each solve() writes the new values in place
+// and solves u and v together (a two-column right-hand side). No dense matrix is formed.
 //
 // Vertices with no face are not part of the system; they are placed at the boundary's centroid.
 #pragma once

@@ -17,7 +17,8 @@
 // A mean-value start with flipped triangles (possible only with bulge_dividing_edges off) is
 // returned as it is, without iterating. Each row of weights is
 // rescaled to sum 1 after the update (the solution does not change; the numbers stay in range).
-// One symbolic analysis; one numeric LU factorization per solve (fixed_boundary_solver.h).
+// One linear solver for all solves (fixed_boundary_solver.h: with the direct backends one symbolic
+// analysis and one numeric factorization per solve; with multigrid one hierarchy).
 //
 // Preconditions and errors: as parameterize_mean_value(); std::invalid_argument for eta < 0 or
 // max_iterations < 0; hcut::Cancelled when progress.cancel is set (polled before each solve).

@@ -16,6 +16,9 @@ struct CutResult {
   double cut_length = 0, cut_length_before_shortening = 0;
   int disk_vertices = 0, disk_faces = 0, disk_euler = 0, boundary_loops = 0;
   py::object l2 = py::none(), linf = py::none(), flipped = py::none(), iterations = py::none();
+  std::string boundary = "arc";                 // with a parameterization: "arc" or "optimized"
+  int bulged_chords = 0;
+  py::list l2_history;                          // normalized L2 of every solve, as the CLI prints it
   py::dict classes, time_s;
   py::array_t<int32_t> cut_edges;               // (k, 2) input vertex indices
   py::array_t<double> disk_V;                   // (n_disk, 3)
@@ -48,7 +51,10 @@ struct CutResult {
       s["linf"] = linf;
       s["flipped"] = flipped;
       s["iterations"] = iterations;
+      s["bulged_chords"] = bulged_chords;
+      s["l2_history"] = l2_history;
       j["stretch"] = s;
+      j["boundary"] = boundary;
     }
     j["classes"] = classes;
     j["time_s"] = time_s;
@@ -82,6 +88,9 @@ CutResult make_result(const Result& r, const MethodResult& mr, const ParamResult
     c.linf = py::float_(p->stretch.linf);
     c.flipped = py::int_(p->stretch.flipped);
     c.iterations = py::int_(p->iterations);
+    c.boundary = o.boundary == BoundaryPlacement::Optimized ? "optimized" : "arc";
+    c.bulged_chords = p->bulged_chords;
+    for (double l : p->l2_history) c.l2_history.append(l);
     c.uv = uv_array(p->uv);
     c.face_stretch = to_array(p->stretch.face_l2);
     c.face_stretch_linf = to_array(p->stretch.face_linf);
