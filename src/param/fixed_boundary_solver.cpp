@@ -250,7 +250,7 @@ FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int
     // Fill-reducing renumbering of the unknowns: approximate minimum degree on the (structurally
     // symmetric) pattern, applied to rows and columns alike. (Eigen's SparseLU with AMDOrdering
     // permutes only the columns and relies on pivoting for the rows; on these matrices that
-    // gives ~20x the fill.)
+    // gives far more fill.)
     s.build_pattern();
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> amd;
     Eigen::AMDOrdering<int>()(s.A, amd);

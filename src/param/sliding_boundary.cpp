@@ -8,6 +8,7 @@
 
 #include "mesh/errors.h"
 #include "param/boundary_map.h"
+#include "param/detail/stretch_reweighting.h"
 #include "param/mean_value_weights.h"
 #include "param/stretch.h"
 #include "param/stretch_minimizing.h"
@@ -20,18 +21,6 @@ const Vec2 kCorner[5] = {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1), Vec2(0,
 
 // Yoshizawa's update w_ij <- w_ij / sigma(v_j)^eta, each row rescaled to sum 1 (a row whose sum
 // under- or overflows keeps its weights), as in stretch_minimizing.cpp.
-void reweight(const Mesh& disk, const std::vector<double>& sigma, double eta, std::vector<double>& w) {
-  for (auto v : disk.vertices()) {
-    double sum = 0;
-    for (auto h : disk.voh_range(v)) sum += w[h.idx()] / std::pow(sigma[disk.to_vertex_handle(h).idx()], eta);
-    if (!(sum > 0) || !std::isfinite(sum)) continue;
-    for (auto h : disk.voh_range(v)) {
-      double& wij = w[h.idx()];
-      wij = wij / std::pow(sigma[disk.to_vertex_handle(h).idx()], eta) / sum;
-    }
-  }
-}
-
 // How each boundary vertex may move. Square: side k runs from corner k to corner k + 1; the
 // corners are fixed, a vertex on its side's line slides along it, a vertex on a lifted arc (off
 // the line, outside the square) moves freely on the outer side of its side's line, between its
@@ -324,7 +313,8 @@ ParamResult parameterize_sliding_boundary(const Mesh& disk, const std::vector<in
   best.shape = options.shape;
   best.corners = map.corners;
   best.bulged_chords = map.bulged_chords;
-  best.uv = FixedBoundarySolver(disk, map.loop, map.position, options.solver).solve(w);
+  FixedBoundarySolver solver(disk, map.loop, map.position, options.solver);
+  best.uv = solver.solve(w);
   best.stretch = compute_stretch(disk, best.uv);
   best.l2_history.push_back(best.stretch.l2);
   if (best.stretch.flipped > 0) {
@@ -339,21 +329,7 @@ ParamResult parameterize_sliding_boundary(const Mesh& disk, const std::vector<in
   }
   best.boundary_optimized = true;
 
-  std::vector<Vec2> uv = best.uv;
-  FixedBoundarySolver solver(disk, map.loop, map.position, options.solver);
-  for (int it = 1; it <= options.max_iterations; ++it) {
-    progress.poll();
-    progress.report("param", static_cast<double>(it) / (options.max_iterations + 1));
-    reweight(disk, vertex_stretch(disk, uv), options.eta, w);
-    uv = solver.solve(w);
-    StretchMetrics m = compute_stretch(disk, uv);
-    best.iterations = it;
-    best.l2_history.push_back(m.l2);
-    if (!(m.l2 < best.stretch.l2)) break;  // rose (or stalled, or flipped): keep the best
-    best.uv = uv;
-    best.stretch = std::move(m);
-    best.best_iteration = it;
-  }
+  detail::run_stretch_reweighting(disk, solver, w, options.eta, options.max_iterations, progress, best);
   best.polish_sweeps = polish(disk, map, sliding, best.uv, options.polish_sweeps, progress);
   best.stretch = compute_stretch(disk, best.uv);
   if (best.stretch.flipped > 0) throw AlgorithmError("sliding boundary: the polished map has flipped triangles");

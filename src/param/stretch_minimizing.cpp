@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "param/detail/stretch_reweighting.h"
 #include "param/fixed_boundary_solver.h"
 #include "param/mean_value_weights.h"
 #include "param/sliding_boundary.h"
@@ -54,6 +55,40 @@ std::vector<double> vertex_stretch(const Mesh& disk, const std::vector<Vec2>& uv
   return sigma;
 }
 
+namespace detail {
+
+void reweight_by_stretch(const Mesh& disk, const std::vector<double>& sigma, double eta, std::vector<double>& w) {
+  for (auto v : disk.vertices()) {
+    double sum = 0;
+    for (auto h : disk.voh_range(v)) sum += w[h.idx()] / std::pow(sigma[disk.to_vertex_handle(h).idx()], eta);
+    if (!(sum > 0) || !std::isfinite(sum)) continue;
+    for (auto h : disk.voh_range(v)) {
+      double& wij = w[h.idx()];
+      wij = wij / std::pow(sigma[disk.to_vertex_handle(h).idx()], eta) / sum;
+    }
+  }
+}
+
+void run_stretch_reweighting(const Mesh& disk, FixedBoundarySolver& solver, std::vector<double>& w, double eta,
+                             int max_iterations, const Progress& progress, ParamResult& best) {
+  std::vector<Vec2> uv = best.uv;
+  for (int it = 1; it <= max_iterations; ++it) {
+    progress.poll();
+    progress.report("param", static_cast<double>(it) / (max_iterations + 1));
+    reweight_by_stretch(disk, vertex_stretch(disk, uv), eta, w);
+    uv = solver.solve(w);
+    StretchMetrics m = compute_stretch(disk, uv);
+    best.iterations = it;
+    best.l2_history.push_back(m.l2);
+    if (!(m.l2 < best.stretch.l2)) break;  // rose (or stalled, or flipped): keep the best
+    best.uv = uv;
+    best.stretch = std::move(m);
+    best.best_iteration = it;
+  }
+}
+
+}  // namespace detail
+
 ParamResult parameterize_stretch_minimizing(const Mesh& disk, const std::vector<int>& boundary_loop,
                                             const std::vector<int>& input_vertex,
                                             const ParamOptions& options, const Progress& progress) {
@@ -86,32 +121,7 @@ ParamResult parameterize_stretch_minimizing(const Mesh& disk, const std::vector<
 
   if (best.stretch.flipped > 0) return best;  // only without bulging: an invalid start stays as is
 
-  std::vector<Vec2> uv = best.uv;
-  for (int it = 1; it <= options.max_iterations; ++it) {
-    progress.poll();
-    progress.report("param", static_cast<double>(it) / (options.max_iterations + 1));
-    const std::vector<double> sigma = vertex_stretch(disk, uv);
-    for (auto v : disk.vertices()) {
-      double sum = 0;
-      for (auto h : disk.voh_range(v))
-        sum += w[h.idx()] / std::pow(sigma[disk.to_vertex_handle(h).idx()], options.eta);
-      // A row whose reweighted sum under- or overflows keeps its weights (one row not reweighted
-      // is still a valid mean-value-like row; a zero row would make the system singular).
-      if (!(sum > 0) || !std::isfinite(sum)) continue;
-      for (auto h : disk.voh_range(v)) {
-        double& wij = w[h.idx()];
-        wij = wij / std::pow(sigma[disk.to_vertex_handle(h).idx()], options.eta) / sum;
-      }
-    }
-    uv = solver.solve(w);
-    StretchMetrics m = compute_stretch(disk, uv);
-    best.iterations = it;
-    best.l2_history.push_back(m.l2);
-    if (!(m.l2 < best.stretch.l2)) break;  // rose (or stalled, or flipped): keep the best
-    best.uv = uv;
-    best.stretch = std::move(m);
-    best.best_iteration = it;
-  }
+  detail::run_stretch_reweighting(disk, solver, w, options.eta, options.max_iterations, progress, best);
   progress.report("param", 1.0);
   return best;
 }
