@@ -20,7 +20,6 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
-#include "cli/cut_obj.h"
 #include "mesh/errors.h"
 #include "mesh/mesh_io.h"
 #include "pipeline/pipeline.h"

@@ -11,9 +11,9 @@
 #include "cli/cli_args.h"
 #include "cli/commands.h"
 #include "cli/json_writer.h"
-#include "cli/cut_obj.h"
 #include "mesh/errors.h"
 #include "mesh/mesh_io.h"
+#include "pipeline/cut_obj.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/source_search.h"
 

@@ -7,19 +7,13 @@
 #include "cut/prune_dangling.h"
 #include "mesh/errors.h"
 
-// Classification is the cost the crossing method adds to the original one (issue 4's benchmark),
-// so it reads the mesh's halfedges directly instead of building detail::MeshArrays: edge e has
-// halfedges 2e (in face f0) and 2e + 1 (in face f1) in OpenMesh's array kernel, and on a triangle
-// the other two edges of a face, in face order after e, are those of next(h) and prev(h).
-
 namespace hcut {
 
 namespace {
 
-using HH = OpenMesh::HalfedgeHandle;
-
-void finish(const Mesh& mesh, EdgeClasses& c, const std::vector<uint8_t>& extra, const ClassifyOptions& options) {
-  const int ne = static_cast<int>(mesh.n_edges());
+void finish(const MeshConnectivity& mesh, EdgeClasses& c, const std::vector<uint8_t>& extra,
+            const ClassifyOptions& options) {
+  const int ne = mesh.n_edges;
   c.red.resize(ne);
   {
     const uint8_t *green = c.green.data(), *blue = c.blue.data(), *more = extra.empty() ? nullptr : extra.data();
@@ -38,9 +32,9 @@ void finish(const Mesh& mesh, EdgeClasses& c, const std::vector<uint8_t>& extra,
   for (int e = 0; e < ne; ++e) {
     if (!red[e]) continue;
     for (int s = 0; s < 2; ++s) {
-      const HH h(2 * e + s);
-      if (mesh.is_boundary(h)) continue;
-      const int x = mesh.next_halfedge_handle(h).idx() >> 1, y = mesh.prev_halfedge_handle(h).idx() >> 1;
+      const int h = 2 * e + s;
+      if (mesh.face(h) < 0) continue;
+      const int x = mesh.next(h) >> 1, y = mesh.prev_in_face(h) >> 1;
       yellow[x] |= !red[x];
       yellow[y] |= !red[y];
     }
@@ -102,9 +96,9 @@ inline WindowScan scan_windows(const Window* w, const Window* end, const int nb[
 
 }  // namespace
 
-void finish_edge_classes(const Mesh& mesh, EdgeClasses& c, const std::vector<uint8_t>& extra,
+void finish_edge_classes(const MeshConnectivity& mesh, EdgeClasses& c, const std::vector<uint8_t>& extra,
                          const ClassifyOptions& options) {
-  if (c.green.size() != mesh.n_edges() || c.blue.size() != c.green.size() ||
+  if (c.green.size() != static_cast<std::size_t>(mesh.n_edges) || c.blue.size() != c.green.size() ||
       (!extra.empty() && extra.size() != c.green.size()))
     throw std::invalid_argument("finish_edge_classes: green/blue do not match the mesh");
   finish(mesh, c, extra, options);
@@ -113,7 +107,13 @@ void finish_edge_classes(const Mesh& mesh, EdgeClasses& c, const std::vector<uin
 EdgeClasses classify_edges(const Mesh& mesh, const GeodesicField& field, const ClassifyOptions& options) {
   if (field.n_edges() != mesh.n_edges())
     throw std::invalid_argument("classify_edges: the geodesic field was not computed on this mesh");
-  const int ne = static_cast<int>(mesh.n_edges());
+  return classify_edges(build_mesh_connectivity(mesh), field, options);
+}
+
+EdgeClasses classify_edges(const MeshConnectivity& mesh, const GeodesicField& field, const ClassifyOptions& options) {
+  if (field.n_edges() != static_cast<std::size_t>(mesh.n_edges))
+    throw std::invalid_argument("classify_edges: the geodesic field was not computed on this mesh");
+  const int ne = mesh.n_edges;
   EdgeClasses c;
   c.green.assign(ne, 0);
   c.blue.assign(ne, 0);
@@ -128,17 +128,14 @@ EdgeClasses classify_edges(const Mesh& mesh, const GeodesicField& field, const C
   uint8_t *const fed = fed_side.data(), *const side = fed + ne;
   const Window* const windows = field.windows.data();
   const uint32_t* const begin = field.edge_begin.data();
-  // Every face has at least 3 halfedges, so all are triangles iff there are 3F face halfedges.
-  int face_halfedges = 0;
   for (int e = 0; e < ne; ++e) {
     int f[2], nb[4];
     for (int s = 0; s < 2; ++s) {
-      const HH h(2 * e + s);
-      f[s] = mesh.face_handle(h).idx();
+      const int h = 2 * e + s;
+      f[s] = mesh.face(h);
       nb[2 * s] = nb[2 * s + 1] = -2;
       if (f[s] < 0) continue;
-      ++face_halfedges;
-      nb[2 * s] = mesh.next_halfedge_handle(h).idx() >> 1, nb[2 * s + 1] = mesh.prev_halfedge_handle(h).idx() >> 1;
+      nb[2 * s] = mesh.next(h) >> 1, nb[2 * s + 1] = mesh.prev_in_face(h) >> 1;
     }
     const int fs[3] = {f[0], f[1], -1};
     const Window *w = windows + begin[e], *end = windows + begin[e + 1];
@@ -153,19 +150,16 @@ EdgeClasses classify_edges(const Mesh& mesh, const GeodesicField& field, const C
     c.green[e] = from0 && from1;
     side[e] = (from0 != from1 && !foreign) ? (from0 ? 1 : 2) : 0;
   }
-  if (face_halfedges != 3 * static_cast<int>(mesh.n_faces()))
-    for (auto fh : mesh.faces())
-      if (mesh.valence(fh) != 3) throw InputError("cut: face " + std::to_string(fh.idx()) + " is not a triangle");
   // Blue: e's faced windows all came through one face; with f̄ its other face, each other edge x
   // of f̄ is green or was not fed by e. In f̄'s face order e comes after x0 = edge(next(h̄)), so e is
   // x0's second neighbour slot there, and before x1 = edge(prev(h̄)), its first slot; which pair of
   // slots (face 0 or face 1 of x) is the side of x's halfedge in f̄.
   for (int e = 0; e < ne; ++e) {
     if (!side[e]) continue;
-    const HH hbar(2 * e + (side[e] == 1 ? 1 : 0));
-    const HH h0 = mesh.next_halfedge_handle(hbar), h1 = mesh.prev_halfedge_handle(hbar);
-    const int x0 = h0.idx() >> 1, x1 = h1.idx() >> 1;
-    const int bit0 = 2 * (h0.idx() & 1) + 1, bit1 = 2 * (h1.idx() & 1);
+    const int hbar = 2 * e + (side[e] == 1 ? 1 : 0);
+    const int h0 = mesh.next(hbar), h1 = mesh.prev_in_face(hbar);
+    const int x0 = h0 >> 1, x1 = h1 >> 1;
+    const int bit0 = 2 * (h0 & 1) + 1, bit1 = 2 * (h1 & 1);
     const bool ok0 = c.green[x0] || !(fed[x0] >> bit0 & 1);
     const bool ok1 = c.green[x1] || !(fed[x1] >> bit1 & 1);
     c.blue[e] = ok0 && ok1;

@@ -13,6 +13,7 @@
 #include "cut/edge_classes.h"
 #include "geodesic/geodesic_field.h"
 #include "mesh/mesh.h"
+#include "mesh/mesh_connectivity.h"
 
 namespace hcut {
 
@@ -21,14 +22,18 @@ struct ClassifyOptions {
 };
 
 // Preconditions: triangle mesh; field computed on this mesh (field.n_edges() == mesh.n_edges()).
-// Throws std::invalid_argument when the field does not belong to the mesh.
+// Throws std::invalid_argument when the field does not belong to the mesh, InputError when a face
+// is not a triangle.
 EdgeClasses classify_edges(const Mesh& mesh, const GeodesicField& field,
+                           const ClassifyOptions& options = {});
+// The same on the mesh's connectivity, when the caller has built it already.
+EdgeClasses classify_edges(const MeshConnectivity& mesh, const GeodesicField& field,
                            const ClassifyOptions& options = {});
 
 // The part shared with other detectors (classify_edges_locus): from the raw detections in
 // classes.green / classes.blue (and `extra`, any further detected edges, may be empty) compute red,
 // yellow, the counts and (optionally) the homology ranks.
-void finish_edge_classes(const Mesh& mesh, EdgeClasses& classes, const std::vector<uint8_t>& extra,
+void finish_edge_classes(const MeshConnectivity& mesh, EdgeClasses& classes, const std::vector<uint8_t>& extra,
                          const ClassifyOptions& options);
 
 // Per-edge queue class for cut_crossing: 0 = É (the rest), 1 = Ê (yellow), 2 = Ẽ (red).

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "cut/mesh_arrays.h"
+#include "mesh/mesh_connectivity.h"
 
 namespace hcut {
 
@@ -26,7 +26,7 @@ struct Cocycles {
   const uint64_t* of(int e) const { return bits.data() + static_cast<std::size_t>(e) * words; }
 };
 
-Cocycles crossing_cocycles(const detail::MeshArrays& a) {
+Cocycles crossing_cocycles(const MeshConnectivity& a) {
   const int nv = a.n_vertices, ne = a.n_edges, nf = a.n_faces;
   std::vector<int> parent_edge(nv, -2), depth(nv, 0);
   std::vector<uint8_t> in_tree(ne, 0), in_cotree(ne, 0);
@@ -105,7 +105,7 @@ struct ArrivalRef {
 // between their directions, and on the part of it that carries the handle loops.
 class PathClasses {
  public:
-  PathClasses(const Mesh& mesh, const GeodesicField& field, const detail::MeshArrays& a)
+  PathClasses(const Mesh& mesh, const GeodesicField& field, const MeshConnectivity& a)
       : mesh_(mesh), field_(field), a_(a), coc_(crossing_cocycles(a)), words_(coc_.words) {
     if (words_ == 0) return;
     const std::size_t nw = field.windows.size();
@@ -170,7 +170,7 @@ class PathClasses {
 
   const Mesh& mesh_;
   const GeodesicField& field_;
-  const detail::MeshArrays& a_;
+  const MeshConnectivity& a_;
   Cocycles coc_;
   int words_;
   std::vector<int> edge_of_;
@@ -414,11 +414,17 @@ bool PathClasses::arrival_class(int v, const ArrivalRef& r, uint64_t* out) {
 EdgeClasses classify_edges_locus(const Mesh& mesh, const GeodesicField& field, const LocusOptions& options) {
   if (field.n_edges() != mesh.n_edges())
     throw std::invalid_argument("classify_edges_locus: the geodesic field was not computed on this mesh");
+  return classify_edges_locus(mesh, build_mesh_connectivity(mesh), field, options);
+}
+
+EdgeClasses classify_edges_locus(const Mesh& mesh, const MeshConnectivity& a, const GeodesicField& field,
+                                 const LocusOptions& options) {
+  if (field.n_edges() != mesh.n_edges() || a.n_edges != static_cast<int>(mesh.n_edges()))
+    throw std::invalid_argument("classify_edges_locus: the geodesic field was not computed on this mesh");
   if (!(options.angle_threshold > 0 && options.angle_threshold < 3.14159265358979323846))
     throw std::invalid_argument("classify_edges_locus: angle_threshold must be in (0, pi)");
   // The paper's green edges first (and the blue flags, which the locus rule does not use).
-  EdgeClasses c = classify_edges(mesh, field, {.compute_homology = false});
-  const auto a = detail::build_mesh_arrays(mesh);
+  EdgeClasses c = classify_edges(a, field, {.compute_homology = false});
   const int ne = a.n_edges, nv = a.n_vertices;
   c.blue.assign(ne, 0);
   c.jump.assign(ne, 0);
@@ -536,7 +542,7 @@ EdgeClasses classify_edges_locus(const Mesh& mesh, const GeodesicField& field, c
   }
   EdgeClasses out = c;
   if (!options.include_green) out.green.assign(ne, 0);
-  finish_edge_classes(mesh, out, detected, options.classify);
+  finish_edge_classes(a, out, detected, options.classify);
   if (!options.include_green) out.green = c.green;  // report the paper's green regardless
   out.n_green = 0;
   for (int e = 0; e < ne; ++e) out.n_green += out.green[e];

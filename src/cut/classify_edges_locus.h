@@ -56,5 +56,8 @@ struct LocusOptions {
 // boundary pseudo-sources is known as well, but only closed surfaces get the h1 = 2g guarantee.
 EdgeClasses classify_edges_locus(const Mesh& mesh, const GeodesicField& field,
                                  const LocusOptions& options = {});
+// The same with the mesh's connectivity, when the caller has built it already.
+EdgeClasses classify_edges_locus(const Mesh& mesh, const MeshConnectivity& connectivity,
+                                 const GeodesicField& field, const LocusOptions& options = {});
 
 }  // namespace hcut

@@ -6,7 +6,7 @@
 
 namespace hcut::detail {
 
-CotreeCut cut_from_cotree(const MeshArrays& a, const SourceTree& tree, std::vector<uint8_t> dual) {
+CotreeCut cut_from_cotree(const MeshConnectivity& a, const SourceTree& tree, std::vector<uint8_t> dual) {
   // The callers grow forests; a forest of F - 1 edges spans every face, else it is completed.
   int joined = 0;
   for (int e = 0; e < a.n_edges; ++e) joined += dual[e] != 0;

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "cut/cut_graph.h"
-#include "cut/mesh_arrays.h"
+#include "mesh/mesh_connectivity.h"
 #include "cut/source_tree.h"
 
 namespace hcut::detail {
@@ -24,6 +24,6 @@ struct CotreeCut {
 // is not checked when it has F - 1 edges). Where it does not join every face -- only possible with boundary, where a path of T
 // between two boundary points can split the dual graph -- it is completed across tree edges in
 // increasing edge index. A closed genus-0 surface gets two edges at v_s so the cut is a path.
-CotreeCut cut_from_cotree(const MeshArrays& arrays, const SourceTree& tree, std::vector<uint8_t> dual_tree);
+CotreeCut cut_from_cotree(const MeshConnectivity& arrays, const SourceTree& tree, std::vector<uint8_t> dual_tree);
 
 }  // namespace hcut::detail

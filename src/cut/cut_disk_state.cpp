@@ -3,22 +3,20 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "cut/disk_check.h"
 #include "mesh/errors.h"
 
 namespace hcut::detail {
 
 // Halfedge h = 2e + s lies in face a_.edge_face[h]; its from-vertex is a_.edge_vertex[h].
 
-CutDiskState::CutDiskState(const MeshArrays& arrays, const std::vector<int>& next_halfedge,
-                           std::vector<uint8_t> in_cut)
-    : a_(arrays), next_(next_halfedge), in_cut_(std::move(in_cut)) {
+CutDiskState::CutDiskState(const MeshConnectivity& mesh, std::vector<uint8_t> in_cut)
+    : a_(mesh), in_cut_(std::move(in_cut)) {
   const int ne = a_.n_edges, nv = a_.n_vertices;
   if (static_cast<int>(in_cut_.size()) != ne) throw std::invalid_argument("CutDiskState: one flag per edge expected");
-  if (static_cast<int>(next_.size()) != 2 * ne) throw std::invalid_argument("CutDiskState: one next per halfedge expected");
   has_face_.assign(nv, 0);
   for (int h = 0; h < 2 * ne; ++h)
-    if (a_.edge_face[h] >= 0) has_face_[a_.edge_vertex[h]] = 1, ++corners_;
-  for (uint8_t b : has_face_) isolated_ += !b;
+    if (a_.edge_face[h] >= 0) has_face_[a_.edge_vertex[h]] = 1;
   boundary_.assign(ne, 0);
   cutb_.assign(ne, 0);
   valence_.assign(nv, 0);
@@ -62,58 +60,14 @@ int CutDiskState::boundary_loop_size(int h0) const {
   const int limit = 2 * a_.n_edges;
   int size = 0, h = h0;
   do {
-    int n = next_[h];
-    while (!cutb_[n >> 1]) n = next_[n ^ 1];
+    int n = a_.halfedge_next[h];
+    while (!cutb_[n >> 1]) n = a_.halfedge_next[n ^ 1];
     h = n;
   } while (++size <= limit && h != h0);
   return size;
 }
 
-bool CutDiskState::opens_to_disk_whole() {
-  const int ne = a_.n_edges, nf = a_.n_faces;
-  const int* face = a_.edge_face.data();
-  const int* ev = a_.edge_vertex.data();
-  int closed_fans = 0;
-  for (int v = 0; v < a_.n_vertices; ++v) closed_fans += valence_[v] == 0 && has_face_[v];
-  const int uncut = ne - cut_interior_ - boundary_edges_;
-  const int wedges = corners_ - 2 * uncut + closed_fans;
-  if ((wedges + isolated_) - (ne + cut_interior_) + nf != 1) return false;
-  for (int e = 0; e < ne; ++e)
-    if (in_cut_[e] && !boundary_[e] && valence_[ev[2 * e]] == 1 && valence_[ev[2 * e + 1]] == 1) return false;
-  if (nf == 0 || isolated_ != 0) return false;
-  // One component: the faces reached from face 0 across uncut edges are all faces.
-  face_seen_.assign(nf, 0);
-  stack_.assign(1, 0);
-  face_seen_[0] = 1;
-  int reached = 1;
-  while (!stack_.empty()) {
-    const int f = stack_.back();
-    stack_.pop_back();
-    for (int k = 0; k < 3; ++k) {
-      const int e = a_.face_edge[3 * f + k];
-      if (cutb_[e]) continue;
-      const int g = face[2 * e] == f ? face[2 * e + 1] : face[2 * e];
-      if (face_seen_[g]) continue;
-      face_seen_[g] = 1, ++reached;
-      stack_.push_back(g);
-    }
-  }
-  if (reached != nf) return false;
-  // One boundary loop, traced along the face halfedges of cut edges.
-  halfedge_seen_.assign(2 * ne, 0);
-  int loops = 0;
-  for (int h0 = 0; h0 < 2 * ne; ++h0) {
-    if (!cutb_[h0 >> 1] || face[h0] < 0 || halfedge_seen_[h0]) continue;
-    if (++loops > 1) return false;
-    for (int h = h0; !halfedge_seen_[h];) {
-      halfedge_seen_[h] = 1;
-      int n = next_[h];
-      while (!cutb_[n >> 1]) n = next_[n ^ 1];
-      h = n;
-    }
-  }
-  return loops == 1;
-}
+bool CutDiskState::opens_to_disk_whole() const { return check_cut_opens_to_disk(a_, in_cut_).is_disk(); }
 
 bool CutDiskState::locally_opens_to_disk(int euler_change) {
   if (euler_change != 0) return false;

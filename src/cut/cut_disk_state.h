@@ -1,9 +1,9 @@
 // A cut graph that is kept opening the mesh into a disk while paths in it are replaced, with the
 // disk test of each replacement done locally, in time proportional to the cut rather than the mesh.
 //
-// The whole-mesh test (opens_to_disk_whole) is check_cut_opens_to_disk's on flat arrays: the mesh
-// opened along the cut (cut or input boundary edges) has Euler characteristic 1, no 2-gon (a cut
-// interior edge whose two ends lie on no other cut edge), one component and one boundary loop.
+// The whole-mesh test (opens_to_disk_whole) is the disk check (disk_check.h): the mesh opened along
+// the cut (cut or input boundary edges) has Euler characteristic 1, no 2-gon (a cut interior edge
+// whose two ends lie on no other cut edge), one component and one boundary loop.
 //
 // replace() swaps a path of the cut for another path between the same two ends and keeps the swap
 // only if the result still passes that test, decided from the cut alone:
@@ -22,18 +22,17 @@
 #include <cstdint>
 #include <vector>
 
-#include "cut/mesh_arrays.h"
+#include "mesh/mesh_connectivity.h"
 
 namespace hcut::detail {
 
 class CutDiskState {
  public:
-  // `arrays` and `next_halfedge` (per halfedge h = 2e + s, the next halfedge of its face, as
-  // OpenMesh numbers them) must outlive this object. in_cut has one flag per edge.
-  CutDiskState(const MeshArrays& arrays, const std::vector<int>& next_halfedge, std::vector<uint8_t> in_cut);
+  // `mesh` must outlive this object. in_cut has one flag per edge.
+  CutDiskState(const MeshConnectivity& mesh, std::vector<uint8_t> in_cut);
 
-  // The whole-mesh test on the current cut.
-  bool opens_to_disk_whole();
+  // The whole-mesh test on the current cut (check_cut_opens_to_disk).
+  bool opens_to_disk_whole() const;
 
   // Replaces the path `old_path` (cut edges, no input boundary edge) by `new_path` (edges joining
   // the same two end vertices; each either in old_path or not in the cut, none on the input
@@ -52,21 +51,17 @@ class CutDiskState {
   bool locally_opens_to_disk(int euler_change);
   int boundary_loop_size(int start_halfedge) const;
 
-  const MeshArrays& a_;
-  const std::vector<int>& next_;
+  const MeshConnectivity& a_;
   std::vector<uint8_t> in_cut_;
   std::vector<uint8_t> cutb_;       // cut or input boundary, per edge
   std::vector<uint8_t> boundary_;   // input boundary, per edge
   std::vector<uint8_t> has_face_;   // per vertex
   std::vector<int> valence_;        // cut-or-boundary edges per vertex
-  int corners_ = 0, isolated_ = 0, boundary_edges_ = 0, cut_interior_ = 0;
+  int boundary_edges_ = 0, cut_interior_ = 0;
   std::vector<int> cut_list_;       // superset of the cut edges, possibly repeated (cut_edges() cleans it)
   bool cut_list_clean_ = false;
   std::vector<int> changed_vertices_;
   std::vector<uint8_t> vertex_mark_;
-  // Buffers of the whole-mesh test.
-  std::vector<int> stack_;
-  std::vector<uint8_t> face_seen_, halfedge_seen_;
 };
 
 }  // namespace hcut::detail

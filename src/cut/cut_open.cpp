@@ -45,101 +45,6 @@ std::string describe(const DiskCheck& c) {
 
 }  // namespace
 
-DiskCheck check_cut_opens_to_disk(const Mesh& mesh, const std::vector<uint8_t>& in_cut) {
-  check_sizes(mesh, in_cut, "check_cut_opens_to_disk");
-  DiskCheck c;
-  UnionFind corners = wedge_corners(mesh, in_cut);
-  int wedges = 0;
-  std::vector<uint8_t> has_face(mesh.n_vertices(), 0);
-  for (auto hh : mesh.halfedges()) {
-    if (mesh.is_boundary(hh)) continue;
-    has_face[mesh.from_vertex_handle(hh).idx()] = 1;
-    wedges += corners.find(hh.idx()) == hh.idx();
-  }
-  int isolated = 0;
-  for (uint8_t b : has_face) isolated += !b;
-  c.vertices = wedges + isolated;
-  int cut_interior = 0;
-  for (auto eh : mesh.edges()) cut_interior += in_cut[eh.idx()] && !mesh.is_boundary(eh);
-  c.edges = static_cast<int>(mesh.n_edges()) + cut_interior;
-  c.faces = static_cast<int>(mesh.n_faces());
-  c.euler = c.vertices - c.edges + c.faces;
-  // Components: faces joined across non-cut edges, plus isolated vertices.
-  UnionFind faces(c.faces);
-  for (auto eh : mesh.edges())
-    if (!edge_is_cut(mesh, in_cut, eh))
-      faces.unite(mesh.face_handle(mesh.halfedge_handle(eh, 0)).idx(),
-                  mesh.face_handle(mesh.halfedge_handle(eh, 1)).idx());
-  c.components = isolated;
-  for (int f = 0; f < c.faces; ++f) c.components += faces.find(f) == f;
-  // Boundary loops of the opened mesh, traced along face halfedges of cut edges.
-  std::vector<uint8_t> seen(mesh.n_halfedges(), 0);
-  for (auto hh : mesh.halfedges()) {
-    if (mesh.is_boundary(hh) || seen[hh.idx()] || !edge_is_cut(mesh, in_cut, mesh.edge_handle(hh)))
-      continue;
-    ++c.boundary_loops;
-    auto h = hh;
-    while (!seen[h.idx()]) {
-      seen[h.idx()] = 1;
-      auto n = mesh.next_halfedge_handle(h);
-      while (!edge_is_cut(mesh, in_cut, mesh.edge_handle(n)))
-        n = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(n));
-      h = n;
-    }
-  }
-  // Wedge splitting yields a manifold with boundary; but an edge whose ends both lie on no other
-  // cut edge would be doubled between the same two vertices (a 2-gon), which no triangle mesh can
-  // represent: the opened mesh is then not a valid (simple) disk.
-  std::vector<int> valence(mesh.n_vertices(), 0);
-  for (auto eh : mesh.edges())
-    if (edge_is_cut(mesh, in_cut, eh)) {
-      const auto h = mesh.halfedge_handle(eh, 0);
-      ++valence[mesh.from_vertex_handle(h).idx()], ++valence[mesh.to_vertex_handle(h).idx()];
-    }
-  c.manifold = true;
-  for (auto eh : mesh.edges()) {
-    const auto h = mesh.halfedge_handle(eh, 0);
-    if (in_cut[eh.idx()] && !mesh.is_boundary(eh) && valence[mesh.from_vertex_handle(h).idx()] == 1 &&
-        valence[mesh.to_vertex_handle(h).idx()] == 1)
-      c.manifold = false;
-  }
-  return c;
-}
-
-DiskCheck check_disk(const Mesh& disk) {
-  DiskCheck c;
-  c.vertices = static_cast<int>(disk.n_vertices());
-  c.edges = static_cast<int>(disk.n_edges());
-  c.faces = static_cast<int>(disk.n_faces());
-  c.euler = c.vertices - c.edges + c.faces;
-  UnionFind uf(c.vertices);
-  for (auto eh : disk.edges()) {
-    const auto h = disk.halfedge_handle(eh, 0);
-    uf.unite(disk.from_vertex_handle(h).idx(), disk.to_vertex_handle(h).idx());
-  }
-  for (int v = 0; v < c.vertices; ++v) c.components += uf.find(v) == v;
-  std::vector<uint8_t> seen(disk.n_halfedges(), 0);
-  for (auto hh : disk.halfedges()) {
-    if (!disk.is_boundary(hh) || seen[hh.idx()]) continue;
-    ++c.boundary_loops;
-    for (auto h = hh; !seen[h.idx()]; h = disk.next_halfedge_handle(h)) seen[h.idx()] = 1;
-  }
-  // Manifold: the faces reached by circulating around each vertex are all its faces, and it has at
-  // most one boundary gap.
-  std::vector<int> incident(c.vertices, 0);
-  for (auto fh : disk.faces())
-    for (auto vh : disk.fv_range(fh)) ++incident[vh.idx()];
-  for (auto vh : disk.vertices()) {
-    int fan = 0, gaps = 0;
-    for (auto hh : disk.voh_range(vh)) {
-      if (disk.is_boundary(hh)) ++gaps;
-      else ++fan;
-    }
-    if (fan != incident[vh.idx()] || gaps > 1) c.manifold = false;
-  }
-  return c;
-}
-
 DiskMesh cut_open(const Mesh& mesh, const CutGraph& cut, const CutOpenOptions& options) {
   check_sizes(mesh, cut.in_cut, "cut_open");
   const int nv = static_cast<int>(mesh.n_vertices());
@@ -184,7 +89,7 @@ DiskMesh cut_open(const Mesh& mesh, const CutGraph& cut, const CutOpenOptions& o
                            " could not be added to the opened mesh (non-manifold result)");
   }
   if (options.verify) {
-    const DiskCheck c = check_disk(out.mesh);
+    const DiskCheck c = out.check = check_disk(out.mesh);
     if (!c.is_disk())
       throw AlgorithmError("cut_open: the cut (" + std::to_string(cut.edge_count()) +
                            " edges) does not open the mesh into a disk: " + describe(c));

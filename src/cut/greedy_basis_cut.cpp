@@ -5,7 +5,7 @@
 #include <cstdint>
 
 #include "cut/cotree_cut.h"
-#include "cut/mesh_arrays.h"
+#include "mesh/mesh_connectivity.h"
 #include "cut/source_tree.h"
 #include "mesh/union_find.h"
 
@@ -36,7 +36,7 @@ GreedyBasisResult greedy_basis_cut(const Mesh& mesh, int source, const GreedyBas
   SourceTreeOptions to;
   to.kind = o.vertex_distance ? SourceTreeKind::GivenDistance : SourceTreeKind::GraphDistance;
   to.vertex_distance = o.vertex_distance;
-  const auto a = detail::build_mesh_arrays(mesh);
+  const auto a = build_mesh_connectivity(mesh);
   const std::vector<double> len = detail::edge_lengths(mesh, a);
   SourceTree tree = detail::build_source_tree(a, len, source, to);
 

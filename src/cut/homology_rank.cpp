@@ -5,13 +5,14 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "cut/mesh_arrays.h"
+#include "mesh/mesh_connectivity.h"
 #include "mesh/union_find.h"
 
 namespace hcut {
 
 struct HomologyBasis {
-  detail::MeshArrays arrays;
+  MeshConnectivity owned;               // when the ranker was made from a Mesh
+  const MeshConnectivity* arrays = nullptr;
   int dim = 0;
   int words = 0;                 // 64-bit words per class vector
   std::vector<uint64_t> phi;     // words per edge
@@ -22,9 +23,8 @@ struct HomologyBasis {
 
 namespace {
 
-void build_basis(const Mesh& mesh, HomologyBasis& b) {
-  b.arrays = detail::build_mesh_arrays(mesh);
-  const auto& a = b.arrays;
+void build_basis(const MeshConnectivity& a, HomologyBasis& b) {
+  b.arrays = &a;
   const int ne = a.n_edges, nf = a.n_faces;
 
   // 1. Dual spanning forest by breadth-first search in face order. in_dual[e]: e is a T* edge (or a
@@ -130,6 +130,16 @@ int gf2_rank(std::vector<uint64_t>& vectors, int words, int dim) {
 
 HomologyRanker::HomologyRanker(const Mesh& mesh) : basis_(new HomologyBasis) {
   try {
+    basis_->owned = build_mesh_connectivity(mesh);
+    build_basis(basis_->owned, *basis_);
+  } catch (...) {
+    delete basis_;
+    throw;
+  }
+}
+
+HomologyRanker::HomologyRanker(const MeshConnectivity& mesh) : basis_(new HomologyBasis) {
+  try {
     build_basis(mesh, *basis_);
   } catch (...) {
     delete basis_;
@@ -143,7 +153,7 @@ int HomologyRanker::dimension() const { return basis_->dim; }
 
 int HomologyRanker::rank(const std::vector<uint8_t>& set) const {
   const HomologyBasis& b = *basis_;
-  const auto& a = b.arrays;
+  const MeshConnectivity& a = *b.arrays;
   if (set.size() != static_cast<std::size_t>(a.n_edges))
     throw std::invalid_argument("homology_rank: edge set size differs from the edge count");
   if (b.dim == 0) return 0;

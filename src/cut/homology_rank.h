@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "mesh/mesh_connectivity.h"
 
 namespace hcut {
 
@@ -33,6 +34,8 @@ int homology_rank(const Mesh& mesh, const std::vector<uint8_t>& edge_set);
 class HomologyRanker {
  public:
   explicit HomologyRanker(const Mesh& mesh);
+  // On connectivity the caller has built; `mesh` must outlive the ranker.
+  explicit HomologyRanker(const MeshConnectivity& mesh);
   ~HomologyRanker();
   HomologyRanker(const HomologyRanker&) = delete;
   HomologyRanker& operator=(const HomologyRanker&) = delete;

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "cut/classify_edges.h"
-#include "cut/mesh_arrays.h"
+#include "mesh/mesh_connectivity.h"
 #include "cut/prune_dangling.h"
 #include "mesh/errors.h"
 
@@ -29,17 +29,17 @@ struct Later {
   }
 };
 
-void check_inputs(const Mesh& mesh, const std::vector<double>& edge_key, const std::vector<uint8_t>& queue_class,
-                  int source) {
-  const int ne = static_cast<int>(mesh.n_edges());
-  if (edge_key.size() != mesh.n_edges())
+void check_inputs(const MeshConnectivity& mesh, const std::vector<double>& edge_key,
+                  const std::vector<uint8_t>& queue_class, int source) {
+  const int ne = mesh.n_edges;
+  if (edge_key.size() != static_cast<std::size_t>(ne))
     throw std::invalid_argument("peel_cut: edge_key has " + std::to_string(edge_key.size()) +
                                 " entries for " + std::to_string(ne) + " edges");
-  if (!queue_class.empty() && queue_class.size() != mesh.n_edges())
+  if (!queue_class.empty() && queue_class.size() != static_cast<std::size_t>(ne))
     throw std::invalid_argument("peel_cut: queue_class size differs from the edge count");
-  if (source < 0 || source >= static_cast<int>(mesh.n_vertices()))
+  if (source < 0 || source >= mesh.n_vertices)
     throw InputError("cut: source vertex " + std::to_string(source) + " out of range [0, " +
-                     std::to_string(mesh.n_vertices()) + ")");
+                     std::to_string(mesh.n_vertices) + ")");
   for (int e = 0; e < ne; ++e)
     if (std::isnan(edge_key[e])) throw std::invalid_argument("peel_cut: edge_key is NaN at edge " + std::to_string(e));
 }
@@ -47,10 +47,9 @@ void check_inputs(const Mesh& mesh, const std::vector<double>& edge_key, const s
 // The peeling proper. class_of(e) is e's queue, 0 <= class_of(e) < queue_sizes.size();
 // queue_sizes[c] is a capacity hint for queue c. Inputs already checked.
 template <class ClassOf>
-PeelResult peel(const Mesh& mesh, const std::vector<double>& edge_key, ClassOf class_of,
+PeelResult peel(const MeshConnectivity& a, const std::vector<double>& edge_key, ClassOf class_of,
                 const std::vector<int>& queue_sizes, int source, const PeelOptions& options) {
-  const int ne = static_cast<int>(mesh.n_edges());
-  const auto a = detail::build_mesh_arrays(mesh);
+  const int ne = a.n_edges;
   std::vector<uint8_t> face_alive(a.n_faces, 1), edge_removed(ne, 0), face_count(ne, 0);
   for (int e = 0; e < ne; ++e)
     face_count[e] = static_cast<uint8_t>((a.edge_face[2 * e] >= 0) + (a.edge_face[2 * e + 1] >= 0));
@@ -126,7 +125,7 @@ PeelResult peel(const Mesh& mesh, const std::vector<double>& edge_key, ClassOf c
       std::vector<int> incident(a.vertex_edges.begin() + a.vertex_begin[v],
                                 a.vertex_edges.begin() + a.vertex_begin[v + 1]);
       std::vector<double> len(ne, 0);
-      for (int e : incident) len[e] = mesh.calc_edge_length(mesh.edge_handle(e));
+      for (int e : incident) len[e] = a.edge_length[e];
       std::sort(incident.begin(), incident.end(), [&](int x, int y) {
         return len[x] != len[y] ? len[x] < len[y] : x < y;
       });
@@ -143,9 +142,14 @@ PeelResult peel(const Mesh& mesh, const std::vector<double>& edge_key, ClassOf c
 
 PeelResult peel_cut(const Mesh& mesh, const std::vector<double>& edge_key,
                     const std::vector<uint8_t>& queue_class, int source, const PeelOptions& options) {
+  return peel_cut(build_mesh_connectivity(mesh), edge_key, queue_class, source, options);
+}
+
+PeelResult peel_cut(const MeshConnectivity& mesh, const std::vector<double>& edge_key,
+                    const std::vector<uint8_t>& queue_class, int source, const PeelOptions& options) {
   check_inputs(mesh, edge_key, queue_class, source);
   if (queue_class.empty())
-    return peel(mesh, edge_key, [](int) { return 0; }, {static_cast<int>(mesh.n_edges())}, source, options);
+    return peel(mesh, edge_key, [](int) { return 0; }, {mesh.n_edges}, source, options);
   std::vector<int> sizes(1, 0);
   for (uint8_t c : queue_class) {
     if (c >= sizes.size()) sizes.resize(c + 1, 0);
@@ -157,17 +161,27 @@ PeelResult peel_cut(const Mesh& mesh, const std::vector<double>& edge_key,
 
 CutGraph cut_gu2002(const Mesh& mesh, const std::vector<double>& edge_key, int source,
                     const PeelOptions& options) {
+  return peel_cut(build_mesh_connectivity(mesh), edge_key, {}, source, options).cut;
+}
+
+CutGraph cut_gu2002(const MeshConnectivity& mesh, const std::vector<double>& edge_key, int source,
+                    const PeelOptions& options) {
   return peel_cut(mesh, edge_key, {}, source, options).cut;
 }
 
 CutGraph cut_crossing(const Mesh& mesh, const std::vector<double>& edge_key,
                       const EdgeClasses& classes, int source, const PeelOptions& options) {
-  if (classes.red.size() != mesh.n_edges() || classes.yellow.size() != mesh.n_edges())
+  return cut_crossing(build_mesh_connectivity(mesh), edge_key, classes, source, options);
+}
+
+CutGraph cut_crossing(const MeshConnectivity& mesh, const std::vector<double>& edge_key,
+                      const EdgeClasses& classes, int source, const PeelOptions& options) {
+  const int ne = mesh.n_edges;
+  if (classes.red.size() != static_cast<std::size_t>(ne) || classes.yellow.size() != static_cast<std::size_t>(ne))
     throw std::invalid_argument("cut_crossing: edge classes were not computed on this mesh");
   check_inputs(mesh, edge_key, {}, source);
   // The queue classes of crossing_queue_class(), read straight from the flags.
   const uint8_t *red = classes.red.data(), *yellow = classes.yellow.data();
-  const int ne = static_cast<int>(mesh.n_edges());
   return peel(mesh, edge_key, [red, yellow](int e) { return 2 * (red[e] != 0) + ((red[e] == 0) & (yellow[e] != 0)); },
               {ne, std::clamp(classes.n_yellow, 0, ne), std::clamp(classes.n_red, 0, ne)}, source, options)
       .cut;

@@ -23,6 +23,7 @@
 #include "cut/cut_graph.h"
 #include "cut/edge_classes.h"
 #include "mesh/mesh.h"
+#include "mesh/mesh_connectivity.h"
 
 namespace hcut {
 
@@ -53,6 +54,14 @@ CutGraph cut_gu2002(const Mesh& mesh, const std::vector<double>& edge_key, int s
 
 // The paths-crossing method: queues É -> Ê -> Ẽ from `classes` (red = Ẽ, yellow = Ê).
 CutGraph cut_crossing(const Mesh& mesh, const std::vector<double>& edge_key,
+                      const EdgeClasses& classes, int source, const PeelOptions& options = {});
+
+// The same three on the mesh's connectivity, when the caller has built it already.
+PeelResult peel_cut(const MeshConnectivity& mesh, const std::vector<double>& edge_key,
+                    const std::vector<uint8_t>& queue_class, int source, const PeelOptions& options = {});
+CutGraph cut_gu2002(const MeshConnectivity& mesh, const std::vector<double>& edge_key, int source,
+                    const PeelOptions& options = {});
+CutGraph cut_crossing(const MeshConnectivity& mesh, const std::vector<double>& edge_key,
                       const EdgeClasses& classes, int source, const PeelOptions& options = {});
 
 }  // namespace hcut

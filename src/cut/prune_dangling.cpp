@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "cut/mesh_arrays.h"
+#include "mesh/mesh_connectivity.h"
 
 namespace hcut {
 namespace detail {
@@ -49,23 +49,11 @@ PruneResult prune(int n_vertices, int n_edges, std::vector<uint8_t>& set, Ends e
 
 }  // namespace
 
-PruneResult prune_dangling_edges(const MeshArrays& a, std::vector<uint8_t>& set, bool keep_boundary) {
+PruneResult prune_dangling_edges(const MeshConnectivity& a, std::vector<uint8_t>& set, bool keep_boundary) {
   const int* ev = a.edge_vertex.data();
   return prune(
       a.n_vertices, a.n_edges, set, [ev](int e, int& x, int& y) { x = ev[2 * e], y = ev[2 * e + 1]; },
       [&a, keep_boundary](int e) { return keep_boundary && a.is_boundary_edge(e); });
-}
-
-PruneResult prune_dangling_edges(const Mesh& mesh, std::vector<uint8_t>& set, bool keep_boundary) {
-  using HH = OpenMesh::HalfedgeHandle;
-  return prune(
-      static_cast<int>(mesh.n_vertices()), static_cast<int>(mesh.n_edges()), set,
-      [&mesh](int e, int& x, int& y) {
-        x = mesh.to_vertex_handle(HH(2 * e + 1)).idx(), y = mesh.to_vertex_handle(HH(2 * e)).idx();
-      },
-      [&mesh, keep_boundary](int e) {
-        return keep_boundary && (mesh.is_boundary(HH(2 * e)) || mesh.is_boundary(HH(2 * e + 1)));
-      });
 }
 
 }  // namespace detail
@@ -74,7 +62,7 @@ PruneResult prune_dangling_edges(const Mesh& mesh, std::vector<uint8_t>& edge_se
                                  const PruneOptions& options) {
   if (edge_set.size() != mesh.n_edges())
     throw std::invalid_argument("prune_dangling_edges: edge set size differs from the edge count");
-  return detail::prune_dangling_edges(mesh, edge_set, options.keep_boundary_edges);
+  return detail::prune_dangling_edges(build_mesh_connectivity(mesh), edge_set, options.keep_boundary_edges);
 }
 
 }  // namespace hcut

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "mesh/mesh_connectivity.h"
 
 namespace hcut {
 
@@ -27,12 +28,9 @@ PruneResult prune_dangling_edges(const Mesh& mesh, std::vector<uint8_t>& edge_se
                                  const PruneOptions& options = {});
 
 namespace detail {
-struct MeshArrays;
-// The same on prebuilt arrays (used by peeling), and straight on the mesh's halfedges (used by
-// classification, which builds no arrays). No size check.
-PruneResult prune_dangling_edges(const MeshArrays& arrays, std::vector<uint8_t>& edge_set,
+// The same on the mesh's connectivity (built by the caller). No size check.
+PruneResult prune_dangling_edges(const MeshConnectivity& arrays, std::vector<uint8_t>& edge_set,
                                  bool keep_boundary_edges);
-PruneResult prune_dangling_edges(const Mesh& mesh, std::vector<uint8_t>& edge_set, bool keep_boundary_edges);
 }  // namespace detail
 
 }  // namespace hcut

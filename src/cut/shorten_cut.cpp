@@ -7,9 +7,9 @@
 #include <string>
 
 #include "cut/cut_disk_state.h"
-#include "cut/cut_open.h"
-#include "cut/mesh_arrays.h"
+#include "cut/disk_check.h"
 #include "mesh/errors.h"
+#include "mesh/mesh_connectivity.h"
 
 namespace hcut {
 
@@ -22,12 +22,9 @@ struct Branch {
 
 class Shortener {
  public:
-  Shortener(const Mesh& mesh, const CutGraph& cut, const std::vector<double>& vdist, const ShortenOptions& opt)
-      : a_(detail::build_mesh_arrays(mesh)), next_(next_halfedges(mesh, a_)), vdist_(vdist), opt_(opt),
-        state_(a_, next_, cut.in_cut) {
-    using HH = OpenMesh::HalfedgeHandle;
-    len_.resize(a_.n_edges);
-    for (int e = 0; e < a_.n_edges; ++e) len_[e] = mesh.calc_edge_length(HH(2 * e));
+  Shortener(const MeshConnectivity& mesh, const CutGraph& cut, const std::vector<double>& vdist,
+            const ShortenOptions& opt)
+      : a_(mesh), vdist_(vdist), opt_(opt), state_(a_, cut.in_cut) {
     dist_.assign(a_.n_vertices, std::numeric_limits<double>::infinity());
     pred_.assign(a_.n_vertices, -1);
     vmark_.assign(a_.n_vertices, 0);
@@ -38,19 +35,13 @@ class Shortener {
     state_.cross_check = opt.cross_check_disk_test;
   }
 
-  static std::vector<int> next_halfedges(const Mesh& mesh, const detail::MeshArrays& a) {
-    std::vector<int> next(2 * a.n_edges);
-    for (int h = 0; h < 2 * a.n_edges; ++h) next[h] = mesh.next_halfedge_handle(OpenMesh::HalfedgeHandle(h)).idx();
-    return next;
-  }
-
   bool opens_to_disk() { return state_.opens_to_disk_whole(); }
   const std::vector<uint8_t>& cut() const { return state_.in_cut(); }
 
   // Sum of the cut's edge lengths, in increasing edge index.
   double length() {
     double s = 0;
-    for (int e : state_.cut_edges()) s += len_[e];
+    for (int e : state_.cut_edges()) s += a_.edge_length[e];
     return s;
   }
 
@@ -125,7 +116,7 @@ class Shortener {
     const int s = b.vertices.front(), t = b.vertices.back();
     if (s == t || b.edges.size() < 2) return false;
     double old_len = 0;
-    for (int e : b.edges) old_len += len_[e];
+    for (int e : b.edges) old_len += a_.edge_length[e];
     // Band: faces around the branch's vertices, grown ring by ring.
     std::vector<int> band_faces, band_vertices(b.vertices.begin(), b.vertices.end());
     for (int v : band_vertices) vmark_[v] = 1;
@@ -183,7 +174,7 @@ class Shortener {
         const int e = a_.vertex_edges[k];
         if (!edge_ok(e)) continue;
         const int w = a_.other_vertex(e, v);
-        const double nd = d + len_[e];
+        const double nd = d + a_.edge_length[e];
         // Strict improvement only: a tie rule (say, smaller edge index) would let two vertices joined
         // by a zero-length edge become each other's predecessor, and the path trace below loop
         // forever (found by fuzz_pipeline). The heap order alone makes the result deterministic.
@@ -218,12 +209,11 @@ class Shortener {
     return false;
   }
 
-  detail::MeshArrays a_;
-  std::vector<int> next_;  // next halfedge of each halfedge
+  const MeshConnectivity& a_;
   const std::vector<double>& vdist_;
   ShortenOptions opt_;
   detail::CutDiskState state_;
-  std::vector<double> len_, dist_;
+  std::vector<double> dist_;
   std::vector<int> pred_;
   std::vector<uint8_t> vmark_, fmark_, emark_;
   std::vector<int> valence_;  // branches()' buffers, zero between calls
@@ -237,7 +227,14 @@ ShortenResult shorten_cut(const Mesh& mesh, const CutGraph& cut, const std::vect
                           const ShortenOptions& options) {
   if (cut.in_cut.size() != mesh.n_edges())
     throw std::invalid_argument("shorten_cut: cut size differs from the edge count");
-  if (vertex_distance.size() != mesh.n_vertices())
+  return shorten_cut(build_mesh_connectivity(mesh), cut, vertex_distance, options);
+}
+
+ShortenResult shorten_cut(const MeshConnectivity& mesh, const CutGraph& cut,
+                          const std::vector<double>& vertex_distance, const ShortenOptions& options) {
+  if (cut.in_cut.size() != static_cast<std::size_t>(mesh.n_edges))
+    throw std::invalid_argument("shorten_cut: cut size differs from the edge count");
+  if (vertex_distance.size() != static_cast<std::size_t>(mesh.n_vertices))
     throw std::invalid_argument("shorten_cut: vertex_distance size differs from the vertex count");
   Shortener sh(mesh, cut, vertex_distance, options);
   ShortenResult r;

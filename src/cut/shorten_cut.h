@@ -13,6 +13,7 @@
 
 #include "cut/cut_graph.h"
 #include "mesh/mesh.h"
+#include "mesh/mesh_connectivity.h"
 #include "mesh/progress.h"
 
 namespace hcut {
@@ -40,6 +41,10 @@ struct ShortenResult {
 // otherwise. The input cut must open the mesh into a disk (AlgorithmError otherwise): the result
 // then does too. Cancellation (options.progress.cancel) throws hcut::Cancelled.
 ShortenResult shorten_cut(const Mesh& mesh, const CutGraph& cut,
+                          const std::vector<double>& vertex_distance,
+                          const ShortenOptions& options = {});
+// The same on the mesh's connectivity, when the caller has built it already.
+ShortenResult shorten_cut(const MeshConnectivity& mesh, const CutGraph& cut,
                           const std::vector<double>& vertex_distance,
                           const ShortenOptions& options = {});
 

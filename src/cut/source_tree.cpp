@@ -7,7 +7,7 @@
 #include <string>
 #include <tuple>
 
-#include "cut/mesh_arrays.h"
+#include "mesh/mesh_connectivity.h"
 #include "mesh/errors.h"
 
 namespace hcut {
@@ -69,7 +69,7 @@ class VertexHeap {
   std::vector<int> heap_, pos_;
 };
 
-void breadth_first(const detail::MeshArrays& a, SourceTree& t) {
+void breadth_first(const MeshConnectivity& a, SourceTree& t) {
   std::vector<int> queue{t.root};
   t.distance[t.root] = 0;
   for (std::size_t i = 0; i < queue.size(); ++i) {
@@ -84,7 +84,7 @@ void breadth_first(const detail::MeshArrays& a, SourceTree& t) {
   }
 }
 
-void dijkstra(const detail::MeshArrays& a, const std::vector<double>& len, SourceTree& t) {
+void dijkstra(const MeshConnectivity& a, const std::vector<double>& len, SourceTree& t) {
   VertexHeap heap(a.n_vertices, t.distance);
   t.distance[t.root] = 0;
   heap.push_or_decrease(t.root);
@@ -105,7 +105,7 @@ void dijkstra(const detail::MeshArrays& a, const std::vector<double>& len, Sourc
   }
 }
 
-void snapped(const detail::MeshArrays& a, const std::vector<double>& len, const std::vector<double>& given,
+void snapped(const MeshConnectivity& a, const std::vector<double>& len, const std::vector<double>& given,
              SourceTree& t) {
   // Prim-like growth keyed by the given distance: a vertex joins when it is the nearest (by the
   // given distance) vertex adjacent to the tree; it hangs from the tree neighbour that gives the
@@ -135,7 +135,7 @@ void snapped(const detail::MeshArrays& a, const std::vector<double>& len, const 
 
 namespace detail {
 
-std::vector<double> edge_lengths(const Mesh& mesh, const MeshArrays& a) {
+std::vector<double> edge_lengths(const Mesh& mesh, const MeshConnectivity& a) {
   std::vector<double> len(a.n_edges);
   for (int e = 0; e < a.n_edges; ++e)
     len[e] = (mesh.point(OpenMesh::VertexHandle(a.edge_vertex[2 * e])) -
@@ -144,7 +144,7 @@ std::vector<double> edge_lengths(const Mesh& mesh, const MeshArrays& a) {
   return len;
 }
 
-SourceTree build_source_tree(const MeshArrays& a, const std::vector<double>& len, int source,
+SourceTree build_source_tree(const MeshConnectivity& a, const std::vector<double>& len, int source,
                              const SourceTreeOptions& o) {
   const int nv = a.n_vertices;
   if (source < 0 || source >= nv)
@@ -185,7 +185,7 @@ SourceTree build_source_tree(const Mesh& mesh, int source, const SourceTreeOptio
   if (source < 0 || source >= nv)
     throw InputError("cut: source vertex " + std::to_string(source) + " out of range [0, " + std::to_string(nv) +
                      ")");
-  const auto a = detail::build_mesh_arrays(mesh);
+  const auto a = build_mesh_connectivity(mesh);
   return detail::build_source_tree(a, detail::edge_lengths(mesh, a), source, o);
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "mesh/mesh_connectivity.h"
 
 namespace hcut {
 
@@ -35,11 +36,10 @@ struct SourceTree {
 SourceTree build_source_tree(const Mesh& mesh, int source, const SourceTreeOptions& options = {});
 
 namespace detail {
-struct MeshArrays;
 // 3D length per edge, from the arrays' edge ends.
-std::vector<double> edge_lengths(const Mesh& mesh, const MeshArrays& arrays);
+std::vector<double> edge_lengths(const Mesh& mesh, const MeshConnectivity& arrays);
 // The same tree on prebuilt arrays and edge lengths (used by the cuts, which need both anyway).
-SourceTree build_source_tree(const MeshArrays& arrays, const std::vector<double>& edge_length, int source,
+SourceTree build_source_tree(const MeshConnectivity& arrays, const std::vector<double>& edge_length, int source,
                              const SourceTreeOptions& options);
 }  // namespace detail
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "cut/cotree_cut.h"
-#include "cut/mesh_arrays.h"
+#include "mesh/mesh_connectivity.h"
 
 namespace hcut {
 
@@ -11,7 +11,7 @@ TreeCotreeResult tree_cotree_cut(const Mesh& mesh, int source, const TreeCotreeO
   SourceTreeOptions to;
   to.kind = o.tree;
   to.vertex_distance = o.vertex_distance;
-  const auto a = detail::build_mesh_arrays(mesh);
+  const auto a = build_mesh_connectivity(mesh);
   const SourceTree tree = detail::build_source_tree(
       a, o.tree == SourceTreeKind::BreadthFirst ? std::vector<double>(a.n_edges, 1.0) : detail::edge_lengths(mesh, a),
       source, to);

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 #include <string>
 
 #include "geodesic/detail/field_assembly.h"
@@ -22,18 +23,36 @@
 
 namespace hcut {
 
-GeodesicField compute_exact_geodesic(const Mesh& mesh, int source, const ExactGeodesicOptions& opts,
-                                     ExactGeodesicStats* stats) {
-  using namespace geodesic_detail;
+namespace {
+
+void check_source(const Mesh& mesh, int source) {
   if (source < 0 || source >= static_cast<int>(mesh.n_vertices()))
     throw InputError("geodesic: source vertex " + std::to_string(source) + " out of range [0, " +
                      std::to_string(mesh.n_vertices()) + ")");
+}
+
+}  // namespace
+
+GeodesicField compute_exact_geodesic(const Mesh& mesh, int source, const ExactGeodesicOptions& opts,
+                                     ExactGeodesicStats* stats) {
+  check_source(mesh, source);
   for (const auto f : mesh.faces())
     if (mesh.valence(f) != 3)
       throw InputError("geodesic: face " + std::to_string(f.idx()) + " is not a triangle");
+  return compute_exact_geodesic(mesh, build_mesh_connectivity(mesh), source, opts, stats);
+}
+
+GeodesicField compute_exact_geodesic(const Mesh& mesh, const MeshConnectivity& connectivity, int source,
+                                     const ExactGeodesicOptions& opts, ExactGeodesicStats* stats) {
+  using namespace geodesic_detail;
+  check_source(mesh, source);
+  if (connectivity.n_vertices != static_cast<int>(mesh.n_vertices()) ||
+      connectivity.n_edges != static_cast<int>(mesh.n_edges()) ||
+      connectivity.n_faces != static_cast<int>(mesh.n_faces()))
+    throw std::invalid_argument("compute_exact_geodesic: the connectivity was not built from this mesh");
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  const Geometry g = build_geometry(mesh);
+  const Geometry g = build_geometry(mesh, connectivity);
   const auto t1 = Clock::now();
   Propagator prop(g, opts);
   ExactGeodesicStats st;

@@ -33,6 +33,7 @@
 #include "geodesic/geodesic_field.h"
 #include "geodesic/queue_work_stats.h"
 #include "mesh/mesh.h"
+#include "mesh/mesh_connectivity.h"
 #include "mesh/progress.h"
 
 namespace hcut {
@@ -82,5 +83,8 @@ struct ExactGeodesicStats {
 
 GeodesicField compute_exact_geodesic(const Mesh& mesh, int source, const ExactGeodesicOptions& opts = {},
                                      ExactGeodesicStats* stats = nullptr);
+// The same with the mesh's connectivity, when the caller has built it already (from `mesh`).
+GeodesicField compute_exact_geodesic(const Mesh& mesh, const MeshConnectivity& connectivity, int source,
+                                     const ExactGeodesicOptions& opts = {}, ExactGeodesicStats* stats = nullptr);
 
 }  // namespace hcut

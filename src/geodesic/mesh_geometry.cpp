@@ -4,31 +4,25 @@
 #include <algorithm>
 #include <cmath>
 
-#include "geodesic/corner_angle.h"
 #include "geodesic/detail/tolerances.h"
 #include "mesh/errors.h"
 
 namespace hcut::geodesic_detail {
 
-Geometry build_geometry(const Mesh& mesh) {
+Geometry build_geometry(const Mesh& mesh, const MeshConnectivity& c) {
   Geometry g;
-  g.nv = static_cast<int>(mesh.n_vertices());
-  g.ne = static_cast<int>(mesh.n_edges());
-  g.nf = static_cast<int>(mesh.n_faces());
+  g.nv = c.n_vertices;
+  g.ne = c.n_edges;
+  g.nf = c.n_faces;
   const int nh = 2 * g.ne;
   g.he.assign(nh, Geometry::Halfedge{-1, -1, -1, 0.0, 0.0});
   for (int h = 0; h < nh; ++h) {
-    const auto hh = mesh.halfedge_handle(h);
-    g.he[h].to = mesh.to_vertex_handle(hh).idx();
-    g.he[h].face = mesh.face_handle(hh).idx();
-    g.he[h].next = mesh.next_halfedge_handle(hh).idx();
-  }
-  for (int e = 0; e < g.ne; ++e) {
-    if (mesh.halfedge_handle(mesh.edge_handle(e), 0).idx() != 2 * e)
-      throw AlgorithmError("geodesic: unexpected OpenMesh halfedge numbering");
+    g.he[h].to = c.halfedge_to[h];
+    g.he[h].face = c.halfedge_face[h];
+    g.he[h].next = c.halfedge_next[h];
   }
   BulkVector<Vec3> p(g.nv);
-  for (int v = 0; v < g.nv; ++v) p[v] = mesh.point(mesh.vertex_handle(v));
+  for (int v = 0; v < g.nv; ++v) p[v] = mesh.point(OpenMesh::VertexHandle(v));
   if (g.nv > 0) {
     Vec3 lo = p[0], hi = p[0];
     for (const Vec3& q : p) {
@@ -38,7 +32,7 @@ Geometry build_geometry(const Mesh& mesh) {
     g.diagonal = (hi - lo).norm();
   }
   g.len.resize(g.ne);
-  for (int e = 0; e < g.ne; ++e) g.len[e] = (p[g.he[2 * e].to] - p[g.he[2 * e + 1].to]).norm();
+  for (int e = 0; e < g.ne; ++e) g.len[e] = c.edge_length[e];
 
   g.v_begin.assign(g.nv + 1, 0);
   for (int h = 0; h < nh; ++h) ++g.v_begin[g.from(h) + 1];
@@ -49,7 +43,6 @@ Geometry build_geometry(const Mesh& mesh) {
 
   g.pseudo.assign(g.nv, 0);
   g.boundary.assign(g.nv, 0);
-  BulkVector<double> angle(g.nv, 0.0);  // total angle, summed with approx_corner_angle
   for (int h = 0; h < nh; ++h) {
     if (g.he[h].face < 0) {
       g.boundary[g.he[h].to] = g.boundary[g.from(h)] = 1;
@@ -68,10 +61,6 @@ Geometry build_geometry(const Mesh& mesh) {
       g.he[h].apex_x = 0;
       g.he[h].apex_y = ac.norm();
     }
-    // The corner angle at the apex (each corner is the apex of exactly one halfedge), between
-    // u = from - apex and w = to - apex, whose lengths are those of the face's other two edges.
-    const Vec3 u = p[g.from(h)] - p[apex], w = p[g.he[h].to] - p[apex];
-    angle[apex] += approx_corner_angle((u % w).norm(), u | w);
     const double lu = g.len[g.he[g.he[h].next].next >> 1], lw = g.len[g.he[h].next >> 1];
     const double longest = std::max({L, lu, lw});
     if (L <= kDegenerate * longest || g.he[h].apex_y <= kDegenerate * longest || lu <= kDegenerate * longest ||
@@ -79,25 +68,17 @@ Geometry build_geometry(const Mesh& mesh) {
       g.pseudo[apex] = g.pseudo[g.from(h)] = g.pseudo[g.he[h].to] = 1;
     }
   }
+  // Saddles: total angle above 2π. The corner at v in the face of an outgoing halfedge h is the one
+  // opposite next(h).
   const double threshold = 2 * kPi * (1 - kFlatTol);
   for (int v = 0; v < g.nv; ++v) {
     if (g.boundary[v] || g.pseudo[v]) {
       g.pseudo[v] = 1;
       continue;
     }
-    const uint32_t corners = g.v_begin[v + 1] - g.v_begin[v];
-    if (std::fabs(angle[v] - threshold) <= 2 * corners * kCornerAngleError) {
-      // Too close to call with the cheap sum (flat regions): the exact one. The corner at v in the
-      // face of an outgoing halfedge h is the apex of next(h).
-      double exact = 0;
-      for (uint32_t k = g.v_begin[v]; k < g.v_begin[v + 1]; ++k) {
-        const int hn = g.he[g.v_out[k]].next;
-        const Vec3 u = p[g.from(hn)] - p[v], w = p[g.he[hn].to] - p[v];
-        exact += std::atan2((u % w).norm(), u | w);
-      }
-      angle[v] = exact;
-    }
-    if (angle[v] > threshold) g.pseudo[v] = 1;
+    double angle = 0;
+    for (uint32_t k = g.v_begin[v]; k < g.v_begin[v + 1]; ++k) angle += c.corner_angle[g.he[g.v_out[k]].next];
+    if (angle > threshold) g.pseudo[v] = 1;
   }
   return g;
 }

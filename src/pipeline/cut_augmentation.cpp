@@ -19,12 +19,8 @@ struct Opened {
 Opened open_and_parameterize(const Mesh& mesh, const CutGraph& cut, const ParamOptions& param,
                              const Progress& progress) {
   Opened o;
-  o.disk = cut_open(mesh, cut);  // verifies the disk, throws AlgorithmError otherwise
-  o.check = check_disk(o.disk.mesh);
-  if (!o.check.is_disk())
-    throw AlgorithmError("cut augmentation: the cut does not open the mesh into a disk (euler " +
-                         std::to_string(o.check.euler) + ", " + std::to_string(o.check.boundary_loops) +
-                         " boundary loops)");
+  o.disk = cut_open(mesh, cut);  // runs the disk check, throws AlgorithmError if not a disk
+  o.check = o.disk.check;
   o.param = parameterize_stretch_minimizing(o.disk.mesh, o.disk.boundary_loop, o.disk.input_vertex, param, progress);
   return o;
 }

@@ -16,6 +16,7 @@
 #include "geodesic/exact_geodesic.h"
 #include "mesh/component.h"
 #include "mesh/errors.h"
+#include "mesh/mesh_connectivity.h"
 #include "mesh/topology.h"
 #include "param/stretch_minimizing.h"
 #include "pipeline/cut_augmentation.h"
@@ -33,12 +34,12 @@ class Stopwatch {
 };
 
 // The pruned cut of one method, before shortening (greedy-basis also gives its loop lengths).
-CutGraph cut_with(const Result& r, CutMethod method, const std::vector<double>& edge_key, const PipelineOptions& o,
-                  std::vector<double>& loops) {
+CutGraph cut_with(const Result& r, const MeshConnectivity& connectivity, CutMethod method,
+                  const std::vector<double>& edge_key, const PipelineOptions& o, std::vector<double>& loops) {
   const std::vector<double>* exact = o.distances == CutDistances::Exact ? &r.field.vertex_distance : nullptr;
   switch (method) {
-    case CutMethod::Gu2002: return cut_gu2002(r.mesh, edge_key, r.source);
-    case CutMethod::Crossing: return cut_crossing(r.mesh, edge_key, r.classes, r.source);
+    case CutMethod::Gu2002: return cut_gu2002(connectivity, edge_key, r.source);
+    case CutMethod::Crossing: return cut_crossing(connectivity, edge_key, r.classes, r.source);
     case CutMethod::TreeCotree: {
       TreeCotreeOptions to;
       to.tree = o.tree_cotree_breadth_first ? SourceTreeKind::BreadthFirst
@@ -59,8 +60,8 @@ CutGraph cut_with(const Result& r, CutMethod method, const std::vector<double>& 
 }
 
 // Cuts with one method, shortens, opens into a verified disk and parameterizes.
-MethodResult run_method(const Result& r, CutMethod method, const std::vector<double>& edge_key,
-                        const PipelineOptions& o, const Progress& progress) {
+MethodResult run_method(const Result& r, const MeshConnectivity& connectivity, CutMethod method,
+                        const std::vector<double>& edge_key, const PipelineOptions& o, const Progress& progress) {
   MethodResult m;
   m.method = method;
   const std::string label = std::string(" (") + cut_method_name(method) + ")";
@@ -69,7 +70,7 @@ MethodResult run_method(const Result& r, CutMethod method, const std::vector<dou
   progress.poll();
 
   Stopwatch cut_clock;
-  m.cut_before_shortening = cut_with(r, method, edge_key, o, m.loops);
+  m.cut_before_shortening = cut_with(r, connectivity, method, edge_key, o, m.loops);
   m.time.cut = cut_clock.seconds();
   progress.poll();
 
@@ -78,7 +79,7 @@ MethodResult run_method(const Result& r, CutMethod method, const std::vector<dou
   ShortenOptions so;
   so.enabled = o.shorten;
   so.progress = progress;
-  ShortenResult shortened = shorten_cut(r.mesh, m.cut_before_shortening, r.field.vertex_distance, so);
+  ShortenResult shortened = shorten_cut(connectivity, m.cut_before_shortening, r.field.vertex_distance, so);
   m.cut = std::move(shortened.cut);
   m.length_before = shortened.length_before;
   m.length = shortened.length_after;
@@ -86,13 +87,10 @@ MethodResult run_method(const Result& r, CutMethod method, const std::vector<dou
   progress.poll();
 
   progress.report("open + disk check" + label, 0.0);
-  // cut_open verifies the disk (χ = 1, one boundary loop, connected, manifold) and throws otherwise.
+  // cut_open runs the disk check (χ = 1, one boundary loop, connected, manifold) and throws an
+  // AlgorithmError with its counts when the result is not a disk.
   m.disk = cut_open(r.mesh, m.cut);
-  m.disk_check = check_disk(m.disk.mesh);
-  if (!m.disk_check.is_disk())
-    throw AlgorithmError(name + ": the cut does not open the mesh into a disk (euler " +
-                         std::to_string(m.disk_check.euler) + ", " + std::to_string(m.disk_check.boundary_loops) +
-                         " boundary loops)");
+  m.disk_check = m.disk.check;
 
   auto param_options = [&](BoundaryShape shape) {
     ParamOptions po;
@@ -184,6 +182,7 @@ Result run_pipeline(const Mesh& input, const PipelineOptions& o, const Progress&
   }
   for (int v = 0; v < static_cast<int>(r.input_vertex.size()); ++v)
     if (r.input_vertex[v] == o.source) r.source = v;
+  const MeshConnectivity connectivity = build_mesh_connectivity(r.mesh);
   const Topology topo = compute_topology(r.mesh);
   r.genus = topo.genus;
   r.boundary_loops = topo.boundary_loops;
@@ -199,7 +198,7 @@ Result run_pipeline(const Mesh& input, const PipelineOptions& o, const Progress&
   } else {
     ExactGeodesicOptions go;
     go.progress = progress;
-    r.field = compute_exact_geodesic(r.mesh, r.source, go);
+    r.field = compute_exact_geodesic(r.mesh, connectivity, r.source, go);
   }
   r.geodesic_time = geodesic_clock.seconds();
   if (!r.field.complete) throw AlgorithmError("the exact geodesic field is incomplete");
@@ -216,9 +215,9 @@ Result run_pipeline(const Mesh& input, const PipelineOptions& o, const Progress&
   if (o.classes == ClassRule::Locus) {
     LocusOptions lo;
     lo.classify = co;
-    r.classes = classify_edges_locus(r.mesh, r.field, lo);
+    r.classes = classify_edges_locus(r.mesh, connectivity, r.field, lo);
   } else {
-    r.classes = classify_edges(r.mesh, r.field, co);
+    r.classes = classify_edges(connectivity, r.field, co);
   }
   r.classify_time = classify_clock.seconds();
   progress.poll();
@@ -226,14 +225,15 @@ Result run_pipeline(const Mesh& input, const PipelineOptions& o, const Progress&
     progress.report("homology of the edge classes", 0.0);
     std::vector<uint8_t> rho(r.classes.red.size());
     for (std::size_t e = 0; e < rho.size(); ++e) rho[e] = r.classes.red[e] || r.classes.yellow[e];
-    r.classes.h1_red = homology_rank(r.mesh, r.classes.red);
-    r.classes.h1_rho = homology_rank(r.mesh, rho);
+    const HomologyRanker ranker(connectivity);
+    r.classes.h1_red = ranker.rank(r.classes.red);
+    r.classes.h1_rho = ranker.rank(rho);
   }
 
-  if (o.run_gu2002) r.gu2002 = run_method(r, CutMethod::Gu2002, edge_key, o, progress);
-  if (o.run_crossing) r.crossing = run_method(r, CutMethod::Crossing, edge_key, o, progress);
-  if (o.run_tree_cotree) r.tree_cotree = run_method(r, CutMethod::TreeCotree, edge_key, o, progress);
-  if (o.run_greedy_basis) r.greedy_basis = run_method(r, CutMethod::GreedyBasis, edge_key, o, progress);
+  if (o.run_gu2002) r.gu2002 = run_method(r, connectivity, CutMethod::Gu2002, edge_key, o, progress);
+  if (o.run_crossing) r.crossing = run_method(r, connectivity, CutMethod::Crossing, edge_key, o, progress);
+  if (o.run_tree_cotree) r.tree_cotree = run_method(r, connectivity, CutMethod::TreeCotree, edge_key, o, progress);
+  if (o.run_greedy_basis) r.greedy_basis = run_method(r, connectivity, CutMethod::GreedyBasis, edge_key, o, progress);
   progress.report("done", 1.0);
   return r;
 }

@@ -16,6 +16,8 @@
 #include <imgui_impl_opengl3.h>
 #include <imgui_stdlib.h>
 
+#include "mesh/errors.h"
+#include "pipeline/cut_obj.h"
 #include "viewer/app.h"
 #include "viewer/colormap.h"
 #include "viewer/help_content.h"
@@ -783,7 +785,10 @@ bool App::export_cut_mesh() {
   try {
     // Headless --export-obj writes the name it was given (NOTES.md contract); the panel never overwrites.
     const std::string path = options_.headless() ? ui_.export_path : unique_output_path(ui_.export_path).string();
-    save_obj(path, scene_->result->mesh, &p->obj_uv);
+    const MethodResult* method = scene_->result->method(ui_.slot_method[ui_.export_method]);
+    const std::optional<ParamResult>& param = ui_.param_circle ? method->circle : method->square;
+    if (!param) throw AlgorithmError("export: the parameterization is missing from the result");
+    write_cut_obj(path, scene_->model->mesh, *scene_->result, *method, &*param);
     if (!options_.headless()) notify_written(path);
     return true;
   } catch (const std::exception& e) {

@@ -1,6 +1,7 @@
 #include "viewer/scene_data.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -51,8 +52,7 @@ ParamDisplay make_param_display(const ModelData& model, const Result& r, const D
 
   d.corner_uv.assign(3 * model.triangles.size(), glm::vec2(0.0f));
   d.corner_stretch.assign(3 * model.triangles.size(), -1.0f);
-  d.obj_uv.uv = param.uv;
-  d.obj_uv.face_uv.resize(n_faces);
+  std::vector<std::array<int, 3>> face_uv(n_faces);  // disk vertex of each corner of each face
   glm::vec2 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
   for (const Vec2& uv : param.uv) {
     lo = glm::min(lo, glm::vec2(float(uv[0]), float(uv[1])));
@@ -72,7 +72,7 @@ ParamDisplay make_param_display(const ModelData& model, const Result& r, const D
       for (int j = 0; j < 3; ++j)
         if (disk.input_vertex[dv[j]] == mv[k]) found = dv[j];
       require(found >= 0, "disk face corners do not match the mesh face");
-      d.obj_uv.face_uv[f][k] = found;
+      face_uv[f][k] = found;
     }
     const int F = to_input_face(r, f);
     require(F >= 0 && F < static_cast<int>(model.triangles.size()), "input face out of range");
@@ -82,7 +82,7 @@ ParamDisplay make_param_display(const ModelData& model, const Result& r, const D
       const int a = model.triangles[F][k];
       int corner = -1;
       for (int j = 0; j < 3; ++j)
-        if (to_input_vertex(r, mv[j]) == a) corner = d.obj_uv.face_uv[f][j];
+        if (to_input_vertex(r, mv[j]) == a) corner = face_uv[f][j];
       require(corner >= 0, "mesh face corners do not match the input face");
       d.corner_uv[3 * F + k] = glm::vec2(float(param.uv[corner][0]), float(param.uv[corner][1]));
       d.corner_stretch[3 * F + k] = std::isfinite(s) ? s : 1e30f;

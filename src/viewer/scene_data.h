@@ -61,7 +61,6 @@ struct ParamDisplay {
   double l2 = 0, linf = 0;
   int flipped = 0, iterations = 0;
   float stretch_max_shown = 2.0f;             // colour scale top of the stretch map
-  ObjUV obj_uv;                               // for export of the cut mesh (faces of Result::mesh)
 };
 
 struct MethodDisplay {

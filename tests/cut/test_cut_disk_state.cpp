@@ -9,22 +9,16 @@
 
 #include "cut/cut_disk_state.h"
 #include "cut/cut_open.h"
-#include "cut/mesh_arrays.h"
+#include "mesh/mesh_connectivity.h"
 #include "cut_test_util.h"
 #include "mesh/shapes.h"
 
 namespace hcut {
 namespace {
 
-std::vector<int> next_halfedges(const Mesh& mesh) {
-  std::vector<int> next(mesh.n_halfedges());
-  for (auto h : mesh.halfedges()) next[h.idx()] = mesh.next_halfedge_handle(h).idx();
-  return next;
-}
-
 // A path from s to t over edges that are uncut or in `own`, through no vertex of another cut edge
 // (s and t excepted): Dijkstra with random positive edge weights.
-std::vector<int> random_path(const detail::MeshArrays& a, const std::vector<uint8_t>& cut,
+std::vector<int> random_path(const MeshConnectivity& a, const std::vector<uint8_t>& cut,
                              const std::vector<uint8_t>& own, int s, int t, std::mt19937& rng) {
   std::uniform_real_distribution<double> weight(0.01, 1.0);
   std::vector<double> w(a.n_edges);
@@ -62,9 +56,8 @@ std::vector<int> random_path(const detail::MeshArrays& a, const std::vector<uint
 // Replaces the half of the loop `loop` (cut edges from its first vertex back to it) starting at its
 // first vertex by random paths, many times, with the cross-check on.
 void exercise(const Mesh& mesh, CutGraph cut, const std::vector<int>& loop_vertices, int& kept, int& refused) {
-  const detail::MeshArrays a = detail::build_mesh_arrays(mesh);
-  const std::vector<int> next = next_halfedges(mesh);
-  detail::CutDiskState state(a, next, cut.in_cut);
+  const MeshConnectivity a = build_mesh_connectivity(mesh);
+  detail::CutDiskState state(a, cut.in_cut);
   ASSERT_TRUE(state.opens_to_disk_whole());
   state.cross_check = true;
   std::mt19937 rng(7);

@@ -253,7 +253,7 @@ TEST(FieldAssembly, CloseGapsClosesRoundOffGapsOnly) {
 
 TEST(MeshGeometry, ApexesLengthsAndPseudoSourcesOfACube) {
   const Mesh m = make_cube({});
-  const Geometry g = build_geometry(m);
+  const Geometry g = build_geometry(m, build_mesh_connectivity(m));
   ASSERT_EQ(g.nv, int(m.n_vertices()));
   ASSERT_EQ(g.ne, int(m.n_edges()));
   for (int h = 0; h < 2 * g.ne; ++h) {
@@ -292,7 +292,7 @@ TEST(MeshGeometry, ApexesLengthsAndPseudoSourcesOfACube) {
 TEST(MeshGeometry, BoundaryVerticesArePseudoSources) {
   GridOptions o;
   const Mesh m = make_grid(o);
-  const Geometry g = build_geometry(m);
+  const Geometry g = build_geometry(m, build_mesh_connectivity(m));
   for (int v = 0; v < g.nv; ++v) {
     const bool boundary = m.is_boundary(m.vertex_handle(v));
     EXPECT_EQ(bool(g.boundary[v]), boundary);

@@ -8,6 +8,7 @@
 
 #include "geodesic/bulk_memory.h"
 #include "mesh/mesh.h"
+#include "mesh/mesh_connectivity.h"
 
 namespace hcut::geodesic_detail {
 
@@ -38,9 +39,9 @@ struct Geometry {
   }
 };
 
-// Precondition: a triangle mesh with OpenMesh's halfedge numbering (halfedge(e, 0) == 2e); throws
-// hcut::AlgorithmError otherwise.
-Geometry build_geometry(const Mesh& mesh);
+// The packed arrays of `mesh`, whose connectivity and cached lengths and angles are `connectivity`
+// (built from the same mesh).
+Geometry build_geometry(const Mesh& mesh, const MeshConnectivity& connectivity);
 
 // Median of the positive finite edge lengths (1 when there is none).
 double median_edge_length(const Geometry& g);

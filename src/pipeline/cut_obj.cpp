@@ -1,10 +1,10 @@
-#include "cli/cut_obj.h"
+#include "pipeline/cut_obj.h"
 
 #include <cstdio>
 
 #include "mesh/mesh_io.h"
 
-namespace hcut::cli {
+namespace hcut {
 
 void write_cut_obj(const std::string& path, const Mesh& input, const Result& result, const MethodResult& method,
                    const ParamResult* uv) {
@@ -39,4 +39,4 @@ void write_cut_obj(const std::string& path, const Mesh& input, const Result& res
   write_file_atomically(path, s);
 }
 
-}  // namespace hcut::cli
+}  // namespace hcut
