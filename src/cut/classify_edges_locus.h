@@ -35,15 +35,17 @@
 // gives spurious angles O(ε). The default, 1 degree, is far above the noise and keeps the branches
 // of near-flat vertices out of red.
 // Cost: the classes need each window's parent (found on edge_p by its unfolded image) and 2g bits
-// per window; about 2 s extra for 5M windows (110K faces, genus 2).
+// per window, on top of the paper rule's one pass (docs/performance.md has the figures).
 #pragma once
+
+#include <numbers>
 
 #include "cut/classify_edges.h"
 
 namespace hcut {
 
 struct LocusOptions {
-  double angle_threshold = 1.0 * 3.14159265358979323846 / 180.0;  // radians, in (0, π)
+  double angle_threshold = 1.0 * std::numbers::pi / 180.0;  // radians, in (0, π)
   bool include_green = true;    // add the paper's green edges (5.1)
   bool vertex_rule = true;      // also mark edges at locus vertices (see above)
   bool class_rule = true;       // also count meetings of paths of different homology class

@@ -1,4 +1,4 @@
-#include "cut/cut_disk_state.h"
+#include "cut/detail/cut_disk_state.h"
 
 #include <algorithm>
 #include <stdexcept>

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "cut/cut_disk_state.h"
+#include "cut/detail/cut_disk_state.h"
 #include "cut/disk_check.h"
 #include "mesh/errors.h"
 #include "mesh/mesh_connectivity.h"

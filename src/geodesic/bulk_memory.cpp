@@ -14,9 +14,8 @@ constexpr std::size_t kHugePage = std::size_t(2) << 20;
 
 // Sizes are rounded up to a power of two (at least 4 KB): untouched pages cost no memory (a huge
 // page, though, is backed whole once touched: the engine's pool blocks are whole huge pages), and
-// blocks of one class can be handed from one computation to the next (classes of whole huge pages
-// instead made fields of slightly different sizes miss the cache: 13% of a run in page clearing on
-// a 20K-face mesh, perf).
+// blocks of one class can be handed from one computation to the next (with classes of whole huge
+// pages, fields of slightly different sizes would miss the cache and clear fresh pages each run).
 std::size_t size_class(std::size_t bytes) {
   std::size_t c = 4096;
   while (c < bytes && c <= (std::size_t(-1) >> 1)) c <<= 1;
@@ -24,9 +23,8 @@ std::size_t size_class(std::size_t bytes) {
 }
 
 // Recently freed blocks, kept for the next computation (a batch over sources, the viewer's next
-// click): a fresh block costs the kernel's page faults and zeroing again, which on small meshes was
-// a quarter of a whole geodesic run (perf, rotor.off). Bounded, so memory is given back when the
-// fields get big.
+// click): a fresh block costs the kernel's page faults and zeroing again, a large part of a whole
+// geodesic run on small meshes. Bounded, so memory is given back when the fields get big.
 class BlockCache {
  public:
   void* take(std::size_t bytes) {

@@ -3,7 +3,7 @@
 // Why not plain new / std::vector: a field on a 100K-face mesh holds millions of windows, written
 // once. Value-initialising them first (std::vector::resize) doubles the memory traffic, and on this
 // kind of virtual machine the 4 KB page faults of a fresh multi-megabyte buffer cost as much as the
-// writes themselves (measured with perf: a third of a whole geodesic run on cow.off). So buffers of
+// writes themselves (docs/performance.md). So buffers of
 // at least one huge page are 2 MB aligned and advised as transparent huge pages (MADV_HUGEPAGE;
 // ignored where the kernel does not offer them), and elements are default-initialised, not
 // zeroed: every field of a window is written by the engine before it is read. Sizes are rounded up

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "geodesic/detail/tolerances.h"
 #include "mesh/errors.h"
@@ -70,7 +71,7 @@ Geometry build_geometry(const Mesh& mesh, const MeshConnectivity& c) {
   }
   // Saddles: total angle above 2π. The corner at v in the face of an outgoing halfedge h is the one
   // opposite next(h).
-  const double threshold = 2 * kPi * (1 - kFlatTol);
+  const double threshold = 2 * std::numbers::pi * (1 - kFlatTol);
   for (int v = 0; v < g.nv; ++v) {
     if (g.boundary[v] || g.pseudo[v]) {
       g.pseudo[v] = 1;

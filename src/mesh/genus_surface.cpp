@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -150,7 +151,7 @@ int improve_by_flips(Mesh& mesh) {
     const auto a0 = mesh.to_vertex_handle(mesh.next_halfedge_handle(h));
     const auto a1 = mesh.to_vertex_handle(mesh.next_halfedge_handle(g));
     const Vec3 p0 = mesh.point(v0), p1 = mesh.point(v1), q0 = mesh.point(a0), q1 = mesh.point(a1);
-    if (corner_angle(q0, p0, p1) + corner_angle(q1, p0, p1) <= M_PI + 1e-9) continue;  // already Delaunay
+    if (corner_angle(q0, p0, p1) + corner_angle(q1, p0, p1) <= std::numbers::pi + 1e-9) continue;  // already Delaunay
     // Old faces (v1, v0, a0), (v0, v1, a1); new ones (a0, v1, a1), (v0, a0, a1).
     const Vec3 n_h = OpenMesh::cross(p0 - p1, q0 - p1).normalized();
     const Vec3 n_g = OpenMesh::cross(p1 - p0, q1 - p0).normalized();
@@ -214,7 +215,7 @@ double min_triangle_angle_deg(const Mesh& mesh, double* mean_min_angle_deg) {
     int k = 0;
     for (auto u : mesh.fv_range(fh)) q[k++] = mesh.point(u);
     const double a = std::min({corner_angle(q[0], q[1], q[2]), corner_angle(q[1], q[2], q[0]),
-                               corner_angle(q[2], q[0], q[1])}) * 180.0 / M_PI;
+                               corner_angle(q[2], q[0], q[1])}) * 180.0 / std::numbers::pi;
     smallest = std::min(smallest, a);
     sum += a;
   }

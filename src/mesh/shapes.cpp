@@ -1,6 +1,7 @@
 #include "mesh/shapes.h"
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -56,7 +57,7 @@ Mesh make_cylinder(const CylinderOptions& o) {
   PolygonSoup soup;
   for (int j = 0; j <= o.m; ++j)
     for (int i = 0; i < o.n; ++i) {
-      const double t = 2 * M_PI * i / o.n;
+      const double t = 2 * std::numbers::pi * i / o.n;
       soup.points.emplace_back(o.radius * std::cos(t), o.radius * std::sin(t), o.height * j / o.m);
     }
   auto id = [&](int i, int j) { return j * o.n + (i % o.n); };
@@ -71,7 +72,7 @@ Mesh make_cone(const ConeOptions& o) {
   soup.points.emplace_back(0.0, 0.0, o.height);
   for (int j = 1; j <= o.m; ++j)
     for (int i = 0; i < o.n; ++i) {
-      const double t = 2 * M_PI * i / o.n, rho = o.radius * j / o.m;
+      const double t = 2 * std::numbers::pi * i / o.n, rho = o.radius * j / o.m;
       soup.points.emplace_back(rho * std::cos(t), rho * std::sin(t), o.height * (1.0 - double(j) / o.m));
     }
   auto id = [&](int i, int j) { return 1 + (j - 1) * o.n + (i % o.n); };
@@ -132,7 +133,7 @@ PolygonSoup torus_soup(int n, int m, double R, double r) {
   PolygonSoup soup;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < m; ++j) {
-      const double t = 2 * M_PI * i / n, p = 2 * M_PI * j / m;
+      const double t = 2 * std::numbers::pi * i / n, p = 2 * std::numbers::pi * j / m;
       soup.points.emplace_back((R + r * std::cos(p)) * std::cos(t), (R + r * std::cos(p)) * std::sin(t),
                                r * std::sin(p));
     }

@@ -321,7 +321,7 @@ ParamResult parameterize_sliding_boundary(const Mesh& disk, const std::vector<in
     // Straight sides squeezed a thin part of the disk to zero area: the arc boundary's curved
     // sides do not (boundary_map.h).
     ParamOptions arc;
-    arc.shape = options.shape;
+    arc.boundary_map.shape = options.shape;
     arc.eta = options.eta;
     arc.max_iterations = options.max_iterations;
     arc.solver = options.solver;

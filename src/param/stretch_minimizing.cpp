@@ -98,7 +98,7 @@ ParamResult parameterize_stretch_minimizing(const Mesh& disk, const std::vector<
   // Hook: the optimized boundary runs the same iteration with sliding boundary vertices.
   if (options.boundary == BoundaryPlacement::Optimized) {
     SlidingBoundaryOptions sliding;
-    sliding.shape = options.shape;
+    sliding.shape = options.boundary_map.shape;
     sliding.eta = options.eta;
     sliding.max_iterations = options.max_iterations;
     sliding.solver = options.solver;
@@ -106,13 +106,12 @@ ParamResult parameterize_stretch_minimizing(const Mesh& disk, const std::vector<
   }
   progress.poll();
   progress.report("param", 0.0);
-  const BoundaryMap map = map_boundary(disk, boundary_loop, input_vertex,
-                                       {options.shape, options.bulge_dividing_edges});
+  const BoundaryMap map = map_boundary(disk, boundary_loop, input_vertex, options.boundary_map);
   FixedBoundarySolver solver(disk, map.loop, map.position, options.solver);
   std::vector<double> w = mean_value_weights(disk);
 
   ParamResult best;
-  best.shape = options.shape;
+  best.shape = options.boundary_map.shape;
   best.corners = map.corners;
   best.bulged_chords = map.bulged_chords;
   best.uv = solver.solve(w);

@@ -35,12 +35,13 @@
 namespace hcut {
 
 struct ParamOptions {
-  BoundaryShape shape = BoundaryShape::Square;
-  bool bulge_dividing_edges = true;  // square only; see boundary_map.h
+  // The fixed boundary (boundary_map.h): square or circle, bulged dividing edges and the sides'
+  // sagitta (square only).
+  BoundaryMapOptions boundary_map;
   double eta = 1.0;                  // exponent of the reweighting
   int max_iterations = 30;           // reweighting solves after the mean-value one (0: mean-value only)
   FixedBoundarySolverOptions solver; // the linear backend of every solve
-  // Optimized: parameterize_sliding_boundary() with these options (bulge_dividing_edges ignored).
+  // Optimized: parameterize_sliding_boundary() with these options (boundary_map's shape only).
   BoundaryPlacement boundary = BoundaryPlacement::Arc;
 };
 

@@ -94,7 +94,7 @@ MethodResult run_method(const Result& r, const MeshConnectivity& connectivity, C
 
   auto param_options = [&](BoundaryShape shape) {
     ParamOptions po;
-    po.shape = shape;
+    po.boundary_map.shape = shape;
     po.boundary = o.boundary;
     return po;
   };

@@ -4,14 +4,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <numbers>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "mesh/errors.h"
 
 namespace hcut::view {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kMaxPitch = kPi / 2 - 1e-3;
+constexpr double kMaxPitch = std::numbers::pi / 2 - 1e-3;
 }  // namespace
 
 void Camera::fit(const glm::dvec3& lo, const glm::dvec3& hi) {
@@ -30,7 +30,7 @@ void Camera::fit(const glm::dvec3& lo, const glm::dvec3& hi) {
   if (ext.y < ext.x && ext.y < ext.z && ext.y < 0.7 * std::min(ext.x, ext.z)) {
     s.pitch = 1.1;  // from above
   } else if (ext.x < ext.z && ext.x < 0.7 * std::min(ext.y, ext.z)) {
-    s.yaw = kPi / 2;  // from +X
+    s.yaw = std::numbers::pi / 2;  // from +X
   }
   state_ = s;
   home_ = s;
@@ -85,10 +85,10 @@ void Camera::frame(std::span<const glm::vec3> points, double aspect, double fill
 }
 
 void Camera::orbit(double dx, double dy, double viewport_height) {
-  const double rate = kPi / std::max(viewport_height, 1.0);
+  const double rate = std::numbers::pi / std::max(viewport_height, 1.0);
   state_.yaw -= dx * rate;
   state_.pitch = std::clamp(state_.pitch + dy * rate, -kMaxPitch, kMaxPitch);
-  state_.yaw = std::remainder(state_.yaw, 2 * kPi);
+  state_.yaw = std::remainder(state_.yaw, 2 * std::numbers::pi);
 }
 
 void Camera::pan(double dx, double dy, double viewport_height) {
@@ -206,8 +206,8 @@ CameraState camera_from_json(const std::string& text, const std::string& what) {
   if (text.compare(o, 4, "true") == 0) s.orthographic = true;
   else if (text.compare(o, 5, "false") == 0) s.orthographic = false;
   else throw InputError(what + ": camera JSON: \"orthographic\" is not true or false");
-  if (!(s.distance > 0) || !(s.scene_radius > 0) || !(s.fov_y > 0 && s.fov_y < kPi) ||
-      std::abs(s.pitch) >= kPi / 2)
+  if (!(s.distance > 0) || !(s.scene_radius > 0) || !(s.fov_y > 0 && s.fov_y < std::numbers::pi) ||
+      std::abs(s.pitch) >= std::numbers::pi / 2)
     throw InputError(what + ": camera JSON: values out of range");
   return s;
 }

@@ -57,7 +57,7 @@ void run(const std::string& name, const test::TestDisk& d, int repeats) {
     b.shape = shape;
     const Time t_mv = best_of(repeats, [&] { mv = parameterize_mean_value(d.mesh, d.boundary_loop, d.input_vertex, b); });
     ParamOptions o;
-    o.shape = shape;
+    o.boundary_map.shape = shape;
     const Time t_sm = best_of(repeats, [&] { sm = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o); });
     std::printf("%-20s %-6s %6.0f faces | mean-value cpu %6.3f s (%5.2f us/face) wall %6.3f s, L2 %.4f | "
                 "stretch-min cpu %6.3f s (%5.2f us/face) wall %6.3f s, iterations %d (solves %d, kept %d), L2 %.4f Linf %.3f "

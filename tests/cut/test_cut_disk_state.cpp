@@ -7,7 +7,7 @@
 #include <queue>
 #include <random>
 
-#include "cut/cut_disk_state.h"
+#include "cut/detail/cut_disk_state.h"
 #include "cut/cut_open.h"
 #include "mesh/mesh_connectivity.h"
 #include "cut_test_util.h"

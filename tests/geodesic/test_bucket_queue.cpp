@@ -1,4 +1,4 @@
-// BucketQueue (src/geodesic/bucket_queue.h): every entry comes out exactly once, in key order up to
+// BucketQueue (src/geodesic/detail/bucket_queue.h): every entry comes out exactly once, in key order up to
 // one bucket width, including keys far beyond the buckets (the heap and the rebase) and keys that
 // fall below the current bucket by round-off; and the work to find the next entry stays bounded
 // however sparse the keys are.
@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "geodesic/bucket_queue.h"
+#include "geodesic/detail/bucket_queue.h"
 
 namespace hcut {
 namespace {

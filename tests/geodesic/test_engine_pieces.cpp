@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <set>
 #include <vector>
@@ -277,7 +278,7 @@ TEST(MeshGeometry, ApexesLengthsAndPseudoSourcesOfACube) {
     double angle = 0;
     for (const auto h : m.vih_range(m.vertex_handle(v)))
       if (!m.is_boundary(h)) angle += m.calc_sector_angle(h);  // the corner at to_vertex(h)
-    const bool flat_or_saddle = angle > 2 * kPi * (1 - 2 * kFlatTol);
+    const bool flat_or_saddle = angle > 2 * std::numbers::pi * (1 - 2 * kFlatTol);
     EXPECT_EQ(bool(g.pseudo[v]), flat_or_saddle) << v << " angle " << angle;
   }
   Vec3 lo = m.point(m.vertex_handle(0)), hi = lo;

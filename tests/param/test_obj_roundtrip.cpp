@@ -107,7 +107,7 @@ ObjStretch stretch_from_obj(const std::string& path) {
 
 void roundtrip(const test::TestDisk& d, BoundaryShape shape, const std::string& what) {
   ParamOptions o;
-  o.shape = shape;
+  o.boundary_map.shape = shape;
   const ParamResult r = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o);
   // One file per case and process: ctest runs this file's tests in parallel processes, and a
   // shared name let one test remove or rewrite the file while another read it (a NaN re-read

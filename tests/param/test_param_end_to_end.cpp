@@ -35,7 +35,7 @@ void check_model(const std::string& file) {
       const DiskMesh disk = cut_open(mesh, cut);
       for (BoundaryShape shape : {BoundaryShape::Square, BoundaryShape::Circle}) {
         ParamOptions o;
-        o.shape = shape;
+        o.boundary_map.shape = shape;
         const ParamResult r = parameterize_stretch_minimizing(disk.mesh, disk.boundary_loop, disk.input_vertex, o);
         const char* sname = shape == BoundaryShape::Square ? "square" : "circle";
         SCOPED_TRACE(file + " source " + std::to_string(source) + (crossing ? " crossing " : " gu2002 ") + sname);

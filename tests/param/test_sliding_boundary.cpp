@@ -30,7 +30,7 @@ void expect_optimized(const TestDisk& d, BoundaryShape shape, const char* what) 
   EXPECT_GT(r.polish_sweeps, 0);
   // the same as the hook in parameterize_stretch_minimizing
   ParamOptions po;
-  po.shape = shape;
+  po.boundary_map.shape = shape;
   po.boundary = BoundaryPlacement::Optimized;
   EXPECT_EQ(parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, po).stretch.l2, r.stretch.l2);
   // a true square / circle, boundary order kept

@@ -23,7 +23,7 @@ const char* name(BoundaryShape s) { return s == BoundaryShape::Square ? "square"
 // Everything the iteration promises, for one disk and shape.
 ParamResult check_disk(const TestDisk& d, BoundaryShape shape, const std::string& what) {
   ParamOptions o;
-  o.shape = shape;
+  o.boundary_map.shape = shape;
   const ParamResult r = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o);
   SCOPED_TRACE(what + " " + name(shape));
   EXPECT_EQ(r.shape, shape);
@@ -120,7 +120,7 @@ TEST(StretchMinimizing, FlippedStartIsReturnedAsIs) {
   // Without bulging, the strip with an ear on one side starts with a zero-area face.
   TestDisk d = test::make_grid(15, 8, 2.0, 1.0, [](double, double) { return 0.0; });
   ParamOptions o;
-  o.bulge_dividing_edges = false;
+  o.boundary_map.bulge_dividing_edges = false;
   const ParamResult r = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o);
   EXPECT_GT(r.stretch.flipped, 0);
   EXPECT_TRUE(std::isinf(r.stretch.l2));

@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "geodesic/bucket_queue.h"
+#include "geodesic/detail/bucket_queue.h"
 #include "geodesic/detail/field_assembly.h"
 #include "geodesic/detail/mesh_geometry.h"
 #include "geodesic/detail/pool_window.h"

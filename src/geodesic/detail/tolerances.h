@@ -3,11 +3,11 @@
 #pragma once
 
 #include <limits>
+#include <numbers>
 
 namespace hcut::geodesic_detail {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kPi = 3.14159265358979323846;
 // Windows narrower than kSliver * L are dropped; gaps up to kGapClose * L left by dropped slivers are
 // closed in the output (the distance is 1-Lipschitz, so this moves distances by at most that much).
 constexpr double kSliver = 1e-13;

@@ -29,7 +29,7 @@
 
 #include "geodesic/bulk_memory.h"
 #include "geodesic/queue_work_stats.h"
-#include "geodesic/window_queue.h"
+#include "geodesic/detail/window_queue.h"
 
 namespace hcut {
 
