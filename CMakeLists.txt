@@ -30,7 +30,12 @@ else()
 endif()
 option(HCUT_BUILD_PYTHON "Build the Python module hcut (pybind11, numpy)" ${hcut_python_default})
 
-add_compile_options(-Wall -Wextra)
+add_compile_options(-Wall -Wextra -Wshadow)
+# CI's Release build turns warnings into errors (scripts/run-tests.sh), so none creep in.
+option(HCUT_WERROR "Treat compiler warnings as errors" OFF)
+if(HCUT_WERROR)
+  add_compile_options(-Werror)
+endif()
 if(HCUT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

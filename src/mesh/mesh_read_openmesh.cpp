@@ -123,7 +123,7 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
   std::istringstream header(content.substr(0, end));
   std::string line, format;
   long long nv = -1, nf = -1;
-  int number = 0;
+  int line_number = 0;
   struct Element {
     std::string name;
     long long count = 0;
@@ -138,13 +138,13 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
                                                "float", "double", "int8",   "uint8",  "int16",   "uint16",
                                                "int32", "uint32", "float32", "float64"};
   while (std::getline(header, line)) {
-    ++number;
+    ++line_number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream words(line);
     std::string w;
     if (!(words >> w)) continue;
-    const std::string where = "PLY header line " + std::to_string(number) + " ('" + line.substr(0, 60) + "')";
-    if (number == 1 || w == "comment" || w == "obj_info") continue;
+    const std::string where = "PLY header line " + std::to_string(line_number) + " ('" + line.substr(0, 60) + "')";
+    if (line_number == 1 || w == "comment" || w == "obj_info") continue;
     if (w == "format") {
       // The version must be a number: "=.0" made OpenMesh's header parser loop forever
       // (found by fuzz_load_ply_binary). And it must be 1.0, the only PLY version: OpenMesh hung
