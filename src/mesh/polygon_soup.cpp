@@ -48,8 +48,11 @@ void check_points(int nv, const PointAt& point, const std::function<void(const s
   }
 }
 
-Mesh build_triangle_mesh(int nv, const PointAt& point, std::vector<std::array<int, 3>>& tris,
-                         std::vector<int>& origin, const std::string& name, LoadReport& rep);
+// Triangle t's corners, as given (TriangleCorners(t) -> std::array<int, 3>), and the input face it
+// came from (FaceOrigin(t) -> int).
+template <typename TriangleCorners, typename FaceOrigin>
+Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCorners& tri, const FaceOrigin& origin,
+                         const std::string& name, LoadReport& rep);
 
 }  // namespace
 
@@ -103,7 +106,10 @@ Mesh mesh_from_soup(const PolygonSoup& soup, const std::string& name, LoadReport
                            "(first: face " + std::to_string(first_degenerate_polygon) +
                            "); triangulated anyway");
 
-  return build_triangle_mesh(nv, point, tris, origin, name, rep);
+  rep.face_origin = std::move(origin);
+  return build_triangle_mesh(
+      nv, static_cast<int>(tris.size()), point, [&tris](int t) { return tris[t]; },
+      [&rep](int t) { return rep.face_origin[t]; }, name, rep);
 }
 
 Mesh mesh_from_triangles(int n_points, const PointAt& point, int n_triangles, const TriangleAt& triangle,
@@ -115,8 +121,7 @@ Mesh mesh_from_triangles(int n_points, const PointAt& point, int n_triangles, co
   rep.input_faces = n_triangles;
   if (n_triangles <= 0) fail(n_points ? "the mesh has vertices but no faces" : "the mesh has no vertices and no faces");
   check_points(n_points, point, fail);
-  std::vector<std::array<int, 3>> tris(n_triangles);
-  std::vector<int> origin(n_triangles);
+  // Indices are checked here, then read in place again by each check (no copy of the triangles).
   for (int t = 0; t < n_triangles; ++t) {
     const std::array<int64_t, 3> c = triangle(t);
     for (int k = 0; k < 3; ++k)
@@ -125,45 +130,53 @@ Mesh mesh_from_triangles(int n_points, const PointAt& point, int n_triangles, co
              ", out of range (the mesh has " + std::to_string(n_points) + " vertices)");
     if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2])
       fail("face " + std::to_string(t) + " repeats vertex " + std::to_string(c[0] == c[1] || c[0] == c[2] ? c[0] : c[1]));
-    tris[t] = {static_cast<int>(c[0]), static_cast<int>(c[1]), static_cast<int>(c[2])};
-    origin[t] = t;
   }
-  return build_triangle_mesh(n_points, point, tris, origin, name, rep);
+  const auto corners = [&triangle](int t) {
+    const std::array<int64_t, 3> c = triangle(t);
+    return std::array<int, 3>{static_cast<int>(c[0]), static_cast<int>(c[1]), static_cast<int>(c[2])};
+  };
+  Mesh mesh = build_triangle_mesh(n_points, n_triangles, point, corners, [](int t) { return t; }, name, rep);
+  rep.face_origin.resize(n_triangles);
+  std::iota(rep.face_origin.begin(), rep.face_origin.end(), 0);
+  return mesh;
 }
 
 namespace {
 
 // Checks the triangles (duplicates, non-manifold edges and vertices, orientability), re-orients them
-// consistently and builds the mesh. tris and origin are consumed.
-Mesh build_triangle_mesh(int nv, const PointAt& point, std::vector<std::array<int, 3>>& tris,
-                         std::vector<int>& origin, const std::string& name, LoadReport& rep) {
+// consistently and builds the mesh. The triangles are read through `tri`, never copied: the
+// re-orientation is a flag per triangle, applied as the mesh is built.
+template <typename TriangleCorners, typename FaceOrigin>
+Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCorners& tri, const FaceOrigin& origin,
+                         const std::string& name, LoadReport& rep) {
   auto fail = [&](const std::string& what) { throw InputError(name + ": " + what); };
-  const int nt = static_cast<int>(tris.size());
   // Duplicate faces: the same vertex set twice.
   {
     std::vector<std::pair<std::array<int, 3>, int>> sorted(nt);
     for (int t = 0; t < nt; ++t) {
-      auto s = tris[t];
+      auto s = tri(t);
       std::sort(s.begin(), s.end());
       sorted[t] = {s, t};
     }
     std::sort(sorted.begin(), sorted.end());
     for (int i = 1; i < nt; ++i)
       if (sorted[i].first == sorted[i - 1].first)
-        fail("faces " + std::to_string(origin[sorted[i - 1].second]) + " and " +
-             std::to_string(origin[sorted[i].second]) + " are duplicates (both use vertices " +
+        fail("faces " + std::to_string(origin(sorted[i - 1].second)) + " and " +
+             std::to_string(origin(sorted[i].second)) + " are duplicates (both use vertices " +
              list_vertices(sorted[i].first) + ")");
   }
 
   // Edges: at most two faces each.
   std::vector<EdgeUse> uses;
   uses.reserve(3 * static_cast<size_t>(nt));
-  for (int t = 0; t < nt; ++t)
+  for (int t = 0; t < nt; ++t) {
+    const std::array<int, 3> c = tri(t);
     for (int k = 0; k < 3; ++k) {
-      const int a = tris[t][k], b = tris[t][(k + 1) % 3];
+      const int a = c[k], b = c[(k + 1) % 3];
       const uint64_t lo = std::min(a, b), hi = std::max(a, b);
       uses.push_back({lo << 32 | hi, t, a < b});
     }
+  }
   std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
     return x.key != y.key ? x.key < y.key : x.tri < y.tri;
   });
@@ -177,8 +190,8 @@ Mesh build_triangle_mesh(int nv, const PointAt& point, std::vector<std::array<in
     while (j < uses.size() && uses[j].key == uses[i].key) ++j;
     if (j - i > 2)
       fail("non-manifold edge at vertices " + edge_name(uses[i].key) + " (" + std::to_string(j - i) +
-           " faces: " + std::to_string(origin[uses[i].tri]) + ", " + std::to_string(origin[uses[i + 1].tri]) +
-           ", " + std::to_string(origin[uses[i + 2].tri]) + (j - i > 3 ? ", ..." : "") + ")");
+           " faces: " + std::to_string(origin(uses[i].tri)) + ", " + std::to_string(origin(uses[i + 1].tri)) +
+           ", " + std::to_string(origin(uses[i + 2].tri)) + (j - i > 3 ? ", ..." : "") + ")");
     if (j - i == 2) interior.push_back({&uses[i], &uses[i + 1]});
     i = j;
   }
@@ -187,8 +200,9 @@ Mesh build_triangle_mesh(int nv, const PointAt& point, std::vector<std::array<in
   {
     UnionFind fans(3 * nt);
     auto corner = [&](int t, int v) {
+      const std::array<int, 3> c = tri(t);
       for (int k = 0; k < 3; ++k)
-        if (tris[t][k] == v) return 3 * t + k;
+        if (c[k] == v) return 3 * t + k;
       return -1;
     };
     for (const auto& [x, y] : interior) {
@@ -198,14 +212,14 @@ Mesh build_triangle_mesh(int nv, const PointAt& point, std::vector<std::array<in
     }
     std::vector<int> root_of_vertex(nv, -1);
     for (int c = 0; c < 3 * nt; ++c) {
-      const int v = tris[c / 3][c % 3];
+      const int v = tri(c / 3)[c % 3];
       const int r = fans.find(c);
       if (root_of_vertex[v] < 0) root_of_vertex[v] = r;
       else if (root_of_vertex[v] != r) {
         // Count the fans for the message.
         std::vector<int> roots;
         for (int c2 = 0; c2 < 3 * nt; ++c2)
-          if (tris[c2 / 3][c2 % 3] == v) roots.push_back(fans.find(c2));
+          if (tri(c2 / 3)[c2 % 3] == v) roots.push_back(fans.find(c2));
         std::sort(roots.begin(), roots.end());
         const auto n_fans = std::unique(roots.begin(), roots.end()) - roots.begin();
         fail("non-manifold vertex " + std::to_string(v) + " (bowtie: " + std::to_string(n_fans) +
@@ -249,12 +263,12 @@ Mesh build_triangle_mesh(int nv, const PointAt& point, std::vector<std::array<in
           queue.push_back(s);
         } else if (flip[s] != want) {
           // Name the shared edge.
-          const auto& a = tris[t];
+          const std::array<int, 3> a = tri(t), b = tri(s);
           int u = -1, w = -1;
           for (int k = 0; k < 3; ++k)
-            if (std::find(tris[s].begin(), tris[s].end(), a[k]) != tris[s].end()) (u < 0 ? u : w) = a[k];
-          fail("the surface is not orientable (like a Moebius strip): faces " + std::to_string(origin[t]) +
-               " and " + std::to_string(origin[s]) + " cannot agree on the direction of edge " +
+            if (std::find(b.begin(), b.end(), a[k]) != b.end()) (u < 0 ? u : w) = a[k];
+          fail("the surface is not orientable (like a Moebius strip): faces " + std::to_string(origin(t)) +
+               " and " + std::to_string(origin(s)) + " cannot agree on the direction of edge " +
                std::to_string(std::min(u, w)) + "-" + std::to_string(std::max(u, w)));
         }
       }
@@ -272,14 +286,19 @@ Mesh build_triangle_mesh(int nv, const PointAt& point, std::vector<std::array<in
   if (rep.faces_flipped)
     rep.warnings.push_back("inconsistent face orientation: " + std::to_string(rep.faces_flipped) +
                            " faces re-oriented to agree with their neighbours");
-  for (int t = 0; t < nt; ++t)
-    if (flip[t]) std::swap(tris[t][1], tris[t][2]);
+  // Triangle t as it goes into the mesh: re-oriented where its component needed it.
+  const auto oriented = [&](int t) {
+    std::array<int, 3> c = tri(t);
+    if (flip[t]) std::swap(c[1], c[2]);
+    return c;
+  };
 
   // Accepted with a warning: zero-area triangles, unreferenced vertices.
   int first_zero = -1;
   for (int t = 0; t < nt; ++t) {
-    const Vec3& a = point(tris[t][0]);
-    const Vec3 e1 = point(tris[t][1]) - a, e2 = point(tris[t][2]) - a;
+    const std::array<int, 3> c = oriented(t);
+    const Vec3 a = point(c[0]);
+    const Vec3 e1 = point(c[1]) - a, e2 = point(c[2]) - a;
     const double scale = std::max({e1.sqrnorm(), e2.sqrnorm(), (e2 - e1).sqrnorm()});
     if (OpenMesh::cross(e1, e2).norm() <= 1e-12 * scale) {
       if (rep.zero_area_faces++ == 0) first_zero = t;
@@ -287,11 +306,14 @@ Mesh build_triangle_mesh(int nv, const PointAt& point, std::vector<std::array<in
   }
   if (rep.zero_area_faces)
     rep.warnings.push_back(std::to_string(rep.zero_area_faces) + " zero-area triangles (first: triangle " +
-                           std::to_string(first_zero) + ", from face " + std::to_string(origin[first_zero]) +
+                           std::to_string(first_zero) + ", from face " + std::to_string(origin(first_zero)) +
                            ")");
   {
     std::vector<char> used(nv, 0);
-    for (const auto& t : tris) used[t[0]] = used[t[1]] = used[t[2]] = 1;
+    for (int t = 0; t < nt; ++t) {
+      const std::array<int, 3> c = tri(t);
+      used[c[0]] = used[c[1]] = used[c[2]] = 1;
+    }
     int first = -1;
     for (int v = 0; v < nv; ++v)
       if (!used[v] && rep.unreferenced_vertices++ == 0) first = v;
@@ -306,13 +328,13 @@ Mesh build_triangle_mesh(int nv, const PointAt& point, std::vector<std::array<in
   for (int i = 0; i < nv; ++i) mesh.add_vertex(point(i));
   std::vector<Mesh::VertexHandle> vh(3);
   for (int t = 0; t < nt; ++t) {
-    for (int k = 0; k < 3; ++k) vh[k] = Mesh::VertexHandle(tris[t][k]);
+    const std::array<int, 3> c = oriented(t);
+    for (int k = 0; k < 3; ++k) vh[k] = Mesh::VertexHandle(c[k]);
     const auto fh = mesh.add_face(vh);
     if (!fh.is_valid() || fh.idx() != t)
       throw AlgorithmError(name + ": could not add validated triangle " + std::to_string(t) + " (" +
-                           list_vertices(tris[t]) + ") to the mesh");
+                           list_vertices(c) + ") to the mesh");
   }
-  rep.face_origin = std::move(origin);
   return mesh;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -138,48 +139,41 @@ MethodResult run_method(const Result& r, const MeshConnectivity& connectivity, C
   return m;
 }
 
-}  // namespace
-
-const char* cut_method_name(CutMethod method) {
-  switch (method) {
-    case CutMethod::Gu2002: return "gu2002";
-    case CutMethod::Crossing: return "crossing";
-    case CutMethod::TreeCotree: return "tree-cotree";
-    case CutMethod::GreedyBasis: return "greedy-basis";
-  }
-  return "?";
+void check_source(int n_vertices, int source) {
+  if (source < 0 || source >= n_vertices)
+    throw InputError("source vertex " + std::to_string(source) + " out of range (the mesh has " +
+                     std::to_string(n_vertices) + " vertices)");
 }
 
-bool parse_cut_method(const std::string& name, CutMethod& method) {
-  for (CutMethod m : {CutMethod::Gu2002, CutMethod::Crossing, CutMethod::TreeCotree, CutMethod::GreedyBasis})
-    if (name == cut_method_name(m)) {
-      method = m;
-      return true;
-    }
-  return false;
+// Whether every vertex and face of `mesh` is in the face-connected component of `vertex` (then that
+// component is the mesh, index for index). InputError for a vertex used by no face.
+bool component_is_whole_mesh(const Mesh& mesh, int vertex) {
+  const ComponentLabels labels = label_components(mesh);
+  const int c = labels.vertex[vertex];
+  if (c < 0) throw InputError("vertex " + std::to_string(vertex) + " is used by no face (it is part of no component)");
+  return labels.count == 1 &&
+         std::all_of(labels.vertex.begin(), labels.vertex.end(), [c](int l) { return l == c; });
 }
 
-const MethodResult* Result::method(CutMethod m) const {
-  const std::optional<MethodResult>* slot = m == CutMethod::Gu2002     ? &gu2002
-                                            : m == CutMethod::Crossing ? &crossing
-                                            : m == CutMethod::TreeCotree ? &tree_cotree
-                                                                         : &greedy_basis;
-  return slot->has_value() ? &**slot : nullptr;
+void set_identity_maps(Result& r) {
+  r.input_vertex.resize(r.mesh.n_vertices());
+  std::iota(r.input_vertex.begin(), r.input_vertex.end(), 0);
+  r.input_face.resize(r.mesh.n_faces());
+  std::iota(r.input_face.begin(), r.input_face.end(), 0);
 }
 
-Result run_pipeline(const Mesh& input, const PipelineOptions& o, const Progress& progress) {
-  const int nv = static_cast<int>(input.n_vertices());
-  if (o.source < 0 || o.source >= nv)
-    throw InputError("source vertex " + std::to_string(o.source) + " out of range (the mesh has " +
-                     std::to_string(nv) + " vertices)");
-  Result r;
-  {
-    // Later steps work on the component that holds v_s (InputError for an unreferenced vertex).
-    Submesh sub = extract_component(input, o.source);
-    r.mesh = std::move(sub.mesh);
-    r.input_vertex = std::move(sub.input_vertex);
-    r.input_face = std::move(sub.input_face);
-  }
+// Replaces r.mesh by the component of `source` in `input` (which may be r.mesh itself).
+void take_component(Result& r, const Mesh& input, int source) {
+  Submesh sub = extract_component(input, source);
+  r.mesh = sub.mesh;
+  r.input_vertex = std::move(sub.input_vertex);
+  r.input_face = std::move(sub.input_face);
+}
+
+
+// Every step after r.mesh (v_s's component) and its maps to the input are set.
+void run_on_component(Result& r, int n_input_vertices, int n_input_faces, const PipelineOptions& o,
+                      const Progress& progress) {
   for (int v = 0; v < static_cast<int>(r.input_vertex.size()); ++v)
     if (r.input_vertex[v] == o.source) r.source = v;
   const MeshConnectivity connectivity = build_mesh_connectivity(r.mesh);
@@ -190,7 +184,8 @@ Result run_pipeline(const Mesh& input, const PipelineOptions& o, const Progress&
   Stopwatch geodesic_clock;
   progress.report("geodesic", 0.0);
   const bool reuse = o.field && o.field->source == o.source && o.field->complete &&
-                     r.mesh.n_vertices() == input.n_vertices() && r.mesh.n_faces() == input.n_faces() &&
+                     static_cast<int>(r.mesh.n_vertices()) == n_input_vertices &&
+                     static_cast<int>(r.mesh.n_faces()) == n_input_faces &&
                      o.field->n_edges() == r.mesh.n_edges();
   if (reuse) {
     r.field = *o.field;
@@ -235,6 +230,61 @@ Result run_pipeline(const Mesh& input, const PipelineOptions& o, const Progress&
   if (o.run_tree_cotree) r.tree_cotree = run_method(r, connectivity, CutMethod::TreeCotree, edge_key, o, progress);
   if (o.run_greedy_basis) r.greedy_basis = run_method(r, connectivity, CutMethod::GreedyBasis, edge_key, o, progress);
   progress.report("done", 1.0);
+}
+
+}  // namespace
+
+const char* cut_method_name(CutMethod method) {
+  switch (method) {
+    case CutMethod::Gu2002: return "gu2002";
+    case CutMethod::Crossing: return "crossing";
+    case CutMethod::TreeCotree: return "tree-cotree";
+    case CutMethod::GreedyBasis: return "greedy-basis";
+  }
+  return "?";
+}
+
+bool parse_cut_method(const std::string& name, CutMethod& method) {
+  for (CutMethod m : {CutMethod::Gu2002, CutMethod::Crossing, CutMethod::TreeCotree, CutMethod::GreedyBasis})
+    if (name == cut_method_name(m)) {
+      method = m;
+      return true;
+    }
+  return false;
+}
+
+const MethodResult* Result::method(CutMethod m) const {
+  const std::optional<MethodResult>* slot = m == CutMethod::Gu2002     ? &gu2002
+                                            : m == CutMethod::Crossing ? &crossing
+                                            : m == CutMethod::TreeCotree ? &tree_cotree
+                                                                         : &greedy_basis;
+  return slot->has_value() ? &**slot : nullptr;
+}
+
+Result run_pipeline(const Mesh& input, const PipelineOptions& o, const Progress& progress) {
+  check_source(static_cast<int>(input.n_vertices()), o.source);
+  Result r;
+  // Later steps work on the component that holds v_s (InputError for an unreferenced vertex).
+  if (component_is_whole_mesh(input, o.source)) {
+    r.mesh = input;
+    set_identity_maps(r);
+  } else {
+    take_component(r, input, o.source);
+  }
+  run_on_component(r, static_cast<int>(input.n_vertices()), static_cast<int>(input.n_faces()), o, progress);
+  return r;
+}
+
+Result run_pipeline(const std::function<Mesh()>& make_input, const PipelineOptions& o, const Progress& progress) {
+  Result r(make_input);
+  const int nv = static_cast<int>(r.mesh.n_vertices()), nf = static_cast<int>(r.mesh.n_faces());
+  check_source(nv, o.source);
+  if (component_is_whole_mesh(r.mesh, o.source)) {
+    set_identity_maps(r);
+  } else {
+    take_component(r, r.mesh, o.source);
+  }
+  run_on_component(r, nv, nf, o, progress);
   return r;
 }
 

@@ -1,5 +1,6 @@
 // hcut.cut -> hcut.CutResult
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "python/bindings.h"
@@ -62,14 +63,8 @@ struct CutResult {
   }
 };
 
-py::array_t<double> uv_array(const std::vector<Vec2>& uv) {
-  py::array_t<double> a({static_cast<py::ssize_t>(uv.size()), py::ssize_t{2}});
-  auto w = a.mutable_unchecked<2>();
-  for (std::size_t i = 0; i < uv.size(); ++i) w(i, 0) = uv[i][0], w(i, 1) = uv[i][1];
-  return a;
-}
-
-CutResult make_result(const Result& r, const MethodResult& mr, const ParamResult* p, const PipelineOptions& o,
+// Per-face and per-vertex vectors of `r` are moved into the arrays (r is spent afterwards).
+CutResult make_result(Result& r, MethodResult& mr, ParamResult* p, const PipelineOptions& o,
                       const std::string& method, const std::string& param) {
   CutResult c;
   c.method = method;
@@ -91,9 +86,9 @@ CutResult make_result(const Result& r, const MethodResult& mr, const ParamResult
     c.boundary = o.boundary == BoundaryPlacement::Optimized ? "optimized" : "arc";
     c.bulged_chords = p->bulged_chords;
     for (double l : p->l2_history) c.l2_history.append(l);
-    c.uv = uv_array(p->uv);
-    c.face_stretch = to_array(p->stretch.face_l2);
-    c.face_stretch_linf = to_array(p->stretch.face_linf);
+    c.uv = take_uv_array(std::move(p->uv));
+    c.face_stretch = take_array(std::move(p->stretch.face_l2));
+    c.face_stretch_linf = take_array(std::move(p->stretch.face_linf));
   }
   c.classes["rule"] = o.classes == ClassRule::Locus ? "locus" : "paper";
   c.classes["green"] = r.classes.n_green;
@@ -112,10 +107,10 @@ CutResult make_result(const Result& r, const MethodResult& mr, const ParamResult
   const Mesh& disk = mr.disk.mesh;
   c.disk_V = vertex_array(disk);
   c.disk_F = face_array(disk);
-  std::vector<int> to_input(mr.disk.input_vertex.size());
-  for (std::size_t i = 0; i < to_input.size(); ++i) to_input[i] = r.input_vertex[mr.disk.input_vertex[i]];
-  c.disk_to_input = to_array(to_input);
-  c.disk_face_to_input = to_array(r.input_face);
+  c.disk_to_input = py::array_t<int32_t>(static_cast<py::ssize_t>(mr.disk.input_vertex.size()));
+  int32_t* to_input = c.disk_to_input.mutable_data();
+  for (std::size_t i = 0; i < mr.disk.input_vertex.size(); ++i) to_input[i] = r.input_vertex[mr.disk.input_vertex[i]];
+  c.disk_face_to_input = take_array(std::move(r.input_face));  // disk face i is mesh face i
   return c;
 }
 
@@ -179,13 +174,13 @@ void bind_cut(py::module_& m) {
         o.compute_homology = homology;
         o.param_square = shape == "square";
         o.param_circle = shape == "circle";
-        Result r;
+        std::unique_ptr<Result> r;
         LoadReport report;
-        run_interruptible([&](const Progress& p) { r = run_pipeline(arrays.build(&report), o, p); }, progress, cancel);
+        run_interruptible([&](const Progress& p) { r = run_on_arrays(arrays, o, p, report); }, progress, cancel);
         warn_repairs(report);
-        const MethodResult& mr = o.run_gu2002 ? *r.gu2002 : *r.crossing;
-        const ParamResult* p = o.param_square ? &*mr.square : o.param_circle ? &*mr.circle : nullptr;
-        return make_result(r, mr, p, o, method, shape);
+        MethodResult& mr = o.run_gu2002 ? *r->gu2002 : *r->crossing;
+        ParamResult* p = o.param_square ? &*mr.square : o.param_circle ? &*mr.circle : nullptr;
+        return make_result(*r, mr, p, o, method, shape);
       },
       py::arg("V"), py::arg("F"), py::arg("source"), py::arg("method") = "crossing", py::arg("param") = "square",
       py::kw_only(), py::arg("classes") = "paper", py::arg("shorten") = true, py::arg("homology") = true,

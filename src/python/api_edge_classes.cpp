@@ -1,4 +1,5 @@
 // hcut.edge_classes
+#include <memory>
 #include <string>
 
 #include "python/bindings.h"
@@ -26,15 +27,15 @@ void bind_edge_classes(py::module_& m) {
         o.run_gu2002 = false;
         o.classes = class_rule(rule, "hcut.edge_classes");
         o.compute_homology = false;
-        Result r;
+        std::unique_ptr<Result> r;
         LoadReport report;
-        run_interruptible([&](const Progress& p) { r = run_pipeline(arrays.build(&report), o, p); }, progress, cancel);
+        run_interruptible([&](const Progress& p) { r = run_on_arrays(arrays, o, p, report); }, progress, cancel);
         warn_repairs(report);
         py::dict out;
-        out["green"] = input_edge_array(r, r.classes.green);
-        out["blue"] = input_edge_array(r, r.classes.blue);
-        out["red"] = input_edge_array(r, r.classes.red);
-        out["yellow"] = input_edge_array(r, r.classes.yellow);
+        out["green"] = input_edge_array(*r, r->classes.green);
+        out["blue"] = input_edge_array(*r, r->classes.blue);
+        out["red"] = input_edge_array(*r, r->classes.red);
+        out["yellow"] = input_edge_array(*r, r->classes.yellow);
         return out;
       },
       py::arg("V"), py::arg("F"), py::arg("source"), py::arg("rule") = "paper", py::kw_only(),

@@ -38,11 +38,11 @@ std::shared_ptr<FieldOnMesh> compute_field(const py::object& V, const py::object
   const MeshArrays arrays(V, F, function);
   arrays.check_source(source);
   ExactGeodesicOptions options = geodesic_options(approximate, function);
-  auto result = std::make_shared<FieldOnMesh>();
+  std::shared_ptr<FieldOnMesh> result;
   LoadReport report;
   run_interruptible(
       [&](const Progress& p) {
-        result->mesh = arrays.build(&report);
+        result.reset(new FieldOnMesh{arrays.build(&report), GeodesicField{}});  // the mesh built in place
         options.progress = p;
         result->field = compute_exact_geodesic(result->mesh, static_cast<int>(source), options);
       },
@@ -109,7 +109,8 @@ void bind_geodesic(py::module_& m) {
       "geodesic",
       [](const py::object& V, const py::object& F, long long source, const py::object& approximate,
          const py::object& progress, const py::object& cancel) {
-        return to_array(compute_field(V, F, source, approximate, progress, cancel, "hcut.geodesic")->field.vertex_distance);
+        return take_array(
+            std::move(compute_field(V, F, source, approximate, progress, cancel, "hcut.geodesic")->field.vertex_distance));
       },
       py::arg("V"), py::arg("F"), py::arg("source"), py::arg("approximate") = py::none(), py::kw_only(),
       py::arg("progress") = py::none(), py::arg("cancel") = py::none(),

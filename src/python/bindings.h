@@ -5,9 +5,11 @@
 #include <pybind11/pybind11.h>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "mesh/mesh_io.h"
 #include "pipeline/pipeline.h"
 
 namespace hcut::python {
@@ -25,5 +27,12 @@ void bind_cut(py::module_& m);             // api_cut.cpp: hcut.cut, CutResult
 ClassRule class_rule(const std::string& rule, const char* function);
 
 py::array_t<int32_t> input_edge_array(const Result& r, const std::vector<uint8_t>& flags);
+
+class MeshArrays;
+// run_pipeline on the mesh built from `arrays`, which becomes the Result's mesh with no copy in
+// between (the Result is made in place on the heap: moving a Result copies its OpenMesh mesh).
+// Runs without the GIL, on run_interruptible's worker.
+std::unique_ptr<Result> run_on_arrays(const MeshArrays& arrays, const PipelineOptions& options,
+                                      const Progress& progress, LoadReport& report);
 
 }  // namespace hcut::python

@@ -3,12 +3,14 @@
 
 #include <algorithm>
 #include <array>
+#include <memory>
 #include <utility>
 
 #include "hcut_version.h"
 #include "mesh/errors.h"
 #include "mesh/progress.h"
 #include "python/bindings.h"
+#include "python/numpy_mesh.h"
 
 namespace hcut::python {
 
@@ -18,6 +20,11 @@ py::array_t<int32_t> input_edge_array(const Result& r, const std::vector<uint8_t
   auto o = out.mutable_unchecked<2>();
   for (std::size_t i = 0; i < edges.size(); ++i) o(i, 0) = edges[i][0], o(i, 1) = edges[i][1];
   return out;
+}
+
+std::unique_ptr<Result> run_on_arrays(const MeshArrays& arrays, const PipelineOptions& options,
+                                      const Progress& progress, LoadReport& report) {
+  return std::unique_ptr<Result>(new Result(run_pipeline([&] { return arrays.build(&report); }, options, progress)));
 }
 
 }  // namespace hcut::python

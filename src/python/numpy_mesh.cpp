@@ -129,4 +129,13 @@ py::array_t<int32_t> to_array(const std::vector<int>& values) {
   return a;
 }
 
+py::array_t<double> take_uv_array(std::vector<Vec2>&& uv) {
+  static_assert(sizeof(Vec2) == 2 * sizeof(double), "Vec2 must be two packed doubles");
+  auto* owned = new std::vector<Vec2>(std::move(uv));
+  const py::capsule base(owned, [](void* p) { delete static_cast<std::vector<Vec2>*>(p); });
+  const auto d = static_cast<py::ssize_t>(sizeof(double));
+  return py::array_t<double>({static_cast<py::ssize_t>(owned->size()), py::ssize_t{2}}, {2 * d, d},
+                             reinterpret_cast<const double*>(owned->data()), base);
+}
+
 }  // namespace hcut::python

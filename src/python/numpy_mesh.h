@@ -49,4 +49,15 @@ py::array_t<int32_t> face_array(const Mesh& mesh);
 py::array_t<double> to_array(const std::vector<double>& values);
 py::array_t<int32_t> to_array(const std::vector<int>& values);
 
+// The vector's own storage as a 1-D array, without a copy: the array keeps the vector alive.
+template <typename T>
+py::array_t<T> take_array(std::vector<T>&& values) {
+  auto* owned = new std::vector<T>(std::move(values));
+  const py::capsule base(owned, [](void* p) { delete static_cast<std::vector<T>*>(p); });
+  return py::array_t<T>({static_cast<py::ssize_t>(owned->size())}, {static_cast<py::ssize_t>(sizeof(T))},
+                        owned->data(), base);
+}
+// UV coordinates as an (n, 2) float64 array over the vector's storage, without a copy.
+py::array_t<double> take_uv_array(std::vector<Vec2>&& uv);
+
 }  // namespace hcut::python
