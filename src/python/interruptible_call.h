@@ -1,13 +1,16 @@
 // Running a long engine call from Python: off the GIL, with progress, Ctrl-C and cancellation.
 //
-// The work runs on a worker thread while the calling thread waits without the GIL (other Python
-// threads run meanwhile), waking every 50 ms to: pass the latest progress to the Python callback
-// (in the calling thread, with the GIL), check for signals (Ctrl-C raises KeyboardInterrupt) and
-// the caller's CancelToken. A signal, an exception raised by the callback or a cancelled token
-// cancels the work through its Progress (the engine polls it and throws hcut::Cancelled), the
-// worker is joined, and the Python exception is raised (hcut.Cancelled for the token). An
-// exception of the work itself is rethrown in the calling thread. Nothing is returned from a
-// cancelled call.
+// Without a CancelToken, and while Python's SIGINT handler is its default, the work runs on the
+// calling thread without the GIL (other Python threads run meanwhile): Ctrl-C cancels it through a
+// SIGINT handler of its own during the call, and KeyboardInterrupt is raised once it has stopped;
+// the progress callback is called from the engine, taking the GIL, at most every 50 ms.
+// Otherwise it runs on a kept worker thread while the calling thread waits without the GIL, waking
+// every 50 ms to pass the latest progress to the callback, run Python's signal handlers and check
+// the CancelToken.
+// A signal whose handler raises, an exception raised by the callback or a cancelled token cancels
+// the work through its Progress (the engine polls it and throws hcut::Cancelled), and the Python
+// exception is raised (hcut.Cancelled for the token). An exception of the work itself is rethrown
+// in the calling thread. Nothing is returned from a cancelled call.
 #pragma once
 
 #include <pybind11/pybind11.h>

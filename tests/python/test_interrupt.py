@@ -90,3 +90,18 @@ def test_other_threads_run_meanwhile(big):
     during = [t for t in ticks if start + 0.05 < t < end - 0.05]
     # Holding the GIL would leave the counter no tick at all; a tenth of the possible ticks is plenty.
     assert end - start > 0.2 and len(during) >= 0.1 * (end - start - 0.1) / 0.01
+
+
+def test_a_sigint_handler_of_the_program_runs_during_the_call(big):
+    V, F = big
+    calls = []
+    previous = signal.signal(signal.SIGINT, lambda signum, frame: calls.append(time.monotonic()))
+    try:
+        sent = []
+        threading.Timer(0.1, lambda: (sent.append(time.monotonic()), os.kill(os.getpid(), signal.SIGINT))).start()
+        r = hcut.cut(V, F, 0)  # the handler raises nothing: the call goes on to its result
+        end = time.monotonic()
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    assert r.disk_euler == 1
+    assert sent and calls and calls[0] - sent[0] < 1.0 and calls[0] < end, "the handler did not run during the call"
