@@ -2,6 +2,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,14 +18,15 @@ void bind_load(py::module_& m) {
       "load",
       [](const std::filesystem::path& path) {
         const std::string name = path.string();
-        Mesh mesh;
+        std::unique_ptr<const Mesh> mesh;  // made in place: assigning a Mesh copies it
         LoadReport report;
         // Off the GIL; a Ctrl-C meanwhile is raised when the file is read (the loaders do not poll).
-        run_interruptible([&](const Progress&) { mesh = load_mesh(name, &report); }, py::none(), py::none());
+        run_interruptible([&](const Progress&) { mesh.reset(new Mesh(load_mesh(name, &report))); }, py::none(),
+                          py::none());
         const py::object warn = py::module_::import("warnings").attr("warn");
         const py::object category = py::module_::import("hcut").attr("InputWarning");
         for (const std::string& w : report.warnings) warn(name + ": " + w, category, 2);
-        return py::make_tuple(vertex_array(mesh), face_array(mesh));
+        return py::make_tuple(vertex_array(*mesh), face_array(*mesh));
       },
       py::arg("path"),
       R"(Reads a mesh file (OFF, OBJ, PLY, STL) with the CLI's checks.
