@@ -131,8 +131,12 @@ Mesh mesh_from_triangles(int n_points, const PointAt& point, int n_triangles, co
     if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2])
       fail("face " + std::to_string(t) + " repeats vertex " + std::to_string(c[0] == c[1] || c[0] == c[2] ? c[0] : c[1]));
   }
-  const auto corners = [&triangle](int t) {
+  // The caller's arrays may change under a later read (another thread writing them): every read is
+  // range-checked again, so that no index ever leaves the arrays.
+  const auto corners = [&](int t) {
     const std::array<int64_t, 3> c = triangle(t);
+    for (int k = 0; k < 3; ++k)
+      if (c[k] < 0 || c[k] >= n_points) fail("the triangles changed while they were read (face " + std::to_string(t) + ")");
     return std::array<int, 3>{static_cast<int>(c[0]), static_cast<int>(c[1]), static_cast<int>(c[2])};
   };
   Mesh mesh = build_triangle_mesh(n_points, n_triangles, point, corners, [](int t) { return t; }, name, rep);
@@ -203,6 +207,7 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
       const std::array<int, 3> c = tri(t);
       for (int k = 0; k < 3; ++k)
         if (c[k] == v) return 3 * t + k;
+      fail("the triangles changed while they were read (face " + std::to_string(origin(t)) + ")");
       return -1;
     };
     for (const auto& [x, y] : interior) {

@@ -134,5 +134,24 @@ TEST(InputCopies, MeshFromTrianglesValidatesTheTrianglesInPlace) {
   }
 }
 
+TEST(InputCopies, TrianglesThatChangeWhileReadAreAnErrorNotACrash) {
+  // Read in place, the caller's arrays may be written meanwhile (another Python thread): from its
+  // second read on, one triangle points out of range, or at a vertex its neighbours do not share.
+  const TriangleList list = triangles_of(torus(20, 10));
+  for (const int64_t changed_to : {int64_t{1} << 40, int64_t{-7}, int64_t{0}}) {
+    int reads_of_face_3 = 0;
+    const TriangleAt changing = [&](int t) {
+      std::array<int64_t, 3> c{list.F[3 * t], list.F[3 * t + 1], list.F[3 * t + 2]};
+      if (t == 3 && ++reads_of_face_3 > 1) c[1] = changed_to == 0 ? (c[0] + 97) % list.n_vertices() : changed_to;
+      return c;
+    };
+    EXPECT_THROW(mesh_from_triangles(
+                     list.n_vertices(), [&](int i) { return Vec3(list.V[3 * i], list.V[3 * i + 1], list.V[3 * i + 2]); },
+                     list.n_triangles(), changing, "(V, F)"),
+                 std::exception)
+        << "face 3's corner changed to " << changed_to;
+  }
+}
+
 }  // namespace
 }  // namespace hcut
