@@ -170,7 +170,6 @@ void take_component(Result& r, const Mesh& input, int source) {
   r.input_face = std::move(sub.input_face);
 }
 
-
 // Every step after r.mesh (v_s's component) and its maps to the input are set.
 void run_on_component(Result& r, int n_input_vertices, int n_input_faces, const PipelineOptions& o,
                       const Progress& progress) {
