@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "heap_counter.h"
+#include "mesh/mesh_connectivity.h"
 #include "mesh/polygon_soup.h"
 #include "mesh/shapes.h"
 #include "pipeline/pipeline.h"
@@ -87,12 +88,19 @@ TEST(InputCopies, RunPipelineKeepsTheOneComponentMeshItBuilds) {
   // The Result's mesh is the very mesh object that was built, with its storage...
   EXPECT_EQ(&r.mesh, built);
   EXPECT_EQ(r.mesh.points(), built_points);
-  // ...and nothing the size of a mesh was allocated between its building and the geodesic (the
-  // component labels and the identity maps are a few ints per element).
+  // ...and nothing the size of a mesh was allocated between its building and the geodesic besides
+  // the connectivity layer (the component labels and the identity maps are a few ints per element).
+  std::ptrdiff_t connectivity_bytes = 0;
+  {
+    HeapPeak layer;
+    const MeshConnectivity connectivity = build_mesh_connectivity(r.mesh);
+    connectivity_bytes = layer.allocated();
+  }
   ASSERT_GE(allocated_at_geodesic, 0);
-  EXPECT_LT(allocated_at_geodesic - allocated_when_built, mesh_bytes / 2)
-      << "run_pipeline allocated " << allocated_at_geodesic - allocated_when_built
-      << " bytes before the geodesic; the mesh is " << mesh_bytes << " bytes";
+  const std::ptrdiff_t before_geodesic = allocated_at_geodesic - allocated_when_built - connectivity_bytes;
+  EXPECT_LT(before_geodesic, mesh_bytes / 2) << "run_pipeline allocated " << before_geodesic
+                                             << " bytes before the geodesic besides the connectivity layer; the mesh is "
+                                             << mesh_bytes << " bytes";
   ASSERT_EQ(r.input_vertex.size(), r.mesh.n_vertices());
   for (int v = 0; v < static_cast<int>(r.input_vertex.size()); ++v) ASSERT_EQ(r.input_vertex[v], v);
   for (int f = 0; f < static_cast<int>(r.input_face.size()); ++f) ASSERT_EQ(r.input_face[f], f);
