@@ -34,11 +34,11 @@ void radix_sort(std::vector<std::pair<uint64_t, int>>& items) {
 
 GreedyBasisResult greedy_basis_cut(const Mesh& mesh, int source, const GreedyBasisOptions& o) {
   SourceTreeOptions to;
-  to.kind = o.vertex_distance ? SourceTreeKind::GivenDistance : SourceTreeKind::GraphDistance;
-  to.vertex_distance = o.vertex_distance;
-  const auto a = build_mesh_connectivity(mesh);
+  to.kind = o.field ? SourceTreeKind::ExactField : SourceTreeKind::GraphDistance;
+  to.field = o.field;
+  const auto a = detail::build_mesh_arrays(mesh);
   const std::vector<double> len = detail::edge_lengths(mesh, a);
-  SourceTree tree = detail::build_source_tree(a, len, source, to);
+  SourceTree tree = detail::build_source_tree(mesh, a, len, source, to);
 
   // Loop length of every interior edge not in T. Lengths are finite and >= 0, so their bit patterns
   // sort as the numbers do; the complement puts the longest loop first, and the stable sort of the

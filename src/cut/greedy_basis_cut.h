@@ -1,7 +1,7 @@
 // The greedy shortest system of loops at v_s (Erickson & Whittlesey, "Greedy optimal homotopy and
 // homology generators", SODA 2005), as a cut graph:
-//  1. the shortest-path tree T from v_s (edge-graph distances d by default; or given vertex
-//     distances, e.g. the exact geodesic's, with T snapped to edges: source_tree.h);
+//  1. the shortest-path tree T from v_s (edge-graph distances d by default; or the exact geodesic
+//     field's distances d, T its predecessors snapped to edges: source_tree.h);
 //  2. every edge uv not in T closes the loop T(v_s -> u) + uv + T(v -> v_s) of length
 //     d(u) + |uv| + d(v);
 //  3. a maximum spanning tree T* of the dual graph over the edges not in T, weighted by those
@@ -15,14 +15,15 @@
 #include <vector>
 
 #include "cut/cut_graph.h"
+#include "geodesic/geodesic_field.h"
 #include "mesh/mesh.h"
 
 namespace hcut {
 
 struct GreedyBasisOptions {
-  // nullptr: edge-graph (Dijkstra) distances; else one distance per vertex from v_s (finite), and
-  // T follows them snapped to edges.
-  const std::vector<double>* vertex_distance = nullptr;
+  // nullptr: edge-graph (Dijkstra) distances; else the exact geodesic field from v_s, whose
+  // distances d and predecessors (snapped to edges) make T.
+  const GeodesicField* field = nullptr;
 };
 
 struct GreedyBasisResult {
@@ -34,7 +35,7 @@ struct GreedyBasisResult {
 };
 
 // Preconditions: connected triangle mesh, 0 <= source < n_vertices (InputError otherwise); a given
-// distance vector has n_vertices finite values (std::invalid_argument otherwise). Throws
+// field is of this mesh, from `source`, with finite distances (std::invalid_argument otherwise). Throws
 // AlgorithmError if an internal check fails.
 GreedyBasisResult greedy_basis_cut(const Mesh& mesh, int source, const GreedyBasisOptions& options = {});
 

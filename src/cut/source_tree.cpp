@@ -7,7 +7,8 @@
 #include <string>
 #include <tuple>
 
-#include "mesh/mesh_connectivity.h"
+#include "cut/mesh_arrays.h"
+#include "geodesic/vertex_arrival.h"
 #include "mesh/errors.h"
 
 namespace hcut {
@@ -105,32 +106,61 @@ void dijkstra(const MeshConnectivity& a, const std::vector<double>& len, SourceT
   }
 }
 
-void snapped(const MeshConnectivity& a, const std::vector<double>& len, const std::vector<double>& given,
-             SourceTree& t) {
-  // Prim-like growth keyed by the given distance: a vertex joins when it is the nearest (by the
-  // given distance) vertex adjacent to the tree; it hangs from the tree neighbour that gives the
-  // shortest snapped path, d(u) + |uv|.
-  VertexHeap heap(a.n_vertices, given);
-  heap.push_or_decrease(t.root);
-  std::vector<uint8_t> queued(a.n_vertices, 0);
-  queued[t.root] = 1;
-  while (!heap.empty()) {
-    const int v = heap.pop();
-    if (v != t.root) {
-      double best = std::numeric_limits<double>::infinity();
-      for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
-        const int e = a.vertex_edges[k], u = a.other_vertex(e, v);
-        if (heap.popped(u) && given[u] + len[e] < best) best = given[u] + len[e], t.parent_edge[v] = e;
-      }
+void field_predecessors(const Mesh& mesh, const detail::MeshArrays& a, const std::vector<double>& len,
+                        const GeodesicField& field, SourceTree& t) {
+  const std::vector<double>& d = field.vertex_distance;
+  const std::vector<VertexArrival> arrival = geodesic_vertex_arrivals(mesh, field);
+  auto precedes = [&](int u, int v) { return d[u] < d[v] || (d[u] == d[v] && u < v); };
+  // The edge from v to its neighbour u (-1 if they are not neighbours).
+  auto edge_to = [&](int v, int u) {
+    for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k)
+      if (a.other_vertex(a.vertex_edges[k], v) == u) return a.vertex_edges[k];
+    return -1;
+  };
+  // The path's first step snapped to a neighbour: the preferred parent, then the other.
+  auto snapped = [&](int v) -> std::pair<int, int> {
+    const VertexArrival& r = arrival[v];
+    if (r.vertex >= 0) return {r.vertex, -1};
+    if (r.edge < 0) return {-1, -1};
+    const int p = field.edge_vertex[2 * r.edge], q = field.edge_vertex[2 * r.edge + 1];
+    return r.t <= 0.5 ? std::pair{p, q} : std::pair{q, p};
+  };
+  // Hangs v from the first of u1, u2 that `allowed` accepts and is its neighbour; else, counted
+  // as off the path, from the allowed neighbour minimising d(u) + |uv|.
+  auto hang = [&](int v, auto allowed) {
+    const auto [u1, u2] = snapped(v);
+    for (int u : {u1, u2}) {
+      if (u < 0 || !allowed(u)) continue;
+      const int e = edge_to(v, u);
+      if (e >= 0) return void(t.parent_edge[v] = e);
     }
-    t.distance[v] = given[v];
+    double best = std::numeric_limits<double>::infinity();
     for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
-      const int w = a.other_vertex(a.vertex_edges[k], v);
-      if (!queued[w]) queued[w] = 1, heap.push_or_decrease(w);
+      const int e = a.vertex_edges[k], u = a.other_vertex(e, v);
+      if (allowed(u) && d[u] + len[e] < best) best = d[u] + len[e], t.parent_edge[v] = e;
     }
+    if (t.parent_edge[v] >= 0) ++t.off_path;
+  };
+  std::vector<int> deferred;
+  for (int v = 0; v < a.n_vertices; ++v) {
+    t.distance[v] = d[v];
+    if (v == t.root) continue;
+    hang(v, [&](int u) { return precedes(u, v); });
+    if (t.parent_edge[v] < 0) deferred.push_back(v);
+  }
+  // Vertices with no preceding neighbour: the tree grows into them from its neighbours.
+  while (!deferred.empty()) {
+    std::size_t kept = 0;
+    bool grew = false;
+    for (int v : deferred) {
+      hang(v, [&](int u) { return u == t.root || t.parent_edge[u] >= 0; });
+      if (t.parent_edge[v] >= 0) grew = true;
+      else deferred[kept++] = v;
+    }
+    deferred.resize(kept);
+    if (!grew) break;  // the rest is not connected to the source (reported by the caller)
   }
 }
-
 }  // namespace
 
 namespace detail {
@@ -144,18 +174,22 @@ std::vector<double> edge_lengths(const Mesh& mesh, const MeshConnectivity& a) {
   return len;
 }
 
-SourceTree build_source_tree(const MeshConnectivity& a, const std::vector<double>& len, int source,
+SourceTree build_source_tree(const Mesh& mesh, const MeshArrays& a, const std::vector<double>& len, int source,
                              const SourceTreeOptions& o) {
   const int nv = a.n_vertices;
   if (source < 0 || source >= nv)
     throw InputError("cut: source vertex " + std::to_string(source) + " out of range [0, " + std::to_string(nv) +
                      ")");
-  if (o.kind == SourceTreeKind::GivenDistance) {
-    if (!o.vertex_distance || o.vertex_distance->size() != static_cast<std::size_t>(nv))
-      throw std::invalid_argument("build_source_tree: GivenDistance needs one distance per vertex");
+  if (o.kind == SourceTreeKind::ExactField) {
+    const GeodesicField* f = o.field;
+    if (!f || f->vertex_distance.size() != static_cast<std::size_t>(nv) || f->n_edges() != std::size_t(a.n_edges))
+      throw std::invalid_argument("build_source_tree: ExactField needs a geodesic field of this mesh");
+    if (f->source != source)
+      throw std::invalid_argument("build_source_tree: the geodesic field is from vertex " + std::to_string(f->source) +
+                                  ", not from the source " + std::to_string(source));
     for (int v = 0; v < nv; ++v)
-      if (!std::isfinite((*o.vertex_distance)[v]))
-        throw std::invalid_argument("build_source_tree: the given distance of vertex " + std::to_string(v) +
+      if (!std::isfinite(f->vertex_distance[v]))
+        throw std::invalid_argument("build_source_tree: the field's distance of vertex " + std::to_string(v) +
                                     " is not finite");
   }
   SourceTree t;
@@ -166,7 +200,7 @@ SourceTree build_source_tree(const MeshConnectivity& a, const std::vector<double
   switch (o.kind) {
     case SourceTreeKind::BreadthFirst: breadth_first(a, t); break;
     case SourceTreeKind::GraphDistance: dijkstra(a, len, t); break;
-    case SourceTreeKind::GivenDistance: snapped(a, len, *o.vertex_distance, t); break;
+    case SourceTreeKind::ExactField: field_predecessors(mesh, a, len, *o.field, t); break;
   }
   for (int v = 0; v < nv; ++v) {
     if (v == source) continue;
@@ -185,8 +219,8 @@ SourceTree build_source_tree(const Mesh& mesh, int source, const SourceTreeOptio
   if (source < 0 || source >= nv)
     throw InputError("cut: source vertex " + std::to_string(source) + " out of range [0, " + std::to_string(nv) +
                      ")");
-  const auto a = build_mesh_connectivity(mesh);
-  return detail::build_source_tree(a, detail::edge_lengths(mesh, a), source, o);
+  const auto a = detail::build_mesh_arrays(mesh);
+  return detail::build_source_tree(mesh, a, detail::edge_lengths(mesh, a), source, o);
 }
 
 }  // namespace hcut

@@ -3,35 +3,43 @@
 //  - BreadthFirst: breadth-first search from v_s in hop count, neighbours in increasing edge index
 //    (the tree of Eppstein 2003's tree-cotree decomposition as parameterization codes build it).
 //  - GraphDistance: Dijkstra's shortest-path tree of the edge graph, weighted by 3D edge lengths.
-//  - GivenDistance: a tree that follows given vertex distances (the exact geodesic's), snapped to
-//    edges: vertices join in increasing distance, each hung from the tree neighbour u that
-//    minimises distance(u) + |uv|, i.e. the edge-graph predecessor closest to the geodesic one.
+//  - ExactField: the exact geodesic field's predecessors snapped to edges. The geodesic path from v
+//    leaves v along an edge or through a face (geodesic_vertex_arrivals, geodesic/vertex_arrival.h);
+//    v hangs from the vertex it reaches first, or from the nearer end of the edge it crosses (the
+//    other end if the nearer one is not closer to v_s). Every parent u precedes its child v in the
+//    order (d(u), u) < (d(v), v) of the field's distances d, so the tree has no cycle; a vertex
+//    whose path gives no such parent hangs from the preceding neighbour minimising d(u) + |uv|,
+//    (counted in off_path). A vertex with no preceding neighbour at all (a local minimum of d over
+//    the vertices, seen on coarse meshes) cannot have a closer parent: it hangs from its path's
+//    first step, or the tree neighbour minimising d(u) + |uv|, once that neighbour is in the tree.
 // Ties are broken by vertex then edge index, so the tree is deterministic.
 #pragma once
 
 #include <vector>
 
+#include "geodesic/geodesic_field.h"
 #include "mesh/mesh.h"
 #include "mesh/mesh_connectivity.h"
 
 namespace hcut {
 
-enum class SourceTreeKind { BreadthFirst, GraphDistance, GivenDistance };
+enum class SourceTreeKind { BreadthFirst, GraphDistance, ExactField };
 
 struct SourceTreeOptions {
   SourceTreeKind kind = SourceTreeKind::GraphDistance;
-  const std::vector<double>* vertex_distance = nullptr;  // GivenDistance only: one per vertex, finite
+  const GeodesicField* field = nullptr;  // ExactField only: complete, computed from the same source
 };
 
 struct SourceTree {
   int root = -1;
   std::vector<int> parent_edge;   // per vertex: the edge to its parent; -1 at the root
-  std::vector<double> distance;   // per vertex: hops (BreadthFirst), graph distance, or the given one
+  std::vector<double> distance;   // per vertex: hops (BreadthFirst), graph distance, or the field's
   std::vector<uint8_t> in_tree;   // per edge: 1 for tree edges
+  int off_path = 0;  // ExactField: vertices not hung from their geodesic path's first step
 };
 
-// Preconditions: connected triangle mesh, 0 <= source < n_vertices; for GivenDistance a distance
-// vector of n_vertices finite values. Throws std::invalid_argument when these are violated
+// Preconditions: connected triangle mesh, 0 <= source < n_vertices; for ExactField a field of this
+// mesh from `source` with finite distances. Throws std::invalid_argument when these are violated
 // (InputError for a bad source or a vertex the tree cannot reach).
 SourceTree build_source_tree(const Mesh& mesh, int source, const SourceTreeOptions& options = {});
 
@@ -39,8 +47,8 @@ namespace detail {
 // 3D length per edge, from the arrays' edge ends.
 std::vector<double> edge_lengths(const Mesh& mesh, const MeshConnectivity& arrays);
 // The same tree on prebuilt arrays and edge lengths (used by the cuts, which need both anyway).
-SourceTree build_source_tree(const MeshConnectivity& arrays, const std::vector<double>& edge_length, int source,
-                             const SourceTreeOptions& options);
+SourceTree build_source_tree(const Mesh& mesh, const MeshArrays& arrays, const std::vector<double>& edge_length,
+                             int source, const SourceTreeOptions& options);
 }  // namespace detail
 
 }  // namespace hcut

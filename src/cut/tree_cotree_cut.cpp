@@ -10,10 +10,10 @@ namespace hcut {
 TreeCotreeResult tree_cotree_cut(const Mesh& mesh, int source, const TreeCotreeOptions& o) {
   SourceTreeOptions to;
   to.kind = o.tree;
-  to.vertex_distance = o.vertex_distance;
-  const auto a = build_mesh_connectivity(mesh);
+  to.field = o.field;
+  const auto a = detail::build_mesh_arrays(mesh);
   const SourceTree tree = detail::build_source_tree(
-      a, o.tree == SourceTreeKind::BreadthFirst ? std::vector<double>(a.n_edges, 1.0) : detail::edge_lengths(mesh, a),
+      mesh, a, o.tree == SourceTreeKind::BreadthFirst ? std::vector<double>(a.n_edges, 1.0) : detail::edge_lengths(mesh, a),
       source, to);
 
   // Breadth-first search of the dual graph across interior edges not in T, from the face of

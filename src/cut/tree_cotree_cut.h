@@ -19,7 +19,7 @@ namespace hcut {
 
 struct TreeCotreeOptions {
   SourceTreeKind tree = SourceTreeKind::BreadthFirst;  // the primal tree T
-  const std::vector<double>* vertex_distance = nullptr; // for SourceTreeKind::GivenDistance
+  const GeodesicField* field = nullptr;                // for SourceTreeKind::ExactField
 };
 
 struct TreeCotreeResult {
@@ -28,7 +28,7 @@ struct TreeCotreeResult {
 };
 
 // Preconditions: connected triangle mesh, 0 <= source < n_vertices (InputError otherwise; see
-// build_source_tree for the distance vector). Throws AlgorithmError if an internal check fails.
+// build_source_tree for the field). Throws AlgorithmError if an internal check fails.
 TreeCotreeResult tree_cotree_cut(const Mesh& mesh, int source, const TreeCotreeOptions& options = {});
 
 }  // namespace hcut

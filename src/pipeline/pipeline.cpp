@@ -34,23 +34,23 @@ class Stopwatch {
 };
 
 // The pruned cut of one method, before shortening (greedy-basis also gives its loop lengths).
-CutGraph cut_with(const Result& r, const MeshConnectivity& connectivity, CutMethod method,
-                  const std::vector<double>& edge_key, const PipelineOptions& o, std::vector<double>& loops) {
-  const std::vector<double>* exact = o.distances == CutDistances::Exact ? &r.field.vertex_distance : nullptr;
+CutGraph cut_with(const Result& r, CutMethod method, const std::vector<double>& edge_key, const PipelineOptions& o,
+                  std::vector<double>& loops) {
+  const GeodesicField* exact = o.distances == CutDistances::Exact ? &r.field : nullptr;
   switch (method) {
     case CutMethod::Gu2002: return cut_gu2002(connectivity, edge_key, r.source);
     case CutMethod::Crossing: return cut_crossing(connectivity, edge_key, r.classes, r.source);
     case CutMethod::TreeCotree: {
       TreeCotreeOptions to;
       to.tree = o.tree_cotree_breadth_first ? SourceTreeKind::BreadthFirst
-                : exact                     ? SourceTreeKind::GivenDistance
+                : exact                     ? SourceTreeKind::ExactField
                                             : SourceTreeKind::GraphDistance;
-      to.vertex_distance = exact;
+      to.field = exact;
       return tree_cotree_cut(r.mesh, r.source, to).cut;
     }
     case CutMethod::GreedyBasis: {
       GreedyBasisOptions go;
-      go.vertex_distance = exact;
+      go.field = exact;
       GreedyBasisResult g = greedy_basis_cut(r.mesh, r.source, go);
       loops = std::move(g.loop_lengths);
       return std::move(g.cut);

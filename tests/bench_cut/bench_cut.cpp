@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
         }
       }
       GreedyBasisOptions exact;
-      exact.vertex_distance = &field.vertex_distance;
+      exact.field = &field;
       TreeRow tr{};
       const std::function<CutGraph()> make[4] = {
           [&] { return cut_gu2002(mesh, keys, s); }, [&] { return tree_cotree_cut(mesh, s).cut; },

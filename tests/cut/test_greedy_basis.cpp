@@ -189,7 +189,7 @@ TEST(GreedyBasis, ExactDistancesGiveTheLoopsOfThatField) {
   const int s = 5;
   const GeodesicField field = compute_exact_geodesic(t, s);
   GreedyBasisOptions o;
-  o.vertex_distance = &field.vertex_distance;
+  o.field = &field;
   const GreedyBasisResult g = greedy_basis_cut(t, s, o);
   expect_disk(t, g.cut, "exact");
   ASSERT_EQ(g.loop_lengths.size(), 2u);

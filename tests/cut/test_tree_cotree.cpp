@@ -1,9 +1,10 @@
 // Source trees (source_tree.h) and the tree-cotree cut (tree_cotree_cut.h): trees that are what they
-// claim (breadth-first, shortest-path, snapped to given distances), cuts that open into disks and
+// claim (breadth-first, shortest-path, the exact field's predecessors snapped to edges), cuts that open into disks and
 // carry 2g independent loops.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <queue>
 
 #include "cut/cut_open.h"
@@ -11,6 +12,8 @@
 #include "cut/source_tree.h"
 #include "cut/tree_cotree_cut.h"
 #include "cut_test_util.h"
+#include "geodesic/exact_geodesic.h"
+#include "geodesic/geodesic_path.h"
 #include "mesh/genus_surface.h"
 #include "mesh/shapes.h"
 
@@ -90,29 +93,60 @@ TEST(SourceTree, GraphDistanceIsAShortestPathTree) {
   }
 }
 
-TEST(SourceTree, GivenDistancesAreSnappedToEdges) {
-  const Mesh t = make_torus({24, 12, 1.0, 0.4});
-  const int s = 3;
-  // Graph distances given: the snapped tree is a shortest-path tree of them.
-  const auto d = test::graph_distance(t, s);
-  SourceTreeOptions o;
-  o.kind = SourceTreeKind::GivenDistance;
-  o.vertex_distance = &d;
-  const SourceTree tree = build_source_tree(t, s, o);
-  expect_spanning(t, tree);
-  for (int v = 0; v < static_cast<int>(t.n_vertices()); ++v) {
-    if (v == s) continue;
-    const double len = t.calc_edge_length(t.edge_handle(tree.parent_edge[v]));
-    EXPECT_NEAR(d[parent_of(t, tree, v)] + len, d[v], 1e-12) << v;
+// The parent of v is the first step of the geodesic path traced from v through the field's windows:
+// the vertex it reaches first, or an end of the edge it crosses first.
+bool parent_on_traced_path(const Mesh& m, const GeodesicField& field, const SourceTree& t, int v) {
+  const std::vector<Vec3> path = trace_geodesic_path_from_vertex(m, field, v);
+  if (path.size() < 2) return false;
+  const int p = parent_of(m, t, v);
+  const Vec3 q = path[1], P = m.point(m.vertex_handle(p));
+  const double scale = (path[0] - q).norm() + 1e-300;
+  if ((q - P).norm() <= 1e-9 * scale) return true;
+  // q on an edge p-r of a face around v (r a common neighbour of v and p).
+  for (auto r : m.vv_range(m.vertex_handle(v))) {
+    bool common = false;
+    for (auto x : m.vv_range(m.vertex_handle(p))) common = common || x == r;
+    if (!common) continue;
+    const Vec3 R = m.point(r), d = R - P;
+    const double u = ((q - P) | d) / (d | d);
+    if (u >= -1e-9 && u <= 1 + 1e-9 && (P + d * u - q).norm() <= 1e-7 * scale) return true;
   }
-  // Straight-line distances from v_s's position (no mesh path is that short): still a spanning tree,
-  // each vertex hung from a nearer tree neighbour.
-  std::vector<double> euclid(t.n_vertices());
-  for (auto v : t.vertices()) euclid[v.idx()] = (t.point(v) - t.point(t.vertex_handle(s))).norm();
-  o.vertex_distance = &euclid;
-  const SourceTree e = build_source_tree(t, s, o);
-  expect_spanning(t, e);
-  EXPECT_NE(e.in_tree, tree.in_tree);
+  return false;
+}
+
+TEST(SourceTree, ExactFieldTreeFollowsTheTracedGeodesics) {
+  HCUT_REQUIRE_MODELS();
+  for (const char* name : {"knot.off", "rotor.off", "eight.off", "anchor.off", "double-torus-example.off",
+                           "mpi.off", "3torus.off"}) {
+    const Mesh m = load_mesh(test::model_path(name));
+    const int nv = static_cast<int>(m.n_vertices());
+    for (int s : {0, nv / 2}) {
+      const std::string what = std::string(name) + " source " + std::to_string(s);
+      const GeodesicField field = compute_exact_geodesic(m, s);
+      SourceTreeOptions o;
+      o.kind = SourceTreeKind::ExactField;
+      o.field = &field;
+      const SourceTree tree = build_source_tree(m, s, o);
+      EXPECT_EQ(tree.root, s);
+      expect_spanning(m, tree);
+      int on_path = 0;
+      for (int v = 0; v < nv; ++v) {
+        EXPECT_EQ(tree.distance[v], field.vertex_distance[v]);
+        if (v == s) continue;
+        const auto& d = field.vertex_distance;
+        auto precedes = [&](int u) { return d[u] < d[v] || (d[u] == d[v] && u < v); };
+        // The parent is closer to v_s, unless no neighbour of v is (a local minimum of d).
+        bool has_closer = false;
+        for (auto u : m.vv_range(m.vertex_handle(v))) has_closer = has_closer || precedes(u.idx());
+        const int p = parent_of(m, tree, v);
+        EXPECT_TRUE(precedes(p) || !has_closer) << what << ": vertex " << v << " parent " << p;
+        on_path += parent_on_traced_path(m, field, tree, v);
+      }
+      // Every vertex hung from its path's first step is on the traced path; the others are counted.
+      EXPECT_EQ(on_path + tree.off_path, nv - 1) << what;
+      EXPECT_LE(tree.off_path, nv / 50) << what;
+    }
+  }
 }
 
 TEST(SourceTree, BadInputsThrow) {
@@ -120,11 +154,14 @@ TEST(SourceTree, BadInputsThrow) {
   EXPECT_THROW(build_source_tree(t, -1, {}), InputError);
   EXPECT_THROW(build_source_tree(t, static_cast<int>(t.n_vertices()), {}), InputError);
   SourceTreeOptions o;
-  o.kind = SourceTreeKind::GivenDistance;
+  o.kind = SourceTreeKind::ExactField;
   EXPECT_THROW(build_source_tree(t, 0, o), std::invalid_argument);
-  std::vector<double> d(t.n_vertices(), 1.0);
-  d[4] = std::nan("");
-  o.vertex_distance = &d;
+  const GeodesicField other = compute_exact_geodesic(t, 5);
+  o.field = &other;  // from another source
+  EXPECT_THROW(build_source_tree(t, 0, o), std::invalid_argument);
+  GeodesicField unreached = compute_exact_geodesic(t, 0);
+  unreached.vertex_distance[4] = std::numeric_limits<double>::infinity();
+  o.field = &unreached;
   EXPECT_THROW(build_source_tree(t, 0, o), std::invalid_argument);
 }
 
@@ -147,11 +184,11 @@ TEST(TreeCotree, GenusThreeGivesSixLoopsWithEveryTree) {
   o.genus = 3;
   o.resolution = 10;
   const Mesh m = make_genus_surface(o).mesh;
-  const auto d = test::graph_distance(m, 11);
-  for (auto kind : {SourceTreeKind::BreadthFirst, SourceTreeKind::GraphDistance, SourceTreeKind::GivenDistance}) {
+  const GeodesicField field = compute_exact_geodesic(m, 11);
+  for (auto kind : {SourceTreeKind::BreadthFirst, SourceTreeKind::GraphDistance, SourceTreeKind::ExactField}) {
     TreeCotreeOptions to;
     to.tree = kind;
-    to.vertex_distance = &d;
+    to.field = &field;
     const TreeCotreeResult r = tree_cotree_cut(m, 11, to);
     expect_disk(m, r.cut, "genus 3");
     EXPECT_EQ(r.loop_edges.size(), 6u);
