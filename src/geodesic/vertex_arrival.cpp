@@ -1,96 +1,111 @@
 #include "geodesic/vertex_arrival.h"
 
-#include <algorithm>
+#include <limits>
 #include <cmath>
 #include <stdexcept>
 
 namespace hcut {
 namespace {
 
+// A window reaching a vertex v at one end of its edge e, ranked as the path tracer ranks them: by
+// its distance at v (a radial window first on a tie), then edge, then position on the edge.
 struct Candidate {
-  double key;  // the window's distance at v (radial windows first on a tie)
-  const Window* w;
-  int e;
-  double x;    // v's position along e
+  double key = std::numeric_limits<double>::infinity();
+  int e = -1;
+  const Window* w = nullptr;
+  bool before(const Candidate& o) const {
+    return key < o.key || (key == o.key && (e < o.e || (e == o.e && w < o.w)));
+  }
 };
 
 }  // namespace
 
 std::vector<VertexArrival> geodesic_vertex_arrivals(const Mesh& mesh, const GeodesicField& f) {
-  const int nv = static_cast<int>(mesh.n_vertices());
+  using HH = OpenMesh::HalfedgeHandle;
+  const int nv = static_cast<int>(mesh.n_vertices()), ne = static_cast<int>(mesh.n_edges());
   if (f.vertex_distance.size() != mesh.n_vertices() || f.n_edges() != mesh.n_edges())
     throw std::invalid_argument("geodesic_vertex_arrivals: the field was not computed on this mesh");
   std::vector<VertexArrival> out(nv);
-  std::vector<Candidate> cands;
+  std::vector<Candidate> best(nv);
   auto pos = [&](int v) { return mesh.point(OpenMesh::VertexHandle(v)); };
-  for (int v = 0; v < nv; ++v) {
-    if (v == f.source || !std::isfinite(f.vertex_distance[v])) continue;
-    // Windows on the edges at v that reach v with its distance, best first, as the path tracer
-    // ranks them; a window that only grazes v (its face does not hold the path) is skipped.
-    cands.clear();
-    for (const auto h : mesh.voh_range(OpenMesh::VertexHandle(v))) {
-      const int e = h.idx() >> 1;
-      const double L = f.edge_length[e];
-      const double x = f.edge_vertex[2 * e] == v ? 0.0 : L, tol = 1e-9 * L;
-      for (const Window* w = f.edge_windows_begin(e); w != f.edge_windows_end(e); ++w) {
-        if (x < w->b0 - tol || x > w->b1 + tol || w->pseudo_source == v) continue;
-        const double d = w->distance_at(x);
-        if (d > f.vertex_distance[v] * (1 + 1e-9) + 1e-300) continue;
-        cands.push_back({d - (w->face_p < 0 ? 1e-12 * d : 0.0), w, e, x});
-      }
+
+  // Where the path from v (at x on edge e, the far end `other`) along window w goes first; false
+  // if w only grazes v (its face does not hold the path).
+  auto arrival_of = [&](int v, int e, double x, const Window& w, VertexArrival& r) {
+    const int va = f.edge_vertex[2 * e], vb = f.edge_vertex[2 * e + 1], other = va == v ? vb : va;
+    r = {};
+    if (w.face_p < 0) {  // radial: straight along e from its other end
+      if (w.pseudo_source != other) return false;
+      r.vertex = other;
+      return true;
     }
-    std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) {
-      return a.key < b.key || (a.key == b.key && (a.e < b.e || (a.e == b.e && a.w < b.w)));
-    });
-    VertexArrival& r = out[v];
-    for (const Candidate& c : cands) {
-      const int va = f.edge_vertex[2 * c.e], vb = f.edge_vertex[2 * c.e + 1];
-      const int other = va == v ? vb : va;
-      if (c.w->face_p < 0) {  // radial: straight along e from its other end
-        if (c.w->pseudo_source == other) r.vertex = other;
-        if (r.found()) break;
-        continue;
-      }
-      const int g = c.w->face_p;
-      int vc = -1;
-      for (const auto u : mesh.fv_range(OpenMesh::FaceHandle(g)))
-        if (u.idx() != va && u.idx() != vb) vc = u.idx();
-      if (vc < 0) continue;
-      if (c.w->pseudo_source == vc) {
-        r.vertex = vc, r.face = g;
-        break;
-      }
-      // In e's frame (v at x, the face on the side y > 0): the segment from v towards the
-      // pseudo-source (sx, sy) leaves g through the edge from `other` to vc, opposite v.
-      const double L = f.edge_length[c.e];
-      if (!(L > 0)) continue;
-      const Vec3 A = pos(va), B = pos(vb), C = pos(vc);
-      const double cx = ((C - A) | (B - A)) / L, cy = ((B - A) % (C - A)).norm() / L;
-      const double ox = va == v ? L : 0.0;  // `other`, at (ox, 0)
-      const double dx = c.w->sx - c.x, dy = c.w->sy, ex = cx - ox, ey = cy;
-      const double den = dx * ey - dy * ex;
-      if (den == 0) continue;
-      const double rx = ox - c.x;
-      const double s = (rx * ey) / den, u = (rx * dy) / den;  // along the segment, along other -> vc
-      if (!(s > 1e-12) || u < -1e-9 || u > 1 + 1e-9) continue;
-      if (s > 1 + 1e-9) {  // the pseudo-source is inside g: one of its corners
-        if (c.w->pseudo_source == other) r.vertex = other, r.face = g;
-        if (r.found()) break;
-        continue;
-      }
-      r.face = g;
-      if (u <= 1e-9) {
-        r.vertex = other;
-      } else if (u >= 1 - 1e-9) {
-        r.vertex = vc;
-      } else {
-        for (const auto eh : mesh.fe_range(OpenMesh::FaceHandle(g))) {
-          const int a = f.edge_vertex[2 * eh.idx()], b = f.edge_vertex[2 * eh.idx() + 1];
-          if ((a == other && b == vc) || (a == vc && b == other)) r.edge = eh.idx(), r.t = a == other ? u : 1 - u;
-        }
-      }
-      if (r.found()) break;
-      r.face = -1;
+    const int g = w.face_p;
+    // g's corner opposite e: the halfedge of e inside g, then the next one's end. Edge e has
+    // halfedges 2e, 2e + 1 in OpenMesh's array kernel.
+    const HH h = mesh.face_handle(HH(2 * e)).idx() == g ? HH(2 * e) : HH(2 * e + 1);
+    if (mesh.face_handle(h).idx() != g) return false;
+    const HH hn = mesh.next_halfedge_handle(h);
+    const int vc = mesh.to_vertex_handle(hn).idx();
+    if (w.pseudo_source == vc) {
+      r.vertex = vc, r.face = g;
+      return true;
+    }
+    // In e's frame (the face on the side y > 0): the segment from v towards the pseudo-source
+    // (sx, sy) leaves g across the edge from `other` to vc, opposite v.
+    const double L = f.edge_length[e];
+    if (!(L > 0)) return false;
+    const Vec3 A = pos(va), B = pos(vb), C = pos(vc);
+    const double cx = ((C - A) | (B - A)) / L, cy = ((B - A) % (C - A)).norm() / L;
+    const double ox = va == v ? L : 0.0;
+    const double dx = w.sx - x, dy = w.sy, ex = cx - ox, ey = cy;
+    const double den = dx * ey - dy * ex;
+    if (den == 0) return false;
+    const double rx = ox - x;
+    const double s = rx * ey / den, u = rx * dy / den;  // along the segment, along other -> vc
+    if (!(s > 1e-12) || u < -1e-9 || u > 1 + 1e-9) return false;
+    if (s > 1 + 1e-9) {  // the pseudo-source lies in g: one of its corners
+      if (w.pseudo_source != other) return false;
+      r.vertex = other, r.face = g;
+      return true;
+    }
+    r.face = g;
+    if (u <= 1e-9) {
+      r.vertex = other;
+    } else if (u >= 1 - 1e-9) {
+      r.vertex = vc;
+    } else {
+      // The edge from `other` to vc is g's edge after or before e.
+      const HH hp = mesh.prev_halfedge_handle(h);
+      const HH hx = mesh.from_vertex_handle(hp).idx() == vc && mesh.to_vertex_handle(hp).idx() == other ? hp
+                    : hn;
+      const int ex_edge = hx.idx() >> 1;
+      const int a = f.edge_vertex[2 * ex_edge], b = f.edge_vertex[2 * ex_edge + 1];
+      if (!((a == other && b == vc) || (a == vc && b == other))) return false;
+      r.edge = ex_edge, r.t = a == other ? u : 1 - u;
+    }
+    return true;
+  };
+
+  // Only the windows at an edge's two ends can reach its vertices: the first ones from x = 0 on,
+  // the last ones back from x = L (the windows are sorted and partition the edge).
+  auto consider = [&](int v, int e, double x, const Window* w) {
+    if (v == f.source || w->pseudo_source == v) return;
+    const double d = w->distance_at(x);
+    if (!(d <= f.vertex_distance[v] * (1 + 1e-9) + 1e-300)) return;
+    const Candidate c{d - (w->face_p < 0 ? 1e-12 * d : 0.0), e, w};
+    if (!c.before(best[v])) return;
+    VertexArrival r;
+    if (!arrival_of(v, e, x, *w, r)) return;
+    best[v] = c;
+    out[v] = r;
+  };
+  for (int e = 0; e < ne; ++e) {
+    const Window *begin = f.edge_windows_begin(e), *end = f.edge_windows_end(e);
+    const double L = f.edge_length[e], tol = 1e-9 * L;
+    for (const Window* w = begin; w != end && w->b0 <= tol; ++w) consider(f.edge_vertex[2 * e], e, 0.0, w);
+    for (const Window* w = end; w != begin && (w - 1)->b1 >= L - tol;) {
+      --w;
+      consider(f.edge_vertex[2 * e + 1], e, L, w);
     }
   }
   return out;

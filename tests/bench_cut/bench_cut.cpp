@@ -5,9 +5,9 @@
 // queues, prune) + shorten. Prints two tables: the times per model and source with the ratios, then
 // a median line (over all rows, and of the per-model medians); and what the cuts look like (lengths
 // before/after shortening, edge-class counts, homology ranks against dim H1, the locus detector).
-// A third table times the tree-based cuts on the same field against gu2002 (peel + shorten):
-// tree-cotree (breadth-first tree), greedy-basis with graph distances and with the exact field's,
-// each cut + shorten (the target: at most gu2002's time).
+// A third table times the tree-based cuts on the same field against gu2002 (peel, and peel +
+// shorten): tree-cotree with each of its trees, greedy-basis with graph distances and with the
+// exact field's (the target: at most gu2002's time).
 //
 // Usage: bench_cut [--sources K] [--min-time SECONDS] [MODEL.off ...]  (default: every shared model)
 #include <algorithm>
@@ -53,6 +53,21 @@ double time_it(double min_time, const std::function<void()>& f) {
   return t[t.size() / 2];
 }
 
+double median_of(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+constexpr int kTreeMethods = 6;
+const char* const kTreeNames[kTreeMethods] = {"gu2002",
+                                              "tree-cotree (breadth-first)",
+                                              "tree-cotree (graph)",
+                                              "tree-cotree (exact)",
+                                              "greedy-basis (graph)",
+                                              "greedy-basis (exact)"};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -91,8 +106,9 @@ int main(int argc, char** argv) {
   struct TreeRow {
     std::string model;
     int source;
-    // gu2002, tree-cotree, greedy (graph), greedy (exact): the cut alone, and cut + shorten
-    double cut[4], total[4];
+    // per method of kTreeNames: median times of the cut alone and of cut + shorten, and the
+    // medians of the per-round ratios to gu2002's
+    double cut[kTreeMethods], total[kTreeMethods], ratio_cut[kTreeMethods], ratio_total[kTreeMethods];
   };
   std::vector<TreeRow> tree_rows;
   for (const std::string& file : files) {
@@ -139,24 +155,46 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, "bench_cut: %s source %d: %s\n", file.c_str(), s, e.what());
         }
       }
+      // The tree-based cuts, interleaved with gu2002 call by call (the machine is shared: each round
+      // times every method once, and the medians over the rounds are compared).
       GreedyBasisOptions exact;
       exact.field = &field;
+      TreeCotreeOptions tc_bfs, tc_graph, tc_exact;
+      tc_bfs.tree = SourceTreeKind::BreadthFirst;
+      tc_graph.tree = SourceTreeKind::GraphDistance;
+      tc_exact.tree = SourceTreeKind::ExactField;
+      tc_exact.field = &field;
       TreeRow tr{};
-      const std::function<CutGraph()> make[4] = {
-          [&] { return cut_gu2002(mesh, keys, s); }, [&] { return tree_cotree_cut(mesh, s).cut; },
-          [&] { return greedy_basis_cut(mesh, s).cut; }, [&] { return greedy_basis_cut(mesh, s, exact).cut; }};
-      for (int k = 0; k < 4; ++k) {
-        CutGraph c;
-        tr.cut[k] = time_it(min_time, [&] { c = make[k](); });
-        tr.total[k] = tr.cut[k] + time_it(min_time, [&] { shorten_cut(mesh, c, field.vertex_distance); });
+      const std::function<CutGraph()> make[kTreeMethods] = {
+          [&] { return cut_gu2002(mesh, keys, s); },
+          [&] { return tree_cotree_cut(mesh, s, tc_bfs).cut; },
+          [&] { return tree_cotree_cut(mesh, s, tc_graph).cut; },
+          [&] { return tree_cotree_cut(mesh, s, tc_exact).cut; },
+          [&] { return greedy_basis_cut(mesh, s).cut; },
+          [&] { return greedy_basis_cut(mesh, s, exact).cut; }};
+      std::vector<double> t_cut[kTreeMethods], t_total[kTreeMethods];
+      const double start = now();
+      while (t_cut[0].size() < 5 || (now() - start < min_time * kTreeMethods && t_cut[0].size() < 2000)) {
+        for (int k = 0; k < kTreeMethods; ++k) {
+          const double a = now();
+          const CutGraph c = make[k]();
+          const double b = now();
+          shorten_cut(mesh, c, field.vertex_distance);
+          t_cut[k].push_back(b - a), t_total[k].push_back(now() - a);
+        }
       }
-      for (const CutGraph& c : {tree_cotree_cut(mesh, s).cut, greedy_basis_cut(mesh, s).cut,
-                                greedy_basis_cut(mesh, s, exact).cut}) {
+      for (int k = 0; k < kTreeMethods; ++k) {
+        std::vector<double> rc(t_cut[k].size()), rt(t_cut[k].size());
+        for (std::size_t i = 0; i < rc.size(); ++i) rc[i] = t_cut[k][i] / t_cut[0][i], rt[i] = t_total[k][i] / t_total[0][i];
+        tr.cut[k] = median_of(t_cut[k]), tr.total[k] = median_of(t_total[k]);
+        tr.ratio_cut[k] = median_of(rc), tr.ratio_total[k] = median_of(rt);
+      }
+      for (int k = 1; k < kTreeMethods; ++k) {
         try {
-          cut_open(mesh, c);
+          cut_open(mesh, make[k]());
         } catch (const std::exception& e) {
           ok = false;
-          std::fprintf(stderr, "bench_cut: %s source %d (tree method): %s\n", file.c_str(), s, e.what());
+          std::fprintf(stderr, "bench_cut: %s source %d (tree method %d): %s\n", file.c_str(), s, k, e.what());
         }
       }
       const std::string name = std::filesystem::path(file).filename().string() + (ok ? "" : " (NOT A DISK)");
@@ -220,26 +258,25 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& d : details) std::printf("%s\n", d.c_str());
 
-  std::printf("\nTree-based cuts in ms, the cut alone / cut + shorten, with the ratios to gu2002's peel and peel +"
-              " shorten:\n\n"
-              "| model | src | gu2002 | tree-cotree | greedy-basis (graph) | greedy-basis (exact) |\n"
-              "|---|---|---|---|---|---|\n");
-  std::vector<double> ratio_cut[4], ratio_total[4];
+  std::printf("\nTree-based cuts in ms, the cut alone / cut + shorten, each round timing every method once in"
+              " turn; in parentheses the medians of the per-round ratios to gu2002's:\n\n| model | src |");
+  for (int k = 0; k < kTreeMethods; ++k) std::printf(" %s |", kTreeNames[k]);
+  std::printf("\n|---|---|");
+  for (int k = 0; k < kTreeMethods; ++k) std::printf("---|");
+  std::printf("\n");
+  std::vector<double> ratio_cut[kTreeMethods], ratio_total[kTreeMethods];
   for (const TreeRow& r : tree_rows) {
     std::printf("| %s | %d | %.3f / %.3f |", r.model.c_str(), r.source, 1e3 * r.cut[0], 1e3 * r.total[0]);
-    for (int k = 1; k < 4; ++k) {
-      ratio_cut[k].push_back(r.cut[k] / r.cut[0]), ratio_total[k].push_back(r.total[k] / r.total[0]);
-      std::printf(" %.3f / %.3f (%.2f / %.2f) |", 1e3 * r.cut[k], 1e3 * r.total[k], ratio_cut[k].back(),
-                  ratio_total[k].back());
+    for (int k = 1; k < kTreeMethods; ++k) {
+      ratio_cut[k].push_back(r.ratio_cut[k]), ratio_total[k].push_back(r.ratio_total[k]);
+      std::printf(" %.3f / %.3f (%.2f / %.2f) |", 1e3 * r.cut[k], 1e3 * r.total[k], r.ratio_cut[k], r.ratio_total[k]);
     }
     std::printf("\n");
   }
   auto max_of = [](const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); };
-  const char* names[4] = {"gu2002", "tree-cotree", "greedy-basis (graph)", "greedy-basis (exact)"};
-  std::printf("\nmedian (max) ratio to gu2002 over %zu rows, cut alone / cut + shorten:", tree_rows.size());
-  for (int k = 1; k < 4; ++k)
-    std::printf(" %s %.2f (%.2f) / %.2f (%.2f);", names[k], median(ratio_cut[k]), max_of(ratio_cut[k]),
+  std::printf("\nmedian (max) ratio to gu2002 over %zu rows, cut alone / cut + shorten:\n", tree_rows.size());
+  for (int k = 1; k < kTreeMethods; ++k)
+    std::printf("  %s: %.2f (%.2f) / %.2f (%.2f)\n", kTreeNames[k], median(ratio_cut[k]), max_of(ratio_cut[k]),
                 median(ratio_total[k]), max_of(ratio_total[k]));
-  std::printf("\n");
   return 0;
 }
