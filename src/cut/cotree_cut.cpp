@@ -5,11 +5,44 @@
 #include "mesh/union_find.h"
 
 namespace hcut::detail {
+namespace {
+
+// On a closed surface the pruned complement of the dual tree is the union of the loops closed
+// through T: each loop edge with the tree paths from its ends to v_s, less the trunk that joins
+// v_s to the first branching (what pruning would take off). Built directly from the loop edges,
+// without visiting the rest of T.
+void union_of_loops(const MeshArrays& a, const SourceTree& tree, const std::vector<int>& loop_edges,
+                    std::vector<uint8_t>& in_cut) {
+  std::vector<uint8_t> on_cut(a.n_vertices, 0);
+  for (int e : loop_edges) {
+    in_cut[e] = 1;
+    for (int x : {a.edge_vertex[2 * e], a.edge_vertex[2 * e + 1]}) {
+      while (x != tree.root && !on_cut[x]) {
+        on_cut[x] = 1;
+        const int p = tree.parent_edge[x];
+        in_cut[p] = 1;
+        x = a.other_vertex(p, x);
+      }
+    }
+  }
+  // Trim the trunk: while the current end has one cut edge, drop it and move along.
+  for (int v = tree.root;;) {
+    int only = -1, count = 0;
+    for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1] && count < 2; ++k)
+      if (in_cut[a.vertex_edges[k]]) only = a.vertex_edges[k], ++count;
+    if (count != 1) break;
+    in_cut[only] = 0;
+    v = a.other_vertex(only, v);
+  }
+}
+
+}  // namespace
 
 CotreeCut cut_from_cotree(const MeshConnectivity& a, const SourceTree& tree, std::vector<uint8_t> dual) {
   // The callers grow forests; a forest of F - 1 edges spans every face, else it is completed.
   int joined = 0;
-  for (int e = 0; e < a.n_edges; ++e) joined += dual[e] != 0;
+  bool closed = true;
+  for (int e = 0; e < a.n_edges; ++e) joined += dual[e] != 0, closed = closed && !a.is_boundary_edge(e);
   if (a.n_faces > 0 && joined + 1 < a.n_faces) {
     UnionFind faces(a.n_faces);
     for (int e = 0; e < a.n_edges; ++e)
@@ -22,13 +55,17 @@ CotreeCut cut_from_cotree(const MeshConnectivity& a, const SourceTree& tree, std
   if (a.n_faces > 0 && joined + 1 != a.n_faces) throw AlgorithmError("cut_from_cotree: the dual graph is not a tree");
 
   CotreeCut r;
-  r.cut.in_cut.assign(a.n_edges, 0);
-  for (int e = 0; e < a.n_edges; ++e) {
-    r.cut.in_cut[e] = !dual[e];
+  for (int e = 0; e < a.n_edges; ++e)
     if (!dual[e] && !tree.in_tree[e] && !a.is_boundary_edge(e)) r.loop_edges.push_back(e);
+  if (closed && joined + 1 == a.n_faces) {
+    r.cut.in_cut.assign(a.n_edges, 0);
+    union_of_loops(a, tree, r.loop_edges, r.cut.in_cut);
+  } else {
+    r.cut.in_cut.resize(a.n_edges);
+    for (int e = 0; e < a.n_edges; ++e) r.cut.in_cut[e] = !dual[e];
+    prune_dangling_edges(a, r.cut.in_cut, /*keep_boundary_edges=*/true);
   }
   r.in_dual = std::move(dual);
-  prune_dangling_edges(a, r.cut.in_cut, /*keep_boundary_edges=*/true);
   bool empty = true;
   for (uint8_t c : r.cut.in_cut) empty = empty && !c;
   const int root = tree.root;

@@ -1,7 +1,6 @@
 #include "cut/greedy_basis_cut.h"
 
 #include <algorithm>
-#include <bit>
 #include <cstdint>
 
 #include "cut/cotree_cut.h"
@@ -12,22 +11,37 @@
 namespace hcut {
 namespace {
 
-// Stable sort of (key, value) pairs by key: least-significant-digit radix sort, a byte per pass
-// (passes where every key has the same byte are skipped); a comparison sort for few items.
-void radix_sort(std::vector<std::pair<uint64_t, int>>& items) {
-  if (items.size() < 1024) {
-    std::stable_sort(items.begin(), items.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    return;
+// The edges by decreasing loop length, ties by increasing edge index (`edges` comes in increasing
+// index): a counting sort into as many buckets as edges over the range of lengths, then each
+// bucket sorted. The bucket index is a monotone function of the length, so the order is exact.
+void sort_by_decreasing_length(std::vector<int>& edges, const std::vector<double>& length) {
+  const std::size_t n = edges.size();
+  if (n < 2) return;
+  double lo = length[edges[0]], hi = lo;
+  for (int e : edges) lo = std::min(lo, length[e]), hi = std::max(hi, length[e]);
+  auto by_length = [&](int x, int y) { return length[x] > length[y]; };
+  if (!(hi > lo)) return;
+  const double scale = static_cast<double>(n) / (hi - lo);
+  std::vector<uint32_t> bucket(n), start(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    bucket[i] = static_cast<uint32_t>(std::min<double>(static_cast<double>(n - 1), (hi - length[edges[i]]) * scale));
+    ++start[bucket[i] + 1];
   }
-  std::vector<std::pair<uint64_t, int>> buffer(items.size());
-  for (int shift = 0; shift < 64; shift += 8) {
-    std::size_t count[257] = {};
-    for (const auto& it : items) ++count[((it.first >> shift) & 0xff) + 1];
-    if (std::find(count + 1, count + 257, items.size()) != count + 257) continue;
-    for (int b = 0; b < 256; ++b) count[b + 1] += count[b];
-    for (const auto& it : items) buffer[count[(it.first >> shift) & 0xff]++] = it;
-    items.swap(buffer);
+  for (std::size_t b = 0; b < n; ++b) start[b + 1] += start[b];
+  std::vector<int> sorted(n);
+  for (std::size_t i = 0; i < n; ++i) sorted[start[bucket[i]]++] = edges[i];  // stable
+  for (std::size_t b = 0, from = 0; b < n; from = start[b++]) {
+    if (start[b] - from < 2) continue;
+    const auto first = sorted.begin() + static_cast<std::ptrdiff_t>(from);
+    const auto last = sorted.begin() + static_cast<std::ptrdiff_t>(start[b]);
+    if (last - first <= 16) {
+      for (auto it = first + 1; it != last; ++it)  // insertion sort, stable
+        for (auto j = it; j != first && by_length(*j, *(j - 1)); --j) std::iter_swap(j, j - 1);
+    } else {
+      std::stable_sort(first, last, by_length);
+    }
   }
+  edges.swap(sorted);
 }
 
 }  // namespace
@@ -40,24 +54,22 @@ GreedyBasisResult greedy_basis_cut(const Mesh& mesh, int source, const GreedyBas
   const std::vector<double> len = detail::edge_lengths(mesh, a);
   SourceTree tree = detail::build_source_tree(mesh, a, len, source, to);
 
-  // Loop length of every interior edge not in T. Lengths are finite and >= 0, so their bit patterns
-  // sort as the numbers do; the complement puts the longest loop first, and the stable sort of the
-  // edges (pushed in increasing index) breaks ties by smaller edge index.
+  // Loop length of every interior edge not in T.
   std::vector<double> loop_length(a.n_edges, 0);
-  std::vector<std::pair<uint64_t, int>> candidates;
+  std::vector<int> candidates;
   candidates.reserve(a.n_edges - a.n_vertices + 1);
   for (int e = 0; e < a.n_edges; ++e) {
     if (tree.in_tree[e] || a.is_boundary_edge(e)) continue;
     loop_length[e] = tree.distance[a.edge_vertex[2 * e]] + len[e] + tree.distance[a.edge_vertex[2 * e + 1]];
-    candidates.push_back({~std::bit_cast<uint64_t>(loop_length[e]), e});
+    candidates.push_back(e);
   }
-  // Kruskal, longest loops first: the dual tree keeps the long loops off the cut, so the edges
-  // left over close the shortest independent loops (the matroid greedy).
-  radix_sort(candidates);
+  // Kruskal, longest loops first (ties: smaller edge index): the dual tree keeps the long loops
+  // off the cut, so the edges left over close the shortest independent loops (the matroid greedy).
+  sort_by_decreasing_length(candidates, loop_length);
   std::vector<uint8_t> dual(a.n_edges, 0);
   UnionFind faces(a.n_faces);
   int joined = 0;
-  for (const auto& [key, e] : candidates) {
+  for (const int e : candidates) {
     if (!faces.unite(a.edge_face[2 * e], a.edge_face[2 * e + 1])) continue;
     dual[e] = 1;
     if (++joined + 1 == a.n_faces) break;  // a spanning tree: the remaining edges are all loops

@@ -1,7 +1,8 @@
 #include "geodesic/vertex_arrival.h"
 
-#include <limits>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace hcut {
@@ -28,76 +29,71 @@ std::vector<VertexArrival> geodesic_vertex_arrivals(const Mesh& mesh, const Geod
   std::vector<VertexArrival> out(nv);
   std::vector<Candidate> best(nv);
   auto pos = [&](int v) { return mesh.point(OpenMesh::VertexHandle(v)); };
+  // Edge e has halfedges 2e, 2e + 1 in OpenMesh's array kernel; h_in(e, g) is the one inside g.
+  auto h_in = [&](int e, int g) { return mesh.face_handle(HH(2 * e)).idx() == g ? HH(2 * e) : HH(2 * e + 1); };
 
-  // Where the path from v (at x on edge e, the far end `other`) along window w goes first; false
-  // if w only grazes v (its face does not hold the path).
-  auto arrival_of = [&](int v, int e, double x, const Window& w, VertexArrival& r) {
+  // Does window w on edge e (v at one end, `other` at the far one) carry the path to v? A radial
+  // window does when its pseudo-source is `other`; a window made across its face g when its parent
+  // was on g's edge opposite v (the path from v crosses that edge), or when it was emitted from g's
+  // corner opposite e (the path goes straight there). Any other window only grazes v: its paths
+  // came into g across g's other edge at v.
+  auto carries = [&](int v, int e, const Window& w) {
     const int va = f.edge_vertex[2 * e], vb = f.edge_vertex[2 * e + 1], other = va == v ? vb : va;
-    r = {};
+    if (w.face_p < 0) return w.pseudo_source == other;
+    const HH h = h_in(e, w.face_p);
+    if (mesh.face_handle(h).idx() != w.face_p) return false;
+    const HH hn = mesh.next_halfedge_handle(h);
+    if (w.edge_p < 0) return w.pseudo_source == mesh.to_vertex_handle(hn).idx();
+    const HH opposite = mesh.from_vertex_handle(h).idx() == v ? hn : mesh.prev_halfedge_handle(h);
+    return w.edge_p == (opposite.idx() >> 1);
+  };
+
+  // Where the path from v (at x on edge e) along a window that carries it goes first.
+  auto arrival_of = [&](int v, int e, double x, const Window& w) {
+    const int va = f.edge_vertex[2 * e], vb = f.edge_vertex[2 * e + 1], other = va == v ? vb : va;
+    VertexArrival r;
     if (w.face_p < 0) {  // radial: straight along e from its other end
-      if (w.pseudo_source != other) return false;
       r.vertex = other;
-      return true;
+      return r;
     }
     const int g = w.face_p;
-    // g's corner opposite e: the halfedge of e inside g, then the next one's end. Edge e has
-    // halfedges 2e, 2e + 1 in OpenMesh's array kernel.
-    const HH h = mesh.face_handle(HH(2 * e)).idx() == g ? HH(2 * e) : HH(2 * e + 1);
-    if (mesh.face_handle(h).idx() != g) return false;
-    const HH hn = mesh.next_halfedge_handle(h);
+    r.face = g;
+    const HH h = h_in(e, g), hn = mesh.next_halfedge_handle(h);
     const int vc = mesh.to_vertex_handle(hn).idx();
-    if (w.pseudo_source == vc) {
-      r.vertex = vc, r.face = g;
-      return true;
+    if (w.edge_p < 0) {  // emitted from vc
+      r.vertex = vc;
+      return r;
     }
     // In e's frame (the face on the side y > 0): the segment from v towards the pseudo-source
-    // (sx, sy) leaves g across the edge from `other` to vc, opposite v.
+    // (sx, sy) crosses the edge from `other` to vc at u (0 at other, 1 at vc).
     const double L = f.edge_length[e];
-    if (!(L > 0)) return false;
     const Vec3 A = pos(va), B = pos(vb), C = pos(vc);
-    const double cx = ((C - A) | (B - A)) / L, cy = ((B - A) % (C - A)).norm() / L;
+    const double cx = L > 0 ? ((C - A) | (B - A)) / L : 0, cy = L > 0 ? ((B - A) % (C - A)).norm() / L : 0;
     const double ox = va == v ? L : 0.0;
     const double dx = w.sx - x, dy = w.sy, ex = cx - ox, ey = cy;
     const double den = dx * ey - dy * ex;
-    if (den == 0) return false;
-    const double rx = ox - x;
-    const double s = rx * ey / den, u = rx * dy / den;  // along the segment, along other -> vc
-    if (!(s > 1e-12) || u < -1e-9 || u > 1 + 1e-9) return false;
-    if (s > 1 + 1e-9) {  // the pseudo-source lies in g: one of its corners
-      if (w.pseudo_source != other) return false;
-      r.vertex = other, r.face = g;
-      return true;
-    }
-    r.face = g;
+    const double u = den != 0 ? std::clamp((ox - x) * dy / den, 0.0, 1.0) : 0.0;
     if (u <= 1e-9) {
       r.vertex = other;
     } else if (u >= 1 - 1e-9) {
       r.vertex = vc;
     } else {
-      // The edge from `other` to vc is g's edge after or before e.
-      const HH hp = mesh.prev_halfedge_handle(h);
-      const HH hx = mesh.from_vertex_handle(hp).idx() == vc && mesh.to_vertex_handle(hp).idx() == other ? hp
-                    : hn;
-      const int ex_edge = hx.idx() >> 1;
-      const int a = f.edge_vertex[2 * ex_edge], b = f.edge_vertex[2 * ex_edge + 1];
-      if (!((a == other && b == vc) || (a == vc && b == other))) return false;
-      r.edge = ex_edge, r.t = a == other ? u : 1 - u;
+      const HH hx = mesh.from_vertex_handle(h).idx() == v ? hn : mesh.prev_halfedge_handle(h);
+      r.edge = hx.idx() >> 1;
+      r.t = f.edge_vertex[2 * r.edge] == other ? u : 1 - u;
     }
-    return true;
+    return r;
   };
 
   // Only the windows at an edge's two ends can reach its vertices: the first ones from x = 0 on,
-  // the last ones back from x = L (the windows are sorted and partition the edge).
+  // the last ones back from x = L (the windows are sorted and partition the edge). The best one
+  // per vertex that carries its path, as the path tracer ranks them, gives the arrival.
   auto consider = [&](int v, int e, double x, const Window* w) {
     if (v == f.source || w->pseudo_source == v) return;
     const double d = w->distance_at(x);
     if (!(d <= f.vertex_distance[v] * (1 + 1e-9) + 1e-300)) return;
     const Candidate c{d - (w->face_p < 0 ? 1e-12 * d : 0.0), e, w};
-    if (!c.before(best[v])) return;
-    VertexArrival r;
-    if (!arrival_of(v, e, x, *w, r)) return;
-    best[v] = c;
-    out[v] = r;
+    if (c.before(best[v]) && carries(v, e, *w)) best[v] = c;
   };
   for (int e = 0; e < ne; ++e) {
     const Window *begin = f.edge_windows_begin(e), *end = f.edge_windows_end(e);
@@ -108,6 +104,9 @@ std::vector<VertexArrival> geodesic_vertex_arrivals(const Mesh& mesh, const Geod
       consider(f.edge_vertex[2 * e + 1], e, L, w);
     }
   }
+  for (int v = 0; v < nv; ++v)
+    if (const Candidate& b = best[v]; b.w)
+      out[v] = arrival_of(v, b.e, f.edge_vertex[2 * b.e] == v ? 0.0 : f.edge_length[b.e], *b.w);
   return out;
 }
 
