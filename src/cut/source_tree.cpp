@@ -1,11 +1,13 @@
 #include "cut/source_tree.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
-#include <tuple>
+#include <utility>
 
 #include "cut/mesh_arrays.h"
 #include "geodesic/vertex_arrival.h"
@@ -14,63 +16,7 @@
 namespace hcut {
 namespace {
 
-// Binary min-heap of vertices keyed by key[v] (ties: smaller vertex first) with decrease-key, so
-// it holds each vertex at most once. The caller lowers key[v] before calling push_or_decrease(v).
-class VertexHeap {
- public:
-  VertexHeap(int n, const std::vector<double>& key) : key_(key), pos_(n, kOut) { heap_.reserve(n); }
-  bool empty() const { return heap_.empty(); }
-  bool popped(int v) const { return pos_[v] == kPopped; }
-  void push_or_decrease(int v) {
-    if (pos_[v] == kOut) {
-      pos_[v] = static_cast<int>(heap_.size());
-      heap_.push_back(v);
-    }
-    up(pos_[v]);
-  }
-  int pop() {
-    const int top = heap_[0], last = heap_.back();
-    heap_.pop_back();
-    pos_[top] = kPopped;
-    if (!heap_.empty()) {
-      heap_[0] = last;
-      pos_[last] = 0;
-      down(0);
-    }
-    return top;
-  }
-
- private:
-  static constexpr int kOut = -1, kPopped = -2;
-  bool before(int a, int b) const { return key_[a] < key_[b] || (key_[a] == key_[b] && a < b); }
-  void place(int i, int v) { heap_[i] = v, pos_[v] = i; }
-  void up(int i) {
-    const int v = heap_[i];
-    while (i > 0) {
-      const int p = (i - 1) / 2;
-      if (!before(v, heap_[p])) break;
-      place(i, heap_[p]);
-      i = p;
-    }
-    place(i, v);
-  }
-  void down(int i) {
-    const int v = heap_[i], n = static_cast<int>(heap_.size());
-    for (;;) {
-      int c = 2 * i + 1;
-      if (c >= n) break;
-      if (c + 1 < n && before(heap_[c + 1], heap_[c])) ++c;
-      if (!before(heap_[c], v)) break;
-      place(i, heap_[c]);
-      i = c;
-    }
-    place(i, v);
-  }
-  const std::vector<double>& key_;
-  std::vector<int> heap_, pos_;
-};
-
-void breadth_first(const MeshConnectivity& a, SourceTree& t) {
+void breadth_first(const detail::MeshArrays& a, SourceTree& t) {
   std::vector<int> queue{t.root};
   t.distance[t.root] = 0;
   for (std::size_t i = 0; i < queue.size(); ++i) {
@@ -85,22 +31,30 @@ void breadth_first(const MeshConnectivity& a, SourceTree& t) {
   }
 }
 
-void dijkstra(const MeshConnectivity& a, const std::vector<double>& len, SourceTree& t) {
-  VertexHeap heap(a.n_vertices, t.distance);
+void dijkstra(const detail::MeshArrays& a, const std::vector<double>& len, SourceTree& t) {
+  // Lazy deletion: a vertex may wait several times, the stale entries are skipped. Entries pop in
+  // (distance, vertex) order, so on equal distances the smaller vertex is settled first.
+  using Entry = std::pair<double, int>;
+  std::vector<Entry> heap;
+  heap.reserve(a.n_vertices);
+  std::vector<uint8_t> settled(a.n_vertices, 0);
   t.distance[t.root] = 0;
-  heap.push_or_decrease(t.root);
+  heap.push_back({0.0, t.root});
   while (!heap.empty()) {
-    const int v = heap.pop();
-    const double dv = t.distance[v];
+    std::pop_heap(heap.begin(), heap.end(), std::greater<Entry>());
+    const auto [dv, v] = heap.back();
+    heap.pop_back();
+    if (settled[v]) continue;
+    settled[v] = 1;
     for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
       const int e = a.vertex_edges[k], w = a.other_vertex(e, v);
-      if (heap.popped(w)) continue;
       const double nd = dv + len[e];
       // Equal lengths: keep the parent found first (smaller distance, then smaller vertex index).
       if (nd < t.distance[w]) {
         t.distance[w] = nd;
         t.parent_edge[w] = e;
-        heap.push_or_decrease(w);
+        heap.push_back({nd, w});
+        std::push_heap(heap.begin(), heap.end(), std::greater<Entry>());
       }
     }
   }

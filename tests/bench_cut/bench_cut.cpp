@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <functional>
 #include <initializer_list>
+#include <malloc.h>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,11 @@ const char* const kTreeNames[kTreeMethods] = {"gu2002",
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Keep freed memory in the process: otherwise glibc returns the top of the heap to the kernel
+  // after a call whose buffers were freed, and the next call's page faults (costly on this virtual
+  // machine) are timed instead of the method, by how the calls' allocations happen to lie.
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
   int n_sources = 3;
   double min_time = 0.2;
   std::vector<std::string> files;
