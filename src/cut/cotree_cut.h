@@ -21,9 +21,10 @@ struct CotreeCut {
 };
 
 // dual_tree: per edge, the dual tree the caller grew over interior edges not in T (a forest, which
-// is not checked when it has F - 1 edges). Where it does not join every face -- only possible with boundary, where a path of T
-// between two boundary points can split the dual graph -- it is completed across tree edges in
-// increasing edge index. A closed genus-0 surface gets two edges at v_s so the cut is a path.
-CotreeCut cut_from_cotree(const MeshConnectivity& arrays, const SourceTree& tree, std::vector<uint8_t> dual_tree);
+// is not checked when it has F - 1 edges). Where it does not join every face -- a tree with a path
+// between two boundary points could split the dual graph; source_tree.h's trees, which treat the
+// boundary as one node, have none -- it is completed across tree edges in increasing edge index.
+// A closed genus-0 surface gets two edges at v_s so the cut is a path.
+CotreeCut cut_from_cotree(const MeshArrays& arrays, const SourceTree& tree, std::vector<uint8_t> dual_tree);
 
 }  // namespace hcut::detail

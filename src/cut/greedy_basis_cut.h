@@ -8,8 +8,10 @@
 //     lengths (ties: smaller edge index first);
 //  4. the edges in neither tree close the loops of the system: on a closed genus-g surface 2g loops,
 //     the shortest system of loops based at v_s (their theorem 3.1); the cut is their union, pruned.
-// On a surface with boundary the input boundary is part of the cut and T* is completed across T
-// where needed (cotree_cut.h); the loops are then not a full system of the capped surface.
+// On a surface with b boundary loops the input boundary is part of the cut and counts as one node
+// at distance zero along it (source_tree.h): the 2g + b - 1 edges left over close the shortest
+// loops at v_s and arcs between boundary points (a basis of H1 relative to the boundary), their
+// lengths measured with the boundary free; T* is completed across T should it not span.
 #pragma once
 
 #include <vector>

@@ -16,39 +16,63 @@
 namespace hcut {
 namespace {
 
-void breadth_first(const detail::MeshArrays& a, SourceTree& t) {
-  std::vector<int> queue{t.root};
-  t.distance[t.root] = 0;
+// The boundary vertices, which the trees treat as one node (see source_tree.h).
+struct BoundaryNode {
+  std::vector<int> vertices;     // increasing index
+  std::vector<uint8_t> on;       // per vertex
+  explicit BoundaryNode(const detail::MeshArrays& a) : on(a.n_vertices, 0) {
+    for (int e = 0; e < a.n_edges; ++e)
+      if (a.is_boundary_edge(e)) on[a.edge_vertex[2 * e]] = on[a.edge_vertex[2 * e + 1]] = 1;
+    for (int v = 0; v < a.n_vertices; ++v)
+      if (on[v]) vertices.push_back(v);
+  }
+};
+
+void breadth_first(const detail::MeshArrays& a, const BoundaryNode& bd, SourceTree& t) {
+  std::vector<uint8_t> reached(a.n_vertices, 0);
+  std::vector<int> queue;
+  auto reach = [&](int w, double hops) {
+    reached[w] = 1, t.distance[w] = hops, queue.push_back(w);
+    if (!bd.on[w]) return;
+    for (int b : bd.vertices)  // the whole boundary is reached with w
+      if (!reached[b]) reached[b] = 1, t.distance[b] = hops, queue.push_back(b);
+  };
+  reach(t.root, 0);
   for (std::size_t i = 0; i < queue.size(); ++i) {
     const int v = queue[i];
     for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
       const int e = a.vertex_edges[k], w = a.other_vertex(e, v);
-      if (w == t.root || t.parent_edge[w] >= 0) continue;
+      if (reached[w]) continue;
       t.parent_edge[w] = e;
-      t.distance[w] = t.distance[v] + 1;
-      queue.push_back(w);
+      reach(w, t.distance[v] + 1);
     }
   }
 }
 
-void dijkstra(const detail::MeshArrays& a, const std::vector<double>& len, SourceTree& t) {
+void dijkstra(const detail::MeshArrays& a, const std::vector<double>& len, const BoundaryNode& bd, SourceTree& t) {
   // Lazy deletion: a vertex may wait several times, the stale entries are skipped. Entries pop in
-  // (distance, vertex) order, so on equal distances the smaller vertex is settled first.
+  // (distance, vertex) order, so on equal distances the smaller vertex is settled first. The
+  // boundary node waits as vertex n_vertices, reached through the best edge into any boundary
+  // vertex; settling it settles every boundary vertex at its distance.
   using Entry = std::pair<double, int>;
+  const int star = a.n_vertices;
   std::vector<Entry> heap;
   heap.reserve(a.n_vertices);
-  std::vector<uint8_t> settled(a.n_vertices, 0);
-  t.distance[t.root] = 0;
-  heap.push_back({0.0, t.root});
-  while (!heap.empty()) {
-    std::pop_heap(heap.begin(), heap.end(), std::greater<Entry>());
-    const auto [dv, v] = heap.back();
-    heap.pop_back();
-    if (settled[v]) continue;
-    settled[v] = 1;
+  std::vector<uint8_t> settled(a.n_vertices + 1, 0);
+  double star_distance = std::numeric_limits<double>::infinity();
+  int star_edge = -1, star_vertex = -1;
+  auto relax_from = [&](int v, double dv) {
     for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
       const int e = a.vertex_edges[k], w = a.other_vertex(e, v);
       const double nd = dv + len[e];
+      if (bd.on[w]) {
+        if (!settled[star] && nd < star_distance) {
+          star_distance = nd, star_edge = e, star_vertex = w;
+          heap.push_back({nd, star});
+          std::push_heap(heap.begin(), heap.end(), std::greater<Entry>());
+        }
+        continue;
+      }
       // Equal lengths: keep the parent found first (smaller distance, then smaller vertex index).
       if (nd < t.distance[w]) {
         t.distance[w] = nd;
@@ -57,14 +81,45 @@ void dijkstra(const detail::MeshArrays& a, const std::vector<double>& len, Sourc
         std::push_heap(heap.begin(), heap.end(), std::greater<Entry>());
       }
     }
+  };
+  const int start = bd.on[t.root] ? star : t.root;
+  if (start == star) star_distance = 0;
+  t.distance[t.root] = 0;
+  heap.push_back({0.0, start});
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), std::greater<Entry>());
+    const auto [dv, v] = heap.back();
+    heap.pop_back();
+    if (settled[v]) continue;
+    settled[v] = 1;
+    if (v != star) {
+      relax_from(v, dv);
+      continue;
+    }
+    for (int b : bd.vertices) settled[b] = 1, t.distance[b] = dv;
+    if (star_vertex >= 0) t.parent_edge[star_vertex] = star_edge;
+    for (int b : bd.vertices) relax_from(b, dv);
   }
 }
 
 void field_predecessors(const Mesh& mesh, const detail::MeshArrays& a, const std::vector<double>& len,
-                        const GeodesicField& field, SourceTree& t) {
-  const std::vector<double>& d = field.vertex_distance;
+                        const GeodesicField& field, const BoundaryNode& bd, SourceTree& t) {
+  // Distances in the tree's graph: the boundary node is as far as its nearest vertex, b0, which
+  // alone of the boundary vertices gets a parent (none when v_s is on the boundary).
+  std::vector<double> d = field.vertex_distance;
+  int b0 = -1;
+  for (int b : bd.vertices)
+    if (b0 < 0 || d[b] < d[b0]) b0 = b;
+  if (b0 >= 0) {
+    if (bd.on[t.root]) b0 = t.root;
+    for (int b : bd.vertices) d[b] = d[b0];
+  }
+  auto node = [&](int v) { return bd.on[v] ? b0 : v; };
   const std::vector<VertexArrival> arrival = geodesic_vertex_arrivals(mesh, field);
-  auto precedes = [&](int u, int v) { return d[u] < d[v] || (d[u] == d[v] && u < v); };
+  auto precedes = [&](int u, int v) {
+    u = node(u), v = node(v);
+    return u != v && (d[u] < d[v] || (d[u] == d[v] && u < v));
+  };
   // The edge from v to its neighbour u (-1 if they are not neighbours).
   auto edge_to = [&](int v, int u) {
     for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k)
@@ -98,16 +153,17 @@ void field_predecessors(const Mesh& mesh, const detail::MeshArrays& a, const std
   std::vector<int> deferred;
   for (int v = 0; v < a.n_vertices; ++v) {
     t.distance[v] = d[v];
-    if (v == t.root) continue;
+    if (v == t.root || (bd.on[v] && v != b0) || (v == b0 && bd.on[t.root])) continue;
     hang(v, [&](int u) { return precedes(u, v); });
     if (t.parent_edge[v] < 0) deferred.push_back(v);
   }
   // Vertices with no preceding neighbour: the tree grows into them from its neighbours.
+  auto in_tree = [&](int u) { u = node(u); return u == node(t.root) || t.parent_edge[u] >= 0; };
   while (!deferred.empty()) {
     std::size_t kept = 0;
     bool grew = false;
     for (int v : deferred) {
-      hang(v, [&](int u) { return u == t.root || t.parent_edge[u] >= 0; });
+      hang(v, [&](int u) { return node(u) != node(v) && in_tree(u); });
       if (t.parent_edge[v] >= 0) grew = true;
       else deferred[kept++] = v;
     }
@@ -115,6 +171,7 @@ void field_predecessors(const Mesh& mesh, const detail::MeshArrays& a, const std
     if (!grew) break;  // the rest is not connected to the source (reported by the caller)
   }
 }
+
 }  // namespace
 
 namespace detail {
@@ -151,17 +208,21 @@ SourceTree build_source_tree(const Mesh& mesh, const MeshArrays& a, const std::v
   t.parent_edge.assign(nv, -1);
   t.distance.assign(nv, std::numeric_limits<double>::infinity());
   t.in_tree.assign(a.n_edges, 0);
+  const BoundaryNode bd(a);
   switch (o.kind) {
-    case SourceTreeKind::BreadthFirst: breadth_first(a, t); break;
-    case SourceTreeKind::GraphDistance: dijkstra(a, len, t); break;
-    case SourceTreeKind::ExactField: field_predecessors(mesh, a, len, *o.field, t); break;
+    case SourceTreeKind::BreadthFirst: breadth_first(a, bd, t); break;
+    case SourceTreeKind::GraphDistance: dijkstra(a, len, bd, t); break;
+    case SourceTreeKind::ExactField: field_predecessors(mesh, a, len, *o.field, bd, t); break;
   }
+  // The boundary node is in the tree when v_s is on it or one of its vertices has a parent.
+  bool boundary_reached = !bd.vertices.empty() && bd.on[source];
+  for (int b : bd.vertices) boundary_reached = boundary_reached || t.parent_edge[b] >= 0;
   for (int v = 0; v < nv; ++v) {
     if (v == source) continue;
-    if (t.parent_edge[v] < 0)
+    if (t.parent_edge[v] < 0 && !(bd.on[v] && boundary_reached))
       throw InputError("cut: vertex " + std::to_string(v) + " is not connected to the source vertex " +
                        std::to_string(source));
-    t.in_tree[t.parent_edge[v]] = 1;
+    if (t.parent_edge[v] >= 0) t.in_tree[t.parent_edge[v]] = 1;
   }
   return t;
 }

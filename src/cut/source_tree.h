@@ -12,6 +12,12 @@
 //    (counted in off_path). A vertex with no preceding neighbour at all (a local minimum of d over
 //    the vertices, seen on coarse meshes) cannot have a closer parent: it hangs from its path's
 //    first step, or the tree neighbour minimising d(u) + |uv|, once that neighbour is in the tree.
+// On a surface with boundary the boundary vertices are one node of the tree's graph (the surface
+// with its boundary collapsed to a point, where H1 has rank 2g + b - 1 for b boundary loops): the
+// node is reached through the best edge into any boundary vertex, which alone of them gets a parent
+// (none if v_s is on the boundary), and every boundary vertex gets the node's distance. The
+// tree-cotree cuts then leave 2g + b - 1 loop edges, each closing a loop at v_s or an arc between
+// boundary points.
 // Ties are broken by vertex then edge index, so the tree is deterministic.
 #pragma once
 
@@ -32,7 +38,8 @@ struct SourceTreeOptions {
 
 struct SourceTree {
   int root = -1;
-  std::vector<int> parent_edge;   // per vertex: the edge to its parent; -1 at the root
+  std::vector<int> parent_edge;   // per vertex: the edge to its parent; -1 at the root (and at the
+                                  // boundary vertices but the one the tree reaches the boundary by)
   std::vector<double> distance;   // per vertex: hops (BreadthFirst), graph distance, or the field's
   std::vector<uint8_t> in_tree;   // per edge: 1 for tree edges
   int off_path = 0;  // ExactField: vertices not hung from their geodesic path's first step

@@ -5,8 +5,10 @@
 //     smallest index around v_s;
 //  3. the 2g edges in neither tree each close a loop through T; the cut is the union of those loops
 //     (every edge T* does not cross, dangling edges pruned), on a closed genus-g surface.
-// On a surface with boundary the input boundary is part of the cut and T* is completed across T
-// where needed (cotree_cut.h). Closed genus 0: a two-edge path at v_s.
+// On a surface with b boundary loops the input boundary is part of the cut, T treats the boundary
+// as one node (source_tree.h) and 2g + b - 1 edges are left over, closing loops at v_s or arcs
+// between boundary points; T* is completed across T should it not span (cotree_cut.h). Closed
+// genus 0: a two-edge path at v_s.
 #pragma once
 
 #include <vector>
@@ -24,7 +26,7 @@ struct TreeCotreeOptions {
 
 struct TreeCotreeResult {
   CutGraph cut;                   // pruned cut graph (input boundary edges included); opens to a disk
-  std::vector<int> loop_edges;    // the edges in neither tree (2g on a closed surface), increasing index
+  std::vector<int> loop_edges;    // the edges in neither tree (2g + b - 1; 2g closed), increasing index
 };
 
 // Preconditions: connected triangle mesh, 0 <= source < n_vertices (InputError otherwise; see

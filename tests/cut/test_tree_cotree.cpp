@@ -8,6 +8,7 @@
 #include <queue>
 
 #include "cut/cut_open.h"
+#include "cut/greedy_basis_cut.h"
 #include "cut/homology_rank.h"
 #include "cut/source_tree.h"
 #include "cut/tree_cotree_cut.h"
@@ -217,6 +218,51 @@ TEST(TreeCotree, BoundaryStaysInTheCut) {
         if (m.is_boundary(e)) {
           EXPECT_TRUE(r.cut.in_cut[e.idx()]);
         }
+    }
+  }
+}
+
+// With b boundary loops the boundary is one node of the tree: 2g + b - 1 loop edges are left over
+// (a basis of H1 relative to the boundary), for every tree and both methods, and the cut opens
+// into a disk with the boundary in it.
+TEST(TreeCotree, BoundaryLeavesTwoGPlusBMinusOneLoops) {
+  HCUT_REQUIRE_MODELS();
+  struct Case {
+    const char* file;
+    int genus, boundary_loops;
+  };
+  for (const Case c : {Case{"mushroom.off", 0, 1}, Case{"holes.off", 0, 7}, Case{"elephant-with-holes.off", 3, 106}}) {
+    const Mesh m = load_mesh(test::model_path(c.file));
+    const std::size_t expected = 2 * c.genus + c.boundary_loops - 1;
+    int boundary_source = -1;
+    for (auto v : m.vertices())
+      if (m.is_boundary(v)) {
+        boundary_source = v.idx();
+        break;
+      }
+    for (int s : {static_cast<int>(m.n_vertices()) / 3, boundary_source}) {
+      const GeodesicField field = compute_exact_geodesic(m, s);
+      for (auto kind : {SourceTreeKind::BreadthFirst, SourceTreeKind::GraphDistance, SourceTreeKind::ExactField}) {
+        const std::string what = std::string(c.file) + " source " + std::to_string(s) + " tree " +
+                                 std::to_string(static_cast<int>(kind));
+        TreeCotreeOptions to;
+        to.tree = kind;
+        to.field = &field;
+        const TreeCotreeResult r = tree_cotree_cut(m, s, to);
+        EXPECT_EQ(r.loop_edges.size(), expected) << what;
+        expect_disk(m, r.cut, what);
+        for (auto e : m.edges())
+          if (m.is_boundary(e)) {
+            EXPECT_TRUE(r.cut.in_cut[e.idx()]) << what;
+          }
+      }
+      for (const GeodesicField* f : {static_cast<const GeodesicField*>(nullptr), &field}) {
+        GreedyBasisOptions go;
+        go.field = f;
+        const GreedyBasisResult g = greedy_basis_cut(m, s, go);
+        EXPECT_EQ(g.loop_lengths.size(), expected) << c.file << " greedy";
+        expect_disk(m, g.cut, std::string(c.file) + " greedy");
+      }
     }
   }
 }
