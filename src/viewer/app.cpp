@@ -114,6 +114,7 @@ void App::request_open(const std::string& path) {
                                       : ui_.auto_cuts;
   r.classes = ui_.locus_classes ? ClassRule::Locus : ClassRule::Paper;
   r.methods = ui_.slot_method;
+  r.distances = tree_distances(ui_);
   job_path_ = path.empty() ? kBuiltinModelName : path;
   job_id_ = worker_.submit(make_compute_job(std::move(r)));
   job_status_.started("opening " + job_path_);
@@ -129,6 +130,7 @@ void App::request_source(int source) {
   r.run_methods = ui_.auto_cuts;
   r.classes = ui_.locus_classes ? ClassRule::Locus : ClassRule::Paper;
   r.methods = ui_.slot_method;
+  r.distances = tree_distances(ui_);
   job_path_ = scene_->model->path;
   job_id_ = worker_.submit(make_compute_job(std::move(r)));
   job_status_.started("computing from v_s = " + std::to_string(source));

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 
 #include "viewer/surface_style.h"
@@ -45,10 +46,16 @@ struct UiState {
   std::string export_path = "hcut-cut.obj";
   int export_method = 1;
   bool locus_classes = false;   // crossing method's edge classes: cut-locus detector (else the paper's rules)
+  // The tree of tree-cotree and greedy-basis: 0 hcut cut's default (tree-cotree breadth-first,
+  // greedy-basis graph), 1 edge-graph distances, 2 the exact field's (--distances).
+  int tree_distances = 0;
 };
 
 // The panel's state at start for these options. The command line chooses layout, method and shape;
 // colour, isolines and wireframe are the same in every mode unless --colour / --wireframe say otherwise.
 UiState initial_ui_state(const ViewOptions& options);
+
+// The panel's tree choice as the pipeline's option (none: hcut cut's default).
+std::optional<CutDistances> tree_distances(const UiState& ui);
 
 }  // namespace hcut::view

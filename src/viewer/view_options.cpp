@@ -29,7 +29,8 @@ const char* view_usage() {
          "                 [--param square|circle] [--screenshot OUT.png] [--size WxH]\n"
          "                 [--view 3d|uv|3d+uv] [--scale 1-4] [--ui] [--camera CAM.json]\n"
          "                 [--colour plain|distance|checker|stretch] [--classes] [--wireframe]\n"
-         "                 [--classes-rule paper|locus] [--palette paper|colour-blind] [--checker N]\n"
+         "                 [--classes-rule paper|locus] [--distances graph|exact]\n"
+         "                 [--palette paper|colour-blind] [--checker N]\n"
          "                 [--export-report OUT.png]\n"
          "                 [--export-obj CUT.obj]\n"
          "                 [--benchmark-frames N] [--benchmark-pick] [--ui-report OUT.json]\n"
@@ -119,6 +120,11 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
       const std::string& c = value();
       if (c != "paper" && c != "locus") throw UsageError("--classes-rule: expected paper or locus, got '" + c + "'");
       o.locus_classes = c == "locus";
+    } else if (a == "--distances") {
+      const std::string& d = value();
+      if (d == "graph") o.distances = CutDistances::Graph;
+      else if (d == "exact") o.distances = CutDistances::Exact;
+      else throw UsageError("--distances: expected graph or exact, got '" + d + "'");
     } else if (a == "--palette") {
       const std::string& p = value();
       if (p != "paper" && p != "colour-blind" && p != "color-blind")

@@ -2,7 +2,7 @@
 //   hcut-view [MESH] [--source V] [--method gu2002|crossing|compare] [--param square|circle]
 //             [--screenshot OUT.png] [--size WxH]
 // plus --method tree-cotree|greedy-basis (the reference cuts) and --compare A,B (any two methods
-// side by side; implies --method compare),
+// side by side; implies --method compare), --distances graph|exact (their trees, as hcut cut's),
 // plus viewer extensions: --view 3d|uv, --ui (screenshot with the panels), --scale 1..4,
 // --camera CAM.json, --colour plain|distance|checker|stretch, --classes (draw the edge classes),
 //   --classes-rule paper|locus (which detector the crossing method uses),
@@ -44,6 +44,9 @@ struct ViewOptions {
   int colour = -1;                  // -1: the view's default; else ColorMode (0 plain .. 3 stretch)
   bool show_classes = false;        // green, blue, red, yellow edge classes
   bool locus_classes = false;       // --classes-rule locus: the cut-locus detector instead of the paper's rules
+  // --distances graph|exact: the tree of tree-cotree and greedy-basis; none: hcut cut's default
+  // (greedy-basis on graph distances, tree-cotree breadth-first)
+  std::optional<CutDistances> distances;
   bool wireframe = false;
   bool colour_blind = false;        // --palette colour-blind (default: paper)
   int checker = 0;                  // --checker N: squares per UV unit of the checkerboard (0: default)

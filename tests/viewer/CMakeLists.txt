@@ -72,6 +72,14 @@ if(HCUT_PYTHON3 AND EXISTS ${HCUT_SHARED_MODELS_DIR}/eight.off)
             ${CMAKE_CURRENT_BINARY_DIR}/viewer_export_report.png)
   set_tests_properties(viewer_export_report PROPERTIES LABELS "viewer;xvfb" TIMEOUT 300
                        ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+  # The reference cuts on the exact field's trees (--distances exact) equal hcut cut's.
+  add_test(NAME viewer_export_report_exact_trees
+    COMMAND ${HCUT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_export_report.py $<TARGET_FILE:hcut-view>
+            $<TARGET_FILE:hcut> $<TARGET_FILE:png_check> ${HCUT_SHARED_MODELS_DIR}/eight.off 0
+            ${CMAKE_CURRENT_BINARY_DIR}/viewer_export_report_exact_trees.png
+            --compare tree-cotree,greedy-basis --distances exact)
+  set_tests_properties(viewer_export_report_exact_trees PROPERTIES LABELS "viewer;xvfb" TIMEOUT 300
+                       ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
 endif()
 hcut_viewer_headless_test(viewer_headless_classes ${HCUT_SHARED_MODELS_DIR}/eight.off 900x700 classes
                           --source 0 --method crossing --classes --colour plain)
