@@ -1,5 +1,5 @@
 // hcut bench MESH... [--sources V,V,...] [--out TABLE.md] [--csv] [--jobs N] [--methods LIST]
-//                   [--distances graph|exact]
+//                   [--distances graph|exact|hops]
 // The paper's Table 1: per (model, source) the genus, the cut-graph time of both methods, and the
 // normalized L2 stretch of the square and circular parameterizations of both cuts. With --methods
 // other than the paper's two, one row per (model, source, method) with the cut lengths too. With
@@ -29,7 +29,7 @@ namespace {
 
 const char* kBenchUsage =
     "usage: hcut bench MESH... [--sources V,V,...] [--out TABLE.md] [--csv] [--jobs N]\n"
-    "                  [--classes paper|locus] [--methods LIST] [--distances graph|exact]\n"
+    "                  [--classes paper|locus] [--methods LIST] [--distances graph|exact|hops]\n"
     "\n"
     "Reproduces the paper's Table 1 for the given models: for every model and source vertex, the\n"
     "genus, the time to build the cut graph with the original method (Gu et al. 2002) and ours\n"
@@ -42,8 +42,8 @@ const char* kBenchUsage =
     "                      greedy-basis (default gu2002,crossing: the paper's Table 1). Any other\n"
     "                      list prints one row per (model, source, method): cut time, cut length\n"
     "                      before and after shortening, square and circular L2, and the medians\n"
-    "  --distances graph|exact   the tree of tree-cotree and greedy-basis (see 'hcut cut --help';\n"
-    "                      without it tree-cotree's tree is breadth-first, greedy-basis's graph)\n"
+    "  --distances graph|exact|hops   the tree of tree-cotree and greedy-basis (see 'hcut cut\n"
+    "                      --help'; default graph; hops: tree-cotree breadth-first, greedy-basis graph)\n"
     "  --variants          one row per (model, source, method, variant): the paper's setting\n"
     "                      (arc), --augment, --boundary optimized, and both (see 'hcut cut --help'),\n"
     "                      on one geodesic field per case; then the medians per method and variant\n";
@@ -267,8 +267,8 @@ int run_bench(int argc, char** argv) {
   const bool variants = args.has("--variants");
   const bool table_one = !variants && methods == std::vector<CutMethod>{CutMethod::Gu2002, CutMethod::Crossing};
   const std::string distances = args.get("--distances", "");
-  if (!distances.empty() && distances != "graph" && distances != "exact")
-    throw UsageError("--distances must be graph or exact (got '" + distances + "')");
+  if (!distances.empty() && distances != "graph" && distances != "exact" && distances != "hops")
+    throw UsageError("--distances must be graph, exact or hops (got '" + distances + "')");
 
   // Load every model first: a bad file fails the whole command before any work is done.
   std::vector<Mesh> meshes;
@@ -303,7 +303,7 @@ int run_bench(int argc, char** argv) {
       opt.run_tree_cotree = runs(CutMethod::TreeCotree);
       opt.run_greedy_basis = runs(CutMethod::GreedyBasis);
       opt.distances = distances == "exact" ? CutDistances::Exact : CutDistances::Graph;
-      opt.tree_cotree_breadth_first = distances.empty();
+      opt.tree_cotree_breadth_first = distances == "hops";
       opt.param_square = opt.param_circle = true;
       if (!rule.empty()) opt.classes = rule == "locus" ? ClassRule::Locus : ClassRule::Paper;
       Row& row = rows[c];

@@ -1,5 +1,5 @@
 // hcut cut MESH --source V|auto[:K] --method gu2002|crossing|tree-cotree|greedy-basis
-//          [--distances graph|exact] [--param none|square|circle] [--boundary arc|optimized] [--augment]
+//          [--distances graph|exact|hops] [--param none|square|circle] [--boundary arc|optimized] [--augment]
 //          [--jobs N] [--out CUT.obj] [--classes-out CLASSES.json] [--classes paper|locus] [--no-shorten] --json
 #include <algorithm>
 #include <array>
@@ -22,7 +22,7 @@ namespace {
 
 const char* kCutUsage =
     "usage: hcut cut MESH --source V|auto[:K] --method gu2002|crossing|tree-cotree|greedy-basis\n"
-    "                [--distances graph|exact] [--param none|square|circle] [--boundary arc|optimized]\n"
+    "                [--distances graph|exact|hops] [--param none|square|circle] [--boundary arc|optimized]\n"
     "                [--augment] [--jobs N] [--out CUT.obj] [--classes-out CLASSES.json]\n"
     "                [--classes paper|locus] [--no-shorten] [--json]\n"
     "\n"
@@ -30,14 +30,17 @@ const char* kCutUsage =
     "--param, parameterizes the disk onto the unit square or circle (Yoshizawa et al. 2004).\n"
     "  --method gu2002     Gu et al. 2002: peel faces by geodesic distance, prune, shorten loops\n"
     "  --method crossing   the paths-crossing method: three-queue peeling guided by edge classes\n"
-    "  --method tree-cotree   Eppstein 2003: breadth-first tree from V, breadth-first dual tree of\n"
-    "                      the other edges; the 2g edges in neither close the loops of the cut\n"
+    "  --method tree-cotree   Eppstein 2003: spanning tree from V, breadth-first dual tree of the\n"
+    "                      other edges; the 2g edges in neither close the loops of the cut\n"
     "  --method greedy-basis  Erickson & Whittlesey 2005: the shortest system of loops at V\n"
     "                      (shortest-path tree, maximum dual spanning tree by loop length);\n"
     "                      --json adds \"loops\": the loop lengths\n"
-    "  --distances graph   tree of the two methods above by edge-graph (Dijkstra) distances (the\n"
-    "                      default of greedy-basis; tree-cotree is breadth-first unless given)\n"
-    "  --distances exact   by the exact geodesic's vertex distances, the tree snapped to edges\n"
+    "  --distances graph   tree of the two methods above by edge-graph (Dijkstra) distances\n"
+    "                      (the default)\n"
+    "  --distances exact   the exact geodesic field's paths from V, each vertex hung from the\n"
+    "                      first vertex or edge its path reaches (snapped to edges)\n"
+    "  --distances hops    tree-cotree only: breadth-first tree in hop count (as BFF builds it)\n"
+    "  (with boundary: the boundary is one node of the tree; 2g + b - 1 loops for b boundary loops)\n"
     "  --classes paper     edge classes by the paper's green/blue rules\n"
     "  --classes locus     edge classes by the geodesic-direction jump detector (complete cut locus)\n"
     "  --no-shorten        skip loop shortening\n"
@@ -108,10 +111,12 @@ int run_cut(int argc, char** argv) {
     throw UsageError("--method must be gu2002, crossing, tree-cotree or greedy-basis (got '" + method + "')");
   const bool tree_method = cut_method == CutMethod::TreeCotree || cut_method == CutMethod::GreedyBasis;
   const std::string distances = args.get("--distances", "");
-  if (!distances.empty() && distances != "graph" && distances != "exact")
-    throw UsageError("--distances must be graph or exact (got '" + distances + "')");
+  if (!distances.empty() && distances != "graph" && distances != "exact" && distances != "hops")
+    throw UsageError("--distances must be graph, exact or hops (got '" + distances + "')");
   if (!distances.empty() && !tree_method)
     throw UsageError("--distances applies to --method tree-cotree and greedy-basis only");
+  if (distances == "hops" && cut_method != CutMethod::TreeCotree)
+    throw UsageError("--distances hops applies to --method tree-cotree only");
   if (param != "none" && param != "square" && param != "circle")
     throw UsageError("--param must be none, square or circle");
   if (!rule.empty() && rule != "paper" && rule != "locus") throw UsageError("--classes must be paper or locus");
@@ -135,7 +140,7 @@ int run_cut(int argc, char** argv) {
   opt.run_tree_cotree = cut_method == CutMethod::TreeCotree;
   opt.run_greedy_basis = cut_method == CutMethod::GreedyBasis;
   opt.distances = distances == "exact" ? CutDistances::Exact : CutDistances::Graph;
-  opt.tree_cotree_breadth_first = distances.empty();
+  opt.tree_cotree_breadth_first = distances == "hops";
   if (!rule.empty()) opt.classes = rule == "locus" ? ClassRule::Locus : ClassRule::Paper;
   opt.shorten = !args.has("--no-shorten");
   opt.param_square = param == "square";

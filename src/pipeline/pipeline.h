@@ -38,7 +38,7 @@ struct PipelineOptions {
   bool run_tree_cotree = false;
   bool run_greedy_basis = false;
   CutDistances distances = CutDistances::Graph;  // greedy-basis's tree; tree-cotree's unless breadth-first
-  bool tree_cotree_breadth_first = true;         // tree-cotree's primal tree by hop count (as BFF builds it)
+  bool tree_cotree_breadth_first = false;        // tree-cotree's primal tree by hop count (as BFF builds it)
   ClassRule classes = ClassRule::Paper;
   bool shorten = true;                   // loop shortening after pruning
   bool param_square = false;

@@ -342,18 +342,18 @@ void App::panel_controls() {
       audit_fit("method");
     }
     // The tree of the reference cuts (hcut cut --distances); a change recomputes the cuts.
-    static const char* trees[] = {"default (BFS / graph)", "graph distances", "exact field"};
+    static const char* trees[] = {"graph distances", "exact field"};
     int tree = ui_.tree_distances;
     ImGui::SetNextItemWidth(fill_leaving("tree"));
-    if (ImGui::Combo("tree", &tree, trees, 3) && tree != ui_.tree_distances) {
+    if (ImGui::Combo("tree", &tree, trees, 2) && tree != ui_.tree_distances) {
       ui_.tree_distances = tree;
       bool tree_method = false;
       for (CutMethod m : ui_.slot_method) tree_method = tree_method || m == CutMethod::TreeCotree || m == CutMethod::GreedyBasis;
       if (tree_method && scene_ && scene_->field) request_source(scene_->field->source);
     }
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("tree-cotree and greedy-basis: their spanning tree from v_s by hops (tree-cotree's default),\n"
-                        "edge-graph distances (greedy-basis's default) or the exact geodesic field's paths");
+      ImGui::SetTooltip("tree-cotree and greedy-basis: their spanning tree from v_s by edge-graph distances\n"
+                        "or along the exact geodesic field's paths (hcut cut --distances graph|exact)");
     audit_fit("tree");
     int shape = ui_.param_circle ? 1 : 0;
     ImGui::TextUnformatted("UV domain:");

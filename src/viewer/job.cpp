@@ -58,8 +58,7 @@ std::shared_ptr<const SceneData> run_compute(const ComputeRequest& request, cons
   options.run_crossing = asked(CutMethod::Crossing);
   options.run_tree_cotree = asked(CutMethod::TreeCotree);
   options.run_greedy_basis = asked(CutMethod::GreedyBasis);
-  options.distances = request.distances.value_or(CutDistances::Graph);
-  options.tree_cotree_breadth_first = !request.distances;
+  options.distances = request.distances;
   options.param_square = request.param_square;
   options.param_circle = request.param_circle;
   const auto t1 = std::chrono::steady_clock::now();

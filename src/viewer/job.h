@@ -25,9 +25,7 @@ struct ComputeRequest {
   bool param_square = true, param_circle = true;
   ClassRule classes = ClassRule::Paper;    // edge classes for the crossing method (paper | locus)
   std::array<CutMethod, 2> methods{CutMethod::Gu2002, CutMethod::Crossing};  // the cuts to compute
-  // The trees of tree-cotree and greedy-basis (PipelineOptions::distances); none: greedy-basis on
-  // graph distances and tree-cotree breadth-first, as hcut cut without --distances.
-  std::optional<CutDistances> distances;
+  CutDistances distances = CutDistances::Graph;  // the trees of tree-cotree and greedy-basis
 };
 
 using SceneWorker = Worker<SceneData>;

@@ -30,14 +30,12 @@ UiState initial_ui_state(const ViewOptions& options) {
   if (options.wireframe) ui.style.wireframe = true;
   ui.source_edit = options.source.value_or(0);
   ui.locus_classes = options.locus_classes;
-  if (options.distances) ui.tree_distances = *options.distances == CutDistances::Exact ? 2 : 1;
+  ui.tree_distances = options.distances == CutDistances::Exact ? 1 : 0;
   return ui;
 }
 
-std::optional<CutDistances> tree_distances(const UiState& ui) {
-  if (ui.tree_distances == 1) return CutDistances::Graph;
-  if (ui.tree_distances == 2) return CutDistances::Exact;
-  return std::nullopt;
+CutDistances tree_distances(const UiState& ui) {
+  return ui.tree_distances == 1 ? CutDistances::Exact : CutDistances::Graph;
 }
 
 }  // namespace hcut::view

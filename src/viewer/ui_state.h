@@ -3,7 +3,6 @@
 #pragma once
 
 #include <array>
-#include <optional>
 #include <string>
 
 #include "viewer/surface_style.h"
@@ -46,8 +45,7 @@ struct UiState {
   std::string export_path = "hcut-cut.obj";
   int export_method = 1;
   bool locus_classes = false;   // crossing method's edge classes: cut-locus detector (else the paper's rules)
-  // The tree of tree-cotree and greedy-basis: 0 hcut cut's default (tree-cotree breadth-first,
-  // greedy-basis graph), 1 edge-graph distances, 2 the exact field's (--distances).
+  // The tree of tree-cotree and greedy-basis (--distances): 0 edge-graph distances, 1 the exact field.
   int tree_distances = 0;
 };
 
@@ -55,7 +53,7 @@ struct UiState {
 // colour, isolines and wireframe are the same in every mode unless --colour / --wireframe say otherwise.
 UiState initial_ui_state(const ViewOptions& options);
 
-// The panel's tree choice as the pipeline's option (none: hcut cut's default).
-std::optional<CutDistances> tree_distances(const UiState& ui);
+// The panel's tree choice as the pipeline's option.
+CutDistances tree_distances(const UiState& ui);
 
 }  // namespace hcut::view

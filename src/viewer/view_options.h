@@ -44,9 +44,8 @@ struct ViewOptions {
   int colour = -1;                  // -1: the view's default; else ColorMode (0 plain .. 3 stretch)
   bool show_classes = false;        // green, blue, red, yellow edge classes
   bool locus_classes = false;       // --classes-rule locus: the cut-locus detector instead of the paper's rules
-  // --distances graph|exact: the tree of tree-cotree and greedy-basis; none: hcut cut's default
-  // (greedy-basis on graph distances, tree-cotree breadth-first)
-  std::optional<CutDistances> distances;
+  // --distances graph|exact: the tree of tree-cotree and greedy-basis, as hcut cut's (default graph)
+  CutDistances distances = CutDistances::Graph;
   bool wireframe = false;
   bool colour_blind = false;        // --palette colour-blind (default: paper)
   int checker = 0;                  // --checker N: squares per UV unit of the checkerboard (0: default)

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <numeric>
 #include <string>
+#include <vector>
 
 #include "cli/independent_check.h"
 #include "support/mini_json.h"
@@ -68,14 +69,23 @@ TEST(CliCutTrees, ExactDistancesAndTheTreeCotreeTree) {
   // The switch reaches the method: the loop lengths are the exact field's, not the graph's.
   EXPECT_NE(loops_of(j), loops_of(graph));
 
-  for (const char* d : {"", " --distances graph", " --distances exact"}) {
+  // tree-cotree: graph distances by default, breadth-first with --distances hops.
+  std::vector<std::string> cuts;
+  for (const char* d : {"", " --distances graph", " --distances exact", " --distances hops"}) {
     o = testcmd::run(kHcut + " cut " + rotor + " --source 9 --method tree-cotree --json" + d);
     ASSERT_EQ(o.exit_code, 0) << o.err;
     j = testjson::parse(o.out);
-    EXPECT_EQ(j["tree"].str, std::string(d).empty() ? "breadth-first" : std::string(d).substr(13));
+    const std::string given = std::string(d).empty() ? "graph" : std::string(d).substr(13);
+    EXPECT_EQ(j["tree"].str, given == "hops" ? "breadth-first" : given);
     EXPECT_FALSE(j.has("loops"));
     EXPECT_EQ(j["disk"]["euler"].integer(), 1);
+    cuts.push_back(o.out.substr(o.out.find("\"cut_edges\""), o.out.find("\"cut_length\"") - o.out.find("\"cut_edges\"")));
   }
+  EXPECT_EQ(cuts[0], cuts[1]);
+  EXPECT_NE(cuts[1], cuts[3]);
+  o = testcmd::run(kHcut + " cut " + rotor + " --source 9 --method greedy-basis --distances hops --json");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("hops"), std::string::npos) << o.err;
 }
 
 TEST(CliCutTrees, BadMethodAndDistancesAreUsageErrors) {

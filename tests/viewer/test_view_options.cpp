@@ -97,13 +97,13 @@ TEST(ViewOptions, LayoutsPaletteCheckerAndReport) {
 // --distances: parsed as hcut cut's and carried by the panel's state (the cuts it gives are checked
 // against hcut cut's by viewer_export_report_exact_trees).
 TEST(ViewOptions, DistancesSetThePanelsTree) {
-  EXPECT_FALSE(parse_view_options({}).distances);
-  EXPECT_EQ(*parse_view_options({"--distances", "exact"}).distances, hcut::CutDistances::Exact);
-  EXPECT_EQ(*parse_view_options({"--distances", "graph"}).distances, hcut::CutDistances::Graph);
+  EXPECT_EQ(parse_view_options({}).distances, hcut::CutDistances::Graph);
+  EXPECT_EQ(parse_view_options({"--distances", "exact"}).distances, hcut::CutDistances::Exact);
+  EXPECT_EQ(parse_view_options({"--distances", "graph"}).distances, hcut::CutDistances::Graph);
   EXPECT_THROW(parse_view_options({"--distances", "hops"}), UsageError);
   EXPECT_THROW(parse_view_options({"--distances"}), UsageError);
   EXPECT_EQ(initial_ui_state(parse_view_options({})).tree_distances, 0);
   EXPECT_EQ(tree_distances(initial_ui_state(parse_view_options({"--distances", "exact"}))), hcut::CutDistances::Exact);
   EXPECT_EQ(tree_distances(initial_ui_state(parse_view_options({"--distances", "graph"}))), hcut::CutDistances::Graph);
-  EXPECT_FALSE(tree_distances(initial_ui_state(parse_view_options({}))));
+  EXPECT_EQ(tree_distances(initial_ui_state(parse_view_options({}))), hcut::CutDistances::Graph);
 }
