@@ -11,7 +11,7 @@ namespace {
 // through T: each loop edge with the tree paths from its ends to v_s, less the trunk that joins
 // v_s to the first branching (what pruning would take off). Built directly from the loop edges,
 // without visiting the rest of T.
-void union_of_loops(const MeshArrays& a, const SourceTree& tree, const std::vector<int>& loop_edges,
+void union_of_loops(const MeshConnectivity& a, const SourceTree& tree, const std::vector<int>& loop_edges,
                     std::vector<uint8_t>& in_cut) {
   std::vector<uint8_t> on_cut(a.n_vertices, 0);
   for (int e : loop_edges) {

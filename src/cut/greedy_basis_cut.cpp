@@ -47,12 +47,16 @@ void sort_by_decreasing_length(std::vector<int>& edges, const std::vector<double
 }  // namespace
 
 GreedyBasisResult greedy_basis_cut(const Mesh& mesh, int source, const GreedyBasisOptions& o) {
+  return greedy_basis_cut(mesh, build_mesh_connectivity(mesh), source, o);
+}
+
+GreedyBasisResult greedy_basis_cut(const Mesh& mesh, const MeshConnectivity& a, int source,
+                                   const GreedyBasisOptions& o) {
   SourceTreeOptions to;
   to.kind = o.field ? SourceTreeKind::ExactField : SourceTreeKind::GraphDistance;
   to.field = o.field;
-  const auto a = detail::build_mesh_arrays(mesh);
-  const std::vector<double> len = detail::edge_lengths(mesh, a);
-  SourceTree tree = detail::build_source_tree(mesh, a, len, source, to);
+  const std::vector<double>& len = a.edge_length;
+  SourceTree tree = build_source_tree(mesh, a, source, to);
 
   // Loop length of every interior edge not in T.
   std::vector<double> loop_length(a.n_edges, 0);

@@ -19,6 +19,7 @@
 #include "cut/cut_graph.h"
 #include "geodesic/geodesic_field.h"
 #include "mesh/mesh.h"
+#include "mesh/mesh_connectivity.h"
 
 namespace hcut {
 
@@ -40,5 +41,8 @@ struct GreedyBasisResult {
 // field is of this mesh, from `source`, with finite distances (std::invalid_argument otherwise). Throws
 // AlgorithmError if an internal check fails.
 GreedyBasisResult greedy_basis_cut(const Mesh& mesh, int source, const GreedyBasisOptions& options = {});
+// The same on the mesh's connectivity, when the caller has built it.
+GreedyBasisResult greedy_basis_cut(const Mesh& mesh, const MeshConnectivity& connectivity, int source,
+                                   const GreedyBasisOptions& options = {});
 
 }  // namespace hcut

@@ -9,7 +9,7 @@
 #include <string>
 #include <utility>
 
-#include "cut/mesh_arrays.h"
+#include "mesh/mesh_connectivity.h"
 #include "geodesic/vertex_arrival.h"
 #include "mesh/errors.h"
 
@@ -20,7 +20,7 @@ namespace {
 struct BoundaryNode {
   std::vector<int> vertices;     // increasing index
   std::vector<uint8_t> on;       // per vertex
-  explicit BoundaryNode(const detail::MeshArrays& a) : on(a.n_vertices, 0) {
+  explicit BoundaryNode(const MeshConnectivity& a) : on(a.n_vertices, 0) {
     for (int e = 0; e < a.n_edges; ++e)
       if (a.is_boundary_edge(e)) on[a.edge_vertex[2 * e]] = on[a.edge_vertex[2 * e + 1]] = 1;
     for (int v = 0; v < a.n_vertices; ++v)
@@ -28,7 +28,7 @@ struct BoundaryNode {
   }
 };
 
-void breadth_first(const detail::MeshArrays& a, const BoundaryNode& bd, SourceTree& t) {
+void breadth_first(const MeshConnectivity& a, const BoundaryNode& bd, SourceTree& t) {
   std::vector<uint8_t> reached(a.n_vertices, 0);
   std::vector<int> queue;
   auto reach = [&](int w, double hops) {
@@ -49,7 +49,7 @@ void breadth_first(const detail::MeshArrays& a, const BoundaryNode& bd, SourceTr
   }
 }
 
-void dijkstra(const detail::MeshArrays& a, const std::vector<double>& len, const BoundaryNode& bd, SourceTree& t) {
+void dijkstra(const MeshConnectivity& a, const std::vector<double>& len, const BoundaryNode& bd, SourceTree& t) {
   // Lazy deletion: a vertex may wait several times, the stale entries are skipped. Entries pop in
   // (distance, vertex) order, so on equal distances the smaller vertex is settled first. The
   // boundary node waits as vertex n_vertices, reached through the best edge into any boundary
@@ -102,7 +102,7 @@ void dijkstra(const detail::MeshArrays& a, const std::vector<double>& len, const
   }
 }
 
-void field_predecessors(const Mesh& mesh, const detail::MeshArrays& a, const std::vector<double>& len,
+void field_predecessors(const Mesh& mesh, const MeshConnectivity& a, const std::vector<double>& len,
                         const GeodesicField& field, const BoundaryNode& bd, SourceTree& t) {
   // Distances in the tree's graph: the boundary node is as far as its nearest vertex, b0, which
   // alone of the boundary vertices gets a parent (none when v_s is on the boundary).
@@ -174,19 +174,8 @@ void field_predecessors(const Mesh& mesh, const detail::MeshArrays& a, const std
 
 }  // namespace
 
-namespace detail {
-
-std::vector<double> edge_lengths(const Mesh& mesh, const MeshConnectivity& a) {
-  std::vector<double> len(a.n_edges);
-  for (int e = 0; e < a.n_edges; ++e)
-    len[e] = (mesh.point(OpenMesh::VertexHandle(a.edge_vertex[2 * e])) -
-              mesh.point(OpenMesh::VertexHandle(a.edge_vertex[2 * e + 1])))
-                 .norm();
-  return len;
-}
-
-SourceTree build_source_tree(const Mesh& mesh, const MeshArrays& a, const std::vector<double>& len, int source,
-                             const SourceTreeOptions& o) {
+SourceTree build_source_tree(const Mesh& mesh, const MeshConnectivity& a, int source, const SourceTreeOptions& o) {
+  const std::vector<double>& len = a.edge_length;
   const int nv = a.n_vertices;
   if (source < 0 || source >= nv)
     throw InputError("cut: source vertex " + std::to_string(source) + " out of range [0, " + std::to_string(nv) +
@@ -227,15 +216,12 @@ SourceTree build_source_tree(const Mesh& mesh, const MeshArrays& a, const std::v
   return t;
 }
 
-}  // namespace detail
-
 SourceTree build_source_tree(const Mesh& mesh, int source, const SourceTreeOptions& o) {
   const int nv = static_cast<int>(mesh.n_vertices());
   if (source < 0 || source >= nv)
     throw InputError("cut: source vertex " + std::to_string(source) + " out of range [0, " + std::to_string(nv) +
                      ")");
-  const auto a = detail::build_mesh_arrays(mesh);
-  return detail::build_source_tree(mesh, a, detail::edge_lengths(mesh, a), source, o);
+  return build_source_tree(mesh, build_mesh_connectivity(mesh), source, o);
 }
 
 }  // namespace hcut

@@ -50,12 +50,8 @@ struct SourceTree {
 // (InputError for a bad source or a vertex the tree cannot reach).
 SourceTree build_source_tree(const Mesh& mesh, int source, const SourceTreeOptions& options = {});
 
-namespace detail {
-// 3D length per edge, from the arrays' edge ends.
-std::vector<double> edge_lengths(const Mesh& mesh, const MeshConnectivity& arrays);
-// The same tree on prebuilt arrays and edge lengths (used by the cuts, which need both anyway).
-SourceTree build_source_tree(const Mesh& mesh, const MeshArrays& arrays, const std::vector<double>& edge_length,
-                             int source, const SourceTreeOptions& options);
-}  // namespace detail
+// The same tree on the mesh's connectivity, when the caller has built it (the cuts do).
+SourceTree build_source_tree(const Mesh& mesh, const MeshConnectivity& connectivity, int source,
+                             const SourceTreeOptions& options = {});
 
 }  // namespace hcut

@@ -8,13 +8,14 @@
 namespace hcut {
 
 TreeCotreeResult tree_cotree_cut(const Mesh& mesh, int source, const TreeCotreeOptions& o) {
+  return tree_cotree_cut(mesh, build_mesh_connectivity(mesh), source, o);
+}
+
+TreeCotreeResult tree_cotree_cut(const Mesh& mesh, const MeshConnectivity& a, int source, const TreeCotreeOptions& o) {
   SourceTreeOptions to;
   to.kind = o.tree;
   to.field = o.field;
-  const auto a = detail::build_mesh_arrays(mesh);
-  const SourceTree tree = detail::build_source_tree(
-      mesh, a, o.tree == SourceTreeKind::BreadthFirst ? std::vector<double>(a.n_edges, 1.0) : detail::edge_lengths(mesh, a),
-      source, to);
+  const SourceTree tree = build_source_tree(mesh, a, source, to);
 
   // Breadth-first search of the dual graph across interior edges not in T, from the face of
   // smallest index around v_s, each face's edges in halfedge order.

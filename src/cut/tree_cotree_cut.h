@@ -16,6 +16,7 @@
 #include "cut/cut_graph.h"
 #include "cut/source_tree.h"
 #include "mesh/mesh.h"
+#include "mesh/mesh_connectivity.h"
 
 namespace hcut {
 
@@ -32,5 +33,8 @@ struct TreeCotreeResult {
 // Preconditions: connected triangle mesh, 0 <= source < n_vertices (InputError otherwise; see
 // build_source_tree for the field). Throws AlgorithmError if an internal check fails.
 TreeCotreeResult tree_cotree_cut(const Mesh& mesh, int source, const TreeCotreeOptions& options = {});
+// The same on the mesh's connectivity, when the caller has built it.
+TreeCotreeResult tree_cotree_cut(const Mesh& mesh, const MeshConnectivity& connectivity, int source,
+                                 const TreeCotreeOptions& options = {});
 
 }  // namespace hcut

@@ -34,8 +34,8 @@ class Stopwatch {
 };
 
 // The pruned cut of one method, before shortening (greedy-basis also gives its loop lengths).
-CutGraph cut_with(const Result& r, CutMethod method, const std::vector<double>& edge_key, const PipelineOptions& o,
-                  std::vector<double>& loops) {
+CutGraph cut_with(const Result& r, const MeshConnectivity& connectivity, CutMethod method,
+                  const std::vector<double>& edge_key, const PipelineOptions& o, std::vector<double>& loops) {
   const GeodesicField* exact = o.distances == CutDistances::Exact ? &r.field : nullptr;
   switch (method) {
     case CutMethod::Gu2002: return cut_gu2002(connectivity, edge_key, r.source);
@@ -46,12 +46,12 @@ CutGraph cut_with(const Result& r, CutMethod method, const std::vector<double>& 
                 : exact                     ? SourceTreeKind::ExactField
                                             : SourceTreeKind::GraphDistance;
       to.field = exact;
-      return tree_cotree_cut(r.mesh, r.source, to).cut;
+      return tree_cotree_cut(r.mesh, connectivity, r.source, to).cut;
     }
     case CutMethod::GreedyBasis: {
       GreedyBasisOptions go;
       go.field = exact;
-      GreedyBasisResult g = greedy_basis_cut(r.mesh, r.source, go);
+      GreedyBasisResult g = greedy_basis_cut(r.mesh, connectivity, r.source, go);
       loops = std::move(g.loop_lengths);
       return std::move(g.cut);
     }

@@ -171,13 +171,15 @@ int main(int argc, char** argv) {
       tc_exact.tree = SourceTreeKind::ExactField;
       tc_exact.field = &field;
       TreeRow tr{};
+      // On the mesh's connectivity built once, as run_pipeline calls them.
+      const MeshConnectivity conn = build_mesh_connectivity(mesh);
       const std::function<CutGraph()> make[kTreeMethods] = {
-          [&] { return cut_gu2002(mesh, keys, s); },
-          [&] { return tree_cotree_cut(mesh, s, tc_bfs).cut; },
-          [&] { return tree_cotree_cut(mesh, s, tc_graph).cut; },
-          [&] { return tree_cotree_cut(mesh, s, tc_exact).cut; },
-          [&] { return greedy_basis_cut(mesh, s).cut; },
-          [&] { return greedy_basis_cut(mesh, s, exact).cut; }};
+          [&] { return cut_gu2002(conn, keys, s); },
+          [&] { return tree_cotree_cut(mesh, conn, s, tc_bfs).cut; },
+          [&] { return tree_cotree_cut(mesh, conn, s, tc_graph).cut; },
+          [&] { return tree_cotree_cut(mesh, conn, s, tc_exact).cut; },
+          [&] { return greedy_basis_cut(mesh, conn, s).cut; },
+          [&] { return greedy_basis_cut(mesh, conn, s, exact).cut; }};
       std::vector<double> t_cut[kTreeMethods], t_total[kTreeMethods];
       const double start = now();
       while (t_cut[0].size() < 5 || (now() - start < min_time * kTreeMethods && t_cut[0].size() < 2000)) {
@@ -185,7 +187,7 @@ int main(int argc, char** argv) {
           const double a = now();
           const CutGraph c = make[k]();
           const double b = now();
-          shorten_cut(mesh, c, field.vertex_distance);
+          shorten_cut(conn, c, field.vertex_distance);
           t_cut[k].push_back(b - a), t_total[k].push_back(now() - a);
         }
       }
