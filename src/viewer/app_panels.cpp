@@ -341,20 +341,23 @@ void App::panel_controls() {
       }
       audit_fit("method");
     }
-    // The tree of the reference cuts (hcut cut --distances); a change recomputes the cuts.
-    static const char* trees[] = {"graph distances", "exact field"};
-    int tree = ui_.tree_distances;
-    ImGui::SetNextItemWidth(fill_leaving("tree"));
-    if (ImGui::Combo("tree", &tree, trees, 2) && tree != ui_.tree_distances) {
-      ui_.tree_distances = tree;
-      bool tree_method = false;
-      for (CutMethod m : ui_.slot_method) tree_method = tree_method || m == CutMethod::TreeCotree || m == CutMethod::GreedyBasis;
-      if (tree_method && scene_ && scene_->field) request_source(scene_->field->source);
+    // The tree of the reference cuts (hcut cut --distances), shown while one of them is in a view;
+    // a change recomputes the cuts.
+    bool tree_method = false;
+    for (CutMethod m : ui_.slot_method) tree_method = tree_method || m == CutMethod::TreeCotree || m == CutMethod::GreedyBasis;
+    if (tree_method) {
+      static const char* trees[] = {"graph distances", "exact field"};
+      int tree = ui_.tree_distances;
+      ImGui::SetNextItemWidth(fill_leaving("tree"));
+      if (ImGui::Combo("tree", &tree, trees, 2) && tree != ui_.tree_distances) {
+        ui_.tree_distances = tree;
+        if (scene_ && scene_->field) request_source(scene_->field->source);
+      }
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("tree-cotree and greedy-basis: their spanning tree from v_s by edge-graph distances\n"
+                          "or along the exact geodesic field's paths (hcut cut --distances graph|exact)");
+      audit_fit("tree");
     }
-    if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("tree-cotree and greedy-basis: their spanning tree from v_s by edge-graph distances\n"
-                        "or along the exact geodesic field's paths (hcut cut --distances graph|exact)");
-    audit_fit("tree");
     int shape = ui_.param_circle ? 1 : 0;
     ImGui::TextUnformatted("UV domain:");
     flow(checkbox_w("square"));
