@@ -1,28 +1,32 @@
 // The greedy shortest system of loops at v_s (Erickson & Whittlesey, "Greedy optimal homotopy and
 // homology generators", SODA 2005), as a cut graph:
-//  1. the shortest-path tree T from v_s (edge-graph distances d by default; or given vertex
-//     distances, e.g. the exact geodesic's, with T snapped to edges: source_tree.h);
+//  1. the shortest-path tree T from v_s (edge-graph distances d by default; or the exact geodesic
+//     field's distances d, T its predecessors snapped to edges: source_tree.h);
 //  2. every edge uv not in T closes the loop T(v_s -> u) + uv + T(v -> v_s) of length
 //     d(u) + |uv| + d(v);
 //  3. a maximum spanning tree T* of the dual graph over the edges not in T, weighted by those
 //     lengths (ties: smaller edge index first);
 //  4. the edges in neither tree close the loops of the system: on a closed genus-g surface 2g loops,
 //     the shortest system of loops based at v_s (their theorem 3.1); the cut is their union, pruned.
-// On a surface with boundary the input boundary is part of the cut and T* is completed across T
-// where needed (cotree_cut.h); the loops are then not a full system of the capped surface.
+// On a surface with b boundary loops the input boundary is part of the cut and counts as one node
+// at distance zero along it (source_tree.h): the 2g + b - 1 edges left over close the shortest
+// loops at v_s and arcs between boundary points (a basis of H1 relative to the boundary), their
+// lengths measured with the boundary free; T* is completed across T should it not span.
 #pragma once
 
 #include <vector>
 
 #include "cut/cut_graph.h"
+#include "geodesic/geodesic_field.h"
 #include "mesh/mesh.h"
+#include "mesh/mesh_connectivity.h"
 
 namespace hcut {
 
 struct GreedyBasisOptions {
-  // nullptr: edge-graph (Dijkstra) distances; else one distance per vertex from v_s (finite), and
-  // T follows them snapped to edges.
-  const std::vector<double>* vertex_distance = nullptr;
+  // nullptr: edge-graph (Dijkstra) distances; else the exact geodesic field from v_s, whose
+  // distances d and predecessors (snapped to edges) make T.
+  const GeodesicField* field = nullptr;
 };
 
 struct GreedyBasisResult {
@@ -34,8 +38,11 @@ struct GreedyBasisResult {
 };
 
 // Preconditions: connected triangle mesh, 0 <= source < n_vertices (InputError otherwise); a given
-// distance vector has n_vertices finite values (std::invalid_argument otherwise). Throws
+// field is of this mesh, from `source`, with finite distances (std::invalid_argument otherwise). Throws
 // AlgorithmError if an internal check fails.
 GreedyBasisResult greedy_basis_cut(const Mesh& mesh, int source, const GreedyBasisOptions& options = {});
+// The same on the mesh's connectivity, when the caller has built it.
+GreedyBasisResult greedy_basis_cut(const Mesh& mesh, const MeshConnectivity& connectivity, int source,
+                                   const GreedyBasisOptions& options = {});
 
 }  // namespace hcut

@@ -1,161 +1,195 @@
 #include "cut/source_tree.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
-#include <tuple>
+#include <utility>
 
 #include "mesh/mesh_connectivity.h"
+#include "geodesic/vertex_arrival.h"
 #include "mesh/errors.h"
 
 namespace hcut {
 namespace {
 
-// Binary min-heap of vertices keyed by key[v] (ties: smaller vertex first) with decrease-key, so
-// it holds each vertex at most once. The caller lowers key[v] before calling push_or_decrease(v).
-class VertexHeap {
- public:
-  VertexHeap(int n, const std::vector<double>& key) : key_(key), pos_(n, kOut) { heap_.reserve(n); }
-  bool empty() const { return heap_.empty(); }
-  bool popped(int v) const { return pos_[v] == kPopped; }
-  void push_or_decrease(int v) {
-    if (pos_[v] == kOut) {
-      pos_[v] = static_cast<int>(heap_.size());
-      heap_.push_back(v);
-    }
-    up(pos_[v]);
+// The boundary vertices, which the trees treat as one node (see source_tree.h).
+struct BoundaryNode {
+  std::vector<int> vertices;     // increasing index
+  std::vector<uint8_t> on;       // per vertex
+  explicit BoundaryNode(const MeshConnectivity& a) : on(a.n_vertices, 0) {
+    for (int e = 0; e < a.n_edges; ++e)
+      if (a.is_boundary_edge(e)) on[a.edge_vertex[2 * e]] = on[a.edge_vertex[2 * e + 1]] = 1;
+    for (int v = 0; v < a.n_vertices; ++v)
+      if (on[v]) vertices.push_back(v);
   }
-  int pop() {
-    const int top = heap_[0], last = heap_.back();
-    heap_.pop_back();
-    pos_[top] = kPopped;
-    if (!heap_.empty()) {
-      heap_[0] = last;
-      pos_[last] = 0;
-      down(0);
-    }
-    return top;
-  }
-
- private:
-  static constexpr int kOut = -1, kPopped = -2;
-  bool before(int a, int b) const { return key_[a] < key_[b] || (key_[a] == key_[b] && a < b); }
-  void place(int i, int v) { heap_[i] = v, pos_[v] = i; }
-  void up(int i) {
-    const int v = heap_[i];
-    while (i > 0) {
-      const int p = (i - 1) / 2;
-      if (!before(v, heap_[p])) break;
-      place(i, heap_[p]);
-      i = p;
-    }
-    place(i, v);
-  }
-  void down(int i) {
-    const int v = heap_[i], n = static_cast<int>(heap_.size());
-    for (;;) {
-      int c = 2 * i + 1;
-      if (c >= n) break;
-      if (c + 1 < n && before(heap_[c + 1], heap_[c])) ++c;
-      if (!before(heap_[c], v)) break;
-      place(i, heap_[c]);
-      i = c;
-    }
-    place(i, v);
-  }
-  const std::vector<double>& key_;
-  std::vector<int> heap_, pos_;
 };
 
-void breadth_first(const MeshConnectivity& a, SourceTree& t) {
-  std::vector<int> queue{t.root};
-  t.distance[t.root] = 0;
+void breadth_first(const MeshConnectivity& a, const BoundaryNode& bd, SourceTree& t) {
+  std::vector<uint8_t> reached(a.n_vertices, 0);
+  std::vector<int> queue;
+  auto reach = [&](int w, double hops) {
+    reached[w] = 1, t.distance[w] = hops, queue.push_back(w);
+    if (!bd.on[w]) return;
+    for (int b : bd.vertices)  // the whole boundary is reached with w
+      if (!reached[b]) reached[b] = 1, t.distance[b] = hops, queue.push_back(b);
+  };
+  reach(t.root, 0);
   for (std::size_t i = 0; i < queue.size(); ++i) {
     const int v = queue[i];
     for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
       const int e = a.vertex_edges[k], w = a.other_vertex(e, v);
-      if (w == t.root || t.parent_edge[w] >= 0) continue;
+      if (reached[w]) continue;
       t.parent_edge[w] = e;
-      t.distance[w] = t.distance[v] + 1;
-      queue.push_back(w);
+      reach(w, t.distance[v] + 1);
     }
   }
 }
 
-void dijkstra(const MeshConnectivity& a, const std::vector<double>& len, SourceTree& t) {
-  VertexHeap heap(a.n_vertices, t.distance);
-  t.distance[t.root] = 0;
-  heap.push_or_decrease(t.root);
-  while (!heap.empty()) {
-    const int v = heap.pop();
-    const double dv = t.distance[v];
+void dijkstra(const MeshConnectivity& a, const std::vector<double>& len, const BoundaryNode& bd, SourceTree& t) {
+  // Lazy deletion: a vertex may wait several times, the stale entries are skipped. Entries pop in
+  // (distance, vertex) order, so on equal distances the smaller vertex is settled first. The
+  // boundary node waits as vertex n_vertices, reached through the best edge into any boundary
+  // vertex; settling it settles every boundary vertex at its distance.
+  using Entry = std::pair<double, int>;
+  const int star = a.n_vertices;
+  std::vector<Entry> heap;
+  heap.reserve(a.n_vertices);
+  std::vector<uint8_t> settled(a.n_vertices + 1, 0);
+  double star_distance = std::numeric_limits<double>::infinity();
+  int star_edge = -1, star_vertex = -1;
+  auto relax_from = [&](int v, double dv) {
     for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
       const int e = a.vertex_edges[k], w = a.other_vertex(e, v);
-      if (heap.popped(w)) continue;
       const double nd = dv + len[e];
+      if (bd.on[w]) {
+        if (!settled[star] && nd < star_distance) {
+          star_distance = nd, star_edge = e, star_vertex = w;
+          heap.push_back({nd, star});
+          std::push_heap(heap.begin(), heap.end(), std::greater<Entry>());
+        }
+        continue;
+      }
       // Equal lengths: keep the parent found first (smaller distance, then smaller vertex index).
       if (nd < t.distance[w]) {
         t.distance[w] = nd;
         t.parent_edge[w] = e;
-        heap.push_or_decrease(w);
+        heap.push_back({nd, w});
+        std::push_heap(heap.begin(), heap.end(), std::greater<Entry>());
       }
     }
+  };
+  const int start = bd.on[t.root] ? star : t.root;
+  if (start == star) star_distance = 0;
+  t.distance[t.root] = 0;
+  heap.push_back({0.0, start});
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), std::greater<Entry>());
+    const auto [dv, v] = heap.back();
+    heap.pop_back();
+    if (settled[v]) continue;
+    settled[v] = 1;
+    if (v != star) {
+      relax_from(v, dv);
+      continue;
+    }
+    for (int b : bd.vertices) settled[b] = 1, t.distance[b] = dv;
+    if (star_vertex >= 0) t.parent_edge[star_vertex] = star_edge;
+    for (int b : bd.vertices) relax_from(b, dv);
   }
 }
 
-void snapped(const MeshConnectivity& a, const std::vector<double>& len, const std::vector<double>& given,
-             SourceTree& t) {
-  // Prim-like growth keyed by the given distance: a vertex joins when it is the nearest (by the
-  // given distance) vertex adjacent to the tree; it hangs from the tree neighbour that gives the
-  // shortest snapped path, d(u) + |uv|.
-  VertexHeap heap(a.n_vertices, given);
-  heap.push_or_decrease(t.root);
-  std::vector<uint8_t> queued(a.n_vertices, 0);
-  queued[t.root] = 1;
-  while (!heap.empty()) {
-    const int v = heap.pop();
-    if (v != t.root) {
-      double best = std::numeric_limits<double>::infinity();
-      for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
-        const int e = a.vertex_edges[k], u = a.other_vertex(e, v);
-        if (heap.popped(u) && given[u] + len[e] < best) best = given[u] + len[e], t.parent_edge[v] = e;
-      }
+void field_predecessors(const Mesh& mesh, const MeshConnectivity& a, const std::vector<double>& len,
+                        const GeodesicField& field, const BoundaryNode& bd, SourceTree& t) {
+  // Distances in the tree's graph: the boundary node is as far as its nearest vertex, b0, which
+  // alone of the boundary vertices gets a parent (none when v_s is on the boundary).
+  std::vector<double> d = field.vertex_distance;
+  int b0 = -1;
+  for (int b : bd.vertices)
+    if (b0 < 0 || d[b] < d[b0]) b0 = b;
+  if (b0 >= 0) {
+    if (bd.on[t.root]) b0 = t.root;
+    for (int b : bd.vertices) d[b] = d[b0];
+  }
+  auto node = [&](int v) { return bd.on[v] ? b0 : v; };
+  const std::vector<VertexArrival> arrival = geodesic_vertex_arrivals(mesh, field);
+  auto precedes = [&](int u, int v) {
+    u = node(u), v = node(v);
+    return u != v && (d[u] < d[v] || (d[u] == d[v] && u < v));
+  };
+  // The edge from v to its neighbour u (-1 if they are not neighbours).
+  auto edge_to = [&](int v, int u) {
+    for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k)
+      if (a.other_vertex(a.vertex_edges[k], v) == u) return a.vertex_edges[k];
+    return -1;
+  };
+  // The path's first step snapped to a neighbour: the preferred parent, then the other.
+  auto snapped = [&](int v) -> std::pair<int, int> {
+    const VertexArrival& r = arrival[v];
+    if (r.vertex >= 0) return {r.vertex, -1};
+    if (r.edge < 0) return {-1, -1};
+    const int p = field.edge_vertex[2 * r.edge], q = field.edge_vertex[2 * r.edge + 1];
+    return r.t <= 0.5 ? std::pair{p, q} : std::pair{q, p};
+  };
+  // Hangs v from the first of u1, u2 that `allowed` accepts and is its neighbour; else, counted
+  // as off the path, from the allowed neighbour minimising d(u) + |uv|.
+  auto hang = [&](int v, auto allowed) {
+    const auto [u1, u2] = snapped(v);
+    for (int u : {u1, u2}) {
+      if (u < 0 || !allowed(u)) continue;
+      const int e = edge_to(v, u);
+      if (e >= 0) return void(t.parent_edge[v] = e);
     }
-    t.distance[v] = given[v];
+    double best = std::numeric_limits<double>::infinity();
     for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
-      const int w = a.other_vertex(a.vertex_edges[k], v);
-      if (!queued[w]) queued[w] = 1, heap.push_or_decrease(w);
+      const int e = a.vertex_edges[k], u = a.other_vertex(e, v);
+      if (allowed(u) && d[u] + len[e] < best) best = d[u] + len[e], t.parent_edge[v] = e;
     }
+    if (t.parent_edge[v] >= 0) ++t.off_path;
+  };
+  std::vector<int> deferred;
+  for (int v = 0; v < a.n_vertices; ++v) {
+    t.distance[v] = d[v];
+    if (v == t.root || (bd.on[v] && v != b0) || (v == b0 && bd.on[t.root])) continue;
+    hang(v, [&](int u) { return precedes(u, v); });
+    if (t.parent_edge[v] < 0) deferred.push_back(v);
+  }
+  // Vertices with no preceding neighbour: the tree grows into them from its neighbours.
+  auto in_tree = [&](int u) { u = node(u); return u == node(t.root) || t.parent_edge[u] >= 0; };
+  while (!deferred.empty()) {
+    std::size_t kept = 0;
+    bool grew = false;
+    for (int v : deferred) {
+      hang(v, [&](int u) { return node(u) != node(v) && in_tree(u); });
+      if (t.parent_edge[v] >= 0) grew = true;
+      else deferred[kept++] = v;
+    }
+    deferred.resize(kept);
+    if (!grew) break;  // the rest is not connected to the source (reported by the caller)
   }
 }
 
 }  // namespace
 
-namespace detail {
-
-std::vector<double> edge_lengths(const Mesh& mesh, const MeshConnectivity& a) {
-  std::vector<double> len(a.n_edges);
-  for (int e = 0; e < a.n_edges; ++e)
-    len[e] = (mesh.point(OpenMesh::VertexHandle(a.edge_vertex[2 * e])) -
-              mesh.point(OpenMesh::VertexHandle(a.edge_vertex[2 * e + 1])))
-                 .norm();
-  return len;
-}
-
-SourceTree build_source_tree(const MeshConnectivity& a, const std::vector<double>& len, int source,
-                             const SourceTreeOptions& o) {
+SourceTree build_source_tree(const Mesh& mesh, const MeshConnectivity& a, int source, const SourceTreeOptions& o) {
+  const std::vector<double>& len = a.edge_length;
   const int nv = a.n_vertices;
   if (source < 0 || source >= nv)
     throw InputError("cut: source vertex " + std::to_string(source) + " out of range [0, " + std::to_string(nv) +
                      ")");
-  if (o.kind == SourceTreeKind::GivenDistance) {
-    if (!o.vertex_distance || o.vertex_distance->size() != static_cast<std::size_t>(nv))
-      throw std::invalid_argument("build_source_tree: GivenDistance needs one distance per vertex");
+  if (o.kind == SourceTreeKind::ExactField) {
+    const GeodesicField* f = o.field;
+    if (!f || f->vertex_distance.size() != static_cast<std::size_t>(nv) || f->n_edges() != std::size_t(a.n_edges))
+      throw std::invalid_argument("build_source_tree: ExactField needs a geodesic field of this mesh");
+    if (f->source != source)
+      throw std::invalid_argument("build_source_tree: the geodesic field is from vertex " + std::to_string(f->source) +
+                                  ", not from the source " + std::to_string(source));
     for (int v = 0; v < nv; ++v)
-      if (!std::isfinite((*o.vertex_distance)[v]))
-        throw std::invalid_argument("build_source_tree: the given distance of vertex " + std::to_string(v) +
+      if (!std::isfinite(f->vertex_distance[v]))
+        throw std::invalid_argument("build_source_tree: the field's distance of vertex " + std::to_string(v) +
                                     " is not finite");
   }
   SourceTree t;
@@ -163,30 +197,31 @@ SourceTree build_source_tree(const MeshConnectivity& a, const std::vector<double
   t.parent_edge.assign(nv, -1);
   t.distance.assign(nv, std::numeric_limits<double>::infinity());
   t.in_tree.assign(a.n_edges, 0);
+  const BoundaryNode bd(a);
   switch (o.kind) {
-    case SourceTreeKind::BreadthFirst: breadth_first(a, t); break;
-    case SourceTreeKind::GraphDistance: dijkstra(a, len, t); break;
-    case SourceTreeKind::GivenDistance: snapped(a, len, *o.vertex_distance, t); break;
+    case SourceTreeKind::BreadthFirst: breadth_first(a, bd, t); break;
+    case SourceTreeKind::GraphDistance: dijkstra(a, len, bd, t); break;
+    case SourceTreeKind::ExactField: field_predecessors(mesh, a, len, *o.field, bd, t); break;
   }
+  // The boundary node is in the tree when v_s is on it or one of its vertices has a parent.
+  bool boundary_reached = !bd.vertices.empty() && bd.on[source];
+  for (int b : bd.vertices) boundary_reached = boundary_reached || t.parent_edge[b] >= 0;
   for (int v = 0; v < nv; ++v) {
     if (v == source) continue;
-    if (t.parent_edge[v] < 0)
+    if (t.parent_edge[v] < 0 && !(bd.on[v] && boundary_reached))
       throw InputError("cut: vertex " + std::to_string(v) + " is not connected to the source vertex " +
                        std::to_string(source));
-    t.in_tree[t.parent_edge[v]] = 1;
+    if (t.parent_edge[v] >= 0) t.in_tree[t.parent_edge[v]] = 1;
   }
   return t;
 }
-
-}  // namespace detail
 
 SourceTree build_source_tree(const Mesh& mesh, int source, const SourceTreeOptions& o) {
   const int nv = static_cast<int>(mesh.n_vertices());
   if (source < 0 || source >= nv)
     throw InputError("cut: source vertex " + std::to_string(source) + " out of range [0, " + std::to_string(nv) +
                      ")");
-  const auto a = build_mesh_connectivity(mesh);
-  return detail::build_source_tree(a, detail::edge_lengths(mesh, a), source, o);
+  return build_source_tree(mesh, build_mesh_connectivity(mesh), source, o);
 }
 
 }  // namespace hcut

@@ -25,6 +25,7 @@ struct ComputeRequest {
   bool param_square = true, param_circle = true;
   ClassRule classes = ClassRule::Paper;    // edge classes for the crossing method (paper | locus)
   std::array<CutMethod, 2> methods{CutMethod::Gu2002, CutMethod::Crossing};  // the cuts to compute
+  CutDistances distances = CutDistances::Graph;  // the trees of tree-cotree and greedy-basis
 };
 
 using SceneWorker = Worker<SceneData>;

@@ -30,7 +30,12 @@ UiState initial_ui_state(const ViewOptions& options) {
   if (options.wireframe) ui.style.wireframe = true;
   ui.source_edit = options.source.value_or(0);
   ui.locus_classes = options.locus_classes;
+  ui.tree_distances = options.distances == CutDistances::Exact ? 1 : 0;
   return ui;
+}
+
+CutDistances tree_distances(const UiState& ui) {
+  return ui.tree_distances == 1 ? CutDistances::Exact : CutDistances::Graph;
 }
 
 }  // namespace hcut::view

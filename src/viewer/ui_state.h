@@ -45,10 +45,15 @@ struct UiState {
   std::string export_path = "hcut-cut.obj";
   int export_method = 1;
   bool locus_classes = false;   // crossing method's edge classes: cut-locus detector (else the paper's rules)
+  // The tree of tree-cotree and greedy-basis (--distances): 0 edge-graph distances, 1 the exact field.
+  int tree_distances = 0;
 };
 
 // The panel's state at start for these options. The command line chooses layout, method and shape;
 // colour, isolines and wireframe are the same in every mode unless --colour / --wireframe say otherwise.
 UiState initial_ui_state(const ViewOptions& options);
+
+// The panel's tree choice as the pipeline's option.
+CutDistances tree_distances(const UiState& ui);
 
 }  // namespace hcut::view
