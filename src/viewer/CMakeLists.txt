@@ -14,6 +14,11 @@ add_library(hcut_viewer_core STATIC camera.cpp camera_pair.cpp bvh.cpp worker.cp
 target_include_directories(hcut_viewer_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(hcut_viewer_core PUBLIC glm::glm hcut_mesh Threads::Threads)
 
+# The worker's one kind of job (load, field, pipeline) and the scene it builds, still GL-free: the
+# cancellation test runs the viewer's Worker with this very job.
+add_library(hcut_viewer_jobs STATIC job.cpp scene_data.cpp)
+target_link_libraries(hcut_viewer_jobs PUBLIC hcut_viewer_core hcut_pipeline hcut_geodesic)
+
 # Shaders are embedded at build time, so the binary works from anywhere.
 file(GLOB hcut_shader_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.glsl)
 set(hcut_shader_cpp ${CMAKE_CURRENT_BINARY_DIR}/shader_sources.cpp)
@@ -26,6 +31,6 @@ add_custom_command(
 
 add_executable(hcut-view
   main.cpp app.cpp app_views.cpp app_input.cpp app_panels.cpp app_overlays.cpp app_headless.cpp
-  file_browser_draw.cpp job.cpp scene_data.cpp report_json.cpp surface_probe.cpp
+  file_browser_draw.cpp report_json.cpp surface_probe.cpp
   gl_program.cpp gpu_buffers.cpp scene_gpu.cpp renderer.cpp offscreen_target.cpp ${hcut_shader_cpp})
-target_link_libraries(hcut-view PRIVATE hcut_version hcut_viewer_core hcut_pipeline hcut_geodesic hcut::imgui glfw OpenGL::GL)
+target_link_libraries(hcut-view PRIVATE hcut_version hcut_viewer_jobs hcut_viewer_core hcut_pipeline hcut_geodesic hcut::imgui glfw OpenGL::GL)

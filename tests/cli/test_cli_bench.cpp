@@ -5,11 +5,12 @@
 #include <string>
 
 #include "support/run_command.h"
+#include "support/shared_models.h"
 
 namespace {
 
 const std::string kHcut = std::string(HCUT_BINARY_DIR) + "/hcut";
-const std::string kModels = HCUT_SHARED_MODELS_DIR;
+const std::string kModels = hcut::test_support::shared_models_dir().string();
 
 TEST(CliBench, PrintsTheTableOneLayoutWithBothMethods) {
   if (!std::filesystem::exists(kModels + "/eight.off")) GTEST_SKIP() << "shared models not found at " << kModels;

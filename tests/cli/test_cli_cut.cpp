@@ -8,20 +8,18 @@
 
 #include "cli/independent_check.h"
 #include "support/mini_json.h"
+#include "support/printed_cut.h"
 #include "support/run_command.h"
+#include "support/shared_models.h"
 
 namespace {
 
 const std::string kHcut = std::string(HCUT_BINARY_DIR) + "/hcut";
-const std::string kModels = HCUT_SHARED_MODELS_DIR;
+const std::string kModels = hcut::test_support::shared_models_dir().string();
 
 bool have_models() { return std::filesystem::exists(kModels + "/eight.off"); }
 
-std::vector<std::array<int, 2>> cut_edges(const testjson::Value& j) {
-  std::vector<std::array<int, 2>> out;
-  for (const auto& e : j["cut_edges"].arr) out.push_back({e[0].integer(), e[1].integer()});
-  return out;
-}
+using hcut::test_support::printed_cut_edges;
 
 struct CutCase {
   const char* model;
@@ -52,7 +50,7 @@ TEST_P(CliCut, ReportsADiskThatAnIndependentOpeningConfirms) {
 
   indep::Tri mesh;
   ASSERT_TRUE(indep::read_off(path, mesh));
-  const auto edges = cut_edges(j);
+  const auto edges = printed_cut_edges(j);
   // A closed genus-g cut graph has cycle rank 2g: E - V + 1 over its vertices.
   std::set<int> verts;
   for (auto e : edges) verts.insert(e[0]), verts.insert(e[1]);

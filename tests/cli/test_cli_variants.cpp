@@ -16,12 +16,14 @@
 
 #include "cli/independent_check.h"
 #include "support/mini_json.h"
+#include "support/printed_cut.h"
 #include "support/run_command.h"
+#include "support/shared_models.h"
 
 namespace {
 
 const std::string kHcut = std::string(HCUT_BINARY_DIR) + "/hcut";
-const std::string kModels = HCUT_SHARED_MODELS_DIR;
+const std::string kModels = hcut::test_support::shared_models_dir().string();
 const std::string kEight = kModels + "/eight.off";
 
 bool have_models() { return std::filesystem::exists(kEight); }
@@ -86,9 +88,7 @@ TEST(CliVariants, AugmentedCutWithOptimizedBoundaryIsAFlipFreeSquareWhoseL2AnInd
   // the disk along the printed cut is a disk
   indep::Tri mesh;
   ASSERT_TRUE(indep::read_off(kEight, mesh));
-  std::vector<std::array<int, 2>> edges;
-  for (const auto& e : j["cut_edges"].arr) edges.push_back({e[0].integer(), e[1].integer()});
-  const auto open = indep::open_along(mesh, edges);
+  const auto open = indep::open_along(mesh, hcut::test_support::printed_cut_edges(j));
   EXPECT_EQ(open.euler, 1);
   EXPECT_EQ(open.boundary_loops, 1);
   // a true square: every boundary UV is on a side, or outside the square on a lifted arc

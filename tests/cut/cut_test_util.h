@@ -16,42 +16,36 @@
 #include <string>
 #include <vector>
 
+#include "cut/cut_graph.h"
+#include "geodesic/geodesic_field.h"
 #include "mesh/errors.h"
 #include "mesh/mesh.h"
 #include "mesh/mesh_io.h"
+#include "support/graph_distance.h"
+#include "support/shared_models.h"
 
 namespace hcut::test {
 
 inline std::string model_path(const std::string& name) {
-  return std::string(HCUT_SHARED_MODELS_DIR) + "/" + name;
+  return test_support::shared_model(name);
 }
 
-inline bool models_available() { return std::filesystem::is_directory(HCUT_SHARED_MODELS_DIR); }
+inline bool models_available() { return std::filesystem::is_directory(test_support::shared_models_dir()); }
 
 #define HCUT_REQUIRE_MODELS()                                                                  \
   do {                                                                                         \
     if (!hcut::test::models_available())                                                       \
-      GTEST_SKIP() << "shared models folder " << HCUT_SHARED_MODELS_DIR << " is absent";       \
+      GTEST_SKIP() << "shared models folder " << hcut::test_support::shared_models_dir() << " is absent"; \
   } while (0)
 
-// Dijkstra over edges (edge-graph distance), for tests of the peeling mechanics only.
-inline std::vector<double> graph_distance(const Mesh& mesh, int source) {
-  std::vector<double> d(mesh.n_vertices(), std::numeric_limits<double>::infinity());
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-  d[source] = 0;
-  heap.push({0, source});
-  while (!heap.empty()) {
-    auto [dv, v] = heap.top();
-    heap.pop();
-    if (dv > d[v]) continue;
-    for (auto heh : mesh.voh_range(mesh.vertex_handle(v))) {
-      const int w = mesh.to_vertex_handle(heh).idx();
-      const double nd = dv + mesh.calc_edge_length(heh);
-      if (nd < d[w]) d[w] = nd, heap.push({nd, w});
-    }
-  }
-  return d;
+// Edge-graph distance keys, for tests of the peeling mechanics only.
+using test_support::graph_distance;
+
+// Peeling keys from a geodesic field: each edge's midpoint distance.
+inline std::vector<double> midpoint_keys(const GeodesicField& f) {
+  std::vector<double> k(f.n_edges());
+  for (std::size_t e = 0; e < k.size(); ++e) k[e] = f.edge_midpoint_distance(static_cast<int>(e));
+  return k;
 }
 
 inline std::vector<double> midpoint_keys(const Mesh& mesh, const std::vector<double>& vd) {
@@ -153,6 +147,16 @@ inline int edge_of(const Mesh& m, int a, int b) {
   const auto h = m.find_halfedge(m.vertex_handle(a), m.vertex_handle(b));
   EXPECT_TRUE(h.is_valid()) << a << "-" << b;
   return m.edge_handle(h).idx();
+}
+
+// A torus of make_torus (vertex i * m + j: ring i, position j on it): its meridian i = 0 and its
+// longitude j = 0, the two grid loops through vertex 0 (valence 4 in the cut).
+inline CutGraph torus_grid_loops(const Mesh& t, int n, int m) {
+  CutGraph c;
+  c.in_cut.assign(t.n_edges(), 0);
+  for (int j = 0; j < m; ++j) c.in_cut[edge_of(t, j, (j + 1) % m)] = 1;
+  for (int i = 0; i < n; ++i) c.in_cut[edge_of(t, i * m, ((i + 1) % n) * m)] = 1;
+  return c;
 }
 
 }  // namespace hcut::test

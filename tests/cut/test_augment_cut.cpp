@@ -14,20 +14,13 @@ namespace {
 
 using test::edge_of;
 
-// The torus's two grid loops through vertex 0 (vertex i * m + j: ring i, position j on it).
-CutGraph torus_loops(const Mesh& t, int n, int m) {
-  CutGraph c;
-  c.in_cut.assign(t.n_edges(), 0);
-  for (int j = 0; j < m; ++j) c.in_cut[edge_of(t, j, (j + 1) % m)] = 1;
-  for (int i = 0; i < n; ++i) c.in_cut[edge_of(t, i * m, ((i + 1) % n) * m)] = 1;
-  return c;
-}
+using test::torus_grid_loops;
 
 TEST(AugmentCut, AddsTheShortestPathFromTheVertexToTheCutAndKeepsADisk) {
   TorusOptions o;
   o.n = 16, o.m = 10;
   const Mesh t = make_torus(o);
-  const CutGraph cut = torus_loops(t, o.n, o.m);
+  const CutGraph cut = torus_grid_loops(t, o.n, o.m);
   std::vector<char> on_cut(t.n_vertices(), 0);
   for (int e : cut.edges()) {
     const auto h = t.halfedge_handle(t.edge_handle(e), 0);
@@ -75,7 +68,7 @@ TEST(AugmentCut, RefusesAVertexOnTheCutOrOutOfRangeAndAnEmptyCut) {
   TorusOptions o;
   o.n = 8, o.m = 6;
   const Mesh t = make_torus(o);
-  const CutGraph cut = torus_loops(t, o.n, o.m);
+  const CutGraph cut = torus_grid_loops(t, o.n, o.m);
   AugmentCutOptions ao;
   ao.vertex = 0;
   EXPECT_THROW(augment_cut(t, cut, ao), std::invalid_argument);

@@ -18,11 +18,7 @@
 namespace hcut {
 namespace {
 
-std::vector<double> midpoint_keys(const GeodesicField& f) {
-  std::vector<double> k(f.n_edges());
-  for (std::size_t e = 0; e < k.size(); ++e) k[e] = f.edge_midpoint_distance(static_cast<int>(e));
-  return k;
-}
+using test::midpoint_keys;
 
 struct ModelCase {
   const char* file;

@@ -10,14 +10,7 @@ namespace {
 
 using test::edge_of;
 
-// Meridian i = 0 and longitude j = 0 of a torus: two loops meeting at vertex 0 (valence 4).
-CutGraph torus_basis_cut(const Mesh& t, int n, int m) {
-  CutGraph c;
-  c.in_cut.assign(t.n_edges(), 0);
-  for (int j = 0; j < m; ++j) c.in_cut[edge_of(t, j, (j + 1) % m)] = 1;
-  for (int i = 0; i < n; ++i) c.in_cut[edge_of(t, i * m, ((i + 1) % n) * m)] = 1;
-  return c;
-}
+using test::torus_grid_loops;
 
 void expect_valid_disk(const Mesh& input, const CutGraph& cut, const DiskMesh& d) {
   const DiskCheck c = check_disk(d.mesh);
@@ -62,7 +55,7 @@ TEST(CutOpen, TorusAlongTwoLoopsMeetingAtOneVertex) {
   TorusOptions o;
   o.n = 12, o.m = 8;
   const Mesh t = make_torus(o);
-  const CutGraph cut = torus_basis_cut(t, o.n, o.m);
+  const CutGraph cut = torus_grid_loops(t, o.n, o.m);
   const DiskMesh d = cut_open(t, cut);
   expect_valid_disk(t, cut, d);
   // Vertex 0 has four wedges (the corners of the square), other loop vertices two.

@@ -18,11 +18,7 @@
 namespace hcut {
 namespace {
 
-std::vector<double> midpoint_keys(const GeodesicField& f) {
-  std::vector<double> k(f.n_edges());
-  for (std::size_t e = 0; e < k.size(); ++e) k[e] = f.edge_midpoint_distance(static_cast<int>(e));
-  return k;
-}
+using test::midpoint_keys;
 
 // Checks h1 of the locus classes from `sources` spread sources; returns how often the paper's rules
 // reach 2g too (reported, not required).

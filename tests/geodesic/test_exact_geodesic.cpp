@@ -11,6 +11,7 @@
 #include "mesh/errors.h"
 #include "test_meshes.h"
 #include "mesh/genus_surface.h"
+#include "support/graph_distance.h"
 
 namespace hcut::test {
 namespace {
@@ -19,25 +20,6 @@ double max_error_vs(const Mesh& m, const GeodesicField& f, const std::function<d
   double err = 0;
   for (int v = 0; v < int(m.n_vertices()); ++v) err = std::max(err, std::fabs(f.vertex_distance[v] - truth(v)));
   return err;
-}
-
-std::vector<double> dijkstra(const Mesh& m, int s) {
-  std::vector<double> d(m.n_vertices(), std::numeric_limits<double>::infinity());
-  using Q = std::pair<double, int>;
-  std::priority_queue<Q, std::vector<Q>, std::greater<Q>> q;
-  d[s] = 0;
-  q.push({0, s});
-  while (!q.empty()) {
-    auto [dv, v] = q.top();
-    q.pop();
-    if (dv > d[v]) continue;
-    for (const auto h : m.voh_range(m.vertex_handle(v))) {
-      const int w = m.to_vertex_handle(h).idx();
-      const double nd = dv + m.calc_edge_length(h);
-      if (nd < d[w]) q.push({d[w] = nd, w});
-    }
-  }
-  return d;
 }
 
 TEST(ExactGeodesic, FlatGridIsEuclidean) {
@@ -155,7 +137,7 @@ TEST(ExactGeodesic, BoundsEuclideanAndDijkstra) {
   for (const Mesh& m : {make_torus(to), make_sliver_torus({})}) {
     for (const int s : {0, int(m.n_vertices()) / 2}) {
       const GeodesicField f = compute_exact_geodesic(m, s);
-      const std::vector<double> dj = dijkstra(m, s);
+      const std::vector<double> dj = test_support::graph_distance(m, s);
       const Vec3 ps = m.point(m.vertex_handle(s));
       int bad = 0;
       for (int v = 0; v < int(m.n_vertices()); ++v) {

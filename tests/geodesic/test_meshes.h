@@ -8,6 +8,7 @@
 #include "mesh/mesh.h"
 #include "mesh/mesh_io.h"
 #include "mesh/shapes.h"
+#include "support/shared_models.h"
 
 namespace hcut::test {
 
@@ -18,6 +19,19 @@ inline std::vector<std::string> shared_model_names() {
           "3torus.off", "degtri_sliding.off", "cactus.off", "mesh_with_colors.off"};
 }
 
-inline std::filesystem::path shared_models_dir() { return HCUT_SHARED_MODELS_DIR; }
+using test_support::shared_models_dir;
+
+// The meshes the field queries are checked on: three shared models (those present) and a sliver torus.
+inline std::vector<Mesh> query_meshes() {
+  std::vector<Mesh> out;
+  for (const char* name : {"knot.off", "holes.off", "anchor.off"}) {
+    const auto path = shared_models_dir() / name;
+    if (std::filesystem::exists(path)) out.push_back(load_mesh(path.string()));
+  }
+  SliverTorusOptions so;
+  so.m = 6;
+  out.push_back(make_sliver_torus(so));
+  return out;
+}
 
 }  // namespace hcut::test

@@ -13,5 +13,5 @@ if(TARGET hcut_python)
   add_test(NAME install.debian_package
            COMMAND ${HCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/test_deb.sh ${CMAKE_BINARY_DIR} ${PROJECT_VERSION}
                    ${hcut_test_python})
-  set_tests_properties(install.consumer_project install.debian_package PROPERTIES LABELS install)
+  set_tests_properties(install.consumer_project install.debian_package PROPERTIES LABELS "install;slow")
 endif()

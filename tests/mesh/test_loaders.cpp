@@ -7,6 +7,7 @@
 
 #include "mesh/mesh_io.h"
 #include "mesh/topology.h"
+#include "support/binary_append.h"
 #include "test_util.h"
 
 namespace hcut::test {
@@ -25,13 +26,7 @@ void expect_pyramid(const Mesh& m) {
   EXPECT_EQ(t.euler, 2);
 }
 
-template <class T>
-void put(std::string& s, T v, bool big_endian = false) {
-  char b[sizeof(T)];
-  std::memcpy(b, &v, sizeof(T));
-  if (big_endian) std::reverse(b, b + sizeof(T));
-  s.append(b, sizeof(T));
-}
+using test_support::put;
 
 std::string ply_header(const std::string& format, int nv, int nf, const std::string& coord = "float") {
   return "ply\nformat " + format + " 1.0\ncomment test\nelement vertex " + std::to_string(nv) + "\nproperty " + coord +

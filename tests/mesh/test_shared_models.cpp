@@ -5,6 +5,7 @@
 
 #include "mesh/mesh_io.h"
 #include "mesh/topology.h"
+#include "support/shared_models.h"
 
 namespace hcut::test {
 namespace {
@@ -41,7 +42,7 @@ const Expected kTable[] = {
 class SharedModel : public ::testing::TestWithParam<Expected> {};
 
 TEST_P(SharedModel, MatchesTheReadmeTable) {
-  const std::string dir = HCUT_SHARED_MODELS_DIR;
+  const std::string dir = test_support::shared_models_dir().string();
   if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "shared models folder not found: " << dir;
   const Expected& e = GetParam();
   LoadReport rep;
@@ -77,7 +78,7 @@ INSTANTIATE_TEST_SUITE_P(Models, SharedModel, ::testing::ValuesIn(kTable), [](co
 });
 
 TEST(SharedModels, DegenerateTrianglesAreAcceptedWithAWarning) {
-  const std::string path = std::string(HCUT_SHARED_MODELS_DIR) + "/degtri_sliding.off";
+  const std::string path = test_support::shared_model("degtri_sliding.off");
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared model not found: " << path;
   LoadReport rep;
   load_mesh(path, &rep);

@@ -16,12 +16,13 @@
 #include "mesh/mesh_io.h"
 #include "param/stretch.h"
 #include "param/stretch_minimizing.h"
+#include "support/shared_models.h"
 
 namespace hcut {
 namespace {
 
 void check_model(const std::string& file) {
-  const std::filesystem::path path = std::filesystem::path(HCUT_SHARED_MODELS_DIR) / file;
+  const std::filesystem::path path = test_support::shared_models_dir() / file;
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared models not found: " << path;
   const Mesh mesh = load_mesh(path.string());
   for (int source : {0, static_cast<int>(mesh.n_vertices() / 2)}) {

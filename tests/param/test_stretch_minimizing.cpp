@@ -12,6 +12,7 @@
 #include "param/mean_value_parameterization.h"
 #include "param/stretch.h"
 #include "param/stretch_minimizing.h"
+#include "support/shared_models.h"
 
 namespace hcut {
 namespace {
@@ -173,7 +174,7 @@ TEST(StretchMinimizing, CancelTokenStopsIt) {
 
 // A shared model that is already a disk, read with OpenMesh (vertex order = file order).
 bool load_shared_disk(const std::string& file, TestDisk& d) {
-  const std::filesystem::path path = std::filesystem::path(HCUT_SHARED_MODELS_DIR) / file;
+  const std::filesystem::path path = test_support::shared_models_dir() / file;
   if (!std::filesystem::exists(path)) return false;
   if (!OpenMesh::IO::read_mesh(d.mesh, path.string())) throw std::runtime_error("cannot read " + path.string());
   d.input_vertex.resize(d.mesh.n_vertices());
@@ -185,7 +186,7 @@ bool load_shared_disk(const std::string& file, TestDisk& d) {
 TEST(StretchMinimizing, MushroomModel) {
   TestDisk d;
   if (!load_shared_disk("mushroom.off", d))
-    GTEST_SKIP() << "shared models not found at " << HCUT_SHARED_MODELS_DIR << " (mushroom.off)";
+    GTEST_SKIP() << "shared models not found at " << test_support::shared_models_dir() << " (mushroom.off)";
   ASSERT_EQ(d.mesh.n_faces(), 4608u);
   for (auto s : {BoundaryShape::Square, BoundaryShape::Circle}) check_disk(d, s, "mushroom.off");
 }
@@ -193,7 +194,7 @@ TEST(StretchMinimizing, MushroomModel) {
 TEST(StretchMinimizing, DegenerateSharedModel) {
   TestDisk d;
   if (!load_shared_disk("degtri_sliding.off", d))
-    GTEST_SKIP() << "shared models not found at " << HCUT_SHARED_MODELS_DIR << " (degtri_sliding.off)";
+    GTEST_SKIP() << "shared models not found at " << test_support::shared_models_dir() << " (degtri_sliding.off)";
   for (auto s : {BoundaryShape::Square, BoundaryShape::Circle}) check_disk(d, s, "degtri_sliding.off");
 }
 

@@ -25,7 +25,9 @@
 #include "independent_disk.h"
 #include "mesh/mesh_io.h"
 #include "mesh/shapes.h"
+#include "support/binary_append.h"
 #include "support/mini_json.h"
+#include "support/printed_cut.h"
 #include "support/run_command.h"
 
 namespace fs = std::filesystem;
@@ -67,13 +69,7 @@ std::string lower(std::string s) {
   return s;
 }
 
-template <class T>
-void put(std::string& s, T v, bool big = false) {
-  char b[sizeof(T)];
-  std::memcpy(b, &v, sizeof(T));
-  if (big) std::reverse(b, b + sizeof(T));
-  s.append(b, sizeof(T));
-}
+using hcut::test_support::put;
 
 // ---- Writers for the formats (our own, so the corpus does not depend on the code under test) ----
 
@@ -482,7 +478,7 @@ Verified run_and_verify(const std::string& path, const std::string& extra = "") 
   v.err = r.out.err;
   if (r.out.exit_code != 0) return v;
   v.json = testjson::parse(r.out.out);
-  for (const auto& e : v.json["cut_edges"].arr) v.cut.push_back({e[0].integer(), e[1].integer()});
+  v.cut = hcut::test_support::printed_cut_edges(v.json);
   EXPECT_EQ(v.json["disk"]["euler"].integer(), 1);
   EXPECT_EQ(v.json["disk"]["boundary_loops"].integer(), 1);
   EXPECT_EQ(v.json["stretch"]["flipped"].integer(), 0);
@@ -589,7 +585,7 @@ TEST(UnusualInput, FormatsAgree) {
 
 TEST(ViewerBadInput, ScreenshotOfABadFileFailsWithoutAPng) {
   if (!fs::exists(kViewer)) GTEST_SKIP() << "hcut-view not built";
-  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run not installed";
+  if (testcmd::run("command -v xvfb-run").exit_code != 0) GTEST_SKIP() << "xvfb-run not installed";
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"view_empty.off", ""},
       {"view_nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n"},

@@ -1,236 +1,248 @@
-// Worker-style cancellation (issue 8 part 4; the viewer's worker does the same): one background
-// thread runs run_pipeline for the newest request, a new request cancels the running one through
-// its CancelToken. A thousand rapid requests must end with no deadlock, every request either
-// completed, cancelled (hcut::Cancelled, never a partial result) or superseded before it started,
-// and the last request's result complete, verified and equal to a fresh run from the same source.
+// The viewer's worker thread (src/viewer/worker.h) running the viewer's own job (src/viewer/job.h:
+// field, then the pipeline, then the scene) under cancellation (issue 8 part 4, issue 19):
+// - a cancel issued while a job is known to be running (it has reported a step, and waits in its
+//   progress callback until the cancel is issued) ends that job as cancelled, promptly, at every
+//   step, and hands nothing over;
+// - a newer request cancels the running one, and its own result is the one handed over;
+// - a thousand rapid requests end with no deadlock, cancels landing on the superseded jobs, and the
+//   last request's result complete, verified and equal to the same job run once without the worker.
 // Run under ThreadSanitizer by scripts/run-tsan.sh.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdio>
+#include <functional>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <random>
+#include <string>
 #include <thread>
+#include <vector>
 
-#include "mesh/genus_surface.h"
+#include "cancellation_fixture.h"
 #include "pipeline_checks.h"
+#include "viewer/job.h"
+#include "viewer/worker.h"
 
 namespace {
 
 using namespace hcut;
+using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
+using view::ComputeRequest;
+using view::SceneData;
+using view::SceneWorker;
 
-const Mesh& test_mesh() {
-  static const Mesh m = [] {
-    GenusSurfaceOptions g;
-    g.genus = 2;
-    g.resolution = 10;
-    g.improvement_rounds = 2;
-    return make_genus_surface(g).mesh;
-  }();
+// The viewer's model of the cancellation mesh, built once (as the viewer builds it after loading).
+const std::shared_ptr<const view::ModelData>& model() {
+  static const auto m = view::make_model_data("genus-2 surface", reliability::cancellation_mesh(), {});
   return m;
 }
 
-PipelineOptions options_for(int source) {
-  PipelineOptions o;
-  o.source = source;
-  o.run_gu2002 = o.run_crossing = true;
-  o.param_square = true;
-  return o;
+ComputeRequest request_for(int source) {
+  ComputeRequest r;
+  r.model = model();
+  r.source = source;
+  r.param_square = true;
+  r.param_circle = false;
+  return r;
 }
 
-class PipelineWorker {
- public:
-  explicit PipelineWorker(const Mesh& mesh) : mesh_(mesh), thread_([this] { loop(); }) {}
-  ~PipelineWorker() {
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      stop_ = true;
-      if (running_token_) running_token_->cancel();
+// How each job the worker started ended (the Worker hands over only the newest outcome).
+struct JobLog {
+  std::atomic<int> started{0}, completed{0}, cancelled{0}, failed{0};
+  std::mutex mutex;
+  std::string failure;
+};
+
+// The viewer's compute job, counted; `observe` (optional) sees each progress report after the
+// worker's own progress display has.
+SceneWorker::Job logged_job(std::shared_ptr<JobLog> log, ComputeRequest request,
+                            std::function<void(std::string_view)> observe = {}) {
+  return [log, job = view::make_compute_job(std::move(request)), observe](const Progress& progress,
+                                                                          const SceneWorker::Publish& publish) {
+    ++log->started;
+    Progress observed = progress;
+    if (observe)
+      observed.callback = [&progress, &observe](std::string_view step, double fraction) {
+        progress.report(step, fraction);
+        observe(step);
+      };
+    try {
+      auto scene = job(observed, publish);
+      ++log->completed;
+      return scene;
+    } catch (const Cancelled&) {
+      ++log->cancelled;
+      throw;
+    } catch (const std::exception& e) {
+      ++log->failed;
+      std::lock_guard lock(log->mutex);
+      log->failure = e.what();
+      throw;
     }
-    cv_.notify_all();
-    thread_.join();
-  }
-
-  void submit(int id, const PipelineOptions& o) {
-    std::lock_guard<std::mutex> lock(mu_);
-    if (pending_) ++superseded_;
-    pending_ = Request{id, o};
-    if (running_token_) running_token_->cancel();
-    cv_.notify_all();
-  }
-
-  // Waits until no request is pending or running; false on timeout (a deadlock or a hang).
-  bool wait_idle(std::chrono::seconds timeout) {
-    std::unique_lock<std::mutex> lock(mu_);
-    return idle_cv_.wait_for(lock, timeout, [&] { return !pending_ && !running_; });
-  }
-
-  struct Stats {
-    int completed = 0, cancelled = 0, superseded = 0, failed = 0;
-    int last_id = -1;
-    std::optional<Result> last;
-    std::string failure;
   };
-  Stats stats() {
-    std::lock_guard<std::mutex> lock(mu_);
-    return Stats{completed_, cancelled_, superseded_, failed_, last_id_, last_, failure_};
+}
+
+// Holds a job inside its progress callback when it reports step `at`, until release(): the test
+// thread then knows the job is running at that step when it cancels.
+class StepGate {
+ public:
+  explicit StepGate(std::string at) : at_(std::move(at)) {}
+  void on_step(std::string_view step) {
+    if (step != at_) return;
+    std::unique_lock lock(mutex_);
+    if (reached_) return;  // a step reported several times holds the job once
+    reached_ = true;
+    cv_.notify_all();
+    cv_.wait(lock, [this] { return released_; });
+  }
+  bool wait_reached(std::chrono::seconds timeout) {
+    std::unique_lock lock(mutex_);
+    return cv_.wait_for(lock, timeout, [this] { return reached_; });
+  }
+  void release() {
+    std::lock_guard lock(mutex_);
+    released_ = true;
+    cv_.notify_all();
   }
 
  private:
-  struct Request {
-    int id;
-    PipelineOptions options;
-  };
-
-  void loop() {
-    std::unique_lock<std::mutex> lock(mu_);
-    while (true) {
-      cv_.wait(lock, [&] { return stop_ || pending_; });
-      if (stop_) return;
-      const Request req = *pending_;
-      pending_.reset();
-      auto token = std::make_shared<CancelToken>();
-      running_token_ = token;
-      running_ = true;
-      lock.unlock();
-      std::optional<Result> result;
-      bool cancelled = false;
-      std::string failure;
-      try {
-        Progress p;
-        p.cancel = token.get();
-        p.callback = [](std::string_view, double) {};
-        result = run_pipeline(mesh_, req.options, p);
-      } catch (const Cancelled&) {
-        cancelled = true;
-      } catch (const std::exception& e) {
-        failure = e.what();
-      }
-      lock.lock();
-      running_ = false;
-      running_token_.reset();
-      if (cancelled) {
-        ++cancelled_;
-      } else if (!failure.empty()) {
-        ++failed_, failure_ = failure;
-      } else {
-        ++completed_;
-        last_id_ = req.id;
-        last_ = std::move(result);
-      }
-      if (!pending_) idle_cv_.notify_all();
-    }
-  }
-
-  const Mesh& mesh_;
-  std::mutex mu_;
-  std::condition_variable cv_, idle_cv_;
-  std::optional<Request> pending_;
-  std::shared_ptr<CancelToken> running_token_;
-  bool running_ = false, stop_ = false;
-  int completed_ = 0, cancelled_ = 0, superseded_ = 0, failed_ = 0, last_id_ = -1;
-  std::optional<Result> last_;
-  std::string failure_;
-  std::thread thread_;  // last: started after every other member is ready
+  std::string at_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool reached_ = false, released_ = false;
 };
 
+// The steps one full job reports, in order, and its wall time.
+struct FullRun {
+  std::vector<std::string> steps;
+  double seconds = 0;
+  std::shared_ptr<const SceneData> scene;
+};
+FullRun full_run(int source) {
+  FullRun run;
+  std::mutex steps_mutex;
+  auto log = std::make_shared<JobLog>();
+  SceneWorker worker;
+  const auto t0 = Clock::now();
+  const uint64_t id = worker.submit(logged_job(log, request_for(source), [&](std::string_view step) {
+    std::lock_guard lock(steps_mutex);
+    if (run.steps.empty() || run.steps.back() != step) run.steps.emplace_back(step);
+  }));
+  worker.wait_idle();
+  run.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  auto out = worker.take();
+  EXPECT_EQ(log->completed.load(), 1) << log->failure;
+  if (out && out->request == id && out->final) run.scene = out->value;
+  return run;
+}
+
+TEST(Cancellation, ACancelWhileAJobRunsEndsItCancelledAtEveryStep) {
+  const FullRun full = full_run(3);
+  ASSERT_TRUE(full.scene && full.scene->result) << "the job did not complete without a cancel";
+  ASSERT_GE(full.steps.size(), 4u);
+  int tried = 0;
+  for (const std::string& at : full.steps) {
+    // The job's last report comes after its last poll: a cancel there has nothing left to stop.
+    if (at == "done" || at == "preparing view") continue;
+    ++tried;
+    auto log = std::make_shared<JobLog>();
+    StepGate gate(at);
+    SceneWorker worker;
+    worker.submit(logged_job(log, request_for(3), [&gate](std::string_view step) { gate.on_step(step); }));
+    ASSERT_TRUE(gate.wait_reached(120s)) << "the job never reported step '" << at << "'";
+    // What the panel shows: the worker's progress is at that step while the job runs.
+    EXPECT_EQ(worker.progress().step(), at);
+    EXPECT_TRUE(worker.busy());
+    worker.cancel();
+    const auto t0 = Clock::now();
+    gate.release();
+    worker.wait_idle();
+    const double took = std::chrono::duration<double>(Clock::now() - t0).count();
+    EXPECT_EQ(log->cancelled.load(), 1) << "a cancel at step '" << at << "' did not stop the job";
+    EXPECT_EQ(log->completed.load(), 0) << "cancel at step '" << at << "'";
+    EXPECT_EQ(log->failed.load(), 0) << log->failure;
+    // Promptly: at the next poll, not at the end of the run.
+    EXPECT_LT(took, 0.5 * full.seconds + 0.2) << "cancel at step '" << at << "' took " << took << " s (a whole job "
+                                              << full.seconds << " s)";
+    // No final result of the cancelled request is handed over (the field it published before the
+    // cancel, an intermediate outcome, may be).
+    const auto out = worker.take();
+    EXPECT_TRUE(!out || !out->final) << "cancel at step '" << at << "'";
+    EXPECT_FALSE(worker.busy());
+  }
+  EXPECT_GE(tried, 3);
+}
+
+TEST(Cancellation, ANewRequestCancelsTheRunningOneAndIsTheOneHandedOver) {
+  auto log = std::make_shared<JobLog>();
+  StepGate gate("edge classes");
+  SceneWorker worker;
+  worker.submit(logged_job(log, request_for(5), [&gate](std::string_view step) { gate.on_step(step); }));
+  ASSERT_TRUE(gate.wait_reached(120s)) << "the first job never reached the pipeline's edge classes step";
+  const uint64_t newer = worker.submit(logged_job(log, request_for(11)));
+  gate.release();
+  worker.wait_idle();
+  EXPECT_EQ(log->started.load(), 2);
+  EXPECT_EQ(log->cancelled.load(), 1) << "the running job was not cancelled by the newer request";
+  EXPECT_EQ(log->completed.load(), 1) << log->failure;
+  const auto out = worker.take();
+  ASSERT_TRUE(out);
+  EXPECT_EQ(out->request, newer);
+  EXPECT_TRUE(out->final);
+  ASSERT_TRUE(out->value && out->value->result) << out->error;
+  EXPECT_EQ(out->value->result->input_vertex[out->value->result->source], 11);
+  EXPECT_EQ(reliability::check_result(*out->value->result, reliability::cancellation_options(11)), "");
+}
+
 TEST(Cancellation, AThousandRapidRequestsEndWithTheLastOnesVerifiedResult) {
-  const Mesh& m = test_mesh();
+  const Mesh& m = reliability::cancellation_mesh();
   std::mt19937 rng(8);
   std::uniform_int_distribution<int> pick(0, static_cast<int>(m.n_vertices()) - 1);
   std::uniform_int_distribution<int> pause_us(0, 300);
   constexpr int kRequests = 1000;
+  constexpr int kLongPause = 97;  // every 97th request waits long enough for a job to get going
+  auto log = std::make_shared<JobLog>();
   int last_source = 0;
+  uint64_t last_id = 0;
+  std::shared_ptr<const SceneData> last;
   {
-    PipelineWorker worker(m);
+    SceneWorker worker;
     for (int i = 0; i < kRequests; ++i) {
       last_source = pick(rng);
-      worker.submit(i, options_for(last_source));
-      // Mostly rapid-fire, now and then long enough for a run to finish.
-      std::this_thread::sleep_for(std::chrono::microseconds(i % 97 == 0 ? 20000 : pause_us(rng)));
+      last_id = worker.submit(logged_job(log, request_for(last_source)));
+      (void)worker.take();  // the GL thread polls while requests keep coming
+      std::this_thread::sleep_for(std::chrono::microseconds(i % kLongPause == 0 ? 20000 : pause_us(rng)));
     }
-    ASSERT_TRUE(worker.wait_idle(std::chrono::seconds(300))) << "the worker did not become idle: deadlock or hang";
-    const auto s = worker.stats();
-    std::printf("[cancellation] %d requests: %d completed, %d cancelled while running, %d superseded before "
-                "starting, %d failed\n",
-                kRequests, s.completed, s.cancelled, s.superseded, s.failed);
-    EXPECT_EQ(s.failed, 0) << s.failure;
-    EXPECT_EQ(s.completed + s.cancelled + s.superseded, kRequests);
-    ASSERT_EQ(s.last_id, kRequests - 1) << "the last request's result must be the one kept";
-    ASSERT_TRUE(s.last.has_value());
-    const PipelineOptions o = options_for(last_source);
-    EXPECT_EQ(hcut::reliability::check_result(*s.last, o), "");
-    const Result fresh = run_pipeline(m, o);
-    EXPECT_EQ(fresh.crossing->cut.in_cut, s.last->crossing->cut.in_cut) << "same request, same result";
-    EXPECT_EQ(fresh.gu2002->cut.in_cut, s.last->gu2002->cut.in_cut);
-    EXPECT_EQ(fresh.crossing->square->uv, s.last->crossing->square->uv);
-  }  // the worker's destructor joins: a hang here is a failure by the ctest timeout
-}
-
-// Cancelling at a random moment of one run: either hcut::Cancelled or a complete, verified result.
-TEST(Cancellation, CancelAtRandomMomentsNeverYieldsAPartialResult) {
-  const Mesh& m = test_mesh();
-  std::mt19937 rng(3);
-  // Time one full run to spread the cancel moments over it.
-  const auto t0 = Clock::now();
-  (void)run_pipeline(m, options_for(0));
-  const double full_us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
-  std::uniform_real_distribution<double> when(0.0, 1.2 * full_us);
-  int cancelled = 0, completed = 0;
-  for (int i = 0; i < 40; ++i) {
-    CancelToken token;
-    Progress p;
-    p.cancel = &token;
-    std::optional<Result> r;
-    bool was_cancelled = false;
-    std::thread t([&] {
-      try {
-        r = run_pipeline(m, options_for(i * 7 % static_cast<int>(m.n_vertices())), p);
-      } catch (const Cancelled&) {
-        was_cancelled = true;
-      }
-    });
-    std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(when(rng))));
-    token.cancel();
-    t.join();
-    if (was_cancelled) {
-      ++cancelled;
-      EXPECT_FALSE(r.has_value());
-    } else {
-      ++completed;
-      ASSERT_TRUE(r.has_value());
-      EXPECT_EQ(hcut::reliability::check_result(*r, options_for(i * 7 % static_cast<int>(m.n_vertices()))), "");
-    }
+    worker.wait_idle();  // a deadlock or a hang here fails by the ctest timeout
+    const auto out = worker.take();
+    ASSERT_TRUE(out);
+    EXPECT_EQ(out->request, last_id) << "the last request's outcome must be the one handed over";
+    EXPECT_TRUE(out->final);
+    ASSERT_TRUE(out->value && out->value->result) << out->error;
+    last = out->value;
+    EXPECT_FALSE(worker.take()) << "nothing after the last one";
   }
-  std::printf("[cancellation] random moments: %d cancelled, %d completed\n", cancelled, completed);
-  EXPECT_EQ(cancelled + completed, 40);
-}
-
-// A cancel requested from inside the progress callback (as a UI might) stops the run at every step.
-TEST(Cancellation, CancelFromTheProgressCallbackAtEachStep) {
-  const Mesh& m = test_mesh();
-  std::vector<std::string> steps;
-  {
-    Progress p;
-    p.callback = [&](std::string_view step, double) {
-      if (steps.empty() || steps.back() != step) steps.emplace_back(step);
-    };
-    (void)run_pipeline(m, options_for(1), p);
-  }
-  ASSERT_GE(steps.size(), 3u);
-  for (const std::string& at : steps) {
-    if (at == "done") continue;
-    CancelToken token;
-    Progress p;
-    p.cancel = &token;
-    p.callback = [&](std::string_view step, double) {
-      if (step == at) token.cancel();
-    };
-    EXPECT_THROW((void)run_pipeline(m, options_for(1), p), Cancelled) << "cancel at step '" << at << "'";
-  }
+  const int started = log->started, completed = log->completed, cancelled = log->cancelled;
+  std::printf("[cancellation] %d requests: %d started, %d completed, %d cancelled while running, %d dropped "
+              "before starting, %d failed\n",
+              kRequests, started, completed, cancelled, kRequests - started, log->failed.load());
+  EXPECT_EQ(log->failed.load(), 0) << log->failure;
+  EXPECT_EQ(completed + cancelled, started) << "every job that started ended, completed or cancelled";
+  // A job completes only when no newer request came while it ran: after a long pause, or the last.
+  // If cancels did not land, every started job would complete and none would be cancelled.
+  EXPECT_LE(completed, kRequests / kLongPause + 2);
+  EXPECT_GE(cancelled, 1);
+  EXPECT_EQ(reliability::check_result(*last->result, reliability::cancellation_options(last_source)), "");
+  // The same job run once on this thread, with nothing to cancel it: the same result.
+  const auto fresh = view::run_compute(request_for(last_source), Progress{}, [](std::shared_ptr<const SceneData>) {});
+  ASSERT_TRUE(fresh && fresh->result);
+  EXPECT_EQ(fresh->result->crossing->cut.in_cut, last->result->crossing->cut.in_cut) << "same request, same result";
+  EXPECT_EQ(fresh->result->gu2002->cut.in_cut, last->result->gu2002->cut.in_cut);
+  EXPECT_EQ(fresh->result->crossing->square->uv, last->result->crossing->square->uv);
 }
 
 }  // namespace

@@ -8,7 +8,8 @@ hcut_add_test(test_viewer
   SOURCES test_camera.cpp test_picking.cpp test_worker.cpp test_view_options.cpp test_shortcuts.cpp
           test_panel_state.cpp test_panel_text.cpp test_view_layout.cpp
   LIBS hcut_viewer_core
-  LABELS viewer)
+  LABELS viewer
+  SLOW Picking.NearestOfSeveralLayersAndAgreesWithBruteForce)
 
 add_executable(png_check png_check.cpp)
 target_link_libraries(png_check PRIVATE hcut_viewer_core)
@@ -31,7 +32,7 @@ function(hcut_viewer_headless_test name model size mode)
             -DMODEL=${model} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/${name}.png -DSIZE=${size} -DMODE=${mode}
             -DCHECK_SIZE=${check_size}
             "-DARGS=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_headless.cmake)
-  set_tests_properties(${name} PROPERTIES LABELS "viewer;xvfb" TIMEOUT 300
+  set_tests_properties(${name} PROPERTIES LABELS "viewer;xvfb;slow" TIMEOUT 300
                        ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
 endfunction()
 hcut_viewer_headless_test(viewer_headless_field ${HCUT_SHARED_MODELS_DIR}/knot.off 1280x800 field --source 0)
@@ -70,7 +71,7 @@ if(HCUT_PYTHON3 AND EXISTS ${HCUT_SHARED_MODELS_DIR}/eight.off)
     COMMAND ${HCUT_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_export_report.py $<TARGET_FILE:hcut-view>
             $<TARGET_FILE:hcut> $<TARGET_FILE:png_check> ${HCUT_SHARED_MODELS_DIR}/eight.off 0
             ${CMAKE_CURRENT_BINARY_DIR}/viewer_export_report.png)
-  set_tests_properties(viewer_export_report PROPERTIES LABELS "viewer;xvfb" TIMEOUT 300
+  set_tests_properties(viewer_export_report PROPERTIES LABELS "viewer;xvfb;slow" TIMEOUT 300
                        ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
 endif()
 hcut_viewer_headless_test(viewer_headless_classes ${HCUT_SHARED_MODELS_DIR}/eight.off 900x700 classes
@@ -86,5 +87,5 @@ add_test(NAME viewer_interactive_keys
   COMMAND ${HCUT_XVFB_RUN} -a -s "-screen 0 1280x800x24" ${CMAKE_CURRENT_SOURCE_DIR}/run_interactive_keys.sh
           $<TARGET_FILE:hcut-view> ${HCUT_SHARED_MODELS_DIR}/eight.off ${CMAKE_CURRENT_BINARY_DIR}/interactive_keys)
 # Its own settings folder: the user's remembered settings neither change the test nor are changed by it.
-set_tests_properties(viewer_interactive_keys PROPERTIES LABELS "viewer;xvfb" TIMEOUT 120
+set_tests_properties(viewer_interactive_keys PROPERTIES LABELS "viewer;xvfb;slow" TIMEOUT 120
                      ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/interactive_keys_config")
