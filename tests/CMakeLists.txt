@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # hcut_add_test(NAME SOURCES a.cpp b.cpp LIBS lib... [LABELS l...] [SLOW Suite.Test...])
 # One test executable per module folder; every test runs through CTest. The tests named in SLOW
-# (gtest names or patterns) carry the label `slow` too: `ctest -LE slow` is the fast suite. A test is
+# (full gtest names) carry the label `slow` too: `ctest -LE slow` is the fast suite. A test is
 # slow when one run takes 3 s or more in the Release build's `ctest -j2` (README, "Tests").
 function(hcut_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;SLOW" ${ARGN})
@@ -15,15 +15,17 @@ function(hcut_add_test name)
     HCUT_SHARED_REGRESSIONS_DIR="${HCUT_SHARED_REGRESSIONS_DIR}"
     HCUT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     HCUT_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  if(ARG_SLOW)
-    list(JOIN ARG_SLOW ":" slow_filter)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "-${slow_filter}"
-                         PROPERTIES LABELS "${ARG_LABELS}")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_FILTER "${slow_filter}"
-                         PROPERTIES LABELS "${ARG_LABELS};slow")
-  else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS "${ARG_LABELS}")
-  endif()
+  # Labels are set by a ctest-time script after discovery: gtest_discover_tests' PROPERTIES would
+  # split a list of labels into separate properties.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 TEST_LIST ${name}_TESTS)
+  set(labels_script "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS [==[${ARG_LABELS}]==])\nendif()\n")
+  foreach(slow_test ${ARG_SLOW})
+    string(APPEND labels_script "list(FIND ${name}_TESTS [==[${slow_test}]==] index)\nif(index GREATER -1)\n"
+           "  set_tests_properties([==[${slow_test}]==] PROPERTIES LABELS [==[${ARG_LABELS};slow]==])\n"
+           "else()\n  message(WARNING [==[${name}: no test ${slow_test} to label slow]==])\nendif()\n")
+  endforeach()
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake "${labels_script}")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
 endfunction()
 
 # Each module's tests live in tests/<module>/ with their own CMakeLists.txt.
