@@ -307,7 +307,7 @@ int run_bench(int argc, char** argv) {
       opt.param_square = opt.param_circle = true;
       if (!rule.empty()) opt.classes = rule == "locus" ? ClassRule::Locus : ClassRule::Paper;
       Row& row = rows[c];
-      auto method_row = [&](const Result& r, CutMethod method) {
+      auto method_row = [&](const PipelineResult& r, CutMethod method) {
         const MethodResult& m = *r.method(method);
         MethodRow mr;
         mr.time = cut_time(m, method == CutMethod::Crossing ? r.classify_time : 0);
@@ -322,7 +322,7 @@ int run_bench(int argc, char** argv) {
         return mr;
       };
       try {
-        const Result r = run_pipeline(meshes[cases[c].model_index], opt);
+        const PipelineResult r = run_pipeline(meshes[cases[c].model_index], opt);
         row.genus = r.genus;
         row.geodesic = r.geodesic_time;
         if (variants) {
@@ -332,7 +332,7 @@ int run_bench(int argc, char** argv) {
             vo.boundary = v.boundary;
             vo.field = &r.field;  // one geodesic field per case
             vo.compute_homology = false;
-            std::optional<Result> rv;  // the paper's variant is the run above
+            std::optional<PipelineResult> rv;  // the paper's variant is the run above
             if (v.augment || v.boundary != BoundaryPlacement::Arc) rv = run_pipeline(meshes[cases[c].model_index], vo);
             row.variants.emplace_back();
             for (CutMethod method : methods) row.variants.back().push_back(method_row(rv ? *rv : r, method));

@@ -149,7 +149,7 @@ int run_cut(int argc, char** argv) {
   LoadReport report;
   const Mesh input = load_mesh(path, &report);
   for (const auto& w : report.warnings) std::fprintf(stderr, "hcut: warning: %s: %s\n", path.c_str(), w.c_str());
-  Result r;
+  PipelineResult r;
   SourceSearchResult search;
   try {
     if (source.automatic) {

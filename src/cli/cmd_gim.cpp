@@ -116,7 +116,7 @@ int run_gim(int argc, char** argv) {
   LoadReport report;
   const Mesh input = load_mesh(path, &report);
   for (const auto& w : report.warnings) std::fprintf(stderr, "hcut: warning: %s: %s\n", path.c_str(), w.c_str());
-  Result r;
+  PipelineResult r;
   try {
     r = run_pipeline(input, opt);
   } catch (const InputError& e) {

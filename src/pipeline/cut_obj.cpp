@@ -6,7 +6,7 @@
 
 namespace hcut {
 
-void write_cut_obj(const std::string& path, const Mesh& input, const Result& result, const MethodResult& method,
+void write_cut_obj(const std::string& path, const Mesh& input, const PipelineResult& result, const MethodResult& method,
                    const ParamResult* uv) {
   std::string s;
   s.reserve(64 * (input.n_vertices() + method.disk.mesh.n_vertices() + result.mesh.n_faces()));

@@ -12,7 +12,7 @@
 
 namespace hcut {
 
-void write_cut_obj(const std::string& path, const Mesh& input, const Result& result, const MethodResult& method,
+void write_cut_obj(const std::string& path, const Mesh& input, const PipelineResult& result, const MethodResult& method,
                    const ParamResult* uv);
 
 }  // namespace hcut

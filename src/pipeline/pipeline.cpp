@@ -35,7 +35,7 @@ class Stopwatch {
 };
 
 // The pruned cut of one method, before shortening (greedy-basis also gives its loop lengths).
-CutGraph cut_with(const Result& r, const MeshConnectivity& connectivity, CutMethod method,
+CutGraph cut_with(const PipelineResult& r, const MeshConnectivity& connectivity, CutMethod method,
                   const std::vector<double>& edge_key, const PipelineOptions& o, std::vector<double>& loops) {
   const GeodesicField* exact = o.distances == CutDistances::Exact ? &r.field : nullptr;
   switch (method) {
@@ -61,7 +61,7 @@ CutGraph cut_with(const Result& r, const MeshConnectivity& connectivity, CutMeth
 }
 
 // Cuts with one method, shortens, opens into a verified disk and parameterizes.
-MethodResult run_method(const Result& r, const MeshConnectivity& connectivity, CutMethod method,
+MethodResult run_method(const PipelineResult& r, const MeshConnectivity& connectivity, CutMethod method,
                         const std::vector<double>& edge_key, const PipelineOptions& o, const Progress& progress) {
   MethodResult m;
   m.method = method;
@@ -155,7 +155,7 @@ bool component_is_whole_mesh(const Mesh& mesh, int vertex) {
          std::all_of(labels.vertex.begin(), labels.vertex.end(), [c](int l) { return l == c; });
 }
 
-void set_identity_maps(Result& r) {
+void set_identity_maps(PipelineResult& r) {
   r.input_vertex.resize(r.mesh.n_vertices());
   std::iota(r.input_vertex.begin(), r.input_vertex.end(), 0);
   r.input_face.resize(r.mesh.n_faces());
@@ -163,16 +163,16 @@ void set_identity_maps(Result& r) {
 }
 
 // Replaces r.mesh by the component of `source` in `input` (which may be r.mesh itself).
-void take_component(Result& r, const Mesh& input, int source) {
+void take_component(PipelineResult& r, const Mesh& input, int source) {
   Submesh sub = extract_component(input, source);
   r.mesh = sub.mesh;
   r.input_vertex = std::move(sub.input_vertex);
   r.input_face = std::move(sub.input_face);
 }
 
-// Every step after r.mesh (v_s's component) and its maps to the input are set.
-void run_on_component(Result& r, int n_input_vertices, int n_input_faces, const PipelineOptions& o,
-                      const Progress& progress) {
+// Every step after r.mesh (v_s's component) and its maps to the input are set. mesh_is_input: r.mesh
+// is the input mesh itself (same numbering of every element), so a field computed on the input fits.
+void run_on_component(PipelineResult& r, bool mesh_is_input, const PipelineOptions& o, const Progress& progress) {
   for (int v = 0; v < static_cast<int>(r.input_vertex.size()); ++v)
     if (r.input_vertex[v] == o.source) r.source = v;
   const MeshConnectivity connectivity = build_mesh_connectivity(r.mesh);
@@ -182,9 +182,7 @@ void run_on_component(Result& r, int n_input_vertices, int n_input_faces, const 
 
   Stopwatch geodesic_clock;
   progress.report("geodesic", 0.0);
-  const bool reuse = o.field && o.field->source == o.source && o.field->complete &&
-                     static_cast<int>(r.mesh.n_vertices()) == n_input_vertices &&
-                     static_cast<int>(r.mesh.n_faces()) == n_input_faces &&
+  const bool reuse = mesh_is_input && o.field && o.field->source == o.source && o.field->complete &&
                      o.field->n_edges() == r.mesh.n_edges();
   if (reuse) {
     r.field = *o.field;
@@ -252,7 +250,7 @@ bool parse_cut_method(const std::string& name, CutMethod& method) {
   return false;
 }
 
-const MethodResult* Result::method(CutMethod m) const {
+const MethodResult* PipelineResult::method(CutMethod m) const {
   const std::optional<MethodResult>* slot = m == CutMethod::Gu2002     ? &gu2002
                                             : m == CutMethod::Crossing ? &crossing
                                             : m == CutMethod::TreeCotree ? &tree_cotree
@@ -260,34 +258,35 @@ const MethodResult* Result::method(CutMethod m) const {
   return slot->has_value() ? &**slot : nullptr;
 }
 
-Result run_pipeline(const Mesh& input, const PipelineOptions& o, const Progress& progress) {
+PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o, const Progress& progress) {
   check_source(static_cast<int>(input.n_vertices()), o.source);
-  Result r;
+  PipelineResult r;
   // Later steps work on the component that holds v_s (InputError for an unreferenced vertex).
   if (component_is_whole_mesh(input, o.source)) {
     r.mesh = input;
     set_identity_maps(r);
+    run_on_component(r, true, o, progress);
   } else {
     take_component(r, input, o.source);
+    run_on_component(r, false, o, progress);
   }
-  run_on_component(r, static_cast<int>(input.n_vertices()), static_cast<int>(input.n_faces()), o, progress);
   return r;
 }
 
-Result run_pipeline(const std::function<Mesh()>& make_input, const PipelineOptions& o, const Progress& progress) {
-  Result r(make_input);
-  const int nv = static_cast<int>(r.mesh.n_vertices()), nf = static_cast<int>(r.mesh.n_faces());
-  check_source(nv, o.source);
+PipelineResult run_pipeline(const std::function<Mesh()>& make_input, const PipelineOptions& o, const Progress& progress) {
+  PipelineResult r(make_input);
+  check_source(static_cast<int>(r.mesh.n_vertices()), o.source);
   if (component_is_whole_mesh(r.mesh, o.source)) {
     set_identity_maps(r);
+    run_on_component(r, true, o, progress);
   } else {
     take_component(r, r.mesh, o.source);
+    run_on_component(r, false, o, progress);
   }
-  run_on_component(r, nv, nf, o, progress);
   return r;
 }
 
-std::vector<std::array<int, 2>> input_edges(const Result& r, const std::vector<uint8_t>& flags) {
+std::vector<std::array<int, 2>> input_edges(const PipelineResult& r, const std::vector<uint8_t>& flags) {
   std::vector<std::array<int, 2>> out;
   for (auto e : r.mesh.edges()) {
     if (!flags[e.idx()]) continue;

@@ -80,10 +80,10 @@ struct MethodResult {
   StepTimes time;                  // geodesic time is the shared field's
 };
 
-struct Result {
-  Result() = default;
-  // A Result whose mesh is the one `make_mesh` returns, constructed in place (no copy).
-  explicit Result(const std::function<Mesh()>& make_mesh) : mesh(make_mesh()) {}
+struct PipelineResult {
+  PipelineResult() = default;
+  // A PipelineResult whose mesh is the one `make_mesh` returns, constructed in place (no copy).
+  explicit PipelineResult(const std::function<Mesh()>& make_mesh) : mesh(make_mesh()) {}
 
   // The component of the input that holds v_s (the whole input when it is connected).
   Mesh mesh;
@@ -105,17 +105,17 @@ struct Result {
 };
 
 // Throws InputError (bad source index, ...), AlgorithmError (a check failed), Cancelled.
-Result run_pipeline(const Mesh& input, const PipelineOptions& options, const Progress& progress = {});
+PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& options, const Progress& progress = {});
 
-// The same run on the mesh `make_input` returns, built directly as the Result's mesh: when it is
-// one connected component (the common case) the Result keeps it, with no copy (an OpenMesh mesh
+// The same run on the mesh `make_input` returns, built directly as the PipelineResult's mesh: when it is
+// one connected component (the common case) the PipelineResult keeps it, with no copy (an OpenMesh mesh
 // has no move, only copies); otherwise v_s's component replaces it. How the Python module runs
 // on the mesh it builds from numpy arrays. Throws what make_input and run_pipeline throw.
-Result run_pipeline(const std::function<Mesh()>& make_input, const PipelineOptions& options,
+PipelineResult run_pipeline(const std::function<Mesh()>& make_input, const PipelineOptions& options,
                     const Progress& progress = {});
 
 // The edges flagged in `flags` (one flag per edge of r.mesh) in input vertex indices, each edge
 // once as [min, max], sorted: how the CLI's JSON and the Python module report edge sets.
-std::vector<std::array<int, 2>> input_edges(const Result& r, const std::vector<uint8_t>& flags);
+std::vector<std::array<int, 2>> input_edges(const PipelineResult& r, const std::vector<uint8_t>& flags);
 
 }  // namespace hcut

@@ -79,7 +79,7 @@ SourceSearchResult search_source(const Mesh& input, const SourceSearchOptions& o
       Progress quiet;
       quiet.cancel = progress.cancel;
       try {
-        const Result res = run_pipeline(input, o, quiet);
+        const PipelineResult res = run_pipeline(input, o, quiet);
         for (CutMethod m : r.methods) cand.l2.push_back(res.method(m)->square->stretch.l2);
       } catch (const Cancelled&) {
         std::lock_guard<std::mutex> lock(failure_mutex);

@@ -64,7 +64,7 @@ struct CutResult {
 };
 
 // Per-face and per-vertex vectors of `r` are moved into the arrays (r is spent afterwards).
-CutResult make_result(Result& r, MethodResult& mr, ParamResult* p, const PipelineOptions& o,
+CutResult make_result(PipelineResult& r, MethodResult& mr, ParamResult* p, const PipelineOptions& o,
                       const std::string& method, const std::string& param) {
   CutResult c;
   c.method = method;
@@ -174,7 +174,7 @@ void bind_cut(py::module_& m) {
         o.compute_homology = homology;
         o.param_square = shape == "square";
         o.param_circle = shape == "circle";
-        std::unique_ptr<Result> r;
+        std::unique_ptr<PipelineResult> r;
         LoadReport report;
         run_interruptible([&](const Progress& p) { r = run_on_arrays(arrays, o, p, report); }, progress, cancel);
         warn_repairs(report);

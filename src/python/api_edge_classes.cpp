@@ -27,7 +27,7 @@ void bind_edge_classes(py::module_& m) {
         o.run_gu2002 = false;
         o.classes = class_rule(rule, "hcut.edge_classes");
         o.compute_homology = false;
-        std::unique_ptr<Result> r;
+        std::unique_ptr<PipelineResult> r;
         LoadReport report;
         run_interruptible([&](const Progress& p) { r = run_on_arrays(arrays, o, p, report); }, progress, cancel);
         warn_repairs(report);

@@ -26,13 +26,13 @@ void bind_cut(py::module_& m);             // api_cut.cpp: hcut.cut, CutResult
 // "paper" | "locus" -> ClassRule; ValueError naming `function` otherwise.
 ClassRule class_rule(const std::string& rule, const char* function);
 
-py::array_t<int32_t> input_edge_array(const Result& r, const std::vector<uint8_t>& flags);
+py::array_t<int32_t> input_edge_array(const PipelineResult& r, const std::vector<uint8_t>& flags);
 
 class MeshArrays;
-// run_pipeline on the mesh built from `arrays`, which becomes the Result's mesh with no copy in
-// between (the Result is made in place on the heap: moving a Result copies its OpenMesh mesh).
+// run_pipeline on the mesh built from `arrays`, which becomes the PipelineResult's mesh with no copy in
+// between (the PipelineResult is made in place on the heap: moving a PipelineResult copies its OpenMesh mesh).
 // Runs without the GIL, on run_interruptible's worker.
-std::unique_ptr<Result> run_on_arrays(const MeshArrays& arrays, const PipelineOptions& options,
+std::unique_ptr<PipelineResult> run_on_arrays(const MeshArrays& arrays, const PipelineOptions& options,
                                       const Progress& progress, LoadReport& report);
 
 }  // namespace hcut::python

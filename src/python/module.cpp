@@ -14,7 +14,7 @@
 
 namespace hcut::python {
 
-py::array_t<int32_t> input_edge_array(const Result& r, const std::vector<uint8_t>& flags) {
+py::array_t<int32_t> input_edge_array(const PipelineResult& r, const std::vector<uint8_t>& flags) {
   const std::vector<std::array<int, 2>> edges = input_edges(r, flags);
   py::array_t<int32_t> out({static_cast<py::ssize_t>(edges.size()), py::ssize_t{2}});
   auto o = out.mutable_unchecked<2>();
@@ -22,9 +22,9 @@ py::array_t<int32_t> input_edge_array(const Result& r, const std::vector<uint8_t
   return out;
 }
 
-std::unique_ptr<Result> run_on_arrays(const MeshArrays& arrays, const PipelineOptions& options,
+std::unique_ptr<PipelineResult> run_on_arrays(const MeshArrays& arrays, const PipelineOptions& options,
                                       const Progress& progress, LoadReport& report) {
-  return std::unique_ptr<Result>(new Result(run_pipeline([&] { return arrays.build(&report); }, options, progress)));
+  return std::unique_ptr<PipelineResult>(new PipelineResult(run_pipeline([&] { return arrays.build(&report); }, options, progress)));
 }
 
 }  // namespace hcut::python

@@ -62,7 +62,7 @@ std::shared_ptr<const SceneData> run_compute(const ComputeRequest& request, cons
   options.param_square = request.param_square;
   options.param_circle = request.param_circle;
   const auto t1 = std::chrono::steady_clock::now();
-  auto result = std::make_shared<const Result>(run_pipeline(model.mesh, options, progress));
+  auto result = std::make_shared<const PipelineResult>(run_pipeline(model.mesh, options, progress));
   scene->pipeline_time_s = seconds_since(t1);
   progress.poll();  // a job cancelled during the last step stops here, before building the view
   progress.report("preparing view", 1.0);

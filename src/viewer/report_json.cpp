@@ -27,7 +27,7 @@ std::string quoted(const std::string& s) {
 }
 }  // namespace
 
-std::string report_json(const Result& r, const std::string& model_path, int source,
+std::string report_json(const PipelineResult& r, const std::string& model_path, int source,
                         const std::array<CutMethod, 2>& methods, bool circle, ClassRule rule,
                         const std::string& picture) {
   std::ostringstream o;

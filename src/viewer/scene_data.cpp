@@ -18,11 +18,11 @@ void require(bool ok, const char* what) {
   if (!ok) throw AlgorithmError(std::string("viewer: result does not fit the model: ") + what);
 }
 
-// Result::mesh vertex -> input vertex (identity when the pipeline kept the whole input).
-int to_input_vertex(const Result& r, int v) {
+// PipelineResult::mesh vertex -> input vertex (identity when the pipeline kept the whole input).
+int to_input_vertex(const PipelineResult& r, int v) {
   return r.input_vertex.empty() ? v : r.input_vertex[v];
 }
-int to_input_face(const Result& r, int f) { return r.input_face.empty() ? f : r.input_face[f]; }
+int to_input_face(const PipelineResult& r, int f) { return r.input_face.empty() ? f : r.input_face[f]; }
 
 void push_edge(const Mesh& mesh, int e, std::vector<glm::vec3>& out) {
   const auto h = mesh.halfedge_handle(mesh.edge_handle(e), 0);
@@ -36,7 +36,7 @@ std::vector<int> face_vertices(const Mesh& mesh, int f) {
   return vs;
 }
 
-ParamDisplay make_param_display(const ModelData& model, const Result& r, const DiskMesh& disk,
+ParamDisplay make_param_display(const ModelData& model, const PipelineResult& r, const DiskMesh& disk,
                                 const ParamResult& param, const std::vector<int>& edge_segment) {
   ParamDisplay d;
   d.shape = param.shape;
@@ -112,7 +112,7 @@ ParamDisplay make_param_display(const ModelData& model, const Result& r, const D
   return d;
 }
 
-std::shared_ptr<const MethodDisplay> make_method_display(const ModelData& model, const Result& r,
+std::shared_ptr<const MethodDisplay> make_method_display(const ModelData& model, const PipelineResult& r,
                                                          const MethodResult& m) {
   auto d = std::make_shared<MethodDisplay>();
   d->method = m.method;
@@ -227,8 +227,8 @@ std::shared_ptr<const FieldDisplay> make_field_display(const ModelData& model, c
   return d;
 }
 
-void fill_from_result(const ModelData& model, std::shared_ptr<const Result> result, SceneData& scene) {
-  const Result& r = *result;
+void fill_from_result(const ModelData& model, std::shared_ptr<const PipelineResult> result, SceneData& scene) {
+  const PipelineResult& r = *result;
   const int nv = static_cast<int>(r.mesh.n_vertices());
   require(r.input_vertex.empty() || static_cast<int>(r.input_vertex.size()) == nv, "input_vertex size");
   require(r.input_face.empty() || r.input_face.size() == r.mesh.n_faces(), "input_face size");

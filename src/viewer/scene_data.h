@@ -1,7 +1,7 @@
 // What the viewer draws, prepared on the worker thread from the engine's products (the input Mesh,
-// a GeodesicField, a pipeline Result): per-corner vertex arrays and line segments in the input
+// a GeodesicField, a pipeline result): per-corner vertex arrays and line segments in the input
 // mesh's numbering and positions, ready to upload. Building these is bookkeeping, not geometry: every
-// value comes from the Mesh or the Result. Immutable once built; shared with the GL thread by
+// value comes from the Mesh or the PipelineResult. Immutable once built; shared with the GL thread by
 // shared_ptr<const ...>.
 #pragma once
 
@@ -94,7 +94,7 @@ struct SceneData {
   std::shared_ptr<const FieldDisplay> field;
   std::shared_ptr<const ClassesDisplay> classes;
   std::shared_ptr<const MethodDisplay> gu2002, crossing, tree_cotree, greedy_basis;
-  std::shared_ptr<const Result> result;  // kept for export
+  std::shared_ptr<const PipelineResult> result;  // kept for export
   int genus = 0, boundary_loops = 0;
   double pipeline_time_s = 0;
   const MethodDisplay* method(CutMethod m) const {
@@ -112,7 +112,7 @@ std::shared_ptr<const ModelData> make_model_data(std::string path, Mesh mesh,
 // Field on the input mesh itself (input numbering).
 std::shared_ptr<const FieldDisplay> make_field_display(const ModelData& model, const GeodesicField& field,
                                                        double time_s);
-// Field, classes and methods of a pipeline Result (its mesh is v_s's component of the input).
-void fill_from_result(const ModelData& model, std::shared_ptr<const Result> result, SceneData& scene);
+// Field, classes and methods of a pipeline result (its mesh is v_s's component of the input).
+void fill_from_result(const ModelData& model, std::shared_ptr<const PipelineResult> result, SceneData& scene);
 
 }  // namespace hcut::view

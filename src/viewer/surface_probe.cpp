@@ -18,8 +18,8 @@ SurfaceProbe probe_surface(const SceneData& scene, const RayHit& hit, const std:
   const int k = static_cast<int>(std::min_element(w, w + 3) - w);
   p.edge = {t[(k + 1) % 3], t[(k + 2) % 3]};
   if (!scene.result) return p;
-  const Result& r = *scene.result;
-  // Input vertices -> the Result mesh's (v_s's component; the identity when it is the whole input).
+  const PipelineResult& r = *scene.result;
+  // Input vertices -> the PipelineResult mesh's (v_s's component; the identity when it is the whole input).
   auto to_mesh = [&](int a) -> int {
     if (r.input_vertex.empty()) return a;
     const auto it = std::find(r.input_vertex.begin(), r.input_vertex.end(), a);

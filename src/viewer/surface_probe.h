@@ -1,6 +1,6 @@
 // What the surface holds under the mouse, for the hover tooltip: the nearest vertex and its geodesic
 // distance, the nearest edge of the hit face with its class, its window count in the exact field,
-// and whether each slot's cut uses it. Read from the scene (the pipeline's Result); no geometry.
+// and whether each slot's cut uses it. Read from the scene (the pipeline's PipelineResult); no geometry.
 #pragma once
 
 #include <array>

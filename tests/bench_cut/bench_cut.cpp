@@ -129,8 +129,8 @@ int main(int argc, char** argv) {
     if (topo.components != 1) continue;
     const int dim = homology_dimension(mesh);
     const int nv = static_cast<int>(mesh.n_vertices());
-    for (int k = 0; k < n_sources; ++k) {
-      const int s = static_cast<int>((static_cast<long long>(k) * nv) / n_sources);
+    for (int source_k = 0; source_k < n_sources; ++source_k) {
+      const int s = static_cast<int>((static_cast<long long>(source_k) * nv) / n_sources);
       const GeodesicField field = compute_exact_geodesic(mesh, s);
       std::vector<double> keys(mesh.n_edges());
       for (std::size_t e = 0; e < keys.size(); ++e) keys[e] = field.edge_midpoint_distance(static_cast<int>(e));

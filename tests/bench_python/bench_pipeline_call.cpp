@@ -17,7 +17,7 @@ extern "C" __attribute__((visibility("default"))) int hcut_bench_cut(const doubl
     hcut::PipelineOptions options;
     options.source = source;
     options.param_square = true;
-    const hcut::Result r = hcut::run_pipeline(
+    const hcut::PipelineResult r = hcut::run_pipeline(
         [&] {
           return hcut::mesh_from_triangles(
               n_vertices, [V](int k) { return hcut::Vec3(V[3 * k], V[3 * k + 1], V[3 * k + 2]); }, n_faces,

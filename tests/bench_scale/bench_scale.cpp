@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
   po.param_circle = param == "circle" || param == "both";
   Progress progress;
   progress.callback = [&](std::string_view step, double) { log.enter(std::string(step)); };
-  Result r;
+  PipelineResult r;
   try {
     r = run_pipeline(mesh, po, progress);
   } catch (const std::exception& e) {

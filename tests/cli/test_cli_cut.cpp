@@ -79,9 +79,9 @@ INSTANTIATE_TEST_SUITE_P(SharedModels, CliCut,
                                            CutCase{"helmet.off", 3, 100, "greedy-basis"},
                                            CutCase{"anchor.off", 4, 5, "tree-cotree"},
                                            CutCase{"sphere.off", 0, 3, "greedy-basis"}),
-                         [](const auto& info) {
-                           std::string n = std::string(info.param.model) + "_" + std::to_string(info.param.source) +
-                                           "_" + info.param.method;
+                         [](const auto& param_info) {
+                           std::string n = std::string(param_info.param.model) + "_" +
+                                           std::to_string(param_info.param.source) + "_" + param_info.param.method;
                            for (char& ch : n)
                              if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            return n;

@@ -43,7 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   o.distances = (h >> 16) & 1 ? hcut::CutDistances::Exact : hcut::CutDistances::Graph;
   o.param_square = o.param_circle = true;
   try {
-    const hcut::Result r = hcut::run_pipeline(mesh, o);
+    const hcut::PipelineResult r = hcut::run_pipeline(mesh, o);
     const std::string bad = hcut::reliability::check_result(r, o);
     if (!bad.empty()) {
       std::fprintf(stderr, "pipeline result wrong (source %d): %s\n", o.source, bad.c_str());

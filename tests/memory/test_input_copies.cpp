@@ -74,7 +74,7 @@ TEST(InputCopies, RunPipelineKeepsTheOneComponentMeshItBuilds) {
   progress.callback = [&](std::string_view step, double) {
     if (step == "geodesic" && allocated_at_geodesic < 0) allocated_at_geodesic = heap.allocated();
   };
-  const Result r = run_pipeline(
+  const PipelineResult r = run_pipeline(
       [&] {
         const std::ptrdiff_t before = heap.live();
         Mesh mesh = list.build();
@@ -85,7 +85,7 @@ TEST(InputCopies, RunPipelineKeepsTheOneComponentMeshItBuilds) {
         return mesh;
       },
       crossing_square(5), progress);
-  // The Result's mesh is the very mesh object that was built, with its storage...
+  // The PipelineResult's mesh is the very mesh object that was built, with its storage...
   EXPECT_EQ(&r.mesh, built);
   EXPECT_EQ(r.mesh.points(), built_points);
   // ...and nothing the size of a mesh was allocated between its building and the geodesic besides
@@ -107,7 +107,7 @@ TEST(InputCopies, RunPipelineKeepsTheOneComponentMeshItBuilds) {
   EXPECT_EQ(r.source, 5);
 
   // Bit for bit what run_pipeline gives on the same mesh handed over by reference.
-  const Result by_reference = run_pipeline(list.build(), crossing_square(5));
+  const PipelineResult by_reference = run_pipeline(list.build(), crossing_square(5));
   ASSERT_TRUE(r.crossing && by_reference.crossing);
   EXPECT_EQ(r.crossing->cut.in_cut, by_reference.crossing->cut.in_cut);
   EXPECT_EQ(r.crossing->square->stretch.l2, by_reference.crossing->square->stretch.l2);
@@ -118,13 +118,13 @@ TEST(InputCopies, RunPipelineOnSeveralComponentsWorksOnTheSourcesComponent) {
   const Mesh one = torus(30, 12);
   const int nv = static_cast<int>(one.n_vertices());
   const TriangleList two = triangles_of(one, 2);
-  const Result r = run_pipeline([&] { return two.build(); }, crossing_square(nv + 5));
+  const PipelineResult r = run_pipeline([&] { return two.build(); }, crossing_square(nv + 5));
   ASSERT_EQ(r.mesh.n_vertices(), one.n_vertices());
   ASSERT_EQ(r.mesh.n_faces(), one.n_faces());
   EXPECT_EQ(r.input_vertex[5], nv + 5);
   EXPECT_EQ(r.input_face[0], static_cast<int>(one.n_faces()));
   EXPECT_EQ(r.source, 5);
-  const Result alone = run_pipeline(one, crossing_square(5));
+  const PipelineResult alone = run_pipeline(one, crossing_square(5));
   EXPECT_EQ(r.crossing->cut.in_cut, alone.crossing->cut.in_cut);
   EXPECT_EQ(r.crossing->square->stretch.l2, alone.crossing->square->stretch.l2);
 }

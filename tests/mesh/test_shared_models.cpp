@@ -69,8 +69,8 @@ TEST_P(SharedModel, MatchesTheReadmeTable) {
   EXPECT_EQ(t.euler, 2 * t.components - 2 * t.genus - t.boundary_loops);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, SharedModel, ::testing::ValuesIn(kTable), [](const auto& info) {
-  std::string name = info.param.file;
+INSTANTIATE_TEST_SUITE_P(Models, SharedModel, ::testing::ValuesIn(kTable), [](const auto& param_info) {
+  std::string name = param_info.param.file;
   name = name.substr(0, name.find('.'));
   for (char& c : name)
     if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';

@@ -36,7 +36,7 @@ TEST(GeometryImage, TorusRemeshIsClosedGenusOneAndClose) {
     po.source = 0;
     po.param_square = true;
     po.boundary = b;
-    const Result r = run_pipeline(t, po);
+    const PipelineResult r = run_pipeline(t, po);
     const MethodResult& m = *r.crossing;
     for (int size : {65, 129}) {
       GeometryImageOptions go;
@@ -70,7 +70,7 @@ TEST(GeometryImage, RefusesABadSizeOrACircle) {
   const Mesh t = make_torus(o);
   PipelineOptions po;
   po.param_square = po.param_circle = true;
-  const Result r = run_pipeline(t, po);
+  const PipelineResult r = run_pipeline(t, po);
   GeometryImageOptions go;
   go.size = 100;
   EXPECT_THROW(make_geometry_image(r.mesh, r.crossing->disk, *r.crossing->square, go), std::invalid_argument);

@@ -59,7 +59,7 @@ TEST(CutAugmentation, KeepsOnlyPathsThatLowerTheStretchAndEveryCutIsADisk) {
   po.param_square = true;
   po.augment = true;
   po.augment_max_steps = 6;
-  const Result r = run_pipeline(t, po);
+  const PipelineResult r = run_pipeline(t, po);
   const MethodResult& m = *r.crossing;
   ASSERT_TRUE(m.augmented);
   ASSERT_EQ(m.augment_l2.size(), static_cast<std::size_t>(m.augment_steps + 1));
@@ -76,7 +76,7 @@ TEST(CutAugmentation, KeepsOnlyPathsThatLowerTheStretchAndEveryCutIsADisk) {
   // lower L2
   PipelineOptions optimized = po;
   optimized.boundary = BoundaryPlacement::Optimized;
-  const Result ro = run_pipeline(t, optimized);
+  const PipelineResult ro = run_pipeline(t, optimized);
   EXPECT_EQ(ro.crossing->cut.in_cut, m.cut.in_cut);
   EXPECT_EQ(ro.crossing->augment_l2, m.augment_l2);
   EXPECT_LT(ro.crossing->square->stretch.l2, m.square->stretch.l2);

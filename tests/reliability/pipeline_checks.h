@@ -1,4 +1,4 @@
-// Checks every promise of a run_pipeline Result for the reliability tests and the pipeline fuzz
+// Checks every promise of a run_pipeline result for the reliability tests and the pipeline fuzz
 // target: each requested method's cut opens into a disk (independently re-derived,
 // independent_disk.h), the counts the pipeline reports agree, and each parameterization is
 // finite, inside its domain and flip-free. Returns "" when all is well.
@@ -11,7 +11,7 @@
 
 namespace hcut::reliability {
 
-inline std::string check_method(const Result& r, const MethodResult& m, const char* name) {
+inline std::string check_method(const PipelineResult& r, const MethodResult& m, const char* name) {
   const std::string who = std::string(name) + ": ";
   if (m.cut.in_cut.size() != r.mesh.n_edges()) return who + "cut flags size differs from the edge count";
   const std::string disk = check_disk_result(r.mesh, m.cut.in_cut, m.disk);
@@ -34,7 +34,7 @@ inline std::string check_method(const Result& r, const MethodResult& m, const ch
   return "";
 }
 
-inline std::string check_result(const Result& r, const PipelineOptions& o) {
+inline std::string check_result(const PipelineResult& r, const PipelineOptions& o) {
   if (r.source < 0 || r.source >= static_cast<int>(r.mesh.n_vertices())) return "source outside the component";
   if (r.input_vertex.size() != r.mesh.n_vertices() || r.input_vertex[r.source] != o.source)
     return "input_vertex does not map the source back";

@@ -424,8 +424,8 @@ TEST_P(BadInput, IsRefusedWithAClearMessageAndNoOutput) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, ::testing::Range(0, static_cast<int>(corpus().size())),
-                         [](const ::testing::TestParamInfo<int>& info) {
-                           std::string n = corpus().at(info.param).name;
+                         [](const ::testing::TestParamInfo<int>& param_info) {
+                           std::string n = corpus().at(param_info.param).name;
                            for (char& ch : n)
                              if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                            return n;

@@ -34,7 +34,7 @@ TEST(Cancellation, CancelAtRandomMomentsNeverYieldsAPartialResult) {
     CancelToken token;
     Progress p;
     p.cancel = &token;
-    std::optional<Result> r;
+    std::optional<PipelineResult> r;
     bool was_cancelled = false;
     std::thread t([&] {
       try {

@@ -148,7 +148,7 @@ TEST(Regression, SquareMapOfGenus5DiskHasNoFlips) {
   o.source = 1713;
   o.run_gu2002 = o.run_crossing = true;
   o.param_square = true;
-  const hcut::Result r = hcut::run_pipeline(m, o);
+  const hcut::PipelineResult r = hcut::run_pipeline(m, o);
   EXPECT_EQ(r.gu2002->square->stretch.flipped, 0);
   EXPECT_EQ(r.crossing->square->stretch.flipped, 0);
   EXPECT_EQ(hcut::reliability::check_result(r, o), "");
@@ -278,7 +278,7 @@ TEST(Regression, ShorteningPathTraceWithZeroLengthEdge) {
   o.source = 29;
   o.run_gu2002 = o.run_crossing = true;
   o.param_square = o.param_circle = true;
-  const hcut::Result r = hcut::run_pipeline(m, o);
+  const hcut::PipelineResult r = hcut::run_pipeline(m, o);
   EXPECT_EQ(hcut::reliability::check_result(r, o), "");
 }
 
@@ -413,7 +413,7 @@ TEST(Regression, SquareMapOfMeshWithFarOutVertexHasNoFlips) {
   o.source = 21;
   o.run_gu2002 = o.run_crossing = true;
   o.param_square = o.param_circle = true;
-  const hcut::Result r = hcut::run_pipeline(m, o);
+  const hcut::PipelineResult r = hcut::run_pipeline(m, o);
   EXPECT_EQ(r.crossing->square->stretch.flipped, 0);
   EXPECT_EQ(hcut::reliability::check_result(r, o), "");
 }

@@ -84,7 +84,7 @@ TEST(Stress, EveryCutIsAVerifiedDiskAndEveryMapFlipFree) {
         o.run_gu2002 = o.run_crossing = true;
         o.param_square = o.param_circle = true;
         SCOPED_TRACE("source " + std::to_string(o.source));
-        Result r;
+        PipelineResult r;
         try {
           r = run_pipeline(m, o);
         } catch (const std::exception& e) {
@@ -159,7 +159,7 @@ TEST(Stress, TreeCutsAreVerifiedDisksWithTwoGLoops) {
       o.compute_homology = false;
       const std::string where = what + ", source " + std::to_string(o.source) +
                                 (distances == CutDistances::Exact ? ", exact distances" : ", graph distances");
-      Result r;
+      PipelineResult r;
       try {
         r = run_pipeline(m, o);
       } catch (const std::exception& e) {

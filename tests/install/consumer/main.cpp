@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
     hcut::PipelineOptions options;
     options.source = source;
     options.param_square = true;
-    const hcut::Result r = hcut::run_pipeline(mesh, options);
+    const hcut::PipelineResult r = hcut::run_pipeline(mesh, options);
     const hcut::MethodResult& m = *r.crossing;
     std::printf("{\"version\": \"%s\", \"max_distance\": %.17g, \"disk_euler\": %d, \"boundary_loops\": %d, \"l2\": %.17g}\n",
                 hcut::library_version(), *std::max_element(field.vertex_distance.begin(), field.vertex_distance.end()),
