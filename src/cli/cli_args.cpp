@@ -6,8 +6,7 @@
 
 namespace hcut::cli {
 
-Args::Args(int argc, char** argv, const std::set<std::string>& value_flags,
-           const std::set<std::string>& switch_flags) {
+Args::Args(int argc, char** argv, const std::set<std::string>& value_flags, const std::set<std::string>& switch_flags) {
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
     if (a.rfind("--", 0) == 0 && a.size() > 2) {

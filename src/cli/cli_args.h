@@ -18,8 +18,7 @@ class Args {
  public:
   // value_flags take a value ("--source 3"); switch_flags do not ("--json"). Anything else starting
   // with "--" is a usage error, as is a value flag given twice or without its value.
-  Args(int argc, char** argv, const std::set<std::string>& value_flags,
-       const std::set<std::string>& switch_flags);
+  Args(int argc, char** argv, const std::set<std::string>& value_flags, const std::set<std::string>& switch_flags);
 
   const std::vector<std::string>& positional() const { return positional_; }
   bool has(const std::string& flag) const;

@@ -60,7 +60,7 @@ const Variant kVariants[] = {{"arc", false, BoundaryPlacement::Arc},
                              {"augment+optimized", true, BoundaryPlacement::Optimized}};
 
 struct Case {
-  std::string model;   // file name as given
+  std::string model;  // file name as given
   int model_index = 0;
   int source = 0;
 };
@@ -76,7 +76,7 @@ struct MethodRow {
 };
 
 struct Row {
-  std::vector<MethodRow> methods;  // in --methods order
+  std::vector<MethodRow> methods;                // in --methods order
   std::vector<std::vector<MethodRow>> variants;  // --variants: per variant, per method
   bool ok = false;
   std::string error;
@@ -138,11 +138,13 @@ std::string method_table(const std::vector<Case>& cases, const std::vector<Row>&
   std::string out;
   char buf[512];
   if (csv)
-    out += "case,model,source,genus,method,cut_time_s,cut_length_before,cut_length,l2_square,l2_circular,cut_edges,"
-           "loops,error\n";
+    out +=
+        "case,model,source,genus,method,cut_time_s,cut_length_before,cut_length,l2_square,l2_circular,cut_edges,"
+        "loops,error\n";
   else
-    out += "| case | model | v_s | genus | method | cut time (ms) | cut length before shortening | cut length | "
-           "square L2 | circular L2 |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    out +=
+        "| case | model | v_s | genus | method | cut time (ms) | cut length before shortening | cut length | "
+        "square L2 | circular L2 |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t c = 0; c < cases.size(); ++c) {
     const Row& r = rows[c];
     const std::string name = std::filesystem::path(cases[c].model).filename().string();
@@ -171,8 +173,9 @@ std::string method_table(const std::vector<Case>& cases, const std::vector<Row>&
     }
   }
   if (csv) return out;
-  out += "\nMedians over the cases that succeeded:\n\n| method | cut time (ms) | cut length before shortening | "
-         "cut length | square L2 | circular L2 |\n|---|---|---|---|---|---|\n";
+  out +=
+      "\nMedians over the cases that succeeded:\n\n| method | cut time (ms) | cut length before shortening | "
+      "cut length | square L2 | circular L2 |\n|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < methods.size(); ++k) {
     std::vector<double> time, before, after, sq, ci;
     for (const Row& r : rows) {
@@ -181,13 +184,14 @@ std::string method_table(const std::vector<Case>& cases, const std::vector<Row>&
       time.push_back(m.time), before.push_back(m.length_before), after.push_back(m.length);
       sq.push_back(m.square), ci.push_back(m.circular);
     }
-    std::snprintf(buf, sizeof buf, "| %s | %.2f | %s | %s | %s | %s |\n", cut_method_name(methods[k]), 1e3 * median(time),
-                  fmt(median(before)).c_str(), fmt(median(after)).c_str(), fmt(median(sq)).c_str(),
+    std::snprintf(buf, sizeof buf, "| %s | %.2f | %s | %s | %s | %s |\n", cut_method_name(methods[k]),
+                  1e3 * median(time), fmt(median(before)).c_str(), fmt(median(after)).c_str(), fmt(median(sq)).c_str(),
                   fmt(median(ci)).c_str());
     out += buf;
   }
-  out += "\nCut time: cut + loop shortening, one run, excluding the shared exact geodesic (crossing's includes its "
-         "edge classes).\n";
+  out +=
+      "\nCut time: cut + loop shortening, one run, excluding the shared exact geodesic (crossing's includes its "
+      "edge classes).\n";
   return out;
 }
 
@@ -199,8 +203,9 @@ std::string variant_table(const std::vector<Case>& cases, const std::vector<Row>
   if (csv)
     out += "case,model,source,genus,method,variant,cut_length,augment_steps,l2_square,l2_circular,param_time_s,error\n";
   else
-    out += "| case | model | v_s | genus | method | variant | cut length | augment steps | square L2 | circular L2 | "
-           "param time (s) |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+    out +=
+        "| case | model | v_s | genus | method | variant | cut length | augment steps | square L2 | circular L2 | "
+        "param time (s) |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t c = 0; c < cases.size(); ++c) {
     const Row& r = rows[c];
     const std::string name = std::filesystem::path(cases[c].model).filename().string();
@@ -230,8 +235,9 @@ std::string variant_table(const std::vector<Case>& cases, const std::vector<Row>
       }
   }
   if (csv) return out;
-  out += "\nMedians over the cases that succeeded:\n\n| method | variant | cut length | square L2 | max square L2 | "
-         "circular L2 | param time (s) |\n|---|---|---|---|---|---|---|\n";
+  out +=
+      "\nMedians over the cases that succeeded:\n\n| method | variant | cut length | square L2 | max square L2 | "
+      "circular L2 | param time (s) |\n|---|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < methods.size(); ++k)
     for (std::size_t v = 0; v < std::size(kVariants); ++v) {
       std::vector<double> len, sq, ci, time;
@@ -380,19 +386,21 @@ int run_bench(int argc, char** argv) {
   } else if (!table_one) {
     out = method_table(cases, rows, methods, args.has("--csv"));
   } else if (args.has("--csv")) {
-    out += "case,model,source,genus,geodesic_s,time_original_s,time_ours_s,l2_square_original,l2_square_ours,"
-           "l2_circular_original,l2_circular_ours,cut_edges_original,cut_edges_ours,error\n";
+    out +=
+        "case,model,source,genus,geodesic_s,time_original_s,time_ours_s,l2_square_original,l2_square_ours,"
+        "l2_circular_original,l2_circular_ours,cut_edges_original,cut_edges_ours,error\n";
     for (std::size_t c = 0; c < cases.size(); ++c) {
       const Row& r = rows[c];
       std::snprintf(buf, sizeof buf, "%02zu,%s,%d,%d,%.6g,%.6g,%.6g,%.9g,%.9g,%.9g,%.9g,%d,%d,%s\n", c + 1,
                     std::filesystem::path(cases[c].model).filename().c_str(), cases[c].source, r.genus, r.geodesic,
-                    r.time_orig, r.time_ours, r.sq_orig, r.sq_ours, r.ci_orig, r.ci_ours, r.edges_orig,
-                    r.edges_ours, r.ok ? "" : ("\"" + r.error + "\"").c_str());
+                    r.time_orig, r.time_ours, r.sq_orig, r.sq_ours, r.ci_orig, r.ci_ours, r.edges_orig, r.edges_ours,
+                    r.ok ? "" : ("\"" + r.error + "\"").c_str());
       out += buf;
     }
   } else {
-    out += "| case | model | v_s | genus | time original (s) | time ours (s) | square original | square ours | "
-           "circular original | circular ours |\n";
+    out +=
+        "| case | model | v_s | genus | time original (s) | time ours (s) | square original | square ours | "
+        "circular original | circular ours |\n";
     out += "|---|---|---|---|---|---|---|---|---|---|\n";
     for (std::size_t c = 0; c < cases.size(); ++c) {
       const Row& r = rows[c];
@@ -425,7 +433,6 @@ int run_bench(int argc, char** argv) {
     if (!r.ok) return 1;
   return 0;
 }
-
 
 const CommandRegistrar kRegisterBench("bench", "the paper's Table 1 for the given models and sources", run_bench);
 

@@ -60,13 +60,11 @@ const char* kCutUsage =
     "  --classes-out F     green/blue/red/yellow edge lists (input vertex indices) as JSON\n"
     "  --json              print the result as one JSON object (contract: ../shared/NOTES.md §2)\n";
 
-
 void write_edge_list(JsonWriter& j, const std::vector<std::array<int, 2>>& edges) {
   j.begin_array();
   for (const auto& e : edges) j.begin_array().value(e[0]).value(e[1]).end_array();
   j.end_array();
 }
-
 
 // --source V or auto[:K].
 struct SourceArg {
@@ -95,10 +93,10 @@ int run_cut(int argc, char** argv) {
     std::fputs(kCutUsage, stdout);
     return 0;
   }
-  const Args args(argc, argv,
-                  {"--source", "--method", "--param", "--out", "--classes-out", "--classes", "--distances",
-                   "--boundary", "--jobs"},
-                  {"--json", "--no-shorten", "--augment"});
+  const Args args(
+      argc, argv,
+      {"--source", "--method", "--param", "--out", "--classes-out", "--classes", "--distances", "--boundary", "--jobs"},
+      {"--json", "--no-shorten", "--augment"});
   if (args.positional().size() != 1) throw UsageError("expected exactly one MESH");
   if (!args.has("--source")) throw UsageError("--source V is required");
   if (!args.has("--method")) throw UsageError("--method gu2002|crossing|tree-cotree|greedy-basis is required");
@@ -159,7 +157,8 @@ int run_cut(int argc, char** argv) {
       so.pipeline = opt;
       so.pipeline.run_gu2002 = so.pipeline.run_crossing = true;
       search = search_source(input, so);
-      const std::size_t k = std::find(search.methods.begin(), search.methods.end(), cut_method) - search.methods.begin();
+      const std::size_t k =
+          std::find(search.methods.begin(), search.methods.end(), cut_method) - search.methods.begin();
       opt.source = search.candidates[search.best[k]].source;
     }
     r = run_pipeline(input, opt);
@@ -174,10 +173,14 @@ int run_cut(int argc, char** argv) {
   if (args.has("--classes-out")) {
     JsonWriter j;
     j.begin_object();
-    j.key("green"); write_edge_list(j, input_edges(r, r.classes.green));
-    j.key("blue"); write_edge_list(j, input_edges(r, r.classes.blue));
-    j.key("red"); write_edge_list(j, input_edges(r, r.classes.red));
-    j.key("yellow"); write_edge_list(j, input_edges(r, r.classes.yellow));
+    j.key("green");
+    write_edge_list(j, input_edges(r, r.classes.green));
+    j.key("blue");
+    write_edge_list(j, input_edges(r, r.classes.blue));
+    j.key("red");
+    write_edge_list(j, input_edges(r, r.classes.red));
+    j.key("yellow");
+    write_edge_list(j, input_edges(r, r.classes.yellow));
     j.end_object();
     write_file_atomically(args.get("--classes-out"), j.str() + "\n");
   }
@@ -253,8 +256,8 @@ int run_cut(int argc, char** argv) {
   if (args.has("--json")) {
     std::printf("%s\n", j.str().c_str());
   } else {
-    std::printf("%s: genus %d, %s cut of %zu edges, length %.6g (%.6g before shortening)\n", path.c_str(),
-                r.genus, method.c_str(), m.cut.edge_count(), m.length, m.length_before);
+    std::printf("%s: genus %d, %s cut of %zu edges, length %.6g (%.6g before shortening)\n", path.c_str(), r.genus,
+                method.c_str(), m.cut.edge_count(), m.length, m.length_before);
     std::printf("disk: %d vertices, %d faces, euler %d, %d boundary loop(s)\n", m.disk_check.vertices,
                 m.disk_check.faces, m.disk_check.euler, m.disk_check.boundary_loops);
     if (cut_method == CutMethod::GreedyBasis) {
@@ -271,8 +274,9 @@ int run_cut(int argc, char** argv) {
   return 0;
 }
 
-
-const CommandRegistrar kRegisterCut("cut", "cut MESH into a disk from --source V (gu2002 | crossing | tree-cotree | greedy-basis), parameterize", run_cut);
+const CommandRegistrar kRegisterCut(
+    "cut", "cut MESH into a disk from --source V (gu2002 | crossing | tree-cotree | greedy-basis), parameterize",
+    run_cut);
 
 }  // namespace
 }  // namespace hcut::cli

@@ -67,7 +67,10 @@ int run_generate(int argc, char** argv) {
   try {
     if (implicit) {
       GenusSurfaceOptions o;
-      o.genus = shape == "sphere" ? 0 : shape == "double-torus" ? 2 : shape == "triple-torus" ? 3 : args.get_int("--genus", 2);
+      o.genus = shape == "sphere"         ? 0
+                : shape == "double-torus" ? 2
+                : shape == "triple-torus" ? 3
+                                          : args.get_int("--genus", 2);
       o.resolution = args.get_int("--resolution", 40);
       o.seed = static_cast<uint64_t>(seed);
       GenusSurfaceResult r = make_genus_surface(o);
@@ -75,7 +78,8 @@ int run_generate(int argc, char** argv) {
     } else {
       auto res = [&](int fallback, int lo) {
         const int n = args.get_int("--resolution", fallback);
-        if (n < lo || n > 4000) throw UsageError("--resolution for " + shape + " must be in " + std::to_string(lo) + "..4000");
+        if (n < lo || n > 4000)
+          throw UsageError("--resolution for " + shape + " must be in " + std::to_string(lo) + "..4000");
         return n;
       };
       if (shape == "torus") {
@@ -108,8 +112,10 @@ int run_generate(int argc, char** argv) {
     throw UsageError(e.what());
   }
   min_angle = min_triangle_angle_deg(mesh);
-  if (ext == ".off") save_off(out, mesh);
-  else save_obj(out, mesh);
+  if (ext == ".off")
+    save_off(out, mesh);
+  else
+    save_obj(out, mesh);
 
   const Topology t = compute_topology(mesh);
   if (args.has("--json")) {
@@ -124,14 +130,13 @@ int run_generate(int argc, char** argv) {
         .end_object();
     std::printf("%s\n", json.str().c_str());
   } else {
-    std::printf("wrote %s: %s, %d vertices, %d faces, genus %d, %d boundary loops, min angle %.2f deg\n",
-                out.c_str(), shape.c_str(), t.vertices, t.faces, t.genus, t.boundary_loops, min_angle);
+    std::printf("wrote %s: %s, %d vertices, %d faces, genus %d, %d boundary loops, min angle %.2f deg\n", out.c_str(),
+                shape.c_str(), t.vertices, t.faces, t.genus, t.boundary_loops, min_angle);
   }
   return 0;
 }
 
-const CommandRegistrar kGenerate("generate",
-                                 "SHAPE --out MESH [--genus G] [--resolution N]: write a generated mesh",
+const CommandRegistrar kGenerate("generate", "SHAPE --out MESH [--genus G] [--resolution N]: write a generated mesh",
                                  run_generate);
 
 }  // namespace

@@ -93,8 +93,7 @@ int run_gim(int argc, char** argv) {
     throw UsageError("--method must be gu2002, crossing, tree-cotree or greedy-basis (got '" + method + "')");
   const int size = args.get_int("--size", 0);
   if (!valid_geometry_image_size(size))
-    throw UsageError("--size must be 2^k + 1 between 65 and 1025 (65, 129, 257, 513, 1025), got " +
-                     args.get("--size"));
+    throw UsageError("--size must be 2^k + 1 between 65 and 1025 (65, 129, 257, 513, 1025), got " + args.get("--size"));
   const std::string out = args.get("--out");
   const std::string ext = std::filesystem::path(out).extension().string();
   if (ext != ".png" && ext != ".obj") throw UsageError("--out must end in .png or .obj (got '" + out + "')");
@@ -160,7 +159,9 @@ int run_gim(int argc, char** argv) {
     if (m.augmented) j.key("augment").begin_object().field("steps", m.augment_steps).end_object();
     j.key("remesh").begin_object();
     j.field("vertices", topo.vertices).field("faces", topo.faces).field("components", topo.components);
-    j.field("boundary_loops", topo.boundary_loops).field("genus", topo.genus).field("stitched_points", g.stitched_points);
+    j.field("boundary_loops", topo.boundary_loops)
+        .field("genus", topo.genus)
+        .field("stitched_points", g.stitched_points);
     j.end_object();
     j.field("input_genus", r.genus);
     j.key("hausdorff").begin_object();
@@ -171,10 +172,11 @@ int run_gim(int argc, char** argv) {
     j.end_object();
     std::printf("%s\n", j.str().c_str());
   } else {
-    std::printf("%s: %dx%d geometry image (%s, %s boundary), remesh %d vertices %d faces genus %d, Hausdorff %.4g "
-                "(%.3f%% of the diagonal)\n",
-                path.c_str(), size, size, method.c_str(), boundary.c_str(), topo.vertices, topo.faces, topo.genus,
-                h.distance, 100 * fraction);
+    std::printf(
+        "%s: %dx%d geometry image (%s, %s boundary), remesh %d vertices %d faces genus %d, Hausdorff %.4g "
+        "(%.3f%% of the diagonal)\n",
+        path.c_str(), size, size, method.c_str(), boundary.c_str(), topo.vertices, topo.faces, topo.genus, h.distance,
+        100 * fraction);
   }
   return 0;
 }

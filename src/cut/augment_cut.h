@@ -19,9 +19,9 @@ struct AugmentCutOptions {
 };
 
 struct AugmentCutResult {
-  CutGraph cut;              // the input cut plus the path's edges
-  std::vector<int> path;     // the path's vertices, from the cut to options.vertex
-  double path_length = 0;    // sum of the path's 3D edge lengths
+  CutGraph cut;            // the input cut plus the path's edges
+  std::vector<int> path;   // the path's vertices, from the cut to options.vertex
+  double path_length = 0;  // sum of the path's 3D edge lengths
 };
 
 // Preconditions: triangle mesh; cut.in_cut.size() == n_edges and the cut has an edge;

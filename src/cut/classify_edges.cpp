@@ -86,8 +86,8 @@ inline WindowScan scan_windows(const Window* w, const Window* end, const int nb[
   WindowScan r{0, {0, 0, 0}};
   for (; w != end; ++w) {
     const int ep = w->edge_p, fp = w->face_p;
-    r.mask |= unsigned(ep == nb[0]) | unsigned(ep == nb[1]) << 1 | unsigned(ep == nb[2]) << 2 |
-              unsigned(ep == nb[3]) << 3;
+    r.mask |=
+        unsigned(ep == nb[0]) | unsigned(ep == nb[1]) << 1 | unsigned(ep == nb[2]) << 2 | unsigned(ep == nb[3]) << 3;
     for (int j = 0; j < 3; ++j) r.count[j] += fp == fs[j];
   }
   return r;
@@ -170,8 +170,7 @@ EdgeClasses classify_edges(const MeshConnectivity& mesh, const GeodesicField& fi
 
 std::vector<uint8_t> crossing_queue_class(const EdgeClasses& classes) {
   std::vector<uint8_t> q(classes.red.size(), 0);
-  for (std::size_t e = 0; e < q.size(); ++e)
-    q[e] = classes.red[e] ? 2 : (classes.yellow[e] ? 1 : 0);
+  for (std::size_t e = 0; e < q.size(); ++e) q[e] = classes.red[e] ? 2 : (classes.yellow[e] ? 1 : 0);
   return q;
 }
 

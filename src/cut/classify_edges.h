@@ -24,8 +24,7 @@ struct ClassifyOptions {
 // Preconditions: triangle mesh; field computed on this mesh (field.n_edges() == mesh.n_edges()).
 // Throws std::invalid_argument when the field does not belong to the mesh, InputError when a face
 // is not a triangle.
-EdgeClasses classify_edges(const Mesh& mesh, const GeodesicField& field,
-                           const ClassifyOptions& options = {});
+EdgeClasses classify_edges(const Mesh& mesh, const GeodesicField& field, const ClassifyOptions& options = {});
 // The same on the mesh's connectivity, when the caller has built it already.
 EdgeClasses classify_edges(const MeshConnectivity& mesh, const GeodesicField& field,
                            const ClassifyOptions& options = {});

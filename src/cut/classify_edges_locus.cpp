@@ -76,7 +76,10 @@ Cocycles crossing_cocycles(const MeshConnectivity& a) {
     auto flip = [&](int e) { c.bits[static_cast<std::size_t>(e) * c.words + word] ^= bit; };
     flip(loops[l]);
     int u = a.edge_vertex[2 * loops[l]], v = a.edge_vertex[2 * loops[l] + 1];
-    auto up = [&](int& x) { flip(parent_edge[x]); x = a.other_vertex(parent_edge[x], x); };
+    auto up = [&](int& x) {
+      flip(parent_edge[x]);
+      x = a.other_vertex(parent_edge[x], x);
+    };
     while (depth[u] > depth[v]) up(u);
     while (depth[v] > depth[u]) up(v);
     while (u != v) up(u), up(v);
@@ -234,8 +237,10 @@ int PathClasses::parent(int i) const {
     uint32_t lo = jb, hi = je;  // first window with b1 >= x
     while (lo < hi) {
       const uint32_t mid = lo + (hi - lo) / 2;
-      if (field_.windows[mid].b1 < x) lo = mid + 1;
-      else hi = mid;
+      if (field_.windows[mid].b1 < x)
+        lo = mid + 1;
+      else
+        hi = mid;
     }
     for (uint32_t j = lo > jb + 2 ? lo - 2 : jb; j < std::min(je, lo + 3); ++j)
       if (match(j, best_d)) best = static_cast<int>(j);
@@ -301,7 +306,6 @@ bool PathClasses::window_class(int i0) {
 
 // ---- Arrivals at vertices ----------------------------------------------------------------------
 
-
 // The shortest paths that reach v (distance d(v) within 1e-9 relative), read from the windows that
 // can carry them: the windows at v's end of its incident edges (paths along or beside the edge) and
 // the windows on the edge opposite v in each face whose straight ray to v crosses their range
@@ -365,7 +369,7 @@ void vertex_arrivals(const Mesh& mesh, const GeodesicField& field, OpenMesh::Ver
         const double oscale = dv + Lo;
         for (const Window* w = ob; w != oe; ++w) {
           if (w->face_p < 0 || w->face_p == fh) continue;  // radial, or its paths went through this face
-          const Vec2 img = A + t * w->sx - n * w->sy;       // beyond the edge, away from v
+          const Vec2 img = A + t * w->sx - n * w->sy;      // beyond the edge, away from v
           if (w->sigma + img.norm() > dv + 1e-9 * oscale) continue;
           const double den = img | n;  // < 0: the image is on the far side
           if (!(den < 0)) continue;
@@ -456,14 +460,20 @@ EdgeClasses classify_edges_locus(const Mesh& mesh, const MeshConnectivity& a, co
       for (std::size_t j = i + 1; j < arr.size(); ++j) {
         double d = std::fmod(std::fabs(arr[i].phi - arr[j].phi), total);
         d = std::min(d, total - d);
-        if (d > options.angle_threshold) { two = true; break; }
+        if (d > options.angle_threshold) {
+          two = true;
+          break;
+        }
       }
     if (!two && use_classes) {
       bool have = false;
       for (const ArrivalRef& r : arr) {
         std::vector<uint64_t>& x = have ? k2 : k1;
         if (!classes.arrival_class(v, r, x.data())) continue;
-        if (have && k1 != k2) { two = true; break; }
+        if (have && k1 != k2) {
+          two = true;
+          break;
+        }
         have = true;
       }
     }

@@ -46,20 +46,19 @@ namespace hcut {
 
 struct LocusOptions {
   double angle_threshold = 1.0 * std::numbers::pi / 180.0;  // radians, in (0, π)
-  bool include_green = true;    // add the paper's green edges (5.1)
-  bool vertex_rule = true;      // also mark edges at locus vertices (see above)
-  bool class_rule = true;       // also count meetings of paths of different homology class
-  ClassifyOptions classify;     // homology on/off
+  bool include_green = true;                                // add the paper's green edges (5.1)
+  bool vertex_rule = true;                                  // also mark edges at locus vertices (see above)
+  bool class_rule = true;                                   // also count meetings of paths of different homology class
+  ClassifyOptions classify;                                 // homology on/off
 };
 
 // Preconditions as classify_edges (std::invalid_argument when the field is not this mesh's, or a
 // threshold outside (0, π)). Windows whose parent cannot be found (none on the shared models) have
 // no class and are judged by the angle alone; on a surface with boundary the class of paths through
 // boundary pseudo-sources is known as well, but only closed surfaces get the h1 = 2g guarantee.
-EdgeClasses classify_edges_locus(const Mesh& mesh, const GeodesicField& field,
-                                 const LocusOptions& options = {});
+EdgeClasses classify_edges_locus(const Mesh& mesh, const GeodesicField& field, const LocusOptions& options = {});
 // The same with the mesh's connectivity, when the caller has built it already.
-EdgeClasses classify_edges_locus(const Mesh& mesh, const MeshConnectivity& connectivity,
-                                 const GeodesicField& field, const LocusOptions& options = {});
+EdgeClasses classify_edges_locus(const Mesh& mesh, const MeshConnectivity& connectivity, const GeodesicField& field,
+                                 const LocusOptions& options = {});
 
 }  // namespace hcut

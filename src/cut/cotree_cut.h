@@ -15,9 +15,9 @@
 namespace hcut::detail {
 
 struct CotreeCut {
-  CutGraph cut;                 // pruned; input boundary edges included
-  std::vector<uint8_t> in_dual; // per edge: crossed by the completed dual tree
-  std::vector<int> loop_edges;  // interior edges in neither tree, increasing index
+  CutGraph cut;                  // pruned; input boundary edges included
+  std::vector<uint8_t> in_dual;  // per edge: crossed by the completed dual tree
+  std::vector<int> loop_edges;   // interior edges in neither tree, increasing index
 };
 
 // dual_tree: per edge, the dual tree the caller grew over interior edges not in T (a forest, which

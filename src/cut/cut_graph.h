@@ -12,8 +12,8 @@ struct CutGraph {
   std::vector<uint8_t> in_cut;  // in_cut[e] != 0 <=> edge e is in the cut (size n_edges)
 
   std::size_t edge_count() const;
-  std::vector<int> edges() const;          // edge indices in increasing order
-  double length(const Mesh& mesh) const;   // sum of 3D edge lengths
+  std::vector<int> edges() const;         // edge indices in increasing order
+  double length(const Mesh& mesh) const;  // sum of 3D edge lengths
 };
 
 }  // namespace hcut

@@ -32,15 +32,14 @@ UnionFind wedge_corners(const Mesh& mesh, const std::vector<uint8_t>& in_cut) {
 
 void check_sizes(const Mesh& mesh, const std::vector<uint8_t>& in_cut, const char* who) {
   if (in_cut.size() != mesh.n_edges())
-    throw std::invalid_argument(std::string(who) + ": cut has " + std::to_string(in_cut.size()) +
-                                " edge flags for " + std::to_string(mesh.n_edges()) + " edges");
+    throw std::invalid_argument(std::string(who) + ": cut has " + std::to_string(in_cut.size()) + " edge flags for " +
+                                std::to_string(mesh.n_edges()) + " edges");
 }
 
 std::string describe(const DiskCheck& c) {
-  return "V=" + std::to_string(c.vertices) + " E=" + std::to_string(c.edges) + " F=" +
-         std::to_string(c.faces) + " euler=" + std::to_string(c.euler) + " boundary_loops=" +
-         std::to_string(c.boundary_loops) + " components=" + std::to_string(c.components) +
-         (c.manifold ? "" : " non-manifold");
+  return "V=" + std::to_string(c.vertices) + " E=" + std::to_string(c.edges) + " F=" + std::to_string(c.faces) +
+         " euler=" + std::to_string(c.euler) + " boundary_loops=" + std::to_string(c.boundary_loops) +
+         " components=" + std::to_string(c.components) + (c.manifold ? "" : " non-manifold");
 }
 
 }  // namespace
@@ -52,7 +51,9 @@ DiskMesh cut_open(const Mesh& mesh, const CutGraph& cut, const CutOpenOptions& o
   // Number the wedges: first wedge of each vertex (smallest face index) keeps the vertex index.
   std::vector<int> root_id(mesh.n_halfedges(), -1);
   std::vector<uint8_t> vertex_used(nv, 0);
-  struct Extra { int vertex, face, root; };
+  struct Extra {
+    int vertex, face, root;
+  };
   std::vector<Extra> extras;
   for (auto fh : mesh.faces())
     for (auto hh : mesh.fh_range(fh)) {
@@ -107,7 +108,10 @@ DiskMesh cut_open(const Mesh& mesh, const CutGraph& cut, const CutOpenOptions& o
     auto h0 = out.mesh.halfedge_handle(out.mesh.vertex_handle(start));  // boundary for a boundary vertex
     if (!out.mesh.is_boundary(h0))
       for (auto hh : out.mesh.voh_range(out.mesh.vertex_handle(start)))
-        if (out.mesh.is_boundary(hh)) { h0 = hh; break; }
+        if (out.mesh.is_boundary(hh)) {
+          h0 = hh;
+          break;
+        }
     // Boundary halfedges run opposite to the faces: walking prev from h0 goes the face way.
     auto h = h0;
     do {

@@ -18,11 +18,11 @@ struct DiskCheck {
 };
 
 struct DiskMesh {
-  Mesh mesh;                        // the opened mesh; disk face i is input face i (same order)
-  std::vector<int> input_vertex;    // disk vertex -> input vertex it was split from
-  std::vector<int> boundary_loop;   // disk vertices in order around the one boundary loop,
-                                    // following the disk's orientation (halfedge next order)
-  DiskCheck check;                  // the disk check cut_open ran on `mesh` (default-constructed if it ran none)
+  Mesh mesh;                       // the opened mesh; disk face i is input face i (same order)
+  std::vector<int> input_vertex;   // disk vertex -> input vertex it was split from
+  std::vector<int> boundary_loop;  // disk vertices in order around the one boundary loop,
+                                   // following the disk's orientation (halfedge next order)
+  DiskCheck check;                 // the disk check cut_open ran on `mesh` (default-constructed if it ran none)
 };
 
 }  // namespace hcut

@@ -30,11 +30,11 @@ struct GreedyBasisOptions {
 };
 
 struct GreedyBasisResult {
-  CutGraph cut;                      // pruned cut graph (input boundary edges included); opens to a disk
-  std::vector<int> loop_edges;       // the edges in neither tree, by increasing loop length (then index)
-  std::vector<double> loop_lengths;  // d(u) + |uv| + d(v) of each loop edge, same order
+  CutGraph cut;                         // pruned cut graph (input boundary edges included); opens to a disk
+  std::vector<int> loop_edges;          // the edges in neither tree, by increasing loop length (then index)
+  std::vector<double> loop_lengths;     // d(u) + |uv| + d(v) of each loop edge, same order
   std::vector<double> vertex_distance;  // d, per vertex
-  std::vector<int> parent_edge;      // T: per vertex, the edge to its parent (-1 at v_s)
+  std::vector<int> parent_edge;         // T: per vertex, the edge to its parent (-1 at v_s)
 };
 
 // Preconditions: connected triangle mesh, 0 <= source < n_vertices (InputError otherwise); a given

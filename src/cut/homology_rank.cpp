@@ -11,11 +11,11 @@
 namespace hcut {
 
 struct HomologyBasis {
-  MeshConnectivity owned;               // when the ranker was made from a Mesh
+  MeshConnectivity owned;  // when the ranker was made from a Mesh
   const MeshConnectivity* arrays = nullptr;
   int dim = 0;
-  int words = 0;                 // 64-bit words per class vector
-  std::vector<uint64_t> phi;     // words per edge
+  int words = 0;              // 64-bit words per class vector
+  std::vector<uint64_t> phi;  // words per edge
 
   uint64_t* row(int e) { return phi.data() + static_cast<std::size_t>(e) * words; }
   const uint64_t* row(int e) const { return phi.data() + static_cast<std::size_t>(e) * words; }
@@ -166,8 +166,7 @@ int HomologyRanker::rank(const std::vector<uint8_t>& set) const {
   for (int s = 0; s < a.n_vertices; ++s) {
     if (visited[s]) continue;
     bool touches = false;
-    for (int k = a.vertex_begin[s]; k < a.vertex_begin[s + 1] && !touches; ++k)
-      touches = set[a.vertex_edges[k]] != 0;
+    for (int k = a.vertex_begin[s]; k < a.vertex_begin[s + 1] && !touches; ++k) touches = set[a.vertex_edges[k]] != 0;
     if (!touches) continue;
     visited[s] = 1;
     queue.assign(1, s);

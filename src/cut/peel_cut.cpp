@@ -33,8 +33,8 @@ void check_inputs(const MeshConnectivity& mesh, const std::vector<double>& edge_
                   const std::vector<uint8_t>& queue_class, int source) {
   const int ne = mesh.n_edges;
   if (edge_key.size() != static_cast<std::size_t>(ne))
-    throw std::invalid_argument("peel_cut: edge_key has " + std::to_string(edge_key.size()) +
-                                " entries for " + std::to_string(ne) + " edges");
+    throw std::invalid_argument("peel_cut: edge_key has " + std::to_string(edge_key.size()) + " entries for " +
+                                std::to_string(ne) + " edges");
   if (!queue_class.empty() && queue_class.size() != static_cast<std::size_t>(ne))
     throw std::invalid_argument("peel_cut: queue_class size differs from the edge count");
   if (source < 0 || source >= mesh.n_vertices)
@@ -126,9 +126,8 @@ PeelResult peel(const MeshConnectivity& a, const std::vector<double>& edge_key, 
                                 a.vertex_edges.begin() + a.vertex_begin[v + 1]);
       std::vector<double> len(ne, 0);
       for (int e : incident) len[e] = a.edge_length[e];
-      std::sort(incident.begin(), incident.end(), [&](int x, int y) {
-        return len[x] != len[y] ? len[x] < len[y] : x < y;
-      });
+      std::sort(incident.begin(), incident.end(),
+                [&](int x, int y) { return len[x] != len[y] ? len[x] < len[y] : x < y; });
       for (std::size_t i = 0; i < incident.size() && i < 2; ++i) cut[incident[i]] = 1;
       result.genus0_path_added = true;
       result.genus0_vertex = v;
@@ -140,8 +139,8 @@ PeelResult peel(const MeshConnectivity& a, const std::vector<double>& edge_key, 
 
 }  // namespace
 
-PeelResult peel_cut(const Mesh& mesh, const std::vector<double>& edge_key,
-                    const std::vector<uint8_t>& queue_class, int source, const PeelOptions& options) {
+PeelResult peel_cut(const Mesh& mesh, const std::vector<double>& edge_key, const std::vector<uint8_t>& queue_class,
+                    int source, const PeelOptions& options) {
   return peel_cut(build_mesh_connectivity(mesh), edge_key, queue_class, source, options);
 }
 
@@ -149,18 +148,19 @@ PeelResult peel_cut(const MeshConnectivity& mesh, const std::vector<double>& edg
                     const std::vector<uint8_t>& queue_class, int source, const PeelOptions& options) {
   check_inputs(mesh, edge_key, queue_class, source);
   if (queue_class.empty())
-    return peel(mesh, edge_key, [](int) { return 0; }, {mesh.n_edges}, source, options);
+    return peel(
+        mesh, edge_key, [](int) { return 0; }, {mesh.n_edges}, source, options);
   std::vector<int> sizes(1, 0);
   for (uint8_t c : queue_class) {
     if (c >= sizes.size()) sizes.resize(c + 1, 0);
     ++sizes[c];
   }
   const uint8_t* cls = queue_class.data();
-  return peel(mesh, edge_key, [cls](int e) { return cls[e]; }, sizes, source, options);
+  return peel(
+      mesh, edge_key, [cls](int e) { return cls[e]; }, sizes, source, options);
 }
 
-CutGraph cut_gu2002(const Mesh& mesh, const std::vector<double>& edge_key, int source,
-                    const PeelOptions& options) {
+CutGraph cut_gu2002(const Mesh& mesh, const std::vector<double>& edge_key, int source, const PeelOptions& options) {
   return peel_cut(build_mesh_connectivity(mesh), edge_key, {}, source, options).cut;
 }
 
@@ -169,21 +169,22 @@ CutGraph cut_gu2002(const MeshConnectivity& mesh, const std::vector<double>& edg
   return peel_cut(mesh, edge_key, {}, source, options).cut;
 }
 
-CutGraph cut_crossing(const Mesh& mesh, const std::vector<double>& edge_key,
-                      const EdgeClasses& classes, int source, const PeelOptions& options) {
+CutGraph cut_crossing(const Mesh& mesh, const std::vector<double>& edge_key, const EdgeClasses& classes, int source,
+                      const PeelOptions& options) {
   return cut_crossing(build_mesh_connectivity(mesh), edge_key, classes, source, options);
 }
 
-CutGraph cut_crossing(const MeshConnectivity& mesh, const std::vector<double>& edge_key,
-                      const EdgeClasses& classes, int source, const PeelOptions& options) {
+CutGraph cut_crossing(const MeshConnectivity& mesh, const std::vector<double>& edge_key, const EdgeClasses& classes,
+                      int source, const PeelOptions& options) {
   const int ne = mesh.n_edges;
   if (classes.red.size() != static_cast<std::size_t>(ne) || classes.yellow.size() != static_cast<std::size_t>(ne))
     throw std::invalid_argument("cut_crossing: edge classes were not computed on this mesh");
   check_inputs(mesh, edge_key, {}, source);
   // The queue classes of crossing_queue_class(), read straight from the flags.
   const uint8_t *red = classes.red.data(), *yellow = classes.yellow.data();
-  return peel(mesh, edge_key, [red, yellow](int e) { return 2 * (red[e] != 0) + ((red[e] == 0) & (yellow[e] != 0)); },
-              {ne, std::clamp(classes.n_yellow, 0, ne), std::clamp(classes.n_red, 0, ne)}, source, options)
+  return peel(
+             mesh, edge_key, [red, yellow](int e) { return 2 * (red[e] != 0) + ((red[e] == 0) & (yellow[e] != 0)); },
+             {ne, std::clamp(classes.n_yellow, 0, ne), std::clamp(classes.n_red, 0, ne)}, source, options)
       .cut;
 }
 

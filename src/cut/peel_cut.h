@@ -28,40 +28,38 @@
 namespace hcut {
 
 struct PeelOptions {
-  bool prune = true;         // step 3 (off: return the raw peeling result, for inspection)
-  bool genus0_path = true;   // step 4
+  bool prune = true;        // step 3 (off: return the raw peeling result, for inspection)
+  bool genus0_path = true;  // step 4
 };
 
 struct PeelResult {
-  CutGraph cut;                  // final cut graph (pruned, with input boundary edges)
-  CutGraph unpruned;             // the edges left by peeling, before pruning
-  int peeled_edges = 0;          // edges removed by peeling (with their faces)
-  int pruned_edges = 0;          // dangling edges removed by pruning
+  CutGraph cut;          // final cut graph (pruned, with input boundary edges)
+  CutGraph unpruned;     // the edges left by peeling, before pruning
+  int peeled_edges = 0;  // edges removed by peeling (with their faces)
+  int pruned_edges = 0;  // dangling edges removed by pruning
   bool genus0_path_added = false;
-  int genus0_vertex = -1;        // the vertex the genus-0 path goes through
+  int genus0_vertex = -1;  // the vertex the genus-0 path goes through
 };
 
 // Preconditions (std::invalid_argument / InputError otherwise): triangle mesh, connected (every face
 // reachable from v_s), 0 <= source < n_vertices with at least one face, edge_key.size() == n_edges
 // with no NaN, queue_class empty (one queue) or of size n_edges.
-PeelResult peel_cut(const Mesh& mesh, const std::vector<double>& edge_key,
-                    const std::vector<uint8_t>& queue_class, int source,
-                    const PeelOptions& options = {});
+PeelResult peel_cut(const Mesh& mesh, const std::vector<double>& edge_key, const std::vector<uint8_t>& queue_class,
+                    int source, const PeelOptions& options = {});
 
 // The original method: one queue keyed by edge_key.
-CutGraph cut_gu2002(const Mesh& mesh, const std::vector<double>& edge_key, int source,
-                    const PeelOptions& options = {});
+CutGraph cut_gu2002(const Mesh& mesh, const std::vector<double>& edge_key, int source, const PeelOptions& options = {});
 
 // The paths-crossing method: queues É -> Ê -> Ẽ from `classes` (red = Ẽ, yellow = Ê).
-CutGraph cut_crossing(const Mesh& mesh, const std::vector<double>& edge_key,
-                      const EdgeClasses& classes, int source, const PeelOptions& options = {});
+CutGraph cut_crossing(const Mesh& mesh, const std::vector<double>& edge_key, const EdgeClasses& classes, int source,
+                      const PeelOptions& options = {});
 
 // The same three on the mesh's connectivity, when the caller has built it already.
 PeelResult peel_cut(const MeshConnectivity& mesh, const std::vector<double>& edge_key,
                     const std::vector<uint8_t>& queue_class, int source, const PeelOptions& options = {});
 CutGraph cut_gu2002(const MeshConnectivity& mesh, const std::vector<double>& edge_key, int source,
                     const PeelOptions& options = {});
-CutGraph cut_crossing(const MeshConnectivity& mesh, const std::vector<double>& edge_key,
-                      const EdgeClasses& classes, int source, const PeelOptions& options = {});
+CutGraph cut_crossing(const MeshConnectivity& mesh, const std::vector<double>& edge_key, const EdgeClasses& classes,
+                      int source, const PeelOptions& options = {});
 
 }  // namespace hcut

@@ -41,8 +41,10 @@ PruneResult prune(int n_vertices, int n_edges, std::vector<uint8_t>& set, Ends e
     const int w = a == v ? b : a;
     --vx[2 * v], vx[2 * v + 1] ^= edge;
     vx[2 * w + 1] ^= edge;
-    if (--vx[2 * w] == 1) queue.push_back(w);
-    else if (vx[2 * w] == 0) result.last_vertex = w;
+    if (--vx[2 * w] == 1)
+      queue.push_back(w);
+    else if (vx[2 * w] == 0)
+      result.last_vertex = w;
   }
   return result;
 }
@@ -58,8 +60,7 @@ PruneResult prune_dangling_edges(const MeshConnectivity& a, std::vector<uint8_t>
 
 }  // namespace detail
 
-PruneResult prune_dangling_edges(const Mesh& mesh, std::vector<uint8_t>& edge_set,
-                                 const PruneOptions& options) {
+PruneResult prune_dangling_edges(const Mesh& mesh, std::vector<uint8_t>& edge_set, const PruneOptions& options) {
   if (edge_set.size() != mesh.n_edges())
     throw std::invalid_argument("prune_dangling_edges: edge set size differs from the edge count");
   return detail::prune_dangling_edges(build_mesh_connectivity(mesh), edge_set, options.keep_boundary_edges);

@@ -24,8 +24,7 @@ struct PruneResult {
 // Prunes `edge_set` (one flag per edge index) in place. Deterministic: valence-1 vertices are
 // processed first-in first-out, seeded in increasing vertex index.
 // Precondition: edge_set.size() == mesh.n_edges(); throws std::invalid_argument otherwise.
-PruneResult prune_dangling_edges(const Mesh& mesh, std::vector<uint8_t>& edge_set,
-                                 const PruneOptions& options = {});
+PruneResult prune_dangling_edges(const Mesh& mesh, std::vector<uint8_t>& edge_set, const PruneOptions& options = {});
 
 namespace detail {
 // The same on the mesh's connectivity (built by the caller). No size check.

@@ -71,7 +71,10 @@ class Shortener {
         int next = -1;
         for (int k = a_.vertex_begin[v]; k < a_.vertex_begin[v + 1]; ++k) {
           const int ek = a_.vertex_edges[k];
-          if (cut[ek] && !used_[ek]) { next = ek; break; }
+          if (cut[ek] && !used_[ek]) {
+            next = ek;
+            break;
+          }
         }
         if (next < 0) break;
         e = next;
@@ -96,13 +99,19 @@ class Shortener {
         int next = -1;
         for (int k = a_.vertex_begin[v]; k < a_.vertex_begin[v + 1]; ++k) {
           const int ek = a_.vertex_edges[k];
-          if (cut[ek] && ek != ee) { next = ek; break; }
+          if (cut[ek] && ek != ee) {
+            next = ek;
+            break;
+          }
         }
         ee = next;
       } while (v != v0 && ee >= 0);
       int first = -1;
       for (int k = a_.vertex_begin[best]; k < a_.vertex_begin[best + 1]; ++k)
-        if (cut[a_.vertex_edges[k]] && !used_[a_.vertex_edges[k]]) { first = a_.vertex_edges[k]; break; }
+        if (cut[a_.vertex_edges[k]] && !used_[a_.vertex_edges[k]]) {
+          first = a_.vertex_edges[k];
+          break;
+        }
       walk(best, first);
     }
     for (int v : nodes) valence_[v] = 0;
@@ -190,8 +199,7 @@ class Shortener {
     std::vector<int> path;
     if (new_len < old_len * (1 - 1e-12)) {
       for (int v = t; v != s;) {
-        if (path.size() > touched.size())
-          throw AlgorithmError("loop shortening: the shortest-path tree has a cycle");
+        if (path.size() > touched.size()) throw AlgorithmError("loop shortening: the shortest-path tree has a cycle");
         path.push_back(pred_[v]);
         v = a_.other_vertex(pred_[v], v);
       }
@@ -230,8 +238,8 @@ ShortenResult shorten_cut(const Mesh& mesh, const CutGraph& cut, const std::vect
   return shorten_cut(build_mesh_connectivity(mesh), cut, vertex_distance, options);
 }
 
-ShortenResult shorten_cut(const MeshConnectivity& mesh, const CutGraph& cut,
-                          const std::vector<double>& vertex_distance, const ShortenOptions& options) {
+ShortenResult shorten_cut(const MeshConnectivity& mesh, const CutGraph& cut, const std::vector<double>& vertex_distance,
+                          const ShortenOptions& options) {
   if (cut.in_cut.size() != static_cast<std::size_t>(mesh.n_edges))
     throw std::invalid_argument("shorten_cut: cut size differs from the edge count");
   if (vertex_distance.size() != static_cast<std::size_t>(mesh.n_vertices))
@@ -243,9 +251,9 @@ ShortenResult shorten_cut(const MeshConnectivity& mesh, const CutGraph& cut,
   if (!options.enabled) return r;
   if (!sh.opens_to_disk()) {
     const DiskCheck input_check = check_cut_opens_to_disk(mesh, cut.in_cut);
-    throw AlgorithmError("shorten_cut: the input cut does not open the mesh into a disk (euler=" +
-                         std::to_string(input_check.euler) + ", boundary_loops=" +
-                         std::to_string(input_check.boundary_loops) + ")");
+    throw AlgorithmError(
+        "shorten_cut: the input cut does not open the mesh into a disk (euler=" + std::to_string(input_check.euler) +
+        ", boundary_loops=" + std::to_string(input_check.boundary_loops) + ")");
   }
   double current = r.length_before;
   for (r.rounds = 0; r.rounds < options.max_rounds;) {

@@ -19,10 +19,10 @@
 namespace hcut {
 
 struct ShortenOptions {
-  bool enabled = true;     // false: return the cut unchanged (lengths still reported)
-  int band_rings = 3;      // face rings around the branch that the replacement may use (>= 1)
-  int max_rounds = 50;     // safety bound on the rounds
-  Progress progress{};     // cancel token polled before each branch (hcut::Cancelled)
+  bool enabled = true;  // false: return the cut unchanged (lengths still reported)
+  int band_rings = 3;   // face rings around the branch that the replacement may use (>= 1)
+  int max_rounds = 50;  // safety bound on the rounds
+  Progress progress{};  // cancel token polled before each branch (hcut::Cancelled)
   // Testing: also run the whole-mesh disk test on every replacement and throw AlgorithmError if
   // the local test ever disagrees with it.
   bool cross_check_disk_test = false;
@@ -32,20 +32,18 @@ struct ShortenResult {
   CutGraph cut;
   double length_before = 0, length_after = 0;  // sum of 3D edge lengths
   int rounds = 0;
-  int accepted = 0;   // replacements kept
-  int rejected = 0;   // shorter replacements refused by the disk check
+  int accepted = 0;  // replacements kept
+  int rejected = 0;  // shorter replacements refused by the disk check
 };
 
 // Preconditions: triangle mesh; cut.in_cut.size() == n_edges; vertex_distance.size() == n_vertices
 // (distance from v_s; only used to choose where a node-less loop is split) -- std::invalid_argument
 // otherwise. The input cut must open the mesh into a disk (AlgorithmError otherwise): the result
 // then does too. Cancellation (options.progress.cancel) throws hcut::Cancelled.
-ShortenResult shorten_cut(const Mesh& mesh, const CutGraph& cut,
-                          const std::vector<double>& vertex_distance,
+ShortenResult shorten_cut(const Mesh& mesh, const CutGraph& cut, const std::vector<double>& vertex_distance,
                           const ShortenOptions& options = {});
 // The same on the mesh's connectivity, when the caller has built it already.
-ShortenResult shorten_cut(const MeshConnectivity& mesh, const CutGraph& cut,
-                          const std::vector<double>& vertex_distance,
+ShortenResult shorten_cut(const MeshConnectivity& mesh, const CutGraph& cut, const std::vector<double>& vertex_distance,
                           const ShortenOptions& options = {});
 
 }  // namespace hcut

@@ -18,8 +18,8 @@ namespace {
 
 // The boundary vertices, which the trees treat as one node (see source_tree.h).
 struct BoundaryNode {
-  std::vector<int> vertices;     // increasing index
-  std::vector<uint8_t> on;       // per vertex
+  std::vector<int> vertices;  // increasing index
+  std::vector<uint8_t> on;    // per vertex
   explicit BoundaryNode(const MeshConnectivity& a) : on(a.n_vertices, 0) {
     for (int e = 0; e < a.n_edges; ++e)
       if (a.is_boundary_edge(e)) on[a.edge_vertex[2 * e]] = on[a.edge_vertex[2 * e + 1]] = 1;
@@ -158,14 +158,19 @@ void field_predecessors(const Mesh& mesh, const MeshConnectivity& a, const std::
     if (t.parent_edge[v] < 0) deferred.push_back(v);
   }
   // Vertices with no preceding neighbour: the tree grows into them from its neighbours.
-  auto in_tree = [&](int u) { u = node(u); return u == node(t.root) || t.parent_edge[u] >= 0; };
+  auto in_tree = [&](int u) {
+    u = node(u);
+    return u == node(t.root) || t.parent_edge[u] >= 0;
+  };
   while (!deferred.empty()) {
     std::size_t kept = 0;
     bool grew = false;
     for (int v : deferred) {
       hang(v, [&](int u) { return node(u) != node(v) && in_tree(u); });
-      if (t.parent_edge[v] >= 0) grew = true;
-      else deferred[kept++] = v;
+      if (t.parent_edge[v] >= 0)
+        grew = true;
+      else
+        deferred[kept++] = v;
     }
     deferred.resize(kept);
     if (!grew) break;  // the rest is not connected to the source (reported by the caller)
@@ -178,8 +183,7 @@ SourceTree build_source_tree(const Mesh& mesh, const MeshConnectivity& a, int so
   const std::vector<double>& len = a.edge_length;
   const int nv = a.n_vertices;
   if (source < 0 || source >= nv)
-    throw InputError("cut: source vertex " + std::to_string(source) + " out of range [0, " + std::to_string(nv) +
-                     ")");
+    throw InputError("cut: source vertex " + std::to_string(source) + " out of range [0, " + std::to_string(nv) + ")");
   if (o.kind == SourceTreeKind::ExactField) {
     const GeodesicField* f = o.field;
     if (!f || f->vertex_distance.size() != static_cast<std::size_t>(nv) || f->n_edges() != std::size_t(a.n_edges))
@@ -219,8 +223,7 @@ SourceTree build_source_tree(const Mesh& mesh, const MeshConnectivity& a, int so
 SourceTree build_source_tree(const Mesh& mesh, int source, const SourceTreeOptions& o) {
   const int nv = static_cast<int>(mesh.n_vertices());
   if (source < 0 || source >= nv)
-    throw InputError("cut: source vertex " + std::to_string(source) + " out of range [0, " + std::to_string(nv) +
-                     ")");
+    throw InputError("cut: source vertex " + std::to_string(source) + " out of range [0, " + std::to_string(nv) + ")");
   return build_source_tree(mesh, build_mesh_connectivity(mesh), source, o);
 }
 

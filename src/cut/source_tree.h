@@ -38,11 +38,11 @@ struct SourceTreeOptions {
 
 struct SourceTree {
   int root = -1;
-  std::vector<int> parent_edge;   // per vertex: the edge to its parent; -1 at the root (and at the
-                                  // boundary vertices but the one the tree reaches the boundary by)
-  std::vector<double> distance;   // per vertex: hops (BreadthFirst), graph distance, or the field's
-  std::vector<uint8_t> in_tree;   // per edge: 1 for tree edges
-  int off_path = 0;  // ExactField: vertices not hung from their geodesic path's first step
+  std::vector<int> parent_edge;  // per vertex: the edge to its parent; -1 at the root (and at the
+                                 // boundary vertices but the one the tree reaches the boundary by)
+  std::vector<double> distance;  // per vertex: hops (BreadthFirst), graph distance, or the field's
+  std::vector<uint8_t> in_tree;  // per edge: 1 for tree edges
+  int off_path = 0;              // ExactField: vertices not hung from their geodesic path's first step
 };
 
 // Preconditions: connected triangle mesh, 0 <= source < n_vertices; for ExactField a field of this

@@ -26,8 +26,8 @@ struct TreeCotreeOptions {
 };
 
 struct TreeCotreeResult {
-  CutGraph cut;                   // pruned cut graph (input boundary edges included); opens to a disk
-  std::vector<int> loop_edges;    // the edges in neither tree (2g + b - 1; 2g closed), increasing index
+  CutGraph cut;                 // pruned cut graph (input boundary edges included); opens to a disk
+  std::vector<int> loop_edges;  // the edges in neither tree (2g + b - 1; 2g closed), increasing index
 };
 
 // Preconditions: connected triangle mesh, 0 <= source < n_vertices (InputError otherwise; see

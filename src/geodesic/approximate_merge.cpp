@@ -33,8 +33,8 @@ bool merge_windows(const Win& a, double sa, const Win& b, double sb, double tole
     // so the region its children cover contains what a's and b's would have covered. Otherwise
     // parts of the next faces can be left to no window at all.
     if ((x0 - m.sx) * a.sy > (x0 - a.sx) * m.sy || (x1 - m.sx) * b.sy < (x1 - b.sx) * m.sy) continue;
-    double err = std::max({std::fabs(dm(xm) - dj), std::fabs(dm(xm) - dj_b), std::fabs(dm(ma) - da_m),
-                           std::fabs(dm(mb) - db_m)});
+    double err = std::max(
+        {std::fabs(dm(xm) - dj), std::fabs(dm(xm) - dj_b), std::fabs(dm(ma) - da_m), std::fabs(dm(mb) - db_m)});
     for (int q = 1; q < 4 && err <= best_err; q += 2) {  // quarter points of both windows
       const double xa = x0 + 0.25 * q * (xm - x0), xb = xm + 0.25 * q * (x1 - xm);
       err = std::max({err, std::fabs(dm(xa) - da(xa)), std::fabs(dm(xb) - db(xb))});

@@ -45,6 +45,7 @@ class BlockCache {
     total_ += bytes;
     return true;
   }
+
  private:
   static constexpr int kMaxBlocks = 64;
   static constexpr std::size_t kMaxBytes = std::size_t(64) << 20;

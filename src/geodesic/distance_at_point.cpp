@@ -11,7 +11,8 @@ double geodesic_distance_at(const Mesh& mesh, const GeodesicField& field, const 
   const auto corners = face_corners(mesh, p.face);
   const Vec3 q = surface_point_position(mesh, p);
   double best = std::numeric_limits<double>::infinity();
-  for (const int v : corners) best = std::min(best, field.vertex_distance[v] + (q - mesh.point(mesh.vertex_handle(v))).norm());
+  for (const int v : corners)
+    best = std::min(best, field.vertex_distance[v] + (q - mesh.point(mesh.vertex_handle(v))).norm());
   const auto fh = mesh.face_handle(p.face);
   for (const auto eh : mesh.fe_range(fh)) {
     const int e = eh.idx();

@@ -37,8 +37,7 @@ GeodesicField compute_exact_geodesic(const Mesh& mesh, int source, const ExactGe
                                      ExactGeodesicStats* stats) {
   check_source(mesh, source);
   for (const auto f : mesh.faces())
-    if (mesh.valence(f) != 3)
-      throw InputError("geodesic: face " + std::to_string(f.idx()) + " is not a triangle");
+    if (mesh.valence(f) != 3) throw InputError("geodesic: face " + std::to_string(f.idx()) + " is not a triangle");
   return compute_exact_geodesic(mesh, build_mesh_connectivity(mesh), source, opts, stats);
 }
 

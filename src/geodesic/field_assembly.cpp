@@ -71,8 +71,8 @@ class Assembler {
       }
       // The most this step held: the pool not yet freed, the field so far (as written: the
       // reserve's untouched tail is never faulted in), this group's ids.
-      most = std::max(most, pool_bytes + f.windows.size() * sizeof(Window) + fixed_bytes +
-                                              (ids.capacity() + begin.capacity()) * 4);
+      most = std::max(
+          most, pool_bytes + f.windows.size() * sizeof(Window) + fixed_bytes + (ids.capacity() + begin.capacity()) * 4);
       // Freed for good when grouped (big meshes): kept in the bulk cache they would stay resident.
       pool_bytes -= store_.free_group(gi, store_.n_groups() == 1);
     }

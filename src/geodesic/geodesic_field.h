@@ -49,20 +49,20 @@ struct Window {
 };
 
 struct GeodesicField {
-  int source = -1;                     // v_s
-  bool complete = false;               // false if propagation stopped early (radius) or was cancelled
-  double stop_radius = 0;              // the radius used when complete == false because of it (0: none)
+  int source = -1;         // v_s
+  bool complete = false;   // false if propagation stopped early (radius) or was cancelled
+  double stop_radius = 0;  // the radius used when complete == false because of it (0: none)
   // 0 for the exact algorithm; otherwise the approximate algorithm's per-merge tolerance (absolute,
   // in mesh units: ExactGeodesicOptions::merge_tolerance times the bounding-box diagonal).
   double merge_tolerance = 0;
-  std::vector<double> vertex_distance; // per vertex; +inf where not reached
+  std::vector<double> vertex_distance;  // per vertex; +inf where not reached
 
   // Windows of edge e, sorted by b0 and partitioning [0, L] on every reached interior edge, are
   // windows[edge_begin[e] .. edge_begin[e + 1]). edge_begin has n_edges + 1 entries.
   std::vector<uint32_t> edge_begin;
   BulkVector<Window> windows;
-  std::vector<double> edge_length;     // L per edge, as used for the edge frames
-  std::vector<int> edge_vertex;        // 2 per edge: A = from_vertex(halfedge(e,0)), B = to_vertex(...)
+  std::vector<double> edge_length;  // L per edge, as used for the edge frames
+  std::vector<int> edge_vertex;     // 2 per edge: A = from_vertex(halfedge(e,0)), B = to_vertex(...)
 
   std::size_t n_edges() const { return edge_begin.empty() ? 0 : edge_begin.size() - 1; }
   const Window* edge_windows_begin(int e) const { return windows.data() + edge_begin[e]; }

@@ -106,7 +106,8 @@ struct Tracer {
         if (den == 0) return;
         const double rx = px - x, ry = py;
         const double t = (rx * ey - ry * ex) / den, u = (rx * dy - ry * dx) / den;
-        if (t > 1e-12 && u >= -1e-9 && u <= 1 + 1e-9 && t < best_t) best_t = t, best_u = std::clamp(u, 0.0, 1.0), which = k;
+        if (t > 1e-12 && u >= -1e-9 && u <= 1 + 1e-9 && t < best_t)
+          best_t = t, best_u = std::clamp(u, 0.0, 1.0), which = k;
       };
       hit(0, 0, cx, cy, 0);  // A -> C
       hit(cx, cy, L, 0, 1);  // C -> B

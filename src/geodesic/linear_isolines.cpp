@@ -13,7 +13,8 @@ std::vector<std::vector<Vec3>> linear_isolines(const Mesh& mesh, const std::vect
     throw std::invalid_argument("linear_isolines: " + std::to_string(f.size()) + " values for " +
                                 std::to_string(mesh.n_vertices()) + " vertices");
   for (std::size_t v = 0; v < f.size(); ++v)
-    if (std::isnan(f[v])) throw std::invalid_argument("linear_isolines: the value at vertex " + std::to_string(v) + " is NaN");
+    if (std::isnan(f[v]))
+      throw std::invalid_argument("linear_isolines: the value at vertex " + std::to_string(v) + " is NaN");
   auto finite_face = [&](Mesh::FaceHandle fh) {
     for (auto v : mesh.fv_range(fh))
       if (!std::isfinite(f[v.idx()])) return false;

@@ -118,7 +118,7 @@ void Propagator::propagate(int id) {
   const double sx = w.sx, sy = w.sy, sw = sigma(w);
   const bool flat = cy <= kDegenerate * std::max(L, std::fabs(cx));
   const double snap = kSnap * L;
-  double xc;  // where the ray from s through C crosses AB
+  double xc;             // where the ray from s through C crosses AB
   bool on_edge = false;  // s lies on AB inside [b0, b1]: it sees the whole face
   if (flat) {
     xc = cx;
@@ -166,7 +166,7 @@ void Propagator::propagate(int id) {
 // (vertex vp) to Q=(qx,qy) in w's frame; [t0, t1] is the part seen, as fractions from P to Q.
 // w_sigma is w's offset (its children share it).
 void Propagator::make_child(const Win& w, double w_sigma, int h, double px, double py, double qx, double qy, double t0,
-                double t1, int vp) {
+                            double t1, int vp) {
   const int e = h >> 1;
   const double L = g_.len[e];
   // Canonical frame of e: origin at from(2e). Is P that origin?

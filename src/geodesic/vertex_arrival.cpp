@@ -14,9 +14,7 @@ struct Candidate {
   double key = std::numeric_limits<double>::infinity();
   int e = -1;
   const Window* w = nullptr;
-  bool before(const Candidate& o) const {
-    return key < o.key || (key == o.key && (e < o.e || (e == o.e && w < o.w)));
-  }
+  bool before(const Candidate& o) const { return key < o.key || (key == o.key && (e < o.e || (e == o.e && w < o.w))); }
 };
 
 }  // namespace

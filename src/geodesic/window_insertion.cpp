@@ -51,8 +51,10 @@ void Propagator::insert(const Win& c, double sc, double d0, double d1) {
   local_.clear();
   const auto add_new = [&](double a, double b) {
     if (!(b > a)) return;
-    if (!local_.empty() && local_.back().id == -1 && local_.back().b1 == a) local_.back().b1 = b;
-    else local_.push_back(Piece{a, b, -1});
+    if (!local_.empty() && local_.back().id == -1 && local_.back().b1 == a)
+      local_.back().b1 = b;
+    else
+      local_.push_back(Piece{a, b, -1});
   };
   double x = c.b0;  // c's range left of x is settled
   int after = cur;
@@ -127,12 +129,16 @@ void Propagator::insert(const Win& c, double sc, double d0, double d1) {
       n.state = kQueued;
       push_window(id);
     }
-    if (prev < 0) store_.head(e) = id;
-    else win(prev).next = id;
+    if (prev < 0)
+      store_.head(e) = id;
+    else
+      win(prev).next = id;
     prev = id;
   }
-  if (prev < 0) store_.head(e) = after;
-  else win(prev).next = after;
+  if (prev < 0)
+    store_.head(e) = after;
+  else
+    win(prev).next = after;
   store_.finger(e) = before;
   if (merge_tol_ > 0) merge_around(e, before, after);
 }
@@ -159,8 +165,7 @@ void Propagator::merge_around(int e, int before, int after) {
 bool Propagator::try_merge(int ia, int ib) {
   Win& a = win(ia);
   Win& b = win(ib);
-  if (a.state != kQueued || b.state != kQueued || a.side != b.side || a.b1 != b.b0)
-    return false;
+  if (a.state != kQueued || b.state != kQueued || a.side != b.side || a.b1 != b.b0) return false;
   MergedSource m;
   if (!merge_windows(a, sigma(a), b, sigma(b), merge_tol_, m)) return false;
   // Provenance: the face is the same; the parent edge and pseudo-source vertex of the wider part.
@@ -184,8 +189,10 @@ void Propagator::finish_new(int id, int before, int after) {
   ++w.version;
   w.state = kQueued;
   w.next = after;
-  if (before < 0) store_.head(w.edge) = id;
-  else win(before).next = id;
+  if (before < 0)
+    store_.head(w.edge) = id;
+  else
+    win(before).next = id;
   push_window(id);
 }
 

@@ -8,8 +8,7 @@ namespace hcut::geodesic_detail {
 // Where window `a` is shorter than window `b` by more than the tolerance, on [lo, hi]: appends
 // the maximal sub-intervals to `out`. The two distance functions are equal at the roots of a
 // quadratic (squaring twice); between consecutive roots the sign is read at the midpoint.
-void better_parts(const Win& a, double sa, const Win& b, double sb, double lo, double hi,
-                  PieceList& out) {
+void better_parts(const Win& a, double sa, const Win& b, double sb, double lo, double hi, PieceList& out) {
   // u = x - b.sx; d_a = sa + sqrt((u-p)^2 + ha^2), d_b = sb + sqrt(u^2 + hb^2). With
   // delta = sb - sa: sqrt((u-p)^2 + ha^2) = delta + sqrt(u^2 + hb^2); squaring once gives
   // alpha u + beta = 2 delta sqrt(u^2 + hb^2), twice a quadratic. For delta = 0 the root of the
@@ -62,8 +61,10 @@ void better_parts(const Win& a, double sa, const Win& b, double sb, double lo, d
     const double m = 0.5 * (s + t);
     const double da = win_dist(a, sa, m), db = win_dist(b, sb, m);
     if (da < db - kBetterTol * db) {
-      if (!out.empty() && out.back().b1 >= s) out.back().b1 = t;
-      else out.push_back(Piece{s, t, -1});
+      if (!out.empty() && out.back().b1 >= s)
+        out.back().b1 = t;
+      else
+        out.push_back(Piece{s, t, -1});
     }
   }
 }
@@ -76,8 +77,8 @@ void better_parts(const Win& a, double sa, const Win& b, double sb, double lo, d
 // minimum by the margin, every one passes and the pieces merge into [lo, hi]. So the answer is the
 // same as better_parts', bit for bit. c_lo and c_hi are c's distances at lo and hi (the caller
 // often knows them already).
-void compare_on(const Win& c, double sc, const Win& w, double sw, double lo, double hi,
-                double c_lo, double c_hi, PieceList& out) {
+void compare_on(const Win& c, double sc, const Win& w, double sw, double lo, double hi, double c_lo, double c_hi,
+                PieceList& out) {
   // (sigma + sy is the distance at the foot, bit for bit: the correctly rounded root of a
   // correctly rounded square is the number itself.)
   const double c_min = c.sx <= lo ? c_lo : c.sx >= hi ? c_hi : sc + c.sy;

@@ -8,8 +8,9 @@ WindowStore::WindowStore(int n_edges, int pool_groups) {
   finger_.assign(n_edges, -1);
   block_bits_ = n_edges >= 8192 ? 17 : 12;
   block_mask_ = (1 << block_bits_) - 1;
-  const int n_groups = std::max(1, pool_groups > 0 ? std::min(pool_groups, n_edges)
-                                                   : n_edges >= kGroupedEdges ? kPoolGroups : 1);
+  const int n_groups = std::max(1, pool_groups > 0            ? std::min(pool_groups, n_edges)
+                                   : n_edges >= kGroupedEdges ? kPoolGroups
+                                                              : 1);
   edges_per_group_ = std::max(1, (n_edges + n_groups - 1) / n_groups);
   groups_.resize(n_groups);
 }

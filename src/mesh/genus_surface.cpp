@@ -83,7 +83,8 @@ PolygonSoup marching_tetrahedra(const ChainOfRings& f, const Vec3& lo, double h,
   PolygonSoup soup;
   std::unordered_map<uint64_t, int> edge_vertex;
   auto point_of = [&](int64_t g) {
-    const int i = static_cast<int>(g % sx), j = static_cast<int>((g / sx) % sy), k = static_cast<int>(g / (int64_t(sx) * sy));
+    const int i = static_cast<int>(g % sx), j = static_cast<int>((g / sx) % sy),
+              k = static_cast<int>(g / (int64_t(sx) * sy));
     return lo + h * Vec3(i, j, k);
   };
   auto crossing = [&](int64_t a, int64_t b) {
@@ -214,8 +215,9 @@ double min_triangle_angle_deg(const Mesh& mesh, double* mean_min_angle_deg) {
     Vec3 q[3];
     int k = 0;
     for (auto u : mesh.fv_range(fh)) q[k++] = mesh.point(u);
-    const double a = std::min({corner_angle(q[0], q[1], q[2]), corner_angle(q[1], q[2], q[0]),
-                               corner_angle(q[2], q[0], q[1])}) * 180.0 / std::numbers::pi;
+    const double a =
+        std::min({corner_angle(q[0], q[1], q[2]), corner_angle(q[1], q[2], q[0]), corner_angle(q[2], q[0], q[1])}) *
+        180.0 / std::numbers::pi;
     smallest = std::min(smallest, a);
     sum += a;
   }
@@ -260,10 +262,9 @@ GenusSurfaceResult make_genus_surface(const GenusSurfaceOptions& o) {
 
   const Topology t = compute_topology(result.mesh);
   if (t.components != 1 || t.boundary_loops != 0 || t.genus != o.genus)
-    throw AlgorithmError("genus surface: expected one closed component of genus " + std::to_string(o.genus) +
-                         ", got " + std::to_string(t.components) + " components, " +
-                         std::to_string(t.boundary_loops) + " boundary loops, genus " + std::to_string(t.genus) +
-                         " (resolution too low?)");
+    throw AlgorithmError("genus surface: expected one closed component of genus " + std::to_string(o.genus) + ", got " +
+                         std::to_string(t.components) + " components, " + std::to_string(t.boundary_loops) +
+                         " boundary loops, genus " + std::to_string(t.genus) + " (resolution too low?)");
   return result;
 }
 

@@ -19,22 +19,22 @@
 namespace hcut {
 
 struct GenusSurfaceOptions {
-  int genus = 2;                 // 0..kMaxGenus
-  int resolution = 40;           // grid cells across one ring's outer diameter 2 (1 + tube_radius), >= 6
-  double tube_radius = 0.4;      // in (0.1, 0.6]
-  double blend = 0.25;           // radius of the smooth union where neighbouring rings meet
-  int improvement_rounds = 8;    // rounds of (flips, smoothing); 0 keeps the raw marching-tetrahedra mesh
+  int genus = 2;               // 0..kMaxGenus
+  int resolution = 40;         // grid cells across one ring's outer diameter 2 (1 + tube_radius), >= 6
+  double tube_radius = 0.4;    // in (0.1, 0.6]
+  double blend = 0.25;         // radius of the smooth union where neighbouring rings meet
+  int improvement_rounds = 8;  // rounds of (flips, smoothing); 0 keeps the raw marching-tetrahedra mesh
   uint64_t seed = 0;
   static constexpr int kMaxGenus = 16;
 };
 
 struct GenusSurfaceResult {
   Mesh mesh;
-  double min_angle_deg = 0;      // smallest triangle angle of the result
-  double mean_min_angle_deg = 0; // mean over triangles of their smallest angle
-  int raw_faces = 0;             // faces straight out of marching tetrahedra
-  int flips = 0;                 // edge flips made by the improvement
-  double max_level_error = 0;    // max |f| over the vertices after projection (f ~ distance units)
+  double min_angle_deg = 0;       // smallest triangle angle of the result
+  double mean_min_angle_deg = 0;  // mean over triangles of their smallest angle
+  int raw_faces = 0;              // faces straight out of marching tetrahedra
+  int flips = 0;                  // edge flips made by the improvement
+  double max_level_error = 0;     // max |f| over the vertices after projection (f ~ distance units)
 };
 
 // Throws std::invalid_argument for options out of range. The result is a closed, connected, oriented

@@ -45,9 +45,7 @@ struct MeshConnectivity {
   int n_halfedges() const { return 2 * n_edges; }
 
   bool is_boundary_edge(int e) const { return edge_face[2 * e] < 0 || edge_face[2 * e + 1] < 0; }
-  int other_vertex(int e, int v) const {
-    return edge_vertex[2 * e] == v ? edge_vertex[2 * e + 1] : edge_vertex[2 * e];
-  }
+  int other_vertex(int e, int v) const { return edge_vertex[2 * e] == v ? edge_vertex[2 * e + 1] : edge_vertex[2 * e]; }
 };
 
 // Builds the arrays of `mesh`.

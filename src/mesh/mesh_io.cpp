@@ -79,10 +79,14 @@ Mesh load_mesh(const std::string& path, LoadReport* report) {
   }
   rep.format = format;
   PolygonSoup soup;
-  if (format == "off") soup = detail::read_off(path, content, rep);
-  else if (format == "obj") soup = detail::read_obj(path, rep);
-  else if (format == "ply") soup = detail::read_ply(path, content, rep);
-  else soup = detail::read_stl(path, content, rep);
+  if (format == "off")
+    soup = detail::read_off(path, content, rep);
+  else if (format == "obj")
+    soup = detail::read_obj(path, rep);
+  else if (format == "ply")
+    soup = detail::read_ply(path, content, rep);
+  else
+    soup = detail::read_stl(path, content, rep);
   content.clear();
   content.shrink_to_fit();
   return mesh_from_soup(soup, path, &rep);
@@ -142,8 +146,8 @@ void append_point(std::string& out, const char* prefix, const Vec3& p) {
 void save_obj(const std::string& path, const Mesh& mesh, const ObjUV* uv) {
   if (uv) {
     if (uv->face_uv.size() != mesh.n_faces())
-      throw std::invalid_argument("save_obj: face_uv has " + std::to_string(uv->face_uv.size()) +
-                                  " entries for " + std::to_string(mesh.n_faces()) + " faces");
+      throw std::invalid_argument("save_obj: face_uv has " + std::to_string(uv->face_uv.size()) + " entries for " +
+                                  std::to_string(mesh.n_faces()) + " faces");
     for (const auto& f : uv->face_uv)
       for (int k : f)
         if (k < 0 || k >= static_cast<int>(uv->uv.size()))

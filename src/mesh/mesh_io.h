@@ -29,13 +29,13 @@ struct LoadReport {
   std::vector<std::string> warnings;  // human-readable, without the "hcut: warning:" prefix
   int declared_vertices = -1;         // from the file's header (-1: the format declares none)
   int declared_faces = -1;
-  int input_vertices = 0;             // vertices read
-  int input_faces = 0;                // faces (polygons) read
-  int polygons_triangulated = 0;      // input faces with more than 3 corners
-  int faces_flipped = 0;              // faces re-oriented to agree with their neighbours (0: none)
-  int zero_area_faces = 0;            // triangles with (numerically) zero area
-  int unreferenced_vertices = 0;      // vertices used by no face
-  std::vector<int> face_origin;       // per Mesh face: index of the input face it came from
+  int input_vertices = 0;         // vertices read
+  int input_faces = 0;            // faces (polygons) read
+  int polygons_triangulated = 0;  // input faces with more than 3 corners
+  int faces_flipped = 0;          // faces re-oriented to agree with their neighbours (0: none)
+  int zero_area_faces = 0;        // triangles with (numerically) zero area
+  int unreferenced_vertices = 0;  // vertices used by no face
+  std::vector<int> face_origin;   // per Mesh face: index of the input face it came from
 };
 
 // Reads, validates and triangulates a mesh file. Format by extension (.off .obj .ply .stl, any case);

@@ -49,8 +49,10 @@ ObjScan scan_obj(const std::string& path) {
         char* end = nullptr;
         const double x = std::strtod(tok.c_str(), &end);
         if (*end != '\0') fail(number, what + ": '" + tok + "' is not a number");
-        if (std::isnan(x)) throw InputError(path + ": " + what + " has a NaN coordinate (line " + std::to_string(number) + ")");
-        if (std::isinf(x)) throw InputError(path + ": " + what + " has an infinite coordinate (line " + std::to_string(number) + ")");
+        if (std::isnan(x))
+          throw InputError(path + ": " + what + " has a NaN coordinate (line " + std::to_string(number) + ")");
+        if (std::isinf(x))
+          throw InputError(path + ": " + what + " has an infinite coordinate (line " + std::to_string(number) + ")");
         p[c] = x;
       }
       scan.points.push_back(p);

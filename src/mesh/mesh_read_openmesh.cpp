@@ -42,7 +42,8 @@ class SoupImporter : public IO::BaseImporter {
   }
   FaceHandle add_face(HalfedgeHandle) override { return FaceHandle(); }
   void set_point(VertexHandle v, const Vec3f& p) override {
-    if (v.idx() >= 0 && v.idx() < static_cast<int>(soup.points.size())) soup.points[v.idx()] = hcut::Vec3(p[0], p[1], p[2]);
+    if (v.idx() >= 0 && v.idx() < static_cast<int>(soup.points.size()))
+      soup.points[v.idx()] = hcut::Vec3(p[0], p[1], p[2]);
   }
   // Everything else a reader may hand over (normals, colours, texture coordinates, status) is unused.
   void add_face_texcoords(FaceHandle, VertexHandle, const std::vector<Vec2f>&) override {}
@@ -115,7 +116,8 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
   // 'end_header' must be a line of its own: OpenMesh's reader loops forever when it is glued to
   // another line ("...vertex_indices*float32end_header", found by fuzz_load_ply_ascii).
   size_t end = content.find("\nend_header");
-  while (end != std::string::npos && end + 11 < content.size() && content[end + 11] != '\n' && content[end + 11] != '\r')
+  while (end != std::string::npos && end + 11 < content.size() && content[end + 11] != '\n' &&
+         content[end + 11] != '\r')
     end = content.find("\nend_header", end + 1);
   if (end == std::string::npos) fail("truncated PLY header (no 'end_header' line)");
   ++end;
@@ -130,12 +132,12 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
     int properties = 0;
     bool first_is_list = false;
   };
-  std::vector<Element> elements;  // in header order
+  std::vector<Element> elements;   // in header order
   std::vector<PlyElement> layout;  // the same, with every property (for reread_ply_coordinates)
   bool in_vertex = false;
   int xyz = 0;
-  static const std::set<std::string> kTypes = {"char",  "uchar",  "short",  "ushort", "int",     "uint",
-                                               "float", "double", "int8",   "uint8",  "int16",   "uint16",
+  static const std::set<std::string> kTypes = {"char",  "uchar",  "short",   "ushort", "int",   "uint",
+                                               "float", "double", "int8",    "uint8",  "int16", "uint16",
                                                "int32", "uint32", "float32", "float64"};
   while (std::getline(header, line)) {
     ++line_number;
@@ -153,8 +155,7 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
       words >> format >> version;
       char* stop = nullptr;
       const double v = std::strtod(version.c_str(), &stop);
-      if (version.empty() || stop != version.c_str() + version.size() || (words >> rest))
-        fail("malformed " + where);
+      if (version.empty() || stop != version.c_str() + version.size() || (words >> rest)) fail("malformed " + where);
       if (v != 1.0) fail("unsupported PLY version '" + version.substr(0, 20) + "' (only 1.0 exists) in " + where);
     } else if (w == "element") {
       std::string what, count, rest;
@@ -225,7 +226,8 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
         std::size_t k = 0;
         auto number = [&](const std::string& type, const char* label = nullptr) -> double {
           if (k >= toks.size())
-            fail("malformed PLY: " + what() + " has " + std::to_string(toks.size()) + " numbers on its line, fewer "
+            fail("malformed PLY: " + what() + " has " + std::to_string(toks.size()) +
+                 " numbers on its line, fewer "
                  "than the header declares");
           const std::string& tok = toks[k++];
           auto bad = [&] { return "malformed PLY: " + what() + " has '" + tok.substr(0, 20) + "', which is not "; };
@@ -240,12 +242,18 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
           }
           const long long v = std::strtoll(tok.c_str(), &stop, 10);
           long long lo = 0, hi = 0;
-          if (type == "char" || type == "int8") lo = -128, hi = 127;
-          else if (type == "uchar" || type == "uint8") lo = 0, hi = 255;
-          else if (type == "short" || type == "int16") lo = -32768, hi = 32767;
-          else if (type == "ushort" || type == "uint16") lo = 0, hi = 65535;
-          else if (type == "int" || type == "int32") lo = -2147483648LL, hi = 2147483647LL;
-          else lo = 0, hi = 4294967295LL;  // uint, uint32
+          if (type == "char" || type == "int8")
+            lo = -128, hi = 127;
+          else if (type == "uchar" || type == "uint8")
+            lo = 0, hi = 255;
+          else if (type == "short" || type == "int16")
+            lo = -32768, hi = 32767;
+          else if (type == "ushort" || type == "uint16")
+            lo = 0, hi = 65535;
+          else if (type == "int" || type == "int32")
+            lo = -2147483648LL, hi = 2147483647LL;
+          else
+            lo = 0, hi = 4294967295LL;  // uint, uint32
           if (stop != tok.c_str() + tok.size() || errno == ERANGE || v < lo || v > hi)
             fail(bad() + (label ? label : ("a " + type).c_str()));
           return static_cast<double>(v);
@@ -264,8 +272,10 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
           for (int j = 0; j < static_cast<int>(n); ++j) number(p.type);
         }
         if (k != toks.size())
-          fail("malformed PLY: " + what() + " has " + std::to_string(toks.size()) + " numbers on its line, the "
-               "header declares " + std::to_string(k));
+          fail("malformed PLY: " + what() + " has " + std::to_string(toks.size()) +
+               " numbers on its line, the "
+               "header declares " +
+               std::to_string(k));
         pos = eol + 1;
       }
   }
@@ -289,8 +299,9 @@ PolygonSoup read_ply(const std::string& path, const std::string& content, LoadRe
     const std::size_t eol = content.find('\n', end);
     const std::size_t body = eol == std::string::npos ? content.size() : eol + 1;
     if (!reread_ply_coordinates(path, content, body, format, layout, soup.points))
-      report.warnings.push_back("double-precision coordinates read in single precision (a list property in or "
-                                "before the vertex element hides their position)");
+      report.warnings.push_back(
+          "double-precision coordinates read in single precision (a list property in or "
+          "before the vertex element hides their position)");
   }
   return soup;
 }
@@ -314,8 +325,7 @@ PolygonSoup read_stl(const std::string& path, const std::string& content, LoadRe
         uint32_t n = 0;
         std::memcpy(&n, content.data() + 80, 4);
         fail("truncated or malformed binary STL: the header declares " + std::to_string(n) + " facets (" +
-             std::to_string(84 + 50ull * n) + " bytes), but the file has " + std::to_string(content.size()) +
-             " bytes");
+             std::to_string(84 + 50ull * n) + " bytes), but the file has " + std::to_string(content.size()) + " bytes");
       }
       fail("not an STL file (too short for binary STL and no 'solid' keyword)");
     }
@@ -327,11 +337,13 @@ PolygonSoup read_stl(const std::string& path, const std::string& content, LoadRe
     long long facets = 0;
     for (size_t pos = lower.find("facet"); pos != std::string::npos; pos = lower.find("facet", pos + 5))
       if (pos < 3 || lower.compare(pos - 3, 3, "end") != 0) ++facets;
-    if (facets != declared) fail("malformed ASCII STL: " + std::to_string(facets) + " 'facet' but " +
-                                 std::to_string(declared) + " 'endfacet'");
+    if (facets != declared)
+      fail("malformed ASCII STL: " + std::to_string(facets) + " 'facet' but " + std::to_string(declared) +
+           " 'endfacet'");
   }
   report.declared_faces = static_cast<int>(declared);
-  PolygonSoup soup = read_with_openmesh(path, "stl", binary, "the file declares " + std::to_string(declared) + " facets");
+  PolygonSoup soup =
+      read_with_openmesh(path, "stl", binary, "the file declares " + std::to_string(declared) + " facets");
   if (static_cast<long long>(soup.faces.size()) != declared)
     fail("the file declares " + std::to_string(declared) + " facets but " + std::to_string(soup.faces.size()) +
          " were read (facets with coincident corners are not supported)");

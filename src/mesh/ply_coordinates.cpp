@@ -37,7 +37,8 @@ double read_scalar(const unsigned char* p, const std::string& t, bool big_endian
   uint64_t u = 0;
   for (int i = n - 1; i >= 0; --i) u = (u << 8) | b[i];
   const bool is_signed = t == "char" || t == "int8" || t == "short" || t == "int16" || t == "int" || t == "int32";
-  if (is_signed && n < 8 && (u >> (8 * n - 1))) return static_cast<double>(static_cast<int64_t>(u) - (int64_t(1) << (8 * n)));
+  if (is_signed && n < 8 && (u >> (8 * n - 1)))
+    return static_cast<double>(static_cast<int64_t>(u) - (int64_t(1) << (8 * n)));
   return static_cast<double>(u);
 }
 

@@ -40,8 +40,9 @@ void check_points(int nv, const PointAt& point, const std::function<void(const s
       // this bound they overflow (every length would read as inf, every angle as 0).
       if (std::fabs(x) > kMaxCoordinate) {
         char text[160];
-        std::snprintf(text, sizeof text, "vertex %d has a coordinate of %.3g, too large (|coordinate| must be at most %.0e)",
-                      i, x, kMaxCoordinate);
+        std::snprintf(text, sizeof text,
+                      "vertex %d has a coordinate of %.3g, too large (|coordinate| must be at most %.0e)", i, x,
+                      kMaxCoordinate);
         fail(text);
       }
     }
@@ -103,8 +104,8 @@ Mesh mesh_from_soup(const PolygonSoup& soup, const std::string& name, LoadReport
   if (degenerate_polygons)
     rep.warnings.push_back(std::to_string(degenerate_polygons) +
                            " polygon faces are self-intersecting or degenerate in their best-fit plane "
-                           "(first: face " + std::to_string(first_degenerate_polygon) +
-                           "); triangulated anyway");
+                           "(first: face " +
+                           std::to_string(first_degenerate_polygon) + "); triangulated anyway");
 
   rep.face_origin = std::move(origin);
   return build_triangle_mesh(
@@ -129,17 +130,20 @@ Mesh mesh_from_triangles(int n_points, const PointAt& point, int n_triangles, co
         fail("face " + std::to_string(t) + " uses vertex index " + std::to_string(c[k]) +
              ", out of range (the mesh has " + std::to_string(n_points) + " vertices)");
     if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2])
-      fail("face " + std::to_string(t) + " repeats vertex " + std::to_string(c[0] == c[1] || c[0] == c[2] ? c[0] : c[1]));
+      fail("face " + std::to_string(t) + " repeats vertex " +
+           std::to_string(c[0] == c[1] || c[0] == c[2] ? c[0] : c[1]));
   }
   // The caller's arrays may change under a later read (another thread writing them): every read is
   // range-checked again, so that no index ever leaves the arrays.
   const auto corners = [&](int t) {
     const std::array<int64_t, 3> c = triangle(t);
     for (int k = 0; k < 3; ++k)
-      if (c[k] < 0 || c[k] >= n_points) fail("the triangles changed while they were read (face " + std::to_string(t) + ")");
+      if (c[k] < 0 || c[k] >= n_points)
+        fail("the triangles changed while they were read (face " + std::to_string(t) + ")");
     return std::array<int, 3>{static_cast<int>(c[0]), static_cast<int>(c[1]), static_cast<int>(c[2])};
   };
-  Mesh mesh = build_triangle_mesh(n_points, n_triangles, point, corners, [](int t) { return t; }, name, rep);
+  Mesh mesh = build_triangle_mesh(
+      n_points, n_triangles, point, corners, [](int t) { return t; }, name, rep);
   rep.face_origin.resize(n_triangles);
   std::iota(rep.face_origin.begin(), rep.face_origin.end(), 0);
   return mesh;
@@ -181,12 +185,9 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
       uses.push_back({lo << 32 | hi, t, a < b});
     }
   }
-  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
-    return x.key != y.key ? x.key < y.key : x.tri < y.tri;
-  });
-  auto edge_name = [](uint64_t key) {
-    return std::to_string(key >> 32) + "-" + std::to_string(key & 0xffffffffu);
-  };
+  std::sort(uses.begin(), uses.end(),
+            [](const EdgeUse& x, const EdgeUse& y) { return x.key != y.key ? x.key < y.key : x.tri < y.tri; });
+  auto edge_name = [](uint64_t key) { return std::to_string(key >> 32) + "-" + std::to_string(key & 0xffffffffu); };
   // Interior edges: pairs (first use, second use).
   std::vector<std::pair<const EdgeUse*, const EdgeUse*>> interior;
   for (size_t i = 0; i < uses.size();) {
@@ -194,8 +195,8 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
     while (j < uses.size() && uses[j].key == uses[i].key) ++j;
     if (j - i > 2)
       fail("non-manifold edge at vertices " + edge_name(uses[i].key) + " (" + std::to_string(j - i) +
-           " faces: " + std::to_string(origin(uses[i].tri)) + ", " + std::to_string(origin(uses[i + 1].tri)) +
-           ", " + std::to_string(origin(uses[i + 2].tri)) + (j - i > 3 ? ", ..." : "") + ")");
+           " faces: " + std::to_string(origin(uses[i].tri)) + ", " + std::to_string(origin(uses[i + 1].tri)) + ", " +
+           std::to_string(origin(uses[i + 2].tri)) + (j - i > 3 ? ", ..." : "") + ")");
     if (j - i == 2) interior.push_back({&uses[i], &uses[i + 1]});
     i = j;
   }
@@ -219,7 +220,8 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
     for (int c = 0; c < 3 * nt; ++c) {
       const int v = tri(c / 3)[c % 3];
       const int r = fans.find(c);
-      if (root_of_vertex[v] < 0) root_of_vertex[v] = r;
+      if (root_of_vertex[v] < 0)
+        root_of_vertex[v] = r;
       else if (root_of_vertex[v] != r) {
         // Count the fans for the message.
         std::vector<int> roots;
@@ -272,9 +274,9 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
           int u = -1, w = -1;
           for (int k = 0; k < 3; ++k)
             if (std::find(b.begin(), b.end(), a[k]) != b.end()) (u < 0 ? u : w) = a[k];
-          fail("the surface is not orientable (like a Moebius strip): faces " + std::to_string(origin(t)) +
-               " and " + std::to_string(origin(s)) + " cannot agree on the direction of edge " +
-               std::to_string(std::min(u, w)) + "-" + std::to_string(std::max(u, w)));
+          fail("the surface is not orientable (like a Moebius strip): faces " + std::to_string(origin(t)) + " and " +
+               std::to_string(origin(s)) + " cannot agree on the direction of edge " + std::to_string(std::min(u, w)) +
+               "-" + std::to_string(std::max(u, w)));
         }
       }
     }
@@ -311,8 +313,7 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
   }
   if (rep.zero_area_faces)
     rep.warnings.push_back(std::to_string(rep.zero_area_faces) + " zero-area triangles (first: triangle " +
-                           std::to_string(first_zero) + ", from face " + std::to_string(origin(first_zero)) +
-                           ")");
+                           std::to_string(first_zero) + ", from face " + std::to_string(origin(first_zero)) + ")");
   {
     std::vector<char> used(nv, 0);
     for (int t = 0; t < nt; ++t) {
@@ -337,8 +338,8 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
     for (int k = 0; k < 3; ++k) vh[k] = Mesh::VertexHandle(c[k]);
     const auto fh = mesh.add_face(vh);
     if (!fh.is_valid() || fh.idx() != t)
-      throw AlgorithmError(name + ": could not add validated triangle " + std::to_string(t) + " (" +
-                           list_vertices(c) + ") to the mesh");
+      throw AlgorithmError(name + ": could not add validated triangle " + std::to_string(t) + " (" + list_vertices(c) +
+                           ") to the mesh");
   }
   return mesh;
 }

@@ -88,8 +88,8 @@ int cube_vertex(int k, int i, int j, int l) {
   auto on_surface = [k](int a, int b, int c) { return a == 0 || b == 0 || c == 0 || a == k || b == k || c == k; };
   if (!on_surface(i, j, l)) return -1;
   // Count surface points before (i, j, l) in lexicographic order (l slowest, i fastest).
-  const int layer = (k + 1) * (k + 1);        // a full l-layer (l = 0 or l = k)
-  const int ring = 4 * k;                     // an inner l-layer: only its border
+  const int layer = (k + 1) * (k + 1);  // a full l-layer (l = 0 or l = k)
+  const int ring = 4 * k;               // an inner l-layer: only its border
   int index = 0;
   if (l > 0) index += layer + (l - 1) * ring;
   if (l == k && l > 0) index = layer + (k - 1) * ring;
@@ -115,8 +115,7 @@ Mesh make_cube(const CubeOptions& o) {
   // and the outward normal form a right-handed frame.
   auto face = [&](auto point) {
     for (int b = 0; b < k; ++b)
-      for (int a = 0; a < k; ++a)
-        add_quad(soup, point(a, b), point(a + 1, b), point(a + 1, b + 1), point(a, b + 1));
+      for (int a = 0; a < k; ++a) add_quad(soup, point(a, b), point(a + 1, b), point(a + 1, b + 1), point(a, b + 1));
   };
   face([&](int a, int b) { return cube_vertex(k, b, a, 0); });  // z = min, normal -z: (y, x)
   face([&](int a, int b) { return cube_vertex(k, a, b, k); });  // z = max, normal +z: (x, y)

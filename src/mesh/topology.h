@@ -9,12 +9,12 @@
 namespace hcut {
 
 struct Topology {
-  int vertices = 0;        // all vertices, also unreferenced ones
+  int vertices = 0;  // all vertices, also unreferenced ones
   int edges = 0;
   int faces = 0;
-  int components = 0;      // face-connected components (an unreferenced vertex belongs to none)
+  int components = 0;  // face-connected components (an unreferenced vertex belongs to none)
   int boundary_loops = 0;
-  int euler = 0;           // V - E + F, over all vertices
+  int euler = 0;  // V - E + F, over all vertices
   // Sum over components of g_c = (2 - chi_c - b_c) / 2 (chi_c, b_c of component c). For one component
   // this is chi = 2 - 2g - b. Unreferenced vertices do not count.
   int genus = 0;

@@ -29,7 +29,6 @@ bool in_triangle(const P2& p, const P2& a, const P2& b, const P2& c) {
   return cross(a, b, p) >= 0 && cross(b, c, p) >= 0 && cross(c, a, p) >= 0;
 }
 
-
 bool left(const P2& a, const P2& b, const P2& c) { return cross(a, b, c) > 0; }
 bool left_on(const P2& a, const P2& b, const P2& c) { return cross(a, b, c) >= 0; }
 
@@ -41,8 +40,7 @@ bool segments_meet(const P2& a, const P2& b, const P2& c, const P2& d) {
     return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y &&
            r.y <= std::max(p.y, q.y);
   };
-  return (d1 == 0 && on(a, b, c)) || (d2 == 0 && on(a, b, d)) || (d3 == 0 && on(c, d, a)) ||
-         (d4 == 0 && on(c, d, b));
+  return (d1 == 0 && on(a, b, c)) || (d2 == 0 && on(a, b, d)) || (d3 == 0 && on(c, d, a)) || (d4 == 0 && on(c, d, b));
 }
 
 // Max-min-angle triangulation of a simple polygon (counter-clockwise p) by dynamic programming over
@@ -55,8 +53,8 @@ std::vector<std::array<int, 3>> best_triangulation(const std::vector<P2>& p) {
     for (int j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;
       const P2 &a = p[i], &b = p[j], &prev = p[(i + n - 1) % n], &next = p[(i + 1) % n];
-      const bool in_cone = left_on(prev, a, next) ? left(a, b, prev) && left(b, a, next)
-                                                  : !(left_on(a, b, next) && left_on(b, a, prev));
+      const bool in_cone =
+          left_on(prev, a, next) ? left(a, b, prev) && left(b, a, next) : !(left_on(a, b, next) && left_on(b, a, prev));
       if (!in_cone) continue;
       bool clear = true;
       for (int k = 0; k < n && clear; ++k) {
@@ -117,8 +115,10 @@ std::vector<std::array<int, 3>> triangulate_polygon(const std::vector<Vec3>& cor
   }
   centre /= n;
   const double len = normal.norm();
-  if (!(len > 0)) normal = Vec3(0, 0, 1);
-  else normal /= len;
+  if (!(len > 0))
+    normal = Vec3(0, 0, 1);
+  else
+    normal /= len;
   // Orthonormal frame (u, v, normal): u x v = normal, so the polygon is counter-clockwise in (u, v).
   Vec3 u = std::abs(normal[0]) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
   u = (u - normal * OpenMesh::dot(u, normal)).normalized();

@@ -17,7 +17,6 @@ namespace hcut {
 // corner, no other corner inside) the one with the largest smallest angle is cut first. When no valid
 // ear is left (self-intersecting or degenerate polygon) the most convex corner is cut and *degenerate
 // is set (when given).
-std::vector<std::array<int, 3>> triangulate_polygon(const std::vector<Vec3>& corners,
-                                                    bool* degenerate = nullptr);
+std::vector<std::array<int, 3>> triangulate_polygon(const std::vector<Vec3>& corners, bool* degenerate = nullptr);
 
 }  // namespace hcut

@@ -110,8 +110,10 @@ void backward_sweep(const RowMatrix& A, const Eigen::MatrixX2d& b, Eigen::Matrix
     double s = b(i, c), diagonal = 0;
     for (int k = outer[i]; k < outer[i + 1]; ++k) {
       const int j = inner[k];
-      if (j == i) diagonal = value[k];
-      else s -= value[k] * x(j, c);
+      if (j == i)
+        diagonal = value[k];
+      else
+        s -= value[k] * x(j, c);
     }
     x(i, c) = s / diagonal;
   }
@@ -192,11 +194,11 @@ void AggregationMultigrid::cycle(int l, const RowMatrix& fine, const Eigen::Matr
 void AggregationMultigrid::apply(const RowMatrix& fine, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x) const {
   if (!levels_.empty()) {
     const std::vector<int>& d = levels_.front().diagonal;
-    if (!fine.isCompressed() || fine.rows() != static_cast<Eigen::Index>(d.size()) ||
-        fine.nonZeros() != fine_nonzeros_)
+    if (!fine.isCompressed() || fine.rows() != static_cast<Eigen::Index>(d.size()) || fine.nonZeros() != fine_nonzeros_)
       throw std::invalid_argument("multigrid: the fine matrix must have the setup matrix's pattern");
     for (std::size_t i = 0; i < d.size(); ++i)  // new values: a zero diagonal would divide by zero
-      if (fine.valuePtr()[d[i]] == 0) throw AlgorithmError("multigrid: zero diagonal entry in row " + std::to_string(i));
+      if (fine.valuePtr()[d[i]] == 0)
+        throw AlgorithmError("multigrid: zero diagonal entry in row " + std::to_string(i));
   }
   cycle(0, fine, b, x);
 }

@@ -29,9 +29,8 @@ std::vector<int> oriented_loop(const Mesh& disk, const std::vector<int>& boundar
   for (auto v : disk.vertices())
     if (disk.is_boundary(v) && !disk.is_isolated(v)) ++boundary_vertices;
   if (boundary_vertices != n)
-    fail("the disk has " + std::to_string(boundary_vertices) +
-         " boundary vertices but the loop has " + std::to_string(n) +
-         " (more than one boundary loop?)");
+    fail("the disk has " + std::to_string(boundary_vertices) + " boundary vertices but the loop has " +
+         std::to_string(n) + " (more than one boundary loop?)");
   // Direction: does loop[i] -> loop[i+1] run along a face halfedge (true) or a boundary one?
   int along_faces = -1;
   for (int i = 0; i < n; ++i) {
@@ -43,8 +42,7 @@ std::vector<int> oriented_loop(const Mesh& disk, const std::vector<int>& boundar
            " are not joined by a boundary edge");
     const int dir = disk.is_boundary(h) ? 0 : 1;
     if (along_faces == -1) along_faces = dir;
-    if (dir != along_faces) fail("the boundary loop changes direction at vertex " +
-                                 std::to_string(a.idx()));
+    if (dir != along_faces) fail("the boundary loop changes direction at vertex " + std::to_string(a.idx()));
   }
   std::vector<int> loop = boundary_loop;
   if (along_faces == 0) std::reverse(loop.begin(), loop.end());
@@ -65,8 +63,7 @@ std::vector<double> arc_lengths(const Mesh& disk, const std::vector<int>& loop) 
   std::vector<double> len(n);
   double total = 0;
   for (int i = 0; i < n; ++i) {
-    len[i] = (disk.point(disk.vertex_handle(loop[(i + 1) % n])) -
-              disk.point(disk.vertex_handle(loop[i]))).norm();
+    len[i] = (disk.point(disk.vertex_handle(loop[(i + 1) % n])) - disk.point(disk.vertex_handle(loop[i]))).norm();
     total += len[i];
   }
   // Cap huge edges at kMaxEdgeToMedian times the median: one edge out to a far vertex would
@@ -121,8 +118,9 @@ double region_area(const Mesh& disk, int a, int b, Mesh::EdgeHandle chord) {
     const auto h0 = disk.halfedge_handle(f);
     const auto h1 = disk.next_halfedge_handle(h0);
     const auto p0 = disk.point(disk.from_vertex_handle(h0));
-    area += OpenMesh::cross(disk.point(disk.to_vertex_handle(h0)) - p0,
-                            disk.point(disk.to_vertex_handle(h1)) - p0).norm() / 2;
+    area +=
+        OpenMesh::cross(disk.point(disk.to_vertex_handle(h0)) - p0, disk.point(disk.to_vertex_handle(h1)) - p0).norm() /
+        2;
     for (auto hh : disk.fh_range(f)) {
       const auto e = disk.edge_handle(hh);
       if (e == chord || disk.is_boundary(e)) continue;
@@ -137,13 +135,16 @@ double region_area(const Mesh& disk, int a, int b, Mesh::EdgeHandle chord) {
 }
 
 // Lifts the arcs behind the outermost same-side dividing edges onto circular arcs (see header).
-void bulge(const Mesh& disk, const std::vector<int>& loop, const std::vector<int>& c,
-           std::vector<Vec2>& position, BoundaryMap& out, const BoundaryMapOptions& options) {
+void bulge(const Mesh& disk, const std::vector<int>& loop, const std::vector<int>& c, std::vector<Vec2>& position,
+           BoundaryMap& out, const BoundaryMapOptions& options) {
   const bool apply = options.bulge_dividing_edges;
   const int n = static_cast<int>(loop.size());
   std::vector<int> pos(disk.n_vertices(), -1);
   for (int i = 0; i < n; ++i) pos[loop[i]] = i;
-  struct Chord { int side, lo, hi; Mesh::EdgeHandle edge; };
+  struct Chord {
+    int side, lo, hi;
+    Mesh::EdgeHandle edge;
+  };
   std::vector<Chord> chords;
   for (auto e : disk.edges()) {
     if (disk.is_boundary(e)) continue;
@@ -152,8 +153,10 @@ void bulge(const Mesh& disk, const std::vector<int>& loop, const std::vector<int
     if (i < 0 || j < 0) continue;
     if (i > j) std::swap(i, j);
     for (int k = 0; k < 4; ++k) {
-      if (c[k] <= i && j <= c[k + 1]) chords.push_back({k, i, j, e});
-      else if (k == 3 && i == 0 && j >= c[3]) chords.push_back({3, j, n, e});
+      if (c[k] <= i && j <= c[k + 1])
+        chords.push_back({k, i, j, e});
+      else if (k == 3 && i == 0 && j >= c[3])
+        chords.push_back({3, j, n, e});
     }
   }
   out.straight_dividing_edges = static_cast<int>(chords.size());
@@ -176,9 +179,8 @@ void bulge(const Mesh& disk, const std::vector<int>& loop, const std::vector<int
     out.side_sagitta = sag;
   }
   // Outermost chords: sorted by start, longest first; drop those inside a kept one.
-  std::sort(chords.begin(), chords.end(), [](const Chord& x, const Chord& y) {
-    return x.lo != y.lo ? x.lo < y.lo : x.hi > y.hi;
-  });
+  std::sort(chords.begin(), chords.end(),
+            [](const Chord& x, const Chord& y) { return x.lo != y.lo ? x.lo < y.lo : x.hi > y.hi; });
   int reach = -1;
   for (const Chord& ch : chords) {
     if (ch.hi <= reach) continue;  // nested (chords of a planar disk never cross)
@@ -204,8 +206,8 @@ void bulge(const Mesh& disk, const std::vector<int>& loop, const std::vector<int
 
 }  // namespace
 
-BoundaryMap map_boundary(const Mesh& disk, const std::vector<int>& boundary_loop,
-                         const std::vector<int>& input_vertex, const BoundaryMapOptions& options) {
+BoundaryMap map_boundary(const Mesh& disk, const std::vector<int>& boundary_loop, const std::vector<int>& input_vertex,
+                         const BoundaryMapOptions& options) {
   if (input_vertex.size() != disk.n_vertices())
     fail("input_vertex has " + std::to_string(input_vertex.size()) + " entries for " +
          std::to_string(disk.n_vertices()) + " disk vertices");

@@ -66,16 +66,16 @@ struct BoundaryMapOptions {
 
 struct BoundaryMap {
   BoundaryShape shape = BoundaryShape::Square;
-  std::vector<int> loop;        // the boundary vertices in traversal order, loop[0] = start vertex
-  std::vector<Vec2> position;   // position[i] is the place of loop[i]
-  std::vector<int> corners;     // square: the 4 corner vertices (disk indices), at (0,0), (1,0),
-                                // (1,1), (0,1); empty for the circle
-  int bulged_chords = 0;        // square: dividing edges whose arc was lifted outward
+  std::vector<int> loop;            // the boundary vertices in traversal order, loop[0] = start vertex
+  std::vector<Vec2> position;       // position[i] is the place of loop[i]
+  std::vector<int> corners;         // square: the 4 corner vertices (disk indices), at (0,0), (1,0),
+                                    // (1,1), (0,1); empty for the circle
+  int bulged_chords = 0;            // square: dividing edges whose arc was lifted outward
   int straight_dividing_edges = 0;  // square without bulging: dividing edges left on one side
-  double side_sagitta = 0;      // square: the sides' outward lift (0 = straight sides)
+  double side_sagitta = 0;          // square: the sides' outward lift (0 = straight sides)
 };
 
-BoundaryMap map_boundary(const Mesh& disk, const std::vector<int>& boundary_loop,
-                         const std::vector<int>& input_vertex, const BoundaryMapOptions& options = {});
+BoundaryMap map_boundary(const Mesh& disk, const std::vector<int>& boundary_loop, const std::vector<int>& input_vertex,
+                         const BoundaryMapOptions& options = {});
 
 }  // namespace hcut

@@ -38,7 +38,7 @@ struct FixedBoundarySolver::Impl {
   bool multigrid_ready = false;
   FixedBoundarySolverOptions options;  // backend resolved (never Auto)
   bool auto_backend = false;
-  std::vector<int> fixed_vertices;     // kept for the Auto fallback
+  std::vector<int> fixed_vertices;  // kept for the Auto fallback
   std::vector<Vec2> fixed_positions;
   std::unique_ptr<FixedBoundarySolver> fallback;  // Auto: the direct solver after multigrid failed
   int last_iterations = 0;
@@ -110,8 +110,7 @@ std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(const Ei
       }
       return x;
     }
-    case LinearBackend::Auto:
-      break;  // resolved in the constructor
+    case LinearBackend::Auto: break;  // resolved in the constructor
     case LinearBackend::Multigrid: {
       A_rows = A;
       if (!multigrid_ready) {
@@ -121,7 +120,8 @@ std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(const Ei
       Eigen::MatrixX2d x = warm_start();
       TwoColumnBicgstabOptions o;
       o.tolerance = options.tolerance;
-      o.max_iterations = auto_backend ? std::min(options.max_iterations, options.auto_multigrid_iterations) : options.max_iterations;
+      o.max_iterations =
+          auto_backend ? std::min(options.max_iterations, options.auto_multigrid_iterations) : options.max_iterations;
       const TwoColumnBicgstabResult r = two_column_bicgstab(
           A_rows, rhs, x, [&](const Eigen::MatrixX2d& b, Eigen::MatrixX2d& z) { multigrid.apply(A_rows, b, z); }, o);
       last_iterations = r.iterations;
@@ -167,8 +167,10 @@ void FixedBoundarySolver::Impl::build_pattern() {
     for (std::size_t k = 0; k < column.size(); ++k) {
       if (k == 0 || column[k].first != column[k - 1].first) inner.push_back(column[k].first);
       const int slot = static_cast<int>(inner.size()) - 1;
-      if (column[k].second < 0) value_of_diagonal[c] = slot;
-      else value_of_halfedge[column[k].second] = slot;
+      if (column[k].second < 0)
+        value_of_diagonal[c] = slot;
+      else
+        value_of_halfedge[column[k].second] = slot;
     }
     outer[c + 1] = static_cast<int>(inner.size());
   }
@@ -230,13 +232,13 @@ FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int
         }
     for (int v : s.row_vertex)
       if (!reached[v])
-        throw InputError("parameterization: vertex " + std::to_string(v) +
-                         " is not connected to the fixed boundary");
+        throw InputError("parameterization: vertex " + std::to_string(v) + " is not connected to the fixed boundary");
   }
   if (options.backend == LinearBackend::Auto) {
     s.auto_backend = true;
     s.options.backend = n >= options.auto_multigrid_unknowns ? LinearBackend::Multigrid : LinearBackend::SparseLU;
-    if (s.options.backend == LinearBackend::Multigrid) s.fixed_vertices = fixed_vertices, s.fixed_positions = fixed_positions;
+    if (s.options.backend == LinearBackend::Multigrid)
+      s.fixed_vertices = fixed_vertices, s.fixed_positions = fixed_positions;
   }
   auto renumber = [&](std::vector<int> row_vertex) {
     s.row_vertex = std::move(row_vertex);
@@ -282,10 +284,8 @@ FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int
       // No analyzePattern() here: Eigen 3.4's IncompleteLUT leaves its info unset after it, which
       // IterativeSolverBase then reads (UBSan); each solve's compute() analyses and factorizes.
       break;
-    case LinearBackend::Multigrid:
-      break;  // the hierarchy needs the first system's values: built in the first solve
-    case LinearBackend::Auto:
-      break;  // resolved above
+    case LinearBackend::Multigrid: break;  // the hierarchy needs the first system's values: built in the first solve
+    case LinearBackend::Auto: break;       // resolved above
   }
 }
 

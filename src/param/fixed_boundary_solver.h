@@ -29,14 +29,14 @@
 namespace hcut {
 
 enum class LinearBackend {
-  Auto,      // SparseLU below auto_multigrid_unknowns unknowns, Multigrid from there on (falling
-             // back to SparseLU for good if multigrid has not converged in auto_multigrid_iterations)
-  SparseLU,  // Eigen's supernodal LU: exact to round-off, always available
-  Umfpack,   // SuiteSparse's multifrontal LU: exact to round-off; only if umfpack_available()
-  BiCGSTAB,  // iterative, incomplete-LU preconditioned, warm-started: to `tolerance`
-  Multigrid, // iterative, BiCGSTAB preconditioned by smoothed-aggregation multigrid
-             // (aggregation_multigrid.h) built at the first solve and kept for the later ones,
-             // both columns at once, warm-started: to `tolerance`
+  Auto,       // SparseLU below auto_multigrid_unknowns unknowns, Multigrid from there on (falling
+              // back to SparseLU for good if multigrid has not converged in auto_multigrid_iterations)
+  SparseLU,   // Eigen's supernodal LU: exact to round-off, always available
+  Umfpack,    // SuiteSparse's multifrontal LU: exact to round-off; only if umfpack_available()
+  BiCGSTAB,   // iterative, incomplete-LU preconditioned, warm-started: to `tolerance`
+  Multigrid,  // iterative, BiCGSTAB preconditioned by smoothed-aggregation multigrid
+              // (aggregation_multigrid.h) built at the first solve and kept for the later ones,
+              // both columns at once, warm-started: to `tolerance`
 };
 
 struct FixedBoundarySolverOptions {

@@ -7,8 +7,7 @@
 namespace hcut {
 
 ParamResult parameterize_mean_value(const Mesh& disk, const std::vector<int>& boundary_loop,
-                                    const std::vector<int>& input_vertex,
-                                    const BoundaryMapOptions& boundary) {
+                                    const std::vector<int>& input_vertex, const BoundaryMapOptions& boundary) {
   const BoundaryMap map = map_boundary(disk, boundary_loop, input_vertex, boundary);
   FixedBoundarySolver solver(disk, map.loop, map.position);
   ParamResult r;

@@ -18,7 +18,6 @@ namespace hcut {
 
 // Result: uv, stretch, iterations = 0, l2_history = {stretch.l2}.
 ParamResult parameterize_mean_value(const Mesh& disk, const std::vector<int>& boundary_loop,
-                                    const std::vector<int>& input_vertex,
-                                    const BoundaryMapOptions& boundary = {});
+                                    const std::vector<int>& input_vertex, const BoundaryMapOptions& boundary = {});
 
 }  // namespace hcut

@@ -29,8 +29,7 @@ std::vector<double> mean_value_weights(const Mesh& mesh) {
   std::vector<double> corner(mesh.n_halfedges(), 0.0);
   for (auto f : mesh.faces()) {
     if (mesh.valence(f) != 3)
-      throw std::invalid_argument("mean_value_weights: face " + std::to_string(f.idx()) +
-                                  " is not a triangle");
+      throw std::invalid_argument("mean_value_weights: face " + std::to_string(f.idx()) + " is not a triangle");
     for (auto h : mesh.fh_range(f)) {
       const auto prev = mesh.prev_halfedge_handle(h);
       const Vec3 xi = mesh.point(mesh.from_vertex_handle(h));

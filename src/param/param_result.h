@@ -13,24 +13,24 @@ enum class BoundaryShape { Square, Circle };
 enum class BoundaryPlacement { Arc, Optimized };
 
 struct StretchMetrics {
-  double l2 = 0;     // normalized L2 stretch of the whole mesh (1.0 = isometry); +inf with flips
-  double linf = 0;   // normalized L-infinity stretch; +inf with flips
-  int flipped = 0;   // triangles with parametric signed area <= 0
+  double l2 = 0;                  // normalized L2 stretch of the whole mesh (1.0 = isometry); +inf with flips
+  double linf = 0;                // normalized L-infinity stretch; +inf with flips
+  int flipped = 0;                // triangles with parametric signed area <= 0
   std::vector<double> face_l2;    // per face normalized L2(T) (for colouring)
   std::vector<double> face_linf;  // per face normalized Linf(T)
 };
 
 struct ParamResult {
   BoundaryShape shape = BoundaryShape::Square;
-  std::vector<Vec2> uv;          // per disk vertex
+  std::vector<Vec2> uv;  // per disk vertex
   StretchMetrics stretch;
-  int iterations = 0;            // stretch-minimizing iterations run (0 = mean-value only)
-  std::vector<double> l2_history;  // mesh L2 after the mean-value solve and each iteration
-  int best_iteration = 0;        // index in l2_history of the map kept in uv (0 = mean-value)
-  std::vector<int> corners;      // square: disk vertices at (0,0), (1,0), (1,1), (0,1); circle: empty
-  int bulged_chords = 0;         // square: dividing edges whose boundary arc was lifted (boundary_map.h)
+  int iterations = 0;               // stretch-minimizing iterations run (0 = mean-value only)
+  std::vector<double> l2_history;   // mesh L2 after the mean-value solve and each iteration
+  int best_iteration = 0;           // index in l2_history of the map kept in uv (0 = mean-value)
+  std::vector<int> corners;         // square: disk vertices at (0,0), (1,0), (1,1), (0,1); circle: empty
+  int bulged_chords = 0;            // square: dividing edges whose boundary arc was lifted (boundary_map.h)
   bool boundary_optimized = false;  // the boundary slid with the interior (sliding_boundary.h)
-  int polish_sweeps = 0;         // optimized boundary: sweeps of its stretch descent kept
+  int polish_sweeps = 0;            // optimized boundary: sweeps of its stretch descent kept
 };
 
 }  // namespace hcut

@@ -70,7 +70,7 @@ struct StarFace {
 };
 
 struct Stars {
-  std::vector<int> begin;       // per vertex, into faces; begin[v + 1] ends it
+  std::vector<int> begin;  // per vertex, into faces; begin[v + 1] ends it
   std::vector<StarFace> faces;
 };
 
@@ -127,7 +127,8 @@ std::pair<double, double> golden_search(F f, double a, double b, int steps) {
 }
 
 constexpr int kSearchSteps = 12;
-constexpr double kMinGain = 1e-6;  // a move must lower its local energy by this fraction  // golden-section steps per move (the bracket shrinks 300-fold)
+constexpr double kMinGain =
+    1e-6;  // a move must lower its local energy by this fraction  // golden-section steps per move (the bracket shrinks 300-fold)
 
 double signed_area(const Vec2& p, const Vec2& a, const Vec2& b) {
   return 0.5 * ((a[0] - p[0]) * (b[1] - p[1]) - (a[1] - p[1]) * (b[0] - p[0]));
@@ -227,7 +228,8 @@ int polish(const Mesh& disk, const BoundaryMap& map, const SlidingSet& s, std::v
   // moving a lifted or a circle vertex changes S by the change of its faces' areas.
   auto star_area = [&](int v, const Vec2& p) {
     double a = 0;
-    for (int k = stars.begin[v]; k < stars.begin[v + 1]; ++k) a += signed_area(p, uv[stars.faces[k].a], uv[stars.faces[k].b]);
+    for (int k = stars.begin[v]; k < stars.begin[v + 1]; ++k)
+      a += signed_area(p, uv[stars.faces[k].a], uv[stars.faces[k].b]);
     return a;
   };
   double total_e = 0, total_a = 0;
@@ -270,7 +272,8 @@ int polish(const Mesh& disk, const BoundaryMap& map, const SlidingSet& s, std::v
       if (i < 0)
         moved[vi] = move_by(vi, false, anywhere, freely);
       else if (s.lifted[i])
-        moved[vi] = move_by(vi, true, [&](const Vec2& p) { return off_side(i, p); }, freely);
+        moved[vi] = move_by(
+            vi, true, [&](const Vec2& p) { return off_side(i, p); }, freely);
       else if (!s.frozen[i])
         moved[vi] = move_by(vi, circle, anywhere, slide);
     }
@@ -295,8 +298,8 @@ int polish(const Mesh& disk, const BoundaryMap& map, const SlidingSet& s, std::v
 }  // namespace
 
 ParamResult parameterize_sliding_boundary(const Mesh& disk, const std::vector<int>& boundary_loop,
-                                          const std::vector<int>& input_vertex,
-                                          const SlidingBoundaryOptions& options, const Progress& progress) {
+                                          const std::vector<int>& input_vertex, const SlidingBoundaryOptions& options,
+                                          const Progress& progress) {
   if (!(options.eta >= 0)) throw std::invalid_argument("sliding boundary: eta must be >= 0");
   if (options.max_iterations < 0) throw std::invalid_argument("sliding boundary: max_iterations must be >= 0");
   if (options.polish_sweeps < 0) throw std::invalid_argument("sliding boundary: polish_sweeps must be >= 0");

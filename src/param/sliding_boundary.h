@@ -47,7 +47,7 @@ struct SlidingBoundaryOptions {
   BoundaryShape shape = BoundaryShape::Square;
   double eta = 1.0;                   // exponent of the reweighting
   int max_iterations = 30;            // reweighting solves after the mean-value one
-  int polish_sweeps = 60;              // step 2's sweeps at most (0: step 1 on the straight sides only)
+  int polish_sweeps = 60;             // step 2's sweeps at most (0: step 1 on the straight sides only)
   FixedBoundarySolverOptions solver;  // the linear backend of every solve
 };
 
@@ -55,7 +55,6 @@ struct SlidingBoundaryOptions {
 // fallback above was taken) and polish_sweeps (the sweeps kept).
 ParamResult parameterize_sliding_boundary(const Mesh& disk, const std::vector<int>& boundary_loop,
                                           const std::vector<int>& input_vertex,
-                                          const SlidingBoundaryOptions& options = {},
-                                          const Progress& progress = {});
+                                          const SlidingBoundaryOptions& options = {}, const Progress& progress = {});
 
 }  // namespace hcut

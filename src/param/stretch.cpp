@@ -8,8 +8,8 @@
 
 namespace hcut {
 
-TriangleStretch triangle_stretch(const Vec3& q1, const Vec3& q2, const Vec3& q3, const Vec2& p1,
-                                 const Vec2& p2, const Vec2& p3) {
+TriangleStretch triangle_stretch(const Vec3& q1, const Vec3& q2, const Vec3& q3, const Vec2& p1, const Vec2& p2,
+                                 const Vec2& p3) {
   TriangleStretch r;
   const double s1 = p1[0], t1 = p1[1], s2 = p2[0], t2 = p2[1], s3 = p3[0], t3 = p3[1];
   r.area2d = ((s2 - s1) * (t3 - t1) - (s3 - s1) * (t2 - t1)) / 2;
@@ -50,8 +50,7 @@ StretchMetrics compute_stretch(const Mesh& disk, const std::vector<Vec2>& uv) {
       ++k;
     }
     if (k != 3 || disk.valence(f) != 3)
-      throw std::invalid_argument("compute_stretch: face " + std::to_string(f.idx()) +
-                                  " is not a triangle");
+      throw std::invalid_argument("compute_stretch: face " + std::to_string(f.idx()) + " is not a triangle");
     const TriangleStretch& t = tri[f.idx()] = triangle_stretch(q[0], q[1], q[2], p[0], p[1], p[2]);
     sum_a2 += std::abs(t.area2d);
     if (t.flipped) ++m.flipped;

@@ -42,8 +42,8 @@ struct TriangleStretch {
   bool degenerate3d = false;  // see the conventions above
 };
 
-TriangleStretch triangle_stretch(const Vec3& q1, const Vec3& q2, const Vec3& q3, const Vec2& p1,
-                                 const Vec2& p2, const Vec2& p3);
+TriangleStretch triangle_stretch(const Vec3& q1, const Vec3& q2, const Vec3& q3, const Vec2& p1, const Vec2& p2,
+                                 const Vec2& p3);
 
 // Stretch of the whole disk for the UVs `uv` (one per disk vertex, by vertex index).
 // face_l2 / face_linf are normalized like the mesh values. Throws std::invalid_argument when

@@ -30,9 +30,8 @@ std::vector<double> vertex_stretch(const Mesh& disk, const std::vector<Vec2>& uv
     }
     if (k != 3) throw std::invalid_argument("vertex_stretch: face is not a triangle");
     const auto& M = disk;
-    const TriangleStretch t =
-        triangle_stretch(M.point(M.vertex_handle(idx[0])), M.point(M.vertex_handle(idx[1])),
-                         M.point(M.vertex_handle(idx[2])), uv[idx[0]], uv[idx[1]], uv[idx[2]]);
+    const TriangleStretch t = triangle_stretch(M.point(M.vertex_handle(idx[0])), M.point(M.vertex_handle(idx[1])),
+                                               M.point(M.vertex_handle(idx[2])), uv[idx[0]], uv[idx[1]], uv[idx[2]]);
     sum_a2 += std::abs(t.area2d);
     if (t.degenerate3d || t.flipped) continue;
     sum_a3 += t.area3d;
@@ -90,11 +89,10 @@ void run_stretch_reweighting(const Mesh& disk, FixedBoundarySolver& solver, std:
 }  // namespace detail
 
 ParamResult parameterize_stretch_minimizing(const Mesh& disk, const std::vector<int>& boundary_loop,
-                                            const std::vector<int>& input_vertex,
-                                            const ParamOptions& options, const Progress& progress) {
+                                            const std::vector<int>& input_vertex, const ParamOptions& options,
+                                            const Progress& progress) {
   if (!(options.eta >= 0)) throw std::invalid_argument("stretch minimizing: eta must be >= 0");
-  if (options.max_iterations < 0)
-    throw std::invalid_argument("stretch minimizing: max_iterations must be >= 0");
+  if (options.max_iterations < 0) throw std::invalid_argument("stretch minimizing: max_iterations must be >= 0");
   // Hook: the optimized boundary runs the same iteration with sliding boundary vertices.
   if (options.boundary == BoundaryPlacement::Optimized) {
     SlidingBoundaryOptions sliding;

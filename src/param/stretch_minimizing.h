@@ -38,9 +38,9 @@ struct ParamOptions {
   // The fixed boundary (boundary_map.h): square or circle, bulged dividing edges and the sides'
   // sagitta (square only).
   BoundaryMapOptions boundary_map;
-  double eta = 1.0;                  // exponent of the reweighting
-  int max_iterations = 30;           // reweighting solves after the mean-value one (0: mean-value only)
-  FixedBoundarySolverOptions solver; // the linear backend of every solve
+  double eta = 1.0;                   // exponent of the reweighting
+  int max_iterations = 30;            // reweighting solves after the mean-value one (0: mean-value only)
+  FixedBoundarySolverOptions solver;  // the linear backend of every solve
   // Optimized: parameterize_sliding_boundary() with these options (boundary_map's shape only).
   BoundaryPlacement boundary = BoundaryPlacement::Arc;
 };
@@ -49,8 +49,7 @@ struct ParamOptions {
 // the rejected rise), best_iteration = index in l2_history of the kept map (0 = mean-value),
 // l2_history = normalized L2 of the mean-value map and of every reweighting solve.
 ParamResult parameterize_stretch_minimizing(const Mesh& disk, const std::vector<int>& boundary_loop,
-                                            const std::vector<int>& input_vertex,
-                                            const ParamOptions& options = {},
+                                            const std::vector<int>& input_vertex, const ParamOptions& options = {},
                                             const Progress& progress = {});
 
 // Per-vertex stretch sigma(v) of the formula above, normalized, from the current UVs; flipped and

@@ -18,7 +18,7 @@ struct TwoColumnBicgstabOptions {
 };
 
 struct TwoColumnBicgstabResult {
-  int iterations = 0;          // of the slower column
+  int iterations = 0;            // of the slower column
   double relative_residual = 0;  // the larger of the two, |b - A x| / |b|
   bool converged = false;
 };

@@ -22,21 +22,21 @@
 namespace hcut {
 
 struct CutAugmentationOptions {
-  ParamOptions param;   // the parameterization that measures each step (its shape and boundary)
-  int max_steps = 12;   // paths added at most
+  ParamOptions param;      // the parameterization that measures each step (its shape and boundary)
+  int max_steps = 12;      // paths added at most
   int tries_per_step = 3;  // candidate vertices tried per step before stopping
 };
 
 struct CutAugmentationResult {
-  CutGraph cut;                    // the kept cut (the input cut when no step lowered L2)
-  DiskMesh disk;                   // that cut opened
+  CutGraph cut;   // the kept cut (the input cut when no step lowered L2)
+  DiskMesh disk;  // that cut opened
   DiskCheck disk_check;
-  ParamResult param;               // its parameterization
-  int steps = 0;                   // paths kept
-  std::vector<double> l2_per_step; // L2 of the input cut's map, then after each kept step
-                                   // (steps + 1 values, falling; the last is param's)
-  std::vector<double> l2_tried;    // L2 of every augmented cut tried, kept or not, in order
-  std::vector<int> added_vertices; // the vertex each kept path reaches (mesh indices)
+  ParamResult param;                // its parameterization
+  int steps = 0;                    // paths kept
+  std::vector<double> l2_per_step;  // L2 of the input cut's map, then after each kept step
+                                    // (steps + 1 values, falling; the last is param's)
+  std::vector<double> l2_tried;     // L2 of every augmented cut tried, kept or not, in order
+  std::vector<int> added_vertices;  // the vertex each kept path reaches (mesh indices)
 };
 
 CutAugmentationResult augment_cut_until_stretch_stops_falling(const Mesh& mesh, const CutGraph& cut,

@@ -339,8 +339,11 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
     for (int i = 0; i < N - 1; ++i) {
       const std::size_t p00 = static_cast<std::size_t>(j) * N + i, p10 = p00 + 1, p01 = p00 + N, p11 = p01 + 1;
       const bool left = i == 0, right = i == N - 2, bottom = j == 0, top = j == N - 2;
-      const int corner_sample = bottom && left ? 0 : bottom && right ? N - 1 : top && right ? 2 * (N - 1)
-                              : top && left    ? 3 * (N - 1) : -1;
+      const int corner_sample = bottom && left    ? 0
+                                : bottom && right ? N - 1
+                                : top && right    ? 2 * (N - 1)
+                                : top && left     ? 3 * (N - 1)
+                                                  : -1;
       if (corner_sample >= 0) {
         // The cell's one interior grid vertex fans over the two boundary edges at the corner.
         const std::size_t inner = bottom && left ? p11 : bottom && right ? p01 : top && right ? p00 : p10;

@@ -43,10 +43,10 @@ struct GeometryImageOptions {
 
 struct GeometryImage {
   int size = 0;
-  std::vector<Vec3> position;   // N * N samples, row-major by j (v) then i (u): position[j * N + i]
+  std::vector<Vec3> position;               // N * N samples, row-major by j (v) then i (u): position[j * N + i]
   Vec3 box_min{0, 0, 0}, box_max{0, 0, 0};  // bounding box of the samples
-  Mesh remesh;                  // the stitched grid (vertices: interior samples, then cut points)
-  int stitched_points = 0;      // points of the cut in the remesh (welded boundary samples)
+  Mesh remesh;                              // the stitched grid (vertices: interior samples, then cut points)
+  int stitched_points = 0;                  // points of the cut in the remesh (welded boundary samples)
 };
 
 // True for 65, 129, 257, 513, 1025.

@@ -95,9 +95,7 @@ class TriangleGrid {
     for (int a = 0; a < 3; ++a) c[a] = std::clamp(static_cast<int>((p[a] - lo_[a]) / cell_), 0, dims_[a] - 1);
     return c;
   }
-  std::size_t index(int x, int y, int z) const {
-    return (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x;
-  }
+  std::size_t index(int x, int y, int z) const { return (static_cast<std::size_t>(z) * dims_[1] + y) * dims_[0] + x; }
 
   std::vector<std::array<Vec3, 3>> tri_;
   Vec3 lo_, hi_;
@@ -113,7 +111,8 @@ double one_sided(const Mesh& from, const TriangleGrid& to, bool edge_midpoints) 
   if (edge_midpoints)
     for (auto e : from.edges()) {
       const auto h = from.halfedge_handle(e, 0);
-      worst = std::max(worst, to.distance((from.point(from.from_vertex_handle(h)) + from.point(from.to_vertex_handle(h))) / 2));
+      worst = std::max(
+          worst, to.distance((from.point(from.from_vertex_handle(h)) + from.point(from.to_vertex_handle(h))) / 2));
     }
   for (auto f : from.faces()) {
     Vec3 c(0, 0, 0);

@@ -127,8 +127,8 @@ MethodResult run_method(const PipelineResult& r, const MeshConnectivity& connect
   Stopwatch param_clock;
   auto parameterize = [&](BoundaryShape shape, const char* step) {
     progress.report(step, 0.0);
-    return parameterize_stretch_minimizing(m.disk.mesh, m.disk.boundary_loop, m.disk.input_vertex,
-                                           param_options(shape), progress);
+    return parameterize_stretch_minimizing(m.disk.mesh, m.disk.boundary_loop, m.disk.input_vertex, param_options(shape),
+                                           progress);
   };
   if (o.param_square && !m.square) m.square = parameterize(BoundaryShape::Square, "parameterize (square)");
   if (o.param_circle && !m.circle) m.circle = parameterize(BoundaryShape::Circle, "parameterize (circle)");
@@ -151,8 +151,7 @@ bool component_is_whole_mesh(const Mesh& mesh, int vertex) {
   const ComponentLabels labels = label_components(mesh);
   const int c = labels.vertex[vertex];
   if (c < 0) throw InputError("vertex " + std::to_string(vertex) + " is used by no face (it is part of no component)");
-  return labels.count == 1 &&
-         std::all_of(labels.vertex.begin(), labels.vertex.end(), [c](int l) { return l == c; });
+  return labels.count == 1 && std::all_of(labels.vertex.begin(), labels.vertex.end(), [c](int l) { return l == c; });
 }
 
 void set_identity_maps(PipelineResult& r) {
@@ -251,8 +250,8 @@ bool parse_cut_method(const std::string& name, CutMethod& method) {
 }
 
 const MethodResult* PipelineResult::method(CutMethod m) const {
-  const std::optional<MethodResult>* slot = m == CutMethod::Gu2002     ? &gu2002
-                                            : m == CutMethod::Crossing ? &crossing
+  const std::optional<MethodResult>* slot = m == CutMethod::Gu2002       ? &gu2002
+                                            : m == CutMethod::Crossing   ? &crossing
                                             : m == CutMethod::TreeCotree ? &tree_cotree
                                                                          : &greedy_basis;
   return slot->has_value() ? &**slot : nullptr;
@@ -273,7 +272,8 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o, const P
   return r;
 }
 
-PipelineResult run_pipeline(const std::function<Mesh()>& make_input, const PipelineOptions& o, const Progress& progress) {
+PipelineResult run_pipeline(const std::function<Mesh()>& make_input, const PipelineOptions& o,
+                            const Progress& progress) {
   PipelineResult r(make_input);
   check_source(static_cast<int>(r.mesh.n_vertices()), o.source);
   if (component_is_whole_mesh(r.mesh, o.source)) {

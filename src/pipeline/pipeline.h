@@ -33,7 +33,7 @@ bool parse_cut_method(const std::string& name, CutMethod& method);
 enum class ClassRule { Paper, Locus };  // which crossing-edge detector the crossing method uses
 
 struct PipelineOptions {
-  int source = 0;                        // v_s, an input vertex index
+  int source = 0;  // v_s, an input vertex index
   bool run_gu2002 = false;
   bool run_crossing = true;
   bool run_tree_cotree = false;
@@ -41,10 +41,10 @@ struct PipelineOptions {
   CutDistances distances = CutDistances::Graph;  // greedy-basis's tree; tree-cotree's unless breadth-first
   bool tree_cotree_breadth_first = false;        // tree-cotree's primal tree by hop count (as BFF builds it)
   ClassRule classes = ClassRule::Paper;
-  bool shorten = true;                   // loop shortening after pruning
+  bool shorten = true;  // loop shortening after pruning
   bool param_square = false;
   bool param_circle = false;
-  bool compute_homology = true;          // h1_red / h1_rho of the edge classes
+  bool compute_homology = true;                         // h1_red / h1_rho of the edge classes
   BoundaryPlacement boundary = BoundaryPlacement::Arc;  // of every parameterization (sliding_boundary.h)
   // Gu et al. 2002's cut augmentation after shortening (cut_augmentation.h), measured with the
   // square map (the circle's when only param_circle is set) on the arc boundary, whatever
@@ -68,16 +68,16 @@ struct MethodResult {
   CutGraph cut;                    // final cut graph (includes input boundary edges)
   double length_before = 0;        // cut length before / after shortening
   double length = 0;
-  DiskMesh disk;                   // verified disk
+  DiskMesh disk;  // verified disk
   DiskCheck disk_check;
   std::optional<ParamResult> square, circle;
-  std::vector<double> loops;       // greedy-basis: the loop lengths d(u) + |uv| + d(v), shortest first
-  bool augmented = false;          // cut augmentation ran (cut, disk and maps are then its result)
-  int augment_steps = 0;           // paths it kept
-  std::vector<double> augment_l2;  // its l2_per_step (cut_augmentation.h), arc boundary
-  int augment_tries = 0;           // augmented cuts it parameterized
+  std::vector<double> loops;         // greedy-basis: the loop lengths d(u) + |uv| + d(v), shortest first
+  bool augmented = false;            // cut augmentation ran (cut, disk and maps are then its result)
+  int augment_steps = 0;             // paths it kept
+  std::vector<double> augment_l2;    // its l2_per_step (cut_augmentation.h), arc boundary
+  int augment_tries = 0;             // augmented cuts it parameterized
   double length_before_augment = 0;  // cut length after shortening, before augmentation
-  StepTimes time;                  // geodesic time is the shared field's
+  StepTimes time;                    // geodesic time is the shared field's
 };
 
 struct PipelineResult {
@@ -87,16 +87,16 @@ struct PipelineResult {
 
   // The component of the input that holds v_s (the whole input when it is connected).
   Mesh mesh;
-  std::vector<int> input_vertex;   // mesh vertex -> input vertex index
-  std::vector<int> input_face;     // mesh face -> input face index
-  int source = -1;                 // v_s in `mesh` numbering
+  std::vector<int> input_vertex;  // mesh vertex -> input vertex index
+  std::vector<int> input_face;    // mesh face -> input face index
+  int source = -1;                // v_s in `mesh` numbering
   int genus = 0;
   int boundary_loops = 0;
 
-  GeodesicField field;             // shared by both methods
-  bool field_reused = false;       // options.field was used (geodesic_time then ~0)
+  GeodesicField field;        // shared by both methods
+  bool field_reused = false;  // options.field was used (geodesic_time then ~0)
   double geodesic_time = 0;
-  EdgeClasses classes;             // paper or locus rule, as requested
+  EdgeClasses classes;  // paper or locus rule, as requested
   double classify_time = 0;
   std::optional<MethodResult> gu2002, crossing, tree_cotree, greedy_basis;
 
@@ -112,7 +112,7 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& options, c
 // has no move, only copies); otherwise v_s's component replaces it. How the Python module runs
 // on the mesh it builds from numpy arrays. Throws what make_input and run_pipeline throw.
 PipelineResult run_pipeline(const std::function<Mesh()>& make_input, const PipelineOptions& options,
-                    const Progress& progress = {});
+                            const Progress& progress = {});
 
 // The edges flagged in `flags` (one flag per edge of r.mesh) in input vertex indices, each edge
 // once as [min, max], sorted: how the CLI's JSON and the Python module report edge sets.

@@ -20,22 +20,22 @@
 namespace hcut {
 
 struct SourceSearchOptions {
-  int candidates = 8;        // K (fewer when the component has fewer vertices)
-  int jobs = 1;              // candidates run in parallel
+  int candidates = 8;  // K (fewer when the component has fewer vertices)
+  int jobs = 1;        // candidates run in parallel
   // Everything but the source: which methods run, boundary, augmentation. param_square is forced on.
   PipelineOptions pipeline;
 };
 
 struct SourceCandidate {
-  int source = -1;                 // input vertex index
-  std::vector<double> l2;          // square L2 per method of SourceSearchResult::methods (+inf on error)
-  std::string error;               // empty unless the pipeline failed on this source
+  int source = -1;         // input vertex index
+  std::vector<double> l2;  // square L2 per method of SourceSearchResult::methods (+inf on error)
+  std::string error;       // empty unless the pipeline failed on this source
 };
 
 struct SourceSearchResult {
-  std::vector<CutMethod> methods;        // the methods run, in CutMethod order
+  std::vector<CutMethod> methods;           // the methods run, in CutMethod order
   std::vector<SourceCandidate> candidates;  // in sampling order
-  std::vector<int> best;                 // per method: index in candidates of the lowest square L2
+  std::vector<int> best;                    // per method: index in candidates of the lowest square L2
 };
 
 SourceSearchResult search_source(const Mesh& input, const SourceSearchOptions& options, const Progress& progress = {});

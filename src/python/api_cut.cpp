@@ -17,18 +17,18 @@ struct CutResult {
   double cut_length = 0, cut_length_before_shortening = 0;
   int disk_vertices = 0, disk_faces = 0, disk_euler = 0, boundary_loops = 0;
   py::object l2 = py::none(), linf = py::none(), flipped = py::none(), iterations = py::none();
-  std::string boundary = "arc";                 // with a parameterization: "arc" or "optimized"
+  std::string boundary = "arc";  // with a parameterization: "arc" or "optimized"
   int bulged_chords = 0;
-  py::list l2_history;                          // normalized L2 of every solve, as the CLI prints it
+  py::list l2_history;  // normalized L2 of every solve, as the CLI prints it
   py::dict classes, time_s;
-  py::array_t<int32_t> cut_edges;               // (k, 2) input vertex indices
-  py::array_t<double> disk_V;                   // (n_disk, 3)
-  py::array_t<int32_t> disk_F;                  // (m, 3), disk face i from input face disk_face_to_input[i]
-  py::array_t<int32_t> disk_to_input;           // (n_disk,) input vertex of each disk vertex
-  py::array_t<int32_t> disk_face_to_input;      // (m,)
-  py::object uv = py::none();                   // (n_disk, 2), None without a parameterization
-  py::object face_stretch = py::none();         // (m,) normalized L2 per disk face
-  py::object face_stretch_linf = py::none();    // (m,) normalized Linf per disk face
+  py::array_t<int32_t> cut_edges;             // (k, 2) input vertex indices
+  py::array_t<double> disk_V;                 // (n_disk, 3)
+  py::array_t<int32_t> disk_F;                // (m, 3), disk face i from input face disk_face_to_input[i]
+  py::array_t<int32_t> disk_to_input;         // (n_disk,) input vertex of each disk vertex
+  py::array_t<int32_t> disk_face_to_input;    // (m,)
+  py::object uv = py::none();                 // (n_disk, 2), None without a parameterization
+  py::object face_stretch = py::none();       // (m,) normalized L2 per disk face
+  py::object face_stretch_linf = py::none();  // (m,) normalized Linf per disk face
 
   // The CLI's JSON object (NOTES.md §2), as Python dicts and lists.
   py::dict as_json() const {
@@ -147,17 +147,17 @@ void bind_cut(py::module_& m) {
       .def("as_json", &CutResult::as_json, "the object `hcut cut --json` prints for the same call")
       .def("__repr__", [](const CutResult& c) {
         std::string s = "<hcut.CutResult " + c.method + " source=" + std::to_string(c.source) +
-                        " genus=" + std::to_string(c.genus) + " cut_edges=" +
-                        std::to_string(c.cut_edges.shape(0)) + " disk_euler=" + std::to_string(c.disk_euler);
+                        " genus=" + std::to_string(c.genus) + " cut_edges=" + std::to_string(c.cut_edges.shape(0)) +
+                        " disk_euler=" + std::to_string(c.disk_euler);
         if (!c.l2.is_none()) s += " l2=" + py::str(c.l2).cast<std::string>();
         return s + ">";
       });
 
   m.def(
       "cut",
-      [](const py::object& V, const py::object& F, long long source, const std::string& method,
-         const py::object& param, const std::string& classes, bool shorten, bool homology,
-         const py::object& progress, const py::object& cancel) {
+      [](const py::object& V, const py::object& F, long long source, const std::string& method, const py::object& param,
+         const std::string& classes, bool shorten, bool homology, const py::object& progress,
+         const py::object& cancel) {
         const MeshArrays arrays(V, F, "hcut.cut");
         arrays.check_source(source);
         if (method != "gu2002" && method != "crossing")

@@ -54,8 +54,10 @@ std::shared_ptr<FieldOnMesh> compute_field(const py::object& V, const py::object
 // The isoline values: one number or a sequence of numbers.
 std::vector<double> isoline_values(const py::object& values) {
   std::vector<double> out;
-  if (py::isinstance<py::float_>(values) || py::isinstance<py::int_>(values)) out.push_back(values.cast<double>());
-  else out = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(values).cast<std::vector<double>>();
+  if (py::isinstance<py::float_>(values) || py::isinstance<py::int_>(values))
+    out.push_back(values.cast<double>());
+  else
+    out = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(values).cast<std::vector<double>>();
   for (double v : out)
     if (!std::isfinite(v)) throw py::value_error("hcut.isolines: values must be finite numbers");
   return out;
@@ -94,14 +96,16 @@ void bind_geodesic(py::module_& m) {
                                                         "The whole window field of hcut.geodesic_field "
                                                         "(for exact isolines).")
       .def_property_readonly("source", [](const FieldOnMesh& f) { return f.field.source; })
-      .def_property_readonly("distances", [](const FieldOnMesh& f) { return to_array(f.field.vertex_distance); },
-                             "per-vertex distances (float64, +inf where not reached)")
-      .def_property_readonly("windows", [](const FieldOnMesh& f) { return f.field.windows.size(); },
-                             "number of windows kept on the edges")
+      .def_property_readonly(
+          "distances", [](const FieldOnMesh& f) { return to_array(f.field.vertex_distance); },
+          "per-vertex distances (float64, +inf where not reached)")
+      .def_property_readonly(
+          "windows", [](const FieldOnMesh& f) { return f.field.windows.size(); }, "number of windows kept on the edges")
       .def_property_readonly("exact", [](const FieldOnMesh& f) { return f.field.merge_tolerance == 0; })
       .def("__repr__", [](const FieldOnMesh& f) {
-        return "<hcut.GeodesicField source=" + std::to_string(f.field.source) + " vertices=" +
-               std::to_string(f.field.vertex_distance.size()) + " windows=" + std::to_string(f.field.windows.size()) +
+        return "<hcut.GeodesicField source=" + std::to_string(f.field.source) +
+               " vertices=" + std::to_string(f.field.vertex_distance.size()) +
+               " windows=" + std::to_string(f.field.windows.size()) +
                (f.field.merge_tolerance == 0 ? " exact>" : " approximate>");
       });
 
@@ -109,8 +113,8 @@ void bind_geodesic(py::module_& m) {
       "geodesic",
       [](const py::object& V, const py::object& F, long long source, const py::object& approximate,
          const py::object& progress, const py::object& cancel) {
-        return take_array(
-            std::move(compute_field(V, F, source, approximate, progress, cancel, "hcut.geodesic")->field.vertex_distance));
+        return take_array(std::move(
+            compute_field(V, F, source, approximate, progress, cancel, "hcut.geodesic")->field.vertex_distance));
       },
       py::arg("V"), py::arg("F"), py::arg("source"), py::arg("approximate") = py::none(), py::kw_only(),
       py::arg("progress") = py::none(), py::arg("cancel") = py::none(),
@@ -143,7 +147,8 @@ diagonal per merge (the CLI's --approximate T). Same values as `hcut geodesic --
               [&](const Progress&) {
                 if (!same_mesh(arrays.build(&report), field->mesh))
                   throw std::invalid_argument("hcut.isolines: the field was computed on another mesh than (V, F)");
-                for (std::size_t i = 0; i < vs.size(); ++i) lines[i] = geodesic_isolines(field->mesh, field->field, vs[i]);
+                for (std::size_t i = 0; i < vs.size(); ++i)
+                  lines[i] = geodesic_isolines(field->mesh, field->field, vs[i]);
               },
               py::none(), py::none());
         } else {

@@ -16,10 +16,10 @@ namespace hcut::python {
 
 namespace py = pybind11;
 
-void bind_load(py::module_& m);            // api_load.cpp: hcut.load
-void bind_geodesic(py::module_& m);        // api_geodesic.cpp: hcut.geodesic, geodesic_field, isolines
-void bind_edge_classes(py::module_& m);    // api_edge_classes.cpp: hcut.edge_classes
-void bind_cut(py::module_& m);             // api_cut.cpp: hcut.cut, CutResult
+void bind_load(py::module_& m);          // api_load.cpp: hcut.load
+void bind_geodesic(py::module_& m);      // api_geodesic.cpp: hcut.geodesic, geodesic_field, isolines
+void bind_edge_classes(py::module_& m);  // api_edge_classes.cpp: hcut.edge_classes
+void bind_cut(py::module_& m);           // api_cut.cpp: hcut.cut, CutResult
 
 // The edges flagged in `flags` (per edge of r.mesh) as a (k x 2) int32 array of input vertex
 // indices, each edge once as [min, max], rows sorted: the CLI's edge lists.
@@ -33,6 +33,6 @@ class MeshArrays;
 // between (the PipelineResult is made in place on the heap: moving a PipelineResult copies its OpenMesh mesh).
 // Runs without the GIL, on run_interruptible's worker.
 std::unique_ptr<PipelineResult> run_on_arrays(const MeshArrays& arrays, const PipelineOptions& options,
-                                      const Progress& progress, LoadReport& report);
+                                              const Progress& progress, LoadReport& report);
 
 }  // namespace hcut::python

@@ -24,10 +24,10 @@ struct CallState {
   std::condition_variable finished;
   bool done = false;
   std::exception_ptr error;
-  std::string step;       // latest progress report
+  std::string step;  // latest progress report
   double fraction = 0;
   bool new_progress = false;
-  CancelToken cancel;     // set by the waiting thread; the engine polls it
+  CancelToken cancel;  // set by the waiting thread; the engine polls it
 };
 
 // The work on a kept worker thread; this thread waits without the GIL and wakes every 50 ms for
@@ -99,7 +99,6 @@ void run_on_worker(const std::function<void(const Progress&)>& work, const py::o
   if (state.error) std::rethrow_exception(state.error);
 }
 
-
 // The SIGINT handler of a call running on the main thread: cancels the call's token (an atomic
 // store, safe in a signal handler) and remembers that Ctrl-C came.
 std::atomic<CancelToken*> interrupt_target{nullptr};
@@ -121,8 +120,8 @@ bool on_main_thread() {
 bool sigint_is_pythons_default() {
   const py::module_ signal = py::module_::import("signal");
   const py::object handler = signal.attr("getsignal")(SIGINT);
-  return handler.is_none() || handler.is(signal.attr("default_int_handler")) ||
-         handler.equal(signal.attr("SIG_IGN")) || handler.equal(signal.attr("SIG_DFL"));
+  return handler.is_none() || handler.is(signal.attr("default_int_handler")) || handler.equal(signal.attr("SIG_IGN")) ||
+         handler.equal(signal.attr("SIG_DFL"));
 }
 
 // While installed, Ctrl-C cancels `token` instead of reaching Python's handler, which restore()
@@ -232,7 +231,8 @@ void run_interruptible(const std::function<void(const Progress&)>& work, const p
   // both. Otherwise the work runs here.
   if (!cancel.is_none() || !sigint_is_pythons_default())
     run_on_worker(work, progress, cancel.is_none() ? nullptr : cancel.cast<const CancelToken*>());
-  else run_here(work, progress);
+  else
+    run_here(work, progress);
 }
 
 }  // namespace hcut::python

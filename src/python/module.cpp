@@ -23,8 +23,9 @@ py::array_t<int32_t> input_edge_array(const PipelineResult& r, const std::vector
 }
 
 std::unique_ptr<PipelineResult> run_on_arrays(const MeshArrays& arrays, const PipelineOptions& options,
-                                      const Progress& progress, LoadReport& report) {
-  return std::unique_ptr<PipelineResult>(new PipelineResult(run_pipeline([&] { return arrays.build(&report); }, options, progress)));
+                                              const Progress& progress, LoadReport& report) {
+  return std::unique_ptr<PipelineResult>(
+      new PipelineResult(run_pipeline([&] { return arrays.build(&report); }, options, progress)));
 }
 
 }  // namespace hcut::python

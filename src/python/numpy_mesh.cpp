@@ -35,8 +35,8 @@ void check_n_by_3(const py::array& a, const char* function, const char* name, co
     throw py::value_error(std::string(function) + ": " + name + " must have shape (" + rows + ", 3), got " +
                           shape_text(a));
   if (a.shape(0) > std::numeric_limits<int>::max() / 4)
-    throw py::value_error(std::string(function) + ": " + name + " has too many rows (" +
-                          std::to_string(a.shape(0)) + ")");
+    throw py::value_error(std::string(function) + ": " + name + " has too many rows (" + std::to_string(a.shape(0)) +
+                          ")");
 }
 
 }  // namespace
@@ -48,8 +48,7 @@ MeshArrays::MeshArrays(const py::object& V, const py::object& F, const char* fun
     throw py::type_error(std::string(function) + ": V must be a float64 (or float32) array, got dtype " +
                          dtype_text(V_));
   if (!py::isinstance<py::array_t<int32_t>>(F_) && !py::isinstance<py::array_t<int64_t>>(F_))
-    throw py::type_error(std::string(function) + ": F must be an int32 (or int64) array, got dtype " +
-                         dtype_text(F_));
+    throw py::type_error(std::string(function) + ": F must be an int32 (or int64) array, got dtype " + dtype_text(F_));
   check_n_by_3(V_, function, "V", "n");
   check_n_by_3(F_, function, "F", "m");
   n_vertices_ = static_cast<int>(V_.shape(0));
@@ -83,8 +82,8 @@ Mesh MeshArrays::build(LoadReport* report) const {
 
 void MeshArrays::check_source(long long source) const {
   if (source < 0 || source >= n_vertices_)
-    throw InputError(std::string(function_) + ": source vertex " + std::to_string(source) +
-                     " out of range (V has " + std::to_string(n_vertices_) + " vertices)");
+    throw InputError(std::string(function_) + ": source vertex " + std::to_string(source) + " out of range (V has " +
+                     std::to_string(n_vertices_) + " vertices)");
 }
 
 void warn_repairs(const LoadReport& report) {

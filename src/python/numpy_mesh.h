@@ -54,8 +54,8 @@ template <typename T>
 py::array_t<T> take_array(std::vector<T>&& values) {
   auto* owned = new std::vector<T>(std::move(values));
   const py::capsule base(owned, [](void* p) { delete static_cast<std::vector<T>*>(p); });
-  return py::array_t<T>({static_cast<py::ssize_t>(owned->size())}, {static_cast<py::ssize_t>(sizeof(T))},
-                        owned->data(), base);
+  return py::array_t<T>({static_cast<py::ssize_t>(owned->size())}, {static_cast<py::ssize_t>(sizeof(T))}, owned->data(),
+                        base);
 }
 // UV coordinates as an (n, 2) float64 array over the vector's storage, without a copy.
 py::array_t<double> take_uv_array(std::vector<Vec2>&& uv);

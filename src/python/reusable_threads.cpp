@@ -43,8 +43,10 @@ void run_on_reusable_thread(std::function<void()> job) {
   ThreadPool& p = pool();
   std::lock_guard<std::mutex> lock(p.mutex);
   p.jobs.push_back(std::move(job));
-  if (p.jobs.size() > p.waiting) std::thread([&p] { p.work(); }).detach();
-  else p.job_ready.notify_one();
+  if (p.jobs.size() > p.waiting)
+    std::thread([&p] { p.work(); }).detach();
+  else
+    p.job_ready.notify_one();
 }
 
 }  // namespace hcut::python

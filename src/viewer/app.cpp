@@ -110,8 +110,8 @@ void App::request_open(const std::string& path) {
   // The pick benchmark starts from no field (every pick is a fresh click).
   if (!(options_.benchmark_frames > 0 && !options_.source) && !options_.benchmark_pick)
     r.source = options_.source.value_or(0);
-  r.run_methods = options_.headless() ? options_.method != ViewMethod::Field || options_.view == ViewKind::UV
-                                      : ui_.auto_cuts;
+  r.run_methods =
+      options_.headless() ? options_.method != ViewMethod::Field || options_.view == ViewKind::UV : ui_.auto_cuts;
   r.classes = ui_.locus_classes ? ClassRule::Locus : ClassRule::Paper;
   r.methods = ui_.slot_method;
   r.distances = tree_distances(ui_);
@@ -277,8 +277,10 @@ int App::run_interactive() {
   int fps_frames = 0;
   while (!glfwWindowShouldClose(window_)) {
     // Idle: wait for events (with a timeout so progress bars still move); busy: keep drawing.
-    if (worker_.busy() || ImGui::IsMouseDragging(0) || ImGui::IsMouseDragging(1)) glfwPollEvents();
-    else glfwWaitEventsTimeout(0.1);
+    if (worker_.busy() || ImGui::IsMouseDragging(0) || ImGui::IsMouseDragging(1))
+      glfwPollEvents();
+    else
+      glfwWaitEventsTimeout(0.1);
     poll_worker();
     {
       const bool busy = worker_.busy();

@@ -134,7 +134,7 @@ class App {
 
   SceneWorker worker_;
   std::shared_ptr<const SceneData> scene_;
-  std::string job_path_;            // file of the running job (for error messages)
+  std::string job_path_;  // file of the running job (for error messages)
   uint64_t job_id_ = 0;
 
   std::unique_ptr<Renderer> renderer_;
@@ -148,40 +148,41 @@ class App {
   // moves a camera.
   bool camera_touched_ = false;
   double fit_aspect_ = 0;
-  int hover_view_ = 0;              // the view under the mouse (index into the layout)
+  int hover_view_ = 0;  // the view under the mouse (index into the layout)
   std::optional<SurfaceProbe> hover_probe_;
-  std::optional<std::array<int, 2>> selected_edge_;  // a cut edge Shift+clicked: highlighted with its UV copies  // what the surface holds under a resting mouse
-  double mouse_moved_at_ = 0;       // glfwGetTime() of the last mouse motion
-  ScreenLayout layout_;             // this frame's layout (logical pixels), set by build_ui
-  bool sidebar_sized_ = false;      // the sidebar's first width is set; after that the user's resize wins
+  std::optional<std::array<int, 2>>
+      selected_edge_;  // a cut edge Shift+clicked: highlighted with its UV copies  // what the surface holds under a resting mouse
+  double mouse_moved_at_ = 0;   // glfwGetTime() of the last mouse motion
+  ScreenLayout layout_;         // this frame's layout (logical pixels), set by build_ui
+  bool sidebar_sized_ = false;  // the sidebar's first width is set; after that the user's resize wins
   FileBrowser browser_;
   RecentFiles recent_;
-  std::string error_message_;       // shown in the error popup
+  std::string error_message_;  // shown in the error popup
   bool error_pending_ = false;
-  bool error_from_job_ = false;     // the error is a failed load or computation (the popup says the old model stays)
-  JobStatus job_status_;            // the panel's job row: progress, then the outcome
-  ModelLoad model_load_;            // a new model is loading: the old v_s and its timings are not shown
-  KeyQueue keys_;                   // presses from GLFW's key callback
+  bool error_from_job_ = false;  // the error is a failed load or computation (the popup says the old model stays)
+  JobStatus job_status_;         // the panel's job row: progress, then the outcome
+  ModelLoad model_load_;         // a new model is loading: the old v_s and its timings are not shown
+  KeyQueue keys_;                // presses from GLFW's key callback
   struct Notice {
     std::string text, folder;
-    double until = 0;               // glfwGetTime() when it goes away
+    double until = 0;  // glfwGetTime() when it goes away
   } notice_;
   // What --ui-report writes: the panel's rectangle and scroll range, the info boxes, and the
   // controls that did not fit the panel's width.
   struct UiAudit {
-    bool all_open = false;          // every section opened (so every control is measured)
+    bool all_open = false;  // every section opened (so every control is measured)
     Rect panel;
     float panel_scroll_max = 0;
     float panel_content_h = 0;
     std::vector<Rect> info_boxes;
     std::vector<std::string> clipped;
-    std::string model_line;         // the panel's counts and genus row
-    bool fps_shown = false;         // the frame-rate line (a screenshot has none)
+    std::string model_line;  // the panel's counts and genus row
+    bool fps_shown = false;  // the frame-rate line (a screenshot has none)
   } audit_;
-  bool offscreen_frame_ = false;    // the frame being built goes to a screenshot
-  bool sidebar_drawn_ = false;      // this frame has the sidebar (with panels and not hidden)
+  bool offscreen_frame_ = false;  // the frame being built goes to a screenshot
+  bool sidebar_drawn_ = false;    // this frame has the sidebar (with panels and not hidden)
   int screenshots_requested_ = 0;
-  int reports_requested_ = 0;       // "Export report" presses, done after the frame
+  int reports_requested_ = 0;  // "Export report" presses, done after the frame
   std::vector<std::string> dropped_;
 
   // Click-to-isolines timing: from the click to the first frame that shows the new field.
@@ -189,7 +190,7 @@ class App {
   int pick_source_ = -1;
   double last_click_to_isolines_ms_ = -1;
   double fps_ = 0;
-  std::vector<uint8_t> pixels_;     // screenshot read-back, reused
+  std::vector<uint8_t> pixels_;  // screenshot read-back, reused
 
   friend void on_drop(GLFWwindow*, int, const char**);
   friend void on_key(GLFWwindow*, int, int, int, int);

@@ -128,7 +128,8 @@ int App::run_benchmark_frames() {
     const char* name;
     bool isolines, wireframe, panel, classes;
   };
-  const bool classes = ui_.show_class[kRed] || ui_.show_class[kGreen] || ui_.show_class[kBlue] || ui_.show_class[kYellow];
+  const bool classes =
+      ui_.show_class[kRed] || ui_.show_class[kGreen] || ui_.show_class[kBlue] || ui_.show_class[kYellow];
   const std::array<bool, 4> shown_classes = ui_.show_class;
   const Config configs[] = {{"isolines", true, false, true, false},
                             {"isolines + classes", true, false, true, true},
@@ -152,14 +153,16 @@ int App::run_benchmark_frames() {
     }
     glFinish();
     const double s = ms_since(t0) / 1000.0, cpu = process_cpu_s() - cpu0;
-    std::printf("benchmark: %s: %d faces, %dx%d, %d views, %s: %d frames orbiting in %.3f s: %.2f fps (%.1f ms/frame, "
-                "%.1f ms CPU/frame)\n",
-                m.path.c_str(), m.n_faces, fb_w, fb_h, layout_.count, cfg.name, options_.benchmark_frames, s,
-                options_.benchmark_frames / s, 1000.0 * s / options_.benchmark_frames,
-                1000.0 * cpu / options_.benchmark_frames);
+    std::printf(
+        "benchmark: %s: %d faces, %dx%d, %d views, %s: %d frames orbiting in %.3f s: %.2f fps (%.1f ms/frame, "
+        "%.1f ms CPU/frame)\n",
+        m.path.c_str(), m.n_faces, fb_w, fb_h, layout_.count, cfg.name, options_.benchmark_frames, s,
+        options_.benchmark_frames / s, 1000.0 * s / options_.benchmark_frames,
+        1000.0 * cpu / options_.benchmark_frames);
   }
-  std::printf("benchmark: %s: GPU buffers %.1f MB, %.1f bytes per face (surface, both methods' UV and stretch, lines)\n",
-              m.path.c_str(), gpu_->bytes() / 1e6, double(gpu_->bytes()) / std::max(m.n_faces, 1));
+  std::printf(
+      "benchmark: %s: GPU buffers %.1f MB, %.1f bytes per face (surface, both methods' UV and stretch, lines)\n",
+      m.path.c_str(), gpu_->bytes() / 1e6, double(gpu_->bytes()) / std::max(m.n_faces, 1));
   return 0;
 }
 
@@ -189,17 +192,18 @@ int App::run_benchmark_pick() {
     render_offscreen(w, h, 1.0f, false, pixels_);
     const double all = ms_since(t0);
     total.push_back(all);
-    std::printf("benchmark: pick v_s=%d: ray cast %.2f ms, geodesic job %.1f ms (geodesic %.1f ms), "
-                "upload+draw+readback %.1f ms, click-to-isolines %.1f ms\n",
-                v, pick_ms, compute_ms, 1000.0 * scene_->field->time_s, all - pick_ms - compute_ms, all);
+    std::printf(
+        "benchmark: pick v_s=%d: ray cast %.2f ms, geodesic job %.1f ms (geodesic %.1f ms), "
+        "upload+draw+readback %.1f ms, click-to-isolines %.1f ms\n",
+        v, pick_ms, compute_ms, 1000.0 * scene_->field->time_s, all - pick_ms - compute_ms, all);
   }
   if (total.empty()) {
     std::fprintf(stderr, "hcut-view: error: no pick hit the model\n");
     return 1;
   }
   std::sort(total.begin(), total.end());
-  std::printf("benchmark: %s: %d faces: median click-to-isolines %.1f ms over %zu picks\n",
-              scene_->model->path.c_str(), scene_->model->n_faces, total[total.size() / 2], total.size());
+  std::printf("benchmark: %s: %d faces: median click-to-isolines %.1f ms over %zu picks\n", scene_->model->path.c_str(),
+              scene_->model->n_faces, total[total.size() / 2], total.size());
   return 0;
 }
 
@@ -217,13 +221,13 @@ void App::export_report(const std::string& png_path, int width, int height, floa
   for (int i = 0; i < layout_.count; ++i) {
     const auto p = pixel_rect(layout_.views[i].area, scale);
     picture << (i ? ", " : "") << "[" << p[0] << ", " << p[1] << ", " << p[2] << ", " << p[3] << ", \""
-            << (layout_.views[i].uv ? "uv" : "3d") << "\", \"" << cut_method_name(ui_.slot_method[layout_.views[i].slot])
-            << "\"]";
+            << (layout_.views[i].uv ? "uv" : "3d") << "\", \""
+            << cut_method_name(ui_.slot_method[layout_.views[i].slot]) << "\"]";
   }
   picture << "]}";
-  const std::string json = report_json(*scene_->result, scene_->model->path, scene_->field->source, ui_.slot_method,
-                                       ui_.param_circle, ui_.locus_classes ? ClassRule::Locus : ClassRule::Paper,
-                                       picture.str());
+  const std::string json =
+      report_json(*scene_->result, scene_->model->path, scene_->field->source, ui_.slot_method, ui_.param_circle,
+                  ui_.locus_classes ? ClassRule::Locus : ClassRule::Paper, picture.str());
   write_png_atomically(png_path, width, height, pixels_);
   try {
     write_file_atomically(json_path, json);

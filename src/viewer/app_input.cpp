@@ -47,8 +47,10 @@ void App::handle_input() {
   hover_probe_.reset();
   if (!io.WantCaptureMouse && under >= 0 && !dragging && !view.uv && scene_ && scene_->model &&
       glfwGetTime() - mouse_moved_at_ > 0.35) {
-    const Ray ray = cameras_.camera(cam).ray_through_pixel(mx - view.area.x, my - view.area.y, view.area.w, view.area.h);
-    if (const auto hit = scene_->model->bvh.intersect(ray)) hover_probe_ = probe_surface(*scene_, *hit, ui_.slot_method);
+    const Ray ray =
+        cameras_.camera(cam).ray_through_pixel(mx - view.area.x, my - view.area.y, view.area.w, view.area.h);
+    if (const auto hit = scene_->model->bvh.intersect(ray))
+      hover_probe_ = probe_surface(*scene_, *hit, ui_.slot_method);
   }
   if (!io.WantCaptureMouse && in_view) {
     const double view_h = view.area.h;
@@ -61,13 +63,16 @@ void App::handle_input() {
     if (view.uv) {
       // The UV views share one pan and zoom.
       if (left_drag || other_drag) uv_camera_.offset += glm::dvec2(2.0 * d.x / view_h, -2.0 * d.y / view_h);
-      if (io.MouseWheel != 0.0f) uv_camera_.zoom = std::clamp(uv_camera_.zoom * std::pow(1.1, io.MouseWheel), 0.2, 50.0);
+      if (io.MouseWheel != 0.0f)
+        uv_camera_.zoom = std::clamp(uv_camera_.zoom * std::pow(1.1, io.MouseWheel), 0.2, 50.0);
     } else {
       Camera& c = cameras_.camera(cam);
       bool changed = false;
       if (left_drag) {
-        if (pan_mod) c.pan(d.x, d.y, view_h);
-        else c.orbit(d.x, d.y, view_h);
+        if (pan_mod)
+          c.pan(d.x, d.y, view_h);
+        else
+          c.orbit(d.x, d.y, view_h);
         changed = true;
       }
       if (other_drag) {
@@ -147,6 +152,5 @@ void App::apply_action(Action a, int cam) {
     case Action::ToggleHelp: ui_.show_help = !ui_.show_help; break;
   }
 }
-
 
 }  // namespace hcut::view

@@ -13,7 +13,8 @@ namespace hcut::view {
 namespace {
 // A legend entry: swatch and text, on this line when it fits, else on the next.
 void legend_item(const glm::vec3& colour, const char* text) {
-  const float w = 1.6f * ImGui::GetTextLineHeight() + ImGui::CalcTextSize(text).x + 2.0f * ImGui::GetStyle().ItemSpacing.x;
+  const float w =
+      1.6f * ImGui::GetTextLineHeight() + ImGui::CalcTextSize(text).x + 2.0f * ImGui::GetStyle().ItemSpacing.x;
   const float right = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + w;
   if (right <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
   swatch(colour);
@@ -42,7 +43,8 @@ void App::overlay_caption(const ViewCell& v, int index) {
   const MethodDisplay* md = v.slot >= 0 ? scene_->method(ui_.slot_method[v.slot]) : nullptr;
   if (v.slot >= 0) {
     swatch(palette::cut_colour(ui_.slot_method[v.slot], cb));
-    ImGui::Text("%s: %s", method_title(ui_.slot_method[v.slot]), v.uv ? (ui_.param_circle ? "UV map, circle" : "UV map, square") : "surface");
+    ImGui::Text("%s: %s", method_title(ui_.slot_method[v.slot]),
+                v.uv ? (ui_.param_circle ? "UV map, circle" : "UV map, square") : "surface");
   } else {
     ImGui::TextUnformatted("geodesic field");
   }
@@ -76,7 +78,7 @@ void App::overlay_caption(const ViewCell& v, int index) {
       else
         std::snprintf(text, sizeof text, "cut (thick, %s)", palette::cut_colour_name(ui_.slot_method[v.slot], cb));
       legend_item(ui_.cut_by_segment || ui_.layout == Layout::Grid ? palette::segment_colour(0, cb)
-                                                                    : palette::cut_colour(ui_.slot_method[v.slot], cb),
+                                                                   : palette::cut_colour(ui_.slot_method[v.slot], cb),
                   text);
     }
     static const char* kClassText[4] = {"green (thin)", "blue (thin)", "E~ (thin)", "E^ (thin)"};
@@ -118,7 +120,8 @@ void App::overlay_colour_bars() {
   ImGui::Begin("##colourbars", nullptr, kOverlayFlags | ImGuiWindowFlags_NoScrollbar);
   ImGui::SetWindowFontScale(overlay_font_scale());
   const int bars = (distance ? 1 : 0) + (stretch ? 1 : 0);
-  const float bar_h = std::min(260.0f, 0.6f * strip.h / std::max(bars, 1) - 3.0f * ImGui::GetTextLineHeightWithSpacing());
+  const float bar_h =
+      std::min(260.0f, 0.6f * strip.h / std::max(bars, 1) - 3.0f * ImGui::GetTextLineHeightWithSpacing());
   auto bar = [&](bool is_distance) {
     const float lo = is_distance ? 0.0f : 1.0f;
     const float hi = is_distance ? static_cast<float>(scene_->field->max_distance) : shared_stretch_top();

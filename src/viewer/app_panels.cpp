@@ -37,8 +37,9 @@ const char* const kMethodShort[4] = {"original", "crossing", "tree-cotree", "gre
 // The desktop's file manager on `folder` (xdg-open, detached: the shell backgrounds it and exits).
 // False when there is no xdg-open to ask.
 bool open_folder(const std::string& folder) {
-  const char* argv[] = {"sh", "-c", "command -v xdg-open >/dev/null || exit 1; xdg-open \"$1\" >/dev/null 2>&1 &",
-                        "sh", folder.c_str(), nullptr};
+  const char* argv[] = {
+      "sh", "-c",           "command -v xdg-open >/dev/null || exit 1; xdg-open \"$1\" >/dev/null 2>&1 &",
+      "sh", folder.c_str(), nullptr};
   pid_t pid = 0;
   if (posix_spawnp(&pid, "sh", nullptr, nullptr, const_cast<char* const*>(argv), environ) != 0) return false;
   int status = 0;
@@ -66,8 +67,10 @@ void App::build_ui(bool with_panels, float scale) {
   overlays();
   if (with_panels) {
     if (ui_.show_panel) {
-      if (ui_.sidebar_collapsed) sidebar_strip();
-      else panel_controls();
+      if (ui_.sidebar_collapsed)
+        sidebar_strip();
+      else
+        panel_controls();
     }
     if (ui_.show_help) panel_help();
     if (auto chosen = browser_.draw(&ui_.show_browser)) request_open(*chosen);
@@ -84,8 +87,10 @@ void App::hover_tooltip() {
   const SurfaceProbe& p = *hover_probe_;
   ImGui::BeginTooltip();
   ImGui::Text("vertex %d", p.vertex);
-  if (p.distance >= 0) ImGui::Text("geodesic distance %.6g", p.distance);
-  else if (scene_ && scene_->field) ImGui::TextUnformatted("not reached from v_s");
+  if (p.distance >= 0)
+    ImGui::Text("geodesic distance %.6g", p.distance);
+  else if (scene_ && scene_->field)
+    ImGui::TextUnformatted("not reached from v_s");
   ImGui::Text("edge %d-%d", p.edge[0], p.edge[1]);
   if (!p.edge_class.empty()) ImGui::Text("class: %s", p.edge_class.c_str());
   if (p.windows >= 0) ImGui::Text("windows on the edge: %d", p.windows);
@@ -126,8 +131,10 @@ void text_fitted(const std::string& text, bool disabled = false) {
   const float room = ImGui::GetContentRegionAvail().x;
   const std::string shown =
       elide_middle(text, room, [](std::string_view t) { return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x; });
-  if (disabled) ImGui::TextDisabled("%s", shown.c_str());
-  else ImGui::TextUnformatted(shown.c_str());
+  if (disabled)
+    ImGui::TextDisabled("%s", shown.c_str());
+  else
+    ImGui::TextUnformatted(shown.c_str());
   if (shown != text && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text.c_str());
 }
 
@@ -148,9 +155,7 @@ void flow(float next_w) {
   if (right <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
 }
 
-ImGuiTreeNodeFlags section_flags(bool open_by_default) {
-  return open_by_default ? ImGuiTreeNodeFlags_DefaultOpen : 0;
-}
+ImGuiTreeNodeFlags section_flags(bool open_by_default) { return open_by_default ? ImGuiTreeNodeFlags_DefaultOpen : 0; }
 }  // namespace
 
 void App::audit_fit(const char* what) {
@@ -186,11 +191,13 @@ void App::panel_controls() {
   // The frame rate goes in the title (measured in the window only: a screenshot has none).
   char title[64];
   audit_.fps_shown = !offscreen_frame_;
-  if (audit_.fps_shown) std::snprintf(title, sizeof title, "hcut-view   %.1f fps###panel", fps_);
-  else std::snprintf(title, sizeof title, "hcut-view###panel");
+  if (audit_.fps_shown)
+    std::snprintf(title, sizeof title, "hcut-view   %.1f fps###panel", fps_);
+  else
+    std::snprintf(title, sizeof title, "hcut-view###panel");
   const bool visible = ImGui::Begin(title, nullptr,
-                                    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
-                                        ImGuiWindowFlags_NoBringToFrontOnFocus);
+                                    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+                                        ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus);
   audit_.panel = {ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowWidth(), ImGui::GetWindowHeight()};
   if (!offscreen_frame_) ui_.sidebar_width = ImGui::GetWindowWidth();  // the user's resize, for the next layout
   if (!visible) {
@@ -266,8 +273,11 @@ void App::panel_controls() {
     // Always the same two rows (placeholders while there is nothing to say), so nothing below moves.
     const FieldDisplay* f = scene_ && model_load_.show_current_source() ? scene_->field.get() : nullptr;
     char line[160];
-    if (f) std::snprintf(line, sizeof line, "v_s = %d: max distance %.4g, %zu windows", f->source, f->max_distance, f->windows);
-    else std::snprintf(line, sizeof line, "v_s: none yet");
+    if (f)
+      std::snprintf(line, sizeof line, "v_s = %d: max distance %.4g, %zu windows", f->source, f->max_distance,
+                    f->windows);
+    else
+      std::snprintf(line, sizeof line, "v_s: none yet");
     text_fitted(line, !f);
     if (f) {
       int n = std::snprintf(line, sizeof line, "geodesic %.1f ms", 1000.0 * f->time_s);
@@ -281,10 +291,9 @@ void App::panel_controls() {
     // The job row: a bar with the step while a job runs, the outcome after.
     const float cancel_w = ImGui::CalcTextSize("Cancel").x + 2.0f * ImGui::GetStyle().FramePadding.x;
     const float bar_w = ImGui::GetContentRegionAvail().x - cancel_w - ImGui::GetStyle().ItemSpacing.x;
-    const std::string bar_text = elide_middle(job_status_.text(), bar_w - 2.0f * ImGui::GetStyle().FramePadding.x,
-                                              [](std::string_view t) {
-                                                return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x;
-                                              });
+    const std::string bar_text =
+        elide_middle(job_status_.text(), bar_w - 2.0f * ImGui::GetStyle().FramePadding.x,
+                     [](std::string_view t) { return ImGui::CalcTextSize(t.data(), t.data() + t.size()).x; });
     ImGui::ProgressBar(job_status_.running() ? job_status_.fraction() : 0.0f, ImVec2(bar_w, 0), bar_text.c_str());
     if (ImGui::IsItemHovered() && !job_status_.text().empty()) ImGui::SetTooltip("%s", job_status_.text().c_str());
     ImGui::SameLine();
@@ -308,7 +317,8 @@ void App::panel_controls() {
     if (shows_both_slots(ui_.layout)) {
       // Any two methods side by side, one combo per view, both on one row.
       const ImGuiStyle& st = ImGui::GetStyle();
-      const float labels = ImGui::CalcTextSize("left").x + ImGui::CalcTextSize("right").x + 2.0f * st.ItemInnerSpacing.x;
+      const float labels =
+          ImGui::CalcTextSize("left").x + ImGui::CalcTextSize("right").x + 2.0f * st.ItemInnerSpacing.x;
       const float w = std::max(40.0f, 0.5f * (ImGui::GetContentRegionAvail().x - st.ItemSpacing.x - labels) - 1.0f);
       for (int slot = 0; slot < 2; ++slot) {
         const char* label = slot == 0 ? "left" : "right";
@@ -344,7 +354,8 @@ void App::panel_controls() {
     // The tree of the reference cuts (hcut cut --distances), shown while one of them is in a view;
     // a change recomputes the cuts.
     bool tree_method = false;
-    for (CutMethod m : ui_.slot_method) tree_method = tree_method || m == CutMethod::TreeCotree || m == CutMethod::GreedyBasis;
+    for (CutMethod m : ui_.slot_method)
+      tree_method = tree_method || m == CutMethod::TreeCotree || m == CutMethod::GreedyBasis;
     if (tree_method) {
       static const char* trees[] = {"graph distances", "exact field"};
       int tree = ui_.tree_distances;
@@ -354,8 +365,9 @@ void App::panel_controls() {
         if (scene_ && scene_->field) request_source(scene_->field->source);
       }
       if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("tree-cotree and greedy-basis: their spanning tree from v_s by edge-graph distances\n"
-                          "or along the exact geodesic field's paths (hcut cut --distances graph|exact)");
+        ImGui::SetTooltip(
+            "tree-cotree and greedy-basis: their spanning tree from v_s by edge-graph distances\n"
+            "or along the exact geodesic field's paths (hcut cut --distances graph|exact)");
       audit_fit("tree");
     }
     int shape = ui_.param_circle ? 1 : 0;
@@ -479,7 +491,8 @@ void App::panel_controls() {
     ImGui::SliderFloat("line width", &ui_.line_width, 1.0f, 8.0f, "%.1f px");
     audit_fit("line width");
     ImGui::Checkbox("colour-blind palette", &ui_.colour_blind_palette);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Okabe-Ito colours for classes and cuts (the paper's are the default)");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Okabe-Ito colours for classes and cuts (the paper's are the default)");
     flow(checkbox_w("cut by segment"));
     ImGui::Checkbox("cut by segment", &ui_.cut_by_segment);
     if (ImGui::IsItemHovered())
@@ -533,7 +546,8 @@ void App::panel_controls() {
     ImGui::BeginDisabled(!ex.enabled);
     if (ImGui::Button("Export OBJ")) export_cut_mesh();
     ImGui::EndDisabled();
-    if (!ex.enabled && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", ex.why_not.c_str());
+    if (!ex.enabled && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+      ImGui::SetTooltip("%s", ex.why_not.c_str());
     audit_fit("Export OBJ");
     flow(button_w("both cuts"));
     ImGui::BeginDisabled(!(scene_facts().param[0] && scene_facts().param[1]));
@@ -561,7 +575,8 @@ void App::panel_controls() {
     if (ImGui::Button("Export report")) ++reports_requested_;  // after this frame (it renders frames of its own)
     ImGui::EndDisabled();
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-      ImGui::SetTooltip("hcut-report.png: both methods' 3D and UV views with their numbers; hcut-report.json: the numbers");
+      ImGui::SetTooltip(
+          "hcut-report.png: both methods' 3D and UV views with their numbers; hcut-report.json: the numbers");
     audit_fit("Export report");
   }
   ImGui::PopTextWrapPos();
@@ -592,18 +607,17 @@ void App::panel_help() {
     }
   }
   if (ImGui::CollapsingHeader("What the colours mean", ImGuiTreeNodeFlags_DefaultOpen)) {
-    static constexpr glm::vec3 kSwatch[9] = {palette::kGreen,          palette::kBlue,
-                                             palette::kRed,            palette::kYellow,
-                                             palette::kCutGu2002,      palette::kCutCrossing,
-                                             palette::kCutTreeCotree,  palette::kCutGreedyBasis,
-                                             glm::vec3(0.6f)};
+    static constexpr glm::vec3 kSwatch[9] = {palette::kGreen,         palette::kBlue,           palette::kRed,
+                                             palette::kYellow,        palette::kCutGu2002,      palette::kCutCrossing,
+                                             palette::kCutTreeCotree, palette::kCutGreedyBasis, glm::vec3(0.6f)};
     int i = 0;
     for (const HelpEntry& e : help_colours()) {
       swatch(kSwatch[std::min(i++, 8)]);
       ImGui::TextWrapped("%s: %s", e.title, e.text);
     }
-    ImGui::TextWrapped("Surface: geodesic distance from v_s (dark = near, light = far); isolines are lines of "
-                       "equal distance. The ringed dot is v_s.");
+    ImGui::TextWrapped(
+        "Surface: geodesic distance from v_s (dark = near, light = far); isolines are lines of "
+        "equal distance. The ringed dot is v_s.");
   }
   if (ImGui::CollapsingHeader("Mouse and keys", ImGuiTreeNodeFlags_DefaultOpen)) {
     static const char* mouse[][2] = {
@@ -640,7 +654,8 @@ void App::notice_overlay() {
   }
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   // Top centre of the room beside the panel (the info boxes are at the bottom, the legend top right).
-  ImGui::SetNextWindowPos(ImVec2(0.5f * (layout_.sidebar.right() + display.x), 8.0f), ImGuiCond_Always, ImVec2(0.5f, 0.0f));
+  ImGui::SetNextWindowPos(ImVec2(0.5f * (layout_.sidebar.right() + display.x), 8.0f), ImGuiCond_Always,
+                          ImVec2(0.5f, 0.0f));
   ImGui::SetNextWindowBgAlpha(0.95f);
   ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(0.9f * display.x, display.y));
   ImGui::Begin("##notice", nullptr,

@@ -14,7 +14,7 @@
 namespace hcut::view {
 namespace {
 constexpr glm::vec3 kSeparator{0.07f, 0.07f, 0.08f};  // between views and behind the captions
-constexpr float kStripWidth = 30.0f;                   // the collapsed sidebar
+constexpr float kStripWidth = 30.0f;                  // the collapsed sidebar
 }  // namespace
 
 float App::sidebar_width(float display_w, float display_h) const {
@@ -101,7 +101,8 @@ void App::draw_view(const ViewCell& v, const Viewport& vp) {
     const MethodDisplay* md = scene_->method(ui_.slot_method[slot]);
     const ParamDisplay* p = md ? md->param(ui_.param_circle) : nullptr;
     if (!p) return;
-    const ViewTransform t = transform_uv(p->uv_lo, p->uv_hi, vp, 0.9f, float(uv_camera_.zoom), glm::vec2(uv_camera_.offset));
+    const ViewTransform t =
+        transform_uv(p->uv_lo, p->uv_hi, vp, 0.9f, float(uv_camera_.zoom), glm::vec2(uv_camera_.offset));
     renderer_->draw_surface(t, vp, surface, slot, style);
     Renderer::LineStyle boundary;
     boundary.color = palette::kUVBoundary;
@@ -120,8 +121,8 @@ void App::draw_view(const ViewCell& v, const Viewport& vp) {
   const ViewTransform t = transform_3d(cameras_.camera(camera), vp);
   renderer_->draw_surface(t, vp, surface, slot, style);
   const ControlAvailability avail = control_availability(ui_, scene_facts());
-  const bool cut_shown = v.slot >= 0 && shown_value(ui_.show_cut[v.slot], avail.cut[v.slot]) &&
-                         gpu_->cut_lines(v.slot).count() > 0;
+  const bool cut_shown =
+      v.slot >= 0 && shown_value(ui_.show_cut[v.slot], avail.cut[v.slot]) && gpu_->cut_lines(v.slot).count() > 0;
   // Classes thin, under the cut; Ê paler when a cut is shown too (the paper's yellow is also the
   // original's cut). Ê and Ẽ first, then the raw detections (green, blue) narrower on top.
   static constexpr int kOrder[4] = {kYellow, kRed, kBlue, kGreen};
@@ -159,7 +160,8 @@ void App::draw_view(const ViewCell& v, const Viewport& vp) {
 void App::draw_views(int fb_w, int fb_h, float px_scale) {
   renderer_->set_scale(px_scale);
   renderer_->begin_view(Viewport{0, 0, fb_w, fb_h}, kSeparator);
-  for (int i = 0; i < layout_.count; ++i) draw_view(layout_.views[i], to_viewport(layout_.views[i].area, fb_h, px_scale));
+  for (int i = 0; i < layout_.count; ++i)
+    draw_view(layout_.views[i], to_viewport(layout_.views[i].area, fb_h, px_scale));
   glDisable(GL_SCISSOR_TEST);
   glViewport(0, 0, fb_w, fb_h);
   glBindVertexArray(0);

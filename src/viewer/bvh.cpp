@@ -9,8 +9,7 @@ namespace {
 constexpr uint32_t kLeafSize = 4;
 
 // Slab test; returns the entry distance or +inf when the ray misses the box before t_max.
-double ray_box(const Ray& ray, const glm::dvec3& inv_dir, const glm::dvec3& lo, const glm::dvec3& hi,
-               double t_max) {
+double ray_box(const Ray& ray, const glm::dvec3& inv_dir, const glm::dvec3& lo, const glm::dvec3& hi, double t_max) {
   double t0 = 0.0, t1 = t_max;
   for (int a = 0; a < 3; ++a) {
     double near = (lo[a] - ray.origin[a]) * inv_dir[a];
@@ -25,8 +24,8 @@ double ray_box(const Ray& ray, const glm::dvec3& inv_dir, const glm::dvec3& lo, 
 }
 
 // Möller–Trumbore, two-sided.
-bool ray_triangle(const Ray& ray, const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2,
-                  double& t, double& u, double& v) {
+bool ray_triangle(const Ray& ray, const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2, double& t,
+                  double& u, double& v) {
   const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0;
   const glm::dvec3 pv = glm::cross(ray.direction, e2);
   const double det = glm::dot(e1, pv);
@@ -82,11 +81,10 @@ uint32_t TriangleBVH::build(uint32_t begin, uint32_t end, std::vector<glm::dvec3
   const glm::dvec3 ext = chi - clo;
   const int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
   const uint32_t mid = begin + (end - begin) / 2;
-  std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
-                   [&](uint32_t a, uint32_t b) {
-                     const double ca = centroids[a][axis], cb = centroids[b][axis];
-                     return ca < cb || (ca == cb && a < b);
-                   });
+  std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end, [&](uint32_t a, uint32_t b) {
+    const double ca = centroids[a][axis], cb = centroids[b][axis];
+    return ca < cb || (ca == cb && a < b);
+  });
   build(begin, mid, centroids);
   const uint32_t right = build(mid, end, centroids);
   nodes_[index].first = right;
@@ -104,8 +102,7 @@ std::optional<RayHit> TriangleBVH::intersect(const Ray& ray) const {
   stack[top++] = 0;
   while (top > 0) {
     const Node& node = nodes_[stack[--top]];
-    if (ray_box(ray, inv_dir, node.lo, node.hi, best_t) == std::numeric_limits<double>::infinity())
-      continue;
+    if (ray_box(ray, inv_dir, node.lo, node.hi, best_t) == std::numeric_limits<double>::infinity()) continue;
     if (node.count > 0) {
       for (uint32_t i = node.first; i < node.first + node.count; ++i) {
         const auto& tri = triangles_[order_[i]];
@@ -137,8 +134,8 @@ int TriangleBVH::nearest_vertex(const RayHit& hit) const {
   const auto& tri = triangles_[hit.face];
   // The largest barycentric coordinate is the nearest corner in the triangle's own metric; use
   // true distance instead so the choice matches what the user sees on stretched triangles.
-  const glm::dvec3 p = (1.0 - hit.u - hit.v) * positions_[tri[0]] + hit.u * positions_[tri[1]] +
-                       hit.v * positions_[tri[2]];
+  const glm::dvec3 p =
+      (1.0 - hit.u - hit.v) * positions_[tri[0]] + hit.u * positions_[tri[1]] + hit.v * positions_[tri[2]];
   int best = tri[0];
   double best_d = glm::length(p - positions_[tri[0]]);
   for (int c = 1; c < 3; ++c) {

@@ -15,8 +15,8 @@ namespace hcut::view {
 
 struct RayHit {
   int face = -1;
-  double t = 0;        // ray parameter of the hit point
-  double u = 0, v = 0; // barycentric coordinates of corners 1 and 2 (corner 0 has 1 - u - v)
+  double t = 0;         // ray parameter of the hit point
+  double u = 0, v = 0;  // barycentric coordinates of corners 1 and 2 (corner 0 has 1 - u - v)
 };
 
 class TriangleBVH {

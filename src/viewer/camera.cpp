@@ -107,9 +107,7 @@ glm::dvec3 Camera::forward() const {
   return glm::dvec3(-std::sin(state_.yaw) * cp, -std::sin(state_.pitch), -std::cos(state_.yaw) * cp);
 }
 
-glm::dvec3 Camera::right() const {
-  return glm::dvec3(std::cos(state_.yaw), 0.0, -std::sin(state_.yaw));
-}
+glm::dvec3 Camera::right() const { return glm::dvec3(std::cos(state_.yaw), 0.0, -std::sin(state_.yaw)); }
 
 glm::dvec3 Camera::up() const { return glm::cross(right(), forward()); }
 
@@ -121,9 +119,7 @@ double Camera::near_plane() const {
 
 double Camera::far_plane() const { return state_.distance + 2.0 * state_.scene_radius; }
 
-double Camera::half_height_at_target() const {
-  return state_.distance * std::tan(0.5 * state_.fov_y);
-}
+double Camera::half_height_at_target() const { return state_.distance * std::tan(0.5 * state_.fov_y); }
 
 glm::dmat4 Camera::view_matrix() const { return glm::lookAt(eye(), state_.target, up()); }
 
@@ -155,8 +151,8 @@ std::string camera_to_json(const CameraState& s) {
   std::snprintf(buf, sizeof buf,
                 "{\"target\":[%.17g,%.17g,%.17g],\"distance\":%.17g,\"yaw\":%.17g,\"pitch\":%.17g,"
                 "\"orthographic\":%s,\"fov_y\":%.17g,\"scene_radius\":%.17g}\n",
-                s.target.x, s.target.y, s.target.z, s.distance, s.yaw, s.pitch,
-                s.orthographic ? "true" : "false", s.fov_y, s.scene_radius);
+                s.target.x, s.target.y, s.target.z, s.distance, s.yaw, s.pitch, s.orthographic ? "true" : "false",
+                s.fov_y, s.scene_radius);
   return buf;
 }
 
@@ -170,10 +166,9 @@ std::size_t find_key(const std::string& text, const std::string& key, const std:
   return colon + 1;
 }
 
-double parse_number(const std::string& text, std::size_t& pos, const std::string& key,
-                    const std::string& what) {
-  while (pos < text.size() && (text[pos] == ' ' || text[pos] == '\n' || text[pos] == '\t' ||
-                               text[pos] == '\r' || text[pos] == '[' || text[pos] == ','))
+double parse_number(const std::string& text, std::size_t& pos, const std::string& key, const std::string& what) {
+  while (pos < text.size() && (text[pos] == ' ' || text[pos] == '\n' || text[pos] == '\t' || text[pos] == '\r' ||
+                               text[pos] == '[' || text[pos] == ','))
     ++pos;
   const char* begin = text.c_str() + pos;
   char* end = nullptr;
@@ -203,9 +198,12 @@ CameraState camera_from_json(const std::string& text, const std::string& what) {
   s.scene_radius = number_at(text, "scene_radius", what);
   std::size_t o = find_key(text, "orthographic", what);
   while (o < text.size() && text[o] == ' ') ++o;
-  if (text.compare(o, 4, "true") == 0) s.orthographic = true;
-  else if (text.compare(o, 5, "false") == 0) s.orthographic = false;
-  else throw InputError(what + ": camera JSON: \"orthographic\" is not true or false");
+  if (text.compare(o, 4, "true") == 0)
+    s.orthographic = true;
+  else if (text.compare(o, 5, "false") == 0)
+    s.orthographic = false;
+  else
+    throw InputError(what + ": camera JSON: \"orthographic\" is not true or false");
   if (!(s.distance > 0) || !(s.scene_radius > 0) || !(s.fov_y > 0 && s.fov_y < std::numbers::pi) ||
       std::abs(s.pitch) >= std::numbers::pi / 2)
     throw InputError(what + ": camera JSON: values out of range");

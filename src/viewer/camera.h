@@ -13,12 +13,12 @@ namespace hcut::view {
 // Everything that defines a view; what camera save/restore writes as JSON.
 struct CameraState {
   glm::dvec3 target{0.0};
-  double distance = 3.0;      // eye to target
-  double yaw = 0.0;           // radians, around +Y
-  double pitch = 0.0;         // radians, clamped to (-pi/2, pi/2)
+  double distance = 3.0;  // eye to target
+  double yaw = 0.0;       // radians, around +Y
+  double pitch = 0.0;     // radians, clamped to (-pi/2, pi/2)
   bool orthographic = false;
   double fov_y = 0.7853981633974483;  // vertical field of view (perspective), radians
-  double scene_radius = 1.0;  // radius of the fitted bounds: sets near/far and zoom limits
+  double scene_radius = 1.0;          // radius of the fitted bounds: sets near/far and zoom limits
 
   bool operator==(const CameraState&) const = default;
 };

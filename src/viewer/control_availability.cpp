@@ -16,8 +16,8 @@ ControlAvailability control_availability(const UiState& ui, const SceneFacts& sc
 
   for (int m = 0; m < 2; ++m) {
     if (!scene.cut[m])
-      a.cut[m] = no(scene.field ? "no cut of this method yet: tick 'compute cuts' and Compute"
-                                : "no cut yet: pick v_s first");
+      a.cut[m] =
+          no(scene.field ? "no cut of this method yet: tick 'compute cuts' and Compute" : "no cut yet: pick v_s first");
     else if (ui.layout == Layout::UV)
       a.cut[m] = no("the UV layout shows the cut as the disk's boundary");
     else if (ui.layout == Layout::Single && ui.single_method != m)
@@ -28,7 +28,8 @@ ControlAvailability control_availability(const UiState& ui, const SceneFacts& sc
   }
 
   if (!scene.classes)
-    a.classes = no(scene.field ? "no edge classes yet: they come with the cuts" : "no edge classes yet: pick v_s first");
+    a.classes =
+        no(scene.field ? "no edge classes yet: they come with the cuts" : "no edge classes yet: pick v_s first");
   else if (ui.layout == Layout::UV)
     a.classes = no("edge classes are drawn on the surface, not in the UV layout");
 

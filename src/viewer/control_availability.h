@@ -12,8 +12,8 @@ namespace hcut::view {
 
 // What exists in the scene (the panel's other inputs come from UiState).
 struct SceneFacts {
-  bool field = false;                  // a geodesic field from v_s
-  bool classes = false;                // edge classes (after a run of the methods)
+  bool field = false;                       // a geodesic field from v_s
+  bool classes = false;                     // edge classes (after a run of the methods)
   std::array<bool, 2> cut{false, false};    // per method (0 gu2002, 1 crossing): a cut exists
   std::array<bool, 2> param{false, false};  // per method: a parameterization of the chosen shape exists
 };
@@ -24,10 +24,10 @@ struct Availability {
 };
 
 struct ControlAvailability {
-  Availability isolines;                // the isolines checkbox, count and width
-  std::array<Availability, 2> cut;      // "cut of the original", "cut of paths crossing"
-  Availability classes;                 // the four edge-class checkboxes
-  Availability export_obj;              // "Export OBJ" for ui.export_method
+  Availability isolines;            // the isolines checkbox, count and width
+  std::array<Availability, 2> cut;  // "cut of the original", "cut of paths crossing"
+  Availability classes;             // the four edge-class checkboxes
+  Availability export_obj;          // "Export OBJ" for ui.export_method
 };
 
 ControlAvailability control_availability(const UiState& ui, const SceneFacts& scene);

@@ -4,7 +4,6 @@
 #include <cstdlib>
 #include <fstream>
 
-
 namespace hcut::view {
 namespace fs = std::filesystem;
 namespace {
@@ -34,8 +33,8 @@ void FileBrowser::refresh() {
   selected_ = -1;
   path_input_ = dir_.string();
   std::error_code ec;
-  for (fs::directory_iterator it(dir_, fs::directory_options::skip_permission_denied, ec), end;
-       !ec && it != end; it.increment(ec)) {
+  for (fs::directory_iterator it(dir_, fs::directory_options::skip_permission_denied, ec), end; !ec && it != end;
+       it.increment(ec)) {
     const fs::directory_entry& e = *it;
     std::error_code e2;
     const bool is_dir = e.is_directory(e2);
@@ -43,9 +42,8 @@ void FileBrowser::refresh() {
     entries_.push_back({e.path().filename().string(), is_dir, is_dir ? 0 : e.file_size(e2)});
   }
   if (ec) error_ = dir_.string() + ": " + ec.message();
-  std::sort(entries_.begin(), entries_.end(), [](const Entry& a, const Entry& b) {
-    return a.is_dir != b.is_dir ? a.is_dir : a.name < b.name;
-  });
+  std::sort(entries_.begin(), entries_.end(),
+            [](const Entry& a, const Entry& b) { return a.is_dir != b.is_dir ? a.is_dir : a.name < b.name; });
 }
 
 std::optional<std::string> FileBrowser::enter_path(const std::string& typed) {
@@ -56,9 +54,9 @@ std::optional<std::string> FileBrowser::enter_path(const std::string& typed) {
     return std::nullopt;
   }
   if (fs::is_regular_file(st)) return typed;
-  error_ = typed.empty() ? std::string("type a folder or a file path")
+  error_ = typed.empty()    ? std::string("type a folder or a file path")
            : fs::exists(st) ? typed + ": not a file or folder"
-                             : typed + ": no such file or folder";
+                            : typed + ": no such file or folder";
   return std::nullopt;
 }
 

@@ -44,7 +44,7 @@ class FileBrowser {
 
 class RecentFiles {
  public:
-  RecentFiles();  // loads the list (missing file: empty list)
+  RecentFiles();                      // loads the list (missing file: empty list)
   void add(const std::string& path);  // moves it to the front and saves (failures are ignored)
   const std::vector<std::string>& list() const { return paths_; }
 

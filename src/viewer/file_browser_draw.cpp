@@ -42,13 +42,17 @@ std::optional<std::string> FileBrowser::draw(bool* open) {
   for (int i = 0; i < static_cast<int>(entries_.size()); ++i) {
     const Entry& e = entries_[i];
     char label[600];
-    if (e.is_dir) std::snprintf(label, sizeof label, "[dir] %s", e.name.c_str());
-    else std::snprintf(label, sizeof label, "%s  (%.1f KB)", e.name.c_str(), double(e.size) / 1024.0);
+    if (e.is_dir)
+      std::snprintf(label, sizeof label, "[dir] %s", e.name.c_str());
+    else
+      std::snprintf(label, sizeof label, "%s  (%.1f KB)", e.name.c_str(), double(e.size) / 1024.0);
     if (ImGui::Selectable(label, selected_ == i, ImGuiSelectableFlags_AllowDoubleClick)) {
       selected_ = i;
       if (ImGui::IsMouseDoubleClicked(0)) {
-        if (e.is_dir) enter = dir_ / e.name;
-        else chosen = (dir_ / e.name).string();
+        if (e.is_dir)
+          enter = dir_ / e.name;
+        else
+          chosen = (dir_ / e.name).string();
       }
     }
   }
@@ -58,8 +62,10 @@ std::optional<std::string> FileBrowser::draw(bool* open) {
   ImGui::BeginDisabled(!can_open);
   if (ImGui::Button("Open")) {
     const Entry& e = entries_[selected_];
-    if (e.is_dir) enter = dir_ / e.name;
-    else chosen = (dir_ / e.name).string();
+    if (e.is_dir)
+      enter = dir_ / e.name;
+    else
+      chosen = (dir_ / e.name).string();
   }
   ImGui::EndDisabled();
   ImGui::SameLine();

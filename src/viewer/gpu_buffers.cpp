@@ -145,7 +145,8 @@ void GpuLines::set(const std::vector<glm::vec2>& points) {
 
 void GpuLines::set_colours(const std::vector<glm::vec3>& per_segment) {
   has_colours_ = !per_segment.empty() && per_segment.size() * 2 == static_cast<std::size_t>(count_);
-  colours_.upload(has_colours_ ? per_segment.data() : nullptr, has_colours_ ? per_segment.size() * sizeof(glm::vec3) : 0);
+  colours_.upload(has_colours_ ? per_segment.data() : nullptr,
+                  has_colours_ ? per_segment.size() * sizeof(glm::vec3) : 0);
   glBindVertexArray(vao_segments_);
   if (has_colours_) {
     glBindBuffer(GL_ARRAY_BUFFER, colours_.id());

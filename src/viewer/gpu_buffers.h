@@ -40,8 +40,8 @@ class GpuSurface {
   GpuSurface& operator=(const GpuSurface&) = delete;
 
   void set_model(const ModelData& model);
-  void set_distance(const FieldDisplay* field);       // null: unreached everywhere
-  void set_param(int slot, const ParamDisplay* param); // null: no UV / stretch
+  void set_distance(const FieldDisplay* field);         // null: unreached everywhere
+  void set_param(int slot, const ParamDisplay* param);  // null: no UV / stretch
   bool has_distance() const { return has_distance_; }
   bool has_param(int slot) const { return has_param_[slot]; }
   // Draws the indexed form, or with per_corner the slot's per-corner form (constant attributes

@@ -5,15 +5,19 @@
 namespace hcut::view {
 namespace {
 constexpr std::array<HelpEntry, 4> kWorkflow{{
-    {"1. Open a model", "Ctrl+O, the Open... button, a recent file, or drop a file on the window (.off .obj .ply "
-                        ".stl). The model's genus is shown as soon as it is loaded."},
-    {"2. Pick the source v_s", "Click the surface (or type a vertex and Compute). The exact geodesic field from v_s "
-                               "is drawn at once: colour = distance, dark lines = isolines."},
-    {"3. Cut", "With 'compute cuts + parameterizations' ticked, both methods then run: the original (Gu et al. "
-               "2002, yellow cut) and paths crossing (red cut). Choose a method, or side by side to compare them; "
-               "Edges and cuts shows the edge classes the crossing method starts from."},
-    {"4. UV", "The UV layout (3) shows the cut surface opened into a disk and mapped to a square or a circle; "
-              "colour by stretch or checkerboard to judge the map. Export writes the cut mesh with its UVs."},
+    {"1. Open a model",
+     "Ctrl+O, the Open... button, a recent file, or drop a file on the window (.off .obj .ply "
+     ".stl). The model's genus is shown as soon as it is loaded."},
+    {"2. Pick the source v_s",
+     "Click the surface (or type a vertex and Compute). The exact geodesic field from v_s "
+     "is drawn at once: colour = distance, dark lines = isolines."},
+    {"3. Cut",
+     "With 'compute cuts + parameterizations' ticked, both methods then run: the original (Gu et al. "
+     "2002, yellow cut) and paths crossing (red cut). Choose a method, or side by side to compare them; "
+     "Edges and cuts shows the edge classes the crossing method starts from."},
+    {"4. UV",
+     "The UV layout (3) shows the cut surface opened into a disk and mapped to a square or a circle; "
+     "colour by stretch or checkerboard to judge the map. Export writes the cut mesh with its UVs."},
 }};
 
 constexpr std::array<HelpEntry, 9> kColours{{
@@ -25,8 +29,9 @@ constexpr std::array<HelpEntry, 9> kColours{{
     {"red (thick)", "the cut of the paths-crossing method"},
     {"cyan (thick)", "the tree-cotree cut (Eppstein 2003), a reference (choose it in the method lists)"},
     {"magenta (thick)", "the greedy shortest system of loops at v_s (Erickson & Whittlesey 2005), a reference"},
-    {"overlaps", "an edge in several sets shows each as its own line, the narrower inside the wider "
-                 "(a blue core in a red line is an edge both blue and in E~); colours never mix"},
+    {"overlaps",
+     "an edge in several sets shows each as its own line, the narrower inside the wider "
+     "(a blue core in a red line is an edge both blue and in E~); colours never mix"},
 }};
 }  // namespace
 

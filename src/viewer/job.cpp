@@ -23,11 +23,11 @@ std::shared_ptr<const SceneData> run_compute(const ComputeRequest& request, cons
     progress.report("loading", 0.0);
     LoadReport report;
     // No file: the built-in model, a torus from the mesh module's shape generators.
-    Mesh mesh = request.path.empty() ? make_torus(TorusOptions{96, 48, 1.0, 0.4})
-                                     : load_mesh(request.path, &report);
+    Mesh mesh = request.path.empty() ? make_torus(TorusOptions{96, 48, 1.0, 0.4}) : load_mesh(request.path, &report);
     progress.poll();
     progress.report("preparing", 0.5);
-    scene->model = make_model_data(request.path.empty() ? kBuiltinModelName : request.path, std::move(mesh), report.warnings);
+    scene->model =
+        make_model_data(request.path.empty() ? kBuiltinModelName : request.path, std::move(mesh), report.warnings);
     progress.poll();
   }
   const ModelData& model = *scene->model;

@@ -23,7 +23,7 @@ struct ComputeRequest {
   std::optional<int> source;               // v_s (input index); none: load only
   bool run_methods = true;                 // cuts and parameterizations after the field
   bool param_square = true, param_circle = true;
-  ClassRule classes = ClassRule::Paper;    // edge classes for the crossing method (paper | locus)
+  ClassRule classes = ClassRule::Paper;  // edge classes for the crossing method (paper | locus)
   std::array<CutMethod, 2> methods{CutMethod::Gu2002, CutMethod::Crossing};  // the cuts to compute
   CutDistances distances = CutDistances::Graph;  // the trees of tree-cotree and greedy-basis
 };

@@ -35,8 +35,7 @@ ViewTransform transform_uv(const glm::vec2& lo, const glm::vec2& hi, const Viewp
 }
 
 Renderer::Renderer()
-    : lines_({"lines.vert.glsl"}, {}, {"lines.frag.glsl"}),
-      point_({"point.vert.glsl"}, {}, {"point.frag.glsl"}) {}
+    : lines_({"lines.vert.glsl"}, {}, {"lines.frag.glsl"}), point_({"point.vert.glsl"}, {}, {"point.frag.glsl"}) {}
 
 GlProgram& Renderer::mesh_program(const SurfaceStyle& s, bool isolines) {
   const int colour = static_cast<int>(s.color) & 3;

@@ -43,9 +43,9 @@ class Renderer {
     glm::vec3 color{1.0f};
     float width_px = 2.0f;
     float alpha = 1.0f;
-    bool hard_edge = false;     // no anti-aliased rim (line sets drawn over each other keep their own colours)
-    float outline_px = 0.0f;    // dark rim on each side (cuts), 0: none
-    bool per_segment = false;   // the set's own colours, where it has them
+    bool hard_edge = false;    // no anti-aliased rim (line sets drawn over each other keep their own colours)
+    float outline_px = 0.0f;   // dark rim on each side (cuts), 0: none
+    bool per_segment = false;  // the set's own colours, where it has them
   };
   void draw_lines(const ViewTransform& t, const Viewport& vp, const GpuLines& lines, const LineStyle& style);
   void draw_marker(const ViewTransform& t, const GpuLines& point, float size_px);

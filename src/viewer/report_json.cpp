@@ -37,23 +37,25 @@ std::string report_json(const PipelineResult& r, const std::string& model_path, 
     const MethodResult* m = r.method(methods[i]);
     if (!m) throw std::invalid_argument(std::string("report: no cut of ") + cut_method_name(methods[i]));
     const auto& param = circle ? m->circle : m->square;
-    if (!param) throw std::invalid_argument(std::string("report: no parameterization of ") + cut_method_name(methods[i]));
+    if (!param)
+      throw std::invalid_argument(std::string("report: no parameterization of ") + cut_method_name(methods[i]));
     o << (i ? ",\n  " : "\n  ") << "{\"method\": \"" << cut_method_name(methods[i]) << "\", \"cut_edges\": [";
     const auto edges = input_edges(r, m->cut.in_cut);
-    for (std::size_t k = 0; k < edges.size(); ++k) o << (k ? ", " : "") << "[" << edges[k][0] << ", " << edges[k][1] << "]";
+    for (std::size_t k = 0; k < edges.size(); ++k)
+      o << (k ? ", " : "") << "[" << edges[k][0] << ", " << edges[k][1] << "]";
     o << "],\n   \"cut_length\": " << num(m->length) << ", \"cut_length_before_shortening\": " << num(m->length_before)
       << ",\n   \"disk\": {\"vertices\": " << m->disk_check.vertices << ", \"faces\": " << m->disk_check.faces
       << ", \"euler\": " << m->disk_check.euler << ", \"boundary_loops\": " << m->disk_check.boundary_loops << "}"
-      << ",\n   \"stretch\": {\"shape\": \"" << (circle ? "circle" : "square") << "\", \"l2\": " << num(param->stretch.l2)
-      << ", \"linf\": " << num(param->stretch.linf) << ", \"flipped\": " << param->stretch.flipped
-      << ", \"iterations\": " << param->iterations << "}"
-      << ",\n   \"classes\": {\"rule\": \"" << (rule == ClassRule::Locus ? "locus" : "paper") << "\", \"green\": "
-      << r.classes.n_green << ", \"blue\": " << r.classes.n_blue << ", \"red\": " << r.classes.n_red
-      << ", \"yellow\": " << r.classes.n_yellow << ", \"h1_red\": " << r.classes.h1_red << ", \"h1_rho\": "
-      << r.classes.h1_rho << "}"
+      << ",\n   \"stretch\": {\"shape\": \"" << (circle ? "circle" : "square")
+      << "\", \"l2\": " << num(param->stretch.l2) << ", \"linf\": " << num(param->stretch.linf)
+      << ", \"flipped\": " << param->stretch.flipped << ", \"iterations\": " << param->iterations << "}"
+      << ",\n   \"classes\": {\"rule\": \"" << (rule == ClassRule::Locus ? "locus" : "paper")
+      << "\", \"green\": " << r.classes.n_green << ", \"blue\": " << r.classes.n_blue
+      << ", \"red\": " << r.classes.n_red << ", \"yellow\": " << r.classes.n_yellow
+      << ", \"h1_red\": " << r.classes.h1_red << ", \"h1_rho\": " << r.classes.h1_rho << "}"
       << ",\n   \"time_s\": {\"geodesic\": " << num(r.geodesic_time) << ", \"classify\": " << num(r.classify_time)
-      << ", \"cut\": " << num(m->time.cut) << ", \"shorten\": " << num(m->time.shorten) << ", \"param\": "
-      << num(m->time.param) << ", \"total\": " << num(m->time.total) << "}}";
+      << ", \"cut\": " << num(m->time.cut) << ", \"shorten\": " << num(m->time.shorten)
+      << ", \"param\": " << num(m->time.param) << ", \"total\": " << num(m->time.total) << "}}";
   }
   o << "\n ]";
   if (!picture.empty()) o << ",\n \"picture\": " << picture;

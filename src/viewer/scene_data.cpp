@@ -19,9 +19,7 @@ void require(bool ok, const char* what) {
 }
 
 // PipelineResult::mesh vertex -> input vertex (identity when the pipeline kept the whole input).
-int to_input_vertex(const PipelineResult& r, int v) {
-  return r.input_vertex.empty() ? v : r.input_vertex[v];
-}
+int to_input_vertex(const PipelineResult& r, int v) { return r.input_vertex.empty() ? v : r.input_vertex[v]; }
 int to_input_face(const PipelineResult& r, int f) { return r.input_face.empty() ? f : r.input_face[f]; }
 
 void push_edge(const Mesh& mesh, int e, std::vector<glm::vec3>& out) {
@@ -105,9 +103,11 @@ ParamDisplay make_param_display(const ModelData& model, const PipelineResult& r,
     d.boundary_segments_3d.push_back(to_vec3(disk.mesh.point(disk.mesh.vertex_handle(a))));
     d.boundary_segments_3d.push_back(to_vec3(disk.mesh.point(disk.mesh.vertex_handle(b))));
     // The mesh edge this boundary edge is a copy of, through the vertices it was split from.
-    const auto h = r.mesh.find_halfedge(r.mesh.vertex_handle(disk.input_vertex[a]), r.mesh.vertex_handle(disk.input_vertex[b]));
+    const auto h =
+        r.mesh.find_halfedge(r.mesh.vertex_handle(disk.input_vertex[a]), r.mesh.vertex_handle(disk.input_vertex[b]));
     d.boundary_segment.push_back(h.is_valid() ? edge_segment[r.mesh.edge_handle(h).idx()] : -1);
-    d.boundary_input_edge.push_back({to_input_vertex(r, disk.input_vertex[a]), to_input_vertex(r, disk.input_vertex[b])});
+    d.boundary_input_edge.push_back(
+        {to_input_vertex(r, disk.input_vertex[a]), to_input_vertex(r, disk.input_vertex[b])});
   }
   return d;
 }
@@ -137,8 +137,7 @@ std::shared_ptr<const MethodDisplay> make_method_display(const ModelData& model,
 
 }  // namespace
 
-std::shared_ptr<const ModelData> make_model_data(std::string path, Mesh mesh,
-                                                 std::vector<std::string> warnings) {
+std::shared_ptr<const ModelData> make_model_data(std::string path, Mesh mesh, std::vector<std::string> warnings) {
   auto d = std::make_shared<ModelData>();
   d->path = std::move(path);
   d->warnings = std::move(warnings);
@@ -205,8 +204,7 @@ std::shared_ptr<const ModelData> make_model_data(std::string path, Mesh mesh,
 
 std::shared_ptr<const FieldDisplay> make_field_display(const ModelData& model, const GeodesicField& field,
                                                        double time_s) {
-  require(field.vertex_distance.size() == static_cast<std::size_t>(model.n_vertices),
-          "field size != vertices");
+  require(field.vertex_distance.size() == static_cast<std::size_t>(model.n_vertices), "field size != vertices");
   auto d = std::make_shared<FieldDisplay>();
   d->source = field.source;
   d->windows = field.windows.size();
@@ -253,8 +251,8 @@ void fill_from_result(const ModelData& model, std::shared_ptr<const PipelineResu
 
   if (r.classes.red.size() == r.mesh.n_edges()) {
     auto c = std::make_shared<ClassesDisplay>();
-    const std::vector<uint8_t>* flags[kEdgeClassCount] = {&r.classes.green, &r.classes.blue,
-                                                         &r.classes.red, &r.classes.yellow};
+    const std::vector<uint8_t>* flags[kEdgeClassCount] = {&r.classes.green, &r.classes.blue, &r.classes.red,
+                                                          &r.classes.yellow};
     for (int k = 0; k < kEdgeClassCount; ++k) {
       if (flags[k]->size() != r.mesh.n_edges()) continue;
       for (int e = 0; e < static_cast<int>(r.mesh.n_edges()); ++e)

@@ -24,25 +24,25 @@ namespace hcut::view {
 // The loaded input model: what stays while v_s changes.
 struct ModelData {
   std::string path;
-  Mesh mesh;                                 // the input mesh as loaded (input numbering)
-  std::vector<std::string> warnings;         // the loader's warnings
-  std::vector<std::array<int, 3>> triangles; // per face, its corners (the order of all corner arrays)
-  std::vector<glm::vec3> corner_position;    // 3 per face
-  std::vector<glm::vec3> corner_normal;      // 3 per face: area-weighted vertex normals (shading)
-  std::vector<glm::vec3> vertex_position;    // per vertex (indexed drawing when no per-corner data)
+  Mesh mesh;                                  // the input mesh as loaded (input numbering)
+  std::vector<std::string> warnings;          // the loader's warnings
+  std::vector<std::array<int, 3>> triangles;  // per face, its corners (the order of all corner arrays)
+  std::vector<glm::vec3> corner_position;     // 3 per face
+  std::vector<glm::vec3> corner_normal;       // 3 per face: area-weighted vertex normals (shading)
+  std::vector<glm::vec3> vertex_position;     // per vertex (indexed drawing when no per-corner data)
   std::vector<glm::vec3> vertex_normal;
-  std::vector<uint32_t> triangle_indices;    // 3 per face
-  TriangleBVH bvh;                           // for picking
-  glm::dvec3 lo{0.0}, hi{0.0};               // bounding box
-  bool outward = true;                       // faces wind outward (enclosed signed volume >= 0): culling culls GL_BACK
+  std::vector<uint32_t> triangle_indices;  // 3 per face
+  TriangleBVH bvh;                         // for picking
+  glm::dvec3 lo{0.0}, hi{0.0};             // bounding box
+  bool outward = true;                     // faces wind outward (enclosed signed volume >= 0): culling culls GL_BACK
   int n_vertices = 0, n_edges = 0, n_faces = 0;
   int genus = 0, components = 0, boundary_loops = 0;  // of the whole input (compute_topology), known on load
 };
 
 struct FieldDisplay {
-  int source = -1;                    // v_s, input numbering
-  std::vector<float> corner_distance; // 3 per face; -1 where the field does not reach
-  std::vector<float> vertex_distance; // per vertex; -1 where the field does not reach
+  int source = -1;                     // v_s, input numbering
+  std::vector<float> corner_distance;  // 3 per face; -1 where the field does not reach
+  std::vector<float> vertex_distance;  // per vertex; -1 where the field does not reach
   double max_distance = 0;
   std::size_t windows = 0;
   double time_s = 0;
@@ -51,16 +51,16 @@ struct FieldDisplay {
 
 struct ParamDisplay {
   BoundaryShape shape = BoundaryShape::Square;
-  std::vector<glm::vec2> corner_uv;           // 3 per input face (0,0 outside v_s's component)
-  std::vector<float> corner_stretch;          // 3 per input face: the face's normalized L2(T); -1 none
-  std::vector<glm::vec2> boundary_segments;   // the disk's boundary loop in UV, 2 per segment
-  std::vector<glm::vec3> boundary_segments_3d;// the same loop on the surface
-  std::vector<int> boundary_segment;          // per boundary segment: the cut segment it is a copy of (-1 none)
+  std::vector<glm::vec2> corner_uv;             // 3 per input face (0,0 outside v_s's component)
+  std::vector<float> corner_stretch;            // 3 per input face: the face's normalized L2(T); -1 none
+  std::vector<glm::vec2> boundary_segments;     // the disk's boundary loop in UV, 2 per segment
+  std::vector<glm::vec3> boundary_segments_3d;  // the same loop on the surface
+  std::vector<int> boundary_segment;            // per boundary segment: the cut segment it is a copy of (-1 none)
   std::vector<std::array<int, 2>> boundary_input_edge;  // per boundary segment: the input edge it copies
   glm::vec2 uv_lo{0.0f}, uv_hi{1.0f};
   double l2 = 0, linf = 0;
   int flipped = 0, iterations = 0;
-  float stretch_max_shown = 2.0f;             // colour scale top of the stretch map
+  float stretch_max_shown = 2.0f;  // colour scale top of the stretch map
 };
 
 struct MethodDisplay {
@@ -70,7 +70,7 @@ struct MethodDisplay {
   int segment_count = 0;
   int cut_edges = 0;
   double length = 0, length_before = 0;
-  double time_s = 0;                    // the method's total time (cut, shorten, param)
+  double time_s = 0;  // the method's total time (cut, shorten, param)
   StepTimes times;
   DiskCheck disk;
   std::optional<ParamDisplay> square, circle;
@@ -107,8 +107,7 @@ struct SceneData {
 };
 
 // Builders (worker thread). Each throws hcut::AlgorithmError if the data do not fit the model.
-std::shared_ptr<const ModelData> make_model_data(std::string path, Mesh mesh,
-                                                 std::vector<std::string> warnings);
+std::shared_ptr<const ModelData> make_model_data(std::string path, Mesh mesh, std::vector<std::string> warnings);
 // Field on the input mesh itself (input numbering).
 std::shared_ptr<const FieldDisplay> make_field_display(const ModelData& model, const GeodesicField& field,
                                                        double time_s);

@@ -40,8 +40,10 @@ SceneGpu::Changes SceneGpu::sync(const SceneData& scene, const std::array<CutMet
   }
   if (scene.classes.get() != classes_) {
     for (int k = 0; k < kEdgeClassCount; ++k) {
-      if (scene.classes) class_lines_[k]->set(scene.classes->segments[k]);
-      else class_lines_[k]->clear();
+      if (scene.classes)
+        class_lines_[k]->set(scene.classes->segments[k]);
+      else
+        class_lines_[k]->clear();
     }
     classes_ = scene.classes.get();
   }
@@ -52,8 +54,10 @@ SceneGpu::Changes SceneGpu::sync(const SceneData& scene, const std::array<CutMet
     const bool new_method = md != methods_[m];
     c.cuts |= new_method;
     if (new_method) {
-      if (md) cut_lines_[m]->set(md->cut_segments);
-      else cut_lines_[m]->clear();
+      if (md)
+        cut_lines_[m]->set(md->cut_segments);
+      else
+        cut_lines_[m]->clear();
       methods_[m] = md;
     }
     if (md && (new_method || palette_changed)) {
@@ -65,8 +69,10 @@ SceneGpu::Changes SceneGpu::sync(const SceneData& scene, const std::array<CutMet
     c.cuts |= new_param;
     if (new_param) {
       surface_->set_param(m, p);
-      if (p) uv_boundary_[m]->set(p->boundary_segments);
-      else uv_boundary_[m]->clear();
+      if (p)
+        uv_boundary_[m]->set(p->boundary_segments);
+      else
+        uv_boundary_[m]->clear();
       params_[m] = p;
     }
     if (p && (new_param || palette_changed)) {

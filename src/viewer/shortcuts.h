@@ -11,14 +11,30 @@
 namespace hcut::view {
 
 enum class Action {
-  FitModel, ResetCamera, ToggleOrthographic, ToggleWireframe, ToggleIsolines, ToggleLinkedCameras,
-  LayoutSingle, LayoutSideBySide, LayoutUV, LayoutUVPair, LayoutGrid, ToggleSidebar, CycleMethod, CycleColour, TogglePanel, SaveScreenshot,
-  OpenBrowser, CancelJob, ToggleHelp,
+  FitModel,
+  ResetCamera,
+  ToggleOrthographic,
+  ToggleWireframe,
+  ToggleIsolines,
+  ToggleLinkedCameras,
+  LayoutSingle,
+  LayoutSideBySide,
+  LayoutUV,
+  LayoutUVPair,
+  LayoutGrid,
+  ToggleSidebar,
+  CycleMethod,
+  CycleColour,
+  TogglePanel,
+  SaveScreenshot,
+  OpenBrowser,
+  CancelJob,
+  ToggleHelp,
 };
 
 struct Shortcut {
-  int key;           // GLFW_KEY_*
-  int mods;          // exact GLFW_MOD_* bits that must be held (Shift, Ctrl, Alt, Super; not Caps/Num Lock)
+  int key;   // GLFW_KEY_*
+  int mods;  // exact GLFW_MOD_* bits that must be held (Shift, Ctrl, Alt, Super; not Caps/Num Lock)
   Action action;
   const char* keys;  // as the Help page shows it
   const char* what;

@@ -33,8 +33,10 @@ SurfaceProbe probe_surface(const SceneData& scene, const RayHit& hit, const std:
   if (r.field.n_edges() == r.mesh.n_edges()) p.windows = static_cast<int>(r.field.edge_window_count(e));
   auto flag = [&](const std::vector<uint8_t>& f) { return e < static_cast<int>(f.size()) && f[e]; };
   if (r.classes.red.size() == r.mesh.n_edges()) {  // the flags are not exclusive: name each
-    const std::pair<const std::vector<uint8_t>*, const char*> names[4] = {
-        {&r.classes.green, "green"}, {&r.classes.blue, "blue"}, {&r.classes.red, "red (E~)"}, {&r.classes.yellow, "yellow (E^)"}};
+    const std::pair<const std::vector<uint8_t>*, const char*> names[4] = {{&r.classes.green, "green"},
+                                                                          {&r.classes.blue, "blue"},
+                                                                          {&r.classes.red, "red (E~)"},
+                                                                          {&r.classes.yellow, "yellow (E^)"}};
     for (const auto& [f, name] : names)
       if (flag(*f)) p.edge_class += (p.edge_class.empty() ? "" : ", ") + std::string(name);
     if (p.edge_class.empty()) p.edge_class = "none";

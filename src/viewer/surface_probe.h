@@ -13,11 +13,11 @@
 namespace hcut::view {
 
 struct SurfaceProbe {
-  int vertex = -1;                  // input index
-  double distance = -1;             // at that vertex; -1 without a field or where it does not reach
-  std::array<int, 2> edge{-1, -1};  // input indices of the nearest edge's ends
-  std::string edge_class;           // its classes ("green, red (E~)", ...; "none"); empty without classes
-  int windows = -1;                 // on that edge; -1 without the pipeline's field
+  int vertex = -1;                           // input index
+  double distance = -1;                      // at that vertex; -1 without a field or where it does not reach
+  std::array<int, 2> edge{-1, -1};           // input indices of the nearest edge's ends
+  std::string edge_class;                    // its classes ("green, red (E~)", ...; "none"); empty without classes
+  int windows = -1;                          // on that edge; -1 without the pipeline's field
   std::array<bool, 2> in_cut{false, false};  // per slot
 };
 

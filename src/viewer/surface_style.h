@@ -19,8 +19,8 @@ struct SurfaceStyle {
   float checker_count = 16.0f;
   float max_distance = 1.0f;
   float stretch_max = 2.0f;
-  bool uv_layout = false;    // draw at the UV coordinates (2D view), unlit
-  int cull = 0;              // a closed surface in 3D: 1 cull GL_BACK, -1 GL_FRONT (faces wind inward), 0 none
+  bool uv_layout = false;  // draw at the UV coordinates (2D view), unlit
+  int cull = 0;            // a closed surface in 3D: 1 cull GL_BACK, -1 GL_FRONT (faces wind inward), 0 none
 };
 
 }  // namespace hcut::view

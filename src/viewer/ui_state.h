@@ -13,11 +13,13 @@ namespace hcut::view {
 // Single: one surface view; SideBySide: 3D|3D of the two slots; UV: one method's map; UVPair: UV|UV;
 // Grid: 2x2, a column per slot (surface above, UV map below).
 enum class Layout { Single, SideBySide, UV, UVPair, Grid };
-constexpr bool shows_both_slots(Layout l) { return l == Layout::SideBySide || l == Layout::UVPair || l == Layout::Grid; }
+constexpr bool shows_both_slots(Layout l) {
+  return l == Layout::SideBySide || l == Layout::UVPair || l == Layout::Grid;
+}
 
 struct UiState {
   Layout layout = Layout::Single;
-  int single_method = -1;       // -1 field only, else the slot shown (also the UV view's method)
+  int single_method = -1;  // -1 field only, else the slot shown (also the UV view's method)
   // The method of each slot (left / right side by side): gu2002 and crossing unless chosen otherwise.
   std::array<CutMethod, 2> slot_method{CutMethod::Gu2002, CutMethod::Crossing};
   bool param_circle = false;
@@ -30,12 +32,12 @@ struct UiState {
   bool show_marker = true;
   bool show_help = false;
   bool show_browser = false;
-  bool show_panel = true;       // the sidebar (P); hidden, the views take the whole window
-  bool sidebar_collapsed = false;  // a narrow strip with an expand button
-  float sidebar_width = 0;      // logical pixels, as the user resized it; 0: panel_layout's width
+  bool show_panel = true;             // the sidebar (P); hidden, the views take the whole window
+  bool sidebar_collapsed = false;     // a narrow strip with an expand button
+  float sidebar_width = 0;            // logical pixels, as the user resized it; 0: panel_layout's width
   bool colour_blind_palette = false;  // Okabe-Ito colours instead of the paper's (the paper's stay default)
-  bool cut_by_segment = false;  // 3D cut coloured by segment (always where a UV map is beside it)
-  bool auto_cuts = true;        // after the field, run both methods
+  bool cut_by_segment = false;        // 3D cut coloured by segment (always where a UV map is beside it)
+  bool auto_cuts = true;              // after the field, run both methods
   int source_edit = 0;
   std::string screenshot_path = "hcut-view.png";  // relative: to the folder hcut-view started in
   int screenshot_scale = 1;
@@ -44,7 +46,7 @@ struct UiState {
   std::string camera_path = "hcut-camera.json";
   std::string export_path = "hcut-cut.obj";
   int export_method = 1;
-  bool locus_classes = false;   // crossing method's edge classes: cut-locus detector (else the paper's rules)
+  bool locus_classes = false;  // crossing method's edge classes: cut-locus detector (else the paper's rules)
   // The tree of tree-cotree and greedy-basis (--distances): 0 edge-graph distances, 1 the exact field.
   int tree_distances = 0;
 };

@@ -19,19 +19,19 @@ struct ViewCell {
 };
 
 struct ScreenLayout {
-  Rect sidebar;      // w = 0 when there is none
-  Rect colour_bar;   // w = 0 when there is none
+  Rect sidebar;     // w = 0 when there is none
+  Rect colour_bar;  // w = 0 when there is none
   std::array<ViewCell, 4> views{};
   int count = 0;
 };
 
 struct ScreenRequest {
-  float width = 0, height = 0;   // the window
-  float sidebar_w = 0;           // 0: no sidebar
+  float width = 0, height = 0;  // the window
+  float sidebar_w = 0;          // 0: no sidebar
   Layout layout = Layout::Single;
-  int single_method = -1;        // the slot of Single and UV (-1: the field; UV then shows slot 1)
-  float caption_h = 0;           // room beneath each view
-  float colour_bar_w = 0;        // 0: no colour bar
+  int single_method = -1;  // the slot of Single and UV (-1: the field; UV then shows slot 1)
+  float caption_h = 0;     // room beneath each view
+  float colour_bar_w = 0;  // 0: no colour bar
 };
 
 ScreenLayout screen_layout(const ScreenRequest& request);
@@ -43,7 +43,7 @@ std::array<int, 4> pixel_rect(const Rect& r, float scale);
 // The views' grid for a layout: columns and rows.
 constexpr std::array<int, 2> grid_shape(Layout l) {
   return l == Layout::Single || l == Layout::UV ? std::array<int, 2>{1, 1}
-         : l == Layout::Grid                   ? std::array<int, 2>{2, 2}
+         : l == Layout::Grid                    ? std::array<int, 2>{2, 2}
                                                 : std::array<int, 2>{2, 1};
 }
 

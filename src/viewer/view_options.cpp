@@ -14,11 +14,16 @@ int to_int(const std::string& text, const std::string& flag) {
 // The CLI's method names (pipeline.h's cut_method_name), parsed here so that the options need no
 // engine library.
 bool parse_method_name(const std::string& name, CutMethod& m) {
-  if (name == "gu2002") m = CutMethod::Gu2002;
-  else if (name == "crossing") m = CutMethod::Crossing;
-  else if (name == "tree-cotree") m = CutMethod::TreeCotree;
-  else if (name == "greedy-basis") m = CutMethod::GreedyBasis;
-  else return false;
+  if (name == "gu2002")
+    m = CutMethod::Gu2002;
+  else if (name == "crossing")
+    m = CutMethod::Crossing;
+  else if (name == "tree-cotree")
+    m = CutMethod::TreeCotree;
+  else if (name == "greedy-basis")
+    m = CutMethod::GreedyBasis;
+  else
+    return false;
   return true;
 }
 }  // namespace
@@ -55,11 +60,16 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
     } else if (a == "--method") {
       const std::string& m = value();
       o.method_given = true;
-      if (m == "gu2002") o.method = ViewMethod::Gu2002;
-      else if (m == "crossing") o.method = ViewMethod::Crossing;
-      else if (m == "tree-cotree") o.method = ViewMethod::TreeCotree;
-      else if (m == "greedy-basis") o.method = ViewMethod::GreedyBasis;
-      else if (m == "compare") o.method = ViewMethod::Compare;
+      if (m == "gu2002")
+        o.method = ViewMethod::Gu2002;
+      else if (m == "crossing")
+        o.method = ViewMethod::Crossing;
+      else if (m == "tree-cotree")
+        o.method = ViewMethod::TreeCotree;
+      else if (m == "greedy-basis")
+        o.method = ViewMethod::GreedyBasis;
+      else if (m == "compare")
+        o.method = ViewMethod::Compare;
       else
         throw UsageError("--method: expected gu2002, crossing, tree-cotree, greedy-basis or compare, got '" + m + "'");
       if (compare_given && o.method != ViewMethod::Compare)
@@ -70,8 +80,9 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
       CutMethod left, right;
       if (comma == std::string::npos || !parse_method_name(pair.substr(0, comma), left) ||
           !parse_method_name(pair.substr(comma + 1), right))
-        throw UsageError("--compare: expected two methods A,B among gu2002, crossing, tree-cotree, greedy-basis, got '" +
-                         pair + "'");
+        throw UsageError(
+            "--compare: expected two methods A,B among gu2002, crossing, tree-cotree, greedy-basis, got '" + pair +
+            "'");
       o.compare = {left, right};
       compare_given = true;
       if (o.method_given && o.method != ViewMethod::Compare)
@@ -80,15 +91,22 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
       o.method_given = true;
     } else if (a == "--param") {
       const std::string& p = value();
-      if (p == "square") o.param_circle = false;
-      else if (p == "circle") o.param_circle = true;
-      else throw UsageError("--param: expected square or circle, got '" + p + "'");
+      if (p == "square")
+        o.param_circle = false;
+      else if (p == "circle")
+        o.param_circle = true;
+      else
+        throw UsageError("--param: expected square or circle, got '" + p + "'");
     } else if (a == "--view") {
       const std::string& v = value();
-      if (v == "3d") o.view = ViewKind::Surface3D;
-      else if (v == "uv") o.view = ViewKind::UV;
-      else if (v == "3d+uv") o.view = ViewKind::SurfaceAndUV;
-      else throw UsageError("--view: expected 3d, uv or 3d+uv, got '" + v + "'");
+      if (v == "3d")
+        o.view = ViewKind::Surface3D;
+      else if (v == "uv")
+        o.view = ViewKind::UV;
+      else if (v == "3d+uv")
+        o.view = ViewKind::SurfaceAndUV;
+      else
+        throw UsageError("--view: expected 3d, uv or 3d+uv, got '" + v + "'");
     } else if (a == "--screenshot") {
       o.screenshot = value();
       if (o.screenshot.empty()) throw UsageError("--screenshot: empty file name");
@@ -109,11 +127,16 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
       o.camera_json = value();
     } else if (a == "--colour" || a == "--color") {
       const std::string& c = value();
-      if (c == "plain") o.colour = 0;
-      else if (c == "distance") o.colour = 1;
-      else if (c == "checker") o.colour = 2;
-      else if (c == "stretch") o.colour = 3;
-      else throw UsageError("--colour: expected plain, distance, checker or stretch, got '" + c + "'");
+      if (c == "plain")
+        o.colour = 0;
+      else if (c == "distance")
+        o.colour = 1;
+      else if (c == "checker")
+        o.colour = 2;
+      else if (c == "stretch")
+        o.colour = 3;
+      else
+        throw UsageError("--colour: expected plain, distance, checker or stretch, got '" + c + "'");
     } else if (a == "--classes") {
       o.show_classes = true;
     } else if (a == "--classes-rule") {
@@ -122,9 +145,12 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
       o.locus_classes = c == "locus";
     } else if (a == "--distances") {
       const std::string& d = value();
-      if (d == "graph") o.distances = CutDistances::Graph;
-      else if (d == "exact") o.distances = CutDistances::Exact;
-      else throw UsageError("--distances: expected graph or exact, got '" + d + "'");
+      if (d == "graph")
+        o.distances = CutDistances::Graph;
+      else if (d == "exact")
+        o.distances = CutDistances::Exact;
+      else
+        throw UsageError("--distances: expected graph or exact, got '" + d + "'");
     } else if (a == "--palette") {
       const std::string& p = value();
       if (p != "paper" && p != "colour-blind" && p != "color-blind")

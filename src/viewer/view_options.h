@@ -29,32 +29,32 @@ enum class ViewMethod { Field, Gu2002, Crossing, TreeCotree, GreedyBasis, Compar
 enum class ViewKind { Surface3D, UV, SurfaceAndUV };  // --view 3d | uv | 3d+uv (the 2x2 of compare)
 
 struct ViewOptions {
-  std::string mesh_path;            // empty: the bundled default model
-  std::optional<int> source;        // v_s (input vertex index)
+  std::string mesh_path;      // empty: the bundled default model
+  std::optional<int> source;  // v_s (input vertex index)
   ViewMethod method = ViewMethod::Field;
   bool method_given = false;
   std::array<CutMethod, 2> compare{CutMethod::Gu2002, CutMethod::Crossing};  // left, right (--compare)
-  bool param_circle = false;        // --param circle (default square)
+  bool param_circle = false;                                                 // --param circle (default square)
   ViewKind view = ViewKind::Surface3D;
-  std::string screenshot;           // headless when set
+  std::string screenshot;  // headless when set
   int width = 1280, height = 800;
-  int scale = 1;                    // screenshot resolution multiplier, 1..4
-  bool screenshot_ui = false;       // include the control panel in the screenshot
-  std::string camera_json;          // restore this camera before drawing
-  int colour = -1;                  // -1: the view's default; else ColorMode (0 plain .. 3 stretch)
-  bool show_classes = false;        // green, blue, red, yellow edge classes
-  bool locus_classes = false;       // --classes-rule locus: the cut-locus detector instead of the paper's rules
+  int scale = 1;               // screenshot resolution multiplier, 1..4
+  bool screenshot_ui = false;  // include the control panel in the screenshot
+  std::string camera_json;     // restore this camera before drawing
+  int colour = -1;             // -1: the view's default; else ColorMode (0 plain .. 3 stretch)
+  bool show_classes = false;   // green, blue, red, yellow edge classes
+  bool locus_classes = false;  // --classes-rule locus: the cut-locus detector instead of the paper's rules
   // --distances graph|exact: the tree of tree-cotree and greedy-basis, as hcut cut's (default graph)
   CutDistances distances = CutDistances::Graph;
   bool wireframe = false;
-  bool colour_blind = false;        // --palette colour-blind (default: paper)
-  int checker = 0;                  // --checker N: squares per UV unit of the checkerboard (0: default)
-  std::string export_report;        // --export-report OUT.png: both methods' 3D and UV views with their
-                                    // numbers, and OUT.json (the numbers of `hcut cut --json`)
-  std::string export_obj;           // headless: also write the cut mesh with UVs (OBJ) of the method
-  int benchmark_frames = 0;         // headless fps measurement while orbiting
-  bool benchmark_pick = false;      // headless click-to-isolines measurement
-  std::string ui_report;            // headless: also write the panel's layout facts (JSON) for the tests
+  bool colour_blind = false;    // --palette colour-blind (default: paper)
+  int checker = 0;              // --checker N: squares per UV unit of the checkerboard (0: default)
+  std::string export_report;    // --export-report OUT.png: both methods' 3D and UV views with their
+                                // numbers, and OUT.json (the numbers of `hcut cut --json`)
+  std::string export_obj;       // headless: also write the cut mesh with UVs (OBJ) of the method
+  int benchmark_frames = 0;     // headless fps measurement while orbiting
+  bool benchmark_pick = false;  // headless click-to-isolines measurement
+  std::string ui_report;        // headless: also write the panel's layout facts (JSON) for the tests
   bool help = false;
 
   bool headless() const {

@@ -42,7 +42,8 @@ std::string settings_to_text(const UiState& ui, const std::optional<RememberedCa
   if (camera) {
     std::string json = camera_to_json(camera->state);
     if (!json.empty() && json.back() == '\n') json.pop_back();
-    o << "camera_model=" << camera->model << "\n" << "camera=" << json << "\n";
+    o << "camera_model=" << camera->model << "\n"
+      << "camera=" << json << "\n";
   }
   return o.str();
 }
@@ -56,22 +57,38 @@ std::optional<RememberedCamera> settings_from_text(const std::string& text, UiSt
     const std::string k = line.substr(0, eq), v = line.substr(eq + 1);
     int i = 0;
     float f = 0;
-    if (k == "layout" && to_int(v, i, 0, 4)) ui.layout = static_cast<Layout>(i);
-    else if (k == "colour" && to_int(v, i, 0, 3)) ui.style.color = static_cast<ColorMode>(i);
-    else if (k == "uv_colour" && to_int(v, i, 0, 3)) ui.uv_color = static_cast<ColorMode>(i);
-    else if (k == "isolines" && to_int(v, i, 0, 1)) ui.style.isolines = i == 1;
-    else if (k == "iso_count" && to_int(v, i, 2, 200)) ui.iso_count = i;
-    else if (k == "iso_width" && to_float(v, f, 0.5f, 5.0f)) ui.style.iso_width = f;
-    else if (k == "wireframe" && to_int(v, i, 0, 1)) ui.style.wireframe = i == 1;
-    else if (k == "checker" && to_float(v, f, 1.0f, 256.0f)) ui.style.checker_count = f;
-    else if (k == "line_width" && to_float(v, f, 1.0f, 8.0f)) ui.line_width = f;
-    else if (k == "param_circle" && to_int(v, i, 0, 1)) ui.param_circle = i == 1;
-    else if (k == "colour_blind" && to_int(v, i, 0, 1)) ui.colour_blind_palette = i == 1;
-    else if (k == "cut_by_segment" && to_int(v, i, 0, 1)) ui.cut_by_segment = i == 1;
-    else if (k == "sidebar_width" && to_float(v, f, 0.0f, 4000.0f)) ui.sidebar_width = f;
-    else if (k == "sidebar_collapsed" && to_int(v, i, 0, 1)) ui.sidebar_collapsed = i == 1;
-    else if (k == "camera_model") camera_model = v;
-    else if (k == "camera") camera_json = v;
+    if (k == "layout" && to_int(v, i, 0, 4))
+      ui.layout = static_cast<Layout>(i);
+    else if (k == "colour" && to_int(v, i, 0, 3))
+      ui.style.color = static_cast<ColorMode>(i);
+    else if (k == "uv_colour" && to_int(v, i, 0, 3))
+      ui.uv_color = static_cast<ColorMode>(i);
+    else if (k == "isolines" && to_int(v, i, 0, 1))
+      ui.style.isolines = i == 1;
+    else if (k == "iso_count" && to_int(v, i, 2, 200))
+      ui.iso_count = i;
+    else if (k == "iso_width" && to_float(v, f, 0.5f, 5.0f))
+      ui.style.iso_width = f;
+    else if (k == "wireframe" && to_int(v, i, 0, 1))
+      ui.style.wireframe = i == 1;
+    else if (k == "checker" && to_float(v, f, 1.0f, 256.0f))
+      ui.style.checker_count = f;
+    else if (k == "line_width" && to_float(v, f, 1.0f, 8.0f))
+      ui.line_width = f;
+    else if (k == "param_circle" && to_int(v, i, 0, 1))
+      ui.param_circle = i == 1;
+    else if (k == "colour_blind" && to_int(v, i, 0, 1))
+      ui.colour_blind_palette = i == 1;
+    else if (k == "cut_by_segment" && to_int(v, i, 0, 1))
+      ui.cut_by_segment = i == 1;
+    else if (k == "sidebar_width" && to_float(v, f, 0.0f, 4000.0f))
+      ui.sidebar_width = f;
+    else if (k == "sidebar_collapsed" && to_int(v, i, 0, 1))
+      ui.sidebar_collapsed = i == 1;
+    else if (k == "camera_model")
+      camera_model = v;
+    else if (k == "camera")
+      camera_json = v;
   }
   if (camera_model.empty() || camera_json.empty()) return std::nullopt;
   try {

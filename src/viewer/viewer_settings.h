@@ -15,7 +15,7 @@
 namespace hcut::view {
 
 struct RememberedCamera {
-  std::string model;   // absolute path of the model it was on
+  std::string model;  // absolute path of the model it was on
   CameraState state;
 };
 

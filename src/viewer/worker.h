@@ -42,10 +42,10 @@ class Worker {
   using Job = std::function<std::shared_ptr<const T>(const Progress&, const Publish&)>;
 
   struct Outcome {
-    uint64_t request = 0;              // the id submit() returned
-    std::shared_ptr<const T> value;    // set when the job (or a stage of it) succeeded
-    bool final = false;                // false for an intermediate publish()
-    std::string error;                 // set when the job threw (not for cancellation)
+    uint64_t request = 0;            // the id submit() returned
+    std::shared_ptr<const T> value;  // set when the job (or a stage of it) succeeded
+    bool final = false;              // false for an intermediate publish()
+    std::string error;               // set when the job threw (not for cancellation)
   };
 
   Worker() : thread_([this] { run(); }) {}
@@ -135,9 +135,7 @@ class Worker {
       progress.cancel = token.get();
       progress.callback = [this](std::string_view step, double fraction) { progress_.set(step, fraction); };
       const uint64_t id = job.id;
-      Publish publish = [this, id](std::shared_ptr<const T> v) {
-        deliver(Outcome{id, std::move(v), false, {}});
-      };
+      Publish publish = [this, id](std::shared_ptr<const T> v) { deliver(Outcome{id, std::move(v), false, {}}); };
       try {
         std::shared_ptr<const T> value = job.job(progress, publish);
         deliver(Outcome{id, std::move(value), true, {}});

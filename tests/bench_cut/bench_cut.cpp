@@ -37,9 +37,7 @@ using namespace hcut;
 
 namespace {
 
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 // Median of repeated runs, repeating until min_time has passed (at least 3 runs).
 double time_it(double min_time, const std::function<void()>& f) {
@@ -82,9 +80,12 @@ int main(int argc, char** argv) {
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--sources" && i + 1 < argc) n_sources = std::atoi(argv[++i]);
-    else if (a == "--min-time" && i + 1 < argc) min_time = std::atof(argv[++i]);
-    else files.push_back(a);
+    if (a == "--sources" && i + 1 < argc)
+      n_sources = std::atoi(argv[++i]);
+    else if (a == "--min-time" && i + 1 < argc)
+      min_time = std::atof(argv[++i]);
+    else
+      files.push_back(a);
   }
   if (files.empty()) {
     const std::filesystem::path dir = HCUT_SHARED_MODELS_DIR;
@@ -135,9 +136,8 @@ int main(int argc, char** argv) {
       std::vector<double> keys(mesh.n_edges());
       for (std::size_t e = 0; e < keys.size(); ++e) keys[e] = field.edge_midpoint_distance(static_cast<int>(e));
       EdgeClasses classes;
-      const double t_classify = time_it(min_time, [&] {
-        classes = classify_edges(mesh, field, {.compute_homology = false});
-      });
+      const double t_classify =
+          time_it(min_time, [&] { classes = classify_edges(mesh, field, {.compute_homology = false}); });
       classes = classify_edges(mesh, field);
       CutGraph gu, cr;
       const double t_peel_gu = time_it(min_time, [&] { gu = cut_gu2002(mesh, keys, s); });
@@ -146,9 +146,8 @@ int main(int argc, char** argv) {
       const double t_sh_gu = time_it(min_time, [&] { sgu = shorten_cut(mesh, gu, field.vertex_distance); });
       const double t_sh_cr = time_it(min_time, [&] { scr = shorten_cut(mesh, cr, field.vertex_distance); });
       EdgeClasses locus;
-      const double t_locus = time_it(min_time, [&] {
-        locus = classify_edges_locus(mesh, field, {.classify = {.compute_homology = false}});
-      });
+      const double t_locus = time_it(
+          min_time, [&] { locus = classify_edges_locus(mesh, field, {.classify = {.compute_homology = false}}); });
       locus = classify_edges_locus(mesh, field);
       const CutGraph lc = cut_crossing(mesh, keys, locus, s);
       const ShortenResult slc = shorten_cut(mesh, lc, field.vertex_distance);
@@ -193,7 +192,8 @@ int main(int argc, char** argv) {
       }
       for (int k = 0; k < kTreeMethods; ++k) {
         std::vector<double> rc(t_cut[k].size()), rt(t_cut[k].size());
-        for (std::size_t i = 0; i < rc.size(); ++i) rc[i] = t_cut[k][i] / t_cut[0][i], rt[i] = t_total[k][i] / t_total[0][i];
+        for (std::size_t i = 0; i < rc.size(); ++i)
+          rc[i] = t_cut[k][i] / t_cut[0][i], rt[i] = t_total[k][i] / t_total[0][i];
         tr.cut[k] = median_of(t_cut[k]), tr.total[k] = median_of(t_total[k]);
         tr.ratio_cut[k] = median_of(rc), tr.ratio_total[k] = median_of(rt);
       }
@@ -229,11 +229,13 @@ int main(int argc, char** argv) {
     const std::size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
   };
-  std::printf("Times in ms (median of repeated runs), on the same exact geodesic field per source (its own"
-              " time excluded).\n"
-              "gu2002 = peel (one queue) + shorten; crossing = classify + peel (three queues) + shorten.\n\n");
-  std::printf("| model | F | g | b | src | classify | peel gu | peel cr | shorten gu | shorten cr | gu2002 total |"
-              " crossing total | peel ratio | classify+peel ratio | total ratio |\n");
+  std::printf(
+      "Times in ms (median of repeated runs), on the same exact geodesic field per source (its own"
+      " time excluded).\n"
+      "gu2002 = peel (one queue) + shorten; crossing = classify + peel (three queues) + shorten.\n\n");
+  std::printf(
+      "| model | F | g | b | src | classify | peel gu | peel cr | shorten gu | shorten cr | gu2002 total |"
+      " crossing total | peel ratio | classify+peel ratio | total ratio |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::vector<double> peel_r, cp_r, total_r, model_total_r;
   std::vector<double> this_model;
@@ -242,8 +244,8 @@ int main(int argc, char** argv) {
     const Row& r = rows[i];
     std::printf("| %s | %zu | %d | %d | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f |\n",
                 r.model.c_str(), r.faces, r.genus, r.boundary, r.source, 1e3 * r.classify, 1e3 * r.peel_gu,
-                1e3 * r.peel_cr, 1e3 * r.sh_gu, 1e3 * r.sh_cr, 1e3 * r.gu_total(), 1e3 * r.cr_total(),
-                r.peel_ratio(), r.cp_ratio(), r.total_ratio());
+                1e3 * r.peel_cr, 1e3 * r.sh_gu, 1e3 * r.sh_cr, 1e3 * r.gu_total(), 1e3 * r.cr_total(), r.peel_ratio(),
+                r.cp_ratio(), r.total_ratio());
     peel_r.push_back(r.peel_ratio());
     cp_r.push_back(r.cp_ratio());
     total_r.push_back(r.total_ratio());
@@ -254,20 +256,23 @@ int main(int argc, char** argv) {
       this_model.clear();
     }
   }
-  std::printf("\nmedian ratios crossing/gu2002 over %zu rows: peel %.2f, classify+peel %.2f, classify+peel+shorten"
-              " %.2f (max %.2f; %d rows above 1.3); median of the %zu per-model medians (total): %.2f, max %.2f\n",
-              rows.size(), median(peel_r), median(cp_r), median(total_r),
-              total_r.empty() ? 0.0 : *std::max_element(total_r.begin(), total_r.end()), over,
-              model_total_r.size(), median(model_total_r),
-              model_total_r.empty() ? 0.0 : *std::max_element(model_total_r.begin(), model_total_r.end()));
-  std::printf("\n| model | src | len gu before / after | len cr before / after | green | blue | red | yellow |"
-              " h1_red | h1_rho | dim H1 | locus ms | locus jump/red | locus h1_red/h1_rho |"
-              " len locus-cut before / after |\n");
+  std::printf(
+      "\nmedian ratios crossing/gu2002 over %zu rows: peel %.2f, classify+peel %.2f, classify+peel+shorten"
+      " %.2f (max %.2f; %d rows above 1.3); median of the %zu per-model medians (total): %.2f, max %.2f\n",
+      rows.size(), median(peel_r), median(cp_r), median(total_r),
+      total_r.empty() ? 0.0 : *std::max_element(total_r.begin(), total_r.end()), over, model_total_r.size(),
+      median(model_total_r),
+      model_total_r.empty() ? 0.0 : *std::max_element(model_total_r.begin(), model_total_r.end()));
+  std::printf(
+      "\n| model | src | len gu before / after | len cr before / after | green | blue | red | yellow |"
+      " h1_red | h1_rho | dim H1 | locus ms | locus jump/red | locus h1_red/h1_rho |"
+      " len locus-cut before / after |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& d : details) std::printf("%s\n", d.c_str());
 
-  std::printf("\nTree-based cuts in ms, the cut alone / cut + shorten, each round timing every method once in"
-              " turn; in parentheses the medians of the per-round ratios to gu2002's:\n\n| model | src |");
+  std::printf(
+      "\nTree-based cuts in ms, the cut alone / cut + shorten, each round timing every method once in"
+      " turn; in parentheses the medians of the per-round ratios to gu2002's:\n\n| model | src |");
   for (int k = 0; k < kTreeMethods; ++k) std::printf(" %s |", kTreeNames[k]);
   std::printf("\n|---|---|");
   for (int k = 0; k < kTreeMethods; ++k) std::printf("---|");

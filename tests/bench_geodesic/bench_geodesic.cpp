@@ -96,7 +96,8 @@ Row run(const std::string& name, const Mesh& mesh, int n_sources, bool with_cgal
     }
     t_ours.push_back(best_ours);
     r.windows = std::max<long long>(r.windows, (long long)f.windows.size());
-    r.created_per_window = std::max(r.created_per_window, double(st.windows_created) / std::max<double>(1, f.windows.size()));
+    r.created_per_window =
+        std::max(r.created_per_window, double(st.windows_created) / std::max<double>(1, f.windows.size()));
     r.queue_steps_per_pop = std::max(r.queue_steps_per_pop, double(st.queue.steps()) / std::max(1LL, st.queue.pops));
     r.bytes_per_face = std::max(r.bytes_per_face, double(st.peak_bytes) / mesh.n_faces());
     r.total_bytes_per_face = std::max(r.total_bytes_per_face, double(st.total_peak_bytes) / mesh.n_faces());
@@ -139,22 +140,22 @@ void outlier_section(bool with_cgal, bool quick) {
   const char* reps = std::getenv("REPS");
   const int repeats = reps ? std::max(1, std::atoi(reps)) : 3;
   std::printf("\noutliers: one vertex moved from the centroid by a factor (vs_clean = ours / ours without it)\n");
-  std::printf("%-34s %8s %10s %10s %8s %9s %10s %10s %10s\n", "model", "faces", "ours_s", "cgal_s", "ratio",
-              "vs_clean", "windows", "created/w", "steps/pop");
+  std::printf("%-34s %8s %10s %10s %8s %9s %10s %10s %10s\n", "model", "faces", "ours_s", "cgal_s", "ratio", "vs_clean",
+              "windows", "created/w", "steps/pop");
   std::vector<double> ratios, vs_clean;
   auto line = [&](const Row& r, double clean) {
-    std::printf("%-34s %8d %10.4f %10.4f %8.2f %9.2f %10lld %10.2f %10.2f\n", r.name.c_str(), r.faces, r.ours,
-                r.cgal, r.ours > 0 ? r.cgal / r.ours : 0, clean > 0 ? r.ours / clean : 0, r.windows,
-                r.created_per_window, r.queue_steps_per_pop);
+    std::printf("%-34s %8d %10.4f %10.4f %8.2f %9.2f %10lld %10.2f %10.2f\n", r.name.c_str(), r.faces, r.ours, r.cgal,
+                r.ours > 0 ? r.cgal / r.ours : 0, clean > 0 ? r.ours / clean : 0, r.windows, r.created_per_window,
+                r.queue_steps_per_pop);
     std::fflush(stdout);
     if (r.ours > 0 && r.cgal > 0) ratios.push_back(r.cgal / r.ours);
     if (clean > 0) vs_clean.push_back(r.ours / clean);
   };
   const std::filesystem::path dir = HCUT_SHARED_MODELS_DIR;
-  const std::vector<const char*> names = quick ? std::vector<const char*>{"knot.off", "holes.off"}
-                                               : std::vector<const char*>{"cow.off", "mushroom.off", "holes.off",
-                                                                          "knot.off", "rotor.off", "anchor.off",
-                                                                          "elephant-with-holes.off"};
+  const std::vector<const char*> names =
+      quick ? std::vector<const char*>{"knot.off", "holes.off"}
+            : std::vector<const char*>{"cow.off",    "mushroom.off",           "holes.off", "knot.off", "rotor.off",
+                                       "anchor.off", "elephant-with-holes.off"};
   for (const char* name : names) {
     if (!std::filesystem::exists(dir / name)) continue;
     const Mesh m = load_mesh((dir / name).string());
@@ -167,14 +168,13 @@ void outlier_section(bool with_cgal, bool quick) {
     }
   }
   const std::filesystem::path far = std::filesystem::path(HCUT_SHARED_REGRESSIONS_DIR) / "far-vertex-genus2.off";
-  if (std::filesystem::exists(far)) line(run("regressions/far-vertex-genus2.off", load_mesh(far.string()), 3,
-                                             with_cgal, repeats, false), 0);
+  if (std::filesystem::exists(far))
+    line(run("regressions/far-vertex-genus2.off", load_mesh(far.string()), 3, with_cgal, repeats, false), 0);
   if (!ratios.empty())
     std::printf("outliers: median ratio CGAL/ours %.2f (min %.2f) over %zu cases; largest vs_clean %.2f\n",
                 median(ratios), *std::min_element(ratios.begin(), ratios.end()), ratios.size(),
                 vs_clean.empty() ? 0.0 : *std::max_element(vs_clean.begin(), vs_clean.end()));
 }
-
 
 // The peers section (see the top of this file).
 void peers_section(const std::vector<std::pair<std::string, Mesh>>& models, const std::string& vtp,
@@ -185,7 +185,8 @@ void peers_section(const std::vector<std::pair<std::string, Mesh>>& models, cons
   const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
   const std::string hcut =
       n > 0 ? (std::filesystem::path(std::string(self, std::size_t(n))).parent_path() / "hcut").string() : "hcut";
-  const std::string tmp = (std::filesystem::temp_directory_path() / ("bench_geodesic_" + std::to_string(getpid()))).string();
+  const std::string tmp =
+      (std::filesystem::temp_directory_path() / ("bench_geodesic_" + std::to_string(getpid()))).string();
   std::printf("fresh processes, source 0, fastest of %d alternating rounds; ratio = peer time / hcut time\n", reps);
   std::printf("%-26s %8s | %9s %9s %9s | %8s %8s %8s | %9s %9s | %8s %8s\n", "model", "faces", "hcut_s", "vtp_s",
               "kirs_s", "hcut_MB", "vtp_MB", "kirs_MB", "vtp_err", "kirs_err", "vtp/hcut", "kirs/hcut");
@@ -212,8 +213,8 @@ void peers_section(const std::vector<std::pair<std::string, Mesh>>& models, cons
     const double rk = best_h.ok && best_k.ok ? best_k.seconds / best_h.seconds : NAN;
     std::printf("%-26s %8zu | %9.4f %9.4f %9.4f | %8.1f %8.1f %8.1f | %9.2g %9.2g | %8.2f %8.2f\n", name.c_str(),
                 mesh.n_faces(), cell(best_h, best_h.seconds), cell(best_v, best_v.seconds),
-                cell(best_k, best_k.seconds), cell(best_h, best_h.rss_kb / 1024.0), cell(best_v, best_v.rss_kb / 1024.0),
-                cell(best_k, best_k.rss_kb / 1024.0),
+                cell(best_k, best_k.seconds), cell(best_h, best_h.rss_kb / 1024.0),
+                cell(best_v, best_v.rss_kb / 1024.0), cell(best_k, best_k.rss_kb / 1024.0),
                 best_v.ok ? bench::max_relative_difference(best_v.distance, best_h.distance) : NAN,
                 best_k.ok ? bench::max_relative_difference(best_k.distance, best_h.distance) : NAN, rv, rk);
     std::fflush(stdout);
@@ -245,11 +246,16 @@ int main(int argc, char** argv) {
       kirsanov = argv[++i];
       continue;
     }
-    if (!std::strcmp(argv[i], "--quick")) quick = true;
-    else if (!std::strcmp(argv[i], "--no-cgal")) with_cgal = false;
-    else if (!std::strcmp(argv[i], "--big")) with_big = true;
-    else if (!std::strcmp(argv[i], "--outliers")) only_outliers = true;
-    else files.push_back(argv[i]);
+    if (!std::strcmp(argv[i], "--quick"))
+      quick = true;
+    else if (!std::strcmp(argv[i], "--no-cgal"))
+      with_cgal = false;
+    else if (!std::strcmp(argv[i], "--big"))
+      with_big = true;
+    else if (!std::strcmp(argv[i], "--outliers"))
+      only_outliers = true;
+    else
+      files.push_back(argv[i]);
   }
   if (!vtp.empty()) {
     bench::start_launcher();  // before any mesh is loaded (fresh_process.h)
@@ -272,12 +278,12 @@ int main(int argc, char** argv) {
     return 0;
   }
   std::vector<Row> rows;
-  std::printf("%-28s %8s %10s %10s %8s %10s %8s %8s %9s | %9s %9s %9s\n", "model", "faces", "ours_s", "cgal_s",
-              "ratio", "windows", "B/face", "all_B/f", "max_rel", "approx_s", "a_windows", "a_err");
+  std::printf("%-28s %8s %10s %10s %8s %10s %8s %8s %9s | %9s %9s %9s\n", "model", "faces", "ours_s", "cgal_s", "ratio",
+              "windows", "B/face", "all_B/f", "max_rel", "approx_s", "a_windows", "a_err");
   auto report = [&](const Row& r) {
-    std::printf("%-28s %8d %10.4f %10.4f %8.2f %10lld %8.0f %8.0f %9.2g | %9.4f %9lld %9.2g\n", r.name.c_str(),
-                r.faces, r.ours, r.cgal, r.ours > 0 ? r.cgal / r.ours : 0, r.windows, r.bytes_per_face,
-                r.total_bytes_per_face, r.max_rel, r.approx, r.approx_windows, r.approx_err);
+    std::printf("%-28s %8d %10.4f %10.4f %8.2f %10lld %8.0f %8.0f %9.2g | %9.4f %9lld %9.2g\n", r.name.c_str(), r.faces,
+                r.ours, r.cgal, r.ours > 0 ? r.cgal / r.ours : 0, r.windows, r.bytes_per_face, r.total_bytes_per_face,
+                r.max_rel, r.approx, r.approx_windows, r.approx_err);
     std::fflush(stdout);
     rows.push_back(r);
   };

@@ -22,8 +22,8 @@ namespace hcut::bench {
 
 struct FreshRun {
   bool ok = false;
-  double seconds = 0;     // the propagation's own time, as the program reports it
-  long rss_kb = 0;        // the child's peak resident set
+  double seconds = 0;  // the propagation's own time, as the program reports it
+  long rss_kb = 0;     // the child's peak resident set
   std::vector<double> distance;
 };
 

@@ -55,16 +55,19 @@ void run(const std::string& name, const test::TestDisk& d, int repeats) {
     ParamResult mv, sm;
     BoundaryMapOptions b;
     b.shape = shape;
-    const Time t_mv = best_of(repeats, [&] { mv = parameterize_mean_value(d.mesh, d.boundary_loop, d.input_vertex, b); });
+    const Time t_mv =
+        best_of(repeats, [&] { mv = parameterize_mean_value(d.mesh, d.boundary_loop, d.input_vertex, b); });
     ParamOptions o;
     o.boundary_map.shape = shape;
-    const Time t_sm = best_of(repeats, [&] { sm = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o); });
-    std::printf("%-20s %-6s %6.0f faces | mean-value cpu %6.3f s (%5.2f us/face) wall %6.3f s, L2 %.4f | "
-                "stretch-min cpu %6.3f s (%5.2f us/face) wall %6.3f s, iterations %d (solves %d, kept %d), L2 %.4f Linf %.3f "
-                "flips %d | ratio %.2f (cpu) x one mean-value solve\n",
-                name.c_str(), sname, nf, t_mv.cpu, 1e6 * t_mv.cpu / nf, t_mv.wall, mv.stretch.l2, t_sm.cpu,
-                1e6 * t_sm.cpu / nf, t_sm.wall, sm.iterations, sm.iterations + 1, sm.best_iteration, sm.stretch.l2,
-                sm.stretch.linf, sm.stretch.flipped, t_sm.cpu / t_mv.cpu);
+    const Time t_sm =
+        best_of(repeats, [&] { sm = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o); });
+    std::printf(
+        "%-20s %-6s %6.0f faces | mean-value cpu %6.3f s (%5.2f us/face) wall %6.3f s, L2 %.4f | "
+        "stretch-min cpu %6.3f s (%5.2f us/face) wall %6.3f s, iterations %d (solves %d, kept %d), L2 %.4f Linf %.3f "
+        "flips %d | ratio %.2f (cpu) x one mean-value solve\n",
+        name.c_str(), sname, nf, t_mv.cpu, 1e6 * t_mv.cpu / nf, t_mv.wall, mv.stretch.l2, t_sm.cpu, 1e6 * t_sm.cpu / nf,
+        t_sm.wall, sm.iterations, sm.iterations + 1, sm.best_iteration, sm.stretch.l2, sm.stretch.linf,
+        sm.stretch.flipped, t_sm.cpu / t_mv.cpu);
     std::fflush(stdout);
   }
   // Where one solve's time goes (square boundary).
@@ -73,7 +76,8 @@ void run(const std::string& name, const test::TestDisk& d, int repeats) {
   std::vector<double> w;
   const Time t_w = best_of(repeats, [&] { w = mean_value_weights(d.mesh); });
   std::unique_ptr<FixedBoundarySolver> solver;
-  const Time t_setup = best_of(repeats, [&] { solver = std::make_unique<FixedBoundarySolver>(d.mesh, map.loop, map.position); });
+  const Time t_setup =
+      best_of(repeats, [&] { solver = std::make_unique<FixedBoundarySolver>(d.mesh, map.loop, map.position); });
   const char* backend = backend_name(solver->backend());
   std::vector<Vec2> uv;
   Time t_solve;
@@ -85,9 +89,10 @@ void run(const std::string& name, const test::TestDisk& d, int repeats) {
   const Time t_stretch = best_of(repeats, [&] { m = compute_stretch(d.mesh, uv); });
   std::vector<double> sigma;
   const Time t_sigma = best_of(repeats, [&] { sigma = vertex_stretch(d.mesh, uv); });
-  std::printf("%-20s profile (cpu, square, %s): boundary %.4f s, weights %.4f s, solver setup %.4f s, "
-              "first solve %.4f s, stretch %.4f s, vertex sigma %.4f s\n",
-              name.c_str(), backend, t_map.cpu, t_w.cpu, t_setup.cpu, t_solve.cpu, t_stretch.cpu, t_sigma.cpu);
+  std::printf(
+      "%-20s profile (cpu, square, %s): boundary %.4f s, weights %.4f s, solver setup %.4f s, "
+      "first solve %.4f s, stretch %.4f s, vertex sigma %.4f s\n",
+      name.c_str(), backend, t_map.cpu, t_w.cpu, t_setup.cpu, t_solve.cpu, t_stretch.cpu, t_sigma.cpu);
 }
 
 // The solver layer side by side on the same systems (square boundary): the mean-value system, then
@@ -117,7 +122,8 @@ void solver_table(const std::string& name, const test::TestDisk& d, int repeats)
     std::unique_ptr<FixedBoundarySolver> s;
     std::vector<Vec2> uv0, uv1;
     int it0 = 0, it1 = 0;
-    const Time t_setup = best_of(repeats, [&] { s = std::make_unique<FixedBoundarySolver>(d.mesh, map.loop, map.position, so); });
+    const Time t_setup =
+        best_of(repeats, [&] { s = std::make_unique<FixedBoundarySolver>(d.mesh, map.loop, map.position, so); });
     Time t0, t1;
     for (int r = 0; r < repeats; ++r) {  // each repeat: a fresh solver, cold solve then warm solve
       FixedBoundarySolver fresh(d.mesh, map.loop, map.position, so);
@@ -130,7 +136,8 @@ void solver_table(const std::string& name, const test::TestDisk& d, int repeats)
     }
     po.solver = so;
     ParamResult sm;
-    const Time t_sm = best_of(repeats, [&] { sm = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, po); });
+    const Time t_sm =
+        best_of(repeats, [&] { sm = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, po); });
     if (b == LinearBackend::SparseLU) {
       ref0 = uv0;
       ref1 = uv1;
@@ -141,11 +148,11 @@ void solver_table(const std::string& name, const test::TestDisk& d, int repeats)
       for (std::size_t i = 0; i < a.size() && i < r.size(); ++i) m = std::max(m, (a[i] - r[i]).norm());
       return m;
     };
-    std::printf("%-20s solver %-8s setup %7.4f s | mean-value solve %7.4f s (%4d it) max_duv %8.1e | reweighted "
-                "solve %7.4f s (%4d it) max_duv %8.1e | stretch-min %7.4f s, %d solves, L2 %.10f, flips %d, max_duv %8.1e\n",
-                name.c_str(), backend_name(b), t_setup.cpu, t0.cpu, it0, max_diff(uv0, ref0), t1.cpu, it1,
-                max_diff(uv1, ref1), t_sm.cpu, sm.iterations + 1, sm.stretch.l2, sm.stretch.flipped,
-                max_diff(sm.uv, ref_sm));
+    std::printf(
+        "%-20s solver %-8s setup %7.4f s | mean-value solve %7.4f s (%4d it) max_duv %8.1e | reweighted "
+        "solve %7.4f s (%4d it) max_duv %8.1e | stretch-min %7.4f s, %d solves, L2 %.10f, flips %d, max_duv %8.1e\n",
+        name.c_str(), backend_name(b), t_setup.cpu, t0.cpu, it0, max_diff(uv0, ref0), t1.cpu, it1, max_diff(uv1, ref1),
+        t_sm.cpu, sm.iterations + 1, sm.stretch.l2, sm.stretch.flipped, max_diff(sm.uv, ref_sm));
     std::fflush(stdout);
   }
 }
@@ -176,11 +183,15 @@ int main(int argc, char** argv) {
     return 0;
   }
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
-  std::printf("bench_param: best of %d runs; one thread; the default linear backend (auto: SparseLU below %d "
-              "unknowns, multigrid from there on)\n", repeats, FixedBoundarySolverOptions{}.auto_multigrid_unknowns);
+  std::printf(
+      "bench_param: best of %d runs; one thread; the default linear backend (auto: SparseLU below %d "
+      "unknowns, multigrid from there on)\n",
+      repeats, FixedBoundarySolverOptions{}.auto_multigrid_unknowns);
   test::TestDisk mushroom;
-  if (load("mushroom.off", mushroom)) run("mushroom.off", mushroom, repeats);
-  else std::printf("mushroom.off: shared models not found at %s, skipped\n", HCUT_SHARED_MODELS_DIR);
+  if (load("mushroom.off", mushroom))
+    run("mushroom.off", mushroom, repeats);
+  else
+    std::printf("mushroom.off: shared models not found at %s, skipped\n", HCUT_SHARED_MODELS_DIR);
   run("bumpy grid 224x224", test::make_bumpy_grid(224), repeats);
   run("hemisphere 157x320", test::make_hemisphere(157, 320), repeats);
   return 0;

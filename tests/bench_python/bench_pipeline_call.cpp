@@ -11,8 +11,8 @@
 #include "mesh/polygon_soup.h"
 #include "pipeline/pipeline.h"
 
-extern "C" __attribute__((visibility("default"))) int hcut_bench_cut(const double* V, int n_vertices,
-                                                                     const int32_t* F, int n_faces, int source) {
+extern "C" __attribute__((visibility("default"))) int hcut_bench_cut(const double* V, int n_vertices, const int32_t* F,
+                                                                     int n_faces, int source) {
   try {
     hcut::PipelineOptions options;
     options.source = source;
@@ -21,7 +21,10 @@ extern "C" __attribute__((visibility("default"))) int hcut_bench_cut(const doubl
         [&] {
           return hcut::mesh_from_triangles(
               n_vertices, [V](int k) { return hcut::Vec3(V[3 * k], V[3 * k + 1], V[3 * k + 2]); }, n_faces,
-              [F](int t) { return std::array<int64_t, 3>{F[3 * t], F[3 * t + 1], F[3 * t + 2]}; }, "(V, F)");
+              [F](int t) {
+                return std::array<int64_t, 3>{F[3 * t], F[3 * t + 1], F[3 * t + 2]};
+              },
+              "(V, F)");
         },
         options);
     return r.crossing && r.crossing->square ? 0 : 1;

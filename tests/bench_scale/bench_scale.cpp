@@ -84,15 +84,21 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--resolution") resolution = std::atoi(next().c_str());
-    else if (a == "--genus") genus = std::atoi(next().c_str());
-    else if (a == "--source") source = std::atoi(next().c_str());
-    else if (a == "--method") method = next();
-    else if (a == "--param") param = next();
+    if (a == "--resolution")
+      resolution = std::atoi(next().c_str());
+    else if (a == "--genus")
+      genus = std::atoi(next().c_str());
+    else if (a == "--source")
+      source = std::atoi(next().c_str());
+    else if (a == "--method")
+      method = next();
+    else if (a == "--param")
+      param = next();
     else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr, "bench_scale: unknown option %s\n", a.c_str());
       return 2;
-    } else file = a;
+    } else
+      file = a;
   }
 
   StepLog log;
@@ -137,8 +143,9 @@ int main(int argc, char** argv) {
     std::printf("%s: disk euler %d, %d boundary loop(s), cut length %.4f (%.4f before shortening)",
                 x.method == CutMethod::Gu2002 ? "gu2002" : "crossing", x.disk_check.euler, x.disk_check.boundary_loops,
                 x.length, x.length_before);
-    if (x.square) std::printf(", square L2 %.4f Linf %.4f flips %d", x.square->stretch.l2, x.square->stretch.linf,
-                              x.square->stretch.flipped);
+    if (x.square)
+      std::printf(", square L2 %.4f Linf %.4f flips %d", x.square->stretch.l2, x.square->stretch.linf,
+                  x.square->stretch.flipped);
     if (x.circle) std::printf(", circle L2 %.4f", x.circle->stretch.l2);
     std::printf("\n");
   }

@@ -38,14 +38,19 @@ int main(int argc, char** argv) {
       }
       return std::atoi(argv[++i]);
     };
-    if (a == "--resolution") resolution = next();
-    else if (a == "--genus") genus = next();
-    else if (a == "--source") source = next();
-    else if (a == "--runs") runs = std::max(1, next());
+    if (a == "--resolution")
+      resolution = next();
+    else if (a == "--genus")
+      genus = next();
+    else if (a == "--source")
+      source = next();
+    else if (a == "--runs")
+      runs = std::max(1, next());
     else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr, "bench_shorten: unknown option %s\n", a.c_str());
       return 2;
-    } else file = a;
+    } else
+      file = a;
   }
   try {
     Mesh mesh;
@@ -61,8 +66,8 @@ int main(int argc, char** argv) {
     std::vector<double> key(mesh.n_edges());
     for (auto e : mesh.edges()) {
       const auto h = mesh.halfedge_handle(e, 0);
-      key[e.idx()] = 0.5 * (tree.distance[mesh.from_vertex_handle(h).idx()] +
-                            tree.distance[mesh.to_vertex_handle(h).idx()]);
+      key[e.idx()] =
+          0.5 * (tree.distance[mesh.from_vertex_handle(h).idx()] + tree.distance[mesh.to_vertex_handle(h).idx()]);
     }
     const CutGraph cut = cut_gu2002(mesh, key, source);
     int cut_edges = 0;
@@ -76,12 +81,12 @@ int main(int argc, char** argv) {
     }
     int after = 0;
     for (uint8_t c : r.cut.in_cut) after += c;
-    std::printf("%s: %zu faces, cut %d -> %d edges, length %.6f -> %.6f, rounds %d, accepted %d, rejected %d, "
-                "shorten best of %d: %.3f s\n",
-                file.empty() ? ("genus " + std::to_string(genus) + " r" + std::to_string(resolution)).c_str()
-                             : file.c_str(),
-                mesh.n_faces(), cut_edges, after, r.length_before, r.length_after, r.rounds, r.accepted,
-                r.rejected, runs, best);
+    std::printf(
+        "%s: %zu faces, cut %d -> %d edges, length %.6f -> %.6f, rounds %d, accepted %d, rejected %d, "
+        "shorten best of %d: %.3f s\n",
+        file.empty() ? ("genus " + std::to_string(genus) + " r" + std::to_string(resolution)).c_str() : file.c_str(),
+        mesh.n_faces(), cut_edges, after, r.length_before, r.length_after, r.rounds, r.accepted, r.rejected, runs,
+        best);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_shorten: error: %s\n", e.what());
     return 1;

@@ -22,7 +22,7 @@ TEST(CliBench, PrintsTheTableOneLayoutWithBothMethods) {
   for (const char* row : {"| 01 | eight.off | 0 | 2 |", "| 02 | eight.off | 7 | 2 |", "| 03 | rotor.off | 0 | 1 |",
                           "| 04 | rotor.off | 7 | 1 |"})
     EXPECT_NE(o.out.find(row), std::string::npos) << row << "\n" << o.out;
-  EXPECT_NE(o.out.find("**"), std::string::npos);  // the lower error is marked
+  EXPECT_NE(o.out.find("**"), std::string::npos);     // the lower error is marked
   EXPECT_NE(o.err.find("[4/4]"), std::string::npos);  // progress on stderr
   EXPECT_EQ(testcmd::slurp(table), o.out);
 

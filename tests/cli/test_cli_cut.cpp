@@ -45,7 +45,8 @@ TEST_P(CliCut, ReportsADiskThatAnIndependentOpeningConfirms) {
   EXPECT_EQ(j["disk"]["boundary_loops"].integer(), 1);
   EXPECT_GT(j["cut_length"].number(), 0);
   for (const char* k : {"green", "blue", "red", "yellow", "h1_red", "h1_rho"}) EXPECT_TRUE(j["classes"].has(k)) << k;
-  for (const char* k : {"geodesic", "classify", "cut", "shorten", "param", "total"}) EXPECT_TRUE(j["time_s"].has(k)) << k;
+  for (const char* k : {"geodesic", "classify", "cut", "shorten", "param", "total"})
+    EXPECT_TRUE(j["time_s"].has(k)) << k;
   EXPECT_FALSE(j.has("stretch"));
 
   indep::Tri mesh;
@@ -65,35 +66,31 @@ TEST_P(CliCut, ReportsADiskThatAnIndependentOpeningConfirms) {
   EXPECT_EQ(open.faces, j["disk"]["faces"].integer());
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedModels, CliCut,
-                         ::testing::Values(CutCase{"eight.off", 2, 0, "crossing"}, CutCase{"eight.off", 2, 0, "gu2002"},
-                                           CutCase{"eight.off", 2, 200, "crossing"},
-                                           CutCase{"rotor.off", 1, 17, "crossing"}, CutCase{"rotor.off", 1, 17, "gu2002"},
-                                           CutCase{"helmet.off", 3, 100, "crossing"},
-                                           CutCase{"anchor.off", 4, 5, "gu2002"},
-                                           CutCase{"sphere.off", 0, 3, "crossing"},
-                                           CutCase{"eight.off", 2, 0, "tree-cotree"},
-                                           CutCase{"eight.off", 2, 0, "greedy-basis"},
-                                           CutCase{"rotor.off", 1, 17, "tree-cotree"},
-                                           CutCase{"rotor.off", 1, 17, "greedy-basis"},
-                                           CutCase{"helmet.off", 3, 100, "greedy-basis"},
-                                           CutCase{"anchor.off", 4, 5, "tree-cotree"},
-                                           CutCase{"sphere.off", 0, 3, "greedy-basis"}),
-                         [](const auto& param_info) {
-                           std::string n = std::string(param_info.param.model) + "_" +
-                                           std::to_string(param_info.param.source) + "_" + param_info.param.method;
-                           for (char& ch : n)
-                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    SharedModels, CliCut,
+    ::testing::Values(CutCase{"eight.off", 2, 0, "crossing"}, CutCase{"eight.off", 2, 0, "gu2002"},
+                      CutCase{"eight.off", 2, 200, "crossing"}, CutCase{"rotor.off", 1, 17, "crossing"},
+                      CutCase{"rotor.off", 1, 17, "gu2002"}, CutCase{"helmet.off", 3, 100, "crossing"},
+                      CutCase{"anchor.off", 4, 5, "gu2002"}, CutCase{"sphere.off", 0, 3, "crossing"},
+                      CutCase{"eight.off", 2, 0, "tree-cotree"}, CutCase{"eight.off", 2, 0, "greedy-basis"},
+                      CutCase{"rotor.off", 1, 17, "tree-cotree"}, CutCase{"rotor.off", 1, 17, "greedy-basis"},
+                      CutCase{"helmet.off", 3, 100, "greedy-basis"}, CutCase{"anchor.off", 4, 5, "tree-cotree"},
+                      CutCase{"sphere.off", 0, 3, "greedy-basis"}),
+    [](const auto& param_info) {
+      std::string n = std::string(param_info.param.model) + "_" + std::to_string(param_info.param.source) + "_" +
+                      param_info.param.method;
+      for (char& ch : n)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return n;
+    });
 
 TEST(CliCut, SquareParameterizationStretchMatchesAnIndependentReadingOfTheObj) {
   if (!have_models()) GTEST_SKIP() << "shared models not found at " << kModels;
   for (const char* shape : {"square", "circle"}) {
     const std::string obj = testing::TempDir() + "/hcut-e-" + shape + ".obj";
     std::remove(obj.c_str());
-    const auto o = testcmd::run(kHcut + " cut " + kModels + "/eight.off --source 0 --method crossing --param " +
-                                shape + " --out " + obj + " --json");
+    const auto o = testcmd::run(kHcut + " cut " + kModels + "/eight.off --source 0 --method crossing --param " + shape +
+                                " --out " + obj + " --json");
     ASSERT_EQ(o.exit_code, 0) << o.err;
     const auto j = testjson::parse(o.out);
     EXPECT_EQ(j["stretch"]["flipped"].integer(), 0);
@@ -142,7 +139,8 @@ TEST(CliCut, BadUsageExitsTwoAndBadInputExitsOneWithoutOutput) {
   EXPECT_EQ(o.exit_code, 2);
   const std::string obj = testing::TempDir() + "/hcut-never.obj";
   std::remove(obj.c_str());
-  o = testcmd::run(kHcut + " cut " + eight + " --source 99999 --method crossing --param square --out " + obj + " --json");
+  o = testcmd::run(kHcut + " cut " + eight + " --source 99999 --method crossing --param square --out " + obj +
+                   " --json");
   EXPECT_EQ(o.exit_code, 1);
   EXPECT_NE(o.err.find("hcut: error:"), std::string::npos);
   EXPECT_NE(o.err.find("eight.off"), std::string::npos) << o.err;

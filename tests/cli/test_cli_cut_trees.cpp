@@ -79,7 +79,8 @@ TEST(CliCutTrees, ExactDistancesAndTheTreeCotreeTree) {
     EXPECT_EQ(j["tree"].str, given == "hops" ? "breadth-first" : given);
     EXPECT_FALSE(j.has("loops"));
     EXPECT_EQ(j["disk"]["euler"].integer(), 1);
-    cuts.push_back(o.out.substr(o.out.find("\"cut_edges\""), o.out.find("\"cut_length\"") - o.out.find("\"cut_edges\"")));
+    cuts.push_back(
+        o.out.substr(o.out.find("\"cut_edges\""), o.out.find("\"cut_length\"") - o.out.find("\"cut_edges\"")));
   }
   EXPECT_EQ(cuts[0], cuts[1]);
   EXPECT_NE(cuts[1], cuts[3]);

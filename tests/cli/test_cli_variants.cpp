@@ -52,8 +52,10 @@ TEST(CliVariants, AugmentedCutWithOptimizedBoundaryIsAFlipFreeSquareWhoseL2AnInd
   REQUIRE_MODELS();
   const std::string obj = testing::TempDir() + "/hcut-e-augment.obj";
   std::remove(obj.c_str());
-  const auto j = run_json("cut " + kEight + " --source 0 --method crossing --param square --augment --boundary "
-                          "optimized --out " + obj + " --json");
+  const auto j = run_json("cut " + kEight +
+                          " --source 0 --method crossing --param square --augment --boundary "
+                          "optimized --out " +
+                          obj + " --json");
   EXPECT_EQ(j["disk"]["euler"].integer(), 1);
   EXPECT_EQ(j["disk"]["boundary_loops"].integer(), 1);
   EXPECT_EQ(j["boundary"].str, "optimized");
@@ -110,7 +112,8 @@ TEST(CliVariants, DefaultsStayThePapersSetting) {
   REQUIRE_MODELS();
   const auto plain = run_json("cut " + kEight + " --source 0 --method crossing --param square --json");
   const auto arc = run_json("cut " + kEight + " --source 0 --method crossing --param square --boundary arc --json");
-  const auto opt = run_json("cut " + kEight + " --source 0 --method crossing --param square --boundary optimized --json");
+  const auto opt =
+      run_json("cut " + kEight + " --source 0 --method crossing --param square --boundary optimized --json");
   EXPECT_FALSE(plain.has("augment"));
   EXPECT_FALSE(plain.has("source_search"));
   EXPECT_EQ(plain["boundary"].str, "arc");
@@ -144,7 +147,8 @@ TEST(CliVariants, AutomaticSourceReportsEveryCandidateAndUsesTheBest) {
     EXPECT_EQ(j["source"].integer(), best_source) << method;
     EXPECT_EQ(j["stretch"]["l2"].number(), best) << "the chosen case is rerun, bit for bit";
     // the same table whatever the number of jobs
-    const auto k = run_json("cut " + kEight + " --source auto:4 --jobs 2 --method " + method + " --param square --json");
+    const auto k =
+        run_json("cut " + kEight + " --source auto:4 --jobs 2 --method " + method + " --param square --json");
     for (std::size_t c = 0; c < table.size(); ++c)
       EXPECT_EQ(k["source_search"][c]["l2_crossing"].number(), table[c]["l2_crossing"].number());
   }
@@ -182,12 +186,14 @@ bool read_png(const std::string& path, Png& png) {
   std::string raw(row * png.height, '\0');
   uLongf raw_size = raw.size();
   if (uncompress(reinterpret_cast<Bytef*>(raw.data()), &raw_size, reinterpret_cast<const Bytef*>(idat.data()),
-                 idat.size()) != Z_OK || raw_size != raw.size())
+                 idat.size()) != Z_OK ||
+      raw_size != raw.size())
     return false;
   for (int y = 0; y < png.height; ++y) {
     if (raw[y * row] != 0) return false;
     for (int x = 0; x < 3 * png.width; ++x)
-      png.samples.push_back(static_cast<uint16_t>((uint8_t(raw[y * row + 1 + 2 * x]) << 8) | uint8_t(raw[y * row + 2 + 2 * x])));
+      png.samples.push_back(
+          static_cast<uint16_t>((uint8_t(raw[y * row + 1 + 2 * x]) << 8) | uint8_t(raw[y * row + 2 + 2 * x])));
   }
   return true;
 }
@@ -207,7 +213,8 @@ TEST(CliVariants, GeometryImageIsA16BitPngAndAClosedRemeshOfTheInputsGenus) {
   // positions normalized to the box: each channel spans 0..65535
   for (int c = 0; c < 3; ++c) {
     uint16_t lo = 65535, hi = 0;
-    for (std::size_t i = c; i < image.samples.size(); i += 3) lo = std::min(lo, image.samples[i]), hi = std::max(hi, image.samples[i]);
+    for (std::size_t i = c; i < image.samples.size(); i += 3)
+      lo = std::min(lo, image.samples[i]), hi = std::max(hi, image.samples[i]);
     EXPECT_EQ(lo, 0);
     EXPECT_EQ(hi, 65535);
   }
@@ -266,7 +273,8 @@ TEST(CliVariants, GeometryImageIsA16BitPngAndAClosedRemeshOfTheInputsGenus) {
       const auto& p = v[static_cast<std::size_t>(j - 1) * (N - 2) + (i - 1)];
       for (int c = 0; c < 3; ++c) {
         const double lo = box["box_min"][c].number(), hi = box["box_max"][c].number();
-        const double decoded = lo + (hi - lo) * image.samples[(static_cast<std::size_t>(N - 1 - j) * N + i) * 3 + c] / 65535.0;
+        const double decoded =
+            lo + (hi - lo) * image.samples[(static_cast<std::size_t>(N - 1 - j) * N + i) * 3 + c] / 65535.0;
         EXPECT_NEAR(decoded, p[c], (hi - lo) / 65535.0) << i << " " << j;
       }
     }
@@ -292,8 +300,7 @@ TEST(CliVariants, BadUsageExitsTwoWithAClearMessageAndNoFile) {
       {"gim " + kEight + " --source 0 --method crossing --size 100 --out ", dir + "/hcut-bad.obj", "2^k + 1"},
       {"gim " + kEight + " --source 0 --method crossing --size 2049 --out ", dir + "/hcut-bad2.png", "2^k + 1"},
       {"gim " + kEight + " --source 0 --method crossing --size 257 --out ", dir + "/hcut-bad.txt", ".png or .obj"},
-      {"cut " + kEight + " --source auto:0 --method crossing --param square --out ", dir + "/hcut-bad3.obj",
-       "auto:K"},
+      {"cut " + kEight + " --source auto:0 --method crossing --param square --out ", dir + "/hcut-bad3.obj", "auto:K"},
       {"cut " + kEight + " --source 0 --method crossing --augment --out ", dir + "/hcut-bad4.obj", "--augment needs"},
       {"cut " + kEight + " --source 0 --method crossing --param none --augment --out ", dir + "/hcut-bad5.obj",
        "--augment needs"},

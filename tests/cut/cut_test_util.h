@@ -26,15 +26,13 @@
 
 namespace hcut::test {
 
-inline std::string model_path(const std::string& name) {
-  return test_support::shared_model(name);
-}
+inline std::string model_path(const std::string& name) { return test_support::shared_model(name); }
 
 inline bool models_available() { return std::filesystem::is_directory(test_support::shared_models_dir()); }
 
-#define HCUT_REQUIRE_MODELS()                                                                  \
-  do {                                                                                         \
-    if (!hcut::test::models_available())                                                       \
+#define HCUT_REQUIRE_MODELS()                                                                             \
+  do {                                                                                                    \
+    if (!hcut::test::models_available())                                                                  \
       GTEST_SKIP() << "shared models folder " << hcut::test_support::shared_models_dir() << " is absent"; \
   } while (0)
 
@@ -68,9 +66,7 @@ struct IndependentCheck {
 inline IndependentCheck open_independently(const Mesh& mesh, const std::vector<std::pair<int, int>>& edges) {
   std::vector<std::vector<int>> cut_nbrs(mesh.n_vertices());
   for (auto [a, b] : edges) cut_nbrs[a].push_back(b), cut_nbrs[b].push_back(a);
-  auto is_cut = [&](int a, int b) {
-    return std::find(cut_nbrs[a].begin(), cut_nbrs[a].end(), b) != cut_nbrs[a].end();
-  };
+  auto is_cut = [&](int a, int b) { return std::find(cut_nbrs[a].begin(), cut_nbrs[a].end(), b) != cut_nbrs[a].end(); };
   // Faces by vertex triple.
   std::vector<std::array<int, 3>> tri;
   for (auto fh : mesh.faces()) {
@@ -136,8 +132,10 @@ inline int cycle_rank(const Mesh& mesh, const std::vector<uint8_t>& set) {
     if (!set[eh.idx()]) continue;
     const auto h = mesh.halfedge_handle(eh, 0);
     const int a = find(mesh.from_vertex_handle(h).idx()), b = find(mesh.to_vertex_handle(h).idx());
-    if (a == b) ++cycles;
-    else parent[a] = b;
+    if (a == b)
+      ++cycles;
+    else
+      parent[a] = b;
   }
   return cycles;
 }

@@ -48,7 +48,8 @@ TEST(AugmentCut, AddsTheShortestPathFromTheVertexToTheCutAndKeepsADisk) {
     ASSERT_GE(r.path.size(), 2u);
     EXPECT_EQ(r.path.back(), target);
     EXPECT_TRUE(on_cut[r.path.front()]);
-    for (std::size_t k = 1; k < r.path.size(); ++k) EXPECT_FALSE(on_cut[r.path[k]]) << "meets the cut only at its start";
+    for (std::size_t k = 1; k < r.path.size(); ++k)
+      EXPECT_FALSE(on_cut[r.path[k]]) << "meets the cut only at its start";
     EXPECT_NEAR(r.path_length, d[target], 1e-12);
     double length = 0;
     for (std::size_t k = 0; k + 1 < r.path.size(); ++k) {

@@ -27,10 +27,21 @@ struct ModelCase {
 
 // All shared models; the colour-only meshes are included when they load as one manifold component.
 const ModelCase kModels[] = {
-    {"sphere.off", 5},   {"cow.off", 5},     {"mushroom.off", 5}, {"holes.off", 5},
-    {"knot.off", 5},     {"rotor.off", 5},   {"eight.off", 5},    {"helmet.off", 5},
-    {"anchor.off", 5},   {"elephant-with-holes.off", 5},          {"double-torus-example.off", 5},
-    {"mpi.off", 5},      {"3torus.off", 5},  {"degtri_sliding.off", 5}, {"cactus.off", 5},
+    {"sphere.off", 5},
+    {"cow.off", 5},
+    {"mushroom.off", 5},
+    {"holes.off", 5},
+    {"knot.off", 5},
+    {"rotor.off", 5},
+    {"eight.off", 5},
+    {"helmet.off", 5},
+    {"anchor.off", 5},
+    {"elephant-with-holes.off", 5},
+    {"double-torus-example.off", 5},
+    {"mpi.off", 5},
+    {"3torus.off", 5},
+    {"degtri_sliding.off", 5},
+    {"cactus.off", 5},
     {"mesh_with_colors.off", 5},
 };
 
@@ -53,8 +64,8 @@ TEST_P(SharedModel, BothMethodsGiveVerifiedDisks) {
     const auto keys = midpoint_keys(field);
     const EdgeClasses classes = classify_edges(mesh, field);
     for (int method = 0; method < 2; ++method) {
-      const std::string what = std::string(mc.file) + " source " + std::to_string(s) +
-                               (method == 0 ? " gu2002" : " crossing");
+      const std::string what =
+          std::string(mc.file) + " source " + std::to_string(s) + (method == 0 ? " gu2002" : " crossing");
       const CutGraph cut = method == 0 ? cut_gu2002(mesh, keys, s) : cut_crossing(mesh, keys, classes, s);
       ShortenOptions so;
       so.cross_check_disk_test = true;  // every replacement also tested on the whole mesh
@@ -92,7 +103,8 @@ INSTANTIATE_TEST_SUITE_P(Models, SharedModel, ::testing::ValuesIn(kModels),
                          [](const ::testing::TestParamInfo<ModelCase>& i) {
                            std::string n = i.param.file;
                            n = n.substr(0, n.find('.'));
-                           for (char& c : n) if (!isalnum(static_cast<unsigned char>(c))) c = '_';
+                           for (char& c : n)
+                             if (!isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;
                          });
 

@@ -37,8 +37,10 @@ void expect_valid_disk(const Mesh& input, const CutGraph& cut, const DiskMesh& d
   // twice the interior cut edges plus the input boundary edges.
   int interior = 0, boundary = 0;
   for (auto eh : input.edges()) {
-    if (input.is_boundary(eh)) ++boundary;
-    else interior += cut.in_cut[eh.idx()];
+    if (input.is_boundary(eh))
+      ++boundary;
+    else
+      interior += cut.in_cut[eh.idx()];
   }
   ASSERT_EQ(static_cast<int>(d.boundary_loop.size()), 2 * interior + boundary);
   for (std::size_t i = 0; i < d.boundary_loop.size(); ++i) {

@@ -82,8 +82,8 @@ BruteForce brute_force(const Mesh& m, int s, int k) {
   for (auto e : m.edges()) {
     if (tree[e.idx()]) continue;
     const auto h = m.halfedge_handle(e, 0);
-    loops.push_back({d[m.from_vertex_handle(h).idx()] + m.calc_edge_length(e) + d[m.to_vertex_handle(h).idx()],
-                     e.idx()});
+    loops.push_back(
+        {d[m.from_vertex_handle(h).idx()] + m.calc_edge_length(e) + d[m.to_vertex_handle(h).idx()], e.idx()});
   }
   std::sort(loops.begin(), loops.end());
   BruteForce r;
@@ -95,7 +95,8 @@ BruteForce brute_force(const Mesh& m, int s, int k) {
     int joined = 0;
     for (auto e : m.edges())
       if (!out[e.idx()])
-        joined += faces.unite(m.face_handle(m.halfedge_handle(e, 0)).idx(), m.face_handle(m.halfedge_handle(e, 1)).idx());
+        joined +=
+            faces.unite(m.face_handle(m.halfedge_handle(e, 0)).idx(), m.face_handle(m.halfedge_handle(e, 1)).idx());
     return joined + 1 == static_cast<int>(m.n_faces());
   };
   std::function<void(std::size_t, double)> search = [&](std::size_t from, double total) {

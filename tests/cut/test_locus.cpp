@@ -22,8 +22,7 @@ using test::midpoint_keys;
 
 // Checks h1 of the locus classes from `sources` spread sources; returns how often the paper's rules
 // reach 2g too (reported, not required).
-int expect_full_rank(const Mesh& m, int genus, int sources, const std::string& what,
-                     const LocusOptions& options = {}) {
+int expect_full_rank(const Mesh& m, int genus, int sources, const std::string& what, const LocusOptions& options = {}) {
   int paper_hits = 0;
   const int nv = static_cast<int>(m.n_vertices());
   for (int k = 0; k < sources; ++k) {
@@ -73,8 +72,9 @@ TEST(Locus, GeneratedGenusTwoAndThree) {
 // Every closed shared model of genus >= 1. double-torus-example.off (466 triangles from quads) is
 // coarse and symmetric to about 6 digits: from most sources the two paths round a handle tie to
 // ~1e-6 and meet at 0.05-0.3 degrees, which only the class rule sees.
-const char* const kClosedModels[] = {"knot.off",  "rotor.off", "eight.off", "helmet.off",
-                                     "anchor.off", "double-torus-example.off", "mpi.off", "3torus.off"};
+const char* const kClosedModels[] = {"knot.off",   "rotor.off",  "eight.off",
+                                     "helmet.off", "anchor.off", "double-torus-example.off",
+                                     "mpi.off",    "3torus.off"};
 
 TEST(Locus, ClosedSharedModels) {
   HCUT_REQUIRE_MODELS();
@@ -185,8 +185,9 @@ TEST(Locus, StableUnderTinyNoise) {
       EXPECT_EQ(b.h1_rho, 2 * g) << name << " source " << s;
       const double jr = jaccard(a.red, b.red);
       const double near_ab = near_fraction(m, a.red, b.red), near_ba = near_fraction(m, b.red, a.red);
-      std::printf("[ info     ] %s source %d: red %d vs %d under 1e-6 noise, Jaccard %.3f, within one vertex %.3f / %.3f\n",
-                  name.c_str(), s, a.n_red, b.n_red, jr, near_ab, near_ba);
+      std::printf(
+          "[ info     ] %s source %d: red %d vs %d under 1e-6 noise, Jaccard %.3f, within one vertex %.3f / %.3f\n",
+          name.c_str(), s, a.n_red, b.n_red, jr, near_ab, near_ba);
       // On the symmetric torus the locus runs along edges (ties), and double-torus-example is
       // symmetric to ~1e-6, the size of the noise: noise moves the locus to neighbouring edges
       // there, so only require that every edge stays next to the other set.

@@ -21,7 +21,7 @@ TEST(Shorten, OuterLongitudeMovesInwards) {
   const Mesh t = make_torus(o);
   CutGraph cut;
   cut.in_cut.assign(t.n_edges(), 0);
-  for (int j = 0; j < o.m; ++j) cut.in_cut[edge_of(t, j, (j + 1) % o.m)] = 1;                 // meridian
+  for (int j = 0; j < o.m; ++j) cut.in_cut[edge_of(t, j, (j + 1) % o.m)] = 1;                // meridian
   for (int i = 0; i < o.n; ++i) cut.in_cut[edge_of(t, i * o.m, ((i + 1) % o.n) * o.m)] = 1;  // outer equator
   const auto vd = test::graph_distance(t, 0);
   const ShortenResult r = shorten_cut(t, cut, vd);

@@ -117,8 +117,8 @@ bool parent_on_traced_path(const Mesh& m, const GeodesicField& field, const Sour
 
 TEST(SourceTree, ExactFieldTreeFollowsTheTracedGeodesics) {
   HCUT_REQUIRE_MODELS();
-  for (const char* name : {"knot.off", "rotor.off", "eight.off", "anchor.off", "double-torus-example.off",
-                           "mpi.off", "3torus.off"}) {
+  for (const char* name :
+       {"knot.off", "rotor.off", "eight.off", "anchor.off", "double-torus-example.off", "mpi.off", "3torus.off"}) {
     const Mesh m = load_mesh(test::model_path(name));
     const int nv = static_cast<int>(m.n_vertices());
     for (int s : {0, nv / 2}) {
@@ -243,8 +243,8 @@ TEST(TreeCotree, BoundaryLeavesTwoGPlusBMinusOneLoops) {
     for (int s : {static_cast<int>(m.n_vertices()) / 3, boundary_source}) {
       const GeodesicField field = compute_exact_geodesic(m, s);
       for (auto kind : {SourceTreeKind::BreadthFirst, SourceTreeKind::GraphDistance, SourceTreeKind::ExactField}) {
-        const std::string what = std::string(c.file) + " source " + std::to_string(s) + " tree " +
-                                 std::to_string(static_cast<int>(kind));
+        const std::string what =
+            std::string(c.file) + " source " + std::to_string(s) + " tree " + std::to_string(static_cast<int>(kind));
         TreeCotreeOptions to;
         to.tree = kind;
         to.field = &field;

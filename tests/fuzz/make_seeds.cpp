@@ -64,8 +64,10 @@ std::string ply_binary(const Mesh& m, bool big, bool dbl) {
   s += "element face " + std::to_string(m.n_faces()) + "\nproperty list uchar int vertex_indices\nend_header\n";
   for (auto v : m.vertices())
     for (int k = 0; k < 3; ++k) {
-      if (dbl) put<double>(s, m.point(v)[k], big);
-      else put<float>(s, static_cast<float>(m.point(v)[k]), big);
+      if (dbl)
+        put<double>(s, m.point(v)[k], big);
+      else
+        put<float>(s, static_cast<float>(m.point(v)[k]), big);
     }
   for (auto f : m.faces()) {
     put<uint8_t>(s, 3);

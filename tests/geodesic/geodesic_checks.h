@@ -35,8 +35,11 @@ inline void expect_field_invariants(const Mesh& mesh, const GeodesicField& f, co
   std::string first_bad;
   auto describe = [&](int e) {
     std::string d = "edge " + std::to_string(e) + " L=" + std::to_string(f.edge_length[e]) + ":";
-    for (const Window* w = f.edge_windows_begin(e); w != f.edge_windows_end(e); ++w)
-      { char b[96]; std::snprintf(b, sizeof b, " [%.17g, %.17g]", w->b0, w->b1); d += b; }
+    for (const Window* w = f.edge_windows_begin(e); w != f.edge_windows_end(e); ++w) {
+      char b[96];
+      std::snprintf(b, sizeof b, " [%.17g, %.17g]", w->b0, w->b1);
+      d += b;
+    }
     return d;
   };
   for (const auto eh : mesh.edges()) {

@@ -52,9 +52,8 @@ Comparison compare(const Mesh& m, int source, double tolerance, const std::strin
   // The measured bound, in units of the per-merge tolerance: errors add up along a path over
   // successive merges (measured: up to 11.3x on holes.off, 13x on a 20K-face genus-2 surface), so 25x.
   EXPECT_LE(c.max_error, 25 * approx.merge_tolerance) << what;
-  std::printf("[ info     ] %s: %zu -> %zu windows (%lld merges), max error %.3g = %.1f x tolerance\n",
-              what.c_str(), c.exact_windows, c.approx_windows, c.merges, c.max_error,
-              c.max_error / approx.merge_tolerance);
+  std::printf("[ info     ] %s: %zu -> %zu windows (%lld merges), max error %.3g = %.1f x tolerance\n", what.c_str(),
+              c.exact_windows, c.approx_windows, c.merges, c.max_error, c.max_error / approx.merge_tolerance);
   return c;
 }
 

@@ -54,7 +54,7 @@ TEST(BucketQueue, KeyBelowTheCurrentBucketGoesIntoIt) {
   BucketQueue q(1.0, 8);
   q.push(QueueEntry{5.2, 1, 0});
   q.push(QueueEntry{5.9, 2, 0});
-  EXPECT_EQ(q.pop().id, 2u);  // same bucket: last in, first out
+  EXPECT_EQ(q.pop().id, 2u);              // same bucket: last in, first out
   q.push(QueueEntry{5.0 - 1e-15, 3, 0});  // round-off below the bucket being drained
   EXPECT_EQ(q.pop().id, 3u);
   EXPECT_EQ(q.pop().id, 1u);

@@ -239,12 +239,12 @@ TEST(FieldAssembly, CloseGapsClosesRoundOffGapsOnly) {
   };
   std::vector<Window> ws = {w(1e-10, 0.3), w(0.3 + 2e-9, 0.6), w(0.7, 1 - 1e-9)};
   close_gaps(ws.data(), ws.size(), 1.0);
-  EXPECT_EQ(ws[0].b0, 0);                      // gap at the start: closed
-  EXPECT_EQ(ws[0].b1, ws[1].b0);               // 2e-9 gap: closed at its middle
+  EXPECT_EQ(ws[0].b0, 0);         // gap at the start: closed
+  EXPECT_EQ(ws[0].b1, ws[1].b0);  // 2e-9 gap: closed at its middle
   EXPECT_DOUBLE_EQ(ws[0].b1, 0.3 + 1e-9);
-  EXPECT_EQ(ws[1].b1, 0.6);                    // 0.1 gap: a real gap, kept
+  EXPECT_EQ(ws[1].b1, 0.6);  // 0.1 gap: a real gap, kept
   EXPECT_EQ(ws[2].b0, 0.7);
-  EXPECT_EQ(ws[2].b1, 1);                      // gap at the end: closed
+  EXPECT_EQ(ws[2].b1, 1);                                                     // gap at the end: closed
   std::vector<Window> scaled = {w(0, 5), w(5 + 5e-8, 10), w(10 + 5e-7, 20)};  // L = 20: tolerance 2e-7
   close_gaps(scaled.data(), scaled.size(), 20.0);
   EXPECT_EQ(scaled[0].b1, scaled[1].b0);

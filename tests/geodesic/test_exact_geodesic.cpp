@@ -103,9 +103,9 @@ TEST(ExactGeodesic, Cube) {
   const Mesh m = make_cube(o);
   const GeodesicField f = compute_exact_geodesic(m, 0);  // corner (-,-,-)
   const double s = o.size;
-  EXPECT_NEAR(f.vertex_distance[cube_vertex(4, 4, 4, 4)], s * std::sqrt(5.0), 1e-12);   // opposite corner
-  EXPECT_NEAR(f.vertex_distance[cube_vertex(4, 2, 2, 4)], s * std::sqrt(2.5), 1e-12);   // centre of the far face z=+
-  EXPECT_NEAR(f.vertex_distance[cube_vertex(4, 4, 0, 4)], s * std::sqrt(2.0), 1e-12);   // corner across a face
+  EXPECT_NEAR(f.vertex_distance[cube_vertex(4, 4, 4, 4)], s * std::sqrt(5.0), 1e-12);  // opposite corner
+  EXPECT_NEAR(f.vertex_distance[cube_vertex(4, 2, 2, 4)], s * std::sqrt(2.5), 1e-12);  // centre of the far face z=+
+  EXPECT_NEAR(f.vertex_distance[cube_vertex(4, 4, 0, 4)], s * std::sqrt(2.0), 1e-12);  // corner across a face
   // On the three faces through the corner: straight in the face.
   const Vec3 p0 = m.point(m.vertex_handle(0));
   for (int a = 0; a <= 4; ++a)

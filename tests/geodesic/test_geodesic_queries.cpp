@@ -62,8 +62,8 @@ TEST(GeodesicQueries, TracedPathLengthIsTheDistance) {
       }
       err = std::max(err, std::fabs(polyline_length(path) - geodesic_distance_at(m, f, p)));
     }
-    std::printf("  %zu faces: traced path length - distance: max %.3g (max distance %.4g), failures %d\n",
-                m.n_faces(), err, mx, failures);
+    std::printf("  %zu faces: traced path length - distance: max %.3g (max distance %.4g), failures %d\n", m.n_faces(),
+                err, mx, failures);
     EXPECT_EQ(failures, 0);
     EXPECT_LE(err, 1e-9 * mx);
   }

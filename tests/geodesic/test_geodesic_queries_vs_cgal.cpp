@@ -66,9 +66,9 @@ TEST(GeodesicQueries, PointDistanceAgainstCgal) {
           ours_mid = f.edge_midpoint_distance(eh.idx());
           if (m.is_boundary(eh)) ours_mid = ref_mid;
           // Our value is never above the path along the edge from either endpoint.
-          EXPECT_LE(f.edge_midpoint_distance(eh.idx()),
-                    std::min(f.vertex_distance[m.from_vertex_handle(h).idx()], f.vertex_distance[m.to_vertex_handle(h).idx()]) +
-                        0.5 * (b - a).norm() + 1e-12);
+          EXPECT_LE(f.edge_midpoint_distance(eh.idx()), std::min(f.vertex_distance[m.from_vertex_handle(h).idx()],
+                                                                 f.vertex_distance[m.to_vertex_handle(h).idx()]) +
+                                                            0.5 * (b - a).norm() + 1e-12);
         }
       }
       err_edge = std::max(err_edge, std::fabs(ours_mid - ref_mid));

@@ -46,8 +46,8 @@ void expect_agreement(const Mesh& mesh, const std::string& name, int n_sources) 
   for (int k = 0; k < n_sources; ++k) {
     const int s = int((long long)k * nv / n_sources);
     const Agreement a = compare(mesh, cm, s, name);
-    std::printf("  %-26s source %5d: max |ours - CGAL| = %.3g (relative %.3g), max distance %.6g\n",
-                name.c_str(), s, a.max_abs, a.max_abs / std::max(1e-300, a.max_dist), a.max_dist);
+    std::printf("  %-26s source %5d: max |ours - CGAL| = %.3g (relative %.3g), max distance %.6g\n", name.c_str(), s,
+                a.max_abs, a.max_abs / std::max(1e-300, a.max_dist), a.max_dist);
     EXPECT_EQ(a.reached_ours, a.reached_cgal) << name << " source " << s;
     EXPECT_LE(a.max_abs, 1e-9 * a.max_dist) << name << " source " << s;
   }

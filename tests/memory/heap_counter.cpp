@@ -19,8 +19,7 @@ void* counted_allocate(std::size_t size) {
   allocated_bytes.fetch_add(n);
   const std::ptrdiff_t now = live_bytes.fetch_add(n) + n;
   std::ptrdiff_t peak = peak_bytes.load();
-  while (now > peak && !peak_bytes.compare_exchange_weak(peak, now)) {
-  }
+  while (now > peak && !peak_bytes.compare_exchange_weak(peak, now)) {}
   return p;
 }
 
@@ -41,9 +40,7 @@ void operator delete[](void* p, std::size_t) noexcept { counted_free(p); }
 
 namespace hcut::testing {
 
-HeapPeak::HeapPeak() : start_(live_bytes.load()), start_allocated_(allocated_bytes.load()) {
-  peak_bytes.store(start_);
-}
+HeapPeak::HeapPeak() : start_(live_bytes.load()), start_allocated_(allocated_bytes.load()) { peak_bytes.store(start_); }
 HeapPeak::~HeapPeak() = default;
 std::ptrdiff_t HeapPeak::live() const { return live_bytes.load() - start_; }
 std::ptrdiff_t HeapPeak::peak() const { return peak_bytes.load() - start_; }

@@ -8,7 +8,7 @@ namespace hcut::testing {
 
 class HeapPeak {
  public:
-  HeapPeak();   // starts counting from the bytes live now
+  HeapPeak();  // starts counting from the bytes live now
   ~HeapPeak();
   // Bytes allocated since construction and still live, now and at their highest.
   std::ptrdiff_t live() const;

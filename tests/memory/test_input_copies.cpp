@@ -34,7 +34,10 @@ struct TriangleList {
   Mesh build() const {
     return mesh_from_triangles(
         n_vertices(), [this](int i) { return Vec3(V[3 * i], V[3 * i + 1], V[3 * i + 2]); }, n_triangles(),
-        [this](int t) { return std::array<int64_t, 3>{F[3 * t], F[3 * t + 1], F[3 * t + 2]}; }, "(V, F)");
+        [this](int t) {
+          return std::array<int64_t, 3>{F[3 * t], F[3 * t + 1], F[3 * t + 2]};
+        },
+        "(V, F)");
   }
 };
 
@@ -98,9 +101,9 @@ TEST(InputCopies, RunPipelineKeepsTheOneComponentMeshItBuilds) {
   }
   ASSERT_GE(allocated_at_geodesic, 0);
   const std::ptrdiff_t before_geodesic = allocated_at_geodesic - allocated_when_built - connectivity_bytes;
-  EXPECT_LT(before_geodesic, mesh_bytes / 2) << "run_pipeline allocated " << before_geodesic
-                                             << " bytes before the geodesic besides the connectivity layer; the mesh is "
-                                             << mesh_bytes << " bytes";
+  EXPECT_LT(before_geodesic, mesh_bytes / 2)
+      << "run_pipeline allocated " << before_geodesic
+      << " bytes before the geodesic besides the connectivity layer; the mesh is " << mesh_bytes << " bytes";
   ASSERT_EQ(r.input_vertex.size(), r.mesh.n_vertices());
   for (int v = 0; v < static_cast<int>(r.input_vertex.size()); ++v) ASSERT_EQ(r.input_vertex[v], v);
   for (int f = 0; f < static_cast<int>(r.input_face.size()); ++f) ASSERT_EQ(r.input_face[f], f);
@@ -153,10 +156,11 @@ TEST(InputCopies, TrianglesThatChangeWhileReadAreAnErrorNotACrash) {
       if (t == 3 && ++reads_of_face_3 > 1) c[1] = changed_to == 0 ? (c[0] + 97) % list.n_vertices() : changed_to;
       return c;
     };
-    EXPECT_THROW(mesh_from_triangles(
-                     list.n_vertices(), [&](int i) { return Vec3(list.V[3 * i], list.V[3 * i + 1], list.V[3 * i + 2]); },
-                     list.n_triangles(), changing, "(V, F)"),
-                 std::exception)
+    EXPECT_THROW(
+        mesh_from_triangles(
+            list.n_vertices(), [&](int i) { return Vec3(list.V[3 * i], list.V[3 * i + 1], list.V[3 * i + 2]); },
+            list.n_triangles(), changing, "(V, F)"),
+        std::exception)
         << "face 3's corner changed to " << changed_to;
   }
 }

@@ -59,7 +59,8 @@ TEST(GenusSurface, DeterministicAndSeeded) {
   o.seed = 5;
   const GenusSurfaceResult c = make_genus_surface(o);
   EXPECT_EQ(compute_topology(c.mesh).genus, 3);
-  EXPECT_TRUE(c.mesh.n_vertices() != a.n_vertices() || c.mesh.point(Mesh::VertexHandle(0)) != a.point(Mesh::VertexHandle(0)));
+  EXPECT_TRUE(c.mesh.n_vertices() != a.n_vertices() ||
+              c.mesh.point(Mesh::VertexHandle(0)) != a.point(Mesh::VertexHandle(0)));
 }
 
 TEST(GenusSurface, BadOptionsThrow) {

@@ -35,9 +35,11 @@ std::string ply_header(const std::string& format, int nv, int nf, const std::str
 }
 
 std::string binary_ply(bool big_endian = false, bool doubles = false) {
-  std::string s = ply_header(big_endian ? "binary_big_endian" : "binary_little_endian", 5, 6, doubles ? "double" : "float");
+  std::string s =
+      ply_header(big_endian ? "binary_big_endian" : "binary_little_endian", 5, 6, doubles ? "double" : "float");
   for (const auto& p : kP)
-    for (int c = 0; c < 3; ++c) doubles ? put<double>(s, p[c], big_endian) : put<float>(s, static_cast<float>(p[c]), big_endian);
+    for (int c = 0; c < 3; ++c)
+      doubles ? put<double>(s, p[c], big_endian) : put<float>(s, static_cast<float>(p[c]), big_endian);
   for (const auto& f : kF) {
     put<uint8_t>(s, 3);
     for (int v : f) put<int32_t>(s, v, big_endian);
@@ -60,7 +62,8 @@ std::string binary_stl(const std::vector<std::array<int, 3>>& faces) {
 TEST(Loaders, OffTriangles) {
   TempDir dir;
   LoadReport rep;
-  const Mesh m = load_mesh(write_file(dir.file("p.off"), std::string("OFF\n5 6 0\n") + kPyramidVertices + kPyramidFaces), &rep);
+  const Mesh m =
+      load_mesh(write_file(dir.file("p.off"), std::string("OFF\n5 6 0\n") + kPyramidVertices + kPyramidFaces), &rep);
   expect_pyramid(m);
   EXPECT_EQ(rep.format, "off");
   EXPECT_EQ(rep.declared_vertices, 5);
@@ -81,24 +84,27 @@ TEST(Loaders, OffTriangles) {
 
 TEST(Loaders, OffCommentsColoursNormalsAndCountsOnHeaderLine) {
   TempDir dir;
-  const std::string colours = "# made by hand\n#second comment\n\nCOFF\n5 6 0 # counts\n"
-                              "0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n1 1 0 0 0 255 255\n0 1 0 1 1 1 1\n"
-                              "0.5 0.5 1 9 9 9 9\n"
-                              "3 0 2 1 255 0 0\n3 0 3 2\n3 0 1 4 1 2 3\n3 1 2 4\n3 2 3 4\n3 3 0 4\n";
+  const std::string colours =
+      "# made by hand\n#second comment\n\nCOFF\n5 6 0 # counts\n"
+      "0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n1 1 0 0 0 255 255\n0 1 0 1 1 1 1\n"
+      "0.5 0.5 1 9 9 9 9\n"
+      "3 0 2 1 255 0 0\n3 0 3 2\n3 0 1 4 1 2 3\n3 1 2 4\n3 2 3 4\n3 3 0 4\n";
   expect_pyramid(load_mesh(write_file(dir.file("c.off"), colours)));
   const std::string normals = "NOFF 5 6 0\n0 0 0 0 0 -1\n1 0 0 0 0 -1\n1 1 0 0 0 -1\n0 1 0 0 0 -1\n0.5 0.5 1 0 0 1\n" +
                               std::string(kPyramidFaces);
   expect_pyramid(load_mesh(write_file(dir.file("n.off"), normals)));
-  expect_pyramid(load_mesh(write_file(dir.file("crlf.off"), "OFF\r\n5 6 0\r\n0 0 0\r\n1 0 0\r\n1 1 0\r\n0 1 0\r\n0.5 0.5 1\r\n"
-                                                            "3 0 2 1\r\n3 0 3 2\r\n3 0 1 4\r\n3 1 2 4\r\n3 2 3 4\r\n3 3 0 4\r\n")));
+  expect_pyramid(load_mesh(write_file(dir.file("crlf.off"),
+                                      "OFF\r\n5 6 0\r\n0 0 0\r\n1 0 0\r\n1 1 0\r\n0 1 0\r\n0.5 0.5 1\r\n"
+                                      "3 0 2 1\r\n3 0 3 2\r\n3 0 1 4\r\n3 1 2 4\r\n3 2 3 4\r\n3 3 0 4\r\n")));
 }
 
 TEST(Loaders, ObjPolygonsAndIndexForms) {
   TempDir dir;
   // The base quad as one polygon, written with v/vt/vn and v//vn forms and a relative index.
-  const std::string obj = "# pyramid\nmtllib none.mtl\no pyramid\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.5 1\n"
-                          "vt 0 0\nvn 0 0 1\n"
-                          "f 1/1/1 4/1/1 3/1/1 2/1/1\nf 1//1 2//1 5//1\nf 2 3 5\ng side\nf -3 -2 -1\nf 4 1 5\n";
+  const std::string obj =
+      "# pyramid\nmtllib none.mtl\no pyramid\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.5 1\n"
+      "vt 0 0\nvn 0 0 1\n"
+      "f 1/1/1 4/1/1 3/1/1 2/1/1\nf 1//1 2//1 5//1\nf 2 3 5\ng side\nf -3 -2 -1\nf 4 1 5\n";
   LoadReport rep;
   const Mesh m = load_mesh(write_file(dir.file("p.obj"), obj), &rep);
   expect_pyramid(m);
@@ -113,10 +119,12 @@ TEST(Loaders, PlyKeepsDoublePrecision) {
   TempDir dir;
   const double x = 0.12345678901234567, z = -0.98765432109876543;
   const std::string faces = "3 0 1 2\n";
-  const std::string ascii = "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
-                            "property double z\nproperty uchar red\nelement face 1\n"
-                            "property list uchar int vertex_indices\nend_header\n"
-                            "0.12345678901234567 0 0 7\n1 0 0 7\n0 1 -0.98765432109876543 7\n" + faces;
+  const std::string ascii =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
+      "property double z\nproperty uchar red\nelement face 1\n"
+      "property list uchar int vertex_indices\nend_header\n"
+      "0.12345678901234567 0 0 7\n1 0 0 7\n0 1 -0.98765432109876543 7\n" +
+      faces;
   const Mesh a = load_mesh(write_file(dir.file("a.ply"), ascii));
   EXPECT_EQ(a.point(Mesh::VertexHandle(0))[0], x);
   EXPECT_EQ(a.point(Mesh::VertexHandle(2))[2], z);
@@ -152,7 +160,8 @@ TEST(Loaders, ObjKeepsDoublePrecision) {
 TEST(Loaders, PlyAsciiAndBinary) {
   TempDir dir;
   std::string ascii = ply_header("ascii", 5, 6) + kPyramidVertices;
-  for (const auto& f : kF) ascii += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
+  for (const auto& f : kF)
+    ascii += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + "\n";
   LoadReport rep;
   expect_pyramid(load_mesh(write_file(dir.file("a.ply"), ascii), &rep));
   EXPECT_EQ(rep.format, "ply");
@@ -167,7 +176,9 @@ TEST(Loaders, StlAsciiAndBinaryWeldCoincidentCorners) {
   std::string ascii = "solid pyramid\n";
   for (const auto& f : kF) {
     ascii += "  facet normal 0 0 0\n    outer loop\n";
-    for (int v : f) ascii += "      vertex " + std::to_string(kP[v][0]) + " " + std::to_string(kP[v][1]) + " " + std::to_string(kP[v][2]) + "\n";
+    for (int v : f)
+      ascii += "      vertex " + std::to_string(kP[v][0]) + " " + std::to_string(kP[v][1]) + " " +
+               std::to_string(kP[v][2]) + "\n";
     ascii += "    endloop\n  endfacet\n";
   }
   ascii += "endsolid pyramid\n";
@@ -188,14 +199,16 @@ TEST(Loaders, StlAsciiAndBinaryWeldCoincidentCorners) {
 TEST(Loaders, UnknownExtensionIsReadByContentWithAWarning) {
   TempDir dir;
   LoadReport rep;
-  expect_pyramid(load_mesh(write_file(dir.file("p.mesh"), std::string("OFF\n5 6 0\n") + kPyramidVertices + kPyramidFaces), &rep));
+  expect_pyramid(
+      load_mesh(write_file(dir.file("p.mesh"), std::string("OFF\n5 6 0\n") + kPyramidVertices + kPyramidFaces), &rep));
   ASSERT_EQ(rep.warnings.size(), 1u);
   EXPECT_NE(rep.warnings[0].find("unknown extension"), std::string::npos);
 }
 
 TEST(Loaders, ExtensionIsCaseInsensitive) {
   TempDir dir;
-  expect_pyramid(load_mesh(write_file(dir.file("P.OFF"), std::string("OFF\n5 6 0\n") + kPyramidVertices + kPyramidFaces)));
+  expect_pyramid(
+      load_mesh(write_file(dir.file("P.OFF"), std::string("OFF\n5 6 0\n") + kPyramidVertices + kPyramidFaces)));
 }
 
 }  // namespace

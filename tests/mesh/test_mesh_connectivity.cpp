@@ -58,7 +58,8 @@ void expect_matches_openmesh(const Mesh& mesh) {
     std::vector<int> expected;
     for (auto eh : mesh.ve_range(mesh.vertex_handle(v))) expected.push_back(eh.idx());
     std::sort(expected.begin(), expected.end());
-    const std::vector<int> got(c.vertex_edges.begin() + c.vertex_begin[v], c.vertex_edges.begin() + c.vertex_begin[v + 1]);
+    const std::vector<int> got(c.vertex_edges.begin() + c.vertex_begin[v],
+                               c.vertex_edges.begin() + c.vertex_begin[v + 1]);
     EXPECT_EQ(got, expected) << "vertex " << v;
   }
 }

@@ -23,9 +23,7 @@ double signed_volume(const Mesh& m) {
   return v;
 }
 
-void expect_near(const Vec3& a, const Vec3& b) {
-  EXPECT_NEAR((a - b).norm(), 0.0, 1e-12) << a << " vs " << b;
-}
+void expect_near(const Vec3& a, const Vec3& b) { EXPECT_NEAR((a - b).norm(), 0.0, 1e-12) << a << " vs " << b; }
 
 TEST(Shapes, Grid) {
   GridOptions o;

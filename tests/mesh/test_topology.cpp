@@ -85,12 +85,14 @@ TEST(Component, ExtractKeepsOrderAndMapsBack) {
   ASSERT_EQ(second.mesh.n_faces(), 4u);
   for (size_t f = 0; f < 4; ++f) {
     std::vector<int> a, b;
-    for (auto v : second.mesh.fv_range(Mesh::FaceHandle(static_cast<int>(f)))) a.push_back(second.input_vertex[v.idx()]);
+    for (auto v : second.mesh.fv_range(Mesh::FaceHandle(static_cast<int>(f))))
+      a.push_back(second.input_vertex[v.idx()]);
     for (auto v : m.fv_range(Mesh::FaceHandle(second.input_face[f]))) b.push_back(v.idx());
     EXPECT_EQ(a, b);
   }
   for (size_t v = 0; v < 4; ++v)
-    EXPECT_EQ(second.mesh.point(Mesh::VertexHandle(static_cast<int>(v))), m.point(Mesh::VertexHandle(second.input_vertex[v])));
+    EXPECT_EQ(second.mesh.point(Mesh::VertexHandle(static_cast<int>(v))),
+              m.point(Mesh::VertexHandle(second.input_vertex[v])));
   const Topology t = compute_topology(second.mesh);
   EXPECT_EQ(t.components, 1);
   EXPECT_EQ(t.euler, 2);

@@ -47,16 +47,21 @@ TEST(Validation, UnknownFormat) {
 TEST(Validation, TruncatedOff) {
   TempDir dir;
   const std::string path = write_file(dir.file("t.off"), off(kPyramidVertices, "3 0 2 1\n3 0 3 2\n", 5, 6));
-  EXPECT_THAT(load_error(path), StartsWith(path + ": truncated file: the header declares 5 vertices and 6 faces, but the file ends after 2 faces"));
+  EXPECT_THAT(
+      load_error(path),
+      StartsWith(path +
+                 ": truncated file: the header declares 5 vertices and 6 faces, but the file ends after 2 faces"));
   EXPECT_THAT(load_error(write_file(dir.file("t2.off"), "OFF\n5 6 0\n0 0 0\n")), HasSubstr("ends after 1 vertices"));
   EXPECT_THAT(load_error(write_file(dir.file("t3.off"), "OFF\n")), HasSubstr("truncated"));
-  EXPECT_THAT(load_error(write_file(dir.file("t4.off"), off(kPyramidVertices, "3 0 2\n", 5, 1))), HasSubstr("declares 3 corners but lists 2"));
+  EXPECT_THAT(load_error(write_file(dir.file("t4.off"), off(kPyramidVertices, "3 0 2\n", 5, 1))),
+              HasSubstr("declares 3 corners but lists 2"));
 }
 
 TEST(Validation, TruncatedBinaryPlyAndStl) {
   TempDir dir;
-  std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 5\nproperty float x\nproperty float y\n"
-                    "property float z\nelement face 6\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string ply =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 5\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 6\nproperty list uchar int vertex_indices\nend_header\n";
   const std::string header = ply;
   const float p[5][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5f, 0.5f, 1}};
   const int32_t f[6][3] = {{0, 2, 1}, {0, 3, 2}, {0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
@@ -91,11 +96,15 @@ TEST(Validation, MalformedPlyHeader) {
                                       "property float y\nproperty float z\nelement face 6\n"
                                       "property list uchar int vertex_indices\nend_header\n");
   EXPECT_EQ(load_error(path), path + ": bad element count in PLY header line 3 ('element vertex /')");
-  EXPECT_THAT(load_error(write_file(dir.file("p.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperpy float x\nend_header\n")),
+  EXPECT_THAT(load_error(write_file(dir.file("p.ply"),
+                                    "ply\nformat ascii 1.0\nelement vertex 1\nproperpy float x\nend_header\n")),
               HasSubstr("malformed PLY header line 4"));
-  EXPECT_THAT(load_error(write_file(dir.file("n.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n1 2 3\n")),
+  EXPECT_THAT(load_error(write_file(dir.file("n.ply"),
+                                    "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float "
+                                    "y\nproperty float z\nend_header\n1 2 3\n")),
               HasSubstr("no face element"));
-  EXPECT_THAT(load_error(write_file(dir.file("e.ply"), "ply\nformat ascii 1.0\nelement vertex 1\n")), HasSubstr("no 'end_header'"));
+  EXPECT_THAT(load_error(write_file(dir.file("e.ply"), "ply\nformat ascii 1.0\nelement vertex 1\n")),
+              HasSubstr("no 'end_header'"));
 }
 
 TEST(Validation, NanAndInfCoordinates) {
@@ -106,8 +115,9 @@ TEST(Validation, NanAndInfCoordinates) {
               HasSubstr("vertex 2 has an infinite coordinate"));
   EXPECT_THAT(load_error(write_file(dir.file("nan.obj"), "v 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n")),
               HasSubstr("vertex 2 has a NaN coordinate"));
-  std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                    "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string ply =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
   const float p[3][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, std::nanf("")}};
   const int32_t f[3] = {0, 1, 2};
   ply.append(reinterpret_cast<const char*>(p), sizeof p);
@@ -126,27 +136,33 @@ TEST(Validation, IndicesOutOfRangeAndRepeatedCorners) {
               HasSubstr("vertex index -1, out of range"));
   EXPECT_THAT(load_error(write_file(dir.file("r.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n")),
               HasSubstr("line 4: a face uses vertex 4, out of range (the file has 3 vertices)"));
-  EXPECT_THAT(load_error(write_file(dir.file("z.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n")), HasSubstr("OBJ indices start at 1"));
-  EXPECT_THAT(load_error(write_file(dir.file("two.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n")), HasSubstr("face 0 has only 2 corners"));
+  EXPECT_THAT(load_error(write_file(dir.file("z.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n")),
+              HasSubstr("OBJ indices start at 1"));
+  EXPECT_THAT(load_error(write_file(dir.file("two.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n")),
+              HasSubstr("face 0 has only 2 corners"));
   EXPECT_THAT(load_error(write_file(dir.file("rep.off"), off("0 0 0\n1 0 0\n0 1 0\n1 1 0\n", "4 0 1 3 1\n", 4, 1))),
               HasSubstr("face 0 repeats vertex 1"));
-  std::string ply = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                    "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n";
+  std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n";
   EXPECT_THAT(load_error(write_file(dir.file("r.ply"), ply)), HasSubstr("face 0 uses vertex index 7, out of range"));
 }
 
 TEST(Validation, NonManifoldEdge) {
   TempDir dir;
   // Three triangles on the edge 0-1.
-  const std::string path = write_file(dir.file("nm.off"), off("0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n", "3 0 1 2\n3 1 0 3\n3 0 1 4\n", 5, 3));
+  const std::string path =
+      write_file(dir.file("nm.off"), off("0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n", "3 0 1 2\n3 1 0 3\n3 0 1 4\n", 5, 3));
   EXPECT_EQ(load_error(path), path + ": non-manifold edge at vertices 0-1 (3 faces: 0, 1, 2)");
 }
 
 TEST(Validation, BowtieVertex) {
   TempDir dir;
   // Two triangles sharing only vertex 2.
-  const std::string path = write_file(dir.file("bow.off"), off("0 0 0\n1 0 0\n0.5 1 0\n0 2 0\n1 2 0\n", "3 0 1 2\n3 2 4 3\n", 5, 2));
-  EXPECT_EQ(load_error(path), path + ": non-manifold vertex 2 (bowtie: 2 separate fans of faces meet only at this vertex)");
+  const std::string path =
+      write_file(dir.file("bow.off"), off("0 0 0\n1 0 0\n0.5 1 0\n0 2 0\n1 2 0\n", "3 0 1 2\n3 2 4 3\n", 5, 2));
+  EXPECT_EQ(load_error(path),
+            path + ": non-manifold vertex 2 (bowtie: 2 separate fans of faces meet only at this vertex)");
   // Two closed tetrahedra glued at one vertex.
   const std::string tets = off("0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n",
                                "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 0 4 5\n3 0 5 6\n3 0 6 4\n3 4 6 5\n", 7, 8);
@@ -162,7 +178,8 @@ TEST(Validation, MoebiusStripIsNotOrientable) {
     const double t = 2 * M_PI * i / n;
     for (int s : {-1, 1}) {
       const double w = 0.3 * s * std::cos(t / 2), h = 0.3 * s * std::sin(t / 2);
-      v += std::to_string((1 + w) * std::cos(t)) + " " + std::to_string((1 + w) * std::sin(t)) + " " + std::to_string(h) + "\n";
+      v += std::to_string((1 + w) * std::cos(t)) + " " + std::to_string((1 + w) * std::sin(t)) + " " +
+           std::to_string(h) + "\n";
     }
   }
   for (int i = 0; i < n; ++i) {
@@ -178,7 +195,8 @@ TEST(Validation, MoebiusStripIsNotOrientable) {
 
 TEST(Validation, DuplicateFaces) {
   TempDir dir;
-  const std::string path = write_file(dir.file("dup.off"), off(kPyramidVertices, std::string(kPyramidFaces) + "3 4 1 0\n", 5, 7));
+  const std::string path =
+      write_file(dir.file("dup.off"), off(kPyramidVertices, std::string(kPyramidFaces) + "3 4 1 0\n", 5, 7));
   EXPECT_EQ(load_error(path), path + ": faces 2 and 6 are duplicates (both use vertices 0, 1, 4)");
 }
 
@@ -205,7 +223,9 @@ TEST(Validation, InconsistentOrientationIsFixedWithAWarning) {
   EXPECT_EQ(t.boundary_loops, 0);
   // Majority rule: the whole pyramid reversed except one face flips that one face back.
   LoadReport rep2;
-  load_mesh(write_file(dir.file("o2.off"), off(kPyramidVertices, "3 0 1 2\n3 0 2 3\n3 0 4 1\n3 1 4 2\n3 2 4 3\n3 3 0 4\n", 5, 6)), &rep2);
+  load_mesh(write_file(dir.file("o2.off"),
+                       off(kPyramidVertices, "3 0 1 2\n3 0 2 3\n3 0 4 1\n3 1 4 2\n3 2 4 3\n3 3 0 4\n", 5, 6)),
+            &rep2);
   EXPECT_EQ(rep2.faces_flipped, 1);
 }
 
@@ -238,7 +258,9 @@ TEST(Triangulation, ConcavePolygonHasNoFlippedTriangles) {
     star.push_back({r * std::cos(t), r * std::sin(t)});
   }
   const std::vector<std::vector<std::pair<double, double>>> polygons = {
-      {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}, star, {{0, 0}, {4, 0}, {4, 1}, {3, 0.2}, {2, 1}, {1, 0.2}, {0, 1}}};
+      {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}},
+      star,
+      {{0, 0}, {4, 0}, {4, 1}, {3, 0.2}, {2, 1}, {1, 0.2}, {0, 1}}};
   for (const auto& poly : polygons) {
     const auto c = plane(poly);
     bool degenerate = true;

@@ -38,8 +38,7 @@ inline TestDisk make_disk(const std::vector<Vec3>& points, const std::vector<std
   TestDisk d;
   for (const Vec3& p : points) d.mesh.add_vertex(p);
   for (const auto& f : faces) {
-    const auto fh = d.mesh.add_face(d.mesh.vertex_handle(f[0]), d.mesh.vertex_handle(f[1]),
-                                    d.mesh.vertex_handle(f[2]));
+    const auto fh = d.mesh.add_face(d.mesh.vertex_handle(f[0]), d.mesh.vertex_handle(f[1]), d.mesh.vertex_handle(f[2]));
     if (!fh.is_valid()) throw std::runtime_error("make_disk: face rejected");
   }
   d.input_vertex.resize(points.size());

@@ -91,8 +91,8 @@ TEST(BoundaryMap, CircleByArcLength) {
 
 TEST(BoundaryMap, CornersStayDistinctOnSkewedBoundaries) {
   // Quad with one very long edge: every quarter point is nearest to the same vertex.
-  const TestDisk d = test::make_disk(
-      {Vec3(0, 0, 0), Vec3(0.1, 0, 0), Vec3(0.1, 0.1, 0), Vec3(0, 5, 0)}, {{0, 1, 2}, {0, 2, 3}});
+  const TestDisk d =
+      test::make_disk({Vec3(0, 0, 0), Vec3(0.1, 0, 0), Vec3(0.1, 0.1, 0), Vec3(0, 5, 0)}, {{0, 1, 2}, {0, 2, 3}});
   const BoundaryMap m = map_boundary(d.mesh, d.boundary_loop, d.input_vertex);
   EXPECT_EQ(m.corners, (std::vector<int>{0, 1, 2, 3}));
   const std::vector<Vec2> want{Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)};
@@ -102,7 +102,8 @@ TEST(BoundaryMap, CornersStayDistinctOnSkewedBoundaries) {
   const BoundaryMap mh = map_boundary(h.mesh, h.boundary_loop, h.input_vertex);
   ASSERT_EQ(mh.corners.size(), 4u);
   std::vector<int> at;
-  for (int c : mh.corners) at.push_back(static_cast<int>(std::find(mh.loop.begin(), mh.loop.end(), c) - mh.loop.begin()));
+  for (int c : mh.corners)
+    at.push_back(static_cast<int>(std::find(mh.loop.begin(), mh.loop.end(), c) - mh.loop.begin()));
   EXPECT_TRUE(at[0] == 0 && at[0] < at[1] && at[1] < at[2] && at[2] < at[3]);
   // 24 equal edges: corners every 6 vertices.
   EXPECT_EQ(at, (std::vector<int>{0, 6, 12, 18}));

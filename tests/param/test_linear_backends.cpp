@@ -50,8 +50,10 @@ TEST(LinearBackends, SameMapAsSparseLU) {
     FixedBoundarySolver s(d.mesh, map.loop, map.position, with(b));
     EXPECT_LE(max_difference(s.solve(w0), ref0), 1e-11);
     EXPECT_LE(max_difference(s.solve(w1), ref1), 1e-11);  // warm-started for BiCGSTAB
-    if (b != LinearBackend::Umfpack) EXPECT_GT(s.last_iterations(), 0);
-    else EXPECT_EQ(s.last_iterations(), 0);
+    if (b != LinearBackend::Umfpack)
+      EXPECT_GT(s.last_iterations(), 0);
+    else
+      EXPECT_EQ(s.last_iterations(), 0);
   }
 }
 

@@ -24,8 +24,7 @@ TEST(MeanValueWeights, RegularHexagonFan) {
   }
   const test::TestDisk d = test::make_disk(p, f);
   const std::vector<double> w = mean_value_weights(d.mesh);
-  for (auto h : d.mesh.voh_range(d.mesh.vertex_handle(0)))
-    EXPECT_NEAR(w[h.idx()], 2 / std::sqrt(3.0), 1e-14);
+  for (auto h : d.mesh.voh_range(d.mesh.vertex_handle(0))) EXPECT_NEAR(w[h.idx()], 2 / std::sqrt(3.0), 1e-14);
   // From a rim vertex to the centre: 60-degree angles on both sides (the two equilateral faces).
   const auto h = d.mesh.find_halfedge(d.mesh.vertex_handle(1), d.mesh.vertex_handle(0));
   EXPECT_NEAR(w[h.idx()], 2 / std::sqrt(3.0), 1e-14);
@@ -35,12 +34,12 @@ TEST(MeanValueWeights, RegularHexagonFan) {
 }
 
 TEST(MeanValueWeights, DegenerateCornersStayFiniteAndPositive) {
-  EXPECT_EQ(tan_half_angle(Vec3(0, 0, 0), Vec3(1, 0, 0), 1e-9), 1.0);                // no angle
+  EXPECT_EQ(tan_half_angle(Vec3(0, 0, 0), Vec3(1, 0, 0), 1e-9), 1.0);                            // no angle
   EXPECT_NEAR(tan_half_angle(Vec3(1, 0, 0), Vec3(2, 0, 0), 0), std::tan(kMinAngle / 2), 1e-20);  // 0
-  const double opp = tan_half_angle(Vec3(1, 0, 0), Vec3(-2, 0, 0), 0);              // pi
+  const double opp = tan_half_angle(Vec3(1, 0, 0), Vec3(-2, 0, 0), 0);                           // pi
   EXPECT_TRUE(std::isfinite(opp));
   EXPECT_NEAR(opp, std::tan((std::numbers::pi - kMinAngle) / 2), 1e-3 * opp);
-  EXPECT_NEAR(tan_half_angle(Vec3(1, 0, 0), Vec3(0, 3, 0), 0), 1.0, 1e-15);         // 90 deg
+  EXPECT_NEAR(tan_half_angle(Vec3(1, 0, 0), Vec3(0, 3, 0), 0), 1.0, 1e-15);  // 90 deg
   const test::TestDisk d = test::make_degenerate_grid(12);
   for (double w : mean_value_weights(d.mesh)) {
     EXPECT_TRUE(std::isfinite(w));

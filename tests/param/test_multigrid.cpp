@@ -134,9 +134,10 @@ TEST(ForBothColumns, RunsEachColumnOnceOnEitherPath) {
 TEST(ForBothColumns, AnExceptionOfEitherColumnReachesTheCaller) {
   for (int failing : {0, 1}) {
     for (long rows : {10L, detail::kParallelColumnRows}) {
-      EXPECT_THROW(detail::for_both_columns(rows, [&](int c) {
-                     if (c == failing) throw std::runtime_error("column failed");
-                   }),
+      EXPECT_THROW(detail::for_both_columns(rows,
+                                            [&](int c) {
+                                              if (c == failing) throw std::runtime_error("column failed");
+                                            }),
                    std::runtime_error)
           << failing << " " << rows;
     }

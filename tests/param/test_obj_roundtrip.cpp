@@ -124,8 +124,8 @@ void roundtrip(const test::TestDisk& d, BoundaryShape shape, const std::string& 
   EXPECT_EQ(s.flipped, r.stretch.flipped);
   EXPECT_NEAR(s.l2, r.stretch.l2, 1e-9);
   EXPECT_NEAR(s.linf, r.stretch.linf, 1e-9);
-  std::printf("[ param    ] %-26s OBJ re-read L2 %.12f vs %.12f, Linf %.12f vs %.12f\n", what.c_str(),
-              s.l2, r.stretch.l2, s.linf, r.stretch.linf);
+  std::printf("[ param    ] %-26s OBJ re-read L2 %.12f vs %.12f, Linf %.12f vs %.12f\n", what.c_str(), s.l2,
+              r.stretch.l2, s.linf, r.stretch.linf);
 }
 
 TEST(ObjRoundTrip, IndependentStretchAgrees) {

@@ -44,9 +44,11 @@ void check_model(const std::string& file) {
         EXPECT_TRUE(std::isfinite(r.stretch.l2));
         EXPECT_LE(r.stretch.l2, r.l2_history[0]);
         EXPECT_EQ(compute_stretch(disk.mesh, r.uv).l2, r.stretch.l2);
-        std::printf("[ param    ] %-10s v_s %4d %-8s %s: boundary %4zu, bulged %2d, L2 %.4f (mean-value %.4f) Linf %.3f flips %d iterations %d\n",
-                    file.c_str(), source, crossing ? "crossing" : "gu2002", sname, disk.boundary_loop.size(),
-                    r.bulged_chords, r.stretch.l2, r.l2_history[0], r.stretch.linf, r.stretch.flipped, r.iterations);
+        std::printf(
+            "[ param    ] %-10s v_s %4d %-8s %s: boundary %4zu, bulged %2d, L2 %.4f (mean-value %.4f) Linf %.3f flips "
+            "%d iterations %d\n",
+            file.c_str(), source, crossing ? "crossing" : "gu2002", sname, disk.boundary_loop.size(), r.bulged_chords,
+            r.stretch.l2, r.l2_history[0], r.stretch.linf, r.stretch.flipped, r.iterations);
       }
     }
   }

@@ -25,8 +25,7 @@ TEST(TriangleStretch, IsometryOfARotatedTriangleInSpace) {
   // A 3-4-5 right triangle lying in a tilted plane, mapped to its own 2D shape.
   const Vec3 e1 = Vec3(1, 2, 2) / 3.0, e2 = Vec3(2, 1, -2) / 3.0;  // orthonormal
   const Vec3 o(0.3, -1, 2);
-  const TriangleStretch t =
-      triangle_stretch(o, o + e1 * 3, o + e2 * 4, Vec2(5, 5), Vec2(8, 5), Vec2(5, 9));
+  const TriangleStretch t = triangle_stretch(o, o + e1 * 3, o + e2 * 4, Vec2(5, 5), Vec2(8, 5), Vec2(5, 9));
   EXPECT_NEAR(t.l2, 1.0, 1e-14);
   EXPECT_NEAR(t.linf, 1.0, 1e-14);
 }
@@ -56,9 +55,7 @@ TEST(TriangleStretch, FlippedAndZeroAreaAreInfinite) {
   EXPECT_TRUE(std::isinf(z.linf));
 }
 
-Mesh one_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
-  return test::make_disk({a, b, c}, {{0, 1, 2}}).mesh;
-}
+Mesh one_triangle(const Vec3& a, const Vec3& b, const Vec3& c) { return test::make_disk({a, b, c}, {{0, 1, 2}}).mesh; }
 
 TEST(ComputeStretch, NormalizationMakesUniformScaleIrrelevant) {
   const Mesh m = one_triangle(q1, q2, q3);
@@ -87,8 +84,8 @@ TEST(ComputeStretch, AreaWeightedMeshValueByHand) {
   //   S_t = (q1(s3-s2) + q2(s1-s3) + q3(s2-s1)) / 2 = (q3*1) / 2 = (0, 1/2, 0)
   //   a = 5/4, b = 1/4, c = 1/4: L2(T)^2 = 3/4; Gamma^2 = (3/2 + sqrt(1 + 1/4)) / 2
   // Mesh: L2^2 = (1 * 1/2 + 3/4 * 1/2) / 1 = 7/8; normalization sqrt(1.5 / 1).
-  const Mesh m = test::make_disk({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)},
-                                 {{0, 1, 2}, {0, 2, 3}}).mesh;
+  const Mesh m =
+      test::make_disk({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)}, {{0, 1, 2}, {0, 2, 3}}).mesh;
   const StretchMetrics s = compute_stretch(m, {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 2)});
   const double norm = std::sqrt(1.5);
   EXPECT_NEAR(s.l2, std::sqrt(7.0 / 8) * norm, 1e-15);
@@ -100,8 +97,8 @@ TEST(ComputeStretch, AreaWeightedMeshValueByHand) {
 }
 
 TEST(ComputeStretch, FlipsMakeTheMeshValueInfinite) {
-  const Mesh m = test::make_disk({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)},
-                                 {{0, 1, 2}, {0, 2, 3}}).mesh;
+  const Mesh m =
+      test::make_disk({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0)}, {{0, 1, 2}, {0, 2, 3}}).mesh;
   // vertex 3 pulled across the diagonal: face 1 flips
   const StretchMetrics s = compute_stretch(m, {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(1, 0.2)});
   EXPECT_EQ(s.flipped, 1);
@@ -114,8 +111,8 @@ TEST(ComputeStretch, FlipsMakeTheMeshValueInfinite) {
 TEST(ComputeStretch, ZeroAreaFacesWeighNothing) {
   // Face 1 is collinear in 3D (vertex 3 on the segment 0-2). It is not flipped in the plane, has
   // weight 0 in L2 and is left out of Linf; its parametric area still counts in the normalization.
-  const Mesh m = test::make_disk({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0.5, 0.5, 0)},
-                                 {{0, 1, 2}, {0, 2, 3}}).mesh;
+  const Mesh m =
+      test::make_disk({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0), Vec3(0.5, 0.5, 0)}, {{0, 1, 2}, {0, 2, 3}}).mesh;
   const StretchMetrics s = compute_stretch(m, {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)});
   EXPECT_EQ(s.flipped, 0);
   // face 0 isometric (L2 = Gamma = 1); normalization sqrt((1/2 + 1/2) / (1/2))

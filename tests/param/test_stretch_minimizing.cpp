@@ -52,9 +52,11 @@ ParamResult check_disk(const TestDisk& d, BoundaryShape shape, const std::string
   BoundaryMapOptions b;
   b.shape = shape;
   EXPECT_EQ(parameterize_mean_value(d.mesh, d.boundary_loop, d.input_vertex, b).stretch.l2, r.l2_history[0]);
-  std::printf("[ param    ] %-22s %-6s faces %6zu  mean-value L2 %.4f -> L2 %.4f  Linf %.4f  flips %d  iterations %d (best %d)\n",
-              what.c_str(), name(shape), d.mesh.n_faces(), r.l2_history[0], r.stretch.l2, r.stretch.linf,
-              r.stretch.flipped, r.iterations, r.best_iteration);
+  std::printf(
+      "[ param    ] %-22s %-6s faces %6zu  mean-value L2 %.4f -> L2 %.4f  Linf %.4f  flips %d  iterations %d (best "
+      "%d)\n",
+      what.c_str(), name(shape), d.mesh.n_faces(), r.l2_history[0], r.stretch.l2, r.stretch.linf, r.stretch.flipped,
+      r.iterations, r.best_iteration);
   return r;
 }
 
@@ -154,8 +156,7 @@ TEST(StretchMinimizing, CapAndDeterminism) {
   for (size_t i = 0; i < a.uv.size(); ++i) ASSERT_EQ(a.uv[i], b.uv[i]);
   EXPECT_EQ(a.l2_history, b.l2_history);
   o.eta = -1;
-  EXPECT_THROW(parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o),
-               std::invalid_argument);
+  EXPECT_THROW(parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o), std::invalid_argument);
 }
 
 TEST(StretchMinimizing, CancelTokenStopsIt) {
@@ -168,8 +169,7 @@ TEST(StretchMinimizing, CancelTokenStopsIt) {
     EXPECT_EQ(step, "param");
     if (++reports == 2) token.cancel();
   };
-  EXPECT_THROW(parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, {}, progress),
-               Cancelled);
+  EXPECT_THROW(parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, {}, progress), Cancelled);
 }
 
 // A shared model that is already a disk, read with OpenMesh (vertex order = file order).

@@ -133,8 +133,8 @@ std::string check_disk_result(const Mesh& mesh, const std::vector<uint8_t>& in_c
   const OpenedCounts o = open_along(tri, cut_pairs(mesh, in_cut), &cc);
   if (!o.is_disk())
     return "the cut does not open into a disk (independent: V=" + std::to_string(o.vertices) +
-           " E=" + std::to_string(o.edges) + " F=" + std::to_string(o.faces) + " loops=" +
-           std::to_string(o.boundary_loops) + " components=" + std::to_string(o.components) + ")";
+           " E=" + std::to_string(o.edges) + " F=" + std::to_string(o.faces) +
+           " loops=" + std::to_string(o.boundary_loops) + " components=" + std::to_string(o.components) + ")";
   if (disk.mesh.n_faces() != mesh.n_faces()) return "disk face count differs";
   if (static_cast<int>(disk.mesh.n_vertices()) != o.vertices)
     return "disk has " + std::to_string(disk.mesh.n_vertices()) + " vertices, independent opening " +
@@ -164,10 +164,12 @@ std::string check_disk_result(const Mesh& mesh, const std::vector<uint8_t>& in_c
   // Boundary loop: consecutive entries are boundary edges of the disk, each vertex once.
   std::set<std::pair<int, int>> bnd;
   for (auto h : disk.mesh.halfedges())
-    if (disk.mesh.is_boundary(h)) bnd.insert({disk.mesh.from_vertex_handle(h).idx(), disk.mesh.to_vertex_handle(h).idx()});
+    if (disk.mesh.is_boundary(h))
+      bnd.insert({disk.mesh.from_vertex_handle(h).idx(), disk.mesh.to_vertex_handle(h).idx()});
   const auto& L = disk.boundary_loop;
-  if (L.size() != bnd.size()) return "boundary_loop has " + std::to_string(L.size()) + " vertices, the disk " +
-                                     std::to_string(bnd.size()) + " boundary edges";
+  if (L.size() != bnd.size())
+    return "boundary_loop has " + std::to_string(L.size()) + " vertices, the disk " + std::to_string(bnd.size()) +
+           " boundary edges";
   if (std::set<int>(L.begin(), L.end()).size() != L.size()) return "boundary_loop repeats a vertex";
   for (std::size_t i = 0; i < L.size(); ++i) {
     const int a = L[i], b = L[(i + 1) % L.size()];

@@ -26,8 +26,8 @@ inline std::string check_method(const PipelineResult& r, const MethodResult& m, 
     const std::string uv = check_uv(m.disk.mesh, m.disk.boundary_loop, q.uv, square, q.bulged_chords > 0);
     if (!uv.empty())
       return who + (square ? "square: " : "circle: ") + uv + " (the map itself reports " +
-             std::to_string(q.stretch.flipped) + " flipped, " + std::to_string(q.bulged_chords) + " bulged chords, L2 " +
-             std::to_string(q.stretch.l2) + ")";
+             std::to_string(q.stretch.flipped) + " flipped, " + std::to_string(q.bulged_chords) +
+             " bulged chords, L2 " + std::to_string(q.stretch.l2) + ")";
     if (q.stretch.flipped != 0) return who + "stretch reports flipped triangles";
     if (!std::isfinite(q.stretch.l2) || q.stretch.l2 < 1 - 1e-9) return who + "L2 stretch not finite or < 1";
   }

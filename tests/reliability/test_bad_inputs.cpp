@@ -204,8 +204,8 @@ CutRun run_cut(const std::string& file, const std::string& extra = "") {
   r.out_path = (work_dir() / ("out-" + std::to_string(counter++) + ".obj")).string();
   const auto t0 = std::chrono::steady_clock::now();
   // `timeout` turns a hang into exit 124, which no case accepts.
-  r.out = testcmd::run("timeout 120 " + kHcut + " cut '" + file + "' --source 0 --method crossing --param square --out '" +
-                       r.out_path + "' --json" + extra);
+  r.out = testcmd::run("timeout 120 " + kHcut + " cut '" + file +
+                       "' --source 0 --method crossing --param square --out '" + r.out_path + "' --json" + extra);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
@@ -226,7 +226,7 @@ bool leftover_temporaries() {
 }
 
 struct BadCase {
-  std::string name;     // file name (its extension picks the reader)
+  std::string name;  // file name (its extension picks the reader)
   std::string bytes;
   std::vector<std::string> expect;  // each must appear in the message (case-insensitive), any of '|'-separated
 };
@@ -351,10 +351,12 @@ std::vector<BadCase> corpus() {
   // Non-manifold edge: three triangles on edge 0-1.
   const std::string fin = "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n";
   c.push_back({"nonmanifold_edge.off", fin, {"non-manifold edge"}});
-  c.push_back({"nonmanifold_edge.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n",
+  c.push_back({"nonmanifold_edge.obj",
+               "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n",
                {"non-manifold edge"}});
   // Non-manifold (bowtie) vertex: two triangles sharing only vertex 0.
-  c.push_back({"bowtie.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n3 0 1 2\n3 0 3 4\n",
+  c.push_back({"bowtie.off",
+               "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n3 0 1 2\n3 0 3 4\n",
                {"non-manifold vertex|bowtie"}});
   {
     // Two tetrahedra sharing one vertex (closed components meeting at a point).
@@ -567,8 +569,8 @@ TEST(UnusualInput, FormatsAgree) {
   const Soup t = torus_soup();
   const Verified off = run_and_verify(write_file("fmt.off", off_text(t)));
   ASSERT_EQ(off.exit_code, 0) << off.err;
-  for (const auto& [name, bytes] : std::vector<std::pair<std::string, std::string>>{
-           {"fmt.obj", obj_text(t)}, {"fmt_ascii.ply", ply_ascii(t)}}) {
+  for (const auto& [name, bytes] :
+       std::vector<std::pair<std::string, std::string>>{{"fmt.obj", obj_text(t)}, {"fmt_ascii.ply", ply_ascii(t)}}) {
     const Verified v = run_and_verify(write_file(name, bytes));
     ASSERT_EQ(v.exit_code, 0) << name << ": " << v.err;
     EXPECT_EQ(v.cut, off.cut) << name;

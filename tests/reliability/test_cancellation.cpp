@@ -166,8 +166,8 @@ TEST(Cancellation, ACancelWhileAJobRunsEndsItCancelledAtEveryStep) {
     EXPECT_EQ(log->completed.load(), 0) << "cancel at step '" << at << "'";
     EXPECT_EQ(log->failed.load(), 0) << log->failure;
     // Promptly: at the next poll, not at the end of the run.
-    EXPECT_LT(took, 0.5 * full.seconds + 0.2) << "cancel at step '" << at << "' took " << took << " s (a whole job "
-                                              << full.seconds << " s)";
+    EXPECT_LT(took, 0.5 * full.seconds + 0.2)
+        << "cancel at step '" << at << "' took " << took << " s (a whole job " << full.seconds << " s)";
     // No final result of the cancelled request is handed over (the field it published before the
     // cancel, an intermediate outcome, may be).
     const auto out = worker.take();
@@ -227,9 +227,10 @@ TEST(Cancellation, AThousandRapidRequestsEndWithTheLastOnesVerifiedResult) {
     EXPECT_FALSE(worker.take()) << "nothing after the last one";
   }
   const int started = log->started, completed = log->completed, cancelled = log->cancelled;
-  std::printf("[cancellation] %d requests: %d started, %d completed, %d cancelled while running, %d dropped "
-              "before starting, %d failed\n",
-              kRequests, started, completed, cancelled, kRequests - started, log->failed.load());
+  std::printf(
+      "[cancellation] %d requests: %d started, %d completed, %d cancelled while running, %d dropped "
+      "before starting, %d failed\n",
+      kRequests, started, completed, cancelled, kRequests - started, log->failed.load());
   EXPECT_EQ(log->failed.load(), 0) << log->failure;
   EXPECT_EQ(completed + cancelled, started) << "every job that started ended, completed or cancelled";
   // A job completes only when no newer request came while it ran: after a long pause, or the last.

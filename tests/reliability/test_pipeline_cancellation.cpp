@@ -52,7 +52,8 @@ TEST(Cancellation, CancelAtRandomMomentsNeverYieldsAPartialResult) {
     } else {
       ++completed;
       ASSERT_TRUE(r.has_value());
-      EXPECT_EQ(hcut::reliability::check_result(*r, cancellation_options(i * 7 % static_cast<int>(m.n_vertices()))), "");
+      EXPECT_EQ(hcut::reliability::check_result(*r, cancellation_options(i * 7 % static_cast<int>(m.n_vertices()))),
+                "");
     }
   }
   std::printf("[cancellation] random moments: %d cancelled, %d completed\n", cancelled, completed);

@@ -126,11 +126,12 @@ TEST(Stress, EveryCutIsAVerifiedDiskAndEveryMapFlipFree) {
     }
   }
   n.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("[stress] %s run: %d meshes (genus 0..%d), %d sources, %d cuts verified (both methods), %d "
-              "parameterizations flip-free (square and circle), %d geodesic fields vs CGAL (worst %.3g of max "
-              "distance), %.1f s\n",
-              big ? "long" : "normal", n.meshes, max_genus, n.sources, n.cuts_verified, n.params_verified,
-              n.cgal_fields, n.worst_cgal, n.seconds);
+  std::printf(
+      "[stress] %s run: %d meshes (genus 0..%d), %d sources, %d cuts verified (both methods), %d "
+      "parameterizations flip-free (square and circle), %d geodesic fields vs CGAL (worst %.3g of max "
+      "distance), %.1f s\n",
+      big ? "long" : "normal", n.meshes, max_genus, n.sources, n.cuts_verified, n.params_verified, n.cgal_fields,
+      n.worst_cgal, n.seconds);
 }
 
 // The reference cuts (tree-cotree, greedy-basis with graph and exact distances) on noisy, flipped

@@ -17,8 +17,8 @@ inline bool shared_model_exists(const std::string& name) { return std::filesyste
 }  // namespace hcut::test_support
 
 // Skips the current test when shared model `name` is absent (the models folder is a sibling checkout).
-#define HCUT_SKIP_WITHOUT_SHARED_MODEL(name)                                                               \
-  do {                                                                                                     \
-    if (!::hcut::test_support::shared_model_exists(name))                                                 \
-      GTEST_SKIP() << "shared model " << (name) << " not found in " << HCUT_SHARED_MODELS_DIR;              \
+#define HCUT_SKIP_WITHOUT_SHARED_MODEL(name)                                                   \
+  do {                                                                                         \
+    if (!::hcut::test_support::shared_model_exists(name))                                      \
+      GTEST_SKIP() << "shared model " << (name) << " not found in " << HCUT_SHARED_MODELS_DIR; \
   } while (0)

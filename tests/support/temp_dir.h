@@ -16,8 +16,9 @@ class TempDir {
  public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string("hcut-test-") + (info ? info->test_suite_name() + std::string("-") + info->name() : "x") +
-                       "-" + std::to_string(::getpid());
+    std::string name = std::string("hcut-test-") +
+                       (info ? info->test_suite_name() + std::string("-") + info->name() : "x") + "-" +
+                       std::to_string(::getpid());
     for (char& c : name)
       if (c == '/') c = '_';
     path_ = std::filesystem::temp_directory_path() / name;

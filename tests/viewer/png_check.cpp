@@ -165,7 +165,8 @@ int check_views(const Image& im, int argc, char** argv) {
   for (int i = 4; i < argc; ++i) {
     int x = 0, y = 0, w = 0, h = 0;
     char kind[8] = {0};
-    if (std::sscanf(argv[i], "%d,%d,%d,%d,%7s", &x, &y, &w, &h, kind) != 5) return fail(std::string("bad view ") + argv[i]);
+    if (std::sscanf(argv[i], "%d,%d,%d,%d,%7s", &x, &y, &w, &h, kind) != 5)
+      return fail(std::string("bad view ") + argv[i]);
     if (x < 0 || y < 0 || w < 20 || h < 20 || x + w > im.w || y + h > im.h)
       return fail(std::string("view outside the picture: ") + argv[i]);
     int sx0 = im.w, sx1 = -1, sy0 = im.h, sy1 = -1;
@@ -182,11 +183,13 @@ int check_views(const Image& im, int argc, char** argv) {
         sx0 = std::min(sx0, xx), sx1 = std::max(sx1, xx), sy0 = std::min(sy0, yy), sy1 = std::max(sy1, yy);
       }
     const double fill_h = sx1 < 0 ? 0.0 : double(sy1 - sy0 + 1) / h, fill_w = sx1 < 0 ? 0.0 : double(sx1 - sx0 + 1) / w;
-    std::printf("png_check: view %d (%s) %dx%d at (%d, %d): %ld pixels drawn, %ld on its border ring; model fills %.0f%% "
-                "of its height, %.0f%% of its width\n",
-                i - 4, kind, w, h, x, y, drawn, ring, 100 * fill_h, 100 * fill_w);
+    std::printf(
+        "png_check: view %d (%s) %dx%d at (%d, %d): %ld pixels drawn, %ld on its border ring; model fills %.0f%% "
+        "of its height, %.0f%% of its width\n",
+        i - 4, kind, w, h, x, y, drawn, ring, 100 * fill_h, 100 * fill_w);
     if (drawn < long(w) * h / 100) return fail("view " + std::to_string(i - 4) + " shows (nearly) nothing");
-    if (ring > 0) return fail("view " + std::to_string(i - 4) + ": the model (or something over it) reaches the view's border");
+    if (ring > 0)
+      return fail("view " + std::to_string(i - 4) + ": the model (or something over it) reaches the view's border");
     if (std::string(kind) == "3d" && std::max(fill_h, fill_w) < 0.65)
       return fail("view " + std::to_string(i - 4) + ": the model fills less than 65% of the view");
   }
@@ -207,9 +210,12 @@ int check_classes(const Image& im) {
   for (int y = 0; y < im.h; ++y)
     for (int x = 0; x < im.w; ++x) {
       const glm::vec3 c = im.at(x, y);
-      if (near(c, palette::kBlue, 0.06f)) ++blue;
-      else if (near(c, palette::kRed, 0.06f)) ++red;
-      else if (is_blue_red_blend(c)) ++blend;
+      if (near(c, palette::kBlue, 0.06f))
+        ++blue;
+      else if (near(c, palette::kRed, 0.06f))
+        ++red;
+      else if (is_blue_red_blend(c))
+        ++blend;
     }
   std::printf("png_check: classes: blue %ld, red %ld, blue-red blends %ld pixels\n", blue, red, blend);
   if (blue < 40 || red < 40) return fail("blue or red class lines missing");
@@ -232,7 +238,13 @@ int main(int argc, char** argv) {
   if (im.w != w || im.h != h)
     return fail("size " + std::to_string(im.w) + "x" + std::to_string(im.h) + ", expected " + argv[2]);
   const std::string mode = argv[3];
-  const int rc = mode == "field" ? check_field(im) : mode == "compare" ? check_compare(im) : mode == "compare-trees" ? check_compare_trees(im) : mode == "uv" ? check_uv(im) : mode == "classes" ? check_classes(im) : mode == "views" ? check_views(im, argc, argv) : fail("unknown mode");
+  const int rc = mode == "field"           ? check_field(im)
+                 : mode == "compare"       ? check_compare(im)
+                 : mode == "compare-trees" ? check_compare_trees(im)
+                 : mode == "uv"            ? check_uv(im)
+                 : mode == "classes"       ? check_classes(im)
+                 : mode == "views"         ? check_views(im, argc, argv)
+                                           : fail("unknown mode");
   stbi_image_free(im.px);
   if (rc == 0) std::printf("png_check: PASS %s\n", argv[1]);
   return rc;

@@ -156,9 +156,12 @@ TEST(CameraPair, LinkedCamerasStayInSync) {
   for (int i = 0; i < 50; ++i) {
     const int v = i % 2;
     Camera& c = pair.camera(v);
-    if (i % 3 == 0) c.orbit(13.0 * i, -5.0, 700);
-    else if (i % 3 == 1) c.pan(4.0, -2.0 * i, 700);
-    else c.zoom(i % 5 == 0 ? -1 : 1);
+    if (i % 3 == 0)
+      c.orbit(13.0 * i, -5.0, 700);
+    else if (i % 3 == 1)
+      c.pan(4.0, -2.0 * i, 700);
+    else
+      c.zoom(i % 5 == 0 ? -1 : 1);
     pair.changed(v);
     EXPECT_EQ(pair.camera(0).state(), pair.camera(1).state()) << "step " << i;
   }

@@ -87,7 +87,8 @@ TEST(UiDefaults, HeadlessCompareStartsLikeTheWindow) {
     EXPECT_EQ(u->show_cut, window.show_cut);
   }
   // What the command line says still wins.
-  const UiState plain = initial_ui_state(parse_view_options({"--method", "compare", "--colour", "plain", "--wireframe"}));
+  const UiState plain =
+      initial_ui_state(parse_view_options({"--method", "compare", "--colour", "plain", "--wireframe"}));
   EXPECT_EQ(plain.style.color, ColorMode::Plain);
   EXPECT_TRUE(plain.style.wireframe);
 }

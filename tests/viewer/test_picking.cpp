@@ -46,9 +46,9 @@ TEST(Picking, KnownRayHitsKnownFace) {
 
 TEST(Picking, MissesOutsideAndBehind) {
   TriangleBVH bvh = make_grid_bvh(10);
-  EXPECT_FALSE(bvh.intersect(Ray{{-1.0, 5.0, 1.0}, {0, 0, -1}}));   // beside the grid
-  EXPECT_FALSE(bvh.intersect(Ray{{5.0, 5.0, 1.0}, {0, 0, 1}}));     // pointing away
-  EXPECT_FALSE(bvh.intersect(Ray{{5.0, 5.0, 1.0}, {1, 0, 0}}));     // parallel
+  EXPECT_FALSE(bvh.intersect(Ray{{-1.0, 5.0, 1.0}, {0, 0, -1}}));  // beside the grid
+  EXPECT_FALSE(bvh.intersect(Ray{{5.0, 5.0, 1.0}, {0, 0, 1}}));    // pointing away
+  EXPECT_FALSE(bvh.intersect(Ray{{5.0, 5.0, 1.0}, {1, 0, 0}}));    // parallel
 }
 
 TEST(Picking, NearestOfSeveralLayersAndAgreesWithBruteForce) {

@@ -107,7 +107,7 @@ TEST(CameraFrame, TheModelFillsEightyPercentOfTheLimitingSide) {
       x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
     }
     EXPECT_NEAR(std::max(x1 - x0, y1 - y0), 1.6, 1e-3) << aspect;  // 80% of the NDC range 2
-    EXPECT_NEAR(x0 + x1, 0.0, 1e-3) << aspect;                        // centred
+    EXPECT_NEAR(x0 + x1, 0.0, 1e-3) << aspect;                     // centred
     EXPECT_NEAR(y0 + y1, 0.0, 1e-3) << aspect;
     EXPECT_LE(std::max(x1 - x0, y1 - y0), 1.6 + 1e-3);
     // Reset returns to this framing.
@@ -187,7 +187,8 @@ TEST(ViewerSettings, RoundTripAndBadValuesSkipped) {
   EXPECT_EQ(camera->state, cam);
   // Out of range, not numbers, a damaged camera: skipped, the defaults stay.
   UiState d;
-  const auto none = settings_from_text("layout=9\niso_count=abc\nline_width=100\ncamera_model=/a\ncamera={\"x\":1}\n", d);
+  const auto none =
+      settings_from_text("layout=9\niso_count=abc\nline_width=100\ncamera_model=/a\ncamera={\"x\":1}\n", d);
   EXPECT_EQ(d.layout, UiState{}.layout);
   EXPECT_EQ(d.iso_count, UiState{}.iso_count);
   EXPECT_FLOAT_EQ(d.line_width, UiState{}.line_width);

@@ -53,12 +53,12 @@ class CutDiskState {
 
   const MeshConnectivity& a_;
   std::vector<uint8_t> in_cut_;
-  std::vector<uint8_t> cutb_;       // cut or input boundary, per edge
-  std::vector<uint8_t> boundary_;   // input boundary, per edge
-  std::vector<uint8_t> has_face_;   // per vertex
-  std::vector<int> valence_;        // cut-or-boundary edges per vertex
+  std::vector<uint8_t> cutb_;      // cut or input boundary, per edge
+  std::vector<uint8_t> boundary_;  // input boundary, per edge
+  std::vector<uint8_t> has_face_;  // per vertex
+  std::vector<int> valence_;       // cut-or-boundary edges per vertex
   int boundary_edges_ = 0, cut_interior_ = 0;
-  std::vector<int> cut_list_;       // superset of the cut edges, possibly repeated (cut_edges() cleans it)
+  std::vector<int> cut_list_;  // superset of the cut edges, possibly repeated (cut_edges() cleans it)
   bool cut_list_clean_ = false;
   std::vector<int> changed_vertices_;
   std::vector<uint8_t> vertex_mark_;

@@ -16,9 +16,9 @@ struct PropagationResult {
   const BulkVector<double>& vertex_distance;
   const BulkVector<double>& emitted_at;  // per vertex: the distance it emitted at, kInf if never
   const EmissionTable& emissions;
-  bool stopped = false;                  // the stop radius cut the propagation short
+  bool stopped = false;  // the stop radius cut the propagation short
   double stop_radius = 0;
-  double merge_tolerance = 0;            // absolute; 0: exact
+  double merge_tolerance = 0;  // absolute; 0: exact
 };
 
 // Builds the field, freeing `store`'s pool group by group as its edges are copied (its blocks go

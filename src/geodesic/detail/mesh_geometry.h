@@ -28,14 +28,14 @@ struct Geometry {
   BulkVector<double> len;         // per edge
   std::vector<uint32_t> v_begin;  // CSR of outgoing halfedges per vertex
   BulkVector<int> v_out;
-  std::vector<uint8_t> pseudo;    // vertex may become a pseudo-source
+  std::vector<uint8_t> pseudo;  // vertex may become a pseudo-source
   std::vector<uint8_t> boundary;
-  double diagonal = 0;            // of the bounding box
+  double diagonal = 0;  // of the bounding box
 
   int from(int h) const { return he[h ^ 1].to; }
   std::size_t bytes() const {
-    return he.capacity() * sizeof(Halfedge) + len.capacity() * 8 + v_begin.capacity() * 4 +
-           v_out.capacity() * 4 + pseudo.capacity() * 2;
+    return he.capacity() * sizeof(Halfedge) + len.capacity() * 8 + v_begin.capacity() * 4 + v_out.capacity() * 4 +
+           pseudo.capacity() * 2;
   }
 };
 

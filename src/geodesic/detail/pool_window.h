@@ -15,9 +15,9 @@ namespace hcut::geodesic_detail {
 // (EmissionTable) instead of 12 bytes in every window.
 struct Win {
   double b0, b1, sx, sy;
-  int src;       // emission entry: sigma = EmissionTable::sigma[src], vertex = EmissionTable::vertex[src]
+  int src;  // emission entry: sigma = EmissionTable::sigma[src], vertex = EmissionTable::vertex[src]
   int edge;
-  int next;      // next window on the edge, or next free slot
+  int next;  // next window on the edge, or next free slot
   // The slot's stamp for lazy deletion in the queue. 24 bits: should it wrap, a stale queue entry
   // could pass for the slot's current window, which is then propagated early; the propagation is
   // label-correcting, so that costs order, never correctness.

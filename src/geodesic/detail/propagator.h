@@ -34,8 +34,8 @@ class Propagator {
  private:
   // propagator.cpp
   void propagate(int id);
-  void make_child(const Win& w, double w_sigma, int h, double px, double py, double qx, double qy, double t0,
-                  double t1, int vp);
+  void make_child(const Win& w, double w_sigma, int h, double px, double py, double qx, double qy, double t0, double t1,
+                  int vp);
   void update_vertex(int v, double d);
   void emit(int v);
   void filter_and_insert(const Win& c, double sc);

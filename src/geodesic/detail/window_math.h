@@ -62,8 +62,8 @@ void better_parts(const Win& a, double sa, const Win& b, double sb, double lo, d
 
 // better_parts(c, sc, w, sw, lo, hi, out), bit for bit, answered from bounds when one window
 // clearly dominates on [lo, hi]. c_lo and c_hi are c's distances at lo and hi.
-void compare_on(const Win& c, double sc, const Win& w, double sw, double lo, double hi, double c_lo,
-                double c_hi, PieceList& out);
+void compare_on(const Win& c, double sc, const Win& w, double sw, double lo, double hi, double c_lo, double c_hi,
+                PieceList& out);
 
 // A radial window c (distance s + |x - sx| with sx = lo's or hi's side, along the edge from one of
 // its endpoints) against any window w on [lo, hi]: c - w is monotone there (c's slope is +1 or -1,

@@ -24,9 +24,10 @@ int main(int argc, char** argv) {
     options.param_square = true;
     const hcut::PipelineResult r = hcut::run_pipeline(mesh, options);
     const hcut::MethodResult& m = *r.crossing;
-    std::printf("{\"version\": \"%s\", \"max_distance\": %.17g, \"disk_euler\": %d, \"boundary_loops\": %d, \"l2\": %.17g}\n",
-                hcut::library_version(), *std::max_element(field.vertex_distance.begin(), field.vertex_distance.end()),
-                m.disk_check.euler, m.disk_check.boundary_loops, m.square->stretch.l2);
+    std::printf(
+        "{\"version\": \"%s\", \"max_distance\": %.17g, \"disk_euler\": %d, \"boundary_loops\": %d, \"l2\": %.17g}\n",
+        hcut::library_version(), *std::max_element(field.vertex_distance.begin(), field.vertex_distance.end()),
+        m.disk_check.euler, m.disk_check.boundary_loops, m.square->stretch.l2);
   } catch (const hcut::InputError& e) {
     std::fprintf(stderr, "consumer: error: %s\n", e.what());
     return 1;
