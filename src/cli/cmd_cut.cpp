@@ -49,7 +49,7 @@ const char* kCutUsage =
     "                      inside the stretch minimization; corners stay corners\n"
     "  --augment           Gu et al. 2002's cut augmentation: add the shortest path from the vertex\n"
     "                      of largest stretch to the cut while the L2 stretch falls (needs --param;\n"
-    "                      each step measured on the arc boundary's map, then --boundary maps the\n"
+    "                      each step scored on the arc boundary's map, then --boundary maps the\n"
     "                      kept cut); --json adds \"augment\": steps, tries, l2_per_step\n"
     "  --source auto[:K]   K candidate sources (default 8) by farthest-point sampling on the exact\n"
     "                      geodesic, each cut with gu2002 and crossing (and --method) and mapped to\n"

@@ -26,7 +26,7 @@ const char* kGeodesicUsage =
     "                 temporary file and renamed: no partial file on failure.\n"
     "  --approximate T  Surazhsky et al.'s approximate algorithm instead: adjacent windows are\n"
     "                 merged where that changes distances by at most T times the bounding-box\n"
-    "                 diagonal per merge (T > 0; errors add up over merges: measured up to ~12x T)\n"
+    "                 diagonal per merge (T > 0; errors add up over merges: see docs/performance.md)\n"
     "  --json         print {\"source\":V,\"windows\":N,\"max_distance\":D,\"time_s\":T} (N windows on the\n"
     "                 edges after propagation, D the largest finite distance, T the geodesic's time)\n"
     "Exit codes: 0 ok, 1 bad input (unreadable mesh, source out of range), 2 bad usage.\n";

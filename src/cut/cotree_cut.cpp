@@ -1,8 +1,8 @@
-#include "cut/cotree_cut.h"
+#include "cut/detail/cotree_cut.h"
 
 #include "cut/prune_dangling.h"
 #include "mesh/errors.h"
-#include "mesh/union_find.h"
+#include "mesh/detail/union_find.h"
 
 namespace hcut::detail {
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "mesh/errors.h"
-#include "mesh/union_find.h"
+#include "mesh/detail/union_find.h"
 
 namespace hcut {
 

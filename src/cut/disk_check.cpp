@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "mesh/union_find.h"
+#include "mesh/detail/union_find.h"
 
 namespace hcut {
 

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "cut/cotree_cut.h"
+#include "cut/detail/cotree_cut.h"
 #include "mesh/mesh_connectivity.h"
 #include "cut/source_tree.h"
-#include "mesh/union_find.h"
+#include "mesh/detail/union_find.h"
 
 namespace hcut {
 namespace {

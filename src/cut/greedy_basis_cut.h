@@ -11,7 +11,7 @@
 // On a surface with b boundary loops the input boundary is part of the cut and counts as one node
 // at distance zero along it (source_tree.h): the 2g + b - 1 edges left over close the shortest
 // loops at v_s and arcs between boundary points (a basis of H1 relative to the boundary), their
-// lengths measured with the boundary free; T* is completed across T should it not span.
+// lengths taken with the boundary free; T* is completed across T should it not span.
 #pragma once
 
 #include <vector>

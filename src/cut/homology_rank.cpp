@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "mesh/mesh_connectivity.h"
-#include "mesh/union_find.h"
+#include "mesh/detail/union_find.h"
 
 namespace hcut {
 

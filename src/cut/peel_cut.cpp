@@ -14,7 +14,7 @@ namespace hcut {
 
 namespace {
 
-struct QueueEntry {
+struct PeelEntry {
   double key;
   int edge;
 };
@@ -24,7 +24,7 @@ struct QueueEntry {
 // its queue at most once (when its face count drops to 1), so this is a strict total order and
 // the peeling order does not depend on how the queues are implemented.
 struct Later {
-  bool operator()(const QueueEntry& a, const QueueEntry& b) const {
+  bool operator()(const PeelEntry& a, const PeelEntry& b) const {
     return a.key > b.key || (a.key == b.key && a.edge > b.edge);
   }
 };
@@ -58,7 +58,7 @@ PeelResult peel(const MeshConnectivity& a, const std::vector<double>& edge_key, 
   // lowest non-empty class, which is what one heap ordered by (class, key, edge) would give, but
   // each heap is smaller and compares only (key, edge).
   const int n_queues = static_cast<int>(queue_sizes.size());
-  std::vector<std::vector<QueueEntry>> heaps(n_queues);
+  std::vector<std::vector<PeelEntry>> heaps(n_queues);
   for (int c = 0; c < n_queues; ++c) heaps[c].reserve(queue_sizes[c]);
   auto kill_face = [&](int f) {
     face_alive[f] = 0;

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "cut/cotree_cut.h"
+#include "cut/detail/cotree_cut.h"
 #include "mesh/mesh_connectivity.h"
 
 namespace hcut {

@@ -14,7 +14,7 @@
 #include <stdexcept>
 
 #include "mesh/errors.h"
-#include "mesh/mesh_readers.h"
+#include "mesh/detail/mesh_readers.h"
 
 namespace hcut {
 namespace {

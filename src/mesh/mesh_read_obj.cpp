@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "mesh/errors.h"
-#include "mesh/mesh_readers.h"
+#include "mesh/detail/mesh_readers.h"
 
 namespace hcut::detail {
 namespace {

@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "mesh/errors.h"
-#include "mesh/mesh_readers.h"
+#include "mesh/detail/mesh_readers.h"
 
 namespace hcut::detail {
 namespace {

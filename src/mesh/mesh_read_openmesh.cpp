@@ -15,8 +15,8 @@
 #include <sstream>
 
 #include "mesh/errors.h"
-#include "mesh/mesh_readers.h"
-#include "mesh/ply_coordinates.h"
+#include "mesh/detail/mesh_readers.h"
+#include "mesh/detail/ply_coordinates.h"
 
 namespace hcut::detail {
 namespace {

@@ -1,5 +1,5 @@
 // reread_ply_coordinates: see ply_coordinates.h.
-#include "mesh/ply_coordinates.h"
+#include "mesh/detail/ply_coordinates.h"
 
 #include <cstdint>
 #include <cstdlib>

@@ -12,7 +12,7 @@
 
 #include "mesh/errors.h"
 #include "mesh/triangulate_polygon.h"
-#include "mesh/union_find.h"
+#include "mesh/detail/union_find.h"
 
 namespace hcut {
 namespace {

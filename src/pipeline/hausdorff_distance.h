@@ -1,4 +1,4 @@
-// Two-sided Hausdorff distance between two triangle meshes, measured on samples: every vertex,
+// Two-sided Hausdorff distance between two triangle meshes, estimated on samples: every vertex,
 // edge midpoint and face centroid of each mesh, against the other mesh's surface (exact closest
 // points on its triangles, found through a uniform grid of triangle bounding boxes). It is a lower
 // bound of the true distance that converges with the meshes' resolution; for a remesh whose

@@ -106,7 +106,7 @@ MethodResult run_method(const PipelineResult& r, const MeshConnectivity& connect
     Stopwatch augment_clock;
     progress.report("augment" + label, 0.0);
     CutAugmentationOptions ao;
-    // Each step is measured on the arc boundary's map, a few times cheaper than the optimized one
+    // Each step is scored on the arc boundary's map, a few times cheaper than the optimized one
     // and as good a guide to which paths help; the requested boundary then maps the kept cut.
     ao.param = param_options(o.param_square ? BoundaryShape::Square : BoundaryShape::Circle);
     ao.param.boundary = BoundaryPlacement::Arc;
@@ -202,7 +202,7 @@ void run_on_component(PipelineResult& r, bool mesh_is_input, const PipelineOptio
   Stopwatch classify_clock;
   progress.report("edge classes", 0.0);
   ClassifyOptions co;
-  co.compute_homology = false;  // measured apart: it is a diagnostic, not part of the method
+  co.compute_homology = false;  // timed apart: it is a diagnostic, not part of the method
   if (o.classes == ClassRule::Locus) {
     LocusOptions lo;
     lo.classify = co;

@@ -16,7 +16,7 @@
 #include "geodesic/exact_geodesic.h"
 #include "mesh/polygon_soup.h"
 #include "mesh/shapes.h"
-#include "mesh/union_find.h"
+#include "mesh/detail/union_find.h"
 
 namespace hcut {
 namespace {
