@@ -8,7 +8,7 @@
 
 namespace hcut {
 
-std::vector<std::vector<Vec3>> linear_isolines(const Mesh& mesh, const std::vector<double>& f, double value) {
+std::vector<std::vector<Vec3>> linear_isolines(const Mesh& mesh, std::span<const double> f, double value) {
   if (f.size() != mesh.n_vertices())
     throw std::invalid_argument("linear_isolines: " + std::to_string(f.size()) + " values for " +
                                 std::to_string(mesh.n_vertices()) + " vertices");

@@ -10,12 +10,14 @@
 // (std::invalid_argument).
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "mesh/mesh.h"
 
 namespace hcut {
 
-std::vector<std::vector<Vec3>> linear_isolines(const Mesh& mesh, const std::vector<double>& f, double value);
+// f is read in place (a vector, or a caller's array: no copy is made).
+std::vector<std::vector<Vec3>> linear_isolines(const Mesh& mesh, std::span<const double> f, double value);
 
 }  // namespace hcut

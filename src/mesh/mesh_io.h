@@ -36,6 +36,9 @@ struct LoadReport {
   int zero_area_faces = 0;        // triangles with (numerically) zero area
   int unreferenced_vertices = 0;  // vertices used by no face
   std::vector<int> face_origin;   // per Mesh face: index of the input face it came from
+  // Per Mesh vertex: its input index, when only one component of the input was built
+  // (mesh_from_triangles' keep_component_of); empty when vertex i is input vertex i.
+  std::vector<int> vertex_origin;
 };
 
 // Reads, validates and triangulates a mesh file. Format by extension (.off .obj .ply .stl, any case);

@@ -53,7 +53,7 @@ void check_points(int nv, const PointAt& point, const std::function<void(const s
 // came from (FaceOrigin(t) -> int).
 template <typename TriangleCorners, typename FaceOrigin>
 Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCorners& tri, const FaceOrigin& origin,
-                         const std::string& name, LoadReport& rep);
+                         const std::string& name, LoadReport& rep, int keep_component_of);
 
 }  // namespace
 
@@ -110,11 +110,11 @@ Mesh mesh_from_soup(const PolygonSoup& soup, const std::string& name, LoadReport
   rep.face_origin = std::move(origin);
   return build_triangle_mesh(
       nv, static_cast<int>(tris.size()), point, [&tris](int t) { return tris[t]; },
-      [&rep](int t) { return rep.face_origin[t]; }, name, rep);
+      [&rep](int t) { return rep.face_origin[t]; }, name, rep, -1);
 }
 
 Mesh mesh_from_triangles(int n_points, const PointAt& point, int n_triangles, const TriangleAt& triangle,
-                         const std::string& name, LoadReport* report) {
+                         const std::string& name, LoadReport* report, int keep_component_of) {
   LoadReport local;
   LoadReport& rep = report ? *report : local;
   auto fail = [&](const std::string& what) { throw InputError(name + ": " + what); };
@@ -142,10 +142,15 @@ Mesh mesh_from_triangles(int n_points, const PointAt& point, int n_triangles, co
         fail("the triangles changed while they were read (face " + std::to_string(t) + ")");
     return std::array<int, 3>{static_cast<int>(c[0]), static_cast<int>(c[1]), static_cast<int>(c[2])};
   };
+  // build_triangle_mesh sets face_origin itself when it builds one component only.
+  rep.face_origin.clear();
+  rep.vertex_origin.clear();
   Mesh mesh = build_triangle_mesh(
-      n_points, n_triangles, point, corners, [](int t) { return t; }, name, rep);
-  rep.face_origin.resize(n_triangles);
-  std::iota(rep.face_origin.begin(), rep.face_origin.end(), 0);
+      n_points, n_triangles, point, corners, [](int t) { return t; }, name, rep, keep_component_of);
+  if (rep.vertex_origin.empty()) {
+    rep.face_origin.resize(n_triangles);
+    std::iota(rep.face_origin.begin(), rep.face_origin.end(), 0);
+  }
   return mesh;
 }
 
@@ -153,27 +158,13 @@ namespace {
 
 // Checks the triangles (duplicates, non-manifold edges and vertices, orientability), re-orients them
 // consistently and builds the mesh. The triangles are read through `tri`, never copied: the
-// re-orientation is a flag per triangle, applied as the mesh is built.
+// re-orientation is a flag per triangle, applied as the mesh is built. keep_component_of >= 0 (a vertex
+// some triangle uses, on input of several components): only that vertex's component is built, and
+// rep.vertex_origin / rep.face_origin get the input index of each of its vertices and faces.
 template <typename TriangleCorners, typename FaceOrigin>
 Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCorners& tri, const FaceOrigin& origin,
-                         const std::string& name, LoadReport& rep) {
+                         const std::string& name, LoadReport& rep, int keep_component_of) {
   auto fail = [&](const std::string& what) { throw InputError(name + ": " + what); };
-  // Duplicate faces: the same vertex set twice.
-  {
-    std::vector<std::pair<std::array<int, 3>, int>> sorted(nt);
-    for (int t = 0; t < nt; ++t) {
-      auto s = tri(t);
-      std::sort(s.begin(), s.end());
-      sorted[t] = {s, t};
-    }
-    std::sort(sorted.begin(), sorted.end());
-    for (int i = 1; i < nt; ++i)
-      if (sorted[i].first == sorted[i - 1].first)
-        fail("faces " + std::to_string(origin(sorted[i - 1].second)) + " and " +
-             std::to_string(origin(sorted[i].second)) + " are duplicates (both use vertices " +
-             list_vertices(sorted[i].first) + ")");
-  }
-
   // Edges: at most two faces each.
   std::vector<EdgeUse> uses;
   uses.reserve(3 * static_cast<size_t>(nt));
@@ -188,6 +179,30 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
   std::sort(uses.begin(), uses.end(),
             [](const EdgeUse& x, const EdgeUse& y) { return x.key != y.key ? x.key < y.key : x.tri < y.tri; });
   auto edge_name = [](uint64_t key) { return std::to_string(key >> 32) + "-" + std::to_string(key & 0xffffffffu); };
+  // Duplicate faces (the same vertex set twice) share all three edges, so they are found on the
+  // sorted edge uses: two uses of one edge whose triangles have the same third vertex. Checked over
+  // every edge before the non-manifold test, which three copies of a face would also fail.
+  const auto third_vertex = [&](const EdgeUse& u) {
+    const std::array<int, 3> c = tri(u.tri);
+    const int a = static_cast<int>(u.key >> 32), b = static_cast<int>(u.key & 0xffffffffu);
+    for (int k = 0; k < 3; ++k)
+      if (c[k] != a && c[k] != b) return c[k];
+    fail("the triangles changed while they were read (face " + std::to_string(origin(u.tri)) + ")");
+    return -1;
+  };
+  for (size_t i = 0; i < uses.size();) {
+    size_t j = i;
+    while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+    for (size_t x = i; x < j; ++x)
+      for (size_t y = x + 1; y < j; ++y)
+        if (third_vertex(uses[x]) == third_vertex(uses[y])) {
+          std::array<int, 3> s = tri(uses[x].tri);
+          std::sort(s.begin(), s.end());
+          fail("faces " + std::to_string(origin(uses[x].tri)) + " and " + std::to_string(origin(uses[y].tri)) +
+               " are duplicates (both use vertices " + list_vertices(s) + ")");
+        }
+    i = j;
+  }
   // Interior edges: pairs (first use, second use).
   std::vector<std::pair<const EdgeUse*, const EdgeUse*>> interior;
   for (size_t i = 0; i < uses.size();) {
@@ -252,7 +267,8 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
   std::vector<int> flip(nt, -1);
   std::vector<int> queue;
   queue.reserve(nt);
-  int components = 0;  // each start of the walk below is a new face-connected component
+  int components = 0;   // each start of the walk below is a new face-connected component
+  int kept_start = -1;  // the first triangle of keep_component_of's component, once walked
   for (int start = 0; start < nt; ++start) {
     if (flip[start] >= 0) continue;
     ++components;
@@ -280,6 +296,11 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
         }
       }
     }
+    if (keep_component_of >= 0 && kept_start < 0)
+      for (int t : queue) {
+        const std::array<int, 3> c = tri(t);
+        if (c[0] == keep_component_of || c[1] == keep_component_of || c[2] == keep_component_of) kept_start = start;
+      }
     // Keep the majority's orientation in this component (ties: the first face's).
     if (2 * flipped > static_cast<int>(queue.size())) {
       for (int t : queue) flip[t] ^= 1;
@@ -330,16 +351,54 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
 
   // Build. Every check OpenMesh's add_face makes has passed, so a failure here is our bug.
   Mesh mesh;
+  std::vector<Mesh::VertexHandle> vh(3);
+  const auto add = [&](int t, const std::array<int, 3>& c) {
+    const auto fh = mesh.add_face(vh);
+    if (!fh.is_valid())
+      throw AlgorithmError(name + ": could not add validated triangle " + std::to_string(t) + " (" + list_vertices(c) +
+                           ") to the mesh");
+    return fh.idx();
+  };
+  if ((components > 1 || rep.unreferenced_vertices > 0) && kept_start >= 0) {
+    // One component (without unused vertices): its triangles are those the walk from kept_start
+    // reaches again.
+    std::vector<char> in_component(nt, 0);
+    queue.assign(1, kept_start);
+    in_component[kept_start] = 1;
+    for (size_t q = 0; q < queue.size(); ++q)
+      for (const auto& [s, same] : adjacent[queue[q]])
+        if (!in_component[s]) in_component[s] = 1, queue.push_back(s);
+    std::vector<int> new_index(nv, -1);
+    for (int t = 0; t < nt; ++t)
+      if (in_component[t])
+        for (int v : tri(t)) new_index[v] = 0;
+    rep.vertex_origin.clear();
+    for (int v = 0; v < nv; ++v)
+      if (new_index[v] == 0) new_index[v] = static_cast<int>(rep.vertex_origin.size()), rep.vertex_origin.push_back(v);
+    rep.face_origin.clear();
+    rep.face_origin.reserve(queue.size());
+    mesh.reserve(rep.vertex_origin.size(), queue.size() * 3 / 2 + 3, queue.size());
+    for (int v : rep.vertex_origin) mesh.add_vertex(point(v));
+    for (int t = 0; t < nt; ++t) {
+      if (!in_component[t]) continue;
+      const std::array<int, 3> c = oriented(t);
+      for (int k = 0; k < 3; ++k) {
+        if (new_index[c[k]] < 0)
+          fail("the triangles changed while they were read (face " + std::to_string(origin(t)) + ")");
+        vh[k] = Mesh::VertexHandle(new_index[c[k]]);
+      }
+      add(t, c);
+      rep.face_origin.push_back(origin(t));
+    }
+    return mesh;
+  }
   mesh.reserve(nv, static_cast<size_t>(nt) * 3 / 2 + 3, nt);
   for (int i = 0; i < nv; ++i) mesh.add_vertex(point(i));
-  std::vector<Mesh::VertexHandle> vh(3);
   for (int t = 0; t < nt; ++t) {
     const std::array<int, 3> c = oriented(t);
     for (int k = 0; k < 3; ++k) vh[k] = Mesh::VertexHandle(c[k]);
-    const auto fh = mesh.add_face(vh);
-    if (!fh.is_valid() || fh.idx() != t)
-      throw AlgorithmError(name + ": could not add validated triangle " + std::to_string(t) + " (" + list_vertices(c) +
-                           ") to the mesh");
+    if (add(t, c) != t)
+      throw AlgorithmError(name + ": validated triangle " + std::to_string(t) + " got another face index");
   }
   return mesh;
 }

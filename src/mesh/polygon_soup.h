@@ -35,8 +35,13 @@ using TriangleAt = std::function<std::array<int64_t, 3>(int t)>;
 
 // The same checks and construction for an indexed triangle list, without a soup in between: the
 // mesh is the only copy made. Mesh face t is triangle t; messages say "the mesh has N vertices".
+// keep_component_of: a vertex index, or -1. When the triangles form several face-connected
+// components (or leave vertices unused) and some triangle uses that vertex, every triangle is still checked, but only that
+// vertex's component is built (vertices and faces in input order): report->vertex_origin and
+// report->face_origin then give the input index of each mesh vertex and face. Otherwise the whole
+// list is built and report->vertex_origin is left empty.
 // Throws hcut::InputError("<name>: ...").
 Mesh mesh_from_triangles(int n_points, const PointAt& point, int n_triangles, const TriangleAt& triangle,
-                         const std::string& name, LoadReport* report = nullptr);
+                         const std::string& name, LoadReport* report = nullptr, int keep_component_of = -1);
 
 }  // namespace hcut

@@ -274,15 +274,35 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o, const P
 
 PipelineResult run_pipeline(const std::function<Mesh()>& make_input, const PipelineOptions& o,
                             const Progress& progress) {
-  PipelineResult r(make_input);
-  check_source(static_cast<int>(r.mesh.n_vertices()), o.source);
-  if (component_is_whole_mesh(r.mesh, o.source)) {
-    set_identity_maps(r);
-    run_on_component(r, true, o, progress);
-  } else {
-    take_component(r, r.mesh, o.source);
-    run_on_component(r, false, o, progress);
+  return run_pipeline([&make_input](InputNumbering&) { return make_input(); }, o, progress);
+}
+
+PipelineResult run_pipeline(const std::function<Mesh(InputNumbering& numbering)>& make_input, const PipelineOptions& o,
+                            const Progress& progress) {
+  InputNumbering numbering;
+  PipelineResult r([&] { return make_input(numbering); });
+  if (numbering.vertex.empty()) {
+    check_source(static_cast<int>(r.mesh.n_vertices()), o.source);
+    if (component_is_whole_mesh(r.mesh, o.source)) {
+      set_identity_maps(r);
+      run_on_component(r, true, o, progress);
+    } else {
+      take_component(r, r.mesh, o.source);
+      run_on_component(r, false, o, progress);
+    }
+    return r;
   }
+  // Only a part of the input was built: it must be v_s's whole component.
+  if (numbering.vertex.size() != r.mesh.n_vertices() || numbering.face.size() != r.mesh.n_faces())
+    throw AlgorithmError("run_pipeline: the input numbering does not match the mesh built");
+  const auto at = std::lower_bound(numbering.vertex.begin(), numbering.vertex.end(), o.source);
+  if (at == numbering.vertex.end() || *at != o.source)
+    throw AlgorithmError("run_pipeline: the mesh built does not hold source vertex " + std::to_string(o.source));
+  if (!component_is_whole_mesh(r.mesh, static_cast<int>(at - numbering.vertex.begin())))
+    throw AlgorithmError("run_pipeline: the mesh built is not one component");
+  r.input_vertex = std::move(numbering.vertex);
+  r.input_face = std::move(numbering.face);
+  run_on_component(r, false, o, progress);
   return r;
 }
 

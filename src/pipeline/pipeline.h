@@ -109,10 +109,22 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& options, c
 
 // The same run on the mesh `make_input` returns, built directly as the PipelineResult's mesh: when it is
 // one connected component (the common case) the PipelineResult keeps it, with no copy (an OpenMesh mesh
-// has no move, only copies); otherwise v_s's component replaces it. How the Python module runs
-// on the mesh it builds from numpy arrays. Throws what make_input and run_pipeline throw.
+// has no move, only copies); otherwise v_s's component replaces it. Throws what make_input and
+// run_pipeline throw.
 PipelineResult run_pipeline(const std::function<Mesh()>& make_input, const PipelineOptions& options,
                             const Progress& progress = {});
+
+// Where the vertices and faces of a mesh built from part of an input are in that input.
+struct InputNumbering {
+  std::vector<int> vertex;  // per mesh vertex, increasing; empty: the whole input, index for index
+  std::vector<int> face;    // per mesh face (read only when `vertex` is set)
+};
+
+// As above, for a builder that may build only the face-connected component holding options.source
+// (given in the input's numbering), filling `numbering` (mesh_from_triangles' keep_component_of):
+// then the input is never built whole. How the Python module runs on numpy arrays.
+PipelineResult run_pipeline(const std::function<Mesh(InputNumbering& numbering)>& make_input,
+                            const PipelineOptions& options, const Progress& progress = {});
 
 // The edges flagged in `flags` (one flag per edge of r.mesh) in input vertex indices, each edge
 // once as [min, max], sorted: how the CLI's JSON and the Python module report edge sets.

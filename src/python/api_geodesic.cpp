@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -75,20 +76,6 @@ py::list polylines_to_python(const std::vector<std::vector<Vec3>>& lines) {
   return out;
 }
 
-// The field was computed on exactly these arrays (else its windows describe another surface).
-bool same_mesh(const Mesh& built, const Mesh& stored) {
-  if (built.n_vertices() != stored.n_vertices() || built.n_faces() != stored.n_faces()) return false;
-  for (auto v : built.vertices())
-    if (built.point(v) != stored.point(v)) return false;
-  for (auto f : built.faces()) {
-    auto a = built.fv_range(f).begin();
-    auto b = stored.fv_range(f).begin();
-    for (int k = 0; k < 3; ++k, ++a, ++b)
-      if (*a != *b) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 void bind_geodesic(py::module_& m) {
@@ -145,7 +132,7 @@ diagonal per merge (the CLI's --approximate T). Same values as `hcut geodesic --
           const auto field = d_or_field.cast<std::shared_ptr<FieldOnMesh>>();
           run_interruptible(
               [&](const Progress&) {
-                if (!same_mesh(arrays.build(&report), field->mesh))
+                if (!arrays.same_as(field->mesh))
                   throw std::invalid_argument("hcut.isolines: the field was computed on another mesh than (V, F)");
                 for (std::size_t i = 0; i < vs.size(); ++i)
                   lines[i] = geodesic_isolines(field->mesh, field->field, vs[i]);
@@ -156,7 +143,7 @@ diagonal per merge (the CLI's --approximate T). Same values as `hcut geodesic --
           if (!d || d.ndim() != 1 || d.shape(0) != arrays.n_vertices())
             throw py::value_error("hcut.isolines: d must be an hcut.GeodesicField or one value per vertex (shape (" +
                                   std::to_string(arrays.n_vertices()) + ",))");
-          const std::vector<double> f(d.data(), d.data() + d.shape(0));
+          const std::span<const double> f(d.data(), static_cast<std::size_t>(d.shape(0)));  // read in place
           run_interruptible(
               [&](const Progress&) {
                 const Mesh mesh = arrays.build(&report);

@@ -24,8 +24,17 @@ py::array_t<int32_t> input_edge_array(const PipelineResult& r, const std::vector
 
 std::unique_ptr<PipelineResult> run_on_arrays(const MeshArrays& arrays, const PipelineOptions& options,
                                               const Progress& progress, LoadReport& report) {
-  return std::unique_ptr<PipelineResult>(
-      new PipelineResult(run_pipeline([&] { return arrays.build(&report); }, options, progress)));
+  // Only v_s's component is built (the whole mesh when it is one); the mesh is returned by its name,
+  // which the compiler constructs in place (an OpenMesh mesh has no move, only copies).
+  const auto build = [&](InputNumbering& numbering) {
+    Mesh mesh = arrays.build(&report, options.source);
+    if (!report.vertex_origin.empty()) {
+      numbering.vertex = std::move(report.vertex_origin);
+      numbering.face = std::move(report.face_origin);
+    }
+    return mesh;
+  };
+  return std::unique_ptr<PipelineResult>(new PipelineResult(run_pipeline(build, options, progress)));
 }
 
 }  // namespace hcut::python

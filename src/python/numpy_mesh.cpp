@@ -1,5 +1,6 @@
 #include "python/numpy_mesh.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -55,13 +56,12 @@ MeshArrays::MeshArrays(const py::object& V, const py::object& F, const char* fun
   n_faces_ = static_cast<int>(F_.shape(0));
 }
 
-Mesh MeshArrays::build(LoadReport* report) const {
-  // Element access through byte strides: no contiguous copy of a sliced or transposed array.
+// Element access through byte strides: no contiguous copy of a sliced or transposed array.
+PointAt MeshArrays::point_reader() const {
   const char* vdata = static_cast<const char*>(V_.data());
-  const char* fdata = static_cast<const char*>(F_.data());
-  const py::ssize_t vs0 = V_.strides(0), vs1 = V_.strides(1), fs0 = F_.strides(0), fs1 = F_.strides(1);
-  const bool v64 = V_.itemsize() == 8, f64 = F_.itemsize() == 8;
-  PointAt point = [=](int i) {
+  const py::ssize_t vs0 = V_.strides(0), vs1 = V_.strides(1);
+  const bool v64 = V_.itemsize() == 8;
+  return [=](int i) {
     Vec3 p;
     for (int c = 0; c < 3; ++c) {
       const char* at = vdata + i * vs0 + c * vs1;
@@ -69,7 +69,13 @@ Mesh MeshArrays::build(LoadReport* report) const {
     }
     return p;
   };
-  TriangleAt triangle = [=](int t) {
+}
+
+TriangleAt MeshArrays::triangle_reader() const {
+  const char* fdata = static_cast<const char*>(F_.data());
+  const py::ssize_t fs0 = F_.strides(0), fs1 = F_.strides(1);
+  const bool f64 = F_.itemsize() == 8;
+  return [=](int t) {
     std::array<int64_t, 3> c;
     for (int k = 0; k < 3; ++k) {
       const char* at = fdata + t * fs0 + k * fs1;
@@ -77,7 +83,33 @@ Mesh MeshArrays::build(LoadReport* report) const {
     }
     return c;
   };
-  return mesh_from_triangles(n_vertices_, point, n_faces_, triangle, "(V, F)", report);
+}
+
+bool MeshArrays::same_as(const Mesh& mesh) const {
+  if (static_cast<std::size_t>(n_vertices_) != mesh.n_vertices() ||
+      static_cast<std::size_t>(n_faces_) != mesh.n_faces())
+    return false;
+  const PointAt point = point_reader();
+  for (int i = 0; i < n_vertices_; ++i)
+    if (point(i) != mesh.point(Mesh::VertexHandle(i))) return false;
+  // The loader may re-orient a triangle (two corners swapped) and OpenMesh may start a face at any
+  // corner: compare the vertex sets.
+  const TriangleAt triangle = triangle_reader();
+  for (int t = 0; t < n_faces_; ++t) {
+    std::array<int64_t, 3> a = triangle(t), b;
+    int k = 0;
+    for (auto v : mesh.fv_range(Mesh::FaceHandle(t))) b[k++] = v.idx();
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    if (a != b) return false;
+  }
+  return true;
+}
+
+Mesh MeshArrays::build(LoadReport* report, int keep_component_of) const {
+  const PointAt point = point_reader();
+  const TriangleAt triangle = triangle_reader();
+  return mesh_from_triangles(n_vertices_, point, n_faces_, triangle, "(V, F)", report, keep_component_of);
 }
 
 void MeshArrays::check_source(long long source) const {

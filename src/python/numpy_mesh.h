@@ -14,6 +14,7 @@
 
 #include "mesh/mesh.h"
 #include "mesh/mesh_io.h"
+#include "mesh/polygon_soup.h"
 
 namespace hcut::python {
 
@@ -28,11 +29,19 @@ class MeshArrays {
   int n_faces() const { return n_faces_; }
   // Validates and builds the mesh; throws hcut::InputError. Needs no GIL (the arrays are kept alive
   // by this object, which the caller holds). The repairs it made are in `report`'s warnings.
-  Mesh build(LoadReport* report) const;
+  // keep_component_of >= 0: only that vertex's component (mesh_from_triangles).
+  Mesh build(LoadReport* report, int keep_component_of = -1) const;
+  // Whether these arrays are `mesh`'s vertices and triangles, as build() would make them from them
+  // (same points, and each triangle the same three vertices as the mesh's face of its index): read
+  // in place, without building a mesh. Needs no GIL.
+  bool same_as(const Mesh& mesh) const;
   // Checks a source vertex index against V's rows (hcut.InputError).
   void check_source(long long source) const;
 
  private:
+  PointAt point_reader() const;
+  TriangleAt triangle_reader() const;
+
   py::array V_, F_;
   int n_vertices_ = 0, n_faces_ = 0;
   const char* function_;

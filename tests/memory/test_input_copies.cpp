@@ -31,13 +31,13 @@ struct TriangleList {
   std::vector<int32_t> F;
   int n_vertices() const { return static_cast<int>(V.size() / 3); }
   int n_triangles() const { return static_cast<int>(F.size() / 3); }
-  Mesh build() const {
+  Mesh build(LoadReport* report = nullptr, int keep_component_of = -1) const {
     return mesh_from_triangles(
         n_vertices(), [this](int i) { return Vec3(V[3 * i], V[3 * i + 1], V[3 * i + 2]); }, n_triangles(),
         [this](int t) {
           return std::array<int64_t, 3>{F[3 * t], F[3 * t + 1], F[3 * t + 2]};
         },
-        "(V, F)");
+        "(V, F)", report, keep_component_of);
   }
 };
 
@@ -126,6 +126,47 @@ TEST(InputCopies, RunPipelineOnSeveralComponentsWorksOnTheSourcesComponent) {
   ASSERT_EQ(r.mesh.n_faces(), one.n_faces());
   EXPECT_EQ(r.input_vertex[5], nv + 5);
   EXPECT_EQ(r.input_face[0], static_cast<int>(one.n_faces()));
+  EXPECT_EQ(r.source, 5);
+  const PipelineResult alone = run_pipeline(one, crossing_square(5));
+  EXPECT_EQ(r.crossing->cut.in_cut, alone.crossing->cut.in_cut);
+  EXPECT_EQ(r.crossing->square->stretch.l2, alone.crossing->square->stretch.l2);
+}
+
+// The Python module's path on several components: only v_s's component is ever built, as the
+// PipelineResult's own mesh, and the result is the one of that component alone.
+TEST(InputCopies, RunPipelineBuildsOnlyTheSourcesComponent) {
+  const Mesh one = torus(30, 12);
+  const int nv = static_cast<int>(one.n_vertices()), nf = static_cast<int>(one.n_faces());
+  const TriangleList three = triangles_of(one, 3);
+  std::ptrdiff_t component_bytes = 0;
+  {
+    HeapPeak heap;
+    const Mesh alone_mesh = triangles_of(one).build();
+    component_bytes = heap.live();
+  }
+  HeapPeak heap;
+  const Mesh* built = nullptr;
+  std::ptrdiff_t live_after_build = -1;
+  const PipelineResult r = run_pipeline(
+      [&](InputNumbering& numbering) {
+        LoadReport report;
+        Mesh mesh = three.build(&report, 2 * nv + 5);
+        numbering.vertex = std::move(report.vertex_origin);
+        numbering.face = std::move(report.face_origin);
+        built = &mesh;
+        live_after_build = heap.live();
+        return mesh;
+      },
+      crossing_square(2 * nv + 5));
+  EXPECT_EQ(&r.mesh, built);
+  ASSERT_EQ(r.mesh.n_vertices(), one.n_vertices());
+  ASSERT_EQ(r.mesh.n_faces(), one.n_faces());
+  // What is live once the builder returns is the component's mesh and its two maps, not the input's
+  // three components.
+  EXPECT_LT(live_after_build, component_bytes + static_cast<std::ptrdiff_t>(sizeof(int)) * (nv + nf) + 4096)
+      << "the component's mesh is " << component_bytes << " bytes";
+  for (int v = 0; v < nv; ++v) ASSERT_EQ(r.input_vertex[v], 2 * nv + v);
+  for (int f = 0; f < nf; ++f) ASSERT_EQ(r.input_face[f], 2 * nf + f);
   EXPECT_EQ(r.source, 5);
   const PipelineResult alone = run_pipeline(one, crossing_square(5));
   EXPECT_EQ(r.crossing->cut.in_cut, alone.crossing->cut.in_cut);

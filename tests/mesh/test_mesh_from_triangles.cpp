@@ -20,10 +20,10 @@ using ::testing::HasSubstr;
 struct Arrays {
   std::vector<Vec3> points;
   std::vector<std::array<int64_t, 3>> tris;
-  Mesh build(LoadReport* report = nullptr) const {
+  Mesh build(LoadReport* report = nullptr, int keep_component_of = -1) const {
     return mesh_from_triangles(
         static_cast<int>(points.size()), [&](int i) { return points[i]; }, static_cast<int>(tris.size()),
-        [&](int t) { return tris[t]; }, "arrays", report);
+        [&](int t) { return tris[t]; }, "arrays", report, keep_component_of);
   }
 };
 
@@ -99,6 +99,57 @@ TEST(MeshFromTriangles, RepairsOrientationWithAWarning) {
   ASSERT_EQ(report.warnings.size(), 1u);
   EXPECT_THAT(report.warnings[0], HasSubstr("1 faces re-oriented"));
   EXPECT_EQ(m.n_faces(), 4u);
+}
+
+// A tetrahedron, an unused point, then a second tetrahedron whose face 1 is flipped.
+Arrays two_tetrahedra() {
+  Arrays a = tetrahedron();
+  a.points.push_back({9, 9, 9});
+  for (int i = 0; i < 4; ++i) a.points.push_back(a.points[i] + Vec3(5, 0, 0));
+  for (int t = 0; t < 4; ++t) a.tris.push_back({a.tris[t][0] + 5, a.tris[t][1] + 5, a.tris[t][2] + 5});
+  std::swap(a.tris[5][1], a.tris[5][2]);
+  return a;
+}
+
+TEST(MeshFromTriangles, BuildsOnlyTheComponentOfAVertex) {
+  const Arrays a = two_tetrahedra();
+  LoadReport report;
+  const Mesh m = a.build(&report, 7);
+  ASSERT_EQ(m.n_vertices(), 4u);
+  ASSERT_EQ(m.n_faces(), 4u);
+  EXPECT_EQ(report.vertex_origin, (std::vector<int>{5, 6, 7, 8}));
+  EXPECT_EQ(report.face_origin, (std::vector<int>{4, 5, 6, 7}));
+  // The checks and repairs still cover the whole input: the flipped face, the unused point, the
+  // two components.
+  EXPECT_EQ(report.faces_flipped, 1);
+  EXPECT_EQ(report.unreferenced_vertices, 1);
+  EXPECT_EQ(report.warnings.size(), 3u);
+  for (auto v : m.vertices()) EXPECT_EQ(m.point(v), a.points[report.vertex_origin[v.idx()]]);
+  // Consistently oriented, the same faces as the second tetrahedron built alone.
+  Arrays alone = tetrahedron();
+  for (auto& p : alone.points) p += Vec3(5, 0, 0);
+  const Mesh b = alone.build();
+  for (auto f : m.faces()) {
+    std::vector<int> got, want;
+    for (auto v : m.fv_range(f)) got.push_back(v.idx());
+    for (auto v : b.fv_range(b.face_handle(f.idx()))) want.push_back(v.idx());
+    std::rotate(got.begin(), std::min_element(got.begin(), got.end()), got.end());
+    std::rotate(want.begin(), std::min_element(want.begin(), want.end()), want.end());
+    EXPECT_EQ(got, want) << "face " << f.idx();
+  }
+  // The first component, and the whole list when the vertex is unused or out of range.
+  EXPECT_EQ(a.build(&report, 2).n_faces(), 4u);
+  EXPECT_EQ(report.vertex_origin, (std::vector<int>{0, 1, 2, 3}));
+  for (int unused : {4, 99, -1}) {
+    LoadReport whole;
+    EXPECT_EQ(a.build(&whole, unused).n_faces(), 8u);
+    EXPECT_TRUE(whole.vertex_origin.empty());
+    EXPECT_EQ(whole.face_origin.size(), 8u);
+  }
+  // Refusals stay whole-input: a duplicate in the other component is an error.
+  Arrays bad = two_tetrahedra();
+  bad.tris.push_back(bad.tris[0]);
+  EXPECT_THROW(bad.build(nullptr, 7), InputError);
 }
 
 }  // namespace

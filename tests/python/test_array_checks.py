@@ -133,6 +133,13 @@ def test_isolines_values_and_field_checks():
     field = hcut.geodesic_field(V, F, 0)
     with pytest.raises(ValueError, match="computed on another mesh"):
         hcut.isolines(V * 2, F, field, 0.5)
+    # The arrays are compared with the field's mesh in place: the same triangles with their corners
+    # rotated are the same mesh, another triangle is not.
+    assert len(hcut.isolines(V, np.roll(F, 1, axis=1), field, 0.5)[0]) == len(hcut.isolines(V, F, field, 0.5)[0])
+    other = F.copy()
+    other[0] = [0, 1, 3]
+    with pytest.raises(ValueError, match="computed on another mesh"):
+        hcut.isolines(V, other, field, 0.5)
 
 
 def test_strided_and_listed_inputs_read_the_same():
