@@ -21,9 +21,10 @@ option(HCUT_BUILD_BENCH "Build the benchmarks (need CGAL)" ON)
 option(HCUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HCUT_TSAN "Build with ThreadSanitizer" OFF)
 option(HCUT_FUZZ "Build libFuzzer targets (needs clang)" OFF)
-# The Python module needs Debian's python3-dev, pybind11-dev and python3-numpy; the sanitizer and
-# fuzz builds leave it out (an instrumented extension cannot be loaded by an uninstrumented python3).
-if(HCUT_SANITIZE OR HCUT_TSAN OR HCUT_FUZZ)
+# The Python module needs Debian's python3-dev, pybind11-dev and python3-numpy. The TSan and fuzz
+# builds leave it out (an instrumented extension needs its sanitizer runtime loaded first); the
+# ASan+UBSan build keeps it, and its pytest run preloads the runtimes (tests/python).
+if(HCUT_TSAN OR HCUT_FUZZ)
   set(hcut_python_default OFF)
 else()
   set(hcut_python_default ON)
