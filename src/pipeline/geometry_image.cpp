@@ -112,6 +112,9 @@ struct LoopPoint {
   bool operator<(const LoopPoint& o) const { return i != o.i ? i < o.i : f < o.f; }
 };
 
+// Points of a cut edge closer than this (in the edge's parameter t) are one point of the cut.
+constexpr double kWeldTolerance = 1e-9;
+
 const Vec2 kCorner[5] = {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1), Vec2(0, 0)};
 
 }  // namespace
@@ -153,9 +156,8 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
     p.i = i, p.f = f;
     const int a = mesh_vertex(i), b = mesh_vertex(i + 1);
     const double t = a < b ? f : 1 - f;  // from the edge's smaller vertex
-    if (f <= 0 || t <= 0 || t >= 1) {
-      // At an end of the edge (also when 1 - f rounds to 1): that cut vertex, so that every
-      // copy of it welds.
+    if (f <= kWeldTolerance || t <= kWeldTolerance || t >= 1 - kWeldTolerance) {
+      // At an end of the edge (up to round-off): that cut vertex, so that every copy of it welds.
       const bool at_a = f <= 0 || (a < b ? t <= 0 : t >= 1);
       p.key = {at_a ? a : b, -1, 0.0};
       if (!at_a) p.i = (i + 1) % n, p.f = 0;
@@ -188,6 +190,26 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
       const double x0 = coord(i), x1 = coord(i + 1);
       const double f = s == 0 || !(x1 > x0) ? 0.0 : std::clamp((target - x0) / (x1 - x0), 0.0, 1.0);
       sample[k * (N - 1) + s] = f >= 1 ? loop_point(i + 1, 0.0) : loop_point(i, f);
+    }
+  }
+
+  // Samples that fall on one point of a cut edge up to round-off (the two sides of the cut are
+  // sampled apart) get one key, so that they weld; their places along the loop follow that key.
+  {
+    std::map<int, std::vector<double>> sample_t;  // mesh edge -> the samples' t on it, sorted
+    for (const LoopPoint& s : sample)
+      if (std::get<1>(s.key) >= 0) sample_t[std::get<1>(s.key)].push_back(std::get<2>(s.key));
+    for (auto& [edge, ts] : sample_t) std::sort(ts.begin(), ts.end());
+    for (LoopPoint& s : sample) {
+      const auto [vertex, edge, t] = s.key;
+      if (edge < 0) continue;
+      const std::vector<double>& ts = sample_t[edge];
+      // The first t of the run of values, each within the tolerance of the one before, that holds t.
+      auto it = std::lower_bound(ts.begin(), ts.end(), t);
+      while (it != ts.begin() && *it - *(it - 1) <= kWeldTolerance) --it;
+      if (*it == t) continue;
+      s.key = {-1, edge, *it};
+      s.f = mesh_vertex(s.i) < mesh_vertex(s.i + 1) ? *it : 1 - *it;
     }
   }
 
@@ -328,10 +350,17 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
     }
     for (std::size_t k = 0; k + 1 < chain.size(); ++k) faces.push_back({chain[k], chain[k + 1], grid_vertex[c]});
   };
+  // The fans of the cells, as (first sample, last sample, centre); run after the cells, so that the
+  // fans of neighbouring cells round one centre become one fan (a fold of the cut may span them).
+  struct FanSpan {
+    int from, to;
+    std::size_t centre;
+  };
+  std::vector<FanSpan> fans;
   auto triangle = [&](std::size_t a, std::size_t b, std::size_t c) {
     for (auto [x, y, z] : {std::array{a, b, c}, std::array{b, c, a}, std::array{c, a, b}}) {
       const int bx = boundary_of_grid[x], by = boundary_of_grid[y];
-      if (bx >= 0 && by >= 0 && by == (bx + 1) % M) return fan(bx, by, z);
+      if (bx >= 0 && by >= 0 && by == (bx + 1) % M) return fans.push_back({bx, by, z});
     }
     faces.push_back({grid_vertex[a], grid_vertex[b], grid_vertex[c]});
   };
@@ -347,12 +376,25 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
       if (corner_sample >= 0) {
         // The cell's one interior grid vertex fans over the two boundary edges at the corner.
         const std::size_t inner = bottom && left ? p11 : bottom && right ? p01 : top && right ? p00 : p10;
-        fan((corner_sample + M - 1) % M, (corner_sample + 1) % M, inner);
+        fans.push_back({(corner_sample + M - 1) % M, (corner_sample + 1) % M, inner});
       } else {
         triangle(p00, p10, p11);
         triangle(p00, p11, p01);
       }
     }
+  // Every boundary edge is in one span; join the spans that follow one another round one centre.
+  std::sort(fans.begin(), fans.end(), [](const FanSpan& x, const FanSpan& y) { return x.from < y.from; });
+  std::vector<FanSpan> joined;
+  for (const FanSpan& s : fans)
+    if (!joined.empty() && joined.back().to == s.from && joined.back().centre == s.centre)
+      joined.back().to = s.to;
+    else
+      joined.push_back(s);
+  if (joined.size() > 1 && joined.back().to == joined.front().from && joined.back().centre == joined.front().centre) {
+    joined.front().from = joined.back().from;
+    joined.pop_back();
+  }
+  for (const FanSpan& s : joined) fan(s.from, s.to, s.centre);
 
   // Only the points some face uses (a dropped fold leaves its tip unused), in their order.
   auto degenerate = [](const std::array<int, 3>& f) { return f[0] == f[1] || f[1] == f[2] || f[0] == f[2]; };

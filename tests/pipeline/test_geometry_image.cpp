@@ -4,11 +4,13 @@
 
 #include <cmath>
 
+#include "mesh/mesh_io.h"
 #include "mesh/shapes.h"
 #include "mesh/topology.h"
 #include "pipeline/geometry_image.h"
 #include "pipeline/hausdorff_distance.h"
 #include "pipeline/pipeline.h"
+#include "support/shared_models.h"
 
 namespace hcut {
 namespace {
@@ -57,6 +59,37 @@ TEST(GeometryImage, TorusRemeshIsClosedGenusOneAndClose) {
           EXPECT_GE(p[a], g.box_min[a]);
           EXPECT_LE(p[a], g.box_max[a]);
         }
+    }
+  }
+}
+
+// Shared-model cases whose remesh once failed: 3torus with an augmented cut (a fold of the cut
+// round a branch tip spans two cells with one centre: "not a manifold surface"), and mpi's crossing
+// cut at N = 257 (the two sides of the cut sampled at points of one cut edge that differ by
+// round-off: two boundary loops where the remesh is closed).
+TEST(GeometryImage, SharedModelsThatOnceBrokeTheStitching) {
+  struct Case {
+    const char* model;
+    bool augment;
+    int size;
+  };
+  for (const Case& c : {Case{"3torus.off", true, 65}, Case{"3torus.off", true, 257}, Case{"mpi.off", false, 257}}) {
+    HCUT_SKIP_WITHOUT_SHARED_MODEL(c.model);
+    const Mesh mesh = load_mesh(test_support::shared_model(c.model));
+    PipelineOptions po;
+    po.source = 0;
+    po.param_square = true;
+    po.run_gu2002 = true;
+    po.augment = c.augment;
+    const PipelineResult r = run_pipeline(mesh, po);
+    for (const MethodResult* m : {&*r.crossing, &*r.gu2002}) {
+      GeometryImageOptions go;
+      go.size = c.size;
+      const GeometryImage g = make_geometry_image(r.mesh, m->disk, *m->square, go);
+      const Topology topo = compute_topology(g.remesh);
+      EXPECT_EQ(topo.components, 1) << c.model << " " << c.size;
+      EXPECT_EQ(topo.boundary_loops, 0) << c.model << " " << c.size;
+      EXPECT_EQ(topo.genus, r.genus) << c.model << " " << c.size;
     }
   }
 }
