@@ -129,6 +129,13 @@ int run_gim(int argc, char** argv) {
   const double resample_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const Topology topo = compute_topology(g.remesh);
   const HausdorffResult h = hausdorff_distance(g.remesh, r.mesh);
+  // Handles or holes of the input that fit between two boundary samples close in the remesh.
+  if (topo.components != 1 || topo.genus != r.genus || topo.boundary_loops != r.boundary_loops)
+    std::fprintf(stderr,
+                 "hcut: warning: %s: the %dx%d remesh has %d component(s), genus %d and %d boundary loop(s), the "
+                 "input genus %d and %d boundary loop(s): features smaller than the sample spacing closed (a larger "
+                 "--size keeps them)\n",
+                 path.c_str(), size, size, topo.components, topo.genus, topo.boundary_loops, r.genus, r.boundary_loops);
 
   // Outputs only after every step succeeded, each atomically.
   if (ext == ".png") {

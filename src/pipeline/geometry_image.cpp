@@ -329,11 +329,12 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
   };
 
   // The fan from grid vertex c over the boundary from sample `from` to sample `to` (counter-
-  // clockwise, one or two grid edges), split at the cut points it spans. Where the cut folds
-  // back (round the tip of a cut branch), the welded points repeat as x, y, x; the fold has no
-  // area and is dropped (y and the second x), which leaves the tip's points to the faces of the
-  // other grid edges. A corner cell fans over both its boundary edges at once, since a branch
-  // tip at the square's corner folds across them.
+  // clockwise, one or more grid edges), split at the cut points it spans. Where the boundary
+  // comes back to a point it has passed, the part in between is dropped from the fan: a fold of
+  // the cut round the tip of a branch (x, y, x: no area), or a whole hole of the input smaller
+  // than the sample spacing (x, hole boundary, x; the hole closes to the point x). Their points
+  // are left to the faces of other grid edges, or unused. A corner cell fans over both its
+  // boundary edges at once, since a branch tip at the square's corner folds across them.
   std::vector<std::array<int, 3>> faces;
   auto fan = [&](int from, int to, std::size_t c) {
     std::vector<int> chain{grid_vertex[boundary_grid_index(from)]};
@@ -341,11 +342,11 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
       std::vector<int> spanned = between(b);
       spanned.push_back(grid_vertex[boundary_grid_index((b + 1) % M)]);
       for (int p : spanned) {
-        if (chain.size() >= 2 && chain[chain.size() - 2] == p) {
-          chain.pop_back();
-          continue;
-        }
-        if (chain.back() != p) chain.push_back(p);
+        const auto seen = std::find(chain.begin(), chain.end(), p);
+        if (seen != chain.end())
+          chain.erase(seen + 1, chain.end());
+        else
+          chain.push_back(p);
       }
     }
     for (std::size_t k = 0; k + 1 < chain.size(); ++k) faces.push_back({chain[k], chain[k + 1], grid_vertex[c]});

@@ -64,16 +64,19 @@ TEST(GeometryImage, TorusRemeshIsClosedGenusOneAndClose) {
 }
 
 // Shared-model cases whose remesh once failed: 3torus with an augmented cut (a fold of the cut
-// round a branch tip spans two cells with one centre: "not a manifold surface"), and mpi's crossing
+// round a branch tip spans two cells with one centre: "not a manifold surface"), mpi's crossing
 // cut at N = 257 (the two sides of the cut sampled at points of one cut edge that differ by
-// round-off: two boundary loops where the remesh is closed).
+// round-off: two boundary loops where the remesh is closed), and elephant-with-holes at N = 65
+// (holes that fit between two boundary samples: "not a manifold surface"; they close now).
 TEST(GeometryImage, SharedModelsThatOnceBrokeTheStitching) {
   struct Case {
     const char* model;
     bool augment;
     int size;
+    bool small_features_close;  // handles or holes may fit between two samples at this size
   };
-  for (const Case& c : {Case{"3torus.off", true, 65}, Case{"3torus.off", true, 257}, Case{"mpi.off", false, 257}}) {
+  for (const Case& c : {Case{"3torus.off", true, 65, false}, Case{"3torus.off", true, 257, false},
+                        Case{"mpi.off", false, 257, false}, Case{"elephant-with-holes.off", false, 65, true}}) {
     HCUT_SKIP_WITHOUT_SHARED_MODEL(c.model);
     const Mesh mesh = load_mesh(test_support::shared_model(c.model));
     PipelineOptions po;
@@ -88,8 +91,14 @@ TEST(GeometryImage, SharedModelsThatOnceBrokeTheStitching) {
       const GeometryImage g = make_geometry_image(r.mesh, m->disk, *m->square, go);
       const Topology topo = compute_topology(g.remesh);
       EXPECT_EQ(topo.components, 1) << c.model << " " << c.size;
-      EXPECT_EQ(topo.boundary_loops, 0) << c.model << " " << c.size;
-      EXPECT_EQ(topo.genus, r.genus) << c.model << " " << c.size;
+      if (c.small_features_close) {
+        EXPECT_LE(topo.genus, r.genus) << c.model << " " << c.size;
+        EXPECT_LE(topo.boundary_loops, r.boundary_loops) << c.model << " " << c.size;
+        EXPECT_GT(topo.boundary_loops, r.boundary_loops / 2) << c.model << " " << c.size;
+      } else {
+        EXPECT_EQ(topo.boundary_loops, r.boundary_loops) << c.model << " " << c.size;
+        EXPECT_EQ(topo.genus, r.genus) << c.model << " " << c.size;
+      }
     }
   }
 }
