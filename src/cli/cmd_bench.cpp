@@ -132,6 +132,19 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// The row of case c whose run failed: its number, model and v_s, then the error. In CSV the error
+// is the last column, after csv_empty empty ones; in Markdown it takes the genus's neighbour column,
+// followed by markdown_empty empty cells.
+std::string failed_case_row(std::size_t c, const std::string& model, int source, const std::string& error, bool csv,
+                            int csv_empty, int markdown_empty) {
+  char head[256];
+  std::snprintf(head, sizeof head, csv ? "%02zu,%s,%d" : "| %02zu | %s | %d |", c + 1, model.c_str(), source);
+  if (csv) return head + std::string(csv_empty + 1, ',') + "\"" + error + "\"\n";
+  std::string row = head + std::string(" | error: ") + error + " |";
+  for (int k = 0; k < markdown_empty; ++k) row += " |";
+  return row + "\n";
+}
+
 // One row per (case, method), then the median of each column per method.
 std::string method_table(const std::vector<Case>& cases, const std::vector<Row>& rows,
                          const std::vector<CutMethod>& methods, bool csv) {
@@ -149,13 +162,7 @@ std::string method_table(const std::vector<Case>& cases, const std::vector<Row>&
     const Row& r = rows[c];
     const std::string name = std::filesystem::path(cases[c].model).filename().string();
     if (!r.ok) {
-      if (csv)
-        std::snprintf(buf, sizeof buf, "%02zu,%s,%d,,,,,,,,,,\"%s\"\n", c + 1, name.c_str(), cases[c].source,
-                      r.error.c_str());
-      else
-        std::snprintf(buf, sizeof buf, "| %02zu | %s | %d | | error: %s | | | | | |\n", c + 1, name.c_str(),
-                      cases[c].source, r.error.c_str());
-      out += buf;
+      out += failed_case_row(c, name, cases[c].source, r.error, csv, 9, 5);
       continue;
     }
     for (std::size_t k = 0; k < methods.size(); ++k) {
@@ -210,13 +217,7 @@ std::string variant_table(const std::vector<Case>& cases, const std::vector<Row>
     const Row& r = rows[c];
     const std::string name = std::filesystem::path(cases[c].model).filename().string();
     if (!r.ok) {
-      if (csv)
-        std::snprintf(buf, sizeof buf, "%02zu,%s,%d,,,,,,,,,\"%s\"\n", c + 1, name.c_str(), cases[c].source,
-                      r.error.c_str());
-      else
-        std::snprintf(buf, sizeof buf, "| %02zu | %s | %d | | error: %s | | | | | | |\n", c + 1, name.c_str(),
-                      cases[c].source, r.error.c_str());
-      out += buf;
+      out += failed_case_row(c, name, cases[c].source, r.error, csv, 8, 6);
       continue;
     }
     for (std::size_t k = 0; k < methods.size(); ++k)
