@@ -30,6 +30,7 @@ namespace {
 const char* kBenchUsage =
     "usage: hcut bench MESH... [--sources V,V,...] [--out TABLE.md] [--csv] [--jobs N]\n"
     "                  [--classes paper|locus] [--methods LIST] [--distances graph|exact|hops]\n"
+    "                  [--approximate T]\n"
     "\n"
     "Reproduces the paper's Table 1 for the given models: for every model and source vertex, the\n"
     "genus, the time to build the cut graph with the original method (Gu et al. 2002) and ours\n"
@@ -46,7 +47,9 @@ const char* kBenchUsage =
     "                      --help'; default graph; hops: tree-cotree breadth-first, greedy-basis graph)\n"
     "  --variants          one row per (model, source, method, variant): the paper's setting\n"
     "                      (arc), --augment, --boundary optimized, and both (see 'hcut cut --help'),\n"
-    "                      on one geodesic field per case; then the medians per method and variant\n";
+    "                      on one geodesic field per case; then the medians per method and variant\n"
+    "  --approximate T     every case on Surazhsky's approximate geodesic (see 'hcut cut --help'); the\n"
+    "                      Markdown table then ends with a line saying so\n";
 
 // The variants of --variants: cut augmentation and the boundary of the maps.
 struct Variant {
@@ -262,7 +265,8 @@ int run_bench(int argc, char** argv) {
     std::fputs(kBenchUsage, stdout);
     return 0;
   }
-  const Args args(argc, argv, {"--sources", "--out", "--jobs", "--classes", "--methods", "--distances"},
+  const Args args(argc, argv,
+                  {"--sources", "--out", "--jobs", "--classes", "--methods", "--distances", "--approximate"},
                   {"--csv", "--variants"});
   if (args.positional().empty()) throw UsageError("expected at least one MESH");
   const int jobs = args.get_int("--jobs", 1);
@@ -276,6 +280,9 @@ int run_bench(int argc, char** argv) {
   const std::string distances = args.get("--distances", "");
   if (!distances.empty() && distances != "graph" && distances != "exact" && distances != "hops")
     throw UsageError("--distances must be graph, exact or hops (got '" + distances + "')");
+  const double approximate = args.has("--approximate") ? args.get_double("--approximate", 0) : 0;
+  if (args.has("--approximate") && (!(approximate > 0) || !std::isfinite(approximate)))
+    throw UsageError("--approximate needs a tolerance T > 0 (got '" + args.get("--approximate") + "')");
 
   // Load every model first: a bad file fails the whole command before any work is done.
   std::vector<Mesh> meshes;
@@ -312,6 +319,7 @@ int run_bench(int argc, char** argv) {
       opt.distances = distances == "exact" ? CutDistances::Exact : CutDistances::Graph;
       opt.tree_cotree_breadth_first = distances == "hops";
       opt.param_square = opt.param_circle = true;
+      opt.approximate = approximate;
       if (!rule.empty()) opt.classes = rule == "locus" ? ClassRule::Locus : ClassRule::Paper;
       Row& row = rows[c];
       auto method_row = [&](const PipelineResult& r, CutMethod method) {
@@ -426,6 +434,13 @@ int run_bench(int argc, char** argv) {
                   "\nLower L2 with ours (crossing): square %d of %d, circular %d of %d. Times exclude the shared "
                   "exact geodesic; bold marks the lower error.\n",
                   wins_sq, counted, wins_ci, counted);
+    out += buf;
+  }
+  if (approximate > 0 && !args.has("--csv")) {
+    std::snprintf(buf, sizeof buf,
+                  "\nGeodesic: approximate (Surazhsky et al., windows merged within %g of the bounding-box "
+                  "diagonal), not exact.\n",
+                  approximate);
     out += buf;
   }
   std::fputs(out.c_str(), stdout);

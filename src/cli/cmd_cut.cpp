@@ -1,8 +1,10 @@
 // hcut cut MESH --source V|auto[:K] --method gu2002|crossing|tree-cotree|greedy-basis
 //          [--distances graph|exact|hops] [--param none|square|circle] [--boundary arc|optimized] [--augment]
-//          [--jobs N] [--out CUT.obj] [--classes-out CLASSES.json] [--classes paper|locus] [--no-shorten] --json
+//          [--jobs N] [--out CUT.obj] [--classes-out CLASSES.json] [--classes paper|locus] [--approximate T]
+//          [--no-shorten] --json
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <utility>
@@ -24,7 +26,7 @@ const char* kCutUsage =
     "usage: hcut cut MESH --source V|auto[:K] --method gu2002|crossing|tree-cotree|greedy-basis\n"
     "                [--distances graph|exact|hops] [--param none|square|circle] [--boundary arc|optimized]\n"
     "                [--augment] [--jobs N] [--out CUT.obj] [--classes-out CLASSES.json]\n"
-    "                [--classes paper|locus] [--no-shorten] [--json]\n"
+    "                [--classes paper|locus] [--approximate T] [--no-shorten] [--json]\n"
     "\n"
     "Cuts MESH into a topological disk from source vertex V (0-based, input order) and, with\n"
     "--param, parameterizes the disk onto the unit square or circle (Yoshizawa et al. 2004).\n"
@@ -43,6 +45,10 @@ const char* kCutUsage =
     "  (with boundary: the boundary is one node of the tree; 2g + b - 1 loops for b boundary loops)\n"
     "  --classes paper     edge classes by the paper's green/blue rules\n"
     "  --classes locus     edge classes by the geodesic-direction jump detector (complete cut locus)\n"
+    "  --approximate T     the geodesic by Surazhsky et al.'s approximate algorithm (adjacent\n"
+    "                      windows merged where that moves distances by at most T times the\n"
+    "                      bounding-box diagonal): faster, no longer exact; classes and cuts come\n"
+    "                      from its windows; --json says \"geodesic\": \"approximate\"\n"
     "  --no-shorten        skip loop shortening\n"
     "  --boundary arc      the disk's boundary fixed by arc length (default, the paper's setting)\n"
     "  --boundary optimized  boundary vertices slide along the square's sides (or the circle)\n"
@@ -93,10 +99,10 @@ int run_cut(int argc, char** argv) {
     std::fputs(kCutUsage, stdout);
     return 0;
   }
-  const Args args(
-      argc, argv,
-      {"--source", "--method", "--param", "--out", "--classes-out", "--classes", "--distances", "--boundary", "--jobs"},
-      {"--json", "--no-shorten", "--augment"});
+  const Args args(argc, argv,
+                  {"--source", "--method", "--param", "--out", "--classes-out", "--classes", "--distances",
+                   "--boundary", "--jobs", "--approximate"},
+                  {"--json", "--no-shorten", "--augment"});
   if (args.positional().size() != 1) throw UsageError("expected exactly one MESH");
   if (!args.has("--source")) throw UsageError("--source V is required");
   if (!args.has("--method")) throw UsageError("--method gu2002|crossing|tree-cotree|greedy-basis is required");
@@ -131,6 +137,11 @@ int run_cut(int argc, char** argv) {
 
   PipelineOptions opt;
   opt.source = source.vertex;
+  if (args.has("--approximate")) {
+    opt.approximate = args.get_double("--approximate", 0);
+    if (!(opt.approximate > 0) || !std::isfinite(opt.approximate))
+      throw UsageError("--approximate needs a tolerance T > 0 (got '" + args.get("--approximate") + "')");
+  }
   opt.boundary = boundary == "optimized" ? BoundaryPlacement::Optimized : BoundaryPlacement::Arc;
   opt.augment = args.has("--augment");
   opt.run_gu2002 = cut_method == CutMethod::Gu2002;
@@ -188,6 +199,8 @@ int run_cut(int argc, char** argv) {
   JsonWriter j;
   j.begin_object();
   j.field("method", method).field("source", opt.source).field("genus", r.genus);
+  j.field("geodesic", std::string(opt.approximate > 0 ? "approximate" : "exact"));
+  if (opt.approximate > 0) j.field("approximate", opt.approximate);
   j.key("cut_edges");
   write_edge_list(j, input_edges(r, m.cut.in_cut));
   j.field("cut_length", m.length);

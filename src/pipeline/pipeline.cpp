@@ -182,13 +182,14 @@ void run_on_component(PipelineResult& r, bool mesh_is_input, const PipelineOptio
   Stopwatch geodesic_clock;
   progress.report("geodesic", 0.0);
   const bool reuse = mesh_is_input && o.field && o.field->source == o.source && o.field->complete &&
-                     o.field->n_edges() == r.mesh.n_edges();
+                     o.field->n_edges() == r.mesh.n_edges() && (o.field->merge_tolerance > 0) == (o.approximate > 0);
   if (reuse) {
     r.field = *o.field;
     r.field_reused = true;
   } else {
     ExactGeodesicOptions go;
     go.progress = progress;
+    go.merge_tolerance = o.approximate;
     r.field = compute_exact_geodesic(r.mesh, connectivity, r.source, go);
   }
   r.geodesic_time = geodesic_clock.seconds();

@@ -41,6 +41,10 @@ struct PipelineOptions {
   CutDistances distances = CutDistances::Graph;  // greedy-basis's tree; tree-cotree's unless breadth-first
   bool tree_cotree_breadth_first = false;        // tree-cotree's primal tree by hop count (as BFF builds it)
   ClassRule classes = ClassRule::Paper;
+  // 0: the exact geodesic (the paper's setting). T > 0: Surazhsky et al.'s approximate algorithm,
+  // merging windows by at most T times the bounding-box diagonal per merge
+  // (ExactGeodesicOptions::merge_tolerance); the classes and cuts are then read from its windows.
+  double approximate = 0;
   bool shorten = true;  // loop shortening after pruning
   bool param_square = false;
   bool param_circle = false;
@@ -53,7 +57,8 @@ struct PipelineOptions {
   int augment_max_steps = 12;
   // A field the caller already computed from `source` on `input` (the viewer shows it before the
   // cuts are done). Used, instead of computing it again, when the input is one connected component
-  // (then v_s's component is the input, index for index); ignored otherwise.
+  // (then v_s's component is the input, index for index) and the field is exact or approximate as
+  // `approximate` asks; ignored otherwise.
   const GeodesicField* field = nullptr;
 };
 

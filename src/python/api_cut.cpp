@@ -14,6 +14,7 @@ namespace {
 struct CutResult {
   std::string method, shape;
   int source = 0, genus = 0;
+  double approximate = 0;  // the merge tolerance of an approximate geodesic; 0: exact
   double cut_length = 0, cut_length_before_shortening = 0;
   int disk_vertices = 0, disk_faces = 0, disk_euler = 0, boundary_loops = 0;
   py::object l2 = py::none(), linf = py::none(), flipped = py::none(), iterations = py::none();
@@ -36,6 +37,8 @@ struct CutResult {
     j["method"] = method;
     j["source"] = source;
     j["genus"] = genus;
+    j["geodesic"] = approximate > 0 ? "approximate" : "exact";
+    if (approximate > 0) j["approximate"] = approximate;
     j["cut_edges"] = cut_edges.attr("tolist")();
     j["cut_length"] = cut_length;
     j["cut_length_before_shortening"] = cut_length_before_shortening;
@@ -70,6 +73,7 @@ CutResult make_result(PipelineResult& r, MethodResult& mr, ParamResult* p, const
   c.method = method;
   c.source = o.source;
   c.genus = r.genus;
+  c.approximate = o.approximate;
   c.cut_edges = input_edge_array(r, mr.cut.in_cut);
   c.cut_length = mr.length;
   c.cut_length_before_shortening = mr.length_before;
@@ -156,8 +160,8 @@ void bind_cut(py::module_& m) {
   m.def(
       "cut",
       [](const py::object& V, const py::object& F, long long source, const std::string& method, const py::object& param,
-         const std::string& classes, bool shorten, bool homology, const py::object& progress,
-         const py::object& cancel) {
+         const std::string& classes, bool shorten, bool homology, const py::object& approximate,
+         const py::object& progress, const py::object& cancel) {
         const MeshArrays arrays(V, F, "hcut.cut");
         arrays.check_source(source);
         if (method != "gu2002" && method != "crossing")
@@ -172,6 +176,7 @@ void bind_cut(py::module_& m) {
         o.classes = class_rule(classes, "hcut.cut");
         o.shorten = shorten;
         o.compute_homology = homology;
+        o.approximate = approximate_tolerance(approximate, "hcut.cut");
         o.param_square = shape == "square";
         o.param_circle = shape == "circle";
         std::unique_ptr<PipelineResult> r;
@@ -184,12 +189,13 @@ void bind_cut(py::module_& m) {
       },
       py::arg("V"), py::arg("F"), py::arg("source"), py::arg("method") = "crossing", py::arg("param") = "square",
       py::kw_only(), py::arg("classes") = "paper", py::arg("shorten") = true, py::arg("homology") = true,
-      py::arg("progress") = py::none(), py::arg("cancel") = py::none(),
+      py::arg("approximate") = py::none(), py::arg("progress") = py::none(), py::arg("cancel") = py::none(),
       R"(Cuts (V, F) into a disk from vertex `source` and parameterizes it: `hcut cut --json`.
 
 method: 'crossing' (the paths-crossing method) or 'gu2002'; param: 'square', 'circle' or
 None/'none'; classes: 'paper' or 'locus' (--classes); shorten=False is --no-shorten;
-homology=False skips h1_red/h1_rho (then -1). Works on the component that holds `source`.
+homology=False skips h1_red/h1_rho (then -1); approximate=T is --approximate T. Works on the
+component that holds `source`.
 Returns an hcut.CutResult. Raises hcut.InputError on bad input, hcut.AlgorithmError when an
 internal check fails.)");
 }

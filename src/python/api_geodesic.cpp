@@ -25,11 +25,7 @@ struct FieldOnMesh {
 
 ExactGeodesicOptions geodesic_options(const py::object& approximate, const char* function) {
   ExactGeodesicOptions o;
-  if (!approximate.is_none()) {
-    o.merge_tolerance = approximate.cast<double>();
-    if (!(o.merge_tolerance > 0) || !std::isfinite(o.merge_tolerance))
-      throw py::value_error(std::string(function) + ": approximate must be None or a tolerance T > 0");
-  }
+  o.merge_tolerance = approximate_tolerance(approximate, function);
   return o;
 }
 

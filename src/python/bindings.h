@@ -21,11 +21,15 @@ void bind_geodesic(py::module_& m);      // api_geodesic.cpp: hcut.geodesic, geo
 void bind_edge_classes(py::module_& m);  // api_edge_classes.cpp: hcut.edge_classes
 void bind_cut(py::module_& m);           // api_cut.cpp: hcut.cut, CutResult
 
-// The edges flagged in `flags` (per edge of r.mesh) as a (k x 2) int32 array of input vertex
-// indices, each edge once as [min, max], rows sorted: the CLI's edge lists.
 // "paper" | "locus" -> ClassRule; ValueError naming `function` otherwise.
 ClassRule class_rule(const std::string& rule, const char* function);
 
+// approximate=None -> 0 (the exact geodesic), approximate=T -> T (the merge tolerance of
+// Surazhsky's approximate algorithm, as the CLI's --approximate T); ValueError unless T > 0.
+double approximate_tolerance(const py::object& approximate, const char* function);
+
+// The edges flagged in `flags` (per edge of r.mesh) as a (k x 2) int32 array of input vertex
+// indices, each edge once as [min, max], rows sorted: the CLI's edge lists.
 py::array_t<int32_t> input_edge_array(const PipelineResult& r, const std::vector<uint8_t>& flags);
 
 class MeshArrays;

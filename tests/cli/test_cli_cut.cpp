@@ -129,6 +129,38 @@ TEST(CliCut, ClassesOutListsTheEdgeClassesInInputIndices) {
     EXPECT_EQ(static_cast<int>(c[k].arr.size()), j["classes"][k].integer()) << k;
 }
 
+// --approximate T: the whole cut on Surazhsky's approximate windows, said in the JSON; still a
+// disk (checked independently), and its classes are read from other windows than the exact ones.
+TEST(CliCut, ApproximateGeodesicIsSaidAndStillCutsADisk) {
+  if (!have_models()) GTEST_SKIP() << "shared models not found at " << kModels;
+  const std::string knot = kModels + "/knot.off";
+  const std::string base = kHcut + " cut " + knot + " --source 0 --method crossing --param square --json";
+  const auto exact = testcmd::run(base);
+  const auto approx = testcmd::run(base + " --approximate 1e-4");
+  ASSERT_EQ(exact.exit_code, 0) << exact.err;
+  ASSERT_EQ(approx.exit_code, 0) << approx.err;
+  const auto e = testjson::parse(exact.out), a = testjson::parse(approx.out);
+  EXPECT_EQ(e["geodesic"].str, "exact");
+  EXPECT_FALSE(e.has("approximate"));
+  EXPECT_EQ(a["geodesic"].str, "approximate");
+  EXPECT_DOUBLE_EQ(a["approximate"].number(), 1e-4);
+  EXPECT_NE(e["classes"]["blue"].integer(), a["classes"]["blue"].integer());
+  indep::Tri mesh;
+  ASSERT_TRUE(indep::read_off(knot, mesh));
+  const auto open = indep::open_along(mesh, printed_cut_edges(a));
+  EXPECT_EQ(open.euler, 1);
+  EXPECT_EQ(open.boundary_loops, 1);
+  EXPECT_EQ(a["stretch"]["flipped"].integer(), 0);
+  const std::string obj = testing::TempDir() + "/hcut-never-approx.obj";
+  for (const char* bad : {"0", "-1", "nan", "abc"}) {
+    std::remove(obj.c_str());
+    const auto o = testcmd::run(base + " --out " + obj + " --approximate " + bad);
+    EXPECT_EQ(o.exit_code, 2) << bad;
+    EXPECT_NE(o.err.find("--approximate"), std::string::npos) << o.err;
+    EXPECT_FALSE(std::filesystem::exists(obj)) << bad;
+  }
+}
+
 TEST(CliCut, BadUsageExitsTwoAndBadInputExitsOneWithoutOutput) {
   if (!have_models()) GTEST_SKIP() << "shared models not found at " << kModels;
   const std::string eight = kModels + "/eight.off";

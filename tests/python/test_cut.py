@@ -31,6 +31,7 @@ def test_eight_is_the_clis(models):
 @pytest.mark.parametrize("method,param,extra", [
     ("gu2002", "circle", {}),
     ("crossing", "none", {"classes": "locus", "shorten": False}),
+    ("crossing", "square", {"approximate": 1e-4}),
 ])
 def test_options_are_the_clis(double_torus, method, param, extra):
     V, F = hcut.load(double_torus)
@@ -40,8 +41,11 @@ def test_options_are_the_clis(double_torus, method, param, extra):
         flags += ["--classes", extra["classes"]]
     if extra.get("shorten") is False:
         flags += ["--no-shorten"]
+    if extra.get("approximate"):
+        flags += ["--approximate", str(extra["approximate"])]
     expected = cli_cut(double_torus, 5, method, param, *flags)
     assert without_times(r.as_json()) == without_times(expected)
+    assert r.as_json()["geodesic"] == ("approximate" if extra.get("approximate") else "exact")
     if param == "none":
         assert r.l2 is None and r.uv is None and r.face_stretch is None and "stretch" not in r.as_json()
 
