@@ -1,8 +1,9 @@
 #include "cut/shorten_cut.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
-#include <queue>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -32,7 +33,29 @@ class Shortener {
     emark_.assign(a_.n_edges, 0);
     valence_.assign(a_.n_vertices, 0);
     used_.assign(a_.n_edges, 0);
+    changed_at_.assign(a_.n_vertices, 0);
+    attempt_by_first_edge_.assign(a_.n_edges, -1);
     state_.cross_check = opt.cross_check_disk_test;
+    distance_bound_ = opt.distance_bound && distances_bound_paths();
+  }
+
+  // Does |d(u) - d(w)| <= |uw| hold on every edge, with a margin, for the distances d from v_s?
+  // Then every edge path from w to t is at least |d(w) - d(t)| long (a lower bound that try_replace
+  // uses to leave out vertices that cannot be on a shorter path). Geodesic and graph distances from
+  // one source have it; the margin absorbs their rounding, and edges far shorter than the distances
+  // (where rounding could exceed it) turn the bound off.
+  bool distances_bound_paths() const {
+    double dmax = 0;
+    for (double d : vdist_) {
+      if (!std::isfinite(d)) return false;
+      dmax = std::max(dmax, std::abs(d));
+    }
+    for (int e = 0; e < a_.n_edges; ++e) {
+      const double len = a_.edge_length[e];
+      if (!(len >= 1e-5 * dmax)) return false;
+      if (!(std::abs(vdist_[a_.edge_vertex[2 * e]] - vdist_[a_.edge_vertex[2 * e + 1]]) <= len * (1 + 1e-7))) return false;
+    }
+    return true;
   }
 
   bool opens_to_disk() { return state_.opens_to_disk_whole(); }
@@ -121,13 +144,27 @@ class Shortener {
 
   // Tries to replace branch b (distinct ends, no input boundary edge) in the cut; true if accepted.
   bool try_replace(const Branch& b) {
-    const std::vector<uint8_t>& cut = state_.in_cut();
     const int s = b.vertices.front(), t = b.vertices.back();
     if (s == t || b.edges.size() < 2) return false;
+    if (const Attempt* m = opt_.reuse_unchanged ? unchanged_attempt(b) : nullptr) {
+      Attempt kept = *m;
+      const bool result = kept.path.empty() ? false
+                          : kept.accepted_before == accepted_ ? (++rejected, false)  // the same disk test again
+                                                              : apply(b, kept.path);
+      if (!result) {
+        kept.accepted_before = accepted_;
+        current_.push_back(std::move(kept));
+      }
+      return result;
+    }
+    const std::vector<uint8_t>& cut = state_.in_cut();
     double old_len = 0;
     for (int e : b.edges) old_len += a_.edge_length[e];
     // Band: faces around the branch's vertices, grown ring by ring.
-    std::vector<int> band_faces, band_vertices(b.vertices.begin(), b.vertices.end());
+    std::vector<int>& band_faces = band_faces_;
+    std::vector<int>& band_vertices = band_vertices_;
+    band_faces.clear();
+    band_vertices.assign(b.vertices.begin(), b.vertices.end());
     for (int v : band_vertices) vmark_[v] = 1;
     std::size_t vfrom = 0;
     for (int ring = 0; ring < std::max(1, opt_.band_rings); ++ring) {
@@ -167,15 +204,26 @@ class Shortener {
       if (cut[e] && emark_[e] != 2) return false;
       return !a_.is_boundary_edge(e);
     };
-    // Dijkstra from s to t inside the band.
+    // Dijkstra from s to t inside the band (a binary heap of (distance, vertex), smallest first).
+    // With the distance bound, a vertex w reached at distance nd is left out when nd plus the lower
+    // bound of its way on to t is at least old_len: no path through it can replace the branch. The
+    // bound is shrunk a little so that it stays a lower bound of every remaining way (also over
+    // rounding), which makes the vertices it leaves out ones the path found never goes through, nor
+    // sets any distance or predecessor on it: the result is the same as without it.
+    const double dt = vdist_[t];
+    const bool bound = distance_bound_;
+    auto lower_bound_to_t = [&](int w) { return std::abs(vdist_[w] - dt) * (1 - 1e-6); };
     using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-    std::vector<int> touched{s};
+    std::vector<Item>& heap = heap_;
+    std::vector<int>& touched = touched_;
+    heap.clear();
+    touched.assign(1, s);
     dist_[s] = 0;
-    heap.push({0, s});
+    heap.push_back({0, s});
     while (!heap.empty()) {
-      const auto [d, v] = heap.top();
-      heap.pop();
+      std::pop_heap(heap.begin(), heap.end(), std::greater<Item>());
+      const auto [d, v] = heap.back();
+      heap.pop_back();
       if (d > dist_[v]) continue;
       if (v == t) break;
       if (v != s && !vertex_ok(v)) continue;
@@ -187,16 +235,18 @@ class Shortener {
         // Strict improvement only: a tie rule (say, smaller edge index) would let two vertices joined
         // by a zero-length edge become each other's predecessor, and the path trace below loop
         // forever (found by fuzz_pipeline). The heap order alone makes the result deterministic.
-        if (nd < dist_[w]) {
+        if (nd < dist_[w] && (!bound || nd + lower_bound_to_t(w) < old_len)) {
           if (dist_[w] == std::numeric_limits<double>::infinity()) touched.push_back(w);
           dist_[w] = nd;
           pred_[w] = e;
-          heap.push({nd, w});
+          heap.push_back({nd, w});
+          std::push_heap(heap.begin(), heap.end(), std::greater<Item>());
         }
       }
     }
     const double new_len = dist_[t];
-    std::vector<int> path;
+    std::vector<int>& path = path_;
+    path.clear();
     if (new_len < old_len * (1 - 1e-12)) {
       for (int v = t; v != s;) {
         if (path.size() > touched.size()) throw AlgorithmError("loop shortening: the shortest-path tree has a cycle");
@@ -211,10 +261,60 @@ class Shortener {
     }
     for (int e : b.edges) emark_[e] = 0;
     for (int v : band_vertices) vmark_[v] = 0;
-    if (path.empty()) return false;
-    if (state_.replace(b.edges, path)) return true;
-    ++rejected;
+    Attempt m;
+    m.accepted_before = accepted_;
+    if (!path.empty() && apply(b, path)) return true;
+    m.edges = b.edges;
+    m.first_vertex = s;
+    m.band_vertices = band_vertices;
+    m.path = path;
+    current_.push_back(std::move(m));
     return false;
+  }
+
+  // What an attempt on a branch found, kept for the next round: the same branch (same edges from
+  // the same end) with no cut edge changed at any vertex of its band since then gives the same
+  // band, the same shortest path in it and, if nothing at all was accepted since, the same verdict
+  // of the disk test, so the attempt is not repeated.
+  struct Attempt {
+    std::vector<int> edges;          // the branch, from its first vertex
+    int first_vertex = -1;
+    int accepted_before = 0;         // replacements accepted in the whole cut before this attempt
+    std::vector<int> band_vertices;  // the band's vertices
+    std::vector<int> path;           // the shorter path found; empty: none (so nothing was tried)
+  };
+
+  // An attempt of the previous round on the same branch whose result still holds, or nullptr.
+  const Attempt* unchanged_attempt(const Branch& b) const {
+    const int i = attempt_by_first_edge_[b.edges.front()];
+    if (i < 0) return nullptr;
+    const Attempt& m = previous_[i];
+    if (m.first_vertex != b.vertices.front() || m.edges != b.edges) return nullptr;
+    for (int v : m.band_vertices)
+      if (changed_at_[v] > m.accepted_before) return nullptr;
+    return &m;
+  }
+
+  // Starts a new round: this round's attempts become the previous ones. Within a round the
+  // branches share no edge, so a branch's first edge names its attempt.
+  void next_round() {
+    for (const Attempt& m : previous_) attempt_by_first_edge_[m.edges.front()] = -1;
+    previous_.swap(current_);
+    current_.clear();
+    for (std::size_t i = 0; i < previous_.size(); ++i)
+      attempt_by_first_edge_[previous_[i].edges.front()] = static_cast<int>(i);
+  }
+
+  // Tries the found path on the cut; on success stamps its vertices as changed.
+  bool apply(const Branch& b, const std::vector<int>& path) {
+    if (!state_.replace(b.edges, path)) {
+      ++rejected;
+      return false;
+    }
+    ++accepted_;
+    for (const std::vector<int>* edges : {&b.edges, &path})
+      for (int e : *edges) changed_at_[a_.edge_vertex[2 * e]] = changed_at_[a_.edge_vertex[2 * e + 1]] = accepted_;
+    return true;
   }
 
   const MeshConnectivity& a_;
@@ -226,6 +326,15 @@ class Shortener {
   std::vector<uint8_t> vmark_, fmark_, emark_;
   std::vector<int> valence_;  // branches()' buffers, zero between calls
   std::vector<uint8_t> used_;
+  // try_replace()'s buffers, kept between calls
+  std::vector<int> band_faces_, band_vertices_, touched_, path_;
+  std::vector<std::pair<double, int>> heap_;
+  // per vertex: the number of replacements accepted when a cut edge at it last changed (0: never)
+  std::vector<int> changed_at_;
+  int accepted_ = 0;
+  bool distance_bound_ = false;  // the lower bound of distances_bound_paths() holds
+  std::vector<Attempt> previous_, current_;
+  std::vector<int> attempt_by_first_edge_;  // per edge: index in previous_, or -1
   int rejected = 0;
 };
 
@@ -258,6 +367,7 @@ ShortenResult shorten_cut(const MeshConnectivity& mesh, const CutGraph& cut, con
   double current = r.length_before;
   for (r.rounds = 0; r.rounds < options.max_rounds;) {
     ++r.rounds;
+    sh.next_round();
     for (const Branch& b : sh.branches()) {
       options.progress.poll();
       bool boundary = false;

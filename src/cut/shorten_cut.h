@@ -23,6 +23,14 @@ struct ShortenOptions {
   int band_rings = 3;   // face rings around the branch that the replacement may use (>= 1)
   int max_rounds = 50;  // safety bound on the rounds
   Progress progress{};  // cancel token polled before each branch (hcut::Cancelled)
+  // Speed only, the result is the same: when vertex_distance changes by at most the edge length
+  // along every edge (distances from v_s do), each replacement's search leaves out the vertices
+  // that its lower bound |d(w) - d(t)| shows cannot be on a shorter path. false: search the band.
+  bool distance_bound = true;
+  // Speed only, the result is the same: a branch tried in the previous round, with no cut edge
+  // changed at its band since, keeps that try's outcome (no shorter path, or the same path, whose
+  // disk test is repeated only if a replacement was accepted since). false: every try searches.
+  bool reuse_unchanged = true;
   // Testing: also run the whole-mesh disk test on every replacement and throw AlgorithmError if
   // the local test ever disagrees with it.
   bool cross_check_disk_test = false;

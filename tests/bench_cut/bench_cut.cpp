@@ -9,7 +9,9 @@
 // shorten): tree-cotree with each of its trees, greedy-basis with graph distances and with the
 // exact field's (the target: at most gu2002's time).
 //
-// Usage: bench_cut [--sources K] [--min-time SECONDS] [MODEL.off ...]  (default: every shared model)
+// Usage: bench_cut [--sources K] [--min-time SECONDS] [--trees-only] [MODEL.off ...]  (default: every
+// shared model). --trees-only: the third table alone, with the shortener's work per method (rounds,
+// branches tried, replacements accepted / refused).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -30,6 +32,7 @@
 #include "cut/peel_cut.h"
 #include "cut/shorten_cut.h"
 #include "geodesic/exact_geodesic.h"
+#include "geodesic/vertex_arrival.h"
 #include "mesh/mesh_io.h"
 #include "mesh/topology.h"
 
@@ -77,10 +80,13 @@ int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   int n_sources = 3;
   double min_time = 0.2;
+  bool trees_only = false;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--sources" && i + 1 < argc)
+    if (a == "--trees-only")
+      trees_only = true;
+    else if (a == "--sources" && i + 1 < argc)
       n_sources = std::atoi(argv[++i]);
     else if (a == "--min-time" && i + 1 < argc)
       min_time = std::atof(argv[++i]);
@@ -116,6 +122,13 @@ int main(int argc, char** argv) {
     // per method of kTreeNames: median times of the cut alone and of cut + shorten, and the
     // medians of the per-round ratios to gu2002's
     double cut[kTreeMethods], total[kTreeMethods], ratio_cut[kTreeMethods], ratio_total[kTreeMethods];
+    // the shortener's work on each method's cut, and the cut's length before / after it
+    int rounds[kTreeMethods], accepted[kTreeMethods], rejected[kTreeMethods];
+    double length_before[kTreeMethods], length_after[kTreeMethods];
+    // what each method reads off the field before it starts, outside the timed cut as in
+    // run_pipeline: gu2002's edge keys (the distance at every edge's midpoint) and the exact
+    // trees' arrivals (where each vertex's geodesic path leaves it)
+    double keys_time, arrivals_time;
   };
   std::vector<TreeRow> tree_rows;
   for (const std::string& file : files) {
@@ -135,29 +148,31 @@ int main(int argc, char** argv) {
       const GeodesicField field = compute_exact_geodesic(mesh, s);
       std::vector<double> keys(mesh.n_edges());
       for (std::size_t e = 0; e < keys.size(); ++e) keys[e] = field.edge_midpoint_distance(static_cast<int>(e));
-      EdgeClasses classes;
-      const double t_classify =
-          time_it(min_time, [&] { classes = classify_edges(mesh, field, {.compute_homology = false}); });
-      classes = classify_edges(mesh, field);
-      CutGraph gu, cr;
-      const double t_peel_gu = time_it(min_time, [&] { gu = cut_gu2002(mesh, keys, s); });
-      const double t_peel_cr = time_it(min_time, [&] { cr = cut_crossing(mesh, keys, classes, s); });
-      ShortenResult sgu, scr;
-      const double t_sh_gu = time_it(min_time, [&] { sgu = shorten_cut(mesh, gu, field.vertex_distance); });
-      const double t_sh_cr = time_it(min_time, [&] { scr = shorten_cut(mesh, cr, field.vertex_distance); });
-      EdgeClasses locus;
-      const double t_locus = time_it(
-          min_time, [&] { locus = classify_edges_locus(mesh, field, {.classify = {.compute_homology = false}}); });
-      locus = classify_edges_locus(mesh, field);
-      const CutGraph lc = cut_crossing(mesh, keys, locus, s);
-      const ShortenResult slc = shorten_cut(mesh, lc, field.vertex_distance);
+      // The first two tables (skipped with --trees-only).
+      EdgeClasses classes, locus;
+      double t_classify = 0, t_peel_gu = 0, t_peel_cr = 0, t_sh_gu = 0, t_sh_cr = 0, t_locus = 0;
+      ShortenResult sgu, scr, slc;
       bool ok = true;
-      for (const CutGraph* c : std::initializer_list<const CutGraph*>{&gu, &cr, &sgu.cut, &scr.cut, &lc, &slc.cut}) {
-        try {
-          cut_open(mesh, *c);
-        } catch (const std::exception& e) {
-          ok = false;
-          std::fprintf(stderr, "bench_cut: %s source %d: %s\n", file.c_str(), s, e.what());
+      if (!trees_only) {
+        t_classify = time_it(min_time, [&] { classes = classify_edges(mesh, field, {.compute_homology = false}); });
+        classes = classify_edges(mesh, field);
+        CutGraph gu, cr;
+        t_peel_gu = time_it(min_time, [&] { gu = cut_gu2002(mesh, keys, s); });
+        t_peel_cr = time_it(min_time, [&] { cr = cut_crossing(mesh, keys, classes, s); });
+        t_sh_gu = time_it(min_time, [&] { sgu = shorten_cut(mesh, gu, field.vertex_distance); });
+        t_sh_cr = time_it(min_time, [&] { scr = shorten_cut(mesh, cr, field.vertex_distance); });
+        t_locus = time_it(
+            min_time, [&] { locus = classify_edges_locus(mesh, field, {.classify = {.compute_homology = false}}); });
+        locus = classify_edges_locus(mesh, field);
+        const CutGraph lc = cut_crossing(mesh, keys, locus, s);
+        slc = shorten_cut(mesh, lc, field.vertex_distance);
+        for (const CutGraph* c : std::initializer_list<const CutGraph*>{&gu, &cr, &sgu.cut, &scr.cut, &lc, &slc.cut}) {
+          try {
+            cut_open(mesh, *c);
+          } catch (const std::exception& e) {
+            ok = false;
+            std::fprintf(stderr, "bench_cut: %s source %d: %s\n", file.c_str(), s, e.what());
+          }
         }
       }
       // The tree-based cuts, interleaved with gu2002 call by call (the machine is shared: each round
@@ -170,6 +185,10 @@ int main(int argc, char** argv) {
       tc_exact.tree = SourceTreeKind::ExactField;
       tc_exact.field = &field;
       TreeRow tr{};
+      tr.keys_time = time_it(min_time, [&] {
+        for (std::size_t e = 0; e < keys.size(); ++e) keys[e] = field.edge_midpoint_distance(static_cast<int>(e));
+      });
+      tr.arrivals_time = time_it(min_time, [&] { (void)geodesic_vertex_arrivals(mesh, field); });
       // On the mesh's connectivity built once, as run_pipeline calls them.
       const MeshConnectivity conn = build_mesh_connectivity(mesh);
       const std::function<CutGraph()> make[kTreeMethods] = {
@@ -181,8 +200,11 @@ int main(int argc, char** argv) {
           [&] { return greedy_basis_cut(mesh, conn, s, exact).cut; }};
       std::vector<double> t_cut[kTreeMethods], t_total[kTreeMethods];
       const double start = now();
-      while (t_cut[0].size() < 5 || (now() - start < min_time * kTreeMethods && t_cut[0].size() < 2000)) {
-        for (int k = 0; k < kTreeMethods; ++k) {
+      // Each round starts at the next method, so none always runs right after the same other one.
+      for (int round = 0; t_cut[0].size() < 5 || (now() - start < min_time * kTreeMethods && t_cut[0].size() < 2000);
+           ++round) {
+        for (int i = 0; i < kTreeMethods; ++i) {
+          const int k = (round + i) % kTreeMethods;
           const double a = now();
           const CutGraph c = make[k]();
           const double b = now();
@@ -197,6 +219,11 @@ int main(int argc, char** argv) {
         tr.cut[k] = median_of(t_cut[k]), tr.total[k] = median_of(t_total[k]);
         tr.ratio_cut[k] = median_of(rc), tr.ratio_total[k] = median_of(rt);
       }
+      for (int k = 0; k < kTreeMethods; ++k) {
+        const ShortenResult sr = shorten_cut(conn, make[k](), field.vertex_distance);
+        tr.rounds[k] = sr.rounds, tr.accepted[k] = sr.accepted, tr.rejected[k] = sr.rejected;
+        tr.length_before[k] = sr.length_before, tr.length_after[k] = sr.length_after;
+      }
       for (int k = 1; k < kTreeMethods; ++k) {
         try {
           cut_open(mesh, make[k]());
@@ -208,6 +235,7 @@ int main(int argc, char** argv) {
       const std::string name = std::filesystem::path(file).filename().string() + (ok ? "" : " (NOT A DISK)");
       tr.model = name, tr.source = s;
       tree_rows.push_back(tr);
+      if (trees_only) continue;
       rows.push_back({name, mesh.n_faces(), topo.genus, topo.boundary_loops, s, t_classify, t_peel_gu, t_peel_cr,
                       t_sh_gu, t_sh_cr});
       char buf[512];
@@ -229,6 +257,7 @@ int main(int argc, char** argv) {
     const std::size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
   };
+  if (!trees_only) {
   std::printf(
       "Times in ms (median of repeated runs), on the same exact geodesic field per source (its own"
       " time excluded).\n"
@@ -269,6 +298,7 @@ int main(int argc, char** argv) {
       " len locus-cut before / after |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& d : details) std::printf("%s\n", d.c_str());
+  }
 
   std::printf(
       "\nTree-based cuts in ms, the cut alone / cut + shorten, each round timing every method once in"
@@ -284,6 +314,20 @@ int main(int argc, char** argv) {
       ratio_cut[k].push_back(r.ratio_cut[k]), ratio_total[k].push_back(r.ratio_total[k]);
       std::printf(" %.3f / %.3f (%.2f / %.2f) |", 1e3 * r.cut[k], 1e3 * r.total[k], r.ratio_cut[k], r.ratio_total[k]);
     }
+    std::printf("\n");
+  }
+  std::printf(
+      "\nThe shortener on each cut: rounds, replacements accepted / refused by the disk test, length"
+      " before -> after (and, in ms, the field's edge keys and arrivals):\n\n| model | src | from the field |");
+  for (int k = 0; k < kTreeMethods; ++k) std::printf(" %s |", kTreeNames[k]);
+  std::printf("\n|---|---|---|");
+  for (int k = 0; k < kTreeMethods; ++k) std::printf("---|");
+  std::printf("\n");
+  for (const TreeRow& r : tree_rows) {
+    std::printf("| %s | %d | keys %.3f, arrivals %.3f |", r.model.c_str(), r.source, 1e3 * r.keys_time, 1e3 * r.arrivals_time);
+    for (int k = 0; k < kTreeMethods; ++k)
+      std::printf(" %d, %d / %d, %.4g -> %.4g |", r.rounds[k], r.accepted[k], r.rejected[k], r.length_before[k],
+                  r.length_after[k]);
     std::printf("\n");
   }
   auto max_of = [](const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); };

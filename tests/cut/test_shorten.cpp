@@ -4,8 +4,12 @@
 #include "cut/cut_open.h"
 #include "cut/homology_rank.h"
 #include "cut/peel_cut.h"
+#include "cut/greedy_basis_cut.h"
 #include "cut/shorten_cut.h"
+#include "cut/tree_cotree_cut.h"
 #include "cut_test_util.h"
+#include "geodesic/exact_geodesic.h"
+#include "mesh/mesh_io.h"
 #include "mesh/shapes.h"
 
 namespace hcut {
@@ -82,6 +86,71 @@ TEST(Shorten, GenusZeroPathKeepsTwoEdges) {
     const ShortenResult r = shorten_cut(cube, cut, vd);
     EXPECT_EQ(r.cut.edge_count(), 2u);
     EXPECT_NO_THROW(cut_open(cube, r.cut));
+  }
+}
+
+// The search bound and the reuse of unchanged tries are for speed only: with either or both off,
+// every cut shortens to the same edges, after the same rounds, replacements and refusals.
+void expect_speedups_change_nothing(const Mesh& mesh, int source, const std::vector<double>& vd,
+                                    const std::vector<CutGraph>& cuts) {
+  const MeshConnectivity a = build_mesh_connectivity(mesh);
+  for (std::size_t k = 0; k < cuts.size(); ++k) {
+    ShortenOptions plain;
+    plain.distance_bound = plain.reuse_unchanged = false;
+    const ShortenResult ref = shorten_cut(a, cuts[k], vd, plain);
+    for (int variant = 1; variant < 4; ++variant) {
+      ShortenOptions o;
+      o.distance_bound = variant & 1, o.reuse_unchanged = variant & 2;
+      const ShortenResult r = shorten_cut(a, cuts[k], vd, o);
+      SCOPED_TRACE("source " + std::to_string(source) + ", cut " + std::to_string(k) + ", variant " +
+                   std::to_string(variant));
+      EXPECT_EQ(r.cut.in_cut, ref.cut.in_cut);
+      EXPECT_EQ(r.length_after, ref.length_after);
+      EXPECT_EQ(r.rounds, ref.rounds);
+      EXPECT_EQ(r.accepted, ref.accepted);
+      EXPECT_EQ(r.rejected, ref.rejected);
+    }
+  }
+}
+
+std::vector<CutGraph> all_cuts(const Mesh& mesh, const GeodesicField& field, int s) {
+  TreeCotreeOptions tc;
+  tc.tree = SourceTreeKind::GraphDistance;
+  GreedyBasisOptions exact;
+  exact.field = &field;
+  return {cut_gu2002(mesh, test::midpoint_keys(field), s), tree_cotree_cut(mesh, s, tc).cut,
+          tree_cotree_cut(mesh, s).cut, greedy_basis_cut(mesh, s).cut, greedy_basis_cut(mesh, s, exact).cut};
+}
+
+TEST(Shorten, SpeedupsChangeNothingOnATorus) {
+  TorusOptions o;
+  o.n = 24, o.m = 12;
+  const Mesh t = make_torus(o);
+  int reused_rounds = 0;
+  for (int s : {0, 100, 201}) {
+    const GeodesicField field = compute_exact_geodesic(t, s);
+    const std::vector<CutGraph> cuts = all_cuts(t, field, s);
+    expect_speedups_change_nothing(t, s, field.vertex_distance, cuts);
+    // Graph distances bound paths too; arbitrary numbers turn the bound off (same result).
+    expect_speedups_change_nothing(t, s, test::graph_distance(t, s), cuts);
+    std::vector<double> noise(t.n_vertices());
+    for (std::size_t v = 0; v < noise.size(); ++v) noise[v] = static_cast<double>((v * 7919) % 13);
+    expect_speedups_change_nothing(t, s, noise, cuts);
+    for (const CutGraph& c : cuts) reused_rounds += shorten_cut(t, c, field.vertex_distance).rounds > 1;
+  }
+  EXPECT_GT(reused_rounds, 0);  // some cut took a second round, where tries can be reused
+}
+
+TEST(Shorten, SpeedupsChangeNothingOnSharedModels) {
+  HCUT_REQUIRE_MODELS();
+  for (const char* name : {"eight.off", "helmet.off", "3torus.off", "holes.off"}) {
+    const Mesh mesh = load_mesh(test::model_path(name));
+    const int nv = static_cast<int>(mesh.n_vertices());
+    for (int s : {0, nv / 3}) {
+      SCOPED_TRACE(name);
+      const GeodesicField field = compute_exact_geodesic(mesh, s);
+      expect_speedups_change_nothing(mesh, s, field.vertex_distance, all_cuts(mesh, field, s));
+    }
   }
 }
 
