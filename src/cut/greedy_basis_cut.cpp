@@ -55,6 +55,7 @@ GreedyBasisResult greedy_basis_cut(const Mesh& mesh, const MeshConnectivity& a, 
   SourceTreeOptions to;
   to.kind = o.field ? SourceTreeKind::ExactField : SourceTreeKind::GraphDistance;
   to.field = o.field;
+  to.arrivals = o.arrivals;
   const std::vector<double>& len = a.edge_length;
   SourceTree tree = build_source_tree(mesh, a, source, to);
 

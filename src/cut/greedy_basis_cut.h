@@ -18,6 +18,7 @@
 
 #include "cut/cut_graph.h"
 #include "geodesic/geodesic_field.h"
+#include "geodesic/vertex_arrival.h"
 #include "mesh/mesh.h"
 #include "mesh/mesh_connectivity.h"
 
@@ -27,6 +28,8 @@ struct GreedyBasisOptions {
   // nullptr: edge-graph (Dijkstra) distances; else the exact geodesic field from v_s, whose
   // distances d and predecessors (snapped to edges) make T.
   const GeodesicField* field = nullptr;
+  // With a field: its geodesic_vertex_arrivals, when the caller has them (see SourceTreeOptions).
+  const std::vector<VertexArrival>* arrivals = nullptr;
 };
 
 struct GreedyBasisResult {

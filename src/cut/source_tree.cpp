@@ -102,8 +102,8 @@ void dijkstra(const MeshConnectivity& a, const std::vector<double>& len, const B
   }
 }
 
-void field_predecessors(const Mesh& mesh, const MeshConnectivity& a, const std::vector<double>& len,
-                        const GeodesicField& field, const BoundaryNode& bd, SourceTree& t) {
+void field_predecessors(const MeshConnectivity& a, const std::vector<double>& len, const GeodesicField& field,
+                        const std::vector<VertexArrival>& arrival, const BoundaryNode& bd, SourceTree& t) {
   // Distances in the tree's graph: the boundary node is as far as its nearest vertex, b0, which
   // alone of the boundary vertices gets a parent (none when v_s is on the boundary).
   std::vector<double> d = field.vertex_distance;
@@ -115,7 +115,6 @@ void field_predecessors(const Mesh& mesh, const MeshConnectivity& a, const std::
     for (int b : bd.vertices) d[b] = d[b0];
   }
   auto node = [&](int v) { return bd.on[v] ? b0 : v; };
-  const std::vector<VertexArrival> arrival = geodesic_vertex_arrivals(mesh, field);
   auto precedes = [&](int u, int v) {
     u = node(u), v = node(v);
     return u != v && (d[u] < d[v] || (d[u] == d[v] && u < v));
@@ -191,6 +190,8 @@ SourceTree build_source_tree(const Mesh& mesh, const MeshConnectivity& a, int so
     if (f->source != source)
       throw std::invalid_argument("build_source_tree: the geodesic field is from vertex " + std::to_string(f->source) +
                                   ", not from the source " + std::to_string(source));
+    if (o.arrivals && o.arrivals->size() != static_cast<std::size_t>(nv))
+      throw std::invalid_argument("build_source_tree: the arrivals are not of this mesh");
     for (int v = 0; v < nv; ++v)
       if (!std::isfinite(f->vertex_distance[v]))
         throw std::invalid_argument("build_source_tree: the field's distance of vertex " + std::to_string(v) +
@@ -205,7 +206,13 @@ SourceTree build_source_tree(const Mesh& mesh, const MeshConnectivity& a, int so
   switch (o.kind) {
     case SourceTreeKind::BreadthFirst: breadth_first(a, bd, t); break;
     case SourceTreeKind::GraphDistance: dijkstra(a, len, bd, t); break;
-    case SourceTreeKind::ExactField: field_predecessors(mesh, a, len, *o.field, bd, t); break;
+    case SourceTreeKind::ExactField: {
+      std::vector<VertexArrival> computed;
+      const std::vector<VertexArrival>& arrivals =
+          o.arrivals ? *o.arrivals : (computed = geodesic_vertex_arrivals(mesh, *o.field));
+      field_predecessors(a, len, *o.field, arrivals, bd, t);
+      break;
+    }
   }
   // The boundary node is in the tree when v_s is on it or one of its vertices has a parent.
   bool boundary_reached = !bd.vertices.empty() && bd.on[source];

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "geodesic/geodesic_field.h"
+#include "geodesic/vertex_arrival.h"
 #include "mesh/mesh.h"
 #include "mesh/mesh_connectivity.h"
 
@@ -34,6 +35,10 @@ enum class SourceTreeKind { BreadthFirst, GraphDistance, ExactField };
 struct SourceTreeOptions {
   SourceTreeKind kind = SourceTreeKind::GraphDistance;
   const GeodesicField* field = nullptr;  // ExactField only: complete, computed from the same source
+  // ExactField only: geodesic_vertex_arrivals(mesh, *field), when the caller has them (a pipeline
+  // running both tree methods reads them off the field once, as it does the peeling keys);
+  // nullptr: computed here.
+  const std::vector<VertexArrival>* arrivals = nullptr;
 };
 
 struct SourceTree {

@@ -15,6 +15,7 @@ TreeCotreeResult tree_cotree_cut(const Mesh& mesh, const MeshConnectivity& a, in
   SourceTreeOptions to;
   to.kind = o.tree;
   to.field = o.field;
+  to.arrivals = o.arrivals;
   const SourceTree tree = build_source_tree(mesh, a, source, to);
 
   // Breadth-first search of the dual graph across interior edges not in T, from the face of

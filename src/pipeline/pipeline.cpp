@@ -15,6 +15,7 @@
 #include "cut/shorten_cut.h"
 #include "cut/tree_cotree_cut.h"
 #include "geodesic/exact_geodesic.h"
+#include "geodesic/vertex_arrival.h"
 #include "mesh/component.h"
 #include "mesh/errors.h"
 #include "mesh/mesh_connectivity.h"
@@ -36,7 +37,8 @@ class Stopwatch {
 
 // The pruned cut of one method, before shortening (greedy-basis also gives its loop lengths).
 CutGraph cut_with(const PipelineResult& r, const MeshConnectivity& connectivity, CutMethod method,
-                  const std::vector<double>& edge_key, const PipelineOptions& o, std::vector<double>& loops) {
+                  const std::vector<double>& edge_key, const std::vector<VertexArrival>& arrivals,
+                  const PipelineOptions& o, std::vector<double>& loops) {
   const GeodesicField* exact = o.distances == CutDistances::Exact ? &r.field : nullptr;
   switch (method) {
     case CutMethod::Gu2002: return cut_gu2002(connectivity, edge_key, r.source);
@@ -47,11 +49,13 @@ CutGraph cut_with(const PipelineResult& r, const MeshConnectivity& connectivity,
                 : exact                     ? SourceTreeKind::ExactField
                                             : SourceTreeKind::GraphDistance;
       to.field = exact;
+      to.arrivals = exact ? &arrivals : nullptr;
       return tree_cotree_cut(r.mesh, connectivity, r.source, to).cut;
     }
     case CutMethod::GreedyBasis: {
       GreedyBasisOptions go;
       go.field = exact;
+      go.arrivals = exact ? &arrivals : nullptr;
       GreedyBasisResult g = greedy_basis_cut(r.mesh, connectivity, r.source, go);
       loops = std::move(g.loop_lengths);
       return std::move(g.cut);
@@ -62,7 +66,8 @@ CutGraph cut_with(const PipelineResult& r, const MeshConnectivity& connectivity,
 
 // Cuts with one method, shortens, opens into a verified disk and parameterizes.
 MethodResult run_method(const PipelineResult& r, const MeshConnectivity& connectivity, CutMethod method,
-                        const std::vector<double>& edge_key, const PipelineOptions& o, const Progress& progress) {
+                        const std::vector<double>& edge_key, const std::vector<VertexArrival>& arrivals,
+                        const PipelineOptions& o, const Progress& progress) {
   MethodResult m;
   m.method = method;
   const std::string label = std::string(" (") + cut_method_name(method) + ")";
@@ -71,7 +76,7 @@ MethodResult run_method(const PipelineResult& r, const MeshConnectivity& connect
   progress.poll();
 
   Stopwatch cut_clock;
-  m.cut_before_shortening = cut_with(r, connectivity, method, edge_key, o, m.loops);
+  m.cut_before_shortening = cut_with(r, connectivity, method, edge_key, arrivals, o, m.loops);
   m.time.cut = cut_clock.seconds();
   progress.poll();
 
@@ -199,6 +204,11 @@ void run_on_component(PipelineResult& r, bool mesh_is_input, const PipelineOptio
   // The peeling key of both methods: the exact distance at each edge's midpoint.
   std::vector<double> edge_key(r.mesh.n_edges());
   for (std::size_t e = 0; e < edge_key.size(); ++e) edge_key[e] = r.field.edge_midpoint_distance(static_cast<int>(e));
+  // Likewise the exact-field trees' reading of the field: where each vertex's geodesic path starts.
+  const bool exact_tree = o.distances == CutDistances::Exact &&
+                          ((o.run_tree_cotree && !o.tree_cotree_breadth_first) || o.run_greedy_basis);
+  const std::vector<VertexArrival> arrivals =
+      exact_tree ? geodesic_vertex_arrivals(r.mesh, r.field) : std::vector<VertexArrival>{};
 
   Stopwatch classify_clock;
   progress.report("edge classes", 0.0);
@@ -222,10 +232,12 @@ void run_on_component(PipelineResult& r, bool mesh_is_input, const PipelineOptio
     r.classes.h1_rho = ranker.rank(rho);
   }
 
-  if (o.run_gu2002) r.gu2002 = run_method(r, connectivity, CutMethod::Gu2002, edge_key, o, progress);
-  if (o.run_crossing) r.crossing = run_method(r, connectivity, CutMethod::Crossing, edge_key, o, progress);
-  if (o.run_tree_cotree) r.tree_cotree = run_method(r, connectivity, CutMethod::TreeCotree, edge_key, o, progress);
-  if (o.run_greedy_basis) r.greedy_basis = run_method(r, connectivity, CutMethod::GreedyBasis, edge_key, o, progress);
+  if (o.run_gu2002) r.gu2002 = run_method(r, connectivity, CutMethod::Gu2002, edge_key, arrivals, o, progress);
+  if (o.run_crossing) r.crossing = run_method(r, connectivity, CutMethod::Crossing, edge_key, arrivals, o, progress);
+  if (o.run_tree_cotree)
+    r.tree_cotree = run_method(r, connectivity, CutMethod::TreeCotree, edge_key, arrivals, o, progress);
+  if (o.run_greedy_basis)
+    r.greedy_basis = run_method(r, connectivity, CutMethod::GreedyBasis, edge_key, arrivals, o, progress);
   progress.report("done", 1.0);
 }
 

@@ -177,13 +177,18 @@ int main(int argc, char** argv) {
       }
       // The tree-based cuts, interleaved with gu2002 call by call (the machine is shared: each round
       // times every method once, and the medians over the rounds are compared).
+      // The field read once, outside the timed cuts, as run_pipeline does: gu2002's edge keys
+      // (above) and the exact trees' arrivals.
+      const std::vector<VertexArrival> arrivals = geodesic_vertex_arrivals(mesh, field);
       GreedyBasisOptions exact;
       exact.field = &field;
+      exact.arrivals = &arrivals;
       TreeCotreeOptions tc_bfs, tc_graph, tc_exact;
       tc_bfs.tree = SourceTreeKind::BreadthFirst;
       tc_graph.tree = SourceTreeKind::GraphDistance;
       tc_exact.tree = SourceTreeKind::ExactField;
       tc_exact.field = &field;
+      tc_exact.arrivals = &arrivals;
       TreeRow tr{};
       tr.keys_time = time_it(min_time, [&] {
         for (std::size_t e = 0; e < keys.size(); ++e) keys[e] = field.edge_midpoint_distance(static_cast<int>(e));
@@ -335,5 +340,19 @@ int main(int argc, char** argv) {
   for (int k = 1; k < kTreeMethods; ++k)
     std::printf("  %s: %.2f (%.2f) / %.2f (%.2f)\n", kTreeNames[k], median(ratio_cut[k]), max_of(ratio_cut[k]),
                 median(ratio_total[k]), max_of(ratio_total[k]));
+  // The same with each method's reading of the field counted in its cut (gu2002: the edge keys; the
+  // exact trees: the arrivals; the graph trees read nothing), from the median times.
+  std::printf("\nthe same with the field's reading counted in (gu2002 + keys; exact trees + arrivals), from the"
+              " median times:\n");
+  for (int k = 1; k < kTreeMethods; ++k) {
+    const bool reads = k == 3 || k == 5;
+    std::vector<double> rc, rt;
+    for (const TreeRow& r : tree_rows) {
+      const double extra = reads ? r.arrivals_time : 0.0;
+      rc.push_back((r.cut[k] + extra) / (r.cut[0] + r.keys_time));
+      rt.push_back((r.total[k] + extra) / (r.total[0] + r.keys_time));
+    }
+    std::printf("  %s: %.2f (%.2f) / %.2f (%.2f)\n", kTreeNames[k], median(rc), max_of(rc), median(rt), max_of(rt));
+  }
   return 0;
 }

@@ -130,6 +130,13 @@ TEST(SourceTree, ExactFieldTreeFollowsTheTracedGeodesics) {
       const SourceTree tree = build_source_tree(m, s, o);
       EXPECT_EQ(tree.root, s);
       expect_spanning(m, tree);
+      // The arrivals read off the field by the caller give the same tree.
+      const std::vector<VertexArrival> arrivals = geodesic_vertex_arrivals(m, field);
+      o.arrivals = &arrivals;
+      const SourceTree given = build_source_tree(m, s, o);
+      EXPECT_EQ(given.parent_edge, tree.parent_edge) << what;
+      EXPECT_EQ(given.off_path, tree.off_path) << what;
+      o.arrivals = nullptr;
       int on_path = 0;
       for (int v = 0; v < nv; ++v) {
         EXPECT_EQ(tree.distance[v], field.vertex_distance[v]);
@@ -163,6 +170,11 @@ TEST(SourceTree, BadInputsThrow) {
   GeodesicField unreached = compute_exact_geodesic(t, 0);
   unreached.vertex_distance[4] = std::numeric_limits<double>::infinity();
   o.field = &unreached;
+  EXPECT_THROW(build_source_tree(t, 0, o), std::invalid_argument);
+  const GeodesicField field = compute_exact_geodesic(t, 0);
+  const std::vector<VertexArrival> too_few(3);
+  o.field = &field;
+  o.arrivals = &too_few;  // not of this mesh
   EXPECT_THROW(build_source_tree(t, 0, o), std::invalid_argument);
 }
 
