@@ -1,5 +1,7 @@
 #include "cut/detail/cotree_cut.h"
 
+#include <algorithm>
+
 #include "cut/prune_dangling.h"
 #include "mesh/errors.h"
 #include "mesh/detail/union_find.h"
@@ -13,12 +15,11 @@ namespace {
 // without visiting the rest of T.
 void union_of_loops(const MeshConnectivity& a, const SourceTree& tree, const std::vector<int>& loop_edges,
                     std::vector<uint8_t>& in_cut) {
-  std::vector<uint8_t> on_cut(a.n_vertices, 0);
+  // A vertex's path to v_s is in the cut once its parent edge is (loop edges are no tree edges).
   for (int e : loop_edges) {
     in_cut[e] = 1;
     for (int x : {a.edge_vertex[2 * e], a.edge_vertex[2 * e + 1]}) {
-      while (x != tree.root && !on_cut[x]) {
-        on_cut[x] = 1;
+      while (x != tree.root && !in_cut[tree.parent_edge[x]]) {
         const int p = tree.parent_edge[x];
         in_cut[p] = 1;
         x = a.other_vertex(p, x);
@@ -55,6 +56,7 @@ CotreeCut cut_from_cotree(const MeshConnectivity& a, const SourceTree& tree, std
   if (a.n_faces > 0 && joined + 1 != a.n_faces) throw AlgorithmError("cut_from_cotree: the dual graph is not a tree");
 
   CotreeCut r;
+  r.loop_edges.reserve(std::max(0, a.n_edges - a.n_vertices - a.n_faces + 2) + 8);  // 2g (+ b - 1) expected
   for (int e = 0; e < a.n_edges; ++e)
     if (!dual[e] && !tree.in_tree[e] && !a.is_boundary_edge(e)) r.loop_edges.push_back(e);
   if (closed && joined + 1 == a.n_faces) {

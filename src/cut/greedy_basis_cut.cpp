@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 
 #include "cut/detail/cotree_cut.h"
 #include "mesh/mesh_connectivity.h"
@@ -11,37 +12,45 @@
 namespace hcut {
 namespace {
 
-// The edges by decreasing loop length, ties by increasing edge index (`edges` comes in increasing
-// index): a counting sort into as many buckets as edges over the range of lengths, then each
-// bucket sorted. The bucket index is a monotone function of the length, so the order is exact.
-void sort_by_decreasing_length(std::vector<int>& edges, const std::vector<double>& length) {
-  const std::size_t n = edges.size();
-  if (n < 2) return;
-  double lo = length[edges[0]], hi = lo;
-  for (int e : edges) lo = std::min(lo, length[e]), hi = std::max(hi, length[e]);
-  auto by_length = [&](int x, int y) { return length[x] > length[y]; };
-  if (!(hi > lo)) return;
+// An interior edge not in T and the length of the loop it closes.
+struct LoopCandidate {
+  double length;
+  int edge;
+};
+
+// The candidates by decreasing length, ties by increasing edge index (`c` comes in increasing
+// index; lo and hi bound the lengths): a counting sort into as many buckets as candidates over the
+// range of lengths, then each bucket sorted. The bucket index is a monotone function of the
+// length, so the order is exact.
+std::vector<LoopCandidate> sort_by_decreasing_length(std::vector<LoopCandidate> c, double lo, double hi) {
+  const std::size_t n = c.size();
+  if (n < 2 || !(hi > lo)) return c;
   const double scale = static_cast<double>(n) / (hi - lo);
-  std::vector<uint32_t> bucket(n), start(n + 1, 0);
+  // One buffer: each candidate's bucket, then the buckets' starts.
+  std::vector<uint32_t> buffer(2 * n + 1, 0);
+  uint32_t *bucket = buffer.data(), *start = buffer.data() + n;
+  const uint32_t last_bucket = static_cast<uint32_t>(n - 1);
   for (std::size_t i = 0; i < n; ++i) {
-    bucket[i] = static_cast<uint32_t>(std::min<double>(static_cast<double>(n - 1), (hi - length[edges[i]]) * scale));
+    const uint32_t b = static_cast<uint32_t>((hi - c[i].length) * scale);
+    bucket[i] = b < last_bucket ? b : last_bucket;
     ++start[bucket[i] + 1];
   }
   for (std::size_t b = 0; b < n; ++b) start[b + 1] += start[b];
-  std::vector<int> sorted(n);
-  for (std::size_t i = 0; i < n; ++i) sorted[start[bucket[i]]++] = edges[i];  // stable
+  std::vector<LoopCandidate> sorted(n);
+  for (std::size_t i = 0; i < n; ++i) sorted[start[bucket[i]]++] = c[i];  // stable
+  auto longer = [](const LoopCandidate& x, const LoopCandidate& y) { return x.length > y.length; };
   for (std::size_t b = 0, from = 0; b < n; from = start[b++]) {
     if (start[b] - from < 2) continue;
     const auto first = sorted.begin() + static_cast<std::ptrdiff_t>(from);
     const auto last = sorted.begin() + static_cast<std::ptrdiff_t>(start[b]);
     if (last - first <= 16) {
       for (auto it = first + 1; it != last; ++it)  // insertion sort, stable
-        for (auto j = it; j != first && by_length(*j, *(j - 1)); --j) std::iter_swap(j, j - 1);
+        for (auto j = it; j != first && longer(*j, *(j - 1)); --j) std::iter_swap(j, j - 1);
     } else {
-      std::stable_sort(first, last, by_length);
+      std::stable_sort(first, last, longer);
     }
   }
-  edges.swap(sorted);
+  return sorted;
 }
 
 }  // namespace
@@ -60,21 +69,26 @@ GreedyBasisResult greedy_basis_cut(const Mesh& mesh, const MeshConnectivity& a, 
   SourceTree tree = build_source_tree(mesh, a, source, to);
 
   // Loop length of every interior edge not in T.
-  std::vector<double> loop_length(a.n_edges, 0);
-  std::vector<int> candidates;
-  candidates.reserve(a.n_edges - a.n_vertices + 1);
+  auto loop_length = [&](int e) {
+    return tree.distance[a.edge_vertex[2 * e]] + len[e] + tree.distance[a.edge_vertex[2 * e + 1]];
+  };
+  std::vector<LoopCandidate> candidates;
+  candidates.reserve(std::max(0, a.n_edges - a.n_vertices + 1));
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (int e = 0; e < a.n_edges; ++e) {
     if (tree.in_tree[e] || a.is_boundary_edge(e)) continue;
-    loop_length[e] = tree.distance[a.edge_vertex[2 * e]] + len[e] + tree.distance[a.edge_vertex[2 * e + 1]];
-    candidates.push_back(e);
+    const double l = loop_length(e);
+    lo = l < lo ? l : lo, hi = l > hi ? l : hi;
+    candidates.push_back({l, e});
   }
   // Kruskal, longest loops first (ties: smaller edge index): the dual tree keeps the long loops
   // off the cut, so the edges left over close the shortest independent loops (the matroid greedy).
-  sort_by_decreasing_length(candidates, loop_length);
+  candidates = sort_by_decreasing_length(std::move(candidates), lo, hi);
   std::vector<uint8_t> dual(a.n_edges, 0);
   UnionFind faces(a.n_faces);
   int joined = 0;
-  for (const int e : candidates) {
+  for (const LoopCandidate& c : candidates) {
+    const int e = c.edge;
     if (!faces.unite(a.edge_face[2 * e], a.edge_face[2 * e + 1])) continue;
     dual[e] = 1;
     if (++joined + 1 == a.n_faces) break;  // a spanning tree: the remaining edges are all loops
@@ -84,9 +98,13 @@ GreedyBasisResult greedy_basis_cut(const Mesh& mesh, const MeshConnectivity& a, 
   GreedyBasisResult r;
   r.cut = std::move(c.cut);
   r.loop_edges = std::move(c.loop_edges);
-  std::stable_sort(r.loop_edges.begin(), r.loop_edges.end(),
-                   [&](int x, int y) { return loop_length[x] < loop_length[y]; });
-  for (int e : r.loop_edges) r.loop_lengths.push_back(loop_length[e]);
+  // By increasing length, ties in increasing index: an insertion sort (stable; 2g edges, few).
+  std::vector<int>& loops = r.loop_edges;
+  r.loop_lengths.reserve(loops.size());
+  for (int e : loops) r.loop_lengths.push_back(loop_length(e));
+  for (std::size_t i = 1; i < loops.size(); ++i)
+    for (std::size_t j = i; j > 0 && r.loop_lengths[j] < r.loop_lengths[j - 1]; --j)
+      std::swap(loops[j], loops[j - 1]), std::swap(r.loop_lengths[j], r.loop_lengths[j - 1]);
   r.vertex_distance = std::move(tree.distance);
   r.parent_edge = std::move(tree.parent_edge);
   return r;

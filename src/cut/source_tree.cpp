@@ -19,12 +19,16 @@ namespace {
 // The boundary vertices, which the trees treat as one node (see source_tree.h).
 struct BoundaryNode {
   std::vector<int> vertices;  // increasing index
-  std::vector<uint8_t> on;    // per vertex
-  explicit BoundaryNode(const MeshConnectivity& a) : on(a.n_vertices, 0) {
-    for (int e = 0; e < a.n_edges; ++e)
-      if (a.is_boundary_edge(e)) on[a.edge_vertex[2 * e]] = on[a.edge_vertex[2 * e + 1]] = 1;
-    for (int v = 0; v < a.n_vertices; ++v)
-      if (on[v]) vertices.push_back(v);
+  std::vector<uint8_t> flag;  // per vertex; empty on a closed surface
+  bool on(int v) const { return !flag.empty() && flag[v]; }
+  explicit BoundaryNode(const MeshConnectivity& a) {
+    for (int e = 0; e < a.n_edges; ++e) {
+      if (!a.is_boundary_edge(e)) continue;
+      if (flag.empty()) flag.assign(a.n_vertices, 0);
+      flag[a.edge_vertex[2 * e]] = flag[a.edge_vertex[2 * e + 1]] = 1;
+    }
+    for (int v = 0; v < static_cast<int>(flag.size()); ++v)
+      if (flag[v]) vertices.push_back(v);
   }
 };
 
@@ -33,7 +37,7 @@ void breadth_first(const MeshConnectivity& a, const BoundaryNode& bd, SourceTree
   std::vector<int> queue;
   auto reach = [&](int w, double hops) {
     reached[w] = 1, t.distance[w] = hops, queue.push_back(w);
-    if (!bd.on[w]) return;
+    if (!bd.on(w)) return;
     for (int b : bd.vertices)  // the whole boundary is reached with w
       if (!reached[b]) reached[b] = 1, t.distance[b] = hops, queue.push_back(b);
   };
@@ -65,7 +69,7 @@ void dijkstra(const MeshConnectivity& a, const std::vector<double>& len, const B
     for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
       const int e = a.vertex_edges[k], w = a.other_vertex(e, v);
       const double nd = dv + len[e];
-      if (bd.on[w]) {
+      if (bd.on(w)) {
         if (!settled[star] && nd < star_distance) {
           star_distance = nd, star_edge = e, star_vertex = w;
           heap.push_back({nd, star});
@@ -82,7 +86,7 @@ void dijkstra(const MeshConnectivity& a, const std::vector<double>& len, const B
       }
     }
   };
-  const int start = bd.on[t.root] ? star : t.root;
+  const int start = bd.on(t.root) ? star : t.root;
   if (start == star) star_distance = 0;
   t.distance[t.root] = 0;
   heap.push_back({0.0, start});
@@ -111,10 +115,10 @@ void field_predecessors(const MeshConnectivity& a, const std::vector<double>& le
   for (int b : bd.vertices)
     if (b0 < 0 || d[b] < d[b0]) b0 = b;
   if (b0 >= 0) {
-    if (bd.on[t.root]) b0 = t.root;
+    if (bd.on(t.root)) b0 = t.root;
     for (int b : bd.vertices) d[b] = d[b0];
   }
-  auto node = [&](int v) { return bd.on[v] ? b0 : v; };
+  auto node = [&](int v) { return bd.on(v) ? b0 : v; };
   auto precedes = [&](int u, int v) {
     u = node(u), v = node(v);
     return u != v && (d[u] < d[v] || (d[u] == d[v] && u < v));
@@ -152,7 +156,7 @@ void field_predecessors(const MeshConnectivity& a, const std::vector<double>& le
   std::vector<int> deferred;
   for (int v = 0; v < a.n_vertices; ++v) {
     t.distance[v] = d[v];
-    if (v == t.root || (bd.on[v] && v != b0) || (v == b0 && bd.on[t.root])) continue;
+    if (v == t.root || (bd.on(v) && v != b0) || (v == b0 && bd.on(t.root))) continue;
     hang(v, [&](int u) { return precedes(u, v); });
     if (t.parent_edge[v] < 0) deferred.push_back(v);
   }
@@ -215,11 +219,11 @@ SourceTree build_source_tree(const Mesh& mesh, const MeshConnectivity& a, int so
     }
   }
   // The boundary node is in the tree when v_s is on it or one of its vertices has a parent.
-  bool boundary_reached = !bd.vertices.empty() && bd.on[source];
+  bool boundary_reached = !bd.vertices.empty() && bd.on(source);
   for (int b : bd.vertices) boundary_reached = boundary_reached || t.parent_edge[b] >= 0;
   for (int v = 0; v < nv; ++v) {
     if (v == source) continue;
-    if (t.parent_edge[v] < 0 && !(bd.on[v] && boundary_reached))
+    if (t.parent_edge[v] < 0 && !(bd.on(v) && boundary_reached))
       throw InputError("cut: vertex " + std::to_string(v) + " is not connected to the source vertex " +
                        std::to_string(source));
     if (t.parent_edge[v] >= 0) t.in_tree[t.parent_edge[v]] = 1;
