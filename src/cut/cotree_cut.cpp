@@ -39,11 +39,11 @@ void union_of_loops(const MeshConnectivity& a, const SourceTree& tree, const std
 
 }  // namespace
 
-CotreeCut cut_from_cotree(const MeshConnectivity& a, const SourceTree& tree, std::vector<uint8_t> dual) {
+CotreeCut cut_from_cotree(const MeshConnectivity& a, const SourceTree& tree, std::vector<uint8_t> dual,
+                          int dual_edges) {
   // The callers grow forests; a forest of F - 1 edges spans every face, else it is completed.
-  int joined = 0;
-  bool closed = true;
-  for (int e = 0; e < a.n_edges; ++e) joined += dual[e] != 0, closed = closed && !a.is_boundary_edge(e);
+  int joined = dual_edges;
+  const bool closed = tree.closed;
   if (a.n_faces > 0 && joined + 1 < a.n_faces) {
     UnionFind faces(a.n_faces);
     for (int e = 0; e < a.n_edges; ++e)
@@ -57,19 +57,22 @@ CotreeCut cut_from_cotree(const MeshConnectivity& a, const SourceTree& tree, std
 
   CotreeCut r;
   r.loop_edges.reserve(std::max(0, a.n_edges - a.n_vertices - a.n_faces + 2) + 8);  // 2g (+ b - 1) expected
-  for (int e = 0; e < a.n_edges; ++e)
-    if (!dual[e] && !tree.in_tree[e] && !a.is_boundary_edge(e)) r.loop_edges.push_back(e);
+  bool empty = true;
   if (closed && joined + 1 == a.n_faces) {
+    for (int e = 0; e < a.n_edges; ++e)
+      if (!dual[e] && !tree.in_tree[e]) r.loop_edges.push_back(e);
     r.cut.in_cut.assign(a.n_edges, 0);
     union_of_loops(a, tree, r.loop_edges, r.cut.in_cut);
+    empty = r.loop_edges.empty();  // else the loops (cycles) stay after trimming
   } else {
+    for (int e = 0; e < a.n_edges; ++e)
+      if (!dual[e] && !tree.in_tree[e] && !a.is_boundary_edge(e)) r.loop_edges.push_back(e);
     r.cut.in_cut.resize(a.n_edges);
     for (int e = 0; e < a.n_edges; ++e) r.cut.in_cut[e] = !dual[e];
     prune_dangling_edges(a, r.cut.in_cut, /*keep_boundary_edges=*/true);
+    for (uint8_t c : r.cut.in_cut) empty = empty && !c;
   }
   r.in_dual = std::move(dual);
-  bool empty = true;
-  for (uint8_t c : r.cut.in_cut) empty = empty && !c;
   const int root = tree.root;
   if (empty && a.vertex_begin[root + 1] - a.vertex_begin[root] >= 2) {
     // Closed genus 0: a disk needs a cut of at least one edge; a two-edge path keeps v_s inside it.

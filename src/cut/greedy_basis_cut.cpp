@@ -76,7 +76,7 @@ GreedyBasisResult greedy_basis_cut(const Mesh& mesh, const MeshConnectivity& a, 
   candidates.reserve(std::max(0, a.n_edges - a.n_vertices + 1));
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (int e = 0; e < a.n_edges; ++e) {
-    if (tree.in_tree[e] || a.is_boundary_edge(e)) continue;
+    if (tree.in_tree[e] || (!tree.closed && a.is_boundary_edge(e))) continue;
     const double l = loop_length(e);
     lo = l < lo ? l : lo, hi = l > hi ? l : hi;
     candidates.push_back({l, e});
@@ -94,7 +94,7 @@ GreedyBasisResult greedy_basis_cut(const Mesh& mesh, const MeshConnectivity& a, 
     if (++joined + 1 == a.n_faces) break;  // a spanning tree: the remaining edges are all loops
   }
 
-  detail::CotreeCut c = detail::cut_from_cotree(a, tree, std::move(dual));
+  detail::CotreeCut c = detail::cut_from_cotree(a, tree, std::move(dual), joined);
   GreedyBasisResult r;
   r.cut = std::move(c.cut);
   r.loop_edges = std::move(c.loop_edges);

@@ -207,6 +207,7 @@ SourceTree build_source_tree(const Mesh& mesh, const MeshConnectivity& a, int so
   t.distance.assign(nv, std::numeric_limits<double>::infinity());
   t.in_tree.assign(a.n_edges, 0);
   const BoundaryNode bd(a);
+  t.closed = bd.vertices.empty();
   switch (o.kind) {
     case SourceTreeKind::BreadthFirst: breadth_first(a, bd, t); break;
     case SourceTreeKind::GraphDistance: dijkstra(a, len, bd, t); break;

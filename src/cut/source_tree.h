@@ -48,6 +48,7 @@ struct SourceTree {
   std::vector<double> distance;  // per vertex: hops (BreadthFirst), graph distance, or the field's
   std::vector<uint8_t> in_tree;  // per edge: 1 for tree edges
   int off_path = 0;              // ExactField: vertices not hung from their geodesic path's first step
+  bool closed = true;            // the surface has no boundary edge
 };
 
 // Preconditions: connected triangle mesh, 0 <= source < n_vertices; for ExactField a field of this

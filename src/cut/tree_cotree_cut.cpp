@@ -27,14 +27,17 @@ TreeCotreeResult tree_cotree_cut(const Mesh& mesh, const MeshConnectivity& a, in
       const int f = a.edge_face[2 * a.vertex_edges[k] + side];
       if (f >= 0 && (root_face < 0 || f < root_face)) root_face = f;
     }
+  int dual_edges = 0;
   if (root_face >= 0) {
-    std::vector<int> queue{root_face};
+    std::vector<int> queue;
+    queue.reserve(a.n_faces);
+    queue.push_back(root_face);
     reached[root_face] = 1;
     for (std::size_t i = 0; i < queue.size(); ++i) {
       const int f = queue[i];
       for (int c = 0; c < 3; ++c) {
         const int e = a.face_edge[3 * f + c];
-        if (tree.in_tree[e] || a.is_boundary_edge(e)) continue;
+        if (tree.in_tree[e] || (!tree.closed && a.is_boundary_edge(e))) continue;
         const int g = a.edge_face[2 * e] == f ? a.edge_face[2 * e + 1] : a.edge_face[2 * e];
         if (reached[g]) continue;
         reached[g] = 1;
@@ -42,8 +45,9 @@ TreeCotreeResult tree_cotree_cut(const Mesh& mesh, const MeshConnectivity& a, in
         queue.push_back(g);
       }
     }
+    dual_edges = static_cast<int>(queue.size()) - 1;
   }
-  detail::CotreeCut c = detail::cut_from_cotree(a, tree, std::move(dual));
+  detail::CotreeCut c = detail::cut_from_cotree(a, tree, std::move(dual), dual_edges);
   TreeCotreeResult r;
   r.cut = std::move(c.cut);
   r.loop_edges = std::move(c.loop_edges);

@@ -25,6 +25,8 @@ struct CotreeCut {
 // between two boundary points could split the dual graph; source_tree.h's trees, which treat the
 // boundary as one node, have none -- it is completed across tree edges in increasing edge index.
 // A closed genus-0 surface gets two edges at v_s so the cut is a path.
-CotreeCut cut_from_cotree(const MeshConnectivity& arrays, const SourceTree& tree, std::vector<uint8_t> dual_tree);
+// dual_edges: the number of edges flagged in dual_tree.
+CotreeCut cut_from_cotree(const MeshConnectivity& arrays, const SourceTree& tree, std::vector<uint8_t> dual_tree,
+                          int dual_edges);
 
 }  // namespace hcut::detail
