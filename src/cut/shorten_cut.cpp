@@ -171,24 +171,22 @@ class Shortener {
       const std::size_t vto = band_vertices.size();
       for (std::size_t i = vfrom; i < vto; ++i) {
         const int v = band_vertices[i];
+        // Each face at v holds exactly one halfedge from v: the faces of v's outgoing halfedges.
         for (int k = a_.vertex_begin[v]; k < a_.vertex_begin[v + 1]; ++k) {
           const int e = a_.vertex_edges[k];
-          for (int side = 0; side < 2; ++side) {
-            const int f = a_.edge_face[2 * e + side];
-            if (f < 0 || fmark_[f]) continue;
-            fmark_[f] = 1;
-            band_faces.push_back(f);
-            for (int c = 0; c < 3; ++c) {
-              const int w = a_.face_vertex[3 * f + c];
-              if (!vmark_[w]) vmark_[w] = 1, band_vertices.push_back(w);
-            }
+          const int f = a_.edge_face[2 * e + (a_.edge_vertex[2 * e] != v)];
+          if (f < 0 || fmark_[f]) continue;
+          fmark_[f] = 1;
+          band_faces.push_back(f);
+          for (int c = 0; c < 3; ++c) {
+            const int w = a_.face_vertex[3 * f + c];
+            emark_[a_.face_edge[3 * f + c]] = 1;
+            if (!vmark_[w]) vmark_[w] = 1, band_vertices.push_back(w);
           }
         }
       }
       vfrom = vto;
     }
-    for (int f : band_faces)
-      for (int c = 0; c < 3; ++c) emark_[a_.face_edge[3 * f + c]] = 1;
     // Vertices of other branches are forbidden, except the ends.
     for (int e : b.edges) emark_[e] = 2;  // own edges: allowed even though in the cut
     auto vertex_ok = [&](int v) {
@@ -216,7 +214,9 @@ class Shortener {
     using Item = std::pair<double, int>;
     std::vector<Item>& heap = heap_;
     std::vector<int>& touched = touched_;
+    std::vector<int>& popped = popped_;
     heap.clear();
+    popped.clear();
     touched.assign(1, s);
     dist_[s] = 0;
     heap.push_back({0, s});
@@ -226,6 +226,7 @@ class Shortener {
       heap.pop_back();
       if (d > dist_[v]) continue;
       if (v == t) break;
+      popped.push_back(v);  // the search read the cut at v's edges
       if (v != s && !vertex_ok(v)) continue;
       for (int k = a_.vertex_begin[v]; k < a_.vertex_begin[v + 1]; ++k) {
         const int e = a_.vertex_edges[k];
@@ -266,21 +267,22 @@ class Shortener {
     if (!path.empty() && apply(b, path)) return true;
     m.edges = b.edges;
     m.first_vertex = s;
-    m.band_vertices = band_vertices;
+    m.read_at = popped;
     m.path = path;
     current_.push_back(std::move(m));
     return false;
   }
 
   // What an attempt on a branch found, kept for the next round: the same branch (same edges from
-  // the same end) with no cut edge changed at any vertex of its band since then gives the same
-  // band, the same shortest path in it and, if nothing at all was accepted since, the same verdict
-  // of the disk test, so the attempt is not repeated.
+  // the same end) has the same band, and the search reads the cut only at the edges of the
+  // vertices it takes from its heap; with no cut edge changed at any of those since, it would take
+  // the same vertices again and find the same path (or none), and if nothing at all was accepted
+  // since, the disk test would give the same verdict, so the attempt is not repeated.
   struct Attempt {
     std::vector<int> edges;          // the branch, from its first vertex
     int first_vertex = -1;
     int accepted_before = 0;         // replacements accepted in the whole cut before this attempt
-    std::vector<int> band_vertices;  // the band's vertices
+    std::vector<int> read_at;        // the vertices at whose edges the search read the cut
     std::vector<int> path;           // the shorter path found; empty: none (so nothing was tried)
   };
 
@@ -290,7 +292,7 @@ class Shortener {
     if (i < 0) return nullptr;
     const Attempt& m = previous_[i];
     if (m.first_vertex != b.vertices.front() || m.edges != b.edges) return nullptr;
-    for (int v : m.band_vertices)
+    for (int v : m.read_at)
       if (changed_at_[v] > m.accepted_before) return nullptr;
     return &m;
   }
@@ -327,7 +329,7 @@ class Shortener {
   std::vector<int> valence_;  // branches()' buffers, zero between calls
   std::vector<uint8_t> used_;
   // try_replace()'s buffers, kept between calls
-  std::vector<int> band_faces_, band_vertices_, touched_, path_;
+  std::vector<int> band_faces_, band_vertices_, touched_, path_, popped_;
   std::vector<std::pair<double, int>> heap_;
   // per vertex: the number of replacements accepted when a cut edge at it last changed (0: never)
   std::vector<int> changed_at_;
