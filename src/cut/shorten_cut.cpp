@@ -146,14 +146,14 @@ class Shortener {
   bool try_replace(const Branch& b) {
     const int s = b.vertices.front(), t = b.vertices.back();
     if (s == t || b.edges.size() < 2) return false;
-    if (const Attempt* m = opt_.reuse_unchanged ? unchanged_attempt(b) : nullptr) {
-      Attempt kept = *m;
-      const bool result = kept.path.empty() ? false
-                          : kept.accepted_before == accepted_ ? (++rejected, false)  // the same disk test again
-                                                              : apply(b, kept.path);
-      if (!result) {
+    if (Attempt* m = opt_.reuse_unchanged ? unchanged_attempt(b) : nullptr) {
+      const bool result = m->path.empty() ? false
+                          : m->accepted_before == accepted_ ? (++rejected, false)  // the same disk test again
+                                                            : apply(b, m->path);
+      if (!result) {  // still holds: moved to this round's attempts (no branch of this round needs it)
+        Attempt& kept = new_attempt();
+        std::swap(kept, *m);
         kept.accepted_before = accepted_;
-        current_.push_back(std::move(kept));
       }
       return result;
     }
@@ -262,14 +262,14 @@ class Shortener {
     }
     for (int e : b.edges) emark_[e] = 0;
     for (int v : band_vertices) vmark_[v] = 0;
-    Attempt m;
-    m.accepted_before = accepted_;
+    const int accepted_before = accepted_;
     if (!path.empty() && apply(b, path)) return true;
+    Attempt& m = new_attempt();
+    m.accepted_before = accepted_before;
     m.edges = b.edges;
     m.first_vertex = s;
     m.read_at = popped;
     m.path = path;
-    current_.push_back(std::move(m));
     return false;
   }
 
@@ -287,24 +287,34 @@ class Shortener {
   };
 
   // An attempt of the previous round on the same branch whose result still holds, or nullptr.
-  const Attempt* unchanged_attempt(const Branch& b) const {
+  Attempt* unchanged_attempt(const Branch& b) {
     const int i = attempt_by_first_edge_[b.edges.front()];
     if (i < 0) return nullptr;
-    const Attempt& m = previous_[i];
+    Attempt& m = previous_[i];
     if (m.first_vertex != b.vertices.front() || m.edges != b.edges) return nullptr;
     for (int v : m.read_at)
       if (changed_at_[v] > m.accepted_before) return nullptr;
     return &m;
   }
 
+  // A slot for an attempt of this round (slots and their buffers are reused round after round).
+  Attempt& new_attempt() {
+    if (n_current_ == current_.size()) current_.emplace_back();
+    return current_[n_current_++];
+  }
+
   // Starts a new round: this round's attempts become the previous ones. Within a round the
   // branches share no edge, so a branch's first edge names its attempt.
   void next_round() {
-    for (const Attempt& m : previous_) attempt_by_first_edge_[m.edges.front()] = -1;
+    for (int e : indexed_edges_) attempt_by_first_edge_[e] = -1;
+    indexed_edges_.clear();
     previous_.swap(current_);
-    current_.clear();
-    for (std::size_t i = 0; i < previous_.size(); ++i)
-      attempt_by_first_edge_[previous_[i].edges.front()] = static_cast<int>(i);
+    n_previous_ = n_current_, n_current_ = 0;
+    for (std::size_t i = 0; i < n_previous_; ++i) {
+      const int e = previous_[i].edges.front();
+      attempt_by_first_edge_[e] = static_cast<int>(i);
+      indexed_edges_.push_back(e);
+    }
   }
 
   // Tries the found path on the cut; on success stamps its vertices as changed.
@@ -335,8 +345,10 @@ class Shortener {
   std::vector<int> changed_at_;
   int accepted_ = 0;
   bool distance_bound_ = false;  // the lower bound of distances_bound_paths() holds
-  std::vector<Attempt> previous_, current_;
+  std::vector<Attempt> previous_, current_;  // the first n_previous_ / n_current_ are in use
+  std::size_t n_previous_ = 0, n_current_ = 0;
   std::vector<int> attempt_by_first_edge_;  // per edge: index in previous_, or -1
+  std::vector<int> indexed_edges_;          // the edges set in attempt_by_first_edge_
   int rejected = 0;
 };
 
@@ -367,6 +379,7 @@ ShortenResult shorten_cut(const MeshConnectivity& mesh, const CutGraph& cut, con
         ", boundary_loops=" + std::to_string(input_check.boundary_loops) + ")");
   }
   double current = r.length_before;
+  Branch h1, h2;  // a loop's halves (their buffers reused)
   for (r.rounds = 0; r.rounds < options.max_rounds;) {
     ++r.rounds;
     sh.next_round();
@@ -378,7 +391,6 @@ ShortenResult shorten_cut(const MeshConnectivity& mesh, const CutGraph& cut, con
       if (b.vertices.front() == b.vertices.back()) {
         // A loop: shorten its two halves, split at the middle vertex.
         const std::size_t mid = b.vertices.size() / 2;
-        Branch h1, h2;
         h1.vertices.assign(b.vertices.begin(), b.vertices.begin() + mid + 1);
         h1.edges.assign(b.edges.begin(), b.edges.begin() + mid);
         h2.vertices.assign(b.vertices.begin() + mid, b.vertices.end());
