@@ -70,20 +70,28 @@ class Shortener {
 
   // The cut's branches: from every node (cut valence != 2) in increasing vertex index, its
   // unwalked edges in the vertex's edge order; then the loops with no node, each from its edge of
-  // least index.
-  std::vector<Branch> branches() {
+  // least index. They are the first (returned number of) branches_, whose buffers are reused.
+  std::size_t branches() {
     const std::vector<uint8_t>& cut = state_.in_cut();
     const std::vector<int>& edges = state_.cut_edges();
-    std::vector<int> nodes;
+    std::vector<int>& nodes = nodes_;
+    nodes.clear();
+    n_branches_ = 0;
     for (int e : edges)
       for (int v : {a_.edge_vertex[2 * e], a_.edge_vertex[2 * e + 1]}) {
         if (valence_[v]++ == 0) nodes.push_back(v);
       }
-    std::sort(nodes.begin(), nodes.end());
-    std::vector<Branch> out;
+    // The nodes proper (valence != 2), in increasing index; `nodes` keeps every cut vertex for the reset.
+    std::vector<int>& proper = proper_nodes_;
+    proper.clear();
+    for (int v : nodes)
+      if (valence_[v] != 2) proper.push_back(v);
+    std::sort(proper.begin(), proper.end());
     auto walk = [&](int start, int first_edge) {
-      Branch b;
-      b.vertices.push_back(start);
+      if (n_branches_ == branches_.size()) branches_.emplace_back();
+      Branch& b = branches_[n_branches_++];
+      b.vertices.assign(1, start);
+      b.edges.clear();
       int v = start, e = first_edge;
       for (;;) {
         used_[e] = 1;
@@ -102,10 +110,8 @@ class Shortener {
         if (next < 0) break;
         e = next;
       }
-      out.push_back(std::move(b));
     };
-    for (int v : nodes) {
-      if (valence_[v] == 2) continue;
+    for (int v : proper) {
       for (int k = a_.vertex_begin[v]; k < a_.vertex_begin[v + 1]; ++k) {
         const int e = a_.vertex_edges[k];
         if (cut[e] && !used_[e]) walk(v, e);
@@ -139,7 +145,7 @@ class Shortener {
     }
     for (int v : nodes) valence_[v] = 0;
     for (int e : edges) used_[e] = 0;
-    return out;
+    return n_branches_;
   }
 
   // Tries to replace branch b (distinct ends, no input boundary edge) in the cut; true if accepted.
@@ -337,6 +343,9 @@ class Shortener {
   std::vector<int> pred_;
   std::vector<uint8_t> vmark_, fmark_, emark_;
   std::vector<int> valence_;  // branches()' buffers, zero between calls
+  std::vector<int> nodes_, proper_nodes_;
+  std::vector<Branch> branches_;  // the first n_branches_ are the current round's
+  std::size_t n_branches_ = 0;
   std::vector<uint8_t> used_;
   // try_replace()'s buffers, kept between calls
   std::vector<int> band_faces_, band_vertices_, touched_, path_, popped_;
@@ -383,7 +392,9 @@ ShortenResult shorten_cut(const MeshConnectivity& mesh, const CutGraph& cut, con
   for (r.rounds = 0; r.rounds < options.max_rounds;) {
     ++r.rounds;
     sh.next_round();
-    for (const Branch& b : sh.branches()) {
+    const std::size_t n_branches = sh.branches();
+    for (std::size_t i = 0; i < n_branches; ++i) {
+      const Branch& b = sh.branches_[i];
       options.progress.poll();
       bool boundary = false;
       for (int e : b.edges) boundary |= sh.a_.is_boundary_edge(e);
