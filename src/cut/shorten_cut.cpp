@@ -53,7 +53,8 @@ class Shortener {
     for (int e = 0; e < a_.n_edges; ++e) {
       const double len = a_.edge_length[e];
       if (!(len >= 1e-5 * dmax)) return false;
-      if (!(std::abs(vdist_[a_.edge_vertex[2 * e]] - vdist_[a_.edge_vertex[2 * e + 1]]) <= len * (1 + 1e-7))) return false;
+      if (!(std::abs(vdist_[a_.edge_vertex[2 * e]] - vdist_[a_.edge_vertex[2 * e + 1]]) <= len * (1 + 1e-7)))
+        return false;
     }
     return true;
   }
@@ -153,7 +154,7 @@ class Shortener {
     const int s = b.vertices.front(), t = b.vertices.back();
     if (s == t || b.edges.size() < 2) return false;
     if (Attempt* m = opt_.reuse_unchanged ? unchanged_attempt(b) : nullptr) {
-      const bool result = m->path.empty() ? false
+      const bool result = m->path.empty()                   ? false
                           : m->accepted_before == accepted_ ? (++rejected, false)  // the same disk test again
                                                             : apply(b, m->path);
       if (!result) {  // still holds: moved to this round's attempts (no branch of this round needs it)
@@ -285,11 +286,11 @@ class Shortener {
   // the same vertices again and find the same path (or none), and if nothing at all was accepted
   // since, the disk test would give the same verdict, so the attempt is not repeated.
   struct Attempt {
-    std::vector<int> edges;          // the branch, from its first vertex
+    std::vector<int> edges;  // the branch, from its first vertex
     int first_vertex = -1;
-    int accepted_before = 0;         // replacements accepted in the whole cut before this attempt
-    std::vector<int> read_at;        // the vertices at whose edges the search read the cut
-    std::vector<int> path;           // the shorter path found; empty: none (so nothing was tried)
+    int accepted_before = 0;   // replacements accepted in the whole cut before this attempt
+    std::vector<int> read_at;  // the vertices at whose edges the search read the cut
+    std::vector<int> path;     // the shorter path found; empty: none (so nothing was tried)
   };
 
   // An attempt of the previous round on the same branch whose result still holds, or nullptr.
@@ -353,7 +354,7 @@ class Shortener {
   // per vertex: the number of replacements accepted when a cut edge at it last changed (0: never)
   std::vector<int> changed_at_;
   int accepted_ = 0;
-  bool distance_bound_ = false;  // the lower bound of distances_bound_paths() holds
+  bool distance_bound_ = false;              // the lower bound of distances_bound_paths() holds
   std::vector<Attempt> previous_, current_;  // the first n_previous_ / n_current_ are in use
   std::size_t n_previous_ = 0, n_current_ = 0;
   std::vector<int> attempt_by_first_edge_;  // per edge: index in previous_, or -1

@@ -21,8 +21,8 @@
 namespace hcut {
 
 struct TreeCotreeOptions {
-  SourceTreeKind tree = SourceTreeKind::BreadthFirst;  // the primal tree T
-  const GeodesicField* field = nullptr;                // for SourceTreeKind::ExactField
+  SourceTreeKind tree = SourceTreeKind::BreadthFirst;    // the primal tree T
+  const GeodesicField* field = nullptr;                  // for SourceTreeKind::ExactField
   const std::vector<VertexArrival>* arrivals = nullptr;  // optional, see SourceTreeOptions
 };
 

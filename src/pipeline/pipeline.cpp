@@ -205,8 +205,8 @@ void run_on_component(PipelineResult& r, bool mesh_is_input, const PipelineOptio
   std::vector<double> edge_key(r.mesh.n_edges());
   for (std::size_t e = 0; e < edge_key.size(); ++e) edge_key[e] = r.field.edge_midpoint_distance(static_cast<int>(e));
   // Likewise the exact-field trees' reading of the field: where each vertex's geodesic path starts.
-  const bool exact_tree = o.distances == CutDistances::Exact &&
-                          ((o.run_tree_cotree && !o.tree_cotree_breadth_first) || o.run_greedy_basis);
+  const bool exact_tree =
+      o.distances == CutDistances::Exact && ((o.run_tree_cotree && !o.tree_cotree_breadth_first) || o.run_greedy_basis);
   const std::vector<VertexArrival> arrivals =
       exact_tree ? geodesic_vertex_arrivals(r.mesh, r.field) : std::vector<VertexArrival>{};
 

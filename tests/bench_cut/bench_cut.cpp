@@ -263,46 +263,46 @@ int main(int argc, char** argv) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
   };
   if (!trees_only) {
-  std::printf(
-      "Times in ms (median of repeated runs), on the same exact geodesic field per source (its own"
-      " time excluded).\n"
-      "gu2002 = peel (one queue) + shorten; crossing = classify + peel (three queues) + shorten.\n\n");
-  std::printf(
-      "| model | F | g | b | src | classify | peel gu | peel cr | shorten gu | shorten cr | gu2002 total |"
-      " crossing total | peel ratio | classify+peel ratio | total ratio |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  std::vector<double> peel_r, cp_r, total_r, model_total_r;
-  std::vector<double> this_model;
-  int over = 0;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const Row& r = rows[i];
-    std::printf("| %s | %zu | %d | %d | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f |\n",
-                r.model.c_str(), r.faces, r.genus, r.boundary, r.source, 1e3 * r.classify, 1e3 * r.peel_gu,
-                1e3 * r.peel_cr, 1e3 * r.sh_gu, 1e3 * r.sh_cr, 1e3 * r.gu_total(), 1e3 * r.cr_total(), r.peel_ratio(),
-                r.cp_ratio(), r.total_ratio());
-    peel_r.push_back(r.peel_ratio());
-    cp_r.push_back(r.cp_ratio());
-    total_r.push_back(r.total_ratio());
-    over += r.total_ratio() > 1.3;
-    this_model.push_back(r.total_ratio());
-    if (i + 1 == rows.size() || rows[i + 1].model != r.model) {
-      model_total_r.push_back(median(this_model));
-      this_model.clear();
+    std::printf(
+        "Times in ms (median of repeated runs), on the same exact geodesic field per source (its own"
+        " time excluded).\n"
+        "gu2002 = peel (one queue) + shorten; crossing = classify + peel (three queues) + shorten.\n\n");
+    std::printf(
+        "| model | F | g | b | src | classify | peel gu | peel cr | shorten gu | shorten cr | gu2002 total |"
+        " crossing total | peel ratio | classify+peel ratio | total ratio |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::vector<double> peel_r, cp_r, total_r, model_total_r;
+    std::vector<double> this_model;
+    int over = 0;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const Row& r = rows[i];
+      std::printf("| %s | %zu | %d | %d | %d | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f |\n",
+                  r.model.c_str(), r.faces, r.genus, r.boundary, r.source, 1e3 * r.classify, 1e3 * r.peel_gu,
+                  1e3 * r.peel_cr, 1e3 * r.sh_gu, 1e3 * r.sh_cr, 1e3 * r.gu_total(), 1e3 * r.cr_total(), r.peel_ratio(),
+                  r.cp_ratio(), r.total_ratio());
+      peel_r.push_back(r.peel_ratio());
+      cp_r.push_back(r.cp_ratio());
+      total_r.push_back(r.total_ratio());
+      over += r.total_ratio() > 1.3;
+      this_model.push_back(r.total_ratio());
+      if (i + 1 == rows.size() || rows[i + 1].model != r.model) {
+        model_total_r.push_back(median(this_model));
+        this_model.clear();
+      }
     }
-  }
-  std::printf(
-      "\nmedian ratios crossing/gu2002 over %zu rows: peel %.2f, classify+peel %.2f, classify+peel+shorten"
-      " %.2f (max %.2f; %d rows above 1.3); median of the %zu per-model medians (total): %.2f, max %.2f\n",
-      rows.size(), median(peel_r), median(cp_r), median(total_r),
-      total_r.empty() ? 0.0 : *std::max_element(total_r.begin(), total_r.end()), over, model_total_r.size(),
-      median(model_total_r),
-      model_total_r.empty() ? 0.0 : *std::max_element(model_total_r.begin(), model_total_r.end()));
-  std::printf(
-      "\n| model | src | len gu before / after | len cr before / after | green | blue | red | yellow |"
-      " h1_red | h1_rho | dim H1 | locus ms | locus jump/red | locus h1_red/h1_rho |"
-      " len locus-cut before / after |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  for (const std::string& d : details) std::printf("%s\n", d.c_str());
+    std::printf(
+        "\nmedian ratios crossing/gu2002 over %zu rows: peel %.2f, classify+peel %.2f, classify+peel+shorten"
+        " %.2f (max %.2f; %d rows above 1.3); median of the %zu per-model medians (total): %.2f, max %.2f\n",
+        rows.size(), median(peel_r), median(cp_r), median(total_r),
+        total_r.empty() ? 0.0 : *std::max_element(total_r.begin(), total_r.end()), over, model_total_r.size(),
+        median(model_total_r),
+        model_total_r.empty() ? 0.0 : *std::max_element(model_total_r.begin(), model_total_r.end()));
+    std::printf(
+        "\n| model | src | len gu before / after | len cr before / after | green | blue | red | yellow |"
+        " h1_red | h1_rho | dim H1 | locus ms | locus jump/red | locus h1_red/h1_rho |"
+        " len locus-cut before / after |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const std::string& d : details) std::printf("%s\n", d.c_str());
   }
 
   std::printf(
@@ -329,7 +329,8 @@ int main(int argc, char** argv) {
   for (int k = 0; k < kTreeMethods; ++k) std::printf("---|");
   std::printf("\n");
   for (const TreeRow& r : tree_rows) {
-    std::printf("| %s | %d | keys %.3f, arrivals %.3f |", r.model.c_str(), r.source, 1e3 * r.keys_time, 1e3 * r.arrivals_time);
+    std::printf("| %s | %d | keys %.3f, arrivals %.3f |", r.model.c_str(), r.source, 1e3 * r.keys_time,
+                1e3 * r.arrivals_time);
     for (int k = 0; k < kTreeMethods; ++k)
       std::printf(" %d, %d / %d, %.4g -> %.4g |", r.rounds[k], r.accepted[k], r.rejected[k], r.length_before[k],
                   r.length_after[k]);
@@ -342,8 +343,9 @@ int main(int argc, char** argv) {
                 median(ratio_total[k]), max_of(ratio_total[k]));
   // The same with each method's reading of the field counted in its cut (gu2002: the edge keys; the
   // exact trees: the arrivals; the graph trees read nothing), from the median times.
-  std::printf("\nthe same with the field's reading counted in (gu2002 + keys; exact trees + arrivals), from the"
-              " median times:\n");
+  std::printf(
+      "\nthe same with the field's reading counted in (gu2002 + keys; exact trees + arrivals), from the"
+      " median times:\n");
   for (int k = 1; k < kTreeMethods; ++k) {
     const bool reads = k == 3 || k == 5;
     std::vector<double> rc, rt;
