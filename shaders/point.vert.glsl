@@ -1,5 +1,5 @@
 #version 330 core
-// The v_s marker: one point sprite.
+// Markers: v_s, the suggest-v_s candidates; point sprites.
 layout(location = 0) in vec3 a_position;
 uniform mat4 u_model_view;
 uniform mat4 u_projection;

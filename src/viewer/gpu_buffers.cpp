@@ -112,28 +112,33 @@ std::size_t GpuSurface::bytes() const {
 }
 
 GpuLines::GpuLines() {
-  glGenVertexArrays(1, &vao_segments_);
+  glGenVertexArrays(1, &vao_segments_);  // no attributes: the vertex shader fetches what it needs
   glGenVertexArrays(1, &vao_points_);
+  glGenTextures(1, &points_texture_);
+  glGenTextures(1, &colours_texture_);
 }
 GpuLines::~GpuLines() {
   glDeleteVertexArrays(1, &vao_segments_);
   glDeleteVertexArrays(1, &vao_points_);
+  glDeleteTextures(1, &points_texture_);
+  glDeleteTextures(1, &colours_texture_);
 }
+
+namespace {
+// One float per texel (GL_RGB32F texture buffers are not core in 3.3): point i is texels 3i..3i+2.
+void view_as_texture_buffer(GLuint texture, const GlBuffer& buffer) {
+  glBindTexture(GL_TEXTURE_BUFFER, texture);
+  glTexBuffer(GL_TEXTURE_BUFFER, GL_R32F, buffer.id());
+  glBindTexture(GL_TEXTURE_BUFFER, 0);
+}
+}  // namespace
 
 void GpuLines::set(const std::vector<glm::vec3>& points) {
   buffer_.upload(points.data(), points.size() * sizeof(glm::vec3));
   count_ = static_cast<GLsizei>(points.size());
   attach(vao_points_, 0, buffer_, 3);
-  // Segment i's end points are points 2i and 2i + 1: one instance per 24 bytes.
-  glBindVertexArray(vao_segments_);
-  glBindBuffer(GL_ARRAY_BUFFER, buffer_.id());
-  for (GLuint loc = 0; loc < 2; ++loc) {
-    glVertexAttribPointer(loc, 3, GL_FLOAT, GL_FALSE, 2 * sizeof(glm::vec3),
-                          reinterpret_cast<const void*>(loc * sizeof(glm::vec3)));
-    glVertexAttribDivisor(loc, 1);
-    glEnableVertexAttribArray(loc);
-  }
   glBindVertexArray(0);
+  view_as_texture_buffer(points_texture_, buffer_);
   set_colours({});
 }
 
@@ -147,22 +152,18 @@ void GpuLines::set_colours(const std::vector<glm::vec3>& per_segment) {
   has_colours_ = !per_segment.empty() && per_segment.size() * 2 == static_cast<std::size_t>(count_);
   colours_.upload(has_colours_ ? per_segment.data() : nullptr,
                   has_colours_ ? per_segment.size() * sizeof(glm::vec3) : 0);
-  glBindVertexArray(vao_segments_);
-  if (has_colours_) {
-    glBindBuffer(GL_ARRAY_BUFFER, colours_.id());
-    glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glVertexAttribDivisor(2, 1);
-    glEnableVertexAttribArray(2);
-  } else {
-    glDisableVertexAttribArray(2);
-  }
-  glBindVertexArray(0);
+  if (has_colours_) view_as_texture_buffer(colours_texture_, colours_);
 }
 
-void GpuLines::draw_segments() const {
+void GpuLines::draw_segments(GLuint unit) const {
   if (count_ < 2) return;
+  glActiveTexture(GL_TEXTURE0 + unit);
+  glBindTexture(GL_TEXTURE_BUFFER, points_texture_);
+  glActiveTexture(GL_TEXTURE0 + unit + 1);
+  glBindTexture(GL_TEXTURE_BUFFER, has_colours_ ? colours_texture_ : 0);
+  glActiveTexture(GL_TEXTURE0);
   glBindVertexArray(vao_segments_);
-  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, count_ / 2);
+  glDrawArrays(GL_TRIANGLES, 0, 6 * (count_ / 2));
 }
 
 void GpuLines::draw_points() const {

@@ -61,8 +61,11 @@ class GpuSurface {
   bool has_param_[2] = {false, false};
 };
 
-// A set of segments (2 points each) drawn as instanced screen-space quads (lines.vert.glsl: no
-// geometry stage), optionally with a colour per segment; or a set of points (the v_s marker).
+// A set of segments (2 points each) drawn as screen-space quads (lines.vert.glsl: no geometry
+// stage), optionally with a colour per segment; or a set of points (the v_s marker). The quads are
+// one non-instanced draw of 6 vertices per segment that fetch their end points from the point
+// buffer seen as a texture buffer: software OpenGL runs its whole vertex pipeline once per instance,
+// so one instance per segment cost more than the lines' pixels.
 class GpuLines {
  public:
   GpuLines();
@@ -75,13 +78,16 @@ class GpuLines {
   void set_colours(const std::vector<glm::vec3>& per_segment);
   bool has_colours() const { return has_colours_; }
   void clear() { count_ = 0; }
-  void draw_segments() const;  // 4 vertices per instance, one instance per segment
+  // Binds the point and colour texture buffers to texture units `unit` and `unit` + 1, and draws
+  // 6 vertices per segment.
+  void draw_segments(GLuint unit) const;
   void draw_points() const;
   GLsizei count() const { return count_; }  // points (2 per segment)
   std::size_t bytes() const { return buffer_.bytes() + colours_.bytes(); }
 
  private:
   GLuint vao_segments_ = 0, vao_points_ = 0;
+  GLuint points_texture_ = 0, colours_texture_ = 0;  // texture buffers over buffer_ and colours_
   GlBuffer buffer_, colours_;
   GLsizei count_ = 0;
   bool has_colours_ = false;

@@ -1,6 +1,7 @@
 #include "viewer/renderer.h"
 
 #include <algorithm>
+#include <string>
 
 #include "viewer/palette.h"
 
@@ -34,8 +35,18 @@ ViewTransform transform_uv(const glm::vec2& lo, const glm::vec2& hi, const Viewp
   return t;
 }
 
-Renderer::Renderer()
-    : lines_({"lines.vert.glsl"}, {}, {"lines.frag.glsl"}), point_({"point.vert.glsl"}, {}, {"point.frag.glsl"}) {}
+Renderer::Renderer() : point_({"point.vert.glsl"}, {}, {"point.frag.glsl"}) {}
+
+GlProgram& Renderer::lines_program(bool hard_edge, bool outline) {
+  const int key = (hard_edge ? 1 : 0) | (outline ? 2 : 0);
+  if (!lines_[key]) {
+    const std::string defines = std::string("#define HCUT_HARD_EDGE ") + (hard_edge ? "1" : "0") +
+                                "\n#define HCUT_OUTLINE " + (outline ? "1" : "0") + "\n";
+    lines_[key] = std::make_unique<GlProgram>(std::vector<const char*>{"lines.vert.glsl"}, std::vector<const char*>{},
+                                              std::vector<const char*>{"lines.frag.glsl"}, defines);
+  }
+  return *lines_[key];
+}
 
 GlProgram& Renderer::mesh_program(const SurfaceStyle& s, bool isolines) {
   const int colour = static_cast<int>(s.color) & 3;
@@ -98,23 +109,33 @@ void Renderer::draw_lines(const ViewTransform& t, const Viewport& vp, const GpuL
   if (lines.count() < 2) return;
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  // Hard-edged opaque lines write their colour as is: blending would only read the target back.
+  if (ls.hard_edge && ls.alpha >= 1.0f) {
+    glDisable(GL_BLEND);
+  } else {
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  }
   glDepthMask(GL_FALSE);  // overlapping line sets blend instead of hiding each other
-  lines_.use();
-  lines_.set("u_mvp", t.projection * t.model_view);
-  lines_.set("u_viewport", glm::vec2(vp.width, vp.height));
-  lines_.set("u_width", ls.width_px * scale_);
-  lines_.set("u_depth_bias", t.orthographic ? 2e-3f : 1e-3f);
-  lines_.set("u_color", glm::vec4(ls.color, ls.alpha));
-  lines_.set("u_hard_edge", ls.hard_edge ? 1 : 0);
-  lines_.set("u_outline", ls.outline_px * scale_);
-  lines_.set("u_per_segment_colour", ls.per_segment && lines.has_colours() ? 1 : 0);
-  lines.draw_segments();
+  GlProgram& prog = lines_program(ls.hard_edge, ls.outline_px > 0.0f);
+  prog.use();
+  prog.set("u_mvp", t.projection * t.model_view);
+  prog.set("u_viewport", glm::vec2(vp.width, vp.height));
+  prog.set("u_width", ls.width_px * scale_);
+  // The quad reaches a quarter pixel beyond the last pixel the fragment shader keeps (the half pixel of
+  // the anti-aliased rim, none for hard edges), so that rasterization never decides an edge pixel.
+  prog.set("u_fringe", ls.hard_edge ? 0.25f : 0.75f);
+  prog.set("u_depth_bias", t.orthographic ? 2e-3f : 1e-3f);
+  prog.set("u_color", glm::vec4(ls.color, ls.alpha));
+  prog.set("u_outline", ls.outline_px * scale_);
+  prog.set("u_per_segment_colour", ls.per_segment && lines.has_colours() ? 1 : 0);
+  prog.set("u_points", 1);  // units 1 and 2: unit 0 stays ImGui's
+  prog.set("u_colours", 2);
+  lines.draw_segments(1);
   glDepthMask(GL_TRUE);
 }
 
-void Renderer::draw_marker(const ViewTransform& t, const GpuLines& point, float size_px) {
+void Renderer::draw_marker(const ViewTransform& t, const GpuLines& point, float size_px, const glm::vec3& fill) {
   if (point.count() == 0) return;
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
@@ -125,6 +146,7 @@ void Renderer::draw_marker(const ViewTransform& t, const GpuLines& point, float 
   point_.set("u_model_view", t.model_view);
   point_.set("u_projection", t.projection);
   point_.set("u_size", size_px * scale_);
+  point_.set("u_fill", fill);
   point_.set("u_depth_bias", 4e-3f);
   point.draw_points();
 }

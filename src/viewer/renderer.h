@@ -48,7 +48,8 @@ class Renderer {
     bool per_segment = false;  // the set's own colours, where it has them
   };
   void draw_lines(const ViewTransform& t, const Viewport& vp, const GpuLines& lines, const LineStyle& style);
-  void draw_marker(const ViewTransform& t, const GpuLines& point, float size_px);
+  void draw_marker(const ViewTransform& t, const GpuLines& point, float size_px,
+                   const glm::vec3& fill = glm::vec3(1.0f));
   float scale() const { return scale_; }
   // Pixel sizes (line widths, marker) are multiplied by this, for 2x-4x screenshots.
   void set_scale(float s) { scale_ = s; }
@@ -58,7 +59,10 @@ class Renderer {
   // compiled on first use.
   GlProgram& mesh_program(const SurfaceStyle& style, bool isolines);
   std::array<std::unique_ptr<GlProgram>, 32> mesh_;
-  GlProgram lines_, point_;  // no geometry stages: they are slow on software OpenGL
+  // The line program specialised for hard edges and an outline, compiled on first use.
+  GlProgram& lines_program(bool hard_edge, bool outline);
+  std::array<std::unique_ptr<GlProgram>, 4> lines_;
+  GlProgram point_;  // no geometry stages: they are slow on software OpenGL
   float scale_ = 1.0f;
 };
 
