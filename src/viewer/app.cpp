@@ -137,6 +137,20 @@ void App::request_source(int source) {
   ui_.source_edit = source;
 }
 
+void App::request_source_search() {
+  if (!scene_ || !scene_->model) return;
+  SourceSearchRequest r;
+  r.scene = scene_;
+  r.candidates = std::clamp(ui_.suggest_candidates, 1, 64);
+  r.methods = ui_.slot_method;
+  r.classes = ui_.locus_classes ? ClassRule::Locus : ClassRule::Paper;
+  r.distances = tree_distances(ui_);
+  job_path_ = scene_->model->path;
+  const std::string what = "suggest v_s: " + std::to_string(r.candidates) + " candidates";
+  job_id_ = worker_.submit(make_source_search_job(std::move(r)));
+  job_status_.started(what);
+}
+
 void App::slot_methods_changed() {
   if (!scene_) return;
   apply_scene(scene_);
@@ -163,6 +177,12 @@ void App::poll_worker() {
 
 void App::apply_scene(std::shared_ptr<const SceneData> scene) {
   const bool new_model = !scene_ || scene->model != scene_->model;
+  // The suggest-v_s table stays while v_s changes on the same model (picking a candidate reruns).
+  if (!new_model && !scene->source_search && scene_->source_search) {
+    auto kept = std::make_shared<SceneData>(*scene);
+    kept->source_search = scene_->source_search;
+    scene = std::move(kept);
+  }
   const bool new_field = !scene_ || scene->field != scene_->field;
   scene_ = std::move(scene);
   if (new_model) {

@@ -63,6 +63,8 @@ class App {
   void save_settings() const;
   void request_open(const std::string& path);
   void request_source(int source);
+  void request_source_search();  // suggest v_s: search_source() in the worker
+  bool run_headless_source_search();
   // After a slot's method changed: upload what the scene has, compute the cuts it lacks.
   void slot_methods_changed();
   void poll_worker();
@@ -104,6 +106,8 @@ class App {
   void hover_tooltip();
   // After a widget: records it when it reaches past the window's right edge (for --ui-report).
   void audit_fit(const char* what);
+  void suggest_source_button();
+  void source_search_panel();
   SceneFacts scene_facts() const;
   void write_ui_report(const std::string& path);
   // Tells where a file was written, with a button that opens its folder.

@@ -49,6 +49,31 @@ bool App::open_and_wait() {
   return true;
 }
 
+// --suggest-source K: the search in the worker (as the panel's button), then its table on stdout.
+bool App::run_headless_source_search() {
+  ui_.suggest_candidates = options_.suggest_source;
+  request_source_search();
+  worker_.wait_idle();
+  std::optional<SceneWorker::Outcome> out = worker_.take();
+  if (!out || !out->error.empty() || !out->value || !out->value->source_search) {
+    const std::string e = out && !out->error.empty() ? out->error : "no result";
+    std::fprintf(stderr, "hcut-view: error: %s: suggest v_s: %s\n", job_path_.c_str(), e.c_str());
+    return false;
+  }
+  apply_scene(out->value);
+  job_status_.finished("done");
+  const SourceSearchResult& r = scene_->source_search->result;
+  std::printf("suggest v_s: %zu candidates:", r.candidates.size());
+  for (CutMethod m : r.methods) std::printf(" l2_%s", cut_method_name(m));
+  std::printf("\n");
+  for (const SourceCandidate& c : r.candidates) {
+    std::printf("candidate %d", c.source);
+    for (double l2 : c.l2) std::printf(" %.6g", l2);
+    std::printf("\n");
+  }
+  return true;
+}
+
 // Loads and computes in the worker, then draws one frame offscreen.
 int App::run_headless() {
   if (!open_and_wait()) return 1;
@@ -62,6 +87,7 @@ int App::run_headless() {
       return 1;
     }
   }
+  if (options_.suggest_source > 0 && !run_headless_source_search()) return 1;
   if (!options_.camera_json.empty()) {
     try {
       std::ifstream in(options_.camera_json);
@@ -163,6 +189,11 @@ int App::run_benchmark_frames() {
   std::printf(
       "benchmark: %s: GPU buffers %.1f MB, %.1f bytes per face (surface, both methods' UV and stretch, lines)\n",
       m.path.c_str(), gpu_->bytes() / 1e6, double(gpu_->bytes()) / std::max(m.n_faces, 1));
+  int class_segments = 0;
+  for (int k = 0; k < kEdgeClassCount; ++k)
+    if (shown_classes[k]) class_segments += gpu_->class_lines(k).count() / 2;
+  std::printf("benchmark: %s: segments per view: %d of the classes shown, %d and %d of the two cuts\n",
+              m.path.c_str(), class_segments, gpu_->cut_lines(0).count() / 2, gpu_->cut_lines(1).count() / 2);
   return 0;
 }
 

@@ -94,6 +94,7 @@ void App::overlay_caption(const ViewCell& v, int index) {
       legend_item(glm::vec3(0.45f, 0.45f, 0.50f), text);  // the lines are near-black: a grey swatch reads
     }
     if (ui_.show_marker && scene_->field && model_load_.show_current_source()) legend_item(glm::vec3(1.0f), "v_s");
+    if (ui_.show_candidates && scene_->source_search) legend_item(palette::kCandidate, "suggested v_s candidates");
   }
   if (selected_edge_) {
     char text[96];

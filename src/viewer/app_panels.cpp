@@ -270,6 +270,7 @@ void App::panel_controls() {
     audit_fit("or click the surface");
     ImGui::Checkbox("compute cuts + parameterizations", &ui_.auto_cuts);
     audit_fit("compute cuts + parameterizations");
+    suggest_source_button();
     // Always the same two rows (placeholders while there is nothing to say), so nothing below moves.
     const FieldDisplay* f = scene_ && model_load_.show_current_source() ? scene_->field.get() : nullptr;
     char line[160];
@@ -304,6 +305,7 @@ void App::panel_controls() {
     }
     ImGui::EndDisabled();
     audit_fit("Cancel");
+    source_search_panel();
   }
 
   if (section("View", true)) {
@@ -829,6 +831,66 @@ bool App::export_cut_mesh() {
     error_from_job_ = false;
     return false;
   }
+}
+
+// "Suggest v_s": the button (K in its right-click menu), on the row of the cuts checkbox where it fits.
+void App::suggest_source_button() {
+  const std::string label = "Suggest v_s (" + std::to_string(ui_.suggest_candidates) + ")";
+  flow(ImGui::CalcTextSize(label.c_str()).x + 2.0f * ImGui::GetStyle().FramePadding.x);
+  ImGui::BeginDisabled(!scene_ || !scene_->model);
+  if (ImGui::Button(label.c_str())) request_source_search();
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip(
+        "runs both views' methods from K candidate sources (farthest-point sampling on the exact geodesic,\n"
+        "square map) and lists their L2 stretch; right-click: K");
+  if (ImGui::BeginPopupContextItem("##suggest_k")) {
+    ImGui::SetNextItemWidth(8.0f * ImGui::GetFontSize());
+    if (ImGui::InputInt("K candidates", &ui_.suggest_candidates, 1, 4))
+      ui_.suggest_candidates = std::clamp(ui_.suggest_candidates, 1, 64);
+    ImGui::EndPopup();
+  }
+  audit_fit("Suggest v_s");
+}
+
+// After a search: its table (a click on a row sets v_s and reruns) and whether the candidates are
+// marked on the surface.
+void App::source_search_panel() {
+  const SourceSearchDisplay* search = scene_ ? scene_->source_search.get() : nullptr;
+  if (!search) return;
+  const SourceSearchResult& r = search->result;
+  ImGui::Checkbox("mark candidates", &ui_.show_candidates);
+  audit_fit("mark candidates");
+  const int columns = 1 + static_cast<int>(r.methods.size());
+  const int current = scene_->field ? scene_->field->source : -1;
+  if (ImGui::BeginTable("candidates", columns, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+    ImGui::TableSetupColumn("v_s");
+    for (CutMethod m : r.methods) ImGui::TableSetupColumn((std::string("L2 ") + cut_method_name(m)).c_str());
+    ImGui::TableHeadersRow();
+    for (std::size_t i = 0; i < r.candidates.size(); ++i) {
+      const SourceCandidate& c = r.candidates[i];
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      char label[32];
+      std::snprintf(label, sizeof label, "%d##cand%zu", c.source, i);
+      if (ImGui::Selectable(label, c.source == current, ImGuiSelectableFlags_SpanAllColumns))
+        request_source(c.source);
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s", c.error.empty() ? "set v_s here and rerun" : ("failed: " + c.error).c_str());
+      for (std::size_t m = 0; m < r.methods.size(); ++m) {
+        ImGui::TableSetColumnIndex(static_cast<int>(m) + 1);
+        const bool best = m < r.best.size() && r.best[m] == static_cast<int>(i);
+        if (m < c.l2.size() && std::isfinite(c.l2[m]))
+          ImGui::Text("%.3f%s", c.l2[m], best ? " *" : "");
+        else
+          ImGui::TextDisabled("failed");
+      }
+    }
+    ImGui::EndTable();
+  }
+  char line[96];
+  std::snprintf(line, sizeof line, "* lowest per method; search %.1f s", search->time_s);
+  text_fitted(line, true);
 }
 
 }  // namespace hcut::view

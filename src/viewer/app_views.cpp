@@ -154,6 +154,8 @@ void App::draw_view(const ViewCell& v, const Viewport& vp) {
   selected.width_px = 3.0f * ui_.line_width + 2.0f;
   selected.outline_px = 1.5f;
   renderer_->draw_lines(t, vp, gpu_->selected_3d(), selected);
+  if (ui_.show_candidates && scene_->source_search)
+    renderer_->draw_marker(t, gpu_->candidates(), 16.0f, palette::kCandidate);
   if (ui_.show_marker && model_load_.show_current_source()) renderer_->draw_marker(t, gpu_->marker(), 14.0f);
 }
 

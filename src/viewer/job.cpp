@@ -6,6 +6,7 @@
 #include "mesh/mesh_io.h"
 #include "mesh/shapes.h"
 #include "pipeline/pipeline.h"
+#include "pipeline/source_search.h"
 
 namespace hcut::view {
 namespace {
@@ -68,6 +69,42 @@ std::shared_ptr<const SceneData> run_compute(const ComputeRequest& request, cons
   progress.report("preparing view", 1.0);
   fill_from_result(model, std::move(result), *scene);
   return scene;
+}
+
+std::shared_ptr<const SceneData> run_source_search(const SourceSearchRequest& request, const Progress& progress) {
+  if (!request.scene || !request.scene->model) throw InputError("suggest v_s: no model loaded");
+  const ModelData& model = *request.scene->model;
+  SourceSearchOptions options;
+  options.candidates = request.candidates;
+  options.jobs = 1;  // the worker is one thread; the GL thread keeps the other core
+  PipelineOptions& p = options.pipeline;
+  auto asked = [&](CutMethod m) { return request.methods[0] == m || request.methods[1] == m; };
+  p.run_gu2002 = asked(CutMethod::Gu2002);
+  p.run_crossing = asked(CutMethod::Crossing);
+  p.run_tree_cotree = asked(CutMethod::TreeCotree);
+  p.run_greedy_basis = asked(CutMethod::GreedyBasis);
+  p.classes = request.classes;
+  p.distances = request.distances;
+  p.param_square = true;
+  p.param_circle = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto search = std::make_shared<SourceSearchDisplay>();
+  search->result = search_source(model.mesh, options, progress);
+  search->time_s = seconds_since(t0);
+  for (const SourceCandidate& c : search->result.candidates) {
+    if (c.source < 0 || c.source >= model.n_vertices)
+      throw AlgorithmError("suggest v_s: candidate " + std::to_string(c.source) + " is not a vertex of the model");
+    search->candidate_position.push_back(model.vertex_position[c.source]);
+  }
+  auto scene = std::make_shared<SceneData>(*request.scene);
+  scene->source_search = std::move(search);
+  return scene;
+}
+
+SceneWorker::Job make_source_search_job(SourceSearchRequest request) {
+  return [request = std::move(request)](const Progress& progress, const SceneWorker::Publish&) {
+    return run_source_search(request, progress);
+  };
 }
 
 SceneWorker::Job make_compute_job(ComputeRequest request) {

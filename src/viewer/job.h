@@ -1,7 +1,8 @@
 // The viewer's one kind of job, run on the worker thread: load a model (or reuse the loaded one),
 // compute the exact geodesic field from v_s and hand it over at once (so isolines show without
 // waiting for the cuts), then run the whole pipeline (the two methods asked for, square and circle) and hand over
-// the full scene. Engine calls only: load_mesh, compute_exact_geodesic, run_pipeline.
+// the full scene. Engine calls only: load_mesh, compute_exact_geodesic, run_pipeline (and
+// search_source for "suggest v_s").
 #pragma once
 
 #include <array>
@@ -33,6 +34,20 @@ using SceneWorker = Worker<SceneData>;
 // Throws hcut::InputError (bad file, v_s out of range), AlgorithmError, Cancelled.
 std::shared_ptr<const SceneData> run_compute(const ComputeRequest& request, const Progress& progress,
                                              const SceneWorker::Publish& publish);
+
+// "Suggest v_s": search_source() on the scene's model with K candidates and the two methods of
+// the request (square map), on the worker thread with its progress and cancellation. The result
+// is the scene as it was with the candidate table added.
+struct SourceSearchRequest {
+  std::shared_ptr<const SceneData> scene;  // must hold a model
+  int candidates = 8;
+  std::array<CutMethod, 2> methods{CutMethod::Gu2002, CutMethod::Crossing};
+  ClassRule classes = ClassRule::Paper;
+  CutDistances distances = CutDistances::Graph;
+};
+// Throws hcut::InputError (no model, or every candidate failed), Cancelled.
+std::shared_ptr<const SceneData> run_source_search(const SourceSearchRequest& request, const Progress& progress);
+SceneWorker::Job make_source_search_job(SourceSearchRequest request);
 
 // Convenience for submit(): a Job that runs run_compute(request).
 SceneWorker::Job make_compute_job(ComputeRequest request);

@@ -17,6 +17,7 @@
 #include "mesh/mesh_io.h"
 #include "param/param_result.h"
 #include "pipeline/pipeline.h"
+#include "pipeline/source_search.h"
 #include "viewer/bvh.h"
 
 namespace hcut::view {
@@ -88,6 +89,13 @@ struct ClassesDisplay {
   int h1_red = -1, h1_rho = -1;
 };
 
+// The "suggest v_s" search (search_source): the candidate table and where the candidates lie.
+struct SourceSearchDisplay {
+  SourceSearchResult result;
+  std::vector<glm::vec3> candidate_position;  // per candidate, its vertex's position
+  double time_s = 0;
+};
+
 // Everything one job produced; parts are null until computed.
 struct SceneData {
   std::shared_ptr<const ModelData> model;
@@ -95,6 +103,7 @@ struct SceneData {
   std::shared_ptr<const ClassesDisplay> classes;
   std::shared_ptr<const MethodDisplay> gu2002, crossing, tree_cotree, greedy_basis;
   std::shared_ptr<const PipelineResult> result;  // kept for export
+  std::shared_ptr<const SourceSearchDisplay> source_search;  // the last suggest-v_s table, kept on a new v_s
   int genus = 0, boundary_loops = 0;
   double pipeline_time_s = 0;
   const MethodDisplay* method(CutMethod m) const {

@@ -12,7 +12,7 @@ void segment_colours(const std::vector<int>& segment, bool cb, std::vector<glm::
 
 SceneGpu::SceneGpu()
     : surface_(std::make_unique<GpuSurface>()), marker_(std::make_unique<GpuLines>()),
-      selected_3d_(std::make_unique<GpuLines>()) {
+      selected_3d_(std::make_unique<GpuLines>()), candidates_(std::make_unique<GpuLines>()) {
   for (auto& l : selected_uv_) l = std::make_unique<GpuLines>();
   for (auto& l : class_lines_) l = std::make_unique<GpuLines>();
   for (auto& l : cut_lines_) l = std::make_unique<GpuLines>();
@@ -25,7 +25,7 @@ SceneGpu::Changes SceneGpu::sync(const SceneData& scene, const std::array<CutMet
   if (scene.model.get() != model_) {
     surface_->set_model(*scene.model);
     model_ = scene.model.get();
-    field_ = classes_ = nullptr;
+    field_ = classes_ = search_ = nullptr;
     methods_ = params_ = {nullptr, nullptr};
     c.model = true;
   }
@@ -46,6 +46,13 @@ SceneGpu::Changes SceneGpu::sync(const SceneData& scene, const std::array<CutMet
         class_lines_[k]->clear();
     }
     classes_ = scene.classes.get();
+  }
+  if (scene.source_search.get() != search_) {
+    if (scene.source_search)
+      candidates_->set(scene.source_search->candidate_position);
+    else
+      candidates_->clear();
+    search_ = scene.source_search.get();
   }
   const bool palette_changed = colour_blind != colour_blind_;
   colour_blind_ = colour_blind;
@@ -109,7 +116,7 @@ void SceneGpu::set_selection(const SceneData& scene, const std::optional<std::ar
 }
 
 std::size_t SceneGpu::bytes() const {
-  std::size_t b = surface_->bytes() + marker_->bytes() + selected_3d_->bytes();
+  std::size_t b = surface_->bytes() + marker_->bytes() + selected_3d_->bytes() + candidates_->bytes();
   for (const auto& l : selected_uv_) b += l->bytes();
   for (const auto& l : class_lines_) b += l->bytes();
   for (int m = 0; m < 2; ++m) b += cut_lines_[m]->bytes() + uv_boundary_[m]->bytes();

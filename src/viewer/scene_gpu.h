@@ -31,6 +31,7 @@ class SceneGpu {
   const GpuLines& cut_lines(int slot) const { return *cut_lines_[slot]; }
   const GpuLines& uv_boundary(int slot) const { return *uv_boundary_[slot]; }  // coloured by cut segment
   const GpuLines& marker() const { return *marker_; }
+  const GpuLines& candidates() const { return *candidates_; }  // the suggest-v_s candidates (points)
   // The selected cut edge (input vertex indices) on the surface and its copies on both slots' UV
   // boundaries; none: cleared. Call after sync() (the shape and slots of the last sync).
   void set_selection(const SceneData& scene, const std::optional<std::array<int, 2>>& edge);
@@ -43,12 +44,13 @@ class SceneGpu {
   std::unique_ptr<GpuSurface> surface_;
   std::array<std::unique_ptr<GpuLines>, 4> class_lines_;
   std::array<std::unique_ptr<GpuLines>, 2> cut_lines_, uv_boundary_;
-  std::unique_ptr<GpuLines> marker_, selected_3d_;
+  std::unique_ptr<GpuLines> marker_, selected_3d_, candidates_;
   std::array<std::unique_ptr<GpuLines>, 2> selected_uv_;
   std::array<CutMethod, 2> slots_{CutMethod::Gu2002, CutMethod::Crossing};
   const void* model_ = nullptr;
   const void* field_ = nullptr;
   const void* classes_ = nullptr;
+  const void* search_ = nullptr;
   std::array<const void*, 2> methods_{nullptr, nullptr}, params_{nullptr, nullptr};
   bool circle_ = false, colour_blind_ = false;
   std::vector<glm::vec3> scratch_;

@@ -30,6 +30,8 @@ struct UiState {
   std::array<bool, 2> show_cut{true, true};  // the user's choice; drawn only where the cut exists and is in view
   float line_width = 3.0f;
   bool show_marker = true;
+  bool show_candidates = true;  // the suggest-v_s candidates' markers
+  int suggest_candidates = 8;   // K of suggest v_s
   bool show_help = false;
   bool show_browser = false;
   bool show_panel = true;             // the sidebar (P); hidden, the views take the whole window

@@ -37,7 +37,7 @@ const char* view_usage() {
          "                 [--classes-rule paper|locus] [--distances graph|exact]\n"
          "                 [--palette paper|colour-blind] [--checker N]\n"
          "                 [--export-report OUT.png]\n"
-         "                 [--export-obj CUT.obj]\n"
+         "                 [--export-obj CUT.obj] [--suggest-source K]\n"
          "                 [--benchmark-frames N] [--benchmark-pick] [--ui-report OUT.json]\n"
          "       hcut-view --version\n";
 }
@@ -175,6 +175,10 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
       if (o.ui_report.empty()) throw UsageError("--ui-report: empty file name");
     } else if (a == "--benchmark-pick") {
       o.benchmark_pick = true;
+    } else if (a == "--suggest-source") {
+      o.suggest_source = to_int(value(), a);
+      if (o.suggest_source < 1 || o.suggest_source > 64)
+        throw UsageError("--suggest-source: expected K candidates, 1 <= K <= 64");
     } else if (a.size() > 1 && a[0] == '-') {
       throw UsageError("unknown option '" + a + "'");
     } else {

@@ -64,6 +64,13 @@ hcut_viewer_headless_test(viewer_headless_layout_uv_pair ${HCUT_SHARED_MODELS_DI
                           --source 0 --method compare --view uv --ui)
 hcut_viewer_headless_test(viewer_headless_layout_grid ${HCUT_SHARED_MODELS_DIR}/eight.off 1280x800 layout4
                           --source 0 --method compare --view 3d+uv --ui)
+# Suggest v_s: the search runs in the worker and its candidates are marked on the surface (and a
+# picture without the search has none of their markers: the check can fail).
+hcut_viewer_headless_test(viewer_headless_suggest_source ${HCUT_SHARED_MODELS_DIR}/eight.off 1280x800 candidates
+                          --source 0 --method compare --suggest-source 8)
+hcut_viewer_headless_test(viewer_headless_no_candidates ${HCUT_SHARED_MODELS_DIR}/eight.off 1280x800 candidates
+                          --source 0 --method compare)
+set_tests_properties(viewer_headless_no_candidates PROPERTIES WILL_FAIL TRUE)
 # The export report: four views in the PNG, and the JSON's numbers equal to hcut cut --json's.
 find_program(HCUT_PYTHON3 python3)
 if(HCUT_PYTHON3 AND EXISTS ${HCUT_SHARED_MODELS_DIR}/eight.off)

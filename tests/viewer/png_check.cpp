@@ -7,12 +7,15 @@
 // views:   rectangles of views (x,y,w,h,3d|uv): each holds a model wholly inside it, a 3D one at Fit's size.
 // classes: blue and red edge-class lines are drawn, and nowhere blended into a purple that no legend
 //          has (where the sets overlap each keeps its colour).
+// candidates: the suggest-v_s candidates are marked: at least two separate discs of their colour.
 // Exit 0 when the picture passes, 1 with a message otherwise.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -222,11 +225,43 @@ int check_classes(const Image& im) {
   if (blend > 0) return fail("blue and red lines blend into a colour the legend does not have");
   return 0;
 }
+// Discs of the candidates' colour: 4-connected blobs of at least 8 such pixels.
+int check_candidates(const Image& im) {
+  std::vector<int> seen(static_cast<std::size_t>(im.w) * im.h, 0);
+  auto is_candidate = [&](int x, int y) { return near(im.at(x, y), palette::kCandidate, 0.06f); };
+  int discs = 0;
+  long pixels = 0;
+  for (int y = 0; y < im.h; ++y)
+    for (int x = 0; x < im.w; ++x) {
+      if (seen[y * im.w + x] || !is_candidate(x, y)) continue;
+      std::vector<std::pair<int, int>> stack{{x, y}};
+      seen[y * im.w + x] = 1;
+      int size = 0;
+      while (!stack.empty()) {
+        const auto [px, py] = stack.back();
+        stack.pop_back();
+        ++size;
+        const int nx[4] = {px - 1, px + 1, px, px}, ny[4] = {py, py, py - 1, py + 1};
+        for (int k = 0; k < 4; ++k) {
+          if (nx[k] < 0 || ny[k] < 0 || nx[k] >= im.w || ny[k] >= im.h) continue;
+          int& s = seen[ny[k] * im.w + nx[k]];
+          if (s || !is_candidate(nx[k], ny[k])) continue;
+          s = 1;
+          stack.emplace_back(nx[k], ny[k]);
+        }
+      }
+      pixels += size;
+      if (size >= 8) ++discs;
+    }
+  std::printf("png_check: candidates: %d discs, %ld pixels of the candidates' colour\n", discs, pixels);
+  if (discs < 2) return fail("fewer than two suggest-v_s candidates are marked");
+  return 0;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 4 || (argc > 4 && std::string(argv[3]) != "views")) {
-    std::fprintf(stderr, "usage: png_check FILE WxH field|compare|compare-trees|uv|classes | views x,y,w,h,3d|uv...\n");
+    std::fprintf(stderr, "usage: png_check FILE WxH field|compare|compare-trees|uv|classes|candidates | views x,y,w,h,3d|uv...\n");
     return 2;
   }
   int w = 0, h = 0;
@@ -243,6 +278,7 @@ int main(int argc, char** argv) {
                  : mode == "compare-trees" ? check_compare_trees(im)
                  : mode == "uv"            ? check_uv(im)
                  : mode == "classes"       ? check_classes(im)
+                 : mode == "candidates"    ? check_candidates(im)
                  : mode == "views"         ? check_views(im, argc, argv)
                                            : fail("unknown mode");
   stbi_image_free(im.px);

@@ -13,6 +13,7 @@
 # MODE layoutN: screenshot with the sidebar (--ui) and its --ui-report: N views, all right of the
 #   sidebar, one stretch scale, and in the PNG each view's model wholly inside it (png_check views).
 # MODE classes: png_check classes (blue and red class lines never blend).
+# MODE candidates: png_check candidates (suggest-v_s markers); with --suggest-source, also its table on stdout.
 # MODEL missing on disk: the viewer's built-in model is used (no mesh argument), with a message.
 set(mesh_arg)
 if(MODE STREQUAL "bad")
@@ -56,6 +57,14 @@ if(MODE STREQUAL "bad")
 endif()
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "hcut-view exited with '${rc}'\n${out}${err}")
+endif()
+if(MODE STREQUAL "candidates" AND ARGS MATCHES "--suggest-source")
+  # The table on stdout: one row per candidate with a finite square L2 per method.
+  string(REGEX MATCHALL "candidate [0-9]+ [0-9.e+-]+ [0-9.e+-]+\n" rows "${out}")
+  list(LENGTH rows n_rows)
+  if(NOT out MATCHES "suggest v_s: 8 candidates: l2_gu2002 l2_crossing" OR NOT n_rows EQUAL 8)
+    message(FATAL_ERROR "suggest v_s: expected a table of 8 candidates with two L2 each:\n${out}${err}")
+  endif()
 endif()
 if(MODE STREQUAL "obj")
   file(STRINGS ${OUT}.obj v_lines REGEX "^v ")
