@@ -12,7 +12,8 @@ add_library(hcut_viewer_core STATIC camera.cpp camera_pair.cpp bvh.cpp worker.cp
             shortcuts.cpp ui_state.cpp control_availability.cpp job_status.cpp output_path.cpp text_fit.cpp
             help_content.cpp panel_layout.cpp file_browser.cpp view_layout.cpp cut_segments.cpp viewer_settings.cpp)
 target_include_directories(hcut_viewer_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(hcut_viewer_core PUBLIC glm::glm hcut_mesh Threads::Threads)
+# hcut_pipeline: the options check sizes and names as the engine does (valid_geometry_image_size).
+target_link_libraries(hcut_viewer_core PUBLIC glm::glm hcut_mesh hcut_pipeline Threads::Threads)
 
 # The worker's one kind of job (load, field, pipeline) and the scene it builds, still GL-free: the
 # cancellation test runs the viewer's Worker with this very job.

@@ -151,6 +151,18 @@ void App::request_source_search() {
   job_status_.started(what);
 }
 
+void App::request_geometry_image() {
+  if (!scene_ || !scene_->result) return;
+  GeometryImageRequest r;
+  r.scene = scene_;
+  r.size = ui_.geometry_image_size;
+  r.methods = ui_.slot_method;
+  job_path_ = scene_->model->path;
+  const std::string what = "geometry image " + std::to_string(r.size) + " x " + std::to_string(r.size);
+  job_id_ = worker_.submit(make_geometry_image_job(std::move(r)));
+  job_status_.started(what);
+}
+
 void App::slot_methods_changed() {
   if (!scene_) return;
   apply_scene(scene_);

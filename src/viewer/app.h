@@ -65,6 +65,9 @@ class App {
   void request_source(int source);
   void request_source_search();  // suggest v_s: search_source() in the worker
   bool run_headless_source_search();
+  void request_geometry_image();  // the slots' geometry images in the worker
+  bool run_headless_geometry_image();
+  void geometry_image_window(bool fill);
   // After a slot's method changed: upload what the scene has, compute the cuts it lacks.
   void slot_methods_changed();
   void poll_worker();

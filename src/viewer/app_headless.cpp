@@ -74,6 +74,31 @@ bool App::run_headless_source_search() {
   return true;
 }
 
+// --geometry-image N: the slots' geometry images in the worker (as the window's Compute button).
+bool App::run_headless_geometry_image() {
+  ui_.geometry_image_size = options_.geometry_image;
+  if (!scene_->result) {
+    std::fprintf(stderr, "hcut-view: error: %s: --geometry-image needs the cuts (--method or --view uv)\n",
+                 job_path_.c_str());
+    return false;
+  }
+  request_geometry_image();
+  worker_.wait_idle();
+  std::optional<SceneWorker::Outcome> out = worker_.take();
+  if (!out || !out->error.empty() || !out->value || !out->value->geometry_image) {
+    const std::string e = out && !out->error.empty() ? out->error : "no result";
+    std::fprintf(stderr, "hcut-view: error: %s: geometry image: %s\n", job_path_.c_str(), e.c_str());
+    return false;
+  }
+  apply_scene(out->value);
+  job_status_.finished("done");
+  const GeometryImageDisplay& g = *scene_->geometry_image;
+  for (int slot = 0; slot < 2; ++slot)
+    std::printf("geometry image: %s: %d x %d%s\n", cut_method_name(g.methods[slot]), g.size, g.size,
+                g.rgb[slot].empty() ? " (no square map)" : "");
+  return true;
+}
+
 // Loads and computes in the worker, then draws one frame offscreen.
 int App::run_headless() {
   if (!open_and_wait()) return 1;
@@ -88,6 +113,7 @@ int App::run_headless() {
     }
   }
   if (options_.suggest_source > 0 && !run_headless_source_search()) return 1;
+  if (options_.geometry_image > 0 && !run_headless_geometry_image()) return 1;
   if (!options_.camera_json.empty()) {
     try {
       std::ifstream in(options_.camera_json);

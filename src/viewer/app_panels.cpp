@@ -73,8 +73,10 @@ void App::build_ui(bool with_panels, float scale) {
         panel_controls();
     }
     if (ui_.show_help) panel_help();
+    if (ui_.show_geometry_image) geometry_image_window(false);
     if (auto chosen = browser_.draw(&ui_.show_browser)) request_open(*chosen);
   }
+  if (options_.geometry_image > 0 && options_.headless()) geometry_image_window(true);
   if (!offscreen_frame_) {
     notice_overlay();
     hover_tooltip();
@@ -434,6 +436,9 @@ void App::panel_controls() {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("the side-by-side views share one camera (L)");
     flow(button_w("Help"));
     if (ImGui::Button("Help")) ui_.show_help = !ui_.show_help;
+    flow(button_w("GIM"));
+    if (ImGui::Button("GIM")) ui_.show_geometry_image = !ui_.show_geometry_image;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("geometry images: the square maps resampled on an N x N grid");
     flow(button_w("<<"));
     if (ImGui::Button("<<")) ui_.sidebar_collapsed = true;
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("collapse the sidebar (Tab); the views take its room");
@@ -891,6 +896,66 @@ void App::source_search_panel() {
   char line[96];
   std::snprintf(line, sizeof line, "* lowest per method; search %.1f s", search->time_s);
   text_fitted(line, true);
+}
+
+// The geometry images of the two slots' methods side by side, N selectable; `fill`: the window covers
+// the whole display (the headless --geometry-image picture).
+void App::geometry_image_window(bool fill) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  if (fill) {
+    ImGui::SetNextWindowPos(ImVec2(0, 0));
+    ImGui::SetNextWindowSize(display);
+    ImGui::SetNextWindowBgAlpha(1.0f);
+  } else {
+    const PanelLayout layout = panel_layout(display.x, display.y);
+    ImGui::SetNextWindowPos(ImVec2(layout.panel.right() + 8.0f, 8.0f), ImGuiCond_Appearing);
+    ImGui::SetNextWindowSize(ImVec2(std::min(720.0f, display.x - layout.panel.right() - 16.0f),
+                                    std::min(440.0f, display.y - 16.0f)),
+                             ImGuiCond_Appearing);
+  }
+  const ImGuiWindowFlags flags = fill ? ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize : 0;
+  if (!ImGui::Begin("Geometry image", fill ? nullptr : &ui_.show_geometry_image, flags)) {
+    ImGui::End();
+    return;
+  }
+  static const int kSizes[] = {65, 129, 257, 513, 1025};
+  static const char* kSizeNames[] = {"65", "129", "257", "513", "1025"};
+  int current = 2;
+  for (int i = 0; i < 5; ++i)
+    if (kSizes[i] == ui_.geometry_image_size) current = i;
+  ImGui::SetNextItemWidth(6.0f * ImGui::GetFontSize());
+  if (ImGui::Combo("N", &current, kSizeNames, 5)) ui_.geometry_image_size = kSizes[current];
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!scene_ || !scene_->result);
+  if (ImGui::Button("Compute")) request_geometry_image();
+  ImGui::EndDisabled();
+  const GeometryImageDisplay* g = scene_ ? scene_->geometry_image.get() : nullptr;
+  ImGui::SameLine();
+  if (!scene_ || !scene_->result)
+    ImGui::TextDisabled("no cut yet");
+  else if (!g)
+    ImGui::TextDisabled("not computed for this v_s");
+  else
+    ImGui::TextDisabled("%d x %d; colour = position in the bounding box (RGB = xyz)", g->size, g->size);
+  if (g) {
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const float line = ImGui::GetTextLineHeightWithSpacing();
+    const float side = std::max(16.0f, std::min(0.5f * avail.x - ImGui::GetStyle().ItemSpacing.x, avail.y - line));
+    for (int slot = 0; slot < 2; ++slot) {
+      if (slot == 1) ImGui::SameLine();
+      ImGui::BeginGroup();
+      ImGui::Text("%s", cut_method_name(g->methods[slot]));
+      const GLuint tex = gpu_->geometry_image(slot);
+      if (tex)
+        // Row j of the texture is v = j / (N - 1): v upwards on the screen.
+        ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(tex)), ImVec2(side, side), ImVec2(0, 1),
+                     ImVec2(1, 0));
+      else
+        ImGui::TextDisabled("no square map");
+      ImGui::EndGroup();
+    }
+  }
+  ImGui::End();
 }
 
 }  // namespace hcut::view

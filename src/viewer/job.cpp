@@ -1,10 +1,14 @@
 #include "viewer/job.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <stdexcept>
 
 #include "geodesic/exact_geodesic.h"
 #include "mesh/mesh_io.h"
 #include "mesh/shapes.h"
+#include "pipeline/geometry_image.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/source_search.h"
 
@@ -104,6 +108,53 @@ std::shared_ptr<const SceneData> run_source_search(const SourceSearchRequest& re
 SceneWorker::Job make_source_search_job(SourceSearchRequest request) {
   return [request = std::move(request)](const Progress& progress, const SceneWorker::Publish&) {
     return run_source_search(request, progress);
+  };
+}
+
+std::shared_ptr<const SceneData> run_geometry_image(const GeometryImageRequest& request, const Progress& progress) {
+  if (!request.scene || !request.scene->result) throw InputError("geometry image: no cut computed yet");
+  if (!valid_geometry_image_size(request.size))
+    throw std::invalid_argument("geometry image: size " + std::to_string(request.size) +
+                                " is not 2^k + 1 between 65 and 1025");
+  const PipelineResult& r = *request.scene->result;
+  auto gim = std::make_shared<GeometryImageDisplay>();
+  gim->size = request.size;
+  gim->methods = request.methods;
+  const std::size_t n = static_cast<std::size_t>(request.size);
+  bool any = false;
+  for (int slot = 0; slot < 2; ++slot) {
+    progress.report("geometry image", 0.5 * slot);
+    const MethodResult* m = r.method(request.methods[slot]);
+    if (!m || !m->square) continue;
+    if (slot == 1 && request.methods[1] == request.methods[0]) {
+      gim->rgb[1] = gim->rgb[0];
+      continue;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    GeometryImageOptions options;
+    options.size = request.size;
+    const GeometryImage g = make_geometry_image(r.mesh, m->disk, *m->square, options);
+    progress.poll();
+    std::vector<uint8_t>& rgb = gim->rgb[slot];
+    rgb.resize(n * n * 3);
+    for (std::size_t i = 0; i < n * n; ++i)
+      for (int k = 0; k < 3; ++k) {
+        const double extent = g.box_max[k] - g.box_min[k];
+        const double t = extent > 0 ? (g.position[i][k] - g.box_min[k]) / extent : 0.5;
+        rgb[3 * i + k] = static_cast<uint8_t>(std::lround(255.0 * std::clamp(t, 0.0, 1.0)));
+      }
+    gim->time_s[slot] = seconds_since(t0);
+    any = true;
+  }
+  if (!any) throw InputError("geometry image: neither method has a square map");
+  auto scene = std::make_shared<SceneData>(*request.scene);
+  scene->geometry_image = std::move(gim);
+  return scene;
+}
+
+SceneWorker::Job make_geometry_image_job(GeometryImageRequest request) {
+  return [request = std::move(request)](const Progress& progress, const SceneWorker::Publish&) {
+    return run_geometry_image(request, progress);
   };
 }
 

@@ -2,7 +2,7 @@
 // compute the exact geodesic field from v_s and hand it over at once (so isolines show without
 // waiting for the cuts), then run the whole pipeline (the two methods asked for, square and circle) and hand over
 // the full scene. Engine calls only: load_mesh, compute_exact_geodesic, run_pipeline (and
-// search_source for "suggest v_s").
+// search_source for "suggest v_s", make_geometry_image for the geometry images).
 #pragma once
 
 #include <array>
@@ -48,6 +48,19 @@ struct SourceSearchRequest {
 // Throws hcut::InputError (no model, or every candidate failed), Cancelled.
 std::shared_ptr<const SceneData> run_source_search(const SourceSearchRequest& request, const Progress& progress);
 SceneWorker::Job make_source_search_job(SourceSearchRequest request);
+
+// The geometry images of the scene's square maps for two methods, at N x N (make_geometry_image on
+// the pipeline result's mesh, disk and square map), on the worker thread. The result is the scene
+// with the images added.
+struct GeometryImageRequest {
+  std::shared_ptr<const SceneData> scene;  // must hold a pipeline result
+  int size = 257;                          // 2^k + 1, 65..1025
+  std::array<CutMethod, 2> methods{CutMethod::Gu2002, CutMethod::Crossing};
+};
+// Throws InputError (no result, or neither method has a square map), std::invalid_argument (bad
+// size), AlgorithmError, Cancelled.
+std::shared_ptr<const SceneData> run_geometry_image(const GeometryImageRequest& request, const Progress& progress);
+SceneWorker::Job make_geometry_image_job(GeometryImageRequest request);
 
 // Convenience for submit(): a Job that runs run_compute(request).
 SceneWorker::Job make_compute_job(ComputeRequest request);

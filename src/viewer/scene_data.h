@@ -96,6 +96,15 @@ struct SourceSearchDisplay {
   double time_s = 0;
 };
 
+// The geometry images (geometry_image.h) of the two slots' methods: the square map resampled on an
+// N x N grid, positions normalized to the samples' bounding box as 8-bit RGB for display.
+struct GeometryImageDisplay {
+  int size = 0;  // N
+  std::array<CutMethod, 2> methods{CutMethod::Gu2002, CutMethod::Crossing};
+  std::array<std::vector<uint8_t>, 2> rgb;  // per slot: N * N * 3, row j = v = j / (N - 1); empty: no square map
+  std::array<double, 2> time_s{0.0, 0.0};
+};
+
 // Everything one job produced; parts are null until computed.
 struct SceneData {
   std::shared_ptr<const ModelData> model;
@@ -104,6 +113,7 @@ struct SceneData {
   std::shared_ptr<const MethodDisplay> gu2002, crossing, tree_cotree, greedy_basis;
   std::shared_ptr<const PipelineResult> result;  // kept for export
   std::shared_ptr<const SourceSearchDisplay> source_search;  // the last suggest-v_s table, kept on a new v_s
+  std::shared_ptr<const GeometryImageDisplay> geometry_image;  // of this scene's maps (dropped on a new v_s)
   int genus = 0, boundary_loops = 0;
   double pipeline_time_s = 0;
   const MethodDisplay* method(CutMethod m) const {

@@ -19,6 +19,11 @@ SceneGpu::SceneGpu()
   for (auto& l : uv_boundary_) l = std::make_unique<GpuLines>();
 }
 
+SceneGpu::~SceneGpu() {
+  for (GLuint t : gim_texture_)
+    if (t) glDeleteTextures(1, &t);
+}
+
 SceneGpu::Changes SceneGpu::sync(const SceneData& scene, const std::array<CutMethod, 2>& slots, bool circle,
                                  bool colour_blind) {
   Changes c;
@@ -53,6 +58,28 @@ SceneGpu::Changes SceneGpu::sync(const SceneData& scene, const std::array<CutMet
     else
       candidates_->clear();
     search_ = scene.source_search.get();
+  }
+  if (scene.geometry_image.get() != gim_) {
+    const GeometryImageDisplay* g = scene.geometry_image.get();
+    for (int m = 0; m < 2; ++m) {
+      if (!g || g->rgb[m].empty()) {
+        if (gim_texture_[m]) glDeleteTextures(1, &gim_texture_[m]);
+        gim_texture_[m] = 0;
+        continue;
+      }
+      if (!gim_texture_[m]) glGenTextures(1, &gim_texture_[m]);
+      glBindTexture(GL_TEXTURE_2D, gim_texture_[m]);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, g->size, g->size, 0, GL_RGB, GL_UNSIGNED_BYTE, g->rgb[m].data());
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+      // Nearest: each sample shows as a square, as in the image file.
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    gim_ = g;
   }
   const bool palette_changed = colour_blind != colour_blind_;
   colour_blind_ = colour_blind;

@@ -17,6 +17,9 @@ namespace hcut::view {
 class SceneGpu {
  public:
   SceneGpu();
+  ~SceneGpu();
+  SceneGpu(const SceneGpu&) = delete;
+  SceneGpu& operator=(const SceneGpu&) = delete;
   struct Changes {
     bool model = false;  // a new model (cameras refit)
     bool field = false;  // a new field (or none)
@@ -32,6 +35,8 @@ class SceneGpu {
   const GpuLines& uv_boundary(int slot) const { return *uv_boundary_[slot]; }  // coloured by cut segment
   const GpuLines& marker() const { return *marker_; }
   const GpuLines& candidates() const { return *candidates_; }  // the suggest-v_s candidates (points)
+  // The slot's geometry image as a 2D texture (0: none); row j of the texture is v = j / (N - 1).
+  GLuint geometry_image(int slot) const { return gim_texture_[slot]; }
   // The selected cut edge (input vertex indices) on the surface and its copies on both slots' UV
   // boundaries; none: cleared. Call after sync() (the shape and slots of the last sync).
   void set_selection(const SceneData& scene, const std::optional<std::array<int, 2>>& edge);
@@ -51,6 +56,8 @@ class SceneGpu {
   const void* field_ = nullptr;
   const void* classes_ = nullptr;
   const void* search_ = nullptr;
+  const void* gim_ = nullptr;
+  std::array<GLuint, 2> gim_texture_{0, 0};
   std::array<const void*, 2> methods_{nullptr, nullptr}, params_{nullptr, nullptr};
   bool circle_ = false, colour_blind_ = false;
   std::vector<glm::vec3> scratch_;

@@ -32,6 +32,8 @@ struct UiState {
   bool show_marker = true;
   bool show_candidates = true;  // the suggest-v_s candidates' markers
   int suggest_candidates = 8;   // K of suggest v_s
+  bool show_geometry_image = false;  // the geometry-image window
+  int geometry_image_size = 257;     // its N (2^k + 1, 65..1025)
   bool show_help = false;
   bool show_browser = false;
   bool show_panel = true;             // the sidebar (P); hidden, the views take the whole window

@@ -1,5 +1,7 @@
 #include "viewer/view_options.h"
 
+#include "pipeline/geometry_image.h"
+
 #include <charconv>
 
 namespace hcut::view {
@@ -37,7 +39,7 @@ const char* view_usage() {
          "                 [--classes-rule paper|locus] [--distances graph|exact]\n"
          "                 [--palette paper|colour-blind] [--checker N]\n"
          "                 [--export-report OUT.png]\n"
-         "                 [--export-obj CUT.obj] [--suggest-source K]\n"
+         "                 [--export-obj CUT.obj] [--suggest-source K] [--geometry-image N]\n"
          "                 [--benchmark-frames N] [--benchmark-pick] [--ui-report OUT.json]\n"
          "       hcut-view --version\n";
 }
@@ -175,6 +177,11 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
       if (o.ui_report.empty()) throw UsageError("--ui-report: empty file name");
     } else if (a == "--benchmark-pick") {
       o.benchmark_pick = true;
+    } else if (a == "--geometry-image") {
+      o.geometry_image = to_int(value(), a);
+      if (!valid_geometry_image_size(o.geometry_image))
+        throw UsageError("--geometry-image: N must be 2^k + 1 between 65 and 1025 (got " +
+                         std::to_string(o.geometry_image) + ")");
     } else if (a == "--suggest-source") {
       o.suggest_source = to_int(value(), a);
       if (o.suggest_source < 1 || o.suggest_source > 64)

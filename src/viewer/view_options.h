@@ -7,6 +7,7 @@
 // --camera CAM.json, --colour plain|distance|checker|stretch, --classes (draw the edge classes),
 //   --classes-rule paper|locus (which detector the crossing method uses),
 // --wireframe, --export-obj CUT.obj, --benchmark-frames N (orbit N frames and print fps), --benchmark-pick,
+// --geometry-image N (headless: the picture shows the two methods' geometry images),
 // --suggest-source K (headless: the suggest-v_s search, its candidates marked and its table printed),
 // --ui-report OUT.json (with --screenshot --ui: the panel's rectangle, scroll range, info boxes and
 // the controls that do not fit its width).
@@ -56,6 +57,7 @@ struct ViewOptions {
   int benchmark_frames = 0;     // headless fps measurement while orbiting
   bool benchmark_pick = false;  // headless click-to-isolines measurement
   int suggest_source = 0;       // headless: run "suggest v_s" with K candidates, mark them, print the table
+  int geometry_image = 0;       // headless: the picture is the geometry-image window at N x N (needs cuts)
   std::string ui_report;        // headless: also write the panel's layout facts (JSON) for the tests
   bool help = false;
 

@@ -71,6 +71,13 @@ hcut_viewer_headless_test(viewer_headless_suggest_source ${HCUT_SHARED_MODELS_DI
 hcut_viewer_headless_test(viewer_headless_no_candidates ${HCUT_SHARED_MODELS_DIR}/eight.off 1280x800 candidates
                           --source 0 --method compare)
 set_tests_properties(viewer_headless_no_candidates PROPERTIES WILL_FAIL TRUE)
+# The geometry images of both methods in their window (png_check gim: two filled squares; the 3D
+# views without it fail the check).
+hcut_viewer_headless_test(viewer_headless_geometry_image ${HCUT_SHARED_MODELS_DIR}/eight.off 1000x560 gim
+                          --source 0 --method compare --geometry-image 129)
+hcut_viewer_headless_test(viewer_headless_no_geometry_image ${HCUT_SHARED_MODELS_DIR}/eight.off 1000x560 gim
+                          --source 0 --method compare)
+set_tests_properties(viewer_headless_no_geometry_image PROPERTIES WILL_FAIL TRUE)
 # The export report: four views in the PNG, and the JSON's numbers equal to hcut cut --json's.
 find_program(HCUT_PYTHON3 python3)
 if(HCUT_PYTHON3 AND EXISTS ${HCUT_SHARED_MODELS_DIR}/eight.off)

@@ -8,6 +8,8 @@
 // classes: blue and red edge-class lines are drawn, and nowhere blended into a purple that no legend
 //          has (where the sets overlap each keeps its colour).
 // candidates: the suggest-v_s candidates are marked: at least two separate discs of their colour.
+// gim: the geometry-image picture: each half shows one filled square image (side >= 80% of what the
+//      half leaves below the window's controls) without background pixels inside it.
 // Exit 0 when the picture passes, 1 with a message otherwise.
 #include <algorithm>
 #include <cmath>
@@ -257,11 +259,73 @@ int check_candidates(const Image& im) {
   if (discs < 2) return fail("fewer than two suggest-v_s candidates are marked");
   return 0;
 }
+// The half [x0, x1) below row `top`: its most common colour is the background; the bounding box of
+// the other pixels is the image, which must be a filled square.
+int check_gim_half(const Image& im, int x0, int x1, int top, const char* name) {
+  auto key = [&](int x, int y) {
+    const unsigned char* p = im.px + 4 * (static_cast<std::size_t>(y) * im.w + x);
+    return (p[0] << 16) | (p[1] << 8) | p[2];
+  };
+  std::vector<std::pair<int, int>> counts;  // colour, pixels (few distinct colours dominate)
+  std::vector<int> keys;
+  keys.reserve(static_cast<std::size_t>(x1 - x0) * (im.h - top));
+  for (int y = top; y < im.h; ++y)
+    for (int x = x0; x < x1; ++x) keys.push_back(key(x, y));
+  std::sort(keys.begin(), keys.end());
+  int bg = keys.empty() ? 0 : keys[0], best = 0;
+  for (std::size_t i = 0; i < keys.size();) {
+    std::size_t j = i;
+    while (j < keys.size() && keys[j] == keys[i]) ++j;
+    if (static_cast<int>(j - i) > best) best = static_cast<int>(j - i), bg = keys[i];
+    i = j;
+  }
+  const glm::vec3 bgc(((bg >> 16) & 255) / 255.0f, ((bg >> 8) & 255) / 255.0f, (bg & 255) / 255.0f);
+  auto is_bg = [&](int x, int y) { return near(im.at(x, y), bgc, 3.0f / 255.0f); };
+  // The image's rows: the longest run of rows mostly drawn (text rows are mostly background).
+  int run_start = -1, by0 = -1, by1 = -2;
+  for (int y = top; y <= im.h; ++y) {
+    int drawn = 0;
+    if (y < im.h)
+      for (int x = x0; x < x1; ++x) drawn += is_bg(x, y) ? 0 : 1;
+    const bool full = y < im.h && drawn * 2 >= (x1 - x0);
+    if (full && run_start < 0) run_start = y;
+    if (!full && run_start >= 0) {
+      if (y - run_start > by1 - by0 + 1) by0 = run_start, by1 = y - 1;
+      run_start = -1;
+    }
+  }
+  if (by0 < 0) return fail(std::string(name) + ": no image drawn");
+  int bx0 = x1, bx1 = -1;
+  for (int y = by0; y <= by1; ++y)
+    for (int x = x0; x < x1; ++x)
+      if (!is_bg(x, y)) bx0 = std::min(bx0, x), bx1 = std::max(bx1, x);
+  const int w = bx1 - bx0 + 1, h = by1 - by0 + 1;
+  long holes = 0;
+  for (int y = by0; y <= by1; ++y)
+    for (int x = bx0; x <= bx1; ++x)
+      if (is_bg(x, y)) ++holes;
+  const int room = std::min(x1 - x0, im.h - top);
+  std::printf("png_check: gim %s: image %dx%d at (%d, %d), %ld background pixels inside, room %d\n", name, w, h,
+              bx0, by0, holes, room);
+  if (std::abs(w - h) > std::max(w, h) / 25) return fail(std::string(name) + ": the drawn region is not a square");
+  if (std::max(w, h) < room * 4 / 5) return fail(std::string(name) + ": the image is smaller than 80% of its room");
+  if (holes > long(w) * h / 200) return fail(std::string(name) + ": the square is not filled");
+  return 0;
+}
+
+int check_gim(const Image& im) {
+  // Below the title bar, size choice and the method's name; inside the window's border.
+  const int top = 60, border = 4;
+  Image inner = im;
+  inner.h = im.h - border;
+  if (check_gim_half(inner, border, im.w / 2, top, "left")) return 1;
+  return check_gim_half(inner, im.w / 2, im.w - border, top, "right");
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 4 || (argc > 4 && std::string(argv[3]) != "views")) {
-    std::fprintf(stderr, "usage: png_check FILE WxH field|compare|compare-trees|uv|classes|candidates | views x,y,w,h,3d|uv...\n");
+    std::fprintf(stderr, "usage: png_check FILE WxH field|compare|compare-trees|uv|classes|candidates|gim | views x,y,w,h,3d|uv...\n");
     return 2;
   }
   int w = 0, h = 0;
@@ -279,6 +343,7 @@ int main(int argc, char** argv) {
                  : mode == "uv"            ? check_uv(im)
                  : mode == "classes"       ? check_classes(im)
                  : mode == "candidates"    ? check_candidates(im)
+                 : mode == "gim"           ? check_gim(im)
                  : mode == "views"         ? check_views(im, argc, argv)
                                            : fail("unknown mode");
   stbi_image_free(im.px);

@@ -13,6 +13,7 @@
 # MODE layoutN: screenshot with the sidebar (--ui) and its --ui-report: N views, all right of the
 #   sidebar, one stretch scale, and in the PNG each view's model wholly inside it (png_check views).
 # MODE classes: png_check classes (blue and red class lines never blend).
+# MODE gim: png_check gim (the geometry-image window: two filled squares).
 # MODE candidates: png_check candidates (suggest-v_s markers); with --suggest-source, also its table on stdout.
 # MODEL missing on disk: the viewer's built-in model is used (no mesh argument), with a message.
 set(mesh_arg)

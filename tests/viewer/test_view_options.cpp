@@ -107,3 +107,15 @@ TEST(ViewOptions, DistancesSetThePanelsTree) {
   EXPECT_EQ(tree_distances(initial_ui_state(parse_view_options({"--distances", "graph"}))), hcut::CutDistances::Graph);
   EXPECT_EQ(tree_distances(initial_ui_state(parse_view_options({}))), hcut::CutDistances::Graph);
 }
+
+TEST(ViewOptions, SuggestSourceAndGeometryImage) {
+  const ViewOptions o =
+      parse_view_options({"m.off", "--suggest-source", "5", "--geometry-image", "513", "--screenshot", "o.png"});
+  EXPECT_EQ(o.suggest_source, 5);
+  EXPECT_EQ(o.geometry_image, 513);
+  EXPECT_THROW(parse_view_options({"--suggest-source", "0"}), UsageError);
+  EXPECT_THROW(parse_view_options({"--suggest-source", "65"}), UsageError);
+  EXPECT_THROW(parse_view_options({"--geometry-image", "100"}), UsageError);   // not 2^k + 1
+  EXPECT_THROW(parse_view_options({"--geometry-image", "33"}), UsageError);    // below 65
+  EXPECT_THROW(parse_view_options({"--geometry-image", "2049"}), UsageError);  // above 1025
+}
