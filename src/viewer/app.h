@@ -86,7 +86,15 @@ class App {
   float shared_stretch_top() const;
   SurfaceStyle view_style(const ViewCell& v) const;
   void draw_views(int fb_w, int fb_h, float px_scale);
-  void draw_view(const ViewCell& v, const Viewport& vp);
+  // What of a view to draw: all of it; the part two side-by-side 3D views may share (clear, surface,
+  // classes); or the rest (the slot's cut, the selection, markers) over it.
+  enum class ViewPart { All, Shared, Own };
+  void draw_view(const ViewCell& v, const Viewport& vp, ViewPart part = ViewPart::All);
+  // The second of two side-by-side 3D views would draw the same surface and classes as the first
+  // (same size, camera, style): it copies them instead (the frame's largest cost on software GL).
+  bool second_view_copies_first(const Viewport& vp0, const Viewport& vp1) const;
+  bool cut_shown(const ViewCell& v) const;
+  bool second_view_copied_ = false;  // in the last draw_views (the frame benchmark reports it)
   static Viewport to_viewport(const Rect& r, int fb_h, float px_scale);
   // Offscreen frame: views plus overlays (and the panels when with_panels), width x height pixels at
   // `scale` (pixel sizes and fonts scaled); leaves the pixels in rgba (top row first).

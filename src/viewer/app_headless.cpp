@@ -206,9 +206,9 @@ int App::run_benchmark_frames() {
     glFinish();
     const double s = ms_since(t0) / 1000.0, cpu = process_cpu_s() - cpu0;
     std::printf(
-        "benchmark: %s: %d faces, %dx%d, %d views, %s: %d frames orbiting in %.3f s: %.2f fps (%.1f ms/frame, "
+        "benchmark: %s: %d faces, %dx%d, %d views%s, %s: %d frames orbiting in %.3f s: %.2f fps (%.1f ms/frame, "
         "%.1f ms CPU/frame)\n",
-        m.path.c_str(), m.n_faces, fb_w, fb_h, layout_.count, cfg.name, options_.benchmark_frames, s,
+        m.path.c_str(), m.n_faces, fb_w, fb_h, layout_.count, second_view_copied_ ? " (the second copies the first's surface)" : "", cfg.name, options_.benchmark_frames, s,
         options_.benchmark_frames / s, 1000.0 * s / options_.benchmark_frames,
         1000.0 * cpu / options_.benchmark_frames);
   }

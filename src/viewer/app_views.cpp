@@ -90,8 +90,14 @@ Viewport App::to_viewport(const Rect& r, int fb_h, float s) {
   return Viewport{x, fb_h - (y + h), w, h};
 }
 
-void App::draw_view(const ViewCell& v, const Viewport& vp) {
-  renderer_->begin_view(vp, palette::kBackground);
+// Whether the view shows its slot's cut (and what the classes' colours depend on).
+bool App::cut_shown(const ViewCell& v) const {
+  const ControlAvailability avail = control_availability(ui_, scene_facts());
+  return v.slot >= 0 && shown_value(ui_.show_cut[v.slot], avail.cut[v.slot]) && gpu_->cut_lines(v.slot).count() > 0;
+}
+
+void App::draw_view(const ViewCell& v, const Viewport& vp, ViewPart part) {
+  if (part != ViewPart::Own) renderer_->begin_view(vp, palette::kBackground);
   if (!scene_ || !scene_->model) return;
   const int slot = v.slot >= 0 ? v.slot : 0;
   const SurfaceStyle style = view_style(v);
@@ -119,26 +125,29 @@ void App::draw_view(const ViewCell& v, const Viewport& vp) {
   }
   const int camera = shows_both_slots(ui_.layout) ? slot : 0;
   const ViewTransform t = transform_3d(cameras_.camera(camera), vp);
-  renderer_->draw_surface(t, vp, surface, slot, style);
   const ControlAvailability avail = control_availability(ui_, scene_facts());
-  const bool cut_shown =
-      v.slot >= 0 && shown_value(ui_.show_cut[v.slot], avail.cut[v.slot]) && gpu_->cut_lines(v.slot).count() > 0;
-  // Classes thin, under the cut; Ê paler when a cut is shown too (the paper's yellow is also the
-  // original's cut). Ê and Ẽ first, then the raw detections (green, blue) narrower on top.
-  static constexpr int kOrder[4] = {kYellow, kRed, kBlue, kGreen};
+  const bool shows_cut = cut_shown(v);
   bool any_class = false;
-  for (int k : kOrder) {
-    if (!ui_.show_class[k] || !avail.classes.enabled) continue;
-    any_class = true;
-    Renderer::LineStyle ls;
-    ls.color = (k == kYellow && cut_shown && !cb) ? palette::kPaleYellow : palette::class_colour(k, cb);
-    ls.width_px = k == kRed ? 0.8f * ui_.line_width : k == kYellow ? 0.65f * ui_.line_width : 0.45f * ui_.line_width;
-    // Hard-edged, so that where sets overlap each keeps its colour instead of blending into one the
-    // legend does not have.
-    ls.hard_edge = true;
-    renderer_->draw_lines(t, vp, gpu_->class_lines(k), ls);
+  for (int k = 0; k < 4; ++k) any_class |= ui_.show_class[k] && avail.classes.enabled;
+  if (part != ViewPart::Own) {
+    renderer_->draw_surface(t, vp, surface, slot, style);
+    // Classes thin, under the cut; Ê paler when a cut is shown too (the paper's yellow is also the
+    // original's cut). Ê and Ẽ first, then the raw detections (green, blue) narrower on top.
+    static constexpr int kOrder[4] = {kYellow, kRed, kBlue, kGreen};
+    for (int k : kOrder) {
+      if (!ui_.show_class[k] || !avail.classes.enabled) continue;
+      Renderer::LineStyle ls;
+      ls.color = (k == kYellow && shows_cut && !cb) ? palette::kPaleYellow : palette::class_colour(k, cb);
+      ls.width_px =
+          k == kRed ? 0.8f * ui_.line_width : k == kYellow ? 0.65f * ui_.line_width : 0.45f * ui_.line_width;
+      // Hard-edged, so that where sets overlap each keeps its colour instead of blending into one the
+      // legend does not have.
+      ls.hard_edge = true;
+      renderer_->draw_lines(t, vp, gpu_->class_lines(k), ls);
+    }
   }
-  if (cut_shown) {
+  if (part == ViewPart::Shared) return;
+  if (shows_cut) {
     // The cut: a thick line with a dark rim (a tube), in its method's colour, or by segment where
     // the UV map is beside it (the same colours as the map's boundary).
     Renderer::LineStyle ls;
@@ -159,11 +168,44 @@ void App::draw_view(const ViewCell& v, const Viewport& vp) {
   if (ui_.show_marker && model_load_.show_current_source()) renderer_->draw_marker(t, gpu_->marker(), 14.0f);
 }
 
+bool App::second_view_copies_first(const Viewport& vp0, const Viewport& vp1) const {
+  if (layout_.count != 2 || !scene_ || !scene_->model || !gpu_) return false;
+  const ViewCell& a = layout_.views[0];
+  const ViewCell& b = layout_.views[1];
+  if (a.uv || b.uv || a.slot < 0 || b.slot < 0) return false;
+  if (vp0.width != vp1.width || vp0.height != vp1.height) return false;
+  // Per-slot colourings (UVs, stretch) differ between the two views.
+  const SurfaceStyle sa = view_style(a);
+  if (!(sa == view_style(b)) || sa.color == ColorMode::Checkerboard || sa.color == ColorMode::Stretch) return false;
+  // Ê's colour depends on whether the view shows its cut.
+  if (ui_.show_class[kYellow] && cut_shown(a) != cut_shown(b)) return false;
+  const int ca = shows_both_slots(ui_.layout) ? a.slot : 0, cb = shows_both_slots(ui_.layout) ? b.slot : 0;
+  const ViewTransform ta = transform_3d(cameras_.camera(ca), vp0), tb = transform_3d(cameras_.camera(cb), vp1);
+  return ta.model_view == tb.model_view && ta.projection == tb.projection && ta.orthographic == tb.orthographic;
+}
+
 void App::draw_views(int fb_w, int fb_h, float px_scale) {
   renderer_->set_scale(px_scale);
   renderer_->begin_view(Viewport{0, 0, fb_w, fb_h}, kSeparator);
-  for (int i = 0; i < layout_.count; ++i)
-    draw_view(layout_.views[i], to_viewport(layout_.views[i].area, fb_h, px_scale));
+  const Viewport vp0 = layout_.count > 0 ? to_viewport(layout_.views[0].area, fb_h, px_scale) : Viewport{};
+  const Viewport vp1 = layout_.count > 1 ? to_viewport(layout_.views[1].area, fb_h, px_scale) : Viewport{};
+  second_view_copied_ = second_view_copies_first(vp0, vp1);
+  if (second_view_copied_) {
+    // The shared part once, copied (colour and depth, so the second view's own lines and markers
+    // are hidden where its surface hides them), then each view's own part.
+    draw_view(layout_.views[0], vp0, ViewPart::Shared);
+    glDisable(GL_SCISSOR_TEST);  // the blit's destination is scissored too
+    glBlitFramebuffer(vp0.x, vp0.y, vp0.x + vp0.width, vp0.y + vp0.height, vp1.x, vp1.y, vp1.x + vp1.width,
+                      vp1.y + vp1.height, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    glEnable(GL_SCISSOR_TEST);
+    draw_view(layout_.views[0], vp0, ViewPart::Own);
+    glViewport(vp1.x, vp1.y, vp1.width, vp1.height);
+    glScissor(vp1.x, vp1.y, vp1.width, vp1.height);
+    draw_view(layout_.views[1], vp1, ViewPart::Own);
+  } else {
+    for (int i = 0; i < layout_.count; ++i)
+      draw_view(layout_.views[i], to_viewport(layout_.views[i].area, fb_h, px_scale));
+  }
   glDisable(GL_SCISSOR_TEST);
   glViewport(0, 0, fb_w, fb_h);
   glBindVertexArray(0);

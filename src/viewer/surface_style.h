@@ -21,6 +21,7 @@ struct SurfaceStyle {
   float stretch_max = 2.0f;
   bool uv_layout = false;  // draw at the UV coordinates (2D view), unlit
   int cull = 0;            // a closed surface in 3D: 1 cull GL_BACK, -1 GL_FRONT (faces wind inward), 0 none
+  bool operator==(const SurfaceStyle&) const = default;
 };
 
 }  // namespace hcut::view
