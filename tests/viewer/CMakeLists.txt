@@ -11,6 +11,9 @@ hcut_add_test(test_viewer
   LABELS viewer
   SLOW Picking.NearestOfSeveralLayersAndAgreesWithBruteForce)
 
+# The suggest-v_s and geometry-image jobs (engine calls, no GL).
+hcut_add_test(test_viewer_jobs SOURCES test_jobs.cpp LIBS hcut_viewer_jobs LABELS viewer)
+
 add_executable(png_check png_check.cpp)
 target_link_libraries(png_check PRIVATE hcut_viewer_core)
 
