@@ -208,7 +208,8 @@ int App::run_benchmark_frames() {
     std::printf(
         "benchmark: %s: %d faces, %dx%d, %d views%s, %s: %d frames orbiting in %.3f s: %.2f fps (%.1f ms/frame, "
         "%.1f ms CPU/frame)\n",
-        m.path.c_str(), m.n_faces, fb_w, fb_h, layout_.count, second_view_copied_ ? " (the second copies the first's surface)" : "", cfg.name, options_.benchmark_frames, s,
+        m.path.c_str(), m.n_faces, fb_w, fb_h, layout_.count,
+        second_view_copied_ ? " (the second copies the first's surface)" : "", cfg.name, options_.benchmark_frames, s,
         options_.benchmark_frames / s, 1000.0 * s / options_.benchmark_frames,
         1000.0 * cpu / options_.benchmark_frames);
   }
@@ -218,8 +219,8 @@ int App::run_benchmark_frames() {
   int class_segments = 0;
   for (int k = 0; k < kEdgeClassCount; ++k)
     if (shown_classes[k]) class_segments += gpu_->class_lines(k).count() / 2;
-  std::printf("benchmark: %s: segments per view: %d of the classes shown, %d and %d of the two cuts\n",
-              m.path.c_str(), class_segments, gpu_->cut_lines(0).count() / 2, gpu_->cut_lines(1).count() / 2);
+  std::printf("benchmark: %s: segments per view: %d of the classes shown, %d and %d of the two cuts\n", m.path.c_str(),
+              class_segments, gpu_->cut_lines(0).count() / 2, gpu_->cut_lines(1).count() / 2);
   return 0;
 }
 

@@ -878,8 +878,7 @@ void App::source_search_panel() {
       ImGui::TableSetColumnIndex(0);
       char label[32];
       std::snprintf(label, sizeof label, "%d##cand%zu", c.source, i);
-      if (ImGui::Selectable(label, c.source == current, ImGuiSelectableFlags_SpanAllColumns))
-        request_source(c.source);
+      if (ImGui::Selectable(label, c.source == current, ImGuiSelectableFlags_SpanAllColumns)) request_source(c.source);
       if (ImGui::IsItemHovered())
         ImGui::SetTooltip("%s", c.error.empty() ? "set v_s here and rerun" : ("failed: " + c.error).c_str());
       for (std::size_t m = 0; m < r.methods.size(); ++m) {
@@ -909,9 +908,9 @@ void App::geometry_image_window(bool fill) {
   } else {
     const PanelLayout layout = panel_layout(display.x, display.y);
     ImGui::SetNextWindowPos(ImVec2(layout.panel.right() + 8.0f, 8.0f), ImGuiCond_Appearing);
-    ImGui::SetNextWindowSize(ImVec2(std::min(720.0f, display.x - layout.panel.right() - 16.0f),
-                                    std::min(440.0f, display.y - 16.0f)),
-                             ImGuiCond_Appearing);
+    ImGui::SetNextWindowSize(
+        ImVec2(std::min(720.0f, display.x - layout.panel.right() - 16.0f), std::min(440.0f, display.y - 16.0f)),
+        ImGuiCond_Appearing);
   }
   const ImGuiWindowFlags flags = fill ? ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize : 0;
   if (!ImGui::Begin("Geometry image", fill ? nullptr : &ui_.show_geometry_image, flags)) {

@@ -138,8 +138,7 @@ void App::draw_view(const ViewCell& v, const Viewport& vp, ViewPart part) {
       if (!ui_.show_class[k] || !avail.classes.enabled) continue;
       Renderer::LineStyle ls;
       ls.color = (k == kYellow && shows_cut && !cb) ? palette::kPaleYellow : palette::class_colour(k, cb);
-      ls.width_px =
-          k == kRed ? 0.8f * ui_.line_width : k == kYellow ? 0.65f * ui_.line_width : 0.45f * ui_.line_width;
+      ls.width_px = k == kRed ? 0.8f * ui_.line_width : k == kYellow ? 0.65f * ui_.line_width : 0.45f * ui_.line_width;
       // Hard-edged, so that where sets overlap each keeps its colour instead of blending into one the
       // legend does not have.
       ls.hard_edge = true;

@@ -36,7 +36,7 @@ inline constexpr const char* cut_colour_name(CutMethod m) {
 }
 inline constexpr glm::vec3 kUVBoundary{0.95f, 0.10f, 0.10f};
 inline constexpr glm::vec3 kCandidate{1.00f, 0.50f, 0.00f};  // the suggest-v_s candidates' markers (orange)
-inline constexpr glm::vec3 kOutline{0.04f, 0.04f, 0.05f};  // the dark rim of a cut line
+inline constexpr glm::vec3 kOutline{0.04f, 0.04f, 0.05f};    // the dark rim of a cut line
 
 // The colour-blind-safe alternative (Okabe & Ito 2008, "Color Universal Design"): classes and cuts in
 // hues that stay apart under protanopia, deuteranopia and tritanopia; no cut shares a class's colour.

@@ -111,8 +111,8 @@ struct SceneData {
   std::shared_ptr<const FieldDisplay> field;
   std::shared_ptr<const ClassesDisplay> classes;
   std::shared_ptr<const MethodDisplay> gu2002, crossing, tree_cotree, greedy_basis;
-  std::shared_ptr<const PipelineResult> result;  // kept for export
-  std::shared_ptr<const SourceSearchDisplay> source_search;  // the last suggest-v_s table, kept on a new v_s
+  std::shared_ptr<const PipelineResult> result;                // kept for export
+  std::shared_ptr<const SourceSearchDisplay> source_search;    // the last suggest-v_s table, kept on a new v_s
   std::shared_ptr<const GeometryImageDisplay> geometry_image;  // of this scene's maps (dropped on a new v_s)
   int genus = 0, boundary_loops = 0;
   double pipeline_time_s = 0;

@@ -30,8 +30,8 @@ struct UiState {
   std::array<bool, 2> show_cut{true, true};  // the user's choice; drawn only where the cut exists and is in view
   float line_width = 3.0f;
   bool show_marker = true;
-  bool show_candidates = true;  // the suggest-v_s candidates' markers
-  int suggest_candidates = 8;   // K of suggest v_s
+  bool show_candidates = true;       // the suggest-v_s candidates' markers
+  int suggest_candidates = 8;        // K of suggest v_s
   bool show_geometry_image = false;  // the geometry-image window
   int geometry_image_size = 257;     // its N (2^k + 1, 65..1025)
   bool show_help = false;

@@ -305,8 +305,8 @@ int check_gim_half(const Image& im, int x0, int x1, int top, const char* name) {
     for (int x = bx0; x <= bx1; ++x)
       if (is_bg(x, y)) ++holes;
   const int room = std::min(x1 - x0, im.h - top);
-  std::printf("png_check: gim %s: image %dx%d at (%d, %d), %ld background pixels inside, room %d\n", name, w, h,
-              bx0, by0, holes, room);
+  std::printf("png_check: gim %s: image %dx%d at (%d, %d), %ld background pixels inside, room %d\n", name, w, h, bx0,
+              by0, holes, room);
   if (std::abs(w - h) > std::max(w, h) / 25) return fail(std::string(name) + ": the drawn region is not a square");
   if (std::max(w, h) < room * 4 / 5) return fail(std::string(name) + ": the image is smaller than 80% of its room");
   if (holes > long(w) * h / 200) return fail(std::string(name) + ": the square is not filled");
@@ -325,7 +325,9 @@ int check_gim(const Image& im) {
 
 int main(int argc, char** argv) {
   if (argc < 4 || (argc > 4 && std::string(argv[3]) != "views")) {
-    std::fprintf(stderr, "usage: png_check FILE WxH field|compare|compare-trees|uv|classes|candidates|gim | views x,y,w,h,3d|uv...\n");
+    std::fprintf(
+        stderr,
+        "usage: png_check FILE WxH field|compare|compare-trees|uv|classes|candidates|gim | views x,y,w,h,3d|uv...\n");
     return 2;
   }
   int w = 0, h = 0;
