@@ -45,6 +45,7 @@ int run_geodesic(int argc, char** argv) {
   const int source = args.get_int("--source", -1);
   const std::string out = args.get("--out");
   ExactGeodesicOptions options;
+  options.keep_field = false;  // only the vertex distances are written
   if (args.has("--approximate")) {
     options.merge_tolerance = args.get_double("--approximate", 0);
     if (!(options.merge_tolerance > 0) || !std::isfinite(options.merge_tolerance))
@@ -81,7 +82,7 @@ int run_geodesic(int argc, char** argv) {
     JsonWriter json;
     json.begin_object()
         .field("source", source)
-        .field("windows", static_cast<long long>(field.windows.size()))
+        .field("windows", static_cast<long long>(field.window_count()))
         .field("max_distance", max_distance)
         .field("time_s", seconds)
         .end_object();

@@ -5,6 +5,7 @@
 
 #include "cut/homology_rank.h"
 #include "cut/prune_dangling.h"
+#include "geodesic/edge_summary.h"
 #include "mesh/errors.h"
 
 namespace hcut {
@@ -58,41 +59,6 @@ void finish(const MeshConnectivity& mesh, EdgeClasses& c, const std::vector<uint
   }
 }
 
-// What the windows of one edge say (see classify_edges): mask bit k set when some window's
-// edge_p == nb[k]; count[j] = the number of windows with face_p == fs[j].
-struct WindowScan {
-  unsigned mask;
-  int count[3];
-};
-
-#if defined(__GNUC__) || defined(__clang__)
-// Four lanes at once (GCC / Clang vector extensions, SSE2 or NEON): the loop has no branch but
-// its exit, and is the inner loop of the whole classification.
-typedef int Int4 __attribute__((vector_size(16)));
-inline WindowScan scan_windows(const Window* w, const Window* end, const int nb[4], const int fs[3]) {
-  const Int4 nbv = {nb[0], nb[1], nb[2], nb[3]}, fsv = {fs[0], fs[1], fs[2], fs[2]};
-  Int4 hit = {0, 0, 0, 0}, cnt = {0, 0, 0, 0};
-  for (; w != end; ++w) {
-    const int ep = w->edge_p, fp = w->face_p;
-    const Int4 epv = {ep, ep, ep, ep}, fpv = {fp, fp, fp, fp};
-    hit |= epv == nbv;  // lanes are 0 or -1
-    cnt -= fpv == fsv;
-  }
-  const Int4 bits = hit & Int4{1, 2, 4, 8};
-  return {unsigned(bits[0] | bits[1] | bits[2] | bits[3]), {cnt[0], cnt[1], cnt[2]}};
-}
-#else
-inline WindowScan scan_windows(const Window* w, const Window* end, const int nb[4], const int fs[3]) {
-  WindowScan r{0, {0, 0, 0}};
-  for (; w != end; ++w) {
-    const int ep = w->edge_p, fp = w->face_p;
-    r.mask |=
-        unsigned(ep == nb[0]) | unsigned(ep == nb[1]) << 1 | unsigned(ep == nb[2]) << 2 | unsigned(ep == nb[3]) << 3;
-    for (int j = 0; j < 3; ++j) r.count[j] += fp == fs[j];
-  }
-  return r;
-}
-#endif
 
 }  // namespace
 
@@ -117,36 +83,40 @@ EdgeClasses classify_edges(const MeshConnectivity& mesh, const GeodesicField& fi
   EdgeClasses c;
   c.green.assign(ne, 0);
   c.blue.assign(ne, 0);
-  // One pass over the windows, reading only face_p and edge_p. For each edge e:
+  // One pass over the edges' summaries (edge_summary.h: computed here from the windows, which it
+  // reads only for face_p and edge_p, or as the engine wrote them when it kept no windows). For
+  // each edge e:
   //  - green: some window came through face f0 and some through f1 (face_p == -1, emitted from a
   //    vertex, counts for neither);
   //  - fed[e]: bit k set when a window on e has edge_p == the k-th of e's four face neighbours
   //    (the two other edges of f0 in face order after e, then of f1), i.e. that edge's window went
-  //    on across the shared face onto e. Missing neighbours are -2, which no edge_p equals;
+  //    on across the shared face onto e;
   //  - side[e]: 1 (2) when every window with a face came through f0 (f1) only: e may be blue.
   std::vector<uint8_t> fed_side(2 * static_cast<std::size_t>(ne));
   uint8_t *const fed = fed_side.data(), *const side = fed + ne;
+  const bool kept = field.windows_kept;
+  if (!kept && field.edge_summary.size() != static_cast<std::size_t>(ne))
+    throw std::invalid_argument("classify_edges: the field has neither windows nor edge summaries");
   const Window* const windows = field.windows.data();
   const uint32_t* const begin = field.edge_begin.data();
   for (int e = 0; e < ne; ++e) {
-    int f[2], nb[4];
+    EdgeNeighbours nb;
     for (int s = 0; s < 2; ++s) {
       const int h = 2 * e + s;
-      f[s] = mesh.face(h);
-      nb[2 * s] = nb[2 * s + 1] = -2;
-      if (f[s] < 0) continue;
-      nb[2 * s] = mesh.next(h) >> 1, nb[2 * s + 1] = mesh.prev_in_face(h) >> 1;
+      nb.face[s] = mesh.face(h);
+      nb.edge[2 * s] = nb.edge[2 * s + 1] = -2;
+      if (nb.face[s] < 0) continue;
+      nb.edge[2 * s] = mesh.next(h) >> 1, nb.edge[2 * s + 1] = mesh.prev_in_face(h) >> 1;
     }
-    const int fs[3] = {f[0], f[1], -1};
-    const Window *w = windows + begin[e], *end = windows + begin[e + 1];
-    const WindowScan r = scan_windows(w, end, nb, fs);
-    fed[e] = static_cast<uint8_t>(r.mask);
+    const EdgeSummary r =
+        kept ? summarize_edge_windows(windows + begin[e], windows + begin[e + 1], nb) : field.edge_summary[e];
+    fed[e] = r.fed;
     // Boundary edges are never green or blue (there f0 or f1 is -1, like the vertex windows'
-    // face_p: the counts mean nothing). On an interior edge f0 != f1 >= 0, so the three counts are
-    // of disjoint sets, and a window with another face makes their sum fall short.
-    if (f[0] < 0 || f[1] < 0) continue;
-    const bool from0 = r.count[0] > 0, from1 = r.count[1] > 0;
-    const bool foreign = r.count[0] + r.count[1] + r.count[2] != static_cast<int>(end - w);
+    // face_p: the face bits mean nothing). On an interior edge f0 != f1 >= 0, and a window with
+    // another face (faces bit 2) keeps e from being blue.
+    if (nb.face[0] < 0 || nb.face[1] < 0) continue;
+    const bool from0 = (r.faces & 1) != 0, from1 = (r.faces & 2) != 0;
+    const bool foreign = (r.faces & 4) != 0;
     c.green[e] = from0 && from1;
     side[e] = (from0 != from1 && !foreign) ? (from0 ? 1 : 2) : 0;
   }

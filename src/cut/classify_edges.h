@@ -21,7 +21,9 @@ struct ClassifyOptions {
   bool compute_homology = true;  // fill h1_red and h1_rho (else they stay -1)
 };
 
-// Preconditions: triangle mesh; field computed on this mesh (field.n_edges() == mesh.n_edges()).
+// Preconditions: triangle mesh; field computed on this mesh (field.n_edges() == mesh.n_edges()),
+// with its windows or without them (keep_field = false: the edge summaries are read instead, with
+// the same result).
 // Throws std::invalid_argument when the field does not belong to the mesh, InputError when a face
 // is not a triangle.
 EdgeClasses classify_edges(const Mesh& mesh, const GeodesicField& field, const ClassifyOptions& options = {});

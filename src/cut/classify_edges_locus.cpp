@@ -426,6 +426,8 @@ EdgeClasses classify_edges_locus(const Mesh& mesh, const MeshConnectivity& a, co
                                  const LocusOptions& options) {
   if (field.n_edges() != mesh.n_edges() || a.n_edges != static_cast<int>(mesh.n_edges()))
     throw std::invalid_argument("classify_edges_locus: the geodesic field was not computed on this mesh");
+  if (!field.windows_kept)
+    throw std::invalid_argument("classify_edges_locus: needs the whole window field (computed with keep_field = true)");
   if (!(options.angle_threshold > 0 && options.angle_threshold < std::numbers::pi))
     throw std::invalid_argument("classify_edges_locus: angle_threshold must be in (0, pi)");
   // The paper's green edges first (and the blue flags, which the locus rule does not use).

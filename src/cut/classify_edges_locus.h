@@ -52,8 +52,8 @@ struct LocusOptions {
   ClassifyOptions classify;                                 // homology on/off
 };
 
-// Preconditions as classify_edges (std::invalid_argument when the field is not this mesh's, or a
-// threshold outside (0, π)). Windows whose parent cannot be found (none on the shared models) have
+// Preconditions as classify_edges, but with the windows (std::invalid_argument when the field is not
+// this mesh's, was computed with keep_field = false, or a threshold outside (0, π)). Windows whose parent cannot be found (none on the shared models) have
 // no class and are judged by the angle alone; on a surface with boundary the class of paths through
 // boundary pseudo-sources is known as well, but only closed surfaces get the h1 = 2g guarantee.
 EdgeClasses classify_edges_locus(const Mesh& mesh, const GeodesicField& field, const LocusOptions& options = {});

@@ -1,5 +1,6 @@
 // compute_exact_geodesic (exact_geodesic.h): the mesh's geometry (detail/mesh_geometry.h), the
-// propagation (detail/propagator.h), the field (detail/field_assembly.h).
+// propagation (detail/propagator.h), the field (detail/field_assembly.h) or, with keep_field =
+// false, the per-edge summaries written during the propagation (edge_finalization.cpp).
 //
 // Layout: windows live in a pool of fixed blocks with a sorted list per edge
 // (detail/window_store.h); a bucket queue of (key, id, version) entries (bucket_queue.h) orders
@@ -58,9 +59,18 @@ GeodesicField compute_exact_geodesic(const Mesh& mesh, const MeshConnectivity& c
   prop.run(source, st);
   const auto t2 = Clock::now();
   std::size_t field_bytes = 0;
-  GeodesicField field = assemble_field(g, prop.store(), prop.result(), source, &field_bytes);
+  GeodesicField field;
+  if (opts.keep_field) {
+    field = assemble_field(g, prop.store(), prop.result(), source, &field_bytes);
+    st.total_peak_bytes = std::max(st.peak_bytes, st.peak_bytes - prop.store().pool_bytes() + field_bytes);
+  } else {
+    // The summaries are already counted in the propagation's peak; the field adds its per-vertex
+    // and per-edge arrays.
+    field = prop.summary_field(source);
+    st.total_peak_bytes = st.peak_bytes + field.vertex_distance.capacity() * 8 + field.edge_length.capacity() * 8 +
+                          field.edge_vertex.capacity() * 4 + field.edge_begin.capacity() * 4;
+  }
   const auto t3 = Clock::now();
-  st.total_peak_bytes = std::max(st.peak_bytes, st.peak_bytes - prop.store().pool_bytes() + field_bytes);
   st.geometry_seconds = std::chrono::duration<double>(t1 - t0).count();
   st.propagation_seconds = std::chrono::duration<double>(t2 - t1).count();
   st.field_seconds = std::chrono::duration<double>(t3 - t2).count();

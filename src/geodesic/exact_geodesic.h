@@ -60,6 +60,14 @@ struct ExactGeodesicOptions {
   // built, so the pool and the field never exist whole at once. 0: automatic (8 from 65,536 edges
   // on, else 1).
   int pool_groups = 0;
+  // true: the whole window field (GeodesicField::windows). false: no windows are kept; instead each
+  // edge's summary (GeodesicField::edge_summary, geodesic/edge_summary.h: what the paper's edge
+  // classes and both peelings read) is written as soon as the edge is final -- every distance on it
+  // lies below the queue's smallest key, so no later window can change it -- and its windows go
+  // back to the pool, so memory follows the wavefront instead of the field. Vertex distances and
+  // summaries are those of the whole field's, bit for bit (tests/geodesic). In the approximate
+  // algorithm (merge_tolerance > 0) edges are summarized only at the end.
+  bool keep_field = true;
 };
 
 // Statistics of one run (also useful for the benchmark).
@@ -69,7 +77,8 @@ struct ExactGeodesicStats {
   long long windows_pruned = 0;      // windows or children discarded by the vertex filter
   long long pseudo_sources = 0;      // vertex emissions
   long long windows_merged = 0;      // merges of the approximate algorithm (merge_tolerance > 0)
-  std::size_t peak_windows = 0;      // most windows alive at once
+  std::size_t peak_windows = 0;      // most windows alive at once (in the pool)
+  long long edges_finalized_early = 0;  // keep_field = false: edges summarized before the queue ran empty
   std::size_t peak_bytes = 0;        // peak bytes of the propagation: window pool + queue + arrays
   // Peak bytes of the whole computation: the propagation's, or, while the field is built and the
   // pool freed group by group, what is left of the pool plus the field so far (the field alone

@@ -13,7 +13,8 @@ namespace {
 
 class Assembler {
  public:
-  Assembler(const Geometry& g, WindowStore& store, const PropagationResult& r) : g_(g), store_(store), r_(r) {}
+  Assembler(const Geometry& g, WindowStore& store, const PropagationResult& r)
+      : g_(g), store_(store), r_(r), edges_(g, store, r) {}
 
   // The field: each edge's surviving windows in order along it, with the radial windows of its
   // endpoints merged in (edge_windows). Each edge's list is already in order along the edge, but
@@ -66,8 +67,7 @@ class Assembler {
         for (int id = store_.head(e); id >= 0 && m < n; id = store_.win(id).next) k[m++] = uint32_t(id);
         if (m != n) throw AlgorithmError("geodesic: window list of edge " + std::to_string(e) + " is inconsistent");
         f.edge_begin[e] = static_cast<uint32_t>(f.windows.size());
-        edge_windows(e, k, n, f.windows);
-        close_gaps(f.windows.data() + f.edge_begin[e], f.windows.size() - f.edge_begin[e], g_.len[e]);
+        edges_.append(e, k, n, f.windows);
       }
       // The most this step held: the pool not yet freed, the field so far (as written: the
       // reserve's untouched tail is never faulted in), this group's ids.
@@ -82,137 +82,144 @@ class Assembler {
   }
 
  private:
-  // Appends edge e's windows to `out` in order: the pool windows `keys[0..n)` (sorted by b0) and
-  // the radial windows of its endpoints. The radial window of an endpoint v that emitted at
-  // distance s is the path along the edge, s + |x - v|; it takes a part of the edge where it is
-  // shorter than the window there by more than kBetterTol, and the gaps no window covers (where the
-  // along-edge paths are shortest: the pruning filter drops windows beaten by them).
-  // Radial windows are never propagated: a path that runs along the edge and then turns into a
-  // face is longer than v's own emission into that face, so leaving them out of the propagation
-  // loses nothing, and each is compared here with the few survivors at its end of the edge only.
-  // Why the few: s + x - d(x) is non-decreasing along the edge (d is 1-Lipschitz), so once the
-  // radial window of A does not win at a window's near end it wins nowhere further (ties aside,
-  // where the window keeps the point); the same from B's end. Between the two radial windows the
-  // edge splits where they are equal.
-  void edge_windows(int e, const uint32_t* keys, std::size_t n, BulkVector<Window>& out) {
-    const int va = g_.from(2 * e), vb = g_.he[2 * e].to;
-    const double L = g_.len[e];
-    const double sa = r_.emitted_at[va], sb = r_.emitted_at[vb];
-    const auto put = [&](const Win& w, double b0, double b1) {
-      Window o;
-      o.b0 = b0;
-      o.b1 = b1;
-      o.sx = w.sx;
-      o.sy = w.sy;
-      o.sigma = r_.emissions.sigma[w.src];
-      o.face_p = g_.he[2 * e + w.side].face;
-      o.edge_p = edge_p(w);
-      o.pseudo_source = r_.emissions.vertex[w.src];
-      o.source_vertex = w.emitted ? o.pseudo_source : -1;
-      out.push_back(o);
-    };
-    if (sa == kInf && sb == kInf) {
-      for (std::size_t k = 0; k < n; ++k) {
-        const Win& w = store_.win(int(keys[k]));
-        put(w, w.b0, w.b1);
-      }
-      return;
-    }
-    const double minw = kSliver * L;
-    Win ra{}, rb{};
-    ra.b1 = rb.b1 = L;
-    ra.sx = 0;
-    rb.sx = L;
-    // Where the two radial windows are equal; A's may take only [0, xm], B's only [xm, L].
-    double xm = sa == kInf ? 0 : sb == kInf ? L : std::clamp(0.5 * (sb + L - sa), 0.0, L);
-    // A's radial window is compared with windows [0, ka), B's with [kb, n).
-    const auto loses_on = [&](const Win& r, double sr, std::size_t k) {
-      const Win& w = store_.win(int(keys[k]));
-      return radial_loses(r, sr, w, r_.emissions.sigma[w.src], w.b0, w.b1);
-    };
-    std::size_t ka = 0, kb = n;
-    if (sa < kInf)
-      while (ka < n && !loses_on(ra, sa, ka)) ++ka;
-    if (sb < kInf)
-      while (kb > 0 && !loses_on(rb, sb, kb - 1)) --kb;
-    const std::size_t first = out.size();
-    const auto put_radial = [&](int v, double b0, double b1) {
-      if (!(b1 - b0 > minw)) return;
-      const double sx = v == va ? 0.0 : L;
-      if (out.size() > first) {  // the same radial window continues (a gap, then part of a window)
-        Window& last = out.back();
-        if (last.face_p == -1 && last.pseudo_source == v && last.sx == sx && last.b1 == b0) {
-          last.b1 = b1;
-          return;
-        }
-      }
-      Window o;
-      o.b0 = b0;
-      o.b1 = b1;
-      o.sx = sx;
-      o.sy = 0;
-      o.sigma = v == va ? sa : sb;
-      o.face_p = -1;
-      o.edge_p = -1;
-      o.source_vertex = v;
-      o.pseudo_source = v;
-      out.push_back(o);
-    };
-    const auto fill_gap = [&](double x0, double x1) {
-      if (sa < kInf) put_radial(va, x0, std::min(x1, xm));
-      if (sb < kInf) put_radial(vb, std::max(x0, xm), x1);
-    };
-    double x = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const Win& w = store_.win(int(keys[k]));
-      fill_gap(x, w.b0);
-      x = std::max(x, w.b1);
-      // Where each radial window is shorter than w (A's parts all left of B's).
-      scratch_.clear();
-      local_.clear();
-      const double sw = r_.emissions.sigma[w.src];
-      if (k < ka && w.b0 < xm) {
-        const double lo = w.b0, hi = std::min(w.b1, xm);
-        compare_on(ra, sa, w, sw, lo, hi, win_dist(ra, sa, lo), win_dist(ra, sa, hi), scratch_);
-      }
-      if (k >= kb && w.b1 > xm) {
-        const double lo = std::max(w.b0, xm), hi = w.b1;
-        compare_on(rb, sb, w, sw, lo, hi, win_dist(rb, sb, lo), win_dist(rb, sb, hi), local_);
-      }
-      if (scratch_.empty() && local_.empty()) {
-        put(w, w.b0, w.b1);
-        continue;
-      }
-      double start = w.b0;
-      const auto take = [&](const PieceList& parts, int v) {
-        for (const Piece& p : parts) {
-          if (p.b0 - start > minw) put(w, start, p.b0);
-          put_radial(v, p.b0, p.b1);
-          start = p.b1;
-        }
-      };
-      take(scratch_, va);
-      take(local_, vb);
-      if (w.b1 - start > minw) put(w, start, w.b1);
-    }
-    fill_gap(x, L);
-  }
-
-  // The edge that held w's parent window (-1 for an emission): one of face(2 * edge + side)'s others.
-  // (Selected by index: which of the three it is, is a coin toss per window.)
-  int edge_p(const Win& w) const {
-    const int h1 = g_.he[2 * w.edge + w.side].next;
-    const int edges[3] = {-1, h1 >> 1, g_.he[h1].next >> 1};
-    return edges[w.ep];
-  }
-
   const Geometry& g_;
   WindowStore& store_;
   const PropagationResult& r_;
-  PieceList scratch_, local_;
+  EdgeAssembler edges_;
 };
 
 }  // namespace
+
+// Appends edge e's windows to `out` in order: the pool windows `keys[0..n)` (sorted by b0) and
+// the radial windows of its endpoints. The radial window of an endpoint v that emitted at
+// distance s is the path along the edge, s + |x - v|; it takes a part of the edge where it is
+// shorter than the window there by more than kBetterTol, and the gaps no window covers (where the
+// along-edge paths are shortest: the pruning filter drops windows beaten by them).
+// Radial windows are never propagated: a path that runs along the edge and then turns into a
+// face is longer than v's own emission into that face, so leaving them out of the propagation
+// loses nothing, and each is compared here with the few survivors at its end of the edge only.
+// Why the few: s + x - d(x) is non-decreasing along the edge (d is 1-Lipschitz), so once the
+// radial window of A does not win at a window's near end it wins nowhere further (ties aside,
+// where the window keeps the point); the same from B's end. Between the two radial windows the
+// edge splits where they are equal.
+void EdgeAssembler::edge_windows(int e, const uint32_t* keys, std::size_t n, BulkVector<Window>& out) {
+  const int va = g_.from(2 * e), vb = g_.he[2 * e].to;
+  const double L = g_.len[e];
+  const double sa = r_.emitted_at[va], sb = r_.emitted_at[vb];
+  const auto put = [&](const Win& w, double b0, double b1) {
+    Window o;
+    o.b0 = b0;
+    o.b1 = b1;
+    o.sx = w.sx;
+    o.sy = w.sy;
+    o.sigma = r_.emissions.sigma[w.src];
+    o.face_p = g_.he[2 * e + w.side].face;
+    o.edge_p = edge_p(w);
+    o.pseudo_source = r_.emissions.vertex[w.src];
+    o.source_vertex = w.emitted ? o.pseudo_source : -1;
+    out.push_back(o);
+  };
+  if (sa == kInf && sb == kInf) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const Win& w = store_.win(int(keys[k]));
+      put(w, w.b0, w.b1);
+    }
+    return;
+  }
+  const double minw = kSliver * L;
+  Win ra{}, rb{};
+  ra.b1 = rb.b1 = L;
+  ra.sx = 0;
+  rb.sx = L;
+  // Where the two radial windows are equal; A's may take only [0, xm], B's only [xm, L].
+  double xm = sa == kInf ? 0 : sb == kInf ? L : std::clamp(0.5 * (sb + L - sa), 0.0, L);
+  // A's radial window is compared with windows [0, ka), B's with [kb, n).
+  const auto loses_on = [&](const Win& r, double sr, std::size_t k) {
+    const Win& w = store_.win(int(keys[k]));
+    return radial_loses(r, sr, w, r_.emissions.sigma[w.src], w.b0, w.b1);
+  };
+  std::size_t ka = 0, kb = n;
+  if (sa < kInf)
+    while (ka < n && !loses_on(ra, sa, ka)) ++ka;
+  if (sb < kInf)
+    while (kb > 0 && !loses_on(rb, sb, kb - 1)) --kb;
+  const std::size_t first = out.size();
+  const auto put_radial = [&](int v, double b0, double b1) {
+    if (!(b1 - b0 > minw)) return;
+    const double sx = v == va ? 0.0 : L;
+    if (out.size() > first) {  // the same radial window continues (a gap, then part of a window)
+      Window& last = out.back();
+      if (last.face_p == -1 && last.pseudo_source == v && last.sx == sx && last.b1 == b0) {
+        last.b1 = b1;
+        return;
+      }
+    }
+    Window o;
+    o.b0 = b0;
+    o.b1 = b1;
+    o.sx = sx;
+    o.sy = 0;
+    o.sigma = v == va ? sa : sb;
+    o.face_p = -1;
+    o.edge_p = -1;
+    o.source_vertex = v;
+    o.pseudo_source = v;
+    out.push_back(o);
+  };
+  const auto fill_gap = [&](double x0, double x1) {
+    if (sa < kInf) put_radial(va, x0, std::min(x1, xm));
+    if (sb < kInf) put_radial(vb, std::max(x0, xm), x1);
+  };
+  double x = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Win& w = store_.win(int(keys[k]));
+    fill_gap(x, w.b0);
+    x = std::max(x, w.b1);
+    // Where each radial window is shorter than w (A's parts all left of B's).
+    scratch_.clear();
+    local_.clear();
+    const double sw = r_.emissions.sigma[w.src];
+    if (k < ka && w.b0 < xm) {
+      const double lo = w.b0, hi = std::min(w.b1, xm);
+      compare_on(ra, sa, w, sw, lo, hi, win_dist(ra, sa, lo), win_dist(ra, sa, hi), scratch_);
+    }
+    if (k >= kb && w.b1 > xm) {
+      const double lo = std::max(w.b0, xm), hi = w.b1;
+      compare_on(rb, sb, w, sw, lo, hi, win_dist(rb, sb, lo), win_dist(rb, sb, hi), local_);
+    }
+    if (scratch_.empty() && local_.empty()) {
+      put(w, w.b0, w.b1);
+      continue;
+    }
+    double start = w.b0;
+    const auto take = [&](const PieceList& parts, int v) {
+      for (const Piece& p : parts) {
+        if (p.b0 - start > minw) put(w, start, p.b0);
+        put_radial(v, p.b0, p.b1);
+        start = p.b1;
+      }
+    };
+    take(scratch_, va);
+    take(local_, vb);
+    if (w.b1 - start > minw) put(w, start, w.b1);
+  }
+  fill_gap(x, L);
+}
+
+// The edge that held w's parent window (-1 for an emission): one of face(2 * edge + side)'s others.
+// (Selected by index: which of the three it is, is a coin toss per window.)
+int EdgeAssembler::edge_p(const Win& w) const {
+  const int h1 = g_.he[2 * w.edge + w.side].next;
+  const int edges[3] = {-1, h1 >> 1, g_.he[h1].next >> 1};
+  return edges[w.ep];
+}
+
+
+void EdgeAssembler::append(int e, const uint32_t* keys, std::size_t n, BulkVector<Window>& out) {
+  const std::size_t first = out.size();
+  edge_windows(e, keys, n, out);
+  close_gaps(out.data() + first, out.size() - first, g_.len[e]);
+}
 
 GeodesicField assemble_field(const Geometry& g, WindowStore& store, const PropagationResult& result, int source,
                              std::size_t* peak_bytes) {

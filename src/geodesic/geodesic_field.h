@@ -48,6 +48,20 @@ struct Window {
   }
 };
 
+// What the cut pipeline reads of one edge's windows (geodesic/edge_summary.h): written for every
+// edge instead of the windows when the field is computed with keep_field = false.
+struct EdgeSummary {
+  double midpoint_distance;  // GeodesicField::edge_midpoint_distance
+  uint32_t windows;          // how many windows the whole field holds on the edge
+  // Bit k: some window's edge_p is the k-th neighbour edge, in the order edge(next(h0)),
+  // edge(prev(h0)), edge(next(h1)), edge(prev(h1)) with h_s = halfedge 2e + s (missing faces give
+  // no neighbour).
+  uint8_t fed;
+  // Bit s: some window came through face(h_s) (face_p == that face >= 0); bit 2: some window has a
+  // face_p that is none of -1, face(h0), face(h1).
+  uint8_t faces;
+};
+
 struct GeodesicField {
   int source = -1;         // v_s
   bool complete = false;   // false if propagation stopped early (radius) or was cancelled
@@ -63,18 +77,33 @@ struct GeodesicField {
   BulkVector<Window> windows;
   std::vector<double> edge_length;  // L per edge, as used for the edge frames
   std::vector<int> edge_vertex;     // 2 per edge: A = from_vertex(halfedge(e,0)), B = to_vertex(...)
+  // false when computed with ExactGeodesicOptions::keep_field = false: `windows` is then empty
+  // (edge_begin all 0) and edge_summary holds, per edge, what the cut pipeline reads of its windows.
+  bool windows_kept = true;
+  std::vector<EdgeSummary> edge_summary;
 
   std::size_t n_edges() const { return edge_begin.empty() ? 0 : edge_begin.size() - 1; }
   const Window* edge_windows_begin(int e) const { return windows.data() + edge_begin[e]; }
   const Window* edge_windows_end(int e) const { return windows.data() + edge_begin[e + 1]; }
   std::size_t edge_window_count(int e) const { return edge_begin[e + 1] - edge_begin[e]; }
+  // Windows of the whole field: kept, or counted in the edge summaries.
+  std::size_t window_count() const {
+    if (windows_kept) return windows.size();
+    std::size_t n = 0;
+    for (const EdgeSummary& s : edge_summary) n += s.windows;
+    return n;
+  }
 
   // Exact distance at parameter x along edge e (min over the edge's windows covering x, and the
   // paths along the edge from its endpoints, d(A) + x and d(B) + L - x); +inf when nothing reaches
-  // it. x is clamped to [0, L]. Defined in geodesic/distance_on_edge.cpp.
+  // it. x is clamped to [0, L]. Defined in geodesic/distance_on_edge.cpp. Needs the windows
+  // (std::logic_error when !windows_kept).
   double distance_on_edge(int e, double x) const;
-  // Exact distance at the midpoint of edge e (the peeling key of both cut methods).
-  double edge_midpoint_distance(int e) const { return distance_on_edge(e, 0.5 * edge_length[e]); }
+  // Exact distance at the midpoint of edge e (the peeling key of both cut methods); also without
+  // the windows (from edge_summary).
+  double edge_midpoint_distance(int e) const {
+    return windows_kept ? distance_on_edge(e, 0.5 * edge_length[e]) : edge_summary[e].midpoint_distance;
+  }
 };
 
 }  // namespace hcut

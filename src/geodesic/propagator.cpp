@@ -42,10 +42,17 @@ BucketQueue make_queue(const Geometry& g) {
 }  // namespace
 
 Propagator::Propagator(const Geometry& g, const ExactGeodesicOptions& opts)
-    : g_(g), opts_(opts), store_(g.ne, opts.pool_groups), queue_(make_queue(g)),
-      merge_tol_(std::max(0.0, opts.merge_tolerance) * g.diagonal) {
+    : g_(g), opts_(opts), store_(g.ne, opts.keep_field ? opts.pool_groups : 1), queue_(make_queue(g)),
+      merge_tol_(std::max(0.0, opts.merge_tolerance) * g.diagonal), summarize_(!opts.keep_field),
+      finalize_early_(summarize_ && merge_tol_ == 0),
+      view_{dist_, emitted_at_, emissions_, false, 0, merge_tol_}, edges_(g_, store_, view_) {
   dist_.assign(g.nv, kInf);
   emitted_at_.assign(g.nv, kInf);
+  if (summarize_) {
+    edge_bound_.assign(g.ne, 0.0);
+    edge_state_.assign(g.ne, kEdgeOpen);
+    summary_.resize(g.ne);
+  }
 }
 
 PropagationResult Propagator::result() const {
@@ -59,6 +66,13 @@ void Propagator::run(int source, ExactGeodesicStats& st) {
   long long pops = 0;
   while (!queue_.empty()) {
     const QueueEntry top = queue_.pop();
+    // Every later key is at least the queue's lower bound (up to round-off): edges whose distances
+    // all lie below it are final.
+    if (finalize_early_ && !final_queue_.empty()) {
+      const double lb = queue_.lower_bound();
+      const double threshold = lb - kFinalMargin * lb;
+      if (final_queue_.front().first < threshold) finalize_ready(threshold);
+    }
     // The next window to pop is usually known now: start fetching it (a cache miss per window
     // otherwise) while this one is processed.
     if (const QueueEntry* next = queue_.peek(); next && !(next->id & kVertexBit)) __builtin_prefetch(&win(next->id));
@@ -84,17 +98,22 @@ void Propagator::run(int source, ExactGeodesicStats& st) {
     propagate(top.id);
   }
   opts_.progress.poll();
+  if (summarize_) finalize_rest();
   st.windows_created = store_.created();
   st.windows_propagated = propagated_;
   st.windows_pruned = pruned_;
   st.pseudo_sources = vertex_emissions_;
   st.windows_merged = merged_;
   st.peak_windows = store_.peak_alive();
+  st.edges_finalized_early = finalized_early_;
   st.queue = queue_.work();
   // The pool's slots ever used (a block's untouched tail costs no memory: its pages are never
   // faulted in), the queue, the per-edge, per-vertex and per-mesh arrays, the emission table.
   st.peak_bytes = store_.pool_bytes() + queue_.capacity_bytes() + store_.edge_bytes() + dist_.capacity() * 16 +
-                  g_.bytes() + scratch_.capacity() * sizeof(Piece) * 2 + emissions_.bytes();
+                  g_.bytes() + scratch_.capacity() * sizeof(Piece) * 2 + emissions_.bytes() +
+                  edge_bound_.capacity() * 9 + final_queue_.capacity() * sizeof(final_queue_[0]) +
+                  summary_.capacity() * sizeof(EdgeSummary) + final_ids_.capacity() * 4 +
+                  final_windows_.capacity() * sizeof(Window);
 }
 
 // Propagates window id across the face on the side away from its pseudo-source.

@@ -22,7 +22,8 @@ struct VertexArrival {
 };
 
 // One entry per vertex; at v_s and at unreached vertices nothing is found. Preconditions: `field`
-// was computed on `mesh` (std::invalid_argument if the sizes differ).
+// was computed on `mesh` with its windows (std::invalid_argument if the sizes differ or the field
+// has no windows).
 std::vector<VertexArrival> geodesic_vertex_arrivals(const Mesh& mesh, const GeodesicField& field);
 
 }  // namespace hcut

@@ -17,6 +17,11 @@ void Propagator::insert(const Win& c, double sc, double d0, double d1) {
   if (c.b1 >= L) update_vertex(g_.he[2 * e].to, d1);
   const double minw = kSliver * L;
   if (!(c.b1 - c.b0 > minw)) return;  // also zero-length edges and NaN ranges
+  if (summarize_) {
+    // A final edge keeps what it has: c is longer everywhere on it (edge_finalization.cpp).
+    if (edge_state_[e] == kEdgeFinal) return;
+    if (finalize_early_) note_window(e, std::max(d0, d1));
+  }
 
   // Windows overlapping (c.b0, c.b1), between `before` (last one entirely left) and `after`.
   // The walk starts at the edge's finger (where the last insertion on it began) when that window

@@ -186,8 +186,12 @@ void run_on_component(PipelineResult& r, bool mesh_is_input, const PipelineOptio
 
   Stopwatch geodesic_clock;
   progress.report("geodesic", 0.0);
+  const bool tree_reads_field = o.distances == CutDistances::Exact &&
+                                (o.run_greedy_basis || (o.run_tree_cotree && !o.tree_cotree_breadth_first));
+  const bool need_windows = o.keep_field || o.classes == ClassRule::Locus || tree_reads_field;
   const bool reuse = mesh_is_input && o.field && o.field->source == o.source && o.field->complete &&
-                     o.field->n_edges() == r.mesh.n_edges() && (o.field->merge_tolerance > 0) == (o.approximate > 0);
+                     o.field->n_edges() == r.mesh.n_edges() && (o.field->merge_tolerance > 0) == (o.approximate > 0) &&
+                     (o.field->windows_kept || !need_windows);
   if (reuse) {
     r.field = *o.field;
     r.field_reused = true;
@@ -195,6 +199,7 @@ void run_on_component(PipelineResult& r, bool mesh_is_input, const PipelineOptio
     ExactGeodesicOptions go;
     go.progress = progress;
     go.merge_tolerance = o.approximate;
+    go.keep_field = need_windows;
     r.field = compute_exact_geodesic(r.mesh, connectivity, r.source, go);
   }
   r.geodesic_time = geodesic_clock.seconds();

@@ -60,6 +60,11 @@ struct PipelineOptions {
   // (then v_s's component is the input, index for index) and the field is exact or approximate as
   // `approximate` asks; ignored otherwise.
   const GeodesicField* field = nullptr;
+  // Keep the whole window field in PipelineResult::field. Otherwise the field keeps only the vertex
+  // distances and per-edge summaries (ExactGeodesicOptions::keep_field), whenever they are all the
+  // steps read: the paper's rule and both peelings (the locus rule and the tree methods' exact
+  // distances read the windows, and then keep them).
+  bool keep_field = false;
 };
 
 struct StepTimes {
@@ -98,7 +103,7 @@ struct PipelineResult {
   int genus = 0;
   int boundary_loops = 0;
 
-  GeodesicField field;        // shared by both methods
+  GeodesicField field;        // shared by both methods; windows only when needed (keep_field)
   bool field_reused = false;  // options.field was used (geodesic_time then ~0)
   double geodesic_time = 0;
   EdgeClasses classes;  // paper or locus rule, as requested

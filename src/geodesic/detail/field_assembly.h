@@ -7,6 +7,7 @@
 
 #include "geodesic/detail/mesh_geometry.h"
 #include "geodesic/detail/pool_window.h"
+#include "geodesic/detail/window_math.h"
 #include "geodesic/detail/window_store.h"
 #include "geodesic/geodesic_field.h"
 
@@ -19,6 +20,28 @@ struct PropagationResult {
   bool stopped = false;  // the stop radius cut the propagation short
   double stop_radius = 0;
   double merge_tolerance = 0;  // absolute; 0: exact
+};
+
+// One edge's windows as the field holds them: its surviving pool windows in order along it,
+// converted to hcut::Window, with the radial windows of its endpoints merged in and round-off gaps
+// closed. What assemble_field writes per edge, and what the propagation summarizes an edge from
+// when it is final (keep_field = false).
+class EdgeAssembler {
+ public:
+  // The three are read, not copied: they must outlive the EdgeAssembler.
+  EdgeAssembler(const Geometry& g, const WindowStore& store, const PropagationResult& r) : g_(g), store_(store), r_(r) {}
+
+  // Appends edge e's windows to `out`; keys[0..n) are its pool windows' ids, sorted along e.
+  void append(int e, const uint32_t* keys, std::size_t n, BulkVector<Window>& out);
+
+ private:
+  void edge_windows(int e, const uint32_t* keys, std::size_t n, BulkVector<Window>& out);
+  int edge_p(const Win& w) const;
+
+  const Geometry& g_;
+  const WindowStore& store_;
+  const PropagationResult& r_;
+  PieceList scratch_, local_;
 };
 
 // Builds the field, freeing `store`'s pool group by group as its edges are copied (its blocks go

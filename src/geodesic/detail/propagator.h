@@ -3,11 +3,16 @@
 // face on its far side, its children filtered and inserted on their edges. Its pieces:
 // propagator.cpp (the loop, emissions, unfolding across a face, the pruning filter),
 // window_insertion.cpp (a new window against the windows already on its edge, and the approximate
-// algorithm's merging), field_assembly.cpp (the field from what is left).
+// algorithm's merging), field_assembly.cpp (the field from what is left), edge_finalization.cpp
+// (keep_field = false: each edge summarized and its windows freed as soon as it is final).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <functional>
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "geodesic/detail/bucket_queue.h"
 #include "geodesic/detail/field_assembly.h"
@@ -15,6 +20,7 @@
 #include "geodesic/detail/pool_window.h"
 #include "geodesic/detail/window_math.h"
 #include "geodesic/detail/window_store.h"
+#include "geodesic/edge_summary.h"
 #include "geodesic/exact_geodesic.h"
 
 namespace hcut::geodesic_detail {
@@ -30,6 +36,8 @@ class Propagator {
   // What the field is assembled from (valid while this Propagator lives).
   PropagationResult result() const;
   WindowStore& store() { return store_; }
+  // keep_field = false: the field without windows, with every edge's summary (after run()).
+  GeodesicField summary_field(int source);
 
  private:
   // propagator.cpp
@@ -39,6 +47,23 @@ class Propagator {
   void update_vertex(int v, double d);
   void emit(int v);
   void filter_and_insert(const Win& c, double sc);
+  // edge_finalization.cpp
+  void finalize_ready(double threshold);
+  void try_finalize(int e, double threshold);
+  void finalize(int e, const uint32_t* ids, std::size_t n);
+  void finalize_rest();
+  void schedule(int e, double key) {
+    final_queue_.emplace_back(key, e);
+    std::push_heap(final_queue_.begin(), final_queue_.end(), std::greater<>());
+  }
+  // A window with distances up to d may be put on edge e: its bound grows, and it is scheduled.
+  void note_window(int e, double d) {
+    edge_bound_[e] = std::max(edge_bound_[e], d);
+    if (edge_state_[e] == kEdgeOpen) {
+      edge_state_[e] = kEdgeScheduled;
+      schedule(e, edge_bound_[e]);
+    }
+  }
   // window_insertion.cpp
   void insert(const Win& c, double sc, double d0, double d1);
   void finish_new(int id, int before, int after);
@@ -67,6 +92,22 @@ class Propagator {
   const double merge_tol_;  // absolute; 0: exact
   int reached_ = 0;
   bool stopped_ = false;
+
+  // keep_field = false (edge_finalization.cpp). Edges move from open to scheduled (in
+  // final_queue_, keyed by an upper bound of their distances) to final (summary written, windows
+  // freed); in the approximate algorithm (merges lower keys) only at the end.
+  static constexpr uint8_t kEdgeOpen = 0, kEdgeScheduled = 1, kEdgeFinal = 2;
+  const bool summarize_;
+  const bool finalize_early_;
+  long long finalized_early_ = 0;
+  BulkVector<double> edge_bound_;  // per edge: at least every distance its pool windows have had
+  BulkVector<uint8_t> edge_state_;
+  std::vector<std::pair<double, int>> final_queue_;  // min-heap of (bound, edge)
+  std::vector<EdgeSummary> summary_;
+  BulkVector<uint32_t> final_ids_;
+  BulkVector<Window> final_windows_;
+  const PropagationResult view_;
+  EdgeAssembler edges_;
 };
 
 }  // namespace hcut::geodesic_detail

@@ -31,5 +31,9 @@ constexpr double kDegenerate = 1e-12;
 // whole rest of the mesh, whose windows would then all come out of one bucket in last-in-first-out
 // order, which costs far more propagation work than distance order.
 constexpr double kBucketWidth = 0.1;
+// An edge is final (keep_field = false) when every distance on it is below the queue's lower bound
+// by more than this (relative): keys never fall below that bound by more than round-off, so no
+// later window can displace anything on the edge (kBetterTol is far smaller).
+constexpr double kFinalMargin = 1e-9;
 
 }  // namespace hcut::geodesic_detail

@@ -1,0 +1,139 @@
+// Edges summarized while the propagation runs (ExactGeodesicOptions::keep_field = false); see
+// detail/propagator.h.
+//
+// Why a final edge never changes. Every key pushed later is at least the queue's lower bound lb up
+// to round-off (a child's distances are at least its parent's, a vertex is emitted at a distance
+// some window gave it). Let the edge's windows, as the field would hold them (pool windows with
+// the radial windows of its endpoints merged in, gaps closed), cover [0, L] with every distance
+// below lb (1 - kFinalMargin). Then a later window on the edge is longer than what is there at every
+// point by far more than kBetterTol, so it displaces nothing (insert() drops it, after giving the
+// endpoints their distances as before); a later radial window (an endpoint's emission) is longer
+// everywhere too, so the merge of radial windows gives what it gives now, provided neither endpoint
+// is a pseudo-source still to emit (whose first emission would split the edge's uncovered parts
+// between the two endpoints anew): such edges wait. The midpoint distance also reads the endpoint
+// distances, which later only fall to values above lb, where they lose against the windows.
+// So the summary can be written and the windows freed: nothing needs them again (a window's
+// propagation reads only the window itself, never its parent).
+#include <algorithm>
+
+#include "geodesic/detail/propagator.h"
+#include "geodesic/detail/tolerances.h"
+
+namespace hcut::geodesic_detail {
+
+// Pops every scheduled edge whose bound is below `threshold` and finalizes it, or schedules it
+// again at a key of at least `threshold` (so this loop ends) when it is not final yet.
+void Propagator::finalize_ready(double threshold) {
+  while (!final_queue_.empty() && final_queue_.front().first < threshold) {
+    std::pop_heap(final_queue_.begin(), final_queue_.end(), std::greater<>());
+    const int e = final_queue_.back().second;
+    final_queue_.pop_back();
+    if (edge_state_[e] != kEdgeScheduled) continue;
+    if (!(edge_bound_[e] < threshold)) {
+      schedule(e, edge_bound_[e]);
+      continue;
+    }
+    try_finalize(e, threshold);
+  }
+}
+
+void Propagator::try_finalize(int e, double threshold) {
+  final_ids_.clear();
+  for (int id = store_.head(e); id >= 0; id = win(id).next) {
+    if (win(id).state == kQueued) {  // not expected below the bound; wait for it all the same
+      schedule(e, std::max(edge_bound_[e], threshold));
+      return;
+    }
+    final_ids_.push_back(uint32_t(id));
+  }
+  final_windows_.clear();
+  edges_.append(e, final_ids_.data(), final_ids_.size(), final_windows_);
+  const double L = g_.len[e];
+  const Window* w = final_windows_.data();
+  const std::size_t n = final_windows_.size();
+  bool covered = n > 0 && w[0].b0 == 0 && w[n - 1].b1 == L;
+  double most = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k > 0 && w[k].b0 != w[k - 1].b1) covered = false;
+    most = std::max(most, std::max(w[k].distance_at(w[k].b0), w[k].distance_at(w[k].b1)));
+  }
+  if (!covered) {
+    // A later window may still fill a gap: the edge is scheduled again by its next insertion, or
+    // summarized at the end.
+    edge_state_[e] = kEdgeOpen;
+    return;
+  }
+  if (!(most < threshold)) {  // the radial windows reach farther than the pool's bound
+    schedule(e, most);
+    return;
+  }
+  const int va = g_.from(2 * e), vb = g_.he[2 * e].to;
+  for (const int v : {va, vb})
+    if (g_.pseudo[v] && emitted_at_[v] == kInf) {
+      schedule(e, std::max(threshold, dist_[v]));
+      return;
+    }
+  finalize(e, final_ids_.data(), final_ids_.size());
+  ++finalized_early_;
+}
+
+// Writes edge e's summary from final_windows_ (its windows as the field holds them) and frees its
+// pool windows ids[0..n).
+void Propagator::finalize(int e, const uint32_t* ids, std::size_t n) {
+  EdgeNeighbours nb;
+  for (int s = 0; s < 2; ++s) {
+    const int h = 2 * e + s;
+    nb.face[s] = g_.he[h].face;
+    nb.edge[2 * s] = nb.edge[2 * s + 1] = -2;
+    if (nb.face[s] < 0) continue;
+    const int hn = g_.he[h].next;
+    nb.edge[2 * s] = hn >> 1;
+    nb.edge[2 * s + 1] = g_.he[hn].next >> 1;
+  }
+  const Window* begin = final_windows_.data();
+  const Window* end = begin + final_windows_.size();
+  EdgeSummary s = summarize_edge_windows(begin, end, nb);
+  s.midpoint_distance = distance_on_windows(begin, end, g_.len[e], dist_[g_.from(2 * e)], dist_[g_.he[2 * e].to],
+                                            0.5 * g_.len[e]);
+  summary_[e] = s;
+  for (std::size_t k = 0; k < n; ++k) store_.release(int(ids[k]));
+  store_.head(e) = -1;
+  store_.finger(e) = -1;
+  edge_state_[e] = kEdgeFinal;
+}
+
+// The queue is empty (or the stop radius was passed): every edge not final yet is summarized from
+// what it holds now.
+void Propagator::finalize_rest() {
+  for (int e = 0; e < g_.ne; ++e) {
+    if (edge_state_[e] == kEdgeFinal) continue;
+    final_ids_.clear();
+    for (int id = store_.head(e); id >= 0; id = win(id).next) final_ids_.push_back(uint32_t(id));
+    final_windows_.clear();
+    edges_.append(e, final_ids_.data(), final_ids_.size(), final_windows_);
+    finalize(e, final_ids_.data(), final_ids_.size());
+  }
+  final_queue_.clear();
+  final_queue_.shrink_to_fit();
+}
+
+GeodesicField Propagator::summary_field(int source) {
+  GeodesicField f;
+  f.source = source;
+  f.complete = !stopped_;
+  f.stop_radius = stopped_ ? opts_.stop_radius : 0;
+  f.merge_tolerance = merge_tol_;
+  f.vertex_distance.assign(dist_.begin(), dist_.end());
+  f.edge_length.assign(g_.len.begin(), g_.len.end());
+  f.edge_vertex.resize(2 * std::size_t(g_.ne));
+  for (int e = 0; e < g_.ne; ++e) {
+    f.edge_vertex[2 * e] = g_.from(2 * e);
+    f.edge_vertex[2 * e + 1] = g_.he[2 * e].to;
+  }
+  f.edge_begin.assign(g_.ne + 1, 0);
+  f.windows_kept = false;
+  f.edge_summary = std::move(summary_);
+  return f;
+}
+
+}  // namespace hcut::geodesic_detail
