@@ -4,8 +4,9 @@
 // Why a final edge never changes. Every key pushed later is at least the queue's lower bound lb up
 // to round-off (a child's distances are at least its parent's, a vertex is emitted at a distance
 // some window gave it). Let the edge's windows, as the field would hold them (pool windows with
-// the radial windows of its endpoints merged in, gaps closed), cover [0, L] with every distance
-// below lb (1 - kFinalMargin). Then a later window on the edge is longer than what is there at every
+// the radial windows of its endpoints merged in), cover [0, L] without a gap wider than a sliver (not
+// even one the field's assembly would close: a later window would take it) with every distance below
+// lb (1 - kFinalMargin). Then a later window on the edge is longer than what is there at every
 // point by far more than kBetterTol, so it displaces nothing (insert() drops it, after giving the
 // endpoints their distances as before); a later radial window (an endpoint's emission) is longer
 // everywhere too, so the merge of radial windows gives what it gives now, provided neither endpoint
@@ -47,15 +48,26 @@ void Propagator::try_finalize(int e, double threshold) {
     final_ids_.push_back(uint32_t(id));
   }
   final_windows_.clear();
-  edges_.append(e, final_ids_.data(), final_ids_.size(), final_windows_);
+  edges_.edge_windows(e, final_ids_.data(), final_ids_.size(), final_windows_);
   const double L = g_.len[e];
-  const Window* w = final_windows_.data();
+  Window* w = final_windows_.data();
   const std::size_t n = final_windows_.size();
-  bool covered = n > 0 && w[0].b0 == 0 && w[n - 1].b1 == L;
+  // Gaps no wider than a sliver can never be taken (insert() drops pieces that narrow); wider
+  // ones can, even those the field's assembly would close. With an endpoint that emitted, the
+  // radial windows fill every gap of the pool, and the edge waits while one is left; without, the
+  // field holds the pool windows as they are, and a later window that takes a gap stays in the
+  // field: finalize_rest() adds it to the summary, which it cannot change otherwise unless the
+  // midpoint lies in such a gap (then the edge waits).
+  const double minw = kSliver * L;
+  const int va = g_.from(2 * e), vb = g_.he[2 * e].to;
+  const bool no_radial = emitted_at_[va] == kInf && emitted_at_[vb] == kInf;
+  const double mid = 0.5 * L;
+  bool covered = n > 0;
   double most = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    if (k > 0 && w[k].b0 != w[k - 1].b1) covered = false;
-    most = std::max(most, std::max(w[k].distance_at(w[k].b0), w[k].distance_at(w[k].b1)));
+  for (std::size_t k = 0; k <= n && covered; ++k) {
+    const double x0 = k > 0 ? w[k - 1].b1 : 0, x1 = k < n ? w[k].b0 : L;
+    if (x1 - x0 > minw && (!no_radial || (mid >= x0 && mid <= x1))) covered = false;
+    if (k < n) most = std::max(most, std::max(w[k].distance_at(w[k].b0), w[k].distance_at(w[k].b1)));
   }
   if (!covered) {
     // A later window may still fill a gap: the edge is scheduled again by its next insertion, or
@@ -63,18 +75,71 @@ void Propagator::try_finalize(int e, double threshold) {
     edge_state_[e] = kEdgeOpen;
     return;
   }
+  close_gaps(w, n, L);  // as append() does
   if (!(most < threshold)) {  // the radial windows reach farther than the pool's bound
     schedule(e, most);
     return;
   }
-  const int va = g_.from(2 * e), vb = g_.he[2 * e].to;
   for (const int v : {va, vb})
     if (g_.pseudo[v] && emitted_at_[v] == kInf) {
       schedule(e, std::max(threshold, dist_[v]));
       return;
     }
+  remember_gaps(e, final_ids_.data(), final_ids_.size(), !no_radial);
   finalize(e, final_ids_.data(), final_ids_.size());
   ++finalized_early_;
+}
+
+// Records the parts of edge e that its pool windows ids[0..n) (sorted along e) leave uncovered.
+void Propagator::remember_gaps(int e, const uint32_t* ids, std::size_t n, bool radial) {
+  const double L = g_.len[e];
+  const double minw = kSliver * L;
+  const std::size_t first = gaps_.size();
+  double x = 0;
+  for (std::size_t k = 0; k <= n; ++k) {
+    const double b0 = k < n ? win(int(ids[k])).b0 : L;
+    if (b0 - x > minw) gaps_.push_back(Gap{x, b0, e, radial});  // narrower ones take nothing
+    if (k < n) x = std::max(x, win(int(ids[k])).b1);
+  }
+  if (gaps_.size() > first) gap_at_[e] = uint32_t(first + 1);
+}
+
+// Final edge e had no radial windows and later windows took some of its gaps (its list holds what
+// is left of them): the field keeps them, so the summary counts them too.
+void Propagator::add_late_windows(int e) {
+  EdgeSummary& s = summary_[e];
+  for (int id = store_.head(e); id >= 0; id = win(id).next) {
+    const Win& w = win(id);
+    ++s.windows;
+    s.faces |= uint8_t(1u << w.side);  // face_p is face(2e + side)
+    if (w.ep == kNoParent) continue;
+    const int h1 = g_.he[2 * e + w.side].next;
+    const int ep = w.ep == kParentNext ? h1 >> 1 : g_.he[h1].next >> 1;
+    for (int k = 0; k < 4; ++k) {
+      const int hk = 2 * e + k / 2;
+      if (g_.he[hk].face < 0) continue;
+      const int hn = g_.he[hk].next;
+      if ((k % 2 == 0 ? hn >> 1 : g_.he[hn].next >> 1) == ep) s.fed |= uint8_t(1u << k);
+    }
+  }
+}
+
+// A window c on final edge e (d0, d1 its distances at its ends): the whole field's insertion
+// compares it with the windows there, where it is longer and takes nothing, and puts it into the
+// parts no pool window covered, against what later windows put there before. So each of those
+// parts gets c's piece over it, inserted as usual.
+void Propagator::insert_on_final(const Win& c, double sc, double d0, double d1) {
+  const int e = c.edge;
+  if (gap_at_[e] == 0) return;
+  const double minw = kSliver * g_.len[e];
+  for (std::size_t i = gap_at_[e] - 1; i < gaps_.size() && gaps_[i].edge == e; ++i) {
+    const double lo = std::max(c.b0, gaps_[i].b0), hi = std::min(c.b1, gaps_[i].b1);
+    if (!(hi - lo > minw)) continue;
+    Win part = c;
+    part.b0 = lo;
+    part.b1 = hi;
+    insert_into(part, sc, lo == c.b0 ? d0 : win_dist(c, sc, lo), hi == c.b1 ? d1 : win_dist(c, sc, hi));
+  }
 }
 
 // Writes edge e's summary from final_windows_ (its windows as the field holds them) and frees its
@@ -106,7 +171,10 @@ void Propagator::finalize(int e, const uint32_t* ids, std::size_t n) {
 // what it holds now.
 void Propagator::finalize_rest() {
   for (int e = 0; e < g_.ne; ++e) {
-    if (edge_state_[e] == kEdgeFinal) continue;
+    if (edge_state_[e] == kEdgeFinal) {
+      if (store_.head(e) >= 0 && gap_at_[e] > 0 && !gaps_[gap_at_[e] - 1].radial) add_late_windows(e);
+      continue;
+    }
     final_ids_.clear();
     for (int id = store_.head(e); id >= 0; id = win(id).next) final_ids_.push_back(uint32_t(id));
     final_windows_.clear();

@@ -51,6 +51,7 @@ Propagator::Propagator(const Geometry& g, const ExactGeodesicOptions& opts)
   if (summarize_) {
     edge_bound_.assign(g.ne, 0.0);
     edge_state_.assign(g.ne, kEdgeOpen);
+    gap_at_.assign(g.ne, 0);
     summary_.resize(g.ne);
   }
 }
@@ -113,6 +114,7 @@ void Propagator::run(int source, ExactGeodesicStats& st) {
                   g_.bytes() + scratch_.capacity() * sizeof(Piece) * 2 + emissions_.bytes() +
                   edge_bound_.capacity() * 9 + final_queue_.capacity() * sizeof(final_queue_[0]) +
                   summary_.capacity() * sizeof(EdgeSummary) + final_ids_.capacity() * 4 +
+                  gaps_.capacity() * sizeof(Gap) + gap_at_.capacity() * 4 +
                   final_windows_.capacity() * sizeof(Window);
 }
 

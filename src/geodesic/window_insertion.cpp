@@ -18,10 +18,21 @@ void Propagator::insert(const Win& c, double sc, double d0, double d1) {
   const double minw = kSliver * L;
   if (!(c.b1 - c.b0 > minw)) return;  // also zero-length edges and NaN ranges
   if (summarize_) {
-    // A final edge keeps what it has: c is longer everywhere on it (edge_finalization.cpp).
-    if (edge_state_[e] == kEdgeFinal) return;
+    // On a final edge c is longer than every window that was there: it can only take the parts no
+    // pool window covered (edge_finalization.cpp).
+    if (edge_state_[e] == kEdgeFinal) {
+      insert_on_final(c, sc, d0, d1);
+      return;
+    }
     if (finalize_early_) note_window(e, std::max(d0, d1));
   }
+  insert_into(c, sc, d0, d1);
+}
+
+// insert() after the endpoints' distances and the sliver test.
+void Propagator::insert_into(const Win& c, double sc, double d0, double d1) {
+  const int e = c.edge;
+  const double minw = kSliver * g_.len[e];
 
   // Windows overlapping (c.b0, c.b1), between `before` (last one entirely left) and `after`.
   // The walk starts at the edge's finger (where the last insertion on it began) when that window

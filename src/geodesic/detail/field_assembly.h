@@ -33,9 +33,10 @@ class EdgeAssembler {
 
   // Appends edge e's windows to `out`; keys[0..n) are its pool windows' ids, sorted along e.
   void append(int e, const uint32_t* keys, std::size_t n, BulkVector<Window>& out);
+  // The same before round-off gaps are closed (append = this, then close_gaps).
+  void edge_windows(int e, const uint32_t* keys, std::size_t n, BulkVector<Window>& out);
 
  private:
-  void edge_windows(int e, const uint32_t* keys, std::size_t n, BulkVector<Window>& out);
   int edge_p(const Win& w) const;
 
   const Geometry& g_;

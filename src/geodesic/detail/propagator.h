@@ -64,8 +64,12 @@ class Propagator {
       schedule(e, edge_bound_[e]);
     }
   }
+  void remember_gaps(int e, const uint32_t* ids, std::size_t n, bool radial);
+  void add_late_windows(int e);
+  void insert_on_final(const Win& c, double sc, double d0, double d1);
   // window_insertion.cpp
   void insert(const Win& c, double sc, double d0, double d1);
+  void insert_into(const Win& c, double sc, double d0, double d1);
   void finish_new(int id, int before, int after);
   void merge_around(int e, int before, int after);
   bool try_merge(int ia, int ib);
@@ -104,6 +108,16 @@ class Propagator {
   BulkVector<uint8_t> edge_state_;
   std::vector<std::pair<double, int>> final_queue_;  // min-heap of (bound, edge)
   std::vector<EdgeSummary> summary_;
+  // The parts of final edges that no pool window covered (radial windows hold them in the field),
+  // in order along each edge: the whole field's insertion would put later windows there, so these
+  // parts still take them. gap_at_[e]: index of e's first in gaps_ + 1, 0 when none.
+  struct Gap {
+    double b0, b1;
+    int edge;
+    bool radial;  // the field's radial windows hold it (else nothing does)
+  };
+  std::vector<Gap> gaps_;
+  BulkVector<uint32_t> gap_at_;
   BulkVector<uint32_t> final_ids_;
   BulkVector<Window> final_windows_;
   const PropagationResult view_;
