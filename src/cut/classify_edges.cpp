@@ -59,7 +59,6 @@ void finish(const MeshConnectivity& mesh, EdgeClasses& c, const std::vector<uint
   }
 }
 
-
 }  // namespace
 
 void finish_edge_classes(const MeshConnectivity& mesh, EdgeClasses& c, const std::vector<uint8_t>& extra,

@@ -8,7 +8,8 @@
 namespace hcut {
 
 double GeodesicField::distance_on_edge(int e, double x) const {
-  if (!windows_kept) throw std::logic_error("GeodesicField::distance_on_edge: the field was computed without its windows");
+  if (!windows_kept)
+    throw std::logic_error("GeodesicField::distance_on_edge: the field was computed without its windows");
   constexpr double inf = std::numeric_limits<double>::infinity();
   // Without edge_vertex (a hand-made field) only the windows count.
   const double da = edge_vertex.empty() ? inf : vertex_distance[edge_vertex[2 * e]];

@@ -75,7 +75,7 @@ void Propagator::try_finalize(int e, double threshold) {
     edge_state_[e] = kEdgeOpen;
     return;
   }
-  close_gaps(w, n, L);  // as append() does
+  close_gaps(w, n, L);        // as append() does
   if (!(most < threshold)) {  // the radial windows reach farther than the pool's bound
     schedule(e, most);
     return;
@@ -158,8 +158,8 @@ void Propagator::finalize(int e, const uint32_t* ids, std::size_t n) {
   const Window* begin = final_windows_.data();
   const Window* end = begin + final_windows_.size();
   EdgeSummary s = summarize_edge_windows(begin, end, nb);
-  s.midpoint_distance = distance_on_windows(begin, end, g_.len[e], dist_[g_.from(2 * e)], dist_[g_.he[2 * e].to],
-                                            0.5 * g_.len[e]);
+  s.midpoint_distance =
+      distance_on_windows(begin, end, g_.len[e], dist_[g_.from(2 * e)], dist_[g_.he[2 * e].to], 0.5 * g_.len[e]);
   summary_[e] = s;
   for (std::size_t k = 0; k < n; ++k) store_.release(int(ids[k]));
   store_.head(e) = -1;

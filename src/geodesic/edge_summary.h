@@ -16,7 +16,6 @@ namespace hcut {
 
 // EdgeSummary itself is in geodesic_field.h (a field without its windows holds one per edge).
 
-
 // The neighbour edges of summarize_edge_windows for edge e, from halfedge faces and next pointers
 // (-2 where a face is missing; no edge_p is -2).
 struct EdgeNeighbours {

@@ -72,14 +72,14 @@ struct ExactGeodesicOptions {
 
 // Statistics of one run (also useful for the benchmark).
 struct ExactGeodesicStats {
-  long long windows_created = 0;     // windows made (including those trimmed away later)
-  long long windows_propagated = 0;  // windows popped and propagated across a face
-  long long windows_pruned = 0;      // windows or children discarded by the vertex filter
-  long long pseudo_sources = 0;      // vertex emissions
-  long long windows_merged = 0;      // merges of the approximate algorithm (merge_tolerance > 0)
-  std::size_t peak_windows = 0;      // most windows alive at once (in the pool)
+  long long windows_created = 0;        // windows made (including those trimmed away later)
+  long long windows_propagated = 0;     // windows popped and propagated across a face
+  long long windows_pruned = 0;         // windows or children discarded by the vertex filter
+  long long pseudo_sources = 0;         // vertex emissions
+  long long windows_merged = 0;         // merges of the approximate algorithm (merge_tolerance > 0)
+  std::size_t peak_windows = 0;         // most windows alive at once (in the pool)
   long long edges_finalized_early = 0;  // keep_field = false: edges summarized before the queue ran empty
-  std::size_t peak_bytes = 0;        // peak bytes of the propagation: window pool + queue + arrays
+  std::size_t peak_bytes = 0;           // peak bytes of the propagation: window pool + queue + arrays
   // Peak bytes of the whole computation: the propagation's, or, while the field is built and the
   // pool freed group by group, what is left of the pool plus the field so far (the field alone
   // stays afterwards), whichever is more.

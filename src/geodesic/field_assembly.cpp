@@ -214,7 +214,6 @@ int EdgeAssembler::edge_p(const Win& w) const {
   return edges[w.ep];
 }
 
-
 void EdgeAssembler::append(int e, const uint32_t* keys, std::size_t n, BulkVector<Window>& out) {
   const std::size_t first = out.size();
   edge_windows(e, keys, n, out);

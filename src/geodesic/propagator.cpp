@@ -44,8 +44,8 @@ BucketQueue make_queue(const Geometry& g) {
 Propagator::Propagator(const Geometry& g, const ExactGeodesicOptions& opts)
     : g_(g), opts_(opts), store_(g.ne, opts.keep_field ? opts.pool_groups : 1), queue_(make_queue(g)),
       merge_tol_(std::max(0.0, opts.merge_tolerance) * g.diagonal), summarize_(!opts.keep_field),
-      finalize_early_(summarize_ && merge_tol_ == 0),
-      view_{dist_, emitted_at_, emissions_, false, 0, merge_tol_}, edges_(g_, store_, view_) {
+      finalize_early_(summarize_ && merge_tol_ == 0), view_{dist_, emitted_at_, emissions_, false, 0, merge_tol_},
+      edges_(g_, store_, view_) {
   dist_.assign(g.nv, kInf);
   emitted_at_.assign(g.nv, kInf);
   if (summarize_) {
@@ -114,8 +114,7 @@ void Propagator::run(int source, ExactGeodesicStats& st) {
                   g_.bytes() + scratch_.capacity() * sizeof(Piece) * 2 + emissions_.bytes() +
                   edge_bound_.capacity() * 9 + final_queue_.capacity() * sizeof(final_queue_[0]) +
                   summary_.capacity() * sizeof(EdgeSummary) + final_ids_.capacity() * 4 +
-                  gaps_.capacity() * sizeof(Gap) + gap_at_.capacity() * 4 +
-                  final_windows_.capacity() * sizeof(Window);
+                  gaps_.capacity() * sizeof(Gap) + gap_at_.capacity() * 4 + final_windows_.capacity() * sizeof(Window);
 }
 
 // Propagates window id across the face on the side away from its pseudo-source.

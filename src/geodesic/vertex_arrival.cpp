@@ -25,7 +25,8 @@ std::vector<VertexArrival> geodesic_vertex_arrivals(const Mesh& mesh, const Geod
   if (f.vertex_distance.size() != mesh.n_vertices() || f.n_edges() != mesh.n_edges())
     throw std::invalid_argument("geodesic_vertex_arrivals: the field was not computed on this mesh");
   if (!f.windows_kept)
-    throw std::invalid_argument("geodesic_vertex_arrivals: needs the field's windows (computed with keep_field = true)");
+    throw std::invalid_argument(
+        "geodesic_vertex_arrivals: needs the field's windows (computed with keep_field = true)");
   std::vector<VertexArrival> out(nv);
   std::vector<Candidate> best(nv);
   auto pos = [&](int v) { return mesh.point(OpenMesh::VertexHandle(v)); };

@@ -186,8 +186,8 @@ void run_on_component(PipelineResult& r, bool mesh_is_input, const PipelineOptio
 
   Stopwatch geodesic_clock;
   progress.report("geodesic", 0.0);
-  const bool tree_reads_field = o.distances == CutDistances::Exact &&
-                                (o.run_greedy_basis || (o.run_tree_cotree && !o.tree_cotree_breadth_first));
+  const bool tree_reads_field =
+      o.distances == CutDistances::Exact && (o.run_greedy_basis || (o.run_tree_cotree && !o.tree_cotree_breadth_first));
   const bool need_windows = o.keep_field || o.classes == ClassRule::Locus || tree_reads_field;
   const bool reuse = mesh_is_input && o.field && o.field->source == o.source && o.field->complete &&
                      o.field->n_edges() == r.mesh.n_edges() && (o.field->merge_tolerance > 0) == (o.approximate > 0) &&

@@ -113,7 +113,8 @@ TEST(EdgeSummary, WindowsAreFreedBehindTheWavefront) {
   const GeodesicField s = compute_exact_geodesic(mesh, 0, summary, &ss);
   EXPECT_EQ(compare_fields(mesh, f, s, "genus 2"), 0);
   EXPECT_EQ(sk.windows_created, ss.windows_created);
-  EXPECT_LT(ss.peak_windows * 3, f.windows.size()) << "alive at once " << ss.peak_windows << ", field " << f.windows.size();
+  EXPECT_LT(ss.peak_windows * 3, f.windows.size())
+      << "alive at once " << ss.peak_windows << ", field " << f.windows.size();
   EXPECT_LT(ss.peak_bytes * 2, sk.total_peak_bytes);
   EXPECT_GT(ss.edges_finalized_early * 10, static_cast<long long>(mesh.n_edges()) * 9);
   EXPECT_EQ(sk.edges_finalized_early, 0);

@@ -15,11 +15,22 @@
 namespace hcut {
 namespace {
 
-const char* const kModels[] = {"sphere.off",   "cow.off",          "mushroom.off", "holes.off",
-                               "knot.off",     "rotor.off",        "eight.off",    "helmet.off",
-                               "anchor.off",   "elephant-with-holes.off",          "double-torus-example.off",
-                               "mpi.off",      "3torus.off",       "degtri_sliding.off",
-                               "cactus.off",   "mesh_with_colors.off"};
+const char* const kModels[] = {"sphere.off",
+                               "cow.off",
+                               "mushroom.off",
+                               "holes.off",
+                               "knot.off",
+                               "rotor.off",
+                               "eight.off",
+                               "helmet.off",
+                               "anchor.off",
+                               "elephant-with-holes.off",
+                               "double-torus-example.off",
+                               "mpi.off",
+                               "3torus.off",
+                               "degtri_sliding.off",
+                               "cactus.off",
+                               "mesh_with_colors.off"};
 
 void expect_same_method(const MethodResult& a, const MethodResult& b, const std::string& what) {
   EXPECT_EQ(a.cut_before_shortening.in_cut, b.cut_before_shortening.in_cut) << what << ": pruned cut";

@@ -29,7 +29,8 @@ struct PropagationResult {
 class EdgeAssembler {
  public:
   // The three are read, not copied: they must outlive the EdgeAssembler.
-  EdgeAssembler(const Geometry& g, const WindowStore& store, const PropagationResult& r) : g_(g), store_(store), r_(r) {}
+  EdgeAssembler(const Geometry& g, const WindowStore& store, const PropagationResult& r)
+      : g_(g), store_(store), r_(r) {}
 
   // Appends edge e's windows to `out`; keys[0..n) are its pool windows' ids, sorted along e.
   void append(int e, const uint32_t* keys, std::size_t n, BulkVector<Window>& out);
