@@ -57,8 +57,8 @@ struct ExactGeodesicOptions {
   double merge_tolerance = 0;
   // Pool groups (memory only, the field is the same bit for bit): the edges are split into this many
   // groups whose windows live in blocks of their own, freed group by group while the field is
-  // built, so the pool and the field never exist whole at once. 0: automatic (8 from 65,536 edges
-  // on, else 1).
+  // built, so the pool and the field never exist whole at once (one group with keep_field = false,
+  // where no field is built). 0: automatic (8 from 65,536 edges on, else 1).
   int pool_groups = 0;
   // true: the whole window field (GeodesicField::windows). false: no windows are kept; instead each
   // edge's summary (GeodesicField::edge_summary, geodesic/edge_summary.h: what the paper's edge
