@@ -6,7 +6,9 @@ if(TARGET hcut_python)
 else()
   set(hcut_test_python /usr/bin/python3)
 endif()
-if(TARGET hcut_python)
+# Not in the sanitizer build: its package would need the sanitizer runtimes preloaded into every
+# program that loads the library (the Release build tests what is shipped).
+if(TARGET hcut_python AND NOT HCUT_SANITIZE)
   add_test(NAME install.consumer_project
            COMMAND ${HCUT_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR}
                    ${PROJECT_VERSION} ${hcut_test_python})
