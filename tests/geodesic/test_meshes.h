@@ -12,26 +12,7 @@
 
 namespace hcut::test {
 
-// The shared models that load (all of them: polygon ones are triangulated by load_mesh).
-inline std::vector<std::string> shared_model_names() {
-  return {"sphere.off",
-          "cow.off",
-          "mushroom.off",
-          "holes.off",
-          "knot.off",
-          "rotor.off",
-          "eight.off",
-          "helmet.off",
-          "anchor.off",
-          "elephant-with-holes.off",
-          "double-torus-example.off",
-          "mpi.off",
-          "3torus.off",
-          "degtri_sliding.off",
-          "cactus.off",
-          "mesh_with_colors.off"};
-}
-
+using test_support::shared_model_names;
 using test_support::shared_models_dir;
 
 // The meshes the field queries are checked on: three shared models (those present) and a sliver torus.

@@ -15,23 +15,6 @@
 namespace hcut {
 namespace {
 
-const char* const kModels[] = {"sphere.off",
-                               "cow.off",
-                               "mushroom.off",
-                               "holes.off",
-                               "knot.off",
-                               "rotor.off",
-                               "eight.off",
-                               "helmet.off",
-                               "anchor.off",
-                               "elephant-with-holes.off",
-                               "double-torus-example.off",
-                               "mpi.off",
-                               "3torus.off",
-                               "degtri_sliding.off",
-                               "cactus.off",
-                               "mesh_with_colors.off"};
-
 void expect_same_method(const MethodResult& a, const MethodResult& b, const std::string& what) {
   EXPECT_EQ(a.cut_before_shortening.in_cut, b.cut_before_shortening.in_cut) << what << ": pruned cut";
   EXPECT_EQ(a.cut.in_cut, b.cut.in_cut) << what << ": final cut";
@@ -40,14 +23,14 @@ void expect_same_method(const MethodResult& a, const MethodResult& b, const std:
 
 TEST(SummaryPipeline, SameClassesAndCutsAsTheWholeField) {
   int models = 0;
-  for (const char* name : kModels) {
+  for (const std::string& name : test_support::shared_model_names()) {
     if (!test_support::shared_model_exists(name)) continue;
     const Mesh mesh = load_mesh(test_support::shared_model(name));
     if (compute_topology(mesh).components != 1) continue;  // the pipeline would cut one component only
     ++models;
     const int nv = static_cast<int>(mesh.n_vertices());
     for (const int source : {0, nv / 3, 2 * nv / 3}) {
-      const std::string what = std::string(name) + " from " + std::to_string(source);
+      const std::string what = name + " from " + std::to_string(source);
       PipelineOptions o;
       o.source = source;
       o.run_gu2002 = o.run_crossing = true;

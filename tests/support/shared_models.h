@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace hcut::test_support {
 
@@ -13,6 +14,26 @@ inline std::filesystem::path shared_models_dir() { return HCUT_SHARED_MODELS_DIR
 inline std::string shared_model(const std::string& name) { return (shared_models_dir() / name).string(); }
 
 inline bool shared_model_exists(const std::string& name) { return std::filesystem::exists(shared_models_dir() / name); }
+
+// Every shared model that load_mesh reads (polygon ones are triangulated).
+inline std::vector<std::string> shared_model_names() {
+  return {"sphere.off",
+          "cow.off",
+          "mushroom.off",
+          "holes.off",
+          "knot.off",
+          "rotor.off",
+          "eight.off",
+          "helmet.off",
+          "anchor.off",
+          "elephant-with-holes.off",
+          "double-torus-example.off",
+          "mpi.off",
+          "3torus.off",
+          "degtri_sliding.off",
+          "cactus.off",
+          "mesh_with_colors.off"};
+}
 
 }  // namespace hcut::test_support
 
