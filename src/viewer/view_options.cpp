@@ -3,6 +3,8 @@
 #include "pipeline/geometry_image.h"
 
 #include <charconv>
+#include <initializer_list>
+#include <utility>
 
 namespace hcut::view {
 namespace {
@@ -13,20 +15,19 @@ int to_int(const std::string& text, const std::string& flag) {
     throw UsageError(flag + ": not an integer: '" + text + "'");
   return v;
 }
-// The CLI's method names (pipeline.h's cut_method_name), parsed here so that the options need no
-// engine library.
-bool parse_method_name(const std::string& name, CutMethod& m) {
-  if (name == "gu2002")
-    m = CutMethod::Gu2002;
-  else if (name == "crossing")
-    m = CutMethod::Crossing;
-  else if (name == "tree-cotree")
-    m = CutMethod::TreeCotree;
-  else if (name == "greedy-basis")
-    m = CutMethod::GreedyBasis;
-  else
-    return false;
-  return true;
+// The value of an option that takes one of a few names: the one `text` names, or a UsageError
+// "FLAG: expected a, b or c, got 'text'" listing them.
+template <typename T>
+T one_of(const std::string& flag, const std::string& text, std::initializer_list<std::pair<const char*, T>> choices) {
+  std::string names;
+  std::size_t k = 0;
+  for (const auto& [name, value] : choices) {
+    if (text == name) return value;
+    if (k > 0) names += k + 1 == choices.size() ? " or " : ", ";
+    names += name;
+    ++k;
+  }
+  throw UsageError(flag + ": expected " + names + ", got '" + text + "'");
 }
 }  // namespace
 
@@ -60,28 +61,21 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
       if (v < 0) throw UsageError("--source: vertex index must be >= 0");
       o.source = v;
     } else if (a == "--method") {
-      const std::string& m = value();
       o.method_given = true;
-      if (m == "gu2002")
-        o.method = ViewMethod::Gu2002;
-      else if (m == "crossing")
-        o.method = ViewMethod::Crossing;
-      else if (m == "tree-cotree")
-        o.method = ViewMethod::TreeCotree;
-      else if (m == "greedy-basis")
-        o.method = ViewMethod::GreedyBasis;
-      else if (m == "compare")
-        o.method = ViewMethod::Compare;
-      else
-        throw UsageError("--method: expected gu2002, crossing, tree-cotree, greedy-basis or compare, got '" + m + "'");
+      o.method = one_of<ViewMethod>(a, value(),
+                                    {{"gu2002", ViewMethod::Gu2002},
+                                     {"crossing", ViewMethod::Crossing},
+                                     {"tree-cotree", ViewMethod::TreeCotree},
+                                     {"greedy-basis", ViewMethod::GreedyBasis},
+                                     {"compare", ViewMethod::Compare}});
       if (compare_given && o.method != ViewMethod::Compare)
         throw UsageError("--compare goes with --method compare (or alone)");
     } else if (a == "--compare") {
       const std::string& pair = value();
       const std::size_t comma = pair.find(',');
       CutMethod left, right;
-      if (comma == std::string::npos || !parse_method_name(pair.substr(0, comma), left) ||
-          !parse_method_name(pair.substr(comma + 1), right))
+      if (comma == std::string::npos || !parse_cut_method(pair.substr(0, comma), left) ||
+          !parse_cut_method(pair.substr(comma + 1), right))
         throw UsageError(
             "--compare: expected two methods A,B among gu2002, crossing, tree-cotree, greedy-basis, got '" + pair +
             "'");
@@ -92,23 +86,10 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
       o.method = ViewMethod::Compare;
       o.method_given = true;
     } else if (a == "--param") {
-      const std::string& p = value();
-      if (p == "square")
-        o.param_circle = false;
-      else if (p == "circle")
-        o.param_circle = true;
-      else
-        throw UsageError("--param: expected square or circle, got '" + p + "'");
+      o.param_circle = one_of<bool>(a, value(), {{"square", false}, {"circle", true}});
     } else if (a == "--view") {
-      const std::string& v = value();
-      if (v == "3d")
-        o.view = ViewKind::Surface3D;
-      else if (v == "uv")
-        o.view = ViewKind::UV;
-      else if (v == "3d+uv")
-        o.view = ViewKind::SurfaceAndUV;
-      else
-        throw UsageError("--view: expected 3d, uv or 3d+uv, got '" + v + "'");
+      o.view = one_of<ViewKind>(a, value(),
+                                {{"3d", ViewKind::Surface3D}, {"uv", ViewKind::UV}, {"3d+uv", ViewKind::SurfaceAndUV}});
     } else if (a == "--screenshot") {
       o.screenshot = value();
       if (o.screenshot.empty()) throw UsageError("--screenshot: empty file name");
@@ -128,31 +109,13 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
     } else if (a == "--camera") {
       o.camera_json = value();
     } else if (a == "--colour" || a == "--color") {
-      const std::string& c = value();
-      if (c == "plain")
-        o.colour = 0;
-      else if (c == "distance")
-        o.colour = 1;
-      else if (c == "checker")
-        o.colour = 2;
-      else if (c == "stretch")
-        o.colour = 3;
-      else
-        throw UsageError("--colour: expected plain, distance, checker or stretch, got '" + c + "'");
+      o.colour = one_of<int>("--colour", value(), {{"plain", 0}, {"distance", 1}, {"checker", 2}, {"stretch", 3}});
     } else if (a == "--classes") {
       o.show_classes = true;
     } else if (a == "--classes-rule") {
-      const std::string& c = value();
-      if (c != "paper" && c != "locus") throw UsageError("--classes-rule: expected paper or locus, got '" + c + "'");
-      o.locus_classes = c == "locus";
+      o.locus_classes = one_of<bool>(a, value(), {{"paper", false}, {"locus", true}});
     } else if (a == "--distances") {
-      const std::string& d = value();
-      if (d == "graph")
-        o.distances = CutDistances::Graph;
-      else if (d == "exact")
-        o.distances = CutDistances::Exact;
-      else
-        throw UsageError("--distances: expected graph or exact, got '" + d + "'");
+      o.distances = one_of<CutDistances>(a, value(), {{"graph", CutDistances::Graph}, {"exact", CutDistances::Exact}});
     } else if (a == "--palette") {
       const std::string& p = value();
       if (p != "paper" && p != "colour-blind" && p != "color-blind")
