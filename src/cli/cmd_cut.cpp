@@ -248,7 +248,9 @@ int run_cut(int argc, char** argv) {
     for (double l : p->l2_history) j.value(l);
     j.end_array();
     if (opt.boundary == BoundaryPlacement::Optimized)
-      j.field("boundary_optimized", p->boundary_optimized).field("polish_sweeps", p->polish_sweeps);
+      j.field("boundary_optimized", p->boundary_optimized)
+          .field("descent_iterations", p->descent_iterations)
+          .field("polish_sweeps", p->polish_sweeps);
     j.end_object();
   }
   j.key("classes").begin_object();

@@ -30,7 +30,8 @@ struct ParamResult {
   std::vector<int> corners;         // square: disk vertices at (0,0), (1,0), (1,1), (0,1); circle: empty
   int bulged_chords = 0;            // square: dividing edges whose boundary arc was lifted (boundary_map.h)
   bool boundary_optimized = false;  // the boundary slid with the interior (sliding_boundary.h)
-  int polish_sweeps = 0;            // optimized boundary: sweeps of its stretch descent kept
+  int descent_iterations = 0;       // optimized boundary: iterations of its L-BFGS stretch descent
+  int polish_sweeps = 0;            // optimized boundary: sweeps of its vertex-by-vertex descent kept
 };
 
 }  // namespace hcut

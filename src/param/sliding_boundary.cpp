@@ -8,6 +8,7 @@
 
 #include "mesh/errors.h"
 #include "param/boundary_map.h"
+#include "param/detail/stretch_descent.h"
 #include "param/detail/stretch_reweighting.h"
 #include "param/mean_value_weights.h"
 #include "param/stretch.h"
@@ -295,6 +296,25 @@ int polish(const Mesh& disk, const BoundaryMap& map, const SlidingSet& s, std::v
   return kept;
 }
 
+// What each vertex may do in the L-BFGS descent: the moves above, except that the vertices of
+// lifted arcs stay (their moves, between their neighbours along the side, are left to polish()).
+std::vector<detail::VertexFreedom> freedoms(const Mesh& disk, const BoundaryMap& map, const SlidingSet& s) {
+  using detail::VertexFreedom;
+  std::vector<VertexFreedom> f(disk.n_vertices(), VertexFreedom::Free);
+  for (auto v : disk.vertices())
+    if (disk.is_isolated(v)) f[v.idx()] = VertexFreedom::Fixed;
+  for (std::size_t i = 0; i < map.loop.size(); ++i) {
+    const int v = map.loop[i];
+    if (s.frozen[i] || s.lifted[i])
+      f[v] = VertexFreedom::Fixed;
+    else if (map.shape == BoundaryShape::Circle)
+      f[v] = VertexFreedom::OnCircle;
+    else
+      f[v] = s.side[i] % 2 == 0 ? VertexFreedom::AlongU : VertexFreedom::AlongV;
+  }
+  return f;
+}
+
 }  // namespace
 
 ParamResult parameterize_sliding_boundary(const Mesh& disk, const std::vector<int>& boundary_loop,
@@ -303,6 +323,8 @@ ParamResult parameterize_sliding_boundary(const Mesh& disk, const std::vector<in
   if (!(options.eta >= 0)) throw std::invalid_argument("sliding boundary: eta must be >= 0");
   if (options.max_iterations < 0) throw std::invalid_argument("sliding boundary: max_iterations must be >= 0");
   if (options.polish_sweeps < 0) throw std::invalid_argument("sliding boundary: polish_sweeps must be >= 0");
+  if (options.descent_iterations < 0)
+    throw std::invalid_argument("sliding boundary: descent_iterations must be >= 0");
   progress.poll();
   progress.report("param", 0.0);
   BoundaryMapOptions bo;
@@ -333,6 +355,12 @@ ParamResult parameterize_sliding_boundary(const Mesh& disk, const std::vector<in
   best.boundary_optimized = true;
 
   detail::run_stretch_reweighting(disk, solver, w, options.eta, options.max_iterations, progress, best);
+  if (options.descent_iterations > 0) {
+    detail::StretchDescentOptions descent;
+    descent.max_iterations = options.descent_iterations;
+    best.descent_iterations =
+        detail::descend_stretch(disk, freedoms(disk, map, sliding), best.uv, descent, progress).iterations;
+  }
   best.polish_sweeps = polish(disk, map, sliding, best.uv, options.polish_sweeps, progress);
   best.stretch = compute_stretch(disk, best.uv);
   if (best.stretch.flipped > 0) throw AlgorithmError("sliding boundary: the polished map has flipped triangles");

@@ -14,7 +14,11 @@
 // 1. Floater's mean-value map on that boundary by arc length, then Yoshizawa's reweighting with
 //    the boundary fixed, stopped when the mesh L2 rises (the best map kept), as
 //    stretch_minimizing.h.
-// 2. Then a descent of the normalized mesh L2 stretch itself (the local moves of P. Sander, J.
+// 2. Then a descent of the normalized mesh L2 stretch itself, all free coordinates at once by
+//    L-BFGS (detail/stretch_descent.h) under the same constraints as the moves of step 3, and
+//    stopped when 10 iterations together lower L2^2 by less than 1e-5 relative, or after
+//    descent_iterations.
+// 3. Then the same descent vertex by vertex, for what step 2 left (the local moves of P. Sander, J.
 //    Snyder, S. Gortler, H. Hoppe, "Texture Mapping Progressive Meshes", SIGGRAPH 2001, with the
 //    boundary free as in Gu et al.'s optimization): Gauss-Seidel sweeps over the vertices, each
 //    moved by a line search that stops short of its first flipped face: an interior vertex down
@@ -26,12 +30,12 @@
 //    Sweeps stop when one lowers L2 by less than 1e-4 relative, or after polish_sweeps.
 //
 // The result has no flipped triangle (checked; AlgorithmError otherwise). l2_history is step 1's,
-// followed by the L2 after step 2. If the straight-sided start itself has flipped triangles (a
+// followed by the L2 after steps 2 and 3. If the straight-sided start itself has flipped triangles (a
 // thin part of the disk squeezed onto one side), the fixed arc boundary of stretch_minimizing.h
 // is used instead (ParamResult::boundary_optimized = false).
 //
 // Preconditions and errors: those of parameterize_stretch_minimizing(); std::invalid_argument for
-// polish_sweeps < 0.
+// descent_iterations < 0 or polish_sweeps < 0.
 #pragma once
 
 #include <vector>
@@ -47,12 +51,13 @@ struct SlidingBoundaryOptions {
   BoundaryShape shape = BoundaryShape::Square;
   double eta = 1.0;                   // exponent of the reweighting
   int max_iterations = 30;            // reweighting solves after the mean-value one
-  int polish_sweeps = 60;             // step 2's sweeps at most (0: step 1 on the straight sides only)
+  int descent_iterations = 400;       // step 2's L-BFGS iterations at most (0: none)
+  int polish_sweeps = 60;             // step 3's sweeps at most (0: none)
   FixedBoundarySolverOptions solver;  // the linear backend of every solve
 };
 
 // Result: as parameterize_stretch_minimizing(), with boundary_optimized = true (unless the
-// fallback above was taken) and polish_sweeps (the sweeps kept).
+// fallback above was taken), descent_iterations and polish_sweeps (what steps 2 and 3 ran).
 ParamResult parameterize_sliding_boundary(const Mesh& disk, const std::vector<int>& boundary_loop,
                                           const std::vector<int>& input_vertex,
                                           const SlidingBoundaryOptions& options = {}, const Progress& progress = {});

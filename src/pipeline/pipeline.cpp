@@ -111,10 +111,9 @@ MethodResult run_method(const PipelineResult& r, const MeshConnectivity& connect
     Stopwatch augment_clock;
     progress.report("augment" + label, 0.0);
     CutAugmentationOptions ao;
-    // Each step is scored on the arc boundary's map, a few times cheaper than the optimized one
-    // and as good a guide to which paths help; the requested boundary then maps the kept cut.
+    // Each step is scored on the requested map, so the kept cut is the one whose final map is best
+    // (scored on the arc boundary's map instead, the optimized maps of the kept cuts were worse).
     ao.param = param_options(o.param_square ? BoundaryShape::Square : BoundaryShape::Circle);
-    ao.param.boundary = BoundaryPlacement::Arc;
     ao.max_steps = o.augment_max_steps;
     CutAugmentationResult a = augment_cut_until_stretch_stops_falling(r.mesh, m.cut, ao, progress);
     m.cut = std::move(a.cut);
@@ -125,7 +124,7 @@ MethodResult run_method(const PipelineResult& r, const MeshConnectivity& connect
     m.augment_steps = a.steps;
     m.augment_l2 = std::move(a.l2_per_step);
     m.augment_tries = static_cast<int>(a.l2_tried.size());
-    if (o.boundary == BoundaryPlacement::Arc) (o.param_square ? m.square : m.circle) = std::move(a.param);
+    (o.param_square ? m.square : m.circle) = std::move(a.param);
     m.time.augment = augment_clock.seconds();
   }
 

@@ -27,7 +27,7 @@ void expect_optimized(const TestDisk& d, BoundaryShape shape, const char* what) 
   // the descent only lowers the best map of the reweighting on the same boundary
   const double reweighted = r.l2_history[r.best_iteration];
   EXPECT_LE(r.stretch.l2, reweighted);
-  EXPECT_GT(r.polish_sweeps, 0);
+  EXPECT_GT(r.descent_iterations, 0);
   // the same as the hook in parameterize_stretch_minimizing
   ParamOptions po;
   po.boundary_map.shape = shape;
@@ -66,8 +66,9 @@ void expect_optimized(const TestDisk& d, BoundaryShape shape, const char* what) 
     const Vec2 a = r.uv[d.boundary_loop[i]] - centre, b = r.uv[d.boundary_loop[(i + 1) % n]] - centre;
     EXPECT_GT(dir * (a[0] * b[1] - a[1] * b[0]), 0) << "boundary step " << i;
   }
-  std::printf("[ sliding  ] %-12s %-6s L2 %.4f (reweighted %.4f), sweeps %d\n", what,
-              shape == BoundaryShape::Square ? "square" : "circle", r.stretch.l2, reweighted, r.polish_sweeps);
+  std::printf("[ sliding  ] %-12s %-6s L2 %.4f (reweighted %.4f), descent %d, sweeps %d\n", what,
+              shape == BoundaryShape::Square ? "square" : "circle", r.stretch.l2, reweighted, r.descent_iterations,
+              r.polish_sweeps);
 }
 
 TEST(SlidingBoundary, BumpyGridAndHemisphere) {
