@@ -219,7 +219,7 @@ int run_cut(int argc, char** argv) {
   if (p) j.field("boundary", boundary);
   if (m.augmented) {
     j.key("augment").begin_object().field("steps", m.augment_steps).field("tries", m.augment_tries);
-    j.field("measured_with", std::string("arc"));  // each step's L2 is the arc boundary's map
+    j.field("measured_with", boundary);  // each step's L2 is the requested boundary's map
     j.field("cut_length_before", m.length_before_augment);
     j.key("l2_per_step").begin_array();
     for (double l : m.augment_l2) j.value(l);

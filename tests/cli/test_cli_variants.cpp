@@ -70,14 +70,14 @@ TEST(CliVariants, AugmentedCutWithOptimizedBoundaryIsAFlipFreeSquareWhoseL2AnInd
   ASSERT_EQ(per_step.size(), static_cast<std::size_t>(steps + 1));
   for (int s = 1; s <= steps; ++s) EXPECT_LT(per_step[s].number(), per_step[s - 1].number());
   EXPECT_GE(a["tries"].integer(), steps);
-  EXPECT_EQ(a["measured_with"].str, "arc");
-  // the steps are measured on the arc boundary: with it, the last one is the reported map
+  // each step is measured on the requested map: the last one is the reported map, with either boundary
+  EXPECT_EQ(a["measured_with"].str, "optimized");
+  EXPECT_EQ(per_step.back().number(), l2);
   const auto arc = run_json("cut " + kEight + " --source 0 --method crossing --param square --augment --json");
+  EXPECT_EQ(arc["augment"]["measured_with"].str, "arc");
   const auto& arc_steps = arc["augment"]["l2_per_step"].arr;
   EXPECT_EQ(arc_steps.back().number(), arc["stretch"]["l2"].number());
-  EXPECT_EQ(arc["augment"]["steps"].integer(), steps) << "the same steps whatever the final boundary";
   EXPECT_GT(steps, 0) << "eight's crossing cut from v_s = 0 gains from augmentation";
-  EXPECT_EQ(arc["cut_edges"].arr.size(), j["cut_edges"].arr.size());
   EXPECT_LT(l2, arc["stretch"]["l2"].number()) << "the optimized boundary lowers the augmented cut's L2";
   EXPECT_GE(j["cut_length"].number(), a["cut_length_before"].number());
 

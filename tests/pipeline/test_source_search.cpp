@@ -72,15 +72,20 @@ TEST(CutAugmentation, KeepsOnlyPathsThatLowerTheStretchAndEveryCutIsADisk) {
   PipelineOptions plain = po;
   plain.augment = false;
   EXPECT_EQ(run_pipeline(t, plain).crossing->square->stretch.l2, m.augment_l2[0]);
-  // with the optimized boundary: the same cut (the steps are measured on the arc boundary), a
-  // lower L2
+  // with the optimized boundary: the steps are measured on its maps (the last one is the map kept,
+  // each lowers it, the first is the optimized map of the cut without augmentation), a lower L2
   PipelineOptions optimized = po;
   optimized.boundary = BoundaryPlacement::Optimized;
   const PipelineResult ro = run_pipeline(t, optimized);
-  EXPECT_EQ(ro.crossing->cut.in_cut, m.cut.in_cut);
-  EXPECT_EQ(ro.crossing->augment_l2, m.augment_l2);
-  EXPECT_LT(ro.crossing->square->stretch.l2, m.square->stretch.l2);
-  EXPECT_EQ(ro.crossing->square->stretch.flipped, 0);
+  const MethodResult& mo = *ro.crossing;
+  ASSERT_EQ(mo.augment_l2.size(), static_cast<std::size_t>(mo.augment_steps + 1));
+  for (int s = 1; s <= mo.augment_steps; ++s) EXPECT_LT(mo.augment_l2[s], mo.augment_l2[s - 1]);
+  EXPECT_EQ(mo.square->stretch.l2, mo.augment_l2.back());
+  optimized.augment = false;
+  EXPECT_EQ(run_pipeline(t, optimized).crossing->square->stretch.l2, mo.augment_l2[0]);
+  EXPECT_LT(mo.square->stretch.l2, m.square->stretch.l2);
+  EXPECT_EQ(mo.square->stretch.flipped, 0);
+  EXPECT_TRUE(check_disk(mo.disk.mesh).is_disk());
   // it needs a map to measure with
   plain.augment = true;
   plain.param_square = false;
