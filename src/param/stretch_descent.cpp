@@ -244,11 +244,14 @@ StretchDescentResult descend_stretch(const Mesh& disk, const std::vector<VertexF
       slope = dot(g, d);
       if (!(slope < 0)) break;  // a stationary point
     }
-    // Quasi-Newton steps start at 1 (steepest descent at half the way to the first flip), never
-    // beyond 0.9 of that way, then halve until E * S falls enough (Armijo).
-    const double flip = obj.first_flip(x, d);
-    double t = std::min(pairs.empty() ? 0.5 * flip : 1.0, 0.9 * flip);
-    if (!std::isfinite(t)) t = 1.0;
+    // Quasi-Newton steps start at 1, steepest descent (no scale known) at half the way to the
+    // first flip; then they halve until E * S falls enough (Armijo). A step whose end has a flipped
+    // face has E * S = +inf and halves too, so every accepted map is flip-free.
+    double t = 1.0;
+    if (pairs.empty()) {
+      const double flip = obj.first_flip(x, d);
+      if (std::isfinite(flip)) t = 0.5 * flip;
+    }
     bool accepted = false;
     for (int k = 0; k < 50 && !accepted; ++k, t *= 0.5) {
       for (std::size_t i = 0; i < x.size(); ++i) trial[i] = x[i] + t * d[i];

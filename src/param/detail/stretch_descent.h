@@ -4,11 +4,10 @@
 // E * S, E = sum over faces of L2(T)^2 A3D(T) and S = sum of A2D(T). This minimizes E * S over the
 // coordinates each vertex is free in (VertexFreedom) with L-BFGS (J. Nocedal, "Updating
 // quasi-Newton matrices with limited storage", Math. Comp. 35, 1980; D. Liu, J. Nocedal, Math.
-// Programming 45, 1989), its gradient in closed form. Every step stops short of the first face
-// whose UV area would reach zero and is then backtracked (Armijo) until it lowers E * S, so the map
-// never flips, and boundary vertices, which slide along straight sides or round the circle between
-// their neighbours, keep their order along the boundary (passing a neighbour would flip the face
-// on their common boundary edge).
+// Programming 45, 1989), its gradient in closed form. Every step is backtracked (Armijo) until it
+// lowers E * S, which is +inf on a map with a flipped face, so the map never flips, and boundary
+// vertices, which slide along straight sides or round the circle, keep their order along the
+// boundary (passing a neighbour would flip the face on their common boundary edge).
 //
 // The vertex-by-vertex moves of sliding_boundary.cpp converge slowly where the error is smooth
 // over many vertices; this moves all of them together, and those moves then finish what is left.
