@@ -132,13 +132,19 @@ void App::draw_view(const ViewCell& v, const Viewport& vp, ViewPart part) {
   if (part != ViewPart::Own) {
     renderer_->draw_surface(t, vp, surface, slot, style);
     // Classes thin, under the cut; Ê paler when a cut is shown too (the paper's yellow is also the
-    // original's cut). Ê and Ẽ first, then the raw detections (green, blue) narrower on top.
+    // original's cut). Ê and Ẽ first, then the raw detections (green, blue) narrower on top: Ẽ is
+    // pruned from green ∪ blue, so its edges show as a red rim around their green or blue line.
     static constexpr int kOrder[4] = {kYellow, kRed, kBlue, kGreen};
     for (int k : kOrder) {
       if (!ui_.show_class[k] || !avail.classes.enabled) continue;
+      const glm::vec3 colour = (k == kYellow && shows_cut && !cb) ? palette::kPaleYellow : palette::class_colour(k, cb);
+      if (k == kGreen || k == kBlue) {
+        renderer_->draw_thin_lines(t, vp, gpu_->class_lines(k), colour);  // one pixel
+        continue;
+      }
       Renderer::LineStyle ls;
-      ls.color = (k == kYellow && shows_cut && !cb) ? palette::kPaleYellow : palette::class_colour(k, cb);
-      ls.width_px = k == kRed ? 0.8f * ui_.line_width : k == kYellow ? 0.65f * ui_.line_width : 0.45f * ui_.line_width;
+      ls.color = colour;
+      ls.width_px = k == kRed ? 0.8f * ui_.line_width : 0.65f * ui_.line_width;
       // Hard-edged, so that where sets overlap each keeps its colour instead of blending into one the
       // legend does not have.
       ls.hard_edge = true;

@@ -166,6 +166,12 @@ void GpuLines::draw_segments(GLuint unit) const {
   glDrawArrays(GL_TRIANGLES, 0, 6 * (count_ / 2));
 }
 
+void GpuLines::draw_gl_lines() const {
+  if (count_ < 2) return;
+  glBindVertexArray(vao_points_);
+  glDrawArrays(GL_LINES, 0, count_);
+}
+
 void GpuLines::draw_points() const {
   if (count_ == 0) return;
   glBindVertexArray(vao_points_);

@@ -81,12 +81,14 @@ class GpuLines {
   // Binds the point and colour texture buffers to texture units `unit` and `unit` + 1, and draws
   // 6 vertices per segment.
   void draw_segments(GLuint unit) const;
+  // The segments as GL_LINES (one pixel wide: thin lines) from the same point buffer.
+  void draw_gl_lines() const;
   void draw_points() const;
   GLsizei count() const { return count_; }  // points (2 per segment)
   std::size_t bytes() const { return buffer_.bytes() + colours_.bytes(); }
 
  private:
-  GLuint vao_segments_ = 0, vao_points_ = 0;
+  GLuint vao_segments_ = 0, vao_points_ = 0;  // vao_points_: the points as a vertex attribute
   GLuint points_texture_ = 0, colours_texture_ = 0;  // texture buffers over buffer_ and colours_
   GlBuffer buffer_, colours_;
   GLsizei count_ = 0;

@@ -35,7 +35,9 @@ ViewTransform transform_uv(const glm::vec2& lo, const glm::vec2& hi, const Viewp
   return t;
 }
 
-Renderer::Renderer() : point_({"point.vert.glsl"}, {}, {"point.frag.glsl"}) {}
+Renderer::Renderer()
+    : thin_lines_({"thin_lines.vert.glsl"}, {}, {"thin_lines.frag.glsl"}),
+      point_({"point.vert.glsl"}, {}, {"point.frag.glsl"}) {}
 
 GlProgram& Renderer::lines_program(bool hard_edge, bool outline) {
   const int key = (hard_edge ? 1 : 0) | (outline ? 2 : 0);
@@ -132,6 +134,29 @@ void Renderer::draw_lines(const ViewTransform& t, const Viewport& vp, const GpuL
   prog.set("u_points", 1);  // units 1 and 2: unit 0 stays ImGui's
   prog.set("u_colours", 2);
   lines.draw_segments(1);
+  glDepthMask(GL_TRUE);
+}
+
+void Renderer::draw_thin_lines(const ViewTransform& t, const Viewport& vp, const GpuLines& lines,
+                               const glm::vec3& colour) {
+  if (lines.count() < 2) return;
+  if (scale_ > 1.0f) {
+    LineStyle ls;
+    ls.color = colour;
+    ls.width_px = 1.0f;  // times the scale in draw_lines
+    ls.hard_edge = true;
+    draw_lines(t, vp, lines, ls);
+    return;
+  }
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_BLEND);
+  glDepthMask(GL_FALSE);  // as the thick lines: line sets drawn later are not hidden by this one
+  thin_lines_.use();
+  thin_lines_.set("u_mvp", t.projection * t.model_view);
+  thin_lines_.set("u_depth_bias", t.orthographic ? 2e-3f : 1e-3f);
+  thin_lines_.set("u_color", colour);
+  lines.draw_gl_lines();
   glDepthMask(GL_TRUE);
 }
 

@@ -1,5 +1,5 @@
 // Draws views of the scene with the viewer's shaders: the shaded surface (colour modes, isolines,
-// wireframe), thick line sets (instanced quads), the v_s marker, and the 2D UV layout. GL thread only.
+// wireframe), thick line sets (screen-space quads), thin ones (GL_LINES), the v_s marker, and the 2D UV layout. GL thread only.
 #pragma once
 
 #include <array>
@@ -48,6 +48,9 @@ class Renderer {
     bool per_segment = false;  // the set's own colours, where it has them
   };
   void draw_lines(const ViewTransform& t, const Viewport& vp, const GpuLines& lines, const LineStyle& style);
+  // Thin opaque lines: one pixel wide (GL_LINES, the cheapest primitive software OpenGL draws), in
+  // screenshots at scale s > 1 hard-edged quads s pixels wide, so the picture is the window's enlarged.
+  void draw_thin_lines(const ViewTransform& t, const Viewport& vp, const GpuLines& lines, const glm::vec3& colour);
   void draw_marker(const ViewTransform& t, const GpuLines& point, float size_px,
                    const glm::vec3& fill = glm::vec3(1.0f));
   float scale() const { return scale_; }
@@ -62,6 +65,7 @@ class Renderer {
   // The line program specialised for hard edges and an outline, compiled on first use.
   GlProgram& lines_program(bool hard_edge, bool outline);
   std::array<std::unique_ptr<GlProgram>, 4> lines_;
+  GlProgram thin_lines_;
   GlProgram point_;  // no geometry stages: they are slow on software OpenGL
   float scale_ = 1.0f;
 };
