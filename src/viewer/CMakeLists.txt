@@ -33,5 +33,5 @@ add_custom_command(
 add_executable(hcut-view
   main.cpp app.cpp app_views.cpp app_input.cpp app_panels.cpp app_overlays.cpp app_headless.cpp
   file_browser_draw.cpp report_json.cpp surface_probe.cpp
-  gl_program.cpp gpu_buffers.cpp scene_gpu.cpp renderer.cpp offscreen_target.cpp ${hcut_shader_cpp})
+  gl_program.cpp gpu_buffers.cpp scene_gpu.cpp renderer.cpp imgui_renderer.cpp offscreen_target.cpp ${hcut_shader_cpp})
 target_link_libraries(hcut-view PRIVATE hcut_version hcut_viewer_jobs hcut_viewer_core hcut_pipeline hcut_geodesic hcut::imgui glfw OpenGL::GL)

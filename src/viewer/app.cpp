@@ -45,6 +45,7 @@ App::App(ViewOptions options) : options_(std::move(options)), ui_(initial_ui_sta
 App::~App() {
   // GPU objects go before the context.
   renderer_.reset();
+  imgui_renderer_.reset();
   gpu_.reset();
   offscreen_.reset();
   if (imgui_ready_) {
@@ -84,6 +85,7 @@ void App::init_gl() {
   ImGui_ImplOpenGL3_Init("#version 330 core");
   imgui_ready_ = true;
   renderer_ = std::make_unique<Renderer>();
+  imgui_renderer_ = std::make_unique<ImGuiRenderer>();
   gpu_ = std::make_unique<SceneGpu>();
   offscreen_ = std::make_unique<OffscreenTarget>();
 }
@@ -330,7 +332,7 @@ int App::run_interactive() {
     glfwGetFramebufferSize(window_, &fb_w, &fb_h);
     OffscreenTarget::bind_default();
     draw_views(fb_w, fb_h, fb_w / std::max(ImGui::GetIO().DisplaySize.x, 1.0f));
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    imgui_renderer_->draw(ImGui::GetDrawData());
     glfwSwapBuffers(window_);
     if (pick_source_ >= 0 && scene_ && scene_->field && scene_->field->source == pick_source_) {
       glFinish();

@@ -21,6 +21,7 @@
 #include "viewer/control_availability.h"
 #include "viewer/file_browser.h"
 #include "viewer/gl.h"
+#include "viewer/imgui_renderer.h"
 #include "viewer/job.h"
 #include "viewer/job_status.h"
 #include "viewer/model_load.h"
@@ -153,6 +154,7 @@ class App {
   uint64_t job_id_ = 0;
 
   std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<ImGuiRenderer> imgui_renderer_;  // draws ImGui's draw data (not the backend's RenderDrawData)
   std::unique_ptr<SceneGpu> gpu_;
   std::unique_ptr<OffscreenTarget> offscreen_;
 

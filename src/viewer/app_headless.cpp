@@ -171,7 +171,7 @@ int App::run_benchmark_frames() {
     ImGui::Render();
     OffscreenTarget::bind_default();
     draw_views(fb_w, fb_h, fb_w / std::max(ImGui::GetIO().DisplaySize.x, 1.0f));
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    imgui_renderer_->draw(ImGui::GetDrawData());
     glfwSwapBuffers(window_);
   };
   // The same orbit with each style, in the same run (so machine load hits all alike). The layout and

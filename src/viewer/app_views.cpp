@@ -234,7 +234,7 @@ void App::render_offscreen(int width, int height, float scale, bool with_panels,
   }
   offscreen_frame_ = false;
   draw_views(width, height, scale);
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  imgui_renderer_->draw(ImGui::GetDrawData());
   glFinish();
   offscreen_->read_rgba(rgba);
   OffscreenTarget::bind_default();
