@@ -162,9 +162,29 @@ int check_uv(const Image& im) {
   return 0;
 }
 
+// The sidebar "x,y,w,h,panel" is drawn: mostly ImGui's window background (its dark style's, not the
+// separator colour beneath the windows) with text on it.
+int check_panel(const Image& im, int x, int y, int w, int h) {
+  const glm::vec3 window_bg(15.0f / 255.0f);  // ImGui::StyleColorsDark's WindowBg, opaque
+  long bg = 0, text = 0;
+  for (int yy = y; yy < y + h; ++yy)
+    for (int xx = x; xx < x + w; ++xx) {
+      const glm::vec3 c = im.at(xx, yy);
+      if (near(c, window_bg, 0.5f / 255.0f)) ++bg;
+      if (std::min(c.r, std::min(c.g, c.b)) > 0.75f) ++text;
+    }
+  const long all = long(w) * h;
+  std::printf("png_check: panel %dx%d at (%d, %d): %ld window background, %ld text pixels of %ld\n", w, h, x, y, bg,
+              text, all);
+  if (bg < all / 4) return fail("the panel's window background is missing");
+  if (text < all / 200) return fail("the panel shows (nearly) no text");
+  return 0;
+}
+
 // views: each rectangle "x,y,w,h,3d|uv" (pixels, y down) holds a drawn model that lies wholly inside
 // it (a ring of 3 pixels along its border is all background: nothing is cut off, nothing covers it),
-// and a 3D view's model fills at least 65% of the view's height or width (Fit frames it at 80%).
+// and a 3D view's model fills at least 65% of the view's height or width (Fit frames it at 80%);
+// a rectangle "x,y,w,h,panel" is the sidebar (check_panel).
 int check_views(const Image& im, int argc, char** argv) {
   if (argc < 5) return fail("views: no rectangles given");
   for (int i = 4; i < argc; ++i) {
@@ -174,6 +194,10 @@ int check_views(const Image& im, int argc, char** argv) {
       return fail(std::string("bad view ") + argv[i]);
     if (x < 0 || y < 0 || w < 20 || h < 20 || x + w > im.w || y + h > im.h)
       return fail(std::string("view outside the picture: ") + argv[i]);
+    if (std::string(kind) == "panel") {
+      if (check_panel(im, x, y, w, h) != 0) return 1;
+      continue;
+    }
     int sx0 = im.w, sx1 = -1, sy0 = im.h, sy1 = -1;
     long ring = 0, drawn = 0;
     for (int yy = y; yy < y + h; ++yy)

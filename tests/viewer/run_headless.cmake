@@ -11,7 +11,8 @@
 #   section open). The PNG is checked
 #   as "field".
 # MODE layoutN: screenshot with the sidebar (--ui) and its --ui-report: N views, all right of the
-#   sidebar, one stretch scale, and in the PNG each view's model wholly inside it (png_check views).
+#   sidebar, one stretch scale, and in the PNG each view's model wholly inside it and the sidebar
+#   drawn (png_check views).
 # MODE classes: png_check classes (blue and red class lines never blend).
 # MODE gim: png_check gim (the geometry-image window: two filled squares).
 # MODE candidates: png_check candidates (suggest-v_s markers); with --suggest-source, also its table on stdout.
@@ -113,6 +114,9 @@ if(MODE MATCHES "^layout([0-9])$")
     endif()
     list(APPEND rects "${r0},${r1},${r2},${r3},${kind}")
   endforeach()
+  string(JSON sy GET "${report}" sidebar 1)
+  string(JSON sh GET "${report}" sidebar 3)
+  list(APPEND rects "${sx},${sy},${sw},${sh},panel")  # the sidebar is drawn (its background and text)
   execute_process(COMMAND ${CHECK} ${OUT} ${CHECK_SIZE} views ${rects} RESULT_VARIABLE crc OUTPUT_VARIABLE cout ERROR_VARIABLE cerr)
   message(STATUS "${cout}${cerr}")
   if(NOT crc EQUAL 0)
