@@ -1,5 +1,6 @@
 #include "viewer/imgui_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -133,25 +134,26 @@ void ImGuiRenderer::draw(const ImDrawData* data) {
       const float x0 = (cmd.ClipRect.x - off.x) * scale.x, y0 = (cmd.ClipRect.y - off.y) * scale.y;
       const float x1 = (cmd.ClipRect.z - off.x) * scale.x, y1 = (cmd.ClipRect.w - off.y) * scale.y;
       if (x1 <= x0 || y1 <= y0) continue;
-      // The scissor box, in ImGui's pixels (y down).
-      const int sx0 = static_cast<int>(x0), sx1 = sx0 + static_cast<int>(x1 - x0);
-      const int sy1 = static_cast<int>(y1), sy0 = sy1 - static_cast<int>(y1 - y0);
+      // The scissor box (GL pixels, y up), as the backend sets it for the same command.
+      const int gx = static_cast<int>(x0), gy = static_cast<int>(fb_h - y1);
+      const int gw = static_cast<int>(x1 - x0), gh = static_cast<int>(y1 - y0);
       // Leading opaque fills (window backgrounds) as clears of the pixels they cover: a textured,
       // blended rectangle costs software OpenGL far more per pixel, and writes the same colour.
       unsigned first = 0;
       if (cmd.GetTexID() == white_texture)
         while (const auto rect = opaque_rect(*list, cmd, first, white_uv, off, scale)) {
-          const int cx0 = std::max(rect->x0, sx0), cx1 = std::min(rect->x1, sx1);
-          const int cy0 = std::max(rect->y0, sy0), cy1 = std::min(rect->y1, sy1);
+          // The rectangle's rows in GL pixels: [fb_h - y1, fb_h - y0).
+          const int cx0 = std::max(rect->x0, gx), cx1 = std::min(rect->x1, gx + gw);
+          const int cy0 = std::max(fb_h - rect->y1, gy), cy1 = std::min(fb_h - rect->y0, gy + gh);
           if (cx1 > cx0 && cy1 > cy0) {
-            glScissor(cx0, fb_h - cy1, cx1 - cx0, cy1 - cy0);
+            glScissor(cx0, cy0, cx1 - cx0, cy1 - cy0);
             glClearColor(rect->colour.x, rect->colour.y, rect->colour.z, rect->colour.w);
             glClear(GL_COLOR_BUFFER_BIT);
           }
           first += 6;
         }
       if (first == cmd.ElemCount) continue;
-      glScissor(sx0, fb_h - sy1, sx1 - sx0, sy1 - sy0);
+      glScissor(gx, gy, gw, gh);
       glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(reinterpret_cast<std::intptr_t>(cmd.GetTexID())));
       glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(cmd.ElemCount - first), index_type,
                                reinterpret_cast<void*>((list_index + cmd.IdxOffset + first) * sizeof(ImDrawIdx)),
