@@ -88,7 +88,7 @@ class GpuLines {
   std::size_t bytes() const { return buffer_.bytes() + colours_.bytes(); }
 
  private:
-  GLuint vao_segments_ = 0, vao_points_ = 0;  // vao_points_: the points as a vertex attribute
+  GLuint vao_segments_ = 0, vao_points_ = 0;         // vao_points_: the points as a vertex attribute
   GLuint points_texture_ = 0, colours_texture_ = 0;  // texture buffers over buffer_ and colours_
   GlBuffer buffer_, colours_;
   GLsizei count_ = 0;

@@ -17,8 +17,8 @@ int whole_pixel(float v) {
 }  // namespace
 
 std::optional<ImGuiRenderer::PixelRect> ImGuiRenderer::opaque_rect(const ImDrawList& list, const ImDrawCmd& cmd,
-                                                                    unsigned first, const ImVec2& white_uv,
-                                                                    const ImVec2& off, const ImVec2& scale) {
+                                                                   unsigned first, const ImVec2& white_uv,
+                                                                   const ImVec2& off, const ImVec2& scale) {
   if (cmd.ElemCount < first + 6) return std::nullopt;
   const ImDrawIdx* idx = list.IdxBuffer.Data + cmd.IdxOffset + first;
   // ImDrawList::PrimRect: corners k..k+3 clockwise from the top left, triangles (k, k+1, k+2), (k, k+2, k+3).
