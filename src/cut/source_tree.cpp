@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
+#include "cut/detail/vertex_heap.h"
 #include "mesh/mesh_connectivity.h"
 #include "geodesic/vertex_arrival.h"
 #include "mesh/errors.h"
@@ -53,56 +53,66 @@ void breadth_first(const MeshConnectivity& a, const BoundaryNode& bd, SourceTree
   }
 }
 
+// kBoundary: the surface has a boundary (the boundary node's tests are compiled out on a closed one).
+template <bool kBoundary>
 void dijkstra(const MeshConnectivity& a, const std::vector<double>& len, const BoundaryNode& bd, SourceTree& t) {
-  // Lazy deletion: a vertex may wait several times, the stale entries are skipped. Entries pop in
-  // (distance, vertex) order, so on equal distances the smaller vertex is settled first. The
-  // boundary node waits as vertex n_vertices, reached through the best edge into any boundary
-  // vertex; settling it settles every boundary vertex at its distance.
-  using Entry = std::pair<double, int>;
+  // Vertices leave the queue in (distance, vertex) order, so on equal distances the smaller vertex
+  // is settled first. The boundary node waits as vertex n_vertices, reached through the best edge
+  // into any boundary vertex; settling it settles every boundary vertex at its distance, and they
+  // relax their edges in increasing index.
+  // The arrays are read through raw pointers and the row bounds held in locals: the stores into
+  // `settled` and `parent_edge` may alias the vectors and the rows, which would make the compiler
+  // reload them after each store.
   const int star = a.n_vertices;
-  std::vector<Entry> heap;
+  const int *vertex_begin = a.vertex_begin.data(), *vertex_edges = a.vertex_edges.data();
+  const int* edge_vertex = a.edge_vertex.data();
+  const double* length = len.data();
+  const uint8_t* on_boundary = bd.flag.empty() ? nullptr : bd.flag.data();
+  double* distance = t.distance.data();
+  int* parent_edge = t.parent_edge.data();
+  detail::VertexHeap heap(a.n_vertices + 1);
   heap.reserve(a.n_vertices);
   std::vector<uint8_t> settled(a.n_vertices + 1, 0);
   double star_distance = std::numeric_limits<double>::infinity();
   int star_edge = -1, star_vertex = -1;
-  auto relax_from = [&](int v, double dv) {
-    for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
-      const int e = a.vertex_edges[k], w = a.other_vertex(e, v);
-      const double nd = dv + len[e];
-      if (bd.on(w)) {
-        if (!settled[star] && nd < star_distance) {
-          star_distance = nd, star_edge = e, star_vertex = w;
-          heap.push_back({nd, star});
-          std::push_heap(heap.begin(), heap.end(), std::greater<Entry>());
-        }
-        continue;
-      }
-      // Equal lengths: keep the parent found first (smaller distance, then smaller vertex index).
-      if (nd < t.distance[w]) {
-        t.distance[w] = nd;
-        t.parent_edge[w] = e;
-        heap.push_back({nd, w});
-        std::push_heap(heap.begin(), heap.end(), std::greater<Entry>());
-      }
-    }
-  };
   const int start = bd.on(t.root) ? star : t.root;
   if (start == star) star_distance = 0;
-  t.distance[t.root] = 0;
-  heap.push_back({0.0, start});
+  distance[t.root] = 0;
+  heap.push_or_lower(start, 0.0);
   while (!heap.empty()) {
-    std::pop_heap(heap.begin(), heap.end(), std::greater<Entry>());
-    const auto [dv, v] = heap.back();
-    heap.pop_back();
+    double dv;
+    int v;
+    heap.pop(dv, v);
     if (settled[v]) continue;
     settled[v] = 1;
-    if (v != star) {
-      relax_from(v, dv);
-      continue;
+    // The vertices whose edges are relaxed: v, or every boundary vertex when v is the node.
+    const int *from = &v, *to = &v + 1;
+    if (v == star) {
+      for (int b : bd.vertices) settled[b] = 1, distance[b] = dv;
+      if (star_vertex >= 0) parent_edge[star_vertex] = star_edge;
+      from = bd.vertices.data(), to = from + bd.vertices.size();
     }
-    for (int b : bd.vertices) settled[b] = 1, t.distance[b] = dv;
-    if (star_vertex >= 0) t.parent_edge[star_vertex] = star_edge;
-    for (int b : bd.vertices) relax_from(b, dv);
+    for (const int* u = from; u != to; ++u) {
+      const int x = *u, row_end = vertex_begin[x + 1];
+      for (int k = vertex_begin[x]; k < row_end; ++k) {
+        const int e = vertex_edges[k];
+        const int w = edge_vertex[2 * e] ^ edge_vertex[2 * e + 1] ^ x;  // the other end, without a branch
+        const double nd = dv + length[e];
+        if (kBoundary && on_boundary[w]) {
+          if (!settled[star] && nd < star_distance) {
+            star_distance = nd, star_edge = e, star_vertex = w;
+            heap.push_or_lower(star, nd);
+          }
+          continue;
+        }
+        // Equal lengths: keep the parent found first (smaller distance, then smaller vertex index).
+        if (nd < distance[w]) {
+          distance[w] = nd;
+          parent_edge[w] = e;
+          heap.push_or_lower(w, nd);
+        }
+      }
+    }
   }
 }
 
@@ -210,7 +220,9 @@ SourceTree build_source_tree(const Mesh& mesh, const MeshConnectivity& a, int so
   t.closed = bd.vertices.empty();
   switch (o.kind) {
     case SourceTreeKind::BreadthFirst: breadth_first(a, bd, t); break;
-    case SourceTreeKind::GraphDistance: dijkstra(a, len, bd, t); break;
+    case SourceTreeKind::GraphDistance:
+      t.closed ? dijkstra<false>(a, len, bd, t) : dijkstra<true>(a, len, bd, t);
+      break;
     case SourceTreeKind::ExactField: {
       std::vector<VertexArrival> computed;
       const std::vector<VertexArrival>& arrivals =
