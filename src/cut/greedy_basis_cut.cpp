@@ -18,11 +18,47 @@ struct LoopCandidate {
   int edge;
 };
 
+// The interior edges not in T with their loop lengths, in increasing index, and bounds lo <= hi of
+// those lengths.
+struct Candidates {
+  std::vector<LoopCandidate> c;
+  double lo, hi;
+};
+Candidates loop_candidates(const MeshConnectivity& a, const SourceTree& tree) {
+  // Every edge is written to the next slot, which only a candidate keeps: no branch on the tree's
+  // flags. The slots: one per edge not in T (n_edges less one per vertex with a parent), and one
+  // for the last edge.
+  int tree_edges = 0;
+  for (int p : tree.parent_edge) tree_edges += p >= 0;
+  Candidates r;
+  r.c.resize(static_cast<std::size_t>(a.n_edges - tree_edges + 1));
+  std::size_t n = 0;
+  const uint8_t* in_tree = tree.in_tree.data();
+  const int *edge_vertex = a.edge_vertex.data(), *edge_face = a.edge_face.data();
+  const double *d = tree.distance.data(), *length = a.edge_length.data();
+  LoopCandidate* slot = r.c.data();
+  const bool closed = tree.closed;
+  for (int e = 0; e < a.n_edges; ++e) {
+    const double l = d[edge_vertex[2 * e]] + length[e] + d[edge_vertex[2 * e + 1]];
+    slot[n] = {l, e};
+    const bool interior = closed || (edge_face[2 * e] >= 0 && edge_face[2 * e + 1] >= 0);
+    n += (in_tree[e] == 0) & interior;
+  }
+  r.c.resize(n);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const LoopCandidate& c : r.c) lo = std::min(lo, c.length), hi = std::max(hi, c.length);
+  r.lo = lo, r.hi = hi;
+  return r;
+}
+
 // The candidates by decreasing length, ties by increasing edge index (`c` comes in increasing
-// index; lo and hi bound the lengths): a counting sort into as many buckets as candidates over the
-// range of lengths, then each bucket sorted. The bucket index is a monotone function of the
-// length, so the order is exact.
+// index; lo and hi bound the lengths): a stable counting sort into as many buckets as candidates
+// over the range of lengths, then each bucket sorted. The bucket index is a monotone function of
+// the length, so the order is exact. When no bucket holds more than a few candidates, one stable
+// insertion pass over the whole array sorts them all (only candidates of one bucket can be out
+// of order), with no branch per bucket.
 std::vector<LoopCandidate> sort_by_decreasing_length(std::vector<LoopCandidate> c, double lo, double hi) {
+  constexpr uint32_t kSmallBucket = 16;
   const std::size_t n = c.size();
   if (n < 2 || !(hi > lo)) return c;
   const double scale = static_cast<double>(n) / (hi - lo);
@@ -35,20 +71,33 @@ std::vector<LoopCandidate> sort_by_decreasing_length(std::vector<LoopCandidate> 
     bucket[i] = b < last_bucket ? b : last_bucket;
     ++start[bucket[i] + 1];
   }
-  for (std::size_t b = 0; b < n; ++b) start[b + 1] += start[b];
+  uint32_t largest = 0;
+  for (std::size_t b = 0; b < n; ++b) largest = std::max(largest, start[b + 1]), start[b + 1] += start[b];
   std::vector<LoopCandidate> sorted(n);
   for (std::size_t i = 0; i < n; ++i) sorted[start[bucket[i]]++] = c[i];  // stable
   auto longer = [](const LoopCandidate& x, const LoopCandidate& y) { return x.length > y.length; };
+  auto insertion_sort = [&](auto first, auto last) {  // stable
+    for (auto it = first + 1; it < last; ++it) {
+      if (!longer(*it, *(it - 1))) continue;
+      const LoopCandidate x = *it;
+      auto j = it;
+      do *j = *(j - 1), --j;
+      while (j != first && longer(x, *(j - 1)));
+      *j = x;
+    }
+  };
+  if (largest <= kSmallBucket) {
+    insertion_sort(sorted.begin(), sorted.end());
+    return sorted;
+  }
   for (std::size_t b = 0, from = 0; b < n; from = start[b++]) {
     if (start[b] - from < 2) continue;
     const auto first = sorted.begin() + static_cast<std::ptrdiff_t>(from);
     const auto last = sorted.begin() + static_cast<std::ptrdiff_t>(start[b]);
-    if (last - first <= 16) {
-      for (auto it = first + 1; it != last; ++it)  // insertion sort, stable
-        for (auto j = it; j != first && longer(*j, *(j - 1)); --j) std::iter_swap(j, j - 1);
-    } else {
+    if (last - first <= kSmallBucket)
+      insertion_sort(first, last);
+    else
       std::stable_sort(first, last, longer);
-    }
   }
   return sorted;
 }
@@ -72,22 +121,14 @@ GreedyBasisResult greedy_basis_cut(const Mesh& mesh, const MeshConnectivity& a, 
   auto loop_length = [&](int e) {
     return tree.distance[a.edge_vertex[2 * e]] + len[e] + tree.distance[a.edge_vertex[2 * e + 1]];
   };
-  std::vector<LoopCandidate> candidates;
-  candidates.reserve(std::max(0, a.n_edges - a.n_vertices + 1));
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (int e = 0; e < a.n_edges; ++e) {
-    if (tree.in_tree[e] || (!tree.closed && a.is_boundary_edge(e))) continue;
-    const double l = loop_length(e);
-    lo = l < lo ? l : lo, hi = l > hi ? l : hi;
-    candidates.push_back({l, e});
-  }
+  Candidates candidates = loop_candidates(a, tree);
   // Kruskal, longest loops first (ties: smaller edge index): the dual tree keeps the long loops
   // off the cut, so the edges left over close the shortest independent loops (the matroid greedy).
-  candidates = sort_by_decreasing_length(std::move(candidates), lo, hi);
+  std::vector<LoopCandidate> sorted = sort_by_decreasing_length(std::move(candidates.c), candidates.lo, candidates.hi);
   std::vector<uint8_t> dual(a.n_edges, 0);
   UnionFind faces(a.n_faces);
   int joined = 0;
-  for (const LoopCandidate& c : candidates) {
+  for (const LoopCandidate& c : sorted) {
     const int e = c.edge;
     if (!faces.unite(a.edge_face[2 * e], a.edge_face[2 * e + 1])) continue;
     dual[e] = 1;
