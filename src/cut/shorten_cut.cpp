@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cut/detail/cut_disk_state.h"
+#include "cut/detail/vertex_heap.h"
 #include "cut/disk_check.h"
 #include "mesh/errors.h"
 #include "mesh/mesh_connectivity.h"
@@ -25,7 +26,7 @@ class Shortener {
  public:
   Shortener(const MeshConnectivity& mesh, const CutGraph& cut, const std::vector<double>& vdist,
             const ShortenOptions& opt)
-      : a_(mesh), vdist_(vdist), opt_(opt), state_(a_, cut.in_cut) {
+      : a_(mesh), vdist_(vdist), opt_(opt), state_(a_, cut.in_cut), heap_(mesh.n_vertices) {
     dist_.assign(a_.n_vertices, std::numeric_limits<double>::infinity());
     pred_.assign(a_.n_vertices, -1);
     vmark_.assign(a_.n_vertices, 0);
@@ -167,12 +168,17 @@ class Shortener {
     const std::vector<uint8_t>& cut = state_.in_cut();
     double old_len = 0;
     for (int e : b.edges) old_len += a_.edge_length[e];
-    // Band: faces around the branch's vertices, grown ring by ring.
-    std::vector<int>& band_faces = band_faces_;
+    // Band: faces around the branch's vertices, grown ring by ring. The marks are this try's stamp
+    // (the branch's own edges: stamp + 1), so that no pass clears them afterwards.
+    if (stamp_ > std::numeric_limits<int>::max() - 2) {  // (never in practice) start the stamps over
+      std::fill(vmark_.begin(), vmark_.end(), 0), std::fill(fmark_.begin(), fmark_.end(), 0);
+      std::fill(emark_.begin(), emark_.end(), 0), stamp_ = 0;
+    }
+    stamp_ += 2;
+    const int band = stamp_, own = stamp_ + 1;
     std::vector<int>& band_vertices = band_vertices_;
-    band_faces.clear();
     band_vertices.assign(b.vertices.begin(), b.vertices.end());
-    for (int v : band_vertices) vmark_[v] = 1;
+    for (int v : band_vertices) vmark_[v] = band;
     std::size_t vfrom = 0;
     for (int ring = 0; ring < std::max(1, opt_.band_rings); ++ring) {
       const std::size_t vto = band_vertices.size();
@@ -182,34 +188,33 @@ class Shortener {
         for (int k = a_.vertex_begin[v]; k < a_.vertex_begin[v + 1]; ++k) {
           const int e = a_.vertex_edges[k];
           const int f = a_.edge_face[2 * e + (a_.edge_vertex[2 * e] != v)];
-          if (f < 0 || fmark_[f]) continue;
-          fmark_[f] = 1;
-          band_faces.push_back(f);
+          if (f < 0 || fmark_[f] == band) continue;
+          fmark_[f] = band;
           for (int c = 0; c < 3; ++c) {
             const int w = a_.face_vertex[3 * f + c];
-            emark_[a_.face_edge[3 * f + c]] = 1;
-            if (!vmark_[w]) vmark_[w] = 1, band_vertices.push_back(w);
+            emark_[a_.face_edge[3 * f + c]] = band;
+            if (vmark_[w] != band) vmark_[w] = band, band_vertices.push_back(w);
           }
         }
       }
       vfrom = vto;
     }
     // Vertices of other branches are forbidden, except the ends.
-    for (int e : b.edges) emark_[e] = 2;  // own edges: allowed even though in the cut
+    for (int e : b.edges) emark_[e] = own;  // own edges: allowed even though in the cut
     auto vertex_ok = [&](int v) {
       if (v == s || v == t) return true;
       for (int k = a_.vertex_begin[v]; k < a_.vertex_begin[v + 1]; ++k) {
         const int e = a_.vertex_edges[k];
-        if (cut[e] && emark_[e] != 2) return false;
+        if (cut[e] && emark_[e] != own) return false;
       }
       return true;
     };
     auto edge_ok = [&](int e) {
-      if (!emark_[e]) return false;
-      if (cut[e] && emark_[e] != 2) return false;
+      if (emark_[e] < band) return false;  // not in this try's band
+      if (cut[e] && emark_[e] != own) return false;
       return !a_.is_boundary_edge(e);
     };
-    // Dijkstra from s to t inside the band (a binary heap of (distance, vertex), smallest first).
+    // Dijkstra from s to t inside the band (vertices leave the heap in (distance, vertex) order).
     // With the distance bound, a vertex w reached at distance nd is left out when nd plus the lower
     // bound of its way on to t is at least old_len: no path through it can replace the branch. The
     // bound is shrunk a little so that it stays a lower bound of every remaining way (also over
@@ -218,19 +223,18 @@ class Shortener {
     const double dt = vdist_[t];
     const bool bound = distance_bound_;
     auto lower_bound_to_t = [&](int w) { return std::abs(vdist_[w] - dt) * (1 - 1e-6); };
-    using Item = std::pair<double, int>;
-    std::vector<Item>& heap = heap_;
+    detail::VertexHeap& heap = heap_;
     std::vector<int>& touched = touched_;
     std::vector<int>& popped = popped_;
     heap.clear();
     popped.clear();
     touched.assign(1, s);
     dist_[s] = 0;
-    heap.push_back({0, s});
+    heap.push_or_lower(s, 0);
     while (!heap.empty()) {
-      std::pop_heap(heap.begin(), heap.end(), std::greater<Item>());
-      const auto [d, v] = heap.back();
-      heap.pop_back();
+      double d;
+      int v;
+      heap.pop(d, v);
       if (d > dist_[v]) continue;
       if (v == t) break;
       popped.push_back(v);  // the search read the cut at v's edges
@@ -247,11 +251,11 @@ class Shortener {
           if (dist_[w] == std::numeric_limits<double>::infinity()) touched.push_back(w);
           dist_[w] = nd;
           pred_[w] = e;
-          heap.push_back({nd, w});
-          std::push_heap(heap.begin(), heap.end(), std::greater<Item>());
+          heap.push_or_lower(w, nd);
         }
       }
     }
+    heap.clear();  // what waits beyond t
     const double new_len = dist_[t];
     std::vector<int>& path = path_;
     path.clear();
@@ -263,12 +267,6 @@ class Shortener {
       }
     }
     for (int v : touched) dist_[v] = std::numeric_limits<double>::infinity(), pred_[v] = -1;
-    for (int f : band_faces) {
-      fmark_[f] = 0;
-      for (int c = 0; c < 3; ++c) emark_[a_.face_edge[3 * f + c]] = 0;
-    }
-    for (int e : b.edges) emark_[e] = 0;
-    for (int v : band_vertices) vmark_[v] = 0;
     const int accepted_before = accepted_;
     if (!path.empty() && apply(b, path)) return true;
     Attempt& m = new_attempt();
@@ -342,15 +340,17 @@ class Shortener {
   detail::CutDiskState state_;
   std::vector<double> dist_;
   std::vector<int> pred_;
-  std::vector<uint8_t> vmark_, fmark_, emark_;
+  // try_replace()'s band: the stamp of the try that last marked each vertex, face and edge
+  std::vector<int> vmark_, fmark_, emark_;
+  int stamp_ = 0;
   std::vector<int> valence_;  // branches()' buffers, zero between calls
   std::vector<int> nodes_, proper_nodes_;
   std::vector<Branch> branches_;  // the first n_branches_ are the current round's
   std::size_t n_branches_ = 0;
   std::vector<uint8_t> used_;
   // try_replace()'s buffers, kept between calls
-  std::vector<int> band_faces_, band_vertices_, touched_, path_, popped_;
-  std::vector<std::pair<double, int>> heap_;
+  std::vector<int> band_vertices_, touched_, path_, popped_;
+  detail::VertexHeap heap_;
   // per vertex: the number of replacements accepted when a cut edge at it last changed (0: never)
   std::vector<int> changed_at_;
   int accepted_ = 0;
