@@ -179,21 +179,27 @@ class Shortener {
     std::vector<int>& band_vertices = band_vertices_;
     band_vertices.assign(b.vertices.begin(), b.vertices.end());
     for (int v : band_vertices) vmark_[v] = band;
+    // Through raw pointers, with the row bounds in locals: the stores into the marks may alias
+    // the connectivity's arrays, which would make the compiler reload them after each store.
+    const int *vertex_begin = a_.vertex_begin.data(), *vertex_edges = a_.vertex_edges.data();
+    const int *edge_vertex = a_.edge_vertex.data(), *edge_face = a_.edge_face.data();
+    const int *face_vertex = a_.face_vertex.data(), *face_edge = a_.face_edge.data();
+    int *vmark = vmark_.data(), *fmark = fmark_.data(), *emark = emark_.data();
     std::size_t vfrom = 0;
     for (int ring = 0; ring < std::max(1, opt_.band_rings); ++ring) {
       const std::size_t vto = band_vertices.size();
       for (std::size_t i = vfrom; i < vto; ++i) {
-        const int v = band_vertices[i];
+        const int v = band_vertices[i], row_end = vertex_begin[v + 1];
         // Each face at v holds exactly one halfedge from v: the faces of v's outgoing halfedges.
-        for (int k = a_.vertex_begin[v]; k < a_.vertex_begin[v + 1]; ++k) {
-          const int e = a_.vertex_edges[k];
-          const int f = a_.edge_face[2 * e + (a_.edge_vertex[2 * e] != v)];
-          if (f < 0 || fmark_[f] == band) continue;
-          fmark_[f] = band;
+        for (int k = vertex_begin[v]; k < row_end; ++k) {
+          const int e = vertex_edges[k];
+          const int f = edge_face[2 * e + (edge_vertex[2 * e] != v)];
+          if (f < 0 || fmark[f] == band) continue;
+          fmark[f] = band;
           for (int c = 0; c < 3; ++c) {
-            const int w = a_.face_vertex[3 * f + c];
-            emark_[a_.face_edge[3 * f + c]] = band;
-            if (vmark_[w] != band) vmark_[w] = band, band_vertices.push_back(w);
+            const int w = face_vertex[3 * f + c];
+            emark[face_edge[3 * f + c]] = band;
+            if (vmark[w] != band) vmark[w] = band, band_vertices.push_back(w);
           }
         }
       }
