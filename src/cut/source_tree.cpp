@@ -60,9 +60,10 @@ void dijkstra(const MeshConnectivity& a, const std::vector<double>& len, const B
   // is settled first. The boundary node waits as vertex n_vertices, reached through the best edge
   // into any boundary vertex; settling it settles every boundary vertex at its distance, and they
   // relax their edges in increasing index.
-  // The arrays are read through raw pointers and the row bounds held in locals: the stores into
-  // `settled` and `parent_edge` may alias the vectors and the rows, which would make the compiler
-  // reload them after each store.
+  // Each vertex leaves the queue once: a settled vertex is never reached closer again (edge
+  // lengths are not negative). The arrays are read through raw pointers and the row bounds held in
+  // locals: the stores into `parent_edge` may alias the rows, which would make the compiler reload
+  // them after each store.
   const int star = a.n_vertices;
   const int *vertex_begin = a.vertex_begin.data(), *vertex_edges = a.vertex_edges.data();
   const int* edge_vertex = a.edge_vertex.data();
@@ -72,9 +73,9 @@ void dijkstra(const MeshConnectivity& a, const std::vector<double>& len, const B
   int* parent_edge = t.parent_edge.data();
   detail::VertexHeap heap(a.n_vertices + 1);
   heap.reserve(a.n_vertices);
-  std::vector<uint8_t> settled(a.n_vertices + 1, 0);
   double star_distance = std::numeric_limits<double>::infinity();
   int star_edge = -1, star_vertex = -1;
+  bool star_settled = false;
   const int start = bd.on(t.root) ? star : t.root;
   if (start == star) star_distance = 0;
   distance[t.root] = 0;
@@ -83,12 +84,11 @@ void dijkstra(const MeshConnectivity& a, const std::vector<double>& len, const B
     double dv;
     int v;
     heap.pop(dv, v);
-    if (settled[v]) continue;
-    settled[v] = 1;
     // The vertices whose edges are relaxed: v, or every boundary vertex when v is the node.
     const int *from = &v, *to = &v + 1;
     if (v == star) {
-      for (int b : bd.vertices) settled[b] = 1, distance[b] = dv;
+      star_settled = true;
+      for (int b : bd.vertices) distance[b] = dv;
       if (star_vertex >= 0) parent_edge[star_vertex] = star_edge;
       from = bd.vertices.data(), to = from + bd.vertices.size();
     }
@@ -99,7 +99,7 @@ void dijkstra(const MeshConnectivity& a, const std::vector<double>& len, const B
         const int w = edge_vertex[2 * e] ^ edge_vertex[2 * e + 1] ^ x;  // the other end, without a branch
         const double nd = dv + length[e];
         if (kBoundary && on_boundary[w]) {
-          if (!settled[star] && nd < star_distance) {
+          if (!star_settled && nd < star_distance) {
             star_distance = nd, star_edge = e, star_vertex = w;
             heap.push_or_lower(star, nd);
           }
