@@ -4,6 +4,7 @@
 // sanitizers without the CLI) and, for pipeline findings, through run_pipeline.
 #include <gtest/gtest.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -160,60 +161,9 @@ TEST(Regression, SquareMapOfGenus5DiskHasNoFlips) {
   EXPECT_EQ(hcut::reliability::check_result(r, o), "");
 }
 
-// fuzz_pipeline: loop shortening's Dijkstra let a tie (equal distance, smaller edge index) replace a
-// vertex's predecessor, so two vertices at the same distance (here joined by a zero-length edge
-// of a mesh with zero-area triangles) became each other's predecessor and tracing the path back
-// grew a vector until the fuzzer's 2 GB malloc limit. Fixed in shorten_cut.cpp (strict
-// improvements only). The input is the fuzzer's, byte for byte (the NULs included); the fuzzer
-// picked source 29 (FNV-1a of the bytes).
-TEST(Regression, ShorteningPathTraceWithZeroLengthEdge) {
-  static const char bytes[] =
-      "OFF\n"
-      "36 72 108\n"
-      "1.3999999999999999 0 0\n"
-      "0.80000000000000004 0 0.34641016151377552\n"
-      "0.79999999999999982 0 -0.34641016151377535\n"
-      "1.2124355652982142 0.69999999999999984 0\n"
-      "0.69282032302755103 0.39999999999999997 0.34641016151377552\n"
-      "0.69282032302755081 0.39999999999999986 -0.346410161514641016151377535\n"
-      "1.2124355652982142 0.69999999999999984 0\n"
-      "0.69282032302755103 0.39999999999999997 0.34641016151377552\n"
-      "0.69282032302755081 0.39999999999999986 -0.34641016151377535\n"
-      "0.70000000000000007 1.2124355652982139 0\n"
-      "0.40000000000000013 0.69282032302755092 0.34641016151377552\n"
-      "0.40000000000000002 0.6928203230275507 -0.34641016151377535\n"
-      "8.572527594031472e-17 1.3999999999999999 0\n"
-      "4.8985871965894131e-17 0.80000000000000004 0.34641016151377552\n"
-      "4.8985871965894118e-17 0.79999999999999982 -0.34641016151377535\n"
-      "-0.69999999999999962 1.2124355652982142 0\n"
-      "-0.39999999999999986 0.69282032302755103 0.34641016151377552\n"
-      "-0.39999999999999974 0.69282032302755081 -0.34641016151377535\n"
-      "-1.2124355652982142 0.69999999999999984 0\n"
-      "-0.69282032302755103 0.39999999999999997 0.34641016151377552\n"
-      "-0.69282032302755081 0.39999999999999986 -0.34641016151377535\n"
-      "-1.3999999999999999 1.7145055188062944e-16 0\n"
-      "-0.80000000000000004 9.7971743931788262e-17 0.34641016151377552\n"
-      "-0.79999999999999982 9.7971743931788237e-17 -0.34641816151377535\n"
-      "-1.2124355652982142 -0.69999999999999962 0\n"
-      "-0.69282032302755114 -0.3999999999999998 0.34641016151377552\n"
-      "-0.69282032302755092 -0.39999999999999969 -0.34641016151377535\n"
-      "-0.70000000000000062 -1.2124355652982137 0\n"
-      "-0.95761589768238e-16 -0.80000000000000004 0.34641016151377552\n"
-      "-1.4695761589768233e-16 -0.79999999999999982 -0.34641016151377535\n"
-      "0.70000000000000007 -1.2124355652982139 0\n"
-      "0.40000000000000013 -0.69282032302755092 0.34641016151377552\n"
-      "0.40000000000000002 -0.69282032"
-      "\0"
-      ""
-      "\0"
-      ""
-      "\0"
-      ""
-      "\0"
-      "30275507 -0.34641016151377535\n"
-      "1.2124355652982137 00.70000000000000062 0\n"
-      "0.6928203230275507 -0.40000000000000036 0.34641016151377552\n"
-      "0.69282032302755059 -0.40000000000000024 -0.34641016151377535\n"
+// The face lines of the 36-vertex torus that fuzz_pipeline mutated into the two inputs below: the
+// fuzzer changed only their header and vertex lines, so they share these 72 faces.
+constexpr char kFuzzedTorusFaces[] =
       "3 0 3 4\n"
       "3 0 4 8\n"
       "3 5 2 1\n"
@@ -286,14 +236,78 @@ TEST(Regression, ShorteningPathTraceWithZeroLengthEdge) {
       "3 2 35 31\n"
       "3 35 2 0\n"
       "3 35 0 33\n";
-  const std::string path = write_temp("zero_length_edge.off", std::string(bytes, sizeof bytes - 1));
-  const hcut::Mesh m = hcut::load_mesh(path);
+
+// The fuzzer's input, byte for byte: its header and vertex lines (NULs included) followed by
+// kFuzzedTorusFaces. Loaded and run through run_pipeline with gu2002 and crossing and both maps from
+// `source`, as fuzz_pipeline does; the result must pass check_result.
+template <std::size_t N>
+hcut::PipelineResult run_fuzzed_torus(const std::string& name, const char (&header_and_vertices)[N], int source) {
+  const std::string bytes = std::string(header_and_vertices, N - 1) + kFuzzedTorusFaces;
+  const hcut::Mesh m = hcut::load_mesh(write_temp(name, bytes));
   hcut::PipelineOptions o;
-  o.source = 29;
+  o.source = source;
   o.run_gu2002 = o.run_crossing = true;
   o.param_square = o.param_circle = true;
-  const hcut::PipelineResult r = hcut::run_pipeline(m, o);
-  EXPECT_EQ(hcut::reliability::check_result(r, o), "");
+  hcut::PipelineResult r = hcut::run_pipeline(m, o);
+  EXPECT_EQ(hcut::reliability::check_result(r, o), "") << name;
+  return r;
+}
+
+// fuzz_pipeline: loop shortening's Dijkstra let a tie (equal distance, smaller edge index) replace a
+// vertex's predecessor, so two vertices at the same distance (here joined by a zero-length edge
+// of a mesh with zero-area triangles) became each other's predecessor and tracing the path back
+// grew a vector until the fuzzer's 2 GB malloc limit. Fixed in shorten_cut.cpp (strict
+// improvements only). The input is the fuzzer's, byte for byte (the NULs included); the fuzzer
+// picked source 29 (FNV-1a of the bytes).
+TEST(Regression, ShorteningPathTraceWithZeroLengthEdge) {
+  static const char header_and_vertices[] =
+      "OFF\n"
+      "36 72 108\n"
+      "1.3999999999999999 0 0\n"
+      "0.80000000000000004 0 0.34641016151377552\n"
+      "0.79999999999999982 0 -0.34641016151377535\n"
+      "1.2124355652982142 0.69999999999999984 0\n"
+      "0.69282032302755103 0.39999999999999997 0.34641016151377552\n"
+      "0.69282032302755081 0.39999999999999986 -0.346410161514641016151377535\n"
+      "1.2124355652982142 0.69999999999999984 0\n"
+      "0.69282032302755103 0.39999999999999997 0.34641016151377552\n"
+      "0.69282032302755081 0.39999999999999986 -0.34641016151377535\n"
+      "0.70000000000000007 1.2124355652982139 0\n"
+      "0.40000000000000013 0.69282032302755092 0.34641016151377552\n"
+      "0.40000000000000002 0.6928203230275507 -0.34641016151377535\n"
+      "8.572527594031472e-17 1.3999999999999999 0\n"
+      "4.8985871965894131e-17 0.80000000000000004 0.34641016151377552\n"
+      "4.8985871965894118e-17 0.79999999999999982 -0.34641016151377535\n"
+      "-0.69999999999999962 1.2124355652982142 0\n"
+      "-0.39999999999999986 0.69282032302755103 0.34641016151377552\n"
+      "-0.39999999999999974 0.69282032302755081 -0.34641016151377535\n"
+      "-1.2124355652982142 0.69999999999999984 0\n"
+      "-0.69282032302755103 0.39999999999999997 0.34641016151377552\n"
+      "-0.69282032302755081 0.39999999999999986 -0.34641016151377535\n"
+      "-1.3999999999999999 1.7145055188062944e-16 0\n"
+      "-0.80000000000000004 9.7971743931788262e-17 0.34641016151377552\n"
+      "-0.79999999999999982 9.7971743931788237e-17 -0.34641816151377535\n"
+      "-1.2124355652982142 -0.69999999999999962 0\n"
+      "-0.69282032302755114 -0.3999999999999998 0.34641016151377552\n"
+      "-0.69282032302755092 -0.39999999999999969 -0.34641016151377535\n"
+      "-0.70000000000000062 -1.2124355652982137 0\n"
+      "-0.95761589768238e-16 -0.80000000000000004 0.34641016151377552\n"
+      "-1.4695761589768233e-16 -0.79999999999999982 -0.34641016151377535\n"
+      "0.70000000000000007 -1.2124355652982139 0\n"
+      "0.40000000000000013 -0.69282032302755092 0.34641016151377552\n"
+      "0.40000000000000002 -0.69282032"
+      "\0"
+      ""
+      "\0"
+      ""
+      "\0"
+      ""
+      "\0"
+      "30275507 -0.34641016151377535\n"
+      "1.2124355652982137 00.70000000000000062 0\n"
+      "0.6928203230275507 -0.40000000000000036 0.34641016151377552\n"
+      "0.69282032302755059 -0.40000000000000024 -0.34641016151377535\n";
+  run_fuzzed_torus("zero_length_edge.off", header_and_vertices, 29);
 }
 
 // fuzz_pipeline: a coordinate of -3.1e307 is finite, but every length through it overflows, so the
@@ -310,7 +324,7 @@ TEST(Regression, CoordinateWhoseLengthsOverflow) {
 // negative UV area by rounding (1 flip, L2 inf). Fixed in boundary_map.cpp: a boundary edge counts
 // at most 1000 times the median boundary edge. The input is the fuzzer's, byte for byte.
 TEST(Regression, SquareMapOfMeshWithFarOutVertexHasNoFlips) {
-  static const char bytes[] =
+  static const char header_and_vertices[] =
       "OFF\n"
       "36 72 108\n"
       "1.3999999999999999 0 0\n"
@@ -468,88 +482,10 @@ TEST(Regression, SquareMapOfMeshWithFarOutVertexHasNoFlips) {
       "0.40000000000000002 -0.6928203230275507 -0.34641016151377535\n"
       "1.2124355652982137 -0.70000000000000062 0\n"
       "0.6928203230275507 -0.40000000000000036 0.34641016151377552\n"
-      "0.69282032302755059 -0.40000000000000024 -0.34641016151377535\n"
-      "3 0 3 4\n"
-      "3 0 4 8\n"
-      "3 5 2 1\n"
-      "3 8 1 33\n"
-      "3 5 3 0\n"
-      "3 0 2 5\n"
-      "3 3 6 10\n"
-      "3 3 7 4\n"
-      "3 4 7 8\n"
-      "3 8 5 1\n"
-      "3 8 6 3\n"
-      "3 3 5 8\n"
-      "3 6 9 10\n"
-      "3 10 7 3\n"
-      "3 7 10 11\n"
-      "3 7 11 9\n"
-      "3 9 8 7\n"
-      "3 8 9 6\n"
-      "3 11 13 14\n"
-      "3 14 9 11\n"
-      "3 14 10 9\n"
-      "3 10 14 12\n"
-      "3 12 11 10\n"
-      "3 11 12 13\n"
-      "3 12 15 16\n"
-      "3 12 16 13\n"
-      "3 13 16 17\n"
-      "3 13 17 14\n"
-      "3 14 17 15\n"
-      "3 14 15 12\n"
-      "3 15 18 19\n"
-      "3 15 19 20\n"
-      "3 20 16 15\n"
-      "3 16 20 17\n"
-      "3 17 20 18\n"
-      "3 17 18 15\n"
-      "3 18 20 25\n"
-      "3 18 22 23\n"
-      "3 23 19 18\n"
-      "3 19 23 21\n"
-      "3 21 20 19\n"
-      "3 20 21 23\n"
-      "3 23 25 20\n"
-      "3 25 22 18\n"
-      "3 22 25 26\n"
-      "3 22 26 23\n"
-      "3 23 26 24\n"
-      "3 23 24 28\n"
-      "3 24 27 28\n"
-      "3 28 25 23\n"
-      "3 28 29 26\n"
-      "3 26 25 28\n"
-      "3 26 29 27\n"
-      "3 26 27 24\n"
-      "3 27 30 31\n"
-      "3 27 31 28\n"
-      "3 28 31 32\n"
-      "3 28 32 29\n"
-      "3 29 32 30\n"
-      "3 29 30 27\n"
-      "3 30 33 34\n"
-      "3 30 34 31\n"
-      "3 34 1 2\n"
-      "3 31 35 33\n"
-      "3 33 32 31\n"
-      "3 32 33 30\n"
-      "3 33 0 8\n"
-      "3 33 1 34\n"
-      "3 2 31 34\n"
-      "3 2 35 31\n"
-      "3 35 2 0\n"
-      "3 35 0 33\n";
-  const std::string path = write_temp("far_vertex.off", std::string(bytes, sizeof bytes - 1));
-  const hcut::Mesh m = hcut::load_mesh(path);
-  hcut::PipelineOptions o;
-  o.source = 21;
-  o.run_gu2002 = o.run_crossing = true;
-  o.param_square = o.param_circle = true;
-  const hcut::PipelineResult r = hcut::run_pipeline(m, o);
+      "0.69282032302755059 -0.40000000000000024 -0.34641016151377535\n";
+  const hcut::PipelineResult r = run_fuzzed_torus("far_vertex.off", header_and_vertices, 21);
+  ASSERT_TRUE(r.crossing && r.crossing->square);
   EXPECT_EQ(r.crossing->square->stretch.flipped, 0);
-  EXPECT_EQ(hcut::reliability::check_result(r, o), "");
 }
 
 }  // namespace
