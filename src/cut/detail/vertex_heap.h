@@ -53,9 +53,7 @@ class VertexHeap {
     double key;
     int vertex;
   };
-  static bool before(const Item& x, const Item& y) {
-    return x.key < y.key || (x.key == y.key && x.vertex < y.vertex);
-  }
+  static bool before(const Item& x, const Item& y) { return x.key < y.key || (x.key == y.key && x.vertex < y.vertex); }
   // Puts `item` at hole i or above it.
   void sift_up(int i, Item item) {
     while (i > 0) {
