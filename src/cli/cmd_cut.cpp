@@ -13,6 +13,7 @@
 #include "cli/cli_args.h"
 #include "cli/commands.h"
 #include "cli/json_writer.h"
+#include "cli/memory_budget_arg.h"
 #include "mesh/errors.h"
 #include "mesh/mesh_io.h"
 #include "pipeline/cut_obj.h"
@@ -26,7 +27,8 @@ const char* kCutUsage =
     "usage: hcut cut MESH --source V|auto[:K] --method gu2002|crossing|tree-cotree|greedy-basis\n"
     "                [--distances graph|exact|hops] [--param none|square|circle] [--boundary arc|optimized]\n"
     "                [--augment] [--jobs N] [--out CUT.obj] [--classes-out CLASSES.json]\n"
-    "                [--classes paper|locus] [--approximate T] [--no-shorten] [--json]\n"
+    "                [--classes paper|locus] [--approximate T] [--memory-budget MB]\n"
+    "                [--no-shorten] [--json]\n"
     "\n"
     "Cuts MESH into a topological disk from source vertex V (0-based, input order) and, with\n"
     "--param, parameterizes the disk onto the unit square or circle (Yoshizawa et al. 2004).\n"
@@ -49,6 +51,9 @@ const char* kCutUsage =
     "                      windows merged where that moves distances by at most T times the\n"
     "                      bounding-box diagonal): faster, no longer exact; classes and cuts come\n"
     "                      from its windows; --json says \"geodesic\": \"approximate\"\n"
+    "  --memory-budget MB  stop with an error (exit 1) instead of taking more than MB megabytes\n"
+    "                      (2^20 bytes) for the geodesic (MB > 0; default: three quarters of the\n"
+    "                      machine's physical memory)\n"
     "  --no-shorten        skip loop shortening\n"
     "  --boundary arc      the disk's boundary fixed by arc length (default, the paper's setting)\n"
     "  --boundary optimized  boundary vertices slide along the square's sides (or the circle)\n"
@@ -101,7 +106,7 @@ int run_cut(int argc, char** argv) {
   }
   const Args args(argc, argv,
                   {"--source", "--method", "--param", "--out", "--classes-out", "--classes", "--distances",
-                   "--boundary", "--jobs", "--approximate"},
+                   "--boundary", "--jobs", "--approximate", "--memory-budget"},
                   {"--json", "--no-shorten", "--augment"});
   if (args.positional().size() != 1) throw UsageError("expected exactly one MESH");
   if (!args.has("--source")) throw UsageError("--source V is required");
@@ -142,6 +147,7 @@ int run_cut(int argc, char** argv) {
     if (!(opt.approximate > 0) || !std::isfinite(opt.approximate))
       throw UsageError("--approximate needs a tolerance T > 0 (got '" + args.get("--approximate") + "')");
   }
+  opt.memory_budget = memory_budget_arg(args);
   opt.boundary = boundary == "optimized" ? BoundaryPlacement::Optimized : BoundaryPlacement::Arc;
   opt.augment = args.has("--augment");
   opt.run_gu2002 = cut_method == CutMethod::Gu2002;
@@ -173,6 +179,10 @@ int run_cut(int argc, char** argv) {
       opt.source = search.candidates[search.best[k]].source;
     }
     r = run_pipeline(input, opt);
+  } catch (const MemoryBudgetError& e) {
+    throw memory_budget_message(path, e,
+                                opt.approximate > 0 ? "give a larger --memory-budget"
+                                                    : "--approximate T needs less, or give a larger --memory-budget");
   } catch (const InputError& e) {
     throw InputError(path + ": " + e.what());
   }

@@ -1,5 +1,6 @@
-// hcut geodesic MESH --source V --out DIST.txt [--json]: exact geodesic distances from one vertex
-// (contract: ../shared/NOTES.md §2).
+// hcut geodesic MESH --source V --out DIST.txt [--field FIELD.json] [--json]: exact geodesic
+// distances from one vertex, and the whole window field on request (contract: ../shared/NOTES.md
+// §2 and §2.1).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,7 +9,9 @@
 #include "cli/cli_args.h"
 #include "cli/commands.h"
 #include "cli/json_writer.h"
+#include "cli/memory_budget_arg.h"
 #include "geodesic/exact_geodesic.h"
+#include "geodesic/field_json.h"
 #include "mesh/errors.h"
 #include "mesh/mesh_io.h"
 
@@ -16,7 +19,8 @@ namespace hcut::cli {
 namespace {
 
 const char* kGeodesicUsage =
-    "usage: hcut geodesic MESH --source V --out DIST.txt [--approximate T] [--json]\n"
+    "usage: hcut geodesic MESH --source V --out DIST.txt [--field FIELD.json] [--approximate T]\n"
+    "                     [--memory-budget MB] [--json]\n"
     "\n"
     "Exact geodesic distance on the surface from input vertex V (0-based, input order) to every\n"
     "vertex, by window propagation (MMP, Surazhsky et al. 2005).\n"
@@ -24,19 +28,37 @@ const char* kGeodesicUsage =
     "  --out FILE     one distance per input vertex, in input order, 17 significant digits;\n"
     "                 'inf' for vertices the source cannot reach (other components). Written to a\n"
     "                 temporary file and renamed: no partial file on failure.\n"
+    "  --field FILE   also the whole window field, as JSON (temporary file and rename too):\n"
+    "                 {\"format\":\"hcut-geodesic-field\",\"version\":1,\"source\":V,\"vertices\":N,\n"
+    "                  \"complete\":true,\"stop_radius\":0,\"merge_tolerance\":T,\"window\":[...names...],\n"
+    "                  \"edges\":[{\"a\":A,\"b\":B,\"length\":L,\"windows\":[[b0,b1,sx,sy,sigma,face_p,\n"
+    "                  edge_p,source_vertex,pseudo_source],...]},...]}\n"
+    "                 one entry per mesh edge in edge order; A, B its endpoints (input indices): A at\n"
+    "                 x = 0, B at x = L; a window gives sigma + sqrt((x - sx)^2 + sy^2) on [b0, b1].\n"
+    "                 face_p: the face the window came through (-1: along the edge from a vertex);\n"
+    "                 edge_p: the edge of its parent window (-1: emitted by a vertex); source_vertex:\n"
+    "                 the vertex that emitted it (-1: unfolded from one further back);\n"
+    "                 pseudo_source: the vertex (sx, sy) is an image of. merge_tolerance: 0 exact,\n"
+    "                 else the approximate algorithm's per-merge tolerance in mesh units.\n"
+    "                 README.md (\"The window field\") has the details.\n"
     "  --approximate T  Surazhsky et al.'s approximate algorithm instead: adjacent windows are\n"
     "                 merged where that changes distances by at most T times the bounding-box\n"
     "                 diagonal per merge (T > 0; errors add up over merges: see docs/performance.md)\n"
     "  --json         print {\"source\":V,\"windows\":N,\"max_distance\":D,\"time_s\":T} (N windows on the\n"
     "                 edges after propagation, D the largest finite distance, T the geodesic's time)\n"
-    "Exit codes: 0 ok, 1 bad input (unreadable mesh, source out of range), 2 bad usage.\n";
+    ;
+const char* kGeodesicExitCodes =
+    "Exit codes: 0 ok, 1 bad input (unreadable mesh, source out of range, over the memory budget),\n"
+    "2 bad usage.\n";
 
 int run_geodesic(int argc, char** argv) {
   if (wants_help(argc, argv)) {
     std::fputs(kGeodesicUsage, stdout);
+    std::fputs(kMemoryBudgetHelp, stdout);
+    std::fputs(kGeodesicExitCodes, stdout);
     return 0;
   }
-  const Args args(argc, argv, {"--source", "--out", "--approximate"}, {"--json"});
+  const Args args(argc, argv, {"--source", "--out", "--field", "--approximate", "--memory-budget"}, {"--json"});
   if (args.positional().size() != 1)
     throw UsageError(args.positional().empty() ? "geodesic needs a MESH file" : "geodesic takes one MESH file");
   if (!args.has("--source")) throw UsageError("geodesic needs --source V");
@@ -44,8 +66,11 @@ int run_geodesic(int argc, char** argv) {
   const std::string path = args.positional()[0];
   const int source = args.get_int("--source", -1);
   const std::string out = args.get("--out");
+  const std::string field_out = args.get("--field");
+  if (args.has("--field") && field_out == out) throw UsageError("--field and --out must be different files");
   ExactGeodesicOptions options;
-  options.keep_field = false;  // only the vertex distances are written
+  options.keep_field = args.has("--field");  // otherwise only the vertex distances are written
+  options.memory_budget = memory_budget_arg(args);
   if (args.has("--approximate")) {
     options.merge_tolerance = args.get_double("--approximate", 0);
     if (!(options.merge_tolerance > 0) || !std::isfinite(options.merge_tolerance))
@@ -60,7 +85,14 @@ int run_geodesic(int argc, char** argv) {
                      std::to_string(mesh.n_vertices()) + " vertices)");
 
   const auto t0 = std::chrono::steady_clock::now();
-  const GeodesicField field = compute_exact_geodesic(mesh, source, options);
+  GeodesicField field;
+  try {
+    field = compute_exact_geodesic(mesh, source, options);
+  } catch (const MemoryBudgetError& e) {
+    throw memory_budget_message(path, e,
+                                options.keep_field ? "without --field, or with --approximate T, it needs far less"
+                                                   : "--approximate T needs less, or give a larger --memory-budget");
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   std::string text;
@@ -76,7 +108,13 @@ int run_geodesic(int argc, char** argv) {
     }
     text += buf;
   }
-  write_file_atomically(out, text);
+  if (args.has("--field")) write_field_json(field_out, field);
+  try {
+    write_file_atomically(out, text);
+  } catch (...) {
+    if (args.has("--field")) std::remove(field_out.c_str());  // both files or neither
+    throw;
+  }
 
   if (args.has("--json")) {
     JsonWriter json;
@@ -91,7 +129,7 @@ int run_geodesic(int argc, char** argv) {
   return 0;
 }
 
-const CommandRegistrar kGeodesic("geodesic", "MESH --source V --out DIST.txt [--json]: exact geodesic distances",
+const CommandRegistrar kGeodesic("geodesic", "MESH --source V --out DIST.txt [--field FIELD.json] [--json]: exact geodesic distances",
                                  run_geodesic);
 
 }  // namespace

@@ -55,13 +55,20 @@ GeodesicField compute_exact_geodesic(const Mesh& mesh, const MeshConnectivity& c
   const Geometry g = build_geometry(mesh, connectivity);
   const auto t1 = Clock::now();
   Propagator prop(g, opts);
+  const std::size_t budget = resolve_memory_budget(opts.memory_budget);
+  // What the pool's blocks come on top of: the packed geometry, the per-vertex and per-edge arrays
+  // of the propagation (and the summaries without the field). The queue is left out: it follows
+  // the front and is small against the pool.
+  const std::size_t n_vertices = mesh.n_vertices(), n_edges = mesh.n_edges();
+  const std::size_t summary_bytes = opts.keep_field ? 0 : n_edges * (9 + 4 + sizeof(EdgeSummary));
+  prop.store().set_budget(budget, g.bytes() + prop.store().edge_bytes() + n_vertices * 16 + summary_bytes);
   ExactGeodesicStats st;
   prop.run(source, st);
   const auto t2 = Clock::now();
   std::size_t field_bytes = 0;
   GeodesicField field;
   if (opts.keep_field) {
-    field = assemble_field(g, prop.store(), prop.result(), source, &field_bytes);
+    field = assemble_field(g, prop.store(), prop.result(), source, budget, &field_bytes);
     st.total_peak_bytes = std::max(st.peak_bytes, st.peak_bytes - prop.store().pool_bytes() + field_bytes);
   } else {
     // The summaries are already counted in the propagation's peak; the field adds its per-vertex

@@ -26,11 +26,13 @@
 // manifoldness), `source` is a vertex index in [0, n_vertices). Otherwise hcut::InputError.
 // Several components are fine: vertices the source cannot reach get +inf, their edges no windows.
 // Cancellation (opts.progress.cancel) throws hcut::Cancelled; a cancelled field is never returned.
+// A computation that would pass opts.memory_budget throws hcut::MemoryBudgetError (an InputError).
 #pragma once
 
 #include <limits>
 
 #include "geodesic/geodesic_field.h"
+#include "geodesic/memory_budget.h"
 #include "geodesic/queue_work_stats.h"
 #include "mesh/mesh.h"
 #include "mesh/mesh_connectivity.h"
@@ -68,6 +70,12 @@ struct ExactGeodesicOptions {
   // summaries are those of the whole field's, bit for bit (tests/geodesic). In the approximate
   // algorithm (merge_tolerance > 0) edges are summarized only at the end.
   bool keep_field = true;
+  // Memory budget in bytes for the propagation and the field (memory_budget.h): 0 (the default) is
+  // three quarters of the machine's physical memory. Checked where the window pool takes a new
+  // block and before each part of the field is assembled, so a computation that would pass it
+  // stops with MemoryBudgetError before taking the memory. keep_field = false or merge_tolerance > 0
+  // need far less than the whole field.
+  std::size_t memory_budget = 0;
 };
 
 // Statistics of one run (also useful for the benchmark).

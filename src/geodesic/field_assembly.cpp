@@ -6,6 +6,7 @@
 
 #include "geodesic/detail/tolerances.h"
 #include "geodesic/detail/window_math.h"
+#include "geodesic/memory_budget.h"
 #include "mesh/errors.h"
 
 namespace hcut::geodesic_detail {
@@ -22,7 +23,7 @@ class Assembler {
   // twice in order (count, then the ids per edge), the next edge's windows are prefetched by their
   // ids while this edge's list is walked, each window is copied once, straight to its place, and
   // the group's blocks are freed. (Sorting the ids by b0 instead costs mispredicted branches.)
-  GeodesicField run(int source, std::size_t* peak_bytes) {
+  GeodesicField run(int source, std::size_t budget_bytes, std::size_t* peak_bytes) {
     GeodesicField f;
     f.source = source;
     f.complete = !r_.stopped;
@@ -56,6 +57,12 @@ class Assembler {
         BulkVector<uint32_t> fill(begin.begin(), begin.end() - 1);
         store_.for_each_in_group(gi, [&](int id, const Win& w) { ids[fill[w.edge - e_lo]++] = uint32_t(id); });
       }
+      // The budget, before the group's windows are copied (the radial windows they gain are not
+      // counted: a few percent).
+      if (const std::size_t need = pool_bytes + (f.windows.size() + ids.size()) * sizeof(Window) + fixed_bytes +
+                                   (ids.capacity() + begin.capacity()) * 4;
+          need > budget_bytes)
+        throw MemoryBudgetError(need, budget_bytes);
       for (int e = e_lo; e < e_hi; ++e) {
         const int i = e - e_lo;
         if (i + 2 <= ng)
@@ -221,8 +228,8 @@ void EdgeAssembler::append(int e, const uint32_t* keys, std::size_t n, BulkVecto
 }
 
 GeodesicField assemble_field(const Geometry& g, WindowStore& store, const PropagationResult& result, int source,
-                             std::size_t* peak_bytes) {
-  return Assembler(g, store, result).run(source, peak_bytes);
+                             std::size_t budget_bytes, std::size_t* peak_bytes) {
+  return Assembler(g, store, result).run(source, budget_bytes, peak_bytes);
 }
 
 void close_gaps(Window* w, std::size_t n, double L) {

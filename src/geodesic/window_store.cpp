@@ -1,6 +1,8 @@
 // WindowStore: see detail/window_store.h.
 #include "geodesic/detail/window_store.h"
 
+#include "geodesic/memory_budget.h"
+
 namespace hcut::geodesic_detail {
 
 WindowStore::WindowStore(int n_edges, int pool_groups) {
@@ -16,8 +18,9 @@ WindowStore::WindowStore(int n_edges, int pool_groups) {
 }
 
 void WindowStore::add_block(PoolGroup& grp) {
-  grp.block = int(blocks_.size());
   const std::size_t bytes = sizeof(Win) << block_bits_;
+  if (const std::size_t need = pool_bytes() + bytes + other_bytes_; need > budget_) throw MemoryBudgetError(need, budget_);
+  grp.block = int(blocks_.size());
   blocks_.emplace_back(static_cast<Win*>(bulk_alloc(bytes)), BlockFree{bytes});
   block_ptr_.push_back(blocks_.back().get());
   block_used_.push_back(0);

@@ -185,9 +185,7 @@ void run_on_component(PipelineResult& r, bool mesh_is_input, const PipelineOptio
 
   Stopwatch geodesic_clock;
   progress.report("geodesic", 0.0);
-  const bool tree_reads_field =
-      o.distances == CutDistances::Exact && (o.run_greedy_basis || (o.run_tree_cotree && !o.tree_cotree_breadth_first));
-  const bool need_windows = o.keep_field || o.classes == ClassRule::Locus || tree_reads_field;
+  const bool need_windows = pipeline_needs_windows(o);
   const bool reuse = mesh_is_input && o.field && o.field->source == o.source && o.field->complete &&
                      o.field->n_edges() == r.mesh.n_edges() && (o.field->merge_tolerance > 0) == (o.approximate > 0) &&
                      (o.field->windows_kept || !need_windows);
@@ -199,6 +197,7 @@ void run_on_component(PipelineResult& r, bool mesh_is_input, const PipelineOptio
     go.progress = progress;
     go.merge_tolerance = o.approximate;
     go.keep_field = need_windows;
+    go.memory_budget = o.memory_budget;
     r.field = compute_exact_geodesic(r.mesh, connectivity, r.source, go);
   }
   r.geodesic_time = geodesic_clock.seconds();
@@ -272,6 +271,12 @@ const MethodResult* PipelineResult::method(CutMethod m) const {
                                             : m == CutMethod::TreeCotree ? &tree_cotree
                                                                          : &greedy_basis;
   return slot->has_value() ? &**slot : nullptr;
+}
+
+bool pipeline_needs_windows(const PipelineOptions& o) {
+  const bool tree_reads_field =
+      o.distances == CutDistances::Exact && (o.run_greedy_basis || (o.run_tree_cotree && !o.tree_cotree_breadth_first));
+  return o.keep_field || o.classes == ClassRule::Locus || tree_reads_field;
 }
 
 PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o, const Progress& progress) {

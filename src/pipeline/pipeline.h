@@ -45,6 +45,8 @@ struct PipelineOptions {
   // merging windows by at most T times the bounding-box diagonal per merge
   // (ExactGeodesicOptions::merge_tolerance); the classes and cuts are then read from its windows.
   double approximate = 0;
+  // The geodesic's memory budget in bytes (ExactGeodesicOptions::memory_budget; 0: automatic).
+  std::size_t memory_budget = 0;
   bool shorten = true;  // loop shortening after pruning
   bool param_square = false;
   bool param_circle = false;
@@ -66,6 +68,11 @@ struct PipelineOptions {
   // distances read the windows, and then keep them).
   bool keep_field = false;
 };
+
+// Whether run_pipeline(input, o) reads the windows of the field (o.keep_field, the locus rule, the
+// tree methods' exact distances): a caller computing the field for it (PipelineOptions::field)
+// keeps them then, and only then (ExactGeodesicOptions::keep_field).
+bool pipeline_needs_windows(const PipelineOptions& o);
 
 struct StepTimes {
   double geodesic = 0, classify = 0, cut = 0, shorten = 0, param = 0, total = 0;  // seconds

@@ -2,7 +2,7 @@
 # Surface_mesh_shortest_path, the independent exact reference (test_geodesic_vs_cgal, CGAL only).
 hcut_add_test(test_geodesic
   SOURCES test_exact_geodesic.cpp test_geodesic_queries.cpp test_approximate_geodesic.cpp
-          test_bucket_queue.cpp test_linear_isolines.cpp test_engine_pieces.cpp test_edge_summary.cpp
+          test_bucket_queue.cpp test_linear_isolines.cpp test_engine_pieces.cpp test_edge_summary.cpp test_memory_budget.cpp
   LIBS hcut_geodesic
   LABELS geodesic)
 

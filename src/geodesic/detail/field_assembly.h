@@ -49,9 +49,10 @@ class EdgeAssembler {
 // Builds the field, freeing `store`'s pool group by group as its edges are copied (its blocks go
 // back to the system at once when there are several groups). *peak_bytes (optional): the most this
 // held at once in pool blocks, field and its own arrays. Throws hcut::AlgorithmError when an edge's
-// list does not hold exactly its live windows.
+// list does not hold exactly its live windows, hcut::MemoryBudgetError before a group's windows
+// are copied when the pool left, the field so far and the group's windows would pass budget_bytes.
 GeodesicField assemble_field(const Geometry& g, WindowStore& store, const PropagationResult& result, int source,
-                             std::size_t* peak_bytes = nullptr);
+                             std::size_t budget_bytes, std::size_t* peak_bytes = nullptr);
 
 // Closes gaps of at most kGapClose * L between consecutive windows w[0..n) of an edge of length L
 // (at the middle of the gap) and at the edge's two ends.

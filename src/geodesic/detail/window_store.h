@@ -84,6 +84,12 @@ class WindowStore {
   std::size_t pool_bytes() const { return pool_slots_ * sizeof(Win); }
   // Bytes of the per-edge lists and fingers.
   std::size_t edge_bytes() const { return (head_.capacity() + finger_.capacity()) * 4; }
+  // The memory budget: a new block is refused (MemoryBudgetError) when the slots handed out, the
+  // block and other_bytes (the caller's arrays) would pass budget_bytes.
+  void set_budget(std::size_t budget_bytes, std::size_t other_bytes) {
+    budget_ = budget_bytes;
+    other_bytes_ = other_bytes;
+  }
 
  private:
   struct BlockFree {
@@ -118,6 +124,7 @@ class WindowStore {
   BulkVector<int> finger_;
   std::size_t alive_ = 0, peak_alive_ = 0;
   long long created_ = 0;
+  std::size_t budget_ = std::size_t(-1), other_bytes_ = 0;
 };
 
 }  // namespace hcut::geodesic_detail
