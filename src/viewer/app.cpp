@@ -117,6 +117,7 @@ void App::request_open(const std::string& path) {
   r.classes = ui_.locus_classes ? ClassRule::Locus : ClassRule::Paper;
   r.methods = ui_.slot_method;
   r.distances = tree_distances(ui_);
+  r.approximate = ui_.approximate;
   job_path_ = path.empty() ? kBuiltinModelName : path;
   job_id_ = worker_.submit(make_compute_job(std::move(r)));
   job_status_.started("opening " + job_path_);
@@ -133,6 +134,7 @@ void App::request_source(int source) {
   r.classes = ui_.locus_classes ? ClassRule::Locus : ClassRule::Paper;
   r.methods = ui_.slot_method;
   r.distances = tree_distances(ui_);
+  r.approximate = ui_.approximate;
   job_path_ = scene_->model->path;
   job_id_ = worker_.submit(make_compute_job(std::move(r)));
   job_status_.started("computing from v_s = " + std::to_string(source));
@@ -147,6 +149,7 @@ void App::request_source_search() {
   r.methods = ui_.slot_method;
   r.classes = ui_.locus_classes ? ClassRule::Locus : ClassRule::Paper;
   r.distances = tree_distances(ui_);
+  r.approximate = ui_.approximate;
   job_path_ = scene_->model->path;
   const std::string what = "suggest v_s: " + std::to_string(r.candidates) + " candidates";
   job_id_ = worker_.submit(make_source_search_job(std::move(r)));
@@ -201,7 +204,7 @@ void App::apply_scene(std::shared_ptr<const SceneData> scene) {
   scene_ = std::move(scene);
   if (new_model) {
     model_load_.model_arrived();
-    last_click_to_isolines_ms_ = -1;
+    last_click_to_isolines_ms_ = last_click_to_exact_ms_ = -1;
     if (scene_->model->path != kBuiltinModelName && !options_.headless()) recent_.add(scene_->model->path);
     const auto folder = std::filesystem::path(scene_->model->path).parent_path();
     browser_.set_directory(folder.empty() ? std::filesystem::current_path() : folder);
@@ -334,10 +337,13 @@ int App::run_interactive() {
     draw_views(fb_w, fb_h, fb_w / std::max(ImGui::GetIO().DisplaySize.x, 1.0f));
     imgui_renderer_->draw(ImGui::GetDrawData());
     glfwSwapBuffers(window_);
+    // The first isolines of a click (approximate, progressive), then the exact ones (none come
+    // after an approximate field when "fast (approximate)" is chosen: the first are final).
     if (pick_source_ >= 0 && scene_ && scene_->field && scene_->field->source == pick_source_) {
       glFinish();
-      last_click_to_isolines_ms_ = ms_since(pick_time_);
-      pick_source_ = -1;
+      if (last_click_to_isolines_ms_ < 0) last_click_to_isolines_ms_ = ms_since(pick_time_);
+      if (!scene_->field->approximate) last_click_to_exact_ms_ = ms_since(pick_time_);
+      if (!scene_->field->approximate || ui_.approximate > 0) pick_source_ = -1;
     }
     for (; screenshots_requested_ > 0; --screenshots_requested_) take_ui_screenshot();  // each press is one file
     for (; reports_requested_ > 0; --reports_requested_) take_report();

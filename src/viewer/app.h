@@ -194,6 +194,7 @@ class App {
     std::vector<Rect> info_boxes;
     std::vector<std::string> clipped;
     std::string model_line;  // the panel's counts and genus row
+    std::vector<std::string> captions;  // each view caption's title line
     bool fps_shown = false;  // the frame-rate line (a screenshot has none)
   } audit_;
   bool offscreen_frame_ = false;  // the frame being built goes to a screenshot
@@ -205,7 +206,8 @@ class App {
   // Click-to-isolines timing: from the click to the first frame that shows the new field.
   std::chrono::steady_clock::time_point pick_time_;
   int pick_source_ = -1;
-  double last_click_to_isolines_ms_ = -1;
+  double last_click_to_isolines_ms_ = -1;  // to the first isolines (approximate while the exact ones compute)
+  double last_click_to_exact_ms_ = -1;      // to the exact isolines
   double fps_ = 0;
   std::vector<uint8_t> pixels_;  // screenshot read-back, reused
 

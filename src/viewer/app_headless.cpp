@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include <time.h>
 
@@ -224,7 +225,8 @@ int App::run_benchmark_frames() {
   return 0;
 }
 
-// Simulates clicks at several pixels: ray cast, geodesic job in the worker, upload, one drawn frame.
+// Simulates clicks at several pixels: ray cast, geodesic job in the worker, upload, one drawn frame;
+// timed to the first isolines (the progressive approximate field) and to the exact ones.
 int App::run_benchmark_pick() {
   options_.method = ViewMethod::Field;
   ui_.auto_cuts = false;
@@ -233,7 +235,8 @@ int App::run_benchmark_pick() {
   render_offscreen(w, h, 1.0f, false, pixels_);  // warm-up
   // Spread over the view (a torus seen from above has nothing at the centre).
   const double px[5][2] = {{0.5, 0.5}, {0.3, 0.5}, {0.7, 0.5}, {0.5, 0.25}, {0.5, 0.75}};
-  std::vector<double> total;
+  std::vector<double> first_all, exact_all;
+  const char* final_name = ui_.approximate > 0 ? "approximate (final)" : "exact";
   for (const auto& p : px) {
     const auto t0 = std::chrono::steady_clock::now();
     const Ray ray = cameras_.camera(0).ray_through_pixel(p[0] * w, p[1] * h, w, h);
@@ -242,26 +245,43 @@ int App::run_benchmark_pick() {
     const int v = scene_->model->bvh.nearest_vertex(*hit);
     const double pick_ms = ms_since(t0);
     request_source(v);
-    worker_.wait_idle();
-    auto o = worker_.take();
-    if (!o || !o->value) continue;
-    const double compute_ms = ms_since(t0) - pick_ms;
-    apply_scene(o->value);
-    render_offscreen(w, h, 1.0f, false, pixels_);
-    const double all = ms_since(t0);
-    total.push_back(all);
+    double first_ms = -1, final_ms = -1, first_geodesic_ms = -1, final_geodesic_ms = -1;
+    bool first_approximate = false;
+    for (bool done = false; !done;) {
+      const bool idle = !worker_.busy();
+      auto o = worker_.take();
+      if (!o) {
+        if (idle) break;
+        std::this_thread::sleep_for(std::chrono::microseconds(500));
+        continue;
+      }
+      done = o->final;
+      if (!o->value || !o->value->field || o->value->field->source != v) continue;
+      apply_scene(o->value);
+      render_offscreen(w, h, 1.0f, false, pixels_);
+      const FieldDisplay& f = *scene_->field;
+      if (first_ms < 0) first_ms = ms_since(t0), first_geodesic_ms = 1000.0 * f.time_s, first_approximate = f.approximate;
+      if (!f.approximate || ui_.approximate > 0) final_ms = ms_since(t0), final_geodesic_ms = 1000.0 * f.time_s;
+    }
+    if (final_ms < 0) continue;
+    first_all.push_back(first_ms);
+    exact_all.push_back(final_ms);
     std::printf(
-        "benchmark: pick v_s=%d: ray cast %.2f ms, geodesic job %.1f ms (geodesic %.1f ms), "
-        "upload+draw+readback %.1f ms, click-to-isolines %.1f ms\n",
-        v, pick_ms, compute_ms, 1000.0 * scene_->field->time_s, all - pick_ms - compute_ms, all);
+        "benchmark: pick v_s=%d: ray cast %.2f ms, click-to-first-isolines %.1f ms (%s geodesic %.1f ms), "
+        "click-to-%s %.1f ms (geodesic %.1f ms)\n",
+        v, pick_ms, first_ms, first_approximate ? "approximate" : "exact", first_geodesic_ms, final_name, final_ms,
+        final_geodesic_ms);
   }
-  if (total.empty()) {
+  if (exact_all.empty()) {
     std::fprintf(stderr, "hcut-view: error: no pick hit the model\n");
     return 1;
   }
-  std::sort(total.begin(), total.end());
-  std::printf("benchmark: %s: %d faces: median click-to-isolines %.1f ms over %zu picks\n", scene_->model->path.c_str(),
-              scene_->model->n_faces, total[total.size() / 2], total.size());
+  std::sort(first_all.begin(), first_all.end());
+  std::sort(exact_all.begin(), exact_all.end());
+  std::printf(
+      "benchmark: %s: %d faces: median click-to-first-isolines %.1f ms, median click-to-%s %.1f ms over %zu picks\n",
+      scene_->model->path.c_str(), scene_->model->n_faces, first_all[first_all.size() / 2], final_name,
+      exact_all[exact_all.size() / 2], exact_all.size());
   return 0;
 }
 

@@ -23,6 +23,7 @@ void App::pick_at(const ViewCell& v, double x, double y) {
   const int vertex = scene_->model->bvh.nearest_vertex(*hit);
   pick_time_ = std::chrono::steady_clock::now();
   pick_source_ = vertex;
+  last_click_to_isolines_ms_ = last_click_to_exact_ms_ = -1;
   request_source(vertex);
 }
 

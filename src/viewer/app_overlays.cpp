@@ -41,13 +41,18 @@ void App::overlay_caption(const ViewCell& v, int index) {
   ImGui::SetWindowFontScale(overlay_font_scale());
   const bool cb = ui_.colour_blind_palette;
   const MethodDisplay* md = v.slot >= 0 ? scene_->method(ui_.slot_method[v.slot]) : nullptr;
+  // Everything in the picture comes from the approximate geodesic when the field does.
+  const char* approximate = scene_->field && scene_->field->approximate ? " (approximate)" : "";
+  char title[128];
   if (v.slot >= 0) {
     swatch(palette::cut_colour(ui_.slot_method[v.slot], cb));
-    ImGui::Text("%s: %s", method_title(ui_.slot_method[v.slot]),
-                v.uv ? (ui_.param_circle ? "UV map, circle" : "UV map, square") : "surface");
+    std::snprintf(title, sizeof title, "%s: %s%s", method_title(ui_.slot_method[v.slot]),
+                  v.uv ? (ui_.param_circle ? "UV map, circle" : "UV map, square") : "surface", approximate);
   } else {
-    ImGui::TextUnformatted("geodesic field");
+    std::snprintf(title, sizeof title, "geodesic field%s", approximate);
   }
+  ImGui::TextUnformatted(title);
+  audit_.captions.push_back(title);
   if (md) {
     ImGui::Text("cut length %.4g (%.4g before shortening), %d edges", md->length, md->length_before, md->cut_edges);
     char sq[128], ci[128];

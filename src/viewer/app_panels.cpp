@@ -53,6 +53,7 @@ void App::build_ui(bool with_panels, float scale) {
   ImGui::GetIO().FontGlobalScale = 1.0f;
   audit_.clipped.clear();
   audit_.info_boxes.clear();
+  audit_.captions.clear();
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   sidebar_drawn_ = with_panels && ui_.show_panel;
   layout_ = screen(display.x, display.y, with_panels);
@@ -270,23 +271,40 @@ void App::panel_controls() {
     ImGui::TextDisabled("or click the surface");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("a click (no drag) on the surface picks its nearest vertex as v_s");
     audit_fit("or click the surface");
-    ImGui::Checkbox("compute cuts + parameterizations", &ui_.auto_cuts);
-    audit_fit("compute cuts + parameterizations");
+    ImGui::Checkbox("cuts + maps", &ui_.auto_cuts);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("compute cuts + parameterizations after the field");
+    audit_fit("cuts + maps");
+    bool fast = ui_.approximate > 0;
+    flow(checkbox_w("fast (approximate)"));
+    if (ImGui::Checkbox("fast (approximate)", &fast)) {
+      ui_.approximate = fast ? UiState::kFastApproximate : 0;
+      if (scene_ && scene_->field) request_source(scene_->field->source);
+    }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("field, classes and cuts on Surazhsky et al.'s approximate geodesic (windows merged\n"
+                        "within %g of the bounding-box diagonal: hcut cut --approximate %g); every number\n"
+                        "then says \"approximate\"",
+                        fast ? ui_.approximate : UiState::kFastApproximate,
+                        fast ? ui_.approximate : UiState::kFastApproximate);
+    audit_fit("fast (approximate)");
     suggest_source_button();
     // Always the same two rows (placeholders while there is nothing to say), so nothing below moves.
     const FieldDisplay* f = scene_ && model_load_.show_current_source() ? scene_->field.get() : nullptr;
     char line[160];
     if (f)
-      std::snprintf(line, sizeof line, "v_s = %d: max distance %.4g, %zu windows", f->source, f->max_distance,
-                    f->windows);
+      std::snprintf(line, sizeof line, "v_s = %d%s: max distance %.4g, %zu windows", f->source,
+                    f->approximate ? " (approximate)" : "", f->max_distance, f->windows);
     else
       std::snprintf(line, sizeof line, "v_s: none yet");
     text_fitted(line, !f);
     if (f) {
-      int n = std::snprintf(line, sizeof line, "geodesic %.1f ms", 1000.0 * f->time_s);
+      int n = std::snprintf(line, sizeof line, "geodesic%s %.1f ms", f->approximate ? " (approximate)" : "",
+                            1000.0 * f->time_s);
       if (scene_->result) n += std::snprintf(line + n, sizeof line - n, ", pipeline %.2f s", scene_->pipeline_time_s);
       if (last_click_to_isolines_ms_ >= 0)
-        std::snprintf(line + n, sizeof line - n, ", click to isolines %.0f ms", last_click_to_isolines_ms_);
+        n += std::snprintf(line + n, sizeof line - n, ", click to isolines %.0f ms", last_click_to_isolines_ms_);
+      if (last_click_to_exact_ms_ >= 0)
+        std::snprintf(line + n, sizeof line - n, ", exact %.0f ms", last_click_to_exact_ms_);
     } else {
       std::snprintf(line, sizeof line, "timings: none yet");
     }
@@ -741,6 +759,8 @@ void App::write_ui_report(const std::string& path) {
     if (i) o << ", ";
     rect(as_drawn.info_boxes[i]);
   }
+  o << "],\n \"captions\": [";
+  for (std::size_t i = 0; i < as_drawn.captions.size(); ++i) o << (i ? ", " : "") << "\"" << as_drawn.captions[i] << "\"";
   o << "],\n \"model_line\": \"" << as_drawn.model_line << "\",\n \"content_heights\": {";
   for (std::size_t i = 0; i < heights.size(); ++i)
     o << (i ? ", " : "") << "\"" << heights[i].first << "\": " << std::lround(heights[i].second);

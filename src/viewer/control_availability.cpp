@@ -17,7 +17,7 @@ ControlAvailability control_availability(const UiState& ui, const SceneFacts& sc
   for (int m = 0; m < 2; ++m) {
     if (!scene.cut[m])
       a.cut[m] =
-          no(scene.field ? "no cut of this method yet: tick 'compute cuts' and Compute" : "no cut yet: pick v_s first");
+          no(scene.field ? "no cut of this method yet: tick 'cuts + maps' and Compute" : "no cut yet: pick v_s first");
     else if (ui.layout == Layout::UV)
       a.cut[m] = no("the UV layout shows the cut as the disk's boundary");
     else if (ui.layout == Layout::Single && ui.single_method != m)

@@ -9,10 +9,11 @@ constexpr std::array<HelpEntry, 4> kWorkflow{{
      "Ctrl+O, the Open... button, a recent file, or drop a file on the window (.off .obj .ply "
      ".stl). The model's genus is shown as soon as it is loaded."},
     {"2. Pick the source v_s",
-     "Click the surface (or type a vertex and Compute). The exact geodesic field from v_s "
-     "is drawn at once: colour = distance, dark lines = isolines."},
+     "Click the surface (or type a vertex and Compute). The geodesic field from v_s is drawn "
+     "at once, first a fast approximate one, then the exact one when ready ('fast (approximate)' "
+     "keeps the approximate one for everything): colour = distance, dark lines = isolines."},
     {"3. Cut",
-     "With 'compute cuts + parameterizations' ticked, both methods then run: the original (Gu et al. "
+     "With 'cuts + maps' (compute cuts + parameterizations) ticked, both methods then run: the original (Gu et al. "
      "2002, yellow cut) and paths crossing (red cut). Choose a method, or side by side to compare them; "
      "Edges and cuts shows the edge classes the crossing method starts from."},
     {"4. UV",

@@ -42,21 +42,8 @@ std::shared_ptr<const SceneData> run_compute(const ComputeRequest& request, cons
     throw InputError(model.path + ": source vertex " + std::to_string(source) + " out of range (" +
                      std::to_string(model.n_vertices) + " vertices)");
 
-  // Stage 1: the field alone, handed over at once so the isolines appear before the cuts.
-  if (scene->model != request.model) publish(std::make_shared<SceneData>(*scene));
-  ExactGeodesicOptions geo;
-  geo.progress = progress;
-  const auto t0 = std::chrono::steady_clock::now();
-  GeodesicField field = compute_exact_geodesic(model.mesh, source, geo);
-  scene->field = make_field_display(model, field, seconds_since(t0));
-  if (!request.run_methods) return scene;
-  publish(std::make_shared<SceneData>(*scene));
-
-  // Stage 2: the two methods with their parameterizations. The pipeline reuses the field when the model
-  // is one component, else recomputes it on v_s's component; the viewer then shows the pipeline's.
   PipelineOptions options;
   options.source = source;
-  options.field = &field;
   options.classes = request.classes;
   auto asked = [&](CutMethod m) { return request.methods[0] == m || request.methods[1] == m; };
   options.run_gu2002 = asked(CutMethod::Gu2002);
@@ -66,6 +53,36 @@ std::shared_ptr<const SceneData> run_compute(const ComputeRequest& request, cons
   options.distances = request.distances;
   options.param_square = request.param_square;
   options.param_circle = request.param_circle;
+  options.approximate = request.approximate;
+
+  // Stage 1: the field alone, handed over at once so the isolines appear before the cuts. The
+  // isolines are drawn from the vertex distances: the windows are kept only when the pipeline
+  // reads them (the hover's window count comes from the edge summaries otherwise).
+  if (scene->model != request.model) publish(std::make_shared<SceneData>(*scene));
+  ExactGeodesicOptions geo;
+  geo.progress = progress;
+  geo.keep_field = request.run_methods && pipeline_needs_windows(options);
+  if (request.approximate <= 0 && request.progressive > 0) {
+    // The first isolines: the approximate field without windows, replaced by the exact one below.
+    ExactGeodesicOptions fast = geo;
+    fast.keep_field = false;
+    fast.merge_tolerance = request.progressive;
+    const auto t0 = std::chrono::steady_clock::now();
+    const GeodesicField first = compute_exact_geodesic(model.mesh, source, fast);
+    auto early = std::make_shared<SceneData>(*scene);
+    early->field = make_field_display(model, first, seconds_since(t0));
+    publish(early);
+  }
+  geo.merge_tolerance = request.approximate;
+  const auto t0 = std::chrono::steady_clock::now();
+  GeodesicField field = compute_exact_geodesic(model.mesh, source, geo);
+  scene->field = make_field_display(model, field, seconds_since(t0));
+  if (!request.run_methods) return scene;
+  publish(std::make_shared<SceneData>(*scene));
+
+  // Stage 2: the two methods with their parameterizations. The pipeline reuses the field when the model
+  // is one component, else recomputes it on v_s's component; the viewer then shows the pipeline's.
+  options.field = &field;
   const auto t1 = std::chrono::steady_clock::now();
   auto result = std::make_shared<const PipelineResult>(run_pipeline(model.mesh, options, progress));
   scene->pipeline_time_s = seconds_since(t1);
@@ -89,6 +106,7 @@ std::shared_ptr<const SceneData> run_source_search(const SourceSearchRequest& re
   p.run_greedy_basis = asked(CutMethod::GreedyBasis);
   p.classes = request.classes;
   p.distances = request.distances;
+  p.approximate = request.approximate;
   p.param_square = true;
   p.param_circle = false;
   const auto t0 = std::chrono::steady_clock::now();

@@ -1,7 +1,9 @@
 // The viewer's one kind of job, run on the worker thread: load a model (or reuse the loaded one),
-// compute the exact geodesic field from v_s and hand it over at once (so isolines show without
-// waiting for the cuts), then run the whole pipeline (the two methods asked for, square and circle) and hand over
-// the full scene. Engine calls only: load_mesh, compute_exact_geodesic, run_pipeline (and
+// compute the geodesic field from v_s and hand it over at once (so isolines show without waiting
+// for the cuts), then run the whole pipeline (the two methods asked for, square and circle) and
+// hand over the full scene. Progressive: before the exact field, a fast approximate one (Surazhsky
+// et al.'s merging) is handed over first, marked approximate, and replaced by the exact one. With
+// ComputeRequest::approximate the whole pipeline runs on the approximate field instead. Engine calls only: load_mesh, compute_exact_geodesic, run_pipeline (and
 // search_source for "suggest v_s", make_geometry_image for the geometry images).
 #pragma once
 
@@ -27,6 +29,13 @@ struct ComputeRequest {
   ClassRule classes = ClassRule::Paper;  // edge classes for the crossing method (paper | locus)
   std::array<CutMethod, 2> methods{CutMethod::Gu2002, CutMethod::Crossing};  // the cuts to compute
   CutDistances distances = CutDistances::Graph;  // the trees of tree-cotree and greedy-basis
+  // 0: exact. T > 0: the field, classes and cuts on the approximate geodesic with merge tolerance T
+  // (PipelineOptions::approximate); every number and caption then says "approximate".
+  double approximate = 0;
+  // With approximate = 0: the merge tolerance of the first, approximate field handed over before
+  // the exact one (0: none, the exact field only).
+  double progressive = kProgressiveTolerance;
+  static constexpr double kProgressiveTolerance = 1e-4;
 };
 
 using SceneWorker = Worker<SceneData>;
@@ -44,6 +53,7 @@ struct SourceSearchRequest {
   std::array<CutMethod, 2> methods{CutMethod::Gu2002, CutMethod::Crossing};
   ClassRule classes = ClassRule::Paper;
   CutDistances distances = CutDistances::Graph;
+  double approximate = 0;  // as ComputeRequest::approximate
 };
 // Throws hcut::InputError (no model, or every candidate failed), Cancelled.
 std::shared_ptr<const SceneData> run_source_search(const SourceSearchRequest& request, const Progress& progress);

@@ -207,9 +207,10 @@ std::shared_ptr<const FieldDisplay> make_field_display(const ModelData& model, c
   require(field.vertex_distance.size() == static_cast<std::size_t>(model.n_vertices), "field size != vertices");
   auto d = std::make_shared<FieldDisplay>();
   d->source = field.source;
-  d->windows = field.windows.size();
+  d->windows = field.window_count();
   d->time_s = time_s;
   d->complete = field.complete;
+  d->approximate = field.merge_tolerance > 0;
   d->vertex_distance.resize(field.vertex_distance.size());
   for (std::size_t v = 0; v < field.vertex_distance.size(); ++v) {
     const double x = field.vertex_distance[v];
@@ -243,10 +244,11 @@ void fill_from_result(const ModelData& model, std::shared_ptr<const PipelineResu
   mapped.source = r.source >= 0 ? to_input_vertex(r, r.source) : -1;
   mapped.vertex_distance = std::move(dist);
   mapped.complete = r.field.complete;
+  mapped.merge_tolerance = r.field.merge_tolerance;
   // A reused field was timed when the viewer computed it (stage 1 of the job).
   const double geodesic_time = r.field_reused && scene.field ? scene.field->time_s : r.geodesic_time;
   auto field = std::const_pointer_cast<FieldDisplay>(make_field_display(model, mapped, geodesic_time));
-  field->windows = r.field.windows.size();
+  field->windows = r.field.window_count();
   scene.field = field;
 
   if (r.classes.red.size() == r.mesh.n_edges()) {

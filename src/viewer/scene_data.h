@@ -48,6 +48,7 @@ struct FieldDisplay {
   std::size_t windows = 0;
   double time_s = 0;
   bool complete = false;
+  bool approximate = false;  // Surazhsky et al.'s approximate algorithm: shown as "approximate" wherever it is used
 };
 
 struct ParamDisplay {

@@ -30,7 +30,8 @@ SurfaceProbe probe_surface(const SceneData& scene, const RayHit& hit, const std:
   const auto h = r.mesh.find_halfedge(r.mesh.vertex_handle(a), r.mesh.vertex_handle(b));
   if (!h.is_valid()) return p;
   const int e = r.mesh.edge_handle(h).idx();
-  if (r.field.n_edges() == r.mesh.n_edges()) p.windows = static_cast<int>(r.field.edge_window_count(e));
+  if (r.field.n_edges() == r.mesh.n_edges())
+    p.windows = static_cast<int>(r.field.windows_kept ? r.field.edge_window_count(e) : r.field.edge_summary[e].windows);
   auto flag = [&](const std::vector<uint8_t>& f) { return e < static_cast<int>(f.size()) && f[e]; };
   if (r.classes.red.size() == r.mesh.n_edges()) {  // the flags are not exclusive: name each
     const std::pair<const std::vector<uint8_t>*, const char*> names[4] = {{&r.classes.green, "green"},

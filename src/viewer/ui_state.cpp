@@ -31,6 +31,7 @@ UiState initial_ui_state(const ViewOptions& options) {
   ui.source_edit = options.source.value_or(0);
   ui.locus_classes = options.locus_classes;
   ui.tree_distances = options.distances == CutDistances::Exact ? 1 : 0;
+  ui.approximate = options.approximate;
   return ui;
 }
 

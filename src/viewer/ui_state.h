@@ -42,6 +42,10 @@ struct UiState {
   bool colour_blind_palette = false;  // Okabe-Ito colours instead of the paper's (the paper's stay default)
   bool cut_by_segment = false;        // 3D cut coloured by segment (always where a UV map is beside it)
   bool auto_cuts = true;              // after the field, run both methods
+  // "fast (approximate)": > 0, the approximate geodesic's merge tolerance for the field, classes and
+  // cuts (--approximate T, or kFastApproximate from the panel); 0: exact.
+  double approximate = 0;
+  static constexpr double kFastApproximate = 1e-4;
   int source_edit = 0;
   std::string screenshot_path = "hcut-view.png";  // relative: to the folder hcut-view started in
   int screenshot_scale = 1;

@@ -3,6 +3,8 @@
 #include "pipeline/geometry_image.h"
 
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <initializer_list>
 #include <utility>
 
@@ -42,6 +44,7 @@ const char* view_usage() {
          "                 [--export-report OUT.png]\n"
          "                 [--export-obj CUT.obj] [--suggest-source K] [--geometry-image N]\n"
          "                 [--benchmark-frames N] [--benchmark-pick] [--ui-report OUT.json]\n"
+         "                 [--approximate T]\n"
          "       hcut-view --version\n";
 }
 
@@ -145,6 +148,12 @@ ViewOptions parse_view_options(const std::vector<std::string>& args) {
       if (!valid_geometry_image_size(o.geometry_image))
         throw UsageError("--geometry-image: N must be 2^k + 1 between 65 and 1025 (got " +
                          std::to_string(o.geometry_image) + ")");
+    } else if (a == "--approximate") {
+      const std::string& t = value();
+      char* end = nullptr;
+      o.approximate = std::strtod(t.c_str(), &end);
+      if (t.empty() || *end != '\0' || !(o.approximate > 0) || !std::isfinite(o.approximate))
+        throw UsageError("--approximate needs a tolerance T > 0 (got '" + t + "')");
     } else if (a == "--suggest-source") {
       o.suggest_source = to_int(value(), a);
       if (o.suggest_source < 1 || o.suggest_source > 64)

@@ -10,7 +10,8 @@
 // --geometry-image N (headless: the picture shows the two methods' geometry images),
 // --suggest-source K (headless: the suggest-v_s search, its candidates marked and its table printed),
 // --ui-report OUT.json (with --screenshot --ui: the panel's rectangle, scroll range, info boxes and
-// the controls that do not fit its width).
+// the controls that do not fit its width), --approximate T (the "fast (approximate)" choice: the
+// field, classes and cuts on the approximate geodesic, as hcut cut --approximate T).
 #pragma once
 
 #include <optional>
@@ -59,6 +60,7 @@ struct ViewOptions {
   int suggest_source = 0;       // headless: run "suggest v_s" with K candidates, mark them, print the table
   int geometry_image = 0;       // headless: the picture is the geometry-image window at N x N (needs cuts)
   std::string ui_report;        // headless: also write the panel's layout facts (JSON) for the tests
+  double approximate = 0;       // --approximate T: the approximate geodesic's merge tolerance (0: exact)
   bool help = false;
 
   bool headless() const {

@@ -99,6 +99,12 @@ if(HCUT_PYTHON3 AND EXISTS ${HCUT_SHARED_MODELS_DIR}/eight.off)
   set_tests_properties(viewer_export_report_exact_trees PROPERTIES LABELS "viewer;xvfb" TIMEOUT 300
                        ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
 endif()
+# "fast (approximate)": every caption of the picture says so (and without it none does).
+hcut_viewer_headless_test(viewer_headless_approximate ${HCUT_SHARED_MODELS_DIR}/eight.off 1200x600 approx
+                          --source 0 --method compare --approximate 1e-4)
+hcut_viewer_headless_test(viewer_headless_exact_captions ${HCUT_SHARED_MODELS_DIR}/eight.off 1200x600 approx
+                          --source 0 --method compare)
+set_tests_properties(viewer_headless_exact_captions PROPERTIES WILL_FAIL TRUE)
 hcut_viewer_headless_test(viewer_headless_classes ${HCUT_SHARED_MODELS_DIR}/eight.off 900x700 classes
                           --source 0 --method crossing --classes --colour plain)
 

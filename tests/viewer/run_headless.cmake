@@ -15,6 +15,8 @@
 #   drawn (png_check views).
 # MODE classes: png_check classes (blue and red class lines never blend).
 # MODE gim: png_check gim (the geometry-image window: two filled squares).
+# MODE approx: the --ui-report's captions (each view's title line in the picture) all end in
+#   "(approximate)"; the PNG is checked as "field".
 # MODE candidates: png_check candidates (suggest-v_s markers); with --suggest-source, also its table on stdout.
 # MODEL missing on disk: the viewer's built-in model is used (no mesh argument), with a message.
 set(mesh_arg)
@@ -31,6 +33,9 @@ set(extra)
 if(MODE STREQUAL "obj")
   set(extra --export-obj ${OUT}.obj)
 elseif(MODE MATCHES "^(ui(fit)?|layout[0-9])$")
+  file(REMOVE ${OUT}.json)
+  set(extra --ui --ui-report ${OUT}.json)
+elseif(MODE STREQUAL "approx")
   file(REMOVE ${OUT}.json)
   set(extra --ui --ui-report ${OUT}.json)
 endif()
@@ -79,6 +84,23 @@ if(MODE STREQUAL "obj")
   if(nv EQUAL 0 OR nf EQUAL 0 OR NOT nvt GREATER nv)
     message(FATAL_ERROR "exported cut mesh lacks vertices, faces, or UVs split along the cut")
   endif()
+  set(MODE field)
+endif()
+if(MODE STREQUAL "approx")
+  # Every view's caption in the picture says "(approximate)"; then the PNG is checked as "field".
+  file(READ ${OUT}.json report)
+  string(JSON n_captions LENGTH "${report}" captions)
+  if(n_captions EQUAL 0)
+    message(FATAL_ERROR "approx: no caption in the picture:\n${report}")
+  endif()
+  math(EXPR last "${n_captions} - 1")
+  foreach(i RANGE ${last})
+    string(JSON caption GET "${report}" captions ${i})
+    if(NOT caption MATCHES "\\(approximate\\)$")
+      message(FATAL_ERROR "approx: caption ${i} '${caption}' does not say (approximate)")
+    endif()
+    message(STATUS "caption ${i}: ${caption}")
+  endforeach()
   set(MODE field)
 endif()
 if(MODE MATCHES "^layout([0-9])$")

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 #include <stdexcept>
 
 #include "mesh/errors.h"
@@ -86,4 +88,89 @@ TEST(ViewerJobs, GeometryImageRejectsABadSizeAndAMissingCut) {
   EXPECT_THROW(run_geometry_image(r, Progress{}), InputError);
   SourceSearchRequest s;
   EXPECT_THROW(run_source_search(s, Progress{}), InputError);  // no model
+}
+
+// The compute job's stages as the GL thread receives them (a fake publish records each).
+namespace {
+struct Stage {
+  bool has_field = false, approximate = false, has_result = false;
+  std::vector<float> vertex_distance;
+};
+std::vector<Stage> compute_stages(ComputeRequest r, std::shared_ptr<const SceneData>* final_scene) {
+  std::vector<Stage> stages;
+  auto record = [&](const std::shared_ptr<const SceneData>& s) {
+    Stage st;
+    st.has_field = s->field != nullptr;
+    st.approximate = s->field && s->field->approximate;
+    st.has_result = s->result != nullptr;
+    if (s->field) st.vertex_distance = s->field->vertex_distance;
+    stages.push_back(std::move(st));
+  };
+  auto out = run_compute(r, Progress{}, record);
+  record(out);
+  if (final_scene) *final_scene = out;
+  return stages;
+}
+// A torus big enough that merging windows changes distances (by less than the tolerance).
+ComputeRequest torus_request() {
+  ComputeRequest r;
+  r.model = make_model_data("torus", make_torus(TorusOptions{48, 24, 1.0, 0.4}), {});
+  r.source = 3;
+  r.param_circle = false;
+  return r;
+}
+}  // namespace
+
+TEST(ViewerJobs, ComputePublishesTheApproximateFieldBeforeTheExactOne) {
+  ComputeRequest r = torus_request();
+  std::shared_ptr<const SceneData> scene;
+  const auto stages = compute_stages(r, &scene);
+  // approximate field, exact field, exact field with the cuts.
+  ASSERT_EQ(stages.size(), 3u);
+  EXPECT_TRUE(stages[0].has_field && stages[0].approximate && !stages[0].has_result);
+  EXPECT_TRUE(stages[1].has_field && !stages[1].approximate && !stages[1].has_result);
+  EXPECT_TRUE(stages[2].has_field && !stages[2].approximate && stages[2].has_result);
+  // The first isolines are close to the exact ones, and not the same numbers.
+  ASSERT_EQ(stages[0].vertex_distance.size(), stages[1].vertex_distance.size());
+  const float maxd = *std::max_element(stages[1].vertex_distance.begin(), stages[1].vertex_distance.end());
+  double worst = 0;
+  for (std::size_t v = 0; v < stages[0].vertex_distance.size(); ++v)
+    worst = std::max(worst, double(std::fabs(stages[0].vertex_distance[v] - stages[1].vertex_distance[v])));
+  EXPECT_LT(worst, 0.01 * maxd);
+  EXPECT_GT(worst, 0.0);
+  // The viewer's field keeps no windows where the pipeline does not read them; the hover's count
+  // comes from the summaries and equals the whole field's count.
+  ASSERT_TRUE(scene->result);
+  EXPECT_FALSE(scene->result->field.windows_kept);
+  EXPECT_GT(scene->field->windows, 0u);
+
+  // Without the progressive stage: the exact field first.
+  r.progressive = 0;
+  const auto plain = compute_stages(r, nullptr);
+  ASSERT_EQ(plain.size(), 2u);
+  EXPECT_FALSE(plain[0].approximate);
+  EXPECT_EQ(plain[0].vertex_distance, stages[1].vertex_distance);
+}
+
+TEST(ViewerJobs, FastApproximateRunsTheWholePipelineOnTheApproximateField) {
+  ComputeRequest r = torus_request();
+  r.approximate = 1e-3;
+  std::shared_ptr<const SceneData> scene;
+  const auto stages = compute_stages(r, &scene);
+  ASSERT_EQ(stages.size(), 2u);  // no exact stage at all
+  for (const Stage& s : stages) EXPECT_TRUE(s.has_field && s.approximate);
+  ASSERT_TRUE(scene->result && scene->crossing && scene->gu2002);
+  EXPECT_GT(scene->result->field.merge_tolerance, 0);
+  EXPECT_TRUE(scene->result->field_reused);
+}
+
+TEST(ViewerJobs, TheLocusRuleKeepsTheWindows) {
+  ComputeRequest r = torus_request();
+  r.classes = ClassRule::Locus;
+  r.progressive = 0;
+  std::shared_ptr<const SceneData> scene;
+  compute_stages(r, &scene);
+  ASSERT_TRUE(scene->result);
+  EXPECT_TRUE(scene->result->field.windows_kept);
+  EXPECT_TRUE(scene->result->field_reused);
 }

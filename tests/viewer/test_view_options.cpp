@@ -119,3 +119,13 @@ TEST(ViewOptions, SuggestSourceAndGeometryImage) {
   EXPECT_THROW(parse_view_options({"--geometry-image", "33"}), UsageError);    // below 65
   EXPECT_THROW(parse_view_options({"--geometry-image", "2049"}), UsageError);  // above 1025
 }
+
+TEST(ViewOptions, ApproximateSetsThePanelsFastChoice) {
+  const ViewOptions o = parse_view_options({"m.off", "--approximate", "1e-3", "--screenshot", "o.png"});
+  EXPECT_EQ(o.approximate, 1e-3);
+  EXPECT_EQ(initial_ui_state(o).approximate, 1e-3);
+  EXPECT_EQ(initial_ui_state(parse_view_options({"m.off"})).approximate, 0);
+  for (const char* bad : {"0", "-1", "x", "1e-3x", "inf", ""})
+    EXPECT_THROW(parse_view_options({"--approximate", bad}), UsageError) << bad;
+  EXPECT_THROW(parse_view_options({"--approximate"}), UsageError);
+}
