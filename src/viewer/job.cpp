@@ -68,14 +68,14 @@ std::shared_ptr<const SceneData> run_compute(const ComputeRequest& request, cons
     fast.keep_field = false;
     fast.merge_tolerance = request.progressive;
     const auto t0 = std::chrono::steady_clock::now();
-    const GeodesicField first = compute_exact_geodesic(model.mesh, source, fast);
+    const GeodesicField first = compute_exact_geodesic(model.mesh, model.connectivity, source, fast);
     auto early = std::make_shared<SceneData>(*scene);
     early->field = make_field_display(model, first, seconds_since(t0));
     publish(early);
   }
   geo.merge_tolerance = request.approximate;
   const auto t0 = std::chrono::steady_clock::now();
-  GeodesicField field = compute_exact_geodesic(model.mesh, source, geo);
+  GeodesicField field = compute_exact_geodesic(model.mesh, model.connectivity, source, geo);
   scene->field = make_field_display(model, field, seconds_since(t0));
   if (!request.run_methods) return scene;
   publish(std::make_shared<SceneData>(*scene));

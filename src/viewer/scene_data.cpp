@@ -198,6 +198,7 @@ std::shared_ptr<const ModelData> make_model_data(std::string path, Mesh mesh, st
   for (const auto& t : d->triangles)
     for (int c : t) d->triangle_indices.push_back(static_cast<uint32_t>(c));
   d->bvh = TriangleBVH(std::move(positions), d->triangles);
+  d->connectivity = build_mesh_connectivity(mesh);
   d->mesh = std::move(mesh);
   return d;
 }

@@ -14,6 +14,7 @@
 #include <glm/glm.hpp>
 
 #include "mesh/mesh.h"
+#include "mesh/mesh_connectivity.h"
 #include "mesh/mesh_io.h"
 #include "param/param_result.h"
 #include "pipeline/pipeline.h"
@@ -26,6 +27,7 @@ namespace hcut::view {
 struct ModelData {
   std::string path;
   Mesh mesh;                                  // the input mesh as loaded (input numbering)
+  MeshConnectivity connectivity;              // of `mesh`, built once for every geodesic from it
   std::vector<std::string> warnings;          // the loader's warnings
   std::vector<std::array<int, 3>> triangles;  // per face, its corners (the order of all corner arrays)
   std::vector<glm::vec3> corner_position;     // 3 per face
