@@ -1,0 +1,162 @@
+// bench_isolines MESH... [--sources V,V,...] [--isolines N] [--view-px P] [--scale S]
+//
+// Item 3 of issue 15: do the viewer's isolines differ visibly from the exact ones? The viewer
+// draws isolines in the fragment shader from the vertex distances interpolated linearly over each
+// face; the exact isolines (geodesic_isolines) cross each edge where the exact distance along it,
+// read from the windows, equals the value. Both are straight inside a face between their edge
+// crossings, so they differ by how far the two crossings on an edge lie apart, and, since the
+// geodesic distance has unit gradient, a crossing moves by about the distance error there. Per edge
+// that an isoline crosses (N isolines evenly spaced up to the largest distance, as the viewer's
+// default), this prints the largest error of the linear interpolation along the edge, and that of
+// the same with one more sample, the exact distance at the edge's midpoint (what EdgeSummary
+// holds): in pixels of a picture S times supersampled in which the model's bounding-box diagonal
+// spans P pixels at 1x (the viewer's Fit frames the bounding sphere in the view's height).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "geodesic/exact_geodesic.h"
+#include "mesh/mesh_io.h"
+
+using namespace hcut;
+
+namespace {
+
+struct Errors {
+  std::vector<double> linear, with_midpoint;  // per crossed edge, in mesh units
+  int edges_crossed = 0;
+  int extra_crossings = 0;  // crossed by an exact isoline where the linear one does not cross (or back)
+};
+
+// The exact and interpolated distances along edge e at K + 1 points, the largest differences.
+void edge_errors(const GeodesicField& f, int e, double spacing, int n_iso, Errors& out) {
+  const double L = f.edge_length[e];
+  const double da = f.vertex_distance[f.edge_vertex[2 * e]], db = f.vertex_distance[f.edge_vertex[2 * e + 1]];
+  if (!std::isfinite(da) || !std::isfinite(db)) return;
+  constexpr int K = 64;
+  double d[K + 1];
+  double lo = 1e300, hi = -1e300;
+  for (int k = 0; k <= K; ++k) {
+    d[k] = f.distance_on_edge(e, L * k / K);
+    lo = std::min(lo, d[k]), hi = std::max(hi, d[k]);
+  }
+  // Crossed: some isovalue c = i * spacing (1 <= i < n_iso) lies within the exact or linear range.
+  const double llo = std::min(da, db), lhi = std::max(da, db);
+  const double rlo = std::min(lo, llo), rhi = std::max(hi, lhi);
+  const int i0 = std::max(1, int(std::ceil(rlo / spacing))), i1 = std::min(n_iso - 1, int(std::floor(rhi / spacing)));
+  if (i0 > i1) return;
+  ++out.edges_crossed;
+  // Where one curve crosses the edge at value c, how far the other one's function is from c there:
+  // with unit gradient, how far apart the two curves pass (perpendicular to them).
+  const double dm = d[K / 2];
+  auto lin = [&](double t) { return da + t * (db - da); };
+  auto mid = [&](double t) { return t <= 0.5 ? da + 2 * t * (dm - da) : dm + (2 * t - 1) * (db - dm); };
+  auto exact_at = [&](double t) { return f.distance_on_edge(e, L * t); };
+  double worst_lin = 0, worst_mid = 0;
+  for (int i = i0; i <= i1; ++i) {
+    const double c = i * spacing;
+    int exact = 0;
+    for (int k = 0; k < K; ++k) {
+      if ((d[k] < c) == (d[k + 1] < c)) continue;
+      ++exact;
+      double a = double(k) / K, b = double(k + 1) / K;  // bisect the exact crossing
+      const bool rising = d[k] < c;
+      for (int it = 0; it < 40; ++it) {
+        const double m = 0.5 * (a + b);
+        ((exact_at(m) < c) == rising ? a : b) = m;
+      }
+      const double t = 0.5 * (a + b);
+      worst_lin = std::max(worst_lin, std::fabs(lin(t) - c));
+      worst_mid = std::max(worst_mid, std::fabs(mid(t) - c));
+    }
+    const int linear = (da < c) != (db < c);
+    if (linear) {
+      const double t = (c - da) / (db - da);
+      worst_lin = std::max(worst_lin, std::fabs(exact_at(t) - c));
+    }
+    for (int half = 0; half < 2; ++half) {  // the midpoint variant's crossings
+      const double u0 = half ? dm : da, u1 = half ? db : dm;
+      if ((u0 < c) == (u1 < c)) continue;
+      const double t = 0.5 * (half + (c - u0) / (u1 - u0));
+      worst_mid = std::max(worst_mid, std::fabs(exact_at(t) - c));
+    }
+    if (exact != linear) ++out.extra_crossings;
+  }
+  out.linear.push_back(worst_lin);
+  out.with_midpoint.push_back(worst_mid);
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, std::size_t(q * double(v.size())))];
+}
+
+int count_above(const std::vector<double>& v, double t) {
+  return int(std::count_if(v.begin(), v.end(), [&](double x) { return x > t; }));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> meshes;
+  std::vector<int> sources{0};
+  int n_iso = 20;
+  double view_px = 550, scale = 4;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "bench_isolines: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--sources") {
+      sources.clear();
+      const std::string s = next();
+      for (std::size_t p = 0; p < s.size();) {
+        const std::size_t q = s.find(',', p);
+        sources.push_back(std::stoi(s.substr(p, q - p)));
+        p = q == std::string::npos ? s.size() : q + 1;
+      }
+    } else if (a == "--isolines") {
+      n_iso = std::stoi(next());
+    } else if (a == "--view-px") {
+      view_px = std::stod(next());
+    } else if (a == "--scale") {
+      scale = std::stod(next());
+    } else {
+      meshes.push_back(a);
+    }
+  }
+  if (meshes.empty()) {
+    std::fprintf(stderr, "usage: bench_isolines MESH... [--sources V,...] [--isolines N] [--view-px P] [--scale S]\n");
+    return 2;
+  }
+  std::printf("| model | faces | v_s | edges crossed | linear: max px | p99 px | edges > 1 px | crossings differ |"
+              " + midpoint: max px | p99 px | edges > 1 px |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const std::string& path : meshes) {
+    const Mesh mesh = load_mesh(path);
+    Vec3 lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300);
+    for (const auto v : mesh.vertices()) lo.minimize(mesh.point(v)), hi.maximize(mesh.point(v));
+    const double px = (hi - lo).norm() / (view_px * scale);
+    for (const int s : sources) {
+      if (s >= int(mesh.n_vertices())) continue;
+      const GeodesicField f = compute_exact_geodesic(mesh, s);
+      double maxd = 0;
+      for (const double d : f.vertex_distance)
+        if (std::isfinite(d)) maxd = std::max(maxd, d);
+      Errors err;
+      for (int e = 0; e < int(f.n_edges()); ++e) edge_errors(f, e, maxd / n_iso, n_iso, err);
+      std::printf("| %s | %zu | %d | %d | %.2f | %.2f | %d | %d | %.2f | %.2f | %d |\n",
+                  path.substr(path.find_last_of('/') + 1).c_str(), mesh.n_faces(), s, err.edges_crossed,
+                  quantile(err.linear, 1.0) / px, quantile(err.linear, 0.99) / px, count_above(err.linear, px),
+                  err.extra_crossings, quantile(err.with_midpoint, 1.0) / px, quantile(err.with_midpoint, 0.99) / px,
+                  count_above(err.with_midpoint, px));
+    }
+  }
+  return 0;
+}
