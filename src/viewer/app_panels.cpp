@@ -479,7 +479,8 @@ void App::panel_controls() {
       // One row whatever the count (cut short with a tooltip in a narrow panel), so nothing moves.
       char text[96];
       if (scene_ && scene_->classes && model_load_.show_current_source())
-        std::snprintf(text, sizeof text, "%s (%d)", names[k], scene_->classes->count[k]);
+        std::snprintf(text, sizeof text, "%s (%d%s)", names[k], scene_->classes->count[k],
+                      scene_->field && scene_->field->approximate ? ", approximate" : "");
       else
         std::snprintf(text, sizeof text, "%s", names[k]);
       text_fitted(text, !avail.classes.enabled);
@@ -498,8 +499,9 @@ void App::panel_controls() {
     }
     if (scene_ && scene_->classes && model_load_.show_current_source()) {
       char h1[96];
-      std::snprintf(h1, sizeof h1, "H1 rank: red %d, red+yellow %d (2g = %d)", scene_->classes->h1_red,
-                    scene_->classes->h1_rho, 2 * scene_->genus);
+      std::snprintf(h1, sizeof h1, "H1 rank: red %d, red+yellow %d (2g = %d)%s", scene_->classes->h1_red,
+                    scene_->classes->h1_rho, 2 * scene_->genus,
+                    scene_->field && scene_->field->approximate ? ", approximate" : "");
       text_fitted(h1);
     } else {
       text_fitted("H1 rank: no classes yet", true);  // the row stays, so nothing below moves

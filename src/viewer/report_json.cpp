@@ -32,7 +32,8 @@ std::string report_json(const PipelineResult& r, const std::string& model_path, 
                         const std::string& picture) {
   std::ostringstream o;
   o << "{\"model\": " << quoted(model_path) << ", \"source\": " << source << ", \"genus\": " << r.genus
-    << ", \"param\": \"" << (circle ? "circle" : "square") << "\",\n \"methods\": [";
+    << ", \"param\": \"" << (circle ? "circle" : "square") << "\""
+    << ", \"geodesic\": \"" << (r.field.merge_tolerance > 0 ? "approximate" : "exact") << "\",\n \"methods\": [";
   for (int i = 0; i < 2; ++i) {
     const MethodResult* m = r.method(methods[i]);
     if (!m) throw std::invalid_argument(std::string("report: no cut of ") + cut_method_name(methods[i]));
