@@ -45,8 +45,7 @@ const char* kGeodesicUsage =
     "                 merged where that changes distances by at most T times the bounding-box\n"
     "                 diagonal per merge (T > 0; errors add up over merges: see docs/performance.md)\n"
     "  --json         print {\"source\":V,\"windows\":N,\"max_distance\":D,\"time_s\":T} (N windows on the\n"
-    "                 edges after propagation, D the largest finite distance, T the geodesic's time)\n"
-    ;
+    "                 edges after propagation, D the largest finite distance, T the geodesic's time)\n";
 const char* kGeodesicExitCodes =
     "Exit codes: 0 ok, 1 bad input (unreadable mesh, source out of range, over the memory budget),\n"
     "2 bad usage.\n";
@@ -129,8 +128,8 @@ int run_geodesic(int argc, char** argv) {
   return 0;
 }
 
-const CommandRegistrar kGeodesic("geodesic", "MESH --source V --out DIST.txt [--field FIELD.json] [--json]: exact geodesic distances",
-                                 run_geodesic);
+const CommandRegistrar kGeodesic(
+    "geodesic", "MESH --source V --out DIST.txt [--field FIELD.json] [--json]: exact geodesic distances", run_geodesic);
 
 }  // namespace
 }  // namespace hcut::cli

@@ -123,7 +123,9 @@ void write_field_json(const std::string& path, const GeodesicField& field) {
   j.text(",\"complete\":").text(field.complete ? "true" : "false");
   j.text(",\"stop_radius\":").number(field.stop_radius);
   j.text(",\"merge_tolerance\":").number(field.merge_tolerance);
-  j.text(",\n\"window\":[\"b0\",\"b1\",\"sx\",\"sy\",\"sigma\",\"face_p\",\"edge_p\",\"source_vertex\",\"pseudo_source\"]");
+  j.text(
+      ",\n\"window\":[\"b0\",\"b1\",\"sx\",\"sy\",\"sigma\",\"face_p\",\"edge_p\",\"source_vertex\",\"pseudo_"
+      "source\"]");
   j.text(",\n\"edges\":[");
   for (std::size_t e = 0; e < field.n_edges(); ++e) {
     j.text(e == 0 ? "\n{\"a\":" : ",\n{\"a\":").integer(field.edge_vertex[2 * e]);

@@ -24,9 +24,7 @@ std::string megabytes_text(std::size_t bytes) {
 }
 
 MemoryBudgetError::MemoryBudgetError(std::size_t needed, std::size_t budget)
-    : InputError("the geodesic needs more than " + megabytes_text(needed) + " (budget " + megabytes_text(budget) +
-                 ")"),
-      needed_bytes(needed),
-      budget_bytes(budget) {}
+    : InputError("the geodesic needs more than " + megabytes_text(needed) + " (budget " + megabytes_text(budget) + ")"),
+      needed_bytes(needed), budget_bytes(budget) {}
 
 }  // namespace hcut

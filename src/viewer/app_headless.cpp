@@ -260,7 +260,8 @@ int App::run_benchmark_pick() {
       apply_scene(o->value);
       render_offscreen(w, h, 1.0f, false, pixels_);
       const FieldDisplay& f = *scene_->field;
-      if (first_ms < 0) first_ms = ms_since(t0), first_geodesic_ms = 1000.0 * f.time_s, first_approximate = f.approximate;
+      if (first_ms < 0)
+        first_ms = ms_since(t0), first_geodesic_ms = 1000.0 * f.time_s, first_approximate = f.approximate;
       if (!f.approximate || ui_.approximate > 0) final_ms = ms_since(t0), final_geodesic_ms = 1000.0 * f.time_s;
     }
     if (final_ms < 0) continue;

@@ -281,11 +281,11 @@ void App::panel_controls() {
       if (scene_ && scene_->field) request_source(scene_->field->source);
     }
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("field, classes and cuts on Surazhsky et al.'s approximate geodesic (windows merged\n"
-                        "within %g of the bounding-box diagonal: hcut cut --approximate %g); every number\n"
-                        "then says \"approximate\"",
-                        fast ? ui_.approximate : UiState::kFastApproximate,
-                        fast ? ui_.approximate : UiState::kFastApproximate);
+      ImGui::SetTooltip(
+          "field, classes and cuts on Surazhsky et al.'s approximate geodesic (windows merged\n"
+          "within %g of the bounding-box diagonal: hcut cut --approximate %g); every number\n"
+          "then says \"approximate\"",
+          fast ? ui_.approximate : UiState::kFastApproximate, fast ? ui_.approximate : UiState::kFastApproximate);
     audit_fit("fast (approximate)");
     suggest_source_button();
     // Always the same two rows (placeholders while there is nothing to say), so nothing below moves.
@@ -762,7 +762,8 @@ void App::write_ui_report(const std::string& path) {
     rect(as_drawn.info_boxes[i]);
   }
   o << "],\n \"captions\": [";
-  for (std::size_t i = 0; i < as_drawn.captions.size(); ++i) o << (i ? ", " : "") << "\"" << as_drawn.captions[i] << "\"";
+  for (std::size_t i = 0; i < as_drawn.captions.size(); ++i)
+    o << (i ? ", " : "") << "\"" << as_drawn.captions[i] << "\"";
   o << "],\n \"model_line\": \"" << as_drawn.model_line << "\",\n \"content_heights\": {";
   for (std::size_t i = 0; i < heights.size(); ++i)
     o << (i ? ", " : "") << "\"" << heights[i].first << "\": " << std::lround(heights[i].second);

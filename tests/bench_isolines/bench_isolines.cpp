@@ -136,8 +136,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: bench_isolines MESH... [--sources V,...] [--isolines N] [--view-px P] [--scale S]\n");
     return 2;
   }
-  std::printf("| model | faces | v_s | edges crossed | linear: max px | p99 px | edges > 1 px | crossings differ |"
-              " + midpoint: max px | p99 px | edges > 1 px |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| model | faces | v_s | edges crossed | linear: max px | p99 px | edges > 1 px | crossings differ |"
+      " + midpoint: max px | p99 px | edges > 1 px |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& path : meshes) {
     const Mesh mesh = load_mesh(path);
     Vec3 lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300);

@@ -153,8 +153,7 @@ TEST(CliGeodesic, BadBudgetOrFieldArgumentsAreUsageErrors) {
   if (!shared_model_exists("eight.off")) GTEST_SKIP() << "shared models not found";
   TempDir dir;
   const std::string base = kHcut + " geodesic " + shared_model("eight.off") + " --source 0 --out " + dir.file("d.txt");
-  for (const char* bad : {" --memory-budget 0", " --memory-budget -3", " --memory-budget lots",
-                          " --field"}) {
+  for (const char* bad : {" --memory-budget 0", " --memory-budget -3", " --memory-budget lots", " --field"}) {
     const auto o = testcmd::run(base + bad);
     EXPECT_EQ(o.exit_code, 2) << bad << ": " << o.err;
     EXPECT_EQ(o.err.rfind("hcut: error: ", 0), 0u) << o.err;
