@@ -6,13 +6,13 @@
 #include <string>
 
 #include "mesh/errors.h"
-#include "param/detail/two_columns.h"
+#include "param/detail/two_column_kernels.h"
 
 namespace hcut {
 
 namespace {
 
-using RowMatrix = AggregationMultigrid::RowMatrix;
+using RowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 
 // Aggregate of every row (see the header); returns the number of aggregates in `count`.
 std::vector<int> aggregate(const RowMatrix& A, double theta, int& count) {
@@ -61,29 +61,6 @@ Eigen::VectorXd inverse_diagonal(const RowMatrix& A) {
   return d;
 }
 
-// One forward Gauss-Seidel sweep on A x = b from x = 0 (column c), then the residual b - A x.
-// From zero, row i only sees the new values of the rows before it, and afterwards its residual is
-// what the rows after it contribute: each row is read once for each half. Eigen's compressed rows
-// are sorted by column, so each half is a contiguous range; diagonal[i] is row i's diagonal slot.
-void forward_sweep_from_zero(const RowMatrix& A, const std::vector<int>& diagonal, const Eigen::MatrixX2d& b,
-                             Eigen::MatrixX2d& x, Eigen::MatrixX2d& residual, int c) {
-  const int n = static_cast<int>(A.rows());
-  const int* outer = A.outerIndexPtr();
-  const int* inner = A.innerIndexPtr();
-  const double* value = A.valuePtr();
-  for (int i = 0; i < n; ++i) {
-    double s = b(i, c);
-    const int d = diagonal[i];
-    for (int k = outer[i]; k < d; ++k) s -= value[k] * x(inner[k], c);
-    x(i, c) = s / value[d];
-  }
-  for (int i = 0; i < n; ++i) {
-    double r = 0;
-    for (int k = diagonal[i] + 1; k < outer[i + 1]; ++k) r -= value[k] * x(inner[k], c);
-    residual(i, c) = r;
-  }
-}
-
 // The slot of each row's diagonal entry; hcut::AlgorithmError if one is missing or zero.
 std::vector<int> diagonal_slots(const RowMatrix& A) {
   const int n = static_cast<int>(A.rows());
@@ -100,32 +77,78 @@ std::vector<int> diagonal_slots(const RowMatrix& A) {
   return slot;
 }
 
-// One backward Gauss-Seidel sweep on A x = b (column c).
-void backward_sweep(const RowMatrix& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x, int c) {
+// One forward Gauss-Seidel sweep on A x = b from x = 0 (both columns), then the residual
+// b - A x. From zero, row i only sees the new values of the rows before it, and afterwards its
+// residual is what the rows after it contribute: each row is read once for each half. Eigen's
+// compressed rows are sorted by column, so each half is a contiguous range; diagonal[i] is row i's
+// diagonal slot.
+template <class Matrix, class B, class X, class R>
+void forward_sweep_from_zero(const Matrix& A, const std::vector<int>& diagonal, const B& b, X& x, R& residual) {
   const int n = static_cast<int>(A.rows());
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
-  const double* value = A.valuePtr();
-  for (int i = n - 1; i >= 0; --i) {
-    double s = b(i, c), diagonal = 0;
-    for (int k = outer[i]; k < outer[i + 1]; ++k) {
-      const int j = inner[k];
-      if (j == i)
-        diagonal = value[k];
-      else
-        s -= value[k] * x(j, c);
+  const auto* value = A.valuePtr();
+  const auto *b0 = b.col(0).data(), *b1 = b.col(1).data();
+  auto *x0 = x.col(0).data(), *x1 = x.col(1).data();
+  auto *r0 = residual.col(0).data(), *r1 = residual.col(1).data();
+  using XS = typename X::Scalar;
+  using RS = typename R::Scalar;
+  for (int i = 0; i < n; ++i) {
+    double s0 = b0[i], s1 = b1[i];
+    const int d = diagonal[i];
+    for (int k = outer[i]; k < d; ++k) {
+      const double a = value[k];
+      s0 -= a * x0[inner[k]];
+      s1 -= a * x1[inner[k]];
     }
-    x(i, c) = s / diagonal;
+    const double inv = 1 / static_cast<double>(value[d]);
+    x0[i] = static_cast<XS>(s0 * inv);
+    x1[i] = static_cast<XS>(s1 * inv);
+  }
+  for (int i = 0; i < n; ++i) {
+    double s0 = 0, s1 = 0;
+    for (int k = diagonal[i] + 1; k < outer[i + 1]; ++k) {
+      const double a = value[k];
+      s0 -= a * x0[inner[k]];
+      s1 -= a * x1[inner[k]];
+    }
+    r0[i] = static_cast<RS>(s0);
+    r1[i] = static_cast<RS>(s1);
+  }
+}
+
+// One backward Gauss-Seidel sweep on A x = b (both columns).
+template <class Matrix, class B, class X>
+void backward_sweep(const Matrix& A, const std::vector<int>& diagonal, const B& b, X& x) {
+  const int n = static_cast<int>(A.rows());
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const auto* value = A.valuePtr();
+  const auto *b0 = b.col(0).data(), *b1 = b.col(1).data();
+  auto *x0 = x.col(0).data(), *x1 = x.col(1).data();
+  using XS = typename X::Scalar;
+  for (int i = n - 1; i >= 0; --i) {
+    double s0 = b0[i], s1 = b1[i];
+    const int d = diagonal[i];
+    for (int k = outer[i]; k < outer[i + 1]; ++k) {
+      if (k == d) continue;
+      const double a = value[k];
+      s0 -= a * x0[inner[k]];
+      s1 -= a * x1[inner[k]];
+    }
+    const double inv = 1 / static_cast<double>(value[d]);
+    x0[i] = static_cast<XS>(s0 * inv);
+    x1[i] = static_cast<XS>(s1 * inv);
   }
 }
 
 }  // namespace
 
-void AggregationMultigrid::setup(const RowMatrix& A0, const Options& options) {
+template <class Scalar>
+void BasicAggregationMultigrid<Scalar>::setup(const RowMatrix& A0, const Options& options) {
   levels_.clear();
   RowMatrix A = A0;
   A.makeCompressed();
-  fine_nonzeros_ = A.nonZeros();
   while (A.rows() > options.coarsest_size) {
     Level level;
     level.diagonal = diagonal_slots(A);
@@ -141,16 +164,20 @@ void AggregationMultigrid::setup(const RowMatrix& A0, const Options& options) {
     P0.setFromTriplets(t.begin(), t.end());
     const RowMatrix jacobi = inv_diagonal.asDiagonal() * A;
     const RowMatrix jacobi_p0 = jacobi * P0;
-    level.P = P0 - (2.0 / 3.0) * jacobi_p0;
-    level.R = RowMatrix(level.P.transpose());
-    const RowMatrix AP = A * level.P;
-    RowMatrix coarse = level.R * AP;
-    if (!levels_.empty()) level.A = std::move(A);  // level 0's matrix is the caller's
+    const RowMatrix P = P0 - (2.0 / 3.0) * jacobi_p0;
+    const RowMatrix R(P.transpose());
+    const RowMatrix AP = A * P;
+    RowMatrix coarse = R * AP;
+    level.A = A.cast<Scalar>();
+    level.P = P.cast<Scalar>();
+    level.R = R.cast<Scalar>();
+    for (Matrix* m : {&level.A, &level.P, &level.R}) m->makeCompressed();
     levels_.push_back(std::move(level));
     A = std::move(coarse);
   }
   inverse_diagonal(A);  // checks the coarsest diagonal too
   work_.assign(levels_.size(), Workspace{});
+  coarsest_rows_ = A.rows();
   coarsest_ = A;
   coarsest_.makeCompressed();
   coarsest_lu_.analyzePattern(coarsest_);
@@ -160,47 +187,74 @@ void AggregationMultigrid::setup(const RowMatrix& A0, const Options& options) {
                          " unknowns) is singular");
 }
 
-std::vector<int> AggregationMultigrid::level_sizes() const {
+template <class Scalar>
+void BasicAggregationMultigrid<Scalar>::set_fine_values(const RowMatrix& A) {
+  if (levels_.empty()) {  // the whole system is the coarsest one
+    if (!A.isCompressed() || A.rows() != coarsest_rows_ || A.nonZeros() != coarsest_.nonZeros())
+      throw std::invalid_argument("multigrid: the fine matrix must have the setup matrix's pattern");
+    inverse_diagonal(A);
+    coarsest_ = A;
+    coarsest_lu_.factorize(coarsest_);
+    if (coarsest_lu_.info() != Eigen::Success) throw AlgorithmError("multigrid: the system is singular");
+    return;
+  }
+  Level& fine = levels_.front();
+  if (!A.isCompressed() || A.rows() != fine.A.rows() || A.nonZeros() != fine.A.nonZeros() ||
+      !std::equal(A.outerIndexPtr(), A.outerIndexPtr() + A.rows() + 1, fine.A.outerIndexPtr()) ||
+      !std::equal(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros(), fine.A.innerIndexPtr()))
+    throw std::invalid_argument("multigrid: the fine matrix must have the setup matrix's pattern");
+  for (std::size_t i = 0; i < fine.diagonal.size(); ++i) {
+    const double a = A.valuePtr()[fine.diagonal[i]];
+    if (a == 0 || !std::isfinite(a))
+      throw AlgorithmError("multigrid: zero or non-finite diagonal entry in row " + std::to_string(i));
+  }
+  std::transform(A.valuePtr(), A.valuePtr() + A.nonZeros(), fine.A.valuePtr(),
+                 [](double a) { return static_cast<Scalar>(a); });
+}
+
+template <class Scalar>
+std::vector<int> BasicAggregationMultigrid<Scalar>::level_sizes() const {
   std::vector<int> sizes;
-  for (const Level& l : levels_) sizes.push_back(static_cast<int>(l.P.rows()));
-  sizes.push_back(static_cast<int>(coarsest_.rows()));
+  for (const Level& l : levels_) sizes.push_back(static_cast<int>(l.A.rows()));
+  sizes.push_back(static_cast<int>(coarsest_rows_));
   return sizes;
 }
 
-void AggregationMultigrid::cycle(int l, const RowMatrix& fine, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x) const {
+template <class Scalar>
+template <class B, class X>
+void BasicAggregationMultigrid<Scalar>::solve_coarsest(const B& b, X& x) const {
+  coarsest_b_ = b.template cast<double>();
+  coarsest_x_ = coarsest_lu_.solve(coarsest_b_);
+  x = coarsest_x_.template cast<typename X::Scalar>();
+}
+
+template <class Scalar>
+template <class B, class X>
+void BasicAggregationMultigrid<Scalar>::cycle(int l, const B& b, X& x) const {
   if (l == static_cast<int>(levels_.size())) {
-    x = coarsest_lu_.solve(b);
+    solve_coarsest(b, x);
     return;
   }
   const Level& level = levels_[l];
-  const RowMatrix& A = l == 0 ? fine : level.A;
-  const long n = A.rows();
+  const Eigen::Index n = level.A.rows();
   Workspace& w = work_[l];
   w.residual.resize(n, 2);
-  w.coarse_b.resize(level.R.rows(), 2);
   x.resize(n, 2);
-  detail::for_both_columns(n, [&](int c) {
-    forward_sweep_from_zero(A, level.diagonal, b, x, w.residual, c);
-    w.coarse_b.col(c).noalias() = level.R * w.residual.col(c);
-  });
-  Eigen::MatrixX2d& coarse_x = w.coarse_x;
-  cycle(l + 1, fine, w.coarse_b, coarse_x);
-  detail::for_both_columns(n, [&](int c) {
-    x.col(c).noalias() += level.P * coarse_x.col(c);
-    backward_sweep(A, b, x, c);
-  });
+  forward_sweep_from_zero(level.A, level.diagonal, b, x, w.residual);
+  detail::multiply_two_columns(level.R, w.residual, w.coarse_b);
+  cycle(l + 1, w.coarse_b, w.coarse_x);
+  detail::add_product_two_columns(level.P, w.coarse_x, x);
+  backward_sweep(level.A, level.diagonal, b, x);
 }
 
-void AggregationMultigrid::apply(const RowMatrix& fine, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x) const {
-  if (!levels_.empty()) {
-    const std::vector<int>& d = levels_.front().diagonal;
-    if (!fine.isCompressed() || fine.rows() != static_cast<Eigen::Index>(d.size()) || fine.nonZeros() != fine_nonzeros_)
-      throw std::invalid_argument("multigrid: the fine matrix must have the setup matrix's pattern");
-    for (std::size_t i = 0; i < d.size(); ++i)  // new values: a zero diagonal would divide by zero
-      if (fine.valuePtr()[d[i]] == 0)
-        throw AlgorithmError("multigrid: zero diagonal entry in row " + std::to_string(i));
-  }
-  cycle(0, fine, b, x);
+template <class Scalar>
+void BasicAggregationMultigrid<Scalar>::apply(const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x) const {
+  if (b.rows() != (levels_.empty() ? coarsest_rows_ : levels_.front().A.rows()))
+    throw std::invalid_argument("multigrid: right-hand side of the wrong size");
+  cycle(0, b, x);
 }
+
+template class BasicAggregationMultigrid<double>;
+template class BasicAggregationMultigrid<float>;
 
 }  // namespace hcut

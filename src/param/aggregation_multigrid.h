@@ -9,13 +9,18 @@
 //    yet starts an aggregate with them; the rest join the aggregate of their strongest neighbour;
 //  - prolongation P = (I - omega D^{-1} A) P0, P0 the aggregates' 0/1 matrix, omega = 2/3;
 //    restriction R = P^T; coarse matrix R A P; until at most `coarsest_size` unknowns remain (or
-//    an aggregation step stops shrinking the system), which are solved by sparse LU.
+//    an aggregation step stops shrinking the system), which are solved by sparse LU (in double).
 // Cycle: one forward Gauss-Seidel sweep, the coarse correction, one backward sweep: a fixed
-// linear operator, as Krylov methods need.
+// linear operator, as Krylov methods need. Each pass over a matrix serves both columns.
 //
-// The fine level's matrix is passed to each cycle, not kept: when its values change a little (the
-// stretch reweighting), the hierarchy built from earlier values still preconditions it well and
-// the smoothing uses the current values.
+// The fine level's values can be replaced (set_fine_values: the stretch reweighting keeps the
+// pattern and changes the values a little): the hierarchy built from the first values still
+// preconditions the new system well, and the fine level's sweeps use the new values.
+//
+// Scalar is the precision the hierarchy's matrices and coarse vectors are stored in. With float
+// the cycle reads a third less memory (values of 4 bytes next to 4-byte indices) and the fine
+// level's vectors stay double; as the preconditioner of a double Krylov iteration, whose residuals
+// are computed in double, it costs no accuracy in the solution (only, at worst, iterations).
 #pragma once
 
 #include <Eigen/Sparse>
@@ -24,7 +29,8 @@
 
 namespace hcut {
 
-class AggregationMultigrid {
+template <class Scalar>
+class BasicAggregationMultigrid {
  public:
   using RowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 
@@ -38,31 +44,41 @@ class AggregationMultigrid {
   void setup(const RowMatrix& A, const Options& options);
   void setup(const RowMatrix& A) { setup(A, Options{}); }
 
-  // x = one V-cycle applied to b (n x 2), with `fine` on the finest level: the setup matrix or the
-  // same pattern (compressed) with new values (std::invalid_argument otherwise), its diagonal
-  // nonzero (hcut::AlgorithmError otherwise). Uses the object's work buffers: one call at a time.
-  void apply(const RowMatrix& fine, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x) const;
+  // New values for the fine level: A must have the setup matrix's pattern, compressed
+  // (std::invalid_argument otherwise), with a nonzero finite diagonal (hcut::AlgorithmError).
+  void set_fine_values(const RowMatrix& A);
+
+  // x = one V-cycle applied to b (n x 2). Uses the object's work buffers: one call at a time.
+  void apply(const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x) const;
 
   int levels() const { return static_cast<int>(levels_.size()) + 1; }
   // Unknowns per level, finest first (the last one is solved directly).
   std::vector<int> level_sizes() const;
 
  private:
+  using Matrix = Eigen::SparseMatrix<Scalar, Eigen::RowMajor>;
+  using Columns = Eigen::Matrix<Scalar, Eigen::Dynamic, 2>;
   struct Level {
-    RowMatrix A;  // empty on level 0 (the caller's matrix is used)
-    RowMatrix P, R;
-    std::vector<int> diagonal;  // slot of each row's diagonal entry in A (level 0: the setup matrix)
+    Matrix A, P, R;
+    std::vector<int> diagonal;  // slot of each row's diagonal entry in A
   };
   struct Workspace {
-    Eigen::MatrixX2d residual, coarse_b, coarse_x;
+    Columns residual, coarse_b, coarse_x;
   };
-  void cycle(int level, const RowMatrix& fine, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x) const;
+  template <class B, class X>
+  void cycle(int level, const B& b, X& x) const;
+  template <class B, class X>
+  void solve_coarsest(const B& b, X& x) const;
 
   std::vector<Level> levels_;
   mutable std::vector<Workspace> work_;  // per level, reused by every cycle
-  Eigen::Index fine_nonzeros_ = 0;
+  Eigen::Index coarsest_rows_ = 0;
   Eigen::SparseMatrix<double> coarsest_;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> coarsest_lu_;
+  mutable Eigen::MatrixX2d coarsest_b_, coarsest_x_;  // the coarsest level's columns in double
 };
+
+using AggregationMultigrid = BasicAggregationMultigrid<double>;
+using SinglePrecisionAggregationMultigrid = BasicAggregationMultigrid<float>;
 
 }  // namespace hcut

@@ -25,7 +25,7 @@ struct FixedBoundarySolver::Impl {
   std::vector<int> row_vertex;         // unknown -> vertex
   std::vector<int> value_of_halfedge;  // halfedge (i->j), i and j unknown -> index in valuePtr
   std::vector<int> value_of_diagonal;  // unknown -> index in valuePtr
-  Eigen::SparseMatrix<double> A;       // column-major
+  Eigen::SparseMatrix<double> A;       // column-major (all backends but Multigrid)
   // The unknowns are renumbered once by AMD (so the matrix is P A P^T); the LU then keeps the
   // natural order and takes the diagonal pivot (see solve()).
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::NaturalOrdering<int>> lu;
@@ -33,8 +33,9 @@ struct FixedBoundarySolver::Impl {
   Eigen::UmfPackLU<Eigen::SparseMatrix<double>> umfpack;
 #endif
   Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Eigen::IncompleteLUT<double>> bicgstab;
-  Eigen::SparseMatrix<double, Eigen::RowMajor> A_rows;  // Multigrid: A by rows
-  AggregationMultigrid multigrid;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> A_rows;  // Multigrid: the matrix by rows, in place of A
+  AggregationMultigrid multigrid;  // one of the two, as options.multigrid_single_precision says
+  SinglePrecisionAggregationMultigrid multigrid_single;
   bool multigrid_ready = false;
   FixedBoundarySolverOptions options;  // backend resolved (never Auto)
   bool auto_backend = false;
@@ -47,9 +48,11 @@ struct FixedBoundarySolver::Impl {
   // nullopt: multigrid did not converge in Auto mode (the caller falls back).
   std::optional<Eigen::MatrixX2d> solve_system(const Eigen::MatrixX2d& rhs);
   Eigen::MatrixX2d warm_start() const;
-  // A's pattern in the current numbering (values 1: solve() writes them), value_of_halfedge and
-  // value_of_diagonal.
+  // The pattern of A (A_rows for Multigrid) in the current numbering (values 1: solve() writes
+  // them), value_of_halfedge and value_of_diagonal.
   void build_pattern();
+  // The matrix solve() writes: A_rows for Multigrid, A otherwise.
+  double* values() { return options.backend == LinearBackend::Multigrid ? A_rows.valuePtr() : A.valuePtr(); }
 };
 
 bool umfpack_available() {
@@ -112,10 +115,12 @@ std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(const Ei
     }
     case LinearBackend::Auto: break;  // resolved in the constructor
     case LinearBackend::Multigrid: {
-      A_rows = A;
+      const bool single = options.multigrid_single_precision;
       if (!multigrid_ready) {
-        multigrid.setup(A_rows);
+        single ? multigrid_single.setup(A_rows) : multigrid.setup(A_rows);
         multigrid_ready = true;
+      } else {
+        single ? multigrid_single.set_fine_values(A_rows) : multigrid.set_fine_values(A_rows);
       }
       Eigen::MatrixX2d x = warm_start();
       TwoColumnBicgstabOptions o;
@@ -123,7 +128,9 @@ std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(const Ei
       o.max_iterations =
           auto_backend ? std::min(options.max_iterations, options.auto_multigrid_iterations) : options.max_iterations;
       const TwoColumnBicgstabResult r = two_column_bicgstab(
-          A_rows, rhs, x, [&](const Eigen::MatrixX2d& b, Eigen::MatrixX2d& z) { multigrid.apply(A_rows, b, z); }, o);
+          A_rows, rhs, x, [&](const Eigen::MatrixX2d& b, Eigen::MatrixX2d& z) {
+            single ? multigrid_single.apply(b, z) : multigrid.apply(b, z);
+          }, o);
       last_iterations = r.iterations;
       if (!r.converged && auto_backend) return std::nullopt;
       if (!r.converged)
@@ -146,22 +153,24 @@ Eigen::MatrixX2d FixedBoundarySolver::Impl::warm_start() const {
   return x;
 }
 
-// The pattern is structurally symmetric: column c (vertex j) holds row r (vertex i) exactly when
-// j has a halfedge to i, whose opposite (i -> j) is then the halfedge of entry (r, c). Each column
-// is built from its vertex's outgoing halfedges, sorted by row; a pair of vertices joined twice
-// shares one entry.
+// The pattern is structurally symmetric: row r (vertex i) holds column c (vertex j) exactly when i
+// has a halfedge to j, the halfedge of entry (r, c). By columns (the LU backends' storage), column
+// c is then built from the halfedges leaving j, whose opposites are its entries' halfedges; by rows
+// (Multigrid's), row r from the halfedges leaving i. Each row or column is sorted; a pair of
+// vertices joined twice shares one entry.
 void FixedBoundarySolver::Impl::build_pattern() {
   const int n = static_cast<int>(row_vertex.size());
   std::vector<int> outer(n + 1, 0), inner;
   inner.reserve(row_vertex.size() * 7);
   value_of_halfedge.assign(mesh.n_halfedges(), -1);
   value_of_diagonal.assign(n, -1);
-  std::vector<std::pair<int, int>> column;  // (row, halfedge of the entry; -1 for the diagonal)
+  const bool by_rows = options.backend == LinearBackend::Multigrid;
+  std::vector<std::pair<int, int>> column;  // (row or column, halfedge of the entry; -1 for the diagonal)
   for (int c = 0; c < n; ++c) {
     column.assign(1, {c, -1});
     for (auto h : mesh.voh_range(mesh.vertex_handle(row_vertex[c]))) {
       const int r = unknown[mesh.to_vertex_handle(h).idx()];
-      if (r >= 0) column.emplace_back(r, mesh.opposite_halfedge_handle(h).idx());
+      if (r >= 0) column.emplace_back(r, by_rows ? h.idx() : mesh.opposite_halfedge_handle(h).idx());
     }
     std::sort(column.begin(), column.end());
     for (std::size_t k = 0; k < column.size(); ++k) {
@@ -174,11 +183,17 @@ void FixedBoundarySolver::Impl::build_pattern() {
     }
     outer[c + 1] = static_cast<int>(inner.size());
   }
-  A.resize(n, n);
-  A.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-  std::copy(outer.begin(), outer.end(), A.outerIndexPtr());
-  std::copy(inner.begin(), inner.end(), A.innerIndexPtr());
-  std::fill(A.valuePtr(), A.valuePtr() + inner.size(), 1.0);
+  auto fill = [&](auto& M) {
+    M.resize(n, n);
+    M.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+    std::copy(outer.begin(), outer.end(), M.outerIndexPtr());
+    std::copy(inner.begin(), inner.end(), M.innerIndexPtr());
+    std::fill(M.valuePtr(), M.valuePtr() + inner.size(), 1.0);
+  };
+  if (by_rows)
+    fill(A_rows);
+  else
+    fill(A);
 }
 
 FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int>& fixed_vertices,
@@ -309,12 +324,15 @@ std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w) {
   if (s.fallback) return s.fallback->solve(w);
   const int n = static_cast<int>(s.row_vertex.size());
   if (n == 0) return s.position;
-  double* values = s.A.valuePtr();
+  double* values = s.values();
   Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
   for (int r = 0; r < n; ++r) {
     const auto vh = mesh.vertex_handle(s.row_vertex[r]);
     double sum = 0;
-    for (auto h : mesh.voh_range(vh)) sum += w[h.idx()];
+    for (auto h : mesh.voh_range(vh)) {
+      sum += w[h.idx()];
+      if (const int k = s.value_of_halfedge[h.idx()]; k >= 0) values[k] = 0;  // accumulated below
+    }
     if (!(sum > 0) || !std::isfinite(sum))
       throw AlgorithmError("parameterization: vertex " + std::to_string(vh.idx()) +
                            " has non-positive or non-finite weights");
@@ -324,7 +342,7 @@ std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w) {
       const double wij = w[h.idx()] * inv;
       const int k = s.value_of_halfedge[h.idx()];
       if (k >= 0) {
-        values[k] = -wij;
+        values[k] -= wij;  // two halfedges to the same vertex share the entry
       } else {
         const Vec2& p = s.position[mesh.to_vertex_handle(h).idx()];
         rhs(r, 0) += wij * p[0];

@@ -50,6 +50,9 @@ struct FixedBoundarySolverOptions {
   // max_iterations (then hcut::AlgorithmError).
   double tolerance = 1e-14;
   int max_iterations = 2000;
+  // Multigrid: the hierarchy's matrices and coarse vectors in float (aggregation_multigrid.h); the
+  // BiCGSTAB iteration and its residuals stay double, so the solution meets the same tolerance.
+  bool multigrid_single_precision = true;
 };
 
 // Whether this build has the UMFPACK backend.

@@ -57,13 +57,15 @@ std::vector<double> vertex_stretch(const Mesh& disk, const std::vector<Vec2>& uv
 namespace detail {
 
 void reweight_by_stretch(const Mesh& disk, const std::vector<double>& sigma, double eta, std::vector<double>& w) {
+  std::vector<double> divisor(sigma.size());  // sigma(v_j)^eta, once per vertex
+  for (std::size_t v = 0; v < sigma.size(); ++v) divisor[v] = std::pow(sigma[v], eta);
   for (auto v : disk.vertices()) {
     double sum = 0;
-    for (auto h : disk.voh_range(v)) sum += w[h.idx()] / std::pow(sigma[disk.to_vertex_handle(h).idx()], eta);
+    for (auto h : disk.voh_range(v)) sum += w[h.idx()] / divisor[disk.to_vertex_handle(h).idx()];
     if (!(sum > 0) || !std::isfinite(sum)) continue;
     for (auto h : disk.voh_range(v)) {
       double& wij = w[h.idx()];
-      wij = wij / std::pow(sigma[disk.to_vertex_handle(h).idx()], eta) / sum;
+      wij = wij / divisor[disk.to_vertex_handle(h).idx()] / sum;
     }
   }
 }

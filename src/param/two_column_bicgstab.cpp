@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "param/detail/two_columns.h"
+#include "param/detail/two_column_kernels.h"
 
 namespace hcut {
 
@@ -55,7 +55,7 @@ TwoColumnBicgstabResult two_column_bicgstab(
       p.col(c) = r.col(c) + beta * (p.col(c) - omega[c] * v.col(c));
     }
     precondition(p, y);
-    detail::for_both_columns(n, [&](int c) { v.col(c).noalias() = A * y.col(c); });
+    detail::multiply_two_columns(A, y, v);
     for (int c = 0; c < 2; ++c) {
       if (done[c]) {
         s.col(c).setZero();
@@ -83,7 +83,7 @@ TwoColumnBicgstabResult two_column_bicgstab(
       continue;
     }
     precondition(s, z);
-    detail::for_both_columns(n, [&](int c) { t.col(c).noalias() = A * z.col(c); });
+    detail::multiply_two_columns(A, z, t);
     for (int c = 0; c < 2; ++c) {
       if (done[c]) continue;
       const double tt = t.col(c).squaredNorm();

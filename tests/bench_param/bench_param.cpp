@@ -1,4 +1,4 @@
-// bench_param [REPEATS] | --solvers [REPEATS [GRID_N]]: parameterization time per face and iterations on mushroom.off (shared
+// bench_param [REPEATS] | --solvers [REPEATS [GRID_N]] | --square-map REPEATS [double]: parameterization time per face and iterations on mushroom.off (shared
 // models) and generated ~100K-face disks, for both boundaries; the ratio of the whole
 // stretch-minimizing solve to one mean-value solve (its floor); and where the time goes.
 #include <OpenMesh/Core/IO/MeshIO.hh>
@@ -157,6 +157,25 @@ void solver_table(const std::string& name, const test::TestDisk& d, int repeats)
   }
 }
 
+// The default stretch-minimizing square map on the two ~100K-face disks, REPEATS times each (the
+// loop to run under perf or callgrind), with its CPU time per run; `options` as given.
+void square_map(int repeats, const ParamOptions& options) {
+  for (const bool grid : {true, false}) {
+    const test::TestDisk d = grid ? test::make_bumpy_grid(224) : test::make_hemisphere(157, 320);
+    double total = 0, best = 1e300;
+    ParamResult r;
+    for (int i = 0; i < repeats; ++i) {
+      const Time t = seconds([&] { r = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, options); });
+      total += t.cpu;
+      best = std::min(best, t.cpu);
+    }
+    std::printf("%-20s square map: cpu best %.4f s, mean %.4f s over %d runs, %d solves, L2 %.10f, flips %d\n",
+                grid ? "bumpy grid 224x224" : "hemisphere 157x320", best, total / repeats, repeats, r.iterations + 1,
+                r.stretch.l2, r.stretch.flipped);
+    std::fflush(stdout);
+  }
+}
+
 bool load(const std::string& file, test::TestDisk& d) {
   const auto path = std::filesystem::path(HCUT_SHARED_MODELS_DIR) / file;
   if (!std::filesystem::exists(path) || !OpenMesh::IO::read_mesh(d.mesh, path.string())) return false;
@@ -169,6 +188,12 @@ bool load(const std::string& file, test::TestDisk& d) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "--square-map") {
+    ParamOptions o;  // `double`: the multigrid hierarchy in double precision
+    o.solver.multigrid_single_precision = !(argc > 3 && std::string(argv[3]) == "double");
+    square_map(argc > 2 ? std::max(1, std::atoi(argv[2])) : 5, o);
+    return 0;
+  }
   if (argc > 1 && std::string(argv[1]) == "--solvers") {
     const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
     std::printf("bench_param --solvers: best of %d runs, CPU seconds, square boundary\n", repeats);

@@ -1,19 +1,26 @@
-// Smoothed-aggregation multigrid (aggregation_multigrid.h) and the two-column BiCGSTAB
-// (two_column_bicgstab.h) on a grid Laplacian and a nonsymmetric M-matrix like the
-// parameterization's, against a direct solve.
+// Smoothed-aggregation multigrid (aggregation_multigrid.h, in double and in single precision), the
+// two-column sparse products (detail/two_column_kernels.h) and the two-column BiCGSTAB
+// (two_column_bicgstab.h) on a nonsymmetric M-matrix like the parameterization's, against a
+// direct solve and Eigen's own products.
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseLU>
 #include <random>
 
 #include "param/aggregation_multigrid.h"
-#include "param/detail/two_columns.h"
+#include "mesh/errors.h"
+#include "param/detail/two_column_kernels.h"
 #include "param/two_column_bicgstab.h"
 
 namespace hcut {
 namespace {
 
 using RowMatrix = AggregationMultigrid::RowMatrix;
+
+template <class T>
+class Multigrid : public testing::Test {};
+using Precisions = testing::Types<AggregationMultigrid, SinglePrecisionAggregationMultigrid>;
+TYPED_TEST_SUITE(Multigrid, Precisions);
 
 // Rows of a k x k grid's interior unknowns: unit diagonal, the four neighbours' weights drawn at
 // random and scaled to sum 0.999 (an M-matrix, not symmetric, like the mean-value rows).
@@ -45,9 +52,9 @@ Eigen::MatrixX2d direct_solve(const RowMatrix& A, const Eigen::MatrixX2d& b) {
   return lu.solve(b);
 }
 
-TEST(AggregationMultigrid, BuildsShrinkingLevels) {
+TYPED_TEST(Multigrid, BuildsShrinkingLevels) {
   const RowMatrix A = grid_system(60, 1);
-  AggregationMultigrid mg;
+  TypeParam mg;
   mg.setup(A);
   const std::vector<int> sizes = mg.level_sizes();
   ASSERT_GE(sizes.size(), 2u);
@@ -56,17 +63,17 @@ TEST(AggregationMultigrid, BuildsShrinkingLevels) {
   EXPECT_LE(sizes.back(), AggregationMultigrid::Options{}.coarsest_size);
 }
 
-TEST(AggregationMultigrid, CycleIsAConvergentIteration) {
+TYPED_TEST(Multigrid, CycleIsAConvergentIteration) {
   // As a stationary iteration x <- x + M(b - A x), the error must fall fast on every step.
   const RowMatrix A = grid_system(60, 2);
-  AggregationMultigrid mg;
+  TypeParam mg;
   mg.setup(A);
   const Eigen::MatrixX2d b = Eigen::MatrixX2d::Random(A.rows(), 2);
   const Eigen::MatrixX2d exact = direct_solve(A, b);
   Eigen::MatrixX2d x = Eigen::MatrixX2d::Zero(A.rows(), 2), z;
   double error = exact.norm();
   for (int it = 0; it < 8; ++it) {
-    mg.apply(A, b - A * x, z);
+    mg.apply(b - A * x, z);
     x += z;
     const double e = (x - exact).norm();
     EXPECT_LT(e, 0.5 * error) << "cycle " << it;
@@ -74,23 +81,100 @@ TEST(AggregationMultigrid, CycleIsAConvergentIteration) {
   }
 }
 
-TEST(AggregationMultigrid, ZeroDiagonalIsAnError) {
+TYPED_TEST(Multigrid, ZeroDiagonalIsAnError) {
   RowMatrix A = grid_system(30, 3);
   A.coeffRef(5, 5) = 0;
-  AggregationMultigrid mg;
-  EXPECT_THROW(mg.setup(A), std::runtime_error);
+  TypeParam mg;
+  EXPECT_THROW(mg.setup(A), AlgorithmError);
 }
 
-TEST(TwoColumnBicgstab, SolvesBothColumnsToTheTolerance) {
+// New fine values (as a stretch reweighting makes them: the same pattern, weights changed by up to
+// 15%, each row's sum kept): the cycle smooths with them and converges on the new system; another pattern or a zero
+// diagonal is refused.
+TYPED_TEST(Multigrid, NewFineValues) {
+  const RowMatrix A = grid_system(60, 7);
+  RowMatrix B = A;
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> factor(0.85, 1.0);
+  for (int i = 0; i < B.outerSize(); ++i) {  // each row's off-diagonal sum kept, as the rescaled rows keep it
+    double before = 0, after = 0;
+    for (RowMatrix::InnerIterator it(B, i); it; ++it)
+      if (it.col() != it.row()) before += it.value(), after += it.valueRef() *= factor(rng);
+    for (RowMatrix::InnerIterator it(B, i); it; ++it)
+      if (it.col() != it.row()) it.valueRef() *= before / after;
+  }
+  B.makeCompressed();
+  TypeParam stale, mg;
+  stale.setup(A);
+  mg.setup(A);
+  mg.set_fine_values(B);
+  const Eigen::MatrixX2d b = Eigen::MatrixX2d::Random(B.rows(), 2);
+  Eigen::MatrixX2d z_stale, z;
+  stale.apply(b, z_stale);
+  mg.apply(b, z);
+  EXPECT_GT((z - z_stale).norm(), 1e-3 * z.norm());  // the new values are used
+  const Eigen::MatrixX2d exact = direct_solve(B, b);
+  Eigen::MatrixX2d x = Eigen::MatrixX2d::Zero(B.rows(), 2);
+  double error = exact.norm();
+  for (int it = 0; it < 8; ++it) {
+    mg.apply(b - B * x, z);
+    x += z;
+    const double e = (x - exact).norm();
+    EXPECT_LT(e, 0.5 * error) << "cycle " << it;
+    error = e;
+  }
+
+  RowMatrix other = grid_system(61, 7);
+  other.makeCompressed();
+  EXPECT_THROW(mg.set_fine_values(other), std::invalid_argument);
+  RowMatrix zero = B;
+  zero.coeffRef(7, 7) = 0;
+  EXPECT_THROW(mg.set_fine_values(zero), AlgorithmError);
+  EXPECT_THROW(mg.apply(Eigen::MatrixX2d::Zero(10, 2), z), std::invalid_argument);
+}
+
+// A system no larger than the coarsest size is one level, solved exactly, also with new values.
+TYPED_TEST(Multigrid, SmallSystemIsSolvedDirectly) {
+  const RowMatrix A = grid_system(20, 9);
+  RowMatrix B = grid_system(20, 10);
+  B.makeCompressed();
+  TypeParam mg;
+  mg.setup(A);
+  EXPECT_EQ(mg.levels(), 1);
+  mg.set_fine_values(B);
+  const Eigen::MatrixX2d b = Eigen::MatrixX2d::Random(B.rows(), 2);
+  Eigen::MatrixX2d x;
+  mg.apply(b, x);
+  EXPECT_LT((x - direct_solve(B, b)).norm(), 1e-5 * x.norm());
+}
+
+TEST(TwoColumnKernels, SameAsEigensProducts) {
+  const RowMatrix A = grid_system(25, 11);
+  const Eigen::MatrixX2d x = Eigen::MatrixX2d::Random(A.cols(), 2);
+  Eigen::MatrixX2d y;
+  detail::multiply_two_columns(A, x, y);
+  const Eigen::MatrixX2d expected = A * x;
+  EXPECT_LE((y - expected).cwiseAbs().maxCoeff(), 1e-15);
+  Eigen::MatrixX2d z = Eigen::MatrixX2d::Ones(A.rows(), 2);
+  detail::add_product_two_columns(A, x, z);
+  EXPECT_LE((z - (expected + Eigen::MatrixX2d::Ones(A.rows(), 2))).cwiseAbs().maxCoeff(), 1e-14);
+  // A float matrix on double columns, into float columns.
+  const Eigen::SparseMatrix<float, Eigen::RowMajor> Af = A.cast<float>();
+  Eigen::Matrix<float, Eigen::Dynamic, 2> yf;
+  detail::multiply_two_columns(Af, x, yf);
+  EXPECT_LE((yf.cast<double>() - expected).cwiseAbs().maxCoeff(), 1e-5);
+}
+
+TYPED_TEST(Multigrid, PreconditionedBicgstabSolvesBothColumnsToTheTolerance) {
   const RowMatrix A = grid_system(80, 4);
-  AggregationMultigrid mg;
+  TypeParam mg;
   mg.setup(A);
   Eigen::MatrixX2d b = Eigen::MatrixX2d::Random(A.rows(), 2);
   b.col(1) *= 1e-3;  // columns of different scale converge on their own
   const Eigen::MatrixX2d exact = direct_solve(A, b);
   Eigen::MatrixX2d x = Eigen::MatrixX2d::Zero(A.rows(), 2);
   const TwoColumnBicgstabResult r = two_column_bicgstab(
-      A, b, x, [&](const Eigen::MatrixX2d& v, Eigen::MatrixX2d& z) { mg.apply(A, v, z); }, {1e-13, 200});
+      A, b, x, [&](const Eigen::MatrixX2d& v, Eigen::MatrixX2d& z) { mg.apply(v, z); }, {1e-13, 200});
   ASSERT_TRUE(r.converged);
   EXPECT_GT(r.iterations, 0);
   EXPECT_LT(r.iterations, 40);
@@ -120,28 +204,6 @@ TEST(TwoColumnBicgstab, ReportsNonConvergence) {
   EXPECT_FALSE(r.converged);
   EXPECT_EQ(r.iterations, 3);
   EXPECT_GT(r.relative_residual, 1e-14);
-}
-
-TEST(ForBothColumns, RunsEachColumnOnceOnEitherPath) {
-  for (long rows : {10L, detail::kParallelColumnRows}) {
-    int calls[2] = {0, 0};
-    detail::for_both_columns(rows, [&](int c) { ++calls[c]; });
-    EXPECT_EQ(calls[0], 1) << rows;
-    EXPECT_EQ(calls[1], 1) << rows;
-  }
-}
-
-TEST(ForBothColumns, AnExceptionOfEitherColumnReachesTheCaller) {
-  for (int failing : {0, 1}) {
-    for (long rows : {10L, detail::kParallelColumnRows}) {
-      EXPECT_THROW(detail::for_both_columns(rows,
-                                            [&](int c) {
-                                              if (c == failing) throw std::runtime_error("column failed");
-                                            }),
-                   std::runtime_error)
-          << failing << " " << rows;
-    }
-  }
 }
 
 }  // namespace
