@@ -29,15 +29,16 @@
 
 namespace hcut {
 
+struct AggregationMultigridOptions {
+  double strength_threshold = 0.08;  // theta
+  int coarsest_size = 800;
+};
+
 template <class Scalar>
 class BasicAggregationMultigrid {
  public:
   using RowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
-
-  struct Options {
-    double strength_threshold = 0.08;  // theta
-    int coarsest_size = 800;
-  };
+  using Options = AggregationMultigridOptions;
 
   // Builds the hierarchy from A (n x n, n >= 1). Throws hcut::AlgorithmError on a zero or
   // non-finite diagonal entry on any level or a singular coarsest matrix.

@@ -117,7 +117,9 @@ std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(const Ei
     case LinearBackend::Multigrid: {
       const bool single = options.multigrid_single_precision;
       if (!multigrid_ready) {
-        single ? multigrid_single.setup(A_rows) : multigrid.setup(A_rows);
+        AggregationMultigridOptions mo;
+        mo.coarsest_size = options.multigrid_coarsest_size;
+        single ? multigrid_single.setup(A_rows, mo) : multigrid.setup(A_rows, mo);
         multigrid_ready = true;
       } else {
         single ? multigrid_single.set_fine_values(A_rows) : multigrid.set_fine_values(A_rows);

@@ -52,7 +52,10 @@ struct FixedBoundarySolverOptions {
   int max_iterations = 2000;
   // Multigrid: the hierarchy's matrices and coarse vectors in float (aggregation_multigrid.h); the
   // BiCGSTAB iteration and its residuals stay double, so the solution meets the same tolerance.
-  bool multigrid_single_precision = true;
+  // Off by default: the same iterations, and no CPU time gained overall (docs/performance.md).
+  bool multigrid_single_precision = false;
+  // Multigrid: the size from which a level is coarsened further (AggregationMultigrid::Options).
+  int multigrid_coarsest_size = 800;
 };
 
 // Whether this build has the UMFPACK backend.

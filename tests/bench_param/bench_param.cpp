@@ -1,4 +1,4 @@
-// bench_param [REPEATS] | --solvers [REPEATS [GRID_N]] | --square-map REPEATS [double]: parameterization time per face and iterations on mushroom.off (shared
+// bench_param [REPEATS] | --solvers [REPEATS [GRID_N]] | --square-map REPEATS [float]: parameterization time per face and iterations on mushroom.off (shared
 // models) and generated ~100K-face disks, for both boundaries; the ratio of the whole
 // stretch-minimizing solve to one mean-value solve (its floor); and where the time goes.
 #include <OpenMesh/Core/IO/MeshIO.hh>
@@ -99,7 +99,7 @@ void run(const std::string& name, const test::TestDisk& d, int repeats) {
 // the first stretch reweighting of it (the kind of change each Yoshizawa iteration makes), each
 // backend on both; and the whole stretch-minimizing map with each backend. max_duv: the largest
 // |uv - uv of SparseLU| over the vertices.
-void solver_table(const std::string& name, const test::TestDisk& d, int repeats) {
+void solver_table(const std::string& name, const test::TestDisk& d, int repeats, bool skip_ilu) {
   const BoundaryMap map = map_boundary(d.mesh, d.boundary_loop, d.input_vertex);
   const std::vector<double> w0 = mean_value_weights(d.mesh);
   std::vector<double> w1 = w0;
@@ -114,11 +114,20 @@ void solver_table(const std::string& name, const test::TestDisk& d, int repeats)
   }
   std::vector<Vec2> ref0, ref1, ref_sm;
   ParamOptions po;
-  for (LinearBackend b : {LinearBackend::SparseLU, LinearBackend::Umfpack, LinearBackend::BiCGSTAB,
-                          LinearBackend::Multigrid, LinearBackend::Auto}) {
+  struct Row {
+    LinearBackend backend;
+    bool single;  // multigrid: the float hierarchy
+    const char* name;
+  };
+  for (const Row row : {Row{LinearBackend::SparseLU, false, "sparselu"}, Row{LinearBackend::Umfpack, false, "umfpack"},
+                        Row{LinearBackend::BiCGSTAB, false, "bicgstab"}, Row{LinearBackend::Multigrid, false, "mg-dbl"},
+                        Row{LinearBackend::Multigrid, true, "mg-flt"}, Row{LinearBackend::Auto, false, "auto"}}) {
+    const LinearBackend b = row.backend;
     if (b == LinearBackend::Umfpack && !umfpack_available()) continue;
+    if (b == LinearBackend::BiCGSTAB && skip_ilu) continue;
     FixedBoundarySolverOptions so;
     so.backend = b;
+    so.multigrid_single_precision = row.single;
     std::unique_ptr<FixedBoundarySolver> s;
     std::vector<Vec2> uv0, uv1;
     int it0 = 0, it1 = 0;
@@ -151,7 +160,7 @@ void solver_table(const std::string& name, const test::TestDisk& d, int repeats)
     std::printf(
         "%-20s solver %-8s setup %7.4f s | mean-value solve %7.4f s (%4d it) max_duv %8.1e | reweighted "
         "solve %7.4f s (%4d it) max_duv %8.1e | stretch-min %7.4f s, %d solves, L2 %.10f, flips %d, max_duv %8.1e\n",
-        name.c_str(), backend_name(b), t_setup.cpu, t0.cpu, it0, max_diff(uv0, ref0), t1.cpu, it1, max_diff(uv1, ref1),
+        name.c_str(), row.name, t_setup.cpu, t0.cpu, it0, max_diff(uv0, ref0), t1.cpu, it1, max_diff(uv1, ref1),
         t_sm.cpu, sm.iterations + 1, sm.stretch.l2, sm.stretch.flipped, max_diff(sm.uv, ref_sm));
     std::fflush(stdout);
   }
@@ -189,8 +198,8 @@ bool load(const std::string& file, test::TestDisk& d) {
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "--square-map") {
-    ParamOptions o;  // `double`: the multigrid hierarchy in double precision
-    o.solver.multigrid_single_precision = !(argc > 3 && std::string(argv[3]) == "double");
+    ParamOptions o;  // `float`: the multigrid hierarchy in single precision
+    o.solver.multigrid_single_precision = argc > 3 && std::string(argv[3]) == "float";
     square_map(argc > 2 ? std::max(1, std::atoi(argv[2])) : 5, o);
     return 0;
   }
@@ -198,12 +207,12 @@ int main(int argc, char** argv) {
     const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
     std::printf("bench_param --solvers: best of %d runs, CPU seconds, square boundary\n", repeats);
     test::TestDisk mushroom;
-    if (load("mushroom.off", mushroom)) solver_table("mushroom.off", mushroom, repeats);
-    solver_table("bumpy grid 224x224", test::make_bumpy_grid(224), repeats);
-    solver_table("hemisphere 157x320", test::make_hemisphere(157, 320), repeats);
+    if (load("mushroom.off", mushroom)) solver_table("mushroom.off", mushroom, repeats, false);
+    solver_table("bumpy grid 224x224", test::make_bumpy_grid(224), repeats, false);
+    solver_table("hemisphere 157x320", test::make_hemisphere(157, 320), repeats, false);
     if (argc > 3) {  // one more bumpy grid of that many cells across (710: ~1M faces)
       const int n = std::max(2, std::atoi(argv[3]));
-      solver_table("bumpy grid " + std::to_string(n) + "x" + std::to_string(n), test::make_bumpy_grid(n), repeats);
+      solver_table("bumpy grid " + std::to_string(n) + "x" + std::to_string(n), test::make_bumpy_grid(n), repeats, true);
     }
     return 0;
   }

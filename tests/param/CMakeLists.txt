@@ -10,3 +10,10 @@ hcut_add_test(test_param_end_to_end
   SOURCES test_param_end_to_end.cpp
   LIBS hcut_param hcut_cut
   LABELS param)
+
+# The iterative backends against the direct one on the disks of every shared model.
+hcut_add_test(test_param_backends
+  SOURCES test_backends_shared_models.cpp
+  LIBS hcut_param hcut_pipeline
+  LABELS param
+  SLOW BackendsOnSharedModels.MultigridMapsAreTheDirectSolversMaps)
