@@ -54,7 +54,8 @@ struct FixedBoundarySolverOptions {
   // BiCGSTAB iteration and its residuals stay double, so the solution meets the same tolerance.
   // Off by default: the same iterations, and no CPU time gained overall (docs/performance.md).
   bool multigrid_single_precision = false;
-  // Multigrid: the size from which a level is coarsened further (AggregationMultigrid::Options).
+  // Multigrid: levels with more unknowns than this are coarsened further, the last one is solved
+  // by LU (AggregationMultigridOptions::coarsest_size).
   int multigrid_coarsest_size = 800;
 };
 
