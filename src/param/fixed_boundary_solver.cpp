@@ -34,7 +34,7 @@ struct FixedBoundarySolver::Impl {
 #endif
   Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Eigen::IncompleteLUT<double>> bicgstab;
   Eigen::SparseMatrix<double, Eigen::RowMajor> A_rows;  // Multigrid: the matrix by rows, in place of A
-  AggregationMultigrid multigrid;  // one of the two, as options.multigrid_single_precision says
+  AggregationMultigrid multigrid;                       // one of the two, as options.multigrid_single_precision says
   SinglePrecisionAggregationMultigrid multigrid_single;
   bool multigrid_ready = false;
   FixedBoundarySolverOptions options;  // backend resolved (never Auto)
@@ -130,9 +130,11 @@ std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(const Ei
       o.max_iterations =
           auto_backend ? std::min(options.max_iterations, options.auto_multigrid_iterations) : options.max_iterations;
       const TwoColumnBicgstabResult r = two_column_bicgstab(
-          A_rows, rhs, x, [&](const Eigen::MatrixX2d& b, Eigen::MatrixX2d& z) {
+          A_rows, rhs, x,
+          [&](const Eigen::MatrixX2d& b, Eigen::MatrixX2d& z) {
             single ? multigrid_single.apply(b, z) : multigrid.apply(b, z);
-          }, o);
+          },
+          o);
       last_iterations = r.iterations;
       if (!r.converged && auto_backend) return std::nullopt;
       if (!r.converged)

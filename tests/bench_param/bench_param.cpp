@@ -174,7 +174,8 @@ void square_map(int repeats, const ParamOptions& options) {
     double total = 0, best = 1e300;
     ParamResult r;
     for (int i = 0; i < repeats; ++i) {
-      const Time t = seconds([&] { r = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, options); });
+      const Time t =
+          seconds([&] { r = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, options); });
       total += t.cpu;
       best = std::min(best, t.cpu);
     }
@@ -212,7 +213,8 @@ int main(int argc, char** argv) {
     solver_table("hemisphere 157x320", test::make_hemisphere(157, 320), repeats, false);
     if (argc > 3) {  // one more bumpy grid of that many cells across (710: ~1M faces)
       const int n = std::max(2, std::atoi(argv[3]));
-      solver_table("bumpy grid " + std::to_string(n) + "x" + std::to_string(n), test::make_bumpy_grid(n), repeats, true);
+      solver_table("bumpy grid " + std::to_string(n) + "x" + std::to_string(n), test::make_bumpy_grid(n), repeats,
+                   true);
     }
     return 0;
   }

@@ -29,7 +29,7 @@ double max_difference(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
 }
 
 struct Worst {
-  double uv = 0, l2 = 0;  // largest distance to SparseLU's map, UV and relative L2
+  double uv = 0, l2 = 0;              // largest distance to SparseLU's map, UV and relative L2
   int compared = 0, above_bound = 0;  // maps compared; of them, beyond 1e-9 (within 100x the direct floor)
 };
 
@@ -92,9 +92,10 @@ TEST(BackendsOnSharedModels, MultigridMapsAreTheDirectSolversMaps) {
     }
   }
   if (worst.compared == 0) GTEST_SKIP() << "shared models folder not found: " << HCUT_SHARED_MODELS_DIR;
-  std::printf("[ backends ] %d multigrid maps: largest |duv| %.2e, relative dL2 %.2e; %d beyond 1e-9 "
-              "(within 100 times the direct solvers' own difference)\n",
-              worst.compared, worst.uv, worst.l2, worst.above_bound);
+  std::printf(
+      "[ backends ] %d multigrid maps: largest |duv| %.2e, relative dL2 %.2e; %d beyond 1e-9 "
+      "(within 100 times the direct solvers' own difference)\n",
+      worst.compared, worst.uv, worst.l2, worst.above_bound);
 }
 
 }  // namespace
