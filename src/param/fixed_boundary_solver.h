@@ -50,6 +50,13 @@ struct FixedBoundarySolverOptions {
   // max_iterations (then hcut::AlgorithmError).
   double tolerance = 1e-14;
   int max_iterations = 2000;
+  // Multigrid: the hierarchy's matrices and coarse vectors in float (aggregation_multigrid.h); the
+  // BiCGSTAB iteration and its residuals stay double, so the solution meets the same tolerance.
+  // Off by default: the same iterations, and no CPU time gained overall (docs/performance.md).
+  bool multigrid_single_precision = false;
+  // Multigrid: levels with more unknowns than this are coarsened further, the last one is solved
+  // by LU (AggregationMultigridOptions::coarsest_size).
+  int multigrid_coarsest_size = 800;
 };
 
 // Whether this build has the UMFPACK backend.
