@@ -2,79 +2,15 @@
 // field of many millions of windows never exists a second time as one string.
 #include "geodesic/field_json.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <stdexcept>
-#include <vector>
+#include <string>
 
-#include "mesh/errors.h"
+#include "mesh/atomic_file.h"
 
 namespace hcut {
 namespace {
-
-// A temporary file next to `path`, renamed onto it by commit(); removed if never committed.
-class AtomicFile {
- public:
-  explicit AtomicFile(const std::string& path) : path_(path) {
-    namespace fs = std::filesystem;
-    const fs::path target(path);
-    if (target.filename().empty()) throw InputError(path + ": not a file name");
-    const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-    std::string base = target.filename().string();
-    base.insert(0, 1, '.');
-    base.append(".tmp-XXXXXX");
-    const std::string name = (dir / base).string();
-    std::vector<char> buf(name.begin(), name.end());
-    buf.push_back('\0');
-    fd_ = ::mkstemp(buf.data());
-    if (fd_ < 0) fail(errno);
-    tmp_ = buf.data();
-  }
-  AtomicFile(const AtomicFile&) = delete;
-  AtomicFile& operator=(const AtomicFile&) = delete;
-  ~AtomicFile() {
-    if (fd_ >= 0) ::close(fd_);
-    if (!tmp_.empty()) std::remove(tmp_.c_str());
-  }
-
-  void write(const char* data, std::size_t n) {
-    while (n > 0) {
-      const ssize_t k = ::write(fd_, data, n);
-      if (k < 0) {
-        if (errno == EINTR) continue;
-        fail(errno);
-      }
-      data += k;
-      n -= std::size_t(k);
-    }
-  }
-  void commit() {
-    if (::fsync(fd_) != 0) fail(errno);
-    const int fd = fd_;
-    fd_ = -1;
-    if (::close(fd) != 0) fail(errno);
-    // mkstemp makes the file 0600; give it the usual permissions.
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    ::chmod(tmp_.c_str(), 0666 & ~mask);
-    if (std::rename(tmp_.c_str(), path_.c_str()) != 0) fail(errno);
-    tmp_.clear();
-  }
-
- private:
-  [[noreturn]] void fail(int err) const { throw InputError(path_ + ": cannot write (" + std::strerror(err) + ")"); }
-
-  std::string path_, tmp_;
-  int fd_ = -1;
-};
 
 // JSON text in a buffer flushed to the file whenever it holds a chunk.
 class JsonStream {

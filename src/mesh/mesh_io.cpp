@@ -1,8 +1,5 @@
 #include "mesh/mesh_io.h"
 
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -13,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "mesh/atomic_file.h"
 #include "mesh/errors.h"
 #include "mesh/detail/mesh_readers.h"
 
@@ -93,44 +91,9 @@ Mesh load_mesh(const std::string& path, LoadReport* report) {
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  if (target.filename().empty()) throw InputError(path + ": not a file name");
-  const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-  std::string base = target.filename().string();
-  base.insert(0, 1, '.');
-  base.append(".tmp-XXXXXX");
-  std::string tmpl = (dir / base).string();
-  std::vector<char> name(tmpl.begin(), tmpl.end());
-  name.push_back('\0');
-  const int fd = mkstemp(name.data());
-  if (fd < 0) throw InputError(path + ": cannot write (" + std::strerror(errno) + ")");
-  const std::string tmp(name.data());
-  size_t done = 0;
-  bool ok = true;
-  int saved_errno = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      ok = false, saved_errno = errno;
-      break;
-    }
-    done += static_cast<size_t>(n);
-  }
-  if (ok && ::fsync(fd) != 0) ok = false, saved_errno = errno;
-  if (::close(fd) != 0 && ok) ok = false, saved_errno = errno;
-  // mkstemp makes the file 0600; give it the usual permissions.
-  if (ok) {
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    ::chmod(tmp.c_str(), 0666 & ~mask);
-  }
-  if (ok && std::rename(tmp.c_str(), path.c_str()) != 0) ok = false, saved_errno = errno;
-  if (!ok) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot write (" + std::strerror(saved_errno) + ")");
-  }
+  AtomicFile file(path);
+  file.write(text.data(), text.size());
+  file.commit();
 }
 
 namespace {
