@@ -4,7 +4,9 @@
 #define HCUT_NEEDS_DISTANCE (HCUT_COLOR == 1 || HCUT_ISOLINES)
 // Only what the variant reads is interpolated (each varying costs per pixel on software OpenGL).
 in FragData {
-#if HCUT_NEEDS_DISTANCE
+#if HCUT_ONE_SIDED && HCUT_LIGHTING
+  vec3 distance_light;  // geodesic distance (or unused), diffuse, specular
+#elif HCUT_NEEDS_DISTANCE
   float distance;
 #endif
 #if HCUT_COLOR == 2
@@ -16,7 +18,7 @@ in FragData {
 #if HCUT_WIREFRAME
   noperspective vec3 bary;
 #endif
-#if HCUT_LIGHTING
+#if HCUT_LIGHTING && !HCUT_ONE_SIDED
   vec4 light;  // diffuse and specular terms for the front side (xy) and the back side (zw)
 #endif
 } f_in;
@@ -35,30 +37,38 @@ out vec4 frag_color;
 // Coverage of a line of half width hw (pixels) at distance d (pixels): a one-pixel smooth edge.
 float line_coverage(float d, float hw) { return 1.0 - smoothstep(hw - 0.5, hw + 0.5, d); }
 
-// Specialised at compile time (HCUT_COLOR 0-3, HCUT_LIGHTING, HCUT_ISOLINES, HCUT_WIREFRAME: one
-// program per combination, see renderer.cpp): software OpenGL runs both sides of a branch under a
-// mask, so a uniform switch would pay for every mode on every pixel.
+// Specialised at compile time (HCUT_COLOR 0-3, HCUT_LIGHTING, HCUT_ISOLINES, HCUT_WIREFRAME,
+// HCUT_ONE_SIDED: one program per combination, see renderer.cpp): software OpenGL runs both sides of
+// a branch under a mask, so a uniform switch would pay for every mode on every pixel.
 void main() {
   vec3 color = u_base_color;
+#if HCUT_ONE_SIDED && HCUT_LIGHTING
+  float distance = f_in.distance_light.x;
+#elif HCUT_NEEDS_DISTANCE
+  float distance = f_in.distance;
+#endif
 #if HCUT_NEEDS_DISTANCE
-  bool reached = f_in.distance >= 0.0;
+  bool reached = distance >= 0.0;
 #endif
 #if HCUT_COLOR == 1
-  color = reached ? distance_colormap(f_in.distance / max(u_max_distance, 1e-30)) : vec3(0.45);
+  color = reached ? distance_colormap(distance / max(u_max_distance, 1e-30)) : vec3(0.45);
 #elif HCUT_COLOR == 2
   vec2 c = floor(f_in.uv * u_checker_count);
   color = mod(c.x + c.y, 2.0) < 1.0 ? vec3(0.92) : vec3(0.25, 0.28, 0.34);
 #elif HCUT_COLOR == 3
   color = f_in.stretch < 0.0 ? vec3(0.45) : stretch_colormap((f_in.stretch - 1.0) / max(u_stretch_max - 1.0, 1e-6));
 #endif
-#if HCUT_LIGHTING
+#if HCUT_LIGHTING && HCUT_ONE_SIDED
+  vec2 t = f_in.distance_light.yz;  // only front faces are drawn
+  color = color * (0.28 + 0.72 * t.x) + vec3(0.12 * t.y);
+#elif HCUT_LIGHTING
   bool front = gl_FrontFacing;
   if (!front) color = u_back_color;
   vec2 t = front ? f_in.light.xy : f_in.light.zw;
   color = color * (0.28 + 0.72 * t.x) + vec3(0.12 * t.y);
 #endif
 #if HCUT_ISOLINES
-  float d = f_in.distance / u_iso_spacing;
+  float d = distance / u_iso_spacing;
   float w = max(fwidth(d), 1e-6);
   float to_line_px = abs(fract(d + 0.5) - 0.5) / w;
   if (reached) color = mix(color, vec3(0.05, 0.05, 0.08), 0.85 * line_coverage(to_line_px, 0.5 * u_iso_width));

@@ -17,8 +17,12 @@ uniform int u_orthographic;
 
 #define HCUT_NEEDS_DISTANCE (HCUT_COLOR == 1 || HCUT_ISOLINES)
 // Only what the variant reads is interpolated (each varying costs per pixel on software OpenGL).
+// HCUT_ONE_SIDED: back faces are culled, so only the front side's lighting is needed, and it shares
+// one vec3 with the distance (software OpenGL sets up each varying slot of every triangle).
 out FragData {
-#if HCUT_NEEDS_DISTANCE
+#if HCUT_ONE_SIDED && HCUT_LIGHTING
+  vec3 distance_light;  // geodesic distance (or unused), diffuse, specular
+#elif HCUT_NEEDS_DISTANCE
   float distance;
 #endif
 #if HCUT_COLOR == 2
@@ -30,7 +34,7 @@ out FragData {
 #if HCUT_WIREFRAME
   noperspective vec3 bary;
 #endif
-#if HCUT_LIGHTING
+#if HCUT_LIGHTING && !HCUT_ONE_SIDED
   vec4 light;  // diffuse and specular terms for the front side (xy) and the back side (zw)
 #endif
 } v_out;
@@ -44,7 +48,7 @@ float pow48(float x) {
 void main() {
   vec4 p = (u_uv_layout == 1) ? vec4(a_uv, 0.0, 1.0) : vec4(a_position, 1.0);
   vec4 vp = u_model_view * p;
-#if HCUT_NEEDS_DISTANCE
+#if HCUT_NEEDS_DISTANCE && !(HCUT_ONE_SIDED && HCUT_LIGHTING)
   v_out.distance = a_distance;
 #endif
 #if HCUT_COLOR == 2
@@ -66,7 +70,11 @@ void main() {
   vec3 l = normalize(to_eye + vec3(0.0, 0.35, 0.0));
   vec3 h = normalize(l + to_eye);
   float nl = dot(n, l), nh = dot(n, h);
+#if HCUT_ONE_SIDED
+  v_out.distance_light = vec3(a_distance, max(nl, 0.0), pow48(max(nh, 0.0)));
+#else
   v_out.light = vec4(max(nl, 0.0), pow48(max(nh, 0.0)), max(-nl, 0.0), pow48(max(-nh, 0.0)));
+#endif
 #endif
   gl_Position = u_projection * vp;
 }

@@ -30,8 +30,14 @@ add_custom_command(
   DEPENDS ${hcut_shader_files} ${CMAKE_SOURCE_DIR}/third_party/embed_shaders.cmake
   COMMENT "Embedding shaders/*.glsl")
 
+# The GL programs and ImGui's renderer with its window cache (tested with a GL context under xvfb).
+add_library(hcut_viewer_gl STATIC gl_program.cpp imgui_renderer.cpp imgui_window_cache.cpp ${hcut_shader_cpp})
+target_include_directories(hcut_viewer_gl PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(hcut_viewer_gl PUBLIC glm::glm hcut::imgui OpenGL::GL)
+
 add_executable(hcut-view
   main.cpp app.cpp app_views.cpp app_input.cpp app_panels.cpp app_overlays.cpp app_headless.cpp
   file_browser_draw.cpp report_json.cpp surface_probe.cpp
-  gl_program.cpp gpu_buffers.cpp scene_gpu.cpp renderer.cpp imgui_renderer.cpp offscreen_target.cpp ${hcut_shader_cpp})
-target_link_libraries(hcut-view PRIVATE hcut_version hcut_viewer_jobs hcut_viewer_core hcut_pipeline hcut_geodesic hcut::imgui glfw OpenGL::GL)
+  gpu_buffers.cpp scene_gpu.cpp renderer.cpp offscreen_target.cpp)
+target_link_libraries(hcut-view PRIVATE hcut_version hcut_viewer_gl hcut_viewer_jobs hcut_viewer_core hcut_pipeline
+                      hcut_geodesic hcut::imgui glfw OpenGL::GL)

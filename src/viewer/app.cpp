@@ -334,8 +334,10 @@ int App::run_interactive() {
     int fb_w, fb_h;
     glfwGetFramebufferSize(window_, &fb_w, &fb_h);
     OffscreenTarget::bind_default();
-    draw_views(fb_w, fb_h, fb_w / std::max(ImGui::GetIO().DisplaySize.x, 1.0f));
-    imgui_renderer_->draw(ImGui::GetDrawData());
+    const float px_scale = fb_w / std::max(ImGui::GetIO().DisplaySize.x, 1.0f);
+    draw_views(fb_w, fb_h, px_scale);
+    const WindowCacheFrame cache_frame = window_cache_frame(fb_h, px_scale);
+    imgui_renderer_->draw(ImGui::GetDrawData(), &cache_frame);
     glfwSwapBuffers(window_);
     // The first isolines of a click (approximate, progressive), then the exact ones (none come
     // after an approximate field when "fast (approximate)" is chosen: the first are final).

@@ -87,6 +87,9 @@ class App {
   float shared_stretch_top() const;
   SurfaceStyle view_style(const ViewCell& v) const;
   void draw_views(int fb_w, int fb_h, float px_scale);
+  // For ImGui's window cache: the views (drawn anew each frame) and the colour around them, as
+  // draw_views leaves the framebuffer.
+  WindowCacheFrame window_cache_frame(int fb_h, float px_scale) const;
   // What of a view to draw: all of it; the part two side-by-side 3D views may share (clear, surface,
   // classes); or the rest (the slot's cut, the selection, markers) over it.
   enum class ViewPart { All, Shared, Own };

@@ -163,7 +163,16 @@ int App::run_benchmark_frames() {
   if (!open_and_wait()) return 1;
   int fb_w, fb_h;
   glfwGetFramebufferSize(window_, &fb_w, &fb_h);
+  // The panel's frame rate is refreshed every 20 frames, as in the interactive loop (so its window
+  // changes as often as there).
+  auto last = std::chrono::steady_clock::now();
+  int fps_frames = 0;
   auto frame = [&] {
+    if (++fps_frames == 20) {
+      fps_ = fps_frames / std::max(ms_since(last) / 1000.0, 1e-9);
+      fps_frames = 0;
+      last = std::chrono::steady_clock::now();
+    }
     glfwPollEvents();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
@@ -171,8 +180,10 @@ int App::run_benchmark_frames() {
     build_ui(true, 1.0f);
     ImGui::Render();
     OffscreenTarget::bind_default();
-    draw_views(fb_w, fb_h, fb_w / std::max(ImGui::GetIO().DisplaySize.x, 1.0f));
-    imgui_renderer_->draw(ImGui::GetDrawData());
+    const float px_scale = fb_w / std::max(ImGui::GetIO().DisplaySize.x, 1.0f);
+    draw_views(fb_w, fb_h, px_scale);
+    const WindowCacheFrame cache_frame = window_cache_frame(fb_h, px_scale);
+    imgui_renderer_->draw(ImGui::GetDrawData(), &cache_frame);
     glfwSwapBuffers(window_);
   };
   // The same orbit with each style, in the same run (so machine load hits all alike). The layout and
@@ -208,11 +219,12 @@ int App::run_benchmark_frames() {
     const double s = ms_since(t0) / 1000.0, cpu = process_cpu_s() - cpu0;
     std::printf(
         "benchmark: %s: %d faces, %dx%d, %d views%s, %s: %d frames orbiting in %.3f s: %.2f fps (%.1f ms/frame, "
-        "%.1f ms CPU/frame)\n",
+        "%.1f ms CPU/frame; ImGui windows copied %d, drawn %d in the last frame)\n",
         m.path.c_str(), m.n_faces, fb_w, fb_h, layout_.count,
         second_view_copied_ ? " (the second copies the first's surface)" : "", cfg.name, options_.benchmark_frames, s,
         options_.benchmark_frames / s, 1000.0 * s / options_.benchmark_frames,
-        1000.0 * cpu / options_.benchmark_frames);
+        1000.0 * cpu / options_.benchmark_frames, imgui_renderer_->cache_stats().copied,
+        imgui_renderer_->cache_stats().drawn);
   }
   std::printf(
       "benchmark: %s: GPU buffers %.1f MB, %.1f bytes per face (surface, both methods' UV and stretch, lines)\n",

@@ -216,6 +216,16 @@ void App::draw_views(int fb_w, int fb_h, float px_scale) {
   glBindVertexArray(0);
 }
 
+WindowCacheFrame App::window_cache_frame(int fb_h, float px_scale) const {
+  WindowCacheFrame f;
+  f.background = kSeparator;
+  for (int i = 0; i < layout_.count; ++i) {
+    const Viewport vp = to_viewport(layout_.views[i].area, fb_h, px_scale);
+    f.live.push_back(PixelBox{vp.x, vp.y, vp.x + vp.width, vp.y + vp.height});
+  }
+  return f;
+}
+
 void App::render_offscreen(int width, int height, float scale, bool with_panels, std::vector<uint8_t>& rgba) {
   offscreen_->resize(width, height);
   offscreen_->bind();

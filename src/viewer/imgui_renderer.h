@@ -5,6 +5,8 @@
 // indices go into fresh storage once per frame (glBufferData). Opaque rectangles of one colour at
 // the start of a draw command (the windows' backgrounds) are cleared instead of drawn: a textured,
 // blended rectangle costs software OpenGL far more per pixel.
+// With a WindowCacheFrame, windows unchanged since the last frame are copied from their kept pixels
+// (imgui_window_cache.h) instead of drawn.
 // The backend still creates the font texture (ImGui_ImplOpenGL3_NewFrame). GL thread only.
 #pragma once
 
@@ -13,6 +15,7 @@
 #include <imgui.h>
 
 #include "viewer/gl_program.h"
+#include "viewer/imgui_window_cache.h"
 
 namespace hcut::view {
 
@@ -24,8 +27,10 @@ class ImGuiRenderer {
   ImGuiRenderer& operator=(const ImGuiRenderer&) = delete;
 
   // Draws into the bound framebuffer (of DisplaySize x FramebufferScale pixels). Leaves blending,
-  // depth test, culling and the scissor test off and no vertex array bound.
-  void draw(const ImDrawData* data);
+  // depth test, culling and the scissor test off and no vertex array bound. With `cache`, windows
+  // whose draw lists are the same as in the last call with a cache are copied instead of drawn.
+  void draw(const ImDrawData* data, const WindowCacheFrame* cache = nullptr);
+  const ImGuiWindowCache::Stats& cache_stats() const { return cache_.stats(); }
 
  private:
   struct PixelRect {
@@ -41,6 +46,8 @@ class ImGuiRenderer {
   GLuint vao_ = 0, vertices_ = 0, indices_ = 0;
   ImVector<ImDrawVert> vertex_data_;
   ImVector<ImDrawIdx> index_data_;
+  ImGuiWindowCache cache_;
+  std::vector<PixelBox> boxes_;  // per window: the union of its scissor boxes
 };
 
 }  // namespace hcut::view

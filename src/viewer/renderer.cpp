@@ -53,11 +53,14 @@ GlProgram& Renderer::lines_program(bool hard_edge, bool outline) {
 GlProgram& Renderer::mesh_program(const SurfaceStyle& s, bool isolines) {
   const int colour = static_cast<int>(s.color) & 3;
   const bool lighting = !s.uv_layout;
-  const int key = colour | (lighting ? 4 : 0) | (isolines ? 8 : 0) | (s.wireframe ? 16 : 0);
+  // Back faces culled (GL_BACK): only front faces reach the fragment shader.
+  const bool one_sided = s.cull > 0 && !s.uv_layout;
+  const int key = colour | (lighting ? 4 : 0) | (isolines ? 8 : 0) | (s.wireframe ? 16 : 0) | (one_sided ? 32 : 0);
   if (!mesh_[key]) {
     const std::string defines = "#define HCUT_COLOR " + std::to_string(colour) + "\n#define HCUT_LIGHTING " +
                                 (lighting ? "1" : "0") + "\n#define HCUT_ISOLINES " + (isolines ? "1" : "0") +
-                                "\n#define HCUT_WIREFRAME " + (s.wireframe ? "1" : "0") + "\n";
+                                "\n#define HCUT_WIREFRAME " + (s.wireframe ? "1" : "0") +
+                                "\n#define HCUT_ONE_SIDED " + (one_sided ? "1" : "0") + "\n";
     mesh_[key] = std::make_unique<GlProgram>(std::vector<const char*>{"mesh.vert.glsl"}, std::vector<const char*>{},
                                              std::vector<const char*>{"colormap.glsl", "mesh.frag.glsl"}, defines);
   }

@@ -58,10 +58,10 @@ class Renderer {
   void set_scale(float s) { scale_ = s; }
 
  private:
-  // The surface program specialised for a style (colour mode, lighting, isolines, wireframe),
+  // The surface program specialised for a style (colour mode, lighting, isolines, wireframe, one side),
   // compiled on first use.
   GlProgram& mesh_program(const SurfaceStyle& style, bool isolines);
-  std::array<std::unique_ptr<GlProgram>, 32> mesh_;
+  std::array<std::unique_ptr<GlProgram>, 64> mesh_;
   // The line program specialised for hard edges and an outline, compiled on first use.
   GlProgram& lines_program(bool hard_edge, bool outline);
   std::array<std::unique_ptr<GlProgram>, 4> lines_;

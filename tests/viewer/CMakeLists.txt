@@ -38,6 +38,13 @@ function(hcut_viewer_headless_test name model size mode)
   set_tests_properties(${name} PROPERTIES LABELS "viewer;xvfb;slow" TIMEOUT 300
                        ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
 endfunction()
+# ImGui's window cache with a GL context: cached frames equal uncached ones pixel for pixel.
+add_executable(test_imgui_window_cache test_imgui_window_cache.cpp)
+target_link_libraries(test_imgui_window_cache PRIVATE hcut_viewer_gl glfw GTest::gtest GTest::gtest_main)
+add_test(NAME viewer_imgui_window_cache
+         COMMAND ${HCUT_XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:test_imgui_window_cache>)
+set_tests_properties(viewer_imgui_window_cache PROPERTIES LABELS "viewer;xvfb" TIMEOUT 120
+                     ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
 hcut_viewer_headless_test(viewer_headless_field ${HCUT_SHARED_MODELS_DIR}/knot.off 1280x800 field --source 0)
 hcut_viewer_headless_test(viewer_headless_compare ${HCUT_SHARED_MODELS_DIR}/eight.off 1600x800 compare
                           --source 0 --method compare --param square)
