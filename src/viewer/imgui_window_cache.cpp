@@ -34,7 +34,9 @@ void ImGuiWindowCache::allocate(int width, int height) {
   if (!fbo_) glGenFramebuffers(1, &fbo_);
   if (!colour_) glGenTextures(1, &colour_);
   glBindTexture(GL_TEXTURE_2D, colour_);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  // Unsized, with the window's byte order as the hint: the same layout as a window framebuffer, so
+  // that copies back need no conversion (software OpenGL then copies rows instead of drawing).
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, width, height, 0, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, nullptr);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glBindTexture(GL_TEXTURE_2D, 0);
@@ -125,7 +127,15 @@ void ImGuiWindowCache::blit(GLuint from, GLuint to, const PixelBox& b) const {
   glDisable(GL_SCISSOR_TEST);  // it would clip the blit's destination
   glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
-  glBlitFramebuffer(b.x0, b.y0, b.x1, b.y1, b.x0, b.y0, b.x1, b.y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  // The cache holds the rows upside down (row y at height - 1 - y): Mesa stores a window's rows top
+  // first and a texture's bottom first, so a copy that flips in GL terms is a plain row copy in
+  // memory, and a plain GL copy would be drawn as a textured quad.
+  const bool to_cache = to == fbo_;
+  const PixelBox c{b.x0, height_ - b.y1, b.x1, height_ - b.y0};  // the box's rows in the cache
+  if (to_cache)
+    glBlitFramebuffer(b.x0, b.y0, b.x1, b.y1, c.x0, c.y1, c.x1, c.y0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  else
+    glBlitFramebuffer(c.x0, c.y1, c.x1, c.y0, b.x0, b.y0, b.x1, b.y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target_));
   if (scissor) glEnable(GL_SCISSOR_TEST);
 }
