@@ -39,41 +39,65 @@ void Propagator::finalize_ready(double threshold) {
 }
 
 void Propagator::try_finalize(int e, double threshold) {
+  const double L = g_.len[e];
+  const double minw = kSliver * L;
+  // One walk along the list: the ids, and the parts no pool window covers (gaps no wider than a
+  // sliver can never be taken: insert() drops pieces that narrow).
   final_ids_.clear();
+  pool_gaps_.clear();
+  double x = 0;
   for (int id = store_.head(e); id >= 0; id = win(id).next) {
-    if (win(id).state == kQueued) {  // not expected below the bound; wait for it all the same
+    const Win& pw = win(id);
+    if (pw.state == kQueued) {  // not expected below the bound; wait for it all the same
       schedule(e, std::max(edge_bound_[e], threshold));
       return;
     }
+    if (pw.b0 - x > minw) pool_gaps_.push_back(Gap{x, pw.b0, e, false});
+    x = std::max(x, pw.b1);
     final_ids_.push_back(uint32_t(id));
   }
-  final_windows_.clear();
-  edges_.edge_windows(e, final_ids_.data(), final_ids_.size(), final_windows_);
-  const double L = g_.len[e];
-  Window* w = final_windows_.data();
-  const std::size_t n = final_windows_.size();
-  // Gaps no wider than a sliver can never be taken (insert() drops pieces that narrow); wider
-  // ones can, even those the field's assembly would close. With an endpoint that emitted, the
-  // radial windows fill every gap of the pool, and the edge waits while one is left; without, the
-  // field holds the pool windows as they are, and a later window that takes a gap stays in the
-  // field: finalize_rest() adds it to the summary, which it cannot change otherwise unless the
-  // midpoint lies in such a gap (then the edge waits).
-  const double minw = kSliver * L;
+  if (L - x > minw) pool_gaps_.push_back(Gap{x, L, e, false});
   const int va = g_.from(2 * e), vb = g_.he[2 * e].to;
   const bool no_radial = emitted_at_[va] == kInf && emitted_at_[vb] == kInf;
   const double mid = 0.5 * L;
-  bool covered = n > 0;
-  double most = 0;
-  for (std::size_t k = 0; k <= n && covered; ++k) {
-    const double x0 = k > 0 ? w[k - 1].b1 : 0, x1 = k < n ? w[k].b0 : L;
-    if (x1 - x0 > minw && (!no_radial || (mid >= x0 && mid <= x1))) covered = false;
-    if (k < n) most = std::max(most, std::max(w[k].distance_at(w[k].b0), w[k].distance_at(w[k].b1)));
-  }
-  if (!covered) {
-    // A later window may still fill a gap: the edge is scheduled again by its next insertion, or
-    // summarized at the end.
+  // Wider gaps can be taken, even those the field's assembly would close. With an endpoint that
+  // emitted, the radial windows fill every gap of the pool, and the edge waits while one is left;
+  // without, the field holds the pool windows as they are, and a later window that takes a gap
+  // stays in the field: finalize_rest() adds it to the summary, which it cannot change otherwise
+  // unless the midpoint lies in such a gap (then the edge waits). A later window may still fill a
+  // gap: the edge is scheduled again by its next insertion, or summarized at the end.
+  if (no_radial && final_ids_.empty()) {
     edge_state_[e] = kEdgeOpen;
     return;
+  }
+  if (no_radial)
+    for (const Gap& gp : pool_gaps_)
+      if (mid >= gp.b0 && mid <= gp.b1) {
+        edge_state_[e] = kEdgeOpen;
+        return;
+      }
+  final_windows_.clear();
+  edges_.edge_windows(e, final_ids_.data(), final_ids_.size(), final_windows_);
+  Window* w = final_windows_.data();
+  const std::size_t n = final_windows_.size();
+  // Every distance of a pool window (or of a piece of one) is at most edge_bound_[e], which is
+  // below the threshold (distances are convex along the edge, and so are their rounded values:
+  // every operation of distance_at is monotone); only the radial windows can reach farther.
+  double most = 0;
+  if (!no_radial) {
+    if (n == 0) {
+      edge_state_[e] = kEdgeOpen;
+      return;
+    }
+    for (std::size_t k = 0; k <= n; ++k) {
+      const double x0 = k > 0 ? w[k - 1].b1 : 0, x1 = k < n ? w[k].b0 : L;
+      if (x1 - x0 > minw) {
+        edge_state_[e] = kEdgeOpen;
+        return;
+      }
+      if (k < n && w[k].face_p == -1)
+        most = std::max(most, std::max(w[k].distance_at(w[k].b0), w[k].distance_at(w[k].b1)));
+    }
   }
   close_gaps(w, n, L);        // as append() does
   if (!(most < threshold)) {  // the radial windows reach farther than the pool's bound
@@ -85,23 +109,19 @@ void Propagator::try_finalize(int e, double threshold) {
       schedule(e, std::max(threshold, dist_[v]));
       return;
     }
-  remember_gaps(e, final_ids_.data(), final_ids_.size(), !no_radial);
+  remember_gaps(e, !no_radial);
   finalize(e, final_ids_.data(), final_ids_.size());
   ++finalized_early_;
 }
 
-// Records the parts of edge e that its pool windows ids[0..n) (sorted along e) leave uncovered.
-void Propagator::remember_gaps(int e, const uint32_t* ids, std::size_t n, bool radial) {
-  const double L = g_.len[e];
-  const double minw = kSliver * L;
-  const std::size_t first = gaps_.size();
-  double x = 0;
-  for (std::size_t k = 0; k <= n; ++k) {
-    const double b0 = k < n ? win(int(ids[k])).b0 : L;
-    if (b0 - x > minw) gaps_.push_back(Gap{x, b0, e, radial});  // narrower ones take nothing
-    if (k < n) x = std::max(x, win(int(ids[k])).b1);
+// Keeps the gaps of edge e's pool windows found by try_finalize (pool_gaps_) for later windows.
+void Propagator::remember_gaps(int e, bool radial) {
+  if (pool_gaps_.empty()) return;
+  gap_at_[e] = uint32_t(gaps_.size() + 1);
+  for (Gap gp : pool_gaps_) {
+    gp.radial = radial;
+    gaps_.push_back(gp);
   }
-  if (gaps_.size() > first) gap_at_[e] = uint32_t(first + 1);
 }
 
 // Final edge e had no radial windows and later windows took some of its gaps (its list holds what

@@ -64,7 +64,7 @@ class Propagator {
       schedule(e, edge_bound_[e]);
     }
   }
-  void remember_gaps(int e, const uint32_t* ids, std::size_t n, bool radial);
+  void remember_gaps(int e, bool radial);
   void add_late_windows(int e);
   void insert_on_final(const Win& c, double sc, double d0, double d1);
   // window_insertion.cpp
@@ -117,6 +117,7 @@ class Propagator {
     bool radial;  // the field's radial windows hold it (else nothing does)
   };
   std::vector<Gap> gaps_;
+  std::vector<Gap> pool_gaps_;  // try_finalize: the gaps of the edge it looks at
   BulkVector<uint32_t> gap_at_;
   BulkVector<uint32_t> final_ids_;
   BulkVector<Window> final_windows_;
