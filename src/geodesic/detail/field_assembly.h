@@ -38,8 +38,6 @@ class EdgeAssembler {
   void edge_windows(int e, const uint32_t* keys, std::size_t n, BulkVector<Window>& out);
 
  private:
-  int edge_p(const Win& w) const;
-
   const Geometry& g_;
   const WindowStore& store_;
   const PropagationResult& r_;
