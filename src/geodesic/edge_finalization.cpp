@@ -161,6 +161,7 @@ void Propagator::finalize(int e, const uint32_t* ids, std::size_t n) {
   s.midpoint_distance =
       distance_on_windows(begin, end, g_.len[e], dist_[g_.from(2 * e)], dist_[g_.he[2 * e].to], 0.5 * g_.len[e]);
   summary_[e] = s;
+  if (opts_.on_final_edge) opts_.on_final_edge(e, {begin, final_windows_.size()});
   for (std::size_t k = 0; k < n; ++k) store_.release(int(ids[k]));
   store_.head(e) = -1;
   store_.finger(e) = -1;
@@ -172,7 +173,16 @@ void Propagator::finalize(int e, const uint32_t* ids, std::size_t n) {
 void Propagator::finalize_rest() {
   for (int e = 0; e < g_.ne; ++e) {
     if (edge_state_[e] == kEdgeFinal) {
-      if (store_.head(e) >= 0 && gap_at_[e] > 0 && !gaps_[gap_at_[e] - 1].radial) add_late_windows(e);
+      if (store_.head(e) >= 0 && gap_at_[e] > 0 && !gaps_[gap_at_[e] - 1].radial) {
+        add_late_windows(e);
+        if (opts_.on_final_edge) {  // the late windows as the field holds them (no radial ones here)
+          final_ids_.clear();
+          for (int id = store_.head(e); id >= 0; id = win(id).next) final_ids_.push_back(uint32_t(id));
+          final_windows_.clear();
+          edges_.edge_windows(e, final_ids_.data(), final_ids_.size(), final_windows_);
+          opts_.on_final_edge(e, {final_windows_.data(), final_windows_.size()});
+        }
+      }
       continue;
     }
     final_ids_.clear();

@@ -29,7 +29,9 @@
 // A computation that would pass opts.memory_budget throws hcut::MemoryBudgetError (an InputError).
 #pragma once
 
+#include <functional>
 #include <limits>
+#include <span>
 
 #include "geodesic/geodesic_field.h"
 #include "geodesic/memory_budget.h"
@@ -70,6 +72,12 @@ struct ExactGeodesicOptions {
   // summaries are those of the whole field's, bit for bit (tests/geodesic). In the approximate
   // algorithm (merge_tolerance > 0) edges are summarized only at the end.
   bool keep_field = true;
+  // keep_field = false: called for every edge with its windows as the whole field holds them,
+  // as soon as they are final (and, at the end, once more for an edge that took windows after that
+  // in parts its windows left uncovered: with those only), on the propagation's thread; `windows`
+  // is valid during the call only. What the caller reads of the field without keeping it
+  // (isolines.h). Not called with keep_field = true.
+  std::function<void(int edge, std::span<const Window> windows)> on_final_edge;
   // Memory budget in bytes for the propagation and the field (memory_budget.h): 0 (the default) is
   // three quarters of the machine's physical memory. Checked where the window pool takes a new
   // block and before each part of the field is assembled, so a computation that would pass it

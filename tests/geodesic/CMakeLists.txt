@@ -3,6 +3,7 @@
 hcut_add_test(test_geodesic
   SOURCES test_exact_geodesic.cpp test_geodesic_queries.cpp test_approximate_geodesic.cpp
           test_bucket_queue.cpp test_linear_isolines.cpp test_engine_pieces.cpp test_edge_summary.cpp test_memory_budget.cpp
+          test_isolines_without_field.cpp
   LIBS hcut_geodesic
   LABELS geodesic)
 

@@ -1,0 +1,130 @@
+// Isolines without the window field (compute_geodesic_with_isolines with keep_field = false: the
+// crossings are read from each edge's windows while it is final) against geodesic_isolines on the
+// whole field: the same polylines to 1e-12 of the bounding-box diagonal, on every shared model from
+// three sources and on generated meshes (also with a stop radius and the approximate algorithm);
+// and the hook sees every window of the field exactly once.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "geodesic/isolines.h"
+#include "mesh/genus_surface.h"
+#include "mesh/mesh_connectivity.h"
+#include "test_meshes.h"
+
+namespace hcut::test {
+namespace {
+
+double diagonal(const Mesh& m) {
+  Vec3 lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300);
+  for (const auto v : m.vertices()) lo.minimize(m.point(v)), hi.maximize(m.point(v));
+  return (hi - lo).norm();
+}
+
+// Isovalues as the viewer's: n evenly spaced up to the largest distance, and one beyond it.
+std::vector<double> viewer_values(const GeodesicField& f, int n) {
+  double maxd = 0;
+  for (const double d : f.vertex_distance)
+    if (std::isfinite(d)) maxd = std::max(maxd, d);
+  std::vector<double> v;
+  for (int k = 1; k <= n + 1; ++k) v.push_back(k * maxd / n);
+  return v;
+}
+
+// Compares the no-field run's isolines with geodesic_isolines on the whole field `f`; returns the
+// number of points compared (so a test can check that there were some).
+std::size_t compare(const Mesh& mesh, const GeodesicField& f, int source, const ExactGeodesicOptions& keep,
+                    const std::string& what) {
+  const std::vector<double> values = viewer_values(f, 20);
+  ExactGeodesicOptions o = keep;
+  o.keep_field = false;
+  const GeodesicWithIsolines got = compute_geodesic_with_isolines(mesh, build_mesh_connectivity(mesh), source, values, o);
+  EXPECT_FALSE(got.field.windows_kept) << what;
+  EXPECT_EQ(got.lines.size(), values.size()) << what;
+  const double tol = 1e-12 * diagonal(mesh);
+  std::size_t points = 0;
+  double worst = 0;
+  for (std::size_t k = 0; k < values.size() && k < got.lines.size(); ++k) {
+    const auto want = geodesic_isolines(mesh, f, values[k]);
+    const auto& have = got.lines[k];
+    EXPECT_EQ(have.size(), want.size()) << what << ": polylines of value " << values[k];
+    for (std::size_t i = 0; i < std::min(have.size(), want.size()); ++i) {
+      EXPECT_EQ(have[i].size(), want[i].size()) << what << ": value " << values[k] << ", polyline " << i;
+      for (std::size_t j = 0; j < std::min(have[i].size(), want[i].size()); ++j) {
+        worst = std::max(worst, (have[i][j] - want[i][j]).norm());
+        ++points;
+      }
+    }
+  }
+  EXPECT_LE(worst, tol) << what;
+  return points;
+}
+
+TEST(IsolinesWithoutField, SharedModelsMatchTheWholeField) {
+  int models = 0;
+  for (const std::string& name : shared_model_names()) {
+    const auto path = shared_models_dir() / name;
+    if (!std::filesystem::exists(path)) continue;
+    const Mesh mesh = load_mesh(path.string());
+    const int nv = static_cast<int>(mesh.n_vertices());
+    ++models;
+    for (const int source : {0, nv / 3, 2 * nv / 3}) {
+      const GeodesicField f = compute_exact_geodesic(mesh, source);
+      EXPECT_GT(compare(mesh, f, source, {}, name + " from " + std::to_string(source)), 0u) << name;
+    }
+  }
+  if (models == 0) GTEST_SKIP() << "shared models folder not found: " << shared_models_dir();
+}
+
+TEST(IsolinesWithoutField, GeneratedMeshesStopRadiusAndApproximate) {
+  GenusSurfaceOptions go;
+  go.genus = 2;
+  go.resolution = 12;
+  const Mesh genus2 = make_genus_surface(go).mesh, torus = make_sliver_torus({});
+  for (const Mesh* m : {&genus2, &torus}) {
+    for (const int mode : {0, 1, 2}) {
+      ExactGeodesicOptions keep;
+      if (mode == 1) keep.stop_radius = 0.5;
+      if (mode == 2) keep.merge_tolerance = 1e-4;
+      const GeodesicField f = compute_exact_geodesic(*m, 7, keep);
+      EXPECT_GT(compare(*m, f, 7, keep, "mode " + std::to_string(mode)), 0u);
+    }
+  }
+}
+
+// Every window the whole field holds reaches the hook once: the per-edge counts of the windows it
+// is given add up to the field's, edge by edge (late windows included).
+TEST(IsolinesWithoutField, HookSeesEveryWindowOnce) {
+  GenusSurfaceOptions go;
+  go.genus = 3;
+  go.resolution = 14;
+  const Mesh mesh = make_genus_surface(go).mesh;
+  const GeodesicField f = compute_exact_geodesic(mesh, 3);
+  std::vector<std::size_t> seen(mesh.n_edges(), 0);
+  ExactGeodesicOptions o;
+  o.keep_field = false;
+  o.on_final_edge = [&](int e, std::span<const Window> w) { seen[e] += w.size(); };
+  const GeodesicField s = compute_exact_geodesic(mesh, 3, o);
+  int bad = 0;
+  for (int e = 0; e < int(mesh.n_edges()); ++e)
+    if (seen[e] != f.edge_window_count(e) && ++bad <= 3)
+      ADD_FAILURE() << "edge " << e << ": " << seen[e] << " windows seen, the field holds " << f.edge_window_count(e);
+  EXPECT_EQ(bad, 0);
+}
+
+TEST(IsolinesWithoutField, Refusals) {
+  const Mesh m = make_sliver_torus({});
+  ExactGeodesicOptions o;
+  o.keep_field = false;
+  const GeodesicField s = compute_exact_geodesic(m, 0, o);
+  EXPECT_THROW(geodesic_isolines(m, s, 0.1), std::logic_error);
+  o.on_final_edge = [](int, std::span<const Window>) {};
+  const double v = 0.1;
+  EXPECT_THROW(compute_geodesic_with_isolines(m, build_mesh_connectivity(m), 0, {&v, 1}, o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hcut::test
