@@ -17,7 +17,7 @@ target_link_libraries(hcut_viewer_core PUBLIC glm::glm hcut_mesh hcut_pipeline T
 
 # The worker's one kind of job (load, field, pipeline) and the scene it builds, still GL-free: the
 # cancellation test runs the viewer's Worker with this very job.
-add_library(hcut_viewer_jobs STATIC job.cpp scene_data.cpp)
+add_library(hcut_viewer_jobs STATIC job.cpp scene_data.cpp isoline_set.cpp)
 target_link_libraries(hcut_viewer_jobs PUBLIC hcut_viewer_core hcut_pipeline hcut_geodesic)
 
 # Shaders are embedded at build time, so the binary works from anywhere.
@@ -37,7 +37,7 @@ target_link_libraries(hcut_viewer_gl PUBLIC glm::glm hcut::imgui OpenGL::GL)
 
 add_executable(hcut-view
   main.cpp app.cpp app_views.cpp app_input.cpp app_panels.cpp app_overlays.cpp app_headless.cpp
-  file_browser_draw.cpp report_json.cpp surface_probe.cpp
+  file_browser_draw.cpp report_json.cpp surface_probe.cpp isoline_gpu.cpp
   gpu_buffers.cpp scene_gpu.cpp renderer.cpp offscreen_target.cpp)
 target_link_libraries(hcut-view PRIVATE hcut_version hcut_viewer_gl hcut_viewer_jobs hcut_viewer_core hcut_pipeline
                       hcut_geodesic hcut::imgui glfw OpenGL::GL)

@@ -47,6 +47,7 @@ App::~App() {
   renderer_.reset();
   imgui_renderer_.reset();
   gpu_.reset();
+  isoline_gpu_.reset();
   offscreen_.reset();
   if (imgui_ready_) {
     ImGui_ImplOpenGL3_Shutdown();
@@ -87,6 +88,7 @@ void App::init_gl() {
   renderer_ = std::make_unique<Renderer>();
   imgui_renderer_ = std::make_unique<ImGuiRenderer>();
   gpu_ = std::make_unique<SceneGpu>();
+  isoline_gpu_ = std::make_unique<IsolineGpu>();
   offscreen_ = std::make_unique<OffscreenTarget>();
 }
 
@@ -118,6 +120,7 @@ void App::request_open(const std::string& path) {
   r.methods = ui_.slot_method;
   r.distances = tree_distances(ui_);
   r.approximate = ui_.approximate;
+  r.isolines = ui_.iso_count;
   job_path_ = path.empty() ? kBuiltinModelName : path;
   job_id_ = worker_.submit(make_compute_job(std::move(r)));
   job_status_.started("opening " + job_path_);
@@ -135,6 +138,7 @@ void App::request_source(int source) {
   r.methods = ui_.slot_method;
   r.distances = tree_distances(ui_);
   r.approximate = ui_.approximate;
+  r.isolines = ui_.iso_count;
   job_path_ = scene_->model->path;
   job_id_ = worker_.submit(make_compute_job(std::move(r)));
   job_status_.started("computing from v_s = " + std::to_string(source));
@@ -212,9 +216,10 @@ void App::apply_scene(std::shared_ptr<const SceneData> scene) {
   if (new_field && scene_->field) {
     const float maxd = static_cast<float>(std::max(scene_->field->max_distance, 1e-12));
     ui_.style.max_distance = maxd;
-    ui_.style.iso_spacing = maxd / static_cast<float>(std::max(ui_.iso_count, 1));
     ui_.source_edit = scene_->field->source;
   }
+  if (scene_->field)
+    ui_.style.iso_spacing = static_cast<float>(std::max(isoline_range(), 1e-12) / std::max(ui_.iso_count, 1));
   sync_gpu();
   if (new_model) {
     fit_cameras();
@@ -233,10 +238,45 @@ void App::apply_scene(std::shared_ptr<const SceneData> scene) {
 // Brings the GPU copies up to date (slots' methods, shape, palette); uploads only what changed.
 void App::sync_gpu() {
   if (!scene_) return;
+  isoline_gpu_->sync(exact_isolines() ? scene_->isolines : nullptr);
   const SceneGpu::Changes c = gpu_->sync(*scene_, ui_.slot_method, ui_.param_circle, ui_.colour_blind_palette);
   if (c.model || c.field) selected_edge_.reset();
   // The highlight follows the cuts and the shape (uploaded on a change only, like the rest).
   if (c.model || c.field || c.cuts) gpu_->set_selection(*scene_, selected_edge_);
+}
+
+const IsolineDisplay* App::exact_isolines() const {
+  if (!scene_ || !scene_->field || !scene_->isolines || scene_->field->approximate) return nullptr;
+  const IsolineDisplay& d = *scene_->isolines;
+  return d.source == scene_->field->source && d.count == ui_.iso_count ? &d : nullptr;
+}
+
+// The exact isolines' range when the field has some (the approximate field's largest distance),
+// else the field's own: the shader's isolines use the same spacing, so they stand in for the exact
+// ones at the same values.
+double App::isoline_range() const {
+  if (!scene_ || !scene_->field) return 0;
+  const IsolineDisplay* d = scene_->isolines.get();
+  if (d && d->source == scene_->field->source && !scene_->field->approximate) return d->range;
+  return scene_->field->max_distance;
+}
+
+// Isolines shown, an exact field without exact isolines for this count, the worker idle (a job
+// running may be the pipeline's: it is not cancelled for this): the exact propagation again for
+// the new values, once per field and count. Meanwhile the shader's isolines are drawn.
+void App::request_isolines_if_needed() {
+  if (!scene_ || !scene_->field || scene_->field->approximate || !ui_.style.isolines || exact_isolines()) return;
+  const std::pair<const void*, int> key{scene_->field.get(), ui_.iso_count};
+  if (key == isolines_asked_ || worker_.busy()) return;
+  isolines_asked_ = key;
+  IsolineRequest r;
+  r.scene = scene_;
+  r.count = ui_.iso_count;
+  r.range = isoline_range();
+  if (!(r.range > 0)) return;
+  job_path_ = scene_->model->path;
+  job_id_ = worker_.submit(make_isoline_job(std::move(r)));
+  job_status_.started("exact isolines (" + std::to_string(ui_.iso_count) + ")");
 }
 
 // Both 3D cameras frame the model at 80% of the first 3D view's height (or width, when that limits).
@@ -328,6 +368,7 @@ int App::run_interactive() {
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
     handle_input();
+    request_isolines_if_needed();
     sync_gpu();
     build_ui(true, 1.0f);
     ImGui::Render();

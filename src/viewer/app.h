@@ -22,6 +22,7 @@
 #include "viewer/file_browser.h"
 #include "viewer/gl.h"
 #include "viewer/imgui_renderer.h"
+#include "viewer/isoline_gpu.h"
 #include "viewer/job.h"
 #include "viewer/job_status.h"
 #include "viewer/model_load.h"
@@ -74,6 +75,11 @@ class App {
   void poll_worker();
   void apply_scene(std::shared_ptr<const SceneData> scene);
   void sync_gpu();
+  // The exact isolines of the field shown for the current count (null: the shader's stand in), the
+  // range their values are spaced on, and the worker job for a count that has none yet (app.cpp).
+  const IsolineDisplay* exact_isolines() const;
+  double isoline_range() const;
+  void request_isolines_if_needed();
   void fit_cameras();
   double first_3d_aspect(const ScreenLayout& l) const;  // 0: no 3D view
 
@@ -159,6 +165,9 @@ class App {
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<ImGuiRenderer> imgui_renderer_;  // draws ImGui's draw data (not the backend's RenderDrawData)
   std::unique_ptr<SceneGpu> gpu_;
+  std::unique_ptr<IsolineGpu> isoline_gpu_;
+  // The (field, count) the last isoline job was asked for: each is asked once.
+  std::pair<const void*, int> isolines_asked_{nullptr, 0};
   std::unique_ptr<OffscreenTarget> offscreen_;
 
   CameraPair cameras_;

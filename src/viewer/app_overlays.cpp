@@ -94,8 +94,14 @@ void App::overlay_caption(const ViewCell& v, int index) {
       legend_item(c, kClassText[k]);
     }
     if (style.isolines && scene_->field) {
-      char text[64];
-      std::snprintf(text, sizeof text, "isolines every %.3g", ui_.style.iso_spacing);
+      // Exact (solved on the windows), or the shader's linear interpolation of the vertex distances
+      // while the exact ones compute (the worker is busy: they come after its job) or on an
+      // approximate field.
+      char text[96];
+      const char* kind = exact_isolines()                                      ? "exact"
+                         : !scene_->field->approximate && worker_.busy() ? "linear; exact ones computing"
+                                                                           : "linear";
+      std::snprintf(text, sizeof text, "isolines every %.3g (%s)", ui_.style.iso_spacing, kind);
       legend_item(glm::vec3(0.45f, 0.45f, 0.50f), text);  // the lines are near-black: a grey swatch reads
     }
     if (ui_.show_marker && scene_->field && model_load_.show_current_source()) legend_item(glm::vec3(1.0f), "v_s");

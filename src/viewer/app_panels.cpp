@@ -419,7 +419,7 @@ void App::panel_controls() {
     ImGui::BeginDisabled(!shown_value(ui_.style.isolines, avail.isolines));
     ImGui::SetNextItemWidth(fill_leaving("count"));
     if (ImGui::SliderInt("count", &ui_.iso_count, 2, 200))
-      ui_.style.iso_spacing = ui_.style.max_distance / static_cast<float>(ui_.iso_count);
+      ui_.style.iso_spacing = static_cast<float>(isoline_range() / ui_.iso_count);
     ImGui::SetNextItemWidth(fill_leaving("isoline width"));
     ImGui::SliderFloat("isoline width", &ui_.style.iso_width, 0.5f, 5.0f, "%.1f px");
     ImGui::EndDisabled();

@@ -130,7 +130,12 @@ void App::draw_view(const ViewCell& v, const Viewport& vp, ViewPart part) {
   bool any_class = false;
   for (int k = 0; k < 4; ++k) any_class |= ui_.show_class[k] && avail.classes.enabled;
   if (part != ViewPart::Own) {
-    renderer_->draw_surface(t, vp, surface, slot, style);
+    // The exact isolines, when the field has them for this count, instead of the shader's.
+    const bool exact_isolines_drawn = style.isolines && exact_isolines() && !isoline_gpu_->empty();
+    SurfaceStyle surface_style = style;
+    surface_style.isolines = style.isolines && !exact_isolines_drawn;
+    renderer_->draw_surface(t, vp, surface, slot, surface_style);
+    if (exact_isolines_drawn) isoline_gpu_->draw(*renderer_, t, vp, style.iso_width);
     // Classes thin, under the cut; Ê paler when a cut is shown too (the paper's yellow is also the
     // original's cut). Ê and Ẽ first, then the raw detections (green, blue) narrower on top: Ẽ is
     // pruned from green ∪ blue, so its edges show as a red rim around their green or blue line.

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "geodesic/exact_geodesic.h"
+#include "geodesic/isolines.h"
 #include "mesh/mesh_io.h"
 #include "mesh/shapes.h"
 #include "pipeline/geometry_image.h"
@@ -16,6 +17,12 @@ namespace hcut::view {
 namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+double largest_distance(const GeodesicField& f) {
+  double most = 0;
+  for (const double d : f.vertex_distance)
+    if (std::isfinite(d)) most = std::max(most, d);
+  return most;
 }
 }  // namespace
 
@@ -56,12 +63,14 @@ std::shared_ptr<const SceneData> run_compute(const ComputeRequest& request, cons
   options.approximate = request.approximate;
 
   // Stage 1: the field alone, handed over at once so the isolines appear before the cuts. The
-  // isolines are drawn from the vertex distances: the windows are kept only when the pipeline
-  // reads them (the hover's window count comes from the edge summaries otherwise).
+  // windows are kept only when the pipeline reads them (the hover's window count comes from the
+  // edge summaries otherwise); the exact isolines are gathered while the exact field propagates, on
+  // the range of the approximate field shown first (the shader's isolines stand in until then).
   if (scene->model != request.model) publish(std::make_shared<SceneData>(*scene));
   ExactGeodesicOptions geo;
   geo.progress = progress;
   geo.keep_field = request.run_methods && pipeline_needs_windows(options);
+  double iso_range = 0;
   if (request.approximate <= 0 && request.progressive > 0) {
     // The first isolines: the approximate field without windows, replaced by the exact one below.
     ExactGeodesicOptions fast = geo;
@@ -72,10 +81,19 @@ std::shared_ptr<const SceneData> run_compute(const ComputeRequest& request, cons
     auto early = std::make_shared<SceneData>(*scene);
     early->field = make_field_display(model, first, seconds_since(t0));
     publish(early);
+    iso_range = largest_distance(first);
   }
   geo.merge_tolerance = request.approximate;
   const auto t0 = std::chrono::steady_clock::now();
-  GeodesicField field = compute_exact_geodesic(model.mesh, model.connectivity, source, geo);
+  GeodesicField field;
+  const std::vector<double> values = isoline_values(iso_range, request.isolines);
+  if (!values.empty()) {
+    GeodesicWithIsolines g = compute_geodesic_with_isolines(model.mesh, model.connectivity, source, values, geo);
+    field = std::move(g.field);
+    scene->isolines = make_isoline_display(source, request.isolines, iso_range, g.lines, seconds_since(t0));
+  } else {
+    field = compute_exact_geodesic(model.mesh, model.connectivity, source, geo);
+  }
   scene->field = make_field_display(model, field, seconds_since(t0));
   if (!request.run_methods) return scene;
   publish(std::make_shared<SceneData>(*scene));
@@ -173,6 +191,32 @@ std::shared_ptr<const SceneData> run_geometry_image(const GeometryImageRequest& 
 SceneWorker::Job make_geometry_image_job(GeometryImageRequest request) {
   return [request = std::move(request)](const Progress& progress, const SceneWorker::Publish&) {
     return run_geometry_image(request, progress);
+  };
+}
+
+std::shared_ptr<const SceneData> run_isolines(const IsolineRequest& request, const Progress& progress) {
+  if (!request.scene || !request.scene->model || !request.scene->field)
+    throw InputError("isolines: no geodesic field yet");
+  const FieldDisplay& shown = *request.scene->field;
+  if (shown.approximate) throw InputError("isolines: the field shown is approximate");
+  if (!(request.range > 0) || request.count < 1)
+    throw InputError("isolines: count " + std::to_string(request.count) + " on range " +
+                     std::to_string(request.range) + " gives no values");
+  const ModelData& model = *request.scene->model;
+  ExactGeodesicOptions geo;
+  geo.progress = progress;
+  geo.keep_field = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  const GeodesicWithIsolines g = compute_geodesic_with_isolines(model.mesh, model.connectivity, shown.source,
+                                                                isoline_values(request.range, request.count), geo);
+  auto scene = std::make_shared<SceneData>(*request.scene);
+  scene->isolines = make_isoline_display(shown.source, request.count, request.range, g.lines, seconds_since(t0));
+  return scene;
+}
+
+SceneWorker::Job make_isoline_job(IsolineRequest request) {
+  return [request = std::move(request)](const Progress& progress, const SceneWorker::Publish&) {
+    return run_isolines(request, progress);
   };
 }
 

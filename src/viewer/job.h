@@ -3,8 +3,10 @@
 // for the cuts), then run the whole pipeline (the two methods asked for, square and circle) and
 // hand over the full scene. Progressive: before the exact field, a fast approximate one (Surazhsky
 // et al.'s merging) is handed over first, marked approximate, and replaced by the exact one. With
-// ComputeRequest::approximate the whole pipeline runs on the approximate field instead. Engine calls only: load_mesh, compute_exact_geodesic, run_pipeline (and
-// search_source for "suggest v_s", make_geometry_image for the geometry images).
+// ComputeRequest::approximate the whole pipeline runs on the approximate field instead. The exact
+// propagation also gathers the exact isolines on the approximate field's range (isoline_set.h).
+// Engine calls only: load_mesh, compute_exact_geodesic, compute_geodesic_with_isolines,
+// run_pipeline (and search_source for "suggest v_s", make_geometry_image for the geometry images).
 #pragma once
 
 #include <array>
@@ -36,6 +38,9 @@ struct ComputeRequest {
   // the exact one (0: none, the exact field only).
   double progressive = kProgressiveTolerance;
   static constexpr double kProgressiveTolerance = 1e-4;
+  // The exact isolines (isoline_set.h) gathered during the exact propagation, for this isoline
+  // count on the approximate field's range: with approximate = 0 and progressive > 0 only (0: none).
+  int isolines = 20;
 };
 
 using SceneWorker = Worker<SceneData>;
@@ -71,6 +76,18 @@ struct GeometryImageRequest {
 // size), AlgorithmError, Cancelled.
 std::shared_ptr<const SceneData> run_geometry_image(const GeometryImageRequest& request, const Progress& progress);
 SceneWorker::Job make_geometry_image_job(GeometryImageRequest request);
+
+// The exact isolines for another count (the viewer's slider) on the scene's exact field: the exact
+// propagation from its v_s again, without the window field, gathering the crossings of
+// isoline_values(range, count). The result is the scene with its isolines replaced.
+struct IsolineRequest {
+  std::shared_ptr<const SceneData> scene;  // must hold a model and an exact field
+  int count = 20;
+  double range = 0;  // > 0
+};
+// Throws InputError (no model or field, an approximate field, range <= 0, count < 1), Cancelled.
+std::shared_ptr<const SceneData> run_isolines(const IsolineRequest& request, const Progress& progress);
+SceneWorker::Job make_isoline_job(IsolineRequest request);
 
 // Convenience for submit(): a Job that runs run_compute(request).
 SceneWorker::Job make_compute_job(ComputeRequest request);

@@ -20,6 +20,7 @@
 #include "pipeline/pipeline.h"
 #include "pipeline/source_search.h"
 #include "viewer/bvh.h"
+#include "viewer/isoline_set.h"
 
 namespace hcut::view {
 
@@ -112,6 +113,7 @@ struct GeometryImageDisplay {
 struct SceneData {
   std::shared_ptr<const ModelData> model;
   std::shared_ptr<const FieldDisplay> field;
+  std::shared_ptr<const IsolineDisplay> isolines;  // exact isolines of the exact field (isoline_set.h)
   std::shared_ptr<const ClassesDisplay> classes;
   std::shared_ptr<const MethodDisplay> gu2002, crossing, tree_cotree, greedy_basis;
   std::shared_ptr<const PipelineResult> result;                // kept for export

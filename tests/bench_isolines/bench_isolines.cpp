@@ -11,13 +11,25 @@
 // the same with one more sample, the exact distance at the edge's midpoint (what EdgeSummary
 // holds): in pixels of a picture S times supersampled in which the model's bounding-box diagonal
 // spans P pixels at 1x (the viewer's Fit frames the bounding sphere in the view's height).
+//
+// The viewer now draws the exact isolines themselves when it has them: gathered while the exact
+// field propagates without being kept (compute_geodesic_with_isolines), stored as float segments
+// (isoline_set.h). A second table (--drawn) compares those, as drawn, with geodesic_isolines on the
+// whole field, point by point, for the viewer's values (k * R / N, k = 1..N+1, R the largest
+// distance of the approximate field the viewer shows first), and gives how far the values sit from
+// those on the exact field's own range (k * max / N), the spacing today's shader used.
+// --time M: on mesh M, the geodesic without the field alone and with the crossings of the N + 1
+// values, best of 3 each, alternating.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "geodesic/exact_geodesic.h"
+#include "geodesic/isolines.h"
+#include "mesh/mesh_connectivity.h"
 #include "mesh/mesh_io.h"
 
 using namespace hcut;
@@ -98,6 +110,73 @@ int count_above(const std::vector<double>& v, double t) {
   return int(std::count_if(v.begin(), v.end(), [&](double x) { return x > t; }));
 }
 
+double largest(const GeodesicField& f) {
+  double maxd = 0;
+  for (const double d : f.vertex_distance)
+    if (std::isfinite(d)) maxd = std::max(maxd, d);
+  return maxd;
+}
+
+std::vector<double> viewer_values(double range, int n) {
+  std::vector<double> v;
+  for (int k = 1; k <= n + 1; ++k) v.push_back(k * range / n);
+  return v;
+}
+
+// The drawn (no-field, float) isolines against geodesic_isolines on the whole field: the largest
+// point distance in mesh units, or +inf when the polylines differ in number or length.
+double drawn_gap(const Mesh& mesh, const GeodesicField& whole, const GeodesicWithIsolines& drawn,
+                 const std::vector<double>& values, long& points) {
+  double worst = 0;
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    const auto want = geodesic_isolines(mesh, whole, values[k]);
+    const auto& have = drawn.lines[k];
+    if (want.size() != have.size()) return INFINITY;
+    for (std::size_t i = 0; i < want.size(); ++i) {
+      if (want[i].size() != have[i].size()) return INFINITY;
+      for (std::size_t j = 0; j < want[i].size(); ++j) {
+        const Vec3 p = have[i][j];
+        const Vec3 as_drawn{double(float(p[0])), double(float(p[1])), double(float(p[2]))};  // the GPU copy
+        worst = std::max(worst, (as_drawn - want[i][j]).norm());
+        ++points;
+      }
+    }
+  }
+  return worst;
+}
+
+double seconds(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void time_crossings(const std::string& path, int source, int n_iso) {
+  const Mesh mesh = load_mesh(path);
+  const MeshConnectivity c = build_mesh_connectivity(mesh);
+  ExactGeodesicOptions fast;
+  fast.keep_field = false;
+  fast.merge_tolerance = 1e-4;
+  const double range = largest(compute_exact_geodesic(mesh, c, source, fast));
+  const std::vector<double> values = viewer_values(range, n_iso);
+  ExactGeodesicOptions o;
+  o.keep_field = false;
+  double plain = 1e300, with = 1e300;
+  std::size_t segments = 0;
+  for (int round = 0; round < 3; ++round) {
+    auto t0 = std::chrono::steady_clock::now();
+    const GeodesicField f = compute_exact_geodesic(mesh, c, source, o);
+    plain = std::min(plain, seconds(t0));
+    t0 = std::chrono::steady_clock::now();
+    const GeodesicWithIsolines g = compute_geodesic_with_isolines(mesh, c, source, values, o);
+    with = std::min(with, seconds(t0));
+    segments = 0;
+    for (const auto& v : g.lines)
+      for (const auto& l : v) segments += l.size() - 1;
+  }
+  std::printf("%s: %zu faces, v_s %d, %zu values: geodesic without the field %.3f s, with the crossings %.3f s "
+              "(+%.1f%%), %zu segments\n",
+              path.c_str(), mesh.n_faces(), source, values.size(), plain, with, 100.0 * (with - plain) / plain, segments);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -105,6 +184,8 @@ int main(int argc, char** argv) {
   std::vector<int> sources{0};
   int n_iso = 20;
   double view_px = 550, scale = 4;
+  bool drawn = false;
+  std::string time_mesh;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -128,13 +209,54 @@ int main(int argc, char** argv) {
       view_px = std::stod(next());
     } else if (a == "--scale") {
       scale = std::stod(next());
+    } else if (a == "--drawn") {
+      drawn = true;
+    } else if (a == "--time") {
+      time_mesh = next();
     } else {
       meshes.push_back(a);
     }
   }
+  if (!time_mesh.empty()) {
+    time_crossings(time_mesh, sources.front(), n_iso);
+    if (meshes.empty()) return 0;
+  }
   if (meshes.empty()) {
-    std::fprintf(stderr, "usage: bench_isolines MESH... [--sources V,...] [--isolines N] [--view-px P] [--scale S]\n");
+    std::fprintf(stderr,
+                 "usage: bench_isolines MESH... [--sources V,...] [--isolines N] [--view-px P] [--scale S] [--drawn]"
+                 " [--time MESH]\n");
     return 2;
+  }
+  if (drawn) {
+    std::printf(
+        "| model | faces | v_s | points | drawn vs exact: max px | values vs exact range: max px |\n"
+        "|---|---|---|---|---|---|\n");
+    for (const std::string& path : meshes) {
+      const Mesh mesh = load_mesh(path);
+      const MeshConnectivity c = build_mesh_connectivity(mesh);
+      Vec3 lo(1e300, 1e300, 1e300), hi(-1e300, -1e300, -1e300);
+      for (const auto v : mesh.vertices()) lo.minimize(mesh.point(v)), hi.maximize(mesh.point(v));
+      const double px = (hi - lo).norm() / (view_px * scale);
+      for (const int s : sources) {
+        if (s >= int(mesh.n_vertices())) continue;
+        ExactGeodesicOptions fast;
+        fast.keep_field = false;
+        fast.merge_tolerance = 1e-4;
+        const double range = largest(compute_exact_geodesic(mesh, c, s, fast));
+        const std::vector<double> values = viewer_values(range, n_iso);
+        const GeodesicField whole = compute_exact_geodesic(mesh, c, s);
+        ExactGeodesicOptions o;
+        o.keep_field = false;
+        const GeodesicWithIsolines g = compute_geodesic_with_isolines(mesh, c, s, values, o);
+        long points = 0;
+        const double gap = drawn_gap(mesh, whole, g, values, points);
+        // With unit gradient an isovalue moved by dv moves its isoline by dv.
+        const double shift = std::fabs(range - largest(whole)) * (n_iso + 1) / n_iso;
+        std::printf("| %s | %zu | %d | %ld | %.5f | %.2f |\n", path.substr(path.find_last_of('/') + 1).c_str(),
+                    mesh.n_faces(), s, points, gap / px, shift / px);
+      }
+    }
+    return 0;
   }
   std::printf(
       "| model | faces | v_s | edges crossed | linear: max px | p99 px | edges > 1 px | crossings differ |"

@@ -5,7 +5,8 @@ hcut_add_test(test_geodesic
           test_bucket_queue.cpp test_linear_isolines.cpp test_engine_pieces.cpp test_edge_summary.cpp test_memory_budget.cpp
           test_isolines_without_field.cpp
   LIBS hcut_geodesic
-  LABELS geodesic)
+  LABELS geodesic
+  SLOW IsolinesWithoutField.SharedModelsMatchTheWholeField)
 
 find_package(CGAL QUIET)
 if(NOT CGAL_FOUND)

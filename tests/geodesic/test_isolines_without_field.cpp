@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -103,16 +104,19 @@ TEST(IsolinesWithoutField, HookSeesEveryWindowOnce) {
   go.resolution = 14;
   const Mesh mesh = make_genus_surface(go).mesh;
   const GeodesicField f = compute_exact_geodesic(mesh, 3);
-  std::vector<std::size_t> seen(mesh.n_edges(), 0);
+  std::vector<std::size_t> seen(mesh.n_edges(), 0), calls(mesh.n_edges(), 0);
   ExactGeodesicOptions o;
   o.keep_field = false;
-  o.on_final_edge = [&](int e, std::span<const Window> w) { seen[e] += w.size(); };
+  o.on_final_edge = [&](int e, std::span<const Window> w) { seen[e] += w.size(), ++calls[e]; };
   const GeodesicField s = compute_exact_geodesic(mesh, 3, o);
   int bad = 0;
   for (int e = 0; e < int(mesh.n_edges()); ++e)
     if (seen[e] != f.edge_window_count(e) && ++bad <= 3)
       ADD_FAILURE() << "edge " << e << ": " << seen[e] << " windows seen, the field holds " << f.edge_window_count(e);
   EXPECT_EQ(bad, 0);
+  std::printf("  %zu edges, %ld called twice (late windows)\n", seen.size(),
+              long(std::count(calls.begin(), calls.end(), 2u)));
+  EXPECT_EQ(std::count(calls.begin(), calls.end(), 0u), 0);
 }
 
 TEST(IsolinesWithoutField, Refusals) {

@@ -112,6 +112,13 @@ hcut_viewer_headless_test(viewer_headless_approximate ${HCUT_SHARED_MODELS_DIR}/
 hcut_viewer_headless_test(viewer_headless_exact_captions ${HCUT_SHARED_MODELS_DIR}/eight.off 1200x600 approx
                           --source 0 --method compare)
 set_tests_properties(viewer_headless_exact_captions PROPERTIES WILL_FAIL TRUE)
+# The exact isolines (solved on the windows while the exact field propagates) are drawn as lines
+# of their own colour; on the approximate field the shader's stand in, and the check fails.
+hcut_viewer_headless_test(viewer_headless_exact_isolines ${HCUT_SHARED_MODELS_DIR}/knot.off 1280x800 isolines
+                          --source 0 --colour plain)
+hcut_viewer_headless_test(viewer_headless_no_exact_isolines ${HCUT_SHARED_MODELS_DIR}/knot.off 1280x800 isolines
+                          --source 0 --colour plain --approximate 1e-4)
+set_tests_properties(viewer_headless_no_exact_isolines PROPERTIES WILL_FAIL TRUE)
 hcut_viewer_headless_test(viewer_headless_classes ${HCUT_SHARED_MODELS_DIR}/eight.off 900x700 classes
                           --source 0 --method crossing --classes --colour plain)
 

@@ -10,6 +10,8 @@
 // candidates: the suggest-v_s candidates are marked: at least two separate discs of their colour.
 // gim: the geometry-image picture: each half shows one filled square image (side >= 80% of what the
 //      half leaves below the window's controls) without background pixels inside it.
+// isolines: the exact isolines are drawn: enough pixels of exactly their colour (kExactIsolineColour,
+//      which the shader's isolines, mixed into the lit surface, do not produce), spread over the model.
 // Exit 0 when the picture passes, 1 with a message otherwise.
 #include <algorithm>
 #include <cmath>
@@ -30,6 +32,7 @@
 #pragma GCC diagnostic pop
 
 #include "viewer/colormap.h"
+#include "viewer/isoline_set.h"
 #include "viewer/palette.h"
 
 namespace {
@@ -345,13 +348,36 @@ int check_gim(const Image& im) {
   if (check_gim_half(inner, border, im.w / 2, top, "left")) return 1;
   return check_gim_half(inner, im.w / 2, im.w - border, top, "right");
 }
+int check_exact_isolines(const Image& im) {
+  const glm::ivec3 want = glm::ivec3(glm::round(kExactIsolineColour * 255.0f));
+  long drawn = 0, lines = 0;
+  int rows = 0;
+  for (int y = 0; y < im.h; ++y) {
+    bool row = false;
+    for (int x = 0; x < im.w; ++x) {
+      const unsigned char* p = im.px + 4 * (static_cast<std::size_t>(y) * im.w + x);
+      if (!is_background(im.at(x, y))) ++drawn;
+      if (std::abs(p[0] - want.r) <= 1 && std::abs(p[1] - want.g) <= 1 && std::abs(p[2] - want.b) <= 1) {
+        ++lines;
+        row = true;
+      }
+    }
+    rows += row ? 1 : 0;
+  }
+  std::printf("png_check: isolines: %ld pixels of the exact isolines' colour in %d rows (%ld drawn)\n", lines, rows,
+              drawn);
+  if (drawn < static_cast<long>(im.w) * im.h / 50) return fail("picture is (nearly) blank");
+  if (lines < std::max(500L, drawn / 200)) return fail("no exact isolines drawn (too few pixels of their colour)");
+  if (rows < im.h / 5) return fail("the exact isolines' colour is not spread over the model");
+  return 0;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 4 || (argc > 4 && std::string(argv[3]) != "views")) {
     std::fprintf(
         stderr,
-        "usage: png_check FILE WxH field|compare|compare-trees|uv|classes|candidates|gim | views x,y,w,h,3d|uv...\n");
+        "usage: png_check FILE WxH field|compare|compare-trees|uv|classes|candidates|gim|isolines | views x,y,w,h,3d|uv...\n");
     return 2;
   }
   int w = 0, h = 0;
@@ -370,6 +396,7 @@ int main(int argc, char** argv) {
                  : mode == "classes"       ? check_classes(im)
                  : mode == "candidates"    ? check_candidates(im)
                  : mode == "gim"           ? check_gim(im)
+                 : mode == "isolines"      ? check_exact_isolines(im)
                  : mode == "views"         ? check_views(im, argc, argv)
                                            : fail("unknown mode");
   stbi_image_free(im.px);

@@ -7,6 +7,7 @@
 #include <vector>
 #include <stdexcept>
 
+#include "geodesic/isolines.h"
 #include "mesh/errors.h"
 #include "mesh/shapes.h"
 #include "viewer/job.h"
@@ -173,4 +174,56 @@ TEST(ViewerJobs, TheLocusRuleKeepsTheWindows) {
   ASSERT_TRUE(scene->result);
   EXPECT_TRUE(scene->result->field.windows_kept);
   EXPECT_TRUE(scene->result->field_reused);
+}
+
+// The exact isolines: gathered while the exact field propagates (no windows kept), on the
+// approximate field's range, equal (as floats) to geodesic_isolines on the whole field; none on the
+// approximate field; a new count through run_isolines gives that count's.
+namespace {
+std::vector<glm::vec3> whole_field_segments(const ModelData& m, int source, double range, int count) {
+  const GeodesicField f = compute_exact_geodesic(m.mesh, source);
+  std::vector<glm::vec3> out;
+  for (const double v : isoline_values(range, count))
+    for (const auto& line : geodesic_isolines(m.mesh, f, v))
+      for (std::size_t i = 0; i + 1 < line.size(); ++i)
+        for (const Vec3& p : {line[i], line[i + 1]}) out.emplace_back(float(p[0]), float(p[1]), float(p[2]));
+  return out;
+}
+}  // namespace
+
+TEST(ViewerJobs, ExactIsolinesComeWithTheExactField) {
+  ComputeRequest r = torus_request();
+  r.run_methods = false;
+  r.isolines = 12;
+  std::vector<std::shared_ptr<const SceneData>> stages;
+  const auto out = run_compute(r, Progress{}, [&](std::shared_ptr<const SceneData> s) { stages.push_back(s); });
+  ASSERT_EQ(stages.size(), 1u);
+  ASSERT_TRUE(stages[0]->field && stages[0]->field->approximate);
+  EXPECT_FALSE(stages[0]->isolines);  // the shader's stand in
+  ASSERT_TRUE(out->isolines && out->field && !out->field->approximate);
+  const IsolineDisplay& d = *out->isolines;
+  EXPECT_EQ(d.source, 3);
+  EXPECT_EQ(d.count, 12);
+  EXPECT_DOUBLE_EQ(d.range, stages[0]->field->max_distance);
+  ASSERT_GT(d.segments.size(), 100u);
+  EXPECT_EQ(d.segments, whole_field_segments(*out->model, 3, d.range, 12));
+
+  IsolineRequest again;
+  again.scene = out;
+  again.count = 5;
+  again.range = d.range;
+  const auto five = run_isolines(again, Progress{});
+  ASSERT_TRUE(five->isolines);
+  EXPECT_EQ(five->field, out->field);
+  EXPECT_EQ(five->isolines->count, 5);
+  EXPECT_EQ(five->isolines->segments, whole_field_segments(*out->model, 3, d.range, 5));
+  again.range = 0;
+  EXPECT_THROW(run_isolines(again, Progress{}), InputError);
+
+  r.approximate = 1e-3;
+  const auto approx = run_compute(r, Progress{}, [](std::shared_ptr<const SceneData>) {});
+  EXPECT_FALSE(approx->isolines);
+  again.scene = approx;
+  again.range = 1;
+  EXPECT_THROW(run_isolines(again, Progress{}), InputError);
 }

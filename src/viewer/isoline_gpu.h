@@ -1,0 +1,24 @@
+// The exact isolines on the GPU (uploaded when they change, never per frame) and their draw call:
+// hard-edged opaque lines of the isoline width over the surface, each pixel in
+// kExactIsolineColour, one pixel wide GL_LINES (the thin-lines program) below 1.25 px. GL thread only.
+#pragma once
+
+#include "viewer/gpu_buffers.h"
+#include "viewer/isoline_set.h"
+#include "viewer/renderer.h"
+
+namespace hcut::view {
+
+class IsolineGpu {
+ public:
+  // Uploads `isolines` unless they are the ones on the GPU already; null clears.
+  void sync(const std::shared_ptr<const IsolineDisplay>& isolines);
+  bool empty() const { return lines_.count() < 2; }
+  void draw(Renderer& renderer, const ViewTransform& t, const Viewport& vp, float width_px) const;
+
+ private:
+  GpuLines lines_;
+  std::shared_ptr<const IsolineDisplay> shown_;
+};
+
+}  // namespace hcut::view

@@ -1,0 +1,43 @@
+// The exact isolines the viewer draws instead of the fragment shader's (which interpolate the
+// vertex distances linearly over each face): the polylines of compute_geodesic_with_isolines
+// (geodesic/isolines.h, exact crossings on the edges, chords inside the faces) as line segments.
+//
+// Which values: `count` isolines spaced range / count apart, at k * range / count for k = 1 ..
+// count + 1 (the last one covers a largest distance a little above the range), as the shader
+// draws them with the same spacing. The range is known before the exact propagation starts, so
+// the crossings can be gathered while it runs: the largest vertex distance of the approximate
+// field the viewer shows first (job.h), or of the field shown when there was none. A new count
+// reruns the exact propagation on the worker for the new values (make_isoline_job), while the
+// shader's isolines, same spacing, stand in. GL-free.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "mesh/mesh.h"
+
+namespace hcut::view {
+
+// Opaque, so each of its pixels has exactly this colour (near the shader's isoline colour).
+inline constexpr glm::vec3 kExactIsolineColour{0.05f, 0.05f, 0.08f};
+
+struct IsolineDisplay {
+  int source = -1;     // v_s of the field they are on
+  int count = 0;       // the viewer's isoline count they were computed for
+  double range = 0;    // the values are k * range / count
+  std::vector<glm::vec3> segments;  // 2 points per chord
+  double time_s = 0;   // the propagation that gathered them
+  double spacing() const { return count > 0 ? range / count : 0; }
+};
+
+// k * range / count for k = 1 .. count + 1; none when range <= 0 or count <= 0.
+std::vector<double> isoline_values(double range, int count);
+
+// The segments of per-value polylines (as compute_geodesic_with_isolines gives them).
+std::shared_ptr<const IsolineDisplay> make_isoline_display(int source, int count, double range,
+                                                           const std::vector<std::vector<std::vector<Vec3>>>& lines,
+                                                           double time_s);
+
+}  // namespace hcut::view
