@@ -1,7 +1,10 @@
 // geodesic_isolines and compute_geodesic_with_isolines (see isolines.h).
 #include "geodesic/isolines.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "geodesic/isoline_crossings.h"
 
@@ -35,8 +38,58 @@ GeodesicWithIsolines compute_geodesic_with_isolines(const Mesh& mesh, const Mesh
   GeodesicWithIsolines out;
   out.field = compute_exact_geodesic(mesh, connectivity, source, o, stats);
   if (out.field.windows_kept) add_field_windows(out.field, crossings);
+  out.values.assign(values.begin(), values.end());
   out.lines.resize(values.size());
   for (std::size_t k = 0; k < values.size(); ++k) out.lines[k] = crossings.polylines(mesh, out.field, k);
+  return out;
+}
+
+GeodesicWithIsolines compute_geodesic_with_spaced_isolines(const Mesh& mesh, const MeshConnectivity& connectivity,
+                                                           int source, int count, double range_estimate,
+                                                           double band, const ExactGeodesicOptions& opts,
+                                                           ExactGeodesicStats* stats) {
+  if (!(range_estimate > 0) || count < 1 || !(band >= 0))
+    throw std::invalid_argument("compute_geodesic_with_spaced_isolines: needs range > 0, count >= 1, band >= 0");
+  if (opts.on_final_edge)
+    throw std::invalid_argument("compute_geodesic_with_spaced_isolines: opts.on_final_edge is taken by the isolines");
+  auto spaced = [&](double range) {
+    std::vector<double> v;
+    for (int k = 1; k <= count + 1; ++k) v.push_back(k * range / count);
+    return v;
+  };
+  // The windows whose distances meet a band [c (1 - band), c (1 + band)] around a value c of the
+  // estimate (the bands are in increasing order; a little slack for round-off as in
+  // IsolineCrossings::add).
+  const std::vector<double> centre = spaced(range_estimate);
+  std::vector<std::pair<int, Window>> kept;
+  ExactGeodesicOptions o = opts;
+  if (!o.keep_field)
+    o.on_final_edge = [&](int e, std::span<const Window> windows) {
+      for (const Window& w : windows) {
+        const double lo = w.distance_at(std::clamp(w.sx, w.b0, w.b1));
+        const double hi = std::max(w.distance_at(w.b0), w.distance_at(w.b1));
+        const double slack = 1e-9 * (std::fabs(hi) + (w.b1 - w.b0));
+        // The first band whose top reaches lo: kept when its bottom is below hi.
+        const auto it = std::lower_bound(centre.begin(), centre.end(), lo - slack,
+                                         [&](double c, double x) { return c * (1 + band) < x; });
+        if (it != centre.end() && *it * (1 - band) <= hi + slack) kept.emplace_back(e, w);
+      }
+    };
+  GeodesicWithIsolines out;
+  out.field = compute_exact_geodesic(mesh, connectivity, source, o, stats);
+  double most = 0;
+  for (const double d : out.field.vertex_distance)
+    if (std::isfinite(d)) most = std::max(most, d);
+  const bool own = out.field.windows_kept || std::fabs(most - range_estimate) <= band * range_estimate;
+  out.range = own && most > 0 ? most : range_estimate;
+  out.values = own && most > 0 ? spaced(most) : centre;
+  IsolineCrossings crossings(out.values, int(mesh.n_edges()));
+  if (out.field.windows_kept)
+    add_field_windows(out.field, crossings);
+  else
+    for (const auto& [e, w] : kept) crossings.add(e, {&w, 1});
+  out.lines.resize(out.values.size());
+  for (std::size_t k = 0; k < out.values.size(); ++k) out.lines[k] = crossings.polylines(mesh, out.field, k);
   return out;
 }
 

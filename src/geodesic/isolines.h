@@ -17,8 +17,10 @@ namespace hcut {
 std::vector<std::vector<Vec3>> geodesic_isolines(const Mesh& mesh, const GeodesicField& field, double value);
 
 struct GeodesicWithIsolines {
-  GeodesicField field;                              // as compute_exact_geodesic returns it
-  std::vector<std::vector<std::vector<Vec3>>> lines;  // per value (in the order given): its polylines
+  GeodesicField field;                                // as compute_exact_geodesic returns it
+  std::vector<double> values;                         // the isovalues
+  double range = 0;  // compute_geodesic_with_spaced_isolines: the range the values are spaced on
+  std::vector<std::vector<std::vector<Vec3>>> lines;  // per value (in that order): its polylines
 };
 
 // compute_exact_geodesic (exact_geodesic.h: same preconditions, throws and options) and the
@@ -30,5 +32,17 @@ GeodesicWithIsolines compute_geodesic_with_isolines(const Mesh& mesh, const Mesh
                                                     int source, std::span<const double> values,
                                                     const ExactGeodesicOptions& opts = {},
                                                     ExactGeodesicStats* stats = nullptr);
+
+// The same for `count` values evenly spaced on the field's own largest finite vertex distance M:
+// k * M / count for k = 1 .. count + 1. M is known only once the propagation ends, so with
+// opts.keep_field = false the windows that meet k * R / count * (1 -+ band) are kept while edges
+// are final, for an estimate R of M (an approximate field's), and the crossings are solved on them
+// at the end. When |M - R| > band * R those windows cannot hold the crossings of k * M / count: the
+// values are then k * R / count (GeodesicWithIsolines::values says which). Preconditions: R > 0,
+// count >= 1, band >= 0 (std::invalid_argument).
+GeodesicWithIsolines compute_geodesic_with_spaced_isolines(const Mesh& mesh, const MeshConnectivity& connectivity,
+                                                           int source, int count, double range_estimate,
+                                                           double band, const ExactGeodesicOptions& opts = {},
+                                                           ExactGeodesicStats* stats = nullptr);
 
 }  // namespace hcut

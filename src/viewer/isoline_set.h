@@ -4,11 +4,13 @@
 //
 // Which values: `count` isolines spaced range / count apart, at k * range / count for k = 1 ..
 // count + 1 (the last one covers a largest distance a little above the range), as the shader
-// draws them with the same spacing. The range is known before the exact propagation starts, so
-// the crossings can be gathered while it runs: the largest vertex distance of the approximate
-// field the viewer shows first (job.h), or of the field shown when there was none. A new count
-// reruns the exact propagation on the worker for the new values (make_isoline_job), while the
-// shader's isolines, same spacing, stand in. GL-free.
+// draws them with the same spacing. The range is the exact field's largest vertex distance, as
+// the shader's isolines used it: known only when the exact propagation ends, so while it runs the
+// windows near the values of the approximate field shown first are kept, and the crossings solved
+// on them at the end (compute_geodesic_with_spaced_isolines; the approximate range is used when the
+// two differ by more than the band kept). A new count reruns the exact propagation on the worker
+// for the new values (make_isoline_job), while the shader's isolines, same spacing, stand in.
+// GL-free.
 #pragma once
 
 #include <memory>

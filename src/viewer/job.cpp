@@ -18,6 +18,10 @@ namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+// How far (relative) the exact field's largest distance may lie from the approximate one's for the
+// exact isolines to be spaced on the exact field's own range (compute_geodesic_with_spaced_isolines):
+// well above the approximate algorithm's errors at the progressive tolerance.
+constexpr double kIsolineBand = 5e-3;
 double largest_distance(const GeodesicField& f) {
   double most = 0;
   for (const double d : f.vertex_distance)
@@ -64,8 +68,9 @@ std::shared_ptr<const SceneData> run_compute(const ComputeRequest& request, cons
 
   // Stage 1: the field alone, handed over at once so the isolines appear before the cuts. The
   // windows are kept only when the pipeline reads them (the hover's window count comes from the
-  // edge summaries otherwise); the exact isolines are gathered while the exact field propagates, on
-  // the range of the approximate field shown first (the shader's isolines stand in until then).
+  // edge summaries otherwise); the exact isolines are gathered while the exact field propagates,
+  // from the windows near the values of the approximate field shown first (the shader's isolines
+  // stand in until then), and spaced on the exact field's own range.
   if (scene->model != request.model) publish(std::make_shared<SceneData>(*scene));
   ExactGeodesicOptions geo;
   geo.progress = progress;
@@ -86,11 +91,11 @@ std::shared_ptr<const SceneData> run_compute(const ComputeRequest& request, cons
   geo.merge_tolerance = request.approximate;
   const auto t0 = std::chrono::steady_clock::now();
   GeodesicField field;
-  const std::vector<double> values = isoline_values(iso_range, request.isolines);
-  if (!values.empty()) {
-    GeodesicWithIsolines g = compute_geodesic_with_isolines(model.mesh, model.connectivity, source, values, geo);
+  if (iso_range > 0 && request.isolines > 0) {
+    GeodesicWithIsolines g = compute_geodesic_with_spaced_isolines(model.mesh, model.connectivity, source,
+                                                                   request.isolines, iso_range, kIsolineBand, geo);
     field = std::move(g.field);
-    scene->isolines = make_isoline_display(source, request.isolines, iso_range, g.lines, seconds_since(t0));
+    scene->isolines = make_isoline_display(source, request.isolines, g.range, g.lines, seconds_since(t0));
   } else {
     field = compute_exact_geodesic(model.mesh, model.connectivity, source, geo);
   }

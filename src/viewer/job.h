@@ -4,9 +4,9 @@
 // hand over the full scene. Progressive: before the exact field, a fast approximate one (Surazhsky
 // et al.'s merging) is handed over first, marked approximate, and replaced by the exact one. With
 // ComputeRequest::approximate the whole pipeline runs on the approximate field instead. The exact
-// propagation also gathers the exact isolines on the approximate field's range (isoline_set.h).
-// Engine calls only: load_mesh, compute_exact_geodesic, compute_geodesic_with_isolines,
-// run_pipeline (and search_source for "suggest v_s", make_geometry_image for the geometry images).
+// propagation also gathers the exact isolines (isoline_set.h).
+// Engine calls only: load_mesh, compute_exact_geodesic, compute_geodesic_with_isolines and
+// compute_geodesic_with_spaced_isolines, run_pipeline (and search_source for "suggest v_s", make_geometry_image for the geometry images).
 #pragma once
 
 #include <array>
@@ -39,7 +39,7 @@ struct ComputeRequest {
   double progressive = kProgressiveTolerance;
   static constexpr double kProgressiveTolerance = 1e-4;
   // The exact isolines (isoline_set.h) gathered during the exact propagation, for this isoline
-  // count on the approximate field's range: with approximate = 0 and progressive > 0 only (0: none).
+  // count: with approximate = 0 and progressive > 0 only (0: none).
   int isolines = 20;
 };
 

@@ -15,9 +15,10 @@
 // The viewer now draws the exact isolines themselves when it has them: gathered while the exact
 // field propagates without being kept (compute_geodesic_with_isolines), stored as float segments
 // (isoline_set.h). A second table (--drawn) compares those, as drawn, with geodesic_isolines on the
-// whole field, point by point, for the viewer's values (k * R / N, k = 1..N+1, R the largest
-// distance of the approximate field the viewer shows first), and gives how far the values sit from
-// those on the exact field's own range (k * max / N), the spacing today's shader used.
+// whole field, point by point, for the viewer's values (k * M / N, k = 1..N+1, M the exact field's
+// largest distance, gathered from the windows near the approximate field's values:
+// compute_geodesic_with_spaced_isolines), and how far the values sit from k * M / N (0 unless the
+// approximate estimate was too far off).
 // --time M: on mesh M, the geodesic without the field alone and with the crossings of the N + 1
 // values, best of 3 each, alternating.
 #include <algorithm>
@@ -117,11 +118,6 @@ double largest(const GeodesicField& f) {
   return maxd;
 }
 
-std::vector<double> viewer_values(double range, int n) {
-  std::vector<double> v;
-  for (int k = 1; k <= n + 1; ++k) v.push_back(k * range / n);
-  return v;
-}
 
 // The drawn (no-field, float) isolines against geodesic_isolines on the whole field: the largest
 // point distance in mesh units, or +inf when the polylines differ in number or length.
@@ -156,7 +152,6 @@ void time_crossings(const std::string& path, int source, int n_iso) {
   fast.keep_field = false;
   fast.merge_tolerance = 1e-4;
   const double range = largest(compute_exact_geodesic(mesh, c, source, fast));
-  const std::vector<double> values = viewer_values(range, n_iso);
   ExactGeodesicOptions o;
   o.keep_field = false;
   double plain = 1e300, with = 1e300;
@@ -166,15 +161,15 @@ void time_crossings(const std::string& path, int source, int n_iso) {
     const GeodesicField f = compute_exact_geodesic(mesh, c, source, o);
     plain = std::min(plain, seconds(t0));
     t0 = std::chrono::steady_clock::now();
-    const GeodesicWithIsolines g = compute_geodesic_with_isolines(mesh, c, source, values, o);
+    const GeodesicWithIsolines g = compute_geodesic_with_spaced_isolines(mesh, c, source, n_iso, range, 5e-3, o);
     with = std::min(with, seconds(t0));
     segments = 0;
     for (const auto& v : g.lines)
       for (const auto& l : v) segments += l.size() - 1;
   }
-  std::printf("%s: %zu faces, v_s %d, %zu values: geodesic without the field %.3f s, with the crossings %.3f s "
+  std::printf("%s: %zu faces, v_s %d, %d values: geodesic without the field %.3f s, with the crossings %.3f s "
               "(+%.1f%%), %zu segments\n",
-              path.c_str(), mesh.n_faces(), source, values.size(), plain, with, 100.0 * (with - plain) / plain, segments);
+              path.c_str(), mesh.n_faces(), source, n_iso + 1, plain, with, 100.0 * (with - plain) / plain, segments);
 }
 
 }  // namespace
@@ -243,15 +238,15 @@ int main(int argc, char** argv) {
         fast.keep_field = false;
         fast.merge_tolerance = 1e-4;
         const double range = largest(compute_exact_geodesic(mesh, c, s, fast));
-        const std::vector<double> values = viewer_values(range, n_iso);
         const GeodesicField whole = compute_exact_geodesic(mesh, c, s);
         ExactGeodesicOptions o;
         o.keep_field = false;
-        const GeodesicWithIsolines g = compute_geodesic_with_isolines(mesh, c, s, values, o);
+        const GeodesicWithIsolines g = compute_geodesic_with_spaced_isolines(mesh, c, s, n_iso, range, 5e-3, o);
         long points = 0;
-        const double gap = drawn_gap(mesh, whole, g, values, points);
-        // With unit gradient an isovalue moved by dv moves its isoline by dv.
-        const double shift = std::fabs(range - largest(whole)) * (n_iso + 1) / n_iso;
+        const double gap = drawn_gap(mesh, whole, g, g.values, points);
+        // With unit gradient an isovalue moved by dv moves its isoline by dv: the values against
+        // k * max / N on the exact field's own range (0 unless the estimate was too far off).
+        const double shift = std::fabs(g.range - largest(whole)) * (n_iso + 1) / n_iso;
         std::printf("| %s | %zu | %d | %ld | %.5f | %.2f |\n", path.substr(path.find_last_of('/') + 1).c_str(),
                     mesh.n_faces(), s, points, gap / px, shift / px);
       }

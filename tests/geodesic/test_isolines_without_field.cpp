@@ -96,6 +96,48 @@ TEST(IsolinesWithoutField, GeneratedMeshesStopRadiusAndApproximate) {
   }
 }
 
+// Values spaced on the field's own largest distance, known only at the end: from the approximate
+// field's estimate, the windows near its values are kept and the crossings solved on them; the same
+// polylines as geodesic_isolines at k * M / n. An estimate too far off gives its own values.
+TEST(IsolinesWithoutField, SpacedOnTheFieldsOwnRange) {
+  std::vector<Mesh> meshes = query_meshes();
+  GenusSurfaceOptions go;
+  go.genus = 2;
+  go.resolution = 12;
+  meshes.push_back(make_genus_surface(go).mesh);
+  for (const Mesh& mesh : meshes) {
+    const MeshConnectivity c = build_mesh_connectivity(mesh);
+    ExactGeodesicOptions fast, o;
+    fast.keep_field = false;
+    fast.merge_tolerance = 1e-4;
+    o.keep_field = false;
+    const std::vector<double> approx = viewer_values(compute_exact_geodesic(mesh, c, 5, fast), 20);
+    const double estimate = approx[19];
+    const GeodesicField f = compute_exact_geodesic(mesh, c, 5);
+    const std::vector<double> exact = viewer_values(f, 20);
+    ASSERT_NE(estimate, exact[19]);
+    const GeodesicWithIsolines got = compute_geodesic_with_spaced_isolines(mesh, c, 5, 20, estimate, 5e-3, o);
+    ASSERT_EQ(got.values, exact);
+    const double tol = 1e-12 * diagonal(mesh);
+    double worst = 0;
+    std::size_t points = 0;
+    for (std::size_t k = 0; k < exact.size(); ++k) {
+      const auto want = geodesic_isolines(mesh, f, exact[k]);
+      ASSERT_EQ(got.lines[k].size(), want.size()) << "value " << exact[k];
+      for (std::size_t i = 0; i < want.size(); ++i) {
+        ASSERT_EQ(got.lines[k][i].size(), want[i].size());
+        for (std::size_t j = 0; j < want[i].size(); ++j, ++points)
+          worst = std::max(worst, (got.lines[k][i][j] - want[i][j]).norm());
+      }
+    }
+    EXPECT_GT(points, 100u);
+    EXPECT_LE(worst, tol);
+    const GeodesicWithIsolines off = compute_geodesic_with_spaced_isolines(mesh, c, 5, 20, 2 * exact[19], 5e-3, o);
+    EXPECT_DOUBLE_EQ(off.values[0], 2 * exact[19] / 20);
+    EXPECT_EQ(off.lines[0].size(), geodesic_isolines(mesh, f, off.values[0]).size());
+  }
+}
+
 // Every window the whole field holds reaches the hook once: the per-edge counts of the windows it
 // is given add up to the field's, edge by edge (late windows included).
 TEST(IsolinesWithoutField, HookSeesEveryWindowOnce) {

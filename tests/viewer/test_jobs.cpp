@@ -176,8 +176,8 @@ TEST(ViewerJobs, TheLocusRuleKeepsTheWindows) {
   EXPECT_TRUE(scene->result->field_reused);
 }
 
-// The exact isolines: gathered while the exact field propagates (no windows kept), on the
-// approximate field's range, equal (as floats) to geodesic_isolines on the whole field; none on the
+// The exact isolines: gathered while the exact field propagates (no windows kept), on the exact
+// field's own range, equal (as floats) to geodesic_isolines on the whole field; none on the
 // approximate field; a new count through run_isolines gives that count's.
 namespace {
 std::vector<glm::vec3> whole_field_segments(const ModelData& m, int source, double range, int count) {
@@ -204,7 +204,8 @@ TEST(ViewerJobs, ExactIsolinesComeWithTheExactField) {
   const IsolineDisplay& d = *out->isolines;
   EXPECT_EQ(d.source, 3);
   EXPECT_EQ(d.count, 12);
-  EXPECT_DOUBLE_EQ(d.range, stages[0]->field->max_distance);
+  EXPECT_DOUBLE_EQ(d.range, out->field->max_distance);  // the exact field's own range
+  EXPECT_NE(d.range, stages[0]->field->max_distance);
   ASSERT_GT(d.segments.size(), 100u);
   EXPECT_EQ(d.segments, whole_field_segments(*out->model, 3, d.range, 12));
 
