@@ -14,7 +14,7 @@ void IsolineGpu::sync(const std::shared_ptr<const IsolineDisplay>& isolines) {
 
 void IsolineGpu::draw(Renderer& renderer, const ViewTransform& t, const Viewport& vp, float width_px) const {
   if (empty()) return;
-  if (width_px * renderer.scale() < 1.25f) {
+  if (width_px * renderer.scale() < 2.0f) {
     renderer.draw_thin_lines(t, vp, lines_, kExactIsolineColour);
     return;
   }

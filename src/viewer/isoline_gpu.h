@@ -1,6 +1,7 @@
 // The exact isolines on the GPU (uploaded when they change, never per frame) and their draw call:
-// hard-edged opaque lines of the isoline width over the surface, each pixel in
-// kExactIsolineColour, one pixel wide GL_LINES (the thin-lines program) below 1.25 px. GL thread only.
+// opaque lines over the surface, each pixel in kExactIsolineColour: one pixel wide GL_LINES (the
+// thin-lines program, the cheapest lines on software OpenGL) for widths below 2 px, else
+// hard-edged lines of the isoline width. GL thread only.
 #pragma once
 
 #include "viewer/gpu_buffers.h"
