@@ -20,16 +20,15 @@ void add_field_windows(const GeodesicField& field, IsolineCrossings& crossings) 
 }  // namespace
 
 std::vector<std::vector<Vec3>> geodesic_isolines(const Mesh& mesh, const GeodesicField& field, double value) {
-  if (!field.windows_kept)
-    throw std::logic_error("geodesic_isolines: the field was computed without its windows");
+  if (!field.windows_kept) throw std::logic_error("geodesic_isolines: the field was computed without its windows");
   IsolineCrossings crossings({value}, int(field.n_edges()));
   add_field_windows(field, crossings);
   return crossings.polylines(mesh, field, 0);
 }
 
-GeodesicWithIsolines compute_geodesic_with_isolines(const Mesh& mesh, const MeshConnectivity& connectivity,
-                                                    int source, std::span<const double> values,
-                                                    const ExactGeodesicOptions& opts, ExactGeodesicStats* stats) {
+GeodesicWithIsolines compute_geodesic_with_isolines(const Mesh& mesh, const MeshConnectivity& connectivity, int source,
+                                                    std::span<const double> values, const ExactGeodesicOptions& opts,
+                                                    ExactGeodesicStats* stats) {
   if (opts.on_final_edge)
     throw std::invalid_argument("compute_geodesic_with_isolines: opts.on_final_edge is taken by the isolines");
   IsolineCrossings crossings(std::vector<double>(values.begin(), values.end()), int(mesh.n_edges()));
@@ -45,8 +44,8 @@ GeodesicWithIsolines compute_geodesic_with_isolines(const Mesh& mesh, const Mesh
 }
 
 GeodesicWithIsolines compute_geodesic_with_spaced_isolines(const Mesh& mesh, const MeshConnectivity& connectivity,
-                                                           int source, int count, double range_estimate,
-                                                           double band, const ExactGeodesicOptions& opts,
+                                                           int source, int count, double range_estimate, double band,
+                                                           const ExactGeodesicOptions& opts,
                                                            ExactGeodesicStats* stats) {
   if (!(range_estimate > 0) || count < 1 || !(band >= 0))
     throw std::invalid_argument("compute_geodesic_with_spaced_isolines: needs range > 0, count >= 1, band >= 0");

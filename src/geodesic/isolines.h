@@ -17,9 +17,9 @@ namespace hcut {
 std::vector<std::vector<Vec3>> geodesic_isolines(const Mesh& mesh, const GeodesicField& field, double value);
 
 struct GeodesicWithIsolines {
-  GeodesicField field;                                // as compute_exact_geodesic returns it
-  std::vector<double> values;                         // the isovalues
-  double range = 0;  // compute_geodesic_with_spaced_isolines: the range the values are spaced on
+  GeodesicField field;         // as compute_exact_geodesic returns it
+  std::vector<double> values;  // the isovalues
+  double range = 0;            // compute_geodesic_with_spaced_isolines: the range the values are spaced on
   std::vector<std::vector<std::vector<Vec3>>> lines;  // per value (in that order): its polylines
 };
 
@@ -28,8 +28,8 @@ struct GeodesicWithIsolines {
 // windows while the edge is final (ExactGeodesicOptions::on_final_edge), so the whole field is never
 // held; they equal geodesic_isolines on the whole field. opts.on_final_edge must be empty
 // (std::invalid_argument).
-GeodesicWithIsolines compute_geodesic_with_isolines(const Mesh& mesh, const MeshConnectivity& connectivity,
-                                                    int source, std::span<const double> values,
+GeodesicWithIsolines compute_geodesic_with_isolines(const Mesh& mesh, const MeshConnectivity& connectivity, int source,
+                                                    std::span<const double> values,
                                                     const ExactGeodesicOptions& opts = {},
                                                     ExactGeodesicStats* stats = nullptr);
 
@@ -41,8 +41,8 @@ GeodesicWithIsolines compute_geodesic_with_isolines(const Mesh& mesh, const Mesh
 // values are then k * R / count (GeodesicWithIsolines::values says which). Preconditions: R > 0,
 // count >= 1, band >= 0 (std::invalid_argument).
 GeodesicWithIsolines compute_geodesic_with_spaced_isolines(const Mesh& mesh, const MeshConnectivity& connectivity,
-                                                           int source, int count, double range_estimate,
-                                                           double band, const ExactGeodesicOptions& opts = {},
+                                                           int source, int count, double range_estimate, double band,
+                                                           const ExactGeodesicOptions& opts = {},
                                                            ExactGeodesicStats* stats = nullptr);
 
 }  // namespace hcut

@@ -235,8 +235,8 @@ int App::run_benchmark_frames() {
   std::printf("benchmark: %s: segments per view: %d of the classes shown, %d and %d of the two cuts\n", m.path.c_str(),
               class_segments, gpu_->cut_lines(0).count() / 2, gpu_->cut_lines(1).count() / 2);
   const IsolineDisplay* iso = exact_isolines();
-  std::printf("benchmark: %s: isolines: %s (%zu segments)\n", m.path.c_str(),
-              iso ? "exact" : "the shader's (linear)", iso ? iso->segments.size() / 2 : std::size_t(0));
+  std::printf("benchmark: %s: isolines: %s (%zu segments)\n", m.path.c_str(), iso ? "exact" : "the shader's (linear)",
+              iso ? iso->segments.size() / 2 : std::size_t(0));
   return 0;
 }
 

@@ -98,9 +98,9 @@ void App::overlay_caption(const ViewCell& v, int index) {
       // while the exact ones compute (the worker is busy: they come after its job) or on an
       // approximate field.
       char text[96];
-      const char* kind = exact_isolines()                                      ? "exact"
+      const char* kind = exact_isolines()                                ? "exact"
                          : !scene_->field->approximate && worker_.busy() ? "linear; exact ones computing"
-                                                                           : "linear";
+                                                                         : "linear";
       std::snprintf(text, sizeof text, "isolines every %.3g (%s)", ui_.style.iso_spacing, kind);
       legend_item(glm::vec3(0.45f, 0.45f, 0.50f), text);  // the lines are near-black: a grey swatch reads
     }

@@ -205,8 +205,8 @@ std::shared_ptr<const SceneData> run_isolines(const IsolineRequest& request, con
   const FieldDisplay& shown = *request.scene->field;
   if (shown.approximate) throw InputError("isolines: the field shown is approximate");
   if (!(request.range > 0) || request.count < 1)
-    throw InputError("isolines: count " + std::to_string(request.count) + " on range " +
-                     std::to_string(request.range) + " gives no values");
+    throw InputError("isolines: count " + std::to_string(request.count) + " on range " + std::to_string(request.range) +
+                     " gives no values");
   const ModelData& model = *request.scene->model;
   ExactGeodesicOptions geo;
   geo.progress = progress;

@@ -118,7 +118,6 @@ double largest(const GeodesicField& f) {
   return maxd;
 }
 
-
 // The drawn (no-field, float) isolines against geodesic_isolines on the whole field: the largest
 // point distance in mesh units, or +inf when the polylines differ in number or length.
 double drawn_gap(const Mesh& mesh, const GeodesicField& whole, const GeodesicWithIsolines& drawn,
@@ -167,9 +166,10 @@ void time_crossings(const std::string& path, int source, int n_iso) {
     for (const auto& v : g.lines)
       for (const auto& l : v) segments += l.size() - 1;
   }
-  std::printf("%s: %zu faces, v_s %d, %d values: geodesic without the field %.3f s, with the crossings %.3f s "
-              "(+%.1f%%), %zu segments\n",
-              path.c_str(), mesh.n_faces(), source, n_iso + 1, plain, with, 100.0 * (with - plain) / plain, segments);
+  std::printf(
+      "%s: %zu faces, v_s %d, %d values: geodesic without the field %.3f s, with the crossings %.3f s "
+      "(+%.1f%%), %zu segments\n",
+      path.c_str(), mesh.n_faces(), source, n_iso + 1, plain, with, 100.0 * (with - plain) / plain, segments);
 }
 
 }  // namespace

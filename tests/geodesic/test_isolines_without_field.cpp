@@ -42,7 +42,8 @@ std::size_t compare(const Mesh& mesh, const GeodesicField& f, int source, const 
   const std::vector<double> values = viewer_values(f, 20);
   ExactGeodesicOptions o = keep;
   o.keep_field = false;
-  const GeodesicWithIsolines got = compute_geodesic_with_isolines(mesh, build_mesh_connectivity(mesh), source, values, o);
+  const GeodesicWithIsolines got =
+      compute_geodesic_with_isolines(mesh, build_mesh_connectivity(mesh), source, values, o);
   EXPECT_FALSE(got.field.windows_kept) << what;
   EXPECT_EQ(got.lines.size(), values.size()) << what;
   const double tol = 1e-12 * diagonal(mesh);

@@ -375,9 +375,9 @@ int check_exact_isolines(const Image& im) {
 
 int main(int argc, char** argv) {
   if (argc < 4 || (argc > 4 && std::string(argv[3]) != "views")) {
-    std::fprintf(
-        stderr,
-        "usage: png_check FILE WxH field|compare|compare-trees|uv|classes|candidates|gim|isolines | views x,y,w,h,3d|uv...\n");
+    std::fprintf(stderr,
+                 "usage: png_check FILE WxH field|compare|compare-trees|uv|classes|candidates|gim|isolines | views "
+                 "x,y,w,h,3d|uv...\n");
     return 2;
   }
   int w = 0, h = 0;
