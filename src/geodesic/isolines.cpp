@@ -1,88 +1,95 @@
-// geodesic_isolines (see isolines.h).
+// geodesic_isolines and compute_geodesic_with_isolines (see isolines.h).
 #include "geodesic/isolines.h"
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "geodesic/isoline_crossings.h"
 
 namespace hcut {
 
+namespace {
+
+void add_field_windows(const GeodesicField& field, IsolineCrossings& crossings) {
+  for (int e = 0; e < int(field.n_edges()); ++e)
+    crossings.add(e, {field.edge_windows_begin(e), field.edge_window_count(e)});
+}
+
+}  // namespace
+
 std::vector<std::vector<Vec3>> geodesic_isolines(const Mesh& mesh, const GeodesicField& field, double value) {
-  const int ne = int(field.n_edges());
-  // Exact crossings per edge, sorted by x: CSR.
-  std::vector<uint32_t> begin(ne + 1, 0);
-  std::vector<double> xs;
-  for (int e = 0; e < ne; ++e) {
-    begin[e] = uint32_t(xs.size());
-    for (const Window* w = field.edge_windows_begin(e); w != field.edge_windows_end(e); ++w) {
-      const double r = value - w->sigma;
-      if (!(r >= w->sy)) continue;
-      const double dx = std::sqrt(std::max(0.0, r * r - w->sy * w->sy));
-      for (const double x : {w->sx - dx, w->sx + dx})
-        if (x >= w->b0 && x < w->b1 && (xs.size() == begin[e] || xs.back() != x)) xs.push_back(x);
-    }
-    std::sort(xs.begin() + begin[e], xs.end());
-  }
-  begin[ne] = uint32_t(xs.size());
-  auto point = [&](uint32_t k, int e) {
-    const Vec3 a = mesh.point(mesh.vertex_handle(field.edge_vertex[2 * e]));
-    const Vec3 b = mesh.point(mesh.vertex_handle(field.edge_vertex[2 * e + 1]));
-    return a + (b - a) * (xs[k] / field.edge_length[e]);
-  };
-  std::vector<int> edge_of(xs.size());
-  for (int e = 0; e < ne; ++e)
-    for (uint32_t k = begin[e]; k < begin[e + 1]; ++k) edge_of[k] = e;
+  if (!field.windows_kept) throw std::logic_error("geodesic_isolines: the field was computed without its windows");
+  IsolineCrossings crossings({value}, int(field.n_edges()));
+  add_field_windows(field, crossings);
+  return crossings.polylines(mesh, field, 0);
+}
 
-  // Per face: crossings in boundary order, paired; each crossing gets up to two neighbours.
-  std::vector<std::array<int, 2>> link(xs.size(), {-1, -1});
-  auto connect = [&](int a, int b) {
-    (link[a][0] < 0 ? link[a][0] : link[a][1]) = b;
-    (link[b][0] < 0 ? link[b][0] : link[b][1]) = a;
+GeodesicWithIsolines compute_geodesic_with_isolines(const Mesh& mesh, const MeshConnectivity& connectivity, int source,
+                                                    std::span<const double> values, const ExactGeodesicOptions& opts,
+                                                    ExactGeodesicStats* stats) {
+  if (opts.on_final_edge)
+    throw std::invalid_argument("compute_geodesic_with_isolines: opts.on_final_edge is taken by the isolines");
+  IsolineCrossings crossings(std::vector<double>(values.begin(), values.end()), int(mesh.n_edges()));
+  ExactGeodesicOptions o = opts;
+  if (!o.keep_field) o.on_final_edge = [&](int e, std::span<const Window> w) { crossings.add(e, w); };
+  GeodesicWithIsolines out;
+  out.field = compute_exact_geodesic(mesh, connectivity, source, o, stats);
+  if (out.field.windows_kept) add_field_windows(out.field, crossings);
+  out.values.assign(values.begin(), values.end());
+  out.lines.resize(values.size());
+  for (std::size_t k = 0; k < values.size(); ++k) out.lines[k] = crossings.polylines(mesh, out.field, k);
+  return out;
+}
+
+GeodesicWithIsolines compute_geodesic_with_spaced_isolines(const Mesh& mesh, const MeshConnectivity& connectivity,
+                                                           int source, int count, double range_estimate, double band,
+                                                           const ExactGeodesicOptions& opts,
+                                                           ExactGeodesicStats* stats) {
+  if (!(range_estimate > 0) || count < 1 || !(band >= 0))
+    throw std::invalid_argument("compute_geodesic_with_spaced_isolines: needs range > 0, count >= 1, band >= 0");
+  if (opts.on_final_edge)
+    throw std::invalid_argument("compute_geodesic_with_spaced_isolines: opts.on_final_edge is taken by the isolines");
+  auto spaced = [&](double range) {
+    std::vector<double> v;
+    for (int k = 1; k <= count + 1; ++k) v.push_back(k * range / count);
+    return v;
   };
-  std::vector<std::pair<int, bool>> ring;  // crossing, distance rises through it along the boundary
-  for (const auto fh : mesh.faces()) {
-    ring.clear();
-    for (const auto h : mesh.fh_range(fh)) {
-      const int e = mesh.edge_handle(h).idx();
-      const bool forward = (h.idx() & 1) == 0;  // halfedge(e, 0) runs along x
-      const double L = field.edge_length[e];
-      const int n = int(begin[e + 1] - begin[e]);
-      for (int i = 0; i < n; ++i) {
-        const uint32_t k = forward ? begin[e] + i : begin[e + 1] - 1 - i;
-        const double x = xs[k], eps = 1e-7 * L;
-        const double before = field.distance_on_edge(e, forward ? x - eps : x + eps);
-        const double after = field.distance_on_edge(e, forward ? x + eps : x - eps);
-        ring.push_back({int(k), after > before});
+  // The windows whose distances meet a band [c (1 - band), c (1 + band)] around a value c of the
+  // estimate (the bands are in increasing order; a little slack for round-off as in
+  // IsolineCrossings::add).
+  const std::vector<double> centre = spaced(range_estimate);
+  std::vector<std::pair<int, Window>> kept;
+  ExactGeodesicOptions o = opts;
+  if (!o.keep_field)
+    o.on_final_edge = [&](int e, std::span<const Window> windows) {
+      for (const Window& w : windows) {
+        const double lo = w.distance_at(std::clamp(w.sx, w.b0, w.b1));
+        const double hi = std::max(w.distance_at(w.b0), w.distance_at(w.b1));
+        const double slack = 1e-9 * (std::fabs(hi) + (w.b1 - w.b0));
+        // The first band whose top reaches lo: kept when its bottom is below hi.
+        const auto it = std::lower_bound(centre.begin(), centre.end(), lo - slack,
+                                         [&](double c, double x) { return c * (1 + band) < x; });
+        if (it != centre.end() && *it * (1 - band) <= hi + slack) kept.emplace_back(e, w);
       }
-    }
-    const int n = int(ring.size());
-    if (n < 2) continue;
-    int start = 0;
-    while (start < n && !ring[start].second) ++start;
-    if (start == n) start = 0;
-    for (int i = 0; i + 1 < n; i += 2) connect(ring[(start + i) % n].first, ring[(start + i + 1) % n].first);
-  }
-
-  // Chain the segments into polylines: open chains from their ends first, then loops.
-  std::vector<std::vector<Vec3>> lines;
-  std::vector<char> used(xs.size(), 0);
-  auto walk = [&](int k) {
-    std::vector<Vec3> line;
-    int prev = -1, cur = k;
-    while (cur >= 0 && !used[cur]) {
-      used[cur] = 1;
-      line.push_back(point(cur, edge_of[cur]));
-      const int next = link[cur][0] != prev ? link[cur][0] : link[cur][1];
-      prev = cur;
-      cur = next;
-    }
-    if (cur == k && line.size() > 2) line.push_back(line.front());
-    if (line.size() > 1) lines.push_back(std::move(line));
-  };
-  for (int k = 0; k < int(xs.size()); ++k)
-    if (!used[k] && link[k][0] >= 0 && link[k][1] < 0) walk(k);
-  for (int k = 0; k < int(xs.size()); ++k)
-    if (!used[k] && link[k][0] >= 0) walk(k);
-  return lines;
+    };
+  GeodesicWithIsolines out;
+  out.field = compute_exact_geodesic(mesh, connectivity, source, o, stats);
+  double most = 0;
+  for (const double d : out.field.vertex_distance)
+    if (std::isfinite(d)) most = std::max(most, d);
+  const bool own = out.field.windows_kept || std::fabs(most - range_estimate) <= band * range_estimate;
+  out.range = own && most > 0 ? most : range_estimate;
+  out.values = own && most > 0 ? spaced(most) : centre;
+  IsolineCrossings crossings(out.values, int(mesh.n_edges()));
+  if (out.field.windows_kept)
+    add_field_windows(out.field, crossings);
+  else
+    for (const auto& [e, w] : kept) crossings.add(e, {&w, 1});
+  out.lines.resize(out.values.size());
+  for (std::size_t k = 0; k < out.values.size(); ++k) out.lines[k] = crossings.polylines(mesh, out.field, k);
+  return out;
 }
 
 }  // namespace hcut

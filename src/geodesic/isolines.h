@@ -1,18 +1,48 @@
-// Isolines of a geodesic field: polylines where the distance equals a value.
-//
-// The crossing points on the edges are exact (solved on each window: sigma + |x - s| = value);
-// inside a face the curve between two crossings is replaced by its chord. A face with four crossings
-// (a saddle of the distance inside the face) pairs them consecutively along its boundary, starting
-// where the distance rises through the value. Closed isolines repeat their first point at the end.
+// Isolines of a geodesic field: polylines where the distance equals a value, exact at the edges
+// (crossings solved on the windows) and straight inside each face (isoline_crossings.h has the
+// definition, shared by both entry points). Closed isolines repeat their first point at the end.
 #pragma once
 
+#include <span>
 #include <vector>
 
+#include "geodesic/exact_geodesic.h"
 #include "geodesic/geodesic_field.h"
 #include "mesh/mesh.h"
+#include "mesh/mesh_connectivity.h"
 
 namespace hcut {
 
+// From a whole field (field.windows_kept; std::logic_error otherwise).
 std::vector<std::vector<Vec3>> geodesic_isolines(const Mesh& mesh, const GeodesicField& field, double value);
+
+struct GeodesicWithIsolines {
+  GeodesicField field;         // as compute_exact_geodesic returns it
+  std::vector<double> values;  // the isovalues
+  double range = 0;            // compute_geodesic_with_spaced_isolines: the range the values are spaced on
+  std::vector<std::vector<std::vector<Vec3>>> lines;  // per value (in that order): its polylines
+};
+
+// compute_exact_geodesic (exact_geodesic.h: same preconditions, throws and options) and the
+// isolines of `values` on its field. With opts.keep_field = false they are read from each edge's
+// windows while the edge is final (ExactGeodesicOptions::on_final_edge), so the whole field is never
+// held; they equal geodesic_isolines on the whole field. opts.on_final_edge must be empty
+// (std::invalid_argument).
+GeodesicWithIsolines compute_geodesic_with_isolines(const Mesh& mesh, const MeshConnectivity& connectivity, int source,
+                                                    std::span<const double> values,
+                                                    const ExactGeodesicOptions& opts = {},
+                                                    ExactGeodesicStats* stats = nullptr);
+
+// The same for `count` values evenly spaced on the field's own largest finite vertex distance M:
+// k * M / count for k = 1 .. count + 1. M is known only once the propagation ends, so with
+// opts.keep_field = false the windows that meet k * R / count * (1 -+ band) are kept while edges
+// are final, for an estimate R of M (an approximate field's), and the crossings are solved on them
+// at the end. When |M - R| > band * R those windows cannot hold the crossings of k * M / count: the
+// values are then k * R / count (GeodesicWithIsolines::values says which). Preconditions: R > 0,
+// count >= 1, band >= 0 (std::invalid_argument).
+GeodesicWithIsolines compute_geodesic_with_spaced_isolines(const Mesh& mesh, const MeshConnectivity& connectivity,
+                                                           int source, int count, double range_estimate, double band,
+                                                           const ExactGeodesicOptions& opts = {},
+                                                           ExactGeodesicStats* stats = nullptr);
 
 }  // namespace hcut
