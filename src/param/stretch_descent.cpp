@@ -216,28 +216,50 @@ StretchDescentResult descend_stretch(const Mesh& disk, const std::vector<VertexF
 
   struct Pair {
     std::vector<double> s, y;
-    double rho;
+    double rho;    // 1 / (s.y)
+    double gamma;  // (s.y) / (y.y): the scale of H0 while this is the newest pair
   };
   std::deque<Pair> pairs;
-  std::vector<double> d(x.size()), alpha(options.history);
+  const std::size_t n = x.size();
+  std::vector<double> d(n), alpha(options.history);
   std::vector<double> values{f};
   for (int it = 0; it < options.max_iterations; ++it) {
     progress.poll();
-    // d = -H g by the two-loop recursion, H0 = (s.y / y.y) I from the newest pair.
-    for (std::size_t i = 0; i < x.size(); ++i) d[i] = -g[i];
-    for (int k = int(pairs.size()) - 1; k >= 0; --k) {
-      alpha[k] = pairs[k].rho * dot(pairs[k].s, d);
-      for (std::size_t i = 0; i < d.size(); ++i) d[i] -= alpha[k] * pairs[k].y[i];
+    // d = -H g by the two-loop recursion, H0 = gamma I from the newest pair. Each pass over the
+    // vectors updates d and forms the dot product the next pass needs (the same operations in the
+    // same order as one loop per update and per product, in fewer passes over memory); the last
+    // one leaves slope = g.d.
+    double slope = 0;
+    const int m = static_cast<int>(pairs.size());
+    if (m == 0) {
+      for (std::size_t i = 0; i < n; ++i) d[i] = -g[i], slope += g[i] * d[i];
+    } else {
+      double acc = 0;
+      const double* s_top = pairs[m - 1].s.data();
+      for (std::size_t i = 0; i < n; ++i) d[i] = -g[i], acc += s_top[i] * d[i];
+      for (int k = m - 1; k > 0; --k) {
+        alpha[k] = pairs[k].rho * acc;
+        const double *y = pairs[k].y.data(), *s_next = pairs[k - 1].s.data();
+        acc = 0;
+        for (std::size_t i = 0; i < n; ++i) d[i] -= alpha[k] * y[i], acc += s_next[i] * d[i];
+      }
+      alpha[0] = pairs[0].rho * acc;
+      const double gamma = pairs.back().gamma;
+      const double* y0 = pairs[0].y.data();
+      acc = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        d[i] -= alpha[0] * y0[i];
+        d[i] *= gamma;
+        acc += y0[i] * d[i];
+      }
+      for (int k = 0; k < m; ++k) {
+        const double c = alpha[k] - pairs[k].rho * acc;
+        const double *s = pairs[k].s.data(), *y_next = k + 1 < m ? pairs[k + 1].y.data() : g.data();
+        acc = 0;
+        for (std::size_t i = 0; i < n; ++i) d[i] += c * s[i], acc += y_next[i] * d[i];
+      }
+      slope = acc;
     }
-    if (!pairs.empty()) {
-      const double gamma = dot(pairs.back().s, pairs.back().y) / dot(pairs.back().y, pairs.back().y);
-      for (double& di : d) di *= gamma;
-    }
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-      const double beta = pairs[k].rho * dot(pairs[k].y, d);
-      for (std::size_t i = 0; i < d.size(); ++i) d[i] += (alpha[k] - beta) * pairs[k].s[i];
-    }
-    double slope = dot(g, d);
     if (!(slope < 0)) {  // not a descent direction: start the memory afresh
       pairs.clear();
       for (std::size_t i = 0; i < x.size(); ++i) d[i] = -g[i];
@@ -264,15 +286,17 @@ StretchDescentResult descend_stretch(const Mesh& disk, const std::vector<VertexF
           p = std::move(pairs.front());
           pairs.pop_front();
         }
-        p.s.resize(x.size());
-        p.y.resize(x.size());
-        for (std::size_t i = 0; i < x.size(); ++i) {
+        p.s.resize(n);
+        p.y.resize(n);
+        double sy = 0, ss = 0, yy = 0;
+        for (std::size_t i = 0; i < n; ++i) {
           p.s[i] = trial[i] - x[i];
           p.y[i] = g_trial[i] - g[i];
+          sy += p.s[i] * p.y[i], ss += p.s[i] * p.s[i], yy += p.y[i] * p.y[i];
         }
-        const double sy = dot(p.s, p.y);
-        if (sy > 1e-12 * std::sqrt(dot(p.s, p.s) * dot(p.y, p.y))) {
+        if (sy > 1e-12 * std::sqrt(ss * yy)) {
           p.rho = 1 / sy;
+          p.gamma = sy / yy;
           pairs.push_back(std::move(p));
         }
         x.swap(trial);
@@ -287,9 +311,9 @@ StretchDescentResult descend_stretch(const Mesh& disk, const std::vector<VertexF
     }
     ++r.iterations;
     values.push_back(f);
-    const std::size_t n = values.size();
-    if (n > std::size_t(options.window) &&
-        values[n - 1 - options.window] - f < options.tolerance * values[n - 1 - options.window])
+    const std::size_t nv = values.size();
+    if (nv > std::size_t(options.window) &&
+        values[nv - 1 - options.window] - f < options.tolerance * values[nv - 1 - options.window])
       break;
   }
   obj.to_uv(x, uv);
