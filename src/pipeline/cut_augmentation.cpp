@@ -1,11 +1,13 @@
 #include "pipeline/cut_augmentation.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 
 #include "cut/augment_cut.h"
 #include "cut/cut_open.h"
 #include "mesh/errors.h"
+#include "param/sliding_boundary.h"
 
 namespace hcut {
 namespace {
@@ -16,12 +18,41 @@ struct Opened {
   ParamResult param;
 };
 
-Opened open_and_parameterize(const Mesh& mesh, const CutGraph& cut, const ParamOptions& param,
-                             const Progress& progress) {
+// The scoring map's options: the optimized boundary's descent cut short (see the header).
+SlidingBoundaryOptions scoring_options(const CutAugmentationOptions& options) {
+  SlidingBoundaryOptions so;
+  so.shape = options.param.boundary_map.shape;
+  so.eta = options.param.eta;
+  so.max_iterations = options.param.max_iterations;
+  so.solver = options.param.solver;
+  so.descent_iterations = std::min(options.scoring_descent_iterations, so.descent_iterations);
+  so.polish_sweeps = std::min(options.scoring_polish_sweeps, so.polish_sweeps);
+  return so;
+}
+
+// Whether the scoring map is the full map of options.param (the arc boundary, or a descent not
+// cut short).
+bool scores_in_full(const CutAugmentationOptions& options) {
+  const SlidingBoundaryOptions full, scoring = scoring_options(options);
+  return options.param.boundary != BoundaryPlacement::Optimized ||
+         (scoring.descent_iterations == full.descent_iterations && scoring.polish_sweeps == full.polish_sweeps);
+}
+
+ParamResult parameterize_in_full(const DiskMesh& disk, const CutAugmentationOptions& options,
+                                 const Progress& progress) {
+  return parameterize_stretch_minimizing(disk.mesh, disk.boundary_loop, disk.input_vertex, options.param, progress);
+}
+
+Opened open_and_score(const Mesh& mesh, const CutGraph& cut, const CutAugmentationOptions& options,
+                      const Progress& progress) {
   Opened o;
   o.disk = cut_open(mesh, cut);  // runs the disk check, throws AlgorithmError if not a disk
   o.check = o.disk.check;
-  o.param = parameterize_stretch_minimizing(o.disk.mesh, o.disk.boundary_loop, o.disk.input_vertex, param, progress);
+  if (scores_in_full(options))
+    o.param = parameterize_in_full(o.disk, options, progress);
+  else
+    o.param = parameterize_sliding_boundary(o.disk.mesh, o.disk.boundary_loop, o.disk.input_vertex,
+                                            scoring_options(options), progress);
   return o;
 }
 
@@ -50,9 +81,11 @@ std::vector<int> worst_interior_vertices(const DiskMesh& disk, const std::vector
 CutAugmentationResult augment_cut_until_stretch_stops_falling(const Mesh& mesh, const CutGraph& cut,
                                                               const CutAugmentationOptions& options,
                                                               const Progress& progress) {
+  if (options.scoring_descent_iterations < 0 || options.scoring_polish_sweeps < 0)
+    throw std::invalid_argument("cut augmentation: the scoring iterations must be >= 0");
   CutAugmentationResult r;
   r.cut = cut;
-  Opened best = open_and_parameterize(mesh, cut, options.param, progress);
+  Opened best = open_and_score(mesh, cut, options, progress);
   r.l2_per_step.push_back(best.param.stretch.l2);
   for (int step = 0; step < options.max_steps; ++step) {
     if (best.param.stretch.flipped > 0) break;
@@ -62,7 +95,7 @@ CutAugmentationResult augment_cut_until_stretch_stops_falling(const Mesh& mesh, 
       AugmentCutOptions ao;
       ao.vertex = best.disk.input_vertex[worst];  // interior disk vertices are mesh vertices off the cut
       CutGraph next = augment_cut(mesh, r.cut, ao).cut;
-      Opened tried = open_and_parameterize(mesh, next, options.param, progress);
+      Opened tried = open_and_score(mesh, next, options, progress);
       r.l2_tried.push_back(tried.param.stretch.l2);
       if (!(tried.param.stretch.l2 < best.param.stretch.l2)) continue;
       r.l2_per_step.push_back(tried.param.stretch.l2);
@@ -78,6 +111,10 @@ CutAugmentationResult augment_cut_until_stretch_stops_falling(const Mesh& mesh, 
   r.disk = std::move(best.disk);
   r.disk_check = best.check;
   r.param = std::move(best.param);
+  if (!scores_in_full(options)) {
+    ParamResult full = parameterize_in_full(r.disk, options, progress);
+    if (full.stretch.l2 <= r.param.stretch.l2) r.param = std::move(full);
+  }
   return r;
 }
 

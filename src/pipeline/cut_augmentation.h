@@ -6,8 +6,14 @@
 // at the first step where none lowers L2, or at max_steps. Every cut tried is opened and verified as a disk
 // (cut_open's check) before it is parameterized.
 //
+// Each cut is scored on the map of `param`, except that with the optimized boundary the scoring
+// map's descent is cut short (scoring_descent_iterations, scoring_polish_sweeps; the arc
+// boundary's map scores itself), since the descent is most of the time of every try. The kept cut
+// is then parameterized in full; of that map and its scoring map, the one of lower L2 is kept.
+//
 // Preconditions and errors: those of cut_open() and parameterize_stretch_minimizing(); the cut
-// must open the mesh into a disk (AlgorithmError otherwise). Cancellation throws hcut::Cancelled.
+// must open the mesh into a disk (AlgorithmError otherwise); std::invalid_argument for negative
+// scoring iterations. Cancellation throws hcut::Cancelled.
 #pragma once
 
 #include <vector>
@@ -22,20 +28,24 @@
 namespace hcut {
 
 struct CutAugmentationOptions {
-  ParamOptions param;      // the parameterization that measures each step (its shape and boundary)
+  ParamOptions param;      // the parameterization of the kept cut, and of each step (its shape and boundary)
   int max_steps = 12;      // paths added at most
   int tries_per_step = 3;  // candidate vertices tried per step before stopping
+  // Optimized boundary: the scoring maps' L-BFGS iterations and polish sweeps at most
+  // (SlidingBoundaryOptions' descent_iterations and polish_sweeps).
+  int scoring_descent_iterations = 200;
+  int scoring_polish_sweeps = 10;
 };
 
 struct CutAugmentationResult {
   CutGraph cut;   // the kept cut (the input cut when no step lowered L2)
   DiskMesh disk;  // that cut opened
   DiskCheck disk_check;
-  ParamResult param;                // its parameterization
+  ParamResult param;                // its parameterization (the full one, or its scoring map if lower)
   int steps = 0;                    // paths kept
-  std::vector<double> l2_per_step;  // L2 of the input cut's map, then after each kept step
-                                    // (steps + 1 values, falling; the last is param's)
-  std::vector<double> l2_tried;     // L2 of every augmented cut tried, kept or not, in order
+  std::vector<double> l2_per_step;  // L2 of the input cut's scoring map, then after each kept step
+                                    // (steps + 1 values, falling; param's L2 is at most the last)
+  std::vector<double> l2_tried;     // scoring L2 of every augmented cut tried, kept or not, in order
   std::vector<int> added_vertices;  // the vertex each kept path reaches (mesh indices)
 };
 

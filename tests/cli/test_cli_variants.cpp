@@ -70,9 +70,10 @@ TEST(CliVariants, AugmentedCutWithOptimizedBoundaryIsAFlipFreeSquareWhoseL2AnInd
   ASSERT_EQ(per_step.size(), static_cast<std::size_t>(steps + 1));
   for (int s = 1; s <= steps; ++s) EXPECT_LT(per_step[s].number(), per_step[s - 1].number());
   EXPECT_GE(a["tries"].integer(), steps);
-  // each step is measured on the requested map: the last one is the reported map, with either boundary
+  // each step is measured on the requested map (the optimized one with its descent cut short, the
+  // kept cut then mapped in full: at most the last step's L2; the arc one: the reported map)
   EXPECT_EQ(a["measured_with"].str, "optimized");
-  EXPECT_EQ(per_step.back().number(), l2);
+  EXPECT_LE(l2, per_step.back().number());
   const auto arc = run_json("cut " + kEight + " --source 0 --method crossing --param square --augment --json");
   EXPECT_EQ(arc["augment"]["measured_with"].str, "arc");
   const auto& arc_steps = arc["augment"]["l2_per_step"].arr;

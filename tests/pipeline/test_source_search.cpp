@@ -7,6 +7,7 @@
 
 #include "cut/cut_open.h"
 #include "mesh/shapes.h"
+#include "param/sliding_boundary.h"
 #include "pipeline/cut_augmentation.h"
 #include "pipeline/source_search.h"
 
@@ -72,17 +73,26 @@ TEST(CutAugmentation, KeepsOnlyPathsThatLowerTheStretchAndEveryCutIsADisk) {
   PipelineOptions plain = po;
   plain.augment = false;
   EXPECT_EQ(run_pipeline(t, plain).crossing->square->stretch.l2, m.augment_l2[0]);
-  // with the optimized boundary: the steps are measured on its maps (the last one is the map kept,
-  // each lowers it, the first is the optimized map of the cut without augmentation), a lower L2
+  // with the optimized boundary: the steps are scored on its maps with the descent cut short (the
+  // first is that map of the cut without augmentation), each lowers it; the kept cut is then mapped
+  // in full, at most the last step's L2, a lower L2 than the arc boundary's
   PipelineOptions optimized = po;
   optimized.boundary = BoundaryPlacement::Optimized;
   const PipelineResult ro = run_pipeline(t, optimized);
   const MethodResult& mo = *ro.crossing;
   ASSERT_EQ(mo.augment_l2.size(), static_cast<std::size_t>(mo.augment_steps + 1));
   for (int s = 1; s <= mo.augment_steps; ++s) EXPECT_LT(mo.augment_l2[s], mo.augment_l2[s - 1]);
-  EXPECT_EQ(mo.square->stretch.l2, mo.augment_l2.back());
+  EXPECT_LE(mo.square->stretch.l2, mo.augment_l2.back());
   optimized.augment = false;
-  EXPECT_EQ(run_pipeline(t, optimized).crossing->square->stretch.l2, mo.augment_l2[0]);
+  const PipelineResult unaugmented = run_pipeline(t, optimized);
+  const DiskMesh& plain_disk = unaugmented.crossing->disk;
+  const CutAugmentationOptions defaults;
+  SlidingBoundaryOptions scoring;
+  scoring.descent_iterations = defaults.scoring_descent_iterations;
+  scoring.polish_sweeps = defaults.scoring_polish_sweeps;
+  EXPECT_EQ(parameterize_sliding_boundary(plain_disk.mesh, plain_disk.boundary_loop, plain_disk.input_vertex, scoring)
+                .stretch.l2,
+            mo.augment_l2[0]);
   EXPECT_LT(mo.square->stretch.l2, m.square->stretch.l2);
   EXPECT_EQ(mo.square->stretch.flipped, 0);
   EXPECT_TRUE(check_disk(mo.disk.mesh).is_disk());
@@ -90,6 +100,38 @@ TEST(CutAugmentation, KeepsOnlyPathsThatLowerTheStretchAndEveryCutIsADisk) {
   plain.augment = true;
   plain.param_square = false;
   EXPECT_THROW(run_pipeline(t, plain), std::invalid_argument);
+}
+
+// Scoring maps without any descent differ from the full maps: the steps are measured on them, and
+// the kept cut gets its full map (the lower of the two).
+TEST(CutAugmentation, ScoresOnTheCutShortMapAndMapsTheKeptCutInFull) {
+  const Mesh t = torus();
+  PipelineOptions po;
+  po.param_square = true;
+  const PipelineResult unaugmented = run_pipeline(t, po);
+  const MethodResult& plain = *unaugmented.crossing;
+  CutAugmentationOptions ao;
+  ao.param.boundary = BoundaryPlacement::Optimized;
+  ao.max_steps = 3;
+  ao.scoring_descent_iterations = 0;
+  ao.scoring_polish_sweeps = 0;
+  const CutAugmentationResult a = augment_cut_until_stretch_stops_falling(t, plain.cut, ao);
+  SlidingBoundaryOptions none;
+  none.descent_iterations = 0;
+  none.polish_sweeps = 0;
+  const ParamResult reweighted_only =
+      parameterize_sliding_boundary(plain.disk.mesh, plain.disk.boundary_loop, plain.disk.input_vertex, none);
+  EXPECT_EQ(a.l2_per_step[0], reweighted_only.stretch.l2);
+  ASSERT_EQ(a.l2_per_step.size(), static_cast<std::size_t>(a.steps + 1));
+  const ParamResult full =
+      parameterize_stretch_minimizing(a.disk.mesh, a.disk.boundary_loop, a.disk.input_vertex, ao.param);
+  EXPECT_EQ(a.param.stretch.l2, std::min(full.stretch.l2, a.l2_per_step.back()));
+  EXPECT_LT(a.param.stretch.l2, a.l2_per_step.back()) << "the full descent lowers the scoring map's L2";
+  EXPECT_GT(a.param.descent_iterations, 0);
+  EXPECT_EQ(a.param.stretch.flipped, 0);
+  EXPECT_TRUE(check_disk(a.disk.mesh).is_disk());
+  ao.scoring_polish_sweeps = -1;
+  EXPECT_THROW(augment_cut_until_stretch_stops_falling(t, plain.cut, ao), std::invalid_argument);
 }
 
 }  // namespace
