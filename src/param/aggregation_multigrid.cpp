@@ -77,68 +77,72 @@ std::vector<int> diagonal_slots(const RowMatrix& A) {
   return slot;
 }
 
-// One forward Gauss-Seidel sweep on A x = b from x = 0 (both columns), then the residual
-// b - A x. From zero, row i only sees the new values of the rows before it, and afterwards its
-// residual is what the rows after it contribute: each row is read once for each half. Eigen's
+// One forward Gauss-Seidel sweep on A x = b from x = 0 (columns [First, First + Count)), then the
+// residual b - A x. From zero, row i only sees the new values of the rows before it, and afterwards
+// its residual is what the rows after it contribute: each row is read once for each half. Eigen's
 // compressed rows are sorted by column, so each half is a contiguous range; diagonal[i] is row i's
 // diagonal slot.
-template <class Matrix, class B, class X, class R>
+template <int First, int Count, class Matrix, class B, class X, class R>
 void forward_sweep_from_zero(const Matrix& A, const std::vector<int>& diagonal, const B& b, X& x, R& residual) {
   const int n = static_cast<int>(A.rows());
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
   const auto* value = A.valuePtr();
-  const auto *b0 = b.col(0).data(), *b1 = b.col(1).data();
-  auto *x0 = x.col(0).data(), *x1 = x.col(1).data();
-  auto *r0 = residual.col(0).data(), *r1 = residual.col(1).data();
   using XS = typename X::Scalar;
   using RS = typename R::Scalar;
+  const typename B::Scalar* bc[Count];
+  XS* xc[Count];
+  RS* rc[Count];
+  for (int c = 0; c < Count; ++c)
+    bc[c] = b.col(First + c).data(), xc[c] = x.col(First + c).data(), rc[c] = residual.col(First + c).data();
   for (int i = 0; i < n; ++i) {
-    double s0 = b0[i], s1 = b1[i];
+    double s[Count];
+    for (int c = 0; c < Count; ++c) s[c] = bc[c][i];
     const int d = diagonal[i];
     for (int k = outer[i]; k < d; ++k) {
       const double a = value[k];
-      s0 -= a * x0[inner[k]];
-      s1 -= a * x1[inner[k]];
+      for (int c = 0; c < Count; ++c) s[c] -= a * xc[c][inner[k]];
     }
     const double inv = 1 / static_cast<double>(value[d]);
-    x0[i] = static_cast<XS>(s0 * inv);
-    x1[i] = static_cast<XS>(s1 * inv);
+    for (int c = 0; c < Count; ++c) xc[c][i] = static_cast<XS>(s[c] * inv);
   }
   for (int i = 0; i < n; ++i) {
-    double s0 = 0, s1 = 0;
+    double s[Count] = {};
     for (int k = diagonal[i] + 1; k < outer[i + 1]; ++k) {
       const double a = value[k];
-      s0 -= a * x0[inner[k]];
-      s1 -= a * x1[inner[k]];
+      for (int c = 0; c < Count; ++c) s[c] -= a * xc[c][inner[k]];
     }
-    r0[i] = static_cast<RS>(s0);
-    r1[i] = static_cast<RS>(s1);
+    for (int c = 0; c < Count; ++c) rc[c][i] = static_cast<RS>(s[c]);
   }
 }
 
-// One backward Gauss-Seidel sweep on A x = b (both columns).
-template <class Matrix, class B, class X>
+// One backward Gauss-Seidel sweep on A x = b (columns [First, First + Count)); each row's entries
+// left and right of its diagonal are two contiguous ranges (in column order, as one loop would
+// take them).
+template <int First, int Count, class Matrix, class B, class X>
 void backward_sweep(const Matrix& A, const std::vector<int>& diagonal, const B& b, X& x) {
   const int n = static_cast<int>(A.rows());
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
   const auto* value = A.valuePtr();
-  const auto *b0 = b.col(0).data(), *b1 = b.col(1).data();
-  auto *x0 = x.col(0).data(), *x1 = x.col(1).data();
   using XS = typename X::Scalar;
+  const typename B::Scalar* bc[Count];
+  XS* xc[Count];
+  for (int c = 0; c < Count; ++c) bc[c] = b.col(First + c).data(), xc[c] = x.col(First + c).data();
   for (int i = n - 1; i >= 0; --i) {
-    double s0 = b0[i], s1 = b1[i];
+    double s[Count];
+    for (int c = 0; c < Count; ++c) s[c] = bc[c][i];
     const int d = diagonal[i];
-    for (int k = outer[i]; k < outer[i + 1]; ++k) {
-      if (k == d) continue;
+    for (int k = outer[i]; k < d; ++k) {
       const double a = value[k];
-      s0 -= a * x0[inner[k]];
-      s1 -= a * x1[inner[k]];
+      for (int c = 0; c < Count; ++c) s[c] -= a * xc[c][inner[k]];
+    }
+    for (int k = d + 1; k < outer[i + 1]; ++k) {
+      const double a = value[k];
+      for (int c = 0; c < Count; ++c) s[c] -= a * xc[c][inner[k]];
     }
     const double inv = 1 / static_cast<double>(value[d]);
-    x0[i] = static_cast<XS>(s0 * inv);
-    x1[i] = static_cast<XS>(s1 * inv);
+    for (int c = 0; c < Count; ++c) xc[c][i] = static_cast<XS>(s[c] * inv);
   }
 }
 
@@ -147,6 +151,7 @@ void backward_sweep(const Matrix& A, const std::vector<int>& diagonal, const B& 
 template <class Scalar>
 void BasicAggregationMultigrid<Scalar>::setup(const RowMatrix& A0, const Options& options) {
   levels_.clear();
+  threaded_rows_ = options.threaded_rows;
   RowMatrix A = A0;
   A.makeCompressed();
   while (A.rows() > options.coarsest_size) {
@@ -240,11 +245,20 @@ void BasicAggregationMultigrid<Scalar>::cycle(int l, const B& b, X& x) const {
   Workspace& w = work_[l];
   w.residual.resize(n, 2);
   x.resize(n, 2);
-  forward_sweep_from_zero(level.A, level.diagonal, b, x, w.residual);
-  detail::multiply_two_columns(level.R, w.residual, w.coarse_b);
+  const long threaded = threaded_rows_;
+  detail::for_columns(
+      n,
+      [&](auto first, auto count) {
+        forward_sweep_from_zero<first(), count()>(level.A, level.diagonal, b, x, w.residual);
+      },
+      threaded);
+  // R has the coarse level's rows but reads this level's columns: split as this level is.
+  detail::multiply_two_columns(level.R, w.residual, w.coarse_b, n >= threaded ? 0 : level.R.rows() + 1);
   cycle(l + 1, w.coarse_b, w.coarse_x);
-  detail::add_product_two_columns(level.P, w.coarse_x, x);
-  backward_sweep(level.A, level.diagonal, b, x);
+  detail::add_product_two_columns(level.P, w.coarse_x, x, threaded);
+  detail::for_columns(
+      n, [&](auto first, auto count) { backward_sweep<first(), count()>(level.A, level.diagonal, b, x); },
+      threaded);
 }
 
 template <class Scalar>

@@ -11,7 +11,8 @@
 //    restriction R = P^T; coarse matrix R A P; until at most `coarsest_size` unknowns remain (or
 //    an aggregation step stops shrinking the system), which are solved by sparse LU (in double).
 // Cycle: one forward Gauss-Seidel sweep, the coarse correction, one backward sweep: a fixed
-// linear operator, as Krylov methods need. Each pass over a matrix serves both columns.
+// linear operator, as Krylov methods need. Each pass over a matrix serves both columns (on large
+// levels, each column on its own thread).
 //
 // The fine level's values can be replaced (set_fine_values: the stretch reweighting keeps the
 // pattern and changes the values a little): the hierarchy built from the first values still
@@ -27,11 +28,16 @@
 #include <Eigen/SparseLU>
 #include <vector>
 
+#include "param/detail/two_column_kernels.h"
+
 namespace hcut {
 
 struct AggregationMultigridOptions {
   double strength_threshold = 0.08;  // theta
   int coarsest_size = 800;
+  // Levels with at least this many rows run each pass's two columns on two threads (the same
+  // results: detail/two_column_kernels.h).
+  long threaded_rows = detail::kThreadedColumnRows;
 };
 
 template <class Scalar>
@@ -72,6 +78,7 @@ class BasicAggregationMultigrid {
   void solve_coarsest(const B& b, X& x) const;
 
   std::vector<Level> levels_;
+  long threaded_rows_ = 0;
   mutable std::vector<Workspace> work_;  // per level, reused by every cycle
   Eigen::Index coarsest_rows_ = 0;
   Eigen::SparseMatrix<double> coarsest_;

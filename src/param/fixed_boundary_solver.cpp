@@ -37,6 +37,7 @@ struct FixedBoundarySolver::Impl {
   AggregationMultigrid multigrid;                       // one of the two, as options.multigrid_single_precision says
   SinglePrecisionAggregationMultigrid multigrid_single;
   bool multigrid_ready = false;
+  TwoColumnBicgstabWorkspace bicgstab_vectors;  // Multigrid: kept from one solve to the next
   FixedBoundarySolverOptions options;  // backend resolved (never Auto)
   bool auto_backend = false;
   std::vector<int> fixed_vertices;  // kept for the Auto fallback
@@ -119,6 +120,7 @@ std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(const Ei
       if (!multigrid_ready) {
         AggregationMultigridOptions mo;
         mo.coarsest_size = options.multigrid_coarsest_size;
+        mo.threaded_rows = options.multigrid_threaded_rows;
         single ? multigrid_single.setup(A_rows, mo) : multigrid.setup(A_rows, mo);
         multigrid_ready = true;
       } else {
@@ -127,6 +129,7 @@ std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(const Ei
       Eigen::MatrixX2d x = warm_start();
       TwoColumnBicgstabOptions o;
       o.tolerance = options.tolerance;
+      o.threaded_rows = options.multigrid_threaded_rows;
       o.max_iterations =
           auto_backend ? std::min(options.max_iterations, options.auto_multigrid_iterations) : options.max_iterations;
       const TwoColumnBicgstabResult r = two_column_bicgstab(
@@ -134,7 +137,7 @@ std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(const Ei
           [&](const Eigen::MatrixX2d& b, Eigen::MatrixX2d& z) {
             single ? multigrid_single.apply(b, z) : multigrid.apply(b, z);
           },
-          o);
+          o, &bicgstab_vectors);
       last_iterations = r.iterations;
       if (!r.converged && auto_backend) return std::nullopt;
       if (!r.converged)

@@ -21,6 +21,7 @@
 // Vertices with no face are not part of the system; they are placed at the boundary's centroid.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -57,6 +58,10 @@ struct FixedBoundarySolverOptions {
   // Multigrid: levels with more unknowns than this are coarsened further, the last one is solved
   // by LU (AggregationMultigridOptions::coarsest_size).
   int multigrid_coarsest_size = 800;
+  // Multigrid: systems (and hierarchy levels) with at least this many unknowns run each pass over
+  // a matrix with the u and v columns on two threads; the same map either way, bit for bit. Off by
+  // default: it only pays when a second core is idle (docs/performance.md).
+  long multigrid_threaded_rows = std::numeric_limits<long>::max();
 };
 
 // Whether this build has the UMFPACK backend.

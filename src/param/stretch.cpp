@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "param/detail/face_stretch.h"
+
 namespace hcut {
 
 TriangleStretch triangle_stretch(const Vec3& q1, const Vec3& q2, const Vec3& q3, const Vec2& p1, const Vec2& p2,
@@ -31,27 +33,44 @@ TriangleStretch triangle_stretch(const Vec3& q1, const Vec3& q2, const Vec3& q3,
   return r;
 }
 
-StretchMetrics compute_stretch(const Mesh& disk, const std::vector<Vec2>& uv) {
+namespace detail {
+
+void face_stretches(const Mesh& disk, const std::vector<Vec2>& uv, const char* caller,
+                    std::vector<TriangleStretch>& tri) {
   if (uv.size() != disk.n_vertices())
-    throw std::invalid_argument("compute_stretch: " + std::to_string(uv.size()) + " UVs for " +
+    throw std::invalid_argument(std::string(caller) + ": " + std::to_string(uv.size()) + " UVs for " +
                                 std::to_string(disk.n_vertices()) + " vertices");
-  const size_t nf = disk.n_faces();
-  std::vector<TriangleStretch> tri(nf);
-  double sum_a2 = 0, sum_a3 = 0, sum_l2a3 = 0, max_linf = 0;
-  StretchMetrics m;
+  tri.resize(disk.n_faces());
   for (auto f : disk.faces()) {
     int k = 0;
     Vec3 q[3];
     Vec2 p[3];
     for (auto v : disk.fv_range(f)) {
-      if (k == 3) break;
+      if (k == 3) {
+        k = 4;
+        break;
+      }
       q[k] = disk.point(v);
       p[k] = uv[v.idx()];
       ++k;
     }
-    if (k != 3 || disk.valence(f) != 3)
-      throw std::invalid_argument("compute_stretch: face " + std::to_string(f.idx()) + " is not a triangle");
-    const TriangleStretch& t = tri[f.idx()] = triangle_stretch(q[0], q[1], q[2], p[0], p[1], p[2]);
+    if (k != 3)
+      throw std::invalid_argument(std::string(caller) + ": face " + std::to_string(f.idx()) + " is not a triangle");
+    tri[f.idx()] = triangle_stretch(q[0], q[1], q[2], p[0], p[1], p[2]);
+  }
+}
+
+std::vector<TriangleStretch> face_stretches(const Mesh& disk, const std::vector<Vec2>& uv, const char* caller) {
+  std::vector<TriangleStretch> tri;
+  face_stretches(disk, uv, caller, tri);
+  return tri;
+}
+
+StretchMetrics stretch_metrics(const std::vector<TriangleStretch>& tri, bool per_face) {
+  const size_t nf = tri.size();
+  double sum_a2 = 0, sum_a3 = 0, sum_l2a3 = 0, max_linf = 0;
+  StretchMetrics m;
+  for (const TriangleStretch& t : tri) {
     sum_a2 += std::abs(t.area2d);
     if (t.flipped) ++m.flipped;
     if (t.flipped || t.degenerate3d) continue;
@@ -60,9 +79,9 @@ StretchMetrics compute_stretch(const Mesh& disk, const std::vector<Vec2>& uv) {
     max_linf = std::max(max_linf, t.linf);
   }
   const double scale = sum_a3 > 0 ? std::sqrt(sum_a2 / sum_a3) : 1.0;
-  m.face_l2.resize(nf);
-  m.face_linf.resize(nf);
-  for (size_t i = 0; i < nf; ++i) {
+  m.face_l2.resize(per_face ? nf : 0);
+  m.face_linf.resize(per_face ? nf : 0);
+  for (size_t i = 0; i < m.face_l2.size(); ++i) {
     m.face_l2[i] = tri[i].l2 * scale;
     m.face_linf[i] = tri[i].linf * scale;
   }
@@ -73,6 +92,12 @@ StretchMetrics compute_stretch(const Mesh& disk, const std::vector<Vec2>& uv) {
     m.linf = max_linf * scale;
   }
   return m;
+}
+
+}  // namespace detail
+
+StretchMetrics compute_stretch(const Mesh& disk, const std::vector<Vec2>& uv) {
+  return detail::stretch_metrics(detail::face_stretches(disk, uv, "compute_stretch"));
 }
 
 }  // namespace hcut

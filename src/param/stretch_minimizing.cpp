@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "param/detail/face_stretch.h"
 #include "param/detail/stretch_reweighting.h"
 #include "param/fixed_boundary_solver.h"
 #include "param/mean_value_weights.h"
@@ -17,27 +18,20 @@ namespace {
 constexpr double kMaxVertexStretch = 1e12;
 }  // namespace
 
-std::vector<double> vertex_stretch(const Mesh& disk, const std::vector<Vec2>& uv) {
+namespace detail {
+
+std::vector<double> vertex_stretch_of(const Mesh& disk, const std::vector<TriangleStretch>& faces) {
   const size_t nv = disk.n_vertices();
-  if (uv.size() != nv) throw std::invalid_argument("vertex_stretch: one UV per vertex expected");
   std::vector<double> num(nv, 0.0), den(nv, 0.0);
   double sum_a2 = 0, sum_a3 = 0;
   for (auto f : disk.faces()) {
-    int idx[3], k = 0;
-    for (auto v : disk.fv_range(f)) {
-      if (k == 3) throw std::invalid_argument("vertex_stretch: face is not a triangle");
-      idx[k++] = v.idx();
-    }
-    if (k != 3) throw std::invalid_argument("vertex_stretch: face is not a triangle");
-    const auto& M = disk;
-    const TriangleStretch t = triangle_stretch(M.point(M.vertex_handle(idx[0])), M.point(M.vertex_handle(idx[1])),
-                                               M.point(M.vertex_handle(idx[2])), uv[idx[0]], uv[idx[1]], uv[idx[2]]);
+    const TriangleStretch& t = faces[f.idx()];
     sum_a2 += std::abs(t.area2d);
     if (t.degenerate3d || t.flipped) continue;
     sum_a3 += t.area3d;
-    for (int i : idx) {
-      num[i] += t.l2 * t.l2 * t.area3d;
-      den[i] += t.area3d;
+    for (auto v : disk.fv_range(f)) {
+      num[v.idx()] += t.l2 * t.l2 * t.area3d;
+      den[v.idx()] += t.area3d;
     }
   }
   // Normalized like the mesh value, so that 1 (the value of a vertex without usable faces) is
@@ -52,6 +46,12 @@ std::vector<double> vertex_stretch(const Mesh& disk, const std::vector<Vec2>& uv
     sigma[v] = std::isnan(s) ? kMaxVertexStretch : std::clamp(s, 1e-12, kMaxVertexStretch);
   }
   return sigma;
+}
+
+}  // namespace detail
+
+std::vector<double> vertex_stretch(const Mesh& disk, const std::vector<Vec2>& uv) {
+  return detail::vertex_stretch_of(disk, detail::face_stretches(disk, uv, "vertex_stretch"));
 }
 
 namespace detail {
@@ -71,21 +71,32 @@ void reweight_by_stretch(const Mesh& disk, const std::vector<double>& sigma, dou
 }
 
 void run_stretch_reweighting(const Mesh& disk, FixedBoundarySolver& solver, std::vector<double>& w, double eta,
-                             int max_iterations, const Progress& progress, ParamResult& best) {
-  std::vector<Vec2> uv = best.uv;
+                             int max_iterations, const Progress& progress, ParamResult& best,
+                             std::vector<TriangleStretch> faces) {
+  if (max_iterations <= 0) return;
+  // faces: of the kept map; latest: of the last solve's (their buffers swap when it is kept). The
+  // per-face values of best.stretch are filled in once, for the map finally kept.
+  if (faces.empty()) faces = face_stretches(disk, best.uv, "stretch minimizing");
+  std::vector<TriangleStretch> latest;
+  std::vector<Vec2> uv;
+  bool improved = false;
   for (int it = 1; it <= max_iterations; ++it) {
     progress.poll();
     progress.report("param", static_cast<double>(it) / (max_iterations + 1));
-    reweight_by_stretch(disk, vertex_stretch(disk, uv), eta, w);
+    reweight_by_stretch(disk, vertex_stretch_of(disk, faces), eta, w);
     uv = solver.solve(w);
-    StretchMetrics m = compute_stretch(disk, uv);
+    face_stretches(disk, uv, "stretch minimizing", latest);
+    StretchMetrics m = stretch_metrics(latest, false);
     best.iterations = it;
     best.l2_history.push_back(m.l2);
     if (!(m.l2 < best.stretch.l2)) break;  // rose (or stalled, or flipped): keep the best
-    best.uv = uv;
+    best.uv.swap(uv);
     best.stretch = std::move(m);
+    faces.swap(latest);
     best.best_iteration = it;
+    improved = true;
   }
+  if (improved) best.stretch = stretch_metrics(faces);
 }
 
 }  // namespace detail
@@ -115,12 +126,14 @@ ParamResult parameterize_stretch_minimizing(const Mesh& disk, const std::vector<
   best.corners = map.corners;
   best.bulged_chords = map.bulged_chords;
   best.uv = solver.solve(w);
-  best.stretch = compute_stretch(disk, best.uv);
+  std::vector<TriangleStretch> faces = detail::face_stretches(disk, best.uv, "stretch minimizing");
+  best.stretch = detail::stretch_metrics(faces);
   best.l2_history.push_back(best.stretch.l2);
 
   if (best.stretch.flipped > 0) return best;  // only without bulging: an invalid start stays as is
 
-  detail::run_stretch_reweighting(disk, solver, w, options.eta, options.max_iterations, progress, best);
+  detail::run_stretch_reweighting(disk, solver, w, options.eta, options.max_iterations, progress, best,
+                                  std::move(faces));
   progress.report("param", 1.0);
   return best;
 }

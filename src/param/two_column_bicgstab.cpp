@@ -11,11 +11,17 @@ namespace hcut {
 TwoColumnBicgstabResult two_column_bicgstab(
     const Eigen::SparseMatrix<double, Eigen::RowMajor>& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x,
     const std::function<void(const Eigen::MatrixX2d&, Eigen::MatrixX2d&)>& precondition,
-    const TwoColumnBicgstabOptions& options) {
+    const TwoColumnBicgstabOptions& options, TwoColumnBicgstabWorkspace* workspace) {
   const Eigen::Index n = b.rows();
   TwoColumnBicgstabResult result;
-  Eigen::MatrixX2d r = b - A * x;
-  Eigen::MatrixX2d shadow = r, p = Eigen::MatrixX2d::Zero(n, 2), v = p, y(n, 2), s(n, 2), z(n, 2), t(n, 2);
+  TwoColumnBicgstabWorkspace own;
+  TwoColumnBicgstabWorkspace& w = workspace ? *workspace : own;
+  Eigen::MatrixX2d &r = w.r, &shadow = w.shadow, &p = w.p, &v = w.v, &y = w.y, &s = w.s, &z = w.z, &t = w.t;
+  r = b - A * x;
+  shadow = r;
+  p.setZero(n, 2);
+  v.setZero(n, 2);
+  s.resize(n, 2);
   double rho[2] = {1, 1}, alpha[2] = {1, 1}, omega[2] = {1, 1}, bound[2], residual[2];
   bool done[2], restart[2] = {false, false};
   const double eps = std::numeric_limits<double>::epsilon();
@@ -55,7 +61,7 @@ TwoColumnBicgstabResult two_column_bicgstab(
       p.col(c) = r.col(c) + beta * (p.col(c) - omega[c] * v.col(c));
     }
     precondition(p, y);
-    detail::multiply_two_columns(A, y, v);
+    detail::multiply_two_columns(A, y, v, options.threaded_rows);
     for (int c = 0; c < 2; ++c) {
       if (done[c]) {
         s.col(c).setZero();
@@ -83,7 +89,7 @@ TwoColumnBicgstabResult two_column_bicgstab(
       continue;
     }
     precondition(s, z);
-    detail::multiply_two_columns(A, z, t);
+    detail::multiply_two_columns(A, z, t, options.threaded_rows);
     for (int c = 0; c < 2; ++c) {
       if (done[c]) continue;
       const double tt = t.col(c).squaredNorm();

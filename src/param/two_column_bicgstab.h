@@ -10,11 +10,16 @@
 #include <Eigen/Sparse>
 #include <functional>
 
+#include "param/detail/two_column_kernels.h"
+
 namespace hcut {
 
 struct TwoColumnBicgstabOptions {
   double tolerance = 1e-14;  // stop a column when |b - A x| <= tolerance |b|
   int max_iterations = 2000;
+  // From this many rows the matrix products run their two columns on two threads (the same
+  // results: detail/two_column_kernels.h).
+  long threaded_rows = detail::kThreadedColumnRows;
 };
 
 struct TwoColumnBicgstabResult {
@@ -23,11 +28,17 @@ struct TwoColumnBicgstabResult {
   bool converged = false;
 };
 
+// The iteration's vectors, kept by a caller that solves many systems of one size (the stretch
+// reweighting): large fresh vectors cost a page fault per 4 KB at every solve.
+struct TwoColumnBicgstabWorkspace {
+  Eigen::MatrixX2d r, shadow, p, v, y, s, z, t;
+};
+
 // Solves A x = b (x holds the start on entry, the solution on exit). `precondition(r, z)` sets
-// z ~ A^{-1} r (a fixed linear operator).
+// z ~ A^{-1} r (a fixed linear operator). `workspace`: the vectors to reuse (nullptr: its own).
 TwoColumnBicgstabResult two_column_bicgstab(
     const Eigen::SparseMatrix<double, Eigen::RowMajor>& A, const Eigen::MatrixX2d& b, Eigen::MatrixX2d& x,
     const std::function<void(const Eigen::MatrixX2d&, Eigen::MatrixX2d&)>& precondition,
-    const TwoColumnBicgstabOptions& options = {});
+    const TwoColumnBicgstabOptions& options = {}, TwoColumnBicgstabWorkspace* workspace = nullptr);
 
 }  // namespace hcut

@@ -1,6 +1,10 @@
-// bench_param [REPEATS] | --solvers [REPEATS [GRID_N]] | --square-map REPEATS [float]: parameterization time per face and iterations on mushroom.off (shared
-// models) and generated ~100K-face disks, for both boundaries; the ratio of the whole
-// stretch-minimizing solve to one mean-value solve (its floor); and where the time goes.
+// bench_param [REPEATS] | --solvers [REPEATS [GRID_N]] | --square-map REPEATS [float] |
+//             --disk PREFIX [REPEATS [THREADED_ROWS]]
+// Parameterization time per face and iterations on mushroom.off (shared models) and generated
+// ~100K-face disks, for both boundaries; the ratio of the whole stretch-minimizing solve to one
+// mean-value solve (its floor); and where the time goes. --disk: the default square map on a disk
+// that `bench_scale --save-disk PREFIX` wrote, with its steps timed one by one (THREADED_ROWS:
+// FixedBoundarySolverOptions::multigrid_threaded_rows, default off).
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <algorithm>
 #include <chrono>
@@ -8,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <string>
 
@@ -17,6 +22,7 @@
 #include "param/mean_value_parameterization.h"
 #include "param/mean_value_weights.h"
 #include "param/stretch.h"
+#include "param/detail/stretch_reweighting.h"
 #include "param/stretch_minimizing.h"
 
 using namespace hcut;
@@ -24,8 +30,8 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-// Wall time and process CPU time (the code is single-threaded, so CPU time is its busy time; on
-// a loaded machine the wall time also counts waiting for a core).
+// Wall time and process CPU time (all threads: CPU time is the busy time; on a loaded machine the
+// wall time also counts waiting for a core).
 struct Time {
   double wall = 1e300, cpu = 1e300;
 };
@@ -186,6 +192,72 @@ void square_map(int repeats, const ParamOptions& options) {
   }
 }
 
+// A disk written by `bench_scale --save-disk PREFIX` (PREFIX.off and PREFIX.txt).
+bool load_saved_disk(const std::string& prefix, test::TestDisk& d) {
+  if (!OpenMesh::IO::read_mesh(d.mesh, prefix + ".off")) return false;
+  std::ifstream in(prefix + ".txt");
+  std::size_t n = 0;
+  if (!(in >> n) || n != d.mesh.n_vertices()) return false;
+  d.input_vertex.resize(n);
+  for (int& v : d.input_vertex) in >> v;
+  if (!(in >> n)) return false;
+  d.boundary_loop.resize(n);
+  for (int& v : d.boundary_loop) in >> v;
+  return static_cast<bool>(in);
+}
+
+// The default square map on a saved disk: the whole call, then its steps one by one (the same
+// steps parameterize_stretch_minimizing runs), CPU and wall seconds.
+void saved_disk(const std::string& prefix, int repeats, long threaded_rows) {
+  test::TestDisk d;
+  if (!load_saved_disk(prefix, d)) {
+    std::fprintf(stderr, "bench_param: cannot read the disk %s.off / %s.txt\n", prefix.c_str(), prefix.c_str());
+    std::exit(1);
+  }
+  std::printf("%s: %zu vertices, %zu faces, boundary %zu\n", prefix.c_str(), d.mesh.n_vertices(), d.mesh.n_faces(),
+              d.boundary_loop.size());
+  ParamOptions o;
+  if (threaded_rows > 0) o.solver.multigrid_threaded_rows = threaded_rows;
+  for (int r = 0; r < repeats; ++r) {
+    ParamResult sm;
+    const Time t = seconds([&] { sm = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o); });
+    std::printf("square map: cpu %.3f s wall %.3f s, %d solves (kept %d), L2 %.10f Linf %.4f flips %d\n", t.cpu, t.wall,
+                sm.iterations + 1, sm.best_iteration, sm.stretch.l2, sm.stretch.linf, sm.stretch.flipped);
+    std::fflush(stdout);
+  }
+  auto step = [](const char* what, const Time& t, int iterations = -1) {
+    std::printf("  %-28s cpu %7.3f s wall %7.3f s", what, t.cpu, t.wall);
+    if (iterations >= 0) std::printf(" (%d it)", iterations);
+    std::printf("\n");
+    std::fflush(stdout);
+  };
+  BoundaryMap map;
+  step("boundary map", seconds([&] { map = map_boundary(d.mesh, d.boundary_loop, d.input_vertex, o.boundary_map); }));
+  std::unique_ptr<FixedBoundarySolver> solver;
+  step("solver construction",
+       seconds([&] { solver = std::make_unique<FixedBoundarySolver>(d.mesh, map.loop, map.position, o.solver); }));
+  std::printf("  backend %s, %d unknowns\n", backend_name(solver->backend()), solver->unknowns());
+  std::vector<double> w;
+  step("mean-value weights", seconds([&] { w = mean_value_weights(d.mesh); }));
+  std::vector<Vec2> uv;
+  Time t_solve = seconds([&] { uv = solver->solve(w); });
+  step("mean-value solve", t_solve, solver->last_iterations());
+  StretchMetrics m;
+  step("stretch", seconds([&] { m = compute_stretch(d.mesh, uv); }));
+  double best = m.l2;
+  for (int it = 1; it <= o.max_iterations; ++it) {
+    std::vector<double> sigma;
+    step("vertex stretch", seconds([&] { sigma = vertex_stretch(d.mesh, uv); }));
+    step("reweight", seconds([&] { detail::reweight_by_stretch(d.mesh, sigma, o.eta, w); }));
+    t_solve = seconds([&] { uv = solver->solve(w); });
+    step("reweighted solve", t_solve, solver->last_iterations());
+    step("stretch", seconds([&] { m = compute_stretch(d.mesh, uv); }));
+    std::printf("  iteration %d: L2 %.10f\n", it, m.l2);
+    if (!(m.l2 < best)) break;
+    best = m.l2;
+  }
+}
+
 bool load(const std::string& file, test::TestDisk& d) {
   const auto path = std::filesystem::path(HCUT_SHARED_MODELS_DIR) / file;
   if (!std::filesystem::exists(path) || !OpenMesh::IO::read_mesh(d.mesh, path.string())) return false;
@@ -202,6 +274,10 @@ int main(int argc, char** argv) {
     ParamOptions o;  // `float`: the multigrid hierarchy in single precision
     o.solver.multigrid_single_precision = argc > 3 && std::string(argv[3]) == "float";
     square_map(argc > 2 ? std::max(1, std::atoi(argv[2])) : 5, o);
+    return 0;
+  }
+  if (argc > 2 && std::string(argv[1]) == "--disk") {
+    saved_disk(argv[2], argc > 3 ? std::max(1, std::atoi(argv[3])) : 1, argc > 4 ? std::atol(argv[4]) : 0);
     return 0;
   }
   if (argc > 1 && std::string(argv[1]) == "--solvers") {

@@ -1,5 +1,5 @@
 // bench_scale [--resolution R] [--genus G] [--source V] [--method crossing|gu2002|both]
-//             [--param square|circle|both|none] [MESH]
+//             [--param square|circle|both|none] [--save-disk PREFIX] [MESH]
 // The whole pipeline (run_pipeline: exact geodesic, edge classes, cut, shortening, disk check,
 // parameterization) on one big mesh, generated (genus surface, default genus 2 at resolution 180:
 // about 1M faces) or loaded, with the wall time and the peak resident memory of every step.
@@ -8,6 +8,11 @@
 // (VmHWM in /proc/self/status) is read and then reset (writing "5" to /proc/self/clear_refs), so
 // each row's peak is the largest RSS seen during that step alone, including what earlier steps
 // still hold (the mesh, the field). Linux only; elsewhere the memory columns read 0.
+//
+// --save-disk PREFIX: writes each method's disk (PREFIX-METHOD.off, 17 digits, the disk's vertex
+// and face order) and PREFIX-METHOD.txt (the disk vertex count, then each disk vertex's input
+// vertex, then the boundary loop's length and its vertices), so that `bench_param --disk` can time
+// the parameterization on the same disk without the minutes of geodesic before it.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -74,7 +79,7 @@ struct StepLog {
 
 int main(int argc, char** argv) {
   int resolution = 180, genus = 2, source = 0;
-  std::string method = "crossing", param = "square", file;
+  std::string method = "crossing", param = "square", file, save_disk;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -94,6 +99,8 @@ int main(int argc, char** argv) {
       method = next();
     else if (a == "--param")
       param = next();
+    else if (a == "--save-disk")
+      save_disk = next();
     else if (!a.empty() && a[0] == '-') {
       std::fprintf(stderr, "bench_scale: unknown option %s\n", a.c_str());
       return 2;
@@ -148,6 +155,16 @@ int main(int argc, char** argv) {
                   x.square->stretch.flipped);
     if (x.circle) std::printf(", circle L2 %.4f", x.circle->stretch.l2);
     std::printf("\n");
+    if (!save_disk.empty()) {
+      const std::string prefix = save_disk + (x.method == CutMethod::Gu2002 ? "-gu2002" : "-crossing");
+      save_off(prefix + ".off", x.disk.mesh);
+      std::string text = std::to_string(x.disk.input_vertex.size()) + "\n";
+      for (int v : x.disk.input_vertex) text += std::to_string(v) + "\n";
+      text += std::to_string(x.disk.boundary_loop.size()) + "\n";
+      for (int v : x.disk.boundary_loop) text += std::to_string(v) + "\n";
+      write_file_atomically(prefix + ".txt", text);
+      std::printf("disk written to %s.off and %s.txt\n", prefix.c_str(), prefix.c_str());
+    }
   }
   return 0;
 }

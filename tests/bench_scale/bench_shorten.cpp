@@ -4,11 +4,13 @@
 // edge-graph (Dijkstra) distance from v_s at each edge's midpoint: the exact geodesic would cost
 // minutes at 1M faces and the shortening's work depends on the cut's shape, not on where its keys
 // came from. Prints the cut's size, the rounds, accepted and rejected replacements and the best
-// wall time of N runs.
+// wall and CPU time of N runs, on the mesh's connectivity built beforehand (as the pipeline passes
+// it), and once more with the connectivity built inside (shorten_cut on the Mesh).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -21,8 +23,14 @@
 using namespace hcut;
 
 namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+// Wall and process CPU seconds of f().
+template <class F>
+std::pair<double, double> wall_and_cpu(F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
+  f();
+  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+          static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC};
 }
 }  // namespace
 
@@ -72,21 +80,24 @@ int main(int argc, char** argv) {
     const CutGraph cut = cut_gu2002(mesh, key, source);
     int cut_edges = 0;
     for (uint8_t c : cut.in_cut) cut_edges += c;
-    double best = 1e300;
+    const MeshConnectivity connectivity = build_mesh_connectivity(mesh);
+    double best = 1e300, best_cpu = 1e300, best_mesh = 1e300, best_mesh_cpu = 1e300;
     ShortenResult r;
     for (int k = 0; k < runs; ++k) {
-      const auto t0 = std::chrono::steady_clock::now();
-      r = shorten_cut(mesh, cut, tree.distance);
-      best = std::min(best, seconds_since(t0));
+      const auto [wall, cpu] = wall_and_cpu([&] { r = shorten_cut(connectivity, cut, tree.distance); });
+      best = std::min(best, wall), best_cpu = std::min(best_cpu, cpu);
+      const auto [wall_m, cpu_m] = wall_and_cpu([&] { r = shorten_cut(mesh, cut, tree.distance); });
+      best_mesh = std::min(best_mesh, wall_m), best_mesh_cpu = std::min(best_mesh_cpu, cpu_m);
     }
     int after = 0;
     for (uint8_t c : r.cut.in_cut) after += c;
     std::printf(
         "%s: %zu faces, cut %d -> %d edges, length %.6f -> %.6f, rounds %d, accepted %d, rejected %d, "
-        "shorten best of %d: %.3f s\n",
+        "shorten best of %d: %.3f s wall, %.3f s cpu (with the connectivity built inside: %.3f s wall, %.3f s "
+        "cpu)\n",
         file.empty() ? ("genus " + std::to_string(genus) + " r" + std::to_string(resolution)).c_str() : file.c_str(),
         mesh.n_faces(), cut_edges, after, r.length_before, r.length_after, r.rounds, r.accepted, r.rejected, runs,
-        best);
+        best, best_cpu, best_mesh, best_mesh_cpu);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_shorten: error: %s\n", e.what());
     return 1;

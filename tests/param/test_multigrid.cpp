@@ -165,6 +165,61 @@ TEST(TwoColumnKernels, SameAsEigensProducts) {
   EXPECT_LE((yf.cast<double>() - expected).cwiseAbs().maxCoeff(), 1e-5);
 }
 
+// Each column on its own thread gives the one-pass results bit for bit: the products, a V-cycle
+// (sweeps, restriction, prolongation) and the preconditioned BiCGSTAB.
+TEST(TwoColumnKernels, ThreadedColumnsGiveTheSameBits) {
+  const RowMatrix A = grid_system(30, 12);
+  const Eigen::MatrixX2d x = Eigen::MatrixX2d::Random(A.cols(), 2);
+  Eigen::MatrixX2d y1, y2;
+  detail::multiply_two_columns(A, x, y1);
+  detail::multiply_two_columns(A, x, y2, 0);
+  EXPECT_EQ(y1, y2);
+  detail::add_product_two_columns(A, x, y1);
+  detail::add_product_two_columns(A, x, y2, 0);
+  EXPECT_EQ(y1, y2);
+
+  AggregationMultigridOptions one, two;
+  one.coarsest_size = two.coarsest_size = 50;
+  two.threaded_rows = 0;
+  AggregationMultigrid a, b;
+  a.setup(A, one);
+  b.setup(A, two);
+  ASSERT_GE(a.levels(), 3);
+  Eigen::MatrixX2d za, zb;
+  a.apply(x, za);
+  b.apply(x, zb);
+  EXPECT_EQ(za, zb);
+
+  Eigen::MatrixX2d xa = Eigen::MatrixX2d::Zero(A.rows(), 2), xb = xa;
+  TwoColumnBicgstabOptions threaded;
+  threaded.threaded_rows = 0;
+  const TwoColumnBicgstabResult ra = two_column_bicgstab(
+      A, x, xa, [&](const Eigen::MatrixX2d& v, Eigen::MatrixX2d& z) { a.apply(v, z); }, {});
+  const TwoColumnBicgstabResult rb = two_column_bicgstab(
+      A, x, xb, [&](const Eigen::MatrixX2d& v, Eigen::MatrixX2d& z) { b.apply(v, z); }, threaded);
+  ASSERT_TRUE(ra.converged);
+  EXPECT_EQ(ra.iterations, rb.iterations);
+  EXPECT_EQ(xa, xb);
+}
+
+// A workspace kept from one solve to the next (the stretch reweighting's) changes no result.
+TEST(TwoColumnBicgstab, KeptWorkspaceGivesTheSameSolutions) {
+  const RowMatrix A = grid_system(25, 13), B = grid_system(25, 14);
+  AggregationMultigrid mg;
+  mg.setup(A);
+  const auto precondition = [&](const Eigen::MatrixX2d& v, Eigen::MatrixX2d& z) { mg.apply(v, z); };
+  const Eigen::MatrixX2d b = Eigen::MatrixX2d::Random(A.rows(), 2);
+  TwoColumnBicgstabWorkspace kept;
+  for (const RowMatrix* M : {&A, &B, &A}) {
+    Eigen::MatrixX2d fresh = Eigen::MatrixX2d::Zero(A.rows(), 2), reused = fresh;
+    const TwoColumnBicgstabResult r1 = two_column_bicgstab(*M, b, fresh, precondition);
+    const TwoColumnBicgstabResult r2 = two_column_bicgstab(*M, b, reused, precondition, {}, &kept);
+    ASSERT_TRUE(r1.converged);
+    EXPECT_EQ(r1.iterations, r2.iterations);
+    EXPECT_EQ(fresh, reused);
+  }
+}
+
 TYPED_TEST(Multigrid, PreconditionedBicgstabSolvesBothColumnsToTheTolerance) {
   const RowMatrix A = grid_system(80, 4);
   TypeParam mg;

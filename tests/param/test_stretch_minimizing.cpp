@@ -159,6 +159,37 @@ TEST(StretchMinimizing, CapAndDeterminism) {
   EXPECT_THROW(parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o), std::invalid_argument);
 }
 
+// The kept map's stretch (scalars and per-face values, filled in once after the iteration from the
+// faces evaluated for it) is what compute_stretch gives for its UVs, bit for bit.
+TEST(StretchMinimizing, KeptStretchIsTheStretchOfTheKeptMap) {
+  const TestDisk d = test::make_hemisphere(12, 40);
+  const ParamResult r = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex);
+  ASSERT_GE(r.best_iteration, 1);  // the kept map is a reweighted one, not the mean-value start
+  const StretchMetrics m = compute_stretch(d.mesh, r.uv);
+  EXPECT_EQ(r.stretch.l2, m.l2);
+  EXPECT_EQ(r.stretch.linf, m.linf);
+  EXPECT_EQ(r.stretch.flipped, 0);
+  EXPECT_EQ(r.stretch.face_l2, m.face_l2);
+  EXPECT_EQ(r.stretch.face_linf, m.face_linf);
+  EXPECT_EQ(r.l2_history[r.best_iteration], m.l2);
+}
+
+// The multigrid backend with both columns of each pass on two threads gives the one-thread map bit
+// for bit (each column's sums are formed in the same order).
+TEST(StretchMinimizing, ThreadedMultigridGivesTheSameBits) {
+  const TestDisk d = test::make_bumpy_grid(40);
+  ParamOptions o;
+  o.solver.backend = LinearBackend::Multigrid;
+  o.solver.multigrid_coarsest_size = 40;
+  const ParamResult one = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o);
+  o.solver.multigrid_threaded_rows = 1;  // every level, every pass
+  const ParamResult two = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o);
+  ASSERT_GE(one.iterations, 1);
+  ASSERT_EQ(one.uv.size(), two.uv.size());
+  for (size_t i = 0; i < one.uv.size(); ++i) ASSERT_EQ(one.uv[i], two.uv[i]) << i;
+  EXPECT_EQ(one.l2_history, two.l2_history);
+}
+
 TEST(StretchMinimizing, CancelTokenStopsIt) {
   const TestDisk d = test::make_hemisphere(8, 24);
   CancelToken token;

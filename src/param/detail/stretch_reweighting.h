@@ -8,6 +8,7 @@
 #include "mesh/progress.h"
 #include "param/fixed_boundary_solver.h"
 #include "param/param_result.h"
+#include "param/stretch.h"
 
 namespace hcut::detail {
 
@@ -18,7 +19,9 @@ void reweight_by_stretch(const Mesh& disk, const std::vector<double>& sigma, dou
 // From `best` (the map of `solver` with weights w, its stretch and l2_history filled in): reweight,
 // re-solve, and keep the map while the normalized L2 falls, at most max_iterations solves; sets
 // iterations, best_iteration and l2_history. Polls and reports progress ("param") before each solve.
+// `faces`: the faces' stretch of best.uv when the caller has it (detail/face_stretch.h), or empty.
 void run_stretch_reweighting(const Mesh& disk, FixedBoundarySolver& solver, std::vector<double>& w, double eta,
-                             int max_iterations, const Progress& progress, ParamResult& best);
+                             int max_iterations, const Progress& progress, ParamResult& best,
+                             std::vector<TriangleStretch> faces = {});
 
 }  // namespace hcut::detail

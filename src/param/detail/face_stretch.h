@@ -1,0 +1,28 @@
+// The stretch of every face of a map, computed once and read twice by the stretch reweighting:
+// for the mesh's metrics (compute_stretch) and for the vertex stretch sigma(v) of the next
+// reweighting (vertex_stretch), which would otherwise evaluate every face again for the same UVs.
+#pragma once
+
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "param/param_result.h"
+#include "param/stretch.h"
+
+namespace hcut::detail {
+
+// triangle_stretch() of every face, by face index, into `faces` (its storage reused). Throws
+// std::invalid_argument (naming `caller`) when uv.size() != disk.n_vertices() or a face is not a
+// triangle.
+void face_stretches(const Mesh& disk, const std::vector<Vec2>& uv, const char* caller,
+                    std::vector<TriangleStretch>& faces);
+std::vector<TriangleStretch> face_stretches(const Mesh& disk, const std::vector<Vec2>& uv, const char* caller);
+
+// compute_stretch()'s metrics from the faces' stretch; without per_face, face_l2 and face_linf stay
+// empty (the other values are the same).
+StretchMetrics stretch_metrics(const std::vector<TriangleStretch>& faces, bool per_face = true);
+
+// vertex_stretch()'s sigma from the faces' stretch.
+std::vector<double> vertex_stretch_of(const Mesh& disk, const std::vector<TriangleStretch>& faces);
+
+}  // namespace hcut::detail
