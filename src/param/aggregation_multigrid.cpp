@@ -257,8 +257,7 @@ void BasicAggregationMultigrid<Scalar>::cycle(int l, const B& b, X& x) const {
   cycle(l + 1, w.coarse_b, w.coarse_x);
   detail::add_product_two_columns(level.P, w.coarse_x, x, threaded);
   detail::for_columns(
-      n, [&](auto first, auto count) { backward_sweep<first(), count()>(level.A, level.diagonal, b, x); },
-      threaded);
+      n, [&](auto first, auto count) { backward_sweep<first(), count()>(level.A, level.diagonal, b, x); }, threaded);
 }
 
 template <class Scalar>

@@ -38,7 +38,7 @@ struct FixedBoundarySolver::Impl {
   SinglePrecisionAggregationMultigrid multigrid_single;
   bool multigrid_ready = false;
   TwoColumnBicgstabWorkspace bicgstab_vectors;  // Multigrid: kept from one solve to the next
-  FixedBoundarySolverOptions options;  // backend resolved (never Auto)
+  FixedBoundarySolverOptions options;           // backend resolved (never Auto)
   bool auto_backend = false;
   std::vector<int> fixed_vertices;  // kept for the Auto fallback
   std::vector<Vec2> fixed_positions;

@@ -96,8 +96,8 @@ int main(int argc, char** argv) {
         "shorten best of %d: %.3f s wall, %.3f s cpu (with the connectivity built inside: %.3f s wall, %.3f s "
         "cpu)\n",
         file.empty() ? ("genus " + std::to_string(genus) + " r" + std::to_string(resolution)).c_str() : file.c_str(),
-        mesh.n_faces(), cut_edges, after, r.length_before, r.length_after, r.rounds, r.accepted, r.rejected, runs,
-        best, best_cpu, best_mesh, best_mesh_cpu);
+        mesh.n_faces(), cut_edges, after, r.length_before, r.length_after, r.rounds, r.accepted, r.rejected, runs, best,
+        best_cpu, best_mesh, best_mesh_cpu);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_shorten: error: %s\n", e.what());
     return 1;

@@ -193,8 +193,8 @@ TEST(TwoColumnKernels, ThreadedColumnsGiveTheSameBits) {
   Eigen::MatrixX2d xa = Eigen::MatrixX2d::Zero(A.rows(), 2), xb = xa;
   TwoColumnBicgstabOptions threaded;
   threaded.threaded_rows = 0;
-  const TwoColumnBicgstabResult ra = two_column_bicgstab(
-      A, x, xa, [&](const Eigen::MatrixX2d& v, Eigen::MatrixX2d& z) { a.apply(v, z); }, {});
+  const TwoColumnBicgstabResult ra =
+      two_column_bicgstab(A, x, xa, [&](const Eigen::MatrixX2d& v, Eigen::MatrixX2d& z) { a.apply(v, z); }, {});
   const TwoColumnBicgstabResult rb = two_column_bicgstab(
       A, x, xb, [&](const Eigen::MatrixX2d& v, Eigen::MatrixX2d& z) { b.apply(v, z); }, threaded);
   ASSERT_TRUE(ra.converged);

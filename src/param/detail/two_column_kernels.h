@@ -66,8 +66,7 @@ void product_columns(const Matrix& A, const X& x, Y& y) {
       const double a = value[k];
       for (int c = 0; c < Count; ++c) s[c] += a * xc[c][inner[k]];
     }
-    for (int c = 0; c < Count; ++c)
-      yc[c][i] = static_cast<typename Y::Scalar>(Add ? yc[c][i] + s[c] : s[c]);
+    for (int c = 0; c < Count; ++c) yc[c][i] = static_cast<typename Y::Scalar>(Add ? yc[c][i] + s[c] : s[c]);
   }
 }
 
