@@ -53,8 +53,9 @@ struct PipelineOptions {
   bool compute_homology = true;                         // h1_red / h1_rho of the edge classes
   BoundaryPlacement boundary = BoundaryPlacement::Arc;  // of every parameterization (sliding_boundary.h)
   // Gu et al. 2002's cut augmentation after shortening (cut_augmentation.h), measured with the
-  // square map (the circle's when only param_circle is set) on the arc boundary, whatever
-  // `boundary` is (which then maps the kept cut); needs param_square or param_circle.
+  // square map (the circle's when only param_circle is set) on `boundary` (with the optimized
+  // boundary each try is scored on a shortened descent and the kept cut is mapped in full);
+  // needs param_square or param_circle.
   bool augment = false;
   int augment_max_steps = 12;
   // A field the caller already computed from `source` on `input` (the viewer shows it before the
@@ -91,7 +92,7 @@ struct MethodResult {
   std::vector<double> loops;         // greedy-basis: the loop lengths d(u) + |uv| + d(v), shortest first
   bool augmented = false;            // cut augmentation ran (cut, disk and maps are then its result)
   int augment_steps = 0;             // paths it kept
-  std::vector<double> augment_l2;    // its l2_per_step (cut_augmentation.h), arc boundary
+  std::vector<double> augment_l2;    // its l2_per_step (cut_augmentation.h): the scoring maps' L2
   int augment_tries = 0;             // augmented cuts it parameterized
   double length_before_augment = 0;  // cut length after shortening, before augmentation
   StepTimes time;                    // geodesic time is the shared field's
