@@ -217,6 +217,16 @@ BoundaryMap map_boundary(const Mesh& disk, const std::vector<int>& boundary_loop
     fail("the boundary loop has " + std::to_string(n) + " vertices; the " +
          (options.shape == BoundaryShape::Square ? "square" : "circle") + " map needs at least " +
          std::to_string(need));
+  double area = 0;
+  for (auto f : disk.faces()) {
+    auto h = disk.halfedge_handle(f);
+    const Vec3 a = disk.point(disk.from_vertex_handle(h)), b = disk.point(disk.to_vertex_handle(h));
+    const Vec3 c = disk.point(disk.to_vertex_handle(disk.next_halfedge_handle(h)));
+    area += 0.5 * OpenMesh::cross(b - a, c - a).norm();
+  }
+  if (!(area > 0))
+    fail("the disk has zero area (all its " + std::to_string(disk.n_faces()) +
+         " triangles are degenerate): nothing to parameterize");
   BoundaryMap out;
   out.shape = options.shape;
   out.loop = oriented_loop(disk, boundary_loop, input_vertex);

@@ -48,7 +48,8 @@
 // - disk is a triangle mesh whose boundary is exactly boundary_loop (one loop, each boundary vertex
 //   once), consecutive loop vertices joined by a boundary edge;
 // - input_vertex.size() == disk.n_vertices();
-// - the square needs at least 4 boundary vertices, the circle at least 3.
+// - the square needs at least 4 boundary vertices, the circle at least 3;
+// - the disk has positive area (a disk of degenerate triangles only has no map to score).
 #pragma once
 
 #include <vector>

@@ -146,6 +146,28 @@ TEST(BoundaryMap, BadLoopsAreRejected) {
   EXPECT_THROW(map_boundary(d.mesh, d.boundary_loop, short_map), InputError);
 }
 
+// A disk of degenerate triangles only (all its points on one line, as a fuzzed input once gave):
+// refused, since its stretch would be 0/0, never scored as L2 = 0.
+TEST(BoundaryMap, ZeroAreaDiskIsRefused) {
+  std::vector<Vec3> p;
+  for (int i = 0; i < 4; ++i) p.emplace_back(i, 0, 0);
+  for (int i = 0; i < 4; ++i) p.emplace_back(i + 0.5, 0, 0);
+  std::vector<std::array<int, 3>> f;
+  for (int i = 0; i < 3; ++i) {
+    f.push_back({i, i + 1, i + 5});
+    f.push_back({i, i + 5, i + 4});
+  }
+  const TestDisk d = test::make_disk(p, f);
+  for (const BoundaryShape shape : {BoundaryShape::Square, BoundaryShape::Circle}) {
+    try {
+      map_boundary(d.mesh, d.boundary_loop, d.input_vertex, {shape});
+      FAIL() << "a zero-area disk was mapped";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("zero area"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(BoundaryMap, DividingEdgeOnOneSideIsBulgedSoNothingFlips) {
   const TestDisk d = strip(true);
   // Loop from vertex 1: 8, 2, 3, ...; corners 1, 3, 6, 4 as before: edge 1-2 joins two vertices
