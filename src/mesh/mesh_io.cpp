@@ -69,11 +69,7 @@ Mesh load_mesh(const std::string& path, LoadReport* report) {
                        "'; supported: .off .obj .ply .stl) and the content is none of them");
     rep.warnings.push_back("unknown extension '" + lower_extension(path) + "': reading it as " + guess +
                            " by its content");
-    format = guess;
-    if (format == "obj" || format == "ply" || format == "stl") {
-      // Our OBJ/PLY/STL readers need the right extension only for tinyobj/OpenMesh; PLY and STL get
-      // the stream, OBJ reads by name, which is fine whatever the extension.
-    }
+    format = guess;  // the readers take the content (OBJ reads by name), whatever the extension
   }
   rep.format = format;
   PolygonSoup soup;

@@ -114,7 +114,7 @@ TEST(Loaders, ObjPolygonsAndIndexForms) {
   EXPECT_EQ(rep.face_origin, (std::vector<int>{0, 0, 1, 2, 3, 4}));
 }
 
-// OpenMesh's PLY reader rounds double coordinates to float; ply_coordinates.h reads them again.
+// Double coordinates stay doubles (OpenMesh's PLY reader, used before ours, rounded them to float).
 TEST(Loaders, PlyKeepsDoublePrecision) {
   TempDir dir;
   const double x = 0.12345678901234567, z = -0.98765432109876543;
@@ -149,6 +149,44 @@ TEST(Loaders, PlyKeepsDoublePrecision) {
   // The pyramid in doubles, both byte orders: same mesh as in floats.
   expect_pyramid(load_mesh(write_file(dir.file("p.ply"), binary_ply(false, true))));
   expect_pyramid(load_mesh(write_file(dir.file("pb.ply"), binary_ply(true, true))));
+}
+
+// What real writers put around the geometry: an element with a list before the vertices, per-vertex
+// normals and colours, a face element with more properties than its index list (before and after
+// it), a 32-bit list count, the "vertex_index" spelling, and an element after the faces.
+TEST(Loaders, PlyWithExtraElementsAndProperties) {
+  TempDir dir;
+  for (const bool big : {false, true}) {
+    std::string b = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+                    " 1.0\ncomment made by a test\nelement material 1\nproperty list uchar uchar name\n"
+                    "element vertex 5\nproperty double x\nproperty double y\nproperty double z\n"
+                    "property float nx\nproperty float ny\nproperty float nz\nproperty uchar red\n"
+                    "element face 6\nproperty uchar flags\nproperty list int uint vertex_index\n"
+                    "property list uchar float texcoord\nelement edge 1\nproperty int vertex1\n"
+                    "property int vertex2\nend_header\n";
+    put<uint8_t>(b, 2), put<uint8_t>(b, 'a', big), put<uint8_t>(b, 'b', big);
+    for (const auto& p : kP) {
+      for (int c = 0; c < 3; ++c) put<double>(b, p[c], big);
+      for (int c = 0; c < 3; ++c) put<float>(b, 0.5f, big);
+      put<uint8_t>(b, 200);
+    }
+    for (const auto& f : kF) {
+      put<uint8_t>(b, 1);
+      put<int32_t>(b, 3, big);
+      for (int v : f) put<uint32_t>(b, static_cast<uint32_t>(v), big);
+      put<uint8_t>(b, 2), put<float>(b, 0.25f, big), put<float>(b, 0.75f, big);
+    }
+    put<int32_t>(b, 0, big), put<int32_t>(b, 1, big);
+    expect_pyramid(load_mesh(write_file(dir.file(big ? "extra_be.ply" : "extra_le.ply"), b)));
+  }
+  std::string a =
+      "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\nproperty float z\n"
+      "property uchar red\nelement face 6\nproperty list uchar int vertex_indices\nproperty int tag\n"
+      "end_header\n";
+  for (const auto& p : kP) a += std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) + " 9\n";
+  for (const auto& f : kF)
+    a += "3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " + std::to_string(f[2]) + " -4\n";
+  expect_pyramid(load_mesh(write_file(dir.file("extra_ascii.ply"), a)));
 }
 
 TEST(Loaders, ObjKeepsDoublePrecision) {

@@ -90,7 +90,7 @@ TEST(Validation, TruncatedBinaryPlyAndStl) {
 
 TEST(Validation, MalformedPlyHeader) {
   TempDir dir;
-  // OpenMesh's PLY reader loops forever on this one (a corrupted count): our header check refuses it.
+  // A corrupted count (OpenMesh's PLY reader, used before ours, looped forever on it).
   const std::string path = write_file(dir.file("h.ply"),
                                       "ply\nformat binary_little_endian 1.0\nelement vertex /\nproperty float x\n"
                                       "property float y\nproperty float z\nelement face 6\n"

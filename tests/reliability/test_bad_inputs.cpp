@@ -542,9 +542,8 @@ TEST(UnusualInput, HundredComponentSoup) {
 
 TEST(UnusualInput, ZeroAreaTrianglesSurviveOrAreRefusedClearly) {
   // A torus where one vertex is moved onto the midpoint of the opposite edge of one of its faces:
-  // that face gets zero area, exactly in OFF. STL stores floats, and OpenMesh's PLY reader reads
-  // even `property double` coordinates as floats (a known loss of precision, reported), so there
-  // it is a sliver of near-zero area.
+  // that face gets zero area, exactly in OFF and in PLY doubles. STL stores floats, so there it is
+  // a sliver of near-zero area.
   Soup s = torus_soup();
   const auto f = s.f[20];
   for (int k = 0; k < 3; ++k) s.v[f[0]][k] = 0.5 * (s.v[f[1]][k] + s.v[f[2]][k]);

@@ -13,7 +13,8 @@ namespace hcut::detail {
 // `content` is the whole file.
 PolygonSoup read_off(const std::string& path, const std::string& content, LoadReport& report);
 PolygonSoup read_obj(const std::string& path, LoadReport& report);
-// PLY and STL through OpenMesh's readers (with a soup-collecting importer) plus our own header checks.
+// PLY by our own reader (detail/ply_format.h); STL through OpenMesh's reader (with a soup-collecting
+// importer) plus our own size checks.
 PolygonSoup read_ply(const std::string& path, const std::string& content, LoadReport& report);
 PolygonSoup read_stl(const std::string& path, const std::string& content, LoadReport& report);
 
