@@ -91,6 +91,8 @@ struct ExactGeodesicStats {
   long long windows_created = 0;        // windows made (including those trimmed away later)
   long long windows_propagated = 0;     // windows popped and propagated across a face
   long long windows_pruned = 0;         // windows or children discarded by the vertex filter
+  long long windows_inserted = 0;       // windows offered to their edge after the filter
+  long long insertions_kept_nothing = 0;  // of those: nothing of the new window stayed on the edge
   long long pseudo_sources = 0;         // vertex emissions
   long long windows_merged = 0;         // merges of the approximate algorithm (merge_tolerance > 0)
   std::size_t peak_windows = 0;         // most windows alive at once (in the pool)

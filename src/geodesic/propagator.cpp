@@ -103,6 +103,8 @@ void Propagator::run(int source, ExactGeodesicStats& st) {
   st.windows_created = store_.created();
   st.windows_propagated = propagated_;
   st.windows_pruned = pruned_;
+  st.windows_inserted = inserted_;
+  st.insertions_kept_nothing = kept_nothing_;
   st.pseudo_sources = vertex_emissions_;
   st.windows_merged = merged_;
   st.peak_windows = store_.peak_alive();

@@ -50,6 +50,7 @@ void Propagator::insert_into(const Win& c, double sc, double d0, double d1) {
     before = cur;
     cur = win(cur).next;
   }
+  ++inserted_;
   if (cur < 0 || win(cur).b0 >= c.b1) {  // nothing overlaps: the common case after the first
     const int id = store_.alloc(e);
     const uint32_t ver = win(id).version;
@@ -131,10 +132,12 @@ void Propagator::insert_into(const Win& c, double sc, double d0, double d1) {
   add_new(x, c.b1);
   // One pass in order: c's pieces get their slots (slivers are dropped) and the edge is relinked.
   int prev = before;
+  bool kept_any = false;
   for (const Piece& p : local_) {
     int id = p.id;
     if (id == -1) {
       if (!(p.b1 - p.b0 > minw)) continue;  // a sliver of c: dropped
+      kept_any = true;
       id = store_.alloc(e);
       Win& n = win(id);
       const uint32_t ver = n.version + 1;
@@ -155,6 +158,7 @@ void Propagator::insert_into(const Win& c, double sc, double d0, double d1) {
     store_.head(e) = after;
   else
     win(prev).next = after;
+  kept_nothing_ += !kept_any;
   store_.finger(e) = before;
   if (merge_tol_ > 0) merge_around(e, before, after);
 }

@@ -9,7 +9,7 @@ WindowStore::WindowStore(int n_edges, int pool_groups) {
   head_.assign(n_edges, -1);
   finger_.assign(n_edges, -1);
   block_bits_ = n_edges >= 8192 ? 17 : 12;
-  block_mask_ = (1 << block_bits_) - 1;
+  block_mask_ = (uint64_t(1) << block_bits_) - 1;
   const int n_groups = std::max(1, pool_groups > 0            ? std::min(pool_groups, n_edges)
                                    : n_edges >= kGroupedEdges ? kPoolGroups
                                                               : 1);

@@ -1,4 +1,4 @@
-// bench_geodesic [--quick] [--no-cgal] [--big] [--outliers] [--peers VTP KIRSANOV] [MESH...]: our exact geodesic against CGAL's
+// bench_geodesic [--quick] [--no-cgal] [--big] [--outliers] [--peers VTP KIRSANOV] [--counts] [MESH...]: our exact geodesic against CGAL's
 // Surface_mesh_shortest_path on the same models and sources, in the same process. Prints per model
 // both times (median of the sources), the ratio CGAL / ours, our windows, our peak memory per face
 // (B/face: the propagation; all_B/f: the whole computation, with the returned field and the keys
@@ -20,6 +20,9 @@
 // largest difference of the peer's distances from hcut's relative to the largest distance, and the
 // ratio peer time / hcut time (above 1: hcut is faster), with the median and the smallest ratio to
 // VTP. Kirsanov's code is skipped above 200K faces unless --big (it needs minutes there).
+// Counts section (--counts MESH...): the window counts of one propagation from source 0 with edge
+// summaries (the pipeline's mode): windows offered to their edges after the filter, those of which
+// nothing stayed, created, propagated, pruned, and left in the field at the end.
 #include <algorithm>
 #include <ctime>
 #include <cmath>
@@ -230,10 +233,27 @@ void peers_section(const std::vector<std::pair<std::string, Mesh>>& models, cons
                 *std::min_element(kir_ratios.begin(), kir_ratios.end()), kir_ratios.size());
 }
 
+// The counts section (see the top of this file).
+void counts_section(const std::vector<std::string>& files) {
+  std::printf("%-26s %8s | %9s %9s %9s %9s %9s %9s\n", "model", "faces", "inserted", "kept_0",
+              "created", "propagated", "pruned", "surviving");
+  for (const std::string& f : files) {
+    const Mesh mesh = load_mesh(f);
+    ExactGeodesicOptions o;
+    o.keep_field = false;
+    ExactGeodesicStats st;
+    const GeodesicField field = compute_exact_geodesic(mesh, 0, o, &st);
+    std::printf("%-26s %8zu | %9lld %9lld %9lld %9lld %9lld %9zu\n",
+                std::filesystem::path(f).filename().string().c_str(), mesh.n_faces(), st.windows_inserted,
+                st.insertions_kept_nothing, st.windows_created, st.windows_propagated,
+                st.windows_pruned, field.window_count());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, with_cgal = true, with_big = false, only_outliers = false;
+  bool quick = false, with_cgal = true, with_big = false, only_outliers = false, counts = false;
   std::vector<std::string> files;
   std::string vtp, kirsanov;
   for (int i = 1; i < argc; ++i) {
@@ -254,8 +274,14 @@ int main(int argc, char** argv) {
       with_big = true;
     else if (!std::strcmp(argv[i], "--outliers"))
       only_outliers = true;
+    else if (!std::strcmp(argv[i], "--counts"))
+      counts = true;
     else
       files.push_back(argv[i]);
+  }
+  if (counts) {
+    counts_section(files);
+    return 0;
   }
   if (!vtp.empty()) {
     bench::start_launcher();  // before any mesh is loaded (fresh_process.h)

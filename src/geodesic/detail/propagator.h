@@ -93,6 +93,7 @@ class Propagator {
   BucketQueue queue_;
   PieceList local_, scratch_;
   long long propagated_ = 0, pruned_ = 0, vertex_emissions_ = 0, merged_ = 0;
+  long long inserted_ = 0, kept_nothing_ = 0;
   const double merge_tol_;  // absolute; 0: exact
   int reached_ = 0;
   bool stopped_ = false;

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -24,8 +25,10 @@ class WindowStore {
   // n_edges edges; pool_groups as ExactGeodesicOptions::pool_groups (0: automatic).
   WindowStore(int n_edges, int pool_groups);
 
-  Win& win(int i) { return block_ptr_[i >> block_bits_][i & block_mask_]; }
-  const Win& win(int i) const { return block_ptr_[i >> block_bits_][i & block_mask_]; }
+  // (Ids are never negative here; the shift and mask are 64-bit so that the window stores around a
+  // call, of int and 32-bit fields, cannot alias them and the compiler keeps them in registers.)
+  Win& win(int i) { return block_ptr_[uint32_t(i) >> block_bits_][uint32_t(i) & block_mask_]; }
+  const Win& win(int i) const { return block_ptr_[uint32_t(i) >> block_bits_][uint32_t(i) & block_mask_]; }
 
   // First window of edge e's list, or -1; the edge's finger (a window to start walks from), or -1.
   int& head(int e) { return head_[e]; }
@@ -41,8 +44,8 @@ class WindowStore {
       id = grp.free;
       grp.free = win(id).next;
     } else {
-      if (grp.block < 0 || block_used_[grp.block] > block_mask_) add_block(grp);
-      id = (grp.block << block_bits_) | block_used_[grp.block]++;
+      if (grp.block < 0 || uint64_t(block_used_[grp.block]) > block_mask_) add_block(grp);
+      id = (grp.block << int(block_bits_)) | block_used_[grp.block]++;
       ++pool_slots_;
       win(id).version = 0;
     }
@@ -69,7 +72,7 @@ class WindowStore {
   void for_each_in_group(int gi, Fn&& fn) const {
     for (const int b : groups_[gi].blocks)
       for (int k = 0; k < block_used_[b]; ++k) {
-        const int id = (b << block_bits_) | k;
+        const int id = (b << int(block_bits_)) | k;
         if (win(id).state != kFree) fn(id, win(id));
       }
   }
@@ -112,8 +115,8 @@ class WindowStore {
   // are never touched: 2^15 windows, 1.5 MB, would end in a part of a huge page, which the kernel
   // backs whole), on meshes big enough to fill one; 192 KB on small ones, where huge pages would
   // mostly be zeroed for nothing. Uninitialised: every slot is written when allocated.
-  int block_bits_ = 17;
-  int block_mask_ = (1 << 17) - 1;
+  uint64_t block_bits_ = 17;
+  uint64_t block_mask_ = (uint64_t(1) << 17) - 1;
   std::vector<Block> blocks_;
   std::vector<Win*> block_ptr_;  // blocks_'s pointers: win() reads one array
   std::vector<int> block_used_;  // slots handed out, per block
