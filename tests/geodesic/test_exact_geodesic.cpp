@@ -253,5 +253,29 @@ TEST(ExactGeodesic, PruningKeepsExactness) {
   EXPECT_LE(err, 1e-12);
 }
 
+// The insertion counts of ExactGeodesicStats: every window offered to an edge either keeps a part
+// (a new pool slot, so created covers them) or is counted as keeping nothing; the field's windows all
+// come from such insertions. The same counts with and without the field (one propagation).
+TEST(ExactGeodesic, InsertionCountsAddUp) {
+  GenusSurfaceOptions o;
+  o.genus = 2;
+  o.resolution = 8;
+  const Mesh m = make_genus_surface(o).mesh;
+  ExactGeodesicStats st, ss;
+  const GeodesicField f = compute_exact_geodesic(m, 0, {}, &st);
+  ExactGeodesicOptions no_field;
+  no_field.keep_field = false;
+  compute_exact_geodesic(m, 0, no_field, &ss);
+  EXPECT_GT(st.windows_inserted, 0);
+  EXPECT_LE(st.insertions_kept_nothing, st.windows_inserted);
+  EXPECT_GE(st.windows_created, st.windows_inserted - st.insertions_kept_nothing);
+  EXPECT_GE(st.windows_created, st.windows_propagated);
+  EXPECT_EQ(st.windows_inserted, ss.windows_inserted);
+  EXPECT_EQ(st.insertions_kept_nothing, ss.insertions_kept_nothing);
+  // Fresh windows are most of what is created: trims that split an old window add the rest.
+  EXPECT_GE(double(st.windows_inserted - st.insertions_kept_nothing), 0.5 * double(st.windows_created));
+  EXPECT_GT(f.windows.size(), 0u);
+}
+
 }  // namespace
 }  // namespace hcut::test
