@@ -61,7 +61,9 @@ GeodesicField compute_exact_geodesic(const Mesh& mesh, const MeshConnectivity& c
   // the front and is small against the pool.
   const std::size_t n_vertices = mesh.n_vertices(), n_edges = mesh.n_edges();
   const std::size_t summary_bytes = opts.keep_field ? 0 : n_edges * (9 + 4 + sizeof(EdgeSummary));
-  prop.store().set_budget(budget, g.bytes() + prop.store().edge_bytes() + n_vertices * 16 + summary_bytes);
+  prop.store().set_budget(budget, g.bytes() + prop.store().edge_bytes() + n_vertices * 16 + summary_bytes,
+                          opts.budget_share);
+  if (opts.budget_share) opts.budget_share->budget = budget;
   ExactGeodesicStats st;
   prop.run(source, st);
   const auto t2 = Clock::now();

@@ -84,6 +84,11 @@ struct ExactGeodesicOptions {
   // stops with MemoryBudgetError before taking the memory. keep_field = false or merge_tolerance > 0
   // need far less than the whole field.
   std::size_t memory_budget = 0;
+  // Memory a caller holds for this computation while it propagates (an on_final_edge callback that
+  // keeps windows): when set, its `caller` bytes count against memory_budget with the pool's, and
+  // the engine writes its own into `engine` and its resolved budget into `budget`
+  // (memory_budget.h). Null: the engine's bytes alone.
+  MemoryBudgetShare* budget_share = nullptr;
 };
 
 // Statistics of one run (also useful for the benchmark).

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "geodesic/surface_point.h"
+
 namespace hcut {
 
 IsolineCrossings::IsolineCrossings(std::vector<double> values, int n_edges)
@@ -39,6 +41,11 @@ void IsolineCrossings::add(int e, std::span<const Window> windows) {
 
 std::vector<std::vector<Vec3>> IsolineCrossings::polylines(const Mesh& mesh, const GeodesicField& field,
                                                            std::size_t k) const {
+  return paths(mesh, field, k, false).lines;
+}
+
+IsolinePolylines IsolineCrossings::paths(const Mesh& mesh, const GeodesicField& field, std::size_t k,
+                                         bool with_chords) const {
   if (k >= values_.size())
     throw std::out_of_range("IsolineCrossings::polylines: value " + std::to_string(k) + " of " +
                             std::to_string(values_.size()));
@@ -72,11 +79,28 @@ std::vector<std::vector<Vec3>> IsolineCrossings::polylines(const Mesh& mesh, con
     return a + (b - a) * (xs[i] / field.edge_length[e]);
   };
 
-  // Per face: crossings in boundary order, paired; each crossing gets up to two neighbours.
+  // Crossing i in barycentric coordinates of face f (one of its edge's faces).
+  auto bary = [&](int i, int f) {
+    const int e = edge_of[i];
+    const double t = xs[i] / field.edge_length[e];
+    const std::array<int, 3> corner = face_corners(mesh, f);
+    std::array<double, 3> b{0, 0, 0};
+    for (int c = 0; c < 3; ++c) {
+      if (corner[c] == field.edge_vertex[2 * e]) b[c] = 1 - t;
+      if (corner[c] == field.edge_vertex[2 * e + 1]) b[c] = t;
+    }
+    return b;
+  };
+
+  // Per face: crossings in boundary order, paired; each crossing gets up to two neighbours, each
+  // with the face of the chord to it.
   std::vector<std::array<int, 2>> link(xs.size(), {-1, -1});
-  auto connect = [&](int a, int b) {
-    (link[a][0] < 0 ? link[a][0] : link[a][1]) = b;
-    (link[b][0] < 0 ? link[b][0] : link[b][1]) = a;
+  std::vector<std::array<int, 2>> link_face(with_chords ? xs.size() : 0);
+  auto connect = [&](int a, int b, int f) {
+    const int sa = link[a][0] < 0 ? 0 : 1, sb = link[b][0] < 0 ? 0 : 1;
+    link[a][sa] = b;
+    link[b][sb] = a;
+    if (with_chords) link_face[a][sa] = link_face[b][sb] = f;
   };
   std::vector<std::pair<int, bool>> ring;  // crossing, distance rises through it along the boundary
   for (const auto fh : mesh.faces()) {
@@ -95,30 +119,40 @@ std::vector<std::vector<Vec3>> IsolineCrossings::polylines(const Mesh& mesh, con
     int start = 0;
     while (start < n && !ring[start].second) ++start;
     if (start == n) start = 0;
-    for (int i = 0; i + 1 < n; i += 2) connect(ring[(start + i) % n].first, ring[(start + i + 1) % n].first);
+    for (int i = 0; i + 1 < n; i += 2)
+      connect(ring[(start + i) % n].first, ring[(start + i + 1) % n].first, fh.idx());
   }
 
   // Chain the chords into polylines: open chains from their ends first, then loops.
-  std::vector<std::vector<Vec3>> lines;
+  IsolinePolylines out;
   std::vector<char> used(xs.size(), 0);
   auto walk = [&](int first) {
     std::vector<Vec3> line;
+    std::vector<IsolineChord> chords;
     int prev = -1, cur = first;
     while (cur >= 0 && !used[cur]) {
       used[cur] = 1;
       line.push_back(point(cur));
-      const int next = link[cur][0] != prev ? link[cur][0] : link[cur][1];
+      const int s = link[cur][0] != prev ? 0 : 1;
+      const int next = link[cur][s];
+      if (with_chords && next >= 0 && (!used[next] || next == first) && !(next == first && line.size() <= 2)) {
+        const int f = link_face[cur][s];
+        chords.push_back(IsolineChord{f, {bary(cur, f), bary(next, f)}});
+      }
       prev = cur;
       cur = next;
     }
     if (cur == first && line.size() > 2) line.push_back(line.front());
-    if (line.size() > 1) lines.push_back(std::move(line));
+    if (line.size() > 1) {
+      out.lines.push_back(std::move(line));
+      if (with_chords) out.chords.push_back(std::move(chords));
+    }
   };
   for (int i = 0; i < int(xs.size()); ++i)
     if (!used[i] && link[i][0] >= 0 && link[i][1] < 0) walk(i);
   for (int i = 0; i < int(xs.size()); ++i)
     if (!used[i] && link[i][0] >= 0) walk(i);
-  return lines;
+  return out;
 }
 
 }  // namespace hcut

@@ -12,6 +12,7 @@
 // first, then closed ones, which repeat their first point at the end.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -20,6 +21,21 @@
 #include "mesh/mesh.h"
 
 namespace hcut {
+
+// One segment of an isoline: the face it crosses and its two ends (on two of the face's edges, or
+// at a corner) in barycentric coordinates over the face's corners, in face_corners order
+// (surface_point.h: mesh.fv_range(face)).
+struct IsolineChord {
+  int face = -1;
+  std::array<std::array<double, 3>, 2> bary{};
+};
+
+// The polylines of one value and, per polyline, its segments' chords: chords[i][j] is the segment
+// from lines[i][j] to lines[i][j + 1] (empty when not asked for).
+struct IsolinePolylines {
+  std::vector<std::vector<Vec3>> lines;
+  std::vector<std::vector<IsolineChord>> chords;
+};
 
 // The crossings of a list of values on the edges of one mesh, gathered edge by edge (in any order,
 // an edge's windows in one or several calls), then assembled into polylines per value.
@@ -39,6 +55,8 @@ class IsolineCrossings {
   // `field` (edge_length and edge_vertex: its windows are not read). Precondition: 0 <= k < values
   // (std::out_of_range), n_edges matches (std::invalid_argument).
   std::vector<std::vector<Vec3>> polylines(const Mesh& mesh, const GeodesicField& field, std::size_t k) const;
+  // The same polylines, with their chords when with_chords.
+  IsolinePolylines paths(const Mesh& mesh, const GeodesicField& field, std::size_t k, bool with_chords) const;
 
  private:
   struct Crossing {

@@ -1,4 +1,4 @@
-// resolve_memory_budget, MemoryBudgetError: see memory_budget.h.
+// resolve_memory_budget, MemoryBudgetShare, MemoryBudgetError: see memory_budget.h.
 #include "geodesic/memory_budget.h"
 
 #include <unistd.h>
@@ -21,6 +21,11 @@ std::string megabytes_text(std::size_t bytes) {
   const double mb = double(bytes) / double(1 << 20);
   std::snprintf(buf, sizeof buf, mb >= 100 ? "%.0f MB" : "%.3g MB", mb);
   return buf;
+}
+
+void MemoryBudgetShare::hold(std::size_t bytes) {
+  if (const std::size_t need = engine + bytes; need > budget) throw MemoryBudgetError(need, budget);
+  caller = bytes;
 }
 
 MemoryBudgetError::MemoryBudgetError(std::size_t needed, std::size_t budget)

@@ -141,6 +141,7 @@ class App {
   // app_overlays.cpp
   void overlays();
   void overlay_caption(const ViewCell& v, int index);
+  void isoline_legend(const SurfaceStyle& style) const;  // in a view's caption (3D and UV)
   void overlay_colour_bars();
 
   // app_headless.cpp

@@ -22,6 +22,19 @@ void legend_item(const glm::vec3& colour, const char* text) {
 }
 }  // namespace
 
+// The isolines' legend entry of a view that draws them (3D or UV: the same isolines): exact (solved
+// on the windows), or the shader's linear interpolation of the vertex distances while the exact
+// ones compute (the worker is busy: they come after its job) or on an approximate field.
+void App::isoline_legend(const SurfaceStyle& style) const {
+  if (!style.isolines || !scene_->field) return;
+  char text[96];
+  const char* kind = exact_isolines()                                ? "exact"
+                     : !scene_->field->approximate && worker_.busy() ? "linear; exact ones computing"
+                                                                     : "linear";
+  std::snprintf(text, sizeof text, "isolines every %.3g (%s)", ui_.style.iso_spacing, kind);
+  legend_item(glm::vec3(0.45f, 0.45f, 0.50f), text);  // the lines are near-black: a grey swatch reads
+}
+
 void App::overlays() {
   if (!scene_ || !scene_->model) return;
   for (int i = 0; i < layout_.count; ++i) overlay_caption(layout_.views[i], i);
@@ -73,6 +86,7 @@ void App::overlay_caption(const ViewCell& v, int index) {
       char text[96];
       std::snprintf(text, sizeof text, "boundary: %d cut segments, as on the surface", md->segment_count);
       legend_item(palette::segment_colour(0, cb), text);
+      isoline_legend(style);
     }
   } else {
     const ControlAvailability avail = control_availability(ui_, scene_facts());
@@ -93,17 +107,7 @@ void App::overlay_caption(const ViewCell& v, int index) {
       const glm::vec3 c = (k == kYellow && cut_drawn && !cb) ? palette::kPaleYellow : palette::class_colour(k, cb);
       legend_item(c, kClassText[k]);
     }
-    if (style.isolines && scene_->field) {
-      // Exact (solved on the windows), or the shader's linear interpolation of the vertex distances
-      // while the exact ones compute (the worker is busy: they come after its job) or on an
-      // approximate field.
-      char text[96];
-      const char* kind = exact_isolines()                                ? "exact"
-                         : !scene_->field->approximate && worker_.busy() ? "linear; exact ones computing"
-                                                                         : "linear";
-      std::snprintf(text, sizeof text, "isolines every %.3g (%s)", ui_.style.iso_spacing, kind);
-      legend_item(glm::vec3(0.45f, 0.45f, 0.50f), text);  // the lines are near-black: a grey swatch reads
-    }
+    isoline_legend(style);
     if (ui_.show_marker && scene_->field && model_load_.show_current_source()) legend_item(glm::vec3(1.0f), "v_s");
     if (ui_.show_candidates && scene_->source_search) legend_item(palette::kCandidate, "suggested v_s candidates");
   }

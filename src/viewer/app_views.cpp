@@ -109,7 +109,13 @@ void App::draw_view(const ViewCell& v, const Viewport& vp, ViewPart part) {
     if (!p) return;
     const ViewTransform t =
         transform_uv(p->uv_lo, p->uv_hi, vp, 0.9f, float(uv_camera_.zoom), glm::vec2(uv_camera_.offset));
-    renderer_->draw_surface(t, vp, surface, slot, style);
+    // The exact isolines mapped into this map, when the field has them, instead of the shader's
+    // (one more draw call: isoline_gpu.h).
+    const bool exact_isolines_drawn = style.isolines && exact_isolines() && !isoline_gpu_->empty();
+    SurfaceStyle surface_style = style;
+    surface_style.isolines = style.isolines && !exact_isolines_drawn;
+    renderer_->draw_surface(t, vp, surface, slot, surface_style);
+    if (exact_isolines_drawn) isoline_gpu_->draw_uv(*renderer_, t, vp, style.iso_width, slot, *p);
     Renderer::LineStyle boundary;
     boundary.color = palette::kUVBoundary;
     boundary.width_px = 1.5f * ui_.line_width;

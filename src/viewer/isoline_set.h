@@ -10,14 +10,18 @@
 // on them at the end (compute_geodesic_with_spaced_isolines; the approximate range is used when the
 // two differ by more than the band kept). A new count reruns the exact propagation on the worker
 // for the new values (make_isoline_job), while the shader's isolines, same spacing, stand in.
-// GL-free.
+// The UV views draw the same isolines: each segment lies in one input face, so it maps into a cut
+// disk's UV through that face's corners (isoline_uv_segments), which also picks the right copy of a
+// cut edge or vertex. GL-free.
 #pragma once
 
 #include <memory>
+#include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "geodesic/isoline_crossings.h"
 #include "mesh/mesh.h"
 
 namespace hcut::view {
@@ -30,6 +34,8 @@ struct IsolineDisplay {
   int count = 0;                    // the viewer's isoline count they were computed for
   double range = 0;                 // the values are k * range / count
   std::vector<glm::vec3> segments;  // 2 points per chord
+  std::vector<int> segment_face;    // per chord: the input face it crosses
+  std::vector<glm::vec3> segment_bary;  // 2 per chord: its ends over that face's corners (fv_range order)
   double time_s = 0;                // the propagation that gathered them
   double spacing() const { return count > 0 ? range / count : 0; }
 };
@@ -37,9 +43,15 @@ struct IsolineDisplay {
 // k * range / count for k = 1 .. count + 1; none when range <= 0 or count <= 0.
 std::vector<double> isoline_values(double range, int count);
 
-// The segments of per-value polylines (as compute_geodesic_with_isolines gives them).
-std::shared_ptr<const IsolineDisplay> make_isoline_display(int source, int count, double range,
-                                                           const std::vector<std::vector<std::vector<Vec3>>>& lines,
-                                                           double time_s);
+// The segments of per-value polylines and their chords (as compute_geodesic_with_isolines gives
+// them: GeodesicWithIsolines::lines and chords, of the same shape).
+std::shared_ptr<const IsolineDisplay> make_isoline_display(
+    int source, int count, double range, const std::vector<std::vector<std::vector<Vec3>>>& lines,
+    const std::vector<std::vector<std::vector<IsolineChord>>>& chords, double time_s);
+
+// The isolines in a UV map, 2 points per chord: each end through its face's corners' UVs
+// (corner_uv: 3 per input face, in fv_range order, as ParamDisplay::corner_uv). Chords of faces
+// outside corner_uv are left out.
+std::vector<glm::vec2> isoline_uv_segments(const IsolineDisplay& isolines, std::span<const glm::vec2> corner_uv);
 
 }  // namespace hcut::view

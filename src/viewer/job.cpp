@@ -91,14 +91,23 @@ std::shared_ptr<const SceneData> run_compute(const ComputeRequest& request, cons
   geo.merge_tolerance = request.approximate;
   const auto t0 = std::chrono::steady_clock::now();
   GeodesicField field;
+  bool field_done = false;
   if (iso_range > 0 && request.isolines > 0) {
-    GeodesicWithIsolines g = compute_geodesic_with_spaced_isolines(model.mesh, model.connectivity, source,
-                                                                   request.isolines, iso_range, kIsolineBand, geo);
-    field = std::move(g.field);
-    scene->isolines = make_isoline_display(source, request.isolines, g.range, g.lines, seconds_since(t0));
-  } else {
-    field = compute_exact_geodesic(model.mesh, model.connectivity, source, geo);
+    try {
+      GeodesicWithIsolines g = compute_geodesic_with_spaced_isolines(model.mesh, model.connectivity, source,
+                                                                     request.isolines, iso_range, kIsolineBand, geo);
+      field = std::move(g.field);
+      scene->isolines =
+          make_isoline_display(source, request.isolines, g.range, g.lines, g.chords, seconds_since(t0));
+      field_done = true;
+    } catch (const MemoryBudgetError&) {
+      // Without the field, the windows kept for the isolines count against the budget too: past it,
+      // the field alone (it fails the same way if it is the field that does not fit), and the
+      // shader's isolines stand in until an isoline job, which keeps no windows, brings exact ones.
+      if (geo.keep_field) throw;
+    }
   }
+  if (!field_done) field = compute_exact_geodesic(model.mesh, model.connectivity, source, geo);
   scene->field = make_field_display(model, field, seconds_since(t0));
   if (!request.run_methods) return scene;
   publish(std::make_shared<SceneData>(*scene));
@@ -215,7 +224,8 @@ std::shared_ptr<const SceneData> run_isolines(const IsolineRequest& request, con
   const GeodesicWithIsolines g = compute_geodesic_with_isolines(model.mesh, model.connectivity, shown.source,
                                                                 isoline_values(request.range, request.count), geo);
   auto scene = std::make_shared<SceneData>(*request.scene);
-  scene->isolines = make_isoline_display(shown.source, request.count, request.range, g.lines, seconds_since(t0));
+  scene->isolines =
+      make_isoline_display(shown.source, request.count, request.range, g.lines, g.chords, seconds_since(t0));
   return scene;
 }
 

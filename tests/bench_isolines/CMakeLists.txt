@@ -4,4 +4,11 @@
 if(HCUT_BUILD_BENCH)
   add_executable(bench_isolines bench_isolines.cpp)
   target_link_libraries(bench_isolines PRIVATE hcut_geodesic)
+  # The UV views' isolines too when the viewer is built (its mapping and scene data, GL-free).
+  if(TARGET hcut_viewer_jobs)
+    target_link_libraries(bench_isolines PRIVATE hcut_viewer_jobs)
+    target_compile_definitions(bench_isolines PRIVATE HCUT_BENCH_UV=1)
+  else()
+    target_compile_definitions(bench_isolines PRIVATE HCUT_BENCH_UV=0)
+  endif()
 endif()

@@ -19,6 +19,11 @@
 // largest distance, gathered from the windows near the approximate field's values:
 // compute_geodesic_with_spaced_isolines), and how far the values sit from k * M / N (0 unless the
 // approximate estimate was too far off).
+// With the viewer built, the --drawn table also compares the UV views' isolines: the same drawn
+// isolines mapped into the crossing method's square map as the viewer maps them (float barycentric
+// ends through the float corner UVs: isoline_uv_segments, ParamDisplay), against the whole field's
+// chords through the map's double UVs, in pixels of a picture S times supersampled in which the
+// map's box spans P pixels at 1x.
 // --time M: on mesh M, the geodesic without the field alone and with the crossings of the N + 1
 // values, best of 3 each, alternating.
 #include <algorithm>
@@ -32,6 +37,11 @@
 #include "geodesic/isolines.h"
 #include "mesh/mesh_connectivity.h"
 #include "mesh/mesh_io.h"
+#if HCUT_BENCH_UV
+#include "pipeline/pipeline.h"
+#include "viewer/isoline_set.h"
+#include "viewer/scene_data.h"
+#endif
 
 using namespace hcut;
 
@@ -140,6 +150,58 @@ double drawn_gap(const Mesh& mesh, const GeodesicField& whole, const GeodesicWit
   return worst;
 }
 
+#if HCUT_BENCH_UV
+// The UV views' isolines as drawn against the exact ones: the largest distance in pixels (the map's
+// box spanning view_px * scale), +inf when the segments differ in number. `drawn` are the isolines
+// gathered without the field (the viewer's), `values` their values.
+double uv_gap(const std::string& path, const Mesh& mesh, const MeshConnectivity& c, int source, int n_iso,
+              const GeodesicWithIsolines& drawn, double view_px, double scale) {
+  PipelineOptions po;
+  po.source = source;
+  po.run_gu2002 = false;
+  po.run_crossing = true;
+  po.param_square = true;
+  po.param_circle = false;
+  const PipelineResult r = run_pipeline(mesh, po);
+  const MethodResult* m = r.method(CutMethod::Crossing);
+  if (!m || !m->square) return INFINITY;
+  // The viewer's path: float segments and the map's float corner UVs.
+  const auto model = view::make_model_data(path, mesh, {});
+  view::SceneData scene;
+  view::fill_from_result(*model, std::make_shared<const PipelineResult>(r), scene);
+  const view::ParamDisplay& p = *scene.crossing->square;
+  const auto display = view::make_isoline_display(source, n_iso, drawn.range, drawn.lines, drawn.chords, 0);
+  const std::vector<glm::vec2> have = view::isoline_uv_segments(*display, p.corner_uv);
+  // The exact path: the whole field's chords through the double UVs of each face's corners (disk
+  // face f is mesh face f; its corners are the disk vertices split from the mesh face's corners).
+  const GeodesicWithIsolines whole = compute_geodesic_with_isolines(mesh, c, source, drawn.values);
+  const Mesh& dm = m->disk.mesh;
+  std::vector<Vec2> want;
+  for (const auto& value : whole.chords)
+    for (const auto& line : value)
+      for (const IsolineChord& ch : line) {
+        if (!r.input_face.empty()) return INFINITY;  // one component only (the shared models)
+        std::array<int, 3> mv{}, dv{};
+        int k = 0;
+        for (const auto v : mesh.fv_range(mesh.face_handle(ch.face))) mv[k++] = v.idx();
+        k = 0;
+        for (const auto v : dm.fv_range(dm.face_handle(ch.face))) dv[k++] = v.idx();
+        std::array<Vec2, 3> uv{Vec2(0, 0), Vec2(0, 0), Vec2(0, 0)};
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j)
+            if (m->disk.input_vertex[dv[j]] == mv[i]) uv[i] = m->square->uv[dv[j]];
+        for (int end = 0; end < 2; ++end)
+          want.push_back(ch.bary[end][0] * uv[0] + ch.bary[end][1] * uv[1] + ch.bary[end][2] * uv[2]);
+      }
+  if (want.size() != have.size()) return INFINITY;
+  double worst = 0;
+  for (std::size_t i = 0; i < want.size(); ++i)
+    worst = std::max(worst, std::hypot(double(have[i].x) - want[i][0], double(have[i].y) - want[i][1]));
+  const double side = std::max(p.uv_hi.x - p.uv_lo.x, p.uv_hi.y - p.uv_lo.y);
+  return worst / (side / (view_px * scale));
+}
+#endif
+
 double seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -224,8 +286,9 @@ int main(int argc, char** argv) {
   }
   if (drawn) {
     std::printf(
-        "| model | faces | v_s | points | drawn vs exact: max px | values vs exact range: max px |\n"
-        "|---|---|---|---|---|---|\n");
+        "| model | faces | v_s | points | drawn vs exact: max px | values vs exact range: max px |%s\n"
+        "|---|---|---|---|---|---|%s\n",
+        HCUT_BENCH_UV ? " UV (crossing, square): max px |" : "", HCUT_BENCH_UV ? "---|" : "");
     for (const std::string& path : meshes) {
       const Mesh mesh = load_mesh(path);
       const MeshConnectivity c = build_mesh_connectivity(mesh);
@@ -247,8 +310,12 @@ int main(int argc, char** argv) {
         // With unit gradient an isovalue moved by dv moves its isoline by dv: the values against
         // k * max / N on the exact field's own range (0 unless the estimate was too far off).
         const double shift = std::fabs(g.range - largest(whole)) * (n_iso + 1) / n_iso;
-        std::printf("| %s | %zu | %d | %ld | %.5f | %.2f |\n", path.substr(path.find_last_of('/') + 1).c_str(),
+        std::printf("| %s | %zu | %d | %ld | %.5f | %.2f |", path.substr(path.find_last_of('/') + 1).c_str(),
                     mesh.n_faces(), s, points, gap / px, shift / px);
+#if HCUT_BENCH_UV
+        std::printf(" %.5f |", uv_gap(path, mesh, c, s, n_iso, g, view_px, scale));
+#endif
+        std::printf("\n");
       }
     }
     return 0;

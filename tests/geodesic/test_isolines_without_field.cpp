@@ -12,6 +12,7 @@
 #include <string>
 
 #include "geodesic/isolines.h"
+#include "geodesic/surface_point.h"
 #include "mesh/genus_surface.h"
 #include "mesh/mesh_connectivity.h"
 #include "test_meshes.h"
@@ -33,6 +34,33 @@ std::vector<double> viewer_values(const GeodesicField& f, int n) {
   std::vector<double> v;
   for (int k = 1; k <= n + 1; ++k) v.push_back(k * maxd / n);
   return v;
+}
+
+// Each segment's chord (face, barycentric ends) is the segment: its ends at the polyline's points,
+// with non-negative coordinates summing to 1, at most two of them non-zero (on an edge of the face).
+void check_chords(const Mesh& mesh, const GeodesicWithIsolines& g, const std::string& what) {
+  ASSERT_EQ(g.chords.size(), g.lines.size()) << what;
+  const double tol = 1e-12 * diagonal(mesh);
+  double worst = 0;
+  int bad = 0;
+  for (std::size_t k = 0; k < g.lines.size(); ++k) {
+    ASSERT_EQ(g.chords[k].size(), g.lines[k].size()) << what;
+    for (std::size_t i = 0; i < g.lines[k].size(); ++i) {
+      ASSERT_EQ(g.chords[k][i].size() + 1, g.lines[k][i].size()) << what;
+      for (std::size_t j = 0; j < g.chords[k][i].size(); ++j) {
+        const IsolineChord& c = g.chords[k][i][j];
+        for (int end = 0; end < 2; ++end) {
+          const auto& b = c.bary[end];
+          const int zeros = int(b[0] == 0) + int(b[1] == 0) + int(b[2] == 0);
+          if (std::fabs(b[0] + b[1] + b[2] - 1) > 1e-15 || zeros == 0 || *std::min_element(b.begin(), b.end()) < 0)
+            ++bad;
+          worst = std::max(worst, (surface_point_position(mesh, {c.face, b}) - g.lines[k][i][j + end]).norm());
+        }
+      }
+    }
+  }
+  EXPECT_EQ(bad, 0) << what << ": chord ends off their face's edges";
+  EXPECT_LE(worst, tol) << what;
 }
 
 // Compares the no-field run's isolines with geodesic_isolines on the whole field `f`; returns the
@@ -62,6 +90,7 @@ std::size_t compare(const Mesh& mesh, const GeodesicField& f, int source, const 
     }
   }
   EXPECT_LE(worst, tol) << what;
+  check_chords(mesh, got, what);
   return points;
 }
 
@@ -133,10 +162,54 @@ TEST(IsolinesWithoutField, SpacedOnTheFieldsOwnRange) {
     }
     EXPECT_GT(points, 100u);
     EXPECT_LE(worst, tol);
+    check_chords(mesh, got, "spaced");
     const GeodesicWithIsolines off = compute_geodesic_with_spaced_isolines(mesh, c, 5, 20, 2 * exact[19], 5e-3, o);
     EXPECT_DOUBLE_EQ(off.values[0], 2 * exact[19] / 20);
     EXPECT_EQ(off.lines[0].size(), geodesic_isolines(mesh, f, off.values[0]).size());
   }
+}
+
+// The windows the spaced variant keeps until the field's largest distance is known count against
+// the memory budget with the propagation's: a budget that holds the propagation without the field
+// but not those windows stops it with MemoryBudgetError; one that holds both gives the same isolines.
+TEST(IsolinesWithoutField, SpacedKeptWindowsCountInTheMemoryBudget) {
+  GenusSurfaceOptions go;
+  go.genus = 2;
+  go.resolution = 12;
+  const Mesh mesh = make_genus_surface(go).mesh;
+  ASSERT_LT(mesh.n_edges(), 8192u);  // pool blocks of 2^12 windows (48 bytes each)
+  const std::size_t block = std::size_t(48) << 12;
+  const MeshConnectivity c = build_mesh_connectivity(mesh);
+  ExactGeodesicOptions fast, o;
+  fast.keep_field = false;
+  fast.merge_tolerance = 1e-4;
+  o.keep_field = false;
+  const double estimate = viewer_values(compute_exact_geodesic(mesh, c, 5, fast), 20)[19];
+  constexpr double kBand = 0.05;  // a wide band: many windows kept
+  const GeodesicWithIsolines free = compute_geodesic_with_spaced_isolines(mesh, c, 5, 20, estimate, kBand, o);
+  ASSERT_GT(free.held_bytes, 8 * block);
+  ExactGeodesicStats st;
+  compute_exact_geodesic(mesh, c, 5, o, &st);
+  ExactGeodesicOptions tight = o;
+  tight.memory_budget = st.peak_bytes + free.held_bytes / 4;
+  EXPECT_NO_THROW(compute_exact_geodesic(mesh, c, 5, tight));  // the propagation alone fits
+  try {
+    compute_geodesic_with_spaced_isolines(mesh, c, 5, 20, estimate, kBand, tight);
+    ADD_FAILURE() << "the kept windows (" << free.held_bytes << " bytes) were not counted in a budget of "
+                  << tight.memory_budget;
+  } catch (const MemoryBudgetError& e) {
+    EXPECT_EQ(e.budget_bytes, tight.memory_budget);
+    EXPECT_GT(e.needed_bytes, e.budget_bytes);
+  }
+  ExactGeodesicOptions ample = o;
+  ample.memory_budget = st.peak_bytes + block + 2 * free.held_bytes;
+  const GeodesicWithIsolines fits = compute_geodesic_with_spaced_isolines(mesh, c, 5, 20, estimate, kBand, ample);
+  EXPECT_EQ(fits.values, free.values);
+  EXPECT_EQ(fits.lines, free.lines);
+  // The share is the isolines' own.
+  MemoryBudgetShare share;
+  ample.budget_share = &share;
+  EXPECT_THROW(compute_geodesic_with_spaced_isolines(mesh, c, 5, 20, estimate, kBand, ample), std::invalid_argument);
 }
 
 // Every window the whole field holds reaches the hook once: the per-edge counts of the windows it

@@ -119,6 +119,15 @@ hcut_viewer_headless_test(viewer_headless_exact_isolines ${HCUT_SHARED_MODELS_DI
 hcut_viewer_headless_test(viewer_headless_no_exact_isolines ${HCUT_SHARED_MODELS_DIR}/knot.off 1280x800 isolines
                           --source 0 --colour plain --approximate 1e-4)
 set_tests_properties(viewer_headless_no_exact_isolines PROPERTIES WILL_FAIL TRUE)
+# The same exact isolines in the UV map (each segment through its face's corners' UVs), in one UV
+# view and in both of compare mode; on the approximate field the shader's stand in and the check fails.
+hcut_viewer_headless_test(viewer_headless_uv_exact_isolines ${HCUT_SHARED_MODELS_DIR}/eight.off 800x800 isolines
+                          --source 0 --method crossing --view uv --param square --colour plain)
+hcut_viewer_headless_test(viewer_headless_uv_no_exact_isolines ${HCUT_SHARED_MODELS_DIR}/eight.off 800x800 isolines
+                          --source 0 --method crossing --view uv --param square --colour plain --approximate 1e-4)
+set_tests_properties(viewer_headless_uv_no_exact_isolines PROPERTIES WILL_FAIL TRUE)
+hcut_viewer_headless_test(viewer_headless_uv_pair_exact_isolines ${HCUT_SHARED_MODELS_DIR}/eight.off 1600x800
+                          isolines-pair --source 0 --method compare --view uv --param square --colour plain)
 hcut_viewer_headless_test(viewer_headless_classes ${HCUT_SHARED_MODELS_DIR}/eight.off 900x700 classes
                           --source 0 --method crossing --classes --colour plain)
 

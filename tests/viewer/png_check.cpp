@@ -12,6 +12,7 @@
 //      half leaves below the window's controls) without background pixels inside it.
 // isolines: the exact isolines are drawn: enough pixels of exactly their colour (kExactIsolineColour,
 //      which the shader's isolines, mixed into the lit surface, do not produce), spread over the model.
+// isolines-pair: the same in each half of the picture (two views side by side: both UV maps).
 // Exit 0 when the picture passes, 1 with a message otherwise.
 #include <algorithm>
 #include <cmath>
@@ -348,13 +349,14 @@ int check_gim(const Image& im) {
   if (check_gim_half(inner, border, im.w / 2, top, "left")) return 1;
   return check_gim_half(inner, im.w / 2, im.w - border, top, "right");
 }
-int check_exact_isolines(const Image& im) {
+// The exact isolines' check inside columns [x0, x1) of the picture (`what` names them).
+int check_exact_isolines_in(const Image& im, int x0, int x1, const char* what) {
   const glm::ivec3 want = glm::ivec3(glm::round(kExactIsolineColour * 255.0f));
   long drawn = 0, lines = 0;
   int rows = 0;
   for (int y = 0; y < im.h; ++y) {
     bool row = false;
-    for (int x = 0; x < im.w; ++x) {
+    for (int x = x0; x < x1; ++x) {
       const unsigned char* p = im.px + 4 * (static_cast<std::size_t>(y) * im.w + x);
       if (!is_background(im.at(x, y))) ++drawn;
       if (std::abs(p[0] - want.r) <= 1 && std::abs(p[1] - want.g) <= 1 && std::abs(p[2] - want.b) <= 1) {
@@ -364,19 +366,29 @@ int check_exact_isolines(const Image& im) {
     }
     rows += row ? 1 : 0;
   }
-  std::printf("png_check: isolines: %ld pixels of the exact isolines' colour in %d rows (%ld drawn)\n", lines, rows,
-              drawn);
-  if (drawn < static_cast<long>(im.w) * im.h / 50) return fail("picture is (nearly) blank");
-  if (lines < std::max(500L, drawn / 200)) return fail("no exact isolines drawn (too few pixels of their colour)");
-  if (rows < im.h / 5) return fail("the exact isolines' colour is not spread over the model");
+  std::printf("png_check: isolines (%s): %ld pixels of the exact isolines' colour in %d rows (%ld drawn)\n", what,
+              lines, rows, drawn);
+  if (drawn < static_cast<long>(x1 - x0) * im.h / 50) return fail(std::string(what) + ": picture is (nearly) blank");
+  if (lines < std::max(500L, drawn / 200))
+    return fail(std::string(what) + ": no exact isolines drawn (too few pixels of their colour)");
+  if (rows < im.h / 5) return fail(std::string(what) + ": the exact isolines' colour is not spread over the model");
   return 0;
+}
+
+int check_exact_isolines(const Image& im) { return check_exact_isolines_in(im, 0, im.w, "picture"); }
+
+// Both halves (the two views side by side) hold exact isolines.
+int check_exact_isolines_pair(const Image& im) {
+  const int left = check_exact_isolines_in(im, 0, im.w / 2, "left view");
+  const int right = check_exact_isolines_in(im, im.w / 2, im.w, "right view");
+  return left != 0 ? left : right;
 }
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 4 || (argc > 4 && std::string(argv[3]) != "views")) {
     std::fprintf(stderr,
-                 "usage: png_check FILE WxH field|compare|compare-trees|uv|classes|candidates|gim|isolines | views "
+                 "usage: png_check FILE WxH field|compare|compare-trees|uv|classes|candidates|gim|isolines|isolines-pair | views "
                  "x,y,w,h,3d|uv...\n");
     return 2;
   }
@@ -397,6 +409,7 @@ int main(int argc, char** argv) {
                  : mode == "candidates"    ? check_candidates(im)
                  : mode == "gim"           ? check_gim(im)
                  : mode == "isolines"      ? check_exact_isolines(im)
+                 : mode == "isolines-pair" ? check_exact_isolines_pair(im)
                  : mode == "views"         ? check_views(im, argc, argv)
                                            : fail("unknown mode");
   stbi_image_free(im.px);

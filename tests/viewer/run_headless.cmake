@@ -1,6 +1,6 @@
 # Runs one headless hcut-view case under xvfb and checks its output (cmake -P):
 #   -DVIEW=hcut-view -DCHECK=png_check -DMODEL=file-or-empty -DOUT=png -DSIZE=WxH
-#   -DMODE=field|compare|uv|bad|obj|ui|uifit|classes|isolines|layoutN
+#   -DMODE=field|compare|uv|bad|obj|ui|uifit|classes|isolines|isolines-pair|layoutN
 #   -DARGS="--source;0;--method;compare" (a CMake list) [-DCHECK_SIZE=WxH: the PNG's size if not SIZE]
 # MODE obj: also exports the cut mesh (--export-obj) and checks its v / vt / f v/vt lines.
 # MODE ui: screenshot with the panel (--ui) and its --ui-report: no control cut off at the panel's

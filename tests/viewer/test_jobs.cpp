@@ -191,6 +191,61 @@ std::vector<glm::vec3> whole_field_segments(const ModelData& m, int source, doub
 }
 }  // namespace
 
+// The exact isolines in a UV map (isoline_uv_segments): each segment's barycentric ends over its
+// face's corners give its 3D ends, and through the corners' UVs its ends in the map, where
+// consecutive segments of an isoline meet, except where it crosses the cut: there the two copies
+// of the crossing both lie on the map's boundary.
+TEST(ViewerJobs, ExactIsolinesInTheUvMap) {
+  ComputeRequest r = torus_request();
+  r.isolines = 12;
+  const auto out = run_compute(r, Progress{}, [](std::shared_ptr<const SceneData>) {});
+  ASSERT_TRUE(out->isolines && out->crossing && out->crossing->square);
+  const IsolineDisplay& d = *out->isolines;
+  const ParamDisplay& p = *out->crossing->square;
+  const ModelData& m = *out->model;
+  const std::size_t n = d.segment_face.size();
+  ASSERT_EQ(2 * n, d.segments.size());
+  ASSERT_EQ(2 * n, d.segment_bary.size());
+  float worst3d = 0;
+  for (std::size_t i = 0; i < 2 * n; ++i) {
+    const int f = d.segment_face[i / 2];
+    const glm::vec3& b = d.segment_bary[i];
+    const glm::vec3 q = b[0] * m.corner_position[3 * f] + b[1] * m.corner_position[3 * f + 1] +
+                        b[2] * m.corner_position[3 * f + 2];
+    worst3d = std::max(worst3d, glm::length(q - d.segments[i]));
+  }
+  EXPECT_LT(worst3d, 1e-5f);
+  const std::vector<glm::vec2> uv = isoline_uv_segments(d, p.corner_uv);
+  ASSERT_EQ(uv.size(), 2 * n);
+  auto to_boundary = [&](const glm::vec2& x) {
+    float best = 1e30f;
+    for (std::size_t k = 0; k + 1 < p.boundary_segments.size(); k += 2) {
+      const glm::vec2 a = p.boundary_segments[k], ab = p.boundary_segments[k + 1] - a;
+      const float t = std::clamp(glm::dot(x - a, ab) / std::max(glm::dot(ab, ab), 1e-30f), 0.0f, 1.0f);
+      best = std::min(best, glm::length(x - (a + t * ab)));
+    }
+    return best;
+  };
+  int chained = 0, breaks = 0, stray = 0;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (d.segments[2 * i + 1] != d.segments[2 * i + 2]) continue;  // not consecutive on one isoline
+    ++chained;
+    if (glm::length(uv[2 * i + 1] - uv[2 * i + 2]) < 1e-5f) continue;
+    ++breaks;
+    if (to_boundary(uv[2 * i + 1]) > 1e-5f || to_boundary(uv[2 * i + 2]) > 1e-5f) ++stray;
+  }
+  EXPECT_GT(chained, 500);
+  EXPECT_GT(breaks, 0);  // the isolines around the torus cross its cut
+  EXPECT_LT(breaks, chained / 10);
+  EXPECT_EQ(stray, 0) << "of " << breaks << " breaks in the map";
+  for (const glm::vec2& x : uv) {
+    EXPECT_GE(x.x, p.uv_lo.x - 1e-5f);
+    EXPECT_LE(x.x, p.uv_hi.x + 1e-5f);
+    EXPECT_GE(x.y, p.uv_lo.y - 1e-5f);
+    EXPECT_LE(x.y, p.uv_hi.y + 1e-5f);
+  }
+}
+
 TEST(ViewerJobs, ExactIsolinesComeWithTheExactField) {
   ComputeRequest r = torus_request();
   r.run_methods = false;

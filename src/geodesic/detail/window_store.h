@@ -16,6 +16,7 @@
 
 #include "geodesic/bulk_memory.h"
 #include "geodesic/detail/pool_window.h"
+#include "geodesic/memory_budget.h"
 
 namespace hcut::geodesic_detail {
 
@@ -85,10 +86,13 @@ class WindowStore {
   // Bytes of the per-edge lists and fingers.
   std::size_t edge_bytes() const { return (head_.capacity() + finger_.capacity()) * 4; }
   // The memory budget: a new block is refused (MemoryBudgetError) when the slots handed out, the
-  // block and other_bytes (the caller's arrays) would pass budget_bytes.
-  void set_budget(std::size_t budget_bytes, std::size_t other_bytes) {
+  // block and other_bytes (the caller's arrays) would pass budget_bytes, with share->caller when
+  // a share is given (which then learns each admitted total as share->engine).
+  void set_budget(std::size_t budget_bytes, std::size_t other_bytes, MemoryBudgetShare* share = nullptr) {
     budget_ = budget_bytes;
     other_bytes_ = other_bytes;
+    share_ = share;
+    if (share_) share_->engine = other_bytes;
   }
 
  private:
@@ -125,6 +129,7 @@ class WindowStore {
   std::size_t alive_ = 0, peak_alive_ = 0;
   long long created_ = 0;
   std::size_t budget_ = std::size_t(-1), other_bytes_ = 0;
+  MemoryBudgetShare* share_ = nullptr;
 };
 
 }  // namespace hcut::geodesic_detail
