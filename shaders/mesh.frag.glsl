@@ -21,6 +21,9 @@ in FragData {
 #if HCUT_LIGHTING && !HCUT_ONE_SIDED
   vec4 light;  // diffuse and specular terms for the front side (xy) and the back side (zw)
 #endif
+#if !(HCUT_NEEDS_DISTANCE || HCUT_COLOR == 2 || HCUT_COLOR == 3 || HCUT_WIREFRAME || HCUT_LIGHTING)
+  float unused;  // GLSL has no empty blocks: the unlit plain surface without isolines (a UV view)
+#endif
 } f_in;
 
 uniform vec3 u_base_color;

@@ -37,6 +37,9 @@ out FragData {
 #if HCUT_LIGHTING && !HCUT_ONE_SIDED
   vec4 light;  // diffuse and specular terms for the front side (xy) and the back side (zw)
 #endif
+#if !(HCUT_NEEDS_DISTANCE || HCUT_COLOR == 2 || HCUT_COLOR == 3 || HCUT_WIREFRAME || HCUT_LIGHTING)
+  float unused;  // GLSL has no empty blocks: the unlit plain surface without isolines (a UV view)
+#endif
 } v_out;
 
 // x^48 by squaring (cheaper than pow's exp and log in software).
