@@ -172,24 +172,33 @@ double uv_gap(const std::string& path, const Mesh& mesh, const MeshConnectivity&
   const view::ParamDisplay& p = *scene.crossing->square;
   const auto display = view::make_isoline_display(source, n_iso, drawn.range, drawn.lines, drawn.chords, 0);
   const std::vector<glm::vec2> have = view::isoline_uv_segments(*display, p.corner_uv);
-  // The exact path: the whole field's chords through the double UVs of each face's corners (disk
-  // face f is mesh face f; its corners are the disk vertices split from the mesh face's corners).
+  // The exact path: the whole field's chords through the double UVs of each input face's corners
+  // (disk face f is pipeline mesh face f, input face r.input_face[f]; its corners are the disk
+  // vertices split from the mesh face's corners).
   const GeodesicWithIsolines whole = compute_geodesic_with_isolines(mesh, c, source, drawn.values);
   const Mesh& dm = m->disk.mesh;
+  auto input_vertex = [&](int v) { return r.input_vertex.empty() ? v : r.input_vertex[v]; };
+  std::vector<std::array<Vec2, 3>> corner_uv(mesh.n_faces(), {Vec2(0, 0), Vec2(0, 0), Vec2(0, 0)});
+  for (int f = 0; f < int(dm.n_faces()); ++f) {
+    const int F = r.input_face.empty() ? f : r.input_face[f];
+    std::array<int, 3> in{}, mv{}, dv{};
+    int k = 0;
+    for (const auto v : mesh.fv_range(mesh.face_handle(F))) in[k++] = v.idx();
+    k = 0;
+    for (const auto v : r.mesh.fv_range(r.mesh.face_handle(f))) mv[k++] = v.idx();
+    k = 0;
+    for (const auto v : dm.fv_range(dm.face_handle(f))) dv[k++] = v.idx();
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        for (int d = 0; d < 3; ++d)
+          if (input_vertex(mv[b]) == in[a] && m->disk.input_vertex[dv[d]] == mv[b])
+            corner_uv[F][a] = m->square->uv[dv[d]];
+  }
   std::vector<Vec2> want;
   for (const auto& value : whole.chords)
     for (const auto& line : value)
       for (const IsolineChord& ch : line) {
-        if (!r.input_face.empty()) return INFINITY;  // one component only (the shared models)
-        std::array<int, 3> mv{}, dv{};
-        int k = 0;
-        for (const auto v : mesh.fv_range(mesh.face_handle(ch.face))) mv[k++] = v.idx();
-        k = 0;
-        for (const auto v : dm.fv_range(dm.face_handle(ch.face))) dv[k++] = v.idx();
-        std::array<Vec2, 3> uv{Vec2(0, 0), Vec2(0, 0), Vec2(0, 0)};
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j)
-            if (m->disk.input_vertex[dv[j]] == mv[i]) uv[i] = m->square->uv[dv[j]];
+        const auto& uv = corner_uv[ch.face];
         for (int end = 0; end < 2; ++end)
           want.push_back(ch.bary[end][0] * uv[0] + ch.bary[end][1] * uv[1] + ch.bary[end][2] * uv[2]);
       }
