@@ -235,6 +235,44 @@ TEST(IsolinesWithoutField, HookSeesEveryWindowOnce) {
   EXPECT_EQ(std::count(calls.begin(), calls.end(), 0u), 0);
 }
 
+// The hook's second call for an edge (the windows a final edge takes later, in parts it left
+// uncovered: edge_finalization.cpp's finalize_rest) hands over more windows of an edge already
+// seen. The crossings do not depend on how an edge's windows are split between calls: each edge's
+// windows given in two calls, every other window later and in reverse, give the whole field's
+// isolines exactly.
+TEST(IsolinesWithoutField, AnEdgesWindowsInTwoCallsGiveTheSameIsolines) {
+  GenusSurfaceOptions go;
+  go.genus = 2;
+  go.resolution = 12;
+  const Mesh mesh = make_genus_surface(go).mesh;
+  const GeodesicField f = compute_exact_geodesic(mesh, 7);
+  const std::vector<double> values = viewer_values(f, 20);
+  IsolineCrossings split(values, int(f.n_edges()));
+  std::vector<Window> later;
+  for (int e = 0; e < int(f.n_edges()); ++e) {
+    std::vector<Window> first;
+    for (std::size_t i = 0; i < f.edge_window_count(e); ++i) (i % 2 ? later : first).push_back(f.edge_windows_begin(e)[i]);
+    split.add(e, first);
+  }
+  // The later calls, after every edge had its first one.
+  std::size_t at = 0;
+  for (int e = 0; e < int(f.n_edges()); ++e) {
+    const std::size_t n = f.edge_window_count(e) / 2;
+    std::vector<Window> part(later.begin() + at, later.begin() + at + n);
+    std::reverse(part.begin(), part.end());
+    split.add(e, part);
+    at += n;
+  }
+  ASSERT_EQ(at, later.size());
+  std::size_t points = 0;
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    const auto want = geodesic_isolines(mesh, f, values[k]);
+    EXPECT_EQ(split.polylines(mesh, f, k), want) << "value " << values[k];
+    for (const auto& l : want) points += l.size();
+  }
+  EXPECT_GT(points, 500u);
+}
+
 TEST(IsolinesWithoutField, Refusals) {
   const Mesh m = make_sliver_torus({});
   ExactGeodesicOptions o;
