@@ -119,8 +119,7 @@ IsolinePolylines IsolineCrossings::paths(const Mesh& mesh, const GeodesicField& 
     int start = 0;
     while (start < n && !ring[start].second) ++start;
     if (start == n) start = 0;
-    for (int i = 0; i + 1 < n; i += 2)
-      connect(ring[(start + i) % n].first, ring[(start + i + 1) % n].first, fh.idx());
+    for (int i = 0; i + 1 < n; i += 2) connect(ring[(start + i) % n].first, ring[(start + i + 1) % n].first, fh.idx());
   }
 
   // Chain the chords into polylines: open chains from their ends first, then loops.

@@ -20,7 +20,8 @@ WindowStore::WindowStore(int n_edges, int pool_groups) {
 void WindowStore::add_block(PoolGroup& grp) {
   const std::size_t bytes = sizeof(Win) << block_bits_;
   const std::size_t need = pool_bytes() + bytes + other_bytes_;
-  if (const std::size_t all = need + (share_ ? share_->caller : 0); all > budget_) throw MemoryBudgetError(all, budget_);
+  if (const std::size_t all = need + (share_ ? share_->caller : 0); all > budget_)
+    throw MemoryBudgetError(all, budget_);
   if (share_) share_->engine = need;
   grp.block = int(blocks_.size());
   blocks_.emplace_back(static_cast<Win*>(bulk_alloc(bytes)), BlockFree{bytes});

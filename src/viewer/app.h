@@ -206,9 +206,9 @@ class App {
     float panel_content_h = 0;
     std::vector<Rect> info_boxes;
     std::vector<std::string> clipped;
-    std::string model_line;  // the panel's counts and genus row
+    std::string model_line;             // the panel's counts and genus row
     std::vector<std::string> captions;  // each view caption's title line
-    bool fps_shown = false;  // the frame-rate line (a screenshot has none)
+    bool fps_shown = false;             // the frame-rate line (a screenshot has none)
   } audit_;
   bool offscreen_frame_ = false;  // the frame being built goes to a screenshot
   bool sidebar_drawn_ = false;    // this frame has the sidebar (with panels and not hidden)
@@ -220,7 +220,7 @@ class App {
   std::chrono::steady_clock::time_point pick_time_;
   int pick_source_ = -1;
   double last_click_to_isolines_ms_ = -1;  // to the first isolines (approximate while the exact ones compute)
-  double last_click_to_exact_ms_ = -1;      // to the exact isolines
+  double last_click_to_exact_ms_ = -1;     // to the exact isolines
   double fps_ = 0;
   std::vector<uint8_t> pixels_;  // screenshot read-back, reused
 

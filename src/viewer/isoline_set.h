@@ -30,13 +30,13 @@ namespace hcut::view {
 inline constexpr glm::vec3 kExactIsolineColour{0.05f, 0.05f, 0.08f};
 
 struct IsolineDisplay {
-  int source = -1;                  // v_s of the field they are on
-  int count = 0;                    // the viewer's isoline count they were computed for
-  double range = 0;                 // the values are k * range / count
-  std::vector<glm::vec3> segments;  // 2 points per chord
-  std::vector<int> segment_face;    // per chord: the input face it crosses
+  int source = -1;                      // v_s of the field they are on
+  int count = 0;                        // the viewer's isoline count they were computed for
+  double range = 0;                     // the values are k * range / count
+  std::vector<glm::vec3> segments;      // 2 points per chord
+  std::vector<int> segment_face;        // per chord: the input face it crosses
   std::vector<glm::vec3> segment_bary;  // 2 per chord: its ends over that face's corners (fv_range order)
-  double time_s = 0;                // the propagation that gathered them
+  double time_s = 0;                    // the propagation that gathered them
   double spacing() const { return count > 0 ? range / count : 0; }
 };
 

@@ -97,8 +97,7 @@ std::shared_ptr<const SceneData> run_compute(const ComputeRequest& request, cons
       GeodesicWithIsolines g = compute_geodesic_with_spaced_isolines(model.mesh, model.connectivity, source,
                                                                      request.isolines, iso_range, kIsolineBand, geo);
       field = std::move(g.field);
-      scene->isolines =
-          make_isoline_display(source, request.isolines, g.range, g.lines, g.chords, seconds_since(t0));
+      scene->isolines = make_isoline_display(source, request.isolines, g.range, g.lines, g.chords, seconds_since(t0));
       field_done = true;
     } catch (const MemoryBudgetError&) {
       // Without the field, the windows kept for the isolines count against the budget too: past it,

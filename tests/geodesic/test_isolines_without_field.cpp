@@ -251,7 +251,8 @@ TEST(IsolinesWithoutField, AnEdgesWindowsInTwoCallsGiveTheSameIsolines) {
   std::vector<Window> later;
   for (int e = 0; e < int(f.n_edges()); ++e) {
     std::vector<Window> first;
-    for (std::size_t i = 0; i < f.edge_window_count(e); ++i) (i % 2 ? later : first).push_back(f.edge_windows_begin(e)[i]);
+    for (std::size_t i = 0; i < f.edge_window_count(e); ++i)
+      (i % 2 ? later : first).push_back(f.edge_windows_begin(e)[i]);
     split.add(e, first);
   }
   // The later calls, after every edge had its first one.

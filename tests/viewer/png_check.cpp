@@ -388,7 +388,8 @@ int check_exact_isolines_pair(const Image& im) {
 int main(int argc, char** argv) {
   if (argc < 4 || (argc > 4 && std::string(argv[3]) != "views")) {
     std::fprintf(stderr,
-                 "usage: png_check FILE WxH field|compare|compare-trees|uv|classes|candidates|gim|isolines|isolines-pair | views "
+                 "usage: png_check FILE WxH "
+                 "field|compare|compare-trees|uv|classes|candidates|gim|isolines|isolines-pair | views "
                  "x,y,w,h,3d|uv...\n");
     return 2;
   }

@@ -210,8 +210,8 @@ TEST(ViewerJobs, ExactIsolinesInTheUvMap) {
   for (std::size_t i = 0; i < 2 * n; ++i) {
     const int f = d.segment_face[i / 2];
     const glm::vec3& b = d.segment_bary[i];
-    const glm::vec3 q = b[0] * m.corner_position[3 * f] + b[1] * m.corner_position[3 * f + 1] +
-                        b[2] * m.corner_position[3 * f + 2];
+    const glm::vec3 q =
+        b[0] * m.corner_position[3 * f] + b[1] * m.corner_position[3 * f + 1] + b[2] * m.corner_position[3 * f + 2];
     worst3d = std::max(worst3d, glm::length(q - d.segments[i]));
   }
   EXPECT_LT(worst3d, 1e-5f);
