@@ -18,6 +18,7 @@
 #include "mesh/errors.h"
 #include "mesh/mesh_io.h"
 #include "mesh/topology.h"
+#include "param/mated_boundary.h"
 #include "pipeline/geometry_image.h"
 #include "pipeline/hausdorff_distance.h"
 #include "pipeline/pipeline.h"
@@ -27,7 +28,8 @@ namespace {
 
 const char* kGimUsage =
     "usage: hcut gim MESH --source V --method gu2002|crossing|tree-cotree|greedy-basis --size N\n"
-    "                --out GIM.png|GIM.obj [--boundary arc|optimized] [--augment] [--json]\n"
+    "                --out GIM.png|GIM.obj [--boundary arc|optimized] [--augment] [--mates equal|free]\n"
+    "                [--json]\n"
     "\n"
     "Cuts MESH from source vertex V, maps the disk onto the unit square (as 'hcut cut --param\n"
     "square') and resamples the map on an N x N grid (Gu, Gortler, Hoppe 2002, geometry images).\n"
@@ -38,6 +40,10 @@ const char* kGimUsage =
     "  --out F.obj   the grid as a triangle mesh, its boundary stitched along the cut (both sides of\n"
     "                the cut welded): one closed surface of the input's genus for a closed input\n"
     "  --boundary, --augment   as for 'hcut cut'\n"
+    "  --mates equal (default) the boundary of that map re-placed so that the two copies of each\n"
+    "                cut edge have the same length along the square's sides, and the interior\n"
+    "                mapped again on it (Gu et al. 2002, section 4): the two sides' samples mirror\n"
+    "  --mates free  the map as 'hcut cut' gives it\n"
     "  --json        print the result: the remesh's size, genus and its Hausdorff distance to the\n"
     "                input (also as a fraction of the input's bounding-box diagonal)\n";
 
@@ -80,7 +86,7 @@ int run_gim(int argc, char** argv) {
     std::fputs(kGimUsage, stdout);
     return 0;
   }
-  const Args args(argc, argv, {"--source", "--method", "--size", "--out", "--boundary"}, {"--json", "--augment"});
+  const Args args(argc, argv, {"--source", "--method", "--size", "--out", "--boundary", "--mates"}, {"--json", "--augment"});
   if (args.positional().size() != 1) throw UsageError("expected exactly one MESH");
   if (!args.has("--source")) throw UsageError("--source V is required");
   if (!args.has("--method")) throw UsageError("--method is required");
@@ -100,6 +106,8 @@ int run_gim(int argc, char** argv) {
   const std::string boundary = args.get("--boundary", "arc");
   if (boundary != "arc" && boundary != "optimized")
     throw UsageError("--boundary must be arc or optimized (got '" + boundary + "')");
+  const std::string mates = args.get("--mates", "equal");
+  if (mates != "equal" && mates != "free") throw UsageError("--mates must be equal or free (got '" + mates + "')");
 
   PipelineOptions opt;
   opt.source = args.get_int("--source", 0);
@@ -123,10 +131,18 @@ int run_gim(int argc, char** argv) {
   }
   const MethodResult& m = *r.method(cut_method);
   const auto t0 = std::chrono::steady_clock::now();
+  MatedBoundaryResult mated;
+  mated.param = *m.square;
+  if (mates == "equal")
+    mated = mate_cut_edge_lengths(m.disk.mesh, m.disk.boundary_loop, m.disk.input_vertex, *m.square);
+  if (mates == "equal" && !mated.mated)
+    std::fprintf(stderr, "hcut: warning: %s: the cut's two sides could not be given equal lengths; the map is used as mapped\n",
+                 path.c_str());
+  const double mate_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   GeometryImageOptions go;
   go.size = size;
-  const GeometryImage g = make_geometry_image(r.mesh, m.disk, *m.square, go);
-  const double resample_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const GeometryImage g = make_geometry_image(r.mesh, m.disk, mated.param, go);
+  const double resample_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - mate_time;
   const Topology topo = compute_topology(g.remesh);
   const HausdorffResult h = hausdorff_distance(g.remesh, r.mesh);
   // Handles or holes of the input that fit between two boundary samples close in the remesh.
@@ -162,7 +178,13 @@ int run_gim(int argc, char** argv) {
   if (args.has("--json")) {
     JsonWriter j;
     j.begin_object().field("method", method).field("source", opt.source).field("size", size);
-    j.field("boundary", boundary).field("l2", m.square->stretch.l2);
+    j.field("boundary", boundary).field("mates", mates).field("l2", mated.param.stretch.l2);
+    if (mates == "equal") {
+      j.key("mated_boundary").begin_object();
+      j.field("mated", mated.mated).field("cut_edges", mated.mated_edges).field("l2_before", m.square->stretch.l2);
+      j.field("length_ratio_before", mated.ratio_before).field("length_ratio_after", mated.ratio_after);
+      j.end_object();
+    }
     if (m.augmented) j.key("augment").begin_object().field("steps", m.augment_steps).end_object();
     j.key("remesh").begin_object();
     j.field("vertices", topo.vertices).field("faces", topo.faces).field("components", topo.components);
@@ -174,8 +196,10 @@ int run_gim(int argc, char** argv) {
     j.key("hausdorff").begin_object();
     j.field("distance", h.distance).field("fraction_of_diagonal", fraction);
     j.field("remesh_to_input", h.a_to_b).field("input_to_remesh", h.b_to_a);
+    j.key("remesh_to_input_at").begin_array().value(h.a_to_b_at[0]).value(h.a_to_b_at[1]).value(h.a_to_b_at[2]).end_array();
+    j.key("input_to_remesh_at").begin_array().value(h.b_to_a_at[0]).value(h.b_to_a_at[1]).value(h.b_to_a_at[2]).end_array();
     j.end_object();
-    j.key("time_s").begin_object().field("pipeline", m.time.total).field("resample", resample_time).end_object();
+    j.key("time_s").begin_object().field("pipeline", m.time.total).field("mate", mate_time).field("resample", resample_time).end_object();
     j.end_object();
     std::printf("%s\n", j.str().c_str());
   } else {

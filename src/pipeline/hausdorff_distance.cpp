@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace hcut {
@@ -104,23 +106,28 @@ class TriangleGrid {
   std::vector<std::vector<int>> cells_;
 };
 
-double one_sided(const Mesh& from, const TriangleGrid& to, bool edge_midpoints) {
+// The largest distance from a sample of `from` to `to`, and that sample.
+std::pair<double, Vec3> one_sided(const Mesh& from, const TriangleGrid& to, bool edge_midpoints) {
   double worst = 0;
+  Vec3 at(0, 0, 0);
+  auto sample = [&](const Vec3& p) {
+    const double d = to.distance(p);
+    if (d > worst) worst = d, at = p;
+  };
   for (auto v : from.vertices())
-    if (!from.is_isolated(v)) worst = std::max(worst, to.distance(from.point(v)));
+    if (!from.is_isolated(v)) sample(from.point(v));
   if (edge_midpoints)
     for (auto e : from.edges()) {
       const auto h = from.halfedge_handle(e, 0);
-      worst = std::max(
-          worst, to.distance((from.point(from.from_vertex_handle(h)) + from.point(from.to_vertex_handle(h))) / 2));
+      sample((from.point(from.from_vertex_handle(h)) + from.point(from.to_vertex_handle(h))) / 2);
     }
   for (auto f : from.faces()) {
     Vec3 c(0, 0, 0);
     int k = 0;
     for (auto v : from.fv_range(f)) c += from.point(v), ++k;
-    worst = std::max(worst, to.distance(c / k));
+    sample(c / k);
   }
-  return worst;
+  return {worst, at};
 }
 
 }  // namespace
@@ -129,8 +136,8 @@ HausdorffResult hausdorff_distance(const Mesh& a, const Mesh& b, const Hausdorff
   if (a.n_faces() == 0 || b.n_faces() == 0) throw std::invalid_argument("hausdorff_distance: a mesh has no face");
   const TriangleGrid ga(a), gb(b);
   HausdorffResult r;
-  r.a_to_b = one_sided(a, gb, options.edge_midpoints);
-  r.b_to_a = one_sided(b, ga, options.edge_midpoints);
+  std::tie(r.a_to_b, r.a_to_b_at) = one_sided(a, gb, options.edge_midpoints);
+  std::tie(r.b_to_a, r.b_to_a_at) = one_sided(b, ga, options.edge_midpoints);
   r.distance = std::max(r.a_to_b, r.b_to_a);
   r.diagonal = gb.diagonal();
   return r;

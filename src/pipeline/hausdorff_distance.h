@@ -18,6 +18,8 @@ struct HausdorffOptions {
 struct HausdorffResult {
   double a_to_b = 0;  // largest distance from a sample of a to the surface of b
   double b_to_a = 0;
+  Vec3 a_to_b_at{0, 0, 0};  // the sample of a where a_to_b is reached
+  Vec3 b_to_a_at{0, 0, 0};
   double distance = 0;  // max of the two
   double diagonal = 0;  // bounding-box diagonal of b (the reference)
 };
