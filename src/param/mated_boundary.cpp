@@ -118,17 +118,25 @@ std::vector<double> matched_lengths(const std::vector<double>& target, const std
       }
     const Eigen::Vector4d gradient = Eigen::Vector4d::Ones() - sums;
     if (!gradient.allFinite()) return {};
-    if (gradient.cwiseAbs().maxCoeff() < 1e-14) return len;
+    if (gradient.cwiseAbs().maxCoeff() < 1e-13) return len;
     hessian += 1e-14 * (hessian.trace() + 1) * Eigen::Matrix4d::Identity();
     const Eigen::Vector4d step = -hessian.ldlt().solve(gradient);
     if (!step.allFinite()) return {};
     const double phi0 = dual(lambda), slope = gradient.dot(step);
     double t = 1;
     while (t > 1e-12 && !(dual(lambda + t * step) <= phi0 + 1e-4 * t * slope)) t /= 2;
-    if (!(t > 1e-12)) return gradient.cwiseAbs().maxCoeff() < 1e-10 ? len : std::vector<double>{};
+    // Stalled: the dual's round-off hides what is left; close enough when the side sums are
+    // 1 up to 1e-9 (the last edge of each side takes the rest).
+    if (!(t > 1e-12)) return gradient.cwiseAbs().maxCoeff() < 1e-9 ? len : std::vector<double>{};
     lambda += t * step;
   }
-  return {};
+  const std::vector<double> len = lengths(lambda);
+  for (int k = 0; k < 4; ++k) {
+    double sum = 0;
+    for (std::size_t c = 0; c < m; ++c) sum += count[c][k] * len[c];
+    if (!(std::abs(sum - 1) < 1e-9)) return {};
+  }
+  return len;
 }
 
 // The interior mapped on the fixed boundary `position` (the header's last steps), from the
@@ -186,24 +194,38 @@ MatedBoundaryResult mate_cut_edge_lengths(const Mesh& disk, const std::vector<in
   const LoopSides s = loop_sides(boundary_loop, input_vertex, square);
   const int n = static_cast<int>(s.loop.size());
 
-  // Targets: the mean of each cut edge's copies, a copy that is not strictly forward along its
-  // side counted as a small share of its side.
-  std::array<int, 4> per_side{};
-  for (int i = 0; i < n; ++i) ++per_side[s.side[i]];
-  std::vector<double> target(s.cut_edges, 0);
-  std::vector<std::array<int, 4>> count(s.cut_edges, std::array<int, 4>{});
-  for (int i = 0; i < n; ++i) {
-    const double floor = 1e-2 / per_side[s.side[i]];
-    target[s.cut_edge[i]] += std::max(s.length[i], floor);
-    ++count[s.cut_edge[i]][s.side[i]];
-  }
-  for (int c = 0; c < s.cut_edges; ++c) target[c] /= count[c][0] + count[c][1] + count[c][2] + count[c][3];
   std::tie(r.ratio_before, r.mated_edges) = mate_ratio(s, 1e-12);
   r.ratio_after = r.ratio_before;
-  const std::vector<double> len = matched_lengths(target, count);
+  // Each loop edge's length variable: its cut edge's, shared by both copies; when that has no
+  // solution, the first, then also the last edge of each side gets a variable of its own (each
+  // side then has a free length of its own, so the side sums can always be met).
+  std::array<int, 4> per_side{};
+  for (int i = 0; i < n; ++i) ++per_side[s.side[i]];
+  std::vector<double> len;
+  std::vector<int> variable;
+  for (int relaxation = 0; relaxation < 3 && len.empty(); ++relaxation) {
+    variable = s.cut_edge;
+    int variables = s.cut_edges;
+    r.unmated_edges = 0;
+    for (int k = 0; k < 4; ++k)
+      for (int i : {s.corner[k], s.corner[k + 1] - 1})
+        if ((relaxation >= 1 && i == s.corner[k]) || (relaxation == 2 && i != s.corner[k]))
+          variable[i] = variables++, ++r.unmated_edges;
+    // Targets: the mean of the variable's copies, a copy that is not strictly forward along its
+    // side counted as a small share of its side.
+    std::vector<double> target(variables, 0);
+    std::vector<std::array<int, 4>> count(variables, std::array<int, 4>{});
+    for (int i = 0; i < n; ++i) {
+      const double floor = 1e-2 / per_side[s.side[i]];
+      target[variable[i]] += std::max(s.length[i], floor);
+      ++count[variable[i]][s.side[i]];
+    }
+    for (int c = 0; c < variables; ++c) target[c] /= count[c][0] + count[c][1] + count[c][2] + count[c][3];
+    len = matched_lengths(target, count);
+  }
   if (len.empty()) return r;
 
-  // The boundary by those lengths; a lifted vertex keeps its offset outside its side.
+  // The boundary by those lengths; a lifted vertex (off its side's line) keeps its outward offset.
   std::vector<Vec2> position(n);
   for (int k = 0; k < 4; ++k) {
     const Vec2 dir = kCorner[k + 1] - kCorner[k], outward(dir[1], -dir[0]);
@@ -217,7 +239,7 @@ MatedBoundaryResult mate_cut_edge_lengths(const Mesh& disk, const std::vector<in
         if (std::abs(offset) > 1e-12) p += outward * offset;
       }
       position[i] = p;
-      x += len[s.cut_edge[i]];
+      x += len[variable[i]];
     }
   }
 

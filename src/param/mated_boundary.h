@@ -16,9 +16,11 @@
 // boundary: the mean-value map, Yoshizawa's reweighting (stretch_minimizing.h), then the L-BFGS
 // descent of the L2 stretch with the boundary fixed (detail/stretch_descent.h).
 //
-// A map that cannot be mated is returned unchanged with mated = false: when no positive lengths
-// satisfy the four side sums (a side whose edges all have their copy on another side that is
-// longer, say), or when the re-mapped interior has a flipped face.
+// When no positive lengths satisfy the four side sums (a side whose edges all have their copy on
+// another side that is longer, say), the first edge of each side, then also its last edge, is left
+// out of the mating (its own length; unmated_edges counts them): the mirroring then fails only
+// next to the corners. A map that cannot be mated is returned unchanged with mated = false: when
+// the re-mapped interior has a flipped face from both starts below.
 //
 // Preconditions: square is a flip-free square map of disk (4 corners, uv per disk vertex) whose
 // boundary is boundary_loop; input_vertex[v] is disk vertex v's mesh vertex (copies of one mesh
@@ -46,6 +48,7 @@ struct MatedBoundaryResult {
   ParamResult param;          // the mated map (or the input map when mated is false)
   bool mated = false;         // the boundary was mated and the interior re-mapped without flips
   int mated_edges = 0;        // cut edges with two copies on the loop
+  int unmated_edges = 0;      // loop edges left out of the mating so that the side sums have a solution
   double ratio_before = 1;    // largest ratio of the two copies' lengths along the sides, input map
   double ratio_after = 1;     // the same on the result (1 up to round-off when mated)
 };
