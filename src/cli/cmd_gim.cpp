@@ -1,8 +1,11 @@
-// hcut gim MESH --source V --method M [--boundary arc|optimized] [--augment] --size N
-//          --out GIM.png|GIM.obj [--json]
+// hcut gim MESH --source V --method M [--boundary arc|optimized] [--augment | --no-augment]
+//          [--mates equal|free] --size N --out GIM.png|GIM.obj [--json]
 // Geometry image of the square map of one cut (pipeline/geometry_image.h): a 16-bit PNG of the
 // positions (with its bounding box in a JSON sidecar) or the stitched grid remesh as OBJ, and the
-// remesh's Hausdorff distance to the input.
+// remesh's Hausdorff distance to the input. By default the map's boundary is mated
+// (param/mated_boundary.h) and both the shortened and the augmented cut are resampled, the one of
+// lower Hausdorff distance kept: the defaults that keep every shared model of genus >= 1 within
+// 1% of the diagonal at N = 257 (docs/performance.md, issue 16).
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -28,8 +31,8 @@ namespace {
 
 const char* kGimUsage =
     "usage: hcut gim MESH --source V --method gu2002|crossing|tree-cotree|greedy-basis --size N\n"
-    "                --out GIM.png|GIM.obj [--boundary arc|optimized] [--augment] [--mates equal|free]\n"
-    "                [--json]\n"
+    "                --out GIM.png|GIM.obj [--boundary arc|optimized] [--augment | --no-augment]\n"
+    "                [--mates equal|free] [--json]\n"
     "\n"
     "Cuts MESH from source vertex V, maps the disk onto the unit square (as 'hcut cut --param\n"
     "square') and resamples the map on an N x N grid (Gu, Gortler, Hoppe 2002, geometry images).\n"
@@ -39,7 +42,10 @@ const char* kGimUsage =
     "                sidecar F.json ({\"size\",\"box_min\",\"box_max\",...})\n"
     "  --out F.obj   the grid as a triangle mesh, its boundary stitched along the cut (both sides of\n"
     "                the cut welded): one closed surface of the input's genus for a closed input\n"
-    "  --boundary, --augment   as for 'hcut cut'\n"
+    "  --boundary    as for 'hcut cut' (default arc)\n"
+    "  (default)     the geometry images of the shortened cut and of its augmentation (as 'hcut\n"
+    "                cut --augment'), the one whose remesh is closer to the input written\n"
+    "  --augment     the augmented cut's only;  --no-augment  the shortened cut's only\n"
     "  --mates equal (default) the boundary of that map re-placed so that the two copies of each\n"
     "                cut edge have the same length along the square's sides, and the interior\n"
     "                mapped again on it (Gu et al. 2002, section 4): the two sides' samples mirror\n"
@@ -81,12 +87,46 @@ std::vector<uint16_t> png_samples(const GeometryImage& g) {
   return rgb;
 }
 
+// One cut's geometry image: the pipeline's square map (mated when asked), resampled, and how
+// close its remesh is to the input.
+struct Candidate {
+  PipelineResult pipeline;
+  MatedBoundaryResult mated;
+  GeometryImage image;
+  Topology topology;
+  HausdorffResult hausdorff;
+  double mate_time = 0, resample_time = 0;
+};
+
+Candidate resample(const Mesh& input, const std::string& path, const PipelineOptions& opt, CutMethod cut_method,
+                   bool mate, int size) {
+  Candidate c;
+  try {
+    c.pipeline = run_pipeline(input, opt);
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
+  }
+  const MethodResult& m = *c.pipeline.method(cut_method);
+  const auto t0 = std::chrono::steady_clock::now();
+  c.mated.param = *m.square;
+  if (mate) c.mated = mate_cut_edge_lengths(m.disk.mesh, m.disk.boundary_loop, m.disk.input_vertex, *m.square);
+  const auto t1 = std::chrono::steady_clock::now();
+  GeometryImageOptions go;
+  go.size = size;
+  c.image = make_geometry_image(c.pipeline.mesh, m.disk, c.mated.param, go);
+  c.mate_time = std::chrono::duration<double>(t1 - t0).count();
+  c.resample_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  c.topology = compute_topology(c.image.remesh);
+  c.hausdorff = hausdorff_distance(c.image.remesh, c.pipeline.mesh);
+  return c;
+}
+
 int run_gim(int argc, char** argv) {
   if (wants_help(argc, argv)) {
     std::fputs(kGimUsage, stdout);
     return 0;
   }
-  const Args args(argc, argv, {"--source", "--method", "--size", "--out", "--boundary", "--mates"}, {"--json", "--augment"});
+  const Args args(argc, argv, {"--source", "--method", "--size", "--out", "--boundary", "--mates"}, {"--json", "--augment", "--no-augment"});
   if (args.positional().size() != 1) throw UsageError("expected exactly one MESH");
   if (!args.has("--source")) throw UsageError("--source V is required");
   if (!args.has("--method")) throw UsageError("--method is required");
@@ -109,6 +149,12 @@ int run_gim(int argc, char** argv) {
   const std::string mates = args.get("--mates", "equal");
   if (mates != "equal" && mates != "free") throw UsageError("--mates must be equal or free (got '" + mates + "')");
 
+  if (args.has("--augment") && args.has("--no-augment"))
+    throw UsageError("--augment and --no-augment exclude each other");
+  // Which cuts are resampled: the shortened cut, its augmentation, or by default both, the one
+  // whose remesh is closer to the input kept.
+  const std::string cut_choice = args.has("--augment") ? "augmented" : args.has("--no-augment") ? "shortened" : "best";
+
   PipelineOptions opt;
   opt.source = args.get_int("--source", 0);
   opt.run_gu2002 = cut_method == CutMethod::Gu2002;
@@ -117,34 +163,31 @@ int run_gim(int argc, char** argv) {
   opt.run_greedy_basis = cut_method == CutMethod::GreedyBasis;
   opt.param_square = true;
   opt.boundary = boundary == "optimized" ? BoundaryPlacement::Optimized : BoundaryPlacement::Arc;
-  opt.augment = args.has("--augment");
   opt.compute_homology = false;
 
   LoadReport report;
   const Mesh input = load_mesh(path, &report);
   for (const auto& w : report.warnings) std::fprintf(stderr, "hcut: warning: %s: %s\n", path.c_str(), w.c_str());
-  PipelineResult r;
-  try {
-    r = run_pipeline(input, opt);
-  } catch (const InputError& e) {
-    throw InputError(path + ": " + e.what());
+  std::vector<Candidate> candidates;
+  for (const bool augment : {false, true}) {
+    if ((augment && cut_choice == "shortened") || (!augment && cut_choice == "augmented")) continue;
+    opt.augment = augment;
+    candidates.push_back(resample(input, path, opt, cut_method, mates == "equal", size));
   }
+  std::size_t kept = 0;
+  for (std::size_t c = 1; c < candidates.size(); ++c)
+    if (candidates[c].hausdorff.distance < candidates[kept].hausdorff.distance) kept = c;
+  const Candidate& best = candidates[kept];
+  const PipelineResult& r = best.pipeline;
   const MethodResult& m = *r.method(cut_method);
-  const auto t0 = std::chrono::steady_clock::now();
-  MatedBoundaryResult mated;
-  mated.param = *m.square;
-  if (mates == "equal")
-    mated = mate_cut_edge_lengths(m.disk.mesh, m.disk.boundary_loop, m.disk.input_vertex, *m.square);
+  const GeometryImage& g = best.image;
+  const Topology& topo = best.topology;
+  const HausdorffResult& h = best.hausdorff;
+  const MatedBoundaryResult& mated = best.mated;
   if (mates == "equal" && !mated.mated)
-    std::fprintf(stderr, "hcut: warning: %s: the cut's two sides could not be given equal lengths; the map is used as mapped\n",
+    std::fprintf(stderr,
+                 "hcut: warning: %s: the cut's two sides could not be given equal lengths; the map is used as mapped\n",
                  path.c_str());
-  const double mate_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  GeometryImageOptions go;
-  go.size = size;
-  const GeometryImage g = make_geometry_image(r.mesh, m.disk, mated.param, go);
-  const double resample_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - mate_time;
-  const Topology topo = compute_topology(g.remesh);
-  const HausdorffResult h = hausdorff_distance(g.remesh, r.mesh);
   // Handles or holes of the input that fit between two boundary samples close in the remesh.
   if (topo.components != 1 || topo.genus != r.genus || topo.boundary_loops != r.boundary_loops)
     std::fprintf(stderr,
@@ -185,7 +228,12 @@ int run_gim(int argc, char** argv) {
       j.field("length_ratio_before", mated.ratio_before).field("length_ratio_after", mated.ratio_after);
       j.end_object();
     }
-    if (m.augmented) j.key("augment").begin_object().field("steps", m.augment_steps).end_object();
+    j.key("augment").begin_object().field("choice", cut_choice);
+    j.field("kept", std::string(m.augmented ? "augmented" : "shortened")).field("steps", m.augment_steps);
+    for (const Candidate& c : candidates)
+      j.field(c.pipeline.method(cut_method)->augmented ? "fraction_augmented" : "fraction_shortened",
+              c.hausdorff.distance / c.hausdorff.diagonal);
+    j.end_object();
     j.key("remesh").begin_object();
     j.field("vertices", topo.vertices).field("faces", topo.faces).field("components", topo.components);
     j.field("boundary_loops", topo.boundary_loops)
@@ -199,7 +247,7 @@ int run_gim(int argc, char** argv) {
     j.key("remesh_to_input_at").begin_array().value(h.a_to_b_at[0]).value(h.a_to_b_at[1]).value(h.a_to_b_at[2]).end_array();
     j.key("input_to_remesh_at").begin_array().value(h.b_to_a_at[0]).value(h.b_to_a_at[1]).value(h.b_to_a_at[2]).end_array();
     j.end_object();
-    j.key("time_s").begin_object().field("pipeline", m.time.total).field("mate", mate_time).field("resample", resample_time).end_object();
+    j.key("time_s").begin_object().field("pipeline", m.time.total).field("mate", best.mate_time).field("resample", best.resample_time).end_object();
     j.end_object();
     std::printf("%s\n", j.str().c_str());
   } else {
