@@ -199,6 +199,28 @@ bool read_png(const std::string& path, Png& png) {
   return true;
 }
 
+// Issue 16's target with gim's defaults: the geometry image at N = 257 of every shared model of
+// genus >= 1 (v_s = 0, both methods) is one closed surface of the input's genus within 1% of the
+// bounding-box diagonal (two-sided Hausdorff distance).
+TEST(CliVariants, GeometryImagesOfTheSharedModelsAreWithinOnePercent) {
+  REQUIRE_MODELS();
+  const std::string obj = testing::TempDir() + "/hcut-gim-hausdorff.obj";
+  for (const char* model : {"knot", "rotor", "eight", "helmet", "anchor", "double-torus-example", "mpi", "3torus"})
+    for (const char* method : {"gu2002", "crossing"}) {
+      const std::string what = std::string(model) + " " + method;
+      const auto j = run_json("gim " + kModels + "/" + model + ".off --source 0 --method " + method +
+                              " --size 257 --out " + obj + " --json");
+      EXPECT_LE(j["hausdorff"]["fraction_of_diagonal"].number(), 0.01) << what;
+      EXPECT_LE(j["hausdorff"]["remesh_to_input"].number(), j["hausdorff"]["distance"].number()) << what;
+      EXPECT_LE(j["hausdorff"]["input_to_remesh"].number(), j["hausdorff"]["distance"].number()) << what;
+      EXPECT_EQ(j["remesh"]["genus"].integer(), j["input_genus"].integer()) << what;
+      EXPECT_EQ(j["remesh"]["boundary_loops"].integer(), 0) << what;
+      EXPECT_EQ(j["remesh"]["components"].integer(), 1) << what;
+      EXPECT_TRUE(j["mated_boundary"]["mated"].b) << what;
+    }
+  std::remove(obj.c_str());
+}
+
 TEST(CliVariants, GeometryImageIsA16BitPngAndAClosedRemeshOfTheInputsGenus) {
   REQUIRE_MODELS();
   const std::string dir = testing::TempDir();

@@ -2,11 +2,15 @@
 // close to the input; the Hausdorff distance against known cases.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
 
 #include "mesh/mesh_io.h"
 #include "mesh/shapes.h"
 #include "mesh/topology.h"
+#include "param/mated_boundary.h"
 #include "pipeline/geometry_image.h"
 #include "pipeline/hausdorff_distance.h"
 #include "pipeline/pipeline.h"
@@ -101,6 +105,72 @@ TEST(GeometryImage, SharedModelsThatOnceBrokeTheStitching) {
       }
     }
   }
+}
+
+// The mated boundary (param/mated_boundary.h) on eight.off's optimized map, where the sliding
+// boundary gives the copies of a cut edge very different lengths: afterwards each cut edge's two
+// copies have one length in the square (read back from the UVs), the map is flip-free and a
+// square, and its geometry image is closer to the input than the unmated map's.
+TEST(MatedBoundary, BothCopiesOfEachCutEdgeGetOneLength) {
+  HCUT_SKIP_WITHOUT_SHARED_MODEL("eight.off");
+  const Mesh mesh = load_mesh(test_support::shared_model("eight.off"));
+  PipelineOptions po;
+  po.source = 0;
+  po.param_square = true;
+  po.run_gu2002 = true;
+  po.run_crossing = false;
+  po.boundary = BoundaryPlacement::Optimized;
+  const PipelineResult r = run_pipeline(mesh, po);
+  const MethodResult& m = *r.gu2002;
+  const MatedBoundaryResult mated =
+      mate_cut_edge_lengths(m.disk.mesh, m.disk.boundary_loop, m.disk.input_vertex, *m.square);
+  ASSERT_TRUE(mated.mated);
+  EXPECT_EQ(mated.unmated_edges, 0);
+  EXPECT_GT(mated.ratio_before, 1.5);
+  EXPECT_NEAR(mated.ratio_after, 1.0, 1e-9);
+  EXPECT_EQ(mated.param.stretch.flipped, 0);
+  EXPECT_EQ(mated.param.corners, m.square->corners);
+  // The loop counter-clockwise from corner 0; each edge's length along its side (from corner k
+  // to corner k + 1, the vertices of lifted arcs projected on the side's line).
+  std::vector<int> loop = m.disk.boundary_loop;
+  const std::vector<Vec2>& uv = mated.param.uv;
+  double area = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const Vec2 p = uv[loop[i]], q = uv[loop[(i + 1) % loop.size()]];
+    area += p[0] * q[1] - p[1] * q[0];
+  }
+  if (area < 0) std::reverse(loop.begin(), loop.end());
+  std::rotate(loop.begin(), std::find(loop.begin(), loop.end(), mated.param.corners[0]), loop.end());
+  const Vec2 corner[5] = {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1), Vec2(0, 0)};
+  std::map<std::pair<int, int>, std::vector<double>> copies;
+  int side = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const int a = loop[i], b = loop[(i + 1) % loop.size()];
+    if (side < 3 && a == mated.param.corners[side + 1]) ++side;
+    const Vec2 dir = corner[side + 1] - corner[side];
+    const double xa = a == mated.param.corners[side] ? 0.0 : OpenMesh::dot(uv[a] - corner[side], dir);
+    const double xb = side == 3 && i + 1 == loop.size() ? 1.0
+                      : b == mated.param.corners[(side + 1) % 4] ? 1.0
+                                                               : OpenMesh::dot(uv[b] - corner[side], dir);
+    EXPECT_GT(xb, xa);  // forward along the side
+    const int ia = m.disk.input_vertex[a], ib = m.disk.input_vertex[b];
+    copies[{std::min(ia, ib), std::max(ia, ib)}].push_back(xb - xa);
+  }
+  int pairs = 0;
+  for (const auto& [edge, lengths] : copies)
+    if (lengths.size() == 2) {
+      ++pairs;
+      EXPECT_NEAR(lengths[0], lengths[1], 1e-9 * std::max(lengths[0], lengths[1]));
+    }
+  EXPECT_EQ(pairs, mated.mated_edges);
+  EXPECT_GT(pairs, 0);
+  GeometryImageOptions go;
+  go.size = 129;
+  const GeometryImage free_image = make_geometry_image(r.mesh, m.disk, *m.square, go);
+  const GeometryImage mated_image = make_geometry_image(r.mesh, m.disk, mated.param, go);
+  EXPECT_LT(hausdorff_distance(mated_image.remesh, r.mesh).distance,
+            hausdorff_distance(free_image.remesh, r.mesh).distance);
+  EXPECT_EQ(compute_topology(mated_image.remesh).genus, 2);
 }
 
 TEST(GeometryImage, RefusesABadSizeOrACircle) {
