@@ -207,10 +207,11 @@ MatedBoundaryResult mate_cut_edge_lengths(const Mesh& disk, const std::vector<in
     variable = s.cut_edge;
     int variables = s.cut_edges;
     r.unmated_edges = 0;
-    for (int k = 0; k < 4; ++k)
-      for (int i : {s.corner[k], s.corner[k + 1] - 1})
-        if ((relaxation >= 1 && i == s.corner[k]) || (relaxation == 2 && i != s.corner[k]))
-          variable[i] = variables++, ++r.unmated_edges;
+    for (int k = 0; k < 4; ++k) {
+      const int first = s.corner[k], last = s.corner[k + 1] - 1;
+      if (relaxation >= 1) variable[first] = variables++, ++r.unmated_edges;
+      if (relaxation == 2 && last != first) variable[last] = variables++, ++r.unmated_edges;
+    }
     // Targets: the mean of the variable's copies, a copy that is not strictly forward along its
     // side counted as a small share of its side.
     std::vector<double> target(variables, 0);
