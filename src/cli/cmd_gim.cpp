@@ -126,7 +126,8 @@ int run_gim(int argc, char** argv) {
     std::fputs(kGimUsage, stdout);
     return 0;
   }
-  const Args args(argc, argv, {"--source", "--method", "--size", "--out", "--boundary", "--mates"}, {"--json", "--augment", "--no-augment"});
+  const Args args(argc, argv, {"--source", "--method", "--size", "--out", "--boundary", "--mates"},
+                  {"--json", "--augment", "--no-augment"});
   if (args.positional().size() != 1) throw UsageError("expected exactly one MESH");
   if (!args.has("--source")) throw UsageError("--source V is required");
   if (!args.has("--method")) throw UsageError("--method is required");
@@ -224,7 +225,8 @@ int run_gim(int argc, char** argv) {
     j.field("boundary", boundary).field("mates", mates).field("l2", mated.param.stretch.l2);
     if (mates == "equal") {
       j.key("mated_boundary").begin_object();
-      j.field("mated", mated.mated).field("cut_edges", mated.mated_edges).field("l2_before", m.square->stretch.l2);
+      j.field("mated", mated.mated).field("cut_edges", mated.mated_edges).field("unmated_edges", mated.unmated_edges);
+      j.field("l2_before", m.square->stretch.l2);
       j.field("length_ratio_before", mated.ratio_before).field("length_ratio_after", mated.ratio_after);
       j.end_object();
     }
@@ -244,10 +246,25 @@ int run_gim(int argc, char** argv) {
     j.key("hausdorff").begin_object();
     j.field("distance", h.distance).field("fraction_of_diagonal", fraction);
     j.field("remesh_to_input", h.a_to_b).field("input_to_remesh", h.b_to_a);
-    j.key("remesh_to_input_at").begin_array().value(h.a_to_b_at[0]).value(h.a_to_b_at[1]).value(h.a_to_b_at[2]).end_array();
-    j.key("input_to_remesh_at").begin_array().value(h.b_to_a_at[0]).value(h.b_to_a_at[1]).value(h.b_to_a_at[2]).end_array();
+    j.key("remesh_to_input_at")
+        .begin_array()
+        .value(h.a_to_b_at[0])
+        .value(h.a_to_b_at[1])
+        .value(h.a_to_b_at[2])
+        .end_array();
+    j.key("input_to_remesh_at")
+        .begin_array()
+        .value(h.b_to_a_at[0])
+        .value(h.b_to_a_at[1])
+        .value(h.b_to_a_at[2])
+        .end_array();
     j.end_object();
-    j.key("time_s").begin_object().field("pipeline", m.time.total).field("mate", best.mate_time).field("resample", best.resample_time).end_object();
+    j.key("time_s")
+        .begin_object()
+        .field("pipeline", m.time.total)
+        .field("mate", best.mate_time)
+        .field("resample", best.resample_time)
+        .end_object();
     j.end_object();
     std::printf("%s\n", j.str().c_str());
   } else {

@@ -50,7 +50,8 @@ LoopSides loop_sides(const std::vector<int>& boundary_loop, const std::vector<in
   }
   s.corner[4] = n;
   for (int k = 0; k < 4; ++k)
-    if (!(s.corner[k] < s.corner[k + 1])) throw std::invalid_argument("mated boundary: the corners are not in loop order");
+    if (!(s.corner[k] < s.corner[k + 1]))
+      throw std::invalid_argument("mated boundary: the corners are not in loop order");
   s.side.resize(n), s.length.resize(n), s.cut_edge.resize(n);
   std::map<std::pair<int, int>, int> class_of;
   for (int k = 0; k < 4; ++k) {

@@ -45,12 +45,12 @@ struct MatedBoundaryOptions {
 };
 
 struct MatedBoundaryResult {
-  ParamResult param;          // the mated map (or the input map when mated is false)
-  bool mated = false;         // the boundary was mated and the interior re-mapped without flips
-  int mated_edges = 0;        // cut edges with two copies on the loop
-  int unmated_edges = 0;      // loop edges left out of the mating so that the side sums have a solution
-  double ratio_before = 1;    // largest ratio of the two copies' lengths along the sides, input map
-  double ratio_after = 1;     // the same on the result (1 up to round-off when mated)
+  ParamResult param;        // the mated map (or the input map when mated is false)
+  bool mated = false;       // the boundary was mated and the interior re-mapped without flips
+  int mated_edges = 0;      // cut edges with two copies on the loop
+  int unmated_edges = 0;    // loop edges left out of the mating so that the side sums have a solution
+  double ratio_before = 1;  // largest ratio of the two copies' lengths along the sides, input map
+  double ratio_after = 1;   // the same on the result (1 up to round-off when mated with no unmated edge)
 };
 
 MatedBoundaryResult mate_cut_edge_lengths(const Mesh& disk, const std::vector<int>& boundary_loop,

@@ -378,8 +378,8 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
         // The cell's one interior grid vertex fans over the two boundary edges at the corner.
         const std::size_t inner = bottom && left ? p11 : bottom && right ? p01 : top && right ? p00 : p10;
         fans.push_back({(corner_sample + M - 1) % M, (corner_sample + 1) % M, inner});
-      } else if (left || right || bottom || top || (gi.position[p00] - gi.position[p11]).sqrnorm() <=
-                                                       (gi.position[p10] - gi.position[p01]).sqrnorm()) {
+      } else if (left || right || bottom || top ||
+                 (gi.position[p00] - gi.position[p11]).sqrnorm() <= (gi.position[p10] - gi.position[p01]).sqrnorm()) {
         triangle(p00, p10, p11);
         triangle(p00, p11, p01);
       } else {  // an interior cell is split along its shorter diagonal in 3D

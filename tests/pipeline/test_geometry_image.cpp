@@ -149,9 +149,9 @@ TEST(MatedBoundary, BothCopiesOfEachCutEdgeGetOneLength) {
     if (side < 3 && a == mated.param.corners[side + 1]) ++side;
     const Vec2 dir = corner[side + 1] - corner[side];
     const double xa = a == mated.param.corners[side] ? 0.0 : OpenMesh::dot(uv[a] - corner[side], dir);
-    const double xb = side == 3 && i + 1 == loop.size() ? 1.0
+    const double xb = side == 3 && i + 1 == loop.size()          ? 1.0
                       : b == mated.param.corners[(side + 1) % 4] ? 1.0
-                                                               : OpenMesh::dot(uv[b] - corner[side], dir);
+                                                                 : OpenMesh::dot(uv[b] - corner[side], dir);
     EXPECT_GT(xb, xa);  // forward along the side
     const int ia = m.disk.input_vertex[a], ib = m.disk.input_vertex[b];
     copies[{std::min(ia, ib), std::max(ia, ib)}].push_back(xb - xa);
