@@ -12,6 +12,7 @@
 #include <sstream>
 #include <map>
 #include <set>
+#include <vector>
 #include <string>
 
 #include "cli/independent_check.h"
@@ -201,11 +202,16 @@ bool read_png(const std::string& path, Png& png) {
 
 // Issue 16's target with gim's defaults: the geometry image at N = 257 of every shared model of
 // genus >= 1 (v_s = 0, both methods) is one closed surface of the input's genus within 1% of the
-// bounding-box diagonal (two-sided Hausdorff distance).
+// bounding-box diagonal (two-sided Hausdorff distance). Under the sanitizers (several times slower)
+// two of the models, which still run every code path.
 TEST(CliVariants, GeometryImagesOfTheSharedModelsAreWithinOnePercent) {
   REQUIRE_MODELS();
   const std::string obj = testing::TempDir() + "/hcut-gim-hausdorff.obj";
-  for (const char* model : {"knot", "rotor", "eight", "helmet", "anchor", "double-torus-example", "mpi", "3torus"})
+  std::vector<const char*> models = {"knot", "rotor", "eight", "helmet", "anchor", "double-torus-example", "mpi", "3torus"};
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  models = {"knot", "eight"};
+#endif
+  for (const char* model : models)
     for (const char* method : {"gu2002", "crossing"}) {
       const std::string what = std::string(model) + " " + method;
       const auto j = run_json("gim " + kModels + "/" + model + ".off --source 0 --method " + method +
