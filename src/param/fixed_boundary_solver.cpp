@@ -47,7 +47,8 @@ struct FixedBoundarySolver::Impl {
   Impl(const Mesh& m, const FixedBoundarySolverOptions& o) : mesh(m), options(o) {}
 
   // nullopt: multigrid did not converge in Auto mode (the caller falls back).
-  std::optional<Eigen::MatrixX2d> solve_system(const Eigen::MatrixX2d& rhs);
+  // tolerance: the iterative backends' stopping relative residual.
+  std::optional<Eigen::MatrixX2d> solve_system(const Eigen::MatrixX2d& rhs, double tolerance);
   Eigen::MatrixX2d warm_start() const;
   // The pattern of A (A_rows for Multigrid) in the current numbering (values 1: solve() writes
   // them), value_of_halfedge and value_of_diagonal.
@@ -76,7 +77,8 @@ const char* backend_name(LinearBackend backend) {
 }
 
 // Factorizes (or preconditions) the current values of A and solves A x = rhs.
-std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(const Eigen::MatrixX2d& rhs) {
+std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(const Eigen::MatrixX2d& rhs,
+                                                                        double tolerance) {
   last_iterations = 0;
   switch (options.backend) {
     case LinearBackend::SparseLU: {
@@ -99,6 +101,7 @@ std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(const Ei
 #endif
     }
     case LinearBackend::BiCGSTAB: {
+      bicgstab.setTolerance(tolerance);
       bicgstab.compute(A);
       if (bicgstab.info() != Eigen::Success)
         throw AlgorithmError("parameterization: incomplete LU preconditioner failed");
@@ -128,7 +131,7 @@ std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(const Ei
       }
       Eigen::MatrixX2d x = warm_start();
       TwoColumnBicgstabOptions o;
-      o.tolerance = options.tolerance;
+      o.tolerance = tolerance;
       o.threaded_rows = options.multigrid_threaded_rows;
       o.max_iterations =
           auto_backend ? std::min(options.max_iterations, options.auto_multigrid_iterations) : options.max_iterations;
@@ -323,11 +326,19 @@ FixedBoundarySolver::~FixedBoundarySolver() = default;
 
 int FixedBoundarySolver::unknowns() const { return static_cast<int>(impl_->row_vertex.size()); }
 
-std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w) {
+bool FixedBoundarySolver::iterative() const {
+  const LinearBackend b = backend();
+  return b == LinearBackend::BiCGSTAB || b == LinearBackend::Multigrid;
+}
+
+std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w) { return solve(w, impl_->options.tolerance); }
+
+std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w, double tolerance) {
   Impl& s = *impl_;
   const Mesh& mesh = s.mesh;
   if (w.size() != mesh.n_halfedges())
     throw std::invalid_argument("FixedBoundarySolver::solve: one weight per halfedge expected");
+  if (!(tolerance > 0)) throw std::invalid_argument("FixedBoundarySolver::solve: the tolerance must be > 0");
   if (s.fallback) return s.fallback->solve(w);
   const int n = static_cast<int>(s.row_vertex.size());
   if (n == 0) return s.position;
@@ -357,7 +368,7 @@ std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w) {
       }
     }
   }
-  const std::optional<Eigen::MatrixX2d> solved = s.solve_system(rhs);
+  const std::optional<Eigen::MatrixX2d> solved = s.solve_system(rhs, tolerance);
   if (!solved) {
     FixedBoundarySolverOptions direct = s.options;
     direct.backend = LinearBackend::SparseLU;

@@ -86,6 +86,13 @@ class FixedBoundarySolver {
   // One position per vertex. halfedge_weight[h] for h = (i -> j) is w_ij (> 0; only halfedges
   // leaving an interior vertex are read). Throws hcut::AlgorithmError if the factorization fails.
   std::vector<Vec2> solve(const std::vector<double>& halfedge_weight);
+  // The same, but the iterative backends stop at a relative residual of `tolerance` instead of
+  // options.tolerance (a looser one, for a map that may be thrown away: the stretch reweighting
+  // screens each solve this way). Solving the same weights again with solve(w) then continues from
+  // there to options.tolerance (the warm start). The direct backends ignore `tolerance`.
+  std::vector<Vec2> solve(const std::vector<double>& halfedge_weight, double tolerance);
+  // Whether the backend that solves (backend()) stops at a tolerance (BiCGSTAB, Multigrid).
+  bool iterative() const;
 
   int unknowns() const;
   // The backend that solves (Auto resolved; SparseLU after an Auto fallback).

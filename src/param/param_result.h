@@ -27,6 +27,7 @@ struct ParamResult {
   int iterations = 0;               // stretch-minimizing iterations run (0 = mean-value only)
   std::vector<double> l2_history;   // mesh L2 after the mean-value solve and each iteration
   int best_iteration = 0;           // index in l2_history of the map kept in uv (0 = mean-value)
+  int solver_iterations = 0;        // iterative backends: iterations of the stretch-minimizing map's linear solves
   std::vector<int> corners;         // square: disk vertices at (0,0), (1,0), (1,1), (0,1); circle: empty
   int bulged_chords = 0;            // square: dividing edges whose boundary arc was lifted (boundary_map.h)
   bool boundary_optimized = false;  // the boundary slid with the interior (sliding_boundary.h)

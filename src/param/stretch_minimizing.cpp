@@ -72,7 +72,8 @@ void reweight_by_stretch(const Mesh& disk, const std::vector<double>& sigma, dou
 
 void run_stretch_reweighting(const Mesh& disk, FixedBoundarySolver& solver, std::vector<double>& w, double eta,
                              int max_iterations, const Progress& progress, ParamResult& best,
-                             std::vector<TriangleStretch> faces) {
+                             std::vector<TriangleStretch> faces, double screening_tolerance) {
+  const bool screen = screening_tolerance > 0 && solver.iterative();
   if (max_iterations <= 0) return;
   // faces: of the kept map; latest: of the last solve's (their buffers swap when it is kept). The
   // per-face values of best.stretch are filled in once, for the map finally kept.
@@ -84,10 +85,23 @@ void run_stretch_reweighting(const Mesh& disk, FixedBoundarySolver& solver, std:
     progress.poll();
     progress.report("param", static_cast<double>(it) / (max_iterations + 1));
     reweight_by_stretch(disk, vertex_stretch_of(disk, faces), eta, w);
+    best.iterations = it;
+    if (screen) {
+      // A clear rise ends the iteration without the rest of the solve; anything else is solved
+      // on to the full tolerance from there and decided on that map.
+      uv = solver.solve(w, screening_tolerance);
+      best.solver_iterations += solver.last_iterations();
+      face_stretches(disk, uv, "stretch minimizing", latest);
+      const StretchMetrics screened = stretch_metrics(latest, false);
+      if (screened.flipped == 0 && screened.l2 > best.stretch.l2 * (1 + kScreenedClearRise)) {
+        best.l2_history.push_back(screened.l2);
+        break;
+      }
+    }
     uv = solver.solve(w);
+    best.solver_iterations += solver.last_iterations();
     face_stretches(disk, uv, "stretch minimizing", latest);
     StretchMetrics m = stretch_metrics(latest, false);
-    best.iterations = it;
     best.l2_history.push_back(m.l2);
     if (!(m.l2 < best.stretch.l2)) break;  // rose (or stalled, or flipped): keep the best
     best.uv.swap(uv);
@@ -126,6 +140,7 @@ ParamResult parameterize_stretch_minimizing(const Mesh& disk, const std::vector<
   best.corners = map.corners;
   best.bulged_chords = map.bulged_chords;
   best.uv = solver.solve(w);
+  best.solver_iterations = solver.last_iterations();
   std::vector<TriangleStretch> faces = detail::face_stretches(disk, best.uv, "stretch minimizing");
   best.stretch = detail::stretch_metrics(faces);
   best.l2_history.push_back(best.stretch.l2);
@@ -133,7 +148,7 @@ ParamResult parameterize_stretch_minimizing(const Mesh& disk, const std::vector<
   if (best.stretch.flipped > 0) return best;  // only without bulging: an invalid start stays as is
 
   detail::run_stretch_reweighting(disk, solver, w, options.eta, options.max_iterations, progress, best,
-                                  std::move(faces));
+                                  std::move(faces), options.screening_tolerance);
   progress.report("param", 1.0);
   return best;
 }

@@ -1,5 +1,5 @@
 // bench_param [REPEATS] | --solvers [REPEATS [GRID_N]] | --square-map REPEATS [float] |
-//             --disk PREFIX [REPEATS [THREADED_ROWS]]
+//             --disk PREFIX [REPEATS [THREADED_ROWS]] | --screening TOL [REPEATS [PREFIX]]
 // Parameterization time per face and iterations on mushroom.off (shared models) and generated
 // ~100K-face disks, for both boundaries; the ratio of the whole stretch-minimizing solve to one
 // mean-value solve (its floor); and where the time goes. --disk: the default square map on a disk
@@ -249,12 +249,71 @@ void saved_disk(const std::string& prefix, int repeats, long threaded_rows) {
     std::vector<double> sigma;
     step("vertex stretch", seconds([&] { sigma = vertex_stretch(d.mesh, uv); }));
     step("reweight", seconds([&] { detail::reweight_by_stretch(d.mesh, sigma, o.eta, w); }));
+    if (o.screening_tolerance > 0 && solver->iterative()) {  // as the library screens each solve
+      t_solve = seconds([&] { uv = solver->solve(w, o.screening_tolerance); });
+      step("screened solve", t_solve, solver->last_iterations());
+      step("stretch", seconds([&] { m = compute_stretch(d.mesh, uv); }));
+      if (m.flipped == 0 && m.l2 > best * (1 + detail::kScreenedClearRise)) {
+        std::printf("  iteration %d: L2 %.10f (screened: a clear rise)\n", it, m.l2);
+        break;
+      }
+    }
     t_solve = seconds([&] { uv = solver->solve(w); });
     step("reweighted solve", t_solve, solver->last_iterations());
     step("stretch", seconds([&] { m = compute_stretch(d.mesh, uv); }));
     std::printf("  iteration %d: L2 %.10f\n", it, m.l2);
     if (!(m.l2 < best)) break;
     best = m.l2;
+  }
+}
+
+// The screening of the reweighting solves (ParamOptions::screening_tolerance) step by step: each
+// reweighted system solved first to `tolerance`, then on to the full one, with the iterations and
+// the L2 of both maps (how far the screened L2 is from the full one decides how safe the rise test
+// is), until the full L2 rises. Then the whole map with and without screening: CPU and wall time,
+// iterations, L2 and the largest |uv difference|.
+void screening(const std::string& name, const test::TestDisk& d, double tolerance, int repeats) {
+  ParamOptions o;
+  const BoundaryMap map = map_boundary(d.mesh, d.boundary_loop, d.input_vertex, o.boundary_map);
+  FixedBoundarySolver solver(d.mesh, map.loop, map.position, o.solver);
+  std::vector<double> w = mean_value_weights(d.mesh);
+  std::vector<Vec2> uv = solver.solve(w);
+  std::printf("%s: %s, %d unknowns, screening tolerance %.0e; mean-value solve %d it\n", name.c_str(),
+              backend_name(solver.backend()), solver.unknowns(), tolerance, solver.last_iterations());
+  double best = compute_stretch(d.mesh, uv).l2;
+  for (int it = 1; it <= o.max_iterations; ++it) {
+    detail::reweight_by_stretch(d.mesh, vertex_stretch(d.mesh, uv), o.eta, w);
+    uv = solver.solve(w, tolerance);
+    const int screened_it = solver.last_iterations();
+    const double screened = compute_stretch(d.mesh, uv).l2;
+    uv = solver.solve(w);
+    const double full = compute_stretch(d.mesh, uv).l2;
+    std::printf("  solve %d: screened %3d it L2 %.12f | on to full %3d it L2 %.12f | |dL2|/L2 %.1e | "
+                "(L2 - best)/best %+.2e\n",
+                it, screened_it, screened, solver.last_iterations(), full, std::abs(screened - full) / full,
+                (full - best) / best);
+    std::fflush(stdout);
+    if (!(full < best)) break;
+    best = full;
+  }
+  for (const bool on : {false, true}) {
+    ParamOptions po;
+    po.screening_tolerance = on ? tolerance : 0;
+    ParamResult r, ref;
+    if (on) {
+      ParamOptions unscreened;
+      unscreened.screening_tolerance = 0;
+      ref = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, unscreened);
+    }
+    const Time t = best_of(repeats, [&] { r = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, po); });
+    double duv = 0;
+    for (std::size_t i = 0; on && i < r.uv.size(); ++i) duv = std::max(duv, (r.uv[i] - ref.uv[i]).norm());
+    std::printf("  whole map, screening %-3s: cpu %.4f s wall %.4f s, %d solves, %d solver iterations, L2 %.12f, "
+                "flips %d%s",
+                on ? "on" : "off", t.cpu, t.wall, r.iterations + 1, r.solver_iterations, r.stretch.l2,
+                r.stretch.flipped, on ? "" : "\n");
+    if (on) std::printf(", max |duv| to the unscreened map %.1e\n", duv);
+    std::fflush(stdout);
   }
 }
 
@@ -278,6 +337,22 @@ int main(int argc, char** argv) {
   }
   if (argc > 2 && std::string(argv[1]) == "--disk") {
     saved_disk(argv[2], argc > 3 ? std::max(1, std::atoi(argv[3])) : 1, argc > 4 ? std::atol(argv[4]) : 0);
+    return 0;
+  }
+  if (argc > 2 && std::string(argv[1]) == "--screening") {  // --screening TOL [REPEATS [PREFIX]]
+    const double tolerance = std::atof(argv[2]);
+    const int repeats = argc > 3 ? std::max(1, std::atoi(argv[3])) : 1;
+    if (argc > 4) {
+      test::TestDisk d;
+      if (!load_saved_disk(argv[4], d)) {
+        std::fprintf(stderr, "bench_param: cannot read the disk %s.off / %s.txt\n", argv[4], argv[4]);
+        return 1;
+      }
+      screening(argv[4], d, tolerance, repeats);
+      return 0;
+    }
+    screening("bumpy grid 224x224", test::make_bumpy_grid(224), tolerance, repeats);
+    screening("hemisphere 157x320", test::make_hemisphere(157, 320), tolerance, repeats);
     return 0;
   }
   if (argc > 1 && std::string(argv[1]) == "--solvers") {
