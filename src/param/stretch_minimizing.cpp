@@ -81,11 +81,13 @@ void run_stretch_reweighting(const Mesh& disk, FixedBoundarySolver& solver, std:
   std::vector<TriangleStretch> latest;
   std::vector<Vec2> uv;
   bool improved = false;
+  double screening_error = -1;  // see screened_rise_is_clear()
   for (int it = 1; it <= max_iterations; ++it) {
     progress.poll();
     progress.report("param", static_cast<double>(it) / (max_iterations + 1));
     reweight_by_stretch(disk, vertex_stretch_of(disk, faces), eta, w);
     best.iterations = it;
+    double screened_l2 = NAN;
     if (screen) {
       // A clear rise ends the iteration without the rest of the solve; anything else is solved
       // on to the full tolerance from there and decided on that map.
@@ -93,15 +95,18 @@ void run_stretch_reweighting(const Mesh& disk, FixedBoundarySolver& solver, std:
       best.solver_iterations += solver.last_iterations();
       face_stretches(disk, uv, "stretch minimizing", latest);
       const StretchMetrics screened = stretch_metrics(latest, false);
-      if (screened.flipped == 0 && screened.l2 > best.stretch.l2 * (1 + kScreenedClearRise)) {
+      if (screened.flipped == 0 && screened_rise_is_clear(screened.l2, best.stretch.l2, screening_error)) {
         best.l2_history.push_back(screened.l2);
         break;
       }
+      if (screened.flipped == 0) screened_l2 = screened.l2;
     }
     uv = solver.solve(w);
     best.solver_iterations += solver.last_iterations();
     face_stretches(disk, uv, "stretch minimizing", latest);
     StretchMetrics m = stretch_metrics(latest, false);
+    if (std::isfinite(screened_l2) && m.flipped == 0 && std::isfinite(m.l2) && m.l2 > 0)
+      screening_error = std::max(screening_error, std::abs(screened_l2 - m.l2) / m.l2);
     best.l2_history.push_back(m.l2);
     if (!(m.l2 < best.stretch.l2)) break;  // rose (or stalled, or flipped): keep the best
     best.uv.swap(uv);

@@ -43,8 +43,10 @@ struct ParamOptions {
   FixedBoundarySolverOptions solver;  // the linear backend of every solve
   // Iterative backends (the Auto default from 20000 unknowns): each reweighting solve is first
   // taken to this relative residual only; if the L2 of that map has clearly risen above the best
-  // one, the iteration stops there (the map would be rejected anyway), otherwise the solve goes on
-  // to solver.tolerance and that map decides. The kept map is the same; only the rejected rise's
+  // one (detail/stretch_reweighting.h: by 1e-5 relative and by 100 times the largest distance
+  // between a screened L2 and its full one measured on the earlier solves; never on the first),
+  // the iteration stops there (the map would be rejected anyway), otherwise the solve goes on to
+  // solver.tolerance and that map decides. The kept map is the same; only the rejected rise's
   // entry of l2_history is then the screened map's value. 0: every solve to solver.tolerance.
   double screening_tolerance = 1e-8;
   // Optimized: parameterize_sliding_boundary() with these options (boundary_map's shape only).

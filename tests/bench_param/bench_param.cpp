@@ -1,4 +1,4 @@
-// bench_param [REPEATS] | --solvers [REPEATS [GRID_N]] | --square-map REPEATS [float] |
+// bench_param [REPEATS] | --solvers [REPEATS [GRID_N]] | --square-map REPEATS [float|unscreened] |
 //             --disk PREFIX [REPEATS [THREADED_ROWS]] | --screening TOL [REPEATS [PREFIX]]
 // Parameterization time per face and iterations on mushroom.off (shared models) and generated
 // ~100K-face disks, for both boundaries; the ratio of the whole stretch-minimizing solve to one
@@ -244,23 +244,27 @@ void saved_disk(const std::string& prefix, int repeats, long threaded_rows) {
   step("mean-value solve", t_solve, solver->last_iterations());
   StretchMetrics m;
   step("stretch", seconds([&] { m = compute_stretch(d.mesh, uv); }));
-  double best = m.l2;
+  double best = m.l2, screening_error = -1;
   for (int it = 1; it <= o.max_iterations; ++it) {
     std::vector<double> sigma;
     step("vertex stretch", seconds([&] { sigma = vertex_stretch(d.mesh, uv); }));
     step("reweight", seconds([&] { detail::reweight_by_stretch(d.mesh, sigma, o.eta, w); }));
+    double screened = -1;
     if (o.screening_tolerance > 0 && solver->iterative()) {  // as the library screens each solve
       t_solve = seconds([&] { uv = solver->solve(w, o.screening_tolerance); });
       step("screened solve", t_solve, solver->last_iterations());
       step("stretch", seconds([&] { m = compute_stretch(d.mesh, uv); }));
-      if (m.flipped == 0 && m.l2 > best * (1 + detail::kScreenedClearRise)) {
+      if (m.flipped == 0 && detail::screened_rise_is_clear(m.l2, best, screening_error)) {
         std::printf("  iteration %d: L2 %.10f (screened: a clear rise)\n", it, m.l2);
         break;
       }
+      if (m.flipped == 0) screened = m.l2;
     }
     t_solve = seconds([&] { uv = solver->solve(w); });
     step("reweighted solve", t_solve, solver->last_iterations());
     step("stretch", seconds([&] { m = compute_stretch(d.mesh, uv); }));
+    if (screened > 0 && m.flipped == 0)
+      screening_error = std::max(screening_error, std::abs(screened - m.l2) / m.l2);
     std::printf("  iteration %d: L2 %.10f\n", it, m.l2);
     if (!(m.l2 < best)) break;
     best = m.l2;
@@ -330,8 +334,9 @@ bool load(const std::string& file, test::TestDisk& d) {
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "--square-map") {
-    ParamOptions o;  // `float`: the multigrid hierarchy in single precision
+    ParamOptions o;  // `float`: the multigrid hierarchy in single precision; `unscreened`: no screening
     o.solver.multigrid_single_precision = argc > 3 && std::string(argv[3]) == "float";
+    if (argc > 3 && std::string(argv[3]) == "unscreened") o.screening_tolerance = 0;
     square_map(argc > 2 ? std::max(1, std::atoi(argv[2])) : 5, o);
     return 0;
   }

@@ -12,10 +12,20 @@
 
 namespace hcut::detail {
 
-// A screened solve whose L2 exceeds the best one by more than this (relative) has risen for
-// certain: its distance to the fully solved map's L2 is orders of magnitude smaller at the default
-// screening tolerance (docs/performance.md, "screening").
+// The screening's rise test (ParamOptions::screening_tolerance). The relative distance between a
+// screened map's L2 and its fully solved one is measured at every solve taken on to the full
+// tolerance (`screening_error`: the largest so far; < 0 before the first, and then no screened
+// solve is decided). A screened L2 above the best one by more than kScreenedClearRise and by more
+// than kScreenedErrorFactor times that distance has risen for certain (docs/performance.md:
+// the distance is 1e-9 to 2e-6 on the disks measured, the rises 1e-3 to 1e-1).
 inline constexpr double kScreenedClearRise = 1e-5;
+inline constexpr double kScreenedErrorFactor = 100;
+
+inline bool screened_rise_is_clear(double screened_l2, double best_l2, double screening_error) {
+  if (!(screening_error >= 0)) return false;
+  const double margin = screening_error * kScreenedErrorFactor;
+  return screened_l2 > best_l2 * (1 + (margin > kScreenedClearRise ? margin : kScreenedClearRise));
+}
 
 // w_ij <- w_ij / sigma(v_j)^eta, each row rescaled to sum 1; a row whose reweighted sum is not
 // finite and positive keeps its weights (a zero row would make the system singular).
