@@ -47,8 +47,13 @@ struct FixedBoundarySolver::Impl {
   Impl(const Mesh& m, const FixedBoundarySolverOptions& o) : mesh(m), options(o) {}
 
   // nullopt: multigrid did not converge in Auto mode (the caller falls back).
-  // tolerance: the iterative backends' stopping relative residual.
-  std::optional<Eigen::MatrixX2d> solve_system(const Eigen::MatrixX2d& rhs, double tolerance);
+  Eigen::MatrixX2d rhs;          // of the last solve
+  bool solved_once = false;
+  bool last_full = true;          // the last solve met options.tolerance
+  // Solves A x = rhs to `tolerance` (the iterative backends' stopping relative residual);
+  // new_values: A's values changed since the last solve (false: finish() goes on from there).
+  std::optional<Eigen::MatrixX2d> solve_system(double tolerance, bool new_values = true);
+  void store(const Eigen::MatrixX2d& x);  // x into position
   Eigen::MatrixX2d warm_start() const;
   // The pattern of A (A_rows for Multigrid) in the current numbering (values 1: solve() writes
   // them), value_of_halfedge and value_of_diagonal.
@@ -77,8 +82,7 @@ const char* backend_name(LinearBackend backend) {
 }
 
 // Factorizes (or preconditions) the current values of A and solves A x = rhs.
-std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(const Eigen::MatrixX2d& rhs,
-                                                                        double tolerance) {
+std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(double tolerance, bool new_values) {
   last_iterations = 0;
   switch (options.backend) {
     case LinearBackend::SparseLU: {
@@ -102,7 +106,7 @@ std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(const Ei
     }
     case LinearBackend::BiCGSTAB: {
       bicgstab.setTolerance(tolerance);
-      bicgstab.compute(A);
+      if (new_values) bicgstab.compute(A);
       if (bicgstab.info() != Eigen::Success)
         throw AlgorithmError("parameterization: incomplete LU preconditioner failed");
       Eigen::MatrixX2d x = warm_start();
@@ -126,7 +130,7 @@ std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(const Ei
         mo.threaded_rows = options.multigrid_threaded_rows;
         single ? multigrid_single.setup(A_rows, mo) : multigrid.setup(A_rows, mo);
         multigrid_ready = true;
-      } else {
+      } else if (new_values) {
         single ? multigrid_single.set_fine_values(A_rows) : multigrid.set_fine_values(A_rows);
       }
       Eigen::MatrixX2d x = warm_start();
@@ -343,7 +347,8 @@ std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w, doubl
   const int n = static_cast<int>(s.row_vertex.size());
   if (n == 0) return s.position;
   double* values = s.values();
-  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
+  Eigen::MatrixX2d& rhs = s.rhs;
+  rhs.setZero(n, 2);
   for (int r = 0; r < n; ++r) {
     const auto vh = mesh.vertex_handle(s.row_vertex[r]);
     double sum = 0;
@@ -368,15 +373,40 @@ std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w, doubl
       }
     }
   }
-  const std::optional<Eigen::MatrixX2d> solved = s.solve_system(rhs, tolerance);
+  const std::optional<Eigen::MatrixX2d> solved = s.solve_system(tolerance);
+  s.solved_once = true;
   if (!solved) {
     FixedBoundarySolverOptions direct = s.options;
     direct.backend = LinearBackend::SparseLU;
     s.fallback = std::make_unique<FixedBoundarySolver>(mesh, s.fixed_vertices, s.fixed_positions, direct);
     return s.fallback->solve(w);
   }
-  const Eigen::MatrixX2d& x = *solved;
-  for (int r = 0; r < n; ++r) s.position[s.row_vertex[r]] = Vec2(x(r, 0), x(r, 1));
+  s.last_full = !iterative() || tolerance <= s.options.tolerance;
+  s.store(*solved);
+  return s.position;
+}
+
+void FixedBoundarySolver::Impl::store(const Eigen::MatrixX2d& x) {
+  for (int r = 0; r < static_cast<int>(row_vertex.size()); ++r) position[row_vertex[r]] = Vec2(x(r, 0), x(r, 1));
+}
+
+std::vector<Vec2> FixedBoundarySolver::finish(const std::vector<double>& w) {
+  Impl& s = *impl_;
+  if (!s.solved_once) throw std::logic_error("FixedBoundarySolver::finish: no solve to finish");
+  if (s.fallback) return s.fallback->finish(w);
+  if (s.last_full || s.row_vertex.empty()) {
+    s.last_iterations = 0;
+    return s.position;
+  }
+  const std::optional<Eigen::MatrixX2d> solved = s.solve_system(s.options.tolerance, false);
+  if (!solved) {
+    FixedBoundarySolverOptions direct = s.options;
+    direct.backend = LinearBackend::SparseLU;
+    s.fallback = std::make_unique<FixedBoundarySolver>(s.mesh, s.fixed_vertices, s.fixed_positions, direct);
+    return s.fallback->solve(w);
+  }
+  s.last_full = true;
+  s.store(*solved);
   return s.position;
 }
 

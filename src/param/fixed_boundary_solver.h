@@ -89,8 +89,13 @@ class FixedBoundarySolver {
   // The same, but the iterative backends stop at a relative residual of `tolerance` instead of
   // options.tolerance (a looser one, for a map that may be thrown away: the stretch reweighting
   // screens each solve this way). Solving the same weights again with solve(w) then continues from
-  // there to options.tolerance (the warm start). The direct backends ignore `tolerance`.
+  // there to options.tolerance (the warm start), and finish() does the same without assembling
+  // the system again. The direct backends ignore `tolerance`.
   std::vector<Vec2> solve(const std::vector<double>& halfedge_weight, double tolerance);
+  // Takes the last solve on to options.tolerance from where it stopped (nothing to do after a
+  // direct or a full solve). halfedge_weight: the last solve's weights, read only when the Auto
+  // backend falls back to the LU. std::logic_error before any solve.
+  std::vector<Vec2> finish(const std::vector<double>& halfedge_weight);
   // Whether the backend that solves (backend()) stops at a tolerance (BiCGSTAB, Multigrid).
   bool iterative() const;
 

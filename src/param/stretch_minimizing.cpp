@@ -100,8 +100,10 @@ void run_stretch_reweighting(const Mesh& disk, FixedBoundarySolver& solver, std:
         break;
       }
       if (screened.flipped == 0) screened_l2 = screened.l2;
+      uv = solver.finish(w);
+    } else {
+      uv = solver.solve(w);
     }
-    uv = solver.solve(w);
     best.solver_iterations += solver.last_iterations();
     face_stretches(disk, uv, "stretch minimizing", latest);
     StretchMetrics m = stretch_metrics(latest, false);

@@ -259,8 +259,10 @@ void saved_disk(const std::string& prefix, int repeats, long threaded_rows) {
         break;
       }
       if (m.flipped == 0) screened = m.l2;
+      t_solve = seconds([&] { uv = solver->finish(w); });
+    } else {
+      t_solve = seconds([&] { uv = solver->solve(w); });
     }
-    t_solve = seconds([&] { uv = solver->solve(w); });
     step("reweighted solve", t_solve, solver->last_iterations());
     step("stretch", seconds([&] { m = compute_stretch(d.mesh, uv); }));
     if (screened > 0 && m.flipped == 0)
@@ -290,7 +292,7 @@ void screening(const std::string& name, const test::TestDisk& d, double toleranc
     uv = solver.solve(w, tolerance);
     const int screened_it = solver.last_iterations();
     const double screened = compute_stretch(d.mesh, uv).l2;
-    uv = solver.solve(w);
+    uv = solver.finish(w);
     const double full = compute_stretch(d.mesh, uv).l2;
     std::printf("  solve %d: screened %3d it L2 %.12f | on to full %3d it L2 %.12f | |dL2|/L2 %.1e | "
                 "(L2 - best)/best %+.2e\n",

@@ -53,6 +53,17 @@ TEST(ScreenedSolve, LooseSolveTakenOnIsTheFullSolve) {
   EXPECT_LE(max_difference(mg.solve(w), ref), 1e-11);  // taken on from there
   EXPECT_GT(mg.last_iterations(), 0);
   EXPECT_LT(mg.last_iterations(), full_iterations);
+
+  FixedBoundarySolver fin(d.mesh, map.loop, map.position, with(LinearBackend::Multigrid));
+  EXPECT_THROW(fin.finish(w), std::logic_error);  // nothing to finish yet
+  fin.solve(w, 1e-6);
+  EXPECT_EQ(fin.last_iterations(), loose_iterations);
+  EXPECT_LE(max_difference(fin.finish(w), ref), 1e-11);  // the same, without assembling again
+  EXPECT_GT(fin.last_iterations(), 0);
+  EXPECT_LT(fin.last_iterations(), full_iterations);
+  const std::vector<Vec2> finished = fin.finish(w);  // already full: nothing more to do
+  EXPECT_EQ(fin.last_iterations(), 0);
+  EXPECT_LE(max_difference(finished, ref), 1e-11);
 }
 
 TEST(ScreenedSolve, BadToleranceIsRefused) {
