@@ -343,6 +343,7 @@ std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w, doubl
   if (w.size() != mesh.n_halfedges())
     throw std::invalid_argument("FixedBoundarySolver::solve: one weight per halfedge expected");
   if (!(tolerance > 0)) throw std::invalid_argument("FixedBoundarySolver::solve: the tolerance must be > 0");
+  s.solved_once = true;
   if (s.fallback) return s.fallback->solve(w);
   const int n = static_cast<int>(s.row_vertex.size());
   if (n == 0) return s.position;
@@ -374,7 +375,6 @@ std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w, doubl
     }
   }
   const std::optional<Eigen::MatrixX2d> solved = s.solve_system(tolerance);
-  s.solved_once = true;
   if (!solved) {
     FixedBoundarySolverOptions direct = s.options;
     direct.backend = LinearBackend::SparseLU;

@@ -66,6 +66,16 @@ TEST(ScreenedSolve, LooseSolveTakenOnIsTheFullSolve) {
   EXPECT_LE(max_difference(finished, ref), 1e-11);
 }
 
+TEST(ScreenedSolve, DiskWithoutUnknownsFinishes) {
+  const test::TestDisk d = test::make_bumpy_grid(1);  // every vertex on the boundary
+  const BoundaryMap map = map_boundary(d.mesh, d.boundary_loop, d.input_vertex);
+  const std::vector<double> w = mean_value_weights(d.mesh);
+  FixedBoundarySolver s(d.mesh, map.loop, map.position, with(LinearBackend::Multigrid));
+  ASSERT_EQ(s.unknowns(), 0);
+  const std::vector<Vec2> screened = s.solve(w, 1e-8);
+  EXPECT_EQ(max_difference(s.finish(w), screened), 0.0);
+}
+
 TEST(ScreenedSolve, BadToleranceIsRefused) {
   const test::TestDisk d = test::make_bumpy_grid(6);
   const BoundaryMap map = map_boundary(d.mesh, d.boundary_loop, d.input_vertex);
