@@ -47,9 +47,9 @@ struct FixedBoundarySolver::Impl {
   Impl(const Mesh& m, const FixedBoundarySolverOptions& o) : mesh(m), options(o) {}
 
   // nullopt: multigrid did not converge in Auto mode (the caller falls back).
-  Eigen::MatrixX2d rhs;          // of the last solve
+  Eigen::MatrixX2d rhs;  // of the last solve
   bool solved_once = false;
-  bool last_full = true;          // the last solve met options.tolerance
+  bool last_full = true;  // the last solve met options.tolerance
   // Solves A x = rhs to `tolerance` (the iterative backends' stopping relative residual);
   // new_values: A's values changed since the last solve (false: finish() goes on from there).
   std::optional<Eigen::MatrixX2d> solve_system(double tolerance, bool new_values = true);
@@ -335,7 +335,9 @@ bool FixedBoundarySolver::iterative() const {
   return b == LinearBackend::BiCGSTAB || b == LinearBackend::Multigrid;
 }
 
-std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w) { return solve(w, impl_->options.tolerance); }
+std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w) {
+  return solve(w, impl_->options.tolerance);
+}
 
 std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w, double tolerance) {
   Impl& s = *impl_;

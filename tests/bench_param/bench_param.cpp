@@ -265,8 +265,7 @@ void saved_disk(const std::string& prefix, int repeats, long threaded_rows) {
     }
     step("reweighted solve", t_solve, solver->last_iterations());
     step("stretch", seconds([&] { m = compute_stretch(d.mesh, uv); }));
-    if (screened > 0 && m.flipped == 0)
-      screening_error = std::max(screening_error, std::abs(screened - m.l2) / m.l2);
+    if (screened > 0 && m.flipped == 0) screening_error = std::max(screening_error, std::abs(screened - m.l2) / m.l2);
     std::printf("  iteration %d: L2 %.10f\n", it, m.l2);
     if (!(m.l2 < best)) break;
     best = m.l2;
@@ -294,10 +293,11 @@ void screening(const std::string& name, const test::TestDisk& d, double toleranc
     const double screened = compute_stretch(d.mesh, uv).l2;
     uv = solver.finish(w);
     const double full = compute_stretch(d.mesh, uv).l2;
-    std::printf("  solve %d: screened %3d it L2 %.12f | on to full %3d it L2 %.12f | |dL2|/L2 %.1e | "
-                "(L2 - best)/best %+.2e\n",
-                it, screened_it, screened, solver.last_iterations(), full, std::abs(screened - full) / full,
-                (full - best) / best);
+    std::printf(
+        "  solve %d: screened %3d it L2 %.12f | on to full %3d it L2 %.12f | |dL2|/L2 %.1e | "
+        "(L2 - best)/best %+.2e\n",
+        it, screened_it, screened, solver.last_iterations(), full, std::abs(screened - full) / full,
+        (full - best) / best);
     std::fflush(stdout);
     if (!(full < best)) break;
     best = full;
@@ -311,13 +311,15 @@ void screening(const std::string& name, const test::TestDisk& d, double toleranc
       unscreened.screening_tolerance = 0;
       ref = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, unscreened);
     }
-    const Time t = best_of(repeats, [&] { r = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, po); });
+    const Time t =
+        best_of(repeats, [&] { r = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, po); });
     double duv = 0;
     for (std::size_t i = 0; on && i < r.uv.size(); ++i) duv = std::max(duv, (r.uv[i] - ref.uv[i]).norm());
-    std::printf("  whole map, screening %-3s: cpu %.4f s wall %.4f s, %d solves, %d solver iterations, L2 %.12f, "
-                "flips %d%s",
-                on ? "on" : "off", t.cpu, t.wall, r.iterations + 1, r.solver_iterations, r.stretch.l2,
-                r.stretch.flipped, on ? "" : "\n");
+    std::printf(
+        "  whole map, screening %-3s: cpu %.4f s wall %.4f s, %d solves, %d solver iterations, L2 %.12f, "
+        "flips %d%s",
+        on ? "on" : "off", t.cpu, t.wall, r.iterations + 1, r.solver_iterations, r.stretch.l2, r.stretch.flipped,
+        on ? "" : "\n");
     if (on) std::printf(", max |duv| to the unscreened map %.1e\n", duv);
     std::fflush(stdout);
   }

@@ -81,7 +81,8 @@ TEST(ScreenedSolve, BadToleranceIsRefused) {
   const BoundaryMap map = map_boundary(d.mesh, d.boundary_loop, d.input_vertex);
   const std::vector<double> w = mean_value_weights(d.mesh);
   FixedBoundarySolver s(d.mesh, map.loop, map.position, with(LinearBackend::Multigrid));
-  for (double t : {0.0, -1e-8, std::numeric_limits<double>::quiet_NaN()}) EXPECT_THROW(s.solve(w, t), std::invalid_argument);
+  for (double t : {0.0, -1e-8, std::numeric_limits<double>::quiet_NaN()})
+    EXPECT_THROW(s.solve(w, t), std::invalid_argument);
 }
 
 TEST(ScreenedSolve, DirectBackendsIgnoreTheTolerance) {
