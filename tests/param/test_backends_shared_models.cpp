@@ -16,17 +16,12 @@
 
 #include "mesh/mesh_io.h"
 #include "param/stretch_minimizing.h"
+#include "param/solver_test_helpers.h"
 #include "pipeline/pipeline.h"
 #include "support/shared_models.h"
 
 namespace hcut {
 namespace {
-
-double max_difference(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
-  double m = 0;
-  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) m = std::max(m, (a[i] - b[i]).norm());
-  return a.size() == b.size() ? m : INFINITY;
-}
 
 struct Worst {
   double uv = 0, l2 = 0;              // largest distance to SparseLU's map, UV and relative L2
@@ -42,7 +37,7 @@ void expect_same_maps(const DiskMesh& disk, const std::string& what, Worst& wors
     ParamOptions second = direct;
     second.solver.backend = LinearBackend::Umfpack;
     const ParamResult umf = parameterize_stretch_minimizing(disk.mesh, disk.boundary_loop, disk.input_vertex, second);
-    const double floor_uv = max_difference(umf.uv, ref.uv);
+    const double floor_uv = test::max_uv_difference(umf.uv, ref.uv);
     const double floor_l2 = std::abs(umf.stretch.l2 - ref.stretch.l2) / ref.stretch.l2;
     const double bound_uv = std::max(1e-9, 100 * floor_uv), bound_l2 = std::max(1e-9, 100 * floor_l2);
     EXPECT_EQ(ref.stretch.flipped, 0) << what;
@@ -54,7 +49,7 @@ void expect_same_maps(const DiskMesh& disk, const std::string& what, Worst& wors
       o.solver.multigrid_single_precision = single;
       o.solver.multigrid_coarsest_size = 40;
       const ParamResult r = parameterize_stretch_minimizing(disk.mesh, disk.boundary_loop, disk.input_vertex, o);
-      const double duv = max_difference(r.uv, ref.uv), dl2 = std::abs(r.stretch.l2 - ref.stretch.l2) / ref.stretch.l2;
+      const double duv = test::max_uv_difference(r.uv, ref.uv), dl2 = std::abs(r.stretch.l2 - ref.stretch.l2) / ref.stretch.l2;
       EXPECT_EQ(r.stretch.flipped, 0) << where;
       EXPECT_EQ(r.iterations, ref.iterations) << where;
       EXPECT_EQ(r.best_iteration, ref.best_iteration) << where;

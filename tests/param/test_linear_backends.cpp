@@ -13,43 +13,31 @@
 #include "param/fixed_boundary_solver.h"
 #include "param/mean_value_weights.h"
 #include "param/stretch_minimizing.h"
+#include "param/solver_test_helpers.h"
 
 namespace hcut {
 namespace {
-
-double max_difference(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
-  EXPECT_EQ(a.size(), b.size());
-  double m = 0;
-  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) m = std::max(m, (a[i] - b[i]).norm());
-  return m;
-}
-
-FixedBoundarySolverOptions with(LinearBackend b) {
-  FixedBoundarySolverOptions o;
-  o.backend = b;
-  return o;
-}
 
 TEST(LinearBackends, SameMapAsSparseLU) {
   const test::TestDisk d = test::make_bumpy_grid(24);
   const BoundaryMap map = map_boundary(d.mesh, d.boundary_loop, d.input_vertex);
   const std::vector<double> w0 = mean_value_weights(d.mesh);
-  FixedBoundarySolver lu(d.mesh, map.loop, map.position, with(LinearBackend::SparseLU));
+  FixedBoundarySolver lu(d.mesh, map.loop, map.position, test::backend_options(LinearBackend::SparseLU));
   const std::vector<Vec2> ref0 = lu.solve(w0);
   // A reweighted system, as a stretch-minimizing iteration makes one.
   const std::vector<double> sigma = vertex_stretch(d.mesh, ref0);
   std::vector<double> w1 = w0;
   for (auto h : d.mesh.halfedges()) w1[h.idx()] /= sigma[d.mesh.to_vertex_handle(h).idx()];
   const std::vector<Vec2> ref1 = lu.solve(w1);
-  ASSERT_GT(max_difference(ref0, ref1), 1e-6);  // the two systems really differ
+  ASSERT_GT(test::max_uv_difference(ref0, ref1), 1e-6);  // the two systems really differ
 
   std::vector<LinearBackend> backends = {LinearBackend::BiCGSTAB, LinearBackend::Multigrid};
   if (umfpack_available()) backends.push_back(LinearBackend::Umfpack);
   for (LinearBackend b : backends) {
     SCOPED_TRACE(backend_name(b));
-    FixedBoundarySolver s(d.mesh, map.loop, map.position, with(b));
-    EXPECT_LE(max_difference(s.solve(w0), ref0), 1e-11);
-    EXPECT_LE(max_difference(s.solve(w1), ref1), 1e-11);  // warm-started for BiCGSTAB
+    FixedBoundarySolver s(d.mesh, map.loop, map.position, test::backend_options(b));
+    EXPECT_LE(test::max_uv_difference(s.solve(w0), ref0), 1e-11);
+    EXPECT_LE(test::max_uv_difference(s.solve(w1), ref1), 1e-11);  // warm-started for BiCGSTAB
     if (b != LinearBackend::Umfpack)
       EXPECT_GT(s.last_iterations(), 0);
     else
@@ -70,7 +58,7 @@ TEST(LinearBackends, StretchMinimizingMapIsTheSame) {
     EXPECT_EQ(it.iterations, ref.iterations);
     EXPECT_EQ(it.stretch.flipped, 0);
     EXPECT_NEAR(it.stretch.l2, ref.stretch.l2, 1e-9 * ref.stretch.l2);
-    EXPECT_LE(max_difference(it.uv, ref.uv), 1e-9);
+    EXPECT_LE(test::max_uv_difference(it.uv, ref.uv), 1e-9);
   }
 }
 
@@ -78,17 +66,17 @@ TEST(LinearBackends, AutoPicksByTheNumberOfUnknowns) {
   const test::TestDisk d = test::make_bumpy_grid(40);
   const BoundaryMap map = map_boundary(d.mesh, d.boundary_loop, d.input_vertex);
   const std::vector<double> w = mean_value_weights(d.mesh);
-  FixedBoundarySolver lu(d.mesh, map.loop, map.position, with(LinearBackend::SparseLU));
+  FixedBoundarySolver lu(d.mesh, map.loop, map.position, test::backend_options(LinearBackend::SparseLU));
   const std::vector<Vec2> ref = lu.solve(w);
   FixedBoundarySolverOptions o;  // Auto
   o.auto_multigrid_unknowns = lu.unknowns() + 1;
   FixedBoundarySolver small(d.mesh, map.loop, map.position, o);
   EXPECT_EQ(small.backend(), LinearBackend::SparseLU);
-  EXPECT_LE(max_difference(small.solve(w), ref), 1e-13);
+  EXPECT_LE(test::max_uv_difference(small.solve(w), ref), 1e-13);
   o.auto_multigrid_unknowns = lu.unknowns();
   FixedBoundarySolver large(d.mesh, map.loop, map.position, o);
   EXPECT_EQ(large.backend(), LinearBackend::Multigrid);
-  EXPECT_LE(max_difference(large.solve(w), ref), 1e-11);
+  EXPECT_LE(test::max_uv_difference(large.solve(w), ref), 1e-11);
   EXPECT_GT(large.last_iterations(), 0);
 }
 
@@ -96,22 +84,22 @@ TEST(LinearBackends, AutoFallsBackToTheLUWhenMultigridDoesNotConverge) {
   const test::TestDisk d = test::make_bumpy_grid(40);
   const BoundaryMap map = map_boundary(d.mesh, d.boundary_loop, d.input_vertex);
   const std::vector<double> w = mean_value_weights(d.mesh);
-  FixedBoundarySolver lu(d.mesh, map.loop, map.position, with(LinearBackend::SparseLU));
+  FixedBoundarySolver lu(d.mesh, map.loop, map.position, test::backend_options(LinearBackend::SparseLU));
   const std::vector<Vec2> ref = lu.solve(w);
   FixedBoundarySolverOptions o;  // Auto, multigrid allowed one iteration: not enough at 1e-14
   o.auto_multigrid_unknowns = 1;
   o.auto_multigrid_iterations = 1;
   FixedBoundarySolver s(d.mesh, map.loop, map.position, o);
   EXPECT_EQ(s.backend(), LinearBackend::Multigrid);
-  EXPECT_LE(max_difference(s.solve(w), ref), 1e-13);
+  EXPECT_LE(test::max_uv_difference(s.solve(w), ref), 1e-13);
   EXPECT_EQ(s.backend(), LinearBackend::SparseLU);
-  EXPECT_LE(max_difference(s.solve(w), ref), 1e-13);  // and stays there
+  EXPECT_LE(test::max_uv_difference(s.solve(w), ref), 1e-13);  // and stays there
 }
 
 TEST(LinearBackends, MultigridThatDoesNotConvergeThrows) {
   const test::TestDisk d = test::make_bumpy_grid(40);
   const BoundaryMap map = map_boundary(d.mesh, d.boundary_loop, d.input_vertex);
-  FixedBoundarySolverOptions o = with(LinearBackend::Multigrid);
+  FixedBoundarySolverOptions o = test::backend_options(LinearBackend::Multigrid);
   o.max_iterations = 1;
   o.tolerance = 1e-300;
   FixedBoundarySolver s(d.mesh, map.loop, map.position, o);
@@ -121,7 +109,7 @@ TEST(LinearBackends, MultigridThatDoesNotConvergeThrows) {
 TEST(LinearBackends, BiCGSTABThatDoesNotConvergeThrows) {
   const test::TestDisk d = test::make_bumpy_grid(24);
   const BoundaryMap map = map_boundary(d.mesh, d.boundary_loop, d.input_vertex);
-  FixedBoundarySolverOptions o = with(LinearBackend::BiCGSTAB);
+  FixedBoundarySolverOptions o = test::backend_options(LinearBackend::BiCGSTAB);
   o.max_iterations = 1;
   o.tolerance = 1e-300;
   FixedBoundarySolver s(d.mesh, map.loop, map.position, o);
@@ -132,7 +120,7 @@ TEST(LinearBackends, UmfpackWithoutSuiteSparseIsRefused) {
   if (umfpack_available()) GTEST_SKIP() << "this build has UMFPACK";
   const test::TestDisk d = test::make_bumpy_grid(6);
   const BoundaryMap map = map_boundary(d.mesh, d.boundary_loop, d.input_vertex);
-  EXPECT_THROW(FixedBoundarySolver(d.mesh, map.loop, map.position, with(LinearBackend::Umfpack)),
+  EXPECT_THROW(FixedBoundarySolver(d.mesh, map.loop, map.position, test::backend_options(LinearBackend::Umfpack)),
                std::invalid_argument);
 }
 
