@@ -4,8 +4,8 @@
 // positions (with its bounding box in a JSON sidecar) or the stitched grid remesh as OBJ, and the
 // remesh's Hausdorff distance to the input. By default the map's boundary is mated
 // (param/mated_boundary.h) and both the shortened and the augmented cut are resampled, the one of
-// lower Hausdorff distance kept: the defaults that keep every shared model of genus >= 1 within
-// 1% of the diagonal at N = 257 (docs/performance.md, issue 16).
+// lower Hausdorff distance kept, because mating and the better of the two cuts bring the remesh
+// closest to the input (the comparison per model is in docs/performance.md, issue 16).
 #include <chrono>
 #include <cmath>
 #include <cstdint>

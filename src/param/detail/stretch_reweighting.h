@@ -16,8 +16,9 @@ namespace hcut::detail {
 // screened map's L2 and its fully solved one is measured at every solve taken on to the full
 // tolerance (`screening_error`: the largest so far; < 0 before the first, and then no screened
 // solve is decided). A screened L2 above the best one by more than kScreenedClearRise and by more
-// than kScreenedErrorFactor times that distance has risen for certain (docs/performance.md:
-// the distance is 1e-9 to 2e-6 on the disks measured, the rises 1e-3 to 1e-1).
+// than kScreenedErrorFactor times that distance has risen for certain: the factor keeps a wide
+// margin between the screening's own error and the rises it decides on (figures in
+// docs/performance.md, "screened reweighting solves").
 inline constexpr double kScreenedClearRise = 1e-5;
 inline constexpr double kScreenedErrorFactor = 100;
 
