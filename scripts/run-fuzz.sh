@@ -54,5 +54,10 @@ for t in "${TARGETS[@]}"; do
   rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
   if [ $rc -eq 0 ]; then result=ok; else result="FAILED (exit $rc, see $log)"; status=1; fi
   printf '%-22s %12s %10s %s\n' "$t" "$execs" "$rate" "$result"
+  if [ $rc -ne 0 ]; then
+    # The finding itself, so that a CI log without the build directory still shows it.
+    grep -n -m1 -A40 -E 'ERROR: |runtime error|AlgorithmError|pipeline result wrong|invariant violated|Test unit written' \
+      "$log" | head -60 | sed 's/^/    /' || tail -40 "$log" | sed 's/^/    /'
+  fi
 done
 exit $status

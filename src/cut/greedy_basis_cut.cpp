@@ -29,7 +29,7 @@ Candidates loop_candidates(const MeshConnectivity& a, const SourceTree& tree) {
   // flags. The slots: one per edge not in T (n_edges less one per vertex with a parent), and one
   // for the last edge.
   int tree_edges = 0;
-  for (int p : tree.parent_edge) tree_edges += p >= 0;
+  for (uint8_t in : tree.in_tree) tree_edges += in;
   Candidates r;
   r.c.resize(static_cast<std::size_t>(a.n_edges - tree_edges + 1));
   std::size_t n = 0;

@@ -129,9 +129,14 @@ void field_predecessors(const MeshConnectivity& a, const std::vector<double>& le
     for (int b : bd.vertices) d[b] = d[b0];
   }
   auto node = [&](int v) { return bd.on(v) ? b0 : v; };
+  // A strict order of the nodes with the root first, so that hanging each vertex from a node
+  // before it makes no cycle (a vertex at the root's distance, for example one at its position,
+  // must not come before it).
+  const int root_node = node(t.root);
   auto precedes = [&](int u, int v) {
     u = node(u), v = node(v);
-    return u != v && (d[u] < d[v] || (d[u] == d[v] && u < v));
+    if (u == v || v == root_node) return false;
+    return u == root_node || d[u] < d[v] || (d[u] == d[v] && u < v);
   };
   // The edge from v to its neighbour u (-1 if they are not neighbours).
   auto edge_to = [&](int v, int u) {
@@ -164,30 +169,59 @@ void field_predecessors(const MeshConnectivity& a, const std::vector<double>& le
     if (t.parent_edge[v] >= 0) ++t.off_path;
   };
   std::vector<int> deferred;
+  auto hung_here = [&](int v) { return !(v == t.root || (bd.on(v) && v != b0) || (v == b0 && bd.on(t.root))); };
   for (int v = 0; v < a.n_vertices; ++v) {
     t.distance[v] = d[v];
-    if (v == t.root || (bd.on(v) && v != b0) || (v == b0 && bd.on(t.root))) continue;
+    if (!hung_here(v)) continue;
     hang(v, [&](int u) { return precedes(u, v); });
     if (t.parent_edge[v] < 0) deferred.push_back(v);
   }
-  // Vertices with no preceding neighbour: the tree grows into them from its neighbours.
-  auto in_tree = [&](int u) {
+  if (deferred.empty()) return;  // one tree: every other node hangs from one before it
+  // Vertices with no preceding neighbour: the tree grows into them from their neighbours, but not
+  // from one whose parents lead back to the vertex itself (its neighbours may all hang below it,
+  // for example when it lies at the source's distance).
+  auto parent_node = [&](int x) { return node(a.other_vertex(t.parent_edge[x], x)); };
+  auto chain_end = [&](int u) {
     u = node(u);
-    return u == node(t.root) || t.parent_edge[u] >= 0;
+    while (u != root_node && t.parent_edge[u] >= 0) u = parent_node(u);
+    return u;
   };
-  while (!deferred.empty()) {
-    std::size_t kept = 0;
-    bool grew = false;
-    for (int v : deferred) {
-      hang(v, [&](int u) { return node(u) != node(v) && in_tree(u); });
-      if (t.parent_edge[v] >= 0)
-        grew = true;
-      else
-        deferred[kept++] = v;
+  auto grow = [&](auto allowed) {
+    while (!deferred.empty()) {
+      std::size_t kept = 0;
+      bool grew = false;
+      for (int v : deferred) {
+        hang(v, [&](int u) { return allowed(u, v); });
+        if (t.parent_edge[v] >= 0)
+          grew = true;
+        else
+          deferred[kept++] = v;
+      }
+      deferred.resize(kept);
+      if (!grew) return;
     }
-    deferred.resize(kept);
-    if (!grew) break;  // the rest is not connected to the source (reported by the caller)
+  };
+  grow([&](int u, int v) { return node(u) != node(v) && (node(u) == root_node || t.parent_edge[node(u)] >= 0) &&
+                                  chain_end(u) != node(v); });
+  if (deferred.empty()) return;
+  // What is left hangs below vertices no neighbour can take without a cycle: every vertex whose
+  // parents do not lead to the root loses its parent, and the tree grows into them all from the
+  // part that does.
+  std::vector<int8_t> rooted(a.n_vertices, -1);  // per node: -1 not known yet, 0 no, 1 yes
+  std::vector<int> chain;
+  for (int v = 0; v < a.n_vertices; ++v) {  // each chain walked once
+    int u = node(v);
+    chain.clear();
+    while (rooted[u] < 0 && u != root_node && t.parent_edge[u] >= 0) chain.push_back(u), u = parent_node(u);
+    if (rooted[u] < 0) rooted[u] = u == root_node;
+    for (int x : chain) rooted[x] = rooted[u];
   }
+  deferred.clear();
+  for (int v = 0; v < a.n_vertices; ++v)
+    if (hung_here(v) && rooted[node(v)] == 0) t.parent_edge[v] = -1, deferred.push_back(v);
+  // Every node with a parent leads to the root from here on.
+  grow([&](int u, int v) { return node(u) != node(v) && (node(u) == root_node || t.parent_edge[node(u)] >= 0); });
+  // A vertex still deferred is not connected to the source (reported by the caller).
 }
 
 }  // namespace

@@ -11,9 +11,11 @@
 #include "cut/cut_open.h"
 #include "cut/greedy_basis_cut.h"
 #include "cut/homology_rank.h"
+#include "cut/source_tree.h"
 #include "cut/tree_cotree_cut.h"
 #include "cut_test_util.h"
 #include "geodesic/exact_geodesic.h"
+#include "geodesic/vertex_arrival.h"
 #include "mesh/polygon_soup.h"
 #include "mesh/shapes.h"
 #include "mesh/detail/union_find.h"
@@ -205,6 +207,50 @@ TEST(GreedyBasis, ExactDistancesGiveTheLoopsOfThatField) {
   const GreedyBasisResult graph = greedy_basis_cut(t, s);
   EXPECT_LT(g.loop_lengths[0], graph.loop_lengths[0]);
   EXPECT_EQ(homology_rank(t, g.cut.in_cut), 2);
+}
+
+// fuzz_pipeline (CI, stop 20): a vertex w at the source's distance (coincident with it through
+// zero-area triangles) but of smaller index came before the source in the tree's order, so it had
+// no preceding neighbour; its neighbours hung from it, and then it was hung from one of them: a
+// cycle, with one tree edge too few, which overran greedy_basis_cut's candidate array (ASan). Here
+// the field is edited into that shape: w far from the source gets the source's distance and every
+// path from its neighbours is said to reach it first, while its own path reaches a neighbour.
+TEST(GreedyBasis, AVertexWithoutAPrecedingNeighbourJoinsTheTreeWithoutACycle) {
+  const Mesh t = make_torus({16, 8, 1.0, 0.4});
+  const int s = 70, w = 3;
+  GeodesicField field = compute_exact_geodesic(t, s);
+  std::vector<VertexArrival> arrivals = geodesic_vertex_arrivals(t, field);
+  field.vertex_distance[w] = 0;
+  const auto neighbours = t.vv_range(t.vertex_handle(w));
+  ASSERT_NE(neighbours.begin(), neighbours.end());
+  for (auto u : neighbours) arrivals[u.idx()] = VertexArrival{w, -1, -1, 0};
+  arrivals[w] = VertexArrival{(*neighbours.begin()).idx(), -1, -1, 0};
+
+  SourceTreeOptions to;
+  to.kind = SourceTreeKind::ExactField;
+  to.field = &field;
+  to.arrivals = &arrivals;
+  const SourceTree tree = build_source_tree(t, s, to);
+  const int nv = static_cast<int>(t.n_vertices());
+  int tree_edges = 0;
+  for (uint8_t in : tree.in_tree) tree_edges += in;
+  EXPECT_EQ(tree_edges, nv - 1);
+  for (int v = 0; v < nv; ++v) {  // every vertex's parents lead to the source
+    int x = v, steps = 0;
+    while (x != s && steps++ <= nv) {
+      ASSERT_GE(tree.parent_edge[x], 0) << "vertex " << x;
+      const auto h = t.halfedge_handle(t.edge_handle(tree.parent_edge[x]), 0);
+      x = t.from_vertex_handle(h).idx() == x ? t.to_vertex_handle(h).idx() : t.from_vertex_handle(h).idx();
+    }
+    EXPECT_EQ(x, s) << "the parents of vertex " << v << " form a cycle";
+  }
+
+  GreedyBasisOptions o;
+  o.field = &field;
+  o.arrivals = &arrivals;
+  const GreedyBasisResult g = greedy_basis_cut(t, s, o);
+  expect_disk(t, g.cut, "edited field");
+  EXPECT_EQ(g.loop_lengths.size(), 2u);
 }
 
 TEST(GreedyBasis, BoundaryAndGenusZero) {
