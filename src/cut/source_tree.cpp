@@ -161,12 +161,15 @@ void field_predecessors(const MeshConnectivity& a, const std::vector<double>& le
       const int e = edge_to(v, u);
       if (e >= 0) return void(t.parent_edge[v] = e);
     }
+    // The parent is set once chosen: `allowed` may follow v's parents.
     double best = std::numeric_limits<double>::infinity();
+    int best_edge = -1;
     for (int k = a.vertex_begin[v]; k < a.vertex_begin[v + 1]; ++k) {
       const int e = a.vertex_edges[k], u = a.other_vertex(e, v);
-      if (allowed(u) && d[u] + len[e] < best) best = d[u] + len[e], t.parent_edge[v] = e;
+      if (allowed(u) && d[u] + len[e] < best) best = d[u] + len[e], best_edge = e;
     }
-    if (t.parent_edge[v] >= 0) ++t.off_path;
+    t.parent_edge[v] = best_edge;
+    if (best_edge >= 0) ++t.off_path;
   };
   std::vector<int> deferred;
   auto hung_here = [&](int v) { return !(v == t.root || (bd.on(v) && v != b0) || (v == b0 && bd.on(t.root))); };
