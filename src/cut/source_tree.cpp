@@ -186,7 +186,11 @@ void field_predecessors(const MeshConnectivity& a, const std::vector<double>& le
   auto parent_node = [&](int x) { return node(a.other_vertex(t.parent_edge[x], x)); };
   auto chain_end = [&](int u) {
     u = node(u);
-    while (u != root_node && t.parent_edge[u] >= 0) u = parent_node(u);
+    for (int steps = 0; u != root_node && t.parent_edge[u] >= 0; ++steps) {
+      if (steps == a.n_vertices)  // the construction makes no cycle; a walk must not hang if it did
+        throw AlgorithmError("cut: the exact field's tree has a cycle through vertex " + std::to_string(u));
+      u = parent_node(u);
+    }
     return u;
   };
   auto grow = [&](auto allowed) {
