@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mesh/errors.h"
+#include "param/stretch.h"
 
 namespace hcut {
 namespace {
@@ -217,14 +218,19 @@ BoundaryMap map_boundary(const Mesh& disk, const std::vector<int>& boundary_loop
     fail("the boundary loop has " + std::to_string(n) + " vertices; the " +
          (options.shape == BoundaryShape::Square ? "square" : "circle") + " map needs at least " +
          std::to_string(need));
-  double area = 0;
+  // The stretch weighs faces by their 3D area and leaves degenerate ones out (stretch.h): a disk
+  // of degenerate faces only has no stretch to minimize or to report.
+  bool some_area = false;
   for (auto f : disk.faces()) {
     auto h = disk.halfedge_handle(f);
     const Vec3 a = disk.point(disk.from_vertex_handle(h)), b = disk.point(disk.to_vertex_handle(h));
     const Vec3 c = disk.point(disk.to_vertex_handle(disk.next_halfedge_handle(h)));
-    area += 0.5 * OpenMesh::cross(b - a, c - a).norm();
+    if (!degenerate_in_3d(a, b, c)) {
+      some_area = true;
+      break;
+    }
   }
-  if (!(area > 0))
+  if (!some_area)
     fail("the disk has zero area (all its " + std::to_string(disk.n_faces()) +
          " triangles are degenerate): nothing to parameterize");
   BoundaryMap out;

@@ -23,7 +23,7 @@ std::vector<double> mean_value_weights(const Mesh& mesh) {
   double mean_edge = 0;
   for (auto e : mesh.edges()) mean_edge += mesh.calc_edge_length(e);
   if (mesh.n_edges() > 0) mean_edge /= static_cast<double>(mesh.n_edges());
-  const double short_edge = 1e-9 * mean_edge;
+  const double short_edge = 1e-4 * mean_edge;
 
   // tan(angle/2) at the tail of each face halfedge, inside that halfedge's face.
   std::vector<double> corner(mesh.n_halfedges(), 0.0);

@@ -12,7 +12,10 @@
 //   away from them);
 // - a corner with a (near) zero-length side has no angle: it takes tan(pi/4) = 1, the mean of the
 //   two undefined angles of a triangle with two coincident points (their sum is pi);
-// - |x_j - x_i| is floored at 1e-9 times the mean edge length.
+// - |x_j - x_i| is floored at 1e-4 times the mean edge length, and so is the side length below
+//   which a corner has no angle: a (near) zero-length edge would otherwise weigh so much more than
+//   its neighbours that the solve could not tell its two ends apart, and they would land on one
+//   UV point (a triangle of zero parametric area, a flip by NOTES.md's rule).
 #pragma once
 
 #include <vector>

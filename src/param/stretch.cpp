@@ -10,6 +10,12 @@
 
 namespace hcut {
 
+bool degenerate_in_3d(const Vec3& q1, const Vec3& q2, const Vec3& q3) {
+  const Vec3 e1 = q2 - q1, e2 = q3 - q1, e3 = q3 - q2;
+  const double longest2 = std::max({e1.sqrnorm(), e2.sqrnorm(), e3.sqrnorm()});
+  return OpenMesh::cross(e1, e2).norm() / 2 <= kDegenerateArea * longest2;
+}
+
 TriangleStretch triangle_stretch(const Vec3& q1, const Vec3& q2, const Vec3& q3, const Vec2& p1, const Vec2& p2,
                                  const Vec2& p3) {
   TriangleStretch r;

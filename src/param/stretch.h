@@ -32,6 +32,9 @@ namespace hcut {
 
 inline constexpr double kDegenerateArea = 1e-12;
 
+// The 3D degeneracy test of the conventions above, for the triangle (q1, q2, q3).
+bool degenerate_in_3d(const Vec3& q1, const Vec3& q2, const Vec3& q3);
+
 // Stretch of one triangle, not normalized.
 struct TriangleStretch {
   double area2d = 0;  // signed parametric area A

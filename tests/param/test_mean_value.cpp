@@ -47,6 +47,24 @@ TEST(MeanValueWeights, DegenerateCornersStayFiniteAndPositive) {
   }
 }
 
+// fuzz_pipeline (stop 21): two interior vertices at one point (a zero-length edge, its two faces
+// of zero area) had a weight about 1e9 times their other neighbours'; the direct solve could not
+// separate them, both got the same UV and the two faces zero parametric area: flipped by NOTES.md's
+// rule (A <= 0). With the floor at 1e-4 of the mean edge they stay apart.
+TEST(MeanValueWeights, CoincidentVerticesAreMappedApart) {
+  for (int n : {8, 12, 20}) {
+    const test::TestDisk d = test::make_degenerate_grid(n);
+    for (BoundaryShape shape : {BoundaryShape::Square, BoundaryShape::Circle}) {
+      BoundaryMapOptions bo;
+      bo.shape = shape;
+      const ParamResult r = parameterize_mean_value(d.mesh, d.boundary_loop, d.input_vertex, bo);
+      EXPECT_EQ(r.stretch.flipped, 0) << "n " << n;
+      const int a = 2 * (n + 1) + 2, b = 2 * (n + 1) + 3;  // vertex (2, 2) moved onto (3, 2)
+      EXPECT_GT((r.uv[a] - r.uv[b]).norm(), 1e-9) << "n " << n;
+    }
+  }
+}
+
 TEST(FixedBoundarySolver, MeanValueHasLinearPrecisionOnPlanarMeshes) {
   // Mean-value coordinates reproduce linear functions: a planar disk whose boundary is pinned at
   // its own positions maps onto itself. The interior is jittered so the weights are not uniform.

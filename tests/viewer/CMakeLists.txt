@@ -18,6 +18,8 @@ add_executable(png_check png_check.cpp)
 target_link_libraries(png_check PRIVATE hcut_viewer_core)
 
 find_program(HCUT_XVFB_RUN xvfb-run)
+# Every Xvfb here runs with -noreset: by default it resets when its last client disconnects, and a
+# process that connects again right after (a second glfwInit) can meet the reset and fail.
 if(NOT HCUT_XVFB_RUN)
   message(STATUS "xvfb-run not found: headless viewer tests disabled")
   return()
@@ -42,7 +44,7 @@ endfunction()
 add_executable(test_imgui_window_cache test_imgui_window_cache.cpp)
 target_link_libraries(test_imgui_window_cache PRIVATE hcut_viewer_gl glfw GTest::gtest GTest::gtest_main)
 add_test(NAME viewer_imgui_window_cache
-         COMMAND ${HCUT_XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:test_imgui_window_cache>)
+         COMMAND ${HCUT_XVFB_RUN} -a -s "-screen 0 640x480x24 -noreset" $<TARGET_FILE:test_imgui_window_cache>)
 set_tests_properties(viewer_imgui_window_cache PROPERTIES LABELS "viewer;xvfb" TIMEOUT 120
                      ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
 hcut_viewer_headless_test(viewer_headless_field ${HCUT_SHARED_MODELS_DIR}/knot.off 1280x800 field --source 0)
@@ -138,7 +140,7 @@ if(NOT HCUT_XDOTOOL)
   return()
 endif()
 add_test(NAME viewer_interactive_keys
-  COMMAND ${HCUT_XVFB_RUN} -a -s "-screen 0 1280x800x24" ${CMAKE_CURRENT_SOURCE_DIR}/run_interactive_keys.sh
+  COMMAND ${HCUT_XVFB_RUN} -a -s "-screen 0 1280x800x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/run_interactive_keys.sh
           $<TARGET_FILE:hcut-view> ${HCUT_SHARED_MODELS_DIR}/eight.off ${CMAKE_CURRENT_BINARY_DIR}/interactive_keys)
 # Its own settings folder: the user's remembered settings neither change the test nor are changed by it.
 set_tests_properties(viewer_interactive_keys PROPERTIES LABELS "viewer;xvfb;slow" TIMEOUT 120

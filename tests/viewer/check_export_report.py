@@ -36,7 +36,7 @@ def main():
         if os.path.exists(f):
             os.remove(f)
     size = "1280x800"
-    run = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1600x900x24", view, mesh, "--source", source,
+    run = subprocess.run(["xvfb-run", "-a", "-s", "-screen 0 1600x900x24 -noreset", view, mesh, "--source", source,
                           "--export-report", out, "--size", size] + extra, capture_output=True, text=True,
                          timeout=240)
     if run.returncode != 0:

@@ -43,7 +43,7 @@ if(NOT CHECK_SIZE)
   set(CHECK_SIZE ${SIZE})
 endif()
 execute_process(
-  COMMAND xvfb-run -a -s "-screen 0 1600x900x24" ${VIEW} ${mesh_arg} ${ARGS} ${extra} --screenshot ${OUT} --size ${SIZE}
+  COMMAND xvfb-run -a -s "-screen 0 1600x900x24 -noreset" ${VIEW} ${mesh_arg} ${ARGS} ${extra} --screenshot ${OUT} --size ${SIZE}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 240)
 if(MODE STREQUAL "bad")
   if(NOT rc EQUAL 1)
