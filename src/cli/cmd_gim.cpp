@@ -2,11 +2,9 @@
 //          [--mates equal|free] --size N --out GIM.png|GIM.obj [--json]
 // Geometry image of the square map of one cut (pipeline/geometry_image.h): a 16-bit PNG of the
 // positions (with its bounding box in a JSON sidecar) or the stitched grid remesh as OBJ, and the
-// remesh's Hausdorff distance to the input. By default the map's boundary is mated
-// (param/mated_boundary.h) and both the shortened and the augmented cut are resampled, the one of
-// lower Hausdorff distance kept, because mating and the better of the two cuts bring the remesh
-// closest to the input (the comparison per model is in docs/performance.md, issue 16).
-#include <chrono>
+// remesh's Hausdorff distance to the input. By default several cuts are resampled, each map's
+// boundary mated (param/mated_boundary.h), and the remesh closest to the input kept
+// (pipeline/geometry_image_search.h, which the viewer's geometry-image window uses too).
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -23,6 +21,7 @@
 #include "mesh/topology.h"
 #include "param/mated_boundary.h"
 #include "pipeline/geometry_image.h"
+#include "pipeline/geometry_image_search.h"
 #include "pipeline/hausdorff_distance.h"
 #include "pipeline/pipeline.h"
 
@@ -43,8 +42,9 @@ const char* kGimUsage =
     "  --out F.obj   the grid as a triangle mesh, its boundary stitched along the cut (both sides of\n"
     "                the cut welded): one closed surface of the input's genus for a closed input\n"
     "  --boundary    as for 'hcut cut' (default arc)\n"
-    "  (default)     the geometry images of the shortened cut and of its augmentation (as 'hcut\n"
-    "                cut --augment'), the one whose remesh is closer to the input written\n"
+    "  (default)     the geometry images of the shortened cut, of every cut its augmentation keeps\n"
+    "                (as 'hcut cut --augment') and of paths added where the remesh is farthest from\n"
+    "                the input; the one whose remesh is closest to the input written\n"
     "  --augment     the augmented cut's only;  --no-augment  the shortened cut's only\n"
     "  --mates equal (default) the boundary of that map re-placed so that the two copies of each\n"
     "                cut edge have the same length along the square's sides, and the interior\n"
@@ -85,40 +85,6 @@ std::vector<uint16_t> png_samples(const GeometryImage& g) {
       }
   }
   return rgb;
-}
-
-// One cut's geometry image: the pipeline's square map (mated when asked), resampled, and how
-// close its remesh is to the input.
-struct Candidate {
-  PipelineResult pipeline;
-  MatedBoundaryResult mated;
-  GeometryImage image;
-  Topology topology;
-  HausdorffResult hausdorff;
-  double mate_time = 0, resample_time = 0;
-};
-
-Candidate resample(const Mesh& input, const std::string& path, const PipelineOptions& opt, CutMethod cut_method,
-                   bool mate, int size) {
-  Candidate c;
-  try {
-    c.pipeline = run_pipeline(input, opt);
-  } catch (const InputError& e) {
-    throw InputError(path + ": " + e.what());
-  }
-  const MethodResult& m = *c.pipeline.method(cut_method);
-  const auto t0 = std::chrono::steady_clock::now();
-  c.mated.param = *m.square;
-  if (mate) c.mated = mate_cut_edge_lengths(m.disk.mesh, m.disk.boundary_loop, m.disk.input_vertex, *m.square);
-  const auto t1 = std::chrono::steady_clock::now();
-  GeometryImageOptions go;
-  go.size = size;
-  c.image = make_geometry_image(c.pipeline.mesh, m.disk, c.mated.param, go);
-  c.mate_time = std::chrono::duration<double>(t1 - t0).count();
-  c.resample_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-  c.topology = compute_topology(c.image.remesh);
-  c.hausdorff = hausdorff_distance(c.image.remesh, c.pipeline.mesh);
-  return c;
 }
 
 int run_gim(int argc, char** argv) {
@@ -169,18 +135,22 @@ int run_gim(int argc, char** argv) {
   LoadReport report;
   const Mesh input = load_mesh(path, &report);
   for (const auto& w : report.warnings) std::fprintf(stderr, "hcut: warning: %s: %s\n", path.c_str(), w.c_str());
-  std::vector<Candidate> candidates;
-  for (const bool augment : {false, true}) {
-    if ((augment && cut_choice == "shortened") || (!augment && cut_choice == "augmented")) continue;
-    opt.augment = augment;
-    candidates.push_back(resample(input, path, opt, cut_method, mates == "equal", size));
+  PipelineResult r;
+  try {
+    r = run_pipeline(input, opt);
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
   }
-  std::size_t kept = 0;
-  for (std::size_t c = 1; c < candidates.size(); ++c)
-    if (candidates[c].hausdorff.distance < candidates[kept].hausdorff.distance) kept = c;
-  const Candidate& best = candidates[kept];
-  const PipelineResult& r = best.pipeline;
+  GeometryImageSearchOptions so;
+  so.image.size = size;
+  so.boundary = opt.boundary;
+  so.mate = mates == "equal";
+  so.cuts = cut_choice == "augmented"   ? GeometryImageCuts::Augmented
+            : cut_choice == "shortened" ? GeometryImageCuts::Shortened
+                                        : GeometryImageCuts::All;
+  const GeometryImageSearchResult best = search_geometry_image(r, cut_method, so);
   const MethodResult& m = *r.method(cut_method);
+  const GeometryImageCandidate& kept = best.candidates[best.kept];
   const GeometryImage& g = best.image;
   const Topology& topo = best.topology;
   const HausdorffResult& h = best.hausdorff;
@@ -190,7 +160,7 @@ int run_gim(int argc, char** argv) {
                  "hcut: warning: %s: the cut's two sides could not be given equal lengths; the map is used as mapped\n",
                  path.c_str());
   // Handles or holes of the input that fit between two boundary samples close in the remesh.
-  if (topo.components != 1 || topo.genus != r.genus || topo.boundary_loops != r.boundary_loops)
+  if (!kept.closed)
     std::fprintf(stderr,
                  "hcut: warning: %s: the %dx%d remesh has %d component(s), genus %d and %d boundary loop(s), the "
                  "input genus %d and %d boundary loop(s): features smaller than the sample spacing closed (a larger "
@@ -226,16 +196,27 @@ int run_gim(int argc, char** argv) {
     if (mates == "equal") {
       j.key("mated_boundary").begin_object();
       j.field("mated", mated.mated).field("cut_edges", mated.mated_edges).field("unmated_edges", mated.unmated_edges);
-      j.field("l2_before", m.square->stretch.l2);
+      j.field("l2_before", best.map.stretch.l2);
       j.field("length_ratio_before", mated.ratio_before).field("length_ratio_after", mated.ratio_after);
       j.end_object();
     }
     j.key("augment").begin_object().field("choice", cut_choice);
-    j.field("kept", std::string(m.augmented ? "augmented" : "shortened")).field("steps", m.augment_steps);
-    for (const Candidate& c : candidates)
-      j.field(c.pipeline.method(cut_method)->augmented ? "fraction_augmented" : "fraction_shortened",
-              c.hausdorff.distance / c.hausdorff.diagonal);
+    j.field("kept", std::string(kept.paths == 0 ? "shortened" : "augmented")).field("kept_cut", kept.cut);
+    j.field("steps", kept.paths).field("stretch_steps", best.stretch_steps);
     j.end_object();
+    // Every cut resampled (geometry_image_search.h), the kept one at index "kept".
+    j.key("candidates").begin_array();
+    for (const GeometryImageCandidate& c : best.candidates) {
+      j.begin_object().field("cut", c.cut).field("paths", c.paths).field("l2", c.l2).field("mated", c.mated);
+      j.field("closed", c.closed);
+      if (c.failure.empty())
+        j.field("fraction_of_diagonal", c.fraction);
+      else
+        j.field("failure", c.failure);
+      j.end_object();
+    }
+    j.end_array();
+    j.field("kept", best.kept);
     j.key("remesh").begin_object();
     j.field("vertices", topo.vertices).field("faces", topo.faces).field("components", topo.components);
     j.field("boundary_loops", topo.boundary_loops)
@@ -262,8 +243,10 @@ int run_gim(int argc, char** argv) {
     j.key("time_s")
         .begin_object()
         .field("pipeline", m.time.total)
+        .field("augment", best.augment_time)
         .field("mate", best.mate_time)
         .field("resample", best.resample_time)
+        .field("hausdorff", best.hausdorff_time)
         .end_object();
     j.end_object();
     std::printf("%s\n", j.str().c_str());

@@ -87,6 +87,7 @@ CutAugmentationResult augment_cut_until_stretch_stops_falling(const Mesh& mesh, 
   r.cut = cut;
   Opened best = open_and_score(mesh, cut, options, progress);
   r.l2_per_step.push_back(best.param.stretch.l2);
+  if (options.on_kept_cut) options.on_kept_cut(r.cut, best.disk, best.param);
   for (int step = 0; step < options.max_steps; ++step) {
     if (best.param.stretch.flipped > 0) break;
     bool lowered = false;
@@ -101,6 +102,7 @@ CutAugmentationResult augment_cut_until_stretch_stops_falling(const Mesh& mesh, 
       r.l2_per_step.push_back(tried.param.stretch.l2);
       r.cut = std::move(next);
       best = std::move(tried);
+      if (options.on_kept_cut) options.on_kept_cut(r.cut, best.disk, best.param);
       r.added_vertices.push_back(ao.vertex);
       ++r.steps;
       lowered = true;

@@ -16,6 +16,7 @@
 // scoring iterations. Cancellation throws hcut::Cancelled.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "cut/cut_graph.h"
@@ -35,6 +36,9 @@ struct CutAugmentationOptions {
   // (SlidingBoundaryOptions' descent_iterations and polish_sweeps).
   int scoring_descent_iterations = 200;
   int scoring_polish_sweeps = 10;
+  // Called with the input cut and then with every kept cut, as each is kept: the cut, its disk and
+  // its scoring map (so a caller can weigh every intermediate cut, not only the last).
+  std::function<void(const CutGraph& cut, const DiskMesh& disk, const ParamResult& map)> on_kept_cut;
 };
 
 struct CutAugmentationResult {

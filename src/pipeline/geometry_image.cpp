@@ -242,6 +242,7 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
   GeometryImage gi;
   gi.size = N;
   gi.position.resize(static_cast<std::size_t>(N) * N);
+  gi.sample_face.assign(static_cast<std::size_t>(N) * N, -1);
   // Remesh vertices: interior samples first, then the cut points by key.
   std::vector<int> grid_vertex(static_cast<std::size_t>(N) * N, -1);
   std::vector<Vec3> vertex_point;
@@ -283,6 +284,7 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
       Vec3 q(0, 0, 0);
       for (int k = 0; k < 3; ++k) q += D.point(D.vertex_handle(c[k])) * l[k];
       gi.position[static_cast<std::size_t>(j) * N + i] = q;
+      gi.sample_face[static_cast<std::size_t>(j) * N + i] = f;
       grid_vertex[static_cast<std::size_t>(j) * N + i] = static_cast<int>(vertex_point.size());
       vertex_point.push_back(q);
     }
@@ -336,6 +338,7 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
   // are left to the faces of other grid edges, or unused. A corner cell fans over both its
   // boundary edges at once, since a branch tip at the square's corner folds across them.
   std::vector<std::array<int, 3>> faces;
+  std::vector<std::size_t> face_sample;  // per face: an interior grid sample of its cell
   auto fan = [&](int from, int to, std::size_t c) {
     std::vector<int> chain{grid_vertex[boundary_grid_index(from)]};
     for (int b = from; b != to; b = (b + 1) % M) {
@@ -349,7 +352,10 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
           chain.push_back(p);
       }
     }
-    for (std::size_t k = 0; k + 1 < chain.size(); ++k) faces.push_back({chain[k], chain[k + 1], grid_vertex[c]});
+    for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+      faces.push_back({chain[k], chain[k + 1], grid_vertex[c]});
+      face_sample.push_back(c);
+    }
   };
   // The fans of the cells, as (first sample, last sample, centre); run after the cells, so that the
   // fans of neighbouring cells round one centre become one fan (a fold of the cut may span them).
@@ -364,6 +370,7 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
       if (bx >= 0 && by >= 0 && by == (bx + 1) % M) return fans.push_back({bx, by, z});
     }
     faces.push_back({grid_vertex[a], grid_vertex[b], grid_vertex[c]});
+    face_sample.push_back(boundary_of_grid[a] < 0 ? a : boundary_of_grid[b] < 0 ? b : c);
   };
   for (int j = 0; j < N - 1; ++j)
     for (int i = 0; i < N - 1; ++i) {
@@ -412,8 +419,10 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
       used[v] = static_cast<int>(gi.remesh.n_vertices());
       gi.remesh.add_vertex(vertex_point[v]);
     }
-  for (const auto& f : faces) {
+  for (std::size_t k = 0; k < faces.size(); ++k) {
+    const auto& f = faces[k];
     if (degenerate(f)) continue;
+    gi.face_sample.push_back(static_cast<int>(face_sample[k]));
     const auto fh = gi.remesh.add_face(gi.remesh.vertex_handle(used[f[0]]), gi.remesh.vertex_handle(used[f[1]]),
                                        gi.remesh.vertex_handle(used[f[2]]));
     if (!fh.is_valid()) throw AlgorithmError("geometry image: the stitched remesh is not a manifold surface");

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -48,10 +47,17 @@ class TriangleGrid {
     for (const auto& t : tri_)
       for (const Vec3& p : t) lo_.minimize(p), hi_.maximize(p);
     const Vec3 span = hi_ - lo_;
-    const double volume = std::max(span[0], 1e-300) * std::max(span[1], 1e-300) * std::max(span[2], 1e-300);
-    cell_ = std::cbrt(volume / std::max<std::size_t>(1, tri_.size()));
-    cell_ = std::max(cell_, 1e-3 * span.max());  // flat meshes: cells sized by the box
+    // Cells of about two mean edge lengths, so that a cell on the surface holds a few triangles
+    // (sized by the box's volume, the cells of a thin or curved surface hold hundreds).
+    double edge_sum = 0;
+    for (const auto& t : tri_) edge_sum += (t[1] - t[0]).norm() + (t[2] - t[1]).norm() + (t[0] - t[2]).norm();
+    cell_ = 2 * edge_sum / (3.0 * static_cast<double>(tri_.size()));
+    cell_ = std::max(cell_, span.max() / 1024);  // at most 1024 cells per axis
     if (!(cell_ > 0)) cell_ = 1;
+    // At most 4 cells per triangle in the whole box (a thin surface in a large box).
+    const double cells = (span[0] / cell_ + 1) * (span[1] / cell_ + 1) * (span[2] / cell_ + 1);
+    const double cap = 4.0 * static_cast<double>(tri_.size()) + 64;
+    if (cells > cap) cell_ *= std::cbrt(cells / cap);
     for (int a = 0; a < 3; ++a) dims_[a] = std::clamp(static_cast<int>(span[a] / cell_) + 1, 1, 1024);
     cells_.resize(static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2]);
     for (std::size_t i = 0; i < tri_.size(); ++i) {
@@ -65,8 +71,11 @@ class TriangleGrid {
   }
 
   // Distance from p to the nearest triangle: cells in growing shells around p's cell until the
-  // best distance is within the shell already searched.
-  double distance(const Vec3& p) const {
+  // best distance is within the shell already searched. Once a triangle within `enough` is found
+  // the search stops and returns that (smaller) distance: the caller only needs to know that p is
+  // not farther than `enough`.
+  double distance(const Vec3& p, double enough = 0) const {
+    const double enough2 = enough * enough;
     const auto c = cell_of(p);
     double best = std::numeric_limits<double>::infinity();
     const int max_ring = std::max({dims_[0], dims_[1], dims_[2]});
@@ -80,6 +89,7 @@ class TriangleGrid {
               const double d = (closest_on_triangle(p, tri_[t][0], tri_[t][1], tri_[t][2]) - p).sqrnorm();
               best = std::min(best, d);
             }
+            if (best <= enough2) return std::sqrt(best);
           }
       // Everything within r cells of p's cell has been searched: any closer triangle would have
       // to touch a searched cell (p is at least its offset inside its own cell).
@@ -106,28 +116,37 @@ class TriangleGrid {
   std::vector<std::vector<int>> cells_;
 };
 
-// The largest distance from a sample of `from` to `to`, and that sample.
-std::pair<double, Vec3> one_sided(const Mesh& from, const TriangleGrid& to, bool edge_midpoints) {
-  double worst = 0;
-  Vec3 at(0, 0, 0);
-  auto sample = [&](const Vec3& p) {
-    const double d = to.distance(p);
-    if (d > worst) worst = d, at = p;
+// The largest distance from a sample of `from` to `to`, that sample and a face of `from` it is on.
+struct Farthest {
+  double distance = 0;
+  Vec3 at{0, 0, 0};
+  int face = -1;
+};
+
+Farthest one_sided(const Mesh& from, const TriangleGrid& to, bool edge_midpoints) {
+  Farthest w;
+  auto sample = [&](const Vec3& p, OpenMesh::FaceHandle f) {
+    const double d = to.distance(p, w.distance);  // a sample nearer than the worst so far changes nothing
+    if (d > w.distance) w.distance = d, w.at = p, w.face = f.is_valid() ? f.idx() : -1;
+  };
+  auto face_of = [&](OpenMesh::HalfedgeHandle h) {
+    const auto f = from.face_handle(h);
+    return f.is_valid() ? f : from.face_handle(from.opposite_halfedge_handle(h));
   };
   for (auto v : from.vertices())
-    if (!from.is_isolated(v)) sample(from.point(v));
+    if (!from.is_isolated(v)) sample(from.point(v), face_of(from.halfedge_handle(v)));
   if (edge_midpoints)
     for (auto e : from.edges()) {
       const auto h = from.halfedge_handle(e, 0);
-      sample((from.point(from.from_vertex_handle(h)) + from.point(from.to_vertex_handle(h))) / 2);
+      sample((from.point(from.from_vertex_handle(h)) + from.point(from.to_vertex_handle(h))) / 2, face_of(h));
     }
   for (auto f : from.faces()) {
     Vec3 c(0, 0, 0);
     int k = 0;
     for (auto v : from.fv_range(f)) c += from.point(v), ++k;
-    sample(c / k);
+    sample(c / k, f);
   }
-  return {worst, at};
+  return w;
 }
 
 }  // namespace
@@ -136,8 +155,9 @@ HausdorffResult hausdorff_distance(const Mesh& a, const Mesh& b, const Hausdorff
   if (a.n_faces() == 0 || b.n_faces() == 0) throw std::invalid_argument("hausdorff_distance: a mesh has no face");
   const TriangleGrid ga(a), gb(b);
   HausdorffResult r;
-  std::tie(r.a_to_b, r.a_to_b_at) = one_sided(a, gb, options.edge_midpoints);
-  std::tie(r.b_to_a, r.b_to_a_at) = one_sided(b, ga, options.edge_midpoints);
+  const Farthest ab = one_sided(a, gb, options.edge_midpoints), ba = one_sided(b, ga, options.edge_midpoints);
+  r.a_to_b = ab.distance, r.a_to_b_at = ab.at, r.a_to_b_face = ab.face;
+  r.b_to_a = ba.distance, r.b_to_a_at = ba.at, r.b_to_a_face = ba.face;
   r.distance = std::max(r.a_to_b, r.b_to_a);
   r.diagonal = gb.diagonal();
   return r;

@@ -962,11 +962,18 @@ void App::geometry_image_window(bool fill) {
   if (g) {
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     const float line = ImGui::GetTextLineHeightWithSpacing();
-    const float side = std::max(16.0f, std::min(0.5f * avail.x - ImGui::GetStyle().ItemSpacing.x, avail.y - line));
+    const float side =
+        std::max(16.0f, std::min(0.5f * avail.x - ImGui::GetStyle().ItemSpacing.x, avail.y - 3 * line));
     for (int slot = 0; slot < 2; ++slot) {
       if (slot == 1) ImGui::SameLine();
       ImGui::BeginGroup();
       ImGui::Text("%s", cut_method_name(g->methods[slot]));
+      if (!g->rgb[slot].empty()) {
+        // What was resampled, as `hcut gim` chooses it: the cut, the boundary and the distance.
+        ImGui::TextDisabled("%s, arc boundary%s", g->cut[slot].c_str(), g->mated[slot] ? ", mated" : " (not mated)");
+        ImGui::TextDisabled("Hausdorff %.2f%% of the diagonal (best of %d cuts)", 100 * g->fraction[slot],
+                            g->candidates[slot]);
+      }
       const GLuint tex = gpu_->geometry_image(slot);
       if (tex)
         // Row j of the texture is v = j / (N - 1): v upwards on the screen.

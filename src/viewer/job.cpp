@@ -10,6 +10,7 @@
 #include "mesh/mesh_io.h"
 #include "mesh/shapes.h"
 #include "pipeline/geometry_image.h"
+#include "pipeline/geometry_image_search.h"
 #include "pipeline/pipeline.h"
 #include "pipeline/source_search.h"
 
@@ -177,12 +178,40 @@ std::shared_ptr<const SceneData> run_geometry_image(const GeometryImageRequest& 
     if (!m || !m->square) continue;
     if (slot == 1 && request.methods[1] == request.methods[0]) {
       gim->rgb[1] = gim->rgb[0];
+      gim->cut[1] = gim->cut[0], gim->mated[1] = gim->mated[0];
+      gim->fraction[1] = gim->fraction[0], gim->candidates[1] = gim->candidates[0];
       continue;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    GeometryImageOptions options;
-    options.size = request.size;
-    const GeometryImage g = make_geometry_image(r.mesh, m->disk, *m->square, options);
+    // What `hcut gim` resamples (geometry_image_search.h): the search starts from the shortened cut
+    // with its arc-boundary map; a scene whose cut was augmented or whose map has the optimized
+    // boundary is cut again for it, the same way (the scene's field reused).
+    const PipelineResult* from = &r;
+    PipelineResult rerun;
+    if (m->augmented || m->square->boundary_optimized) {
+      PipelineOptions o;
+      o.source = r.source;
+      o.run_gu2002 = request.methods[slot] == CutMethod::Gu2002;
+      o.run_crossing = request.methods[slot] == CutMethod::Crossing;
+      o.run_tree_cotree = request.methods[slot] == CutMethod::TreeCotree;
+      o.run_greedy_basis = request.methods[slot] == CutMethod::GreedyBasis;
+      o.param_square = true;
+      o.compute_homology = false;
+      o.field = &r.field;
+      rerun = run_pipeline(r.mesh, o, progress);
+      from = &rerun;
+    }
+    GeometryImageSearchOptions options;
+    options.image.size = request.size;
+    const GeometryImageSearchResult found = search_geometry_image(*from, request.methods[slot], options, progress);
+    const GeometryImage& g = found.image;
+    const GeometryImageCandidate& kept = found.candidates[found.kept];
+    gim->cut[slot] = kept.paths == 0 ? "shortened cut"
+                                     : kept.cut + " augmentation, " + std::to_string(kept.paths) +
+                                           (kept.paths == 1 ? " path" : " paths");
+    gim->mated[slot] = found.mated.mated;
+    gim->fraction[slot] = kept.fraction;
+    gim->candidates[slot] = static_cast<int>(found.candidates.size());
     progress.poll();
     std::vector<uint8_t>& rgb = gim->rgb[slot];
     rgb.resize(n * n * 3);

@@ -64,9 +64,9 @@ struct SourceSearchRequest {
 std::shared_ptr<const SceneData> run_source_search(const SourceSearchRequest& request, const Progress& progress);
 SceneWorker::Job make_source_search_job(SourceSearchRequest request);
 
-// The geometry images of the scene's square maps for two methods, at N x N (make_geometry_image on
-// the pipeline result's mesh, disk and square map), on the worker thread. The result is the scene
-// with the images added.
+// The geometry images of two methods' cuts at N x N, as `hcut gim` makes them (search_geometry_image
+// from the scene's shortened cut, geometry_image_search.h), on the worker thread. The result is
+// the scene with the images added.
 struct GeometryImageRequest {
   std::shared_ptr<const SceneData> scene;  // must hold a pipeline result
   int size = 257;                          // 2^k + 1, 65..1025

@@ -107,6 +107,12 @@ struct GeometryImageDisplay {
   std::array<CutMethod, 2> methods{CutMethod::Gu2002, CutMethod::Crossing};
   std::array<std::vector<uint8_t>, 2> rgb;  // per slot: N * N * 3, row j = v = j / (N - 1); empty: no square map
   std::array<double, 2> time_s{0.0, 0.0};
+  // Per slot, what was resampled (geometry_image_search.h, as `hcut gim`): the kept cut, whether
+  // its boundary was mated, its remesh's Hausdorff distance / diagonal, and the cuts weighed.
+  std::array<std::string, 2> cut;
+  std::array<bool, 2> mated{false, false};
+  std::array<double, 2> fraction{0.0, 0.0};
+  std::array<int, 2> candidates{0, 0};
 };
 
 // Everything one job produced; parts are null until computed.
