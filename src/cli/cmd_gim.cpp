@@ -221,7 +221,8 @@ int run_gim(int argc, char** argv) {
     j.field("vertices", topo.vertices).field("faces", topo.faces).field("components", topo.components);
     j.field("boundary_loops", topo.boundary_loops)
         .field("genus", topo.genus)
-        .field("stitched_points", g.stitched_points);
+        .field("stitched_points", g.stitched_points)
+        .field("snapped_samples", g.snapped_samples);
     j.end_object();
     j.field("input_genus", r.genus);
     j.key("hausdorff").begin_object();

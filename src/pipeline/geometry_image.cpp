@@ -35,7 +35,7 @@ class UvLocator {
   }
 
   // The face holding p and p's barycentric coordinates in it (see the header for ties and misses).
-  std::pair<int, std::array<double, 3>> locate(const Vec2& p) const {
+  std::pair<int, std::array<double, 3>> locate(const Vec2& p, bool* snapped = nullptr) const {
     int best = -1;
     double best_min = -std::numeric_limits<double>::infinity();
     std::array<double, 3> best_l{};
@@ -46,6 +46,7 @@ class UvLocator {
       if (m > best_min) best = f, best_min = m, best_l = l;
     }
     if (best >= 0 && best_min >= -1e-9) return {best, clamp(best_l)};
+    if (snapped) *snapped = true;
     // Outside every triangle: the nearest one's closest point (scan; rare).
     double best_d = std::numeric_limits<double>::infinity();
     for (auto f : disk_.faces()) {
@@ -279,7 +280,9 @@ GeometryImage make_geometry_image(const Mesh& mesh, const DiskMesh& disk, const 
   for (int j = 1; j < N - 1; ++j)
     for (int i = 1; i < N - 1; ++i) {
       const Vec2 p = domain_point(static_cast<double>(i) / (N - 1), static_cast<double>(j) / (N - 1));
-      const auto [f, l] = locator.locate(p);
+      bool snapped = false;
+      const auto [f, l] = locator.locate(p, &snapped);
+      gi.snapped_samples += snapped ? 1 : 0;
       const auto c = locator.corners(f);
       Vec3 q(0, 0, 0);
       for (int k = 0; k < 3; ++k) q += D.point(D.vertex_handle(c[k])) * l[k];

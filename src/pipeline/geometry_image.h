@@ -47,6 +47,7 @@ struct GeometryImage {
   Vec3 box_min{0, 0, 0}, box_max{0, 0, 0};  // bounding box of the samples
   Mesh remesh;                              // the stitched grid (vertices: interior samples, then cut points)
   int stitched_points = 0;                  // points of the cut in the remesh (welded boundary samples)
+  int snapped_samples = 0;        // interior samples outside every UV triangle (taken from the nearest)
   std::vector<int> sample_face;  // N * N: the disk face an interior sample is in (-1 on the boundary)
   std::vector<int> face_sample;  // per remesh face: an interior sample (j * N + i) of its grid cell
 };

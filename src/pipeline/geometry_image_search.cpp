@@ -117,13 +117,23 @@ int worst_sample_vertex(const PipelineResult& r, const Evaluated& e) {
   } else if (h.b_to_a_face >= 0) {
     faces.push_back(h.b_to_a_face);
   }
-  int best = -1;
+  // The faces' vertices; when all of them are on the cut, their neighbours off it as well.
+  std::vector<int> vertices;
   for (int f : faces)
-    for (auto v : r.mesh.fv_range(r.mesh.face_handle(f))) {
-      const int d = mesh_to_disk[v.idx()];
-      if (d >= 0 && (best < 0 || sigma[d] > sigma[mesh_to_disk[best]])) best = v.idx();
+    for (auto v : r.mesh.fv_range(r.mesh.face_handle(f))) vertices.push_back(v.idx());
+  for (int ring = 0; ring < 2; ++ring) {
+    int best = -1;
+    for (int v : vertices) {
+      const int d = mesh_to_disk[v];
+      if (d >= 0 && (best < 0 || sigma[d] > sigma[mesh_to_disk[best]])) best = v;
     }
-  return best;
+    if (best >= 0) return best;
+    std::vector<int> next;
+    for (int v : vertices)
+      for (auto w : r.mesh.vv_range(r.mesh.vertex_handle(v))) next.push_back(w.idx());
+    vertices = std::move(next);
+  }
+  return -1;
 }
 
 }  // namespace
