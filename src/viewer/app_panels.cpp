@@ -965,7 +965,7 @@ void App::geometry_image_window(bool fill) {
     const float side =
         std::max(16.0f, std::min(0.5f * avail.x - ImGui::GetStyle().ItemSpacing.x, avail.y - 3 * line));
     for (int slot = 0; slot < 2; ++slot) {
-      if (slot == 1) ImGui::SameLine();
+      if (slot == 1) ImGui::SameLine(0.5f * ImGui::GetWindowWidth());  // each method in its half
       ImGui::BeginGroup();
       ImGui::Text("%s", cut_method_name(g->methods[slot]));
       if (!g->rgb[slot].empty()) {

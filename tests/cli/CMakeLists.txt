@@ -3,7 +3,8 @@ find_package(ZLIB REQUIRED)  # the variants test decodes hcut gim's PNG itself
 hcut_add_test(test_cli SOURCES test_cli_info.cpp test_cli_cut.cpp test_cli_cut_trees.cpp test_cli_bench.cpp test_cli_variants.cpp test_cli_geodesic.cpp
               LIBS Threads::Threads ZLIB::ZLIB LABELS e2e
               SLOW CliVariants.GeometryImageIsA16BitPngAndAClosedRemeshOfTheInputsGenus
-                   CliVariants.GeometryImagesOfTheSharedModelsAreWithinOnePercent)
+                   CliVariants.GeometryImagesOfTheSharedModelsAreWithinOnePercent
+                   CliVariants.GeometryImagesAtTheOtherSourcesAreClosedAndMostlyWithinOnePercent)
 add_dependencies(test_cli hcut)
 
 # Every cut and map on the shared models (3 sources, both methods, square and circle) equals the

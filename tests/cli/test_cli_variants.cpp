@@ -227,6 +227,52 @@ TEST(CliVariants, GeometryImagesOfTheSharedModelsAreWithinOnePercent) {
   std::remove(obj.c_str());
 }
 
+// The same at the study's other sources, v_s = V/3 and 2V/3 (V from ../shared/models/README.md):
+// every remesh is one closed surface of the input's genus, and within 1% of the diagonal except
+// the cases where issue 16's target is still open (docs/performance.md, issue 16, fifth pass),
+// which are held to where they are now so that they cannot get worse unseen.
+TEST(CliVariants, GeometryImagesAtTheOtherSourcesAreClosedAndMostlyWithinOnePercent) {
+  REQUIRE_MODELS();
+  const std::string obj = testing::TempDir() + "/hcut-gim-sources.obj";
+  struct Model {
+    const char* name;
+    int vertices;
+  };
+  std::vector<Model> models = {{"knot", 2080},  {"rotor", 600},
+                               {"eight", 315},  {"helmet", 496},
+                               {"anchor", 519}, {"double-torus-example", 231},
+                               {"mpi", 90},     {"3torus", 19}};
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  models = {{"eight", 315}, {"3torus", 19}};
+#endif
+  // (model, source, method) above 1% today, and the bound each is held to.
+  const std::map<std::string, double> open_cases = {
+      {"helmet 165 gu2002", 0.014},      {"anchor 173 gu2002", 0.027}, {"anchor 173 crossing", 0.011},
+      {"double-torus-example 154 gu2002", 0.014}, {"3torus 6 crossing", 0.02}};
+  int within = 0, cases = 0;
+  for (const Model& model : models)
+    for (const int source : {model.vertices / 3, 2 * model.vertices / 3})
+      for (const char* method : {"gu2002", "crossing"}) {
+        const std::string what = std::string(model.name) + " " + std::to_string(source) + " " + method;
+        const auto j = run_json("gim " + kModels + "/" + model.name + ".off --source " + std::to_string(source) +
+                                " --method " + method + " --size 257 --out " + obj + " --json");
+        const double fraction = j["hausdorff"]["fraction_of_diagonal"].number();
+        const auto open = open_cases.find(what);
+        EXPECT_LE(fraction, open == open_cases.end() ? 0.01 : open->second) << what;
+        within += fraction <= 0.01 ? 1 : 0;
+        ++cases;
+        EXPECT_EQ(j["remesh"]["genus"].integer(), j["input_genus"].integer()) << what;
+        EXPECT_EQ(j["remesh"]["boundary_loops"].integer(), 0) << what;
+        EXPECT_EQ(j["remesh"]["components"].integer(), 1) << what;
+        // the kept candidate is the closest of those listed
+        const auto& candidates = j["candidates"];
+        const auto& kept = candidates[static_cast<std::size_t>(j["kept"].integer())];
+        EXPECT_DOUBLE_EQ(kept["fraction_of_diagonal"].number(), fraction) << what;
+      }
+  EXPECT_GE(within, cases - static_cast<int>(open_cases.size()));
+  std::remove(obj.c_str());
+}
+
 TEST(CliVariants, GeometryImageIsA16BitPngAndAClosedRemeshOfTheInputsGenus) {
   REQUIRE_MODELS();
   const std::string dir = testing::TempDir();
