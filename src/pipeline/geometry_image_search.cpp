@@ -95,7 +95,7 @@ class Search {
 };
 
 // The mesh vertex the next worst-sample path goes to (see the header), -1 when there is none.
-int worst_sample_vertex(const PipelineResult& r, const Evaluated& e) {
+int worst_sample_vertex(const PipelineResult& r, const Evaluated& e, bool farther_side) {
   const DiskMesh& disk = e.disk;
   const std::vector<double> sigma = vertex_stretch(disk.mesh, e.mated.param.uv);
   std::vector<int> mesh_to_disk(r.mesh.n_vertices(), -1);
@@ -103,7 +103,7 @@ int worst_sample_vertex(const PipelineResult& r, const Evaluated& e) {
     if (!disk.mesh.is_boundary(v) && !disk.mesh.is_isolated(v)) mesh_to_disk[disk.input_vertex[v.idx()]] = v.idx();
   std::vector<int> faces;  // disk faces (= mesh faces) around the farthest sample
   const HausdorffResult& h = e.hausdorff;
-  if (h.a_to_b >= h.b_to_a && h.a_to_b_face >= 0) {
+  if ((h.a_to_b >= h.b_to_a) == farther_side && h.a_to_b_face >= 0) {
     const int N = e.image.size;
     const int g = e.image.face_sample[h.a_to_b_face];
     const int gi = g % N, gj = g / N;
@@ -180,19 +180,29 @@ GeometryImageSearchResult search_geometry_image(const PipelineResult& r, CutMeth
   }
   if (options.cuts == GeometryImageCuts::All) {
     for (int step = 0; step < options.worst_sample_steps && search.best(); ++step) {
-      const Evaluated& best = *search.best();
-      const int vertex = worst_sample_vertex(r, best);
-      if (vertex < 0) break;
-      const auto t0 = std::chrono::steady_clock::now();
-      AugmentCutOptions ac;
-      ac.vertex = vertex;
-      const CutGraph cut = augment_cut(r.mesh, best.cut, ac).cut;
-      const DiskMesh disk = cut_open(r.mesh, cut);
-      const ParamResult map =
-          parameterize_stretch_minimizing(disk.mesh, disk.boundary_loop, disk.input_vertex, po, progress);
-      out.augment_time += seconds_since(t0);
-      if (map.stretch.flipped > 0) break;
-      if (!search.consider("worst-sample", best.row.paths + 1, cut, disk, map)) break;
+      // The farthest sample's side first (remesh to input or input to remesh), then the other's.
+      bool lowered = false;
+      int tried = -1;
+      for (const bool farther_side : {true, false}) {
+        const Evaluated& best = *search.best();
+        const int vertex = worst_sample_vertex(r, best, farther_side);
+        if (vertex < 0 || vertex == tried) continue;
+        tried = vertex;
+        const auto t0 = std::chrono::steady_clock::now();
+        AugmentCutOptions ac;
+        ac.vertex = vertex;
+        const CutGraph cut = augment_cut(r.mesh, best.cut, ac).cut;
+        const DiskMesh disk = cut_open(r.mesh, cut);
+        const ParamResult map =
+            parameterize_stretch_minimizing(disk.mesh, disk.boundary_loop, disk.input_vertex, po, progress);
+        out.augment_time += seconds_since(t0);
+        if (map.stretch.flipped > 0) continue;
+        if (search.consider("worst-sample", best.row.paths + 1, cut, disk, map)) {
+          lowered = true;
+          break;
+        }
+      }
+      if (!lowered) break;
     }
   }
   std::unique_ptr<Evaluated> best = search.take();

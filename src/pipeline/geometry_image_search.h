@@ -10,9 +10,11 @@
 //    not only the last one.
 // 3. "worst-sample": from the best candidate so far, the cut augmented by the shortest path from
 //    the vertex where its remesh is farthest from the input (the interior disk vertex of largest
-//    sigma(v) among the disk faces that hold the samples of the grid cell of the farthest
-//    sample; of the input face, when the input's farthest sample is the farther), kept while the
-//    Hausdorff distance falls, at most worst_sample_steps times.
+//    sigma(v) among the disk faces that hold the samples of the grid cell of the remesh's
+//    farthest sample, or of the input face of the input's farthest sample; when all of those are
+//    on the cut, among their neighbours), the farther of the two sides first and, when that does
+//    not lower the distance, the other; kept while the Hausdorff distance falls, at most
+//    worst_sample_steps paths.
 // Each candidate's map is mated first (param/mated_boundary.h) unless `mate` is off, then
 // resampled (geometry_image.h) and measured (hausdorff_distance.h). A remesh that is one closed
 // surface of the input's genus (with the input's boundary loops) is preferred to one that is not;
