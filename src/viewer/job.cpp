@@ -183,24 +183,10 @@ std::shared_ptr<const SceneData> run_geometry_image(const GeometryImageRequest& 
       continue;
     }
     const auto t0 = std::chrono::steady_clock::now();
-    // What `hcut gim` resamples (geometry_image_search.h): the search starts from the shortened cut
-    // with its arc-boundary map; a scene whose cut was augmented or whose map has the optimized
-    // boundary is cut again for it, the same way (the scene's field reused).
+    // What `hcut gim` resamples (geometry_image_search.h): the search from the scene's shortened
+    // cut and its arc-boundary map (the viewer's pipeline runs neither augmentation nor the
+    // optimized boundary).
     const PipelineResult* from = &r;
-    PipelineResult rerun;
-    if (m->augmented || m->square->boundary_optimized) {
-      PipelineOptions o;
-      o.source = r.source;
-      o.run_gu2002 = request.methods[slot] == CutMethod::Gu2002;
-      o.run_crossing = request.methods[slot] == CutMethod::Crossing;
-      o.run_tree_cotree = request.methods[slot] == CutMethod::TreeCotree;
-      o.run_greedy_basis = request.methods[slot] == CutMethod::GreedyBasis;
-      o.param_square = true;
-      o.compute_homology = false;
-      o.field = &r.field;
-      rerun = run_pipeline(r.mesh, o, progress);
-      from = &rerun;
-    }
     GeometryImageSearchOptions options;
     options.image.size = request.size;
     const GeometryImageSearchResult found = search_geometry_image(*from, request.methods[slot], options, progress);

@@ -10,6 +10,7 @@
 #include "geodesic/isolines.h"
 #include "mesh/errors.h"
 #include "mesh/shapes.h"
+#include "pipeline/geometry_image_search.h"
 #include "viewer/job.h"
 
 using namespace hcut;
@@ -73,6 +74,29 @@ TEST(ViewerJobs, GeometryImagesOfBothMethodsSpanTheirBox) {
       EXPECT_EQ(lo, 0) << "slot " << slot << " channel " << k;
       EXPECT_EQ(hi, 255) << "slot " << slot << " channel " << k;
     }
+  }
+}
+
+// The window shows what `hcut gim` writes: the same search on the scene's cut, the kept cut named.
+TEST(ViewerJobs, GeometryImageIsTheSearchOfHcutGim) {
+  const auto scene = torus_scene();
+  GeometryImageRequest r;
+  r.scene = scene;
+  r.size = 65;
+  const auto out = run_geometry_image(r, Progress{});
+  const GeometryImageDisplay& g = *out->geometry_image;
+  for (int slot = 0; slot < 2; ++slot) {
+    GeometryImageSearchOptions o;
+    o.image.size = 65;
+    const GeometryImageSearchResult s = search_geometry_image(*scene->result, r.methods[slot], o);
+    EXPECT_EQ(g.fraction[slot], s.candidates[s.kept].fraction) << slot;
+    EXPECT_EQ(g.candidates[slot], static_cast<int>(s.candidates.size())) << slot;
+    EXPECT_EQ(g.mated[slot], s.mated.mated) << slot;
+    EXPECT_NE(g.cut[slot].find(s.candidates[s.kept].paths == 0 ? "shortened" : s.candidates[s.kept].cut),
+              std::string::npos)
+        << g.cut[slot];
+    EXPECT_GT(g.fraction[slot], 0.0);
+    EXPECT_LT(g.fraction[slot], 0.05);
   }
 }
 
