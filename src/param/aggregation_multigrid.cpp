@@ -146,6 +146,89 @@ void backward_sweep(const Matrix& A, const std::vector<int>& diagonal, const B& 
   }
 }
 
+// A compressed row-major matrix from its arrays (each row's columns sorted).
+RowMatrix compressed_rows(Eigen::Index rows, Eigen::Index cols, const std::vector<int>& outer,
+                          const std::vector<int>& inner, const std::vector<double>& value) {
+  RowMatrix M(rows, cols);
+  M.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), M.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), M.innerIndexPtr());
+  std::copy(value.begin(), value.end(), M.valuePtr());
+  return M;
+}
+
+// The smoothed prolongation P = P0 - omega (D^{-1} A) P0 of the aggregates `agg` (P0's column of
+// row i is agg[i]), row by row: row i holds the aggregates of row i's entries, each the sum of
+// its entries' a_ik / d_i in column order (the summation order of the products this stands for).
+RowMatrix smoothed_prolongation(const RowMatrix& A, const std::vector<int>& diagonal, const std::vector<int>& agg,
+                                int count, double omega) {
+  const int n = static_cast<int>(A.rows());
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* value = A.valuePtr();
+  std::vector<int> p_outer(n + 1, 0), p_inner;
+  std::vector<double> p_value;
+  p_inner.reserve(A.nonZeros());
+  p_value.reserve(A.nonZeros());
+  std::vector<std::pair<int, double>> row;  // (aggregate, a_ik / d_i), column order within an aggregate
+  for (int i = 0; i < n; ++i) {
+    const double inv_diagonal = 1 / value[diagonal[i]];
+    row.clear();
+    for (int k = outer[i]; k < outer[i + 1]; ++k) row.emplace_back(agg[inner[k]], inv_diagonal * value[k]);
+    std::stable_sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (std::size_t k = 0; k < row.size();) {
+      const int column = row[k].first;
+      double sum = row[k].second;
+      for (++k; k < row.size() && row[k].first == column; ++k) sum += row[k].second;
+      p_inner.push_back(column);
+      p_value.push_back((column == agg[i] ? 1.0 : 0.0) - omega * sum);
+    }
+    p_outer[i + 1] = static_cast<int>(p_inner.size());
+  }
+  return compressed_rows(n, count, p_outer, p_inner, p_value);
+}
+
+// X Y of two compressed row-major matrices, row by row into a dense accumulator (F. G. Gustavson,
+// "Two fast algorithms for sparse matrices: multiplication and permuted transposition", ACM TOMS
+// 4(3), 1978); each row's columns sorted.
+RowMatrix sparse_product(const RowMatrix& X, const RowMatrix& Y) {
+  const int rows = static_cast<int>(X.rows());
+  const int cols = static_cast<int>(Y.cols());
+  const int* xo = X.outerIndexPtr();
+  const int* xi = X.innerIndexPtr();
+  const double* xv = X.valuePtr();
+  const int* yo = Y.outerIndexPtr();
+  const int* yi = Y.innerIndexPtr();
+  const double* yv = Y.valuePtr();
+  std::vector<int> mark(cols, -1), outer(rows + 1, 0), inner, row;
+  std::vector<double> sum(cols, 0.0), value;
+  inner.reserve(static_cast<std::size_t>(X.nonZeros()) * 2);
+  value.reserve(inner.capacity());
+  for (int i = 0; i < rows; ++i) {
+    row.clear();
+    for (int k = xo[i]; k < xo[i + 1]; ++k) {
+      const double a = xv[k];
+      const int r = xi[k];
+      for (int l = yo[r]; l < yo[r + 1]; ++l) {
+        const int j = yi[l];
+        if (mark[j] != i) {
+          mark[j] = i;
+          sum[j] = 0;
+          row.push_back(j);
+        }
+        sum[j] += a * yv[l];
+      }
+    }
+    std::sort(row.begin(), row.end());
+    for (int j : row) {
+      inner.push_back(j);
+      value.push_back(sum[j]);
+    }
+    outer[i + 1] = static_cast<int>(inner.size());
+  }
+  return compressed_rows(rows, cols, outer, inner, value);
+}
+
 }  // namespace
 
 template <class Scalar>
@@ -157,22 +240,12 @@ void BasicAggregationMultigrid<Scalar>::setup(const RowMatrix& A0, const Options
   while (A.rows() > options.coarsest_size) {
     Level level;
     level.diagonal = diagonal_slots(A);
-    const Eigen::VectorXd inv_diagonal = inverse_diagonal(A);
     int count = 0;
     const std::vector<int> agg = aggregate(A, options.strength_threshold, count);
     if (count > 0.8 * A.rows()) break;  // no longer coarsening: solve this level directly
-    const int n = static_cast<int>(A.rows());
-    std::vector<Eigen::Triplet<double>> t;
-    t.reserve(n);
-    for (int i = 0; i < n; ++i) t.emplace_back(i, agg[i], 1.0);
-    RowMatrix P0(n, count);
-    P0.setFromTriplets(t.begin(), t.end());
-    const RowMatrix jacobi = inv_diagonal.asDiagonal() * A;
-    const RowMatrix jacobi_p0 = jacobi * P0;
-    const RowMatrix P = P0 - (2.0 / 3.0) * jacobi_p0;
+    const RowMatrix P = smoothed_prolongation(A, level.diagonal, agg, count, 2.0 / 3.0);
     const RowMatrix R(P.transpose());
-    const RowMatrix AP = A * P;
-    RowMatrix coarse = R * AP;
+    RowMatrix coarse = sparse_product(R, sparse_product(A, P));
     level.A = A.cast<Scalar>();
     level.P = P.cast<Scalar>();
     level.R = R.cast<Scalar>();
