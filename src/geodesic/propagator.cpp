@@ -137,6 +137,13 @@ void Propagator::propagate(int id) {
   const int after_ht[2] = {n2, n1};  // selected by index: ht's parity is a coin toss
   const int hac = after_ht[ht & 1];
   const int hcb = after_ht[1 - (ht & 1)];
+  // The children's insertions start their walks at these windows: fetch them while the geometry
+  // is worked out (each is a cache miss on big meshes).
+  for (const int hc : {hac, hcb}) {
+    const int ec = hc >> 1;
+    if (const int f = store_.finger(ec); f >= 0) __builtin_prefetch(&win(f));
+    if (const int f = store_.head(ec); f >= 0) __builtin_prefetch(&win(f));
+  }
   const double sx = w.sx, sy = w.sy, sw = sigma(w);
   const bool flat = cy <= kDegenerate * std::max(L, std::fabs(cx));
   const double snap = kSnap * L;

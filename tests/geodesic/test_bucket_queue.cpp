@@ -50,6 +50,44 @@ TEST(BucketQueue, PopsEveryEntryOnceInOrderUpToTheWidth) {
   for (uint32_t i = 0; i < next_id; ++i) EXPECT_EQ(seen[i], 1) << "entry " << i;
 }
 
+// The exact order, not just its key order: the engine's field depends on which of two windows of
+// equal distance is propagated first. Per bucket last in, first out, with buckets holding many
+// more entries than one chunk of the queue's storage and pushes between the pops, against a
+// model of plain per-bucket stacks.
+TEST(BucketQueue, PopOrderIsLastInFirstOutPerBucket) {
+  const double width = 1.0;
+  const std::size_t n_buckets = 64;
+  BucketQueue q(width, n_buckets);
+  std::vector<std::vector<uint32_t>> model(n_buckets);
+  std::size_t cur = 0;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> ahead(0, 3);
+  std::vector<double> key_of;
+  const auto push = [&](double k) {
+    const uint32_t id = uint32_t(key_of.size());
+    key_of.push_back(k);
+    q.push(QueueEntry{k, id, 0});
+    const std::size_t b = std::max(cur, std::size_t(k / width));
+    model[b].push_back(id);
+  };
+  for (int i = 0; i < 400; ++i) push(ahead(rng));  // a hundred-odd entries in each of the first buckets
+  std::size_t popped = 0;
+  while (!q.empty()) {
+    while (model[cur].empty()) ++cur;
+    const uint32_t expect = model[cur].back();
+    model[cur].pop_back();
+    const QueueEntry e = q.pop();
+    ASSERT_EQ(e.id, expect) << "pop " << popped;
+    EXPECT_EQ(e.key, key_of[e.id]);
+    ++popped;
+    // Children a little farther on (some into the bucket being drained), until the keys near the end.
+    if (key_of.size() < 6000 && e.key + 3 < double(n_buckets) * width)
+      for (int k = int(popped % 3); k > 0; --k) push(std::max(e.key + ahead(rng) - 0.5, 0.0));
+  }
+  EXPECT_EQ(popped, key_of.size());
+  EXPECT_GT(key_of.size(), std::size_t(3000));
+}
+
 TEST(BucketQueue, KeyBelowTheCurrentBucketGoesIntoIt) {
   BucketQueue q(1.0, 8);
   q.push(QueueEntry{5.2, 1, 0});

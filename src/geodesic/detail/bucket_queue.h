@@ -11,10 +11,13 @@
 // only grows), which is what a monotone bucket queue needs; a key below the current bucket goes
 // into the current bucket.
 //
-// Layout: `buckets` consecutive buckets of `width` from `base`, each a singly linked stack of nodes in
-// one pool (with a free list); keys beyond the last bucket wait in an exact heap (far_) and are moved
+// Layout: `buckets` consecutive buckets of `width` from `base`, each a stack of entries kept in
+// chunks of kChunk consecutive entries (a chunk links to the one below it; chunks come from one
+// pool with a free list); keys beyond the last bucket wait in an exact heap (far_) and are moved
 // into the buckets when no bucket holds an entry (the buckets are then rebased at the smallest far
-// key). Within a bucket the order is last in, first out; the whole order is deterministic.
+// key). Within a bucket the order is last in, first out; the whole order is deterministic. Chunks,
+// not a node per entry: popping a bucket reads its entries one after the other in memory instead
+// of following links through a pool that stale entries spread over many megabytes.
 //
 // Cost: a two-level occupancy bitmap (a bit per bucket, a bit per 64-bucket word) finds the next
 // non-empty bucket in at most 2 + buckets / 4096 word reads, however sparse the keys are, and every
@@ -43,7 +46,7 @@ class BucketQueue {
   bool empty() const { return size_ == 0; }
   std::size_t size() const { return size_; }
   std::size_t capacity_bytes() const {
-    return nodes_.capacity() * sizeof(Node) + head_.capacity() * sizeof(uint32_t) +
+    return chunks_.capacity() * sizeof(Chunk) + head_.capacity() * sizeof(uint32_t) +
            (occupied_.capacity() + occupied_words_.capacity()) * sizeof(uint64_t) + far_.capacity_bytes();
   }
   // Every queued key is at least this (up to round-off): the start of the current bucket.
@@ -70,43 +73,54 @@ class BucketQueue {
       if (cur_ == kNone) rebase();
     }
     const uint32_t id = head_[cur_];
-    Node& n = nodes_[id];
-    head_[cur_] = n.next;
-    if (n.next == kNil) clear_occupied(cur_);
-    n.next = free_;
-    free_ = id;
+    Chunk& c = chunks_[id];
+    const QueueEntry e = c.entry[--c.count];
+    if (c.count == 0) {
+      head_[cur_] = c.below;
+      if (c.below == kNil) clear_occupied(cur_);
+      c.below = free_;
+      free_ = id;
+    }
     --size_;
-    return n.entry;
+    return e;
   }
 
   // The entry pop() will return next, if it is already in the current bucket (else nullptr): lets
   // the caller prefetch what it points to.
   const QueueEntry* peek() const {
     const uint32_t id = head_[cur_];
-    return id == kNil ? nullptr : &nodes_[id].entry;
+    return id == kNil ? nullptr : &chunks_[id].entry[chunks_[id].count - 1];
   }
 
  private:
   static constexpr uint32_t kNil = 0xffffffffu;
   static constexpr std::size_t kNone = ~std::size_t(0);
-  struct Node {
-    QueueEntry entry;
-    uint32_t next;
+  // 15 entries and the links fill four cache lines.
+  static constexpr uint32_t kChunk = 15;
+  struct alignas(64) Chunk {
+    QueueEntry entry[kChunk];
+    uint32_t below;  // the chunk under this one in its bucket's stack, or kNil
+    uint32_t count;  // entries in use, from entry[0]
   };
 
   void link(const QueueEntry& e, std::size_t bucket) {
-    uint32_t id;
-    if (free_ != kNil) {
-      id = free_;
-      free_ = nodes_[id].next;
-    } else {
-      id = uint32_t(nodes_.size());
-      nodes_.emplace_back();
+    uint32_t id = head_[bucket];
+    if (id == kNil || chunks_[id].count == kChunk) {
+      const uint32_t below = id;
+      if (free_ != kNil) {
+        id = free_;
+        free_ = chunks_[id].below;
+      } else {
+        id = uint32_t(chunks_.size());
+        chunks_.emplace_back();
+      }
+      chunks_[id].below = below;
+      chunks_[id].count = 0;
+      if (below == kNil) set_occupied(bucket);
+      head_[bucket] = id;
     }
-    nodes_[id].entry = e;
-    nodes_[id].next = head_[bucket];
-    if (head_[bucket] == kNil) set_occupied(bucket);
-    head_[bucket] = id;
+    Chunk& c = chunks_[id];
+    c.entry[c.count++] = e;
   }
 
   void set_occupied(std::size_t bucket) {
@@ -161,8 +175,8 @@ class BucketQueue {
   BulkVector<uint32_t> head_;
   BulkVector<uint64_t> occupied_;        // bit b of word b / 64: bucket b is not empty
   BulkVector<uint64_t> occupied_words_;  // bit w of word w / 64: occupied_[w] != 0
-  BulkVector<Node> nodes_;
-  uint32_t free_ = kNil;
+  BulkVector<Chunk> chunks_;
+  uint32_t free_ = kNil;  // free list of chunks (through below)
   WindowQueue far_;
   QueueWorkStats work_;
 };
