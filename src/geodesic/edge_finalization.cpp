@@ -46,15 +46,31 @@ void Propagator::try_finalize(int e, double threshold) {
   final_ids_.clear();
   pool_gaps_.clear();
   double x = 0;
-  for (int id = store_.head(e); id >= 0; id = win(id).next) {
+  // false: a window is still queued (not expected below the bound; the edge waits all the same).
+  const auto take = [&](int id) {
     const Win& pw = win(id);
-    if (pw.state == kQueued) {  // not expected below the bound; wait for it all the same
-      schedule(e, std::max(edge_bound_[e], threshold));
-      return;
-    }
+    if (pw.state == kQueued) return false;
     if (pw.b0 - x > minw) pool_gaps_.push_back(Gap{x, pw.b0, e, false});
     x = std::max(x, pw.b1);
     final_ids_.push_back(uint32_t(id));
+    return true;
+  };
+  bool ready = true;
+  if (index_.enabled()) {  // the same windows in the same order, fetched ahead
+    constexpr uint32_t kAhead = 8;
+    const EdgeIndex::Entry* a = index_.begin(e);
+    const uint32_t n = index_.size(e);
+    for (uint32_t k = 0; k < n && k < kAhead; ++k) __builtin_prefetch(&win(int(a[k].id)));
+    for (uint32_t k = 0; k < n && ready; ++k) {
+      if (k + kAhead < n) __builtin_prefetch(&win(int(a[k + kAhead].id)));
+      ready = take(int(a[k].id));
+    }
+  } else {
+    for (int id = store_.head(e); id >= 0 && ready; id = win(id).next) ready = take(id);
+  }
+  if (!ready) {
+    schedule(e, std::max(edge_bound_[e], threshold));
+    return;
   }
   if (L - x > minw) pool_gaps_.push_back(Gap{x, L, e, false});
   const int va = g_.from(2 * e), vb = g_.he[2 * e].to;
@@ -185,6 +201,7 @@ void Propagator::finalize(int e, const uint32_t* ids, std::size_t n) {
   for (std::size_t k = 0; k < n; ++k) store_.release(int(ids[k]));
   store_.head(e) = -1;
   store_.finger(e) = -1;
+  if (index_.enabled()) index_.clear(e);
   edge_state_[e] = kEdgeFinal;
 }
 

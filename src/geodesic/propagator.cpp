@@ -54,6 +54,7 @@ Propagator::Propagator(const Geometry& g, const ExactGeodesicOptions& opts)
     gap_at_.assign(g.ne, 0);
     summary_.resize(g.ne);
   }
+  if (finalize_early_) index_ = EdgeIndex(g.ne);
 }
 
 PropagationResult Propagator::result() const {
@@ -116,7 +117,8 @@ void Propagator::run(int source, ExactGeodesicStats& st) {
                   g_.bytes() + scratch_.capacity() * sizeof(Piece) * 2 + emissions_.bytes() +
                   edge_bound_.capacity() * 9 + final_queue_.capacity() * sizeof(final_queue_[0]) +
                   summary_.capacity() * sizeof(EdgeSummary) + final_ids_.capacity() * 4 +
-                  gaps_.capacity() * sizeof(Gap) + gap_at_.capacity() * 4 + final_windows_.capacity() * sizeof(Window);
+                  gaps_.capacity() * sizeof(Gap) + gap_at_.capacity() * 4 + final_windows_.capacity() * sizeof(Window) +
+                  index_.bytes();
 }
 
 // Propagates window id across the face on the side away from its pseudo-source.
@@ -141,6 +143,10 @@ void Propagator::propagate(int id) {
   // is worked out (each is a cache miss on big meshes).
   for (const int hc : {hac, hcb}) {
     const int ec = hc >> 1;
+    if (index_.enabled()) {
+      __builtin_prefetch(index_.begin(ec));
+      continue;
+    }
     if (const int f = store_.finger(ec); f >= 0) __builtin_prefetch(&win(f));
     if (const int f = store_.head(ec); f >= 0) __builtin_prefetch(&win(f));
   }

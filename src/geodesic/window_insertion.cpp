@@ -38,17 +38,33 @@ void Propagator::insert_into(const Win& c, double sc, double d0, double d1) {
   // The walk starts at the edge's finger (where the last insertion on it began) when that window
   // is still on the edge and left of c: on big meshes an edge holds dozens of windows, and a
   // walk from the head is a chain of cache misses.
+  // With the edge index the walk reads the index instead (the same windows in the same order),
+  // and the windows that may overlap c are fetched together.
   int before = -1, cur = store_.head(e);
-  if (const int f = store_.finger(e); f >= 0) {
-    const Win& fw = win(f);
-    if (fw.state != kFree && fw.edge == e && fw.b1 <= c.b0) {
-      before = f;
-      cur = fw.next;
+  uint32_t at = 0;  // with the index: cur's position in it
+  if (index_.enabled()) {
+    const EdgeIndex::Entry* a = index_.begin(e);
+    const uint32_t n = index_.size(e);
+    while (at < n && a[at].b1 <= c.b0) ++at;
+    if (at > 0) {
+      before = int(a[at - 1].id);
+      __builtin_prefetch(&win(before));  // its link is rewritten
     }
-  }
-  while (cur >= 0 && win(cur).b1 <= c.b0) {
-    before = cur;
-    cur = win(cur).next;
+    cur = at < n ? int(a[at].id) : -1;
+    for (uint32_t k = at; k < n && k < at + 8 && (k == at || a[k - 1].b1 < c.b1); ++k)
+      __builtin_prefetch(&win(int(a[k].id)));
+  } else {
+    if (const int f = store_.finger(e); f >= 0) {
+      const Win& fw = win(f);
+      if (fw.state != kFree && fw.edge == e && fw.b1 <= c.b0) {
+        before = f;
+        cur = fw.next;
+      }
+    }
+    while (cur >= 0 && win(cur).b1 <= c.b0) {
+      before = cur;
+      cur = win(cur).next;
+    }
   }
   ++inserted_;
   if (cur < 0 || win(cur).b0 >= c.b1) {  // nothing overlaps: the common case after the first
@@ -57,6 +73,10 @@ void Propagator::insert_into(const Win& c, double sc, double d0, double d1) {
     win(id) = c;
     win(id).version = ver;  // the slot's stamp, bumped in finish_new
     finish_new(id, before, cur);
+    if (index_.enabled()) {
+      const EdgeIndex::Entry one{c.b1, uint32_t(id)};
+      index_.replace(e, at, 0, &one, 1);
+    }
     store_.finger(e) = before;
     if (merge_tol_ > 0) merge_around(e, before, cur);
     return;
@@ -75,7 +95,9 @@ void Propagator::insert_into(const Win& c, double sc, double d0, double d1) {
   };
   double x = c.b0;  // c's range left of x is settled
   int after = cur;
+  uint32_t overlapped = 0;  // old windows the sweep went over
   while (after >= 0 && win(after).b0 < c.b1) {
+    ++overlapped;
     const int o = after;
     after = win(o).next;
     Win& w = win(o);
@@ -133,6 +155,7 @@ void Propagator::insert_into(const Win& c, double sc, double d0, double d1) {
   // One pass in order: c's pieces get their slots (slivers are dropped) and the edge is relinked.
   int prev = before;
   bool kept_any = false;
+  index_buf_.clear();
   for (const Piece& p : local_) {
     int id = p.id;
     if (id == -1) {
@@ -153,7 +176,9 @@ void Propagator::insert_into(const Win& c, double sc, double d0, double d1) {
     else
       win(prev).next = id;
     prev = id;
+    index_buf_.push_back(EdgeIndex::Entry{p.b1, uint32_t(id)});
   }
+  if (index_.enabled()) index_.replace(e, at, overlapped, index_buf_.data(), uint32_t(index_buf_.size()));
   if (prev < 0)
     store_.head(e) = after;
   else

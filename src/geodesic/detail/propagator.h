@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "geodesic/detail/bucket_queue.h"
+#include "geodesic/detail/edge_index.h"
 #include "geodesic/detail/field_assembly.h"
 #include "geodesic/detail/mesh_geometry.h"
 #include "geodesic/detail/pool_window.h"
@@ -124,6 +125,9 @@ class Propagator {
   BulkVector<Window> final_windows_;
   const PropagationResult view_;
   EdgeAssembler edges_;
+  // With finalize_early_: every edge's windows in order, beside the lists (edge_index.h).
+  EdgeIndex index_;
+  std::vector<EdgeIndex::Entry> index_buf_;  // insert_into: the entries of the stretch it rewrote
 };
 
 }  // namespace hcut::geodesic_detail

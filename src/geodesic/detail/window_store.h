@@ -44,6 +44,9 @@ class WindowStore {
     if (grp.free >= 0) {
       id = grp.free;
       grp.free = win(id).next;
+      // The next slot handed out is read then (its link and stamp): freed long ago, it is rarely
+      // in cache.
+      if (grp.free >= 0) __builtin_prefetch(&win(grp.free));
     } else {
       if (grp.block < 0 || uint64_t(block_used_[grp.block]) > block_mask_) add_block(grp);
       id = (grp.block << int(block_bits_)) | block_used_[grp.block]++;

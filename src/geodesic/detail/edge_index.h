@@ -1,0 +1,103 @@
+// Per edge, the ids of its pool windows in order along the edge with their right ends b1, in one
+// contiguous span: what an insertion's walk and an edge's finalization read, kept beside the
+// windows' own linked list (window_store.h), which holds the same windows in the same order.
+//
+// Why: on big meshes the window pool does not fit in cache, and walking a linked list costs a
+// cache miss per window before the insertion even reaches the windows it overlaps. Here the walk
+// reads one or two cache lines, and the windows it then needs are known at once, so they can be
+// fetched together instead of one after the other.
+//
+// Storage: spans of 4 << k entries (k = 0, 1, ...) in one slab, with a free list per size; a span
+// that outgrows its size moves to the next one.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "geodesic/bulk_memory.h"
+
+namespace hcut::geodesic_detail {
+
+class EdgeIndex {
+ public:
+  struct Entry {
+    double b1;    // the window's right end
+    uint32_t id;  // its pool id
+  };
+
+  EdgeIndex() = default;
+  explicit EdgeIndex(int n_edges) : span_(std::size_t(n_edges)) {}
+
+  bool enabled() const { return !span_.empty(); }
+  // Edge e's entries, valid until the next replace() or clear() of any edge.
+  const Entry* begin(int e) const { return slab_.data() + span_[e].offset; }
+  uint32_t size(int e) const { return span_[e].size; }
+
+  // Replaces entries [i, i + m) of edge e with the k entries `with` (not inside this index).
+  void replace(int e, uint32_t i, uint32_t m, const Entry* with, uint32_t k) {
+    Span& s = span_[e];
+    const uint32_t n = s.size - m + k;
+    if (s.size_class == kNone || n > capacity(s.size_class)) {
+      uint8_t cls = 0;
+      while (capacity(cls) < n) ++cls;
+      const uint32_t off = take(cls);
+      Entry* dst = slab_.data() + off;
+      const Entry* src = slab_.data() + s.offset;
+      if (s.size_class != kNone) {
+        std::memcpy(dst, src, i * sizeof(Entry));
+        std::memcpy(dst + i + k, src + i + m, (s.size - i - m) * sizeof(Entry));
+        free_[s.size_class].push_back(s.offset);
+      }
+      std::memcpy(dst + i, with, k * sizeof(Entry));
+      s.offset = off;
+      s.size_class = cls;
+      s.size = n;
+      return;
+    }
+    Entry* a = slab_.data() + s.offset;
+    if (m != k) std::memmove(a + i + k, a + i + m, (s.size - i - m) * sizeof(Entry));
+    std::memcpy(a + i, with, k * sizeof(Entry));
+    s.size = n;
+  }
+
+  // Edge e has no windows any more; its span goes back to the free list.
+  void clear(int e) {
+    Span& s = span_[e];
+    if (s.size_class != kNone) free_[s.size_class].push_back(s.offset);
+    s = Span{};
+  }
+
+  std::size_t bytes() const {
+    std::size_t b = slab_.capacity() * sizeof(Entry) + span_.capacity() * sizeof(Span);
+    for (const auto& f : free_) b += f.capacity() * 4;
+    return b;
+  }
+
+ private:
+  static constexpr uint8_t kNone = 0xff;
+  static constexpr int kClasses = 28;
+  struct Span {
+    uint32_t offset = 0;
+    uint32_t size = 0;
+    uint8_t size_class = kNone;
+  };
+  static uint32_t capacity(uint8_t cls) { return uint32_t(4) << cls; }
+
+  uint32_t take(uint8_t cls) {
+    if (!free_[cls].empty()) {
+      const uint32_t off = free_[cls].back();
+      free_[cls].pop_back();
+      return off;
+    }
+    const uint32_t off = uint32_t(slab_.size());
+    slab_.resize(slab_.size() + capacity(cls));
+    return off;
+  }
+
+  BulkVector<Entry> slab_;
+  std::vector<uint32_t> free_[kClasses];
+  std::vector<Span> span_;
+};
+
+}  // namespace hcut::geodesic_detail
