@@ -75,6 +75,11 @@ class BucketQueue {
     const uint32_t id = head_[cur_];
     Chunk& c = chunks_[id];
     const QueueEntry e = c.entry[--c.count];
+    // The chunk below is popped soon after, and it was written long before: fetch its lines now.
+    if (c.count == kFetchBelowAt && c.below != kNil) {
+      const char* below = reinterpret_cast<const char*>(&chunks_[c.below]);
+      for (std::size_t line = 0; line < sizeof(Chunk); line += 64) __builtin_prefetch(below + line);
+    }
     if (c.count == 0) {
       head_[cur_] = c.below;
       if (c.below == kNil) clear_occupied(cur_);
@@ -97,6 +102,7 @@ class BucketQueue {
   static constexpr std::size_t kNone = ~std::size_t(0);
   // 15 entries and the links fill four cache lines.
   static constexpr uint32_t kChunk = 15;
+  static constexpr uint32_t kFetchBelowAt = 4;
   struct alignas(64) Chunk {
     QueueEntry entry[kChunk];
     uint32_t below;  // the chunk under this one in its bucket's stack, or kNil
