@@ -1,5 +1,6 @@
 // The exact engine's pieces on their own (src/geodesic/detail/): window maths on hand-computed
-// cases, the approximate algorithm's merge, the window store, gap closing, the packed geometry.
+// cases, the approximate algorithm's merge, the window store and the edge index, gap closing, the
+// packed geometry.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "geodesic/detail/approximate_merge.h"
+#include "geodesic/detail/edge_index.h"
 #include "geodesic/detail/field_assembly.h"
 #include "geodesic/detail/mesh_geometry.h"
 #include "geodesic/detail/tolerances.h"
@@ -167,6 +169,45 @@ TEST(ApproximateMerge, DifferentSourcesMergeOnlyWithinTheTolerance) {
   const Win merged = window(0, 4, m.sx, m.sy);
   EXPECT_NEAR(win_dist(merged, m.sigma, 0), win_dist(a, 0, 0), 1e-12);
   EXPECT_NEAR(win_dist(merged, m.sigma, 4), win_dist(b, 0, 4), 1e-12);
+}
+
+// The edge index against a plain vector per edge: random replacements (insertions, removals,
+// stretches rewritten with more or fewer entries), spans growing across several sizes, edges
+// cleared and their spans reused by others.
+TEST(EdgeIndex, ReplaceAndClearMatchAVectorPerEdge) {
+  const int n_edges = 7;
+  EdgeIndex index(n_edges);
+  ASSERT_TRUE(index.enabled());
+  EXPECT_FALSE(EdgeIndex().enabled());
+  std::vector<std::vector<EdgeIndex::Entry>> model(n_edges);
+  std::mt19937 rng(5);
+  uint32_t next_id = 0;
+  for (int step = 0; step < 4000; ++step) {
+    const int e = int(rng() % n_edges);
+    auto& v = model[e];
+    if (rng() % 50 == 0) {
+      index.clear(e);
+      v.clear();
+    } else {
+      const uint32_t i = v.empty() ? 0 : uint32_t(rng() % (v.size() + 1));
+      const uint32_t m = uint32_t(std::min<std::size_t>(rng() % 3, v.size() - i));
+      std::vector<EdgeIndex::Entry> with(rng() % 4);
+      for (auto& w : with) w = EdgeIndex::Entry{double(next_id) * 0.5, next_id++};
+      index.replace(e, i, m, with.data(), uint32_t(with.size()));
+      v.erase(v.begin() + i, v.begin() + i + m);
+      v.insert(v.begin() + i, with.begin(), with.end());
+    }
+    for (int f = 0; f < n_edges; ++f) {
+      ASSERT_EQ(index.size(f), model[f].size()) << "edge " << f << " step " << step;
+      for (std::size_t k = 0; k < model[f].size(); ++k) {
+        ASSERT_EQ(index.begin(f)[k].id, model[f][k].id) << "edge " << f << " step " << step;
+        ASSERT_EQ(index.begin(f)[k].b1, model[f][k].b1);
+      }
+    }
+  }
+  std::size_t most = 0;
+  for (const auto& v : model) most = std::max(most, v.size());
+  EXPECT_GT(most, std::size_t(8));  // some span outgrew the first two sizes
 }
 
 TEST(WindowStore, SlotsAreReusedWithinTheirGroupOnly) {
