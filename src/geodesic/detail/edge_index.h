@@ -49,7 +49,7 @@ class EdgeIndex {
         std::memcpy(dst + i + k, src + i + m, (s.size - i - m) * sizeof(Entry));
         free_[s.size_class].push_back(s.offset);
       }
-      std::memcpy(dst + i, with, k * sizeof(Entry));
+      if (k > 0) std::memcpy(dst + i, with, k * sizeof(Entry));  // `with` may be null when k = 0
       s.offset = off;
       s.size_class = cls;
       s.size = n;
@@ -57,7 +57,7 @@ class EdgeIndex {
     }
     Entry* a = slab_.data() + s.offset;
     if (m != k) std::memmove(a + i + k, a + i + m, (s.size - i - m) * sizeof(Entry));
-    std::memcpy(a + i, with, k * sizeof(Entry));
+    if (k > 0) std::memcpy(a + i, with, k * sizeof(Entry));
     s.size = n;
   }
 
