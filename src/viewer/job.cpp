@@ -186,10 +186,9 @@ std::shared_ptr<const SceneData> run_geometry_image(const GeometryImageRequest& 
     // What `hcut gim` resamples (geometry_image_search.h): the search from the scene's shortened
     // cut and its arc-boundary map (the viewer's pipeline runs neither augmentation nor the
     // optimized boundary).
-    const PipelineResult* from = &r;
     GeometryImageSearchOptions options;
     options.image.size = request.size;
-    const GeometryImageSearchResult found = search_geometry_image(*from, request.methods[slot], options, progress);
+    const GeometryImageSearchResult found = search_geometry_image(r, request.methods[slot], options, progress);
     const GeometryImage& g = found.image;
     const GeometryImageCandidate& kept = found.candidates[found.kept];
     gim->cut[slot] = kept.paths == 0 ? "shortened cut"
