@@ -91,6 +91,8 @@ int run_geodesic(int argc, char** argv) {
     throw memory_budget_message(path, e,
                                 options.keep_field ? "without --field, or with --approximate T, it needs far less"
                                                    : "--approximate T needs less, or give a larger --memory-budget");
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

@@ -25,6 +25,10 @@
 // Preconditions: `mesh` is a triangle mesh (every face has 3 vertices; OpenMesh guarantees
 // manifoldness), `source` is a vertex index in [0, n_vertices). Otherwise hcut::InputError.
 // Several components are fine: vertices the source cannot reach get +inf, their edges no windows.
+// A vertex of the source's component left without a distance is an InputError when the bounding
+// box spans more than 1e7 median edge lengths (the relative tolerances of detail/tolerances.h cannot
+// resolve such a spread, as with one vertex far from the rest; the message names the farthest
+// vertex), an AlgorithmError otherwise.
 // Cancellation (opts.progress.cancel) throws hcut::Cancelled; a cancelled field is never returned.
 // A computation that would pass opts.memory_budget throws hcut::MemoryBudgetError (an InputError).
 #pragma once

@@ -14,7 +14,9 @@
 #include "geodesic/exact_geodesic.h"
 #include "geodesic/outlier_mesh.h"
 #include "geodesic_checks.h"
+#include "mesh/errors.h"
 #include "mesh/mesh_io.h"
+#include "mesh/shapes.h"
 #include "test_meshes.h"
 
 namespace hcut::test {
@@ -65,6 +67,41 @@ TEST(GeodesicOutlierCost, SharedModelWithOneVertexScaledBy1e5) {
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared model not found: " << path;
   const Mesh knot = load_mesh(path.string());
   expect_cost_follows_windows(with_outlier_vertex(knot, int(knot.n_vertices() / 2), 1e5), "knot.off x1e5");
+}
+
+// A vertex so far away that the bounding box spans more than 1e7 median edge lengths: the engine's
+// relative tolerances cannot resolve the distances there, and vertices were left at +inf without an
+// error (found by fuzz_pipeline, a vertex at 2e17). Now every vertex gets a distance or the engine
+// refuses the mesh with an InputError that names the far vertex.
+TEST(GeodesicOutlierCost, BeyondTheSpreadLimitEveryVertexIsReachedOrTheFarVertexNamed) {
+  const Mesh torus = make_torus({.n = 26, .m = 13});
+  const int far = 100;
+  for (const double factor : {1e10, 1e17}) {
+    const Mesh m = with_outlier_vertex(torus, far, factor);
+    for (const int source : {far, 5, 0, 200}) {
+      SCOPED_TRACE("factor " + std::to_string(factor) + ", source " + std::to_string(source));
+      try {
+        const GeodesicField f = compute_exact_geodesic(m, source);
+        for (std::size_t v = 0; v < f.vertex_distance.size(); ++v)
+          ASSERT_TRUE(std::isfinite(f.vertex_distance[v])) << "vertex " << v;
+      } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("median edge length"), std::string::npos) << what;
+        EXPECT_NE(what.find("vertex " + std::to_string(far) + " at"), std::string::npos) << what;
+      }
+    }
+  }
+}
+
+// Below the limit every vertex is reached, from the far vertex and from the others.
+TEST(GeodesicOutlierCost, ASpreadBelowTheLimitReachesEveryVertex) {
+  const Mesh torus = make_torus({.n = 26, .m = 13});
+  const Mesh m = with_outlier_vertex(torus, 100, 2e5);
+  for (const int source : {100, 5, 0, 200}) {
+    const GeodesicField f = compute_exact_geodesic(m, source);
+    for (std::size_t v = 0; v < f.vertex_distance.size(); ++v)
+      ASSERT_TRUE(std::isfinite(f.vertex_distance[v])) << "source " << source << ", vertex " << v;
+  }
 }
 
 }  // namespace

@@ -35,5 +35,10 @@ constexpr double kBucketWidth = 0.1;
 // by more than this (relative): keys never fall below that bound by more than round-off, so no
 // later window can displace anything on the edge (kBetterTol is far smaller).
 constexpr double kFinalMargin = 1e-9;
+// The largest bounding-box diagonal, in median edge lengths, across which the engine promises every
+// vertex a distance: the tolerances above are relative to the distances, so across a wider spread (a
+// stray vertex far from the rest) they can exceed whole edges of the rest, and windows there be lost.
+// A vertex left without a distance on such a mesh is the input's error, on any other a bug.
+constexpr double kMaxSpread = 1e7;
 
 }  // namespace hcut::geodesic_detail
