@@ -12,7 +12,6 @@
 #pragma once
 
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
 #include "geodesic/bulk_memory.h"
@@ -35,29 +34,33 @@ class EdgeIndex {
   uint32_t size(int e) const { return span_[e].size; }
 
   // Replaces entries [i, i + m) of edge e with the k entries `with` (not inside this index).
+  // Inline, with element loops instead of memcpy and memmove: most calls move a handful of
+  // entries, for which a libc call costs more than the move.
   void replace(int e, uint32_t i, uint32_t m, const Entry* with, uint32_t k) {
     Span& s = span_[e];
     const uint32_t n = s.size - m + k;
-    if (s.size_class == kNone || n > capacity(s.size_class)) {
-      uint8_t cls = 0;
-      while (capacity(cls) < n) ++cls;
-      const uint32_t off = take(cls);
-      Entry* dst = slab_.data() + off;
-      const Entry* src = slab_.data() + s.offset;
-      if (s.size_class != kNone) {
-        std::memcpy(dst, src, i * sizeof(Entry));
-        std::memcpy(dst + i + k, src + i + m, (s.size - i - m) * sizeof(Entry));
-        free_[s.size_class].push_back(s.offset);
-      }
-      if (k > 0) std::memcpy(dst + i, with, k * sizeof(Entry));  // `with` may be null when k = 0
-      s.offset = off;
-      s.size_class = cls;
-      s.size = n;
+    if (s.size_class == kNone || n > capacity(s.size_class)) [[unlikely]] {
+      regrow(s, n, i, m, with, k);
       return;
     }
     Entry* a = slab_.data() + s.offset;
-    if (m != k) std::memmove(a + i + k, a + i + m, (s.size - i - m) * sizeof(Entry));
-    if (k > 0) std::memcpy(a + i, with, k * sizeof(Entry));
+    const uint32_t tail = s.size - i - m;  // entries after the stretch, moved by k - m
+    if (k > m) {
+      Entry* d = a + i + k;
+      const Entry* f = a + i + m;
+      for (uint32_t j = tail; j-- > 0;) {
+        d[j] = f[j];
+        opaque(d);
+      }
+    } else if (k < m) {
+      Entry* d = a + i + k;
+      const Entry* f = a + i + m;
+      for (uint32_t j = 0; j < tail; ++j) {
+        d[j] = f[j];
+        opaque(d);
+      }
+    }
+    for (uint32_t j = 0; j < k; ++j) a[i + j] = with[j];
     s.size = n;
   }
 
@@ -83,6 +86,28 @@ class EdgeIndex {
     uint8_t size_class = kNone;
   };
   static uint32_t capacity(uint8_t cls) { return uint32_t(4) << cls; }
+  // An empty asm that hides p's value from the optimizer: GCC would turn the element loops of
+  // replace() back into memmove calls.
+  static void opaque(Entry*& p) { asm("" : "+r"(p)); }
+
+  // replace() when span s has no room for its n entries: they move to a span of the next size that
+  // holds them.
+  [[gnu::noinline]] void regrow(Span& s, uint32_t n, uint32_t i, uint32_t m, const Entry* with, uint32_t k) {
+    uint8_t cls = 0;
+    while (capacity(cls) < n) ++cls;
+    const uint32_t off = take(cls);
+    Entry* dst = slab_.data() + off;
+    if (s.size_class != kNone) {
+      const Entry* src = slab_.data() + s.offset;
+      for (uint32_t j = 0; j < i; ++j) dst[j] = src[j];
+      for (uint32_t j = i + m; j < s.size; ++j) dst[j - m + k] = src[j];
+      free_[s.size_class].push_back(s.offset);
+    }
+    for (uint32_t j = 0; j < k; ++j) dst[i + j] = with[j];
+    s.offset = off;
+    s.size_class = cls;
+    s.size = n;
+  }
 
   uint32_t take(uint8_t cls) {
     if (!free_[cls].empty()) {
