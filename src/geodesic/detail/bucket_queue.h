@@ -41,7 +41,8 @@ class BucketQueue {
   // width: bucket width in key units (must be > 0 and finite, else 1 is used); buckets: at least 1.
   explicit BucketQueue(double width, std::size_t buckets = std::size_t(1) << 16)
       : inv_width_(width > 0 && std::isfinite(width) ? 1 / width : 1.0), head_(buckets > 0 ? buckets : 1, kNil),
-        occupied_((head_.size() + 63) / 64, 0), occupied_words_((occupied_.size() + 63) / 64, 0) {}
+        occupied_((head_.size() + 63) / 64, 0), occupied_words_((occupied_.size() + 63) / 64, 0),
+        buckets_(double(head_.size())) {}
 
   bool empty() const { return size_ == 0; }
   std::size_t size() const { return size_; }
@@ -50,7 +51,7 @@ class BucketQueue {
            (occupied_.capacity() + occupied_words_.capacity()) * sizeof(uint64_t) + far_.capacity_bytes();
   }
   // Every queued key is at least this (up to round-off): the start of the current bucket.
-  double lower_bound() const { return base_ + double(cur_) / inv_width_; }
+  double lower_bound() const { return base_ + cur_key_ / inv_width_; }
 
   const QueueWorkStats& work() const { return work_; }
 
@@ -58,11 +59,13 @@ class BucketQueue {
     ++work_.pushes;
     ++size_;
     const double b = (e.key - base_) * inv_width_;
-    if (!(b < double(head_.size()))) {  // beyond the buckets (or NaN)
+    if (!(b < buckets_)) {  // beyond the buckets (or NaN)
       far_.push(e);
       return;
     }
-    link(e, b > double(cur_) ? std::size_t(b) : cur_);
+    // 0 <= cur_ < b < buckets_ where b is converted: a signed conversion is exact (and cheaper
+    // than the unsigned one).
+    link(e, b > cur_key_ ? std::size_t(int64_t(b)) : cur_);
   }
 
   // Removes and returns an entry of the smallest non-empty bucket. Precondition: !empty().
@@ -71,6 +74,7 @@ class BucketQueue {
     if (head_[cur_] == kNil) {
       cur_ = next_occupied(cur_);
       if (cur_ == kNone) rebase();
+      cur_key_ = double(cur_);
     }
     const uint32_t id = head_[cur_];
     Chunk& c = chunks_[id];
@@ -177,6 +181,7 @@ class BucketQueue {
   double base_ = 0;
   double inv_width_;
   std::size_t cur_ = 0;
+  double cur_key_ = 0;  // double(cur_), for push()
   std::size_t size_ = 0;
   BulkVector<uint32_t> head_;
   BulkVector<uint64_t> occupied_;        // bit b of word b / 64: bucket b is not empty
@@ -184,6 +189,7 @@ class BucketQueue {
   BulkVector<Chunk> chunks_;
   uint32_t free_ = kNil;  // free list of chunks (through below)
   WindowQueue far_;
+  double buckets_;  // double(head_.size()), for push()
   QueueWorkStats work_;
 };
 

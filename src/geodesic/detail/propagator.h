@@ -78,7 +78,7 @@ class Propagator {
   Win& win(int i) { return store_.win(i); }
   double sigma(const Win& w) const { return emissions_.sigma[w.src]; }
   double min_dist(const Win& w) const { return win_min_dist_on(w, sigma(w), w.b0, w.b1); }
-  void push_window(int id) {
+  [[gnu::always_inline]] void push_window(int id) {
     Win& w = win(id);
     queue_.push(QueueEntry{min_dist(w), uint32_t(id), w.version});
   }
