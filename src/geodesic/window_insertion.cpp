@@ -69,10 +69,17 @@ void Propagator::insert_into(const Win& c, double sc, double d0, double d1) {
   ++inserted_;
   if (cur < 0 || win(cur).b0 >= c.b1) {  // nothing overlaps: the common case after the first
     const int id = store_.alloc(e);
-    const uint32_t ver = win(id).version;
-    win(id) = c;
-    win(id).version = ver;  // the slot's stamp, bumped in finish_new
-    finish_new(id, before, cur);
+    Win& n = win(id);
+    const uint32_t ver = n.version + 1;
+    n = c;
+    n.version = ver;
+    n.state = kQueued;
+    n.next = cur;
+    if (before < 0)
+      store_.head(e) = id;
+    else
+      win(before).next = id;
+    push_window(id);
     if (index_.enabled()) {
       const EdgeIndex::Entry one{c.b1, uint32_t(id)};
       index_.replace(e, at, 0, &one, 1);
@@ -227,18 +234,6 @@ bool Propagator::try_merge(int ia, int ib) {
   push_window(ia);
   ++merged_;
   return true;
-}
-
-void Propagator::finish_new(int id, int before, int after) {
-  Win& w = win(id);
-  ++w.version;
-  w.state = kQueued;
-  w.next = after;
-  if (before < 0)
-    store_.head(w.edge) = id;
-  else
-    win(before).next = id;
-  push_window(id);
 }
 
 }  // namespace hcut::geodesic_detail

@@ -71,7 +71,6 @@ class Propagator {
   // window_insertion.cpp
   void insert(const Win& c, double sc, double d0, double d1);
   void insert_into(const Win& c, double sc, double d0, double d1);
-  void finish_new(int id, int before, int after);
   void merge_around(int e, int before, int after);
   bool try_merge(int ia, int ib);
 
