@@ -7,8 +7,8 @@
 // the radial windows of its endpoints merged in), cover [0, L] without a gap wider than a sliver (not
 // even one the field's assembly would close: a later window would take it) with every distance below
 // lb (1 - kFinalMargin). Then a later window on the edge is longer than what is there at every
-// point by far more than kBetterTol, so it displaces nothing (insert() drops it, after giving the
-// endpoints their distances as before); a later radial window (an endpoint's emission) is longer
+// point by far more than kBetterTol, so it displaces nothing (filter_and_insert() drops it, after
+// giving the endpoints their distances as before); a later radial window (an endpoint's emission) is longer
 // everywhere too, so the merge of radial windows gives what it gives now, provided neither endpoint
 // is a pseudo-source still to emit (whose first emission would split the edge's uncovered parts
 // between the two endpoints anew): such edges wait. The midpoint distance also reads the endpoint
@@ -42,7 +42,7 @@ void Propagator::try_finalize(int e, double threshold) {
   const double L = g_.len[e];
   const double minw = kSliver * L;
   // One walk along the list: the ids, and the parts no pool window covers (gaps no wider than a
-  // sliver can never be taken: insert() drops pieces that narrow).
+  // sliver can never be taken: insert_into() drops pieces that narrow).
   final_ids_.clear();
   pool_gaps_.clear();
   double x = 0;

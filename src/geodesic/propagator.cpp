@@ -284,22 +284,33 @@ void Propagator::emit(int v) {
   }
 }
 
-// The filter of the comment at the top, then insert(): window c is dropped when it is beaten on
-// its whole range by the path along its edge from one of the edge's endpoints (its endpoints'
-// distances still count for the vertices).
-// sc is c's offset sigma.
+// The filter of the comment at the top, then the insertion: window c is dropped when it is beaten
+// on its whole range by the path along its edge from one of the edge's endpoints (its endpoints'
+// distances still count for the vertices); else, unless it is a sliver, it is inserted on its edge
+// (insert_into), where each point keeps the shorter of c and what is there. sc is c's offset sigma.
+// (One function, not a call per step: it runs for every child.)
 void Propagator::filter_and_insert(const Win& c, double sc) {
   const int e = c.edge;
   const double L = g_.len[e];
   const double d0 = win_dist(c, sc, c.b0), d1 = win_dist(c, sc, c.b1);
   const int a = g_.from(2 * e), b = g_.he[2 * e].to;
-  if (opts_.prune && (dist_[a] + c.b1 < d1 - kPruneMargin * d1 || dist_[b] + (L - c.b0) < d0 - kPruneMargin * d0)) {
-    ++pruned_;
-    if (c.b0 <= 0) update_vertex(a, d0);
-    if (c.b1 >= L) update_vertex(b, d1);
-    return;
+  const bool pruned =
+      opts_.prune && (dist_[a] + c.b1 < d1 - kPruneMargin * d1 || dist_[b] + (L - c.b0) < d0 - kPruneMargin * d0);
+  pruned_ += pruned;
+  if (c.b0 <= 0) update_vertex(a, d0);
+  if (c.b1 >= L) update_vertex(b, d1);
+  if (pruned) return;
+  if (!(c.b1 - c.b0 > kSliver * L)) return;  // also zero-length edges and NaN ranges
+  if (summarize_) {
+    // On a final edge c is longer than every window that was there: it can only take the parts no
+    // pool window covered (edge_finalization.cpp).
+    if (edge_state_[e] == kEdgeFinal) {
+      insert_on_final(c, sc, d0, d1);
+      return;
+    }
+    if (finalize_early_) note_window(e, std::max(d0, d1));
   }
-  insert(c, sc, d0, d1);
+  insert_into(c, sc, d0, d1);
 }
 
 }  // namespace hcut::geodesic_detail

@@ -8,28 +8,9 @@
 
 namespace hcut::geodesic_detail {
 
-// Inserts candidate window c on its edge: each point keeps the shorter of c and what is there.
-// sc is c's offset sigma, d0 and d1 its distances at c.b0 and c.b1.
-void Propagator::insert(const Win& c, double sc, double d0, double d1) {
-  const int e = c.edge;
-  const double L = g_.len[e];
-  if (c.b0 <= 0) update_vertex(g_.from(2 * e), d0);
-  if (c.b1 >= L) update_vertex(g_.he[2 * e].to, d1);
-  const double minw = kSliver * L;
-  if (!(c.b1 - c.b0 > minw)) return;  // also zero-length edges and NaN ranges
-  if (summarize_) {
-    // On a final edge c is longer than every window that was there: it can only take the parts no
-    // pool window covered (edge_finalization.cpp).
-    if (edge_state_[e] == kEdgeFinal) {
-      insert_on_final(c, sc, d0, d1);
-      return;
-    }
-    if (finalize_early_) note_window(e, std::max(d0, d1));
-  }
-  insert_into(c, sc, d0, d1);
-}
-
-// insert() after the endpoints' distances and the sliver test.
+// Inserts candidate window c on its edge (after filter_and_insert's filter, endpoint distances and
+// sliver test): each point keeps the shorter of c and what is there. sc is c's offset sigma, d0 and
+// d1 its distances at c.b0 and c.b1.
 void Propagator::insert_into(const Win& c, double sc, double d0, double d1) {
   const int e = c.edge;
   const double minw = kSliver * g_.len[e];
@@ -196,7 +177,7 @@ void Propagator::insert_into(const Win& c, double sc, double d0, double d1) {
 }
 
 // Approximate algorithm (merge_tolerance > 0): tries to merge each pair of neighbours on edge e
-// from `before` (or the edge's first window) up to and including `after`, the stretch insert()
+// from `before` (or the edge's first window) up to and including `after`, the stretch insert_into()
 // just rewrote.
 void Propagator::merge_around(int e, int before, int after) {
   int cur = before >= 0 ? before : store_.head(e);

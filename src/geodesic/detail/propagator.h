@@ -47,7 +47,7 @@ class Propagator {
                   int vp);
   void update_vertex(int v, double d);
   void emit(int v);
-  void filter_and_insert(const Win& c, double sc);
+  [[gnu::always_inline]] inline void filter_and_insert(const Win& c, double sc);
   // edge_finalization.cpp
   void finalize_ready(double threshold);
   void try_finalize(int e, double threshold);
@@ -69,7 +69,6 @@ class Propagator {
   void add_late_windows(int e);
   void insert_on_final(const Win& c, double sc, double d0, double d1);
   // window_insertion.cpp
-  void insert(const Win& c, double sc, double d0, double d1);
   void insert_into(const Win& c, double sc, double d0, double d1);
   void merge_around(int e, int before, int after);
   bool try_merge(int ia, int ib);
