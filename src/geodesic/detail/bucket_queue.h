@@ -55,7 +55,7 @@ class BucketQueue {
 
   const QueueWorkStats& work() const { return work_; }
 
-  void push(const QueueEntry& e) {
+  [[gnu::always_inline]] void push(const QueueEntry& e) {
     ++work_.pushes;
     ++size_;
     const double b = (e.key - base_) * inv_width_;
