@@ -236,7 +236,7 @@ MatedBoundaryResult mate_cut_edge_lengths(const Mesh& disk, const std::vector<in
     for (int i = s.corner[k]; i < s.corner[k + 1]; ++i) {
       Vec2 p = kCorner[k] + dir * x;
       p[fixed_axis] = kCorner[k][fixed_axis];
-      if (i != s.corner[k]) {
+      if (i != s.corner[k] && !options.straight_sides) {
         const double offset = OpenMesh::dot(square.uv[s.loop[i]] - kCorner[k], outward);
         if (std::abs(offset) > 1e-12) p += outward * offset;
       }

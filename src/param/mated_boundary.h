@@ -12,9 +12,11 @@
 // l_c = t_c exp(-sum_k lambda_k n_kc), n_kc the copies of c on side k, with the 4 multipliers
 // lambda found by Newton's method: every length stays positive, so the order along each side is
 // kept. The boundary vertices are then placed by those lengths (a vertex of a lifted arc,
-// boundary_map.h, keeps its outward offset), and the interior is mapped again on that fixed
-// boundary: the mean-value map, Yoshizawa's reweighting (stretch_minimizing.h), then the L-BFGS
-// descent of the L2 stretch with the boundary fixed (detail/stretch_descent.h).
+// boundary_map.h, keeps its outward offset; with straight_sides every vertex goes on its side's
+// line, which only a disk with no interior edge between two boundary vertices maps onto without
+// flips), and the interior is mapped again on that fixed boundary: the mean-value map,
+// Yoshizawa's reweighting (stretch_minimizing.h), then the L-BFGS descent of the L2 stretch with
+// the boundary fixed (detail/stretch_descent.h).
 //
 // When no positive lengths satisfy the four side sums (a side whose edges all have their copy on
 // another side that is longer, say), the first edge of each side, then also its last edge, is left
@@ -41,6 +43,7 @@ struct MatedBoundaryOptions {
   double eta = 1.0;                   // exponent of the reweighting
   int max_iterations = 30;            // reweighting solves after the mean-value one
   int descent_iterations = 400;       // L-BFGS iterations of the final descent at most (0: none)
+  bool straight_sides = false;        // every boundary vertex on its side's line (see above)
   FixedBoundarySolverOptions solver;  // the linear backend of every solve
 };
 

@@ -12,6 +12,7 @@
 #include "mesh/errors.h"
 #include "param/stretch_minimizing.h"
 #include "pipeline/cut_augmentation.h"
+#include "pipeline/geometry_image_disk.h"
 
 namespace hcut {
 namespace {
@@ -24,6 +25,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 struct Evaluated {
   CutGraph cut;
   DiskMesh disk;
+  DiskMesh sampled;              // the disk the image was resampled on (disk, or its chords split)
+  std::vector<int> face_origin;  // per face of sampled: its face of disk
   ParamResult map;
   MatedBoundaryResult mated;
   GeometryImage image;
@@ -46,13 +49,30 @@ class Search {
     e->row.paths = paths;
     const auto t0 = std::chrono::steady_clock::now();
     e->mated.param = map;
-    if (o_.mate) e->mated = mate_cut_edge_lengths(disk.mesh, disk.boundary_loop, disk.input_vertex, map, {}, progress_);
+    e->sampled = disk;
+    e->face_origin.resize(disk.mesh.n_faces());
+    for (std::size_t f = 0; f < e->face_origin.size(); ++f) e->face_origin[f] = static_cast<int>(f);
+    if (o_.mate && o_.split_chords) {
+      SplitChordsResult split = split_chords(disk);
+      ParamResult m = map;
+      m.uv = split_chords_values(split, map.uv);
+      MatedBoundaryOptions straight;
+      straight.straight_sides = true;
+      e->mated = mate_cut_edge_lengths(split.disk.mesh, split.disk.boundary_loop, split.disk.input_vertex, m, straight,
+                                       progress_);
+      if (e->mated.mated) {
+        e->sampled = std::move(split.disk);
+        e->face_origin = std::move(split.face_origin);
+      }
+    }
+    if (o_.mate && !e->mated.mated)  // not split, or its straight-sided map flipped: the lifted arcs kept
+      e->mated = mate_cut_edge_lengths(disk.mesh, disk.boundary_loop, disk.input_vertex, map, {}, progress_);
     out_.mate_time += seconds_since(t0);
     e->row.mated = e->mated.mated;
     e->row.l2 = e->mated.param.stretch.l2;
     const auto t1 = std::chrono::steady_clock::now();
     try {
-      e->image = make_geometry_image(r_.mesh, disk, e->mated.param, o_.image);
+      e->image = make_geometry_image(r_.mesh, e->sampled, e->mated.param, o_.image);
     } catch (const AlgorithmError& error) {
       out_.resample_time += seconds_since(t1);
       e->row.fraction = std::numeric_limits<double>::infinity();
@@ -96,11 +116,11 @@ class Search {
 
 // The mesh vertex the next worst-sample path goes to (see the header), -1 when there is none.
 int worst_sample_vertex(const PipelineResult& r, const Evaluated& e, bool farther_side) {
-  const DiskMesh& disk = e.disk;
+  const DiskMesh& disk = e.sampled;
   const std::vector<double> sigma = vertex_stretch(disk.mesh, e.mated.param.uv);
   std::vector<int> mesh_to_disk(r.mesh.n_vertices(), -1);
   for (auto v : disk.mesh.vertices())
-    if (!disk.mesh.is_boundary(v) && !disk.mesh.is_isolated(v)) mesh_to_disk[disk.input_vertex[v.idx()]] = v.idx();
+    if (!disk.mesh.is_boundary(v) && !disk.mesh.is_isolated(v) && disk.input_vertex[v.idx()] >= 0) mesh_to_disk[disk.input_vertex[v.idx()]] = v.idx();
   std::vector<int> faces;  // disk faces (= mesh faces) around the farthest sample
   const HausdorffResult& h = e.hausdorff;
   if ((h.a_to_b >= h.b_to_a) == farther_side && h.a_to_b_face >= 0) {
@@ -112,7 +132,7 @@ int worst_sample_vertex(const PipelineResult& r, const Evaluated& e, bool farthe
         const int i = gi + di, j = gj + dj;
         if (i < 0 || j < 0 || i >= N || j >= N) continue;
         const int f = e.image.sample_face[static_cast<std::size_t>(j) * N + i];
-        if (f >= 0) faces.push_back(f);
+        if (f >= 0) faces.push_back(e.face_origin[f]);
       }
   } else if (h.b_to_a_face >= 0) {
     faces.push_back(h.b_to_a_face);
@@ -209,6 +229,7 @@ GeometryImageSearchResult search_geometry_image(const PipelineResult& r, CutMeth
   if (!best) throw AlgorithmError(search.first_error());
   out.cut = std::move(best->cut);
   out.disk = std::move(best->disk);
+  out.sampled = std::move(best->sampled);
   out.map = std::move(best->map);
   out.mated = std::move(best->mated);
   out.image = std::move(best->image);

@@ -16,7 +16,10 @@
 //    not lower the distance, the other; kept while the Hausdorff distance falls, at most
 //    worst_sample_steps paths.
 // Each candidate's map is mated first (param/mated_boundary.h) unless `mate` is off, then
-// resampled (geometry_image.h) and measured (hausdorff_distance.h). A remesh that is one closed
+// resampled (geometry_image.h) and measured (hausdorff_distance.h). With split_chords (and
+// mate), the disk's chords are split first (geometry_image_disk.h) and the map is mated onto the
+// square with straight sides, so that no lifted arc hangs outside the square; when that map has
+// a flipped face, the unsplit disk is mated with its lifted arcs. A remesh that is one closed
 // surface of the input's genus (with the input's boundary loops) is preferred to one that is not;
 // among those, the lowest Hausdorff distance wins (the first on a tie).
 // GeometryImageCuts::Shortened resamples candidate 1 only, Augmented the last cut of 2 only.
@@ -48,6 +51,7 @@ struct GeometryImageSearchOptions {
   GeometryImageOptions image;                           // the grid size
   BoundaryPlacement boundary = BoundaryPlacement::Arc;  // of the augmented cuts' maps (as the pipeline's)
   bool mate = true;                                     // mate each map's boundary before resampling
+  bool split_chords = true;                             // split the chords and mate onto straight sides
   GeometryImageCuts cuts = GeometryImageCuts::All;
   int augment_max_steps = 12;  // the stretch augmentation's paths at most
   int worst_sample_steps = 4;  // worst-sample paths at most (0: none)
@@ -66,8 +70,9 @@ struct GeometryImageCandidate {
 struct GeometryImageSearchResult {
   CutGraph cut;                  // the kept candidate's cut
   DiskMesh disk;                 // that cut opened
-  ParamResult map;               // its map before mating
-  MatedBoundaryResult mated;     // mated.param is the map that was resampled
+  DiskMesh sampled;              // the disk resampled: disk, or disk with its chords split
+  ParamResult map;               // its map (of disk) before mating
+  MatedBoundaryResult mated;     // mated.param is the map (of sampled) that was resampled
   GeometryImage image;           // the resampled grid and its stitched remesh
   Topology topology;             // of image.remesh
   HausdorffResult hausdorff;     // image.remesh against the input

@@ -228,10 +228,10 @@ TEST(CliVariants, GeometryImagesOfTheSharedModelsAreWithinOnePercent) {
 }
 
 // The same at the study's other sources, v_s = V/3 and 2V/3 (V from ../shared/models/README.md):
-// every remesh is one closed surface of the input's genus, and within 1% of the diagonal except
-// the cases where issue 16's target is still open (docs/performance.md, issue 16, fifth pass),
-// which are held to where they are now so that they cannot get worse unseen.
-TEST(CliVariants, GeometryImagesAtTheOtherSourcesAreClosedAndMostlyWithinOnePercent) {
+// every remesh is one closed surface of the input's genus and within 1% of the diagonal; the
+// five cases that were above it before (docs/performance.md, issue 16, sixth pass) are held to
+// just above where they are now, so that they cannot get worse unseen.
+TEST(CliVariants, GeometryImagesAtTheOtherSourcesAreClosedAndWithinOnePercent) {
   REQUIRE_MODELS();
   const std::string obj = testing::TempDir() + "/hcut-gim-sources.obj";
   struct Model {
@@ -245,11 +245,13 @@ TEST(CliVariants, GeometryImagesAtTheOtherSourcesAreClosedAndMostlyWithinOnePerc
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
   models = {{"eight", 315}, {"3torus", 19}};
 #endif
-  // (model, source, method) above 1% today, and the bound each is held to.
-  const std::map<std::string, double> open_cases = {
-      {"helmet 165 gu2002", 0.014},      {"anchor 173 gu2002", 0.027}, {"anchor 173 crossing", 0.011},
-      {"double-torus-example 154 gu2002", 0.014}, {"3torus 6 crossing", 0.02}};
-  int within = 0, cases = 0;
+  // (model, source, method) that were above 1% before the chords were split (issue 16, sixth
+  // pass), each held to a bound just above its figure since; every other case to 1%.
+  const std::map<std::string, double> tight_cases = {{"helmet 165 gu2002", 0.005},
+                                                     {"anchor 173 gu2002", 0.006},
+                                                     {"anchor 173 crossing", 0.008},
+                                                     {"double-torus-example 154 gu2002", 0.003},
+                                                     {"3torus 6 crossing", 0.004}};
   for (const Model& model : models)
     for (const int source : {model.vertices / 3, 2 * model.vertices / 3})
       for (const char* method : {"gu2002", "crossing"}) {
@@ -257,10 +259,8 @@ TEST(CliVariants, GeometryImagesAtTheOtherSourcesAreClosedAndMostlyWithinOnePerc
         const auto j = run_json("gim " + kModels + "/" + model.name + ".off --source " + std::to_string(source) +
                                 " --method " + method + " --size 257 --out " + obj + " --json");
         const double fraction = j["hausdorff"]["fraction_of_diagonal"].number();
-        const auto open = open_cases.find(what);
-        EXPECT_LE(fraction, open == open_cases.end() ? 0.01 : open->second) << what;
-        within += fraction <= 0.01 ? 1 : 0;
-        ++cases;
+        const auto tight = tight_cases.find(what);
+        EXPECT_LE(fraction, tight == tight_cases.end() ? 0.01 : tight->second) << what;
         EXPECT_EQ(j["remesh"]["genus"].integer(), j["input_genus"].integer()) << what;
         EXPECT_EQ(j["remesh"]["boundary_loops"].integer(), 0) << what;
         EXPECT_EQ(j["remesh"]["components"].integer(), 1) << what;
@@ -269,7 +269,6 @@ TEST(CliVariants, GeometryImagesAtTheOtherSourcesAreClosedAndMostlyWithinOnePerc
         const auto& kept = candidates[static_cast<std::size_t>(j["kept"].integer())];
         EXPECT_DOUBLE_EQ(kept["fraction_of_diagonal"].number(), fraction) << what;
       }
-  EXPECT_GE(within, cases - static_cast<int>(open_cases.size()));
   std::remove(obj.c_str());
 }
 
