@@ -47,8 +47,10 @@ const char* kGimUsage =
     "                the input; the one whose remesh is closest to the input written\n"
     "  --augment     the augmented cut's only;  --no-augment  the shortened cut's only\n"
     "  --mates equal (default) the boundary of that map re-placed so that the two copies of each\n"
-    "                cut edge have the same length along the square's sides, and the interior\n"
-    "                mapped again on it (Gu et al. 2002, section 4): the two sides' samples mirror\n"
+    "                cut edge have the same length along the square's straight sides (interior\n"
+    "                edges between two boundary vertices split at their midpoints first), and the\n"
+    "                interior mapped again on it (Gu et al. 2002, section 4), so that the two\n"
+    "                sides' samples mirror each other\n"
     "  --mates free  the map as 'hcut cut' gives it\n"
     "  --json        print the result: the remesh's size, genus and its Hausdorff distance to the\n"
     "                input (also as a fraction of the input's bounding-box diagonal)\n";
