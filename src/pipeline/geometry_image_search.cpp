@@ -120,7 +120,8 @@ int worst_sample_vertex(const PipelineResult& r, const Evaluated& e, bool farthe
   const std::vector<double> sigma = vertex_stretch(disk.mesh, e.mated.param.uv);
   std::vector<int> mesh_to_disk(r.mesh.n_vertices(), -1);
   for (auto v : disk.mesh.vertices())
-    if (!disk.mesh.is_boundary(v) && !disk.mesh.is_isolated(v) && disk.input_vertex[v.idx()] >= 0) mesh_to_disk[disk.input_vertex[v.idx()]] = v.idx();
+    if (!disk.mesh.is_boundary(v) && !disk.mesh.is_isolated(v) && disk.input_vertex[v.idx()] >= 0)
+      mesh_to_disk[disk.input_vertex[v.idx()]] = v.idx();
   std::vector<int> faces;  // disk faces (= mesh faces) around the farthest sample
   const HausdorffResult& h = e.hausdorff;
   if ((h.a_to_b >= h.b_to_a) == farther_side && h.a_to_b_face >= 0) {
