@@ -4,7 +4,7 @@ hcut_add_test(test_cli SOURCES test_cli_info.cpp test_cli_cut.cpp test_cli_cut_t
               LIBS Threads::Threads ZLIB::ZLIB LABELS e2e
               SLOW CliVariants.GeometryImageIsA16BitPngAndAClosedRemeshOfTheInputsGenus
                    CliVariants.GeometryImagesOfTheSharedModelsAreWithinOnePercent
-                   CliVariants.GeometryImagesAtTheOtherSourcesAreClosedAndMostlyWithinOnePercent)
+                   CliVariants.GeometryImagesAtTheOtherSourcesAreClosedAndWithinOnePercent)
 add_dependencies(test_cli hcut)
 
 # Every cut and map on the shared models (3 sources, both methods, square and circle) equals the
