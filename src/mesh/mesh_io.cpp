@@ -57,7 +57,20 @@ Mesh load_mesh(const std::string& path, LoadReport* report) {
   if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a mesh file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the file (" + std::strerror(errno) + ")");
-  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string content;
+  {
+    // In blocks rather than by character (also for files whose size is not known in advance).
+    constexpr std::streamsize kBlock = 1 << 20;
+    std::streamsize got = 0;
+    if (const auto size = std::filesystem::file_size(path, ec); !ec) content.reserve(size + kBlock);
+    do {
+      const size_t have = content.size();
+      content.resize(have + kBlock);
+      in.read(content.data() + have, kBlock);
+      got = in.gcount();
+      content.resize(have + static_cast<size_t>(got));
+    } while (got == kBlock && in);
+  }
   if (in.bad()) throw InputError(path + ": cannot read the file");
   if (content.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path + ": the file is empty");
 

@@ -7,11 +7,13 @@
 #include <cstdio>
 #include <functional>
 #include <numeric>
+#include <span>
 #include <string>
 #include <unordered_map>
 
 #include "mesh/errors.h"
 #include "mesh/triangulate_polygon.h"
+#include "mesh/detail/halfedge_builder.h"
 #include "mesh/detail/union_find.h"
 
 namespace hcut {
@@ -49,6 +51,36 @@ void check_points(int nv, const PointAt& point, const std::function<void(const s
   }
 }
 
+// Every triangle's three edge uses, ordered by (key, tri). A counting sort by the lower vertex
+// (triangles in order, so each bucket is in triangle order already), then each bucket by the
+// higher vertex, stably: the order of a comparison sort by (key, tri), since no two uses share both.
+template <typename TriangleCorners>
+std::vector<EdgeUse> sorted_edge_uses(int nv, int nt, const TriangleCorners& tri) {
+  std::vector<int> start(static_cast<size_t>(nv) + 1, 0);
+  std::vector<std::array<int, 3>> corners(nt);
+  for (int t = 0; t < nt; ++t) {
+    corners[t] = tri(t);
+    for (int k = 0; k < 3; ++k) ++start[std::min(corners[t][k], corners[t][(k + 1) % 3]) + 1];
+  }
+  for (int v = 0; v < nv; ++v) start[v + 1] += start[v];
+  std::vector<EdgeUse> uses(3 * static_cast<size_t>(nt));
+  std::vector<int> next(start.begin(), start.end() - 1);
+  for (int t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int a = corners[t][k], b = corners[t][(k + 1) % 3];
+      const uint64_t lo = std::min(a, b), hi = std::max(a, b);
+      uses[next[lo]++] = {lo << 32 | hi, t, a < b};
+    }
+  for (int v = 0; v < nv; ++v)  // insertion sort: a bucket holds a vertex's few edges
+    for (int i = start[v] + 1; i < start[v + 1]; ++i) {
+      const EdgeUse u = uses[i];
+      int j = i;
+      for (; j > start[v] && uses[j - 1].key > u.key; --j) uses[j] = uses[j - 1];
+      uses[j] = u;
+    }
+  return uses;
+}
+
 // Triangle t's corners, as given (TriangleCorners(t) -> std::array<int, 3>), and the input face it
 // came from (FaceOrigin(t) -> int).
 template <typename TriangleCorners, typename FaceOrigin>
@@ -77,15 +109,15 @@ Mesh mesh_from_soup(const PolygonSoup& soup, const std::string& name, LoadReport
   std::vector<Vec3> corners;
   for (size_t f = 0; f < soup.faces.size(); ++f) {
     const auto& face = soup.faces[f];
-    const std::string where = "face " + std::to_string(f);
-    if (face.size() < 3) fail(where + " has only " + std::to_string(face.size()) + " corners (a face needs 3)");
+    const auto where = [f] { return "face " + std::to_string(f); };
+    if (face.size() < 3) fail(where() + " has only " + std::to_string(face.size()) + " corners (a face needs 3)");
     for (int idx : face)
       if (idx < 0 || idx >= nv)
-        fail(where + " uses vertex index " + std::to_string(idx) + ", out of range (the file has " +
+        fail(where() + " uses vertex index " + std::to_string(idx) + ", out of range (the file has " +
              std::to_string(nv) + " vertices)");
     for (size_t a = 0; a < face.size(); ++a)
       for (size_t b = a + 1; b < face.size(); ++b)
-        if (face[a] == face[b]) fail(where + " repeats vertex " + std::to_string(face[a]));
+        if (face[a] == face[b]) fail(where() + " repeats vertex " + std::to_string(face[a]));
     if (face.size() == 3) {
       tris.push_back({face[0], face[1], face[2]});
       origin.push_back(static_cast<int>(f));
@@ -166,18 +198,7 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
                          const std::string& name, LoadReport& rep, int keep_component_of) {
   auto fail = [&](const std::string& what) { throw InputError(name + ": " + what); };
   // Edges: at most two faces each.
-  std::vector<EdgeUse> uses;
-  uses.reserve(3 * static_cast<size_t>(nt));
-  for (int t = 0; t < nt; ++t) {
-    const std::array<int, 3> c = tri(t);
-    for (int k = 0; k < 3; ++k) {
-      const int a = c[k], b = c[(k + 1) % 3];
-      const uint64_t lo = std::min(a, b), hi = std::max(a, b);
-      uses.push_back({lo << 32 | hi, t, a < b});
-    }
-  }
-  std::sort(uses.begin(), uses.end(),
-            [](const EdgeUse& x, const EdgeUse& y) { return x.key != y.key ? x.key < y.key : x.tri < y.tri; });
+  const std::vector<EdgeUse> uses = sorted_edge_uses(nv, nt, tri);
   auto edge_name = [](uint64_t key) { return std::to_string(key >> 32) + "-" + std::to_string(key & 0xffffffffu); };
   // Duplicate faces (the same vertex set twice) share all three edges, so they are found on the
   // sorted edge uses: two uses of one edge whose triangles have the same third vertex. Checked over
@@ -252,18 +273,24 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
 
   // Orientation: breadth-first over faces; a neighbour across an interior edge must run the edge the
   // other way. A conflict means the surface is not orientable.
-  std::vector<std::vector<std::pair<int, bool>>> adjacent;  // per tri: (neighbour, same direction?)
+  // Per tri t: (neighbour, same direction?) at adjacent[adjacent_start[t] ..], in the order of
+  // `interior`.
+  std::vector<int> adjacent_start(nt + 1, 0);
+  std::vector<std::pair<int, bool>> adjacent(2 * interior.size());
   {
-    std::vector<int> count(nt + 1, 0);
-    for (const auto& [x, y] : interior) ++count[x->tri + 1], ++count[y->tri + 1];
-    adjacent.resize(nt);
-    for (int t = 0; t < nt; ++t) adjacent[t].reserve(count[t + 1]);
+    for (const auto& [x, y] : interior) ++adjacent_start[x->tri + 1], ++adjacent_start[y->tri + 1];
+    for (int t = 0; t < nt; ++t) adjacent_start[t + 1] += adjacent_start[t];
+    std::vector<int> next(adjacent_start.begin(), adjacent_start.end() - 1);
     for (const auto& [x, y] : interior) {
       const bool same = x->forward == y->forward;
-      adjacent[x->tri].push_back({y->tri, same});
-      adjacent[y->tri].push_back({x->tri, same});
+      adjacent[next[x->tri]++] = {y->tri, same};
+      adjacent[next[y->tri]++] = {x->tri, same};
     }
   }
+  const auto neighbours = [&](int t) {
+    return std::span<const std::pair<int, bool>>(adjacent.data() + adjacent_start[t],
+                                                 adjacent.data() + adjacent_start[t + 1]);
+  };
   std::vector<int> flip(nt, -1);
   std::vector<int> queue;
   queue.reserve(nt);
@@ -278,7 +305,7 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
     int flipped = 0;
     for (size_t q = 0; q < queue.size(); ++q) {
       const int t = queue[q];
-      for (const auto& [s, same] : adjacent[t]) {
+      for (const auto& [s, same] : neighbours(t)) {
         const int want = flip[t] ^ static_cast<int>(same);
         if (flip[s] < 0) {
           flip[s] = want;
@@ -350,15 +377,36 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
   }
 
   // Build. Every check OpenMesh's add_face makes has passed, so a failure here is our bug.
-  Mesh mesh;
-  std::vector<Mesh::VertexHandle> vh(3);
-  const auto add = [&](int t, const std::array<int, 3>& c) {
-    const auto fh = mesh.add_face(vh);
-    if (!fh.is_valid())
-      throw AlgorithmError(name + ": could not add validated triangle " + std::to_string(t) + " (" + list_vertices(c) +
-                           ") to the mesh");
-    return fh.idx();
+  // The triangles as they go into the mesh (read once more), and each corner's edge: the number
+  // of its group in the sorted edge uses.
+  std::vector<std::array<int, 3>> built(nt);
+  for (int t = 0; t < nt; ++t) built[t] = oriented(t);
+  std::vector<int> edge_of_corner(3 * static_cast<size_t>(nt), -1);
+  int n_edge_ids = 0;
+  for (size_t i = 0; i < uses.size(); ++n_edge_ids) {
+    size_t j = i;
+    for (; j < uses.size() && uses[j].key == uses[i].key; ++j) {
+      const std::array<int, 3>& c = built[uses[j].tri];
+      int k = 0;
+      for (; k < 3; ++k) {
+        const uint64_t a = c[k], b = c[(k + 1) % 3];
+        if ((std::min(a, b) << 32 | std::max(a, b)) == uses[j].key) break;
+      }
+      if (k == 3) fail("the triangles changed while they were read (face " + std::to_string(origin(uses[j].tri)) + ")");
+      edge_of_corner[3 * static_cast<size_t>(uses[j].tri) + k] = n_edge_ids;
+    }
+    i = j;
+  }
+  const auto build = [&](Mesh& mesh, const std::vector<std::array<int, 3>>& triangles,
+                         const std::vector<int>& corner_edges, const std::vector<int>& input_triangle) {
+    const detail::HalfedgeBuildResult r = detail::build_halfedges(mesh, triangles, corner_edges, n_edge_ids);
+    if (!r.ok) {
+      const int t = input_triangle.empty() ? r.refused_triangle : input_triangle[r.refused_triangle];
+      throw AlgorithmError(name + ": could not add validated triangle " + std::to_string(t) + " (" +
+                           list_vertices(built[t]) + ") to the mesh");
+    }
   };
+  Mesh mesh;
   if ((components > 1 || rep.unreferenced_vertices > 0) && kept_start >= 0) {
     // One component (without unused vertices): its triangles are those the walk from kept_start
     // reaches again.
@@ -366,7 +414,7 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
     queue.assign(1, kept_start);
     in_component[kept_start] = 1;
     for (size_t q = 0; q < queue.size(); ++q)
-      for (const auto& [s, same] : adjacent[queue[q]])
+      for (const auto& [s, same] : neighbours(queue[q]))
         if (!in_component[s]) in_component[s] = 1, queue.push_back(s);
     std::vector<int> new_index(nv, -1);
     for (int t = 0; t < nt; ++t)
@@ -379,27 +427,30 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
     rep.face_origin.reserve(queue.size());
     mesh.reserve(rep.vertex_origin.size(), queue.size() * 3 / 2 + 3, queue.size());
     for (int v : rep.vertex_origin) mesh.add_vertex(point(v));
+    std::vector<std::array<int, 3>> triangles;
+    std::vector<int> corner_edges, input_triangle;
+    triangles.reserve(queue.size());
+    corner_edges.reserve(3 * queue.size());
+    input_triangle.reserve(queue.size());
     for (int t = 0; t < nt; ++t) {
       if (!in_component[t]) continue;
-      const std::array<int, 3> c = oriented(t);
+      std::array<int, 3> c = built[t];
       for (int k = 0; k < 3; ++k) {
         if (new_index[c[k]] < 0)
           fail("the triangles changed while they were read (face " + std::to_string(origin(t)) + ")");
-        vh[k] = Mesh::VertexHandle(new_index[c[k]]);
+        c[k] = new_index[c[k]];
+        corner_edges.push_back(edge_of_corner[3 * static_cast<size_t>(t) + k]);
       }
-      add(t, c);
+      triangles.push_back(c);
+      input_triangle.push_back(t);
       rep.face_origin.push_back(origin(t));
     }
+    build(mesh, triangles, corner_edges, input_triangle);
     return mesh;
   }
   mesh.reserve(nv, static_cast<size_t>(nt) * 3 / 2 + 3, nt);
   for (int i = 0; i < nv; ++i) mesh.add_vertex(point(i));
-  for (int t = 0; t < nt; ++t) {
-    const std::array<int, 3> c = oriented(t);
-    for (int k = 0; k < 3; ++k) vh[k] = Mesh::VertexHandle(c[k]);
-    if (add(t, c) != t)
-      throw AlgorithmError(name + ": validated triangle " + std::to_string(t) + " got another face index");
-  }
+  build(mesh, built, edge_of_corner, {});
   return mesh;
 }
 
