@@ -234,7 +234,7 @@ RowMatrix sparse_product(const RowMatrix& X, const RowMatrix& Y) {
 template <class Scalar>
 void BasicAggregationMultigrid<Scalar>::setup(const RowMatrix& A0, const Options& options) {
   levels_.clear();
-  threaded_rows_ = options.threaded_rows;
+  threads_ = options.threads;
   RowMatrix A = A0;
   A.makeCompressed();
   while (A.rows() > options.coarsest_size) {
@@ -318,7 +318,7 @@ void BasicAggregationMultigrid<Scalar>::cycle(int l, const B& b, X& x) const {
   Workspace& w = work_[l];
   w.residual.resize(n, 2);
   x.resize(n, 2);
-  const long threaded = threaded_rows_;
+  const detail::PassThreads& threaded = threads_;
   detail::for_columns(
       n,
       [&](auto first, auto count) {
@@ -326,7 +326,7 @@ void BasicAggregationMultigrid<Scalar>::cycle(int l, const B& b, X& x) const {
       },
       threaded);
   // R has the coarse level's rows but reads this level's columns: split as this level is.
-  detail::multiply_two_columns(level.R, w.residual, w.coarse_b, n >= threaded ? 0 : level.R.rows() + 1);
+  detail::multiply_two_columns(level.R, w.residual, w.coarse_b, threaded.as_for(static_cast<long>(n)));
   cycle(l + 1, w.coarse_b, w.coarse_x);
   detail::add_product_two_columns(level.P, w.coarse_x, x, threaded);
   detail::for_columns(

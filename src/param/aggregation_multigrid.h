@@ -12,7 +12,7 @@
 //    an aggregation step stops shrinking the system), which are solved by sparse LU (in double).
 // Cycle: one forward Gauss-Seidel sweep, the coarse correction, one backward sweep: a fixed
 // linear operator, as Krylov methods need. Each pass over a matrix serves both columns (on large
-// levels, each column on its own thread).
+// levels, with a second thread: the sweeps one column each, the products half the rows each).
 //
 // The fine level's values can be replaced (set_fine_values: the stretch reweighting keeps the
 // pattern and changes the values a little): the hierarchy built from the first values still
@@ -35,9 +35,9 @@ namespace hcut {
 struct AggregationMultigridOptions {
   double strength_threshold = 0.08;  // theta
   int coarsest_size = 800;
-  // Levels with at least this many rows run each pass's two columns on two threads (the same
-  // results: detail/two_column_kernels.h).
-  long threaded_rows = detail::kThreadedColumnRows;
+  // The second thread of the cycle's passes, on levels of at least threads.min_rows rows (the
+  // same results: detail/two_column_kernels.h); the worker must outlive the hierarchy's use.
+  detail::PassThreads threads;
 };
 
 template <class Scalar>
@@ -78,7 +78,7 @@ class BasicAggregationMultigrid {
   void solve_coarsest(const B& b, X& x) const;
 
   std::vector<Level> levels_;
-  long threaded_rows_ = 0;
+  detail::PassThreads threads_;
   mutable std::vector<Workspace> work_;  // per level, reused by every cycle
   Eigen::Index coarsest_rows_ = 0;
   Eigen::SparseMatrix<double> coarsest_;

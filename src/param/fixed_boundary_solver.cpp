@@ -8,12 +8,18 @@
 #endif
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <system_error>
+#include <thread>
 
 #include "mesh/errors.h"
 #include "param/aggregation_multigrid.h"
+#include "param/detail/pass_worker.h"
+#include "param/detail/two_column_kernels.h"
 #include "param/two_column_bicgstab.h"
 
 namespace hcut {
@@ -40,6 +46,8 @@ struct FixedBoundarySolver::Impl {
   TwoColumnBicgstabWorkspace bicgstab_vectors;  // Multigrid: kept from one solve to the next
   FixedBoundarySolverOptions options;           // backend resolved (never Auto)
   bool auto_backend = false;
+  std::unique_ptr<detail::PassWorker> worker;  // Multigrid with two threads
+  detail::PassThreads threads;                 // which passes use it
   std::vector<int> fixed_vertices;  // kept for the Auto fallback
   std::vector<Vec2> fixed_positions;
   std::unique_ptr<FixedBoundarySolver> fallback;  // Auto: the direct solver after multigrid failed
@@ -61,6 +69,17 @@ struct FixedBoundarySolver::Impl {
   // The matrix solve() writes: A_rows for Multigrid, A otherwise.
   double* values() { return options.backend == LinearBackend::Multigrid ? A_rows.valuePtr() : A.valuePtr(); }
 };
+
+namespace {
+
+int resolved_threads(int threads) {
+  if (threads > 0) return threads;
+  const char* env = std::getenv("HCUT_THREADS");
+  if (env && std::strcmp(env, "1") == 0) return 1;
+  return std::thread::hardware_concurrency() >= 2 ? 2 : 1;
+}
+
+}  // namespace
 
 bool umfpack_available() {
 #ifdef HCUT_HAVE_UMFPACK
@@ -127,7 +146,7 @@ std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(double t
       if (!multigrid_ready) {
         AggregationMultigridOptions mo;
         mo.coarsest_size = options.multigrid_coarsest_size;
-        mo.threaded_rows = options.multigrid_threaded_rows;
+        mo.threads = threads;
         single ? multigrid_single.setup(A_rows, mo) : multigrid.setup(A_rows, mo);
         multigrid_ready = true;
       } else if (new_values) {
@@ -136,7 +155,7 @@ std::optional<Eigen::MatrixX2d> FixedBoundarySolver::Impl::solve_system(double t
       Eigen::MatrixX2d x = warm_start();
       TwoColumnBicgstabOptions o;
       o.tolerance = tolerance;
-      o.threaded_rows = options.multigrid_threaded_rows;
+      o.threads = threads;
       o.max_iterations =
           auto_backend ? std::min(options.max_iterations, options.auto_multigrid_iterations) : options.max_iterations;
       const TwoColumnBicgstabResult r = two_column_bicgstab(
@@ -292,6 +311,14 @@ FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int
     renumber(std::move(row_vertex));
   }
   s.build_pattern();
+  if (s.options.backend == LinearBackend::Multigrid && resolved_threads(options.threads) >= 2 &&
+      n >= options.multigrid_threaded_rows) {
+    try {
+      s.worker = std::make_unique<detail::PassWorker>();
+      s.threads = {s.worker.get(), options.multigrid_threaded_rows};
+    } catch (const std::system_error&) {  // no thread to be had: one thread it is
+    }
+  }
   // The rows are scaled to a unit diagonal and off-diagonal sum <= 1 (an M-matrix), which LU
   // factors stably without pivoting: prefer the diagonal pivot, and keep the AMD fill.
   if (n == 0) return;
@@ -317,6 +344,8 @@ FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int
     case LinearBackend::Auto: break;       // resolved above
   }
 }
+
+detail::PassThreads FixedBoundarySolver::pass_threads() const { return impl_->threads; }
 
 int FixedBoundarySolver::last_iterations() const {
   return impl_->fallback ? impl_->fallback->last_iterations() : impl_->last_iterations;
@@ -352,30 +381,44 @@ std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w, doubl
   double* values = s.values();
   Eigen::MatrixX2d& rhs = s.rhs;
   rhs.setZero(n, 2);
-  for (int r = 0; r < n; ++r) {
-    const auto vh = mesh.vertex_handle(s.row_vertex[r]);
-    double sum = 0;
-    for (auto h : mesh.voh_range(vh)) {
-      sum += w[h.idx()];
-      if (const int k = s.value_of_halfedge[h.idx()]; k >= 0) values[k] = 0;  // accumulated below
-    }
-    if (!(sum > 0) || !std::isfinite(sum))
-      throw AlgorithmError("parameterization: vertex " + std::to_string(vh.idx()) +
-                           " has non-positive or non-finite weights");
-    const double inv = 1 / sum;
-    values[s.value_of_diagonal[r]] = 1.0;
-    for (auto h : mesh.voh_range(vh)) {
-      const double wij = w[h.idx()] * inv;
-      const int k = s.value_of_halfedge[h.idx()];
-      if (k >= 0) {
-        values[k] -= wij;  // two halfedges to the same vertex share the entry
-      } else {
-        const Vec2& p = s.position[mesh.to_vertex_handle(h).idx()];
-        rhs(r, 0) += wij * p[0];
-        rhs(r, 1) += wij * p[1];
+  // Row r writes only its own entries and right-hand side; a row with bad weights is remembered
+  // (the first of each half) and reported after the pass, the first one in row order.
+  int bad_row[2] = {n, n};
+  const auto assemble = [&](Eigen::Index begin, Eigen::Index end) {
+    int& bad = bad_row[begin == 0 ? 0 : 1];
+    for (int r = static_cast<int>(begin); r < static_cast<int>(end); ++r) {
+      const auto vh = mesh.vertex_handle(s.row_vertex[r]);
+      double sum = 0;
+      for (auto h : mesh.voh_range(vh)) {
+        sum += w[h.idx()];
+        if (const int k = s.value_of_halfedge[h.idx()]; k >= 0) values[k] = 0;  // accumulated below
+      }
+      if (!(sum > 0) || !std::isfinite(sum)) {
+        bad = r;
+        return;
+      }
+      const double inv = 1 / sum;
+      values[s.value_of_diagonal[r]] = 1.0;
+      for (auto h : mesh.voh_range(vh)) {
+        const double wij = w[h.idx()] * inv;
+        const int k = s.value_of_halfedge[h.idx()];
+        if (k >= 0) {
+          values[k] -= wij;  // two halfedges to the same vertex share the entry
+        } else {
+          const Vec2& p = s.position[mesh.to_vertex_handle(h).idx()];
+          rhs(r, 0) += wij * p[0];
+          rhs(r, 1) += wij * p[1];
+        }
       }
     }
-  }
+  };
+  if (s.options.backend == LinearBackend::Multigrid)
+    detail::for_row_halves(s.A_rows, assemble, s.threads);
+  else
+    assemble(0, n);
+  if (const int r = std::min(bad_row[0], bad_row[1]); r < n)
+    throw AlgorithmError("parameterization: vertex " + std::to_string(s.row_vertex[r]) +
+                         " has non-positive or non-finite weights");
   const std::optional<Eigen::MatrixX2d> solved = s.solve_system(tolerance);
   if (!solved) {
     FixedBoundarySolverOptions direct = s.options;

@@ -21,11 +21,11 @@
 // Vertices with no face are not part of the system; they are placed at the boundary's centroid.
 #pragma once
 
-#include <limits>
 #include <memory>
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "param/detail/pass_worker.h"
 
 namespace hcut {
 
@@ -58,10 +58,13 @@ struct FixedBoundarySolverOptions {
   // Multigrid: levels with more unknowns than this are coarsened further, the last one is solved
   // by LU (AggregationMultigridOptions::coarsest_size).
   int multigrid_coarsest_size = 800;
-  // Multigrid: systems (and hierarchy levels) with at least this many unknowns run each pass over
-  // a matrix with the u and v columns on two threads; the same map either way, bit for bit. Off by
-  // default: it only pays when a second core is idle (docs/performance.md).
-  long multigrid_threaded_rows = std::numeric_limits<long>::max();
+  // Multigrid: the threads of the solves (1 or 2). 0: two where the hardware has two or more,
+  // unless the environment variable HCUT_THREADS is 1. With two, the solver keeps one worker
+  // thread for its whole life (detail/pass_worker.h), and the system's assembly and every pass
+  // over a system or hierarchy level of at least multigrid_threaded_rows unknowns is split
+  // between the two threads; the same map either way, bit for bit.
+  int threads = 0;
+  long multigrid_threaded_rows = 20000;
 };
 
 // Whether this build has the UMFPACK backend.
@@ -104,6 +107,9 @@ class FixedBoundarySolver {
   LinearBackend backend() const;
   // Iterations of the last solve (the larger of the two columns'); 0 for the direct backends.
   int last_iterations() const;
+  // The solver's second thread and the passes it takes (no worker: one thread), for the other
+  // passes of the same map (the stretch reweighting's).
+  detail::PassThreads pass_threads() const;
 
  private:
   struct Impl;

@@ -42,33 +42,46 @@ TriangleStretch triangle_stretch(const Vec3& q1, const Vec3& q2, const Vec3& q3,
 namespace detail {
 
 void face_stretches(const Mesh& disk, const std::vector<Vec2>& uv, const char* caller,
-                    std::vector<TriangleStretch>& tri) {
+                    std::vector<TriangleStretch>& tri, const PassThreads& threads) {
   if (uv.size() != disk.n_vertices())
     throw std::invalid_argument(std::string(caller) + ": " + std::to_string(uv.size()) + " UVs for " +
                                 std::to_string(disk.n_vertices()) + " vertices");
-  tri.resize(disk.n_faces());
-  for (auto f : disk.faces()) {
-    int k = 0;
-    Vec3 q[3];
-    Vec2 p[3];
-    for (auto v : disk.fv_range(f)) {
-      if (k == 3) {
-        k = 4;
-        break;
-      }
-      q[k] = disk.point(v);
-      p[k] = uv[v.idx()];
-      ++k;
-    }
-    if (k != 3)
-      throw std::invalid_argument(std::string(caller) + ": face " + std::to_string(f.idx()) + " is not a triangle");
-    tri[f.idx()] = triangle_stretch(q[0], q[1], q[2], p[0], p[1], p[2]);
-  }
+  const long nf = static_cast<long>(disk.n_faces());
+  tri.resize(nf);
+  long not_triangle[2] = {nf, nf};  // the first non-triangle face of each half
+  for_halves(
+      nf,
+      [&](long begin, long end) {
+        for (long i = begin; i < end; ++i) {
+          const auto f = disk.face_handle(static_cast<int>(i));
+          int k = 0;
+          Vec3 q[3];
+          Vec2 p[3];
+          for (auto v : disk.fv_range(f)) {
+            if (k == 3) {
+              k = 4;
+              break;
+            }
+            q[k] = disk.point(v);
+            p[k] = uv[v.idx()];
+            ++k;
+          }
+          if (k != 3) {
+            not_triangle[begin == 0 ? 0 : 1] = i;
+            return;
+          }
+          tri[i] = triangle_stretch(q[0], q[1], q[2], p[0], p[1], p[2]);
+        }
+      },
+      threads);
+  if (const long f = std::min(not_triangle[0], not_triangle[1]); f < nf)
+    throw std::invalid_argument(std::string(caller) + ": face " + std::to_string(f) + " is not a triangle");
 }
 
-std::vector<TriangleStretch> face_stretches(const Mesh& disk, const std::vector<Vec2>& uv, const char* caller) {
+std::vector<TriangleStretch> face_stretches(const Mesh& disk, const std::vector<Vec2>& uv, const char* caller,
+                                            const PassThreads& threads) {
   std::vector<TriangleStretch> tri;
-  face_stretches(disk, uv, caller, tri);
+  face_stretches(disk, uv, caller, tri, threads);
   return tri;
 }
 

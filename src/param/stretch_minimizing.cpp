@@ -56,28 +56,40 @@ std::vector<double> vertex_stretch(const Mesh& disk, const std::vector<Vec2>& uv
 
 namespace detail {
 
-void reweight_by_stretch(const Mesh& disk, const std::vector<double>& sigma, double eta, std::vector<double>& w) {
-  std::vector<double> divisor(sigma.size());  // sigma(v_j)^eta, once per vertex
-  for (std::size_t v = 0; v < sigma.size(); ++v) divisor[v] = std::pow(sigma[v], eta);
-  for (auto v : disk.vertices()) {
-    double sum = 0;
-    for (auto h : disk.voh_range(v)) sum += w[h.idx()] / divisor[disk.to_vertex_handle(h).idx()];
-    if (!(sum > 0) || !std::isfinite(sum)) continue;
-    for (auto h : disk.voh_range(v)) {
-      double& wij = w[h.idx()];
-      wij = wij / divisor[disk.to_vertex_handle(h).idx()] / sum;
-    }
-  }
+void reweight_by_stretch(const Mesh& disk, const std::vector<double>& sigma, double eta, std::vector<double>& w,
+                         const PassThreads& threads) {
+  const long nv = static_cast<long>(sigma.size());
+  std::vector<double> divisor(nv);  // sigma(v_j)^eta, once per vertex
+  for_halves(
+      nv, [&](long begin, long end) { for (long v = begin; v < end; ++v) divisor[v] = std::pow(sigma[v], eta); },
+      threads);
+  // Vertex v rewrites only the weights of its own outgoing halfedges.
+  for_halves(
+      static_cast<long>(disk.n_vertices()),
+      [&](long begin, long end) {
+        for (long i = begin; i < end; ++i) {
+          const auto v = disk.vertex_handle(static_cast<int>(i));
+          double sum = 0;
+          for (auto h : disk.voh_range(v)) sum += w[h.idx()] / divisor[disk.to_vertex_handle(h).idx()];
+          if (!(sum > 0) || !std::isfinite(sum)) continue;
+          for (auto h : disk.voh_range(v)) {
+            double& wij = w[h.idx()];
+            wij = wij / divisor[disk.to_vertex_handle(h).idx()] / sum;
+          }
+        }
+      },
+      threads);
 }
 
 void run_stretch_reweighting(const Mesh& disk, FixedBoundarySolver& solver, std::vector<double>& w, double eta,
                              int max_iterations, const Progress& progress, ParamResult& best,
                              std::vector<TriangleStretch> faces, double screening_tolerance) {
   const bool screen = screening_tolerance > 0 && solver.iterative();
+  const PassThreads threads = solver.pass_threads();
   if (max_iterations <= 0) return;
   // faces: of the kept map; latest: of the last solve's (their buffers swap when it is kept). The
   // per-face values of best.stretch are filled in once, for the map finally kept.
-  if (faces.empty()) faces = face_stretches(disk, best.uv, "stretch minimizing");
+  if (faces.empty()) faces = face_stretches(disk, best.uv, "stretch minimizing", threads);
   std::vector<TriangleStretch> latest;
   std::vector<Vec2> uv;
   bool improved = false;
@@ -85,7 +97,7 @@ void run_stretch_reweighting(const Mesh& disk, FixedBoundarySolver& solver, std:
   for (int it = 1; it <= max_iterations; ++it) {
     progress.poll();
     progress.report("param", static_cast<double>(it) / (max_iterations + 1));
-    reweight_by_stretch(disk, vertex_stretch_of(disk, faces), eta, w);
+    reweight_by_stretch(disk, vertex_stretch_of(disk, faces), eta, w, threads);
     best.iterations = it;
     double screened_l2 = NAN;
     if (screen) {
@@ -93,7 +105,7 @@ void run_stretch_reweighting(const Mesh& disk, FixedBoundarySolver& solver, std:
       // on to the full tolerance from there and decided on that map.
       uv = solver.solve(w, screening_tolerance);
       best.solver_iterations += solver.last_iterations();
-      face_stretches(disk, uv, "stretch minimizing", latest);
+      face_stretches(disk, uv, "stretch minimizing", latest, threads);
       const StretchMetrics screened = stretch_metrics(latest, false);
       if (screened.flipped == 0 && screened_rise_is_clear(screened.l2, best.stretch.l2, screening_error)) {
         best.l2_history.push_back(screened.l2);
@@ -105,7 +117,7 @@ void run_stretch_reweighting(const Mesh& disk, FixedBoundarySolver& solver, std:
       uv = solver.solve(w);
     }
     best.solver_iterations += solver.last_iterations();
-    face_stretches(disk, uv, "stretch minimizing", latest);
+    face_stretches(disk, uv, "stretch minimizing", latest, threads);
     StretchMetrics m = stretch_metrics(latest, false);
     if (std::isfinite(screened_l2) && m.flipped == 0 && std::isfinite(m.l2) && m.l2 > 0)
       screening_error = std::max(screening_error, std::abs(screened_l2 - m.l2) / m.l2);
@@ -148,7 +160,8 @@ ParamResult parameterize_stretch_minimizing(const Mesh& disk, const std::vector<
   best.bulged_chords = map.bulged_chords;
   best.uv = solver.solve(w);
   best.solver_iterations = solver.last_iterations();
-  std::vector<TriangleStretch> faces = detail::face_stretches(disk, best.uv, "stretch minimizing");
+  std::vector<TriangleStretch> faces =
+      detail::face_stretches(disk, best.uv, "stretch minimizing", solver.pass_threads());
   best.stretch = detail::stretch_metrics(faces);
   best.l2_history.push_back(best.stretch.l2);
 

@@ -43,10 +43,10 @@ TwoColumnBicgstabResult two_column_bicgstab(
   };
   for (int it = 0; it < options.max_iterations; ++it) {
     if (done[0] && done[1]) return finish(it);
-    for (int c = 0; c < 2; ++c) {
+    const auto update_direction = [&](int c) {
       if (done[c]) {
         p.col(c).setZero();
-        continue;
+        return;
       }
       double rho_new = shadow.col(c).dot(r.col(c));
       if (restart[c] || std::abs(rho_new) < eps * eps * shadow.col(c).squaredNorm()) {
@@ -59,13 +59,14 @@ TwoColumnBicgstabResult two_column_bicgstab(
       const double beta = (rho_new / rho[c]) * (alpha[c] / omega[c]);
       rho[c] = rho_new;
       p.col(c) = r.col(c) + beta * (p.col(c) - omega[c] * v.col(c));
-    }
+    };
+    detail::for_each_column(n, update_direction, options.threads);
     precondition(p, y);
-    detail::multiply_two_columns(A, y, v, options.threaded_rows);
-    for (int c = 0; c < 2; ++c) {
+    detail::multiply_two_columns(A, y, v, options.threads);
+    const auto half_step = [&](int c) {
       if (done[c]) {
         s.col(c).setZero();
-        continue;
+        return;
       }
       const double d = shadow.col(c).dot(v.col(c));
       alpha[c] = d != 0 ? rho[c] / d : 0;
@@ -77,7 +78,8 @@ TwoColumnBicgstabResult two_column_bicgstab(
         done[c] = true;
         s.col(c).setZero();
       }
-    }
+    };
+    detail::for_each_column(n, half_step, options.threads);
     if (done[0] && done[1]) {
       r = b - A * x;
       bool all = true;
@@ -89,9 +91,9 @@ TwoColumnBicgstabResult two_column_bicgstab(
       continue;
     }
     precondition(s, z);
-    detail::multiply_two_columns(A, z, t, options.threaded_rows);
-    for (int c = 0; c < 2; ++c) {
-      if (done[c]) continue;
+    detail::multiply_two_columns(A, z, t, options.threads);
+    const auto full_step = [&](int c) {
+      if (done[c]) return;
       const double tt = t.col(c).squaredNorm();
       omega[c] = tt > 0 ? t.col(c).dot(s.col(c)) / tt : 0;
       x.col(c) += omega[c] * z.col(c);
@@ -99,7 +101,8 @@ TwoColumnBicgstabResult two_column_bicgstab(
       residual[c] = r.col(c).norm();
       done[c] = residual[c] <= bound[c];
       if (omega[c] == 0 && !done[c]) omega[c] = 1, restart[c] = true;  // stagnation
-    }
+    };
+    detail::for_each_column(n, full_step, options.threads);
     if (done[0] && done[1]) {
       // The recursive residuals drift from the true ones: a column is done when its true one is.
       r = b - A * x;

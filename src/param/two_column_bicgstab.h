@@ -17,9 +17,9 @@ namespace hcut {
 struct TwoColumnBicgstabOptions {
   double tolerance = 1e-14;  // stop a column when |b - A x| <= tolerance |b|
   int max_iterations = 2000;
-  // From this many rows the matrix products run their two columns on two threads (the same
-  // results: detail/two_column_kernels.h).
-  long threaded_rows = detail::kThreadedColumnRows;
+  // The second thread of the passes over the vectors and the matrix (the same results:
+  // detail/two_column_kernels.h); the preconditioner has its own.
+  detail::PassThreads threads;
 };
 
 struct TwoColumnBicgstabResult {

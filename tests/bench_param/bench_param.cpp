@@ -4,7 +4,7 @@
 // ~100K-face disks, for both boundaries; the ratio of the whole stretch-minimizing solve to one
 // mean-value solve (its floor); and where the time goes. --disk: the default square map on a disk
 // that `bench_scale --save-disk PREFIX` wrote, with its steps timed one by one (THREADED_ROWS:
-// FixedBoundarySolverOptions::multigrid_threaded_rows, default off).
+// FixedBoundarySolverOptions::multigrid_threaded_rows; HCUT_THREADS=1 in the environment: one thread).
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <algorithm>
 #include <chrono>

@@ -167,20 +167,24 @@ TEST(TwoColumnKernels, SameAsEigensProducts) {
 
 // Each column on its own thread gives the one-pass results bit for bit: the products, a V-cycle
 // (sweeps, restriction, prolongation) and the preconditioned BiCGSTAB.
-TEST(TwoColumnKernels, ThreadedColumnsGiveTheSameBits) {
+TEST(TwoColumnKernels, TheWorkerThreadGivesTheSameBits) {
   const RowMatrix A = grid_system(30, 12);
   const Eigen::MatrixX2d x = Eigen::MatrixX2d::Random(A.cols(), 2);
+  detail::PassWorker worker;
+  const detail::PassThreads every_pass{&worker, 0};
   Eigen::MatrixX2d y1, y2;
   detail::multiply_two_columns(A, x, y1);
-  detail::multiply_two_columns(A, x, y2, 0);
+  detail::multiply_two_columns(A, x, y2, every_pass);
   EXPECT_EQ(y1, y2);
   detail::add_product_two_columns(A, x, y1);
-  detail::add_product_two_columns(A, x, y2, 0);
+  detail::add_product_two_columns(A, x, y2, every_pass);
   EXPECT_EQ(y1, y2);
+  // The halves cover every row once: a product with the worker differs from zero everywhere A x does.
+  ASSERT_GT((y1.array() != 0).count(), A.rows());
 
   AggregationMultigridOptions one, two;
   one.coarsest_size = two.coarsest_size = 50;
-  two.threaded_rows = 0;
+  two.threads = every_pass;
   AggregationMultigrid a, b;
   a.setup(A, one);
   b.setup(A, two);
@@ -192,7 +196,7 @@ TEST(TwoColumnKernels, ThreadedColumnsGiveTheSameBits) {
 
   Eigen::MatrixX2d xa = Eigen::MatrixX2d::Zero(A.rows(), 2), xb = xa;
   TwoColumnBicgstabOptions threaded;
-  threaded.threaded_rows = 0;
+  threaded.threads = every_pass;
   const TwoColumnBicgstabResult ra =
       two_column_bicgstab(A, x, xa, [&](const Eigen::MatrixX2d& v, Eigen::MatrixX2d& z) { a.apply(v, z); }, {});
   const TwoColumnBicgstabResult rb = two_column_bicgstab(
@@ -229,7 +233,7 @@ TYPED_TEST(Multigrid, PreconditionedBicgstabSolvesBothColumnsToTheTolerance) {
   const Eigen::MatrixX2d exact = direct_solve(A, b);
   Eigen::MatrixX2d x = Eigen::MatrixX2d::Zero(A.rows(), 2);
   const TwoColumnBicgstabResult r = two_column_bicgstab(
-      A, b, x, [&](const Eigen::MatrixX2d& v, Eigen::MatrixX2d& z) { mg.apply(v, z); }, {1e-13, 200});
+      A, b, x, [&](const Eigen::MatrixX2d& v, Eigen::MatrixX2d& z) { mg.apply(v, z); }, {1e-13, 200, {}});
   ASSERT_TRUE(r.converged);
   EXPECT_GT(r.iterations, 0);
   EXPECT_LT(r.iterations, 40);
@@ -255,7 +259,7 @@ TEST(TwoColumnBicgstab, ReportsNonConvergence) {
   const Eigen::MatrixX2d b = Eigen::MatrixX2d::Random(A.rows(), 2);
   Eigen::MatrixX2d x = Eigen::MatrixX2d::Zero(A.rows(), 2);
   const auto identity = [](const Eigen::MatrixX2d& v, Eigen::MatrixX2d& z) { z = v; };
-  const TwoColumnBicgstabResult r = two_column_bicgstab(A, b, x, identity, {1e-14, 3});
+  const TwoColumnBicgstabResult r = two_column_bicgstab(A, b, x, identity, {1e-14, 3, {}});
   EXPECT_FALSE(r.converged);
   EXPECT_EQ(r.iterations, 3);
   EXPECT_GT(r.relative_residual, 1e-14);

@@ -174,20 +174,35 @@ TEST(StretchMinimizing, KeptStretchIsTheStretchOfTheKeptMap) {
   EXPECT_EQ(r.l2_history[r.best_iteration], m.l2);
 }
 
-// The multigrid backend with both columns of each pass on two threads gives the one-thread map bit
-// for bit (each column's sums are formed in the same order).
+// The multigrid backend on two threads (the worker on every level and pass) gives the one-thread
+// map bit for bit.
 TEST(StretchMinimizing, ThreadedMultigridGivesTheSameBits) {
   const TestDisk d = test::make_bumpy_grid(40);
   ParamOptions o;
   o.solver.backend = LinearBackend::Multigrid;
   o.solver.multigrid_coarsest_size = 40;
+  o.solver.threads = 1;
   const ParamResult one = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o);
+  o.solver.threads = 2;
   o.solver.multigrid_threaded_rows = 1;  // every level, every pass
   const ParamResult two = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o);
   ASSERT_GE(one.iterations, 1);
   ASSERT_EQ(one.uv.size(), two.uv.size());
   for (size_t i = 0; i < one.uv.size(); ++i) ASSERT_EQ(one.uv[i], two.uv[i]) << i;
   EXPECT_EQ(one.l2_history, two.l2_history);
+}
+
+// threads = 2 gives the solver a worker (so the test above compares two threads with one), 1 none.
+TEST(StretchMinimizing, TwoThreadsMeanAWorker) {
+  const TestDisk d = test::make_bumpy_grid(20);
+  const BoundaryMap map = map_boundary(d.mesh, d.boundary_loop, d.input_vertex, {});
+  FixedBoundarySolverOptions o;
+  o.backend = LinearBackend::Multigrid;
+  o.multigrid_threaded_rows = 1;
+  o.threads = 1;
+  EXPECT_EQ(FixedBoundarySolver(d.mesh, map.loop, map.position, o).pass_threads().worker, nullptr);
+  o.threads = 2;
+  EXPECT_NE(FixedBoundarySolver(d.mesh, map.loop, map.position, o).pass_threads().worker, nullptr);
 }
 
 TEST(StretchMinimizing, CancelTokenStopsIt) {

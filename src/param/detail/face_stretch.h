@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "param/detail/pass_worker.h"
 #include "param/param_result.h"
 #include "param/stretch.h"
 
@@ -13,10 +14,11 @@ namespace hcut::detail {
 
 // triangle_stretch() of every face, by face index, into `faces` (its storage reused). Throws
 // std::invalid_argument (naming `caller`) when uv.size() != disk.n_vertices() or a face is not a
-// triangle.
+// triangle. `threads`: halves of the faces on two threads (the same values).
 void face_stretches(const Mesh& disk, const std::vector<Vec2>& uv, const char* caller,
-                    std::vector<TriangleStretch>& faces);
-std::vector<TriangleStretch> face_stretches(const Mesh& disk, const std::vector<Vec2>& uv, const char* caller);
+                    std::vector<TriangleStretch>& faces, const PassThreads& threads = {});
+std::vector<TriangleStretch> face_stretches(const Mesh& disk, const std::vector<Vec2>& uv, const char* caller,
+                                            const PassThreads& threads = {});
 
 // compute_stretch()'s metrics from the faces' stretch; without per_face, face_l2 and face_linf stay
 // empty (the other values are the same).

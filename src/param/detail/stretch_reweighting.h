@@ -6,6 +6,7 @@
 
 #include "mesh/mesh.h"
 #include "mesh/progress.h"
+#include "param/detail/pass_worker.h"
 #include "param/fixed_boundary_solver.h"
 #include "param/param_result.h"
 #include "param/stretch.h"
@@ -29,8 +30,10 @@ inline bool screened_rise_is_clear(double screened_l2, double best_l2, double sc
 }
 
 // w_ij <- w_ij / sigma(v_j)^eta, each row rescaled to sum 1; a row whose reweighted sum is not
-// finite and positive keeps its weights (a zero row would make the system singular).
-void reweight_by_stretch(const Mesh& disk, const std::vector<double>& sigma, double eta, std::vector<double>& w);
+// finite and positive keeps its weights (a zero row would make the system singular). `threads`:
+// halves of the vertices on two threads (the same weights).
+void reweight_by_stretch(const Mesh& disk, const std::vector<double>& sigma, double eta, std::vector<double>& w,
+                         const PassThreads& threads = {});
 
 // From `best` (the map of `solver` with weights w, its stretch and l2_history filled in): reweight,
 // re-solve, and keep the map while the normalized L2 falls, at most max_iterations solves; sets
