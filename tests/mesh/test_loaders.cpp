@@ -98,6 +98,16 @@ TEST(Loaders, OffCommentsColoursNormalsAndCountsOnHeaderLine) {
                                       "3 0 2 1\r\n3 0 3 2\r\n3 0 1 4\r\n3 1 2 4\r\n3 2 3 4\r\n3 3 0 4\r\n")));
 }
 
+// Numbers that std::from_chars does not take whole are read as strtod / strtoll read them: a
+// leading '+', hexadecimal, an underflow to zero.
+TEST(Loaders, OffNumbersInEveryFormStrtodTakes) {
+  TempDir dir;
+  const std::string off =
+      "OFF\n+5 +6 0\n1e-400 -0 0x0p0\n0x1p0 +0 .0\n+1. 1e0 0\n0 0x1 -0e5\n5e-1 +0.5 0X1P0\n"
+      "+3 0 2 1\n3 +0 3 2\n3 0 1 +4\n3 1 2 4\n3 2 3 4\n3 3 0 4\n";
+  expect_pyramid(load_mesh(write_file(dir.file("forms.off"), off)));
+}
+
 TEST(Loaders, ObjPolygonsAndIndexForms) {
   TempDir dir;
   // The base quad as one polygon, written with v/vt/vn and v//vn forms and a relative index.
