@@ -6,6 +6,8 @@ namespace {
 // Spins this many times before sleeping: a pass's two parts end close together, and the worker's
 // next pass follows within microseconds; a futex sleep and wake would cost more than the wait.
 constexpr int kSpins = 1000;
+// How long the calling thread waits for a spinning worker to take a pass before running it alone.
+constexpr int kClaimSpins = 200;
 
 inline void pause() {
 #if defined(__x86_64__) || defined(__i386__)
@@ -24,7 +26,7 @@ void wait_change(const std::atomic<std::uint64_t>& value, std::uint64_t old) {
 
 }  // namespace
 
-PassWorker::PassWorker() : thread_([this] { loop(); }) {}
+PassWorker::PassWorker(bool always_split) : always_split_(always_split), thread_([this] { loop(); }) {}
 
 PassWorker::~PassWorker() {
   stop_.store(true, std::memory_order_relaxed);
@@ -32,28 +34,43 @@ PassWorker::~PassWorker() {
   thread_.join();
 }
 
-void PassWorker::post() {
-  posted_.fetch_add(1, std::memory_order_release);
+std::uint64_t PassWorker::post() {
+  const std::uint64_t pass = posted_.fetch_add(1, std::memory_order_release) + 1;
   posted_.notify_one();
+  return pass;
 }
 
-void PassWorker::wait_done() {
-  const std::uint64_t target = posted_.load(std::memory_order_relaxed);
+bool PassWorker::taken_soon(std::uint64_t pass) const {
+  for (int i = 0; i < kClaimSpins; ++i) {
+    if (claimed_.load(std::memory_order_acquire) == pass) return true;
+    pause();
+  }
+  return false;
+}
+
+// Every pass is taken by one thread before the next is posted, so claimed_ is pass - 1 until then.
+bool PassWorker::claim(std::uint64_t pass) {
+  std::uint64_t previous = pass - 1;
+  return claimed_.compare_exchange_strong(previous, pass, std::memory_order_acq_rel);
+}
+
+void PassWorker::wait_done(std::uint64_t pass) {
   std::uint64_t seen = finished_.load(std::memory_order_acquire);
-  while (seen != target) {
+  while (seen != pass) {
     wait_change(finished_, seen);
     seen = finished_.load(std::memory_order_acquire);
   }
 }
 
 void PassWorker::loop() {
-  std::uint64_t done = 0;
+  std::uint64_t seen = 0;
   while (true) {
-    wait_change(posted_, done);
-    done = posted_.load(std::memory_order_acquire);
+    wait_change(posted_, seen);
+    seen = posted_.load(std::memory_order_acquire);
     if (stop_.load(std::memory_order_relaxed)) return;
+    if (!claim(seen)) continue;  // the calling thread ran it
     call_(task_, 1);
-    finished_.store(done, std::memory_order_release);
+    finished_.store(seen, std::memory_order_release);
     finished_.notify_one();
   }
 }

@@ -170,7 +170,7 @@ TEST(TwoColumnKernels, SameAsEigensProducts) {
 TEST(TwoColumnKernels, TheWorkerThreadGivesTheSameBits) {
   const RowMatrix A = grid_system(30, 12);
   const Eigen::MatrixX2d x = Eigen::MatrixX2d::Random(A.cols(), 2);
-  detail::PassWorker worker;
+  detail::PassWorker worker(true);  // every pass split between the two threads
   const detail::PassThreads every_pass{&worker, 0};
   Eigen::MatrixX2d y1, y2;
   detail::multiply_two_columns(A, x, y1);

@@ -1,8 +1,10 @@
 // A second thread for the passes of one parameterization, kept for its whole life and woken for
 // each pass (no thread is created per pass). A pass is split in two parts that touch disjoint data:
 // part 0 runs on the calling thread, part 1 on the worker, and run() returns when both are done.
-// Each part is computed exactly as it would be alone, so a split pass gives the same bits as the
-// whole pass on one thread.
+// When the worker does not take the pass within a few microseconds (asleep, or no free core to
+// run on), the calling thread runs the whole pass itself, unsplit, instead of waiting. The parts
+// and the whole pass compute every value the same way, so the result is the same bits whichever
+// thread runs what.
 #pragma once
 
 #include <atomic>
@@ -14,31 +16,41 @@ namespace hcut::detail {
 
 class PassWorker {
  public:
-  // Starts the thread (std::system_error when none can be had).
-  PassWorker();
+  // Starts the thread (std::system_error when none can be had). always_split: every pass waits
+  // for the worker to run part 1, never runs whole on the calling thread (for tests).
+  explicit PassWorker(bool always_split = false);
   ~PassWorker();
   PassWorker(const PassWorker&) = delete;
   PassWorker& operator=(const PassWorker&) = delete;
 
-  // part(0) here and part(1) on the worker; `part` must not throw. One run() at a time.
-  template <class Part>
-  void run(const Part& part) {
+  // part(0) here and part(1) on the worker, or whole() here when the worker does not take the
+  // pass in time; none may throw. One run() at a time.
+  template <class Part, class Whole>
+  void run(const Part& part, const Whole& whole) {
     call_ = [](const void* p, int which) { (*static_cast<const Part*>(p))(which); };
     task_ = &part;
-    post();
+    const std::uint64_t pass = post();
+    if (!always_split_ && !taken_soon(pass) && claim(pass)) {
+      whole();
+      return;
+    }
     part(0);
-    wait_done();
+    wait_done(pass);
   }
 
  private:
-  void post();
-  void wait_done();
+  std::uint64_t post();                      // the new pass's number
+  bool taken_soon(std::uint64_t pass) const;  // whether the worker takes `pass` within a short spin
+  bool claim(std::uint64_t pass);            // true for the one thread that takes part 1 of `pass`
+  void wait_done(std::uint64_t pass);  // until the worker has run part 1 of `pass`
   void loop();
 
   void (*call_)(const void*, int) = nullptr;
   const void* task_ = nullptr;
-  std::atomic<std::uint64_t> posted_{0}, finished_{0};
+  // Passes posted, the last pass whose part 1 was taken, the last one the worker finished.
+  std::atomic<std::uint64_t> posted_{0}, claimed_{0}, finished_{0};
   std::atomic<bool> stop_{false};
+  bool always_split_;
   std::thread thread_;
 };
 
@@ -59,7 +71,8 @@ void for_halves(long n, const RangePass& range_pass, const PassThreads& threads)
     range_pass(0L, n);
     return;
   }
-  threads.worker->run([&](int part) { part == 0 ? range_pass(0L, n / 2) : range_pass(n / 2, n); });
+  threads.worker->run([&](int part) { part == 0 ? range_pass(0L, n / 2) : range_pass(n / 2, n); },
+                      [&] { range_pass(0L, n); });
 }
 
 }  // namespace hcut::detail

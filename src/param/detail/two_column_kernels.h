@@ -31,12 +31,14 @@ void for_columns(Eigen::Index rows, const Pass& pass, const PassThreads& threads
     pass(ColumnIndex<0>{}, ColumnIndex<2>{});
     return;
   }
-  threads.worker->run([&pass](int part) {
-    if (part == 0)
-      pass(ColumnIndex<0>{}, ColumnIndex<1>{});
-    else
-      pass(ColumnIndex<1>{}, ColumnIndex<1>{});
-  });
+  threads.worker->run(
+      [&pass](int part) {
+        if (part == 0)
+          pass(ColumnIndex<0>{}, ColumnIndex<1>{});
+        else
+          pass(ColumnIndex<1>{}, ColumnIndex<1>{});
+      },
+      [&pass] { pass(ColumnIndex<0>{}, ColumnIndex<2>{}); });
 }
 
 // column(c) for c = 0 and 1, on two threads when `threads` splits `rows` (the same rule as
@@ -48,7 +50,10 @@ void for_each_column(Eigen::Index rows, const Column& column, const PassThreads&
     column(1);
     return;
   }
-  threads.worker->run(column);
+  threads.worker->run(column, [&column] {
+    column(0);
+    column(1);
+  });
 }
 
 // rows_pass(begin, end) over rows [0, n) of A: at once, or, when `threads` splits n, in two parts
@@ -63,7 +68,8 @@ void for_row_halves(const Matrix& A, const RowsPass& rows_pass, const PassThread
   const auto* outer = A.outerIndexPtr();
   const auto half = outer[n] / 2;
   const Eigen::Index mid = std::upper_bound(outer, outer + n, half) - outer;
-  threads.worker->run([&](int part) { part == 0 ? rows_pass(Eigen::Index(0), mid) : rows_pass(mid, n); });
+  threads.worker->run([&](int part) { part == 0 ? rows_pass(Eigen::Index(0), mid) : rows_pass(mid, n); },
+                      [&] { rows_pass(Eigen::Index(0), n); });
 }
 
 // y = A x (Add false) or y += A x (Add true) on columns [First, First + Count), rows [begin, end).
