@@ -3,11 +3,11 @@
 namespace hcut::detail {
 namespace {
 
-// Spins this many times before sleeping: a pass's two parts end close together, and the worker's
-// next pass follows within microseconds; a futex sleep and wake would cost more than the wait.
-constexpr int kSpins = 1000;
-// How long the calling thread waits for a spinning worker to take a pass before running it alone.
-constexpr int kClaimSpins = 200;
+// Spins this many times before sleeping: long enough to stay awake through the serial work between
+// one solve's passes (a futex wake takes longer than the caller waits, so a sleeping worker would
+// never take a pass), short enough that an idle worker sleeps within milliseconds.
+constexpr int kSpins = 200000;
+constexpr int kClaimSpins = 4000;
 
 inline void pause() {
 #if defined(__x86_64__) || defined(__i386__)
