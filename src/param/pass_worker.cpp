@@ -7,6 +7,7 @@ namespace {
 // one solve's passes (a futex wake takes longer than the caller waits, so a sleeping worker would
 // never take a pass), short enough that an idle worker sleeps within milliseconds.
 constexpr int kSpins = 200000;
+// How long the calling thread waits for a spinning worker to take a pass before running it alone.
 constexpr int kClaimSpins = 4000;
 
 inline void pause() {
