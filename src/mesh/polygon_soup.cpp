@@ -51,6 +51,13 @@ void check_points(int nv, const PointAt& point, const std::function<void(const s
   }
 }
 
+// Frees a vector's memory now: the validation's arrays go before the mesh is built, so that they and
+// the halfedge builder's arrays are not all held at once.
+template <typename T>
+void release(std::vector<T>& v) {
+  std::vector<T>().swap(v);
+}
+
 // Every triangle's three edge uses, ordered by (key, tri). A counting sort by the lower vertex
 // (triangles in order, so each bucket is in triangle order already), then each bucket by the
 // higher vertex, stably: the order of a comparison sort by (key, tri), since no two uses share both.
@@ -198,7 +205,7 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
                          const std::string& name, LoadReport& rep, int keep_component_of) {
   auto fail = [&](const std::string& what) { throw InputError(name + ": " + what); };
   // Edges: at most two faces each.
-  const std::vector<EdgeUse> uses = sorted_edge_uses(nv, nt, tri);
+  std::vector<EdgeUse> uses = sorted_edge_uses(nv, nt, tri);
   auto edge_name = [](uint64_t key) { return std::to_string(key >> 32) + "-" + std::to_string(key & 0xffffffffu); };
   // Duplicate faces (the same vertex set twice) share all three edges, so they are found on the
   // sorted edge uses: two uses of one edge whose triangles have the same third vertex. Checked over
@@ -287,6 +294,7 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
       adjacent[next[y->tri]++] = {x->tri, same};
     }
   }
+  release(interior);
   const auto neighbours = [&](int t) {
     return std::span<const std::pair<int, bool>>(adjacent.data() + adjacent_start[t],
                                                  adjacent.data() + adjacent_start[t + 1]);
@@ -397,6 +405,8 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
     }
     i = j;
   }
+  release(uses);
+  release(flip);
   const auto build = [&](Mesh& mesh, const std::vector<std::array<int, 3>>& triangles,
                          const std::vector<int>& corner_edges, const std::vector<int>& input_triangle) {
     const detail::HalfedgeBuildResult r = detail::build_halfedges(mesh, triangles, corner_edges, n_edge_ids);
@@ -448,6 +458,9 @@ Mesh build_triangle_mesh(int nv, int nt, const PointAt& point, const TriangleCor
     build(mesh, triangles, corner_edges, input_triangle);
     return mesh;
   }
+  release(adjacent);
+  release(adjacent_start);
+  release(queue);
   mesh.reserve(nv, static_cast<size_t>(nt) * 3 / 2 + 3, nt);
   for (int i = 0; i < nv; ++i) mesh.add_vertex(point(i));
   build(mesh, built, edge_of_corner, {});
