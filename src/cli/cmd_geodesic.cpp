@@ -69,6 +69,7 @@ int run_geodesic(int argc, char** argv) {
   if (args.has("--field") && field_out == out) throw UsageError("--field and --out must be different files");
   ExactGeodesicOptions options;
   options.keep_field = args.has("--field");  // otherwise only the vertex distances are written
+  options.edge_summaries = false;            // and --json's window count: no summary reads them
   options.memory_budget = memory_budget_arg(args);
   if (args.has("--approximate")) {
     options.merge_tolerance = args.get_double("--approximate", 0);

@@ -92,10 +92,15 @@ void Propagator::try_finalize(int e, double threshold) {
         edge_state_[e] = kEdgeOpen;
         return;
       }
-  final_windows_.clear();
-  edges_.edge_windows(e, final_ids_.data(), final_ids_.size(), final_windows_);
-  Window* w = final_windows_.data();
-  const std::size_t n = final_windows_.size();
+  // Without radial windows the field holds the pool windows as they are: their count is all that
+  // is needed when no summary is written.
+  std::size_t n = final_ids_.size();
+  if (write_summaries_ || !no_radial) {
+    final_windows_.clear();
+    edges_.edge_windows(e, final_ids_.data(), final_ids_.size(), final_windows_);
+    n = final_windows_.size();
+  }
+  const Window* w = final_windows_.data();
   // Every distance of a pool window (or of a piece of one) is at most edge_bound_[e], which is
   // below the threshold (distances are convex along the edge, and so are their rounded values:
   // every operation of distance_at is monotone); only the radial windows can reach farther.
@@ -115,7 +120,6 @@ void Propagator::try_finalize(int e, double threshold) {
         most = std::max(most, std::max(w[k].distance_at(w[k].b0), w[k].distance_at(w[k].b1)));
     }
   }
-  close_gaps(w, n, L);        // as append() does
   if (!(most < threshold)) {  // the radial windows reach farther than the pool's bound
     schedule(e, most);
     return;
@@ -126,7 +130,8 @@ void Propagator::try_finalize(int e, double threshold) {
       return;
     }
   remember_gaps(e, !no_radial);
-  finalize(e, final_ids_.data(), final_ids_.size());
+  if (write_summaries_) close_gaps(final_windows_.data(), n, L);  // as append() does
+  finalize(e, final_ids_.data(), final_ids_.size(), n);
   ++finalized_early_;
 }
 
@@ -178,9 +183,22 @@ void Propagator::insert_on_final(const Win& c, double sc, double d0, double d1) 
   }
 }
 
-// Writes edge e's summary from final_windows_ (its windows as the field holds them) and frees its
-// pool windows ids[0..n).
-void Propagator::finalize(int e, const uint32_t* ids, std::size_t n) {
+// Writes edge e's summary from final_windows_ (its windows as the field holds them), or only
+// counts its field_windows, and frees its pool windows ids[0..n).
+void Propagator::finalize(int e, const uint32_t* ids, std::size_t n, std::size_t field_windows) {
+  if (write_summaries_)
+    write_summary(e);
+  else
+    field_windows_ += field_windows;
+  for (std::size_t k = 0; k < n; ++k) store_.release(int(ids[k]));
+  store_.head(e) = -1;
+  store_.finger(e) = -1;
+  if (index_.enabled()) index_.clear(e);
+  edge_state_[e] = kEdgeFinal;
+}
+
+// Edge e's summary from final_windows_.
+void Propagator::write_summary(int e) {
   EdgeNeighbours nb;
   for (int s = 0; s < 2; ++s) {
     const int h = 2 * e + s;
@@ -198,11 +216,6 @@ void Propagator::finalize(int e, const uint32_t* ids, std::size_t n) {
       distance_on_windows(begin, end, g_.len[e], dist_[g_.from(2 * e)], dist_[g_.he[2 * e].to], 0.5 * g_.len[e]);
   summary_[e] = s;
   if (opts_.on_final_edge) opts_.on_final_edge(e, {begin, final_windows_.size()});
-  for (std::size_t k = 0; k < n; ++k) store_.release(int(ids[k]));
-  store_.head(e) = -1;
-  store_.finger(e) = -1;
-  if (index_.enabled()) index_.clear(e);
-  edge_state_[e] = kEdgeFinal;
 }
 
 // The queue is empty (or the stop radius was passed): every edge not final yet is summarized from
@@ -211,6 +224,10 @@ void Propagator::finalize_rest() {
   for (int e = 0; e < g_.ne; ++e) {
     if (edge_state_[e] == kEdgeFinal) {
       if (store_.head(e) >= 0 && gap_at_[e] > 0 && !gaps_[gap_at_[e] - 1].radial) {
+        if (!write_summaries_) {
+          for (int id = store_.head(e); id >= 0; id = win(id).next) ++field_windows_;
+          continue;
+        }
         add_late_windows(e);
         if (opts_.on_final_edge) {  // the late windows as the field holds them (no radial ones here)
           final_ids_.clear();
@@ -226,7 +243,7 @@ void Propagator::finalize_rest() {
     for (int id = store_.head(e); id >= 0; id = win(id).next) final_ids_.push_back(uint32_t(id));
     final_windows_.clear();
     edges_.append(e, final_ids_.data(), final_ids_.size(), final_windows_);
-    finalize(e, final_ids_.data(), final_ids_.size());
+    finalize(e, final_ids_.data(), final_ids_.size(), final_windows_.size());
   }
   final_queue_.clear();
   final_queue_.shrink_to_fit();
@@ -248,6 +265,7 @@ GeodesicField Propagator::summary_field(int source) {
   f.edge_begin.assign(g_.ne + 1, 0);
   f.windows_kept = false;
   f.edge_summary = std::move(summary_);
+  f.counted_windows = field_windows_;
   return f;
 }
 

@@ -82,6 +82,11 @@ struct ExactGeodesicOptions {
   // is valid during the call only. What the caller reads of the field without keeping it
   // (isolines.h). Not called with keep_field = true.
   std::function<void(int edge, std::span<const Window> windows)> on_final_edge;
+  // keep_field = false: false writes no edge summaries, only the whole field's window count
+  // (GeodesicField::counted_windows), for callers that read the vertex distances alone. Edges are
+  // still finalized and freed as with summaries; the propagation and the distances are the same bit
+  // for bit. Ignored (summaries written) when on_final_edge is set.
+  bool edge_summaries = true;
   // Memory budget in bytes for the propagation and the field (memory_budget.h): 0 (the default) is
   // three quarters of the machine's physical memory. Checked where the window pool takes a new
   // block and before each part of the field is assembled, so a computation that would pass it

@@ -23,6 +23,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -81,6 +82,9 @@ struct GeodesicField {
   // (edge_begin all 0) and edge_summary holds, per edge, what the cut pipeline reads of its windows.
   bool windows_kept = true;
   std::vector<EdgeSummary> edge_summary;
+  // windows_kept = false without edge summaries (ExactGeodesicOptions::edge_summaries = false):
+  // how many windows the whole field would hold.
+  std::size_t counted_windows = 0;
 
   std::size_t n_edges() const { return edge_begin.empty() ? 0 : edge_begin.size() - 1; }
   const Window* edge_windows_begin(int e) const { return windows.data() + edge_begin[e]; }
@@ -89,6 +93,7 @@ struct GeodesicField {
   // Windows of the whole field: kept, or counted in the edge summaries.
   std::size_t window_count() const {
     if (windows_kept) return windows.size();
+    if (edge_summary.empty()) return counted_windows;
     std::size_t n = 0;
     for (const EdgeSummary& s : edge_summary) n += s.windows;
     return n;

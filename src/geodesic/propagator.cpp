@@ -44,7 +44,8 @@ BucketQueue make_queue(const Geometry& g) {
 Propagator::Propagator(const Geometry& g, const ExactGeodesicOptions& opts)
     : g_(g), opts_(opts), store_(g.ne, opts.keep_field ? opts.pool_groups : 1), queue_(make_queue(g)),
       merge_tol_(std::max(0.0, opts.merge_tolerance) * g.diagonal), summarize_(!opts.keep_field),
-      finalize_early_(summarize_ && merge_tol_ == 0), view_{dist_, emitted_at_, emissions_, false, 0, merge_tol_},
+      finalize_early_(summarize_ && merge_tol_ == 0),
+      write_summaries_(summarize_ && (opts.edge_summaries || opts.on_final_edge)), view_{dist_, emitted_at_, emissions_, false, 0, merge_tol_},
       edges_(g_, store_, view_) {
   dist_.assign(g.nv, kInf);
   emitted_at_.assign(g.nv, kInf);
@@ -52,7 +53,7 @@ Propagator::Propagator(const Geometry& g, const ExactGeodesicOptions& opts)
     edge_bound_.assign(g.ne, 0.0);
     edge_state_.assign(g.ne, kEdgeOpen);
     gap_at_.assign(g.ne, 0);
-    summary_.resize(g.ne);
+    if (write_summaries_) summary_.resize(g.ne);
   }
   if (finalize_early_) index_ = EdgeIndex(g.ne);
 }

@@ -35,6 +35,7 @@ std::vector<int> farthest_point_sources(const Mesh& input, int count, const Prog
     ExactGeodesicOptions go;
     go.progress = progress;
     go.keep_field = false;  // only the vertex distances are read
+    go.edge_summaries = false;
     const GeodesicField field = compute_exact_geodesic(sub.mesh, chosen.back(), go);
     for (int v = 0; v < nv; ++v) nearest[v] = std::min(nearest[v], field.vertex_distance[v]);
     int far = -1;

@@ -6,6 +6,8 @@
 
 #include <cstring>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "geodesic/edge_summary.h"
 #include "geodesic/exact_geodesic.h"
@@ -118,6 +120,44 @@ TEST(EdgeSummary, WindowsAreFreedBehindTheWavefront) {
   EXPECT_LT(ss.peak_bytes * 2, sk.total_peak_bytes);
   EXPECT_GT(ss.edges_finalized_early * 10, static_cast<long long>(mesh.n_edges()) * 9);
   EXPECT_EQ(sk.edges_finalized_early, 0);
+}
+
+// Without summaries (edge_summaries = false, what `hcut geodesic --out` runs): the same vertex
+// distances bit for bit, the same propagation, the whole field's window count, no summaries.
+TEST(EdgeSummary, DistancesOnlyKeepTheDistancesAndTheWindowCount) {
+  GenusSurfaceOptions go;
+  go.genus = 2;
+  go.resolution = 16;
+  std::vector<std::pair<std::string, Mesh>> meshes;
+  meshes.emplace_back("genus 2", make_genus_surface(go).mesh);
+  meshes.emplace_back("sliver torus", make_sliver_torus({}));
+  for (const std::string& name : shared_model_names())
+    if (const auto path = shared_models_dir() / name; std::filesystem::exists(path))
+      meshes.emplace_back(name, load_mesh(path.string()));
+  for (const auto& [name, mesh] : meshes) {
+    const int nv = static_cast<int>(mesh.n_vertices());
+    for (const int source : {0, nv / 3, 2 * nv / 3}) {
+      ExactGeodesicOptions summary, counts;
+      summary.keep_field = counts.keep_field = false;
+      counts.edge_summaries = false;
+      ExactGeodesicStats ss, sc;
+      const GeodesicField s = compute_exact_geodesic(mesh, source, summary, &ss);
+      const GeodesicField c = compute_exact_geodesic(mesh, source, counts, &sc);
+      const std::string what = name + " from " + std::to_string(source);
+      EXPECT_TRUE(c.edge_summary.empty()) << what;
+      EXPECT_FALSE(c.windows_kept) << what;
+      EXPECT_EQ(c.window_count(), s.window_count()) << what;
+      EXPECT_EQ(sc.windows_created, ss.windows_created) << what;
+      EXPECT_EQ(sc.windows_propagated, ss.windows_propagated) << what;
+      EXPECT_EQ(sc.edges_finalized_early, ss.edges_finalized_early) << what;
+      ASSERT_EQ(c.vertex_distance.size(), s.vertex_distance.size()) << what;
+      int bad = 0;
+      for (std::size_t v = 0; v < s.vertex_distance.size(); ++v)
+        if (!same_bits(s.vertex_distance[v], c.vertex_distance[v]) && ++bad <= 3)
+          ADD_FAILURE() << what << ": vertex " << v << " distance " << c.vertex_distance[v] << " vs "
+                        << s.vertex_distance[v];
+    }
+  }
 }
 
 TEST(EdgeSummary, WindowReadersRefuseASummaryField) {

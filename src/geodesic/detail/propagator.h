@@ -51,7 +51,8 @@ class Propagator {
   // edge_finalization.cpp
   void finalize_ready(double threshold);
   void try_finalize(int e, double threshold);
-  void finalize(int e, const uint32_t* ids, std::size_t n);
+  void finalize(int e, const uint32_t* ids, std::size_t n, std::size_t field_windows);
+  void write_summary(int e);
   void finalize_rest();
   void schedule(int e, double key) {
     final_queue_.emplace_back(key, e);
@@ -103,7 +104,10 @@ class Propagator {
   static constexpr uint8_t kEdgeOpen = 0, kEdgeScheduled = 1, kEdgeFinal = 2;
   const bool summarize_;
   const bool finalize_early_;
+  // With summarize_: each final edge's summary is written (else only field_windows_ is counted).
+  const bool write_summaries_;
   long long finalized_early_ = 0;
+  std::size_t field_windows_ = 0;  // the whole field's windows on final edges (without summaries)
   BulkVector<double> edge_bound_;  // per edge: at least every distance its pool windows have had
   BulkVector<uint8_t> edge_state_;
   std::vector<std::pair<double, int>> final_queue_;  // min-heap of (bound, edge)
