@@ -1,6 +1,7 @@
 // hcut geodesic MESH --source V --out DIST.txt [--field FIELD.json] [--json]: exact geodesic
 // distances from one vertex, and the whole window field on request (contract: ../shared/NOTES.md
 // §2 and §2.1).
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -103,12 +104,15 @@ int run_geodesic(int argc, char** argv) {
   char buf[64];
   for (const double d : field.vertex_distance) {
     if (std::isfinite(d)) {
-      std::snprintf(buf, sizeof buf, "%.17g\n", d);
+      // The text of printf's "%.17g" (to_chars with a precision is specified as printf), at a
+      // fraction of snprintf's cost.
+      char* end = std::to_chars(buf, buf + sizeof buf - 1, d, std::chars_format::general, 17).ptr;
+      *end++ = '\n';
+      text.append(buf, end);
       max_distance = std::max(max_distance, d);
     } else {
-      std::snprintf(buf, sizeof buf, "inf\n");
+      text += "inf\n";
     }
-    text += buf;
   }
   if (args.has("--field")) write_field_json(field_out, field);
   try {
