@@ -80,6 +80,9 @@ class EdgeIndex {
  private:
   static constexpr uint8_t kNone = 0xff;
   static constexpr int kClasses = 28;
+  // The smallest span an edge gets: most edges end up with a dozen windows or more, and each
+  // regrowth copies the span.
+  static constexpr uint8_t kFirstClass = 2;
   struct Span {
     uint32_t offset = 0;
     uint32_t size = 0;
@@ -93,7 +96,7 @@ class EdgeIndex {
   // replace() when span s has no room for its n entries: they move to a span of the next size that
   // holds them.
   [[gnu::noinline]] void regrow(Span& s, uint32_t n, uint32_t i, uint32_t m, const Entry* with, uint32_t k) {
-    uint8_t cls = 0;
+    uint8_t cls = kFirstClass;
     while (capacity(cls) < n) ++cls;
     const uint32_t off = take(cls);
     Entry* dst = slab_.data() + off;
