@@ -1,6 +1,8 @@
 // WindowStore: see detail/window_store.h.
 #include "geodesic/detail/window_store.h"
 
+#include <algorithm>
+
 #include "geodesic/memory_budget.h"
 
 namespace hcut::geodesic_detail {
@@ -23,18 +25,26 @@ void WindowStore::add_block(PoolGroup& grp) {
   if (const std::size_t all = need + (share_ ? share_->caller : 0); all > budget_)
     throw MemoryBudgetError(all, budget_);
   if (share_) share_->engine = need;
-  grp.block = int(blocks_.size());
-  blocks_.emplace_back(static_cast<Win*>(bulk_alloc(bytes)), BlockFree{bytes});
-  block_ptr_.push_back(blocks_.back().get());
+  if (!slots_) {
+    // The budget bounds the pool (ids are ints: at most 2^31 slots); the address space costs
+    // nothing until it is used.
+    const std::size_t most = std::min(budget_, (std::size_t(1) << 31) * sizeof(Win));
+    reservation_ = SlotReservation::make((most / bytes + 1) * bytes, bytes, block_bits_ >= 17);
+    slots_ = reinterpret_cast<Win*>(reservation_.base());
+  }
+  const std::size_t b = block_used_.size();
+  reservation_.commit((b + 1) * bytes);
+  grp.block = int(b);
   block_used_.push_back(0);
   grp.blocks.push_back(grp.block);
 }
 
 std::size_t WindowStore::free_group(int gi, bool keep) {
+  const std::size_t bytes = sizeof(Win) << block_bits_;
+  const bool discard = !keep || reservation_.committed() > SlotReservation::kCachedBytes;
   std::size_t freed = 0;
   for (const int b : groups_[gi].blocks) {
-    bulk_free(blocks_[b].release(), blocks_[b].get_deleter().bytes, keep);
-    block_ptr_[b] = nullptr;
+    if (discard) reservation_.discard(std::size_t(b) * bytes, std::size_t(b + 1) * bytes);
     freed += std::size_t(block_used_[b]) * sizeof(Win);
   }
   return freed;

@@ -1,9 +1,11 @@
 // The exact engine's pieces on their own (src/geodesic/detail/): window maths on hand-computed
-// cases, the approximate algorithm's merge, the window store and the edge index, gap closing, the
-// packed geometry.
+// cases, the approximate algorithm's merge, the window store, its address space and the edge
+// index, gap closing, the packed geometry.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <new>
 #include <numbers>
 #include <random>
 #include <set>
@@ -13,6 +15,7 @@
 #include "geodesic/detail/edge_index.h"
 #include "geodesic/detail/field_assembly.h"
 #include "geodesic/detail/mesh_geometry.h"
+#include "geodesic/detail/slot_reservation.h"
 #include "geodesic/detail/tolerances.h"
 #include "geodesic/detail/window_math.h"
 #include "geodesic/detail/window_store.h"
@@ -265,10 +268,43 @@ TEST(WindowStore, ManySlotsSpanBlocksAndKeepTheirContents) {
   }
   EXPECT_EQ(std::set<int>(ids.begin(), ids.end()).size(), ids.size());
   for (int k = 0; k < 20000; ++k) ASSERT_EQ(s.win(ids[k]).b0, k);
+  for (int k = 0; k < 20000; ++k) ASSERT_EQ(&s.win(ids[k]), &s.win(0) + ids[k]);  // one range, ids index it
   std::size_t n = 0;
   s.for_each_in_group(0, [&](int, const Win&) { ++n; });
   EXPECT_EQ(n, 20000u);
   s.free_group(0, false);
+}
+
+TEST(SlotReservation, CommitsFromItsStartAndWaitsForTheNextPoolWhenSmall) {
+  constexpr std::size_t kGiB = std::size_t(1) << 30, kMiB = std::size_t(1) << 20;
+  SlotReservation a = SlotReservation::make(kGiB, 4096, false);
+  ASSERT_NE(a.base(), nullptr);
+  EXPECT_GE(a.reserved(), 4096u);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(a.base()) % (2 * kMiB), 0u);  // huge-page aligned
+  a.commit(kMiB);
+  EXPECT_GE(a.committed(), kMiB);
+  for (std::size_t k = 0; k < kMiB; k += 4096) a.base()[k] = char(k / 4096 + 1);
+  char* const base = a.base();
+  a.release();
+  EXPECT_EQ(a.base(), nullptr);
+  SlotReservation b = SlotReservation::make(kGiB, 4096, false);
+#if !defined(__SANITIZE_ADDRESS__)
+  // Not sanitized: the same pages, still holding what was written.
+  ASSERT_EQ(b.base(), base);
+  EXPECT_GE(b.committed(), kMiB);
+  for (std::size_t k = 0; k < kMiB; k += 4096) ASSERT_EQ(b.base()[k], char(k / 4096 + 1));
+#endif
+  b.commit(2 * kMiB);
+  b.base()[2 * kMiB - 1] = 7;
+  b.discard(0, b.committed());  // pages given back: not cached
+  b.release();
+  SlotReservation c = SlotReservation::make(kGiB, 4096, true);
+  EXPECT_EQ(c.committed(), 0u);
+  EXPECT_THROW(c.commit(c.reserved() + 1), std::bad_alloc);
+  SlotReservation d = std::move(c);
+  EXPECT_EQ(c.base(), nullptr);
+  d.commit(4096);
+  d.base()[0] = 1;
 }
 
 TEST(FieldAssembly, CloseGapsClosesRoundOffGapsOnly) {

@@ -1,6 +1,8 @@
 // Window storage of the propagation: a pool of fixed blocks (free lists, no per-window allocation,
 // indices stay valid as it grows) and, per edge, a singly linked list of its windows sorted by b0
-// (they never overlap) with a finger where the last insertion on the edge began.
+// (they never overlap) with a finger where the last insertion on the edge began. The blocks lie
+// one after the other in one reservation of address space (slot_reservation.h), so a window's id
+// is its index there.
 //
 // Pool groups: the windows of edges [g * edges_per_group, (g + 1) * edges_per_group) live in group
 // g's blocks only (edge lists and free lists stay inside a group), so the field can be assembled
@@ -12,11 +14,11 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 #include "geodesic/bulk_memory.h"
 #include "geodesic/detail/pool_window.h"
+#include "geodesic/detail/slot_reservation.h"
 #include "geodesic/memory_budget.h"
 
 namespace hcut::geodesic_detail {
@@ -26,10 +28,9 @@ class WindowStore {
   // n_edges edges; pool_groups as ExactGeodesicOptions::pool_groups (0: automatic).
   WindowStore(int n_edges, int pool_groups);
 
-  // (Ids are never negative here; the shift and mask are 64-bit so that the window stores around a
-  // call, of int and 32-bit fields, cannot alias them and the compiler keeps them in registers.)
-  Win& win(int i) { return block_ptr_[uint32_t(i) >> block_bits_][uint32_t(i) & block_mask_]; }
-  const Win& win(int i) const { return block_ptr_[uint32_t(i) >> block_bits_][uint32_t(i) & block_mask_]; }
+  // (Ids are never negative here.)
+  Win& win(int i) { return slots_[uint32_t(i)]; }
+  const Win& win(int i) const { return slots_[uint32_t(i)]; }
 
   // First window of edge e's list, or -1; the edge's finger (a window to start walks from), or -1.
   int& head(int e) { return head_[e]; }
@@ -80,8 +81,9 @@ class WindowStore {
         if (win(id).state != kFree) fn(id, win(id));
       }
   }
-  // Frees group gi's blocks (back to the system at once unless keep); returns the bytes of the
-  // slots they had handed out.
+  // Frees group gi's blocks (their pages back to the system at once unless keep, and the pool
+  // still small enough to be cached for the next computation); returns the bytes of the slots they
+  // had handed out.
   std::size_t free_group(int gi, bool keep);
 
   std::size_t alive() const { return alive_; }
@@ -102,11 +104,6 @@ class WindowStore {
   }
 
  private:
-  struct BlockFree {
-    std::size_t bytes;
-    void operator()(Win* p) const noexcept { bulk_free(p, bytes); }
-  };
-  using Block = std::unique_ptr<Win[], BlockFree>;
   struct PoolGroup {
     int free = -1;            // free list of slots
     int block = -1;           // the block being filled
@@ -118,15 +115,15 @@ class WindowStore {
   int group_of(int e) const { return e / edges_per_group_; }
   [[gnu::noinline]] void add_block(PoolGroup& grp);
 
-  // Blocks are 2^17 windows, exactly three huge pages (6 MB, in an 8 MB allocation whose last 2 MB
-  // are never touched: 2^15 windows, 1.5 MB, would end in a part of a huge page, which the kernel
-  // backs whole), on meshes big enough to fill one; 192 KB on small ones, where huge pages would
-  // mostly be zeroed for nothing. Uninitialised: every slot is written when allocated.
+  // Blocks are 2^17 windows, exactly three huge pages (6 MB: 2^15 windows, 1.5 MB, would end in a
+  // part of a huge page, which the kernel backs whole), on meshes big enough to fill one; 192 KB
+  // on small ones, where huge pages would mostly be zeroed for nothing (their reservation is not
+  // advised as huge pages). Uninitialised: every slot is written when allocated.
   uint64_t block_bits_ = 17;
   uint64_t block_mask_ = (uint64_t(1) << 17) - 1;
-  std::vector<Block> blocks_;
-  std::vector<Win*> block_ptr_;  // blocks_'s pointers: win() reads one array
-  std::vector<int> block_used_;  // slots handed out, per block
+  SlotReservation reservation_;  // made at the first block, once the budget is known
+  Win* slots_ = nullptr;         // its start: slot id is slots_[id]
+  std::vector<int> block_used_;  // slots handed out, per block (block b holds ids b << block_bits_ on)
   std::size_t pool_slots_ = 0;   // slots handed out, all blocks
   std::vector<PoolGroup> groups_;
   int edges_per_group_ = 1;
