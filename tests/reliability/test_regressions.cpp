@@ -14,15 +14,14 @@
 #include "mesh/mesh_io.h"
 #include "pipeline_checks.h"
 #include "stress_meshes.h"
+#include "support/temp_dir.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
 std::string write_temp(const std::string& name, const std::string& bytes) {
-  const fs::path dir = fs::temp_directory_path() / ("hcut-regress-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path p = dir / name;
+  const fs::path p = hcut::test_support::process_temp_dir("hcut-regress-") / name;
   std::ofstream(p, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   return p.string();
 }

@@ -1,5 +1,5 @@
-// A fresh temporary folder per test (named after the test, removed at its end) and small file
-// writers and readers, for tests that write inputs or read outputs.
+// Temporary folders for tests (one per test, or one per test process) and small file writers and
+// readers, for tests that write inputs or read outputs.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -37,6 +37,26 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+// One temporary folder for the whole test process (named `prefix` + the process id), made on the
+// first call and removed when the process exits: for helpers that write files outside a test's
+// scope or share them between tests.
+inline const std::filesystem::path& process_temp_dir(const std::string& prefix) {
+  struct Folder {
+    std::filesystem::path path;
+    explicit Folder(const std::string& p)
+        : path(std::filesystem::temp_directory_path() / (p + std::to_string(::getpid()))) {
+      std::filesystem::remove_all(path);
+      std::filesystem::create_directories(path);
+    }
+    ~Folder() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Folder folder(prefix);
+  return folder.path;
+}
 
 inline std::string write_file(const std::string& path, const std::string& content) {
   std::ofstream out(path, std::ios::binary);

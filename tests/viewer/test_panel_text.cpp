@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
+#include "support/temp_dir.h"
 #include "viewer/file_browser.h"
 #include "viewer/help_content.h"
 #include "viewer/output_path.h"
@@ -21,9 +21,9 @@ namespace {
 // 7 "pixels" per byte, like a monospace font.
 float mono(std::string_view t) { return 7.0f * static_cast<float>(t.size()); }
 
-// A fresh folder per test process.
+// A fresh folder inside the test process's own (removed at its exit).
 fs::path scratch(const char* name) {
-  const fs::path d = fs::temp_directory_path() / ("hcut-viewer-" + std::to_string(getpid())) / name;
+  const fs::path d = hcut::test_support::process_temp_dir("hcut-viewer-") / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
