@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "mesh/errors.h"
+#include "param/detail/pass_worker.h"
 #include "param/detail/two_column_kernels.h"
 
 namespace hcut {
@@ -146,32 +149,69 @@ void backward_sweep(const Matrix& A, const std::vector<int>& diagonal, const B& 
   }
 }
 
-// A compressed row-major matrix from its arrays (each row's columns sorted).
-RowMatrix compressed_rows(Eigen::Index rows, Eigen::Index cols, const std::vector<int>& outer,
-                          const std::vector<int>& inner, const std::vector<double>& value) {
+// Rows [begin, end) of a compressed row-major matrix: outer[k] is where row begin + k starts in
+// inner and value (outer[0] = 0).
+struct RowBlock {
+  std::vector<int> outer{0}, inner;
+  std::vector<double> value;
+};
+
+// The matrix whose rows are block(begin, end)'s over [0, rows): at once, or, when `threads` splits
+// `rows`, the two halves of the rows on two threads, joined. Each row is computed the same way in
+// either case (the same bits). An exception in either half is rethrown after both are done.
+template <class MakeBlock>
+RowMatrix matrix_by_row_halves(Eigen::Index rows, Eigen::Index cols, const MakeBlock& block,
+                               const detail::PassThreads& threads) {
+  RowBlock part[2];
+  std::exception_ptr error[2];
+  const long n = static_cast<long>(rows);
+  detail::for_halves(
+      n,
+      [&](long begin, long end) {
+        const int k = begin == 0 ? 0 : 1;
+        try {
+          part[k] = block(static_cast<int>(begin), static_cast<int>(end));
+        } catch (...) {
+          error[k] = std::current_exception();
+        }
+      },
+      threads);
+  for (const std::exception_ptr& e : error)
+    if (e) std::rethrow_exception(e);
+  const int rows0 = static_cast<int>(part[0].outer.size()) - 1;
+  const int nnz0 = part[0].outer.back();
   RowMatrix M(rows, cols);
-  M.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-  std::copy(outer.begin(), outer.end(), M.outerIndexPtr());
-  std::copy(inner.begin(), inner.end(), M.innerIndexPtr());
-  std::copy(value.begin(), value.end(), M.valuePtr());
+  M.resizeNonZeros(static_cast<Eigen::Index>(part[0].inner.size() + part[1].inner.size()));
+  int* outer = M.outerIndexPtr();
+  std::copy(part[0].outer.begin(), part[0].outer.end(), outer);
+  for (std::size_t k = 1; k < part[1].outer.size(); ++k) outer[rows0 + k] = nnz0 + part[1].outer[k];
+  // The copies of the two parts' entries touch disjoint ranges of M's arrays.
+  detail::for_two_parts(
+      n,
+      [&](int k) {
+        const int offset = k == 0 ? 0 : nnz0;
+        std::copy(part[k].inner.begin(), part[k].inner.end(), M.innerIndexPtr() + offset);
+        std::copy(part[k].value.begin(), part[k].value.end(), M.valuePtr() + offset);
+      },
+      threads);
   return M;
 }
 
-// The smoothed prolongation P = P0 - omega (D^{-1} A) P0 of the aggregates `agg` (P0's column of
-// row i is agg[i]), row by row: row i holds the aggregates of row i's entries, each the sum of
-// its entries' a_ik / d_i in column order (the summation order of the products this stands for).
-RowMatrix smoothed_prolongation(const RowMatrix& A, const std::vector<int>& diagonal, const std::vector<int>& agg,
-                                int count, double omega) {
-  const int n = static_cast<int>(A.rows());
+// Rows [begin, end) of the smoothed prolongation P = P0 - omega (D^{-1} A) P0 of the aggregates
+// `agg` (P0's column of row i is agg[i]): row i holds the aggregates of row i's entries, each the
+// sum of its entries' a_ik / d_i in column order (the summation order of the products this stands
+// for).
+RowBlock smoothed_prolongation_rows(const RowMatrix& A, const std::vector<int>& diagonal, const std::vector<int>& agg,
+                                    double omega, int begin, int end) {
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
   const double* value = A.valuePtr();
-  std::vector<int> p_outer(n + 1, 0), p_inner;
-  std::vector<double> p_value;
-  p_inner.reserve(A.nonZeros());
-  p_value.reserve(A.nonZeros());
+  RowBlock p;
+  p.outer.reserve(end - begin + 1);
+  p.inner.reserve(outer[end] - outer[begin]);
+  p.value.reserve(outer[end] - outer[begin]);
   std::vector<std::pair<int, double>> row;  // (aggregate, a_ik / d_i), column order within an aggregate
-  for (int i = 0; i < n; ++i) {
+  for (int i = begin; i < end; ++i) {
     const double inv_diagonal = 1 / value[diagonal[i]];
     row.clear();
     for (int k = outer[i]; k < outer[i + 1]; ++k) row.emplace_back(agg[inner[k]], inv_diagonal * value[k]);
@@ -180,19 +220,18 @@ RowMatrix smoothed_prolongation(const RowMatrix& A, const std::vector<int>& diag
       const int column = row[k].first;
       double sum = row[k].second;
       for (++k; k < row.size() && row[k].first == column; ++k) sum += row[k].second;
-      p_inner.push_back(column);
-      p_value.push_back((column == agg[i] ? 1.0 : 0.0) - omega * sum);
+      p.inner.push_back(column);
+      p.value.push_back((column == agg[i] ? 1.0 : 0.0) - omega * sum);
     }
-    p_outer[i + 1] = static_cast<int>(p_inner.size());
+    p.outer.push_back(static_cast<int>(p.inner.size()));
   }
-  return compressed_rows(n, count, p_outer, p_inner, p_value);
+  return p;
 }
 
-// X Y of two compressed row-major matrices, row by row into a dense accumulator (F. G. Gustavson,
-// "Two fast algorithms for sparse matrices: multiplication and permuted transposition", ACM TOMS
-// 4(3), 1978); each row's columns sorted.
-RowMatrix sparse_product(const RowMatrix& X, const RowMatrix& Y) {
-  const int rows = static_cast<int>(X.rows());
+// Rows [begin, end) of X Y, two compressed row-major matrices, row by row into a dense accumulator
+// (F. G. Gustavson, "Two fast algorithms for sparse matrices: multiplication and permuted
+// transposition", ACM TOMS 4(3), 1978); each row's columns sorted.
+RowBlock sparse_product_rows(const RowMatrix& X, const RowMatrix& Y, int begin, int end) {
   const int cols = static_cast<int>(Y.cols());
   const int* xo = X.outerIndexPtr();
   const int* xi = X.innerIndexPtr();
@@ -200,11 +239,13 @@ RowMatrix sparse_product(const RowMatrix& X, const RowMatrix& Y) {
   const int* yo = Y.outerIndexPtr();
   const int* yi = Y.innerIndexPtr();
   const double* yv = Y.valuePtr();
-  std::vector<int> mark(cols, -1), outer(rows + 1, 0), inner, row;
-  std::vector<double> sum(cols, 0.0), value;
-  inner.reserve(static_cast<std::size_t>(X.nonZeros()) * 2);
-  value.reserve(inner.capacity());
-  for (int i = 0; i < rows; ++i) {
+  std::vector<int> mark(cols, -1), row;
+  std::vector<double> sum(cols, 0.0);
+  RowBlock p;
+  p.outer.reserve(end - begin + 1);
+  p.inner.reserve(static_cast<std::size_t>(xo[end] - xo[begin]) * 2);
+  p.value.reserve(p.inner.capacity());
+  for (int i = begin; i < end; ++i) {
     row.clear();
     for (int k = xo[i]; k < xo[i + 1]; ++k) {
       const double a = xv[k];
@@ -221,12 +262,24 @@ RowMatrix sparse_product(const RowMatrix& X, const RowMatrix& Y) {
     }
     std::sort(row.begin(), row.end());
     for (int j : row) {
-      inner.push_back(j);
-      value.push_back(sum[j]);
+      p.inner.push_back(j);
+      p.value.push_back(sum[j]);
     }
-    outer[i + 1] = static_cast<int>(inner.size());
+    p.outer.push_back(static_cast<int>(p.inner.size()));
   }
-  return compressed_rows(rows, cols, outer, inner, value);
+  return p;
+}
+
+RowMatrix smoothed_prolongation(const RowMatrix& A, const std::vector<int>& diagonal, const std::vector<int>& agg,
+                                int count, double omega, const detail::PassThreads& threads) {
+  return matrix_by_row_halves(
+      A.rows(), count,
+      [&](int begin, int end) { return smoothed_prolongation_rows(A, diagonal, agg, omega, begin, end); }, threads);
+}
+
+RowMatrix sparse_product(const RowMatrix& X, const RowMatrix& Y, const detail::PassThreads& threads) {
+  return matrix_by_row_halves(
+      X.rows(), Y.cols(), [&](int begin, int end) { return sparse_product_rows(X, Y, begin, end); }, threads);
 }
 
 }  // namespace
@@ -243,15 +296,24 @@ void BasicAggregationMultigrid<Scalar>::setup(const RowMatrix& A0, const Options
     int count = 0;
     const std::vector<int> agg = aggregate(A, options.strength_threshold, count);
     if (count > 0.8 * A.rows()) break;  // no longer coarsening: solve this level directly
-    const RowMatrix P = smoothed_prolongation(A, level.diagonal, agg, count, 2.0 / 3.0);
-    const RowMatrix R(P.transpose());
-    RowMatrix coarse = sparse_product(R, sparse_product(A, P));
-    level.A = A.cast<Scalar>();
-    level.P = P.cast<Scalar>();
-    level.R = R.cast<Scalar>();
+    // Each level's passes use the second thread as the cycle's do (from threads.min_rows rows on).
+    const detail::PassThreads threads = options.threads.as_for(static_cast<long>(A.rows()));
+    RowMatrix P = smoothed_prolongation(A, level.diagonal, agg, count, 2.0 / 3.0, threads);
+    RowMatrix R(P.transpose());
+    RowMatrix coarse = sparse_product(R, sparse_product(A, P, threads), threads);
+    // Eigen 3.4's sparse matrices have no move assignment: swapped in rather than copied.
+    if constexpr (std::is_same_v<Scalar, double>) {
+      level.A.swap(A);
+      level.P.swap(P);
+      level.R.swap(R);
+    } else {
+      level.A = A.cast<Scalar>();
+      level.P = P.cast<Scalar>();
+      level.R = R.cast<Scalar>();
+    }
     for (Matrix* m : {&level.A, &level.P, &level.R}) m->makeCompressed();
     levels_.push_back(std::move(level));
-    A = std::move(coarse);
+    A.swap(coarse);
   }
   inverse_diagonal(A);  // checks the coarsest diagonal too
   work_.assign(levels_.size(), Workspace{});

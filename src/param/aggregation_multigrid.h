@@ -68,6 +68,19 @@ class BasicAggregationMultigrid {
   struct Level {
     Matrix A, P, R;
     std::vector<int> diagonal;  // slot of each row's diagonal entry in A
+    Level() = default;
+    // Eigen 3.4's sparse matrices have no move constructor (std::move copies them): swapped.
+    Level(Level&& other) noexcept { swap(other); }
+    Level& operator=(Level&& other) noexcept {
+      swap(other);
+      return *this;
+    }
+    void swap(Level& other) noexcept {
+      A.swap(other.A);
+      P.swap(other.P);
+      R.swap(other.R);
+      diagonal.swap(other.diagonal);
+    }
   };
   struct Workspace {
     Columns residual, coarse_b, coarse_x;

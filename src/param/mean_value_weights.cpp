@@ -19,35 +19,57 @@ double tan_half_angle(const Vec3& a, const Vec3& b, double short_edge) {
   return std::clamp(cross / denom, lo, hi);
 }
 
-std::vector<double> mean_value_weights(const Mesh& mesh) {
+std::vector<double> mean_value_weights(const Mesh& mesh) { return mean_value_weights(mesh, detail::PassThreads{}); }
+
+std::vector<double> mean_value_weights(const Mesh& mesh, const detail::PassThreads& threads) {
   double mean_edge = 0;
   for (auto e : mesh.edges()) mean_edge += mesh.calc_edge_length(e);
   if (mesh.n_edges() > 0) mean_edge /= static_cast<double>(mesh.n_edges());
   const double short_edge = 1e-4 * mean_edge;
 
-  // tan(angle/2) at the tail of each face halfedge, inside that halfedge's face.
+  // tan(angle/2) at the tail of each face halfedge, inside that halfedge's face; a face writes
+  // only its own halfedges' corners. The first non-triangle face of each half is reported after
+  // the pass (the first in face order).
+  const long nf = static_cast<long>(mesh.n_faces());
   std::vector<double> corner(mesh.n_halfedges(), 0.0);
-  for (auto f : mesh.faces()) {
-    if (mesh.valence(f) != 3)
-      throw std::invalid_argument("mean_value_weights: face " + std::to_string(f.idx()) + " is not a triangle");
-    for (auto h : mesh.fh_range(f)) {
-      const auto prev = mesh.prev_halfedge_handle(h);
-      const Vec3 xi = mesh.point(mesh.from_vertex_handle(h));
-      corner[h.idx()] = tan_half_angle(mesh.point(mesh.to_vertex_handle(h)) - xi,
-                                       mesh.point(mesh.from_vertex_handle(prev)) - xi, short_edge);
-    }
-  }
+  long not_triangle[2] = {nf, nf};
+  detail::for_halves(
+      nf,
+      [&](long begin, long end) {
+        for (long i = begin; i < end; ++i) {
+          const auto f = mesh.face_handle(static_cast<int>(i));
+          if (mesh.valence(f) != 3) {
+            not_triangle[begin == 0 ? 0 : 1] = i;
+            return;
+          }
+          for (auto h : mesh.fh_range(f)) {
+            const auto prev = mesh.prev_halfedge_handle(h);
+            const Vec3 xi = mesh.point(mesh.from_vertex_handle(h));
+            corner[h.idx()] = tan_half_angle(mesh.point(mesh.to_vertex_handle(h)) - xi,
+                                             mesh.point(mesh.from_vertex_handle(prev)) - xi, short_edge);
+          }
+        }
+      },
+      threads);
+  if (const long f = std::min(not_triangle[0], not_triangle[1]); f < nf)
+    throw std::invalid_argument("mean_value_weights: face " + std::to_string(f) + " is not a triangle");
   std::vector<double> w(mesh.n_halfedges(), 0.0);
-  for (auto h : mesh.halfedges()) {
-    // The two angles at i = from(h) next to edge ij: in h's face (between ij and ik) and in the
-    // opposite face, where the corner at i belongs to the halfedge after the opposite one.
-    double t = 0;
-    if (!mesh.is_boundary(h)) t += corner[h.idx()];
-    const auto o = mesh.opposite_halfedge_handle(h);
-    if (!mesh.is_boundary(o)) t += corner[mesh.next_halfedge_handle(o).idx()];
-    const double len = std::max(mesh.calc_edge_length(h), short_edge);
-    w[h.idx()] = t / len;
-  }
+  detail::for_halves(
+      static_cast<long>(mesh.n_halfedges()),
+      [&](long begin, long end) {
+        for (long i = begin; i < end; ++i) {
+          const auto h = mesh.halfedge_handle(static_cast<int>(i));
+          // The two angles at i = from(h) next to edge ij: in h's face (between ij and ik) and in
+          // the opposite face, where the corner at i belongs to the halfedge after the opposite one.
+          double t = 0;
+          if (!mesh.is_boundary(h)) t += corner[h.idx()];
+          const auto o = mesh.opposite_halfedge_handle(h);
+          if (!mesh.is_boundary(o)) t += corner[mesh.next_halfedge_handle(o).idx()];
+          const double len = std::max(mesh.calc_edge_length(h), short_edge);
+          w[h.idx()] = t / len;
+        }
+      },
+      threads);
   return w;
 }
 

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "param/detail/pass_worker.h"
 
 namespace hcut {
 
@@ -30,6 +31,9 @@ inline constexpr double kMinAngle = 1e-6;
 // that has no face (a boundary halfedge) gets only its opposite face's term. Throws
 // std::invalid_argument for a non-triangle face.
 std::vector<double> mean_value_weights(const Mesh& mesh);
+// The same weights, with halves of the faces and of the halfedges on two threads when `threads`
+// splits them (the same bits).
+std::vector<double> mean_value_weights(const Mesh& mesh, const detail::PassThreads& threads);
 
 // tan(angle/2) of the angle between a and b, with the clamping above (exposed for tests).
 double tan_half_angle(const Vec3& a, const Vec3& b, double short_edge);

@@ -22,6 +22,7 @@
 #include "param/mean_value_parameterization.h"
 #include "param/mean_value_weights.h"
 #include "param/stretch.h"
+#include "param/detail/face_stretch.h"
 #include "param/detail/stretch_reweighting.h"
 #include "param/stretch_minimizing.h"
 
@@ -238,22 +239,32 @@ void saved_disk(const std::string& prefix, int repeats, long threaded_rows) {
        seconds([&] { solver = std::make_unique<FixedBoundarySolver>(d.mesh, map.loop, map.position, o.solver); }));
   std::printf("  backend %s, %d unknowns\n", backend_name(solver->backend()), solver->unknowns());
   std::vector<double> w;
-  step("mean-value weights", seconds([&] { w = mean_value_weights(d.mesh); }));
+  const detail::PassThreads threads = solver->pass_threads();
+  step("mean-value weights", seconds([&] { w = mean_value_weights(d.mesh, threads); }));
   std::vector<Vec2> uv;
   Time t_solve = seconds([&] { uv = solver->solve(w); });
   step("mean-value solve", t_solve, solver->last_iterations());
+  // As the library computes them: the faces' stretch once per map, read by the metrics and by
+  // the next vertex stretch.
+  std::vector<TriangleStretch> faces;
   StretchMetrics m;
-  step("stretch", seconds([&] { m = compute_stretch(d.mesh, uv); }));
+  const auto stretch = [&] {
+    step("stretch", seconds([&] {
+           detail::face_stretches(d.mesh, uv, "bench", faces, threads);
+           m = detail::stretch_metrics(faces, false);
+         }));
+  };
+  stretch();
   double best = m.l2, screening_error = -1;
   for (int it = 1; it <= o.max_iterations; ++it) {
     std::vector<double> sigma;
-    step("vertex stretch", seconds([&] { sigma = vertex_stretch(d.mesh, uv); }));
-    step("reweight", seconds([&] { detail::reweight_by_stretch(d.mesh, sigma, o.eta, w); }));
+    step("vertex stretch", seconds([&] { sigma = detail::vertex_stretch_of(d.mesh, faces, threads); }));
+    step("reweight", seconds([&] { detail::reweight_by_stretch(d.mesh, sigma, o.eta, w, threads); }));
     double screened = -1;
     if (o.screening_tolerance > 0 && solver->iterative()) {  // as the library screens each solve
       t_solve = seconds([&] { uv = solver->solve(w, o.screening_tolerance); });
       step("screened solve", t_solve, solver->last_iterations());
-      step("stretch", seconds([&] { m = compute_stretch(d.mesh, uv); }));
+      stretch();
       if (m.flipped == 0 && detail::screened_rise_is_clear(m.l2, best, screening_error)) {
         std::printf("  iteration %d: L2 %.10f (screened: a clear rise)\n", it, m.l2);
         break;
@@ -264,7 +275,7 @@ void saved_disk(const std::string& prefix, int repeats, long threaded_rows) {
       t_solve = seconds([&] { uv = solver->solve(w); });
     }
     step("reweighted solve", t_solve, solver->last_iterations());
-    step("stretch", seconds([&] { m = compute_stretch(d.mesh, uv); }));
+    stretch();
     if (screened > 0 && m.flipped == 0) screening_error = std::max(screening_error, std::abs(screened - m.l2) / m.l2);
     std::printf("  iteration %d: L2 %.10f\n", it, m.l2);
     if (!(m.l2 < best)) break;

@@ -115,3 +115,19 @@ TEST(FixedBoundarySolver, InteriorVertexIsTheWeightedMean) {
 
 }  // namespace
 }  // namespace hcut
+
+namespace hcut {
+namespace {
+
+// Halves of the faces and halfedges on two threads give the one-thread weights bit for bit.
+TEST(MeanValueWeights, TwoThreadsGiveTheSameBits) {
+  const test::TestDisk d = test::make_degenerate_grid(30);
+  detail::PassWorker worker(true);  // every pass split between the two threads
+  const detail::PassThreads every_pass{&worker, 0};
+  const std::vector<double> one = mean_value_weights(d.mesh);
+  ASSERT_EQ(one.size(), d.mesh.n_halfedges());
+  EXPECT_EQ(mean_value_weights(d.mesh, every_pass), one);
+}
+
+}  // namespace
+}  // namespace hcut

@@ -165,7 +165,8 @@ TEST(TwoColumnKernels, SameAsEigensProducts) {
   EXPECT_LE((yf.cast<double>() - expected).cwiseAbs().maxCoeff(), 1e-5);
 }
 
-// Each column on its own thread gives the one-pass results bit for bit: the products, a V-cycle
+// Each column on its own thread gives the one-pass results bit for bit: the products, the
+// hierarchy (its setup with the rows split between the threads), a V-cycle
 // (sweeps, restriction, prolongation) and the preconditioned BiCGSTAB.
 TEST(TwoColumnKernels, TheWorkerThreadGivesTheSameBits) {
   const RowMatrix A = grid_system(30, 12);

@@ -63,6 +63,21 @@ struct PassThreads {
   PassThreads as_for(long rows) const { return split(rows) ? PassThreads{worker, 0} : PassThreads{}; }
 };
 
+// part(0) and part(1): on two threads when `threads` splits `rows` (part 1 on the worker), else one
+// after the other on the calling thread. The parts must touch disjoint data and not throw.
+template <class Part>
+void for_two_parts(long rows, const Part& part, const PassThreads& threads) {
+  if (!threads.split(rows)) {
+    part(0);
+    part(1);
+    return;
+  }
+  threads.worker->run(part, [&] {
+    part(0);
+    part(1);
+  });
+}
+
 // range_pass(begin, end) over [0, n): at once, or, when `threads` splits n, [0, n / 2) on the
 // calling thread and [n / 2, n) on the worker. The parts must touch disjoint data and not throw.
 template <class RangePass>
