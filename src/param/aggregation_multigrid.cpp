@@ -197,6 +197,29 @@ RowMatrix matrix_by_row_halves(Eigen::Index rows, Eigen::Index cols, const MakeB
   return M;
 }
 
+// A compressed copy of A; its entries copied in two halves on two threads when `threads` splits
+// its rows.
+RowMatrix compressed_copy(const RowMatrix& A, const detail::PassThreads& threads) {
+  RowMatrix M(A.rows(), A.cols());
+  if (!A.isCompressed()) {
+    M = A;
+    M.makeCompressed();
+    return M;
+  }
+  const Eigen::Index nnz = A.nonZeros(), half = nnz / 2;
+  M.resizeNonZeros(nnz);
+  std::copy(A.outerIndexPtr(), A.outerIndexPtr() + A.rows() + 1, M.outerIndexPtr());
+  detail::for_two_parts(
+      static_cast<long>(A.rows()),
+      [&](int k) {
+        const Eigen::Index begin = k == 0 ? 0 : half, end = k == 0 ? half : nnz;
+        std::copy(A.innerIndexPtr() + begin, A.innerIndexPtr() + end, M.innerIndexPtr() + begin);
+        std::copy(A.valuePtr() + begin, A.valuePtr() + end, M.valuePtr() + begin);
+      },
+      threads);
+  return M;
+}
+
 // Rows [begin, end) of the smoothed prolongation P = P0 - omega (D^{-1} A) P0 of the aggregates
 // `agg` (P0's column of row i is agg[i]): row i holds the aggregates of row i's entries, each the
 // sum of its entries' a_ik / d_i in column order (the summation order of the products this stands
@@ -288,8 +311,7 @@ template <class Scalar>
 void BasicAggregationMultigrid<Scalar>::setup(const RowMatrix& A0, const Options& options) {
   levels_.clear();
   threads_ = options.threads;
-  RowMatrix A = A0;
-  A.makeCompressed();
+  RowMatrix A = compressed_copy(A0, options.threads);
   while (A.rows() > options.coarsest_size) {
     Level level;
     level.diagonal = diagonal_slots(A);

@@ -20,46 +20,31 @@ constexpr double kMaxVertexStretch = 1e12;
 
 namespace detail {
 
-std::vector<double> vertex_stretch_of(const Mesh& disk, const std::vector<TriangleStretch>& faces,
-                                      const PassThreads& threads) {
-  const long nv = static_cast<long>(disk.n_vertices());
+std::vector<double> vertex_stretch_of(const Mesh& disk, const std::vector<TriangleStretch>& faces) {
+  const size_t nv = disk.n_vertices();
+  std::vector<double> num(nv, 0.0), den(nv, 0.0);
   double sum_a2 = 0, sum_a3 = 0;
   for (auto f : disk.faces()) {
     const TriangleStretch& t = faces[f.idx()];
     sum_a2 += std::abs(t.area2d);
     if (t.degenerate3d || t.flipped) continue;
     sum_a3 += t.area3d;
+    for (auto v : disk.fv_range(f)) {
+      num[v.idx()] += t.l2 * t.l2 * t.area3d;
+      den[v.idx()] += t.area3d;
+    }
   }
   // Normalized like the mesh value, so that 1 (the value of a vertex without usable faces) is
   // neutral.
   const double scale = sum_a3 > 0 && sum_a2 > 0 ? std::sqrt(sum_a2 / sum_a3) : 1.0;
+  // A face squashed to (almost) zero UV area has an overflowing or NaN stretch; such a vertex gets
+  // the largest sigma we allow rather than inf (which would zero every weight towards it).
   std::vector<double> sigma(nv, 1.0);
-  // Each vertex sums over its faces in increasing face index (the order of one pass over the
-  // faces), so halves of the vertices on two threads give the same bits.
-  for_halves(
-      nv,
-      [&](long begin, long end) {
-        std::vector<int> incident;
-        for (long i = begin; i < end; ++i) {
-          incident.clear();
-          for (auto f : disk.vf_range(disk.vertex_handle(static_cast<int>(i)))) incident.push_back(f.idx());
-          std::sort(incident.begin(), incident.end());
-          double num = 0, den = 0;
-          for (const int f : incident) {
-            const TriangleStretch& t = faces[f];
-            if (t.degenerate3d || t.flipped) continue;
-            num += t.l2 * t.l2 * t.area3d;
-            den += t.area3d;
-          }
-          if (!(den > 0)) continue;
-          // A face squashed to (almost) zero UV area has an overflowing or NaN stretch; such a
-          // vertex gets the largest sigma we allow rather than inf (which would zero every weight
-          // towards it).
-          const double s = std::sqrt(num / den) * scale;
-          sigma[i] = std::isnan(s) ? kMaxVertexStretch : std::clamp(s, 1e-12, kMaxVertexStretch);
-        }
-      },
-      threads);
+  for (size_t v = 0; v < nv; ++v) {
+    if (!(den[v] > 0)) continue;
+    const double s = std::sqrt(num[v] / den[v]) * scale;
+    sigma[v] = std::isnan(s) ? kMaxVertexStretch : std::clamp(s, 1e-12, kMaxVertexStretch);
+  }
   return sigma;
 }
 
@@ -112,7 +97,7 @@ void run_stretch_reweighting(const Mesh& disk, FixedBoundarySolver& solver, std:
   for (int it = 1; it <= max_iterations; ++it) {
     progress.poll();
     progress.report("param", static_cast<double>(it) / (max_iterations + 1));
-    reweight_by_stretch(disk, vertex_stretch_of(disk, faces, threads), eta, w, threads);
+    reweight_by_stretch(disk, vertex_stretch_of(disk, faces), eta, w, threads);
     best.iterations = it;
     double screened_l2 = NAN;
     if (screen) {

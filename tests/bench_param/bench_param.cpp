@@ -258,7 +258,7 @@ void saved_disk(const std::string& prefix, int repeats, long threaded_rows) {
   double best = m.l2, screening_error = -1;
   for (int it = 1; it <= o.max_iterations; ++it) {
     std::vector<double> sigma;
-    step("vertex stretch", seconds([&] { sigma = detail::vertex_stretch_of(d.mesh, faces, threads); }));
+    step("vertex stretch", seconds([&] { sigma = detail::vertex_stretch_of(d.mesh, faces); }));
     step("reweight", seconds([&] { detail::reweight_by_stretch(d.mesh, sigma, o.eta, w, threads); }));
     double screened = -1;
     if (o.screening_tolerance > 0 && solver->iterative()) {  // as the library screens each solve

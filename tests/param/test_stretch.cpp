@@ -1,15 +1,11 @@
 // Sander et al. 2001 stretch, checked against triangles computed by hand.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "param/disk_fixtures.h"
-#include "param/detail/face_stretch.h"
-#include "param/detail/pass_worker.h"
 #include "param/stretch.h"
-#include "param/stretch_minimizing.h"
 
 namespace hcut {
 namespace {
@@ -128,59 +124,6 @@ TEST(ComputeStretch, ZeroAreaFacesWeighNothing) {
 TEST(ComputeStretch, RejectsWrongSizes) {
   const Mesh m = one_triangle(q1, q2, q3);
   EXPECT_THROW(compute_stretch(m, {Vec2(0, 0)}), std::invalid_argument);
-}
-
-}  // namespace
-}  // namespace hcut
-
-namespace hcut {
-namespace {
-
-// vertex_stretch_of as one pass over the faces in index order, scattering into the vertices (the
-// summation order the per-vertex gather must keep).
-std::vector<double> vertex_stretch_in_face_order(const Mesh& disk, const std::vector<TriangleStretch>& faces) {
-  const size_t nv = disk.n_vertices();
-  std::vector<double> num(nv, 0.0), den(nv, 0.0);
-  double sum_a2 = 0, sum_a3 = 0;
-  for (auto f : disk.faces()) {
-    const TriangleStretch& t = faces[f.idx()];
-    sum_a2 += std::abs(t.area2d);
-    if (t.degenerate3d || t.flipped) continue;
-    sum_a3 += t.area3d;
-    for (auto v : disk.fv_range(f)) {
-      num[v.idx()] += t.l2 * t.l2 * t.area3d;
-      den[v.idx()] += t.area3d;
-    }
-  }
-  const double scale = sum_a3 > 0 && sum_a2 > 0 ? std::sqrt(sum_a2 / sum_a3) : 1.0;
-  std::vector<double> sigma(nv, 1.0);
-  for (size_t v = 0; v < nv; ++v) {
-    if (!(den[v] > 0)) continue;
-    const double s = std::sqrt(num[v] / den[v]) * scale;
-    sigma[v] = std::isnan(s) ? 1e12 : std::clamp(s, 1e-12, 1e12);
-  }
-  return sigma;
-}
-
-// The vertex stretch sums each vertex's faces in face index order, on one thread or with the
-// vertices split between two: the one-pass values bit for bit, also with flipped and degenerate
-// faces (which weigh nothing).
-TEST(VertexStretch, HalvesOnTwoThreadsGiveTheFaceOrderSums) {
-  const test::TestDisk d = test::make_degenerate_grid(24);
-  std::vector<Vec2> uv(d.mesh.n_vertices());
-  for (auto v : d.mesh.vertices()) {
-    const Vec3 p = d.mesh.point(v);
-    uv[v.idx()] = Vec2(p[0] + 0.3 * std::sin(7 * p[1]), p[1] + 0.2 * std::cos(5 * p[0]) * p[2]);
-  }
-  std::swap(uv[40], uv[41]);  // a few flipped faces
-  const std::vector<TriangleStretch> faces = detail::face_stretches(d.mesh, uv, "test");
-  ASSERT_GT(std::count_if(faces.begin(), faces.end(), [](const TriangleStretch& t) { return t.flipped; }), 0);
-  ASSERT_GT(std::count_if(faces.begin(), faces.end(), [](const TriangleStretch& t) { return t.degenerate3d; }), 0);
-  const std::vector<double> expected = vertex_stretch_in_face_order(d.mesh, faces);
-  EXPECT_EQ(detail::vertex_stretch_of(d.mesh, faces), expected);
-  detail::PassWorker worker(true);  // every pass split between the two threads
-  EXPECT_EQ(detail::vertex_stretch_of(d.mesh, faces, detail::PassThreads{&worker, 0}), expected);
-  EXPECT_EQ(vertex_stretch(d.mesh, uv), expected);
 }
 
 }  // namespace

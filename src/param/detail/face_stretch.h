@@ -24,9 +24,7 @@ std::vector<TriangleStretch> face_stretches(const Mesh& disk, const std::vector<
 // empty (the other values are the same).
 StretchMetrics stretch_metrics(const std::vector<TriangleStretch>& faces, bool per_face = true);
 
-// vertex_stretch()'s sigma from the faces' stretch. `threads`: halves of the vertices on two
-// threads (the same values).
-std::vector<double> vertex_stretch_of(const Mesh& disk, const std::vector<TriangleStretch>& faces,
-                                      const PassThreads& threads = {});
+// vertex_stretch()'s sigma from the faces' stretch.
+std::vector<double> vertex_stretch_of(const Mesh& disk, const std::vector<TriangleStretch>& faces);
 
 }  // namespace hcut::detail
