@@ -22,9 +22,20 @@ double tan_half_angle(const Vec3& a, const Vec3& b, double short_edge) {
 std::vector<double> mean_value_weights(const Mesh& mesh) { return mean_value_weights(mesh, detail::PassThreads{}); }
 
 std::vector<double> mean_value_weights(const Mesh& mesh, const detail::PassThreads& threads) {
+  // Each edge's length, computed in halves of the edges (so that no long serial pass comes before
+  // the first split one: the worker would sleep through it), then summed here in edge order.
+  const long ne = static_cast<long>(mesh.n_edges());
+  std::vector<double> edge_length(ne);
+  detail::for_halves(
+      ne,
+      [&](long begin, long end) {
+        for (long e = begin; e < end; ++e)
+          edge_length[e] = mesh.calc_edge_length(mesh.edge_handle(static_cast<int>(e)));
+      },
+      threads);
   double mean_edge = 0;
-  for (auto e : mesh.edges()) mean_edge += mesh.calc_edge_length(e);
-  if (mesh.n_edges() > 0) mean_edge /= static_cast<double>(mesh.n_edges());
+  for (const double l : edge_length) mean_edge += l;
+  if (ne > 0) mean_edge /= static_cast<double>(ne);
   const double short_edge = 1e-4 * mean_edge;
 
   // tan(angle/2) at the tail of each face halfedge, inside that halfedge's face; a face writes
@@ -65,7 +76,8 @@ std::vector<double> mean_value_weights(const Mesh& mesh, const detail::PassThrea
           if (!mesh.is_boundary(h)) t += corner[h.idx()];
           const auto o = mesh.opposite_halfedge_handle(h);
           if (!mesh.is_boundary(o)) t += corner[mesh.next_halfedge_handle(o).idx()];
-          const double len = std::max(mesh.calc_edge_length(h), short_edge);
+          // Both halfedges of an edge have its length (the norm of opposite vectors).
+          const double len = std::max(edge_length[mesh.edge_handle(h).idx()], short_edge);
           w[h.idx()] = t / len;
         }
       },
