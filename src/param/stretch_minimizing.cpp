@@ -90,7 +90,8 @@ void run_stretch_reweighting(const Mesh& disk, FixedBoundarySolver& solver, std:
   // faces: of the kept map; latest: of the last solve's (their buffers swap when it is kept). The
   // per-face values of best.stretch are filled in once, for the map finally kept.
   if (faces.empty()) faces = face_stretches(disk, best.uv, "stretch minimizing", threads);
-  std::vector<TriangleStretch> latest;
+  // Sized here, in a serial stretch anyway, rather than right after the first solve.
+  std::vector<TriangleStretch> latest(faces.size());
   std::vector<Vec2> uv;
   bool improved = false;
   double screening_error = -1;  // see screened_rise_is_clear()
@@ -151,6 +152,9 @@ ParamResult parameterize_stretch_minimizing(const Mesh& disk, const std::vector<
   progress.poll();
   progress.report("param", 0.0);
   const BoundaryMap map = map_boundary(disk, boundary_loop, input_vertex, options.boundary_map);
+  // Allocated (and zeroed) before the solver has its worker: between the solve's passes and the
+  // per-face pass, a long serial allocation would let the worker fall asleep (the pass runs whole).
+  std::vector<TriangleStretch> faces(disk.n_faces());
   FixedBoundarySolver solver(disk, map.loop, map.position, options.solver);
   std::vector<double> w = mean_value_weights(disk, solver.pass_threads());
 
@@ -160,8 +164,7 @@ ParamResult parameterize_stretch_minimizing(const Mesh& disk, const std::vector<
   best.bulged_chords = map.bulged_chords;
   best.uv = solver.solve(w);
   best.solver_iterations = solver.last_iterations();
-  std::vector<TriangleStretch> faces =
-      detail::face_stretches(disk, best.uv, "stretch minimizing", solver.pass_threads());
+  detail::face_stretches(disk, best.uv, "stretch minimizing", faces, solver.pass_threads());
   best.stretch = detail::stretch_metrics(faces);
   best.l2_history.push_back(best.stretch.l2);
 
