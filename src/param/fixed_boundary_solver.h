@@ -65,6 +65,9 @@ struct FixedBoundarySolverOptions {
   // between the two threads; the same map either way, bit for bit.
   int threads = 0;
   long multigrid_threaded_rows = 20000;
+  // For tests: with two threads, every split pass waits for the worker to run its part, none runs
+  // whole on the calling thread (PassWorker's always_split), so that every split path is taken.
+  bool split_every_pass = false;
 };
 
 // Whether this build has the UMFPACK backend.

@@ -174,8 +174,9 @@ TEST(StretchMinimizing, KeptStretchIsTheStretchOfTheKeptMap) {
   EXPECT_EQ(r.l2_history[r.best_iteration], m.l2);
 }
 
-// The multigrid backend on two threads (the worker on every level and pass) gives the one-thread
-// map bit for bit.
+// The multigrid backend on two threads (the worker on every level and pass: the system's pattern
+// and assembly, the weights, the hierarchy's setup, the cycles, the per-face passes) gives the
+// one-thread map bit for bit, whether a pass runs split or, when the worker is late, whole.
 TEST(StretchMinimizing, ThreadedMultigridGivesTheSameBits) {
   const TestDisk d = test::make_bumpy_grid(40);
   ParamOptions o;
@@ -185,11 +186,14 @@ TEST(StretchMinimizing, ThreadedMultigridGivesTheSameBits) {
   const ParamResult one = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o);
   o.solver.threads = 2;
   o.solver.multigrid_threaded_rows = 1;  // every level, every pass
-  const ParamResult two = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o);
-  ASSERT_GE(one.iterations, 1);
-  ASSERT_EQ(one.uv.size(), two.uv.size());
-  for (size_t i = 0; i < one.uv.size(); ++i) ASSERT_EQ(one.uv[i], two.uv[i]) << i;
-  EXPECT_EQ(one.l2_history, two.l2_history);
+  for (const bool every_pass_split : {false, true}) {
+    o.solver.split_every_pass = every_pass_split;
+    const ParamResult two = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o);
+    ASSERT_GE(one.iterations, 1);
+    ASSERT_EQ(one.uv.size(), two.uv.size());
+    for (size_t i = 0; i < one.uv.size(); ++i) ASSERT_EQ(one.uv[i], two.uv[i]) << i << " " << every_pass_split;
+    EXPECT_EQ(one.l2_history, two.l2_history);
+  }
 }
 
 // threads = 2 gives the solver a worker (so the test above compares two threads with one), 1 none.
