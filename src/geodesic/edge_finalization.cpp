@@ -93,9 +93,11 @@ void Propagator::try_finalize(int e, double threshold) {
         return;
       }
   // Without radial windows the field holds the pool windows as they are: their count is all that
-  // is needed when no summary is written.
+  // is needed when no summary is written, and the summary is read from them directly unless a
+  // caller wants their hcut::Window form.
+  const bool from_pool = no_radial && !opts_.on_final_edge;
   std::size_t n = final_ids_.size();
-  if (write_summaries_ || !no_radial) {
+  if (!no_radial || opts_.on_final_edge) {
     final_windows_.clear();
     edges_.edge_windows(e, final_ids_.data(), final_ids_.size(), final_windows_);
     n = final_windows_.size();
@@ -130,8 +132,13 @@ void Propagator::try_finalize(int e, double threshold) {
       return;
     }
   remember_gaps(e, !no_radial);
-  if (write_summaries_) close_gaps(final_windows_.data(), n, L);  // as append() does
-  finalize(e, final_ids_.data(), final_ids_.size(), n);
+  if (!write_summaries_)
+    field_windows_ += n;
+  else if (from_pool)
+    write_pool_summary(e, final_ids_.data(), final_ids_.size());
+  else
+    write_summary(e);
+  finalize(e, final_ids_.data(), final_ids_.size());
   ++finalized_early_;
 }
 
@@ -183,39 +190,13 @@ void Propagator::insert_on_final(const Win& c, double sc, double d0, double d1) 
   }
 }
 
-// Writes edge e's summary from final_windows_ (its windows as the field holds them), or only
-// counts its field_windows, and frees its pool windows ids[0..n).
-void Propagator::finalize(int e, const uint32_t* ids, std::size_t n, std::size_t field_windows) {
-  if (write_summaries_)
-    write_summary(e);
-  else
-    field_windows_ += field_windows;
+// Frees edge e's pool windows ids[0..n) (its summary or window count is written already).
+void Propagator::finalize(int e, const uint32_t* ids, std::size_t n) {
   for (std::size_t k = 0; k < n; ++k) store_.release(int(ids[k]));
   store_.head(e) = -1;
   store_.finger(e) = -1;
   if (index_.enabled()) index_.clear(e);
   edge_state_[e] = kEdgeFinal;
-}
-
-// Edge e's summary from final_windows_.
-void Propagator::write_summary(int e) {
-  EdgeNeighbours nb;
-  for (int s = 0; s < 2; ++s) {
-    const int h = 2 * e + s;
-    nb.face[s] = g_.he[h].face;
-    nb.edge[2 * s] = nb.edge[2 * s + 1] = -2;
-    if (nb.face[s] < 0) continue;
-    const int hn = g_.he[h].next;
-    nb.edge[2 * s] = hn >> 1;
-    nb.edge[2 * s + 1] = g_.he[hn].next >> 1;
-  }
-  const Window* begin = final_windows_.data();
-  const Window* end = begin + final_windows_.size();
-  EdgeSummary s = summarize_edge_windows(begin, end, nb);
-  s.midpoint_distance =
-      distance_on_windows(begin, end, g_.len[e], dist_[g_.from(2 * e)], dist_[g_.he[2 * e].to], 0.5 * g_.len[e]);
-  summary_[e] = s;
-  if (opts_.on_final_edge) opts_.on_final_edge(e, {begin, final_windows_.size()});
 }
 
 // The queue is empty (or the stop radius was passed): every edge not final yet is summarized from
@@ -242,8 +223,12 @@ void Propagator::finalize_rest() {
     final_ids_.clear();
     for (int id = store_.head(e); id >= 0; id = win(id).next) final_ids_.push_back(uint32_t(id));
     final_windows_.clear();
-    edges_.append(e, final_ids_.data(), final_ids_.size(), final_windows_);
-    finalize(e, final_ids_.data(), final_ids_.size(), final_windows_.size());
+    edges_.edge_windows(e, final_ids_.data(), final_ids_.size(), final_windows_);
+    if (write_summaries_)
+      write_summary(e);
+    else
+      field_windows_ += final_windows_.size();
+    finalize(e, final_ids_.data(), final_ids_.size());
   }
   final_queue_.clear();
   final_queue_.shrink_to_fit();

@@ -14,11 +14,13 @@
 #include "geodesic/detail/approximate_merge.h"
 #include "geodesic/detail/edge_index.h"
 #include "geodesic/detail/field_assembly.h"
+#include "geodesic/detail/gap_closed_distance.h"
 #include "geodesic/detail/mesh_geometry.h"
 #include "geodesic/detail/slot_reservation.h"
 #include "geodesic/detail/tolerances.h"
 #include "geodesic/detail/window_math.h"
 #include "geodesic/detail/window_store.h"
+#include "geodesic/edge_summary.h"
 #include "mesh/shapes.h"
 
 namespace hcut {
@@ -327,6 +329,51 @@ TEST(FieldAssembly, CloseGapsClosesRoundOffGapsOnly) {
   EXPECT_EQ(scaled[0].b1, scaled[1].b0);
   EXPECT_LT(scaled[1].b1, scaled[2].b0);
   close_gaps(nullptr, 0, 1.0);  // no windows: nothing to do
+}
+
+// distance_on_gap_closed on windows before closing equals distance_on_windows after close_gaps,
+// bit for bit, with gaps below, at and above the closing tolerance, at the ends too, and queries
+// at the windows' ends and the gaps' middles.
+TEST(FieldAssembly, DistanceOnGapClosedIsDistanceOnWindowsAfterCloseGaps) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  int queries = 0;
+  for (int round = 0; round < 400; ++round) {
+    const double L = 0.5 + 3 * u(rng);
+    const int n = int(rng() % 9);
+    const double tol = kGapClose * L;
+    std::vector<Window> ws;
+    double x = 0;
+    for (int i = 0; i < n; ++i) {
+      const int kind = int(rng() % 4);  // no gap, a round-off gap, one at the tolerance, a real gap
+      const double gap = kind == 0 ? 0 : kind == 1 ? tol * u(rng) : kind == 2 ? tol : 0.05 * L * u(rng);
+      Window w{};
+      w.b0 = std::min(L, x + gap);
+      w.b1 = std::min(L, w.b0 + L / n * (0.2 + u(rng)));
+      if (i + 1 == n && rng() % 2) w.b1 = L - (rng() % 2 ? tol * u(rng) : 0);
+      w.sx = L * (2 * u(rng) - 0.5);
+      w.sy = L * u(rng);
+      w.sigma = u(rng);
+      ws.push_back(w);
+      x = w.b1;
+    }
+    std::vector<Window> closed = ws;
+    close_gaps(closed.data(), closed.size(), L);
+    std::vector<double> at = {0, L, 0.5 * L, L * u(rng)};
+    for (std::size_t i = 0; i < ws.size(); ++i)
+      for (double v : {ws[i].b0, ws[i].b1, closed[i].b0, closed[i].b1}) at.push_back(v);
+    for (std::size_t i = 0; i + 1 < ws.size(); ++i) at.push_back(0.5 * (ws[i].b1 + ws[i + 1].b0));
+    const double da = u(rng), db = u(rng);
+    for (const double q : at) {
+      const double want = distance_on_windows(closed.data(), closed.data() + closed.size(), L, da, db, q);
+      const double got = distance_on_gap_closed(
+          ws.size(), [&](std::size_t i) { return ws[i].b0; }, [&](std::size_t i) { return ws[i].b1; },
+          [&](std::size_t i, double p) { return ws[i].distance_at(p); }, L, da, db, q);
+      ASSERT_EQ(got, want) << "round " << round << " x " << q;
+      ++queries;
+    }
+  }
+  EXPECT_GT(queries, 4000);
 }
 
 TEST(MeshGeometry, ApexesLengthsAndPseudoSourcesOfACube) {

@@ -4,7 +4,8 @@
 // propagator.cpp (the loop, emissions, unfolding across a face, the pruning filter),
 // window_insertion.cpp (a new window against the windows already on its edge, and the approximate
 // algorithm's merging), field_assembly.cpp (the field from what is left), edge_finalization.cpp
-// (keep_field = false: each edge summarized and its windows freed as soon as it is final).
+// (keep_field = false: each edge summarized and its windows freed as soon as it is final),
+// final_edge_summary.cpp (a final edge's summary).
 #pragma once
 
 #include <algorithm>
@@ -51,8 +52,11 @@ class Propagator {
   // edge_finalization.cpp
   void finalize_ready(double threshold);
   void try_finalize(int e, double threshold);
-  void finalize(int e, const uint32_t* ids, std::size_t n, std::size_t field_windows);
+  void finalize(int e, const uint32_t* ids, std::size_t n);
+  // final_edge_summary.cpp
+  EdgeNeighbours neighbours(int e) const;
   void write_summary(int e);
+  void write_pool_summary(int e, const uint32_t* ids, std::size_t n);
   void finalize_rest();
   void schedule(int e, double key) {
     final_queue_.emplace_back(key, e);
