@@ -1,10 +1,12 @@
 #include "cut/cut_open.h"
 
 #include <algorithm>
+#include <array>
 #include <numeric>
 #include <stdexcept>
 #include <string>
 
+#include "mesh/detail/halfedge_builder.h"
 #include "mesh/errors.h"
 #include "mesh/detail/union_find.h"
 
@@ -80,15 +82,37 @@ DiskMesh cut_open(const Mesh& mesh, const CutGraph& cut, const CutOpenOptions& o
   }
   out.mesh.reserve(out.input_vertex.size(), mesh.n_edges() + cut.edge_count(), mesh.n_faces());
   for (int i : out.input_vertex) out.mesh.add_vertex(mesh.point(mesh.vertex_handle(i)));
-  std::vector<Mesh::VertexHandle> fv;
+  // The faces in input order, as add_face per face would add them (halfedge_builder.h). Each
+  // corner's edge is named by the input edge and, for a cut or boundary edge, the side: the two
+  // sides of a cut edge are two disk edges unless both ends stayed joined (then add_face finds the
+  // first side's edge for the second, so they share a name). The input has one edge per vertex
+  // pair, so no two input edges meet in one disk edge.
+  const int nf = static_cast<int>(mesh.n_faces()), ne = static_cast<int>(mesh.n_edges());
+  std::vector<int> disk_vertex(mesh.n_halfedges());  // of the corner at from_vertex(h), for face halfedges
+  for (auto fh : mesh.faces())
+    for (auto hh : mesh.fh_range(fh)) disk_vertex[hh.idx()] = root_id[corners.find(hh.idx())];
+  std::vector<std::array<int, 3>> triangles(nf);
+  std::vector<int> edge_of_corner(3 * static_cast<std::size_t>(nf));
   for (auto fh : mesh.faces()) {
-    fv.clear();
-    for (auto hh : mesh.fh_range(fh)) fv.push_back(out.mesh.vertex_handle(root_id[corners.find(hh.idx())]));
-    const auto added = out.mesh.add_face(fv);
-    if (!added.is_valid() || added.idx() != fh.idx())
-      throw AlgorithmError("cut_open: face " + std::to_string(fh.idx()) +
-                           " could not be added to the opened mesh (non-manifold result)");
+    int k = 0;
+    for (auto hh : mesh.fh_range(fh)) {
+      const int h = hh.idx(), e = h >> 1;
+      triangles[fh.idx()][k] = disk_vertex[h];
+      int name = e;
+      if ((h & 1) && edge_is_cut(mesh, cut.in_cut, OpenMesh::EdgeHandle(e))) {
+        const int o = h ^ 1;  // the other side, when it has a face: same ends iff both stayed joined
+        const bool joined = !mesh.is_boundary(Mesh::HalfedgeHandle(o)) &&
+                            disk_vertex[h] == disk_vertex[mesh.next_halfedge_handle(Mesh::HalfedgeHandle(o)).idx()] &&
+                            disk_vertex[o] == disk_vertex[mesh.next_halfedge_handle(hh).idx()];
+        if (!joined) name = ne + e;
+      }
+      edge_of_corner[3 * static_cast<std::size_t>(fh.idx()) + k++] = name;
+    }
   }
+  const detail::HalfedgeBuildResult built = detail::build_halfedges(out.mesh, triangles, edge_of_corner, 2 * ne);
+  if (!built.ok)
+    throw AlgorithmError("cut_open: face " + std::to_string(built.refused_triangle) +
+                         " could not be added to the opened mesh (non-manifold result)");
   if (options.verify) {
     const DiskCheck c = out.check = check_disk(out.mesh);
     if (!c.is_disk())

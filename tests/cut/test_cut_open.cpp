@@ -125,5 +125,61 @@ TEST(CutOpen, DiskInputNeedsNoSplit) {
   EXPECT_TRUE(check_cut_opens_to_disk(grid, empty.in_cut).is_disk());
 }
 
+// The disk one add_face call per input face gives (cut_open's corners, in the input face's order,
+// through the disk's vertex map), compared element for element with d: cut_open builds it from flat
+// arrays (halfedge_builder.h) and must give the same handles and links.
+void expect_add_face_disk(const Mesh& input, const DiskMesh& d) {
+  Mesh ref;
+  for (auto v : d.mesh.vertices()) ref.add_vertex(d.mesh.point(v));
+  for (auto fh : input.faces()) {
+    std::vector<Mesh::VertexHandle> fv;
+    for (auto hi : input.fh_range(fh))
+      for (auto w : d.mesh.fv_range(d.mesh.face_handle(fh.idx())))
+        if (d.input_vertex[w.idx()] == input.from_vertex_handle(hi).idx()) fv.push_back(w);
+    ASSERT_EQ(fv.size(), 3u);
+    ASSERT_EQ(ref.add_face(fv).idx(), fh.idx());
+  }
+  ASSERT_EQ(ref.n_vertices(), d.mesh.n_vertices());
+  ASSERT_EQ(ref.n_edges(), d.mesh.n_edges());
+  ASSERT_EQ(ref.n_faces(), d.mesh.n_faces());
+  for (auto v : ref.vertices()) {
+    EXPECT_EQ(ref.halfedge_handle(v), d.mesh.halfedge_handle(v)) << "vertex " << v.idx();
+    EXPECT_EQ(ref.point(v), d.mesh.point(v));
+  }
+  for (auto f : ref.faces()) EXPECT_EQ(ref.halfedge_handle(f), d.mesh.halfedge_handle(f)) << "face " << f.idx();
+  for (auto h : ref.halfedges()) {
+    EXPECT_EQ(ref.to_vertex_handle(h), d.mesh.to_vertex_handle(h)) << "halfedge " << h.idx();
+    EXPECT_EQ(ref.next_halfedge_handle(h), d.mesh.next_halfedge_handle(h)) << "halfedge " << h.idx();
+    EXPECT_EQ(ref.prev_halfedge_handle(h), d.mesh.prev_halfedge_handle(h)) << "halfedge " << h.idx();
+    EXPECT_EQ(ref.face_handle(h), d.mesh.face_handle(h)) << "halfedge " << h.idx();
+  }
+}
+
+TEST(CutOpen, TheDiskIsTheOneAddFaceBuilds) {
+  TorusOptions o;
+  o.n = 12, o.m = 8;
+  const Mesh t = make_torus(o);
+  expect_add_face_disk(t, cut_open(t, torus_grid_loops(t, o.n, o.m)));
+  CylinderOptions co;
+  co.n = 10, co.m = 3;
+  const Mesh cyl = make_cylinder(co);
+  CutGraph seam;
+  seam.in_cut.assign(cyl.n_edges(), 0);
+  for (int j = 0; j < co.m; ++j) seam.in_cut[edge_of(cyl, j * co.n, (j + 1) * co.n)] = 1;
+  expect_add_face_disk(cyl, cut_open(cyl, seam));
+  // Not disks (unverified): an annulus, and cuts whose edges stay joined at both ends (a lone
+  // edge, a path of two edges), which add_face joins back into one edge each.
+  CutGraph meridian;
+  meridian.in_cut.assign(t.n_edges(), 0);
+  for (int j = 0; j < o.m; ++j) meridian.in_cut[edge_of(t, j, (j + 1) % o.m)] = 1;
+  expect_add_face_disk(t, cut_open(t, meridian, {.verify = false}));
+  CutGraph lone;
+  lone.in_cut.assign(t.n_edges(), 0);
+  lone.in_cut[edge_of(t, 0, 1)] = 1;
+  expect_add_face_disk(t, cut_open(t, lone, {.verify = false}));
+  lone.in_cut[edge_of(t, 1, 2)] = 1;
+  expect_add_face_disk(t, cut_open(t, lone, {.verify = false}));
+}
+
 }  // namespace
 }  // namespace hcut
