@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <mutex>
 
+#include "geodesic/detail/address_sanitizer.h"
+
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
@@ -66,17 +68,7 @@ BlockCache& cache() {
 }
 
 // Under AddressSanitizer blocks are really freed, so that a use after free is still caught.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kUseCache = false;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kUseCache = false;
-#else
-constexpr bool kUseCache = true;
-#endif
-#else
-constexpr bool kUseCache = true;
-#endif
+constexpr bool kUseCache = !geodesic_detail::kAddressSanitizer;
 
 }  // namespace
 

@@ -9,6 +9,8 @@
 #include <new>
 #include <utility>
 
+#include "geodesic/detail/address_sanitizer.h"
+
 namespace hcut::geodesic_detail {
 namespace {
 
@@ -22,17 +24,7 @@ constexpr int kReserveFlags = MAP_PRIVATE | MAP_ANONYMOUS;
 
 // Under AddressSanitizer nothing is cached and discarded pages become inaccessible, so that a use
 // after free is still caught.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
+constexpr bool kSanitized = kAddressSanitizer;
 
 // The last reservation released with few pages committed, waiting for the next pool. Never
 // destroyed: a pool released during static destruction must still find it.
