@@ -11,8 +11,8 @@ import hcut
 
 @pytest.fixture(scope="module")
 def big(generated_mesh):
-    """A genus-2 mesh of ~25K faces: its cut takes long enough to interrupt."""
-    return hcut.load(generated_mesh(28))
+    """A genus-2 mesh of ~72K faces: its cut runs for over a second, long enough to interrupt."""
+    return hcut.load(generated_mesh(48))
 
 
 def test_progress_reports_steps(double_torus):
@@ -43,12 +43,20 @@ def test_an_exception_in_the_callback_stops_the_call(big):
 def test_cancel_token_from_another_thread(big):
     V, F = big
     token = hcut.CancelToken()
-    threading.Timer(0.3, token.cancel).start()
-    start = time.monotonic()
+    started = threading.Event()
+    cancelled_at = []
+
+    def cancel_once_started():  # cancels while the call runs, however fast the machine
+        started.wait()
+        time.sleep(0.05)
+        cancelled_at.append(time.monotonic())
+        token.cancel()
+
+    threading.Thread(target=cancel_once_started).start()
     with pytest.raises(hcut.Cancelled):
-        hcut.cut(V, F, 0, cancel=token)
-    assert token.cancelled
-    assert time.monotonic() - start < 0.3 + 1.0
+        hcut.cut(V, F, 0, cancel=token, progress=lambda step, fraction: started.set())
+    assert token.cancelled and cancelled_at
+    assert time.monotonic() - cancelled_at[0] < 1.0
 
 
 def test_keyboard_interrupt_within_a_second(big):
