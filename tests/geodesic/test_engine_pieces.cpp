@@ -11,6 +11,7 @@
 #include <set>
 #include <vector>
 
+#include "geodesic/detail/address_sanitizer.h"
 #include "geodesic/detail/approximate_merge.h"
 #include "geodesic/detail/edge_index.h"
 #include "geodesic/detail/field_assembly.h"
@@ -290,12 +291,11 @@ TEST(SlotReservation, CommitsFromItsStartAndWaitsForTheNextPoolWhenSmall) {
   a.release();
   EXPECT_EQ(a.base(), nullptr);
   SlotReservation b = SlotReservation::make(kGiB, 4096, false);
-#if !defined(__SANITIZE_ADDRESS__)
-  // Not sanitized: the same pages, still holding what was written.
-  ASSERT_EQ(b.base(), base);
-  EXPECT_GE(b.committed(), kMiB);
-  for (std::size_t k = 0; k < kMiB; k += 4096) ASSERT_EQ(b.base()[k], char(k / 4096 + 1));
-#endif
+  if (!kAddressSanitizer) {  // not sanitized: the same pages, still holding what was written
+    ASSERT_EQ(b.base(), base);
+    EXPECT_GE(b.committed(), kMiB);
+    for (std::size_t k = 0; k < kMiB; k += 4096) ASSERT_EQ(b.base()[k], char(k / 4096 + 1));
+  }
   b.commit(2 * kMiB);
   b.base()[2 * kMiB - 1] = 7;
   b.discard(0, b.committed());  // pages given back: not cached

@@ -113,12 +113,6 @@ TEST(FixedBoundarySolver, InteriorVertexIsTheWeightedMean) {
   }
 }
 
-}  // namespace
-}  // namespace hcut
-
-namespace hcut {
-namespace {
-
 // Halves of the faces and halfedges on two threads give the one-thread weights bit for bit.
 TEST(MeanValueWeights, TwoThreadsGiveTheSameBits) {
   const test::TestDisk d = test::make_degenerate_grid(30);
