@@ -13,6 +13,7 @@
 #include "cli/memory_budget_arg.h"
 #include "geodesic/exact_geodesic.h"
 #include "geodesic/field_json.h"
+#include "geodesic/wavefront_distances.h"
 #include "mesh/errors.h"
 #include "mesh/mesh_io.h"
 
@@ -86,9 +87,22 @@ int run_geodesic(int argc, char** argv) {
                      std::to_string(mesh.n_vertices()) + " vertices)");
 
   const auto t0 = std::chrono::steady_clock::now();
+  // Without --field and --approximate only the vertex distances are asked for: the distances-only
+  // wavefront engine (wavefront_distances.h); else the MMP engine with its window field.
+  const bool distances_only = !options.keep_field && options.merge_tolerance == 0;
   GeodesicField field;
+  long long windows = 0;
   try {
-    field = compute_exact_geodesic(mesh, source, options);
+    if (distances_only) {
+      WavefrontDistanceOptions wave;
+      wave.memory_budget = options.memory_budget;
+      WavefrontDistanceStats stats;
+      field.vertex_distance = compute_wavefront_distances(mesh, source, wave, &stats);
+      windows = stats.windows_propagated;
+    } else {
+      field = compute_exact_geodesic(mesh, source, options);
+      windows = static_cast<long long>(field.window_count());
+    }
   } catch (const MemoryBudgetError& e) {
     throw memory_budget_message(path, e,
                                 options.keep_field ? "without --field, or with --approximate T, it needs far less"
@@ -126,7 +140,7 @@ int run_geodesic(int argc, char** argv) {
     JsonWriter json;
     json.begin_object()
         .field("source", source)
-        .field("windows", static_cast<long long>(field.window_count()))
+        .field("windows", windows)
         .field("max_distance", max_distance)
         .field("time_s", seconds)
         .end_object();

@@ -22,81 +22,15 @@
 #include "geodesic/detail/field_assembly.h"
 #include "geodesic/detail/mesh_geometry.h"
 #include "geodesic/detail/propagator.h"
+#include "geodesic/detail/reach_check.h"
 #include "geodesic/detail/tolerances.h"
 #include "mesh/errors.h"
 
 namespace hcut {
 
-namespace {
-
-void check_source(const Mesh& mesh, int source) {
-  if (source < 0 || source >= static_cast<int>(mesh.n_vertices()))
-    throw InputError("geodesic: source vertex " + std::to_string(source) + " out of range [0, " +
-                     std::to_string(mesh.n_vertices()) + ")");
-}
-
-// The vertex farthest from the per-coordinate median of the vertices: the likeliest stray one.
-int farthest_from_median(const Mesh& mesh) {
-  const int n = static_cast<int>(mesh.n_vertices());
-  Vec3 median;
-  for (int c = 0; c < 3; ++c) {
-    std::vector<double> x(n);
-    for (int v = 0; v < n; ++v) x[v] = mesh.point(mesh.vertex_handle(v))[c];
-    std::nth_element(x.begin(), x.begin() + n / 2, x.end());
-    median[c] = x[n / 2];
-  }
-  int far = 0;
-  double best = -1;
-  for (int v = 0; v < n; ++v) {
-    const double d = (mesh.point(mesh.vertex_handle(v)) - median).norm();
-    if (d > best) best = d, far = v;
-  }
-  return far;
-}
-
-// Every vertex of the source's component must have a distance (unless a stop radius ends the run
-// early). One that has none is blamed on the input when its spread is beyond what the engine's
-// relative tolerances resolve (tolerances.h), and is an internal error otherwise.
-void check_reached(const Mesh& mesh, const geodesic_detail::Geometry& g, const std::vector<double>& distance,
-                   int source) {
-  if (std::all_of(distance.begin(), distance.end(), [](double d) { return std::isfinite(d); })) return;
-  std::vector<uint8_t> seen(g.nv, 0);
-  std::vector<int> stack{source};
-  seen[source] = 1;
-  int unreached = -1;
-  while (!stack.empty() && unreached < 0) {
-    const int v = stack.back();
-    stack.pop_back();
-    if (!std::isfinite(distance[v])) unreached = v;
-    for (uint32_t k = g.v_begin[v]; k < g.v_begin[v + 1]; ++k) {
-      const int w = g.he[g.v_out[k]].to;
-      if (!seen[w]) seen[w] = 1, stack.push_back(w);
-    }
-  }
-  if (unreached < 0) return;  // only other components are unreached
-  const double median = geodesic_detail::median_edge_length(g);
-  char text[512];
-  if (!(g.diagonal <= geodesic_detail::kMaxSpread * median)) {
-    const int far = farthest_from_median(mesh);
-    const Vec3 p = mesh.point(mesh.vertex_handle(far));
-    std::snprintf(text, sizeof text,
-                  "geodesic: vertex %d got no distance: the mesh spans %.3g (bounding-box diagonal), %.3g times "
-                  "its median edge length %.3g (at most %.0e), a spread its distances cannot be resolved across "
-                  "in double precision; vertex %d at (%.3g, %.3g, %.3g) is the farthest from the others",
-                  unreached, g.diagonal, g.diagonal / median, median, geodesic_detail::kMaxSpread, far, p[0], p[1],
-                  p[2]);
-    throw InputError(text);
-  }
-  std::snprintf(text, sizeof text, "geodesic: vertex %d, connected to the source %d, got no distance", unreached,
-                source);
-  throw AlgorithmError(text);
-}
-
-}  // namespace
-
 GeodesicField compute_exact_geodesic(const Mesh& mesh, int source, const ExactGeodesicOptions& opts,
                                      ExactGeodesicStats* stats) {
-  check_source(mesh, source);
+  geodesic_detail::check_source_vertex(mesh, source);
   for (const auto f : mesh.faces())
     if (mesh.valence(f) != 3) throw InputError("geodesic: face " + std::to_string(f.idx()) + " is not a triangle");
   return compute_exact_geodesic(mesh, build_mesh_connectivity(mesh), source, opts, stats);
@@ -105,7 +39,7 @@ GeodesicField compute_exact_geodesic(const Mesh& mesh, int source, const ExactGe
 GeodesicField compute_exact_geodesic(const Mesh& mesh, const MeshConnectivity& connectivity, int source,
                                      const ExactGeodesicOptions& opts, ExactGeodesicStats* stats) {
   using namespace geodesic_detail;
-  check_source(mesh, source);
+  check_source_vertex(mesh, source);
   if (connectivity.n_vertices != static_cast<int>(mesh.n_vertices()) ||
       connectivity.n_edges != static_cast<int>(mesh.n_edges()) ||
       connectivity.n_faces != static_cast<int>(mesh.n_faces()))
@@ -140,7 +74,7 @@ GeodesicField compute_exact_geodesic(const Mesh& mesh, const MeshConnectivity& c
                           field.edge_vertex.capacity() * 4 + field.edge_begin.capacity() * 4;
   }
   if (!(opts.stop_radius < std::numeric_limits<double>::infinity()))
-    check_reached(mesh, g, field.vertex_distance, source);
+    geodesic_detail::check_reached(mesh, g, field.vertex_distance, source);
   const auto t3 = Clock::now();
   st.geometry_seconds = std::chrono::duration<double>(t1 - t0).count();
   st.propagation_seconds = std::chrono::duration<double>(t2 - t1).count();

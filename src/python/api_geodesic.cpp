@@ -10,6 +10,7 @@
 #include "geodesic/exact_geodesic.h"
 #include "geodesic/isolines.h"
 #include "geodesic/linear_isolines.h"
+#include "geodesic/wavefront_distances.h"
 #include "python/bindings.h"
 #include "python/interruptible_call.h"
 #include "python/numpy_mesh.h"
@@ -46,6 +47,30 @@ std::shared_ptr<FieldOnMesh> compute_field(const py::object& V, const py::object
       progress, cancel);
   warn_repairs(report);
   return result;
+}
+
+// hcut.geodesic's distances: exact ones from the distances-only wavefront engine (as `hcut
+// geodesic` without --field), approximate ones from the MMP engine's merging algorithm.
+std::vector<double> compute_distances(const py::object& V, const py::object& F, long long source,
+                                      const py::object& approximate, const py::object& progress,
+                                      const py::object& cancel, const char* function) {
+  const ExactGeodesicOptions mmp = geodesic_options(approximate, function);
+  if (mmp.merge_tolerance > 0)
+    return std::move(compute_field(V, F, source, approximate, progress, cancel, function)->field.vertex_distance);
+  const MeshArrays arrays(V, F, function);
+  arrays.check_source(source);
+  std::vector<double> distance;
+  LoadReport report;
+  run_interruptible(
+      [&](const Progress& p) {
+        const Mesh mesh = arrays.build(&report);
+        WavefrontDistanceOptions options;
+        options.progress = p;
+        distance = compute_wavefront_distances(mesh, static_cast<int>(source), options);
+      },
+      progress, cancel);
+  warn_repairs(report);
+  return distance;
 }
 
 // The isoline values: one number or a sequence of numbers.
@@ -96,14 +121,14 @@ void bind_geodesic(py::module_& m) {
       "geodesic",
       [](const py::object& V, const py::object& F, long long source, const py::object& approximate,
          const py::object& progress, const py::object& cancel) {
-        return take_array(std::move(
-            compute_field(V, F, source, approximate, progress, cancel, "hcut.geodesic")->field.vertex_distance));
+        return take_array(compute_distances(V, F, source, approximate, progress, cancel, "hcut.geodesic"));
       },
       py::arg("V"), py::arg("F"), py::arg("source"), py::arg("approximate") = py::none(), py::kw_only(),
       py::arg("progress") = py::none(), py::arg("cancel") = py::none(),
       R"(Geodesic distances from vertex `source` to every vertex (float64, n; +inf where not reached).
 
-Exact (MMP windows, Surazhsky et al. 2005) unless approximate=T: Surazhsky's approximate
+Exact unless approximate=T (the distances-only wavefront engine of Qin et al. 2016, as the CLI's
+`hcut geodesic` without --field; hcut.geodesic_field keeps the MMP window field); approximate=T: Surazhsky's approximate
 algorithm, merging windows where that moves distances by at most T times the bounding-box
 diagonal per merge (the CLI's --approximate T). Same values as `hcut geodesic --out`.)");
 

@@ -1,0 +1,109 @@
+// The propagation of the distances-only wavefront engine (wavefront_distances.h); the loop, the
+// emissions and the carrying of one list across its face are in wavefront_propagation.cpp.
+//
+// A window lies on a halfedge h and waits to enter face(h). In h's frame A = from(h) = (0, 0),
+// B = to(h) = (L, 0), the apex C of face(h) has y > 0 and the pseudo-source s = (sx, sy) has sy <= 0;
+// the window gives sigma + |x - s| for x in [b0, b1]. d(v) is a vertex's current distance: always
+// the length of a real path from the source, so every rule below stays valid however it improves.
+//
+// Why each discarding rule never loses a shortest path (each rule discards only windows or parts
+// of windows through which every point beyond is reached by some real path that is shorter, or of
+// equal length but bent, hence not shortest):
+//  - Vertex filter (Xin & Wang). D(x) - x is non-increasing along [b0, b1] (|D'| <= 1), so
+//    d(A) + b1 < D(b1) gives d(A) + x < D(x) for every x of the window, and every point r reached
+//    through x is reached shorter along AB to x and then on the window's own segment. Likewise for
+//    B with D(b0) and L - b0. Applied to each child (against its edge's ends) and again to each
+//    window when its list is carried (the ends' distances may have improved meanwhile). Strict with
+//    a relative margin (kPruneMargin) so that round-off cannot make it fire on a tie.
+//  - Apex rule ("one angle, two sides", Qin et al.). Of the list's windows, let P* be the shortest
+//    path to C through AB: from the best window straight to C, or bent at its nearer end when the
+//    ray to C misses it (a real path either way), crossing AB at c*. A path of any window w of the
+//    list entering at y < c* and leaving through CB at r must cross the segment c*C at some z.
+//    If w reached z shorter than P* does, w would give C a shorter path (w to z, then straight to
+//    C, no shorter than w's own candidate for C) than P*, the best; so P* to z then w's segment z r
+//    is a real path to r no longer than w's, and bent at z unless the two coincide. So the parts of
+//    the list's windows with y < c* are not carried onto CB, and those with y > c* not onto AC.
+//    The cut is made a small tolerance (kSnap L) on the safe side of c*.
+// Windows are never compared with each other on an edge, so they may overlap; a vertex keeps the
+// smallest distance offered to it (by a list's windows for its apex, by a child reaching one of its
+// edge's ends, along an edge from a pseudo-source). A pseudo-source is (re-)emitted when the queue
+// reaches its distance, and again if that distance improves afterwards (the queue orders lists by
+// their smallest key only up to a bucket width, and a list is carried whole).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "geodesic/detail/bucket_queue.h"
+#include "geodesic/detail/mesh_geometry.h"
+#include "geodesic/detail/tolerances.h"
+#include "geodesic/detail/window_math.h"
+#include "geodesic/wavefront_distances.h"
+
+namespace hcut::geodesic_detail {
+
+// One window of a list (a cache line): pseudo-source, offset, range, and the distances at its ends.
+struct WaveWindow {
+  double sx, sy, sigma, b0, b1, d0, d1;
+  uint32_t next;  // next window of the same list, or of the free list
+  uint32_t pad;
+};
+
+class Wavefront {
+ public:
+  // budget: the resolved memory budget in bytes (memory_budget.h).
+  Wavefront(const Geometry& g, const WavefrontDistanceOptions& opts, std::size_t budget);
+
+  // Propagates from `source` until no list is left; throws hcut::Cancelled when asked to.
+  void run(int source, WavefrontDistanceStats& st);
+  std::vector<double>& distances() { return dist_; }
+
+ private:
+  void carry(int h);
+  void emit(int v);
+  // A new window on halfedge t (ends: vertex vf at x = 0, vt at x = len) seen from (sx, sy) in t's
+  // frame over [lo, hi]: the ends' vertices get their distances, then the filters, then the list.
+  void offer(int t, int vf, int vt, double sx, double sy, double sigma, double lo, double hi);
+  void update_vertex(int v, double d) {
+    if (!(d < dist_[v])) return;
+    if (dist_[v] == kInf) ++reached_;
+    dist_[v] = d;
+    if (g_.pseudo[v] && (emitted_at_[v] == kInf || d < emitted_at_[v] - 1e-13 * emitted_at_[v]))
+      queue_.push(QueueEntry{d, kVertexBit | uint32_t(v), 0});
+  }
+  uint32_t alloc();
+  // wavefront_batch.cpp: the list being carried (batch_, on an edge of length L) trimmed against
+  // itself.
+  void trim_batch(double L);
+  // wavefront_trim.cpp: w (on an edge of length L whose ends have the distances ua at x = 0 and ub
+  // at x = L) cut to what the paths through its ends do not beat; false when nothing is left.
+  bool trim(double L, double ua, double ub, WaveWindow& w);
+
+  static constexpr uint32_t kNil = 0xffffffffu;
+  static constexpr uint32_t kVertexBit = 0x80000000u;
+
+  const Geometry& g_;
+  const WavefrontDistanceOptions& opts_;
+  const std::size_t budget_;
+  const double median_;  // median edge length
+  std::size_t fixed_bytes_ = 0;
+  std::vector<WaveWindow> pool_;
+  uint32_t free_ = kNil;
+  std::size_t alive_ = 0, peak_alive_ = 0;
+  std::vector<uint32_t> head_;     // per halfedge: its list's first window
+  std::vector<double> list_key_;   // per halfedge: the key its list is queued with (inf: none)
+  // per halfedge: the shortest path into the apex of face(h) through h found so far, and where it
+  // crosses h (the apex rule's c*)
+  std::vector<double> apex_best_, apex_cross_;
+  std::vector<double> dist_, emitted_at_;
+  BucketQueue queue_;
+  std::vector<WaveWindow> batch_;  // carry(): the list being carried
+  std::vector<uint8_t> alive_mark_;  // trim_batch(): the windows left
+  PieceList pieces_;                 // trim_batch(): where one window beats another
+  std::vector<double> batch_xc_;   // carry(): where each window's ray to the apex crosses AB
+  long long created_ = 0, propagated_ = 0, pruned_ = 0, cut_ = 0, lists_ = 0, emissions_ = 0;
+  int reached_ = 0;
+};
+
+}  // namespace hcut::geodesic_detail

@@ -1,0 +1,77 @@
+// compute_wavefront_distances (wavefront_distances.h): the MMP engine's mesh preparation
+// (detail/mesh_geometry.h), the propagation (detail/wavefront.h), the shared checks
+// (detail/reach_check.h).
+#include "geodesic/wavefront_distances.h"
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+#include "geodesic/detail/mesh_geometry.h"
+#include "geodesic/detail/tolerances.h"
+#include "geodesic/detail/reach_check.h"
+#include "geodesic/detail/wavefront.h"
+#include "geodesic/exact_geodesic.h"
+#include "geodesic/memory_budget.h"
+#include "mesh/errors.h"
+
+namespace hcut {
+
+std::vector<double> compute_wavefront_distances(const Mesh& mesh, int source, const WavefrontDistanceOptions& opts,
+                                                WavefrontDistanceStats* stats) {
+  geodesic_detail::check_source_vertex(mesh, source);
+  for (const auto f : mesh.faces())
+    if (mesh.valence(f) != 3) throw InputError("geodesic: face " + std::to_string(f.idx()) + " is not a triangle");
+  return compute_wavefront_distances(mesh, build_mesh_connectivity(mesh), source, opts, stats);
+}
+
+std::vector<double> compute_wavefront_distances(const Mesh& mesh, const MeshConnectivity& connectivity, int source,
+                                                const WavefrontDistanceOptions& opts,
+                                                WavefrontDistanceStats* stats) {
+  using namespace geodesic_detail;
+  check_source_vertex(mesh, source);
+  if (connectivity.n_vertices != static_cast<int>(mesh.n_vertices()) ||
+      connectivity.n_edges != static_cast<int>(mesh.n_edges()) ||
+      connectivity.n_faces != static_cast<int>(mesh.n_faces()))
+    throw std::invalid_argument("compute_wavefront_distances: the connectivity was not built from this mesh");
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const Geometry g = build_geometry(mesh, connectivity);
+  const auto t1 = Clock::now();
+  WavefrontDistanceStats st;
+  std::vector<double> distance;
+  if (!(g.diagonal <= kMaxSpread * median_edge_length(g))) {
+    // Beyond the spread the relative tolerances resolve (a far outlier), overlapping windows can
+    // circle the rest of the mesh below the filters' margins for very long: the MMP engine, which
+    // trims windows against each other, answers (or refuses the mesh) instead.
+    ExactGeodesicOptions mmp;
+    mmp.progress = opts.progress;
+    mmp.memory_budget = opts.memory_budget;
+    mmp.keep_field = false;
+    mmp.edge_summaries = false;
+    ExactGeodesicStats ms;
+    distance = compute_exact_geodesic(mesh, connectivity, source, mmp, &ms).vertex_distance;
+    st.windows_created = ms.windows_created;
+    st.windows_propagated = ms.windows_propagated;
+    st.windows_pruned = ms.windows_pruned;
+    st.pseudo_sources = ms.pseudo_sources;
+    st.peak_windows = ms.peak_windows;
+    st.peak_bytes = ms.peak_bytes;
+    st.delegated_to_mmp = true;
+    if (stats) *stats = st;
+    return distance;
+  }
+  {
+    Wavefront wave(g, opts, resolve_memory_budget(opts.memory_budget));
+    wave.run(source, st);
+    distance = std::move(wave.distances());
+  }
+  const auto t2 = Clock::now();
+  check_reached(mesh, g, distance, source);
+  st.geometry_seconds = std::chrono::duration<double>(t1 - t0).count();
+  st.propagation_seconds = std::chrono::duration<double>(t2 - t1).count();
+  if (stats) *stats = st;
+  return distance;
+}
+
+}  // namespace hcut
