@@ -25,7 +25,9 @@ const char* kGeodesicUsage =
     "                     [--memory-budget MB] [--json]\n"
     "\n"
     "Exact geodesic distance on the surface from input vertex V (0-based, input order) to every\n"
-    "vertex, by window propagation (MMP, Surazhsky et al. 2005).\n"
+    "vertex, by window propagation: without --field and --approximate a distances-only\n"
+    "triangle-oriented wavefront (after Qin et al. 2016, VTP), with --field the MMP engine\n"
+    "(Surazhsky et al. 2005), which keeps the whole window field.\n"
     "  --source V     source vertex (required)\n"
     "  --out FILE     one distance per input vertex, in input order, 17 significant digits;\n"
     "                 'inf' for vertices the source cannot reach (other components). Written to a\n"
@@ -46,8 +48,10 @@ const char* kGeodesicUsage =
     "  --approximate T  Surazhsky et al.'s approximate algorithm instead: adjacent windows are\n"
     "                 merged where that changes distances by at most T times the bounding-box\n"
     "                 diagonal per merge (T > 0; errors add up over merges: see docs/performance.md)\n"
-    "  --json         print {\"source\":V,\"windows\":N,\"max_distance\":D,\"time_s\":T} (N windows on the\n"
-    "                 edges after propagation, D the largest finite distance, T the geodesic's time)\n";
+    "  --json         print {\"source\":V,\"windows\":N,\"max_distance\":D,\"time_s\":T} (N: with --field or\n"
+    "                 --approximate the windows on the edges after propagation, else the windows\n"
+    "                 the wavefront carried across a face; D the largest finite distance, T the\n"
+    "                 geodesic's time)\n";
 const char* kGeodesicExitCodes =
     "Exit codes: 0 ok, 1 bad input (unreadable mesh, source out of range, over the memory budget),\n"
     "2 bad usage.\n";

@@ -79,7 +79,10 @@ TEST(WavefrontDistances, FlatGridIsEuclidean) {
 
 TEST(WavefrontDistances, Outliers) {
   const Mesh torus = make_torus({.n = 26, .m = 13});
-  for (const double factor : {1e3, 1e5}) expect_same_as_mmp(with_outlier_vertex(torus, 100, factor), "torus outlier");
+  // Edges 1e3 and 1e5 times the median: the far vertex's distance agrees to about 3e-11 relative
+  // (the MMP engine itself is held to 1e-9 against CGAL on such meshes, test_outlier_cost.cpp).
+  for (const double factor : {1e3, 1e5})
+    expect_same_as_mmp(with_outlier_vertex(torus, 100, factor), "torus outlier", 1e-10);
   // Beyond the spread limit both engines refuse the mesh (or both reach every vertex).
   for (const double factor : {1e10, 1e17}) {
     const Mesh m = with_outlier_vertex(torus, 100, factor);

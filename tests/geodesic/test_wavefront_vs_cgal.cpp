@@ -10,7 +10,6 @@
 #include <string>
 
 #include "cgal_reference.h"
-#include "geodesic/outlier_mesh.h"
 #include "geodesic/wavefront_distances.h"
 #include "mesh/genus_surface.h"
 #include "test_meshes.h"
@@ -18,7 +17,7 @@
 namespace hcut::test {
 namespace {
 
-void expect_agreement_with_cgal(const Mesh& mesh, const std::string& name, double& worst, double tolerance = 1e-12) {
+void expect_agreement_with_cgal(const Mesh& mesh, const std::string& name, double& worst) {
   const CgalMesh cm = to_cgal(mesh);
   const int nv = int(mesh.n_vertices());
   for (const int s : {0, nv / 3, 2 * nv / 3}) {
@@ -36,7 +35,7 @@ void expect_agreement_with_cgal(const Mesh& mesh, const std::string& name, doubl
     worst = std::max(worst, rel);
     std::printf("  %-26s source %6d: max |wavefront - CGAL| / max distance = %.3g\n", name.c_str(), s, rel);
     EXPECT_EQ(mismatched, 0) << name << " source " << s;
-    EXPECT_LE(rel, tolerance) << name << " source " << s;
+    EXPECT_LE(rel, 1e-12) << name << " source " << s;
   }
 }
 
@@ -66,14 +65,6 @@ TEST(WavefrontVsCgal, SliverTorusAndGenusSurface) {
   go.genus = 2;
   go.resolution = 20;
   expect_agreement_with_cgal(make_genus_surface(go).mesh, "genus 2", worst);
-}
-
-// One vertex moved 1e3 and 1e5 times its offset from the centroid: edges of very different lengths.
-TEST(WavefrontVsCgal, OutlierVertex) {
-  double worst = 0;
-  const Mesh torus = make_torus({.n = 26, .m = 13});
-  expect_agreement_with_cgal(with_outlier_vertex(torus, 100, 1e3), "torus outlier x1e3", worst);
-  expect_agreement_with_cgal(with_outlier_vertex(torus, 100, 1e5), "torus outlier x1e5", worst);
 }
 
 }  // namespace

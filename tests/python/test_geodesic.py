@@ -30,13 +30,18 @@ def test_approximate_is_the_clis_and_close_to_exact(models, tmp_path):
     assert np.max(np.abs(approx - exact)) <= 25 * 1e-3 * diagonal
 
 
-def test_field_matches_and_reports_windows(double_torus):
+def test_field_matches_and_reports_windows(double_torus, tmp_path):
     V, F = hcut.load(double_torus)
     field = hcut.geodesic_field(V, F, 7)
     assert field.source == 7 and field.exact
-    assert np.array_equal(field.distances, hcut.geodesic(V, F, 7))
+    # hcut.geodesic (exact) is the distances-only wavefront engine, the field the MMP engine's:
+    # the same distances to round-off.
+    distances = hcut.geodesic(V, F, 7)
+    assert np.max(np.abs(field.distances - distances)) <= 1e-12 * np.max(distances)
     assert field.windows >= len(F)  # every edge carries at least one window
-    info = cli_json("geodesic", double_torus, "--source", 7, "--out", "/dev/null", "--json")
+    # The CLI counts the field's windows with --field (without it, the wavefront's propagated ones).
+    info = cli_json("geodesic", double_torus, "--source", 7, "--out", "/dev/null", "--field",
+                    tmp_path / "field.json", "--json")
     assert field.windows == info["windows"]
     assert not hcut.geodesic_field(V, F, 7, approximate=1e-3).exact
 

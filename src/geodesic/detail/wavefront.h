@@ -9,23 +9,25 @@
 // Why each discarding rule never loses a shortest path (each rule discards only windows or parts
 // of windows through which every point beyond is reached by some real path that is shorter, or of
 // equal length but bent, hence not shortest):
-//  - Vertex filter (Xin & Wang). D(x) - x is non-increasing along [b0, b1] (|D'| <= 1), so
-//    d(A) + b1 < D(b1) gives d(A) + x < D(x) for every x of the window, and every point r reached
-//    through x is reached shorter along AB to x and then on the window's own segment. Likewise for
-//    B with D(b0) and L - b0. Applied to each child (against its edge's ends) and again to each
-//    window when its list is carried (the ends' distances may have improved meanwhile). Strict with
-//    a relative margin (kPruneMargin) so that round-off cannot make it fire on a tie.
-//  - Apex rule ("one angle, two sides", Qin et al.). Of the list's windows, let P* be the shortest
-//    path to C through AB: from the best window straight to C, or bent at its nearer end when the
-//    ray to C misses it (a real path either way), crossing AB at c*. A path of any window w of the
+//  - Vertex trimming (Xin & Wang's filter, and a cut at the ends: wavefront_trim.cpp). A path to
+//    an end of the edge followed along the edge beats the window on an interval at that end; it is
+//    cut away, the whole window when nothing is left. Applied to each child (against its edge's
+//    ends) and again to each window when its list is carried (the ends may have improved).
+//  - List trimming (wavefront_batch.cpp). Where another window of the same list is shorter at a
+//    point of the edge, the first one's paths through that point are beaten by the other's path
+//    to it followed by the first one's segment: the first is cut at that end (or dropped).
+//  - Apex rule ("one angle, two sides", Qin et al.). Of the paths to C through AB found so far
+//    (by this list's windows and those of the lists this side of AB carried before), let P* be the
+//    shortest: from its window straight to C, or bent at the window's nearer end when the ray to C
+//    misses it (a real path either way), crossing AB at c*. A path of any window w of the
 //    list entering at y < c* and leaving through CB at r must cross the segment c*C at some z.
 //    If w reached z shorter than P* does, w would give C a shorter path (w to z, then straight to
 //    C, no shorter than w's own candidate for C) than P*, the best; so P* to z then w's segment z r
 //    is a real path to r no longer than w's, and bent at z unless the two coincide. So the parts of
 //    the list's windows with y < c* are not carried onto CB, and those with y > c* not onto AC.
-//    The cut is made a small tolerance (kSnap L) on the safe side of c*.
-// Windows are never compared with each other on an edge, so they may overlap; a vertex keeps the
-// smallest distance offered to it (by a list's windows for its apex, by a child reaching one of its
+//    The cut is made a small tolerance (kSnap min(L, median edge)) on the safe side of c*.
+// Windows are compared only with the windows of the same list, never with those an edge held
+// before, so they may overlap; a vertex keeps the smallest distance offered to it (by a list's windows for its apex, by a child reaching one of its
 // edge's ends, along an edge from a pseudo-source). A pseudo-source is (re-)emitted when the queue
 // reaches its distance, and again if that distance improves afterwards (the queue orders lists by
 // their smallest key only up to a bucket width, and a list is carried whole).
