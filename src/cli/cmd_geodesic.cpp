@@ -13,6 +13,7 @@
 #include "cli/memory_budget_arg.h"
 #include "geodesic/exact_geodesic.h"
 #include "geodesic/field_json.h"
+#include "geodesic/wavefront_distances.h"
 #include "mesh/errors.h"
 #include "mesh/mesh_io.h"
 
@@ -24,7 +25,9 @@ const char* kGeodesicUsage =
     "                     [--memory-budget MB] [--json]\n"
     "\n"
     "Exact geodesic distance on the surface from input vertex V (0-based, input order) to every\n"
-    "vertex, by window propagation (MMP, Surazhsky et al. 2005).\n"
+    "vertex, by window propagation: without --field and --approximate a distances-only\n"
+    "triangle-oriented wavefront (after Qin et al. 2016, VTP), with --field the MMP engine\n"
+    "(Surazhsky et al. 2005), which keeps the whole window field.\n"
     "  --source V     source vertex (required)\n"
     "  --out FILE     one distance per input vertex, in input order, 17 significant digits;\n"
     "                 'inf' for vertices the source cannot reach (other components). Written to a\n"
@@ -45,8 +48,10 @@ const char* kGeodesicUsage =
     "  --approximate T  Surazhsky et al.'s approximate algorithm instead: adjacent windows are\n"
     "                 merged where that changes distances by at most T times the bounding-box\n"
     "                 diagonal per merge (T > 0; errors add up over merges: see docs/performance.md)\n"
-    "  --json         print {\"source\":V,\"windows\":N,\"max_distance\":D,\"time_s\":T} (N windows on the\n"
-    "                 edges after propagation, D the largest finite distance, T the geodesic's time)\n";
+    "  --json         print {\"source\":V,\"windows\":N,\"max_distance\":D,\"time_s\":T} (N: with --field or\n"
+    "                 --approximate the windows on the edges after propagation, else the windows\n"
+    "                 the wavefront carried across a face; D the largest finite distance, T the\n"
+    "                 geodesic's time)\n";
 const char* kGeodesicExitCodes =
     "Exit codes: 0 ok, 1 bad input (unreadable mesh, source out of range, over the memory budget),\n"
     "2 bad usage.\n";
@@ -86,9 +91,22 @@ int run_geodesic(int argc, char** argv) {
                      std::to_string(mesh.n_vertices()) + " vertices)");
 
   const auto t0 = std::chrono::steady_clock::now();
+  // Without --field and --approximate only the vertex distances are asked for: the distances-only
+  // wavefront engine (wavefront_distances.h); else the MMP engine with its window field.
+  const bool distances_only = !options.keep_field && options.merge_tolerance == 0;
   GeodesicField field;
+  long long windows = 0;
   try {
-    field = compute_exact_geodesic(mesh, source, options);
+    if (distances_only) {
+      WavefrontDistanceOptions wave;
+      wave.memory_budget = options.memory_budget;
+      WavefrontDistanceStats stats;
+      field.vertex_distance = compute_wavefront_distances(mesh, source, wave, &stats);
+      windows = stats.windows_propagated;
+    } else {
+      field = compute_exact_geodesic(mesh, source, options);
+      windows = static_cast<long long>(field.window_count());
+    }
   } catch (const MemoryBudgetError& e) {
     throw memory_budget_message(path, e,
                                 options.keep_field ? "without --field, or with --approximate T, it needs far less"
@@ -126,7 +144,7 @@ int run_geodesic(int argc, char** argv) {
     JsonWriter json;
     json.begin_object()
         .field("source", source)
-        .field("windows", static_cast<long long>(field.window_count()))
+        .field("windows", windows)
         .field("max_distance", max_distance)
         .field("time_s", seconds)
         .end_object();
