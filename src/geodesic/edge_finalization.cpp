@@ -17,6 +17,7 @@
 // propagation reads only the window itself, never its parent).
 #include <algorithm>
 
+#include "geodesic/detail/pool_window_parent.h"
 #include "geodesic/detail/propagator.h"
 #include "geodesic/detail/tolerances.h"
 
@@ -156,19 +157,16 @@ void Propagator::remember_gaps(int e, bool radial) {
 // is left of them): the field keeps them, so the summary counts them too.
 void Propagator::add_late_windows(int e) {
   EdgeSummary& s = summary_[e];
+  const PoolWindowParents parents(g_, e);
+  const EdgeNeighbours nb = neighbours(e);
   for (int id = store_.head(e); id >= 0; id = win(id).next) {
     const Win& w = win(id);
     ++s.windows;
     s.faces |= uint8_t(1u << w.side);  // face_p is face(2e + side)
     if (w.ep == kNoParent) continue;
-    const int h1 = g_.he[2 * e + w.side].next;
-    const int ep = w.ep == kParentNext ? h1 >> 1 : g_.he[h1].next >> 1;
-    for (int k = 0; k < 4; ++k) {
-      const int hk = 2 * e + k / 2;
-      if (g_.he[hk].face < 0) continue;
-      const int hn = g_.he[hk].next;
-      if ((k % 2 == 0 ? hn >> 1 : g_.he[hn].next >> 1) == ep) s.fed |= uint8_t(1u << k);
-    }
+    const int ep = parents.of(w).edge_p;
+    for (int k = 0; k < 4; ++k)
+      if (nb.edge[k] == ep) s.fed |= uint8_t(1u << k);
   }
 }
 

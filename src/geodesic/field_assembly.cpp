@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <string>
 
+#include "geodesic/detail/pool_window_parent.h"
 #include "geodesic/detail/tolerances.h"
 #include "geodesic/detail/window_math.h"
 #include "geodesic/memory_budget.h"
@@ -113,18 +114,7 @@ void EdgeAssembler::edge_windows(int e, const uint32_t* keys, std::size_t n, Bul
   const int va = g_.from(2 * e), vb = g_.he[2 * e].to;
   const double L = g_.len[e];
   const double sa = r_.emitted_at[va], sb = r_.emitted_at[vb];
-  // Per side of e: the face its windows come through, and the edge of their parents by ep code
-  // (-1 for an emission; a side without a face has no windows).
-  int face_of[2], parent_edge[2][3];
-  for (int s = 0; s < 2; ++s) {
-    const int h = 2 * e + s;
-    face_of[s] = g_.he[h].face;
-    parent_edge[s][0] = parent_edge[s][1] = parent_edge[s][2] = -1;
-    if (face_of[s] < 0) continue;
-    const int h1 = g_.he[h].next;
-    parent_edge[s][kParentNext] = h1 >> 1;
-    parent_edge[s][kParentPrev] = g_.he[h1].next >> 1;
-  }
+  const PoolWindowParents parents(g_, e);
   const auto put = [&](const Win& w, double b0, double b1) {
     Window o;
     o.b0 = b0;
@@ -132,8 +122,9 @@ void EdgeAssembler::edge_windows(int e, const uint32_t* keys, std::size_t n, Bul
     o.sx = w.sx;
     o.sy = w.sy;
     o.sigma = r_.emissions.sigma[w.src];
-    o.face_p = face_of[w.side];
-    o.edge_p = parent_edge[w.side][w.ep];
+    const WindowParent p = parents.of(w);
+    o.face_p = p.face_p;
+    o.edge_p = p.edge_p;
     o.pseudo_source = r_.emissions.vertex[w.src];
     o.source_vertex = w.emitted ? o.pseudo_source : -1;
     out.push_back(o);

@@ -3,7 +3,9 @@
 // those as they are (write_pool_summary). Both give what summarize_edge_windows and
 // distance_on_windows (edge_summary.h) give on the field's windows after close_gaps.
 #include "geodesic/detail/gap_closed_distance.h"
+#include "geodesic/detail/pool_window_parent.h"
 #include "geodesic/detail/propagator.h"
+#include "geodesic/detail/summarize_parents.h"
 
 namespace hcut::geodesic_detail {
 
@@ -42,38 +44,11 @@ void Propagator::write_summary(int e) {
 
 // Edge e's summary from its pool windows ids[0..n) (sorted along e) when neither endpoint emitted:
 // the field would hold them as they are, as hcut::Window with face_p the face of their side and
-// edge_p the edge their ep code names (EdgeAssembler::edge_windows).
+// edge_p the edge their ep code names (PoolWindowParents, as EdgeAssembler::edge_windows writes
+// them). The bits are summarize_parents', the one definition summarize_edge_windows also uses.
 void Propagator::write_pool_summary(int e, const uint32_t* ids, std::size_t n) {
-  const EdgeNeighbours nb = neighbours(e);
-  // Bit 3 side + ep for each kind of window there is; how many are on side 1.
-  unsigned kinds = 0;
-  std::size_t on_side1 = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Win& w = win(int(ids[i]));
-    kinds |= 1u << (3 * w.side + w.ep);
-    on_side1 += w.side;
-  }
-  // summarize_edge_windows' bits, per kind of window instead of per window.
-  unsigned fed = 0;
-  for (int side = 0; side < 2; ++side)
-    for (uint32_t ep = 0; ep < 3; ++ep) {
-      if (!(kinds >> (3 * side + ep) & 1u)) continue;
-      const int edge_p = nb.face[side] < 0 || ep == kNoParent ? -1 : nb.edge[2 * side + (ep == kParentPrev ? 1 : 0)];
-      for (int k = 0; k < 4; ++k)
-        if (nb.edge[k] == edge_p) fed |= 1u << k;
-    }
-  const std::size_t on_side[2] = {n - on_side1, on_side1};
-  const int face_lane[3] = {nb.face[0], nb.face[1], -1};
-  std::size_t cnt[3] = {0, 0, 0};
-  for (int j = 0; j < 3; ++j)
-    for (int side = 0; side < 2; ++side)
-      if (nb.face[side] == face_lane[j]) cnt[j] += on_side[side];
-  const bool other = cnt[0] + cnt[1] + cnt[2] != n;
-  EdgeSummary s;
-  s.windows = static_cast<uint32_t>(n);
-  s.fed = static_cast<uint8_t>(fed);
-  s.faces = static_cast<uint8_t>((nb.face[0] >= 0 && cnt[0] > 0 ? 1 : 0) | (nb.face[1] >= 0 && cnt[1] > 0 ? 2 : 0) |
-                                 (other ? 4 : 0));
+  const PoolWindowParents parents(g_, e);
+  EdgeSummary s = summarize_parents(n, neighbours(e), [&](std::size_t i) { return parents.of(win(int(ids[i]))); });
   const double L = g_.len[e];
   s.midpoint_distance = distance_on_gap_closed(
       n, [&](std::size_t i) { return win(int(ids[i])).b0; }, [&](std::size_t i) { return win(int(ids[i])).b1; },
