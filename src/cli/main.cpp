@@ -6,6 +6,7 @@
 
 #include "cli/cli_args.h"
 #include "cli/commands.h"
+#include "cli/huge_page_malloc.h"
 #include "hcut_version.h"
 #include "mesh/errors.h"
 
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
     print_usage(stderr);
     return 2;
   }
+  restart_with_huge_page_malloc(argv);
   try {
     return it->second.run(argc - 2, argv + 2);
   } catch (const UsageError& e) {
