@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 
 #include "mesh/errors.h"
 #include "param/detail/pass_worker.h"
+#include "param/detail/row_halves.h"
 #include "param/detail/two_column_kernels.h"
 
 namespace hcut {
@@ -149,51 +149,18 @@ void backward_sweep(const Matrix& A, const std::vector<int>& diagonal, const B& 
   }
 }
 
-// Rows [begin, end) of a compressed row-major matrix: outer[k] is where row begin + k starts in
-// inner and value (outer[0] = 0).
-struct RowBlock {
-  std::vector<int> outer{0}, inner;
-  std::vector<double> value;
-};
+using detail::RowBlock;
 
 // The matrix whose rows are block(begin, end)'s over [0, rows): at once, or, when `threads` splits
-// `rows`, the two halves of the rows on two threads, joined. Each row is computed the same way in
-// either case (the same bits). An exception in either half is rethrown after both are done.
+// `rows`, the two halves of the rows on two threads, joined (detail::build_by_row_halves).
 template <class MakeBlock>
 RowMatrix matrix_by_row_halves(Eigen::Index rows, Eigen::Index cols, const MakeBlock& block,
                                const detail::PassThreads& threads) {
-  RowBlock part[2];
-  std::exception_ptr error[2];
-  const long n = static_cast<long>(rows);
-  detail::for_halves(
-      n,
-      [&](long begin, long end) {
-        const int k = begin == 0 ? 0 : 1;
-        try {
-          part[k] = block(static_cast<int>(begin), static_cast<int>(end));
-        } catch (...) {
-          error[k] = std::current_exception();
-        }
-      },
-      threads);
-  for (const std::exception_ptr& e : error)
-    if (e) std::rethrow_exception(e);
-  const int rows0 = static_cast<int>(part[0].outer.size()) - 1;
-  const int nnz0 = part[0].outer.back();
   RowMatrix M(rows, cols);
-  M.resizeNonZeros(static_cast<Eigen::Index>(part[0].inner.size() + part[1].inner.size()));
-  int* outer = M.outerIndexPtr();
-  std::copy(part[0].outer.begin(), part[0].outer.end(), outer);
-  for (std::size_t k = 1; k < part[1].outer.size(); ++k) outer[rows0 + k] = nnz0 + part[1].outer[k];
-  // The copies of the two parts' entries touch disjoint ranges of M's arrays.
-  detail::for_two_parts(
-      n,
-      [&](int k) {
-        const int offset = k == 0 ? 0 : nnz0;
-        std::copy(part[k].inner.begin(), part[k].inner.end(), M.innerIndexPtr() + offset);
-        std::copy(part[k].value.begin(), part[k].value.end(), M.valuePtr() + offset);
-      },
-      threads);
+  detail::build_by_row_halves(
+      M, static_cast<long>(rows),
+      [&](long begin, long end, RowBlock& out) { out = block(static_cast<int>(begin), static_cast<int>(end)); },
+      detail::copy_block_values, [](int, int, int) {}, threads);
   return M;
 }
 

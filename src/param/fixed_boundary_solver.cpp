@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <exception>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -20,6 +19,7 @@
 #include "mesh/errors.h"
 #include "param/aggregation_multigrid.h"
 #include "param/detail/pass_worker.h"
+#include "param/detail/row_halves.h"
 #include "param/detail/two_column_kernels.h"
 #include "param/two_column_bicgstab.h"
 
@@ -203,66 +203,44 @@ void FixedBoundarySolver::Impl::build_pattern() {
     return by_rows ? h.idx() : mesh.opposite_halfedge_handle(h).idx();
   };
   // Rows (columns) [begin, end) of the pattern; their slots counted from the block's first entry.
-  struct Block {
-    std::vector<int> outer{0}, inner;
-  };
-  Block part[2];
-  std::exception_ptr error[2];  // of each half (std::bad_alloc), rethrown after both are done
-  const auto build = [&](long begin, long end) {
-    try {
-      Block& block = part[begin == 0 ? 0 : 1];
-      block.outer.reserve(end - begin + 1);
-      block.inner.reserve((end - begin) * 7);
-      std::vector<std::pair<int, int>> column;  // (row or column, halfedge of the entry; -1 for the diagonal)
-      for (int c = static_cast<int>(begin); c < static_cast<int>(end); ++c) {
-        column.assign(1, {c, -1});
-        for (auto h : mesh.voh_range(mesh.vertex_handle(row_vertex[c]))) {
-          const int r = unknown[mesh.to_vertex_handle(h).idx()];
-          if (r >= 0) column.emplace_back(r, entry_halfedge(h));
-        }
-        std::sort(column.begin(), column.end());
-        for (std::size_t k = 0; k < column.size(); ++k) {
-          if (k == 0 || column[k].first != column[k - 1].first) block.inner.push_back(column[k].first);
-          const int slot = static_cast<int>(block.inner.size()) - 1;
-          if (column[k].second < 0)
-            value_of_diagonal[c] = slot;
-          else
-            value_of_halfedge[column[k].second] = slot;
-        }
-        block.outer.push_back(static_cast<int>(block.inner.size()));
+  const auto build = [&](long begin, long end, detail::RowBlock& block) {
+    block.outer.reserve(end - begin + 1);
+    block.inner.reserve((end - begin) * 7);
+    std::vector<std::pair<int, int>> column;  // (row or column, halfedge of the entry; -1 for the diagonal)
+    for (int c = static_cast<int>(begin); c < static_cast<int>(end); ++c) {
+      column.assign(1, {c, -1});
+      for (auto h : mesh.voh_range(mesh.vertex_handle(row_vertex[c]))) {
+        const int r = unknown[mesh.to_vertex_handle(h).idx()];
+        if (r >= 0) column.emplace_back(r, entry_halfedge(h));
       }
-    } catch (...) {
-      error[begin == 0 ? 0 : 1] = std::current_exception();
+      std::sort(column.begin(), column.end());
+      for (std::size_t k = 0; k < column.size(); ++k) {
+        if (k == 0 || column[k].first != column[k - 1].first) block.inner.push_back(column[k].first);
+        const int slot = static_cast<int>(block.inner.size()) - 1;
+        if (column[k].second < 0)
+          value_of_diagonal[c] = slot;
+        else
+          value_of_halfedge[column[k].second] = slot;
+      }
+      block.outer.push_back(static_cast<int>(block.inner.size()));
+    }
+  };
+  const auto ones = [](int, const detail::RowBlock& block, double* out) {
+    std::fill(out, out + block.inner.size(), 1.0);
+  };
+  // The second block's slots move past the first's (on the thread that copies that block).
+  const auto shift_slots = [&](int k, int first_row, int offset) {
+    if (k == 0 || offset == 0) return;
+    for (int c = first_row; c < n; ++c) {
+      value_of_diagonal[c] += offset;
+      for (auto h : mesh.voh_range(mesh.vertex_handle(row_vertex[c])))
+        if (int& slot = value_of_halfedge[entry_halfedge(h)]; slot >= 0) slot += offset;
     }
   };
   // Halves of the rows on two threads when there is a worker (only with Multigrid).
-  detail::for_halves(n, build, threads);
-  for (const std::exception_ptr& e : error)
-    if (e) std::rethrow_exception(e);
-  const int rows0 = static_cast<int>(part[0].outer.size()) - 1;
-  const int nnz0 = part[0].outer.back();
-  const std::size_t nnz = part[0].inner.size() + part[1].inner.size();
-  auto fill = [&](auto& M) {
+  const auto fill = [&](auto& M) {
     M.resize(n, n);
-    M.resizeNonZeros(static_cast<Eigen::Index>(nnz));
-    int* outer = M.outerIndexPtr();
-    std::copy(part[0].outer.begin(), part[0].outer.end(), outer);
-    for (std::size_t k = 1; k < part[1].outer.size(); ++k) outer[rows0 + k] = nnz0 + part[1].outer[k];
-    // Part 0 copies the first block; part 1 the second, whose slots then move past the first's.
-    detail::for_two_parts(
-        n,
-        [&](int k) {
-          const int offset = k == 0 ? 0 : nnz0;
-          std::copy(part[k].inner.begin(), part[k].inner.end(), M.innerIndexPtr() + offset);
-          std::fill(M.valuePtr() + offset, M.valuePtr() + offset + part[k].inner.size(), 1.0);
-          if (k == 0 || nnz0 == 0) return;
-          for (int c = rows0; c < n; ++c) {
-            value_of_diagonal[c] += nnz0;
-            for (auto h : mesh.voh_range(mesh.vertex_handle(row_vertex[c])))
-              if (int& slot = value_of_halfedge[entry_halfedge(h)]; slot >= 0) slot += nnz0;
-          }
-        },
-        threads);
+    detail::build_by_row_halves(M, n, build, ones, shift_slots, threads);
   };
   if (by_rows)
     fill(A_rows);
