@@ -7,8 +7,10 @@
 #include <type_traits>
 
 #include "mesh/errors.h"
+#include "param/detail/gauss_seidel_sweeps.h"
 #include "param/detail/pass_worker.h"
 #include "param/detail/row_halves.h"
+#include "param/detail/transpose_by_halves.h"
 #include "param/detail/two_column_kernels.h"
 
 namespace hcut {
@@ -17,16 +19,23 @@ namespace {
 
 using RowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 
-// Aggregate of every row (see the header); returns the number of aggregates in `count`.
-std::vector<int> aggregate(const RowMatrix& A, double theta, int& count) {
+// Aggregate of every row (see the header); returns the number of aggregates in `count`. The
+// rows' strongest couplings are found by halves of the rows (`threads`), the greedy aggregation
+// itself runs in row order.
+std::vector<int> aggregate(const RowMatrix& A, double theta, int& count, const detail::PassThreads& threads) {
   const int n = static_cast<int>(A.rows());
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
   const double* value = A.valuePtr();
   std::vector<double> strongest(n, 0.0);
-  for (int i = 0; i < n; ++i)
-    for (int k = outer[i]; k < outer[i + 1]; ++k)
-      if (inner[k] != i) strongest[i] = std::max(strongest[i], std::abs(value[k]));
+  detail::for_halves(
+      n,
+      [&](long begin, long end) {
+        for (int i = static_cast<int>(begin); i < static_cast<int>(end); ++i)
+          for (int k = outer[i]; k < outer[i + 1]; ++k)
+            if (inner[k] != i) strongest[i] = std::max(strongest[i], std::abs(value[k]));
+      },
+      threads);
   auto strong = [&](int i, int k) { return inner[k] != i && std::abs(value[k]) >= theta * strongest[i]; };
   std::vector<int> agg(n, -1);
   count = 0;
@@ -64,89 +73,31 @@ Eigen::VectorXd inverse_diagonal(const RowMatrix& A) {
   return d;
 }
 
-// The slot of each row's diagonal entry; hcut::AlgorithmError if one is missing or zero.
-std::vector<int> diagonal_slots(const RowMatrix& A) {
+// The slot of each row's diagonal entry, found by halves of the rows (on two threads when
+// `threads` splits them); hcut::AlgorithmError if one is missing or zero (the first such row).
+std::vector<int> diagonal_slots(const RowMatrix& A, const detail::PassThreads& threads) {
   const int n = static_cast<int>(A.rows());
   std::vector<int> slot(n);
-  for (int i = 0; i < n; ++i) {
-    const int* begin = A.innerIndexPtr() + A.outerIndexPtr()[i];
-    const int* end = A.innerIndexPtr() + A.outerIndexPtr()[i + 1];
-    const int* it = std::lower_bound(begin, end, i);
-    if (it == end || *it != i || A.valuePtr()[it - A.innerIndexPtr()] == 0 ||
-        !std::isfinite(A.valuePtr()[it - A.innerIndexPtr()]))
-      throw AlgorithmError("multigrid: zero, non-finite or missing diagonal entry in row " + std::to_string(i));
-    slot[i] = static_cast<int>(it - A.innerIndexPtr());
-  }
+  int bad[2] = {n, n};  // each half's first row without a usable diagonal
+  detail::for_halves(
+      n,
+      [&](long begin, long end) {
+        for (int i = static_cast<int>(begin); i < static_cast<int>(end); ++i) {
+          const int* first = A.innerIndexPtr() + A.outerIndexPtr()[i];
+          const int* last = A.innerIndexPtr() + A.outerIndexPtr()[i + 1];
+          const int* it = std::lower_bound(first, last, i);
+          if (it == last || *it != i || A.valuePtr()[it - A.innerIndexPtr()] == 0 ||
+              !std::isfinite(A.valuePtr()[it - A.innerIndexPtr()])) {
+            bad[begin == 0 ? 0 : 1] = i;
+            return;
+          }
+          slot[i] = static_cast<int>(it - A.innerIndexPtr());
+        }
+      },
+      threads);
+  if (const int i = std::min(bad[0], bad[1]); i < n)
+    throw AlgorithmError("multigrid: zero, non-finite or missing diagonal entry in row " + std::to_string(i));
   return slot;
-}
-
-// One forward Gauss-Seidel sweep on A x = b from x = 0 (columns [First, First + Count)), then the
-// residual b - A x. From zero, row i only sees the new values of the rows before it, and afterwards
-// its residual is what the rows after it contribute: each row is read once for each half. Eigen's
-// compressed rows are sorted by column, so each half is a contiguous range; diagonal[i] is row i's
-// diagonal slot.
-template <int First, int Count, class Matrix, class B, class X, class R>
-void forward_sweep_from_zero(const Matrix& A, const std::vector<int>& diagonal, const B& b, X& x, R& residual) {
-  const int n = static_cast<int>(A.rows());
-  const int* outer = A.outerIndexPtr();
-  const int* inner = A.innerIndexPtr();
-  const auto* value = A.valuePtr();
-  using XS = typename X::Scalar;
-  using RS = typename R::Scalar;
-  const typename B::Scalar* bc[Count];
-  XS* xc[Count];
-  RS* rc[Count];
-  for (int c = 0; c < Count; ++c)
-    bc[c] = b.col(First + c).data(), xc[c] = x.col(First + c).data(), rc[c] = residual.col(First + c).data();
-  for (int i = 0; i < n; ++i) {
-    double s[Count];
-    for (int c = 0; c < Count; ++c) s[c] = bc[c][i];
-    const int d = diagonal[i];
-    for (int k = outer[i]; k < d; ++k) {
-      const double a = value[k];
-      for (int c = 0; c < Count; ++c) s[c] -= a * xc[c][inner[k]];
-    }
-    const double inv = 1 / static_cast<double>(value[d]);
-    for (int c = 0; c < Count; ++c) xc[c][i] = static_cast<XS>(s[c] * inv);
-  }
-  for (int i = 0; i < n; ++i) {
-    double s[Count] = {};
-    for (int k = diagonal[i] + 1; k < outer[i + 1]; ++k) {
-      const double a = value[k];
-      for (int c = 0; c < Count; ++c) s[c] -= a * xc[c][inner[k]];
-    }
-    for (int c = 0; c < Count; ++c) rc[c][i] = static_cast<RS>(s[c]);
-  }
-}
-
-// One backward Gauss-Seidel sweep on A x = b (columns [First, First + Count)); each row's entries
-// left and right of its diagonal are two contiguous ranges (in column order, as one loop would
-// take them).
-template <int First, int Count, class Matrix, class B, class X>
-void backward_sweep(const Matrix& A, const std::vector<int>& diagonal, const B& b, X& x) {
-  const int n = static_cast<int>(A.rows());
-  const int* outer = A.outerIndexPtr();
-  const int* inner = A.innerIndexPtr();
-  const auto* value = A.valuePtr();
-  using XS = typename X::Scalar;
-  const typename B::Scalar* bc[Count];
-  XS* xc[Count];
-  for (int c = 0; c < Count; ++c) bc[c] = b.col(First + c).data(), xc[c] = x.col(First + c).data();
-  for (int i = n - 1; i >= 0; --i) {
-    double s[Count];
-    for (int c = 0; c < Count; ++c) s[c] = bc[c][i];
-    const int d = diagonal[i];
-    for (int k = outer[i]; k < d; ++k) {
-      const double a = value[k];
-      for (int c = 0; c < Count; ++c) s[c] -= a * xc[c][inner[k]];
-    }
-    for (int k = d + 1; k < outer[i + 1]; ++k) {
-      const double a = value[k];
-      for (int c = 0; c < Count; ++c) s[c] -= a * xc[c][inner[k]];
-    }
-    const double inv = 1 / static_cast<double>(value[d]);
-    for (int c = 0; c < Count; ++c) xc[c][i] = static_cast<XS>(s[c] * inv);
-  }
 }
 
 using detail::RowBlock;
@@ -281,14 +232,14 @@ void BasicAggregationMultigrid<Scalar>::setup(const RowMatrix& A0, const Options
   RowMatrix A = compressed_copy(A0, options.threads);
   while (A.rows() > options.coarsest_size) {
     Level level;
-    level.diagonal = diagonal_slots(A);
-    int count = 0;
-    const std::vector<int> agg = aggregate(A, options.strength_threshold, count);
-    if (count > 0.8 * A.rows()) break;  // no longer coarsening: solve this level directly
     // Each level's passes use the second thread as the cycle's do (from threads.min_rows rows on).
     const detail::PassThreads threads = options.threads.as_for(static_cast<long>(A.rows()));
+    level.diagonal = diagonal_slots(A, threads);
+    int count = 0;
+    const std::vector<int> agg = aggregate(A, options.strength_threshold, count, threads);
+    if (count > 0.8 * A.rows()) break;  // no longer coarsening: solve this level directly
     RowMatrix P = smoothed_prolongation(A, level.diagonal, agg, count, 2.0 / 3.0, threads);
-    RowMatrix R(P.transpose());
+    RowMatrix R = detail::transpose_by_halves(P, threads);
     RowMatrix coarse = sparse_product(R, sparse_product(A, P, threads), threads);
     // Eigen 3.4's sparse matrices have no move assignment: swapped in rather than copied.
     if constexpr (std::is_same_v<Scalar, double>) {
@@ -372,8 +323,12 @@ void BasicAggregationMultigrid<Scalar>::cycle(int l, const B& b, X& x) const {
   const detail::PassThreads& threaded = threads_;
   detail::for_columns(
       n,
-      [&](auto first, auto count) {
-        forward_sweep_from_zero<first(), count()>(level.A, level.diagonal, b, x, w.residual);
+      [&](auto first, auto count) { detail::forward_sweep_from_zero<first(), count()>(level.A, level.diagonal, b, x); },
+      threaded);
+  detail::for_row_halves(
+      level.A,
+      [&](Eigen::Index begin, Eigen::Index end) {
+        detail::residual_after_forward_sweep(level.A, level.diagonal, x, w.residual, begin, end);
       },
       threaded);
   // R has the coarse level's rows but reads this level's columns: split as this level is.
@@ -381,7 +336,8 @@ void BasicAggregationMultigrid<Scalar>::cycle(int l, const B& b, X& x) const {
   cycle(l + 1, w.coarse_b, w.coarse_x);
   detail::add_product_two_columns(level.P, w.coarse_x, x, threaded);
   detail::for_columns(
-      n, [&](auto first, auto count) { backward_sweep<first(), count()>(level.A, level.diagonal, b, x); }, threaded);
+      n, [&](auto first, auto count) { detail::backward_sweep<first(), count()>(level.A, level.diagonal, b, x); },
+      threaded);
 }
 
 template <class Scalar>

@@ -49,7 +49,7 @@ struct FixedBoundarySolver::Impl {
   bool auto_backend = false;
   std::unique_ptr<detail::PassWorker> worker;  // Multigrid with two threads
   detail::PassThreads threads;                 // which passes use it
-  std::vector<int> fixed_vertices;  // kept for the Auto fallback
+  std::vector<int> fixed_vertices;             // kept for the Auto fallback
   std::vector<Vec2> fixed_positions;
   std::unique_ptr<FixedBoundarySolver> fallback;  // Auto: the direct solver after multigrid failed
   int last_iterations = 0;

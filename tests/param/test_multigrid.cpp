@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseLU>
+#include <algorithm>
 #include <random>
 
 #include "param/aggregation_multigrid.h"
 #include "mesh/errors.h"
+#include "param/detail/transpose_by_halves.h"
 #include "param/detail/two_column_kernels.h"
 #include "param/two_column_bicgstab.h"
 
@@ -205,6 +207,24 @@ TEST(TwoColumnKernels, TheWorkerThreadGivesTheSameBits) {
   ASSERT_TRUE(ra.converged);
   EXPECT_EQ(ra.iterations, rb.iterations);
   EXPECT_EQ(xa, xb);
+}
+
+// The transpose by halves of the rows is Eigen's transposed copy, bit for bit, on one thread and
+// with every pass split (a rectangular matrix, as the setup's prolongation is).
+TEST(TransposeByHalves, IsEigensTranspose) {
+  const RowMatrix A = grid_system(20, 13);
+  const RowMatrix P = A.middleCols(0, 150);
+  const RowMatrix expected(P.transpose());
+  detail::PassWorker worker(true);
+  for (const detail::PassThreads threads : {detail::PassThreads{}, detail::PassThreads{&worker, 0}}) {
+    const RowMatrix R = detail::transpose_by_halves(P, threads);
+    ASSERT_EQ(R.rows(), expected.rows());
+    ASSERT_EQ(R.cols(), expected.cols());
+    ASSERT_EQ(R.nonZeros(), expected.nonZeros());
+    EXPECT_TRUE(std::equal(R.outerIndexPtr(), R.outerIndexPtr() + R.rows() + 1, expected.outerIndexPtr()));
+    EXPECT_TRUE(std::equal(R.innerIndexPtr(), R.innerIndexPtr() + R.nonZeros(), expected.innerIndexPtr()));
+    EXPECT_TRUE(std::equal(R.valuePtr(), R.valuePtr() + R.nonZeros(), expected.valuePtr()));
+  }
 }
 
 // A workspace kept from one solve to the next (the stretch reweighting's) changes no result.
