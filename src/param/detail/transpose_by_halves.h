@@ -19,19 +19,20 @@ inline Eigen::SparseMatrix<double, Eigen::RowMajor> transpose_by_halves(
   const int* outer = P.outerIndexPtr();
   const int* inner = P.innerIndexPtr();
   const double* value = P.valuePtr();
-  const auto half = [](long begin) { return begin == 0 ? 0 : 1; };
+  // The two halves of P's rows, [0, n / 2) and [n / 2, n): the same ones whether a pass is split or
+  // run whole (for_two_parts), so that the scatter finds the counts it was sized by.
+  const long bounds[3] = {0, n / 2, n};
   // count[h][j]: the entries of column j in half h of P's rows; then where half h's entries of
   // column j start in the transpose.
   std::vector<int> count[2];
-  for_halves(
+  for_two_parts(
       n,
-      [&](long begin, long end) {
-        std::vector<int>& c = count[half(begin)];
+      [&](int h) {
+        std::vector<int>& c = count[h];
         c.assign(cols, 0);
-        for (int k = outer[begin]; k < outer[end]; ++k) ++c[inner[k]];
+        for (int k = outer[bounds[h]]; k < outer[bounds[h + 1]]; ++k) ++c[inner[k]];
       },
       threads);
-  if (count[1].empty()) count[1].assign(cols, 0);
   Eigen::SparseMatrix<double, Eigen::RowMajor> R(P.cols(), P.rows());
   R.resizeNonZeros(P.nonZeros());
   int* r_outer = R.outerIndexPtr();
@@ -47,11 +48,11 @@ inline Eigen::SparseMatrix<double, Eigen::RowMajor> transpose_by_halves(
   // Half 0's rows fill the front of each of the transpose's rows, half 1's the rest: disjoint.
   int* r_inner = R.innerIndexPtr();
   double* r_value = R.valuePtr();
-  for_halves(
+  for_two_parts(
       n,
-      [&](long begin, long end) {
-        std::vector<int>& next = count[half(begin)];
-        for (long i = begin; i < end; ++i)
+      [&](int h) {
+        std::vector<int>& next = count[h];
+        for (long i = bounds[h]; i < bounds[h + 1]; ++i)
           for (int k = outer[i]; k < outer[i + 1]; ++k) {
             const int slot = next[inner[k]]++;
             r_inner[slot] = static_cast<int>(i);
