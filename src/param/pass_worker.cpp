@@ -27,7 +27,8 @@ void wait_change(const std::atomic<std::uint64_t>& value, std::uint64_t old) {
 
 }  // namespace
 
-PassWorker::PassWorker(bool always_split) : always_split_(always_split), thread_([this] { loop(); }) {}
+PassWorker::PassWorker(bool always_split, bool alternate_whole)
+    : always_split_(always_split), alternate_whole_(alternate_whole), thread_([this] { loop(); }) {}
 
 PassWorker::~PassWorker() {
   stop_.store(true, std::memory_order_relaxed);

@@ -185,17 +185,24 @@ TEST(TwoColumnKernels, TheWorkerThreadGivesTheSameBits) {
   // The halves cover every row once: a product with the worker differs from zero everywhere A x does.
   ASSERT_GT((y1.array() != 0).count(), A.rows());
 
-  AggregationMultigridOptions one, two;
-  one.coarsest_size = two.coarsest_size = 50;
+  AggregationMultigridOptions one, two, alternating;
+  one.coarsest_size = two.coarsest_size = alternating.coarsest_size = 50;
   two.threads = every_pass;
-  AggregationMultigrid a, b;
+  // Every other pass split, every other one run whole: no pass may rely on the one before having
+  // been split (or not) alike.
+  detail::PassWorker alternating_worker(true, true);
+  alternating.threads = {&alternating_worker, 0};
+  AggregationMultigrid a, b, c;
   a.setup(A, one);
   b.setup(A, two);
+  c.setup(A, alternating);
   ASSERT_GE(a.levels(), 3);
-  Eigen::MatrixX2d za, zb;
+  Eigen::MatrixX2d za, zb, zc;
   a.apply(x, za);
   b.apply(x, zb);
+  c.apply(x, zc);
   EXPECT_EQ(za, zb);
+  EXPECT_EQ(za, zc);
 
   Eigen::MatrixX2d xa = Eigen::MatrixX2d::Zero(A.rows(), 2), xb = xa;
   TwoColumnBicgstabOptions threaded;
@@ -209,15 +216,27 @@ TEST(TwoColumnKernels, TheWorkerThreadGivesTheSameBits) {
   EXPECT_EQ(xa, xb);
 }
 
-// The transpose by halves of the rows is Eigen's transposed copy, bit for bit, on one thread and
-// with every pass split (a rectangular matrix, as the setup's prolongation is).
+// The transpose by halves of the rows is Eigen's transposed copy, bit for bit, on one thread, with
+// every pass split and with every other pass split (a rectangular matrix, as the setup's
+// prolongation is).
 TEST(TransposeByHalves, IsEigensTranspose) {
-  const RowMatrix A = grid_system(20, 13);
-  const RowMatrix P = A.middleCols(0, 150);
+  // 400 rows, 150 columns, each column with entries in both halves of the rows.
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  std::vector<Eigen::Triplet<double>> t;
+  for (int i = 0; i < 400; ++i)
+    for (int k = 0; k < 3; ++k) t.emplace_back(i, (i * 37 + k * 11) % 150, value(rng));
+  RowMatrix P(400, 150);
+  P.setFromTriplets(t.begin(), t.end());
   const RowMatrix expected(P.transpose());
-  detail::PassWorker worker(true);
-  for (const detail::PassThreads threads : {detail::PassThreads{}, detail::PassThreads{&worker, 0}}) {
+  detail::PassWorker worker(true), alternating(true, true);
+  // With `alternating`, the count and the scatter are split differently, in both orders.
+  const detail::PassThreads every_pass{&worker, 0}, every_other_pass{&alternating, 0};
+  for (const detail::PassThreads threads : {detail::PassThreads{}, every_pass, every_other_pass, every_other_pass}) {
     const RowMatrix R = detail::transpose_by_halves(P, threads);
+    if (threads.worker == &alternating)
+      detail::for_two_parts(
+          2, [](int) {}, threads);  // shifts the order
     ASSERT_EQ(R.rows(), expected.rows());
     ASSERT_EQ(R.cols(), expected.cols());
     ASSERT_EQ(R.nonZeros(), expected.nonZeros());

@@ -17,8 +17,10 @@ namespace hcut::detail {
 class PassWorker {
  public:
   // Starts the thread (std::system_error when none can be had). always_split: every pass waits
-  // for the worker to run part 1, never runs whole on the calling thread (for tests).
-  explicit PassWorker(bool always_split = false);
+  // for the worker to run part 1, never runs whole on the calling thread (for tests). With
+  // alternate_whole as well, every other pass (the first, the third, ...) runs whole instead: for
+  // tests of code whose consecutive passes must not depend on being split alike.
+  explicit PassWorker(bool always_split = false, bool alternate_whole = false);
   ~PassWorker();
   PassWorker(const PassWorker&) = delete;
   PassWorker& operator=(const PassWorker&) = delete;
@@ -27,6 +29,13 @@ class PassWorker {
   // pass in time; none may throw. One run() at a time.
   template <class Part, class Whole>
   void run(const Part& part, const Whole& whole) {
+    if (alternate_whole_) {
+      last_ran_whole_ = !last_ran_whole_;
+      if (last_ran_whole_) {
+        whole();
+        return;
+      }
+    }
     call_ = [](const void* p, int which) { (*static_cast<const Part*>(p))(which); };
     task_ = &part;
     const std::uint64_t pass = post();
@@ -39,10 +48,10 @@ class PassWorker {
   }
 
  private:
-  std::uint64_t post();                      // the new pass's number
+  std::uint64_t post();                       // the new pass's number
   bool taken_soon(std::uint64_t pass) const;  // whether the worker takes `pass` within a short spin
-  bool claim(std::uint64_t pass);            // true for the one thread that takes part 1 of `pass`
-  void wait_done(std::uint64_t pass);  // until the worker has run part 1 of `pass`
+  bool claim(std::uint64_t pass);             // true for the one thread that takes part 1 of `pass`
+  void wait_done(std::uint64_t pass);         // until the worker has run part 1 of `pass`
   void loop();
 
   void (*call_)(const void*, int) = nullptr;
@@ -51,6 +60,8 @@ class PassWorker {
   std::atomic<std::uint64_t> posted_{0}, claimed_{0}, finished_{0};
   std::atomic<bool> stop_{false};
   bool always_split_;
+  bool alternate_whole_;
+  bool last_ran_whole_ = false;  // with alternate_whole: whether the last pass ran whole
   std::thread thread_;
 };
 
