@@ -332,7 +332,7 @@ FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int
   if (s.options.backend == LinearBackend::Multigrid && resolved_threads(options.threads) >= 2 &&
       n >= options.multigrid_threaded_rows) {
     try {
-      s.worker = std::make_unique<detail::PassWorker>(options.split_every_pass);
+      s.worker = std::make_unique<detail::PassWorker>(options.split_every_pass, options.split_every_other_pass);
       s.threads = {s.worker.get(), options.multigrid_threaded_rows};
     } catch (const std::system_error&) {  // no thread to be had: one thread it is
     }

@@ -68,6 +68,10 @@ struct FixedBoundarySolverOptions {
   // For tests: with two threads, every split pass waits for the worker to run its part, none runs
   // whole on the calling thread (PassWorker's always_split), so that every split path is taken.
   bool split_every_pass = false;
+  // For tests, with split_every_pass: every other pass runs whole on the calling thread instead
+  // (PassWorker's alternate_whole), so that no pass may rely on the one before it having been split
+  // the same way.
+  bool split_every_other_pass = false;
 };
 
 // Whether this build has the UMFPACK backend.

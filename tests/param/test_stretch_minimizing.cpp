@@ -186,12 +186,14 @@ TEST(StretchMinimizing, ThreadedMultigridGivesTheSameBits) {
   const ParamResult one = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o);
   o.solver.threads = 2;
   o.solver.multigrid_threaded_rows = 1;  // every level, every pass
-  for (const bool every_pass_split : {false, true}) {
-    o.solver.split_every_pass = every_pass_split;
+  // Passes split when the worker takes them; every pass split; every other pass split.
+  for (const int mode : {0, 1, 2}) {
+    o.solver.split_every_pass = mode >= 1;
+    o.solver.split_every_other_pass = mode == 2;
     const ParamResult two = parameterize_stretch_minimizing(d.mesh, d.boundary_loop, d.input_vertex, o);
     ASSERT_GE(one.iterations, 1);
     ASSERT_EQ(one.uv.size(), two.uv.size());
-    for (size_t i = 0; i < one.uv.size(); ++i) ASSERT_EQ(one.uv[i], two.uv[i]) << i << " " << every_pass_split;
+    for (size_t i = 0; i < one.uv.size(); ++i) ASSERT_EQ(one.uv[i], two.uv[i]) << i << " mode " << mode;
     EXPECT_EQ(one.l2_history, two.l2_history);
   }
 }
