@@ -14,7 +14,7 @@ JOBS="${JOBS:-2}"
 TARGETS=("$@")
 if [ ${#TARGETS[@]} -eq 0 ]; then
   TARGETS=(fuzz_load_obj fuzz_load_off fuzz_load_ply_ascii fuzz_load_ply_binary fuzz_load_stl_ascii
-           fuzz_load_stl_binary fuzz_pipeline)
+           fuzz_load_stl_binary fuzz_pipeline fuzz_geodesic)
 fi
 
 if [ ! -f "$BUILD/CMakeCache.txt" ]; then
@@ -30,9 +30,9 @@ mkdir -p "$BUILD/artifacts" "$BUILD/logs"
 
 declare -A SEED_DIR=([fuzz_load_obj]=obj [fuzz_load_off]=off [fuzz_load_ply_ascii]=ply_ascii
   [fuzz_load_ply_binary]=ply_binary [fuzz_load_stl_ascii]=stl_ascii [fuzz_load_stl_binary]=stl_binary
-  [fuzz_pipeline]=pipeline)
+  [fuzz_pipeline]=pipeline [fuzz_geodesic]=pipeline)
 declare -A DICT=([fuzz_load_obj]=obj [fuzz_load_off]=off [fuzz_load_ply_ascii]=ply [fuzz_load_ply_binary]=ply
-  [fuzz_load_stl_ascii]=stl [fuzz_load_stl_binary]=stl [fuzz_pipeline]=off)
+  [fuzz_load_stl_ascii]=stl [fuzz_load_stl_binary]=stl [fuzz_pipeline]=off [fuzz_geodesic]=off)
 
 status=0
 printf '%-22s %12s %10s %s\n' target executions exec/s result
@@ -41,7 +41,7 @@ for t in "${TARGETS[@]}"; do
   mkdir -p "$corpus"
   cp -n "$SEEDS/${SEED_DIR[$t]}"/* "$corpus"/ 2>/dev/null || true
   maxlen=65536 timeout=10
-  if [ "$t" = fuzz_pipeline ]; then maxlen=32768 timeout=60; fi
+  if [ "$t" = fuzz_pipeline ] || [ "$t" = fuzz_geodesic ]; then maxlen=32768 timeout=60; fi
   log="$BUILD/logs/$t.log"
   set +e
   ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1" UBSAN_OPTIONS="print_stacktrace=1" \

@@ -67,6 +67,7 @@ Geometry build_geometry(const Mesh& mesh, const MeshConnectivity& c) {
     if (L <= kDegenerate * longest || g.he[h].apex_y <= kDegenerate * longest || lu <= kDegenerate * longest ||
         lw <= kDegenerate * longest) {
       g.pseudo[apex] = g.pseudo[g.from(h)] = g.pseudo[g.he[h].to] = 1;
+      g.degenerate_faces = true;
     }
   }
   // Saddles: total angle above 2π. The corner at v in the face of an outgoing halfedge h is the one

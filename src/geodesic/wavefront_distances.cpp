@@ -40,10 +40,12 @@ std::vector<double> compute_wavefront_distances(const Mesh& mesh, const MeshConn
   const auto t1 = Clock::now();
   WavefrontDistanceStats st;
   std::vector<double> distance;
-  if (!(g.diagonal <= kMaxSpread * median_edge_length(g))) {
-    // Beyond the spread the relative tolerances resolve (a far outlier), overlapping windows can
-    // circle the rest of the mesh below the filters' margins for very long: the MMP engine, which
-    // trims windows against each other, answers (or refuses the mesh) instead.
+  if (g.degenerate_faces || !(g.diagonal <= kMaxSpread * median_edge_length(g))) {
+    // The MMP engine, which trims windows against each other, answers (or refuses the mesh) instead
+    // where the wavefront's rules are not safe: beyond the spread the relative tolerances resolve (a
+    // far outlier), overlapping windows can circle the rest of the mesh below the filters' margins
+    // for very long; across a degenerate face (zero-length edge or zero height) the unfolding has
+    // no frame, and the windows carried over it can give distances shorter than any path.
     ExactGeodesicOptions mmp;
     mmp.progress = opts.progress;
     mmp.memory_budget = opts.memory_budget;

@@ -6,8 +6,9 @@
 // based on triangle-oriented wavefront propagation", ACM TOG 35(4) (SIGGRAPH 2016), with the
 // window filters of Xin & Wang, "Improving Chen and Han's algorithm on the discrete geodesic
 // problem", ACM TOG 28(4), 2009:
-//  - windows on an edge are never intersected or trimmed against each other: they may overlap, and
-//    each edge side holds a list of the windows waiting to enter the face beyond it;
+//  - windows on an edge are never intersected with those the edge held before: they may overlap
+//    (only the windows of one list are cut at their ends against each other), and each edge side
+//    holds a list of the windows waiting to enter the face beyond it;
 //  - a list is propagated as a whole (all the windows entering one face together), in the order of
 //    its smallest key in a monotone bucket queue;
 //  - windows are discarded by provably safe rules that use the vertices' current distances (each
@@ -27,7 +28,9 @@
 // bounding box spans more than 1e7 median edge lengths (as with one vertex far from the rest), the
 // tolerances relative to the distances cannot resolve the mesh and overlapping windows could circle
 // it for very long: the MMP engine (exact_geodesic.h) computes the distances then, with its rules
-// (an InputError naming the farthest vertex when one is left without a distance).
+// (an InputError naming the farthest vertex when one is left without a distance). So it does for a
+// mesh with a degenerate face (a zero-length edge, or a height below detail/tolerances.h's
+// kDegenerate times its longest edge), across which the wavefront's unfolding has no frame.
 // Cancellation (opts.progress.cancel) throws hcut::Cancelled; a cancelled result is never returned.
 // A computation whose window pool would pass opts.memory_budget throws hcut::MemoryBudgetError.
 #pragma once
@@ -60,8 +63,8 @@ struct WavefrontDistanceStats {
   std::size_t peak_windows = 0;      // most windows alive at once
   std::size_t peak_bytes = 0;        // pool + queue + per-halfedge and per-vertex arrays + geometry
   double geometry_seconds = 0, propagation_seconds = 0;
-  // The bounding box spans more than 1e7 median edge lengths (a far outlier): the MMP engine
-  // computed the distances (and the counts above are its own).
+  // The bounding box spans more than 1e7 median edge lengths (a far outlier), or some face is
+  // degenerate: the MMP engine computed the distances (and the counts above are its own).
   bool delegated_to_mmp = false;
 };
 

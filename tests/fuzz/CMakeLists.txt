@@ -1,4 +1,5 @@
-# libFuzzer targets (issue 8): one per loader format and one for the whole pipeline on small meshes.
+# libFuzzer targets (issue 8): one per loader format, one for the whole pipeline on small meshes and
+# one comparing the two exact geodesic engines.
 # Built only with -DHCUT_FUZZ=ON and clang (CC=clang CXX=clang++); the top-level CMakeLists adds
 # -fsanitize=fuzzer-no-link,address,undefined to every target then, so the engine is instrumented.
 # Run them with scripts/run-fuzz.sh.
@@ -27,6 +28,7 @@ foreach(spec "obj;obj;0" "off;off;0" "ply_ascii;ply;0" "ply_binary;ply;1" "stl_a
                   DEFS HCUT_FUZZ_EXT="${ext}" HCUT_FUZZ_STRUCTURED=${mode})
 endforeach()
 hcut_add_fuzzer(fuzz_pipeline SOURCES fuzz_pipeline.cpp LIBS hcut_pipeline)
+hcut_add_fuzzer(fuzz_geodesic SOURCES fuzz_geodesic.cpp LIBS hcut_geodesic)
 
 add_executable(fuzz_make_seeds make_seeds.cpp)
 target_link_libraries(fuzz_make_seeds PRIVATE hcut_mesh)

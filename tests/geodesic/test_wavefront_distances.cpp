@@ -143,6 +143,42 @@ TEST(WavefrontDistances, ZeroAreaTrianglesModel) {
   EXPECT_NEAR(g[0], std::sqrt(1.0 + 16.0), 1e-12);
 }
 
+// A fuzzed finding (fuzz_geodesic): a cylinder whose vertex 7 was moved onto vertex 1, so that two
+// triangles have zero area. Carried across them, the wavefront gave vertices 1 and 7 2.1015, less
+// than their straight-line distance sqrt(5) from the source; such meshes go to the MMP engine.
+TEST(WavefrontDistances, CoincidentVerticesGoToTheMmpEngine) {
+  const std::string path = ::testing::TempDir() + "hcut-wavefront-coincident.off";
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("OFF\n18 24 0\n", f);
+    const double r = std::sqrt(3.0) / 2;
+    const double ring[6][2] = {{1, 0}, {0.5, r}, {-0.5, r}, {-1, 0}, {-0.5, -r}, {0.5, -r}};
+    for (int z = 0; z < 3; ++z)
+      for (int i = 0; i < 6; ++i) {
+        double x = ring[i][0], y = ring[i][1], h = z;
+        if (z == 1 && i == 1) h = 0;                // vertex 7 onto vertex 1
+        if (z == 1 && i == 2) y = 0.83301270189221935;  // as fuzzed
+        if (z == 2 && i == 4) h = 73;                   // a long spike, as fuzzed
+        std::fprintf(f, "%.17g %.17g %.17g\n", x, y, h);
+      }
+    for (int z = 0; z < 2; ++z)
+      for (int i = 0; i < 6; ++i) {
+        const int a = 6 * z + i, b = 6 * z + (i + 1) % 6;
+        std::fprintf(f, "3 %d %d %d\n3 %d %d %d\n", a, b, b + 6, a, b + 6, a + 6);
+      }
+    std::fclose(f);
+  }
+  const Mesh m = load_mesh(path);
+  std::remove(path.c_str());
+  WavefrontDistanceStats st;
+  const std::vector<double> d = compute_wavefront_distances(m, 14, {}, &st);
+  EXPECT_TRUE(st.delegated_to_mmp);
+  const Vec3 ps = m.point(m.vertex_handle(14));
+  for (const int v : {1, 7}) EXPECT_NEAR(d[v], (m.point(m.vertex_handle(v)) - ps).norm(), 1e-12) << "vertex " << v;
+  EXPECT_LE(relative_difference(m, 14, "coincident vertices"), 1e-12);
+}
+
 TEST(WavefrontDistances, RegressionInputs) {
   const std::filesystem::path dir(HCUT_SHARED_REGRESSIONS_DIR);
   if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "regressions folder not found: " << dir;

@@ -31,6 +31,7 @@ struct Geometry {
   std::vector<uint8_t> pseudo;  // vertex may become a pseudo-source
   std::vector<uint8_t> boundary;
   double diagonal = 0;  // of the bounding box
+  bool degenerate_faces = false;  // some face has a zero-length edge or zero height (kDegenerate)
 
   int from(int h) const { return he[h ^ 1].to; }
   std::size_t bytes() const {
