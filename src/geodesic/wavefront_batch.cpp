@@ -14,14 +14,31 @@ namespace hcut::geodesic_detail {
 namespace {
 
 // Cuts a by b where b beats a at an end of a that lies in b's range; false when nothing of a is left.
-bool cut_by(WaveWindow& a, const WaveWindow& b, double L, PieceList& pieces) {
-  const bool at0 = a.b0 >= b.b0 && b.sigma + hyp(a.b0 - b.sx, b.sy) < a.d0 - kBetterTol * a.d0;
-  const bool at1 = a.b1 <= b.b1 && b.sigma + hyp(a.b1 - b.sx, b.sy) < a.d1 - kBetterTol * a.d1;
+// Before solving for the crossings, a bound: both distances are convex in x, so b's largest on the
+// overlap [lo, hi] is at lo or hi, and a's smallest is at its foot or the nearer end of the overlap.
+// When b's largest is below a's smallest (by kBetterTol, relative), b is shorter at every point of
+// the overlap and the whole overlap is the piece better_parts would return: the same cut, by the
+// same argument, without the quadratic.
+inline bool cut_by(WaveWindow& a, const WaveWindow& b, double L, PieceList& pieces) {
+  const bool in0 = a.b0 >= b.b0, in1 = a.b1 <= b.b1;
+  // b's distances at the overlap's ends (b's own ends where those are the overlap's).
+  const double b_lo = in0 ? b.sigma + hyp(a.b0 - b.sx, b.sy) : b.d0;
+  const double b_hi = in1 ? b.sigma + hyp(a.b1 - b.sx, b.sy) : b.d1;
+  const bool at0 = in0 && b_lo < a.d0 - kBetterTol * a.d0;
+  const bool at1 = in1 && b_hi < a.d1 - kBetterTol * a.d1;
   if (!(at0 | at1)) return true;
-  Win wa{}, wb{};
-  wa.sx = a.sx, wa.sy = a.sy, wb.sx = b.sx, wb.sy = b.sy;
+  const double lo = std::max(a.b0, b.b0), hi = std::min(a.b1, b.b1);
+  const double a_min = a.sx <= lo   ? (in0 ? a.d0 : a.sigma + hyp(lo - a.sx, a.sy))
+                       : a.sx >= hi ? (in1 ? a.d1 : a.sigma + hyp(hi - a.sx, a.sy))
+                                    : a.sigma - a.sy;
   pieces.clear();
-  better_parts(wb, b.sigma, wa, a.sigma, std::max(a.b0, b.b0), std::min(a.b1, b.b1), pieces);
+  if (std::max(b_lo, b_hi) < a_min - kBetterTol * a_min) {
+    pieces.push_back(Piece{lo, hi, -1});
+  } else {
+    Win wa{}, wb{};
+    wa.sx = a.sx, wa.sy = a.sy, wb.sx = b.sx, wb.sy = b.sy;
+    better_parts(wb, b.sigma, wa, a.sigma, lo, hi, pieces);
+  }
   if (pieces.empty()) return true;
   const Piece first = pieces[0], last = pieces[pieces.size() - 1];
   if (at0 && first.b0 <= a.b0) {
