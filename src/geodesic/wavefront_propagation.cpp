@@ -33,13 +33,7 @@ Wavefront::Wavefront(const Geometry& g, const WavefrontDistanceOptions& opts, st
   if (fixed_bytes_ > budget_) throw MemoryBudgetError(fixed_bytes_, budget_);
 }
 
-uint32_t Wavefront::alloc() {
-  peak_alive_ = std::max(peak_alive_, ++alive_);
-  if (free_ != kNil) {
-    const uint32_t id = free_;
-    free_ = pool_[id].next;
-    return id;
-  }
+uint32_t Wavefront::alloc_new() {
   if (pool_.size() == pool_.capacity()) {
     // Growing holds the old and the new block at once.
     const std::size_t grown = std::max<std::size_t>(4096, 2 * pool_.capacity());

@@ -15,7 +15,7 @@
 
 namespace hcut::geodesic_detail {
 
-bool Wavefront::trim(double L, double ua, double ub, WaveWindow& w) {
+bool Wavefront::trim_ends(double L, double ua, double ub, WaveWindow& w) {
   const bool at_a = ua + w.b0 < w.d0 - kPruneMargin * w.d0;
   const bool at_b = ub + (L - w.b1) < w.d1 - kPruneMargin * w.d1;
   if (!(at_a | at_b)) return true;  // the usual case: neither end is beaten

@@ -33,6 +33,7 @@
 // their smallest key only up to a bucket width, and a list is carried whole).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -74,13 +75,25 @@ class Wavefront {
     if (g_.pseudo[v] && (emitted_at_[v] == kInf || d < emitted_at_[v] - 1e-13 * emitted_at_[v]))
       queue_.push(QueueEntry{d, kVertexBit | uint32_t(v), 0});
   }
-  uint32_t alloc();
+  uint32_t alloc() {
+    peak_alive_ = std::max(peak_alive_, ++alive_);
+    if (free_ == kNil) return alloc_new();
+    const uint32_t id = free_;
+    free_ = pool_[id].next;
+    return id;
+  }
+  uint32_t alloc_new();  // a window from the end of the pool, which may grow
   // wavefront_batch.cpp: the list being carried (batch_, on an edge of length L) trimmed against
   // itself.
   void trim_batch(double L);
   // wavefront_trim.cpp: w (on an edge of length L whose ends have the distances ua at x = 0 and ub
   // at x = L) cut to what the paths through its ends do not beat; false when nothing is left.
-  bool trim(double L, double ua, double ub, WaveWindow& w);
+  bool trim(double L, double ua, double ub, WaveWindow& w) {
+    // The usual case, that neither end is beaten, decided here without a call.
+    if (!(ua + w.b0 < w.d0 - kPruneMargin * w.d0) && !(ub + (L - w.b1) < w.d1 - kPruneMargin * w.d1)) return true;
+    return trim_ends(L, ua, ub, w);
+  }
+  bool trim_ends(double L, double ua, double ub, WaveWindow& w);
 
   static constexpr uint32_t kNil = 0xffffffffu;
   static constexpr uint32_t kVertexBit = 0x80000000u;
@@ -93,17 +106,17 @@ class Wavefront {
   std::vector<WaveWindow> pool_;
   uint32_t free_ = kNil;
   std::size_t alive_ = 0, peak_alive_ = 0;
-  std::vector<uint32_t> head_;     // per halfedge: its list's first window
-  std::vector<double> list_key_;   // per halfedge: the key its list is queued with (inf: none)
+  std::vector<uint32_t> head_;    // per halfedge: its list's first window
+  std::vector<double> list_key_;  // per halfedge: the key its list is queued with (inf: none)
   // per halfedge: the shortest path into the apex of face(h) through h found so far, and where it
   // crosses h (the apex rule's c*)
   std::vector<double> apex_best_, apex_cross_;
   std::vector<double> dist_, emitted_at_;
   BucketQueue queue_;
-  std::vector<WaveWindow> batch_;  // carry(): the list being carried
+  std::vector<WaveWindow> batch_;    // carry(): the list being carried
   std::vector<uint8_t> alive_mark_;  // trim_batch(): the windows left
   PieceList pieces_;                 // trim_batch(): where one window beats another
-  std::vector<double> batch_xc_;   // carry(): where each window's ray to the apex crosses AB
+  std::vector<double> batch_xc_;     // carry(): where each window's ray to the apex crosses AB
   long long created_ = 0, propagated_ = 0, pruned_ = 0, cut_ = 0, lists_ = 0, emissions_ = 0;
   int reached_ = 0;
 };
