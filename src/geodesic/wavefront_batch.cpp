@@ -81,8 +81,10 @@ void Wavefront::trim_batch(double L) {
       if (!cut_by(b, a, L, pieces_)) alive_mark_[j] = 0;
     }
   }
+  // Compacted from the first dropped window on (those before it stay where they are).
   std::size_t k = 0;
-  for (std::size_t i = 0; i < n; ++i)
+  while (k < n && alive_mark_[k]) ++k;
+  for (std::size_t i = k; i < n; ++i)
     if (alive_mark_[i]) batch_[k++] = batch_[i];
   pruned_ += static_cast<long long>(n - k);
   batch_.resize(k);

@@ -149,11 +149,11 @@ void Wavefront::carry(int h) {
   while (id != kNil) {
     WaveWindow& w = pool_[id];
     const uint32_t next = w.next;
-    WaveWindow kept = w;
-    if (trim(L, da, db, kept))
-      batch_.push_back(kept);
-    else
+    batch_.push_back(w);
+    if (!trim(L, da, db, batch_.back())) {
+      batch_.pop_back();
       ++pruned_;
+    }
     w.next = free_;
     free_ = id;
     --alive_;
