@@ -75,4 +75,30 @@ inline void load_and_check(const uint8_t* data, size_t size, const char* ext) {
   std::remove(path.c_str());
 }
 
+// The small-mesh targets (fuzz_pipeline, fuzz_geodesic): `data` as an OFF file of at most
+// max_bytes, loaded and checked; true with the mesh when it loads and has 1 to max_faces faces
+// (false for anything else, a refusal included).
+inline bool load_small_off(const uint8_t* data, size_t size, size_t max_bytes, size_t max_faces, Mesh& mesh) {
+  if (size > max_bytes) return false;
+  const std::string path = temp_path("off");
+  write_bytes(path, data, size);
+  try {
+    LoadReport rep;
+    mesh = load_mesh(path, &rep);
+    check_loaded(mesh, rep);
+  } catch (const InputError&) {
+    std::remove(path.c_str());
+    return false;
+  }
+  std::remove(path.c_str());
+  return mesh.n_faces() > 0 && mesh.n_faces() <= max_faces;
+}
+
+// The FNV-1a hash of the input: the small-mesh targets pick their source vertex with it.
+inline uint32_t input_hash(const uint8_t* data, size_t size) {
+  uint32_t h = 2166136261u;
+  for (size_t i = 0; i < size; ++i) h = (h ^ data[i]) * 16777619u;
+  return h;
+}
+
 }  // namespace hcut::fuzz

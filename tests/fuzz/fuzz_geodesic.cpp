@@ -39,23 +39,9 @@ std::optional<std::vector<double>> distances_or_refusal(const char* engine, Engi
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  if (size > kMaxBytes) return 0;
-  const std::string path = hcut::fuzz::temp_path("off");
-  hcut::fuzz::write_bytes(path, data, size);
   hcut::Mesh mesh;
-  try {
-    hcut::LoadReport rep;
-    mesh = hcut::load_mesh(path, &rep);
-    hcut::fuzz::check_loaded(mesh, rep);
-  } catch (const hcut::InputError&) {
-    std::remove(path.c_str());
-    return 0;
-  }
-  std::remove(path.c_str());
-  if (mesh.n_faces() == 0 || mesh.n_faces() > kMaxFaces) return 0;
-
-  uint32_t h = 2166136261u;  // FNV-1a of the input picks the source
-  for (size_t i = 0; i < size; ++i) h = (h ^ data[i]) * 16777619u;
+  if (!hcut::fuzz::load_small_off(data, size, kMaxBytes, kMaxFaces, mesh)) return 0;
+  const uint32_t h = hcut::fuzz::input_hash(data, size);  // picks the source
   const int source = static_cast<int>(h % mesh.n_vertices());
 
   const auto mmp = distances_or_refusal("MMP", [&] {
