@@ -31,8 +31,7 @@ namespace hcut {
 GeodesicField compute_exact_geodesic(const Mesh& mesh, int source, const ExactGeodesicOptions& opts,
                                      ExactGeodesicStats* stats) {
   geodesic_detail::check_source_vertex(mesh, source);
-  for (const auto f : mesh.faces())
-    if (mesh.valence(f) != 3) throw InputError("geodesic: face " + std::to_string(f.idx()) + " is not a triangle");
+  geodesic_detail::check_triangles(mesh);
   return compute_exact_geodesic(mesh, build_mesh_connectivity(mesh), source, opts, stats);
 }
 
@@ -40,10 +39,7 @@ GeodesicField compute_exact_geodesic(const Mesh& mesh, const MeshConnectivity& c
                                      const ExactGeodesicOptions& opts, ExactGeodesicStats* stats) {
   using namespace geodesic_detail;
   check_source_vertex(mesh, source);
-  if (connectivity.n_vertices != static_cast<int>(mesh.n_vertices()) ||
-      connectivity.n_edges != static_cast<int>(mesh.n_edges()) ||
-      connectivity.n_faces != static_cast<int>(mesh.n_faces()))
-    throw std::invalid_argument("compute_exact_geodesic: the connectivity was not built from this mesh");
+  check_connectivity(mesh, connectivity, "compute_exact_geodesic");
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const Geometry g = build_geometry(mesh, connectivity);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 
 #include "geodesic/detail/tolerances.h"
@@ -37,6 +38,18 @@ void check_source_vertex(const Mesh& mesh, int source) {
   if (source < 0 || source >= static_cast<int>(mesh.n_vertices()))
     throw InputError("geodesic: source vertex " + std::to_string(source) + " out of range [0, " +
                      std::to_string(mesh.n_vertices()) + ")");
+}
+
+void check_triangles(const Mesh& mesh) {
+  for (const auto f : mesh.faces())
+    if (mesh.valence(f) != 3) throw InputError("geodesic: face " + std::to_string(f.idx()) + " is not a triangle");
+}
+
+void check_connectivity(const Mesh& mesh, const MeshConnectivity& connectivity, const char* function) {
+  if (connectivity.n_vertices != static_cast<int>(mesh.n_vertices()) ||
+      connectivity.n_edges != static_cast<int>(mesh.n_edges()) ||
+      connectivity.n_faces != static_cast<int>(mesh.n_faces()))
+    throw std::invalid_argument(std::string(function) + ": the connectivity was not built from this mesh");
 }
 
 // Every vertex of the source's component must have a distance (unless a stop radius ends the run

@@ -20,8 +20,7 @@ namespace hcut {
 std::vector<double> compute_wavefront_distances(const Mesh& mesh, int source, const WavefrontDistanceOptions& opts,
                                                 WavefrontDistanceStats* stats) {
   geodesic_detail::check_source_vertex(mesh, source);
-  for (const auto f : mesh.faces())
-    if (mesh.valence(f) != 3) throw InputError("geodesic: face " + std::to_string(f.idx()) + " is not a triangle");
+  geodesic_detail::check_triangles(mesh);
   return compute_wavefront_distances(mesh, build_mesh_connectivity(mesh), source, opts, stats);
 }
 
@@ -30,10 +29,7 @@ std::vector<double> compute_wavefront_distances(const Mesh& mesh, const MeshConn
                                                 WavefrontDistanceStats* stats) {
   using namespace geodesic_detail;
   check_source_vertex(mesh, source);
-  if (connectivity.n_vertices != static_cast<int>(mesh.n_vertices()) ||
-      connectivity.n_edges != static_cast<int>(mesh.n_edges()) ||
-      connectivity.n_faces != static_cast<int>(mesh.n_faces()))
-    throw std::invalid_argument("compute_wavefront_distances: the connectivity was not built from this mesh");
+  check_connectivity(mesh, connectivity, "compute_wavefront_distances");
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const Geometry g = build_geometry(mesh, connectivity);

@@ -6,9 +6,12 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 #include "geodesic/geodesic_field.h"
+#include "mesh/genus_surface.h"
 #include "mesh/mesh.h"
+#include "mesh/progress.h"
 
 namespace hcut::test {
 
@@ -80,6 +83,32 @@ inline void expect_field_invariants(const Mesh& mesh, const GeodesicField& f, co
   EXPECT_EQ(bad_cover, 0) << what << ": edges whose windows do not partition [0, L], first: " << first_bad;
   EXPECT_EQ(bad_fp, 0) << what << ": windows with a wrong f_p";
   EXPECT_EQ(bad_ep, 0) << what << ": windows with a wrong e_p";
+}
+
+// An engine's run(mesh, options) with options.progress set (Options: its options struct) throws
+// hcut::Cancelled on a genus-2 surface when the token is cancelled before the call, and when the
+// progress callback cancels it on its second report, promptly (at most one report more).
+template <class Options, class Run>
+void expect_cancel_throws_promptly(const Run& run) {
+  GenusSurfaceOptions go;
+  go.genus = 2;
+  go.resolution = 30;
+  const Mesh m = make_genus_surface(go).mesh;
+  CancelToken token;
+  token.cancel();
+  Options o;
+  o.progress.cancel = &token;
+  EXPECT_THROW(run(m, o), Cancelled);
+  // Cancelled from the progress callback in the middle of the run.
+  CancelToken later;
+  int calls = 0;
+  Options o2;
+  o2.progress.cancel = &later;
+  o2.progress.callback = [&](std::string_view, double) {
+    if (++calls == 2) later.cancel();
+  };
+  EXPECT_THROW(run(m, o2), Cancelled);
+  EXPECT_LE(calls, 3);
 }
 
 }  // namespace hcut::test

@@ -191,25 +191,8 @@ TEST(ExactGeodesic, BadInput) {
 }
 
 TEST(ExactGeodesic, CancelThrowsPromptly) {
-  GenusSurfaceOptions go;
-  go.genus = 2;
-  go.resolution = 30;
-  const Mesh m = make_genus_surface(go).mesh;
-  CancelToken token;
-  token.cancel();
-  ExactGeodesicOptions o;
-  o.progress.cancel = &token;
-  EXPECT_THROW(compute_exact_geodesic(m, 0, o), Cancelled);
-  // Cancelled from the progress callback in the middle of the run.
-  CancelToken later;
-  int calls = 0;
-  ExactGeodesicOptions o2;
-  o2.progress.cancel = &later;
-  o2.progress.callback = [&](std::string_view, double) {
-    if (++calls == 2) later.cancel();
-  };
-  EXPECT_THROW(compute_exact_geodesic(m, 0, o2), Cancelled);
-  EXPECT_LE(calls, 3);
+  expect_cancel_throws_promptly<ExactGeodesicOptions>(
+      [](const Mesh& m, const ExactGeodesicOptions& o) { return compute_exact_geodesic(m, 0, o); });
 }
 
 TEST(ExactGeodesic, Deterministic) {

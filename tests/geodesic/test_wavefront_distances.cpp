@@ -16,6 +16,7 @@
 #include "mesh/errors.h"
 #include "mesh/genus_surface.h"
 #include "geodesic/memory_budget.h"
+#include "geodesic_checks.h"
 #include "test_meshes.h"
 
 namespace hcut::test {
@@ -209,25 +210,8 @@ TEST(WavefrontDistances, BadInput) {
 }
 
 TEST(WavefrontDistances, CancelThrows) {
-  GenusSurfaceOptions go;
-  go.genus = 2;
-  go.resolution = 30;
-  const Mesh m = make_genus_surface(go).mesh;
-  CancelToken token;
-  token.cancel();
-  WavefrontDistanceOptions o;
-  o.progress.cancel = &token;
-  EXPECT_THROW(compute_wavefront_distances(m, 0, o), Cancelled);
-  // Cancelled from the progress callback in the middle of the run.
-  CancelToken later;
-  int calls = 0;
-  WavefrontDistanceOptions o2;
-  o2.progress.cancel = &later;
-  o2.progress.callback = [&](std::string_view, double) {
-    if (++calls == 2) later.cancel();
-  };
-  EXPECT_THROW(compute_wavefront_distances(m, 0, o2), Cancelled);
-  EXPECT_LE(calls, 3);
+  expect_cancel_throws_promptly<WavefrontDistanceOptions>(
+      [](const Mesh& m, const WavefrontDistanceOptions& o) { return compute_wavefront_distances(m, 0, o); });
 }
 
 TEST(WavefrontDistances, DeterministicAndCounted) {
