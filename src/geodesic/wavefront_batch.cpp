@@ -3,7 +3,10 @@
 // through that point is reached shorter through the other window (its path to the point, then the
 // first one's segment from there: a real path, bent unless the two coincide). Windows are only cut
 // at their ends, so each stays one interval; one shorter everywhere on its range is dropped. An end
-// that the other window does not beat is left alone without solving for the crossings.
+// that the other window does not beat is left alone. Every cut is safe on its own, so which pairs
+// meet is a matter of cost: sorted by start, each window meets the last one kept before it (a
+// stack), not every window it overlaps; those it misses are beaten later, if at all, by the
+// filters downstream.
 #include <algorithm>
 
 #include "geodesic/detail/wavefront.h"
@@ -13,12 +16,71 @@ namespace hcut::geodesic_detail {
 
 namespace {
 
+// cut_fired takes the tangent of a at an end only where a's distance there minus sigma is at least
+// this times the overlap's length (so the slope's round-off, times the overlap, stays far below
+// kBetterTol).
+constexpr double kSteepGuard = 1e-3;
+
+// Where an end test of cut_by fired: the part of the overlap [lo, hi] at that end where b is
+// certainly shorter, cut off a. Both distances are convex in x, so b lies below its chord over
+// [lo, hi] and a above its tangent at each of its ends; where b's chord is below a's tangent by the
+// margin kBetterTol max(a.d0, a.d1) (a's largest on its range), b is shorter than a by more than
+// kBetterTol times a's distance, and a's paths through those points are beaten. Chord and tangent
+// are lines, so that part is an interval from the end, found by one division (a lower bound of the
+// exact crossing: cutting less is always safe). Before it, a bound: b's largest on the overlap is
+// at lo or hi, a's smallest at its foot or the nearer end of the overlap; when b's largest is below
+// a's smallest (by kBetterTol), b is shorter on the whole overlap. The tangent's slope is taken
+// from a's distance at the end minus sigma; where that is tiny against the overlap (a window close
+// to its pseudo-source) round-off could tilt it, and the exact crossings (better_parts) decide.
+[[gnu::noinline]] bool cut_fired(WaveWindow& a, const WaveWindow& b, double L, bool in0, bool in1, bool at0,
+                                 bool at1, double b_lo, double b_hi, PieceList& pieces) {
+  const double lo = std::max(a.b0, b.b0), hi = std::min(a.b1, b.b1), w = hi - lo;
+  const double a_min = a.sx <= lo   ? (in0 ? a.d0 : a.sigma + hyp(lo - a.sx, a.sy))
+                       : a.sx >= hi ? (in1 ? a.d1 : a.sigma + hyp(hi - a.sx, a.sy))
+                                    : a.sigma - a.sy;
+  double cut0 = lo, cut1 = hi;  // b is shorter on [lo, cut0] when at0, on [cut1, hi] when at1
+  if (std::max(b_lo, b_hi) < a_min - kBetterTol * a_min) {
+    cut0 = hi, cut1 = lo;
+  } else {
+    const double r0 = a.d0 - a.sigma, r1 = a.d1 - a.sigma;
+    if ((at0 && !(r0 > kSteepGuard * w)) || (at1 && !(r1 > kSteepGuard * w))) {
+      Win wa{}, wb{};
+      wa.sx = a.sx, wa.sy = a.sy, wb.sx = b.sx, wb.sy = b.sy;
+      pieces.clear();
+      better_parts(wb, b.sigma, wa, a.sigma, lo, hi, pieces);
+      if (pieces.empty()) return true;
+      const Piece first = pieces[0], last = pieces[pieces.size() - 1];
+      if (first.b0 <= lo) cut0 = first.b1;
+      if (last.b1 >= hi) cut1 = last.b0;
+    } else {
+      const double mb = w > 0 ? (b_hi - b_lo) / w : 0;  // the chord's slope
+      const double margin = kBetterTol * std::max(a.d0, a.d1);
+      if (at0) {
+        // a(lo + t) >= a.d0 + sa t, b(lo + t) <= b_lo + mb t: the gap c + k t stays above the margin.
+        const double sa = (lo - a.sx) / r0, c = a.d0 - b_lo - margin, k = sa - mb;
+        if (c > 0) cut0 = k >= 0 ? hi : lo + std::min(w, c / -k);
+      }
+      if (at1) {
+        const double sa = (hi - a.sx) / r1, c = a.d1 - b_hi - margin, k = mb - sa;
+        if (c > 0) cut1 = k >= 0 ? lo : hi - std::min(w, c / -k);
+      }
+    }
+  }
+  // at0 means lo = a.b0 and at1 hi = a.b1.
+  if (at0 && cut0 > lo) {
+    if (cut0 >= a.b1 || (at1 && cut1 <= cut0)) return false;
+    a.b0 = cut0;
+    a.d0 = a.sigma + hyp(a.b0 - a.sx, a.sy);
+  }
+  if (at1 && cut1 < hi && cut1 > a.b0) {
+    a.b1 = cut1;
+    a.d1 = a.sigma + hyp(a.b1 - a.sx, a.sy);
+  }
+  return a.b1 - a.b0 > kSliver * L;
+}
+
 // Cuts a by b where b beats a at an end of a that lies in b's range; false when nothing of a is left.
-// Before solving for the crossings, a bound: both distances are convex in x, so b's largest on the
-// overlap [lo, hi] is at lo or hi, and a's smallest is at its foot or the nearer end of the overlap.
-// When b's largest is below a's smallest (by kBetterTol, relative), b is shorter at every point of
-// the overlap and the whole overlap is the piece better_parts would return: the same cut, by the
-// same argument, without the quadratic.
+// The end tests are here (inlined into the loop), the cut in cut_fired.
 inline bool cut_by(WaveWindow& a, const WaveWindow& b, double L, PieceList& pieces) {
   const bool in0 = a.b0 >= b.b0, in1 = a.b1 <= b.b1;
   // b's distances at the overlap's ends (b's own ends where those are the overlap's).
@@ -27,30 +89,7 @@ inline bool cut_by(WaveWindow& a, const WaveWindow& b, double L, PieceList& piec
   const bool at0 = in0 && b_lo < a.d0 - kBetterTol * a.d0;
   const bool at1 = in1 && b_hi < a.d1 - kBetterTol * a.d1;
   if (!(at0 | at1)) return true;
-  const double lo = std::max(a.b0, b.b0), hi = std::min(a.b1, b.b1);
-  const double a_min = a.sx <= lo   ? (in0 ? a.d0 : a.sigma + hyp(lo - a.sx, a.sy))
-                       : a.sx >= hi ? (in1 ? a.d1 : a.sigma + hyp(hi - a.sx, a.sy))
-                                    : a.sigma - a.sy;
-  pieces.clear();
-  if (std::max(b_lo, b_hi) < a_min - kBetterTol * a_min) {
-    pieces.push_back(Piece{lo, hi, -1});
-  } else {
-    Win wa{}, wb{};
-    wa.sx = a.sx, wa.sy = a.sy, wb.sx = b.sx, wb.sy = b.sy;
-    better_parts(wb, b.sigma, wa, a.sigma, lo, hi, pieces);
-  }
-  if (pieces.empty()) return true;
-  const Piece first = pieces[0], last = pieces[pieces.size() - 1];
-  if (at0 && first.b0 <= a.b0) {
-    if (first.b1 >= a.b1) return false;
-    a.b0 = first.b1;
-    a.d0 = a.sigma + hyp(a.b0 - a.sx, a.sy);
-  }
-  if (at1 && last.b1 >= a.b1 && last.b0 > a.b0) {
-    a.b1 = last.b0;
-    a.d1 = a.sigma + hyp(a.b1 - a.sx, a.sy);
-  }
-  return a.b1 - a.b0 > kSliver * L;
+  return cut_fired(a, b, L, in0, in1, at0, at1, b_lo, b_hi, pieces);
 }
 
 }  // namespace
@@ -58,7 +97,7 @@ inline bool cut_by(WaveWindow& a, const WaveWindow& b, double L, PieceList& piec
 void Wavefront::trim_batch(double L) {
   const std::size_t n = batch_.size();
   if (n < 2) return;
-  // By start, so that each window meets only the later ones that begin before it ends. A list
+  // By start, so that neighbours along the edge meet. A list
   // holds runs its windows were put down in (each carried list puts its children down in order
   // along the edge, and a list is built by prepending): reversed, the runs ascend, and an
   // insertion sort merges them in close to linear time.
@@ -70,24 +109,24 @@ void Wavefront::trim_batch(double L) {
     for (; j > 0 && w.b0 < batch_[j - 1].b0; --j) batch_[j] = batch_[j - 1];
     batch_[j] = w;
   }
-  alive_mark_.assign(n, 1);
+  // Each window against the last one kept before it (and, when that one is dropped, the one
+  // kept before that): batch_[0, top) holds the windows kept so far, by start.
+  std::size_t top = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 1; j < n && alive_mark_[i]; ++j) {
-      WaveWindow& a = batch_[i];
-      WaveWindow& b = batch_[j];
-      if (!(b.b0 < a.b1)) break;  // and every later one starts further on
-      if (!alive_mark_[j]) continue;
-      if (!cut_by(a, b, L, pieces_)) alive_mark_[i] = 0;
-      if (!cut_by(b, a, L, pieces_)) alive_mark_[j] = 0;
+    WaveWindow w = batch_[i];
+    bool alive = true;
+    while (top > 0) {
+      WaveWindow& a = batch_[top - 1];
+      if (!(w.b0 < a.b1)) break;
+      const bool a_alive = cut_by(a, w, L, pieces_);
+      alive = cut_by(w, a, L, pieces_);
+      if (!a_alive) --top;
+      if (a_alive || !alive) break;
     }
+    if (alive) batch_[top++] = w;
   }
-  // Compacted from the first dropped window on (those before it stay where they are).
-  std::size_t k = 0;
-  while (k < n && alive_mark_[k]) ++k;
-  for (std::size_t i = k; i < n; ++i)
-    if (alive_mark_[i]) batch_[k++] = batch_[i];
-  pruned_ += static_cast<long long>(n - k);
-  batch_.resize(k);
+  pruned_ += static_cast<long long>(n - top);
+  batch_.resize(top);
 }
 
 }  // namespace hcut::geodesic_detail

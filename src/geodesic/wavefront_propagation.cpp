@@ -101,7 +101,9 @@ void Wavefront::emit(int v) {
   }
 }
 
-void Wavefront::offer(int t, int vf, int vt, double sx, double sy, double sigma, double lo, double hi) {
+// Inlined into carry, its caller for all but the emissions' windows.
+[[gnu::always_inline]] inline void Wavefront::offer(int t, int vf, int vt, double sx, double sy, double sigma,
+                                                    double lo, double hi) {
   const double L = g_.len[t >> 1];
   sy = std::min(sy, 0.0);
   // Ends within round-off of a vertex are that vertex, so it gets its distance (D is 1-Lipschitz:
@@ -117,14 +119,18 @@ void Wavefront::offer(int t, int vf, int vt, double sx, double sy, double sigma,
   if (hi == L) update_vertex(vt, d1);
   if (g_.he[t].face < 0) return;
   if (!(hi - lo > kSliver * L)) return;  // also zero-length edges
-  WaveWindow w{sx, sy, sigma, lo, hi, d0, d1, head_[t], 0};
+  // Put down in the pool at once and trimmed there; given back when nothing is left.
+  const uint32_t id = alloc();
+  WaveWindow& w = pool_[id];
+  w = WaveWindow{sx, sy, sigma, lo, hi, d0, d1, head_[t], 0};
   if (!trim(L, dist_[vf], dist_[vt], w)) {
+    w.next = free_;
+    free_ = id;
+    --alive_;
     ++pruned_;
     return;
   }
   const double key = (sx > w.b0 && sx < w.b1) ? sigma - sy : std::min(w.d0, w.d1);
-  const uint32_t id = alloc();
-  pool_[id] = w;
   head_[t] = id;
   ++created_;
   if (key < list_key_[t]) {

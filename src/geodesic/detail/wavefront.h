@@ -15,7 +15,10 @@
 //    ends) and again to each window when its list is carried (the ends may have improved).
 //  - List trimming (wavefront_batch.cpp). Where another window of the same list is shorter at a
 //    point of the edge, the first one's paths through that point are beaten by the other's path
-//    to it followed by the first one's segment: the first is cut at that end (or dropped).
+//    to it followed by the first one's segment: the first is cut at that end (or dropped). The cut
+//    goes as far as b is certainly shorter by a line bound (b below its chord, a above its tangent:
+//    both are convex), short of the exact crossing, which only keeps more. Which pairs are compared
+//    is free (each cut is safe on its own): each window with the last one kept before it by start.
 //  - Apex rule ("one angle, two sides", Qin et al.). Of the paths to C through AB found so far
 //    (by this list's windows and those of the lists this side of AB carried before), let P* be the
 //    shortest: from its window straight to C, or bent at the window's nearer end when the ray to C
@@ -114,7 +117,6 @@ class Wavefront {
   std::vector<double> dist_, emitted_at_;
   BucketQueue queue_;
   std::vector<WaveWindow> batch_;    // carry(): the list being carried
-  std::vector<uint8_t> alive_mark_;  // trim_batch(): the windows left
   PieceList pieces_;                 // trim_batch(): where one window beats another
   std::vector<double> batch_xc_;     // carry(): where each window's ray to the apex crosses AB
   long long created_ = 0, propagated_ = 0, pruned_ = 0, cut_ = 0, lists_ = 0, emissions_ = 0;
