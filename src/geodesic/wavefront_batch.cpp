@@ -113,7 +113,7 @@ void Wavefront::trim_batch(double L) {
   // kept before that): batch_[0, top) holds the windows kept so far, by start.
   std::size_t top = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    WaveWindow w = batch_[i];
+    WaveWindow& w = batch_[i];  // stays in place until it is kept (top <= i)
     bool alive = true;
     while (top > 0) {
       WaveWindow& a = batch_[top - 1];
@@ -123,7 +123,9 @@ void Wavefront::trim_batch(double L) {
       if (!a_alive) --top;
       if (a_alive || !alive) break;
     }
-    if (alive) batch_[top++] = w;
+    if (!alive) continue;
+    if (top != i) batch_[top] = w;
+    ++top;
   }
   pruned_ += static_cast<long long>(n - top);
   batch_.resize(top);
