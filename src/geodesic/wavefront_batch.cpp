@@ -27,43 +27,35 @@ constexpr double kSteepGuard = 1e-3;
 // margin kBetterTol max(a.d0, a.d1) (a's largest on its range), b is shorter than a by more than
 // kBetterTol times a's distance, and a's paths through those points are beaten. Chord and tangent
 // are lines, so that part is an interval from the end, found by one division (a lower bound of the
-// exact crossing: cutting less is always safe). Before it, a bound: b's largest on the overlap is
-// at lo or hi, a's smallest at its foot or the nearer end of the overlap; when b's largest is below
-// a's smallest (by kBetterTol), b is shorter on the whole overlap. The tangent's slope is taken
-// from a's distance at the end minus sigma; where that is tiny against the overlap (a window close
-// to its pseudo-source) round-off could tilt it, and the exact crossings (better_parts) decide.
-[[gnu::noinline]] bool cut_fired(WaveWindow& a, const WaveWindow& b, double L, bool in0, bool in1, bool at0,
-                                 bool at1, double b_lo, double b_hi, PieceList& pieces) {
+// exact crossing: cutting less is always safe; when the gap never closes, the whole overlap goes).
+// The tangent's slope is taken from a's distance at the end minus sigma; where that is tiny against
+// the overlap (a window close to its pseudo-source) round-off could tilt it, and the exact
+// crossings (better_parts) decide.
+[[gnu::noinline]] bool cut_fired(WaveWindow& a, const WaveWindow& b, double L, bool at0, bool at1, double b_lo,
+                                 double b_hi, PieceList& pieces) {
   const double lo = std::max(a.b0, b.b0), hi = std::min(a.b1, b.b1), w = hi - lo;
-  const double a_min = a.sx <= lo   ? (in0 ? a.d0 : a.sigma + hyp(lo - a.sx, a.sy))
-                       : a.sx >= hi ? (in1 ? a.d1 : a.sigma + hyp(hi - a.sx, a.sy))
-                                    : a.sigma - a.sy;
   double cut0 = lo, cut1 = hi;  // b is shorter on [lo, cut0] when at0, on [cut1, hi] when at1
-  if (std::max(b_lo, b_hi) < a_min - kBetterTol * a_min) {
-    cut0 = hi, cut1 = lo;
+  const double r0 = a.d0 - a.sigma, r1 = a.d1 - a.sigma;
+  if ((at0 && !(r0 > kSteepGuard * w)) || (at1 && !(r1 > kSteepGuard * w))) {
+    Win wa{}, wb{};
+    wa.sx = a.sx, wa.sy = a.sy, wb.sx = b.sx, wb.sy = b.sy;
+    pieces.clear();
+    better_parts(wb, b.sigma, wa, a.sigma, lo, hi, pieces);
+    if (pieces.empty()) return true;
+    const Piece first = pieces[0], last = pieces[pieces.size() - 1];
+    if (first.b0 <= lo) cut0 = first.b1;
+    if (last.b1 >= hi) cut1 = last.b0;
   } else {
-    const double r0 = a.d0 - a.sigma, r1 = a.d1 - a.sigma;
-    if ((at0 && !(r0 > kSteepGuard * w)) || (at1 && !(r1 > kSteepGuard * w))) {
-      Win wa{}, wb{};
-      wa.sx = a.sx, wa.sy = a.sy, wb.sx = b.sx, wb.sy = b.sy;
-      pieces.clear();
-      better_parts(wb, b.sigma, wa, a.sigma, lo, hi, pieces);
-      if (pieces.empty()) return true;
-      const Piece first = pieces[0], last = pieces[pieces.size() - 1];
-      if (first.b0 <= lo) cut0 = first.b1;
-      if (last.b1 >= hi) cut1 = last.b0;
-    } else {
-      const double mb = w > 0 ? (b_hi - b_lo) / w : 0;  // the chord's slope
-      const double margin = kBetterTol * std::max(a.d0, a.d1);
-      if (at0) {
-        // a(lo + t) >= a.d0 + sa t, b(lo + t) <= b_lo + mb t: the gap c + k t stays above the margin.
-        const double sa = (lo - a.sx) / r0, c = a.d0 - b_lo - margin, k = sa - mb;
-        if (c > 0) cut0 = k >= 0 ? hi : lo + std::min(w, c / -k);
-      }
-      if (at1) {
-        const double sa = (hi - a.sx) / r1, c = a.d1 - b_hi - margin, k = mb - sa;
-        if (c > 0) cut1 = k >= 0 ? lo : hi - std::min(w, c / -k);
-      }
+    const double mb = w > 0 ? (b_hi - b_lo) / w : 0;  // the chord's slope
+    const double margin = kBetterTol * std::max(a.d0, a.d1);
+    if (at0) {
+      // a(lo + t) >= a.d0 + sa t, b(lo + t) <= b_lo + mb t: the gap c + k t stays above the margin.
+      const double sa = (lo - a.sx) / r0, c = a.d0 - b_lo - margin, k = sa - mb;
+      if (c > 0) cut0 = k >= 0 ? hi : lo + std::min(w, c / -k);
+    }
+    if (at1) {
+      const double sa = (hi - a.sx) / r1, c = a.d1 - b_hi - margin, k = mb - sa;
+      if (c > 0) cut1 = k >= 0 ? lo : hi - std::min(w, c / -k);
     }
   }
   // at0 means lo = a.b0 and at1 hi = a.b1.
@@ -89,7 +81,7 @@ inline bool cut_by(WaveWindow& a, const WaveWindow& b, double L, PieceList& piec
   const bool at0 = in0 && b_lo < a.d0 - kBetterTol * a.d0;
   const bool at1 = in1 && b_hi < a.d1 - kBetterTol * a.d1;
   if (!(at0 | at1)) return true;
-  return cut_fired(a, b, L, in0, in1, at0, at1, b_lo, b_hi, pieces);
+  return cut_fired(a, b, L, at0, at1, b_lo, b_hi, pieces);
 }
 
 }  // namespace
