@@ -208,7 +208,7 @@ void Wavefront::carry(int h) {
   // CB's frame: origin C, x along C->B.
   const double vx = lcb > 0 ? (L - cx) / lcb : 0, vy = lcb > 0 ? -cy / lcb : 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const WaveWindow w = batch_[i];
+    const WaveWindow& w = batch_[i];  // batch_ stays as it is while the children are put down
     const double xc = batch_xc_[i];
     ++propagated_;
     // Onto AC: rays through [b0, min(b1, xc)], not past c*.
