@@ -36,7 +36,8 @@ std::vector<double> compute_wavefront_distances(const Mesh& mesh, const MeshConn
   const auto t1 = Clock::now();
   WavefrontDistanceStats st;
   std::vector<double> distance;
-  if (g.degenerate_faces || !(g.diagonal <= kMaxSpread * median_edge_length(g))) {
+  const double median = median_edge_length(g);
+  if (g.degenerate_faces || !(g.diagonal <= kMaxSpread * median)) {
     // The MMP engine, which trims windows against each other, answers (or refuses the mesh) instead
     // where the wavefront's rules are not safe: beyond the spread the relative tolerances resolve (a
     // far outlier), overlapping windows can circle the rest of the mesh below the filters' margins
@@ -60,7 +61,7 @@ std::vector<double> compute_wavefront_distances(const Mesh& mesh, const MeshConn
     return distance;
   }
   {
-    Wavefront wave(g, opts, resolve_memory_budget(opts.memory_budget));
+    Wavefront wave(g, median, opts, resolve_memory_budget(opts.memory_budget));
     wave.run(source, st);
     distance = std::move(wave.distances());
   }

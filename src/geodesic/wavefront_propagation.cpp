@@ -11,8 +11,8 @@ namespace {
 
 // Buckets a tenth of the median edge length wide (the MMP engine's queue), enough of them for
 // distances up to twice the bounding-box diagonal, between 256 and 65,536.
-BucketQueue make_queue(const Geometry& g) {
-  const double width = kBucketWidth * median_edge_length(g);
+BucketQueue make_queue(const Geometry& g, double median) {
+  const double width = kBucketWidth * median;
   const double need = 2 * g.diagonal / width;
   std::size_t n = 256;
   while (n < 65536 && double(n) < need) n *= 2;
@@ -21,8 +21,8 @@ BucketQueue make_queue(const Geometry& g) {
 
 }  // namespace
 
-Wavefront::Wavefront(const Geometry& g, const WavefrontDistanceOptions& opts, std::size_t budget)
-    : g_(g), opts_(opts), budget_(budget), median_(median_edge_length(g)), queue_(make_queue(g)) {
+Wavefront::Wavefront(const Geometry& g, double median, const WavefrontDistanceOptions& opts, std::size_t budget)
+    : g_(g), opts_(opts), budget_(budget), median_(median), queue_(make_queue(g, median)) {
   head_.assign(2 * std::size_t(g.ne), kNil);
   list_key_.assign(2 * std::size_t(g.ne), kInf);
   apex_best_.assign(2 * std::size_t(g.ne), kInf);

@@ -58,8 +58,9 @@ struct WaveWindow {
 
 class Wavefront {
  public:
-  // budget: the resolved memory budget in bytes (memory_budget.h).
-  Wavefront(const Geometry& g, const WavefrontDistanceOptions& opts, std::size_t budget);
+  // median: g's median edge length (median_edge_length); budget: the resolved memory budget in
+  // bytes (memory_budget.h).
+  Wavefront(const Geometry& g, double median, const WavefrontDistanceOptions& opts, std::size_t budget);
 
   // Propagates from `source` until no list is left; throws hcut::Cancelled when asked to.
   void run(int source, WavefrontDistanceStats& st);
