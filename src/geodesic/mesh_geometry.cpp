@@ -64,10 +64,10 @@ Geometry build_geometry(const Mesh& mesh, const MeshConnectivity& c) {
     }
     const double lu = g.len[g.he[g.he[h].next].next >> 1], lw = g.len[g.he[h].next >> 1];
     const double longest = std::max({L, lu, lw});
+    if (std::min({L, lu, lw, g.he[h].apex_y}) <= kThinFace * longest) g.thin_faces = true;
     if (L <= kDegenerate * longest || g.he[h].apex_y <= kDegenerate * longest || lu <= kDegenerate * longest ||
         lw <= kDegenerate * longest) {
       g.pseudo[apex] = g.pseudo[g.from(h)] = g.pseudo[g.he[h].to] = 1;
-      g.degenerate_faces = true;
     }
   }
   // Saddles: total angle above 2π. The corner at v in the face of an outgoing halfedge h is the one
@@ -83,6 +83,28 @@ Geometry build_geometry(const Mesh& mesh, const MeshConnectivity& c) {
     if (angle > threshold) g.pseudo[v] = 1;
   }
   return g;
+}
+
+BulkVector<ApexFrame> build_apex_frames(const Mesh& mesh, const Geometry& g) {
+  const int nh = 2 * g.ne;
+  BulkVector<ApexFrame> frames(nh);
+  for (int h = 0; h < nh; ++h) {
+    frames[h] = ApexFrame{0, 0, 0};
+    if (g.he[h].face < 0) continue;
+    const Vec3 a = mesh.point(OpenMesh::VertexHandle(g.from(h)));
+    const Vec3 b = mesh.point(OpenMesh::VertexHandle(g.he[h].to));
+    const Vec3 c = mesh.point(OpenMesh::VertexHandle(g.he[g.he[h].next].to));
+    const Vec3 ab = b - a, ac = c - a, bc = c - b;
+    const double L = g.len[h >> 1];
+    if (!(L > 0)) {
+      frames[h].y = ac.norm();
+      continue;
+    }
+    frames[h].x_from = (ab | ac) / L;
+    frames[h].x_to = -(ab | bc) / L;
+    frames[h].y = (ac.sqrnorm() <= bc.sqrnorm() ? (ab % ac).norm() : (ab % bc).norm()) / L;
+  }
+  return frames;
 }
 
 double median_edge_length(const Geometry& g) {

@@ -36,12 +36,13 @@ std::vector<double> compute_wavefront_distances(const Mesh& mesh, const MeshConn
   const auto t1 = Clock::now();
   WavefrontDistanceStats st;
   std::vector<double> distance;
-  if (g.degenerate_faces || !(g.diagonal <= kMaxSpread * median_edge_length(g))) {
+  if (g.thin_faces || !(g.diagonal <= kMaxSpread * median_edge_length(g))) {
     // The MMP engine, which trims windows against each other, answers (or refuses the mesh) instead
     // where the wavefront's rules are not safe: beyond the spread the relative tolerances resolve (a
     // far outlier), overlapping windows can circle the rest of the mesh below the filters' margins
     // for very long; across a degenerate face (zero-length edge or zero height) the unfolding has
-    // no frame, and the windows carried over it can give distances shorter than any path.
+    // no frame, and across a face thinner than the tolerances (kThinFace, degenerate ones included)
+    // the windows carried over it can lose their shortest paths or give shorter than any path.
     ExactGeodesicOptions mmp;
     mmp.progress = opts.progress;
     mmp.memory_budget = opts.memory_budget;
@@ -60,7 +61,8 @@ std::vector<double> compute_wavefront_distances(const Mesh& mesh, const MeshConn
     return distance;
   }
   {
-    Wavefront wave(g, opts, resolve_memory_budget(opts.memory_budget));
+    const BulkVector<ApexFrame> frames = build_apex_frames(mesh, g);
+    Wavefront wave(g, frames, opts, resolve_memory_budget(opts.memory_budget));
     wave.run(source, st);
     distance = std::move(wave.distances());
   }

@@ -29,8 +29,9 @@
 // tolerances relative to the distances cannot resolve the mesh and overlapping windows could circle
 // it for very long: the MMP engine (exact_geodesic.h) computes the distances then, with its rules
 // (an InputError naming the farthest vertex when one is left without a distance). So it does for a
-// mesh with a degenerate face (a zero-length edge, or a height below detail/tolerances.h's
-// kDegenerate times its longest edge), across which the wavefront's unfolding has no frame.
+// mesh with a degenerate or very thin face (an edge or a height below detail/tolerances.h's
+// kThinFace times the face's longest edge), across which the wavefront's tolerances are as large as
+// the face itself (or its unfolding has no frame at all).
 // Cancellation (opts.progress.cancel) throws hcut::Cancelled; a cancelled result is never returned.
 // A computation whose window pool would pass opts.memory_budget throws hcut::MemoryBudgetError.
 #pragma once
@@ -64,7 +65,8 @@ struct WavefrontDistanceStats {
   std::size_t peak_bytes = 0;        // pool + queue + per-halfedge and per-vertex arrays + geometry
   double geometry_seconds = 0, propagation_seconds = 0;
   // The bounding box spans more than 1e7 median edge lengths (a far outlier), or some face is
-  // degenerate: the MMP engine computed the distances (and the counts above are its own).
+  // degenerate or thinner than kThinFace: the MMP engine computed the distances (and the counts
+  // above are its own).
   bool delegated_to_mmp = false;
 };
 

@@ -21,15 +21,16 @@ BucketQueue make_queue(const Geometry& g) {
 
 }  // namespace
 
-Wavefront::Wavefront(const Geometry& g, const WavefrontDistanceOptions& opts, std::size_t budget)
-    : g_(g), opts_(opts), budget_(budget), median_(median_edge_length(g)), queue_(make_queue(g)) {
+Wavefront::Wavefront(const Geometry& g, const BulkVector<ApexFrame>& frames, const WavefrontDistanceOptions& opts,
+                     std::size_t budget)
+    : g_(g), frames_(frames), opts_(opts), budget_(budget), median_(median_edge_length(g)), queue_(make_queue(g)) {
   head_.assign(2 * std::size_t(g.ne), kNil);
   list_key_.assign(2 * std::size_t(g.ne), kInf);
   apex_best_.assign(2 * std::size_t(g.ne), kInf);
   apex_cross_.assign(2 * std::size_t(g.ne), 0.0);
   dist_.assign(g.nv, kInf);
   emitted_at_.assign(g.nv, kInf);
-  fixed_bytes_ = g.bytes() + head_.capacity() * 4 + list_key_.capacity() * 24 + dist_.capacity() * 16;
+  fixed_bytes_ = g.bytes() + frames.capacity() * sizeof(ApexFrame) + head_.capacity() * 4 + list_key_.capacity() * 24 + dist_.capacity() * 16;
   if (fixed_bytes_ > budget_) throw MemoryBudgetError(fixed_bytes_, budget_);
 }
 
@@ -95,9 +96,8 @@ void Wavefront::emit(int v) {
     // v is the apex of face(h) across ho = next(h); the window waits on ho's twin, whose frame is
     // ho's turned by a half turn.
     const int ho = g_.he[h].next;
-    const double L = g_.len[ho >> 1];
-    const double ax = (ho & 1) ? L - g_.he[ho].apex_x : g_.he[ho].apex_x;
-    offer(ho ^ 1, g_.he[ho].to, g_.he[h].to, L - ax, -g_.he[ho].apex_y, s, 0, L);
+    const ApexFrame& apex = frames_[ho];
+    offer(ho ^ 1, g_.he[ho].to, g_.he[h].to, apex.x_to, -apex.y, s, 0, g_.len[ho >> 1]);
   }
 }
 
@@ -143,7 +143,8 @@ void Wavefront::carry(int h) {
   const double L = g_.len[h >> 1];
   const int n1 = he.next, n2 = g_.he[n1].next;
   const int vb = he.to, vc = g_.he[n1].to, va = g_.he[n2].to;
-  const double cx = (h & 1) ? L - he.apex_x : he.apex_x, cy = he.apex_y;
+  const ApexFrame& apex = frames_[h];
+  const double cx = apex.x_from, cy = apex.y;
   const double da = dist_[va], db = dist_[vb];
   batch_.clear();
   while (id != kNil) {
@@ -198,9 +199,13 @@ void Wavefront::carry(int h) {
   const int t_ac = n2 ^ 1, t_cb = n1 ^ 1;
   const double lac = g_.len[n2 >> 1], lcb = g_.len[n1 >> 1];
   // AC's frame: origin A, x along A->C, y = (left normal) so that the face lies at y < 0.
-  const double ux = lac > 0 ? cx / lac : 0, uy = lac > 0 ? cy / lac : 0;
+  // The rotations are normalized by the apex's own distances, not by the edges' lengths, so that
+  // they keep a window's distance to its source to round-off: windows circling a sharp cone tip
+  // are turned over and over, and a scale off by an ulp each time would shrink them.
+  const double rac = std::sqrt(cx * cx + cy * cy), rcb = std::sqrt(apex.x_to * apex.x_to + cy * cy);
+  const double ux = rac > 0 ? cx / rac : 0, uy = rac > 0 ? cy / rac : 0;
   // CB's frame: origin C, x along C->B.
-  const double vx = lcb > 0 ? (L - cx) / lcb : 0, vy = lcb > 0 ? -cy / lcb : 0;
+  const double vx = rcb > 0 ? apex.x_to / rcb : 0, vy = rcb > 0 ? -cy / rcb : 0;
   for (std::size_t i = 0; i < n; ++i) {
     const WaveWindow w = batch_[i];
     const double xc = batch_xc_[i];

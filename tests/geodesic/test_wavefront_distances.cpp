@@ -80,10 +80,11 @@ TEST(WavefrontDistances, FlatGridIsEuclidean) {
 
 TEST(WavefrontDistances, Outliers) {
   const Mesh torus = make_torus({.n = 26, .m = 13});
-  // Edges 1e3 and 1e5 times the median: the far vertex's distance agrees to about 3e-11 relative
-  // (the MMP engine itself is held to 1e-9 against CGAL on such meshes, test_outlier_cost.cpp).
+  // Edges 1e3 and 1e5 times the median: windows circle the far vertex's sharp cone tip many times
+  // there, and are turned into a new frame each time (the MMP engine itself is held to 1e-9
+  // against CGAL on such meshes, test_outlier_cost.cpp).
   for (const double factor : {1e3, 1e5})
-    expect_same_as_mmp(with_outlier_vertex(torus, 100, factor), "torus outlier", 1e-10);
+    expect_same_as_mmp(with_outlier_vertex(torus, 100, factor), "torus outlier", 1e-12);
   // Beyond the spread limit both engines refuse the mesh (or both reach every vertex).
   for (const double factor : {1e10, 1e17}) {
     const Mesh m = with_outlier_vertex(torus, 100, factor);
@@ -178,6 +179,41 @@ TEST(WavefrontDistances, CoincidentVerticesGoToTheMmpEngine) {
   const Vec3 ps = m.point(m.vertex_handle(14));
   for (const int v : {1, 7}) EXPECT_NEAR(d[v], (m.point(m.vertex_handle(v)) - ps).norm(), 1e-12) << "vertex " << v;
   EXPECT_LE(relative_difference(m, 14, "coincident vertices"), 1e-12);
+}
+
+// The cylinder of the fuzz seeds (6 x 2 segments, radius 1, height 2) with vertex 12 moved onto
+// vertex 6, to `fraction` of their distance: two faces with an edge that short.
+Mesh cylinder_with_short_edge(double fraction) {
+  Mesh m = make_cylinder({6, 2, 1.0, 2.0});
+  const Vec3 p6 = m.point(m.vertex_handle(6)), p12 = m.point(m.vertex_handle(12));
+  m.set_point(m.vertex_handle(12), p6 + fraction * (p12 - p6));
+  return m;
+}
+
+TEST(WavefrontDistances, ThinFacesKeepTheirPrecision) {
+  // An edge 1e-7 of its faces' longest: the windows turned into its frame must not be rotated by
+  // the round-off of the apex's coordinates (they were, by up to 1e-7 relative, when the apex was
+  // measured from the far end of the edge it is laid out on).
+  for (const double fraction : {1e-7, 3e-8}) {
+    const Mesh m = cylinder_with_short_edge(fraction);
+    for (int s = 0; s < int(m.n_vertices()); ++s) {
+      WavefrontDistanceStats st;
+      compute_wavefront_distances(m, s, {}, &st);
+      EXPECT_FALSE(st.delegated_to_mmp);
+      EXPECT_LE(relative_difference(m, s, "short edge"), 1e-12) << "fraction " << fraction << " source " << s;
+    }
+  }
+}
+
+TEST(WavefrontDistances, FacesThinnerThanTheLimitGoToTheMmpEngine) {
+  // An edge 8.5e-10 of its faces' longest (as fuzzed): below kThinFace, where the wavefront's
+  // tolerances are as large as the face, the MMP engine answers.
+  const Mesh m = cylinder_with_short_edge(8.492e-10);
+  WavefrontDistanceStats st;
+  const std::vector<double> d = compute_wavefront_distances(m, 2, {}, &st);
+  EXPECT_TRUE(st.delegated_to_mmp);
+  EXPECT_NEAR(d[6], std::sqrt(5.0), 1e-12);  // straight across the unrolled cylinder
+  EXPECT_LE(relative_difference(m, 2, "very short edge"), 1e-12);
 }
 
 TEST(WavefrontDistances, RegressionInputs) {

@@ -31,7 +31,7 @@ struct Geometry {
   std::vector<uint8_t> pseudo;  // vertex may become a pseudo-source
   std::vector<uint8_t> boundary;
   double diagonal = 0;  // of the bounding box
-  bool degenerate_faces = false;  // some face has a zero-length edge or zero height (kDegenerate)
+  bool thin_faces = false;  // some face has an edge or a height below kThinFace of its longest edge
 
   int from(int h) const { return he[h ^ 1].to; }
   std::size_t bytes() const {
@@ -43,6 +43,21 @@ struct Geometry {
 // The packed arrays of `mesh`, whose connectivity and cached lengths and angles are `connectivity`
 // (built from the same mesh).
 Geometry build_geometry(const Mesh& mesh, const MeshConnectivity& connectivity);
+
+// The apex of face(h) in h's own frame (from(h) at the origin, to(h) on the positive x axis), as
+// the wavefront engine reads it: it turns windows into the frames of face(h)'s other two edges by
+// rotations built from these coordinates over those edges' lengths. Each coordinate is computed
+// from the end of h nearer the apex, so that it keeps its relative precision when the apex is very
+// close to that end; Halfedge's canonical apex_x, flipped (L - x), and a height computed from the
+// far end would not, and the rotation into a very short edge's frame would then be off by their
+// error over that edge's length.
+struct ApexFrame {
+  double x_from;  // along h, measured from from(h)
+  double x_to;    // along h reversed, measured from to(h) (L - x_from)
+  double y;       // distance from h's line, >= 0
+};
+// One per halfedge of g (zero for halfedges outside the mesh); g was built from `mesh`.
+BulkVector<ApexFrame> build_apex_frames(const Mesh& mesh, const Geometry& g);
 
 // Median of the positive finite edge lengths (1 when there is none).
 double median_edge_length(const Geometry& g);

@@ -25,6 +25,11 @@ constexpr double kPruneMargin = 1e-11;
 constexpr double kFlatTol = 1e-9;
 // Corners whose height is below kDegenerate times the edge length count as degenerate.
 constexpr double kDegenerate = 1e-12;
+// Faces with an edge or a height below kThinFace times their longest edge are too thin for the
+// wavefront engine's rules (wavefront_distances.h): its tolerances (kSnap, kPruneMargin, relative
+// to whole edges and distances) are then as large as the face's own features, and a window carried
+// across such a face can lose its shortest paths or gain shorter ones.
+constexpr double kThinFace = 1e-8;
 // Width of the queue's buckets (bucket_queue.h), in median edge lengths: windows whose smallest
 // distances differ by less than this may be propagated in either order. The median, not the mean:
 // a few far outliers (a stray vertex, a spike) would make the mean, and so the buckets, as wide as the

@@ -56,7 +56,9 @@ struct WaveWindow {
 class Wavefront {
  public:
   // budget: the resolved memory budget in bytes (memory_budget.h).
-  Wavefront(const Geometry& g, const WavefrontDistanceOptions& opts, std::size_t budget);
+  // frames: build_apex_frames(mesh, g).
+  Wavefront(const Geometry& g, const BulkVector<ApexFrame>& frames, const WavefrontDistanceOptions& opts,
+            std::size_t budget);
 
   // Propagates from `source` until no list is left; throws hcut::Cancelled when asked to.
   void run(int source, WavefrontDistanceStats& st);
@@ -68,8 +70,11 @@ class Wavefront {
   // A new window on halfedge t (ends: vertex vf at x = 0, vt at x = len) seen from (sx, sy) in t's
   // frame over [lo, hi]: the ends' vertices get their distances, then the filters, then the list.
   void offer(int t, int vf, int vt, double sx, double sy, double sigma, double lo, double hi);
+  // Offers within round-off of the current distance are ties, not improvements: the paths winding
+  // around a sharp cone tip (a far outlier's) all reach it at the same distance up to round-off,
+  // and taking each one an ulp shorter would ratchet the distance down below every real path.
   void update_vertex(int v, double d) {
-    if (!(d < dist_[v])) return;
+    if (!(d < dist_[v] * (1 - kTieUlps))) return;
     if (dist_[v] == kInf) ++reached_;
     dist_[v] = d;
     if (g_.pseudo[v] && (emitted_at_[v] == kInf || d < emitted_at_[v] - 1e-13 * emitted_at_[v]))
@@ -95,10 +100,12 @@ class Wavefront {
   }
   bool trim_ends(double L, double ua, double ub, WaveWindow& w);
 
+  static constexpr double kTieUlps = 8 * 2.220446049250313e-16;  // relative
   static constexpr uint32_t kNil = 0xffffffffu;
   static constexpr uint32_t kVertexBit = 0x80000000u;
 
   const Geometry& g_;
+  const BulkVector<ApexFrame>& frames_;
   const WavefrontDistanceOptions& opts_;
   const std::size_t budget_;
   const double median_;  // median edge length
