@@ -176,6 +176,14 @@ int main(int argc, char** argv) {
   pipe.push_back({"cylinder", hcut::make_cylinder({6, 2, 1.0, 2.0})});
   pipe.push_back({"torus", hcut::make_torus({8, 5, 1.0, 0.4})});
   pipe.push_back({"sliver_torus", hcut::make_sliver_torus({3, 4, 1.0, 0.4, 0.3, 7})});
+  {
+    // Two faces around an edge 1e-6 of their longest (a vertex moved onto its neighbour): mutated
+    // digits of that coordinate give faces on both sides of the wavefront engine's thin-face limit.
+    Mesh m = hcut::make_cylinder({6, 2, 1.0, 2.0});
+    const hcut::Vec3 p6 = m.point(m.vertex_handle(6)), p12 = m.point(m.vertex_handle(12));
+    m.set_point(m.vertex_handle(12), p6 + 1e-6 * (p12 - p6));
+    pipe.push_back({"thin_cylinder", std::move(m)});
+  }
   for (int g = 1; g <= 3; ++g) {
     hcut::GenusSurfaceOptions o;
     o.genus = g;
