@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #include "mesh/errors.h"
 #include "param/detail/gauss_seidel_sweeps.h"
@@ -156,7 +157,10 @@ RowBlock smoothed_prolongation_rows(const RowMatrix& A, const std::vector<int>& 
     const double inv_diagonal = 1 / value[diagonal[i]];
     row.clear();
     for (int k = outer[i]; k < outer[i + 1]; ++k) row.emplace_back(agg[inner[k]], inv_diagonal * value[k]);
-    std::stable_sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    // By aggregate, keeping the column order within one (a stable insertion sort: a row has a few
+    // entries).
+    for (std::size_t k = 1; k < row.size(); ++k)
+      for (std::size_t j = k; j > 0 && row[j].first < row[j - 1].first; --j) std::swap(row[j], row[j - 1]);
     for (std::size_t k = 0; k < row.size();) {
       const int column = row[k].first;
       double sum = row[k].second;

@@ -32,6 +32,10 @@ struct FixedBoundarySolver::Impl {
   std::vector<int> row_vertex;         // unknown -> vertex
   std::vector<int> value_of_halfedge;  // halfedge (i->j), i and j unknown -> index in valuePtr
   std::vector<int> value_of_diagonal;  // unknown -> index in valuePtr
+  // Row r's halfedges, in voh_range's order, are [row_begin[r], row_begin[r + 1]) of row_halfedge;
+  // row_target is each one's entry (value_of_halfedge) or, towards a fixed vertex j, -1 - j. Read by
+  // every solve's assembly in place of the mesh's circulators.
+  std::vector<int> row_begin, row_halfedge, row_target;
   Eigen::SparseMatrix<double> A;       // column-major (all backends but Multigrid)
   // The unknowns are renumbered once by AMD (so the matrix is P A P^T); the LU then keeps the
   // natural order and takes the diagonal pivot (see solve()).
@@ -67,6 +71,8 @@ struct FixedBoundarySolver::Impl {
   // The pattern of A (A_rows for Multigrid) in the current numbering (values 1: solve() writes
   // them), value_of_halfedge and value_of_diagonal.
   void build_pattern();
+  // row_begin, row_halfedge and row_target, from value_of_halfedge.
+  void build_row_halfedges();
   // The matrix solve() writes: A_rows for Multigrid, A otherwise.
   double* values() { return options.backend == LinearBackend::Multigrid ? A_rows.valuePtr() : A.valuePtr(); }
 };
@@ -248,6 +254,24 @@ void FixedBoundarySolver::Impl::build_pattern() {
     fill(A);
 }
 
+void FixedBoundarySolver::Impl::build_row_halfedges() {
+  const int n = static_cast<int>(row_vertex.size());
+  row_begin.resize(n + 1);
+  row_halfedge.clear();
+  row_target.clear();
+  row_halfedge.reserve(mesh.n_halfedges());
+  row_target.reserve(mesh.n_halfedges());
+  for (int r = 0; r < n; ++r) {
+    row_begin[r] = static_cast<int>(row_halfedge.size());
+    for (auto h : mesh.voh_range(mesh.vertex_handle(row_vertex[r]))) {
+      const int k = value_of_halfedge[h.idx()];
+      row_halfedge.push_back(h.idx());
+      row_target.push_back(k >= 0 ? k : -1 - mesh.to_vertex_handle(h).idx());
+    }
+  }
+  row_begin[n] = static_cast<int>(row_halfedge.size());
+}
+
 FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int>& fixed_vertices,
                                          const std::vector<Vec2>& fixed_positions,
                                          const FixedBoundarySolverOptions& options)
@@ -338,6 +362,7 @@ FixedBoundarySolver::FixedBoundarySolver(const Mesh& mesh, const std::vector<int
     }
   }
   s.build_pattern();
+  s.build_row_halfedges();
   // The rows are scaled to a unit diagonal and off-diagonal sum <= 1 (an M-matrix), which LU
   // factors stably without pivoting: prefer the diagonal pivot, and keep the AMD fill.
   if (n == 0) return;
@@ -405,12 +430,14 @@ std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w, doubl
   int bad_row[2] = {n, n};
   const auto assemble = [&](Eigen::Index begin, Eigen::Index end) {
     int& bad = bad_row[begin == 0 ? 0 : 1];
+    const int* halfedge = s.row_halfedge.data();
+    const int* target = s.row_target.data();
     for (int r = static_cast<int>(begin); r < static_cast<int>(end); ++r) {
-      const auto vh = mesh.vertex_handle(s.row_vertex[r]);
+      const int first = s.row_begin[r], last = s.row_begin[r + 1];
       double sum = 0;
-      for (auto h : mesh.voh_range(vh)) {
-        sum += w[h.idx()];
-        if (const int k = s.value_of_halfedge[h.idx()]; k >= 0) values[k] = 0;  // accumulated below
+      for (int e = first; e < last; ++e) {
+        sum += w[halfedge[e]];
+        if (const int k = target[e]; k >= 0) values[k] = 0;  // accumulated below
       }
       if (!(sum > 0) || !std::isfinite(sum)) {
         bad = r;
@@ -418,13 +445,13 @@ std::vector<Vec2> FixedBoundarySolver::solve(const std::vector<double>& w, doubl
       }
       const double inv = 1 / sum;
       values[s.value_of_diagonal[r]] = 1.0;
-      for (auto h : mesh.voh_range(vh)) {
-        const double wij = w[h.idx()] * inv;
-        const int k = s.value_of_halfedge[h.idx()];
+      for (int e = first; e < last; ++e) {
+        const double wij = w[halfedge[e]] * inv;
+        const int k = target[e];
         if (k >= 0) {
           values[k] -= wij;  // two halfedges to the same vertex share the entry
         } else {
-          const Vec2& p = s.position[mesh.to_vertex_handle(h).idx()];
+          const Vec2& p = s.position[-1 - k];
           rhs(r, 0) += wij * p[0];
           rhs(r, 1) += wij * p[1];
         }

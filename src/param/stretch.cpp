@@ -1,6 +1,7 @@
 #include "param/stretch.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -10,21 +11,22 @@
 
 namespace hcut {
 
-bool degenerate_in_3d(const Vec3& q1, const Vec3& q2, const Vec3& q3) {
+namespace detail {
+
+void triangle_surface(const Vec3& q1, const Vec3& q2, const Vec3& q3, double& area3d, bool& degenerate3d) {
   const Vec3 e1 = q2 - q1, e2 = q3 - q1, e3 = q3 - q2;
+  area3d = OpenMesh::cross(e1, e2).norm() / 2;
   const double longest2 = std::max({e1.sqrnorm(), e2.sqrnorm(), e3.sqrnorm()});
-  return OpenMesh::cross(e1, e2).norm() / 2 <= kDegenerateArea * longest2;
+  degenerate3d = area3d <= kDegenerateArea * longest2;
 }
 
-TriangleStretch triangle_stretch(const Vec3& q1, const Vec3& q2, const Vec3& q3, const Vec2& p1, const Vec2& p2,
-                                 const Vec2& p3) {
+TriangleStretch triangle_stretch_on_surface(const Vec3& q1, const Vec3& q2, const Vec3& q3, const Vec2& p1,
+                                            const Vec2& p2, const Vec2& p3, double area3d, bool degenerate3d) {
   TriangleStretch r;
   const double s1 = p1[0], t1 = p1[1], s2 = p2[0], t2 = p2[1], s3 = p3[0], t3 = p3[1];
   r.area2d = ((s2 - s1) * (t3 - t1) - (s3 - s1) * (t2 - t1)) / 2;
-  const Vec3 e1 = q2 - q1, e2 = q3 - q1, e3 = q3 - q2;
-  r.area3d = OpenMesh::cross(e1, e2).norm() / 2;
-  const double longest2 = std::max({e1.sqrnorm(), e2.sqrnorm(), e3.sqrnorm()});
-  r.degenerate3d = r.area3d <= kDegenerateArea * longest2;
+  r.area3d = area3d;
+  r.degenerate3d = degenerate3d;
   if (!(r.area2d > 0)) {
     r.flipped = true;
     r.l2 = r.linf = std::numeric_limits<double>::infinity();
@@ -39,43 +41,53 @@ TriangleStretch triangle_stretch(const Vec3& q1, const Vec3& q2, const Vec3& q3,
   return r;
 }
 
+}  // namespace detail
+
+bool degenerate_in_3d(const Vec3& q1, const Vec3& q2, const Vec3& q3) {
+  double area3d = 0;
+  bool degenerate3d = false;
+  detail::triangle_surface(q1, q2, q3, area3d, degenerate3d);
+  return degenerate3d;
+}
+
+TriangleStretch triangle_stretch(const Vec3& q1, const Vec3& q2, const Vec3& q3, const Vec2& p1, const Vec2& p2,
+                                 const Vec2& p3) {
+  double area3d = 0;
+  bool degenerate3d = false;
+  detail::triangle_surface(q1, q2, q3, area3d, degenerate3d);
+  return detail::triangle_stretch_on_surface(q1, q2, q3, p1, p2, p3, area3d, degenerate3d);
+}
+
 namespace detail {
 
-void face_stretches(const Mesh& disk, const std::vector<Vec2>& uv, const char* caller,
+void face_stretches(const Mesh& disk, const DiskTables& tables, const std::vector<Vec2>& uv, const char* caller,
                     std::vector<TriangleStretch>& tri, const PassThreads& threads) {
   if (uv.size() != disk.n_vertices())
     throw std::invalid_argument(std::string(caller) + ": " + std::to_string(uv.size()) + " UVs for " +
                                 std::to_string(disk.n_vertices()) + " vertices");
+  if (tables.non_triangle >= 0)
+    throw std::invalid_argument(std::string(caller) + ": face " + std::to_string(tables.non_triangle) +
+                                " is not a triangle");
   const long nf = static_cast<long>(disk.n_faces());
+  if (tables.face_vertex.size() != static_cast<std::size_t>(nf))
+    throw std::invalid_argument(std::string(caller) + ": the face tables are not this disk's");
   tri.resize(nf);
-  long not_triangle[2] = {nf, nf};  // the first non-triangle face of each half
+  const Vec3* point = disk.points();
   for_halves(
       nf,
       [&](long begin, long end) {
         for (long i = begin; i < end; ++i) {
-          const auto f = disk.face_handle(static_cast<int>(i));
-          int k = 0;
-          Vec3 q[3];
-          Vec2 p[3];
-          for (auto v : disk.fv_range(f)) {
-            if (k == 3) {
-              k = 4;
-              break;
-            }
-            q[k] = disk.point(v);
-            p[k] = uv[v.idx()];
-            ++k;
-          }
-          if (k != 3) {
-            not_triangle[begin == 0 ? 0 : 1] = i;
-            return;
-          }
-          tri[i] = triangle_stretch(q[0], q[1], q[2], p[0], p[1], p[2]);
+          const std::array<int, 3>& v = tables.face_vertex[i];
+          tri[i] = triangle_stretch_on_surface(point[v[0]], point[v[1]], point[v[2]], uv[v[0]], uv[v[1]], uv[v[2]],
+                                               tables.face_area3d[i], tables.face_degenerate3d[i] != 0);
         }
       },
       threads);
-  if (const long f = std::min(not_triangle[0], not_triangle[1]); f < nf)
-    throw std::invalid_argument(std::string(caller) + ": face " + std::to_string(f) + " is not a triangle");
+}
+
+void face_stretches(const Mesh& disk, const std::vector<Vec2>& uv, const char* caller,
+                    std::vector<TriangleStretch>& tri, const PassThreads& threads) {
+  face_stretches(disk, disk_tables(disk, true, false), uv, caller, tri, threads);
 }
 
 std::vector<TriangleStretch> face_stretches(const Mesh& disk, const std::vector<Vec2>& uv, const char* caller,

@@ -248,9 +248,10 @@ void saved_disk(const std::string& prefix, int repeats, long threaded_rows) {
   // the next vertex stretch.
   std::vector<TriangleStretch> faces;
   StretchMetrics m;
+  const detail::DiskTables tables = detail::disk_tables(d.mesh);
   const auto stretch = [&] {
     step("stretch", seconds([&] {
-           detail::face_stretches(d.mesh, uv, "bench", faces, threads);
+           detail::face_stretches(d.mesh, tables, uv, "bench", faces, threads);
            m = detail::stretch_metrics(faces, false);
          }));
   };
@@ -258,8 +259,8 @@ void saved_disk(const std::string& prefix, int repeats, long threaded_rows) {
   double best = m.l2, screening_error = -1;
   for (int it = 1; it <= o.max_iterations; ++it) {
     std::vector<double> sigma;
-    step("vertex stretch", seconds([&] { sigma = detail::vertex_stretch_of(d.mesh, faces); }));
-    step("reweight", seconds([&] { detail::reweight_by_stretch(d.mesh, sigma, o.eta, w, threads); }));
+    step("vertex stretch", seconds([&] { sigma = detail::vertex_stretch_of(d.mesh, tables, faces); }));
+    step("reweight", seconds([&] { detail::reweight_by_stretch(tables, sigma, o.eta, w, threads); }));
     double screened = -1;
     if (o.screening_tolerance > 0 && solver->iterative()) {  // as the library screens each solve
       t_solve = seconds([&] { uv = solver->solve(w, o.screening_tolerance); });

@@ -1,7 +1,7 @@
 hcut_add_test(test_param
   SOURCES test_stretch.cpp test_boundary_map.cpp test_mean_value.cpp test_stretch_minimizing.cpp
           test_obj_roundtrip.cpp test_linear_backends.cpp test_multigrid.cpp test_sliding_boundary.cpp
-          test_stretch_descent.cpp test_screened_solves.cpp
+          test_stretch_descent.cpp test_screened_solves.cpp test_disk_tables.cpp
   LIBS hcut_param
   LABELS param)
 

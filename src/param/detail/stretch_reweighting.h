@@ -6,6 +6,7 @@
 
 #include "mesh/mesh.h"
 #include "mesh/progress.h"
+#include "param/detail/disk_tables.h"
 #include "param/detail/pass_worker.h"
 #include "param/fixed_boundary_solver.h"
 #include "param/param_result.h"
@@ -34,6 +35,9 @@ inline bool screened_rise_is_clear(double screened_l2, double best_l2, double sc
 // halves of the vertices on two threads (the same weights).
 void reweight_by_stretch(const Mesh& disk, const std::vector<double>& sigma, double eta, std::vector<double>& w,
                          const PassThreads& threads = {});
+// The same with the disk's outgoing halfedges (disk_tables(disk)).
+void reweight_by_stretch(const DiskTables& tables, const std::vector<double>& sigma, double eta,
+                         std::vector<double>& w, const PassThreads& threads = {});
 
 // From `best` (the map of `solver` with weights w, its stretch and l2_history filled in): reweight,
 // re-solve, and keep the map while the normalized L2 falls, at most max_iterations solves; sets
@@ -41,8 +45,10 @@ void reweight_by_stretch(const Mesh& disk, const std::vector<double>& sigma, dou
 // `faces`: the faces' stretch of best.uv when the caller has it (detail/face_stretch.h), or empty.
 // screening_tolerance > 0 (iterative backends only): each solve goes first to that relative
 // residual, and a clear rise of the L2 there ends the iteration (ParamOptions::screening_tolerance).
+// `tables`: disk_tables(disk) when the caller has them (built here otherwise).
 void run_stretch_reweighting(const Mesh& disk, FixedBoundarySolver& solver, std::vector<double>& w, double eta,
                              int max_iterations, const Progress& progress, ParamResult& best,
-                             std::vector<TriangleStretch> faces = {}, double screening_tolerance = 0);
+                             std::vector<TriangleStretch> faces = {}, double screening_tolerance = 0,
+                             const DiskTables* tables = nullptr);
 
 }  // namespace hcut::detail
