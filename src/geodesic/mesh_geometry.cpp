@@ -74,13 +74,15 @@ Geometry build_geometry(const Mesh& mesh, const MeshConnectivity& c) {
   // opposite next(h).
   const double threshold = 2 * std::numbers::pi * (1 - kFlatTol);
   for (int v = 0; v < g.nv; ++v) {
-    if (g.boundary[v] || g.pseudo[v]) {
+    if (g.boundary[v]) {
       g.pseudo[v] = 1;
       continue;
     }
+    if (g.v_begin[v] == g.v_begin[v + 1]) continue;  // no face
     double angle = 0;
     for (uint32_t k = g.v_begin[v]; k < g.v_begin[v + 1]; ++k) angle += c.corner_angle[g.he[g.v_out[k]].next];
     if (angle > threshold) g.pseudo[v] = 1;
+    g.sharpest_cone = std::min(g.sharpest_cone, angle);
   }
   return g;
 }

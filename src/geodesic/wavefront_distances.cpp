@@ -36,13 +36,14 @@ std::vector<double> compute_wavefront_distances(const Mesh& mesh, const MeshConn
   const auto t1 = Clock::now();
   WavefrontDistanceStats st;
   std::vector<double> distance;
-  if (g.thin_faces || !(g.diagonal <= kMaxSpread * median_edge_length(g))) {
+  if (g.thin_faces || g.sharpest_cone < kSharpCone || !(g.diagonal <= kMaxSpread * median_edge_length(g))) {
     // The MMP engine, which trims windows against each other, answers (or refuses the mesh) instead
     // where the wavefront's rules are not safe: beyond the spread the relative tolerances resolve (a
     // far outlier), overlapping windows can circle the rest of the mesh below the filters' margins
     // for very long; across a degenerate face (zero-length edge or zero height) the unfolding has
     // no frame, and across a face thinner than the tolerances (kThinFace, degenerate ones included)
-    // the windows carried over it can lose their shortest paths or give shorter than any path.
+    // the windows carried over it can lose their shortest paths or give shorter than any path;
+    // around a very sharp cone tip (kSharpCone) windows wind for very long.
     ExactGeodesicOptions mmp;
     mmp.progress = opts.progress;
     mmp.memory_budget = opts.memory_budget;

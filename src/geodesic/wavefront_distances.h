@@ -31,7 +31,9 @@
 // (an InputError naming the farthest vertex when one is left without a distance). So it does for a
 // mesh with a degenerate or very thin face (an edge or a height below detail/tolerances.h's
 // kThinFace times the face's longest edge), across which the wavefront's tolerances are as large as
-// the face itself (or its unfolding has no frame at all).
+// the face itself (or its unfolding has no frame at all), and for a mesh with a very sharp cone tip
+// (an interior vertex with a total angle below kSharpCone, as at a far outlier), around which its
+// windows would wind for very long.
 // Cancellation (opts.progress.cancel) throws hcut::Cancelled; a cancelled result is never returned.
 // A computation whose window pool would pass opts.memory_budget throws hcut::MemoryBudgetError.
 #pragma once
@@ -64,9 +66,9 @@ struct WavefrontDistanceStats {
   std::size_t peak_windows = 0;      // most windows alive at once
   std::size_t peak_bytes = 0;        // pool + queue + per-halfedge and per-vertex arrays + geometry
   double geometry_seconds = 0, propagation_seconds = 0;
-  // The bounding box spans more than 1e7 median edge lengths (a far outlier), or some face is
-  // degenerate or thinner than kThinFace: the MMP engine computed the distances (and the counts
-  // above are its own).
+  // The bounding box spans more than 1e7 median edge lengths (a far outlier), some face is
+  // degenerate or thinner than kThinFace, or some vertex's total angle is below kSharpCone: the MMP
+  // engine computed the distances (and the counts above are its own).
   bool delegated_to_mmp = false;
 };
 

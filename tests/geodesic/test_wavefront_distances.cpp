@@ -80,11 +80,26 @@ TEST(WavefrontDistances, FlatGridIsEuclidean) {
 
 TEST(WavefrontDistances, Outliers) {
   const Mesh torus = make_torus({.n = 26, .m = 13});
-  // Edges 1e3 and 1e5 times the median: windows circle the far vertex's sharp cone tip many times
-  // there, and are turned into a new frame each time (the MMP engine itself is held to 1e-9
-  // against CGAL on such meshes, test_outlier_cost.cpp).
-  for (const double factor : {1e3, 1e5})
-    expect_same_as_mmp(with_outlier_vertex(torus, 100, factor), "torus outlier", 1e-12);
+  // A vertex 10 and 1e3 times its offset out: windows circle its cone tip many times, turned into
+  // a new frame each time, and must keep their distances to round-off.
+  for (const double factor : {10.0, 1e3}) {
+    const Mesh m = with_outlier_vertex(torus, 100, factor);
+    WavefrontDistanceStats st;
+    compute_wavefront_distances(m, 0, {}, &st);
+    if (factor == 10) {
+      EXPECT_FALSE(st.delegated_to_mmp);
+    }
+    expect_same_as_mmp(m, "torus outlier", 1e-12);
+  }
+  // 1e5 times: the tip's total angle is below kSharpCone, and the MMP engine answers (it is held to
+  // 1e-9 against CGAL on such meshes, test_outlier_cost.cpp).
+  {
+    const Mesh m = with_outlier_vertex(torus, 100, 1e5);
+    WavefrontDistanceStats st;
+    compute_wavefront_distances(m, 0, {}, &st);
+    EXPECT_TRUE(st.delegated_to_mmp);
+    expect_same_as_mmp(m, "torus outlier", 1e-12);
+  }
   // Beyond the spread limit both engines refuse the mesh (or both reach every vertex).
   for (const double factor : {1e10, 1e17}) {
     const Mesh m = with_outlier_vertex(torus, 100, factor);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "geodesic/bulk_memory.h"
@@ -32,6 +33,8 @@ struct Geometry {
   std::vector<uint8_t> boundary;
   double diagonal = 0;  // of the bounding box
   bool thin_faces = false;  // some face has an edge or a height below kThinFace of its longest edge
+  // The smallest total angle around an interior vertex (radians; infinity when there is none).
+  double sharpest_cone = std::numeric_limits<double>::infinity();
 
   int from(int h) const { return he[h ^ 1].to; }
   std::size_t bytes() const {

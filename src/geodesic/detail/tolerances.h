@@ -30,6 +30,11 @@ constexpr double kDegenerate = 1e-12;
 // to whole edges and distances) are then as large as the face's own features, and a window carried
 // across such a face can lose its shortest paths or gain shorter ones.
 constexpr double kThinFace = 1e-8;
+// Interior vertices whose total angle is below kSharpCone (radians; a far outlier's spike) are too
+// sharp for the wavefront engine: its windows, compared only with those of the same list, can wind
+// around such a cone tip about pi / angle times, each turn costing a round of carries and its
+// round-off.
+constexpr double kSharpCone = 1e-3;
 // Width of the queue's buckets (bucket_queue.h), in median edge lengths: windows whose smallest
 // distances differ by less than this may be propagated in either order. The median, not the mean:
 // a few far outliers (a stray vertex, a spike) would make the mean, and so the buckets, as wide as the
