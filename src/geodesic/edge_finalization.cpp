@@ -190,7 +190,7 @@ void Propagator::insert_on_final(const Win& c, double sc, double d0, double d1) 
 
 // Frees edge e's pool windows ids[0..n) (its summary or window count is written already).
 void Propagator::finalize(int e, const uint32_t* ids, std::size_t n) {
-  for (std::size_t k = 0; k < n; ++k) store_.release(int(ids[k]));
+  store_.release_edge(e, ids, n);
   store_.head(e) = -1;
   store_.finger(e) = -1;
   if (index_.enabled()) index_.clear(e);

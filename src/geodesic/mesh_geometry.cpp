@@ -16,12 +16,14 @@ Geometry build_geometry(const Mesh& mesh, const MeshConnectivity& c) {
   g.ne = c.n_edges;
   g.nf = c.n_faces;
   const int nh = 2 * g.ne;
-  g.he.assign(nh, Geometry::Halfedge{-1, -1, -1, 0.0, 0.0});
+  g.he.assign(nh, Geometry::Halfedge{-1, -1, -1, -1, 0.0, 0.0});
   for (int h = 0; h < nh; ++h) {
     g.he[h].to = c.halfedge_to[h];
     g.he[h].face = c.halfedge_face[h];
     g.he[h].next = c.halfedge_next[h];
   }
+  for (int h = 0; h < nh; ++h)
+    if (const int n = g.he[h].next; n >= 0) g.he[h].next2 = g.he[n].next;
   BulkVector<Vec3> p(g.nv);
   for (int v = 0; v < g.nv; ++v) p[v] = mesh.point(OpenMesh::VertexHandle(v));
   if (g.nv > 0) {

@@ -108,7 +108,15 @@ void Propagator::insert_into(const Win& c, double sc, double d0, double d1) {
       int id = o;
       if (kept++ == 0) {
         // A queued window whose smallest distance survives the trim keeps its queue entry (same
-        // key, same id: the order of the queue is unchanged); otherwise it is queued again.
+        // key, same id: the order of the queue is unchanged); otherwise it is queued again. A
+        // propagated one has no entry left: its stamp need not change either (a later stamp of
+        // the slot is still above every one its stale entries carry).
+        if (!queued) {
+          w.b0 = a;
+          w.b1 = b;
+          local_.push_back(Piece{a, b, id});
+          return;
+        }
         const double key_before = min_dist(w);
         w.b0 = a;
         w.b1 = b;

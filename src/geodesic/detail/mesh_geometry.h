@@ -15,13 +15,15 @@ namespace hcut::geodesic_detail {
 struct Geometry {
   int nv = 0, ne = 0, nf = 0;
   // Per halfedge, packed (propagating a window reads all of these for one halfedge: one cache line
-  // instead of five arrays): to vertex, face (-1 outside), next halfedge, and the apex of face(h)
-  // (the vertex opposite h) in the canonical frame of edge(h): x along from(2e)->to(2e), y >= 0 its
-  // distance from the edge's line.
+  // instead of five arrays): to vertex, face (-1 outside), next halfedge, the one after it
+  // (next(next(h)), -1 when next is -1: the face's third halfedge without a second dependent load;
+  // it fills what was padding), and the apex of face(h) (the vertex opposite h) in the canonical
+  // frame of edge(h): x along from(2e)->to(2e), y >= 0 its distance from the edge's line.
   struct Halfedge {
-    int to, face, next;
+    int to, face, next, next2;
     double apex_x, apex_y;
   };
+  static_assert(sizeof(Halfedge) == 32, "both halfedges of an edge in one cache line");
   // The per-mesh and per-run arrays are BulkVectors (bulk_memory.h): on small meshes, fresh heap
   // memory for them each run costs page faults and heap trimming.
   BulkVector<Halfedge> he;

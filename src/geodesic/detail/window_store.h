@@ -62,12 +62,12 @@ class WindowStore {
   // Frees slot id (its window's edge picks the group): state kFree, version bumped.
   void release(int id) {
     Win& w = win(id);
-    PoolGroup& grp = groups_[group_of(w.edge)];
-    w.state = kFree;
-    ++w.version;
-    w.next = grp.free;
-    grp.free = id;
-    --alive_;
+    free_slot(groups_[group_of(w.edge)], id);
+  }
+  // Frees the slots ids[0..n) of edge e's windows, in that order (as n calls of release()).
+  void release_edge(int e, const uint32_t* ids, std::size_t n) {
+    PoolGroup& grp = groups_[group_of(e)];
+    for (std::size_t k = 0; k < n; ++k) free_slot(grp, int(ids[k]));
   }
 
   int n_groups() const { return int(groups_.size()); }
@@ -112,8 +112,17 @@ class WindowStore {
   static constexpr int kPoolGroups = 8;
   static constexpr int kGroupedEdges = 65536;
 
-  int group_of(int e) const { return e / edges_per_group_; }
+  // (No division with one group, the summaries' case: it runs for every slot handed out or freed.)
+  int group_of(int e) const { return groups_.size() == 1 ? 0 : e / edges_per_group_; }
   [[gnu::noinline]] void add_block(PoolGroup& grp);
+  void free_slot(PoolGroup& grp, int id) {
+    Win& w = win(id);
+    w.state = kFree;
+    ++w.version;
+    w.next = grp.free;
+    grp.free = id;
+    --alive_;
+  }
 
   // Blocks are 2^17 windows, exactly three huge pages (6 MB: 2^15 windows, 1.5 MB, would end in a
   // part of a huge page, which the kernel backs whole), on meshes big enough to fill one; 192 KB
