@@ -76,11 +76,9 @@ void Propagator::run(int source, ExactGeodesicStats& st) {
       const double threshold = lb - kFinalMargin * lb;
       if (final_queue_.front().first < threshold) finalize_ready(threshold);
     }
-    // The next windows to pop are usually known now: start fetching the one after next (a cache
-    // miss per window otherwise) and, for the next one (fetched a pop ago, or just written), the
-    // face it will cross, while this one is processed.
-    if (const QueueEntry* after = queue_.peek(1); after && !(after->id & kVertexBit)) __builtin_prefetch(&win(after->id));
-    if (const QueueEntry* next = queue_.peek(); next && !(next->id & kVertexBit)) prefetch_face(next->id);
+    // The next window to pop is usually known now: start fetching it (a cache miss per window
+    // otherwise) while this one is processed.
+    if (const QueueEntry* next = queue_.peek(); next && !(next->id & kVertexBit)) __builtin_prefetch(&win(next->id));
     if ((++pops & 4095) == 0) {
       opts_.progress.poll();
       opts_.progress.report("geodesic", double(reached_) / std::max(1, g_.nv));
@@ -122,22 +120,6 @@ void Propagator::run(int source, ExactGeodesicStats& st) {
                   summary_.capacity() * sizeof(EdgeSummary) + final_ids_.capacity() * 4 +
                   gaps_.capacity() * sizeof(Gap) + gap_at_.capacity() * 4 + final_windows_.capacity() * sizeof(Window) +
                   index_.bytes();
-}
-
-// Starts fetching what propagating queued window id will read first beyond the window itself:
-// the other two halfedges of the face it crosses, and their edges' index spans. The window should
-// be in cache already (else this waits for it).
-void Propagator::prefetch_face(uint32_t id) {
-  const Win& w = win(int(id));
-  if (w.state != kQueued) return;
-  const Geometry::Halfedge& h = g_.he[2 * w.edge + 1 - w.side];
-  if (h.face < 0) return;
-  __builtin_prefetch(&g_.he[h.next]);
-  __builtin_prefetch(&g_.he[h.next2]);
-  if (index_.enabled()) {
-    index_.prefetch(h.next >> 1);
-    index_.prefetch(h.next2 >> 1);
-  }
 }
 
 // Propagates window id across the face on the side away from its pseudo-source.

@@ -94,12 +94,11 @@ class BucketQueue {
     return e;
   }
 
-  // The entry pop() will return next (depth 0), or the one after it (depth 1), if it is already in
-  // the current bucket's top chunk (else nullptr): lets the caller prefetch what it points to.
-  const QueueEntry* peek(uint32_t depth = 0) const {
+  // The entry pop() will return next, if it is already in the current bucket (else nullptr): lets
+  // the caller prefetch what it points to.
+  const QueueEntry* peek() const {
     const uint32_t id = head_[cur_];
-    if (id == kNil || chunks_[id].count <= depth) return nullptr;
-    return &chunks_[id].entry[chunks_[id].count - 1 - depth];
+    return id == kNil ? nullptr : &chunks_[id].entry[chunks_[id].count - 1];
   }
 
  private:

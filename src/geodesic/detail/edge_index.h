@@ -32,8 +32,6 @@ class EdgeIndex {
   // Edge e's entries, valid until the next replace() or clear() of any edge.
   const Entry* begin(int e) const { return slab_.data() + span_[e].offset; }
   uint32_t size(int e) const { return span_[e].size; }
-  // Starts fetching edge e's span record (begin() and size() read it).
-  void prefetch(int e) const { __builtin_prefetch(&span_[e]); }
 
   // Replaces entries [i, i + m) of edge e with the k entries `with` (not inside this index).
   // Inline, with element loops instead of memcpy and memmove: most calls move a handful of

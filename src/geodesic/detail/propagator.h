@@ -44,7 +44,6 @@ class Propagator {
  private:
   // propagator.cpp
   void propagate(int id);
-  [[gnu::always_inline]] inline void prefetch_face(uint32_t id);
   void make_child(const Win& w, double w_sigma, int h, double px, double py, double qx, double qy, double t0, double t1,
                   int vp);
   void update_vertex(int v, double d);
