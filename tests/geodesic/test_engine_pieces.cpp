@@ -259,6 +259,33 @@ TEST(WindowStore, SlotsAreReusedWithinTheirGroupOnly) {
   EXPECT_EQ(s.free_group(1, false), 2 * sizeof(Win));
 }
 
+// Freeing an edge's windows at once is freeing them one by one in the same order: the same free
+// list, so the same slots are handed out next, in the same order.
+TEST(WindowStore, ReleaseEdgeIsReleaseOneByOne) {
+  for (const int groups : {1, 3}) {
+    WindowStore one(90, groups), all(90, groups);
+    std::vector<uint32_t> ids;
+    for (int k = 0; k < 7; ++k) {
+      const int e = 40 + k % 2;  // two edges of one group
+      for (WindowStore* s : {&one, &all}) {
+        const int id = s->alloc(e);
+        s->win(id).edge = e;
+        s->win(id).state = kDone;
+        if (s == &one) ids.push_back(uint32_t(id));
+      }
+    }
+    const std::vector<uint32_t> freed = {ids[4], ids[0], ids[2]};
+    for (const uint32_t id : freed) one.release(int(id));
+    all.release_edge(40, freed.data(), freed.size());
+    EXPECT_EQ(one.alive(), all.alive());
+    for (const uint32_t id : freed) {
+      EXPECT_EQ(all.win(int(id)).state, kFree);
+      EXPECT_EQ(all.win(int(id)).version, one.win(int(id)).version);
+    }
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(one.alloc(40), all.alloc(40)) << groups << " " << k;
+  }
+}
+
 TEST(WindowStore, ManySlotsSpanBlocksAndKeepTheirContents) {
   WindowStore s(10, 1);
   std::vector<int> ids;
@@ -387,6 +414,7 @@ TEST(MeshGeometry, ApexesLengthsAndPseudoSourcesOfACube) {
     EXPECT_EQ(g.from(h), m.from_vertex_handle(hh).idx());
     const int e = h >> 1;
     EXPECT_NEAR(g.len[e], m.calc_edge_length(m.edge_handle(e)), 1e-15);
+    EXPECT_EQ(g.he[h].next2, m.next_halfedge_handle(m.next_halfedge_handle(hh)).idx());
     if (g.he[h].face < 0) continue;
     // The apex in the edge's canonical frame: its distances to the edge's two ends are the face's
     // other two edge lengths.
@@ -421,6 +449,10 @@ TEST(MeshGeometry, BoundaryVerticesArePseudoSources) {
   for (int v = 0; v < g.nv; ++v) {
     const bool boundary = m.is_boundary(m.vertex_handle(v));
     EXPECT_EQ(bool(g.boundary[v]), boundary);
+    for (const auto h : m.voh_range(m.vertex_handle(v))) {  // next2 also along the boundary
+      const int next = g.he[h.idx()].next;
+      EXPECT_EQ(g.he[h.idx()].next2, next >= 0 ? g.he[next].next : -1);
+    }
     if (boundary) {
       EXPECT_TRUE(g.pseudo[v]);
     }
