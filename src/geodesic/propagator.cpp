@@ -134,7 +134,7 @@ void Propagator::propagate(int id) {
   ++propagated_;
   // Target face in this frame: A = (0, 0), B = (L, 0), C = (cx, -cy) with cy >= 0.
   const double cx = g_.he[ht].apex_x, cy = g_.he[ht].apex_y;
-  const int n1 = g_.he[ht].next, n2 = g_.he[n1].next;
+  const int n1 = g_.he[ht].next, n2 = g_.he[ht].next2;
   const int vc = g_.he[n1].to;
   // Halfedges of the target face on AC and CB.
   const int after_ht[2] = {n2, n1};  // selected by index: ht's parity is a coin toss
