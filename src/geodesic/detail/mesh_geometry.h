@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "geodesic/bulk_memory.h"
@@ -15,13 +16,15 @@ namespace hcut::geodesic_detail {
 struct Geometry {
   int nv = 0, ne = 0, nf = 0;
   // Per halfedge, packed (propagating a window reads all of these for one halfedge: one cache line
-  // instead of five arrays): to vertex, face (-1 outside), next halfedge, and the apex of face(h)
-  // (the vertex opposite h) in the canonical frame of edge(h): x along from(2e)->to(2e), y >= 0 its
-  // distance from the edge's line.
+  // instead of five arrays): to vertex, face (-1 outside), next halfedge, the one after it
+  // (next(next(h)), -1 when next is -1: the face's third halfedge without a second dependent load;
+  // it fills what was padding), and the apex of face(h) (the vertex opposite h) in the canonical
+  // frame of edge(h): x along from(2e)->to(2e), y >= 0 its distance from the edge's line.
   struct Halfedge {
-    int to, face, next;
+    int to, face, next, next2;
     double apex_x, apex_y;
   };
+  static_assert(sizeof(Halfedge) == 32, "both halfedges of an edge in one cache line");
   // The per-mesh and per-run arrays are BulkVectors (bulk_memory.h): on small meshes, fresh heap
   // memory for them each run costs page faults and heap trimming.
   BulkVector<Halfedge> he;
@@ -32,6 +35,8 @@ struct Geometry {
   std::vector<uint8_t> boundary;
   double diagonal = 0;  // of the bounding box
   bool thin_faces = false;  // some face has an edge or a height below kThinFace of its longest edge
+  // The smallest total angle around an interior vertex (radians; infinity when there is none).
+  double sharpest_cone = std::numeric_limits<double>::infinity();
 
   int from(int h) const { return he[h ^ 1].to; }
   std::size_t bytes() const {
