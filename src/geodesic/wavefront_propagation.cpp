@@ -30,7 +30,8 @@ Wavefront::Wavefront(const Geometry& g, const BulkVector<ApexFrame>& frames, dou
   apex_cross_.assign(2 * std::size_t(g.ne), 0.0);
   dist_.assign(g.nv, kInf);
   emitted_at_.assign(g.nv, kInf);
-  fixed_bytes_ = g.bytes() + frames.capacity() * sizeof(ApexFrame) + head_.capacity() * 4 + list_key_.capacity() * 24 + dist_.capacity() * 16;
+  fixed_bytes_ = g.bytes() + frames.capacity() * sizeof(ApexFrame) + head_.capacity() * 4 + list_key_.capacity() * 24 +
+                 dist_.capacity() * 16;
   if (fixed_bytes_ > budget_) throw MemoryBudgetError(fixed_bytes_, budget_);
 }
 

@@ -74,7 +74,8 @@ TEST(WavefrontDistances, FlatGridIsEuclidean) {
   const std::vector<double> d = compute_wavefront_distances(m, 0);
   const Vec3 p0 = m.point(m.vertex_handle(0));
   double err = 0;
-  for (int v = 0; v < int(m.n_vertices()); ++v) err = std::max(err, std::fabs(d[v] - (m.point(m.vertex_handle(v)) - p0).norm()));
+  for (int v = 0; v < int(m.n_vertices()); ++v)
+    err = std::max(err, std::fabs(d[v] - (m.point(m.vertex_handle(v)) - p0).norm()));
   EXPECT_LE(err, 1e-12);
 }
 

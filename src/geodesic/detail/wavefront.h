@@ -30,8 +30,9 @@
 //    the list's windows with y < c* are not carried onto CB, and those with y > c* not onto AC.
 //    The cut is made a small tolerance (kSnap min(L, median edge)) on the safe side of c*.
 // Windows are compared only with the windows of the same list, never with those an edge held
-// before, so they may overlap; a vertex keeps the smallest distance offered to it (by a list's windows for its apex, by a child reaching one of its
-// edge's ends, along an edge from a pseudo-source). A pseudo-source is (re-)emitted when the queue
+// before, so they may overlap; a vertex keeps the smallest distance offered to it, offers within
+// round-off of it counting as ties (by a list's windows for its apex, by a child reaching one of
+// its edge's ends, along an edge from a pseudo-source). A pseudo-source is (re-)emitted when the queue
 // reaches its distance, and again if that distance improves afterwards (the queue orders lists by
 // their smallest key only up to a bucket width, and a list is carried whole).
 #pragma once
