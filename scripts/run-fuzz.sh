@@ -56,8 +56,9 @@ for t in "${TARGETS[@]}"; do
   printf '%-22s %12s %10s %s\n' "$t" "$execs" "$rate" "$result"
   if [ $rc -ne 0 ]; then
     # The finding itself, so that a CI log without the build directory still shows it.
-    grep -n -m1 -A40 -E 'ERROR: |runtime error|AlgorithmError|pipeline result wrong|invariant violated|engine threw|engine refused|MMP .*wavefront|Test unit written' \
-      "$log" | head -60 | sed 's/^/    /' || tail -40 "$log" | sed 's/^/    /'
+    finding='ERROR: |runtime error|AlgorithmError|pipeline result wrong|invariant violated'
+    finding+='|engine threw|engine refused|MMP .*wavefront|Test unit written'
+    grep -n -m1 -A40 -E "$finding" "$log" | head -60 | sed 's/^/    /' || tail -40 "$log" | sed 's/^/    /'
     # The input itself (base64), so that it can be replayed from the CI log alone:
     # base64 -d > unit && build-fuzz/TARGET unit
     for unit in $(grep -o "Test unit written to [^ ]*" "$log" | sed 's/Test unit written to //'); do

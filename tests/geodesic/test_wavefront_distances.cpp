@@ -208,8 +208,8 @@ Mesh cylinder_with_short_edge(double fraction) {
 
 TEST(WavefrontDistances, ThinFacesKeepTheirPrecision) {
   // An edge 1e-7 of its faces' longest: the windows turned into its frame must not be rotated by
-  // the round-off of the apex's coordinates (they were, by up to 1e-7 relative, when the apex was
-  // measured from the far end of the edge it is laid out on).
+  // the round-off of the apex's coordinates, as they would be with the apex measured from the far
+  // end of the edge it is laid out on.
   for (const double fraction : {1e-7, 3e-8}) {
     const Mesh m = cylinder_with_short_edge(fraction);
     for (int s = 0; s < int(m.n_vertices()); ++s) {
