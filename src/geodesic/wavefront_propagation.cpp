@@ -125,9 +125,7 @@ void Wavefront::emit(int v) {
   WaveWindow& w = pool_[id];
   w = WaveWindow{sx, sy, sigma, lo, hi, d0, d1, head_[t], 0};
   if (!trim(L, dist_[vf], dist_[vt], w)) {
-    w.next = free_;
-    free_ = id;
-    --alive_;
+    release(id);
     ++pruned_;
     return;
   }
@@ -162,9 +160,7 @@ void Wavefront::carry(int h) {
       batch_.pop_back();
       ++pruned_;
     }
-    w.next = free_;
-    free_ = id;
-    --alive_;
+    release(id);
     id = next;
   }
   trim_batch(L);

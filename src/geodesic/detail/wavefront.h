@@ -40,6 +40,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "geodesic/detail/bucket_queue.h"
@@ -92,6 +93,12 @@ class Wavefront {
     return id;
   }
   uint32_t alloc_new();  // a window from the end of the pool, which may grow
+  // Gives window id back to the free list (its `next` is overwritten).
+  void release(uint32_t id) {
+    pool_[id].next = free_;
+    free_ = id;
+    --alive_;
+  }
   // wavefront_batch.cpp: the list being carried (batch_, on an edge of length L) trimmed against
   // itself.
   void trim_batch(double L);
@@ -104,7 +111,7 @@ class Wavefront {
   }
   bool trim_ends(double L, double ua, double ub, WaveWindow& w);
 
-  static constexpr double kTieUlps = 8 * 2.220446049250313e-16;  // relative
+  static constexpr double kTieUlps = 8 * std::numeric_limits<double>::epsilon();  // relative
   static constexpr uint32_t kNil = 0xffffffffu;
   static constexpr uint32_t kVertexBit = 0x80000000u;
 
